@@ -1,0 +1,18 @@
+# patrol_app: the main window and the CLI, as a library; the executables are thin mains.
+add_library(patrol_app SHARED
+  cli/CliCommand.h
+  cli/CliCommands.cpp cli/CliCommands.h
+  cli/CliMain.cpp
+  studio/MainWindow.cpp studio/MainWindow.h
+  studio/StudioMain.cpp studio/StudioMain.h
+)
+target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_widgets Qt6::Widgets Qt6::Concurrent)
+
+qt_add_executable(patrol main_cli.cpp)
+target_link_libraries(patrol PRIVATE patrol_app)
+set_target_properties(patrol PROPERTIES WIN32_EXECUTABLE OFF MACOSX_BUNDLE OFF)
+
+qt_add_executable(patrol-studio main_studio.cpp)
+target_link_libraries(patrol-studio PRIVATE patrol_app)
+set_target_properties(patrol-studio PROPERTIES WIN32_EXECUTABLE ON MACOSX_BUNDLE OFF)

@@ -1,0 +1,11 @@
+#include "CliCommands.h"
+
+namespace patrol::cli {
+
+std::vector<CommandFactory> commandFactories()
+{
+    return {
+    };
+}
+
+} // namespace patrol::cli

@@ -1,0 +1,60 @@
+#include "CliCommand.h"
+#include "CliCommands.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace patrol::cli {
+
+std::vector<std::unique_ptr<CliCommand>> allCommands()
+{
+    std::vector<std::unique_ptr<CliCommand>> commands;
+    for (const auto &factory : commandFactories())
+        commands.push_back(factory());
+    return commands;
+}
+
+int runPatrolCli(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("patrol"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(PATROL_VERSION));
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    auto commands = allCommands();
+    const auto usage = [&](QTextStream &stream) {
+        stream << "Usage: patrol <command> [options]\n\n"
+               << "PatrolStudio's headless tool: every step of the studio from the command line.\n\n"
+               << "Commands:\n";
+        for (const auto &c : commands)
+            stream << "  " << c->name().leftJustified(12) << c->summary() << "\n";
+        stream << "\nRun `patrol <command> --help` for the options of one command.\n";
+    };
+    if (args.isEmpty()) {
+        usage(err);
+        return 2;
+    }
+    const QString name = args.takeFirst();
+    if (name == QLatin1String("--help") || name == QLatin1String("-h") || name == QLatin1String("help")) {
+        usage(out);
+        return 0;
+    }
+    if (name == QLatin1String("--version")) {
+        out << "patrol " << PATROL_VERSION << "\n";
+        return 0;
+    }
+    for (const auto &c : commands) {
+        if (c->name() == name)
+            return c->run(args);
+    }
+    err << "patrol: unknown command \"" << name << "\"\n\n";
+    usage(err);
+    return 2;
+}
+
+} // namespace patrol::cli

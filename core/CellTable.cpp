@@ -1,0 +1,202 @@
+#include "CellTable.h"
+
+#include "PatrolError.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace patrol {
+
+CellTable::CellTable(std::vector<GridCell> cells)
+    : m_cells(std::move(cells))
+{
+    m_nodeByIndex.reserve(m_cells.size());
+    for (const GridCell &c : m_cells)
+        m_nodeByIndex.emplace(key(c.index()), c.node);
+}
+
+std::optional<int> CellTable::nodeAt(CellIndex index) const
+{
+    const auto it = m_nodeByIndex.find(key(index));
+    if (it == m_nodeByIndex.end())
+        return std::nullopt;
+    return it->second;
+}
+
+int CellTable::zoneNodeCount() const
+{
+    return static_cast<int>(std::count_if(m_cells.begin(), m_cells.end(), [](const GridCell &c) { return c.zone; }));
+}
+
+std::vector<std::pair<int, int>> CellTable::edges(bool skipEdgesTowardNodeZero) const
+{
+    std::set<std::pair<int, int>> unique;
+    for (const GridCell &c : m_cells) {
+        for (const CellIndex &n : c.streetNeighbours) {
+            const auto k = nodeAt(n);
+            if (!k || *k == c.node)
+                continue;
+            if (skipEdgesTowardNodeZero && *k == 0)
+                continue;
+            unique.emplace(std::min(c.node, *k), std::max(c.node, *k));
+        }
+    }
+    return {unique.begin(), unique.end()};
+}
+
+QByteArray shortestDouble(double value)
+{
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    QByteArray text(buffer, static_cast<int>(result.ptr - buffer));
+    // Keep it a JSON number that reads back as a double ("83" -> "83.0", like the reference).
+    if (std::isfinite(value) && !text.contains('.') && !text.contains('e') && !text.contains('n'))
+        text += ".0";
+    return text;
+}
+
+QByteArray CellTable::toJsonLine(const GridCell &c)
+{
+    QByteArray line;
+    line.reserve(160);
+    line += "{\"node\":" + QByteArray::number(c.node);
+    line += ",\"row\":" + QByteArray::number(c.row);
+    line += ",\"col\":" + QByteArray::number(c.col);
+    line += c.zone ? ",\"zone\":true" : ",\"zone\":false";
+    line += c.walkable ? ",\"walkable\":true" : ",\"walkable\":false";
+    line += ",\"street_neighbours\":[";
+    for (size_t i = 0; i < c.streetNeighbours.size(); ++i) {
+        if (i)
+            line += ',';
+        line += '[' + QByteArray::number(c.streetNeighbours[i].row) + ',' + QByteArray::number(c.streetNeighbours[i].col) + ']';
+    }
+    line += "],\"crimes\":" + QByteArray::number(c.crimes);
+    line += ",\"est\":" + shortestDouble(c.est) + '}';
+    return line;
+}
+
+void CellTable::writeJsonl(const QString &path) const
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1: cannot write the cell table: %2").arg(path, file.errorString()));
+    for (const GridCell &c : m_cells) {
+        file.write(toJsonLine(c));
+        file.write("\n");
+    }
+    if (!file.commit())
+        throw PatrolError(QStringLiteral("%1: cannot write the cell table: %2").arg(path, file.errorString()));
+}
+
+namespace {
+
+QString where(const QString &path, int line)
+{
+    return QStringLiteral("%1, line %2").arg(path).arg(line);
+}
+
+const QJsonValue &require(const QJsonObject &o, const char *field, QJsonValue &slot, const QString &path, int line)
+{
+    slot = o.value(QLatin1String(field));
+    if (slot.isUndefined())
+        throw PatrolError(QStringLiteral("%1: field \"%2\" is missing").arg(where(path, line), QLatin1String(field)));
+    return slot;
+}
+
+int requireInt(const QJsonObject &o, const char *field, const QString &path, int line)
+{
+    QJsonValue v;
+    require(o, field, v, path, line);
+    const double d = v.toDouble(std::nan(""));
+    if (!v.isDouble() || d != std::floor(d) || std::abs(d) > 2147483647.0)
+        throw PatrolError(QStringLiteral("%1: field \"%2\" must be an integer").arg(where(path, line), QLatin1String(field)));
+    return static_cast<int>(d);
+}
+
+bool requireBool(const QJsonObject &o, const char *field, const QString &path, int line)
+{
+    QJsonValue v;
+    require(o, field, v, path, line);
+    if (!v.isBool())
+        throw PatrolError(QStringLiteral("%1: field \"%2\" must be true or false").arg(where(path, line), QLatin1String(field)));
+    return v.toBool();
+}
+
+} // namespace
+
+CellTable CellTable::readJsonl(const QString &path)
+{
+    QFile file(path);
+    if (!file.exists())
+        throw PatrolError(QStringLiteral("%1: the cell table does not exist").arg(path));
+    if (!file.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("%1: cannot read the cell table: %2").arg(path, file.errorString()));
+
+    std::vector<GridCell> cells;
+    int lineNumber = 0;
+    while (!file.atEnd()) {
+        const QByteArray raw = file.readLine();
+        ++lineNumber;
+        const QByteArray text = raw.trimmed();
+        if (text.isEmpty())
+            continue;
+        QJsonParseError error;
+        const QJsonDocument doc = QJsonDocument::fromJson(text, &error);
+        if (error.error != QJsonParseError::NoError || !doc.isObject())
+            throw PatrolError(QStringLiteral("%1: not a JSON object (%2)")
+                                  .arg(where(path, lineNumber), error.error != QJsonParseError::NoError ? error.errorString() : QStringLiteral("expected {...}")));
+        const QJsonObject o = doc.object();
+        GridCell c;
+        c.node = requireInt(o, "node", path, lineNumber);
+        c.row = requireInt(o, "row", path, lineNumber);
+        c.col = requireInt(o, "col", path, lineNumber);
+        c.zone = requireBool(o, "zone", path, lineNumber);
+        c.walkable = requireBool(o, "walkable", path, lineNumber);
+        c.crimes = requireInt(o, "crimes", path, lineNumber);
+        QJsonValue est;
+        require(o, "est", est, path, lineNumber);
+        if (!est.isDouble() || !std::isfinite(est.toDouble()) || est.toDouble() < 0)
+            throw PatrolError(QStringLiteral("%1: field \"est\" must be a finite number >= 0").arg(where(path, lineNumber)));
+        c.est = est.toDouble();
+        QJsonValue neighbours;
+        require(o, "street_neighbours", neighbours, path, lineNumber);
+        if (!neighbours.isArray())
+            throw PatrolError(QStringLiteral("%1: field \"street_neighbours\" must be a list of [row, col] pairs").arg(where(path, lineNumber)));
+        for (const QJsonValue &pair : neighbours.toArray()) {
+            const QJsonArray rc = pair.toArray();
+            if (!pair.isArray() || rc.size() != 2 || !rc[0].isDouble() || !rc[1].isDouble())
+                throw PatrolError(QStringLiteral("%1: field \"street_neighbours\" must be a list of [row, col] pairs").arg(where(path, lineNumber)));
+            const CellIndex n{rc[0].toInt(), rc[1].toInt()};
+            if (std::abs(n.row - c.row) > 1 || std::abs(n.col - c.col) > 1 || n == c.index())
+                throw PatrolError(QStringLiteral("%1: street neighbour [%2, %3] is not one of the 8 cells adjacent to [%4, %5]")
+                                      .arg(where(path, lineNumber))
+                                      .arg(n.row)
+                                      .arg(n.col)
+                                      .arg(c.row)
+                                      .arg(c.col));
+            c.streetNeighbours.push_back(n);
+        }
+        if (c.node != static_cast<int>(cells.size()))
+            throw PatrolError(QStringLiteral("%1: node ids must be contiguous from 0 in file order: expected node %2, found %3")
+                                  .arg(where(path, lineNumber))
+                                  .arg(cells.size())
+                                  .arg(c.node));
+        cells.push_back(std::move(c));
+    }
+    if (cells.empty())
+        throw PatrolError(QStringLiteral("%1: the cell table holds no cells").arg(path));
+    CellTable table(std::move(cells));
+    if (table.m_nodeByIndex.size() != table.m_cells.size())
+        throw PatrolError(QStringLiteral("%1: two lines name the same [row, col] cell").arg(path));
+    return table;
+}
+
+} // namespace patrol

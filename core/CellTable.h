@@ -1,0 +1,58 @@
+#pragma once
+
+#include "GridCell.h"
+
+#include <QString>
+
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace patrol {
+
+// The kept-cell table the environment runs on (grid-rules.md, "The kept-cell table"). Cells are
+// stored in node order: cells()[k].node == k.
+class CellTable
+{
+public:
+    CellTable() = default;
+    explicit CellTable(std::vector<GridCell> cells);
+
+    const std::vector<GridCell> &cells() const { return m_cells; }
+    int size() const { return static_cast<int>(m_cells.size()); }
+    const GridCell &cell(int node) const { return m_cells[static_cast<size_t>(node)]; }
+
+    // Node id of the kept cell at (row, col), if any.
+    std::optional<int> nodeAt(CellIndex index) const;
+
+    int zoneNodeCount() const;
+    int auxiliaryNodeCount() const { return size() - zoneNodeCount(); }
+
+    // Undirected simple edges between kept cells, each as (low node, high node), sorted.
+    // skipEdgesTowardNodeZero reproduces model-spec §1.6's [QUIRK] (an edge *towards* node 0 is
+    // skipped; it still appears when node 0 lists the other cell).
+    std::vector<std::pair<int, int>> edges(bool skipEdgesTowardNodeZero = true) const;
+
+    // Reads cells.jsonl; throws PatrolError naming the file, the line and the field.
+    static CellTable readJsonl(const QString &path);
+    // Writes cells.jsonl through QSaveFile; throws PatrolError on failure.
+    void writeJsonl(const QString &path) const;
+    // One line of cells.jsonl, without the newline.
+    static QByteArray toJsonLine(const GridCell &cell);
+
+    friend bool operator==(const CellTable &a, const CellTable &b) { return a.m_cells == b.m_cells; }
+
+private:
+    static long long key(CellIndex index)
+    {
+        return (static_cast<long long>(index.row) << 32) ^ static_cast<unsigned int>(index.col);
+    }
+
+    std::vector<GridCell> m_cells;
+    std::unordered_map<long long, int> m_nodeByIndex;
+};
+
+// Shortest decimal text that reads back as the same double (std::to_chars).
+QByteArray shortestDouble(double value);
+
+} // namespace patrol

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+
+namespace patrol {
+
+// The statistics of grid-rules.md ("Statistics to report").
+struct GridStatistics
+{
+    QString workingCrs;           // "EPSG:32612"
+    int keptNodes = 0;            // M
+    int zoneNodes = 0;            // |C|
+    int auxiliaryNodes = 0;
+    int edges = 0;                // undirected
+    int walkableCells = 0;        // over the whole map
+    double zoneAreaKm2 = 0.0;
+    double crimeDensityPerKm2 = 0.0; // crimes kept in zone nodes per km² of zone
+    int boxRowMin = 0, boxRowMax = 0, boxColMin = 0, boxColMax = 0;
+    int crimePoints = 0;
+    int crimesKept = 0;
+    int crimesInZoneNodes = 0;
+    int crimesDroppedTooFar = 0;
+    int crimesDroppedOutsideKept = 0;
+    double medianSnapDistance = 0.0;
+    double maxSnapDistance = 0.0;
+
+    QJsonObject toJson() const;
+    static GridStatistics fromJson(const QJsonObject &object);
+};
+
+} // namespace patrol

@@ -1,0 +1,15 @@
+# One Qt Test class per file; each is its own executable registered with CTest.
+# Test data: PATROL_TEST_DATA (committed fixtures) and PATROL_SAMPLE_DATA (fetched by scripts/setup.sh).
+function(patrol_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE patrol_options Qt6::Test ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    PATROL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PATROL_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data/samples"
+    PATROL_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+patrol_add_test(TestCellTable LIBS patrol_core)

@@ -1,0 +1,123 @@
+#include "CellTable.h"
+#include "PatrolError.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace patrol;
+
+class TestCellTable : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void readsReferenceTable();
+    void roundTripsBitForBit();
+    void shortestDouble_data();
+    void shortestDouble();
+    void edgesSkipNodeZeroQuirk();
+    void rejectsBadLines_data();
+    void rejectsBadLines();
+};
+
+void TestCellTable::readsReferenceTable()
+{
+    const CellTable table = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QCOMPARE(table.size(), 311);
+    // First line of the file: node 0 at (73965, 8442), 1 crime, est 83.33333333333334.
+    QCOMPARE(table.cell(0).row, 73965);
+    QCOMPARE(table.cell(0).col, 8442);
+    QCOMPARE(table.cell(0).crimes, 1);
+    QCOMPARE(table.cell(0).est, 83.33333333333334);
+    QCOMPARE(table.nodeAt({73965, 8459}).value(), 6);
+    QVERIFY(!table.nodeAt({0, 0}).has_value());
+}
+
+void TestCellTable::roundTripsBitForBit()
+{
+    const QString source = QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl");
+    const CellTable table = CellTable::readJsonl(source);
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("cells.jsonl"));
+    table.writeJsonl(copy);
+    QFile a(source), b(copy);
+    QVERIFY(a.open(QIODevice::ReadOnly));
+    QVERIFY(b.open(QIODevice::ReadOnly));
+    // The reference file was written by Python (repr of doubles): our writer must match it byte for byte.
+    QCOMPARE(b.readAll(), a.readAll());
+    QVERIFY(CellTable::readJsonl(copy) == table);
+}
+
+void TestCellTable::shortestDouble_data()
+{
+    QTest::addColumn<double>("value");
+    QTest::addColumn<QByteArray>("text");
+    QTest::newRow("zero") << 0.0 << QByteArray("0.0");
+    QTest::newRow("integer") << 250.0 << QByteArray("250.0");
+    QTest::newRow("third") << 250.0 / 3.0 << QByteArray("83.33333333333333");
+    // Spec §1.9: (14/20000 * 100) * 50
+    QTest::newRow("spec 1.9") << (14.0 / 20000.0 * 100.0) * 50.0 << QByteArray("3.4999999999999996");
+}
+
+void TestCellTable::shortestDouble()
+{
+    QFETCH(double, value);
+    QFETCH(QByteArray, text);
+    QCOMPARE(patrol::shortestDouble(value), text);
+    QCOMPARE(text.toDouble(), value);
+}
+
+void TestCellTable::edgesSkipNodeZeroQuirk()
+{
+    // Three cells in a row; node 0 lists nobody, the others list their west neighbour.
+    // Edges towards node 0 are skipped under the quirk: only (1,2) remains; without it (0,1),(1,2).
+    std::vector<GridCell> cells(3);
+    for (int i = 0; i < 3; ++i) {
+        cells[i].node = i;
+        cells[i].row = 10;
+        cells[i].col = i;
+        cells[i].zone = true;
+        if (i > 0)
+            cells[i].streetNeighbours = {{10, i - 1}};
+    }
+    const CellTable table(cells);
+    QCOMPARE(table.edges(true), (std::vector<std::pair<int, int>>{{1, 2}}));
+    QCOMPARE(table.edges(false), (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}}));
+}
+
+void TestCellTable::rejectsBadLines_data()
+{
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QString>("expected");
+    const QByteArray good = R"({"node":0,"row":1,"col":1,"zone":true,"walkable":true,"street_neighbours":[[1,2]],"crimes":0,"est":0.0})";
+    QTest::newRow("malformed") << (good + "\n{\"node\":1,") << QStringLiteral("line 2: not a JSON object");
+    QTest::newRow("missing est") << QByteArray(R"({"node":0,"row":1,"col":1,"zone":true,"walkable":true,"street_neighbours":[],"crimes":0})")
+                                 << QStringLiteral("line 1: field \"est\" is missing");
+    QTest::newRow("gap in node ids") << (good + "\n" + QByteArray(good).replace("\"node\":0", "\"node\":2").replace("\"col\":1", "\"col\":3"))
+                                     << QStringLiteral("line 2: node ids must be contiguous from 0 in file order: expected node 1, found 2");
+    QTest::newRow("non-adjacent neighbour") << QByteArray(good).replace("[[1,2]]", "[[1,3]]")
+                                            << QStringLiteral("line 1: street neighbour [1, 3] is not one of the 8 cells adjacent to [1, 1]");
+    QTest::newRow("empty") << QByteArray("\n") << QStringLiteral("the cell table holds no cells");
+}
+
+void TestCellTable::rejectsBadLines()
+{
+    QFETCH(QByteArray, content);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.jsonl"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(content);
+    f.close();
+    try {
+        CellTable::readJsonl(path);
+        QFAIL("expected a PatrolError");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().startsWith(path), qPrintable(e.message()));
+        QVERIFY2(e.message().contains(expected), qPrintable(e.message()));
+    }
+}
+
+QTEST_GUILESS_MAIN(TestCellTable)
+#include "TestCellTable.moc"

@@ -1,0 +1,5 @@
+add_library(patrol_widgets SHARED
+  ColorRamp.cpp ColorRamp.h
+)
+target_include_directories(patrol_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(patrol_widgets PUBLIC patrol_options patrol_core Qt6::Gui Qt6::Widgets Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
