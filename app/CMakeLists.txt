@@ -1,11 +1,17 @@
 # patrol_app: the main window and the CLI, as a library; the executables are thin mains.
 add_library(patrol_app SHARED
+  cli/BenchCommand.cpp cli/BenchCommand.h
   cli/CliCommand.h
   cli/CliCommands.cpp cli/CliCommands.h
   cli/CliMain.cpp
   studio/MainWindow.cpp studio/MainWindow.h
   studio/StudioMain.cpp studio/StudioMain.h
 )
+# Each area adds its own sources here, so parallel work does not edit one list.
+include(cli/grid.cmake OPTIONAL)
+include(cli/env.cmake OPTIONAL)
+include(cli/learn.cmake OPTIONAL)
+include(studio/studio.cmake OPTIONAL)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_widgets Qt6::Widgets Qt6::Concurrent)
 

@@ -5,8 +5,12 @@ add_library(patrol_core SHARED
   GridCell.h
   PatrolError.h
 )
+# Each area lists its own sources, so parallel work does not edit one list.
+include(grid/sources.cmake OPTIONAL)
+include(env/sources.cmake OPTIONAL)
+include(learn/sources.cmake OPTIONAL)
+
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_core
-  PUBLIC patrol_options Qt6::Core Eigen3::Eigen
-  PRIVATE GDAL::GDAL
-  PUBLIC ${TORCH_LIBRARIES})
+  PUBLIC patrol_options Qt6::Core Eigen3::Eigen ${TORCH_LIBRARIES}
+  PRIVATE GDAL::GDAL)

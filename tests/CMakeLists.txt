@@ -7,9 +7,17 @@ function(patrol_add_test name)
   target_compile_definitions(${name} PRIVATE
     PATROL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PATROL_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data/samples"
-    PATROL_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+    PATROL_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+    PATROL_BINARY_DIR="${CMAKE_BINARY_DIR}/bin")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
 patrol_add_test(TestCellTable LIBS patrol_core)
+
+# Each area registers its own tests.
+include(grid.cmake OPTIONAL)
+include(env.cmake OPTIONAL)
+include(learn.cmake OPTIONAL)
+include(widgets.cmake OPTIONAL)
+include(app.cmake OPTIONAL)

@@ -1,10 +1,14 @@
 #include "CliCommands.h"
 
+#include "BenchCommand.h"
+
 namespace patrol::cli {
 
+// One line per sub-command; keep the order of `patrol --help`.
 std::vector<CommandFactory> commandFactories()
 {
     return {
+        [] { return std::make_unique<BenchCommand>(); },
     };
 }
 

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+
+namespace patrol {
+
+// Where the streets come from: any OGR vector source. For OSM files the `lines` layer restricted to
+// `highway` features is read unless another layer is named.
+struct StreetSource
+{
+    QString path;
+    QString layer; // empty: the first layer with line features (OSM: "lines")
+};
+
+// Crime points: any OGR point layer, or a CSV read through GDAL's CSV driver with x/y (or lon/lat)
+// columns. Empty column names are recognised automatically (x/y, lon/lat, longitude/latitude, ...).
+struct CrimeSource
+{
+    QString path;
+    QString layer;
+    QString xColumn;
+    QString yColumn;
+    QString crs;       // e.g. "EPSG:4326"; required when the layer has no CRS of its own
+    QString typeField; // empty: recognised automatically when possible
+    QString dateField;
+};
+
+// The zone: a polygon layer (the first polygon, or the one whose `attribute` equals `value`), or a
+// WKT polygon in EPSG:4326.
+struct ZoneSource
+{
+    QString path;
+    QString layer;
+    QString attribute;
+    QString value;
+    QString wkt;
+};
+
+// Parameters of grid-rules.md: cell size s, shift length T and snap distance D.
+struct GridParameters
+{
+    double cellSize = 50.0;
+    int steps = 50;
+    double snapDistance = 100.0;
+
+    QJsonObject toJson() const;
+    static GridParameters fromJson(const QJsonObject &object);
+};
+
+struct GridRequest
+{
+    StreetSource streets;
+    CrimeSource crimes;
+    ZoneSource zone;
+    GridParameters parameters;
+
+    QJsonObject toJson() const;
+    static GridRequest fromJson(const QJsonObject &object);
+};
+
+} // namespace patrol
