@@ -47,7 +47,6 @@ fetch_samples() {
   if samples_ok; then return; fi
   log "fetching sample data from Debian packages"
   local scratch; scratch="$(mktemp -d)"
-  trap 'rm -rf "$scratch"' RETURN
   chmod 777 "$scratch"
   (cd "$scratch" && apt-get download python3-libpysal python-osmnx-doc >/dev/null 2>&1) || {
     as_root apt-get update -q
@@ -65,9 +64,10 @@ fetch_samples() {
   cp "$scratch/x/usr/share/doc/python-osmnx-doc/examples/tests/input_data/West-Oakland.osm.bz2" "$staging/oakland/"
   cp "$scratch/x/usr/share/doc/python-osmnx-doc/copyright" "$staging/oakland/copyright"
   if ! (cd "$staging" && printf '%s' "$SAMPLE_DIGESTS" | sed '/^$/d' | sha256sum --quiet -c -); then
-    log "sample data digests do not match the expected Debian 12 files"; rm -rf "$staging"; exit 1
+    log "sample data digests do not match the expected Debian 12 files"; rm -rf "$staging" "$scratch"; exit 1
   fi
   rm -rf "$ROOT/data/samples"; mv "$staging" "$ROOT/data/samples"
+  rm -rf "$scratch"
 }
 
 build_preset() {
