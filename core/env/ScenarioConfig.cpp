@@ -1,0 +1,122 @@
+#include "ScenarioConfig.h"
+
+#include "PatrolError.h"
+#include "PatrolGraph.h"
+
+#include <QJsonValue>
+
+#include <cmath>
+
+namespace patrol {
+
+QString startModeName(StartMode mode)
+{
+    switch (mode) {
+    case StartMode::Random: return QStringLiteral("random");
+    case StartMode::Best: return QStringLiteral("best");
+    case StartMode::Hybrid: return QStringLiteral("hybrid");
+    }
+    return QStringLiteral("random");
+}
+
+StartMode startModeFromName(const QString &name, const QString &flag)
+{
+    if (name == QLatin1String("random"))
+        return StartMode::Random;
+    if (name == QLatin1String("best"))
+        return StartMode::Best;
+    if (name == QLatin1String("hybrid"))
+        return StartMode::Hybrid;
+    throw PatrolError(QStringLiteral("%1: unknown start mode \"%2\": expected random, best or hybrid").arg(flag, name));
+}
+
+int ScenarioConfig::observationSize() const
+{
+    if (lineOfSight < 0)
+        return -1;
+    return agents + 2 * boxSide() * boxSide();
+}
+
+void ScenarioConfig::validate(int zoneNodes) const
+{
+    if (agents < 1)
+        throw PatrolError(QStringLiteral("--agents: the number of agents must be at least 1, got %1").arg(agents));
+    if (start != StartMode::Random && agents > PatrolGraph::kBestStartCount)
+        throw PatrolError(QStringLiteral("--agents: at most %1 agents with --init %2 (the start list holds %1 nodes), got %3")
+                              .arg(PatrolGraph::kBestStartCount)
+                              .arg(startModeName(start))
+                              .arg(agents));
+    if (zoneNodes >= 0 && agents > zoneNodes)
+        throw PatrolError(QStringLiteral("--agents: %1 agents but the zone has only %2 nodes").arg(agents).arg(zoneNodes));
+    if (lineOfSight > PatrolGraph::kMaxLineOfSight)
+        throw PatrolError(QStringLiteral("--los: the line of sight must be at most %1, got %2").arg(PatrolGraph::kMaxLineOfSight).arg(lineOfSight));
+    if (steps < 1)
+        throw PatrolError(QStringLiteral("steps: the episode length T must be at least 1, got %1").arg(steps));
+    if (eta == 0.0 || !std::isfinite(eta))
+        throw PatrolError(QStringLiteral("--eta: the normaliser must be a finite non-zero number"));
+}
+
+QJsonObject ScenarioConfig::toJson() const
+{
+    QJsonObject o;
+    o.insert(QStringLiteral("agents"), agents);
+    o.insert(QStringLiteral("los"), lineOfSight);
+    o.insert(QStringLiteral("steps"), steps);
+    o.insert(QStringLiteral("init"), startModeName(start));
+    o.insert(QStringLiteral("nu"), nu);
+    o.insert(QStringLiteral("eta"), eta);
+    o.insert(QStringLiteral("alpha"), alpha);
+    o.insert(QStringLiteral("alpha_plus"), alphaPlusValue());
+    o.insert(QStringLiteral("alpha_plus_default"), !alphaPlus.has_value());
+    o.insert(QStringLiteral("phi"), phi);
+    o.insert(QStringLiteral("skip_edges_toward_node_zero"), skipEdgesTowardNodeZero);
+    return o;
+}
+
+namespace {
+
+double number(const QJsonObject &o, const char *key, double fallback)
+{
+    const QJsonValue v = o.value(QLatin1String(key));
+    if (v.isUndefined() || v.isNull())
+        return fallback;
+    if (!v.isDouble())
+        throw PatrolError(QStringLiteral("scenario: field \"%1\" must be a number").arg(QLatin1String(key)));
+    return v.toDouble();
+}
+
+int integer(const QJsonObject &o, const char *key, int fallback)
+{
+    const double d = number(o, key, fallback);
+    if (d != std::floor(d) || std::abs(d) > 1e9)
+        throw PatrolError(QStringLiteral("scenario: field \"%1\" must be an integer").arg(QLatin1String(key)));
+    return static_cast<int>(d);
+}
+
+} // namespace
+
+ScenarioConfig ScenarioConfig::fromJson(const QJsonObject &o)
+{
+    ScenarioConfig c;
+    c.agents = integer(o, "agents", c.agents);
+    c.lineOfSight = integer(o, "los", c.lineOfSight);
+    c.steps = integer(o, "steps", c.steps);
+    if (o.contains(QLatin1String("init")))
+        c.start = startModeFromName(o.value(QLatin1String("init")).toString(), QStringLiteral("scenario: field \"init\""));
+    c.nu = number(o, "nu", c.nu);
+    c.eta = number(o, "eta", c.eta);
+    c.alpha = number(o, "alpha", c.alpha);
+    const bool plusDefault = o.value(QLatin1String("alpha_plus_default")).toBool(!o.contains(QLatin1String("alpha_plus")));
+    if (!plusDefault)
+        c.alphaPlus = number(o, "alpha_plus", 10.0 * c.alpha);
+    c.phi = number(o, "phi", c.phi);
+    const QJsonValue skip = o.value(QLatin1String("skip_edges_toward_node_zero"));
+    if (!skip.isUndefined()) {
+        if (!skip.isBool())
+            throw PatrolError(QStringLiteral("scenario: field \"skip_edges_toward_node_zero\" must be true or false"));
+        c.skipEdgesTowardNodeZero = skip.toBool();
+    }
+    return c;
+}
+
+} // namespace patrol

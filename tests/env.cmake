@@ -1,0 +1,2 @@
+# Tests of the environment, the greedy baseline and the coverage metrics (issue 3).
+patrol_add_test(TestEnvTraces LIBS patrol_core)
