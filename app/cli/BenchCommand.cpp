@@ -1,4 +1,5 @@
 #include "BenchCommand.h"
+#include "EnvBench.h"
 
 #include <QTextStream>
 
@@ -9,6 +10,7 @@ namespace patrol::cli {
 std::vector<BenchmarkEntry> benchmarkEntries()
 {
     return {
+        {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
     };
 }
 

@@ -1,6 +1,8 @@
 #include "CliCommands.h"
 
 #include "BenchCommand.h"
+#include "EvaluateCommand.h"
+#include "TraceCommand.h"
 
 namespace patrol::cli {
 
@@ -8,6 +10,8 @@ namespace patrol::cli {
 std::vector<CommandFactory> commandFactories()
 {
     return {
+        [] { return std::make_unique<EvaluateCommand>(); },
+        [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },
     };
 }

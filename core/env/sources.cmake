@@ -6,3 +6,7 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RandomPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/RandomPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/ScenarioConfig.cpp ${CMAKE_CURRENT_LIST_DIR}/ScenarioConfig.h
 )
+target_sources(patrol_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/CoverageMetrics.cpp ${CMAKE_CURRENT_LIST_DIR}/CoverageMetrics.h
+  ${CMAKE_CURRENT_LIST_DIR}/EvaluationRunner.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationRunner.h
+)

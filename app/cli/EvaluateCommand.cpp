@@ -1,0 +1,275 @@
+#include "EvaluateCommand.h"
+
+#include "CellTable.h"
+#include "PatrolError.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "env/RandomPolicy.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <QTextStream>
+
+#include <cmath>
+
+namespace patrol::cli {
+
+std::vector<PolicyFactory> builtinPolicyFactories()
+{
+    return {
+        [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &) -> std::optional<PolicyChoice> {
+            if (policy != QLatin1String("greedy"))
+                return std::nullopt;
+            PolicyChoice c;
+            c.scenario = requested;
+            c.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the row says
+            c.policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
+            c.routes = RouteKind::StartAndPostStep;
+            c.losLabel = QStringLiteral("Greedy");
+            return c;
+        },
+        [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &) -> std::optional<PolicyChoice> {
+            if (policy != QLatin1String("random"))
+                return std::nullopt;
+            PolicyChoice c;
+            c.scenario = requested;
+            c.policy = std::make_unique<RandomPolicy>();
+            c.routes = RouteKind::PostStep;
+            c.losLabel = QString::number(requested.lineOfSight);
+            return c;
+        },
+    };
+}
+
+EvaluateCommand::EvaluateCommand(std::vector<PolicyFactory> factories)
+    : m_factories(std::move(factories))
+{
+}
+
+QString EvaluateCommand::usage()
+{
+    return QStringLiteral(
+        "Usage: patrol evaluate --cells cells.jsonl --policy greedy|random [options]\n"
+        "  --agents N            patrols (5)\n"
+        "  --los L               line of sight (3; the greedy always uses 6)\n"
+        "  --init best|random|hybrid   start positions (random)\n"
+        "  --episodes S          episodes (100; greedy from the best start: 1)\n"
+        "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
+        "  --starts starts.json  start nodes per episode: a JSON list of lists\n"
+        "  --nu -25 --alpha 5 --eta 10 [--alpha-plus 10*alpha] [--phi 10]   reward parameters\n"
+        "  --no-skip-node-zero   keep edges towards node 0 (model-spec §1.6 quirk off)\n"
+        "  --batch E             episodes stepped together (100; results do not depend on it)\n"
+        "  --json metrics.json   rounded W, W_raw, entropies, crimes surveilled, PAI*, Top sizes, spread\n"
+        "  --runs runs.json      starts and routes of every episode\n"
+        "  --table md|csv|latex  layout of the printed row (md)\n");
+}
+
+QString EvaluateCommand::takeValue(const QStringList &args, int &k)
+{
+    const QString flag = args[k];
+    if (k + 1 >= args.size())
+        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
+    return args[++k];
+}
+
+int EvaluateCommand::toInt(const QString &flag, const QString &text, int minimum)
+{
+    bool ok = false;
+    const long long v = text.toLongLong(&ok);
+    if (!ok || v < minimum || v > 2000000000LL)
+        throw PatrolError(QStringLiteral("%1: expected an integer >= %2, got \"%3\"").arg(flag).arg(minimum).arg(text));
+    return static_cast<int>(v);
+}
+
+double EvaluateCommand::toNumber(const QString &flag, const QString &text)
+{
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw PatrolError(QStringLiteral("%1: expected a number, got \"%2\"").arg(flag, text));
+    return v;
+}
+
+bool EvaluateCommand::parseScenarioFlag(const QStringList &args, int &k, ScenarioConfig &s)
+{
+    const QString a = args[k];
+    if (a == QLatin1String("--agents"))
+        s.agents = toInt(a, takeValue(args, k), -1000000);
+    else if (a == QLatin1String("--los"))
+        s.lineOfSight = toInt(a, takeValue(args, k), -1000000);
+    else if (a == QLatin1String("--init"))
+        s.start = startModeFromName(takeValue(args, k), QStringLiteral("--init"));
+    else if (a == QLatin1String("--nu"))
+        s.nu = toNumber(a, takeValue(args, k));
+    else if (a == QLatin1String("--alpha"))
+        s.alpha = toNumber(a, takeValue(args, k));
+    else if (a == QLatin1String("--alpha-plus"))
+        s.alphaPlus = toNumber(a, takeValue(args, k));
+    else if (a == QLatin1String("--eta"))
+        s.eta = toNumber(a, takeValue(args, k));
+    else if (a == QLatin1String("--phi"))
+        s.phi = toNumber(a, takeValue(args, k));
+    else if (a == QLatin1String("--no-skip-node-zero"))
+        s.skipEdgesTowardNodeZero = false;
+    else
+        return false;
+    return true;
+}
+
+std::vector<std::vector<int>> EvaluateCommand::readStarts(const QString &path, int agents, int nodes)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("--starts %1: cannot read the file: %2").arg(path, file.errorString()));
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
+    if (error.error != QJsonParseError::NoError)
+        throw PatrolError(QStringLiteral("--starts %1: not JSON (%2)").arg(path, error.errorString()));
+    if (!doc.isArray() || doc.array().isEmpty())
+        throw PatrolError(QStringLiteral("--starts %1: expected a non-empty list of lists of node ids, one list per episode").arg(path));
+    std::vector<std::vector<int>> starts;
+    const QJsonArray episodes = doc.array();
+    for (qsizetype e = 0; e < episodes.size(); ++e) {
+        const QJsonArray row = episodes[e].toArray();
+        if (!episodes[e].isArray() || row.size() != agents)
+            throw PatrolError(QStringLiteral("--starts %1: episode %2 must be a list of %3 node ids (one per agent)").arg(path).arg(e).arg(agents));
+        std::vector<int> s;
+        for (qsizetype i = 0; i < row.size(); ++i) {
+            const double v = row[i].toDouble(-1.0);
+            if (!row[i].isDouble() || v != std::floor(v) || v < 0 || v >= nodes)
+                throw PatrolError(QStringLiteral("--starts %1: episode %2, agent %3: expected a node id 0..%4").arg(path).arg(e).arg(i).arg(nodes - 1));
+            s.push_back(static_cast<int>(v));
+        }
+        starts.push_back(std::move(s));
+    }
+    return starts;
+}
+
+QString EvaluateCommand::formatRow(const EvaluationResult &result, const QString &losLabel, const QString &format, bool header)
+{
+    QStringList cells{losLabel, startModeName(result.scenario.start), QString::number(result.scenario.agents)};
+    for (int psi : CoverageMetrics::kPsi) {
+        const PsiCoverage *p = result.coverage.find(psi);
+        cells << (p && p->w ? QString::number(*p->w, 'f', 3) : QStringLiteral("n/a"));
+    }
+    cells << QString::number(result.coverage.entropyPaper, 'f', 2);
+    const QStringList names{QStringLiteral("LoS"), QStringLiteral("Init"), QStringLiteral("N"), QStringLiteral("W3"),
+                            QStringLiteral("W5"), QStringLiteral("W10"), QStringLiteral("W20"), QStringLiteral("Entropy")};
+    QString text;
+    if (format == QLatin1String("csv")) {
+        if (header)
+            text += names.join(QLatin1Char(',')) + QLatin1Char('\n');
+        text += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
+    } else if (format == QLatin1String("latex")) {
+        if (header)
+            text += names.join(QStringLiteral(" & ")) + QStringLiteral(" \\\\\n\\hline\n");
+        text += cells.join(QStringLiteral(" & ")) + QStringLiteral(" \\\\\n");
+    } else if (format == QLatin1String("md")) {
+        if (header)
+            text += QStringLiteral("| ") + names.join(QStringLiteral(" | ")) + QStringLiteral(" |\n|---|---|---|---|---|---|---|---|\n");
+        text += QStringLiteral("| ") + cells.join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
+    } else {
+        throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(format));
+    }
+    return text;
+}
+
+void writeJsonFile(const QString &flag, const QString &path, const QJsonObject &object)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+    file.write(QJsonDocument(object).toJson(QJsonDocument::Indented));
+    if (!file.commit())
+        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+}
+
+int EvaluateCommand::run(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << usage();
+        return 0;
+    }
+    try {
+        ScenarioConfig scenario;
+        QString cellsPath, policyName = QStringLiteral("greedy"), startsPath, jsonPath, runsPath, table = QStringLiteral("md");
+        std::optional<int> episodes;
+        uint64_t seed = 1;
+        int batch = 100;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (parseScenarioFlag(args, k, scenario))
+                continue;
+            if (a == QLatin1String("--cells"))
+                cellsPath = takeValue(args, k);
+            else if (a == QLatin1String("--policy"))
+                policyName = takeValue(args, k);
+            else if (a == QLatin1String("--episodes"))
+                episodes = toInt(a, takeValue(args, k), 1);
+            else if (a == QLatin1String("--seed"))
+                seed = static_cast<uint64_t>(toInt(a, takeValue(args, k), 0));
+            else if (a == QLatin1String("--starts"))
+                startsPath = takeValue(args, k);
+            else if (a == QLatin1String("--batch"))
+                batch = toInt(a, takeValue(args, k), 1);
+            else if (a == QLatin1String("--json"))
+                jsonPath = takeValue(args, k);
+            else if (a == QLatin1String("--runs"))
+                runsPath = takeValue(args, k);
+            else if (a == QLatin1String("--table"))
+                table = takeValue(args, k);
+            else
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol evaluate --help)").arg(a));
+        }
+        if (cellsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--cells: the cell table is required"));
+        if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
+            throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
+        std::optional<PolicyChoice> choice;
+        for (const auto &factory : m_factories) {
+            choice = factory(policyName, scenario, graph);
+            if (choice)
+                break;
+        }
+        if (!choice)
+            throw PatrolError(QStringLiteral("--policy: unknown policy \"%1\": expected greedy, random or a trained run folder").arg(policyName));
+        choice->scenario.validate(graph.zoneNodeCount());
+
+        EvaluationRequest request;
+        request.scenario = choice->scenario;
+        request.seed = seed;
+        request.batch = batch;
+        request.routes = choice->routes;
+        // §5/§6.1: a deterministic policy from the best start needs a single episode.
+        const bool single = choice->policy->isDeterministic() && scenario.start == StartMode::Best;
+        request.episodes = episodes.value_or(single ? 1 : 100);
+        if (!startsPath.isEmpty())
+            request.starts = readStarts(startsPath, scenario.agents, graph.nodeCount());
+        const EvaluationResult result = EvaluationRunner::run(graph, request, *choice->policy);
+
+        out << formatRow(result, choice->losLabel, table, true);
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o = result.toJson();
+            o.insert(QStringLiteral("los_label"), choice->losLabel);
+            o.insert(QStringLiteral("cells"), cellsPath);
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+        }
+        if (!runsPath.isEmpty()) {
+            QJsonObject o = result.runsJson();
+            o.insert(QStringLiteral("cells"), cellsPath);
+            writeJsonFile(QStringLiteral("--runs"), runsPath, o);
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol evaluate: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli

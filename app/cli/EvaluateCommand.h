@@ -1,0 +1,69 @@
+#pragma once
+
+#include "CliCommand.h"
+
+#include "env/EvaluationRunner.h"
+#include "env/PatrolPolicy.h"
+#include "env/ScenarioConfig.h"
+
+#include <memory>
+#include <optional>
+
+namespace patrol {
+class PatrolGraph;
+}
+
+namespace patrol::cli {
+
+// What `--policy VALUE` resolves to.
+struct PolicyChoice
+{
+    std::unique_ptr<PatrolPolicy> policy;
+    ScenarioConfig scenario;                 // what the environment runs (the greedy forces L = 6)
+    RouteKind routes = RouteKind::PostStep;  // §6.1 recording kind
+    QString losLabel;                        // the table's LoS column: "Greedy" or L
+};
+
+// Resolves a --policy value, or returns std::nullopt when the value is not this factory's
+// (e.g. a trained-run factory accepts a RUN_DIR). May throw PatrolError for bad settings.
+using PolicyFactory = std::function<std::optional<PolicyChoice>(const QString &policy, const ScenarioConfig &requested,
+                                                                 const PatrolGraph &graph)>;
+
+// greedy (L = 6 environment, start + 50 route kind) and random (the scenario's L, post-step kind).
+std::vector<PolicyFactory> builtinPolicyFactories();
+
+// `patrol evaluate`: S episodes of a policy, one paper-layout results row, optional JSON outputs.
+class EvaluateCommand : public CliCommand
+{
+public:
+    explicit EvaluateCommand(std::vector<PolicyFactory> factories = builtinPolicyFactories());
+
+    QString name() const override { return QStringLiteral("evaluate"); }
+    QString summary() const override { return QStringLiteral("Evaluate a policy: coverage index W3..W20, entropy, PAI*"); }
+    int run(const QStringList &arguments) override;
+
+    static QString usage();
+
+    // Shared by evaluate, trace and bench env: consumes args[k] (and its value) when it is one of
+    // --agents --los --init --nu --alpha --alpha-plus --eta --phi --no-skip-node-zero; returns
+    // whether it did. Throws PatrolError naming the flag for a bad value.
+    static bool parseScenarioFlag(const QStringList &args, int &k, ScenarioConfig &scenario);
+    static QString takeValue(const QStringList &args, int &k);
+    static int toInt(const QString &flag, const QString &text, int minimum);
+    static double toNumber(const QString &flag, const QString &text);
+
+    // Reads --starts: a JSON list of lists of node ids, N per episode.
+    static std::vector<std::vector<int>> readStarts(const QString &path, int agents, int nodes);
+
+    // The results row in the layout of the paper's tables: LoS, Init, N, W3, W5, W10, W20, Entropy.
+    // format: "md", "csv" or "latex"; header adds the column names.
+    static QString formatRow(const EvaluationResult &result, const QString &losLabel, const QString &format, bool header);
+
+private:
+    std::vector<PolicyFactory> m_factories;
+};
+
+// Writes a JSON object through QSaveFile; throws PatrolError naming the flag and file.
+void writeJsonFile(const QString &flag, const QString &path, const QJsonObject &object);
+
+} // namespace patrol::cli
