@@ -2,3 +2,4 @@
 patrol_add_test(TestEnvTraces LIBS patrol_core)
 patrol_add_test(TestEnvWorkedExamples LIBS patrol_core)
 patrol_add_test(TestMetricsCoverage LIBS patrol_core)
+patrol_add_test(TestEnvReset LIBS patrol_core)
