@@ -196,13 +196,14 @@ void TestEnvWorkedExamples::rewardExample()
     env.step(wait, out);
     const int32_t go[3] = {5, 4, 5};
     env.step(go, out);
-    QCOMPARE(env.individualRewards()[agent], individual);
-    QCOMPARE(env.cooperativeSums()[0], 16.65);
-    QCOMPARE(env.explorationBonuses()[agent], bonus);
-    QCOMPARE(env.lowInterestPenalties()[agent], penalty);
+    // QCOMPARE on doubles is fuzzy: compare with ==.
+    QVERIFY(env.individualRewards()[agent] == individual);
+    QVERIFY(env.cooperativeSums()[0] == 16.65);
+    QVERIFY(env.explorationBonuses()[agent] == bonus);
+    QVERIFY(env.lowInterestPenalties()[agent] == penalty);
     // R_i = R'_i + Σ_j R'_j (sum left to right first): the spec prints 2 decimals.
     QVERIFY(std::abs(rewards[agent] - cooperative) < 1e-12);
-    QCOMPARE(rewards[agent], individual + ((53.75 + -12.1) + -25.0));
+    QVERIFY(rewards[agent] == individual + ((53.75 + -12.1) + -25.0));
 }
 
 QTEST_GUILESS_MAIN(TestEnvWorkedExamples)

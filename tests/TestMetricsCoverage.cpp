@@ -75,7 +75,7 @@ void TestMetricsCoverage::workedExampleCoverage()
     const std::vector<int> hits(ranked.begin(), ranked.begin() + size);
     const auto raw = CoverageMetrics::coverageIndex(hits, 100);
     QVERIFY(raw.has_value());
-    QCOMPARE(CoverageMetrics::roundTo(*raw, 3), w);
+    QVERIFY(CoverageMetrics::roundTo(*raw, 3) == w);
 }
 
 void TestMetricsCoverage::workedExampleEntropy()
@@ -114,7 +114,7 @@ void TestMetricsCoverage::roundTo()
     QFETCH(double, value);
     QFETCH(int, decimals);
     QFETCH(double, rounded);
-    QCOMPARE(CoverageMetrics::roundTo(value, decimals), rounded);
+    QVERIFY2(CoverageMetrics::roundTo(value, decimals) == rounded, qPrintable(QString::number(CoverageMetrics::roundTo(value, decimals), 'g', 17)));
 }
 
 void TestMetricsCoverage::crimesSurveilledByHand()
@@ -159,9 +159,9 @@ void TestMetricsCoverage::computeOnSmallZone()
     QCOMPARE(w5->perEpisode->max, 1.0);
     QCOMPARE(w5->perEpisode->sd, 0.25);
     // PAI*: (Σ_Top est / Σ_C est) / (|Top| / |C|) = ((40 + 39) / 820) / (2 / 40)
-    QCOMPARE(*w5->pai, (79.0 / 820.0) / (2.0 / 40.0));
+    QVERIFY(*w5->pai == (79.0 / 820.0) / (2.0 / 40.0));
     // Entropy, p = count / (2·2·1): node 39 p = 0.5, node 38 p = 0.25 (the auxiliary 40 is skipped).
-    QCOMPARE(r.entropyFormula, -(0.25 * std::log(0.25)) - 0.5 * std::log(0.5));
+    QVERIFY(r.entropyFormula == -(0.25 * std::log(0.25)) - 0.5 * std::log(0.5));
     QCOMPARE(r.entropyPaper, CoverageMetrics::roundTo(r.entropyFormula, 2));
     // Crimes surveilled: episode 0: 39 + 40 = 79; episode 1: 40 + 0 (auxiliary est 0) -> mean 59.5.
     QCOMPARE(r.crimesSurveilled, 59.5);
