@@ -1,0 +1,569 @@
+#include "MapRenderer.h"
+
+#include "ColorRamp.h"
+
+#include <QFontMetricsF>
+#include <QHash>
+#include <QLinearGradient>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace patrol {
+
+namespace {
+
+QRectF unite(const QRectF &a, const QRectF &b)
+{
+    if (a.isNull())
+        return b;
+    if (b.isNull())
+        return a;
+    return a.united(b);
+}
+
+QRectF boundsOf(const std::vector<QPointF> &points)
+{
+    if (points.empty())
+        return {};
+    double x0 = points[0].x(), x1 = x0, y0 = points[0].y(), y1 = y0;
+    for (const QPointF &p : points) {
+        x0 = std::min(x0, p.x());
+        x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y());
+        y1 = std::max(y1, p.y());
+    }
+    // A degenerate (zero-width) rectangle would count as null: give it a hair of size.
+    return QRectF(QPointF(x0, y0), QPointF(std::max(x1, x0 + 1e-6), std::max(y1, y0 + 1e-6)));
+}
+
+QPolygonF toScreen(const std::vector<QPointF> &points, const MapViewport &viewport)
+{
+    QPolygonF polygon;
+    polygon.reserve(static_cast<qsizetype>(points.size()));
+    for (const QPointF &p : points)
+        polygon.append(viewport.worldToScreen(p));
+    return polygon;
+}
+
+// Category colours (Tableau 10 without red, which the kept-crime default uses).
+const std::array<QColor, 8> &typePalette()
+{
+    static const std::array<QColor, 8> palette{QColor(0xe4, 0x57, 0x2e), QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e),
+                                               QColor(0x2c, 0xa0, 0x2c), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
+                                               QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
+    return palette;
+}
+
+// 1, 2 or 5 times a power of ten, not above `value`.
+double niceBelow(double value)
+{
+    if (!(value > 0.0))
+        return 0.0;
+    const double p = std::pow(10.0, std::floor(std::log10(value)));
+    for (double m : {5.0, 2.0, 1.0})
+        if (m * p <= value)
+            return m * p;
+    return p;
+}
+
+QString formatNumber(double v)
+{
+    if (v == 0.0)
+        return QStringLiteral("0");
+    if (std::abs(v) >= 100)
+        return QString::number(v, 'f', 0);
+    if (std::abs(v) >= 10)
+        return QString::number(v, 'f', 1);
+    return QString::number(v, 'g', 3);
+}
+
+QFont overlayFont(const QPainter &painter, double pointSize = 9.0)
+{
+    QFont font = painter.font();
+    font.setPointSizeF(pointSize);
+    return font;
+}
+
+} // namespace
+
+MapRenderer::MapRenderer() = default;
+
+void MapRenderer::setResult(std::shared_ptr<const GridBuildResult> result)
+{
+    m_result = std::move(result);
+    m_streetBounds.clear();
+    m_edges.clear();
+    m_crimeTypeIndex.clear();
+    m_crimeTypes.clear();
+    m_maxEst = 0.0;
+    if (!m_result) {
+        m_topCells.clear();
+        return;
+    }
+    const GridBuildResult &r = *m_result;
+    m_streetBounds.reserve(r.streets.size());
+    for (const StreetFeature &street : r.streets) {
+        QRectF b;
+        for (const auto &part : street.parts)
+            b = unite(b, boundsOf(part));
+        m_streetBounds.push_back(b);
+    }
+    for (const GridCell &cell : r.cells.cells())
+        m_maxEst = std::max(m_maxEst, cell.est);
+    m_edges = r.cells.edges(false);
+
+    // Crime types by decreasing count; the palette's last colour slot becomes "other" when needed.
+    QHash<QString, int> counts;
+    for (const CrimeRecord &crime : r.crimes)
+        if (!crime.type.isEmpty())
+            ++counts[crime.type];
+    if (!counts.isEmpty()) {
+        std::vector<std::pair<QString, int>> sorted;
+        for (auto it = counts.constBegin(); it != counts.constEnd(); ++it)
+            sorted.emplace_back(it.key(), it.value());
+        std::sort(sorted.begin(), sorted.end(), [](const auto &a, const auto &b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
+        const auto &palette = typePalette();
+        const size_t named = sorted.size() <= palette.size() ? sorted.size() : palette.size() - 1;
+        QHash<QString, int> index;
+        for (size_t i = 0; i < named; ++i) {
+            m_crimeTypes.push_back({sorted[i].first, sorted[i].second, palette[i]});
+            index.insert(sorted[i].first, static_cast<int>(i));
+        }
+        // Every crime whose type is not named (a rare type, or none) counts as "other".
+        const int otherIndex = static_cast<int>(m_crimeTypes.size());
+        int other = 0;
+        m_crimeTypeIndex.reserve(r.crimes.size());
+        for (const CrimeRecord &crime : r.crimes) {
+            const auto it = index.constFind(crime.type);
+            if (it != index.constEnd()) {
+                m_crimeTypeIndex.push_back(*it);
+            } else {
+                m_crimeTypeIndex.push_back(otherIndex);
+                ++other;
+            }
+        }
+        if (other > 0)
+            m_crimeTypes.push_back({QString(), other, QColor(0x7f, 0x7f, 0x7f)});
+    }
+    updateTopCells();
+}
+
+void MapRenderer::setZones(std::vector<ZonePolygon> zones)
+{
+    m_zones = std::move(zones);
+    if (m_selectedZone >= static_cast<int>(m_zones.size()))
+        m_selectedZone = -1;
+}
+
+void MapRenderer::setStyle(const MapStyle &style)
+{
+    const bool psiChanged = style.topPsi != m_style.topPsi;
+    m_style = style;
+    if (psiChanged)
+        updateTopCells();
+}
+
+void MapRenderer::updateTopCells()
+{
+    m_topCells.clear();
+    if (!m_result)
+        return;
+    const auto &cells = m_result->cells.cells();
+    std::vector<int> order(cells.size());
+    std::iota(order.begin(), order.end(), 0);
+    const size_t n = std::min(order.size(), static_cast<size_t>(std::max(0, m_style.topPsi)));
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(), [&](int a, int b) {
+        const double ea = cells[static_cast<size_t>(a)].est, eb = cells[static_cast<size_t>(b)].est;
+        return ea != eb ? ea > eb : a < b;
+    });
+    m_topCells.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
+QRectF MapRenderer::layerExtent(MapLayer layer) const
+{
+    QRectF e;
+    switch (layer) {
+    case MapLayer::HeatMap:
+    case MapLayer::TopCells:
+    case MapLayer::Edges:
+        if (m_result)
+            for (const GridCell &cell : m_result->cells.cells())
+                e = unite(e, cellRect(cell));
+        break;
+    case MapLayer::Streets:
+        for (const QRectF &b : m_streetBounds)
+            e = unite(e, b);
+        break;
+    case MapLayer::Crimes:
+        if (m_result) {
+            std::vector<QPointF> points;
+            points.reserve(m_result->crimes.size());
+            for (const CrimeRecord &c : m_result->crimes)
+                points.push_back(c.position);
+            e = boundsOf(points);
+        }
+        break;
+    case MapLayer::Zones:
+        for (const ZonePolygon &zone : m_zones)
+            for (const auto &ring : zone.rings)
+                e = unite(e, boundsOf(ring));
+        break;
+    }
+    return e;
+}
+
+QRectF MapRenderer::extent() const
+{
+    QRectF e;
+    for (int i = 0; i < mapLayerCount; ++i)
+        e = unite(e, layerExtent(static_cast<MapLayer>(i)));
+    return e;
+}
+
+QColor MapRenderer::heatColour(double est, double maxEst, bool logScale)
+{
+    double t = 0.0;
+    if (maxEst > 0.0)
+        t = logScale ? std::log1p(std::max(0.0, est)) / std::log1p(maxEst) : est / maxEst;
+    return ColorRamp::viridis(t);
+}
+
+QColor MapRenderer::crimeColour(int crimeIndex) const
+{
+    if (m_style.crimesByType && crimeIndex >= 0 && crimeIndex < static_cast<int>(m_crimeTypeIndex.size()))
+        return m_crimeTypes[static_cast<size_t>(m_crimeTypeIndex[static_cast<size_t>(crimeIndex)])].colour;
+    return m_style.layer(MapLayer::Crimes).colour;
+}
+
+QRectF MapRenderer::cellRect(const GridCell &cell) const
+{
+    const double s = m_result ? m_result->cellSize : 50.0;
+    return QRectF(cell.col * s, cell.row * s, s, s);
+}
+
+void MapRenderer::render(QPainter &painter, const MapViewport &viewport) const
+{
+    renderBackground(painter, viewport);
+    renderLayers(painter, viewport);
+    renderOverlays(painter, viewport);
+}
+
+void MapRenderer::renderBackground(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.fillRect(QRectF(QPointF(0, 0), viewport.size()), backgroundColour());
+}
+
+void MapRenderer::renderLayers(QPainter &painter, const MapViewport &viewport) const
+{
+    if (!viewport.isValid())
+        return;
+    painter.save();
+    const auto draw = [&](MapLayer layer, void (MapRenderer::*fn)(QPainter &, const MapViewport &) const) {
+        const LayerStyle &style = m_style.layer(layer);
+        if (!style.visible || style.opacity <= 0.0)
+            return;
+        painter.setOpacity(style.opacity);
+        (this->*fn)(painter, viewport);
+    };
+    if (m_result) {
+        draw(MapLayer::HeatMap, &MapRenderer::drawHeatMap);
+        draw(MapLayer::Streets, &MapRenderer::drawStreets);
+        draw(MapLayer::Edges, &MapRenderer::drawEdges);
+        draw(MapLayer::Crimes, &MapRenderer::drawCrimes);
+        draw(MapLayer::TopCells, &MapRenderer::drawTopCells);
+    }
+    draw(MapLayer::Zones, &MapRenderer::drawZones);
+    painter.restore();
+}
+
+void MapRenderer::renderOverlays(QPainter &painter, const MapViewport &viewport) const
+{
+    if (!viewport.isValid())
+        return;
+    painter.save();
+    painter.setOpacity(1.0);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setRenderHint(QPainter::TextAntialiasing, true);
+    if (m_style.showScaleBar)
+        drawScaleBar(painter, viewport);
+    if (m_style.showNorthArrow)
+        drawNorthArrow(painter, viewport);
+    if (m_style.showLegend)
+        drawLegend(painter, viewport);
+    painter.restore();
+}
+
+void MapRenderer::drawHeatMap(QPainter &painter, const MapViewport &viewport) const
+{
+    // Axis-aligned squares without antialiasing: exact colours, no seams between neighbours.
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    const QRectF visible = viewport.visibleWorldRect();
+    const double s = m_result->cellSize;
+    const int colMin = static_cast<int>(std::floor(visible.left() / s)) - 1;
+    const int colMax = static_cast<int>(std::floor(visible.right() / s)) + 1;
+    const int rowMin = static_cast<int>(std::floor(visible.top() / s)) - 1;
+    const int rowMax = static_cast<int>(std::floor(visible.bottom() / s)) + 1;
+    for (const GridCell &cell : m_result->cells.cells()) {
+        if (cell.col < colMin || cell.col > colMax || cell.row < rowMin || cell.row > rowMax)
+            continue;
+        painter.fillRect(viewport.worldToScreen(cellRect(cell)), heatColour(cell.est, m_maxEst, m_style.logScale));
+    }
+}
+
+void MapRenderer::drawStreets(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const LayerStyle &style = m_style.layer(MapLayer::Streets);
+    QPen pen(style.colour, style.width);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    const QRectF visible = viewport.visibleWorldRect();
+    const auto &streets = m_result->streets;
+    for (size_t i = 0; i < streets.size(); ++i) {
+        if (!m_streetBounds[i].intersects(visible))
+            continue;
+        for (const auto &part : streets[i].parts)
+            if (part.size() >= 2)
+                painter.drawPolyline(toScreen(part, viewport));
+    }
+}
+
+void MapRenderer::drawEdges(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const LayerStyle &style = m_style.layer(MapLayer::Edges);
+    painter.setPen(QPen(style.colour, style.width));
+    const auto &cells = m_result->cells;
+    const QRectF visible = viewport.visibleWorldRect();
+    std::vector<QLineF> lines;
+    lines.reserve(m_edges.size());
+    for (const auto &[a, b] : m_edges) {
+        const QPointF pa = cellRect(cells.cell(a)).center();
+        const QPointF pb = cellRect(cells.cell(b)).center();
+        if (!visible.contains(pa) && !visible.contains(pb))
+            continue;
+        lines.emplace_back(viewport.worldToScreen(pa), viewport.worldToScreen(pb));
+    }
+    painter.drawLines(lines.data(), static_cast<int>(lines.size()));
+}
+
+void MapRenderer::drawCrimes(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const LayerStyle &style = m_style.layer(MapLayer::Crimes);
+    const double r = style.width;
+    const QRectF visible = viewport.visibleWorldRect().adjusted(-r * viewport.metresPerPixel(), -r * viewport.metresPerPixel(),
+                                                                r * viewport.metresPerPixel(), r * viewport.metresPerPixel());
+    const auto &crimes = m_result->crimes;
+    const auto &snapped = m_result->snappedCrimes;
+    const bool haveFates = snapped.size() == crimes.size();
+    // Dropped crimes first (hollow, grey), so the kept ones stay on top.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (size_t i = 0; i < crimes.size(); ++i) {
+            const bool kept = !haveFates || snapped[i].fate == CrimeFate::Kept;
+            if (kept != (pass == 1) || !visible.contains(crimes[i].position))
+                continue;
+            const QPointF p = viewport.worldToScreen(crimes[i].position);
+            if (kept) {
+                painter.setPen(QPen(Qt::white, 1.0));
+                painter.setBrush(crimeColour(static_cast<int>(i)));
+            } else {
+                painter.setPen(QPen(QColor(0x55, 0x55, 0x55), 1.2));
+                painter.setBrush(Qt::NoBrush);
+            }
+            painter.drawEllipse(p, r, r);
+        }
+    }
+}
+
+void MapRenderer::drawTopCells(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    const LayerStyle &style = m_style.layer(MapLayer::TopCells);
+    painter.setPen(QPen(style.colour, style.width));
+    painter.setBrush(Qt::NoBrush);
+    for (int node : m_topCells)
+        painter.drawRect(viewport.worldToScreen(cellRect(m_result->cells.cell(node))));
+}
+
+void MapRenderer::drawZones(QPainter &painter, const MapViewport &viewport) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const LayerStyle &style = m_style.layer(MapLayer::Zones);
+    for (size_t z = 0; z < m_zones.size(); ++z) {
+        const bool selected = static_cast<int>(z) == m_selectedZone;
+        QPainterPath path;
+        for (const auto &ring : m_zones[z].rings) {
+            if (ring.size() < 2)
+                continue;
+            path.addPolygon(toScreen(ring, viewport));
+            path.closeSubpath();
+        }
+        QColor fill = style.colour;
+        fill.setAlphaF(selected ? 0.10f : 0.0f);
+        painter.setBrush(fill);
+        painter.setPen(QPen(style.colour, selected ? style.width + 1.0 : style.width));
+        painter.drawPath(path);
+        if (selected) {
+            painter.setPen(QPen(style.colour, 1.0));
+            painter.setBrush(Qt::white);
+            for (const auto &ring : m_zones[z].rings)
+                for (const QPointF &p : ring)
+                    painter.drawRect(QRectF(viewport.worldToScreen(p) - QPointF(3, 3), QSizeF(6, 6)));
+        }
+    }
+}
+
+void MapRenderer::drawScaleBar(QPainter &painter, const MapViewport &viewport) const
+{
+    const double mpp = viewport.metresPerPixel();
+    const double metres = niceBelow(140.0 * mpp);
+    if (metres <= 0.0)
+        return;
+    const double px = metres / mpp;
+    const QString label = metres >= 1000.0 ? tr("%1 km").arg(metres / 1000.0) : tr("%1 m").arg(metres);
+    painter.setFont(overlayFont(painter));
+    const QFontMetricsF fm(painter.font());
+    const QPointF origin(16.0, viewport.size().height() - 18.0);
+    const QRectF box(origin.x() - 8, origin.y() - fm.height() - 14, std::max(px, fm.horizontalAdvance(label)) + 16, fm.height() + 24);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 255, 255, 215));
+    painter.drawRoundedRect(box, 4, 4);
+    // Two halves, black and white, with a black frame.
+    painter.setPen(QPen(Qt::black, 1.0));
+    painter.setBrush(Qt::black);
+    painter.drawRect(QRectF(origin.x(), origin.y() - 6, px / 2, 6));
+    painter.setBrush(Qt::white);
+    painter.drawRect(QRectF(origin.x() + px / 2, origin.y() - 6, px / 2, 6));
+    painter.setPen(Qt::black);
+    painter.drawText(QPointF(origin.x(), origin.y() - 10), label);
+}
+
+void MapRenderer::drawNorthArrow(QPainter &painter, const MapViewport &viewport) const
+{
+    const QPointF tip(viewport.size().width() - 32.0, 16.0);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 255, 255, 215));
+    painter.drawRoundedRect(QRectF(tip.x() - 18, tip.y() - 8, 36, 62), 4, 4);
+    QPolygonF left, right;
+    left << tip << QPointF(tip.x() - 9, tip.y() + 30) << QPointF(tip.x(), tip.y() + 23);
+    right << tip << QPointF(tip.x() + 9, tip.y() + 30) << QPointF(tip.x(), tip.y() + 23);
+    painter.setPen(QPen(Qt::black, 1.0));
+    painter.setBrush(Qt::black);
+    painter.drawPolygon(left);
+    painter.setBrush(Qt::white);
+    painter.drawPolygon(right);
+    QFont font = overlayFont(painter, 10.0);
+    font.setBold(true);
+    painter.setFont(font);
+    painter.setPen(Qt::black);
+    painter.drawText(QRectF(tip.x() - 16, tip.y() + 30, 32, 22), Qt::AlignCenter, tr("N"));
+}
+
+void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) const
+{
+    if (!m_result || m_result->cells.size() == 0)
+        return;
+    painter.setFont(overlayFont(painter));
+    const QFontMetricsF fm(painter.font());
+    const double pad = 10.0, barW = 14.0, barH = 130.0, line = fm.height() + 3.0;
+
+    // Entries under the colour bar: crimes (by type or kept/dropped) and the zone outline.
+    struct Entry { QString text; QColor colour; int kind; }; // kind 0 filled dot, 1 hollow dot, 2 line
+    std::vector<Entry> entries;
+    const bool crimesShown = m_style.layer(MapLayer::Crimes).visible && !m_result->crimes.empty();
+    if (crimesShown) {
+        if (m_style.crimesByType && !m_crimeTypes.empty()) {
+            for (const CrimeTypeEntry &t : m_crimeTypes)
+                entries.push_back({t.type.isEmpty() ? tr("Other (%1)").arg(t.count) : tr("%1 (%2)").arg(t.type).arg(t.count), t.colour, 0});
+        } else {
+            entries.push_back({tr("Crime, kept (%1)").arg(m_result->statistics.crimesKept), m_style.layer(MapLayer::Crimes).colour, 0});
+        }
+        if (m_result->snappedCrimes.size() == m_result->crimes.size())
+            entries.push_back({tr("Crime, dropped (%1)").arg(m_result->statistics.crimePoints - m_result->statistics.crimesKept),
+                               QColor(0x55, 0x55, 0x55), 1});
+    }
+    if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
+        entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, 2});
+    if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
+        entries.push_back({tr("Top %1 cells").arg(m_topCells.size()), m_style.layer(MapLayer::TopCells).colour, 3});
+
+    const QString title = m_style.logScale ? tr("σ (est), log scale") : tr("σ (est)");
+    std::vector<double> ticks;
+    if (m_style.logScale) {
+        ticks.push_back(0.0);
+        for (double v = 1.0; v < m_maxEst; v *= 10.0)
+            ticks.push_back(v);
+        ticks.push_back(m_maxEst);
+    } else {
+        ticks = {0.0, m_maxEst / 4, m_maxEst / 2, 3 * m_maxEst / 4, m_maxEst};
+    }
+    double labelW = 0.0;
+    for (double v : ticks)
+        labelW = std::max(labelW, fm.horizontalAdvance(formatNumber(v)));
+    double width = std::max(fm.horizontalAdvance(title), barW + 6 + labelW);
+    for (const Entry &e : entries)
+        width = std::max(width, 18.0 + fm.horizontalAdvance(e.text));
+    const double height = line + 6 + barH + (entries.empty() ? 0.0 : 8.0 + entries.size() * line);
+    const QRectF box(viewport.size().width() - width - 2 * pad - 12, viewport.size().height() - height - 2 * pad - 12,
+                     width + 2 * pad, height + 2 * pad);
+    painter.setPen(QPen(QColor(0, 0, 0, 60), 1.0));
+    painter.setBrush(QColor(255, 255, 255, 225));
+    painter.drawRoundedRect(box, 4, 4);
+
+    double y = box.top() + pad;
+    painter.setPen(Qt::black);
+    QFont bold = painter.font();
+    bold.setBold(true);
+    painter.setFont(bold);
+    painter.drawText(QRectF(box.left() + pad, y, width, line), Qt::AlignLeft | Qt::AlignVCenter, title);
+    painter.setFont(overlayFont(painter));
+    y += line + 6;
+    const QRectF bar(box.left() + pad, y, barW, barH);
+    QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+    for (int i = 0; i <= 16; ++i)
+        gradient.setColorAt(i / 16.0, ColorRamp::viridis(i / 16.0));
+    painter.setPen(QPen(QColor(0, 0, 0, 120), 1.0));
+    painter.setBrush(gradient);
+    painter.drawRect(bar);
+    for (double v : ticks) {
+        double t = 0.0;
+        if (m_maxEst > 0.0)
+            t = m_style.logScale ? std::log1p(v) / std::log1p(m_maxEst) : v / m_maxEst;
+        const double ty = bar.bottom() - t * barH;
+        painter.setPen(Qt::black);
+        painter.drawLine(QPointF(bar.right(), ty), QPointF(bar.right() + 3, ty));
+        painter.drawText(QRectF(bar.right() + 6, ty - line / 2, labelW + 2, line), Qt::AlignLeft | Qt::AlignVCenter, formatNumber(v));
+    }
+    y += barH + 8;
+    for (const Entry &e : entries) {
+        const QPointF c(box.left() + pad + 6, y + line / 2);
+        if (e.kind == 0) {
+            painter.setPen(QPen(Qt::white, 1.0));
+            painter.setBrush(e.colour);
+            painter.drawEllipse(c, 4, 4);
+        } else if (e.kind == 1) {
+            painter.setPen(QPen(e.colour, 1.2));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawEllipse(c, 4, 4);
+        } else if (e.kind == 2) {
+            painter.setPen(QPen(e.colour, 2.5));
+            painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));
+        } else {
+            painter.setPen(QPen(QColor(0x33, 0x33, 0x33), 2.0));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawRect(QRectF(c - QPointF(5, 5), QSizeF(10, 10)));
+        }
+        painter.setPen(Qt::black);
+        painter.drawText(QRectF(box.left() + pad + 18, y, width - 18, line), Qt::AlignLeft | Qt::AlignVCenter, e.text);
+        y += line;
+    }
+}
+
+} // namespace patrol

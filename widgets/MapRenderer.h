@@ -1,0 +1,102 @@
+#pragma once
+
+#include "MapStyle.h"
+#include "MapViewport.h"
+
+#include "grid/GridBuildResult.h"
+
+#include <QColor>
+#include <QCoreApplication>
+#include <QRectF>
+
+#include <memory>
+#include <vector>
+
+class QPainter;
+
+namespace patrol {
+
+// Paints the map onto any QPainter (a widget, a QImage, an SVG or PDF generator), after Marble's
+// MarbleMap: it owns no widget and knows nothing of events. The data are a grid build result (its
+// streets, crimes, zone and cells, all in the working CRS) and the editable zones; the look is a
+// MapStyle; where to look is a MapViewport. Coordinates are transformed in double precision before
+// they reach the painter (UTM northings in the millions would lose precision as painter floats).
+class MapRenderer
+{
+    Q_DECLARE_TR_FUNCTIONS(patrol::MapRenderer)
+public:
+    struct CrimeTypeEntry
+    {
+        QString type;  // empty for "other"
+        int count = 0;
+        QColor colour;
+    };
+
+    MapRenderer();
+
+    void setResult(std::shared_ptr<const GridBuildResult> result);
+    const GridBuildResult *result() const { return m_result.get(); }
+    std::shared_ptr<const GridBuildResult> sharedResult() const { return m_result; }
+
+    // The zones drawn by the Zones layer (a project may hold several); the selected one is drawn
+    // thicker, with its vertices.
+    void setZones(std::vector<ZonePolygon> zones);
+    const std::vector<ZonePolygon> &zones() const { return m_zones; }
+    void setSelectedZone(int index) { m_selectedZone = index; }
+    int selectedZone() const { return m_selectedZone; }
+
+    void setStyle(const MapStyle &style);
+    const MapStyle &style() const { return m_style; }
+
+    // World extent of everything there is to draw, or of one layer; empty when there is nothing.
+    QRectF extent() const;
+    QRectF layerExtent(MapLayer layer) const;
+
+    // Background, layers, then overlays (legend, scale bar, north arrow).
+    void render(QPainter &painter, const MapViewport &viewport) const;
+    // The parts of render(), for a widget that caches the layers and draws overlays on top.
+    void renderBackground(QPainter &painter, const MapViewport &viewport) const;
+    void renderLayers(QPainter &painter, const MapViewport &viewport) const;
+    void renderOverlays(QPainter &painter, const MapViewport &viewport) const;
+
+    double maxEst() const { return m_maxEst; }
+    // Heat colour of a cell: viridis at t = est / maxEst, or log(1 + est) / log(1 + maxEst) on a log
+    // scale (t = 0 when maxEst is 0).
+    static QColor heatColour(double est, double maxEst, bool logScale);
+    static QColor backgroundColour() { return QColor(0xf2, 0xf1, 0xed); }
+
+    // Crime types by decreasing count (the first few coloured, the rest grouped as "other"); empty
+    // when the crimes carry no type.
+    const std::vector<CrimeTypeEntry> &crimeTypes() const { return m_crimeTypes; }
+    QColor crimeColour(int crimeIndex) const;
+
+    // Nodes outlined by the TopCells layer: the style's topPsi nodes of highest est (ties: lower node).
+    const std::vector<int> &topCells() const { return m_topCells; }
+
+private:
+    void drawHeatMap(QPainter &painter, const MapViewport &viewport) const;
+    void drawStreets(QPainter &painter, const MapViewport &viewport) const;
+    void drawEdges(QPainter &painter, const MapViewport &viewport) const;
+    void drawCrimes(QPainter &painter, const MapViewport &viewport) const;
+    void drawTopCells(QPainter &painter, const MapViewport &viewport) const;
+    void drawZones(QPainter &painter, const MapViewport &viewport) const;
+    void drawLegend(QPainter &painter, const MapViewport &viewport) const;
+    void drawScaleBar(QPainter &painter, const MapViewport &viewport) const;
+    void drawNorthArrow(QPainter &painter, const MapViewport &viewport) const;
+    QRectF cellRect(const GridCell &cell) const;
+    void updateTopCells();
+
+    std::shared_ptr<const GridBuildResult> m_result;
+    std::vector<ZonePolygon> m_zones;
+    int m_selectedZone = -1;
+    MapStyle m_style;
+
+    std::vector<QRectF> m_streetBounds;
+    std::vector<std::pair<int, int>> m_edges;
+    std::vector<int> m_crimeTypeIndex; // per crime: index into m_crimeTypes
+    std::vector<CrimeTypeEntry> m_crimeTypes;
+    std::vector<int> m_topCells;
+    double m_maxEst = 0.0;
+};
+
+} // namespace patrol

@@ -1,0 +1,291 @@
+#include "MapView.h"
+
+#include "MapTool.h"
+#include "PanZoomTool.h"
+
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QKeyEvent>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace patrol {
+
+namespace {
+constexpr double keyZoomFactor = 1.5;
+constexpr double keyPanPixels = 80.0;
+} // namespace
+
+MapView::MapView(QWidget *parent)
+    : QWidget(parent)
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setAcceptDrops(true);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    m_viewport = MapViewport(QPointF(0, 0), 1.0, size());
+    m_panTool = new PanZoomTool(this);
+    setTool(nullptr);
+}
+
+MapView::~MapView()
+{
+    m_tool = nullptr;
+}
+
+void MapView::setResult(std::shared_ptr<const GridBuildResult> result)
+{
+    m_renderer.setResult(std::move(result));
+    refresh();
+    if (m_fitPending && !m_renderer.extent().isNull() && !size().isEmpty())
+        zoomToExtent();
+}
+
+void MapView::setZones(std::vector<ZonePolygon> zones)
+{
+    m_renderer.setZones(std::move(zones));
+    refresh();
+}
+
+void MapView::setSelectedZone(int index)
+{
+    m_renderer.setSelectedZone(index);
+    refresh();
+}
+
+void MapView::setMapStyle(const MapStyle &style)
+{
+    m_renderer.setStyle(style);
+    refresh();
+}
+
+void MapView::setViewport(const MapViewport &viewport)
+{
+    m_fitPending = false;
+    changeViewport(viewport.withSize(size()));
+}
+
+void MapView::changeViewport(const MapViewport &viewport)
+{
+    if (viewport == m_viewport)
+        return;
+    m_viewport = viewport;
+    update();
+    Q_EMIT viewportChanged();
+}
+
+void MapView::setTool(MapTool *tool)
+{
+    MapTool *next = tool ? tool : m_panTool;
+    if (m_tool == next)
+        return;
+    if (m_tool)
+        m_tool->deactivate();
+    m_tool = next;
+    m_tool->activate();
+    setCursor(m_tool->cursor());
+    update();
+}
+
+MapTool *MapView::tool() const
+{
+    return m_tool;
+}
+
+void MapView::setInteracting(bool interacting)
+{
+    if (m_interacting == interacting)
+        return;
+    m_interacting = interacting;
+    update();
+}
+
+void MapView::panByPixels(QPointF delta)
+{
+    if (delta.isNull())
+        return;
+    m_fitPending = false;
+    changeViewport(m_viewport.panned(delta));
+}
+
+void MapView::zoomAt(QPointF screenPos, double factor)
+{
+    m_fitPending = false;
+    changeViewport(m_viewport.zoomedAt(screenPos, factor));
+}
+
+void MapView::zoomIn()
+{
+    zoomAt(QPointF(width() / 2.0, height() / 2.0), keyZoomFactor);
+}
+
+void MapView::zoomOut()
+{
+    zoomAt(QPointF(width() / 2.0, height() / 2.0), 1.0 / keyZoomFactor);
+}
+
+void MapView::zoomToExtent()
+{
+    zoomToWorldRect(m_renderer.extent());
+}
+
+void MapView::zoomToLayer(MapLayer layer)
+{
+    zoomToWorldRect(m_renderer.layerExtent(layer));
+}
+
+void MapView::zoomToWorldRect(const QRectF &world)
+{
+    if (world.isNull())
+        return;
+    if (size().isEmpty()) {
+        m_fitPending = true;
+        return;
+    }
+    m_fitPending = false;
+    changeViewport(MapViewport::fitting(world, size()));
+}
+
+void MapView::refresh()
+{
+    m_cacheStale = true;
+    update();
+}
+
+void MapView::renderCache()
+{
+    const double dpr = devicePixelRatioF();
+    const QSize pixels(static_cast<int>(std::ceil(width() * dpr)), static_cast<int>(std::ceil(height() * dpr)));
+    if (m_cache.size() != pixels)
+        m_cache = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+    m_cache.setDevicePixelRatio(dpr);
+    QPainter painter(&m_cache);
+    m_renderer.renderBackground(painter, m_viewport);
+    m_renderer.renderLayers(painter, m_viewport);
+    painter.end();
+    m_cacheViewport = m_viewport;
+    m_cacheStale = false;
+    ++m_renderCount;
+}
+
+void MapView::paintEvent(QPaintEvent *)
+{
+    const bool sameFrame = !m_cache.isNull() && m_cacheViewport.size() == m_viewport.size()
+                           && m_cacheViewport.metresPerPixel() == m_viewport.metresPerPixel()
+                           && m_cache.devicePixelRatio() == devicePixelRatioF();
+    if (m_cacheStale || !sameFrame || (!m_interacting && m_cacheViewport.centre() != m_viewport.centre()))
+        renderCache();
+
+    QPainter painter(this);
+    // Where the cached image's top-left corner lies now (non-zero only while dragging).
+    const QPointF offset = m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(0, 0)));
+    if (!offset.isNull())
+        m_renderer.renderBackground(painter, m_viewport);
+    painter.drawImage(offset, m_cache);
+    m_renderer.renderOverlays(painter, m_viewport);
+    if (m_tool)
+        m_tool->paint(painter, m_viewport);
+}
+
+void MapView::resizeEvent(QResizeEvent *)
+{
+    m_viewport = m_viewport.withSize(size());
+    if (m_fitPending && !m_renderer.extent().isNull()) {
+        zoomToExtent();
+        m_fitPending = true; // keep fitting until the user moves the map (the window is still settling)
+    }
+    refresh();
+    Q_EMIT viewportChanged();
+}
+
+void MapView::mousePressEvent(QMouseEvent *event)
+{
+    event->ignore();
+    if (m_tool)
+        m_tool->mousePressEvent(event);
+}
+
+void MapView::mouseMoveEvent(QMouseEvent *event)
+{
+    Q_EMIT cursorMoved(m_viewport.screenToWorld(event->position()));
+    event->ignore();
+    if (m_tool)
+        m_tool->mouseMoveEvent(event);
+}
+
+void MapView::mouseReleaseEvent(QMouseEvent *event)
+{
+    event->ignore();
+    if (m_tool)
+        m_tool->mouseReleaseEvent(event);
+}
+
+void MapView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    event->ignore();
+    if (m_tool)
+        m_tool->mouseDoubleClickEvent(event);
+}
+
+void MapView::wheelEvent(QWheelEvent *event)
+{
+    event->ignore();
+    if (m_tool)
+        m_tool->wheelEvent(event);
+    if (event->isAccepted())
+        return;
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0.0)
+        zoomAt(event->position(), std::pow(1.25, steps));
+    event->accept();
+}
+
+void MapView::keyPressEvent(QKeyEvent *event)
+{
+    event->ignore();
+    if (m_tool)
+        m_tool->keyPressEvent(event);
+    if (event->isAccepted())
+        return;
+    event->accept();
+    switch (event->key()) {
+    case Qt::Key_Left: panByPixels(QPointF(keyPanPixels, 0)); break;
+    case Qt::Key_Right: panByPixels(QPointF(-keyPanPixels, 0)); break;
+    case Qt::Key_Up: panByPixels(QPointF(0, keyPanPixels)); break;
+    case Qt::Key_Down: panByPixels(QPointF(0, -keyPanPixels)); break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoomIn(); break;
+    case Qt::Key_Minus: zoomOut(); break;
+    default: event->ignore(); QWidget::keyPressEvent(event); break;
+    }
+}
+
+void MapView::leaveEvent(QEvent *event)
+{
+    Q_EMIT cursorLeft();
+    QWidget::leaveEvent(event);
+}
+
+void MapView::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MapView::dropEvent(QDropEvent *event)
+{
+    QStringList paths;
+    for (const QUrl &url : event->mimeData()->urls())
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    if (!paths.isEmpty()) {
+        event->acceptProposedAction();
+        Q_EMIT filesDropped(paths);
+    }
+}
+
+} // namespace patrol

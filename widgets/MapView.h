@@ -1,0 +1,105 @@
+#pragma once
+
+#include "MapRenderer.h"
+#include "MapViewport.h"
+
+#include <QImage>
+#include <QPointer>
+#include <QWidget>
+
+#include <memory>
+
+namespace patrol {
+
+class MapTool;
+class PanZoomTool;
+
+// The thin widget around a MapRenderer, after Marble's MarbleWidget. It keeps the viewport, caches
+// the rendered layers in an image (at the screen's device pixel ratio) and renders them again only
+// when the data, the style, the size or the zoom change; while a drag is in progress the cached
+// image is only shifted, and rendered once more when the drag ends. Overlays (legend, scale bar,
+// north arrow, the active tool's drawing) are painted on top at every paint. Mouse and key events go
+// to the active MapTool first; the view zooms with the wheel at the cursor, pans with the arrow keys
+// and zooms with +/- for the events the tool leaves ignored.
+class MapView : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit MapView(QWidget *parent = nullptr);
+    ~MapView() override;
+
+    const MapRenderer &renderer() const { return m_renderer; }
+    void setResult(std::shared_ptr<const GridBuildResult> result);
+    void setZones(std::vector<ZonePolygon> zones);
+    void setSelectedZone(int index);
+    void setMapStyle(const MapStyle &style);
+    const MapStyle &mapStyle() const { return m_renderer.style(); }
+
+    const MapViewport &viewport() const { return m_viewport; }
+    // Sets centre and scale; the size always follows the widget.
+    void setViewport(const MapViewport &viewport);
+
+    // The tool receiving events; null selects the built-in pan tool. Not owned.
+    void setTool(MapTool *tool);
+    MapTool *tool() const;
+    PanZoomTool *panTool() const { return m_panTool; }
+
+    // While interacting (a drag), the cached layers are shifted instead of rendered again.
+    void setInteracting(bool interacting);
+    bool isInteracting() const { return m_interacting; }
+
+    // How many times the layers were rendered into the cache (for tests and benchmarks).
+    int renderCount() const { return m_renderCount; }
+
+    QSize sizeHint() const override { return {800, 600}; }
+
+public Q_SLOTS:
+    void panByPixels(QPointF delta);
+    void zoomAt(QPointF screenPos, double factor);
+    void zoomIn();
+    void zoomOut();
+    void zoomToExtent();
+    void zoomToLayer(patrol::MapLayer layer);
+    void zoomToWorldRect(const QRectF &world);
+    // Marks the cache stale (e.g. after the tool changed what it paints) and schedules a repaint.
+    void refresh();
+
+Q_SIGNALS:
+    void viewportChanged();
+    // The cursor moved over the map: its position in the working CRS.
+    void cursorMoved(QPointF world);
+    void cursorLeft();
+    // Files dropped onto the map (local paths).
+    void filesDropped(const QStringList &paths);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+
+private:
+    void renderCache();
+    void changeViewport(const MapViewport &viewport);
+
+    MapRenderer m_renderer;
+    MapViewport m_viewport;
+    bool m_fitPending = true; // fit the data once the widget has a size
+    PanZoomTool *m_panTool = nullptr;
+    QPointer<MapTool> m_tool;
+
+    QImage m_cache;
+    MapViewport m_cacheViewport;
+    bool m_cacheStale = true;
+    bool m_interacting = false;
+    int m_renderCount = 0;
+};
+
+} // namespace patrol
