@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 namespace patrol::cli {
 
@@ -22,6 +23,15 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b)
 {
     return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of this thread: on a shared machine it measures the one-thread throughput without the
+// time the scheduler gives to other processes.
+double threadSeconds()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 } // namespace
@@ -92,7 +102,7 @@ int runEnvBench(const QStringList &args)
             }
         };
 
-        double stepTime = 0.0, resetTime = 0.0;
+        double stepTime = 0.0, resetTime = 0.0, stepCpu = 0.0;
         long long agentSteps = 0;
         int episodeRounds = 0;
         const auto start = Clock::now();
@@ -102,14 +112,17 @@ int runEnvBench(const QStringList &args)
             resetTime += seconds(r0, Clock::now());
             while (!env.done()) {
                 pick();
+                const double c0 = threadSeconds();
                 const auto t0 = Clock::now();
                 env.step(actions.data(), buffers);
                 stepTime += seconds(t0, Clock::now());
+                stepCpu += threadSeconds() - c0;
                 agentSteps += static_cast<long long>(rows);
             }
             ++episodeRounds;
         } while (seconds(start, Clock::now()) < budget);
-        const double agentStepsPerSecond = agentSteps / stepTime;
+        const double agentStepsPerSecond = agentSteps / stepCpu;
+        const double wallAgentStepsPerSecond = agentSteps / stepTime;
         const double withResets = agentSteps / (stepTime + resetTime);
 
         // 100 greedy episodes with N = 10 from random starts (the evaluation protocol of §5/§6.1).
@@ -133,14 +146,17 @@ int runEnvBench(const QStringList &args)
 
         out << "env: N = " << n << ", L = " << scenario.lineOfSight << ", E = " << episodes << ", D = " << d << ", M = "
             << graph.nodeCount() << ", " << agentSteps << " agent-steps\n";
-        out << QStringLiteral("  %1 agent-steps/s (step calls; %2 with resets)\n")
+        out << QStringLiteral("  %1 agent-steps/s (step calls, thread CPU time; wall clock %2, with resets %3)\n")
                    .arg(agentStepsPerSecond, 0, 'f', 0)
+                   .arg(wallAgentStepsPerSecond, 0, 'f', 0)
                    .arg(withResets, 0, 'f', 0);
         out << QStringLiteral("  100 greedy episodes, N = 10 (evaluation runner, metrics included): %1 ms (median of 7)\n").arg(evalMs, 0, 'f', 2);
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
             o.insert(QStringLiteral("agent_steps_per_s"), agentStepsPerSecond);
-            o.insert(QStringLiteral("agent_steps_per_s_with_resets"), withResets);
+            o.insert(QStringLiteral("agent_steps_per_s_wall"), wallAgentStepsPerSecond);
+            o.insert(QStringLiteral("agent_steps_per_s_wall_with_resets"), withResets);
+            o.insert(QStringLiteral("timing"), QStringLiteral("agent_steps_per_s: thread CPU time of the step calls"));
             o.insert(QStringLiteral("agent_steps"), static_cast<double>(agentSteps));
             o.insert(QStringLiteral("greedy_eval_100_episodes_n10_ms"), evalMs);
             o.insert(QStringLiteral("cells"), cellsPath);

@@ -245,12 +245,12 @@ void BatchedPatrolEnv::writeObservations(const EnvBuffers &out) const
 
 namespace {
 
+// Fixed-size rows: memcpy of a constant size compiles to a few vector moves.
 template<int S>
-inline void copyBox(float *dst, const float *src, int stride)
+inline void copyBox(float *__restrict dst, const float *__restrict src, int stride)
 {
     for (int k = 0; k < S; ++k) {
-        for (int m = 0; m < S; ++m)
-            dst[m] = src[m];
+        std::memcpy(dst, src, sizeof(float) * S);
         dst += S;
         src += stride;
     }
@@ -268,7 +268,9 @@ inline void copyBoxN(float *dst, const float *src, int stride, int side)
 inline void copyBoxAny(float *dst, const float *src, int stride, int side)
 {
     switch (side) {
+    case 1: copyBox<1>(dst, src, stride); break;
     case 3: copyBox<3>(dst, src, stride); break;
+    case 5: copyBox<5>(dst, src, stride); break;
     case 7: copyBox<7>(dst, src, stride); break;
     case 13: copyBox<13>(dst, src, stride); break;
     default: copyBoxN(dst, src, stride, side); break;
@@ -295,12 +297,12 @@ void BatchedPatrolEnv::writeSlot(int e, const EnvBuffers &out) const
     const int L = m_config.lineOfSight;
     for (int i = 0; i < n; ++i) {
         float *o = out.observations + (base + i) * static_cast<size_t>(m_obsSize);
+        // Own id, then the others in ascending agent order (two branch-free runs).
         o[0] = static_cast<float>(pos[i]);
-        int k = 1;
-        for (int j = 0; j < n; ++j) {
-            if (j != i)
-                o[k++] = static_cast<float>(pos[j]);
-        }
+        for (int j = 0; j < i; ++j)
+            o[1 + j] = static_cast<float>(pos[j]);
+        for (int j = i + 1; j < n; ++j)
+            o[j] = static_cast<float>(pos[j]);
         o += n;
         if (L >= 0) {
             const int side = 2 * L + 1;
