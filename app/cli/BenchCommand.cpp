@@ -1,5 +1,6 @@
 #include "BenchCommand.h"
 #include "EnvBench.h"
+#include "GridBench.h"
 
 #include <QTextStream>
 
@@ -10,6 +11,7 @@ namespace patrol::cli {
 std::vector<BenchmarkEntry> benchmarkEntries()
 {
     return {
+        gridBenchmark(),
         {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
     };
 }

@@ -2,6 +2,7 @@
 
 #include "BenchCommand.h"
 #include "EvaluateCommand.h"
+#include "GridCommand.h"
 #include "TraceCommand.h"
 
 namespace patrol::cli {
@@ -10,6 +11,7 @@ namespace patrol::cli {
 std::vector<CommandFactory> commandFactories()
 {
     return {
+        [] { return std::make_unique<GridCommand>(); },
         [] { return std::make_unique<EvaluateCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },

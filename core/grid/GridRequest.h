@@ -11,6 +11,7 @@ struct StreetSource
 {
     QString path;
     QString layer; // empty: the first layer with line features (OSM: "lines")
+    QString crs;   // overrides the layer's CRS; required when the layer has none
 };
 
 // Crime points: any OGR point layer, or a CSV read through GDAL's CSV driver with x/y (or lon/lat)
@@ -35,6 +36,7 @@ struct ZoneSource
     QString attribute;
     QString value;
     QString wkt;
+    QString crs; // overrides the layer's CRS (not used with wkt, which is EPSG:4326)
 };
 
 // Parameters of grid-rules.md: cell size s, shift length T and snap distance D.

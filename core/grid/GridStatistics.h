@@ -24,6 +24,8 @@ struct GridStatistics
     int crimesDroppedOutsideKept = 0;
     double medianSnapDistance = 0.0;
     double maxSnapDistance = 0.0;
+    int streetFeatures = 0;       // line features read (after the OSM highway filter)
+    int streetSegments = 0;
 
     QJsonObject toJson() const;
     static GridStatistics fromJson(const QJsonObject &object);

@@ -1,0 +1,137 @@
+#include "GridExport.h"
+
+#include "GdalSupport.h"
+#include "PatrolError.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <filesystem>
+
+namespace patrol {
+
+namespace {
+
+// Removes the temporary file unless it was committed.
+struct TemporaryFile
+{
+    QString path;
+    bool committed = false;
+    ~TemporaryFile()
+    {
+        if (!committed)
+            QFile::remove(path);
+    }
+};
+
+void writeLayers(GDALDataset &dataset, const GridBuildResult &result, const QString &path)
+{
+    auto srs = gdal::epsg(result.epsg);
+    const auto fail = [&](const QString &what) {
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2 (%3)").arg(path, what, QString::fromUtf8(CPLGetLastErrorMsg())));
+    };
+    OGRLayer *cells = dataset.CreateLayer("cells", srs.get(), wkbPolygon, nullptr);
+    if (!cells)
+        fail(QStringLiteral("layer cells"));
+    for (const auto &[name, type] : {std::pair{"node", OFTInteger}, std::pair{"row", OFTInteger}, std::pair{"col", OFTInteger},
+                                     std::pair{"zone", OFTInteger}, std::pair{"crimes", OFTInteger}, std::pair{"est", OFTReal}}) {
+        OGRFieldDefn field(name, type);
+        if (QLatin1String(name) == QLatin1String("zone"))
+            field.SetSubType(OFSTBoolean);
+        if (cells->CreateField(&field) != OGRERR_NONE)
+            fail(QStringLiteral("field %1").arg(QLatin1String(name)));
+    }
+    const double s = result.cellSize;
+    dataset.StartTransaction();
+    for (const GridCell &c : result.cells.cells()) {
+        OGRFeature feature(cells->GetLayerDefn());
+        feature.SetField("node", c.node);
+        feature.SetField("row", c.row);
+        feature.SetField("col", c.col);
+        feature.SetField("zone", c.zone ? 1 : 0);
+        feature.SetField("crimes", c.crimes);
+        feature.SetField("est", c.est);
+        OGRLinearRing ring;
+        ring.addPoint(c.col * s, c.row * s);
+        ring.addPoint((c.col + 1) * s, c.row * s);
+        ring.addPoint((c.col + 1) * s, (c.row + 1) * s);
+        ring.addPoint(c.col * s, (c.row + 1) * s);
+        ring.closeRings();
+        OGRPolygon square;
+        square.addRing(&ring);
+        feature.SetGeometry(&square);
+        if (cells->CreateFeature(&feature) != OGRERR_NONE)
+            fail(QStringLiteral("cell %1").arg(c.node));
+    }
+    OGRLayer *edges = dataset.CreateLayer("edges", srs.get(), wkbLineString, nullptr);
+    if (!edges)
+        fail(QStringLiteral("layer edges"));
+    OGRFieldDefn from("from_node", OFTInteger), to("to_node", OFTInteger);
+    if (edges->CreateField(&from) != OGRERR_NONE || edges->CreateField(&to) != OGRERR_NONE)
+        fail(QStringLiteral("edge fields"));
+    for (const auto &[a, b] : result.cells.edges(false)) {
+        OGRFeature feature(edges->GetLayerDefn());
+        feature.SetField("from_node", a);
+        feature.SetField("to_node", b);
+        const GridCell &ca = result.cells.cell(a);
+        const GridCell &cb = result.cells.cell(b);
+        OGRLineString line;
+        line.addPoint((ca.col + 0.5) * s, (ca.row + 0.5) * s);
+        line.addPoint((cb.col + 0.5) * s, (cb.row + 0.5) * s);
+        feature.SetGeometry(&line);
+        if (edges->CreateFeature(&feature) != OGRERR_NONE)
+            fail(QStringLiteral("edge %1-%2").arg(a).arg(b));
+    }
+    if (dataset.CommitTransaction() != OGRERR_NONE)
+        fail(QStringLiteral("commit"));
+}
+
+} // namespace
+
+void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &path)
+{
+    gdal::ensureRegistered();
+    const QFileInfo target(path);
+    if (!target.absoluteDir().exists())
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: the folder %2 does not exist").arg(path, target.absolutePath()));
+    TemporaryFile temporary{target.absoluteDir().filePath(QStringLiteral(".%1.%2.partial.gpkg").arg(target.fileName()).arg(QCoreApplication::applicationPid()))};
+    QFile::remove(temporary.path);
+    GDALDriver *driver = GetGDALDriverManager()->GetDriverByName("GPKG");
+    if (!driver)
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: GDAL has no GPKG driver").arg(path));
+    {
+        gdal::ErrorCapture errors;
+        GDALDatasetUniquePtr dataset(driver->Create(temporary.path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+        if (!dataset)
+            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
+        writeLayers(*dataset, result, path);
+        dataset.reset(); // closes and flushes the file
+        if (errors.hasFailure())
+            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary.path.toStdString(), target.absoluteFilePath().toStdString(), error);
+    if (error)
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, QString::fromStdString(error.message())));
+    temporary.committed = true;
+}
+
+void GridExport::writeStatistics(const GridBuildResult &result, const QString &path)
+{
+    QJsonObject object = result.statistics.toJson();
+    object.insert(QStringLiteral("cell_size_m"), result.cellSize);
+    object.insert(QStringLiteral("warnings"), QJsonArray::fromStringList(result.warnings));
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1: cannot write the statistics: %2").arg(path, file.errorString()));
+    file.write(QJsonDocument(object).toJson(QJsonDocument::Indented));
+    if (!file.commit())
+        throw PatrolError(QStringLiteral("%1: cannot write the statistics: %2").arg(path, file.errorString()));
+}
+
+} // namespace patrol

@@ -1,0 +1,73 @@
+#include "GridRequest.h"
+
+namespace patrol {
+
+namespace {
+
+QString text(const QJsonObject &o, const char *key)
+{
+    return o.value(QLatin1String(key)).toString();
+}
+
+} // namespace
+
+QJsonObject GridParameters::toJson() const
+{
+    return {{QStringLiteral("cell_size"), cellSize},
+            {QStringLiteral("steps"), steps},
+            {QStringLiteral("snap_distance"), snapDistance}};
+}
+
+GridParameters GridParameters::fromJson(const QJsonObject &object)
+{
+    GridParameters p;
+    p.cellSize = object.value(QLatin1String("cell_size")).toDouble(p.cellSize);
+    p.steps = object.value(QLatin1String("steps")).toInt(p.steps);
+    p.snapDistance = object.value(QLatin1String("snap_distance")).toDouble(p.snapDistance);
+    return p;
+}
+
+QJsonObject GridRequest::toJson() const
+{
+    QJsonObject s{{QStringLiteral("path"), streets.path}, {QStringLiteral("layer"), streets.layer},
+                  {QStringLiteral("crs"), streets.crs}};
+    QJsonObject c{{QStringLiteral("path"), crimes.path},           {QStringLiteral("layer"), crimes.layer},
+                  {QStringLiteral("x_column"), crimes.xColumn},    {QStringLiteral("y_column"), crimes.yColumn},
+                  {QStringLiteral("crs"), crimes.crs},             {QStringLiteral("type_field"), crimes.typeField},
+                  {QStringLiteral("date_field"), crimes.dateField}};
+    QJsonObject z{{QStringLiteral("path"), zone.path},           {QStringLiteral("layer"), zone.layer},
+                  {QStringLiteral("attribute"), zone.attribute}, {QStringLiteral("value"), zone.value},
+                  {QStringLiteral("wkt"), zone.wkt},             {QStringLiteral("crs"), zone.crs}};
+    return {{QStringLiteral("streets"), s},
+            {QStringLiteral("crimes"), c},
+            {QStringLiteral("zone"), z},
+            {QStringLiteral("parameters"), parameters.toJson()}};
+}
+
+GridRequest GridRequest::fromJson(const QJsonObject &object)
+{
+    GridRequest r;
+    const QJsonObject s = object.value(QLatin1String("streets")).toObject();
+    r.streets.path = text(s, "path");
+    r.streets.layer = text(s, "layer");
+    r.streets.crs = text(s, "crs");
+    const QJsonObject c = object.value(QLatin1String("crimes")).toObject();
+    r.crimes.path = text(c, "path");
+    r.crimes.layer = text(c, "layer");
+    r.crimes.xColumn = text(c, "x_column");
+    r.crimes.yColumn = text(c, "y_column");
+    r.crimes.crs = text(c, "crs");
+    r.crimes.typeField = text(c, "type_field");
+    r.crimes.dateField = text(c, "date_field");
+    const QJsonObject z = object.value(QLatin1String("zone")).toObject();
+    r.zone.path = text(z, "path");
+    r.zone.layer = text(z, "layer");
+    r.zone.attribute = text(z, "attribute");
+    r.zone.value = text(z, "value");
+    r.zone.wkt = text(z, "wkt");
+    r.zone.crs = text(z, "crs");
+    r.parameters = GridParameters::fromJson(object.value(QLatin1String("parameters")).toObject());
+    return r;
+}
+
+} // namespace patrol

@@ -1,0 +1,13 @@
+# core/grid: city -> cell graph (grid-rules.md).
+target_sources(patrol_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/ExactGeometry.cpp ${CMAKE_CURRENT_LIST_DIR}/ExactGeometry.h
+  ${CMAKE_CURRENT_LIST_DIR}/GdalSupport.cpp ${CMAKE_CURRENT_LIST_DIR}/GdalSupport.h
+  ${CMAKE_CURRENT_LIST_DIR}/GeoData.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridExport.cpp ${CMAKE_CURRENT_LIST_DIR}/GridExport.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridBuilder.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuilder.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridBuildResult.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridRequest.cpp ${CMAKE_CURRENT_LIST_DIR}/GridRequest.h
+  ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.cpp ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.cpp ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.h
+)
+target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_LIST_DIR})

@@ -1,0 +1,31 @@
+#pragma once
+
+// Runs the `patrol` executable for the grid CLI tests.
+
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+namespace patrol::test {
+
+struct CliRun
+{
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+inline CliRun runPatrol(const QStringList &arguments)
+{
+    QProcess process;
+    process.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), arguments);
+    CliRun run;
+    if (!process.waitForFinished(120000))
+        return run;
+    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
+    run.out = QString::fromUtf8(process.readAllStandardOutput());
+    run.err = QString::fromUtf8(process.readAllStandardError());
+    return run;
+}
+
+} // namespace patrol::test

@@ -1,0 +1,178 @@
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "grid/GdalSupport.h"
+#include "grid/GridBuilder.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+using namespace patrol;
+
+// The Mesa sample against ../shared/samples/mesa/expected.md (graph section), and the same build
+// through the other input paths.
+class TestGridMesa : public QObject
+{
+    Q_OBJECT
+
+private:
+    // Exact comparison of doubles (QCOMPARE on doubles is fuzzy).
+    static QByteArray bits(double v) { return QByteArray::number(v, 'g', 17); }
+
+    static GridRequest mesaRequest()
+    {
+        GridRequest r;
+        r.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
+        r.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
+        r.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+        return r;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        GDALAllRegister();
+        if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+            QFAIL("sample data missing: run scripts/setup.sh");
+    }
+
+    void expectedFigures()
+    {
+        const GridBuildResult r = GridBuilder::build(mesaRequest());
+        const GridStatistics &s = r.statistics;
+        qInfo().noquote() << QJsonDocument(s.toJson()).toJson(QJsonDocument::Compact);
+        QCOMPARE(s.workingCrs, QStringLiteral("EPSG:32612"));
+        QCOMPARE(r.epsg, 32612);
+        QCOMPARE(s.keptNodes, 311);
+        QCOMPARE(r.cells.size(), 311);
+        QCOMPARE(s.zoneNodes, 308);
+        QCOMPARE(s.auxiliaryNodes, 3);
+        QCOMPARE(s.edges, 360);
+        QCOMPARE(bits(s.zoneAreaKm2), bits(1.6938149297404803));
+        QCOMPARE(s.boxRowMin, 73939);
+        QCOMPARE(s.boxRowMax, 73965);
+        QCOMPARE(s.boxColMin, 8441);
+        QCOMPARE(s.boxColMax, 8466);
+        QCOMPARE(s.walkableCells, 575);
+        QCOMPARE(s.crimePoints, 287);
+        QCOMPARE(s.crimesKept, 170);
+        QCOMPARE(s.crimesDroppedOutsideKept, 117);
+        QCOMPARE(s.crimesDroppedTooFar, 0);
+        QCOMPARE(bits(s.medianSnapDistance), bits(29.888523222546432));
+        QCOMPARE(bits(s.maxSnapDistance), bits(99.47138823861314));
+        QCOMPARE(s.crimesInZoneNodes, 169);
+        QCOMPARE(s.streetFeatures, 293);
+    }
+
+    void referenceTableWithoutSnapping()
+    {
+        GridRequest request = mesaRequest();
+        request.parameters.snapDistance = 0.0;
+        const GridBuildResult r = GridBuilder::build(request);
+        const CellTable reference = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+        QCOMPARE(r.cells.size(), reference.size());
+        for (int k = 0; k < reference.size(); ++k) {
+            const QByteArray ours = CellTable::toJsonLine(r.cells.cell(k));
+            const QByteArray theirs = CellTable::toJsonLine(reference.cell(k));
+            QCOMPARE(ours, theirs);
+        }
+        QVERIFY(r.cells == reference);
+    }
+
+    // Mesa's crimes exported to CSV (x, y in the shapefile's own CRS at full precision, plus type
+    // and date columns), read back through the CSV driver: the same table.
+    void csvCrimesGiveTheSameTable()
+    {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("crimes.csv"));
+        QString crsWkt;
+        {
+            GDALDatasetUniquePtr in(GDALDataset::Open(PATROL_SAMPLE_DATA "/mesa/crimes.shp", GDAL_OF_VECTOR));
+            QVERIFY(in);
+            OGRLayer *layer = in->GetLayer(0);
+            char *wkt = nullptr;
+            layer->GetSpatialRef()->exportToWkt(&wkt);
+            crsWkt = QString::fromUtf8(wkt);
+            CPLFree(wkt);
+            GDALDriver *driver = GetGDALDriverManager()->GetDriverByName("CSV");
+            GDALDatasetUniquePtr out(driver->Create(csv.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+            QVERIFY(out);
+            OGRLayer *table = out->CreateLayer("crimes", nullptr, wkbNone, nullptr);
+            for (const char *name : {"Longitude", "LAT_Y", "offense", "date"}) {
+                OGRFieldDefn field(name, OFTString);
+                QCOMPARE(table->CreateField(&field), OGRERR_NONE);
+            }
+            int i = 0;
+            for (auto &feature : *layer) {
+                const OGRPoint *p = feature->GetGeometryRef()->toPoint();
+                OGRFeature row(table->GetLayerDefn());
+                row.SetField(0, QByteArray::number(p->getX(), 'g', 17).constData());
+                row.SetField(1, QByteArray::number(p->getY(), 'g', 17).constData());
+                row.SetField(2, i % 2 ? "burglary" : "theft");
+                row.SetField(3, "2020-01-02T03:04:05");
+                QCOMPARE(table->CreateFeature(&row), OGRERR_NONE);
+                ++i;
+            }
+            QCOMPARE(i, 287);
+        }
+        GridRequest request = mesaRequest();
+        request.crimes.path = csv;
+        request.crimes.xColumn = QStringLiteral("Longitude");
+        request.crimes.yColumn = QStringLiteral("LAT_Y");
+        request.crimes.crs = crsWkt;
+        const GridBuildResult fromCsv = GridBuilder::build(request);
+        const GridBuildResult fromShapefile = GridBuilder::build(mesaRequest());
+        QVERIFY(fromCsv.cells == fromShapefile.cells);
+        QCOMPARE(fromCsv.statistics.crimesKept, 170);
+        QCOMPARE(fromCsv.crimes.size(), size_t(287));
+        // Type and date recognised automatically ("offense", "date") and kept per crime.
+        QCOMPARE(fromCsv.crimes[0].type, QStringLiteral("theft"));
+        QCOMPARE(fromCsv.crimes[1].type, QStringLiteral("burglary"));
+        QCOMPARE(fromCsv.crimes[5].dateTime, QStringLiteral("2020-01-02T03:04:05"));
+
+        // Column names recognised automatically: "Longitude" is a longitude name, "LAT_Y" is not.
+        request.crimes.xColumn.clear();
+        QVERIFY(GridBuilder::build(request).cells == fromShapefile.cells);
+    }
+
+    // West Oakland through the OSM driver: the `lines` layer restricted to highway features. The
+    // extract has 66 ways, 31 of them with a highway tag (counted with a plain XML parse of the
+    // .osm.bz2); none of them is an area, so all 31 come through the `lines` layer.
+    void osmInput()
+    {
+        const QString osm = QStringLiteral(PATROL_SAMPLE_DATA "/oakland/West-Oakland.osm.bz2");
+        // The zone: the data's own extent, shrunk by a quarter on every side, in EPSG:4326.
+        OGREnvelope extent;
+        {
+            QTemporaryDir dir;
+            const QString plain = dir.filePath(QStringLiteral("West-Oakland.osm"));
+            gdal::decompressBzip2(osm, plain, QStringLiteral("test"));
+            GDALDatasetUniquePtr in(GDALDataset::Open(plain.toUtf8().constData(), GDAL_OF_VECTOR));
+            QVERIFY(in);
+            OGRLayer *lines = in->GetLayerByName("lines");
+            QVERIFY(lines);
+            QCOMPARE(lines->GetExtent(&extent, TRUE), OGRERR_NONE);
+        }
+        const double w = extent.MaxX - extent.MinX, h = extent.MaxY - extent.MinY;
+        const double x0 = extent.MinX + w / 4, x1 = extent.MaxX - w / 4, y0 = extent.MinY + h / 4, y1 = extent.MaxY - h / 4;
+        GridRequest request;
+        request.streets.path = osm;
+        request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp"); // far away: all dropped
+        request.zone.wkt = QStringLiteral("POLYGON((%1 %2, %3 %2, %3 %4, %1 %4, %1 %2))")
+                               .arg(x0, 0, 'g', 17).arg(y0, 0, 'g', 17).arg(x1, 0, 'g', 17).arg(y1, 0, 'g', 17);
+        const GridBuildResult r = GridBuilder::build(request);
+        QCOMPARE(r.statistics.streetFeatures, 31);
+        QCOMPARE(r.epsg, 32610); // lon -122.3: UTM zone floor(57.7 / 6) + 1 = 10, north
+        QVERIFY(r.cells.size() > 0);
+        QVERIFY(r.statistics.zoneNodes > 0);
+        QVERIFY(r.statistics.edges > 0);
+        QCOMPARE(r.statistics.crimesKept, 0);
+        QCOMPARE(r.statistics.crimesDroppedTooFar, 287);
+        QCOMPARE(r.warnings.size(), 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGridMesa)
+#include "TestGridMesa.moc"
