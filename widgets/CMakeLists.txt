@@ -6,6 +6,9 @@ add_library(patrol_widgets SHARED
   MapView.cpp MapView.h
   MapViewport.cpp MapViewport.h
   PanZoomTool.cpp PanZoomTool.h
+  PolygonCheck.cpp PolygonCheck.h
+  VertexEditTool.cpp VertexEditTool.h
+  ZoneDrawTool.cpp ZoneDrawTool.h
 )
 target_include_directories(patrol_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_widgets PUBLIC patrol_options patrol_core Qt6::Gui Qt6::Widgets Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)

@@ -74,7 +74,7 @@ QString formatNumber(double v)
 {
     if (v == 0.0)
         return QStringLiteral("0");
-    if (std::abs(v) >= 100)
+    if (v == std::round(v) || std::abs(v) >= 100)
         return QString::number(v, 'f', 0);
     if (std::abs(v) >= 10)
         return QString::number(v, 'f', 1);
@@ -405,9 +405,7 @@ void MapRenderer::drawZones(QPainter &painter, const MapViewport &viewport) cons
             path.addPolygon(toScreen(ring, viewport));
             path.closeSubpath();
         }
-        QColor fill = style.colour;
-        fill.setAlphaF(selected ? 0.10f : 0.0f);
-        painter.setBrush(fill);
+        painter.setBrush(Qt::NoBrush);
         painter.setPen(QPen(style.colour, selected ? style.width + 1.0 : style.width));
         painter.drawPath(path);
         if (selected) {
@@ -498,8 +496,11 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     std::vector<double> ticks;
     if (m_style.logScale) {
         ticks.push_back(0.0);
+        // Powers of ten, leaving out those that would crowd the maximum's label (less than a
+        // tenth of the bar below it).
         for (double v = 1.0; v < m_maxEst; v *= 10.0)
-            ticks.push_back(v);
+            if (std::log1p(v) / std::log1p(m_maxEst) < 0.9)
+                ticks.push_back(v);
         ticks.push_back(m_maxEst);
     } else {
         ticks = {0.0, m_maxEst / 4, m_maxEst / 2, 3 * m_maxEst / 4, m_maxEst};

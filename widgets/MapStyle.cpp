@@ -25,7 +25,7 @@ std::array<LayerStyle, mapLayerCount> MapStyle::defaultLayers()
 {
     std::array<LayerStyle, mapLayerCount> l;
     l[static_cast<size_t>(MapLayer::HeatMap)] = {true, 0.85, QColor(), 0.0};
-    l[static_cast<size_t>(MapLayer::Streets)] = {true, 1.0, QColor(0x4a, 0x55, 0x60), 1.4};
+    l[static_cast<size_t>(MapLayer::Streets)] = {true, 1.0, QColor(0x6b, 0x74, 0x7c), 1.4};
     l[static_cast<size_t>(MapLayer::Edges)] = {false, 0.8, QColor(255, 255, 255), 1.0};
     l[static_cast<size_t>(MapLayer::Crimes)] = {true, 1.0, QColor(0xe4, 0x57, 0x2e), 3.0};
     l[static_cast<size_t>(MapLayer::TopCells)] = {false, 1.0, QColor(0xff, 0xff, 0xff), 2.0};

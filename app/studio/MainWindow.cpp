@@ -1,11 +1,605 @@
 #include "MainWindow.h"
 
+#include "LayersDock.h"
+#include "MapView.h"
+#include "PanZoomTool.h"
+#include "PatrolError.h"
+#include "ScenarioDock.h"
+#include "StatisticsDock.h"
+#include "AddZoneCommand.h"
+#include "RemoveZoneCommand.h"
+#include "ReplaceZoneCommand.h"
+#include "VertexEditTool.h"
+#include "ZoneDrawTool.h"
+#include "ZoneListModel.h"
+#include "grid/PointTransformer.h"
+
+#include <QActionGroup>
+#include <QComboBox>
+#include <QInputDialog>
+#include <QUndoStack>
+#include <QUndoView>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImage>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QSvgGenerator>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+
 namespace patrol::studio {
 
-MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent)
+MainWindow::MainWindow(StudioOptions options, QWidget *parent)
+    : QMainWindow(parent), m_options(std::move(options))
 {
-    setWindowTitle(tr("PatrolStudio"));
+    setObjectName(QStringLiteral("MainWindow"));
+    m_map = new MapView(this);
+    m_map->setObjectName(QStringLiteral("MapView"));
+    setCentralWidget(m_map);
+    m_task = new GridBuildTask(m_options.builder, this);
+    m_zones = new ZoneListModel(this);
+    m_undo = new QUndoStack(this);
+    m_drawTool = new ZoneDrawTool(m_map);
+    m_editTool = new VertexEditTool(m_map);
+
+    m_layers = new LayersDock(this);
+    m_scenario = new ScenarioDock(this);
+    m_statistics = new StatisticsDock(this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_layers);
+    addDockWidget(Qt::LeftDockWidgetArea, m_scenario);
+    addDockWidget(Qt::RightDockWidgetArea, m_statistics);
+    m_layers->setMapStyle(m_map->mapStyle());
+    m_scenario->zoneBox()->setModel(m_zones);
+    auto *history = new QDockWidget(tr("History"), this);
+    history->setObjectName(QStringLiteral("HistoryDock"));
+    auto *undoView = new QUndoView(m_undo, history);
+    undoView->setEmptyLabel(tr("<opened project>"));
+    history->setWidget(undoView);
+    addDockWidget(Qt::RightDockWidgetArea, history);
+    history->hide();
+    m_history = history;
+
+    createActions();
+    createStatusBar();
+
+    connect(m_layers, &LayersDock::mapStyleChanged, this, [this](const MapStyle &style) {
+        m_map->setMapStyle(style);
+        m_project.style = style;
+    });
+    connect(m_scenario, &ScenarioDock::parametersChanged, this, [this] { m_project.scenario = m_scenario->parameters(); });
+    connect(m_scenario, &ScenarioDock::selectedZoneChanged, this, &MainWindow::selectZone);
+    connect(m_zones, &ZoneListModel::zonesChanged, this, &MainWindow::onZonesChanged);
+    connect(m_drawTool, &ZoneDrawTool::polygonFinished, this, &MainWindow::addDrawnZone);
+    connect(m_drawTool, &ZoneDrawTool::vertexRejected, this, &MainWindow::showWarning);
+    connect(m_editTool, &VertexEditTool::editRejected, this, &MainWindow::showWarning);
+    connect(m_editTool, &VertexEditTool::vertexMoved, this, [this](int zone, int vertex, const std::vector<QPointF> &ring) {
+        editZoneRing(zone, ring, tr("Move vertex %1").arg(vertex + 1));
+    });
+    connect(m_editTool, &VertexEditTool::vertexInserted, this, [this](int zone, int vertex, const std::vector<QPointF> &ring) {
+        editZoneRing(zone, ring, tr("Insert vertex %1").arg(vertex + 1));
+    });
+    connect(m_scenario, &ScenarioDock::buildRequested, this, &MainWindow::buildGrid);
+    connect(m_map, &MapView::cursorMoved, this, &MainWindow::showCursor);
+    connect(m_map, &MapView::cursorLeft, this, [this] { m_cursorLabel->clear(); });
+    connect(m_map, &MapView::viewportChanged, this, &MainWindow::updateScale);
+
+    connect(m_task, &GridBuildTask::started, this, [this] { setBusy(true); });
+    connect(m_task, &GridBuildTask::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p)); });
+    connect(m_task, &GridBuildTask::finished, this, [this](std::shared_ptr<const GridBuildResult> result) {
+        setBusy(false);
+        showResult(std::move(result));
+    });
+    connect(m_task, &GridBuildTask::failed, this, [this](const QString &message) {
+        setBusy(false);
+        reportError(message);
+    });
+    connect(m_task, &GridBuildTask::canceled, this, [this] {
+        setBusy(false);
+        statusBar()->showMessage(tr("Grid build cancelled"), 5000);
+    });
+
+    if (m_options.restoreWindowState) {
+        QSettings settings;
+        restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+        restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    }
+    if (!m_options.screenshotPath.isEmpty()) {
+        connect(this, &MainWindow::gridShown, this, [this] {
+            // Let the layout settle and the map paint once, then save the window and quit.
+            QTimer::singleShot(300, this, [this] {
+                const bool saved = grab().save(m_options.screenshotPath);
+                QCoreApplication::exit(saved ? 0 : 1);
+            });
+        });
+        connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
+    }
+    updateTitle();
+    if (!m_options.projectPath.isEmpty())
+        openProject(m_options.projectPath);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions()
+{
+    const auto action = [this](const QString &name, const QString &text, const QKeySequence &shortcut, const char *icon = nullptr) {
+        auto *a = new QAction(text, this);
+        a->setObjectName(name);
+        if (!shortcut.isEmpty())
+            a->setShortcut(shortcut);
+        if (icon)
+            a->setIcon(QIcon::fromTheme(QLatin1String(icon)));
+        return a;
+    };
+
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    QAction *open = action(QStringLiteral("actionOpenProject"), tr("&Open Project…"), QKeySequence::Open, "document-open");
+    connect(open, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QFileInfo(m_projectPath).absolutePath(),
+                                                          tr("PatrolStudio projects (*.patrolproj)"));
+        if (!path.isEmpty())
+            openProject(path);
+    });
+    QAction *save = action(QStringLiteral("actionSaveProject"), tr("&Save Project"), QKeySequence::Save, "document-save");
+    connect(save, &QAction::triggered, this, [this] {
+        if (m_projectPath.isEmpty()) {
+            const QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), tr("PatrolStudio projects (*.patrolproj)"));
+            if (!path.isEmpty())
+                saveProject(path);
+        } else {
+            saveProject(m_projectPath);
+        }
+    });
+    QAction *saveAs = action(QStringLiteral("actionSaveProjectAs"), tr("Save Project &As…"), QKeySequence::SaveAs, "document-save-as");
+    connect(saveAs, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), m_projectPath, tr("PatrolStudio projects (*.patrolproj)"));
+        if (!path.isEmpty())
+            saveProject(path);
+    });
+    QAction *exportMapAction = action(QStringLiteral("actionExportMap"), tr("&Export Map…"), QKeySequence(tr("Ctrl+E")), "document-export");
+    connect(exportMapAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export Map"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg)"));
+        if (!path.isEmpty())
+            exportMap(path);
+    });
+    QAction *quit = action(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit, "application-exit");
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+    file->addActions({open, save, saveAs});
+    file->addSeparator();
+    file->addAction(exportMapAction);
+    file->addSeparator();
+    file->addAction(quit);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_undo->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo")));
+    QAction *redo = m_undo->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+    redo->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
+    edit->addActions({undo, redo});
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    QAction *zoomIn = action(QStringLiteral("actionZoomIn"), tr("Zoom &In"), QKeySequence::ZoomIn, "zoom-in");
+    connect(zoomIn, &QAction::triggered, m_map, &MapView::zoomIn);
+    QAction *zoomOut = action(QStringLiteral("actionZoomOut"), tr("Zoom &Out"), QKeySequence::ZoomOut, "zoom-out");
+    connect(zoomOut, &QAction::triggered, m_map, &MapView::zoomOut);
+    QAction *zoomFull = action(QStringLiteral("actionZoomFull"), tr("Zoom to &Extent"), QKeySequence(tr("Ctrl+Shift+F")), "zoom-fit-best");
+    connect(zoomFull, &QAction::triggered, m_map, &MapView::zoomToExtent);
+    QAction *zoomZone = action(QStringLiteral("actionZoomZone"), tr("Zoom to &Zone"), QKeySequence(tr("Ctrl+Shift+Z")), "zoom-select");
+    zoomZone->setShortcut(QKeySequence(tr("Ctrl+Shift+J")));
+    connect(zoomZone, &QAction::triggered, this, [this] { m_map->zoomToLayer(MapLayer::Zones); });
+    QAction *zoomGrid = action(QStringLiteral("actionZoomGrid"), tr("Zoom to &Grid"), QKeySequence(tr("Ctrl+Shift+G")));
+    connect(zoomGrid, &QAction::triggered, this, [this] { m_map->zoomToLayer(MapLayer::HeatMap); });
+    view->addActions({zoomIn, zoomOut, zoomFull, zoomZone, zoomGrid});
+    view->addSeparator();
+    QAction *pan = action(QStringLiteral("actionPan"), tr("&Pan"), QKeySequence(tr("P")), "transform-move");
+    m_map->panTool()->setAction(pan);
+    pan->setChecked(true);
+    connect(pan, &QAction::triggered, this, [this] { m_map->setTool(m_map->panTool()); });
+    view->addAction(pan);
+    view->addSeparator();
+    QMenu *panels = view->addMenu(tr("&Panels"));
+    panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction()});
+
+    QMenu *zoneMenu = menuBar()->addMenu(tr("&Zone"));
+    QAction *draw = action(QStringLiteral("actionDrawZone"), tr("&Draw Zone"), QKeySequence(tr("Ctrl+D")), "draw-polygon");
+    draw->setToolTip(tr("Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex"));
+    m_drawTool->setAction(draw);
+    connect(draw, &QAction::triggered, this, [this] { m_map->setTool(m_drawTool); });
+    QAction *editVertices = action(QStringLiteral("actionEditVertices"), tr("&Edit Vertices"), QKeySequence(tr("Ctrl+Shift+E")), "edit-node");
+    editVertices->setToolTip(tr("Drag a vertex of the selected zone to move it; double-click an edge to insert one"));
+    m_editTool->setAction(editVertices);
+    connect(editVertices, &QAction::triggered, this, [this] { m_map->setTool(m_editTool); });
+    auto *tools = new QActionGroup(this);
+    tools->addAction(pan);
+    tools->addAction(draw);
+    tools->addAction(editVertices);
+    QAction *rename = action(QStringLiteral("actionRenameZone"), tr("&Rename Zone…"), QKeySequence(tr("F2")));
+    connect(rename, &QAction::triggered, this, [this] {
+        const int row = m_project.selectedZone;
+        if (row < 0 || row >= m_zones->rowCount())
+            return;
+        bool ok = false;
+        const QString name = QInputDialog::getText(this, tr("Rename Zone"), tr("Name:"), QLineEdit::Normal, m_zones->entry(row).zone.name, &ok);
+        if (ok)
+            renameZone(row, name);
+    });
+    QAction *remove = action(QStringLiteral("actionDeleteZone"), tr("De&lete Zone"), QKeySequence(tr("Ctrl+Del")), "edit-delete");
+    connect(remove, &QAction::triggered, this, [this] { deleteZone(m_project.selectedZone); });
+    zoneMenu->addActions({draw, editVertices});
+    zoneMenu->addSeparator();
+    zoneMenu->addActions({rename, remove, zoomZone});
+    panels->addAction(m_history->toggleViewAction());
+
+    QMenu *grid = menuBar()->addMenu(tr("&Grid"));
+    m_buildAction = action(QStringLiteral("actionBuildGrid"), tr("&Build Grid"), QKeySequence(tr("Ctrl+B")), "system-run");
+    connect(m_buildAction, &QAction::triggered, this, &MainWindow::buildGrid);
+    m_cancelAction = action(QStringLiteral("actionCancelBuild"), tr("&Cancel Build"), QKeySequence(tr("Ctrl+.")), "process-stop");
+    m_cancelAction->setEnabled(false);
+    connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelBuild);
+    grid->addActions({m_buildAction, m_cancelAction});
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    QAction *about = action(QStringLiteral("actionAbout"), tr("&About PatrolStudio"), QKeySequence());
+    connect(about, &QAction::triggered, this, [this] {
+        QMessageBox::about(this, tr("About PatrolStudio"),
+                           tr("<b>PatrolStudio %1</b><p>Plans police patrol routes with cooperative multi-agent "
+                              "reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).</p>")
+                               .arg(QStringLiteral(PATROL_VERSION)));
+    });
+    help->addAction(about);
+
+    QToolBar *toolbar = addToolBar(tr("Main"));
+    toolbar->setObjectName(QStringLiteral("MainToolBar"));
+    toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    toolbar->addActions({open, save});
+    toolbar->addSeparator();
+    toolbar->addActions({undo, redo});
+    toolbar->addSeparator();
+    toolbar->addActions({pan, draw, editVertices, zoomIn, zoomOut, zoomFull, zoomZone});
+    toolbar->addSeparator();
+    toolbar->addActions({m_buildAction, m_cancelAction});
+}
+
+void MainWindow::createStatusBar()
+{
+    m_statsLabel = new QLabel(this);
+    m_statsLabel->setObjectName(QStringLiteral("statisticsLabel"));
+    statusBar()->addWidget(m_statsLabel, 1);
+    m_cursorLabel = new QLabel(this);
+    m_cursorLabel->setObjectName(QStringLiteral("cursorLabel"));
+    m_cursorLabel->setMinimumWidth(m_cursorLabel->fontMetrics().horizontalAdvance(QStringLiteral("E 000000.0  N 0000000.0 m  ·  000.000000°W 00.000000°N")));
+    statusBar()->addPermanentWidget(m_cursorLabel);
+    m_scaleLabel = new QLabel(this);
+    m_scaleLabel->setObjectName(QStringLiteral("scaleLabel"));
+    statusBar()->addPermanentWidget(m_scaleLabel);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 100);
+    m_progress->setMaximumWidth(160);
+    m_progress->hide();
+    statusBar()->addPermanentWidget(m_progress);
+    m_cancel = new QToolButton(this);
+    m_cancel->setDefaultAction(m_cancelAction);
+    m_cancel->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_cancel->hide();
+    statusBar()->addPermanentWidget(m_cancel);
+}
+
+bool MainWindow::openProject(const QString &path)
+{
+    StudioProject project;
+    try {
+        project = StudioProject::load(path);
+    } catch (const PatrolError &e) {
+        reportError(e.message());
+        return false;
+    }
+    m_task->cancel();
+    m_project = std::move(project);
+    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_result.reset();
+    m_toLonLat.reset();
+    m_map->setResult(nullptr);
+    m_undo->clear();
+    {
+        std::vector<ZoneEntry> entries;
+        for (ProjectZone z : m_project.zones) {
+            if (z.name.isEmpty())
+                z.name = tr("Zone %1").arg(entries.size() + 1);
+            entries.push_back({z, {}});
+        }
+        const int selected = m_project.selectedZone;
+        m_zones->setEntries(std::move(entries));
+        m_project.selectedZone = selected;
+    }
+    m_statistics->clear();
+    m_statsLabel->clear();
+    syncProjectToDocks();
+    updateTitle();
+    Q_EMIT projectOpened();
+    if (!m_project.zones.empty())
+        buildGrid();
+    return true;
+}
+
+bool MainWindow::saveProject(const QString &path)
+{
+    try {
+        m_project.save(path);
+    } catch (const PatrolError &e) {
+        reportError(e.message());
+        return false;
+    }
+    m_projectPath = QFileInfo(path).absoluteFilePath();
+    updateTitle();
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::exportMap(const QString &path)
+{
+    const MapViewport viewport = m_map->viewport();
+    if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(viewport.size());
+        svg.setViewBox(QRect(QPoint(0, 0), viewport.size()));
+        svg.setTitle(m_project.name);
+        svg.setDescription(tr("PatrolStudio map"));
+        QPainter painter;
+        if (!painter.begin(&svg)) {
+            reportError(tr("map export %1: the file cannot be written").arg(path));
+            return false;
+        }
+        m_map->renderer().render(painter, viewport);
+        painter.end();
+    } else {
+        const double scale = 2.0; // print-friendly resolution
+        QImage image(viewport.size() * scale, QImage::Format_ARGB32_Premultiplied);
+        image.setDevicePixelRatio(scale);
+        {
+            QPainter painter(&image);
+            m_map->renderer().render(painter, viewport);
+        }
+        if (!image.save(path)) {
+            reportError(tr("map export %1: the file cannot be written (use .png or .svg)").arg(path));
+            return false;
+        }
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+void MainWindow::buildGrid()
+{
+    if (m_project.zones.empty()) {
+        reportError(tr("Build grid: the project has no zone; draw or import one first"));
+        return;
+    }
+    m_project.scenario = m_scenario->parameters();
+    statusBar()->showMessage(tr("Building the grid…"));
+    m_buildZone = m_project.selectedZone;
+    m_task->start(m_project.gridRequest(m_buildZone));
+}
+
+void MainWindow::cancelBuild()
+{
+    m_task->cancel();
+}
+
+void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
+{
+    const bool first = !m_result;
+    m_result = std::move(result);
+    try {
+        m_toLonLat = m_result->epsg > 0 ? std::make_unique<PointTransformer>(m_result->epsg, 4326) : nullptr;
+    } catch (const PatrolError &) {
+        m_toLonLat.reset();
+    }
+    m_map->setResult(m_result);
+    // A zone read from a file gets its outline (in the working CRS) from the build.
+    if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
+        ZoneEntry entry = m_zones->entry(m_buildZone);
+        entry.ring = m_result->zone.rings[0];
+        m_zones->replaceEntry(m_buildZone, entry);
+    }
+    onZonesChanged();
+    if (first)
+        m_map->zoomToLayer(MapLayer::Zones);
+    m_statistics->setStatistics(m_result->statistics, m_result->warnings);
+    m_statsLabel->setText(statisticsText());
+    statusBar()->clearMessage();
+    for (const QString &w : m_result->warnings)
+        statusBar()->showMessage(w, 10000);
+    Q_EMIT gridShown();
+}
+
+QString MainWindow::statisticsText() const
+{
+    if (!m_result)
+        return {};
+    const GridStatistics &s = m_result->statistics;
+    return tr("M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7")
+        .arg(s.keptNodes)
+        .arg(s.zoneNodes)
+        .arg(s.auxiliaryNodes)
+        .arg(s.edges)
+        .arg(QLocale().toString(s.zoneAreaKm2, 'f', 2))
+        .arg(s.crimesKept)
+        .arg(s.crimesDroppedTooFar + s.crimesDroppedOutsideKept);
+}
+
+QString MainWindow::cursorText() const
+{
+    return m_cursorLabel->text();
+}
+
+void MainWindow::showCursor(QPointF world)
+{
+    QString text = tr("E %1  N %2 m").arg(world.x(), 0, 'f', 1).arg(world.y(), 0, 'f', 1);
+    if (m_toLonLat) {
+        if (const auto ll = m_toLonLat->transform(world)) {
+            const auto hemi = [](double v, QChar pos, QChar neg) {
+                return QStringLiteral("%1°%2").arg(std::abs(v), 0, 'f', 6).arg(v < 0 ? neg : pos);
+            };
+            text += QStringLiteral("  ·  ") + hemi(ll->x(), QLatin1Char('E'), QLatin1Char('W')) + QLatin1Char(' ')
+                    + hemi(ll->y(), QLatin1Char('N'), QLatin1Char('S'));
+        }
+    }
+    m_cursorLabel->setText(text);
+}
+
+void MainWindow::updateScale()
+{
+    const double n = m_map->viewport().scaleDenominator(m_map->logicalDpiX());
+    m_scaleLabel->setText(tr("1 : %1").arg(QLocale().toString(qRound64(n))));
+}
+
+void MainWindow::reportError(const QString &message)
+{
+    statusBar()->showMessage(message, 15000);
+    Q_EMIT errorReported(message);
+    if (m_options.showDialogs)
+        QMessageBox::warning(this, tr("PatrolStudio"), message);
+}
+
+void MainWindow::setBusy(bool busy)
+{
+    m_progress->setValue(0);
+    m_progress->setVisible(busy);
+    m_cancel->setVisible(busy);
+    m_cancelAction->setEnabled(busy);
+}
+
+void MainWindow::syncProjectToDocks()
+{
+    m_scenario->setParameters(m_project.scenario);
+    const QSignalBlocker blocker(m_scenario->zoneBox());
+    m_scenario->zoneBox()->setCurrentIndex(m_project.selectedZone);
+    m_layers->setMapStyle(m_project.style);
+    m_map->setMapStyle(m_project.style);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_project.name.isEmpty() ? (m_projectPath.isEmpty() ? tr("Untitled") : QFileInfo(m_projectPath).completeBaseName())
+                                                  : m_project.name;
+    setWindowTitle(tr("%1 — PatrolStudio").arg(name));
+}
+
+void MainWindow::onZonesChanged()
+{
+    m_project.zones = m_zones->projectZones();
+    std::vector<ZonePolygon> polygons;
+    for (const ZoneEntry &e : m_zones->entries()) {
+        ZonePolygon p;
+        p.name = e.zone.name;
+        if (!e.ring.empty())
+            p.rings.push_back(e.ring);
+        polygons.push_back(p);
+    }
+    m_map->setZones(std::move(polygons));
+    const int count = m_zones->rowCount();
+    if (m_project.selectedZone >= count)
+        m_project.selectedZone = count - 1;
+    if (m_project.selectedZone < 0 && count > 0)
+        m_project.selectedZone = 0;
+    m_map->setSelectedZone(m_project.selectedZone);
+    const QSignalBlocker blocker(m_scenario->zoneBox());
+    m_scenario->zoneBox()->setCurrentIndex(m_project.selectedZone);
+}
+
+void MainWindow::selectZone(int row)
+{
+    if (row < 0 || row >= m_zones->rowCount())
+        return;
+    m_project.selectedZone = row;
+    m_map->setSelectedZone(row);
+    const QSignalBlocker blocker(m_scenario->zoneBox());
+    m_scenario->zoneBox()->setCurrentIndex(row);
+}
+
+void MainWindow::addDrawnZone(const std::vector<QPointF> &ring)
+{
+    if (!m_toLonLat) {
+        showWarning(tr("Draw zone: build a grid first, so that the studio knows the working CRS"));
+        return;
+    }
+    // A name not yet taken: "Zone N".
+    QString name;
+    for (int n = m_zones->rowCount() + 1;; ++n) {
+        name = tr("Zone %1").arg(n);
+        const auto &entries = m_zones->entries();
+        if (std::none_of(entries.begin(), entries.end(), [&](const ZoneEntry &e) { return e.zone.name == name; }))
+            break;
+    }
+    try {
+        const int row = m_zones->rowCount();
+        m_undo->push(new AddZoneCommand(m_zones, row, ZoneListModel::drawnZone(name, ring, *m_toLonLat)));
+        selectZone(row);
+    } catch (const PatrolError &e) {
+        showWarning(e.message());
+    }
+}
+
+void MainWindow::editZoneRing(int row, const std::vector<QPointF> &ring, const QString &text)
+{
+    if (row < 0 || row >= m_zones->rowCount() || !m_toLonLat)
+        return;
+    try {
+        // An edited zone is kept as a drawn one (WKT), whatever its origin.
+        ZoneEntry after = ZoneListModel::drawnZone(m_zones->entry(row).zone.name, ring, *m_toLonLat);
+        m_undo->push(new ReplaceZoneCommand(m_zones, row, std::move(after), text));
+    } catch (const PatrolError &e) {
+        showWarning(e.message());
+    }
+}
+
+void MainWindow::renameZone(int row, const QString &name)
+{
+    if (row < 0 || row >= m_zones->rowCount() || name.trimmed().isEmpty() || m_zones->entry(row).zone.name == name.trimmed())
+        return;
+    ZoneEntry after = m_zones->entry(row);
+    after.zone.name = name.trimmed();
+    m_undo->push(new ReplaceZoneCommand(m_zones, row, std::move(after), tr("Rename zone to “%1”").arg(name.trimmed())));
+}
+
+void MainWindow::deleteZone(int row)
+{
+    if (row < 0 || row >= m_zones->rowCount())
+        return;
+    m_undo->push(new RemoveZoneCommand(m_zones, row));
+}
+
+void MainWindow::showWarning(const QString &message)
+{
+    statusBar()->showMessage(message, 10000);
+    Q_EMIT errorReported(message);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (m_options.restoreWindowState) {
+        QSettings settings;
+        settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+        settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    }
+    m_task->cancel();
+    QMainWindow::closeEvent(event);
 }
 
 } // namespace patrol::studio

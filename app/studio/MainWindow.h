@@ -1,14 +1,128 @@
 #pragma once
 
+#include "GridBuildTask.h"
+#include "StudioProject.h"
+
 #include <QMainWindow>
+
+#include <memory>
+
+class QLabel;
+class QProgressBar;
+class QToolButton;
+class QUndoStack;
+
+namespace patrol {
+class MapView;
+class PointTransformer;
+class VertexEditTool;
+class ZoneDrawTool;
+}
 
 namespace patrol::studio {
 
+class LayersDock;
+class ScenarioDock;
+class StatisticsDock;
+class ZoneListModel;
+
+struct StudioOptions
+{
+    QString projectPath;             // empty: no project opened at start
+    GridBuildTask::Function builder; // empty: GridBuilder::build
+    QString screenshotPath;          // save the window there once the grid is shown, then quit
+    bool showDialogs = true;         // false in tests: errors only go to errorReported()
+    bool restoreWindowState = true;  // QSettings geometry and dock state
+};
+
+// The studio's main window: the map in the middle, the Layers, Scenario and Statistics docks, menus,
+// a toolbar and a status bar (statistics, cursor position, scale, progress with Cancel). Grid builds
+// run on a worker thread through GridBuildTask, so the GUI never waits for them.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    explicit MainWindow(StudioOptions options = {}, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    MapView *mapView() const { return m_map; }
+    LayersDock *layersDock() const { return m_layers; }
+    ScenarioDock *scenarioDock() const { return m_scenario; }
+    StatisticsDock *statisticsDock() const { return m_statistics; }
+    GridBuildTask *buildTask() const { return m_task; }
+    ZoneListModel *zoneModel() const { return m_zones; }
+    QUndoStack *undoStack() const { return m_undo; }
+    ZoneDrawTool *zoneDrawTool() const { return m_drawTool; }
+    VertexEditTool *vertexEditTool() const { return m_editTool; }
+    const StudioProject &project() const { return m_project; }
+    const QString &projectPath() const { return m_projectPath; }
+    std::shared_ptr<const GridBuildResult> result() const { return m_result; }
+    QString statisticsText() const;
+    QString cursorText() const;
+
+    // Opens a project and starts building its grid; on error the current project stays as it was
+    // and false is returned (the message goes to errorReported and, with dialogs, a message box).
+    bool openProject(const QString &path);
+    bool saveProject(const QString &path);
+    // Renders the current map view (with legend and scale bar) to a .png or .svg file.
+    bool exportMap(const QString &path);
+
+    // Undoable zone edits.
+    void renameZone(int row, const QString &name);
+    void deleteZone(int row);
+    void selectZone(int row);
+
+public Q_SLOTS:
+    void buildGrid();
+    void cancelBuild();
+
+Q_SIGNALS:
+    void projectOpened();
+    void gridShown();
+    void errorReported(const QString &message);
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void createActions();
+    void createStatusBar();
+    void showResult(std::shared_ptr<const GridBuildResult> result);
+    void showCursor(QPointF world);
+    void updateScale();
+    void reportError(const QString &message);
+    void setBusy(bool busy);
+    void syncProjectToDocks();
+    void updateTitle();
+    void onZonesChanged();
+    void addDrawnZone(const std::vector<QPointF> &ring);
+    void editZoneRing(int row, const std::vector<QPointF> &ring, const QString &text);
+    void showWarning(const QString &message);
+
+    StudioOptions m_options;
+    StudioProject m_project;
+    QString m_projectPath;
+    std::shared_ptr<const GridBuildResult> m_result;
+    std::unique_ptr<PointTransformer> m_toLonLat;
+
+    MapView *m_map = nullptr;
+    GridBuildTask *m_task = nullptr;
+    int m_buildZone = -1;
+    ZoneListModel *m_zones = nullptr;
+    QUndoStack *m_undo = nullptr;
+    ZoneDrawTool *m_drawTool = nullptr;
+    VertexEditTool *m_editTool = nullptr;
+    LayersDock *m_layers = nullptr;
+    ScenarioDock *m_scenario = nullptr;
+    StatisticsDock *m_statistics = nullptr;
+    QDockWidget *m_history = nullptr;
+    QLabel *m_statsLabel = nullptr;
+    QLabel *m_cursorLabel = nullptr;
+    QLabel *m_scaleLabel = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QToolButton *m_cancel = nullptr;
+    QAction *m_buildAction = nullptr;
+    QAction *m_cancelAction = nullptr;
 };
 
 } // namespace patrol::studio

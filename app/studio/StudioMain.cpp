@@ -3,8 +3,18 @@
 #include "MainWindow.h"
 
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTranslator>
 
 namespace patrol::studio {
+
+QString defaultProjectPath()
+{
+    return QStringLiteral(PATROL_SOURCE_DIR "/resources/samples/mesa/mesa.patrolproj");
+}
 
 int runStudio(int argc, char **argv)
 {
@@ -12,7 +22,33 @@ int runStudio(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("PatrolStudio"));
     QApplication::setOrganizationName(QStringLiteral("PatrolStudio"));
     QApplication::setApplicationVersion(QStringLiteral(PATROL_VERSION));
-    MainWindow window;
+
+    QTranslator translator;
+    if (translator.load(QLocale(), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(&translator);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "PatrolStudio: plan police patrol routes with cooperative multi-agent RL."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QApplication::translate("main", "Project file (.patrolproj) to open; default: the bundled Mesa sample."));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QApplication::translate("main", "Save the window to FILE once the grid is shown, then quit."),
+                                        QStringLiteral("FILE"));
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    StudioOptions options;
+    options.projectPath = parser.positionalArguments().value(0, defaultProjectPath());
+    options.screenshotPath = parser.value(screenshot);
+    if (!options.screenshotPath.isEmpty()) {
+        options.showDialogs = false;
+        options.restoreWindowState = false;
+    }
+    MainWindow window(options);
+    if (!options.screenshotPath.isEmpty())
+        window.resize(1500, 900);
     window.show();
     return app.exec();
 }

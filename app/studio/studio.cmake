@@ -1,0 +1,16 @@
+# The studio's main window and its parts (app/studio).
+target_sources(patrol_app PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.h
+  ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.h
+  ${CMAKE_CURRENT_LIST_DIR}/LayersDock.cpp ${CMAKE_CURRENT_LIST_DIR}/LayersDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.h
+  ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.h
+  ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.cpp ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
+  ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
+)
+# The studio's small core helper (GDAL point reprojection for the cursor and drawn zones); it lives
+# in core/grid but is listed here so the grid area's source list stays its own.
+target_sources(patrol_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/grid/PointTransformer.cpp ${PROJECT_SOURCE_DIR}/core/grid/PointTransformer.h)

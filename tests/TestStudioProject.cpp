@@ -1,0 +1,181 @@
+#include "PatrolError.h"
+#include "studio/StudioProject.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace patrol;
+using namespace patrol::studio;
+
+class TestStudioProject : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void roundTrip();
+    void pathsAreRelativeToTheProjectFile();
+    void bundledSampleOpens();
+    void rejectsBadFiles_data();
+    void rejectsBadFiles();
+    void failedSaveKeepsThePreviousFile();
+};
+
+static StudioProject sampleProject(const QString &root)
+{
+    StudioProject p;
+    p.name = QStringLiteral("Test city");
+    p.streets.path = root + QStringLiteral("/data/streets.gpkg");
+    p.streets.layer = QStringLiteral("roads");
+    p.crimes.path = root + QStringLiteral("/data/crimes.csv");
+    p.crimes.xColumn = QStringLiteral("lon");
+    p.crimes.yColumn = QStringLiteral("lat");
+    p.crimes.crs = QStringLiteral("EPSG:4326");
+    p.crimes.typeField = QStringLiteral("category");
+    p.crimes.dateField = QStringLiteral("reported");
+    ProjectZone fileZone{QStringLiteral("North"), {}};
+    fileZone.source.path = root + QStringLiteral("/zones/zones.geojson");
+    fileZone.source.attribute = QStringLiteral("id");
+    fileZone.source.value = QStringLiteral("7");
+    ProjectZone drawn{QStringLiteral("Drawn"), {}};
+    drawn.source.wkt = QStringLiteral("POLYGON ((-111.8 33.4,-111.79 33.4,-111.79 33.41,-111.8 33.4))");
+    p.zones = {fileZone, drawn};
+    p.selectedZone = 1;
+    p.scenario.cellSize = 25.0;
+    p.scenario.steps = 30;
+    p.scenario.snapDistance = 0.0;
+    p.filter.types = QStringList{QStringLiteral("theft"), QStringLiteral("burglary")};
+    p.filter.from = QStringLiteral("2020-01-01");
+    p.filter.to = QStringLiteral("2020-12-31");
+    p.style.logScale = true;
+    p.style.layer(MapLayer::Crimes).visible = false;
+    p.style.layer(MapLayer::HeatMap).opacity = 0.5;
+    p.style.layer(MapLayer::Zones).colour = QColor(10, 200, 30);
+    p.runs = QStringList{root + QStringLiteral("/runs/first")};
+    return p;
+}
+
+void TestStudioProject::roundTrip()
+{
+    QTemporaryDir dir;
+    const StudioProject p = sampleProject(dir.path());
+    const QString file = dir.filePath(QStringLiteral("city.patrolproj"));
+    p.save(file);
+    const StudioProject back = StudioProject::load(file);
+    QVERIFY(back == p);
+    QCOMPARE(back.zones.size(), size_t(2));
+    QCOMPARE(back.zones[1].source.wkt, p.zones[1].source.wkt);
+    QCOMPARE(back.filter.types, p.filter.types);
+    QCOMPARE(back.style.layer(MapLayer::Zones).colour, QColor(10, 200, 30));
+    QCOMPARE(back.scenario.cellSize, 25.0);
+    QCOMPARE(back.gridRequest().zone.wkt, p.zones[1].source.wkt); // the selected zone
+    QCOMPARE(back.gridRequest(0).zone.value, QStringLiteral("7"));
+}
+
+void TestStudioProject::pathsAreRelativeToTheProjectFile()
+{
+    QTemporaryDir dir;
+    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("projects")));
+    const StudioProject p = sampleProject(dir.path());
+    const QString file = dir.filePath(QStringLiteral("projects/city.patrolproj"));
+    p.save(file);
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+    QCOMPARE(o.value(QStringLiteral("format")).toString(), QStringLiteral("patrolstudio-project"));
+    QCOMPARE(o.value(QStringLiteral("version")).toInt(), 1);
+    QCOMPARE(o.value(QStringLiteral("streets")).toObject().value(QStringLiteral("path")).toString(), QStringLiteral("../data/streets.gpkg"));
+    QCOMPARE(o.value(QStringLiteral("runs")).toArray().at(0).toString(), QStringLiteral("../runs/first"));
+    // Moving the whole folder keeps the project working: the paths follow the file.
+    QTemporaryDir other;
+    QVERIFY(QFile::copy(file, other.filePath(QStringLiteral("moved.patrolproj"))));
+    const StudioProject moved = StudioProject::load(other.filePath(QStringLiteral("moved.patrolproj")));
+    QCOMPARE(moved.streets.path, QDir::cleanPath(other.path() + QStringLiteral("/../data/streets.gpkg")));
+}
+
+void TestStudioProject::bundledSampleOpens()
+{
+    const StudioProject p = StudioProject::load(QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj"));
+    QCOMPARE(p.streets.path, QDir::cleanPath(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")));
+    QCOMPARE(p.crimes.path, QDir::cleanPath(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")));
+    QCOMPARE(p.zones.size(), size_t(1));
+    QCOMPARE(p.zones[0].source.path, QDir::cleanPath(QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson")));
+    QVERIFY(QFile::exists(p.zones[0].source.path));
+    QCOMPARE(p.scenario.cellSize, 50.0);
+    QCOMPARE(p.scenario.steps, 50);
+    QCOMPARE(p.scenario.snapDistance, 100.0);
+    QVERIFY(p.style.logScale);
+}
+
+void TestStudioProject::rejectsBadFiles_data()
+{
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("not json") << QByteArray("{\"format\": ") << QStringLiteral("not valid JSON at byte");
+    QTest::newRow("array") << QByteArray("[1, 2]") << QStringLiteral("expected a JSON object");
+    QTest::newRow("other format") << QByteArray(R"({"format": "qgis", "version": 1})") << QStringLiteral("this is not a PatrolStudio project");
+    QTest::newRow("future version") << QByteArray(R"({"format": "patrolstudio-project", "version": 7})")
+                                    << QStringLiteral("written by a newer PatrolStudio (format version 7; this one reads up to 1)");
+    QTest::newRow("no version") << QByteArray(R"({"format": "patrolstudio-project"})") << QStringLiteral("field \"version\" must be a whole number");
+    QTest::newRow("cell size text") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"cell_size": "big"}})")
+                                    << QStringLiteral("field \"scenario.cell_size\" must be a number");
+    QTest::newRow("zone without source") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "zones": [{"name": "A"}]})")
+                                         << QStringLiteral("field \"zones[0].path\" must be a polygon file");
+    QTest::newRow("bad style") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "style": {"logScale": 3}})")
+                               << QStringLiteral("\"logScale\" must be true or false");
+}
+
+void TestStudioProject::rejectsBadFiles()
+{
+    QFETCH(QByteArray, content);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("bad.patrolproj"));
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(content);
+    f.close();
+    try {
+        StudioProject::load(file);
+        QFAIL("expected PatrolError");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().contains(message), qPrintable(e.message()));
+        QVERIFY2(e.message().contains(file), qPrintable(e.message()));
+    }
+    try {
+        StudioProject::load(dir.filePath(QStringLiteral("missing.patrolproj")));
+        QFAIL("expected PatrolError");
+    } catch (const PatrolError &e) {
+        QVERIFY(e.message().contains(QStringLiteral("no such file")));
+    }
+}
+
+void TestStudioProject::failedSaveKeepsThePreviousFile()
+{
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("city.patrolproj"));
+    sampleProject(dir.path()).save(file);
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray before = f.readAll();
+    f.close();
+    // Saving into a folder that does not exist fails with the path in the message...
+    const QString bad = dir.filePath(QStringLiteral("no/such/folder/city.patrolproj"));
+    try {
+        StudioProject().save(bad);
+        QFAIL("expected PatrolError");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().contains(bad), qPrintable(e.message()));
+    }
+    QVERIFY(!QFile::exists(bad));
+    // ...and a save goes through a temporary file: no partial file is ever seen next to the project.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("city.patrolproj")});
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), before);
+}
+
+QTEST_GUILESS_MAIN(TestStudioProject)
+#include "TestStudioProject.moc"

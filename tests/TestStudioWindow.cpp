@@ -1,0 +1,288 @@
+#include "Feedback.h"
+#include "studio/LayersDock.h"
+#include "MapView.h"
+#include "PatrolError.h"
+#include "grid/PointTransformer.h"
+#include "studio/MainWindow.h"
+#include "studio/ScenarioDock.h"
+#include "studio/StatisticsDock.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QSlider>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+using namespace patrol;
+using namespace patrol::studio;
+
+namespace {
+
+// What the fake builder saw, written from the worker thread.
+struct BuildLog
+{
+    std::atomic<int> calls{0};
+    std::atomic<bool> offGuiThread{false};
+    std::atomic<double> cellSize{0.0};
+    std::atomic<bool> waitForCancel{false};
+};
+
+// A hand-built result in EPSG:32612 around easting 500000 (the zone's central meridian, -111°):
+// two zone cells, row 74000 cols 10000-10001 (x [500000, 500100), y [3700000, 3700050)), est 0
+// and 100, and a square zone around them. Statistics as a real build would report them.
+GridBuildResult fakeResult(double cellSize)
+{
+    GridBuildResult r;
+    r.epsg = 32612;
+    r.cellSize = cellSize;
+    std::vector<GridCell> cells(2);
+    cells[0] = {0, 74000, 10000, true, true, {{74000, 10001}}, 0, 0.0};
+    cells[1] = {1, 74000, 10001, true, true, {{74000, 10000}}, 2, 100.0};
+    r.cells = CellTable(std::move(cells));
+    r.zone.name = QStringLiteral("Z");
+    r.zone.rings = {{QPointF(499990, 3699990), QPointF(500110, 3699990), QPointF(500110, 3700060), QPointF(499990, 3700060)}};
+    r.streets.push_back({{{QPointF(499990, 3700025), QPointF(500110, 3700025)}}, QString()});
+    r.crimes = {{QPointF(500070, 3700030), QString(), QString()}, {QPointF(500080, 3700020), QString(), QString()}};
+    r.snappedCrimes = {{QPointF(500070, 3700025), 5.0, CrimeFate::Kept, 1}, {QPointF(500080, 3700025), 5.0, CrimeFate::Kept, 1}};
+    GridStatistics &s = r.statistics;
+    s.workingCrs = QStringLiteral("EPSG:32612");
+    s.keptNodes = 2;
+    s.zoneNodes = 2;
+    s.edges = 1;
+    s.zoneAreaKm2 = 0.0084;
+    s.crimePoints = 2;
+    s.crimesKept = 2;
+    s.crimesInZoneNodes = 2;
+    return r;
+}
+
+GridBuildTask::Function fakeBuilder(BuildLog *log, QThread *guiThread)
+{
+    return [log, guiThread](const GridRequest &request, Feedback *feedback) {
+        ++log->calls;
+        log->offGuiThread = QThread::currentThread() != guiThread;
+        log->cellSize = request.parameters.cellSize;
+        feedback->setProgress(50);
+        if (log->waitForCancel) {
+            // Until cancelled (at most 10 s, so a broken cancel fails the test instead of hanging).
+            for (int i = 0; i < 1000 && !feedback->isCanceled(); ++i)
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            throw PatrolError(QStringLiteral("cancelled"));
+        }
+        return fakeResult(request.parameters.cellSize);
+    };
+}
+
+QString writeProject(const QTemporaryDir &dir, const QByteArray &extra = {})
+{
+    const QString path = dir.filePath(QStringLiteral("test.patrolproj"));
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(R"({"format": "patrolstudio-project", "version": 1, "name": "Fake city",
+               "streets": {"path": "streets.shp"}, "crimes": {"path": "crimes.shp"},
+               "zones": [{"name": "Z", "path": "zone.geojson"}],
+               "scenario": {"cell_size": 50, "steps": 50, "snap_distance": 100})" + extra + "}");
+    return path;
+}
+
+} // namespace
+
+class TestStudioWindow : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void init();
+    void cleanup();
+    void opensAProjectAndShowsTheGrid();
+    void corruptProjectChangesNothing();
+    void scenarioDockDrivesTheBuild();
+    void cancelStopsTheBuild();
+    void layersDockChangesTheMap();
+    void cursorShowsWorkingCrsAndLonLat();
+    void exportsPngAndSvg();
+    void saveAsThenReopen();
+
+private:
+    BuildLog *m_log = nullptr;
+    MainWindow *m_window = nullptr;
+    QTemporaryDir *m_dir = nullptr;
+};
+
+void TestStudioWindow::init()
+{
+    m_log = new BuildLog;
+    m_dir = new QTemporaryDir;
+    StudioOptions options;
+    options.builder = fakeBuilder(m_log, QThread::currentThread());
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    m_window = new MainWindow(options);
+    m_window->resize(1200, 800);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window));
+}
+
+void TestStudioWindow::cleanup()
+{
+    delete m_window;
+    delete m_dir;
+    delete m_log;
+}
+
+void TestStudioWindow::opensAProjectAndShowsTheGrid()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
+    QVERIFY(shown.wait(5000));
+    QCOMPARE(m_log->calls.load(), 1);
+    QVERIFY(m_log->offGuiThread.load());
+    QVERIFY(m_window->result());
+    QCOMPARE(m_window->mapView()->renderer().result()->cells.size(), 2);
+    QCOMPARE(m_window->statisticsText(), QStringLiteral("M 2 · zone nodes 2 · aux 0 · edges 1 · 0.01 km² · crimes kept 2, dropped 0"));
+    const auto rows = m_window->statisticsDock()->rows();
+    QVERIFY(rows.contains(qMakePair(QStringLiteral("Nodes (M)"), QStringLiteral("2"))));
+    QVERIFY(rows.contains(qMakePair(QStringLiteral("Working CRS"), QStringLiteral("EPSG:32612"))));
+    // The map zoomed to the zone: its 120 x 70 m box is fully visible.
+    QVERIFY(m_window->mapView()->viewport().visibleWorldRect().contains(QRectF(499990, 3699990, 120, 70)));
+}
+
+void TestStudioWindow::corruptProjectChangesNothing()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    const QString before = m_window->projectPath();
+    const QString bad = m_dir->filePath(QStringLiteral("bad.patrolproj"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ not json");
+    f.close();
+    QSignalSpy errors(m_window, &MainWindow::errorReported);
+    QVERIFY(!m_window->openProject(bad));
+    QCOMPARE(errors.count(), 1);
+    QVERIFY(errors.at(0).at(0).toString().contains(QStringLiteral("not valid JSON")));
+    QCOMPARE(m_window->projectPath(), before);
+    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
+    QVERIFY(m_window->result());
+    QCOMPARE(m_log->calls.load(), 1);
+}
+
+void TestStudioWindow::scenarioDockDrivesTheBuild()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    QCOMPARE(m_window->scenarioDock()->cellSizeBox()->value(), 50.0);
+    m_window->scenarioDock()->cellSizeBox()->setValue(25.0);
+    QCOMPARE(m_window->project().scenario.cellSize, 25.0);
+    m_window->findChild<QAction *>(QStringLiteral("actionBuildGrid"))->trigger();
+    QVERIFY(shown.wait(5000));
+    QCOMPARE(m_log->calls.load(), 2);
+    QCOMPARE(m_log->cellSize.load(), 25.0);
+    QCOMPARE(m_window->result()->cellSize, 25.0);
+}
+
+void TestStudioWindow::cancelStopsTheBuild()
+{
+    m_log->waitForCancel = true;
+    QSignalSpy canceled(m_window->buildTask(), &GridBuildTask::canceled);
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->buildTask()->isRunning());
+    QAction *cancel = m_window->findChild<QAction *>(QStringLiteral("actionCancelBuild"));
+    QVERIFY(cancel->isEnabled());
+    cancel->trigger();
+    QVERIFY(canceled.wait(5000));
+    QVERIFY(!m_window->buildTask()->isRunning());
+    QVERIFY(!cancel->isEnabled());
+    QCOMPARE(shown.count(), 0);
+    QVERIFY(!m_window->result());
+}
+
+void TestStudioWindow::layersDockChangesTheMap()
+{
+    QListWidget *list = m_window->layersDock()->layerList();
+    QListWidgetItem *streets = list->item(LayersDock::rowOf(MapLayer::Streets));
+    QVERIFY(m_window->mapView()->mapStyle().layer(MapLayer::Streets).visible);
+    streets->setCheckState(Qt::Unchecked);
+    QVERIFY(!m_window->mapView()->mapStyle().layer(MapLayer::Streets).visible);
+    QVERIFY(!m_window->project().style.layer(MapLayer::Streets).visible);
+    list->setCurrentRow(LayersDock::rowOf(MapLayer::HeatMap));
+    m_window->layersDock()->opacitySlider()->setValue(40);
+    QCOMPARE(m_window->mapView()->mapStyle().layer(MapLayer::HeatMap).opacity, 0.4);
+}
+
+void TestStudioWindow::cursorShowsWorkingCrsAndLonLat()
+{
+    // The transformer on its own: UTM 12N easting 500000 lies on the zone's central meridian, -111°;
+    // northing 0 is the equator.
+    const PointTransformer t(32612, 4326);
+    const QPointF ll = t.transform(QPointF(500000, 0)).value();
+    QVERIFY(std::abs(ll.x() + 111.0) < 1e-9 && std::abs(ll.y()) < 1e-9);
+
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    MapView *map = m_window->mapView();
+    const QPoint pixel(map->width() / 2, map->height() / 2);
+    // Put easting 500000 exactly under that pixel.
+    const MapViewport v = map->viewport();
+    const QPointF under = v.screenToWorld(pixel);
+    map->setViewport(v.withCentre(v.centre() + QPointF(500000.0 - under.x(), 0)));
+    QTest::mouseMove(map, pixel);
+    const QString text = m_window->cursorText();
+    QVERIFY2(text.startsWith(QStringLiteral("E 500000.0  N ")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("111.000000°W")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("°N")), qPrintable(text));
+}
+
+void TestStudioWindow::exportsPngAndSvg()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    const QString png = m_dir->filePath(QStringLiteral("map.png"));
+    QVERIFY(m_window->exportMap(png));
+    const QImage image(png);
+    QCOMPARE(image.size(), m_window->mapView()->size() * 2);
+    const QString svg = m_dir->filePath(QStringLiteral("map.svg"));
+    QVERIFY(m_window->exportMap(svg));
+    QFile f(svg);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY(text.contains("<svg"));
+    QVERIFY(text.contains("Fake city")); // the title
+}
+
+void TestStudioWindow::saveAsThenReopen()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    m_window->scenarioDock()->snapBox()->setValue(0.0);
+    m_window->layersDock()->logScaleBox()->setChecked(true);
+    const QString copy = m_dir->filePath(QStringLiteral("copy.patrolproj"));
+    QVERIFY(m_window->saveProject(copy));
+    QCOMPARE(m_window->projectPath(), copy);
+    const StudioProject saved = m_window->project();
+    QVERIFY(m_window->openProject(copy));
+    QVERIFY(m_window->project() == saved);
+    QCOMPARE(m_window->project().scenario.snapDistance, 0.0);
+    QVERIFY(m_window->mapView()->mapStyle().logScale);
+    QVERIFY(m_window->layersDock()->logScaleBox()->isChecked());
+    QVERIFY(shown.wait(5000));
+}
+
+QTEST_MAIN(TestStudioWindow)
+#include "TestStudioWindow.moc"

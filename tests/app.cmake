@@ -1,0 +1,3 @@
+# The studio (app/studio): project files and the main window, offscreen.
+patrol_add_test(TestStudioProject LIBS patrol_app)
+patrol_add_test(TestStudioWindow LIBS patrol_app)
