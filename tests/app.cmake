@@ -1,3 +1,4 @@
 # The studio (app/studio): project files and the main window, offscreen.
 patrol_add_test(TestStudioProject LIBS patrol_app)
 patrol_add_test(TestStudioWindow LIBS patrol_app)
+patrol_add_test(TestStudioZones LIBS patrol_app)

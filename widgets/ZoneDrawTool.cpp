@@ -4,6 +4,7 @@
 #include "PolygonCheck.h"
 
 #include <QKeyEvent>
+#include <QLineF>
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -50,10 +51,18 @@ void ZoneDrawTool::mouseMoveEvent(QMouseEvent *event)
 
 void ZoneDrawTool::mouseDoubleClickEvent(QMouseEvent *event)
 {
-    // The first click of the double click already placed the last vertex.
+    // A real double click arrives as press, release, double-click: the press already placed the
+    // last vertex. Add it only when it is not there yet (a synthetic double-click alone).
     if (event->button() != Qt::LeftButton) {
         event->ignore();
         return;
+    }
+    const MapViewport &v = view()->viewport();
+    if (m_vertices.empty() || QLineF(v.worldToScreen(m_vertices.back()), event->position()).length() > 2.0) {
+        if (!addVertex(v.screenToWorld(event->position()))) {
+            event->accept();
+            return;
+        }
     }
     finish();
     event->accept();
