@@ -19,6 +19,8 @@ private Q_SLOTS:
     void observationExampleLayout();
     void rewardExample_data();
     void rewardExample();
+    void rewardParameters_data();
+    void rewardParameters();
 };
 
 void TestEnvWorkedExamples::crimesValueRounding_data()
@@ -204,6 +206,65 @@ void TestEnvWorkedExamples::rewardExample()
     // R_i = R'_i + Σ_j R'_j (sum left to right first): the spec prints 2 decimals.
     QVERIFY(std::abs(rewards[agent] - cooperative) < 1e-12);
     QVERIFY(rewards[agent] == individual + ((53.75 + -12.1) + -25.0));
+}
+
+void TestEnvWorkedExamples::rewardParameters_data()
+{
+    QTest::addColumn<double>("est");
+    QTest::addColumn<bool>("zone");
+    QTest::addColumn<bool>("secondVisit"); // false: first arrival (vis 1); true: vis 2
+    QTest::addColumn<double>("nu");
+    QTest::addColumn<double>("eta");
+    QTest::addColumn<double>("alpha");
+    QTest::addColumn<double>("alphaPlus"); // < 0: default 10·α
+    QTest::addColumn<double>("phi");
+    QTest::addColumn<double>("reward");    // R'_i by hand (§4.1)
+    // ratio = (est / vis) / η; bonus α (α⁺ when est >= φ) on a first visit with est > 0;
+    // ν/2 added when ratio < 1.
+    QTest::newRow("est 37.5 first: 3.75 + 50") << 37.5 << true << false << -25.0 << 10.0 << 5.0 << -1.0 << 10.0 << 53.75;
+    QTest::newRow("est 5 first: 0.5 + (5 - 12.5)") << 5.0 << true << false << -25.0 << 10.0 << 5.0 << -1.0 << 10.0 << -7.0;
+    QTest::newRow("phi 5: 0.5 + (50 - 12.5)") << 5.0 << true << false << -25.0 << 10.0 << 5.0 << -1.0 << 5.0 << 38.0;
+    QTest::newRow("alpha+ 70, phi 5: 0.5 + 57.5") << 5.0 << true << false << -25.0 << 10.0 << 5.0 << 70.0 << 5.0 << 58.0;
+    QTest::newRow("est 0 first: no bonus, 0 - 12.5") << 0.0 << true << false << -25.0 << 10.0 << 5.0 << -1.0 << 10.0 << -12.5;
+    QTest::newRow("est 20 second visit: ratio 1, no penalty") << 20.0 << true << true << -25.0 << 10.0 << 5.0 << -1.0 << 10.0 << 1.0;
+    QTest::newRow("eta 40: 0.5 + (50 - 12.5)") << 20.0 << true << false << -25.0 << 40.0 << 5.0 << -1.0 << 10.0 << 38.0;
+    QTest::newRow("alpha 10, nu -10: 2 + 100") << 20.0 << true << false << -10.0 << 10.0 << 10.0 << -1.0 << 10.0 << 102.0;
+    QTest::newRow("auxiliary: nu") << 20.0 << false << false << -10.0 << 10.0 << 10.0 << -1.0 << 10.0 << -10.0;
+}
+
+void TestEnvWorkedExamples::rewardParameters()
+{
+    QFETCH(double, est);
+    QFETCH(bool, zone);
+    QFETCH(bool, secondVisit);
+    QFETCH(double, nu);
+    QFETCH(double, eta);
+    QFETCH(double, alpha);
+    QFETCH(double, alphaPlus);
+    QFETCH(double, phi);
+    QFETCH(double, reward);
+    // Node 0 (0,0) zone est 0, node 1 (0,1) the tested node; one agent.
+    const PatrolGraph graph(makeTable({{0, 0, true, 0.0}, {0, 1, zone, est}}, {{{0, 0}, {0, 1}}}));
+    ScenarioConfig config;
+    config.agents = 1;
+    config.lineOfSight = 1;
+    config.nu = nu;
+    config.eta = eta;
+    config.alpha = alpha;
+    if (alphaPlus >= 0)
+        config.alphaPlus = alphaPlus;
+    config.phi = phi;
+    BatchedPatrolEnv env(graph, config, 1);
+    double r = 0.0;
+    const EnvBuffers out{nullptr, nullptr, &r};
+    const int32_t start = secondVisit ? 1 : 0;
+    env.resetWithStarts(0, &start, out);
+    const int32_t action = secondVisit ? 4 : 5; // stay on node 1, or enter it from the west
+    env.step(&action, out);
+    QCOMPARE(env.positions()[0], 1);
+    QCOMPARE(env.visits(0)[1], secondVisit ? 2 : 1);
+    QVERIFY2(env.individualRewards()[0] == reward, qPrintable(QString::number(env.individualRewards()[0], 'g', 17)));
+    QVERIFY(r == reward + reward); // N = 1: R = R' + Σ R'
 }
 
 QTEST_GUILESS_MAIN(TestEnvWorkedExamples)
