@@ -169,14 +169,15 @@ int run(const QStringList &arguments)
         mesaRequest.crimes.path = mesa + QStringLiteral("/crimes.shp");
         mesaRequest.zone.path = QStringLiteral(PATROL_SOURCE_DIR "/resources/samples/mesa/zone.geojson");
         if (QFile::exists(mesaRequest.streets.path)) {
-            GridBuilder::build(mesaRequest); // warm-up (driver registration, PROJ database)
+            const Timing first = timeBuild(mesaRequest, 1); // includes driver registration and the PROJ database
             const Timing t = timeBuild(mesaRequest, repeats);
+            figures.insert(QStringLiteral("mesa_first_s"), first.best);
             figures.insert(QStringLiteral("mesa_best_s"), t.best);
             figures.insert(QStringLiteral("mesa_median_s"), t.median);
             figures.insert(QStringLiteral("mesa_nodes"), t.statistics.keptNodes);
             if (!json)
-                out << QStringLiteral("mesa       %1 nodes  best %2 s  median %3 s\n")
-                           .arg(t.statistics.keptNodes).arg(t.best, 0, 'f', 4).arg(t.median, 0, 'f', 4);
+                out << QStringLiteral("mesa       %1 nodes  best %2 s  median %3 s  (first build in the process %4 s)\n")
+                           .arg(t.statistics.keptNodes).arg(t.best, 0, 'f', 4).arg(t.median, 0, 'f', 4).arg(first.best, 0, 'f', 4);
         } else {
             err << "patrol bench grid: " << mesaRequest.streets.path << " not found (run scripts/setup.sh); skipping Mesa\n";
         }
@@ -192,6 +193,8 @@ int run(const QStringList &arguments)
         figures.insert(QStringLiteral("synthetic_segments"), s.streetSegments);
         figures.insert(QStringLiteral("synthetic_walkable_cells"), s.walkableCells);
         figures.insert(QStringLiteral("synthetic_nodes"), s.keptNodes);
+        const int boxCells = (s.boxRowMax - s.boxRowMin + 1) * (s.boxColMax - s.boxColMin + 1);
+        figures.insert(QStringLiteral("synthetic_box_cells"), boxCells);
         figures.insert(QStringLiteral("synthetic_edges"), s.edges);
         figures.insert(QStringLiteral("synthetic_zone_km2"), s.zoneAreaKm2);
         figures.insert(QStringLiteral("peak_rss_mib"), rss);
@@ -199,8 +202,8 @@ int run(const QStringList &arguments)
         if (json) {
             out << QJsonDocument(figures).toJson(QJsonDocument::Compact) << "\n";
         } else {
-            out << QStringLiteral("synthetic  %1 segments, %2 walkable cells, %3 nodes, %4 edges, zone %5 km²\n")
-                       .arg(s.streetSegments).arg(s.walkableCells).arg(s.keptNodes).arg(s.edges).arg(s.zoneAreaKm2, 0, 'f', 1);
+            out << QStringLiteral("synthetic  %1 segments, box %2 cells, %3 walkable cells, %4 nodes, %5 edges, zone %6 km²\n")
+                       .arg(s.streetSegments).arg(boxCells).arg(s.walkableCells).arg(s.keptNodes).arg(s.edges).arg(s.zoneAreaKm2, 0, 'f', 1);
             out << QStringLiteral("           best %1 s  median %2 s\n").arg(t.best, 0, 'f', 3).arg(t.median, 0, 'f', 3);
             out << QStringLiteral("peak RSS   %1 MiB (before the synthetic city: %2 MiB)\n").arg(rss, 0, 'f', 1).arg(rssBefore, 0, 'f', 1);
         }

@@ -62,7 +62,7 @@ QString text(double v)
 void printStatistics(QTextStream &out, const GridBuildResult &result)
 {
     const GridStatistics &s = result.statistics;
-    const auto row = [&](const QString &label, const QString &value) { out << "  " << label.leftJustified(34) << value << "\n"; };
+    const auto row = [&](const QString &label, const QString &value) { out << "  " << label.leftJustified(40) << value << "\n"; };
     out << "Grid statistics\n";
     row(QStringLiteral("working CRS"), s.workingCrs);
     row(QStringLiteral("cell size (m)"), text(result.cellSize));
