@@ -4,10 +4,15 @@
 #include "grid/GridBuilder.h"
 
 #include <QTemporaryDir>
+#include <QJsonDocument>
 #include <QtTest>
 
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 using namespace patrol;
 
@@ -79,6 +84,38 @@ private Q_SLOTS:
             QCOMPARE(ours, theirs);
         }
         QVERIFY(r.cells == reference);
+    }
+
+    // Rule h through the uniform-grid index equals the brute-force walk over every segment in layer
+    // order (strictly smaller squared distance wins), bit for bit.
+    void snappingEqualsBruteForce()
+    {
+        const GridBuildResult r = GridBuilder::build(mesaRequest());
+        QCOMPARE(r.crimes.size(), size_t(287));
+        for (size_t i = 0; i < r.crimes.size(); ++i) {
+            const QPointF p = r.crimes[i].position;
+            double best = std::numeric_limits<double>::infinity();
+            QPointF q;
+            for (const StreetFeature &street : r.streets) {
+                for (const auto &part : street.parts) {
+                    for (size_t k = 1; k < part.size(); ++k) {
+                        const QPointF a = part[k - 1], b = part[k];
+                        const double abx = b.x() - a.x(), aby = b.y() - a.y();
+                        double t = ((p.x() - a.x()) * abx + (p.y() - a.y()) * aby) / (abx * abx + aby * aby);
+                        t = std::clamp(t, 0.0, 1.0);
+                        const QPointF c(a.x() + t * abx, a.y() + t * aby);
+                        const double d2 = (p.x() - c.x()) * (p.x() - c.x()) + (p.y() - c.y()) * (p.y() - c.y());
+                        if (d2 < best) {
+                            best = d2;
+                            q = c;
+                        }
+                    }
+                }
+            }
+            QVERIFY(r.snappedCrimes[i].snapped.x() == q.x());
+            QVERIFY(r.snappedCrimes[i].snapped.y() == q.y());
+            QVERIFY(r.snappedCrimes[i].snapDistance == std::hypot(p.x() - q.x(), p.y() - q.y()));
+        }
     }
 
     // Mesa's crimes exported to CSV (x, y in the shapefile's own CRS at full precision, plus type

@@ -275,6 +275,53 @@ private Q_SLOTS:
         QCOMPARE(result.statistics.crimesInZoneNodes, 0);
     }
 
+    // The same streets through other OGR formats give the same table as the GeoPackage.
+    void otherFormats_data()
+    {
+        QTest::addColumn<QString>("driver");
+        QTest::addColumn<QString>("file");
+        QTest::newRow("FlatGeobuf") << QStringLiteral("FlatGeobuf") << QStringLiteral("streets.fgb");
+        QTest::newRow("Shapefile") << QStringLiteral("ESRI Shapefile") << QStringLiteral("streets.shp");
+        QTest::newRow("GeoJSON") << QStringLiteral("GeoJSON") << QStringLiteral("streets.geojson");
+    }
+    void otherFormats()
+    {
+        QFETCH(QString, driver);
+        QFETCH(QString, file);
+        const QStringList streets{line({{10, 100}, {190, 100}}), QStringLiteral("MULTILINESTRING((%1, %2), (%3, %4))").arg(xy(10, 25), xy(60, 25), xy(120, 160), xy(180, 160))};
+        GridRequest r = fixture(streets, {point(60, 120), point(130, 80)}, polygon({{0, 0}, {200, 0}, {200, 200}, {0, 200}}));
+        const GridBuildResult reference = GridBuilder::build(r);
+        const QString path = m_dir.filePath(QString::number(++m_count) + file);
+        QVERIFY(writeLayer(path, "streets", wkbUnknown, streets, 32631, driver.toUtf8().constData()));
+        r.streets = {path, {}, {}};
+        const GridBuildResult other = GridBuilder::build(r);
+        QCOMPARE(other.statistics.streetFeatures, 2);
+        QVERIFY(other.cells == reference.cells);
+        // The MultiLineString is one feature (rule e): its parts (cols 0..1, row 0) and (cols 2..3,
+        // row 3) are not 8-neighbours of each other, and 8 + 2 + 2 cells are walkable.
+        QCOMPARE(other.statistics.walkableCells, 12);
+    }
+
+    // A zone chosen by attribute: the second polygon of the layer, whose id is 1.
+    void zoneByAttribute()
+    {
+        GridRequest r = fixture({line({{10, 25}, {190, 25}}), line({{10, 525}, {190, 525}})}, {point(30, 30)},
+                                polygon({{0, 0}, {200, 0}, {200, 100}, {0, 100}}));
+        const QString zones = m_dir.filePath(QStringLiteral("zones.gpkg"));
+        QVERIFY(writeLayer(zones, "zones", wkbPolygon, {polygon({{0, 0}, {200, 0}, {200, 100}, {0, 100}}), polygon({{0, 500}, {200, 500}, {200, 600}, {0, 600}})}));
+        r.zone = {};
+        r.zone.path = zones;
+        r.zone.attribute = QStringLiteral("id");
+        r.zone.value = QStringLiteral("1");
+        const GridBuildResult result = GridBuilder::build(r);
+        QCOMPARE(result.cells.size(), 4);
+        QCOMPARE(result.cells.cell(0).row, kRow0 + 10); // v = 525: row 10
+        r.zone.value = QStringLiteral("0");
+        QCOMPARE(GridBuilder::build(r).cells.cell(0).row, kRow0 + 0);
+        r.zone.value = QStringLiteral("7");
+        QVERIFY_THROWS_EXCEPTION(PatrolError, GridBuilder::build(r));
+    }
+
     // A cancelled feedback stops the build with "cancelled"; so does a cancel from the progress
     // callback, the way a GUI cancel button arrives mid-build.
     void cancellation()
