@@ -68,6 +68,8 @@ private Q_SLOTS:
     void heatColours_data();
     void heatColours();
     void heatColoursOnALogScale();
+    void heatColoursWhenCellsAreTiny_data();
+    void heatColoursWhenCellsAreTiny();
     void streetZoneAndCrimePixels();
     void dropsNothingOutsideTheView();
     void rendersToSvg();
@@ -102,6 +104,38 @@ void TestMapRenderer::heatColours()
     renderer.setStyle(layersOnly({MapLayer::HeatMap}));
     const QImage image = renderFixture(renderer);
     QCOMPARE(image.pixelColor(pixel), expected);
+}
+
+void TestMapRenderer::heatColoursWhenCellsAreTiny_data()
+{
+    QTest::addColumn<bool>("logScale");
+    QTest::newRow("linear") << false;
+    QTest::newRow("log") << true;
+}
+
+void TestMapRenderer::heatColoursWhenCellsAreTiny()
+{
+    // At 25 m/px a cell is 2 px (the one-pixel-per-cell image path): the block x [0,100),
+    // y [450,550) lands on screen x [98,102), y [98,102), one 2 x 2 px square per cell.
+    QFETCH(bool, logScale);
+    MapRenderer renderer;
+    renderer.setResult(fixtureResult());
+    MapStyle style = layersOnly({MapLayer::HeatMap});
+    style.logScale = logScale;
+    renderer.setStyle(style);
+    QImage image(QSize(200, 200), QImage::Format_ARGB32);
+    {
+        QPainter painter(&image);
+        renderer.render(painter, MapViewport(QPointF(50, 500), 25.0, QSize(200, 200)));
+    }
+    QCOMPARE(image.pixelColor(98, 98), QColor(68, 1, 84));    // node 0, est 0
+    QCOMPARE(image.pixelColor(99, 99), QColor(68, 1, 84));
+    QCOMPARE(image.pixelColor(98, 101), QColor(253, 231, 37)); // node 2, est max
+    // node 3, est 25: stop 4 (linear) or (141, 213, 68) (log, see heatColoursOnALogScale).
+    QCOMPARE(image.pixelColor(101, 101), logScale ? QColor(141, 213, 68) : QColor(33, 144, 141));
+    QCOMPARE(image.pixelColor(100, 98), logScale ? MapRenderer::heatColour(12.5, 50, true) : QColor(59, 81, 139));
+    QCOMPARE(image.pixelColor(97, 97), MapRenderer::backgroundColour());
+    QCOMPARE(image.pixelColor(102, 102), MapRenderer::backgroundColour());
 }
 
 void TestMapRenderer::heatColoursOnALogScale()

@@ -180,7 +180,12 @@ void TestMapView::cacheRendersOnlyOnChange()
     m_view->setInteracting(false);
     m_view->repaint();
     QCOMPARE(m_view->renderCount(), base + 1); // the drag ended: render once at the new centre
+    // A zoom first shows the cached image scaled, then renders once it has settled.
     m_view->zoomIn();
+    QVERIFY(m_view->isZoomSettling());
+    m_view->repaint();
+    QCOMPARE(m_view->renderCount(), base + 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!m_view->isZoomSettling(), 5000);
     m_view->repaint();
     QCOMPARE(m_view->renderCount(), base + 2);
     MapStyle style = m_view->mapStyle();

@@ -115,6 +115,7 @@ void MapRenderer::setResult(std::shared_ptr<const GridBuildResult> result)
     for (const GridCell &cell : r.cells.cells())
         m_maxEst = std::max(m_maxEst, cell.est);
     m_edges = r.cells.edges(false);
+    updateHeatImage();
 
     // Crime types by decreasing count; the palette's last colour slot becomes "other" when needed.
     QHash<QString, int> counts;
@@ -162,9 +163,36 @@ void MapRenderer::setZones(std::vector<ZonePolygon> zones)
 void MapRenderer::setStyle(const MapStyle &style)
 {
     const bool psiChanged = style.topPsi != m_style.topPsi;
+    const bool scaleChanged = style.logScale != m_style.logScale;
     m_style = style;
     if (psiChanged)
         updateTopCells();
+    if (scaleChanged)
+        updateHeatImage();
+}
+
+void MapRenderer::updateHeatImage()
+{
+    m_heatImage = QImage();
+    if (!m_result || m_result->cells.size() == 0)
+        return;
+    const auto &cells = m_result->cells.cells();
+    int r0 = cells[0].row, r1 = r0, c0 = cells[0].col, c1 = c0;
+    for (const GridCell &c : cells) {
+        r0 = std::min(r0, c.row);
+        r1 = std::max(r1, c.row);
+        c0 = std::min(c0, c.col);
+        c1 = std::max(c1, c.col);
+    }
+    const long long w = c1 - c0 + 1, h = r1 - r0 + 1;
+    if (w * h > 64LL * 1024 * 1024)
+        return; // absurdly sparse: draw the squares one by one instead
+    m_heatImage = QImage(static_cast<int>(w), static_cast<int>(h), QImage::Format_ARGB32);
+    m_heatImage.fill(Qt::transparent);
+    m_heatRowMin = r0;
+    m_heatColMin = c0;
+    for (const GridCell &c : cells) // image row 0 is the northernmost cell row
+        m_heatImage.setPixelColor(c.col - c0, r1 - c.row, heatColour(c.est, m_maxEst, m_style.logScale));
 }
 
 void MapRenderer::updateTopCells()
@@ -303,6 +331,13 @@ void MapRenderer::drawHeatMap(QPainter &painter, const MapViewport &viewport) co
     painter.setRenderHint(QPainter::Antialiasing, false);
     const QRectF visible = viewport.visibleWorldRect();
     const double s = m_result->cellSize;
+    if (s / viewport.metresPerPixel() < 4.0 && !m_heatImage.isNull()) {
+        // Cells of a few pixels: scale the one-pixel-per-cell image (nearest neighbour, exact colours).
+        const QRectF world(m_heatColMin * s, m_heatRowMin * s, m_heatImage.width() * s, m_heatImage.height() * s);
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+        painter.drawImage(viewport.worldToScreen(world), m_heatImage);
+        return;
+    }
     const int colMin = static_cast<int>(std::floor(visible.left() / s)) - 1;
     const int colMax = static_cast<int>(std::floor(visible.right() / s)) + 1;
     const int rowMin = static_cast<int>(std::floor(visible.top() / s)) - 1;

@@ -7,6 +7,7 @@
 
 #include <QColor>
 #include <QCoreApplication>
+#include <QImage>
 #include <QRectF>
 
 #include <memory>
@@ -85,6 +86,7 @@ private:
     void drawNorthArrow(QPainter &painter, const MapViewport &viewport) const;
     QRectF cellRect(const GridCell &cell) const;
     void updateTopCells();
+    void updateHeatImage();
 
     std::shared_ptr<const GridBuildResult> m_result;
     std::vector<ZonePolygon> m_zones;
@@ -97,6 +99,10 @@ private:
     std::vector<CrimeTypeEntry> m_crimeTypes;
     std::vector<int> m_topCells;
     double m_maxEst = 0.0;
+    // The heat map at one pixel per cell over the cells' bounding box (transparent where no cell
+    // is kept), for views where a cell is only a few pixels wide.
+    QImage m_heatImage;
+    int m_heatRowMin = 0, m_heatColMin = 0;
 };
 
 } // namespace patrol

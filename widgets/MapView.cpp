@@ -30,6 +30,9 @@ MapView::MapView(QWidget *parent)
     m_viewport = MapViewport(QPointF(0, 0), 1.0, size());
     m_panTool = new PanZoomTool(this);
     setTool(nullptr);
+    m_zoomSettle.setSingleShot(true);
+    m_zoomSettle.setInterval(zoomSettleMs);
+    connect(&m_zoomSettle, &QTimer::timeout, this, qOverload<>(&QWidget::update));
 }
 
 MapView::~MapView()
@@ -115,6 +118,8 @@ void MapView::panByPixels(QPointF delta)
 void MapView::zoomAt(QPointF screenPos, double factor)
 {
     m_fitPending = false;
+    if (!m_cache.isNull())
+        m_zoomSettle.start();
     changeViewport(m_viewport.zoomedAt(screenPos, factor));
 }
 
@@ -174,18 +179,24 @@ void MapView::renderCache()
 
 void MapView::paintEvent(QPaintEvent *)
 {
-    const bool sameFrame = !m_cache.isNull() && m_cacheViewport.size() == m_viewport.size()
-                           && m_cacheViewport.metresPerPixel() == m_viewport.metresPerPixel()
-                           && m_cache.devicePixelRatio() == devicePixelRatioF();
-    if (m_cacheStale || !sameFrame || (!m_interacting && m_cacheViewport.centre() != m_viewport.centre()))
+    const bool sameSize = !m_cache.isNull() && m_cacheViewport.size() == m_viewport.size() && m_cache.devicePixelRatio() == devicePixelRatioF();
+    const bool sameScale = sameSize && m_cacheViewport.metresPerPixel() == m_viewport.metresPerPixel();
+    const bool preview = sameSize && !m_cacheStale && (m_interacting || m_zoomSettle.isActive());
+    if (!preview && (m_cacheStale || !sameScale || m_cacheViewport.centre() != m_viewport.centre()))
         renderCache();
 
     QPainter painter(this);
-    // Where the cached image's top-left corner lies now (non-zero only while dragging).
-    const QPointF offset = m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(0, 0)));
-    if (!offset.isNull())
+    // Where the cached image lies now: shifted while dragging, scaled while a zoom settles.
+    const QRectF target(m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(0, 0))),
+                        m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(m_cacheViewport.size().width(), m_cacheViewport.size().height()))));
+    if (target != QRectF(QPointF(0, 0), m_viewport.size()))
         m_renderer.renderBackground(painter, m_viewport);
-    painter.drawImage(offset, m_cache);
+    if (target.size() == QSizeF(m_viewport.size())) {
+        painter.drawImage(target.topLeft(), m_cache);
+    } else {
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
+        painter.drawImage(target, m_cache);
+    }
     m_renderer.renderOverlays(painter, m_viewport);
     if (m_tool)
         m_tool->paint(painter, m_viewport);

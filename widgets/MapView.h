@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QPointer>
+#include <QTimer>
 #include <QWidget>
 
 #include <memory>
@@ -18,7 +19,9 @@ class PanZoomTool;
 // the rendered layers in an image (at the screen's device pixel ratio) and renders them again only
 // when the data, the style, the size or the zoom change; while a drag is in progress the cached
 // image is only shifted, and rendered once more when the drag ends. Overlays (legend, scale bar,
-// north arrow, the active tool's drawing) are painted on top at every paint. Mouse and key events go
+// north arrow, the active tool's drawing) are painted on top at every paint. A zoom first shows the
+// cached image scaled and renders once the zoom settles, so a wheel storm over a big city stays
+// smooth. Mouse and key events go
 // to the active MapTool first; the view zooms with the wheel at the cursor, pans with the arrow keys
 // and zooms with +/- for the events the tool leaves ignored.
 class MapView : public QWidget
@@ -50,6 +53,11 @@ public:
 
     // How many times the layers were rendered into the cache (for tests and benchmarks).
     int renderCount() const { return m_renderCount; }
+
+    // While the wheel (or +/-) keeps zooming, the cached image is drawn scaled and the layers are
+    // rendered again only once the zoom has been still for this long.
+    static constexpr int zoomSettleMs = 150;
+    bool isZoomSettling() const { return m_zoomSettle.isActive(); }
 
     QSize sizeHint() const override { return {800, 600}; }
 
@@ -100,6 +108,7 @@ private:
     bool m_cacheStale = true;
     bool m_interacting = false;
     int m_renderCount = 0;
+    QTimer m_zoomSettle;
 };
 
 } // namespace patrol

@@ -1,6 +1,7 @@
 #include "BenchCommand.h"
 #include "EnvBench.h"
 #include "GridBench.h"
+#include "studio/MapBench.h"
 
 #include <QTextStream>
 
@@ -12,6 +13,7 @@ std::vector<BenchmarkEntry> benchmarkEntries()
 {
     return {
         gridBenchmark(),
+        studio::mapBenchmark(),
         {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
     };
 }

@@ -2,6 +2,7 @@
 target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.h
+  ${CMAKE_CURRENT_LIST_DIR}/MapBench.cpp ${CMAKE_CURRENT_LIST_DIR}/MapBench.h
   ${CMAKE_CURRENT_LIST_DIR}/LayersDock.cpp ${CMAKE_CURRENT_LIST_DIR}/LayersDock.h
   ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.h

@@ -1,0 +1,10 @@
+#pragma once
+
+#include "cli/BenchCommand.h"
+
+namespace patrol::studio {
+
+// `patrol bench map`: frame times of the map renderer on a synthetic ~60,000-cell city.
+cli::BenchmarkEntry mapBenchmark();
+
+} // namespace patrol::studio
