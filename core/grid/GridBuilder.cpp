@@ -357,8 +357,9 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
         throw PatrolError(QStringLiteral("streets file %1: it has no layer").arg(source.path));
     const QString layerName = QString::fromUtf8(layer->GetName());
     const QString what = QStringLiteral("streets file %1, layer \"%2\"").arg(source.path, layerName);
-    if (osm && layer->GetLayerDefn()->GetFieldIndex("highway") >= 0)
-        layer->SetAttributeFilter("highway IS NOT NULL");
+    // OSM: only highway features; the driver is read through the data set's interleaved
+    // GetNextFeature() so that large files do not pile up the other layers' features.
+    const int highway = osm ? layer->GetLayerDefn()->GetFieldIndex("highway") : -1;
     auto srs = layerCrs(*layer, source.crs, QStringLiteral("streets"), source.path, QStringLiteral("--streets-crs"));
     auto ct = gdal::transformation(*srs, working, what);
     const int nameField = findField(*layer->GetLayerDefn(), {QStringLiteral("name"), QStringLiteral("street"), QStringLiteral("street_name"),
@@ -368,10 +369,23 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     const GIntBig total = osm ? -1 : layer->GetFeatureCount(FALSE);
     QString otherType;
     gdal::ErrorCapture errors;
-    layer->ResetReading();
+    const auto nextFeature = [&]() -> OGRFeatureUniquePtr {
+        if (!osm)
+            return OGRFeatureUniquePtr(layer->GetNextFeature());
+        while (true) {
+            OGRLayer *belongs = nullptr;
+            OGRFeatureUniquePtr f(dataset->GetNextFeature(&belongs, nullptr, nullptr, nullptr));
+            if (!f || (belongs == layer && (highway < 0 || f->IsFieldSetAndNotNull(highway))))
+                return f;
+        }
+    };
+    if (osm)
+        dataset->ResetReading();
+    else
+        layer->ResetReading();
     size_t read = 0;
     while (true) {
-        OGRFeatureUniquePtr feature(layer->GetNextFeature());
+        OGRFeatureUniquePtr feature(nextFeature());
         if (errors.hasFailure())
             throw PatrolError(QStringLiteral("%1: reading feature %2 failed (is the file truncated or damaged?): %3")
                                   .arg(what).arg(read + 1).arg(errors.firstFailure()));
