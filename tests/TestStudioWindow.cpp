@@ -16,6 +16,7 @@
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QStandardPaths>
 #include <QTest>
 #include <QThread>
 
@@ -32,6 +33,7 @@ class TestStudioWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // QSettings in a test location
     void init();
     void cleanup();
     void opensAProjectAndShowsTheGrid();

@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTest>
 #include <QUndoStack>
 
@@ -21,6 +22,7 @@ class TestStudioZones : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // QSettings in a test location
     void init();
     void cleanup();
     void drawnZoneUndoRedo();

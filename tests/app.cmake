@@ -2,3 +2,4 @@
 patrol_add_test(TestStudioProject LIBS patrol_app)
 patrol_add_test(TestStudioWindow LIBS patrol_app)
 patrol_add_test(TestStudioZones LIBS patrol_app)
+patrol_add_test(TestStudioRecovery LIBS patrol_app)

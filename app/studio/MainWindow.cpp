@@ -32,6 +32,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QTimer>
@@ -76,8 +77,12 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     connect(m_layers, &LayersDock::mapStyleChanged, this, [this](const MapStyle &style) {
         m_map->setMapStyle(style);
         m_project.style = style;
+        markModified();
     });
-    connect(m_scenario, &ScenarioDock::parametersChanged, this, [this] { m_project.scenario = m_scenario->parameters(); });
+    connect(m_scenario, &ScenarioDock::parametersChanged, this, [this] {
+        m_project.scenario = m_scenario->parameters();
+        markModified();
+    });
     connect(m_scenario, &ScenarioDock::selectedZoneChanged, this, &MainWindow::selectZone);
     connect(m_zones, &ZoneListModel::zonesChanged, this, &MainWindow::onZonesChanged);
     connect(m_drawTool, &ZoneDrawTool::polygonFinished, this, &MainWindow::addDrawnZone);
@@ -124,6 +129,11 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         });
         connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
     }
+    m_autosaveTimer = new QTimer(this);
+    m_autosaveTimer->setInterval(m_options.autosaveIntervalMs);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
+    m_autosaveTimer->start();
+    updateRecentMenu();
     updateTitle();
     if (!m_options.projectPath.isEmpty())
         openProject(m_options.projectPath);
@@ -175,7 +185,11 @@ void MainWindow::createActions()
     });
     QAction *quit = action(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit, "application-exit");
     connect(quit, &QAction::triggered, this, &QWidget::close);
-    file->addActions({open, save, saveAs});
+    m_recentMenu = new QMenu(tr("Open &Recent"), this);
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    file->addAction(open);
+    file->addMenu(m_recentMenu);
+    file->addActions({save, saveAs});
     file->addSeparator();
     file->addAction(exportMapAction);
     file->addSeparator();
@@ -308,7 +322,31 @@ bool MainWindow::openProject(const QString &path)
         reportError(e.message());
         return false;
     }
+    // An autosave newer than the file means the studio did not close normally: offer it.
+    const QString side = path + QStringLiteral(".autosave");
+    bool recovered = false;
+    if (QFileInfo::exists(side) && QFileInfo(side).lastModified() >= QFileInfo(path).lastModified()) {
+        bool recover = m_options.recovery == StudioOptions::Recovery::Always;
+        if (m_options.recovery == StudioOptions::Recovery::Ask)
+            recover = QMessageBox::question(this, tr("Recover Project"),
+                                            tr("PatrolStudio did not close normally while “%1” had unsaved changes.\n"
+                                               "Recover them from the autosave of %2?")
+                                                .arg(QFileInfo(path).fileName(), QLocale().toString(QFileInfo(side).lastModified(), QLocale::ShortFormat)))
+                      == QMessageBox::Yes;
+        if (recover) {
+            try {
+                project = StudioProject::load(side);
+                recovered = true;
+            } catch (const PatrolError &e) {
+                reportError(e.message());
+            }
+        }
+        if (!recovered)
+            QFile::remove(side);
+        Q_EMIT recoveryOffered(side, recovered);
+    }
     m_task->cancel();
+    m_loading = true;
     m_project = std::move(project);
     m_projectPath = QFileInfo(path).absoluteFilePath();
     m_result.reset();
@@ -329,6 +367,9 @@ bool MainWindow::openProject(const QString &path)
     m_statistics->clear();
     m_statsLabel->clear();
     syncProjectToDocks();
+    m_loading = false;
+    m_modified = recovered;
+    addRecentProject(m_projectPath);
     updateTitle();
     Q_EMIT projectOpened();
     if (!m_project.zones.empty())
@@ -344,7 +385,12 @@ bool MainWindow::saveProject(const QString &path)
         reportError(e.message());
         return false;
     }
+    const QString previousSide = autosavePath();
     m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_modified = false;
+    QFile::remove(previousSide);
+    QFile::remove(autosavePath());
+    addRecentProject(m_projectPath);
     updateTitle();
     statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;
@@ -415,9 +461,14 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);
         entry.ring = m_result->zone.rings[0];
+        const bool wasLoading = std::exchange(m_loading, true); // not an edit: the project is unchanged
         m_zones->replaceEntry(m_buildZone, entry);
+        m_loading = wasLoading;
+    } else {
+        const bool wasLoading = std::exchange(m_loading, true);
+        onZonesChanged();
+        m_loading = wasLoading;
     }
-    onZonesChanged();
     if (first)
         m_map->zoomToLayer(MapLayer::Zones);
     m_statistics->setStatistics(m_result->statistics, m_result->warnings);
@@ -498,11 +549,74 @@ void MainWindow::updateTitle()
 {
     const QString name = m_project.name.isEmpty() ? (m_projectPath.isEmpty() ? tr("Untitled") : QFileInfo(m_projectPath).completeBaseName())
                                                   : m_project.name;
-    setWindowTitle(tr("%1 — PatrolStudio").arg(name));
+    setWindowTitle(tr("%1%2 — PatrolStudio").arg(m_modified ? QStringLiteral("*") : QString(), name));
+}
+
+void MainWindow::markModified()
+{
+    if (m_loading || m_modified)
+        return;
+    m_modified = true;
+    updateTitle();
+}
+
+QString MainWindow::autosavePath() const
+{
+    if (!m_projectPath.isEmpty())
+        return m_projectPath + QStringLiteral(".autosave");
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QDir().mkpath(dir);
+    return dir + QStringLiteral("/untitled.patrolproj.autosave");
+}
+
+bool MainWindow::autosave()
+{
+    if (!m_modified)
+        return false;
+    const QString path = autosavePath();
+    try {
+        m_project.save(path);
+    } catch (const PatrolError &e) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(e.message()), 10000);
+        return false;
+    }
+    Q_EMIT autosaved(path);
+    return true;
+}
+
+QStringList MainWindow::recentProjects() const
+{
+    return QSettings().value(QStringLiteral("recentProjects")).toStringList();
+}
+
+void MainWindow::addRecentProject(const QString &path)
+{
+    QStringList recent = recentProjects();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > 8)
+        recent.removeLast();
+    QSettings().setValue(QStringLiteral("recentProjects"), recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    m_recentMenu->clear();
+    const QStringList recent = recentProjects();
+    for (int i = 0; i < recent.size(); ++i) {
+        QAction *a = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(QDir::toNativeSeparators(recent[i])));
+        const QString path = recent[i];
+        connect(a, &QAction::triggered, this, [this, path] { openProject(path); });
+    }
+    m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::onZonesChanged()
 {
+    markModified();
     m_project.zones = m_zones->projectZones();
     std::vector<ZonePolygon> polygons;
     for (const ZoneEntry &e : m_zones->entries()) {
@@ -527,6 +641,8 @@ void MainWindow::selectZone(int row)
 {
     if (row < 0 || row >= m_zones->rowCount())
         return;
+    if (row != m_project.selectedZone)
+        markModified();
     m_project.selectedZone = row;
     m_map->setSelectedZone(row);
     const QSignalBlocker blocker(m_scenario->zoneBox());
@@ -593,6 +709,16 @@ void MainWindow::showWarning(const QString &message)
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    if (m_modified && m_options.showDialogs) {
+        const auto answer = QMessageBox::question(this, tr("PatrolStudio"), tr("Save the changes to the project before closing?"),
+                                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !(m_projectPath.isEmpty() ? false : saveProject(m_projectPath)))) {
+            event->ignore();
+            return;
+        }
+    }
+    // A normal close leaves no autosave behind (one that remains means a crash).
+    QFile::remove(autosavePath());
     if (m_options.restoreWindowState) {
         QSettings settings;
         settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());

@@ -8,6 +8,8 @@
 #include <memory>
 
 class QLabel;
+class QMenu;
+class QTimer;
 class QProgressBar;
 class QToolButton;
 class QUndoStack;
@@ -33,6 +35,9 @@ struct StudioOptions
     QString screenshotPath;          // save the window there once the grid is shown, then quit
     bool showDialogs = true;         // false in tests: errors only go to errorReported()
     bool restoreWindowState = true;  // QSettings geometry and dock state
+    int autosaveIntervalMs = 3 * 60 * 1000;
+    // An autosave left by a crash: ask (dialogs), or recover / ignore without asking (tests).
+    enum class Recovery { Ask, Always, Never } recovery = Recovery::Ask;
 };
 
 // The studio's main window: the map in the middle, the Layers, Scenario and Statistics docks, menus,
@@ -58,6 +63,11 @@ public:
     const QString &projectPath() const { return m_projectPath; }
     std::shared_ptr<const GridBuildResult> result() const { return m_result; }
     QString statisticsText() const;
+    bool isModified() const { return m_modified; }
+    // The side file autosaves go to: "<project>.autosave", or one in the app data folder when the
+    // project has no file yet.
+    QString autosavePath() const;
+    QStringList recentProjects() const;
     QString cursorText() const;
 
     // Opens a project and starts building its grid; on error the current project stays as it was
@@ -76,7 +86,14 @@ public Q_SLOTS:
     void buildGrid();
     void cancelBuild();
 
+    // Writes the autosave side file now (when there are unsaved changes).
+    bool autosave();
+
 Q_SIGNALS:
+    void autosaved(const QString &path);
+    // An autosave newer than the project was found when opening it; recovered tells whether it
+    // was loaded instead.
+    void recoveryOffered(const QString &autosavePath, bool recovered);
     void projectOpened();
     void gridShown();
     void errorReported(const QString &message);
@@ -98,6 +115,9 @@ private:
     void addDrawnZone(const std::vector<QPointF> &ring);
     void editZoneRing(int row, const std::vector<QPointF> &ring, const QString &text);
     void showWarning(const QString &message);
+    void markModified();
+    void addRecentProject(const QString &path);
+    void updateRecentMenu();
 
     StudioOptions m_options;
     StudioProject m_project;
@@ -123,6 +143,10 @@ private:
     QToolButton *m_cancel = nullptr;
     QAction *m_buildAction = nullptr;
     QAction *m_cancelAction = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QTimer *m_autosaveTimer = nullptr;
+    bool m_modified = false;
+    bool m_loading = false;
 };
 
 } // namespace patrol::studio

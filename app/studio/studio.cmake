@@ -11,7 +11,3 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
 )
-# The studio's small core helper (GDAL point reprojection for the cursor and drawn zones); it lives
-# in core/grid but is listed here so the grid area's source list stays its own.
-target_sources(patrol_core PRIVATE
-  ${PROJECT_SOURCE_DIR}/core/grid/PointTransformer.cpp ${PROJECT_SOURCE_DIR}/core/grid/PointTransformer.h)

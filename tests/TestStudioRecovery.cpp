@@ -1,0 +1,143 @@
+#include "TestStudioFixtures.h"
+
+#include "studio/MainWindow.h"
+#include "studio/ScenarioDock.h"
+
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+
+using namespace patrol;
+using namespace patrol::studio;
+using namespace patrol::studio::testing;
+
+class TestStudioRecovery : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void autosavesUnsavedChangesToASideFile();
+    void recoversAnAutosaveLeftByACrash();
+    void ignoresARefusedAutosave();
+    void recentProjectsAreRemembered();
+
+private:
+    std::unique_ptr<MainWindow> makeWindow(StudioOptions::Recovery recovery, int autosaveMs = 60000);
+    BuildLog m_log;
+};
+
+void TestStudioRecovery::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true); // QSettings and app data in a test location
+    QSettings().clear();
+}
+
+std::unique_ptr<MainWindow> TestStudioRecovery::makeWindow(StudioOptions::Recovery recovery, int autosaveMs)
+{
+    StudioOptions options;
+    options.builder = fakeBuilder(&m_log, QThread::currentThread());
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    options.recovery = recovery;
+    options.autosaveIntervalMs = autosaveMs;
+    return std::make_unique<MainWindow>(options);
+}
+
+void TestStudioRecovery::autosavesUnsavedChangesToASideFile()
+{
+    QTemporaryDir dir;
+    const QString path = writeProject(dir);
+    auto window = makeWindow(StudioOptions::Recovery::Never, 50);
+    QSignalSpy shown(window.get(), &MainWindow::gridShown);
+    QVERIFY(window->openProject(path));
+    QVERIFY(shown.wait(5000));
+    QVERIFY(!window->isModified()); // building the grid is not an edit
+    QVERIFY(!window->autosave());   // nothing to save
+    window->scenarioDock()->cellSizeBox()->setValue(40.0);
+    QVERIFY(window->isModified());
+    QVERIFY(window->windowTitle().startsWith(QLatin1Char('*')));
+    QSignalSpy saved(window.get(), &MainWindow::autosaved);
+    QVERIFY(saved.wait(5000)); // the 50 ms timer
+    const QString side = path + QStringLiteral(".autosave");
+    QCOMPARE(saved.at(0).at(0).toString(), side);
+    QCOMPARE(StudioProject::load(side).scenario.cellSize, 40.0);
+    QCOMPARE(StudioProject::load(path).scenario.cellSize, 50.0); // the project itself is untouched
+    // Saving clears the modified flag and the side file.
+    QVERIFY(window->saveProject(path));
+    QVERIFY(!window->isModified());
+    QVERIFY(!QFileInfo::exists(side));
+    // A normal close removes the side file as well.
+    window->scenarioDock()->cellSizeBox()->setValue(45.0);
+    QVERIFY(window->autosave());
+    QVERIFY(QFileInfo::exists(side));
+    window->close();
+    QVERIFY(!QFileInfo::exists(side));
+}
+
+void TestStudioRecovery::recoversAnAutosaveLeftByACrash()
+{
+    QTemporaryDir dir;
+    const QString path = writeProject(dir);
+    {
+        // A session that changes the project, autosaves, then "crashes" (never closes normally).
+        auto crashed = makeWindow(StudioOptions::Recovery::Never);
+        QVERIFY(crashed->openProject(path));
+        crashed->scenarioDock()->snapBox()->setValue(0.0);
+        crashed->renameZone(0, QStringLiteral("Renamed before the crash"));
+        QVERIFY(crashed->autosave());
+        // Destroyed without closeEvent: like a crash, the side file stays.
+    }
+    QVERIFY(QFileInfo::exists(path + QStringLiteral(".autosave")));
+    auto window = makeWindow(StudioOptions::Recovery::Always);
+    QSignalSpy offered(window.get(), &MainWindow::recoveryOffered);
+    QVERIFY(window->openProject(path));
+    QCOMPARE(offered.count(), 1);
+    QCOMPARE(offered.at(0).at(0).toString(), path + QStringLiteral(".autosave"));
+    QCOMPARE(offered.at(0).at(1).toBool(), true);
+    QCOMPARE(window->project().scenario.snapDistance, 0.0);
+    QCOMPARE(window->project().zones[0].name, QStringLiteral("Renamed before the crash"));
+    QCOMPARE(window->projectPath(), QFileInfo(path).absoluteFilePath()); // still the project's own file
+    QVERIFY(window->isModified());                                      // recovered changes are unsaved
+}
+
+void TestStudioRecovery::ignoresARefusedAutosave()
+{
+    QTemporaryDir dir;
+    const QString path = writeProject(dir);
+    StudioProject other = StudioProject::load(path);
+    other.name = QStringLiteral("From the autosave");
+    other.save(path + QStringLiteral(".autosave"));
+    auto window = makeWindow(StudioOptions::Recovery::Never);
+    QSignalSpy offered(window.get(), &MainWindow::recoveryOffered);
+    QVERIFY(window->openProject(path));
+    QCOMPARE(offered.count(), 1);
+    QCOMPARE(offered.at(0).at(1).toBool(), false);
+    QCOMPARE(window->project().name, QStringLiteral("Fake city"));
+    QVERIFY(!QFileInfo::exists(path + QStringLiteral(".autosave"))); // refused: discarded
+}
+
+void TestStudioRecovery::recentProjectsAreRemembered()
+{
+    QSettings().remove(QStringLiteral("recentProjects"));
+    QTemporaryDir a, b;
+    const QString pa = QFileInfo(writeProject(a)).absoluteFilePath();
+    const QString pb = QFileInfo(writeProject(b)).absoluteFilePath();
+    auto window = makeWindow(StudioOptions::Recovery::Never);
+    QVERIFY(window->openProject(pa));
+    QVERIFY(window->openProject(pb));
+    QCOMPARE(window->recentProjects(), (QStringList{pb, pa}));
+    QVERIFY(window->openProject(pa));
+    QCOMPARE(window->recentProjects(), (QStringList{pa, pb}));
+    QMenu *menu = window->findChild<QMenu *>(QStringLiteral("recentMenu"));
+    QCOMPARE(menu->actions().size(), 2);
+    // A new window (the next session) lists them too.
+    auto next = makeWindow(StudioOptions::Recovery::Never);
+    QCOMPARE(next->findChild<QMenu *>(QStringLiteral("recentMenu"))->actions().size(), 2);
+}
+
+QTEST_MAIN(TestStudioRecovery)
+#include "TestStudioRecovery.moc"
