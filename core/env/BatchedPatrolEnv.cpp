@@ -176,8 +176,6 @@ void BatchedPatrolEnv::step(const int32_t *actions, const EnvBuffers &out)
                                       .arg(actions[k]));
     }
     const int32_t *targets = m_graph->actionTargets();
-    const uint8_t *zone = nullptr;
-    (void)zone;
     const double nu = m_config.nu, eta = m_config.eta, alpha = m_config.alpha, phi = m_config.phi;
     for (int e = 0; e < m_episodes; ++e) {
         const size_t base = static_cast<size_t>(e) * m_agents;
