@@ -1,0 +1,125 @@
+#include "studio/MainWindow.h"
+#include "studio/StudioMain.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTimer>
+
+#include <QApplication>
+#include <QThread>
+
+#include <algorithm>
+#include <atomic>
+#include <ctime>
+
+namespace {
+
+double threadCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+// Measures, on the GUI thread, the CPU time spent delivering each top-level event: a handler that
+// blocks the GUI shows up here whatever the machine's load (wall-clock gaps of the probe timer also
+// count the time the thread waited for a core).
+class ProbeApplication : public QApplication
+{
+public:
+    using QApplication::QApplication;
+    bool measuring = false;
+    double longestMs = 0.0;
+    bool notify(QObject *receiver, QEvent *event) override
+    {
+        if (!measuring || QThread::currentThread() != thread() || m_depth > 0)
+            return QApplication::notify(receiver, event);
+        ++m_depth;
+        const double start = threadCpuMs();
+        const bool result = QApplication::notify(receiver, event);
+        longestMs = std::max(longestMs, threadCpuMs() - start);
+        --m_depth;
+        return result;
+    }
+
+private:
+    int m_depth = 0;
+};
+
+} // namespace
+
+using namespace patrol;
+using namespace patrol::studio;
+
+// The GUI-latency probe: while the real GridBuilder builds the Mesa sample grid on its worker
+// thread (five times in a row), no event handled on the GUI thread (progress, results, repaints of
+// the map and the docks) may take more than 50 ms of the thread's CPU time. A 5 ms timer also
+// reports the longest wall-clock wait it saw (informative: on a loaded 2-core machine it includes
+// waiting for a core). Every build must finish and show the grid.
+class TestStudioLatency : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void guiStaysResponsiveDuringGridBuilds();
+};
+
+void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+        QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
+    StudioOptions options;
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    MainWindow window(options);
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+    QElapsedTimer clock;
+    qint64 last = -1, worst = 0;
+    int ticks = 0;
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    probe.setInterval(5);
+    connect(&probe, &QTimer::timeout, this, [&] {
+        const qint64 now = clock.elapsed();
+        if (last >= 0)
+            worst = std::max(worst, now - last);
+        last = now;
+        ++ticks;
+    });
+    QSignalSpy shown(&window, &MainWindow::gridShown);
+    QSignalSpy errors(&window, &MainWindow::errorReported);
+    auto *app = static_cast<ProbeApplication *>(QCoreApplication::instance());
+    app->longestMs = 0.0;
+    app->measuring = true;
+    clock.start();
+    probe.start();
+    QVERIFY(window.openProject(defaultProjectPath()));
+    for (int build = 1; build <= 5; ++build) {
+        if (build > 1)
+            window.buildGrid();
+        QVERIFY2(shown.wait(60000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
+        QCOMPARE(shown.count(), build);
+    }
+    probe.stop();
+    app->measuring = false;
+    QCOMPARE(window.result()->statistics.keptNodes, 311); // expected.md
+    qInfo("probe: %d timer ticks, longest wall-clock wait %lld ms; longest event on the GUI thread %.1f ms CPU", ticks,
+          worst, app->longestMs);
+    QVERIFY(ticks > 0);
+    QVERIFY2(app->longestMs < 50.0, qPrintable(QStringLiteral("an event blocked the GUI thread for %1 ms").arg(app->longestMs)));
+}
+
+int main(int argc, char **argv)
+{
+    ProbeApplication app(argc, argv);
+    TestStudioLatency test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
+#include "TestStudioLatency.moc"
