@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QSettings>
 #include <QTranslator>
 
 namespace patrol::studio {
@@ -23,10 +24,6 @@ int runStudio(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("PatrolStudio"));
     QApplication::setApplicationVersion(QStringLiteral(PATROL_VERSION));
 
-    QTranslator translator;
-    if (translator.load(QLocale(), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&translator);
-
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "PatrolStudio: plan police patrol routes with cooperative multi-agent RL."));
     parser.addHelpOption();
@@ -37,7 +34,19 @@ int runStudio(int argc, char **argv)
                                         QApplication::translate("main", "Save the window to FILE once the grid is shown, then quit."),
                                         QStringLiteral("FILE"));
     parser.addOption(screenshot);
+    const QCommandLineOption language(QStringLiteral("language"),
+                                      QApplication::translate("main", "User interface language (en, es); default: the system's, or the one saved in the settings."),
+                                      QStringLiteral("CODE"));
+    parser.addOption(language);
     parser.process(app);
+
+    // The language follows the system locale unless overridden (command line, then settings).
+    QString code = parser.value(language);
+    if (code.isEmpty())
+        code = QSettings().value(QStringLiteral("language")).toString();
+    QTranslator translator;
+    if (translator.load(code.isEmpty() ? QLocale() : QLocale(code), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(&translator);
 
     StudioOptions options;
     options.projectPath = parser.positionalArguments().value(0, defaultProjectPath());
