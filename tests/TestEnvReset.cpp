@@ -327,6 +327,12 @@ void TestEnvReset::rejectsBadConfig()
     config.lineOfSight = std::min(los, 20);
     BatchedPatrolEnv ok(graph, config, 1);
     QCOMPARE(ok.agents(), config.agents);
+    // The largest box reaches 20 cells past the map on every side: all −2 out there.
+    std::vector<float> obs(static_cast<size_t>(ok.agents()) * ok.observationSize());
+    std::vector<int32_t> stay(static_cast<size_t>(ok.agents()), 4);
+    ok.reset(0, {obs.data(), nullptr, nullptr});
+    ok.step(stay.data(), {obs.data(), nullptr, nullptr});
+    QCOMPARE(obs[static_cast<size_t>(ok.agents())], -2.0f); // north-west corner of agent 0's box
 }
 
 void TestEnvReset::rejectsBadActionsAndStarts()
