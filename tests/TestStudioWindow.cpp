@@ -12,6 +12,7 @@
 #include <QSlider>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QListWidget>
 #include <QSignalSpy>
@@ -44,6 +45,8 @@ private Q_SLOTS:
     void cursorShowsWorkingCrsAndLonLat();
     void exportsPngAndSvg();
     void saveAsThenReopen();
+    void exportsTheGrid();
+    void missingFilesAreReportedAndTheRestOpens();
 
 private:
     BuildLog *m_log = nullptr;
@@ -215,6 +218,65 @@ void TestStudioWindow::saveAsThenReopen()
     QVERIFY(m_window->mapView()->mapStyle().logScale);
     QVERIFY(m_window->layersDock()->logScaleBox()->isChecked());
     QVERIFY(shown.wait(5000));
+}
+
+void TestStudioWindow::exportsTheGrid()
+{
+    QSignalSpy errors(m_window, &MainWindow::errorReported);
+    QVERIFY(!m_window->exportGrid(m_dir->filePath(QStringLiteral("early.jsonl")))); // no grid yet
+    QCOMPARE(errors.count(), 1);
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    QVERIFY(!m_window->exportGrid(m_dir->filePath(QStringLiteral("grid.shp")))); // not a grid format
+    QVERIFY(errors.last().at(0).toString().contains(QStringLiteral(".gpkg, .jsonl, .csv or .json")));
+    QSignalSpy exported(m_window, &MainWindow::gridExported);
+    const QString jsonl = m_dir->filePath(QStringLiteral("cells.jsonl"));
+    QVERIFY(m_window->exportGrid(jsonl));
+    QVERIFY(exported.wait(5000));
+    QVERIFY(CellTable::readJsonl(jsonl) == fakeResult(50).cells);
+    const QString csv = m_dir->filePath(QStringLiteral("stats.csv"));
+    QVERIFY(m_window->exportGrid(csv));
+    QVERIFY(exported.wait(5000));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY(text.startsWith("key,value\n"));
+    // The fake statistics: M = 2, one edge, 0.0084 km² (as the shortest round-tripping decimal).
+    QVERIFY2(text.contains("\nkept_nodes,2\n"), text.constData());
+    QVERIFY2(text.contains("\nedges,1\n"), text.constData());
+    QVERIFY2(text.contains("\nzone_area_km2,0.0084\n"), text.constData());
+    QVERIFY2(text.contains("\nbox_rows,0 0\n"), text.constData());
+    QVERIFY2(text.contains("\nworking_crs,EPSG:32612\n"), text.constData());
+    const QString gpkg = m_dir->filePath(QStringLiteral("grid.gpkg"));
+    QVERIFY(m_window->exportGrid(gpkg));
+    QVERIFY(exported.wait(10000));
+    QVERIFY(QFileInfo(gpkg).size() > 0);
+}
+
+void TestStudioWindow::missingFilesAreReportedAndTheRestOpens()
+{
+    // The fake project's streets.shp and crimes.shp do not exist; its zone file does not either.
+    QSignalSpy missing(m_window, &MainWindow::missingFile);
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QCOMPARE(missing.count(), 3);
+    QCOMPARE(missing.at(0).at(0).toString(), QStringLiteral("streets"));
+    QCOMPARE(missing.at(0).at(1).toString(), m_dir->filePath(QStringLiteral("streets.shp")));
+    QCOMPARE(missing.at(1).at(0).toString(), QStringLiteral("crimes"));
+    QCOMPARE(missing.at(2).at(0).toString(), QStringLiteral("zone 1"));
+    // Everything else opened: the name, the scenario, the zone, and the build goes ahead.
+    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
+    QCOMPARE(m_window->project().zones.size(), size_t(1));
+    QVERIFY(shown.wait(5000));
+    // With the files present nothing is reported.
+    for (const char *name : {"streets.shp", "crimes.shp", "zone.geojson"}) {
+        QFile touch(m_dir->filePath(QLatin1String(name)));
+        QVERIFY(touch.open(QIODevice::WriteOnly));
+    }
+    missing.clear();
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QCOMPARE(missing.count(), 0);
 }
 
 QTEST_MAIN(TestStudioWindow)

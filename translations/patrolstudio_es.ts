@@ -4,19 +4,24 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="31" />
+        <location filename="../app/studio/StudioMain.cpp" line="28" />
         <source>PatrolStudio: plan police patrol routes with cooperative multi-agent RL.</source>
         <translation>PatrolStudio: planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="35" />
+        <location filename="../app/studio/StudioMain.cpp" line="32" />
         <source>Project file (.patrolproj) to open; default: the bundled Mesa sample.</source>
         <translation>Archivo de proyecto (.patrolproj) que abrir; por defecto, la muestra de Mesa incluida.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="37" />
+        <location filename="../app/studio/StudioMain.cpp" line="34" />
         <source>Save the window to FILE once the grid is shown, then quit.</source>
         <translation>Guarda la ventana en FILE cuando se muestre la cuadrícula y sale.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioMain.cpp" line="38" />
+        <source>User interface language (en, es); default: the system's, or the one saved in the settings.</source>
+        <translation>Idioma de la interfaz (en, es); por defecto, el del sistema o el guardado en la configuración.</translation>
     </message>
 </context>
 <context>
@@ -187,404 +192,460 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="65" />
+        <location filename="../app/studio/MainWindow.cpp" line="74" />
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="68" />
+        <location filename="../app/studio/MainWindow.cpp" line="77" />
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="92" />
+        <location filename="../app/studio/MainWindow.cpp" line="101" />
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="95" />
+        <location filename="../app/studio/MainWindow.cpp" line="104" />
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="114" />
+        <location filename="../app/studio/MainWindow.cpp" line="123" />
         <source>Grid build cancelled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="156" />
+        <location filename="../app/studio/MainWindow.cpp" line="165" />
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="157" />
+        <location filename="../app/studio/MainWindow.cpp" line="166" />
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="159" />
+        <location filename="../app/studio/MainWindow.cpp" line="168" />
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="160" />
-        <location filename="../app/studio/MainWindow.cpp" line="167" />
+        <location filename="../app/studio/MainWindow.cpp" line="169" />
         <location filename="../app/studio/MainWindow.cpp" line="176" />
+        <location filename="../app/studio/MainWindow.cpp" line="185" />
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="164" />
+        <location filename="../app/studio/MainWindow.cpp" line="173" />
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="167" />
+        <location filename="../app/studio/MainWindow.cpp" line="176" />
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="174" />
+        <location filename="../app/studio/MainWindow.cpp" line="183" />
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="176" />
+        <location filename="../app/studio/MainWindow.cpp" line="185" />
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="180" />
+        <location filename="../app/studio/MainWindow.cpp" line="189" />
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="180" />
+        <location filename="../app/studio/MainWindow.cpp" line="189" />
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="182" />
+        <location filename="../app/studio/MainWindow.cpp" line="191" />
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="182" />
+        <location filename="../app/studio/MainWindow.cpp" line="191" />
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="186" />
+        <location filename="../app/studio/MainWindow.cpp" line="195" />
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="188" />
+        <location filename="../app/studio/MainWindow.cpp" line="197" />
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="198" />
+        <location filename="../app/studio/MainWindow.cpp" line="207" />
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="199" />
+        <location filename="../app/studio/MainWindow.cpp" line="208" />
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="203" />
+        <location filename="../app/studio/MainWindow.cpp" line="212" />
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="205" />
-        <location filename="../app/studio/MainWindow.cpp" line="216" />
+        <location filename="../app/studio/MainWindow.cpp" line="214" />
+        <location filename="../app/studio/MainWindow.cpp" line="225" />
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="209" />
+        <location filename="../app/studio/MainWindow.cpp" line="218" />
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="210" />
+        <location filename="../app/studio/MainWindow.cpp" line="219" />
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="212" />
+        <location filename="../app/studio/MainWindow.cpp" line="221" />
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214" />
+        <location filename="../app/studio/MainWindow.cpp" line="223" />
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214" />
+        <location filename="../app/studio/MainWindow.cpp" line="223" />
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="216" />
+        <location filename="../app/studio/MainWindow.cpp" line="225" />
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="217" />
+        <location filename="../app/studio/MainWindow.cpp" line="226" />
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="219" />
+        <location filename="../app/studio/MainWindow.cpp" line="228" />
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="219" />
+        <location filename="../app/studio/MainWindow.cpp" line="228" />
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="223" />
+        <location filename="../app/studio/MainWindow.cpp" line="232" />
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="223" />
+        <location filename="../app/studio/MainWindow.cpp" line="232" />
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="229" />
+        <location filename="../app/studio/MainWindow.cpp" line="238" />
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="232" />
+        <location filename="../app/studio/MainWindow.cpp" line="241" />
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="233" />
+        <location filename="../app/studio/MainWindow.cpp" line="242" />
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="233" />
+        <location filename="../app/studio/MainWindow.cpp" line="242" />
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="234" />
+        <location filename="../app/studio/MainWindow.cpp" line="243" />
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="237" />
+        <location filename="../app/studio/MainWindow.cpp" line="246" />
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="237" />
+        <location filename="../app/studio/MainWindow.cpp" line="246" />
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="238" />
+        <location filename="../app/studio/MainWindow.cpp" line="247" />
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="245" />
+        <location filename="../app/studio/MainWindow.cpp" line="254" />
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="245" />
+        <location filename="../app/studio/MainWindow.cpp" line="254" />
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251" />
+        <location filename="../app/studio/MainWindow.cpp" line="260" />
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251" />
+        <location filename="../app/studio/MainWindow.cpp" line="260" />
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="255" />
+        <location filename="../app/studio/MainWindow.cpp" line="264" />
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="255" />
+        <location filename="../app/studio/MainWindow.cpp" line="264" />
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="262" />
+        <location filename="../app/studio/MainWindow.cpp" line="271" />
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="263" />
+        <location filename="../app/studio/MainWindow.cpp" line="272" />
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="263" />
+        <location filename="../app/studio/MainWindow.cpp" line="272" />
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265" />
+        <location filename="../app/studio/MainWindow.cpp" line="274" />
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265" />
+        <location filename="../app/studio/MainWindow.cpp" line="274" />
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="270" />
+        <location filename="../app/studio/MainWindow.cpp" line="277" />
+        <source>E&amp;xport Grid…</source>
+        <translation>E&amp;xportar cuadrícula…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="277" />
+        <source>Ctrl+Shift+X</source>
+        <translation>Ctrl+Shift+X</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="279" />
+        <source>Export Grid</source>
+        <translation>Exportar cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="280" />
+        <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
+        <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="288" />
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="271" />
+        <location filename="../app/studio/MainWindow.cpp" line="289" />
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="273" />
+        <location filename="../app/studio/MainWindow.cpp" line="291" />
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="274" />
+        <location filename="../app/studio/MainWindow.cpp" line="292" />
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="280" />
+        <location filename="../app/studio/MainWindow.cpp" line="298" />
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="331" />
+        <location filename="../app/studio/MainWindow.cpp" line="349" />
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="332" />
+        <location filename="../app/studio/MainWindow.cpp" line="350" />
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="360" />
-        <location filename="../app/studio/MainWindow.cpp" line="661" />
+        <location filename="../app/studio/MainWindow.cpp" line="378" />
+        <location filename="../app/studio/MainWindow.cpp" line="779" />
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="395" />
+        <location filename="../app/studio/MainWindow.cpp" line="414" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="408" />
+        <location filename="../app/studio/MainWindow.cpp" line="427" />
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="411" />
+        <location filename="../app/studio/MainWindow.cpp" line="430" />
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="425" />
+        <location filename="../app/studio/MainWindow.cpp" line="444" />
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="429" />
+        <location filename="../app/studio/MainWindow.cpp" line="448" />
+        <location filename="../app/studio/MainWindow.cpp" line="632" />
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="436" />
+        <location filename="../app/studio/MainWindow.cpp" line="455" />
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="440" />
+        <location filename="../app/studio/MainWindow.cpp" line="459" />
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="487" />
+        <location filename="../app/studio/MainWindow.cpp" line="506" />
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="504" />
+        <location filename="../app/studio/MainWindow.cpp" line="523" />
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="520" />
+        <location filename="../app/studio/MainWindow.cpp" line="539" />
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="528" />
-        <location filename="../app/studio/MainWindow.cpp" line="713" />
+        <location filename="../app/studio/MainWindow.cpp" line="547" />
+        <location filename="../app/studio/MainWindow.cpp" line="831" />
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="550" />
+        <location filename="../app/studio/MainWindow.cpp" line="569" />
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="552" />
+        <location filename="../app/studio/MainWindow.cpp" line="571" />
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="580" />
+        <location filename="../app/studio/MainWindow.cpp" line="581" />
+        <source>The %1 file %2 is missing</source>
+        <translation>Falta el archivo de %1 %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="584" />
+        <source>Locate the %1 file %2</source>
+        <translation>Localice el archivo de %1 %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="591" />
+        <source>streets</source>
+        <translation>calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="592" />
+        <source>crimes</source>
+        <translation>delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="595" />
+        <source>zone %1</source>
+        <translation>zona %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="615" />
+        <source>Export grid: there is no grid yet; build one first</source>
+        <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="620" />
+        <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
+        <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="698" />
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="610" />
+        <location filename="../app/studio/MainWindow.cpp" line="728" />
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="655" />
+        <location filename="../app/studio/MainWindow.cpp" line="773" />
         <source>Draw zone: build a grid first, so that the studio knows the working CRS</source>
         <translation>Dibujar zona: construya primero una cuadrícula para que el estudio conozca el SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="694" />
+        <location filename="../app/studio/MainWindow.cpp" line="812" />
         <source>Rename zone to “%1”</source>
         <translation>Renombrar la zona a «%1»</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="713" />
+        <location filename="../app/studio/MainWindow.cpp" line="831" />
         <source>Save the changes to the project before closing?</source>
         <translation>¿Guardar los cambios del proyecto antes de cerrar?</translation>
     </message>

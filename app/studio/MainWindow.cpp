@@ -12,7 +12,16 @@
 #include "VertexEditTool.h"
 #include "ZoneDrawTool.h"
 #include "ZoneListModel.h"
+#include "grid/GridExport.h"
 #include "grid/PointTransformer.h"
+
+#include <QFutureWatcher>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <cmath>
+#include <QSaveFile>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <QActionGroup>
 #include <QComboBox>
@@ -265,7 +274,16 @@ void MainWindow::createActions()
     m_cancelAction = action(QStringLiteral("actionCancelBuild"), tr("&Cancel Build"), QKeySequence(tr("Ctrl+.")), "process-stop");
     m_cancelAction->setEnabled(false);
     connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelBuild);
+    QAction *exportGridAction = action(QStringLiteral("actionExportGrid"), tr("E&xport Grid…"), QKeySequence(tr("Ctrl+Shift+X")));
+    connect(exportGridAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export Grid"), QString(),
+                                                          tr("GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)"));
+        if (!path.isEmpty())
+            exportGrid(path);
+    });
     grid->addActions({m_buildAction, m_cancelAction});
+    grid->addSeparator();
+    grid->addAction(exportGridAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     QAction *about = action(QStringLiteral("actionAbout"), tr("&About PatrolStudio"), QKeySequence());
@@ -369,6 +387,7 @@ bool MainWindow::openProject(const QString &path)
     syncProjectToDocks();
     m_loading = false;
     m_modified = recovered;
+    locateMissingFiles();
     addRecentProject(m_projectPath);
     updateTitle();
     Q_EMIT projectOpened();
@@ -550,6 +569,105 @@ void MainWindow::updateTitle()
     const QString name = m_project.name.isEmpty() ? (m_projectPath.isEmpty() ? tr("Untitled") : QFileInfo(m_projectPath).completeBaseName())
                                                   : m_project.name;
     setWindowTitle(tr("%1%2 — PatrolStudio").arg(m_modified ? QStringLiteral("*") : QString(), name));
+}
+
+void MainWindow::locateMissingFiles()
+{
+    // Each missing file may be located; the rest of the project opens either way.
+    const auto check = [this](const QString &role, QString &path) {
+        if (path.isEmpty() || QFileInfo::exists(path))
+            return;
+        Q_EMIT missingFile(role, path);
+        statusBar()->showMessage(tr("The %1 file %2 is missing").arg(role, QDir::toNativeSeparators(path)), 10000);
+        if (!m_options.showDialogs)
+            return;
+        const QString found = QFileDialog::getOpenFileName(this, tr("Locate the %1 file %2").arg(role, QFileInfo(path).fileName()),
+                                                           QFileInfo(m_projectPath).absolutePath());
+        if (!found.isEmpty()) {
+            path = found;
+            m_modified = true;
+        }
+    };
+    check(tr("streets"), m_project.streets.path);
+    check(tr("crimes"), m_project.crimes.path);
+    for (size_t i = 0; i < m_project.zones.size(); ++i)
+        if (m_project.zones[i].source.wkt.isEmpty())
+            check(tr("zone %1").arg(i + 1), m_project.zones[i].source.path);
+    // Located zone files go back into the model.
+    std::vector<ZoneEntry> entries = m_zones->entries();
+    bool changed = false;
+    for (size_t i = 0; i < entries.size() && i < m_project.zones.size(); ++i)
+        if (entries[i].zone.source.path != m_project.zones[i].source.path) {
+            entries[i].zone.source.path = m_project.zones[i].source.path;
+            changed = true;
+        }
+    if (changed) {
+        const bool wasLoading = std::exchange(m_loading, true);
+        m_zones->setEntries(std::move(entries));
+        m_loading = wasLoading;
+    }
+    updateTitle();
+}
+
+bool MainWindow::exportGrid(const QString &path)
+{
+    if (!m_result) {
+        reportError(tr("Export grid: there is no grid yet; build one first"));
+        return false;
+    }
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (!QStringList{QStringLiteral("gpkg"), QStringLiteral("jsonl"), QStringLiteral("csv"), QStringLiteral("json")}.contains(suffix)) {
+        reportError(tr("Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json").arg(path));
+        return false;
+    }
+    const std::shared_ptr<const GridBuildResult> result = m_result;
+    auto *watcher = new QFutureWatcher<QString>(this);
+    connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
+        const QString error = watcher->result();
+        watcher->deleteLater();
+        if (!error.isEmpty()) {
+            reportError(error);
+            return;
+        }
+        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+        Q_EMIT gridExported(path);
+    });
+    watcher->setFuture(QtConcurrent::run([result, path, suffix]() -> QString {
+        try {
+            if (suffix == QLatin1String("gpkg")) {
+                GridExport::writeGeoPackage(*result, path);
+            } else if (suffix == QLatin1String("jsonl")) {
+                result->cells.writeJsonl(path);
+            } else if (suffix == QLatin1String("json")) {
+                GridExport::writeStatistics(*result, path);
+            } else {
+                QSaveFile file(path);
+                if (!file.open(QIODevice::WriteOnly))
+                    return QStringLiteral("statistics file %1: cannot be written (%2)").arg(path, file.errorString());
+                const QJsonObject stats = result->statistics.toJson();
+                QByteArray csv("key,value\n");
+                for (auto it = stats.begin(); it != stats.end(); ++it) {
+                    const QJsonValue v = it.value();
+                    const double d = v.toDouble();
+                    QStringList parts; // arrays (the box rows and cols) as "min max"
+                    for (const QJsonValue &x : v.toArray())
+                        parts << QString::number(x.toInteger());
+                    const QByteArray value = v.isArray() ? parts.join(QLatin1Char(' ')).toUtf8()
+                                             : !v.isDouble() ? v.toVariant().toString().toUtf8()
+                                             : (d == std::floor(d) && std::abs(d) < 1e15) ? QByteArray::number(static_cast<qint64>(d))
+                                                                                          : shortestDouble(d);
+                    csv += it.key().toUtf8() + ',' + (value.contains(',') ? '"' + value + '"' : value) + '\n';
+                }
+                file.write(csv);
+                if (!file.commit())
+                    return QStringLiteral("statistics file %1: cannot be written (%2)").arg(path, file.errorString());
+            }
+        } catch (const PatrolError &e) {
+            return e.message();
+        }
+        return QString();
+    }));
+    return true;
 }
 
 void MainWindow::markModified()

@@ -76,6 +76,10 @@ public:
     bool saveProject(const QString &path);
     // Renders the current map view (with legend and scale bar) to a .png or .svg file.
     bool exportMap(const QString &path);
+    // Writes the built grid on a worker thread, by suffix: .gpkg (cells and edges layers), .jsonl
+    // (the kept-cell table), .csv (statistics, one "key,value" row each) or .json (statistics).
+    // Reports through gridExported or errorReported; false when there is no grid or no such format.
+    bool exportGrid(const QString &path);
 
     // Undoable zone edits.
     void renameZone(int row, const QString &name);
@@ -90,6 +94,9 @@ public Q_SLOTS:
     bool autosave();
 
 Q_SIGNALS:
+    void gridExported(const QString &path);
+    // A data file of the opened project does not exist (role: "streets", "crimes" or "zone N").
+    void missingFile(const QString &role, const QString &path);
     void autosaved(const QString &path);
     // An autosave newer than the project was found when opening it; recovered tells whether it
     // was loaded instead.
@@ -116,6 +123,7 @@ private:
     void editZoneRing(int row, const std::vector<QPointF> &ring, const QString &text);
     void showWarning(const QString &message);
     void markModified();
+    void locateMissingFiles();
     void addRecentProject(const QString &path);
     void updateRecentMenu();
 
