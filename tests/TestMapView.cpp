@@ -205,6 +205,11 @@ void TestMapView::paintsTheHeatMapThroughTheCache()
     // cell 1 is x [200, 225), y [150, 175).
     const QImage image = m_view->grab().toImage();
     const double dpr = image.devicePixelRatio();
+    // HiDPI: the cache and the grab follow the screen's ratio (2 in the TestMapViewHiDpi run).
+    QCOMPARE(dpr, m_view->devicePixelRatioF());
+    if (qEnvironmentVariableIsSet("QT_SCALE_FACTOR"))
+        QCOMPARE(dpr, qEnvironmentVariable("QT_SCALE_FACTOR").toDouble());
+    QCOMPARE(image.size(), m_view->size() * dpr);
     QCOMPARE(image.pixelColor(QPoint(212, 137) * dpr), QColor(253, 231, 37));
     QCOMPARE(image.pixelColor(QPoint(212, 162) * dpr), QColor(68, 1, 84));
     QCOMPARE(image.pixelColor(QPoint(100, 100) * dpr), MapRenderer::backgroundColour());
