@@ -8,6 +8,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QAction>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -31,6 +32,7 @@ private Q_SLOTS:
     void renameAndDeleteUndo();
     void drawnZoneSurvivesSaveAndOpen();
     void shortcuts();
+    void importedZoneIsUndoable();
 
 private:
     // Pixel of the map nearest to a world point, and the world point that pixel really shows.
@@ -216,6 +218,27 @@ void TestStudioZones::shortcuts()
     m_window->findChild<QAction *>(QStringLiteral("actionDrawZone"))->trigger();
     QVERIFY(!m_window->findChild<QAction *>(QStringLiteral("actionPan"))->isChecked());
     QVERIFY(m_window->findChild<QAction *>(QStringLiteral("actionDrawZone"))->isChecked());
+}
+
+void TestStudioZones::importedZoneIsUndoable()
+{
+    const QString file = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    m_window->importZone(file, QStringLiteral("zone"), QStringLiteral("1"));
+    ZoneListModel *zones = m_window->zoneModel();
+    QCOMPARE(zones->rowCount(), 2);
+    QCOMPARE(zones->entry(1).zone.name, QStringLiteral("1"));
+    QCOMPARE(zones->entry(1).zone.source.path, QFileInfo(file).absoluteFilePath());
+    QCOMPARE(zones->entry(1).zone.source.attribute, QStringLiteral("zone"));
+    QVERIFY(zones->entry(1).ring.empty()); // known once built
+    QCOMPARE(m_window->project().selectedZone, 1);
+    // The grid request of the selected zone names the file and the feature.
+    QCOMPARE(m_window->project().gridRequest().zone.value, QStringLiteral("1"));
+    m_window->undoStack()->undo();
+    QCOMPARE(zones->rowCount(), 1);
+    QSignalSpy errors(m_window, &MainWindow::errorReported);
+    m_window->importZone(m_dir->filePath(QStringLiteral("nothing.geojson")));
+    QCOMPARE(errors.count(), 1);
+    QCOMPARE(zones->rowCount(), 1);
 }
 
 QTEST_MAIN(TestStudioZones)

@@ -435,217 +435,269 @@
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="271" />
+        <location filename="../app/studio/MainWindow.cpp" line="266" />
+        <source>&amp;Import Zone…</source>
+        <translation>&amp;Importar zona…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="266" />
+        <source>Ctrl+Shift+I</source>
+        <translation>Ctrl+Shift+I</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="268" />
+        <location filename="../app/studio/MainWindow.cpp" line="273" />
+        <location filename="../app/studio/MainWindow.cpp" line="279" />
+        <source>Import Zone</source>
+        <translation>Importar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="269" />
+        <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
+        <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="273" />
+        <source>Attribute that names the zone (empty: the first polygon):</source>
+        <translation>Atributo que nombra la zona (vacío: el primer polígono):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="279" />
+        <source>Value of %1 for the zone:</source>
+        <translation>Valor de %1 para la zona:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="290" />
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="272" />
+        <location filename="../app/studio/MainWindow.cpp" line="291" />
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="272" />
+        <location filename="../app/studio/MainWindow.cpp" line="291" />
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="274" />
+        <location filename="../app/studio/MainWindow.cpp" line="293" />
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="274" />
+        <location filename="../app/studio/MainWindow.cpp" line="293" />
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="277" />
+        <location filename="../app/studio/MainWindow.cpp" line="296" />
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="277" />
+        <location filename="../app/studio/MainWindow.cpp" line="296" />
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="279" />
+        <location filename="../app/studio/MainWindow.cpp" line="298" />
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="280" />
+        <location filename="../app/studio/MainWindow.cpp" line="299" />
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="288" />
+        <location filename="../app/studio/MainWindow.cpp" line="307" />
+        <source>&amp;Language</source>
+        <translation>&amp;Idioma</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="310" />
+        <source>System default</source>
+        <translation>Predeterminado del sistema</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="319" />
+        <source>The language changes the next time PatrolStudio starts</source>
+        <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="323" />
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="289" />
+        <location filename="../app/studio/MainWindow.cpp" line="324" />
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="291" />
+        <location filename="../app/studio/MainWindow.cpp" line="326" />
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="292" />
+        <location filename="../app/studio/MainWindow.cpp" line="327" />
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="298" />
+        <location filename="../app/studio/MainWindow.cpp" line="333" />
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="349" />
+        <location filename="../app/studio/MainWindow.cpp" line="384" />
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="350" />
+        <location filename="../app/studio/MainWindow.cpp" line="385" />
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378" />
-        <location filename="../app/studio/MainWindow.cpp" line="779" />
+        <location filename="../app/studio/MainWindow.cpp" line="413" />
+        <location filename="../app/studio/MainWindow.cpp" line="814" />
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="414" />
+        <location filename="../app/studio/MainWindow.cpp" line="449" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="427" />
+        <location filename="../app/studio/MainWindow.cpp" line="462" />
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="430" />
+        <location filename="../app/studio/MainWindow.cpp" line="465" />
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="444" />
+        <location filename="../app/studio/MainWindow.cpp" line="479" />
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="448" />
-        <location filename="../app/studio/MainWindow.cpp" line="632" />
+        <location filename="../app/studio/MainWindow.cpp" line="483" />
+        <location filename="../app/studio/MainWindow.cpp" line="667" />
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="455" />
+        <location filename="../app/studio/MainWindow.cpp" line="490" />
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="459" />
+        <location filename="../app/studio/MainWindow.cpp" line="494" />
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="506" />
+        <location filename="../app/studio/MainWindow.cpp" line="541" />
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="523" />
+        <location filename="../app/studio/MainWindow.cpp" line="558" />
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="539" />
+        <location filename="../app/studio/MainWindow.cpp" line="574" />
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="547" />
-        <location filename="../app/studio/MainWindow.cpp" line="831" />
+        <location filename="../app/studio/MainWindow.cpp" line="582" />
+        <location filename="../app/studio/MainWindow.cpp" line="882" />
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="569" />
+        <location filename="../app/studio/MainWindow.cpp" line="604" />
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="571" />
+        <location filename="../app/studio/MainWindow.cpp" line="606" />
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="581" />
+        <location filename="../app/studio/MainWindow.cpp" line="616" />
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="584" />
+        <location filename="../app/studio/MainWindow.cpp" line="619" />
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="591" />
+        <location filename="../app/studio/MainWindow.cpp" line="626" />
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="592" />
+        <location filename="../app/studio/MainWindow.cpp" line="627" />
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="595" />
+        <location filename="../app/studio/MainWindow.cpp" line="630" />
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="615" />
+        <location filename="../app/studio/MainWindow.cpp" line="650" />
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="620" />
+        <location filename="../app/studio/MainWindow.cpp" line="655" />
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="698" />
+        <location filename="../app/studio/MainWindow.cpp" line="733" />
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="728" />
+        <location filename="../app/studio/MainWindow.cpp" line="763" />
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="773" />
+        <location filename="../app/studio/MainWindow.cpp" line="808" />
         <source>Draw zone: build a grid first, so that the studio knows the working CRS</source>
         <translation>Dibujar zona: construya primero una cuadrícula para que el estudio conozca el SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="812" />
+        <location filename="../app/studio/MainWindow.cpp" line="844" />
+        <source>Import zone: the file %1 does not exist</source>
+        <translation>Importar zona: el archivo %1 no existe</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="863" />
         <source>Rename zone to “%1”</source>
         <translation>Renombrar la zona a «%1»</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="831" />
+        <location filename="../app/studio/MainWindow.cpp" line="882" />
         <source>Save the changes to the project before closing?</source>
         <translation>¿Guardar los cambios del proyecto antes de cerrar?</translation>
     </message>

@@ -263,7 +263,26 @@ void MainWindow::createActions()
     });
     QAction *remove = action(QStringLiteral("actionDeleteZone"), tr("De&lete Zone"), QKeySequence(tr("Ctrl+Del")), "edit-delete");
     connect(remove, &QAction::triggered, this, [this] { deleteZone(m_project.selectedZone); });
-    zoneMenu->addActions({draw, editVertices});
+    QAction *importZoneAction = action(QStringLiteral("actionImportZone"), tr("&Import Zone…"), QKeySequence(tr("Ctrl+Shift+I")));
+    connect(importZoneAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Zone"), QFileInfo(m_projectPath).absolutePath(),
+                                                          tr("Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)"));
+        if (path.isEmpty())
+            return;
+        bool ok = false;
+        const QString attribute = QInputDialog::getText(this, tr("Import Zone"), tr("Attribute that names the zone (empty: the first polygon):"),
+                                                        QLineEdit::Normal, QString(), &ok);
+        if (!ok)
+            return;
+        QString value;
+        if (!attribute.trimmed().isEmpty()) {
+            value = QInputDialog::getText(this, tr("Import Zone"), tr("Value of %1 for the zone:").arg(attribute.trimmed()), QLineEdit::Normal, QString(), &ok);
+            if (!ok)
+                return;
+        }
+        importZone(path, attribute.trimmed(), value);
+    });
+    zoneMenu->addActions({draw, editVertices, importZoneAction});
     zoneMenu->addSeparator();
     zoneMenu->addActions({rename, remove, zoomZone});
     panels->addAction(m_history->toggleViewAction());
@@ -284,6 +303,22 @@ void MainWindow::createActions()
     grid->addActions({m_buildAction, m_cancelAction});
     grid->addSeparator();
     grid->addAction(exportGridAction);
+
+    QMenu *languageMenu = view->addMenu(tr("&Language"));
+    auto *languages = new QActionGroup(this);
+    const QString current = QSettings().value(QStringLiteral("language")).toString();
+    for (const auto &[code, label] : {std::pair{QString(), tr("System default")}, std::pair{QStringLiteral("en"), QStringLiteral("English")},
+                                      std::pair{QStringLiteral("es"), QStringLiteral("Español")}}) {
+        QAction *a = languageMenu->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(code == current);
+        a->setData(code);
+        languages->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code] {
+            QSettings().setValue(QStringLiteral("language"), code);
+            statusBar()->showMessage(tr("The language changes the next time PatrolStudio starts"), 10000);
+        });
+    }
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     QAction *about = action(QStringLiteral("actionAbout"), tr("&About PatrolStudio"), QKeySequence());
@@ -801,6 +836,22 @@ void MainWindow::editZoneRing(int row, const std::vector<QPointF> &ring, const Q
     } catch (const PatrolError &e) {
         showWarning(e.message());
     }
+}
+
+void MainWindow::importZone(const QString &path, const QString &attribute, const QString &value)
+{
+    if (!QFileInfo::exists(path)) {
+        reportError(tr("Import zone: the file %1 does not exist").arg(path));
+        return;
+    }
+    ZoneEntry entry;
+    entry.zone.name = value.isEmpty() ? QFileInfo(path).completeBaseName() : value;
+    entry.zone.source.path = QFileInfo(path).absoluteFilePath();
+    entry.zone.source.attribute = attribute;
+    entry.zone.source.value = value;
+    const int row = m_zones->rowCount();
+    m_undo->push(new AddZoneCommand(m_zones, row, std::move(entry)));
+    selectZone(row);
 }
 
 void MainWindow::renameZone(int row, const QString &name)

@@ -85,6 +85,9 @@ public:
     void renameZone(int row, const QString &name);
     void deleteZone(int row);
     void selectZone(int row);
+    // Adds a zone read from a polygon file (the first polygon, or the feature whose `attribute`
+    // equals `value`) as an undoable edit; its outline appears once its grid is built.
+    void importZone(const QString &path, const QString &attribute = {}, const QString &value = {});
 
 public Q_SLOTS:
     void buildGrid();
