@@ -1,6 +1,7 @@
 #include "BenchCommand.h"
 #include "EnvBench.h"
 #include "GridBench.h"
+#include "TrainBench.h"
 #include "studio/MapBench.h"
 
 #include <QTextStream>
@@ -15,6 +16,7 @@ std::vector<BenchmarkEntry> benchmarkEntries()
         gridBenchmark(),
         studio::mapBenchmark(),
         {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
+        {QStringLiteral("train"), QStringLiteral("Training env-steps/s of a preset (a few iterations after warm-up)"), runTrainBench},
     };
 }
 

@@ -4,6 +4,7 @@
 #include "EvaluateCommand.h"
 #include "GridCommand.h"
 #include "TraceCommand.h"
+#include "TrainCommand.h"
 
 namespace patrol::cli {
 
@@ -12,7 +13,8 @@ std::vector<CommandFactory> commandFactories()
 {
     return {
         [] { return std::make_unique<GridCommand>(); },
-        [] { return std::make_unique<EvaluateCommand>(); },
+        [] { return std::make_unique<TrainCommand>(); },
+        [] { auto f = builtinPolicyFactories(); f.push_back(TrainCommand::trainedPolicyFactory()); return std::make_unique<EvaluateCommand>(std::move(f)); },
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },
     };

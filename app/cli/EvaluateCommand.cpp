@@ -51,7 +51,9 @@ EvaluateCommand::EvaluateCommand(std::vector<PolicyFactory> factories)
 QString EvaluateCommand::usage()
 {
     return QStringLiteral(
-        "Usage: patrol evaluate --cells cells.jsonl --policy greedy|random [options]\n"
+        "Usage: patrol evaluate --cells cells.jsonl --policy greedy|random|RUN_DIR [options]\n"
+        "  --checkpoint FILE     with a trained RUN_DIR: this checkpoint instead of RUN_DIR/checkpoint.pt\n"
+        "  --argmax              with a trained RUN_DIR: most probable action instead of sampling\n"
         "  --agents N            patrols (5)\n"
         "  --los L               line of sight (3; the greedy always uses 6)\n"
         "  --init best|random|hybrid   start positions (random)\n"
@@ -198,6 +200,7 @@ int EvaluateCommand::run(const QStringList &args)
         ScenarioConfig scenario;
         QString cellsPath, policyName = QStringLiteral("greedy"), startsPath, jsonPath, runsPath, table = QStringLiteral("md");
         std::optional<int> episodes;
+        QString policyOptions;
         uint64_t seed = 1;
         int batch = 100;
         for (int k = 0; k < args.size(); ++k) {
@@ -208,6 +211,10 @@ int EvaluateCommand::run(const QStringList &args)
                 cellsPath = takeValue(args, k);
             else if (a == QLatin1String("--policy"))
                 policyName = takeValue(args, k);
+            else if (a == QLatin1String("--checkpoint")) // trained runs (learn): handed on as extra lines
+                policyOptions += QStringLiteral("\n--checkpoint\n") + takeValue(args, k);
+            else if (a == QLatin1String("--argmax"))
+                policyOptions += QStringLiteral("\n--argmax");
             else if (a == QLatin1String("--episodes"))
                 episodes = toInt(a, takeValue(args, k), 1);
             else if (a == QLatin1String("--seed"))
@@ -233,7 +240,7 @@ int EvaluateCommand::run(const QStringList &args)
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::optional<PolicyChoice> choice;
         for (const auto &factory : m_factories) {
-            choice = factory(policyName, scenario, graph);
+            choice = factory(policyName + policyOptions, scenario, graph);
             if (choice)
                 break;
         }

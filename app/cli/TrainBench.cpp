@@ -1,0 +1,97 @@
+#include "TrainBench.h"
+
+#include "PatrolError.h"
+#include "TrainCommand.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTextStream>
+
+#include <torch/version.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace patrol::cli {
+
+int runTrainBench(const QStringList &arguments)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (arguments.contains(QStringLiteral("--help"))) {
+        out << "Usage: patrol bench train [--cells cells.jsonl] [--preset lean|paper] [--algo vdppo] [--threads T]\n"
+               "                          [--iterations K] [--json bench.json] [any `patrol train` option]\n"
+               "Defaults: the Mesa reference cells, N=5, L=3, best start, 3 timed iterations after 1 warm-up.\n";
+        return 0;
+    }
+    try {
+        QStringList args = arguments;
+        if (!args.contains(QStringLiteral("--cells")))
+            args << QStringLiteral("--cells") << QStringLiteral(PATROL_SOURCE_DIR "/tests/data/mesa-reference/cells.jsonl");
+        int iterations = 3;
+        QString jsonPath;
+        for (int k = 0; k + 1 < args.size(); ++k) {
+            if (args[k] == QLatin1String("--iterations"))
+                iterations = std::max(1, args[k + 1].toInt());
+            else if (args[k] == QLatin1String("--json"))
+                jsonPath = args[k + 1];
+        }
+        auto settings = TrainCommand::parseSettings(args, false);
+        QTemporaryDir dir;
+        if (!dir.isValid())
+            throw PatrolError(QStringLiteral("bench train: cannot create a temporary run folder"));
+        settings.runDir = dir.path() + QStringLiteral("/run");
+        settings.resume = false;
+        const long long perIteration = static_cast<long long>(settings.learn.episodesPerIteration) * settings.scenario.steps;
+        settings.learn.totalEnvSteps = perIteration * (iterations + 1);
+        settings.learn.evaluationEvery = 1000000;
+        settings.learn.checkpointEvery = 1000000;
+        settings.learn.evaluationEpisodes = 1;
+        tuneForTraining(settings.threads);
+        Trainer trainer(settings);
+        std::vector<double> rates;
+        trainer.setRecordCallback([&](const QJsonObject &r) {
+            if (r.value(QStringLiteral("type")).toString() == QLatin1String("timing")) {
+                rates.push_back(r.value(QStringLiteral("env_steps_per_s")).toDouble());
+                out << "  iteration " << r.value(QStringLiteral("iteration")).toInt() << ": "
+                    << QString::number(rates.back(), 'f', 0) << " env-steps/s" << (rates.size() == 1 ? " (warm-up)" : "") << "\n"
+                    << Qt::flush;
+            }
+        });
+        trainer.run(nullptr);
+        double timedSteps = 0, timedSeconds = 0;
+        for (size_t k = 1; k < rates.size(); ++k) {
+            timedSteps += perIteration;
+            timedSeconds += perIteration / rates[k];
+        }
+        const double rate = timedSeconds > 0 ? timedSteps / timedSeconds : 0.0;
+        out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents
+            << " L=" << settings.scenario.lineOfSight << ", " << settings.learn.episodesPerIteration << " episodes/iteration, threads "
+            << settings.threads << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n";
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o;
+            o[QStringLiteral("env_steps_per_s")] = rate;
+            o[QStringLiteral("algorithm")] = toString(settings.learn.algorithm);
+            o[QStringLiteral("preset")] = settings.learn.preset;
+            o[QStringLiteral("threads")] = settings.threads;
+            o[QStringLiteral("timed_iterations")] = static_cast<int>(rates.size()) - 1;
+            o[QStringLiteral("env_steps_per_iteration")] = static_cast<double>(perIteration);
+            o[QStringLiteral("scenario")] = settings.scenario.toJson();
+            o[QStringLiteral("learn")] = settings.learn.toJson();
+            o[QStringLiteral("cells")] = settings.cellsPath;
+            o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
+            QFile f(jsonPath);
+            if (!f.open(QIODevice::WriteOnly))
+                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
+            f.write(QJsonDocument(o).toJson());
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol bench train: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli

@@ -1,0 +1,285 @@
+#include "TrainCommand.h"
+
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "env/PatrolGraph.h"
+#include "learn/TrainedPolicy.h"
+
+#include <QDir>
+
+#include <QFileInfo>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+#include <unistd.h>
+
+namespace patrol::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onInterrupt(int)
+{
+    g_interrupted.store(true);
+    std::signal(SIGINT, SIG_DFL); // a second Ctrl-C kills at once
+}
+
+QString takeValue(const QStringList &args, int &k)
+{
+    const QString flag = args[k];
+    if (k + 1 >= args.size())
+        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
+    return args[++k];
+}
+
+double toNumber(const QString &flag, const QString &text)
+{
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok)
+        throw PatrolError(QStringLiteral("%1: expected a number, got \"%2\"").arg(flag, text));
+    return v;
+}
+
+int toInt(const QString &flag, const QString &text, int minimum)
+{
+    bool ok = false;
+    const long long v = text.toLongLong(&ok);
+    if (!ok || v < minimum || v > 2000000000LL)
+        throw PatrolError(QStringLiteral("%1: expected an integer >= %2, got \"%3\"").arg(flag).arg(minimum).arg(text));
+    return static_cast<int>(v);
+}
+
+QString duration(double seconds)
+{
+    if (!(seconds >= 0) || seconds > 1e7)
+        return QStringLiteral("--");
+    const long long s = static_cast<long long>(seconds);
+    if (s >= 3600)
+        return QStringLiteral("%1h%2m").arg(s / 3600).arg((s % 3600) / 60, 2, 10, QLatin1Char('0'));
+    return QStringLiteral("%1m%2s").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+} // namespace
+
+QString TrainCommand::usage()
+{
+    return QStringLiteral(
+        "Usage: patrol train --cells cells.jsonl --out RUN_DIR [options]\n"
+        "  --algo vdppo|ippo|mappo   algorithm (vdppo)\n"
+        "  --preset lean|paper       hyperparameter preset (lean)\n"
+        "  --mixer qmix|vdn          VDPPO mixer (qmix)\n"
+        "  --agents N --los L        patrols (5) and line of sight (3)\n"
+        "  --init best|random|hybrid start positions (best)\n"
+        "  --nu -25 --alpha 5 --eta 10   reward parameters\n"
+        "  --env-steps N             training budget (the preset's)\n"
+        "  --episodes E              episodes per iteration (the preset's)\n"
+        "  --epochs K --lr X         update epochs and Adam learning rate (the preset's)\n"
+        "  --eval-every K            evaluation period in iterations (about 5 % of the run)\n"
+        "  --checkpoint-every M      checkpoint period in iterations (the preset's)\n"
+        "  --seed S                  seed (1)\n"
+        "  --threads T               libtorch threads (1; see docs/training.md)\n"
+        "  --resume                  continue the run in --out from its checkpoint.pt\n"
+        "Ctrl-C writes a checkpoint of the last complete iteration and exits.\n");
+}
+
+PolicyFactory TrainCommand::trainedPolicyFactory()
+{
+    return [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &graph) -> std::optional<PolicyChoice> {
+        const QStringList parts = policy.split(QLatin1Char('\n'));
+        const QString runDir = parts.value(0);
+        QString checkpoint;
+        bool argmax = false;
+        for (int k = 1; k < parts.size(); ++k) {
+            if (parts[k] == QLatin1String("--checkpoint") && k + 1 < parts.size())
+                checkpoint = parts[++k];
+            else if (parts[k] == QLatin1String("--argmax"))
+                argmax = true;
+        }
+        if (!QFileInfo(runDir).isDir()) {
+            if (!checkpoint.isEmpty() || argmax)
+                throw PatrolError(QStringLiteral("--policy %1: --checkpoint and --argmax need a trained run folder").arg(runDir));
+            return std::nullopt;
+        }
+        if (checkpoint.isEmpty() && !QFile::exists(Trainer::checkpointPath(runDir)))
+            throw PatrolError(QStringLiteral("--policy %1: not a run folder (no checkpoint.pt)").arg(runDir));
+        PolicyChoice c;
+        c.scenario = requested;
+        c.policy = TrainedPolicy::load(runDir, checkpoint, requested, graph.observationSize(requested), argmax);
+        c.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
+        c.losLabel = QString::number(requested.lineOfSight);
+        return c;
+    };
+}
+
+TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requireOut)
+{
+    TrainerSettings s;
+    s.scenario.start = StartMode::Best;
+    QString preset = QStringLiteral("lean");
+    for (int k = 0; k < args.size(); ++k)
+        if (args[k] == QLatin1String("--preset"))
+            preset = takeValue(args, k);
+    s.learn = LearnConfig::fromPreset(preset);
+    for (int k = 0; k < args.size(); ++k) {
+        const QString a = args[k];
+        if (a == QLatin1String("--preset"))
+            ++k;
+        else if (a == QLatin1String("--cells"))
+            s.cellsPath = takeValue(args, k);
+        else if (a == QLatin1String("--out"))
+            s.runDir = takeValue(args, k);
+        else if (a == QLatin1String("--algo"))
+            s.learn.algorithm = learnAlgorithmFromString(takeValue(args, k), QStringLiteral("--algo"));
+        else if (a == QLatin1String("--mixer"))
+            s.learn.mixer = valueMixerFromString(takeValue(args, k), QStringLiteral("--mixer"));
+        else if (a == QLatin1String("--agents"))
+            s.scenario.agents = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--los"))
+            s.scenario.lineOfSight = toInt(a, takeValue(args, k), -1);
+        else if (a == QLatin1String("--init"))
+            s.scenario.start = startModeFromName(takeValue(args, k), QStringLiteral("--init"));
+        else if (a == QLatin1String("--nu"))
+            s.scenario.nu = toNumber(a, takeValue(args, k));
+        else if (a == QLatin1String("--alpha"))
+            s.scenario.alpha = toNumber(a, takeValue(args, k));
+        else if (a == QLatin1String("--eta"))
+            s.scenario.eta = toNumber(a, takeValue(args, k));
+        else if (a == QLatin1String("--env-steps"))
+            s.learn.totalEnvSteps = static_cast<long long>(toNumber(a, takeValue(args, k)));
+        else if (a == QLatin1String("--episodes"))
+            s.learn.episodesPerIteration = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--epochs"))
+            s.learn.epochs = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--lr"))
+            s.learn.learningRate = toNumber(a, takeValue(args, k));
+        else if (a == QLatin1String("--eval-every"))
+            s.learn.evaluationEvery = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--checkpoint-every"))
+            s.learn.checkpointEvery = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--seed"))
+            s.seed = static_cast<unsigned long long>(toInt(a, takeValue(args, k), 0));
+        else if (a == QLatin1String("--threads"))
+            s.threads = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--resume"))
+            s.resume = true;
+        else if (a == QLatin1String("--json") || a == QLatin1String("--iterations"))
+            ++k; // bench options, handled by the caller
+        else
+            throw PatrolError(QStringLiteral("%1: unknown option").arg(a));
+    }
+    if (s.learn.totalEnvSteps < 1)
+        throw PatrolError(QStringLiteral("--env-steps: expected a positive number"));
+    if (s.cellsPath.isEmpty())
+        throw PatrolError(QStringLiteral("--cells: a cells.jsonl file is required"));
+    if (requireOut && s.runDir.isEmpty())
+        throw PatrolError(QStringLiteral("--out: a run folder is required"));
+    return s;
+}
+
+int TrainCommand::run(const QStringList &arguments)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"))) {
+        out << usage();
+        return 0;
+    }
+    try {
+        auto settings = parseSettings(arguments, true);
+        tuneForTraining(settings.threads);
+        Trainer trainer(settings);
+        const auto &s = trainer.settings();
+        const bool tty = isatty(fileno(stdout));
+        out << "patrol train: " << toString(s.learn.algorithm) << " preset " << s.learn.preset << ", N=" << s.scenario.agents
+            << " L=" << s.scenario.lineOfSight << " " << startModeName(s.scenario.start) << ", "
+            << s.learn.totalEnvSteps << " env steps (" << trainer.totalIterations() << " iterations), seed " << s.seed
+            << ", threads " << s.threads << (s.resume ? ", resumed at iteration " + QString::number(trainer.iteration()) : QString())
+            << "\n  run folder " << QFileInfo(s.runDir).absoluteFilePath() << "\n";
+        out.flush();
+
+        Feedback feedback;
+        g_interrupted.store(false);
+        std::signal(SIGINT, onInterrupt);
+        std::atomic<bool> finished{false};
+        std::thread watcher([&] {
+            while (!finished.load()) {
+                if (g_interrupted.load()) {
+                    feedback.cancel();
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            }
+        });
+
+        double lastW3 = -1.0, rate = 0.0, reward = 0.0;
+        long long steps = trainer.envSteps();
+        const long long total = s.learn.totalEnvSteps;
+        auto printLine = [&] {
+            const double eta = rate > 0 ? (total - steps) / rate : -1.0;
+            QString line = QStringLiteral("%1/%2 env steps  %3 steps/s  ETA %4  reward %5  W3 %6")
+                               .arg(steps).arg(total).arg(rate, 0, 'f', 0).arg(duration(eta)).arg(reward, 0, 'f', 1)
+                               .arg(lastW3 < 0 ? QStringLiteral("--") : QString::number(lastW3, 'f', 3));
+            if (tty)
+                out << "\r" << line.leftJustified(100) << Qt::flush;
+            else
+                out << line << "\n" << Qt::flush;
+        };
+        trainer.setRecordCallback([&](const QJsonObject &r) {
+            const QString type = r.value(QStringLiteral("type")).toString();
+            if (type == QLatin1String("iteration")) {
+                steps = static_cast<long long>(r.value(QStringLiteral("env_steps")).toDouble());
+                reward = r.value(QStringLiteral("reward_mean")).toDouble();
+            } else if (type == QLatin1String("timing")) {
+                const double now = r.value(QStringLiteral("env_steps_per_s")).toDouble();
+                rate = rate > 0 ? 0.8 * rate + 0.2 * now : now;
+                printLine();
+            } else if (type == QLatin1String("evaluation")) {
+                lastW3 = r.value(QStringLiteral("w3")).toDouble();
+            } else if (type == QLatin1String("baseline")) {
+                if (tty)
+                    out << "\n";
+                out << "greedy baseline: W3 " << r.value(QStringLiteral("w3")).toDouble() << "  W5 " << r.value(QStringLiteral("w5")).toDouble()
+                    << "  W10 " << r.value(QStringLiteral("w10")).toDouble() << "  W20 " << r.value(QStringLiteral("w20")).toDouble() << "\n"
+                    << Qt::flush;
+            }
+        });
+        TrainResult result;
+        try {
+            result = trainer.run(&feedback);
+        } catch (...) {
+            finished.store(true);
+            watcher.join();
+            std::signal(SIGINT, SIG_DFL);
+            throw;
+        }
+        finished.store(true);
+        watcher.join();
+        std::signal(SIGINT, SIG_DFL);
+        if (tty)
+            out << "\n";
+        if (result.canceled)
+            out << "interrupted: checkpoint of iteration " << result.iterations << " written to " << result.checkpointPath
+                << "\n  continue with: patrol train ... --out " << s.runDir << " --resume\n";
+        else
+            out << "done: " << result.iterations << " iterations, " << result.envSteps << " env steps; final W3 "
+                << result.lastEvaluation.w3 << " W5 " << result.lastEvaluation.w5 << " W10 " << result.lastEvaluation.w10
+                << " W20 " << result.lastEvaluation.w20 << " entropy " << result.lastEvaluation.entropy << "\n  checkpoint "
+                << result.checkpointPath << "\n";
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol train: " << e.message() << "\n";
+        return 1;
+    } catch (const std::exception &e) {
+        err << "patrol train: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli

@@ -1,0 +1,5 @@
+# `patrol train` and `patrol bench train` (issue 4).
+target_sources(patrol_app PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/TrainBench.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainBench.h
+  ${CMAKE_CURRENT_LIST_DIR}/TrainCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainCommand.h
+)

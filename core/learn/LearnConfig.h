@@ -1,0 +1,81 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+
+#include <vector>
+
+namespace patrol {
+
+enum class LearnAlgorithm { Vdppo, Ippo, Mappo };
+enum class ValueMixer { Qmix, Vdn };
+// Where VDPPO's value clip is centred: the old individual value (the reference, model-spec §7.5
+// [QUIRK]) or the old mixed value Vtot.
+enum class ValueClipCentre { OldIndividual, OldTotal };
+
+QString toString(LearnAlgorithm algorithm);
+QString toString(ValueMixer mixer);
+// Throw PatrolError naming `field` when the text is not a known value.
+LearnAlgorithm learnAlgorithmFromString(const QString &text, const QString &field = QStringLiteral("algorithm"));
+ValueMixer valueMixerFromString(const QString &text, const QString &field = QStringLiteral("mixer"));
+
+// Every hyperparameter of the learning core (model-spec §7). The defaults are the `paper` preset;
+// `lean` is the CPU preset chosen by measurement (docs/training.md).
+struct LearnConfig
+{
+    QString preset = QStringLiteral("paper");
+    LearnAlgorithm algorithm = LearnAlgorithm::Vdppo;
+    ValueMixer mixer = ValueMixer::Qmix;
+
+    // Networks (§7.2).
+    std::vector<int> encoderLayers{256, 256}; // actor FC layers, tanh
+    int gruSize = 256;                        // 0: no GRU (feed-forward actor)
+    std::vector<int> criticLayers{256, 256};  // critic FC layers, tanh
+    int mixerEmbedding = 256;                 // QMIX embedding E
+    // Scale node ids to [0,1] and log-compress the CRIMES/VISITS boxes (spec §9 #14: off = raw).
+    bool normaliseObservations = false;
+
+    // Returns and loss (§7.4–7.5).
+    double gamma = 0.99;
+    double lambda = 0.95;
+    double clip = 0.3;
+    double valueClip = 2000.0;
+    ValueClipCentre valueClipCentre = ValueClipCentre::OldIndividual;
+    double valueLossCoeff = 1.0;
+    double entropyCoeff = 0.01;
+    double klInitial = 0.3;
+    double klTarget = 0.01;
+
+    // Schedule (§7.3, §7.6).
+    int episodesPerIteration = 500;
+    int epochs = 15;
+    int minibatchSteps = 0; // agent-steps (rows) per minibatch; 0 = episodesPerIteration · T
+    bool shuffleSequences = false; // false: contiguous blocks, block order reshuffled per epoch
+    int sequenceLength = 0;        // GRU training sequence; 0 = 50 (VDPPO, IPPO) or 20 (MAPPO)
+    double learningRate = 5e-4;
+    double adamEpsilon = 1e-8;
+
+    // Run control.
+    long long totalEnvSteps = 100'000'000;
+    int checkpointEvery = 250;   // iterations; the last iteration always writes one
+    int evaluationEvery = 0;     // iterations; 0 = about every 5 % of the run
+    int evaluationEpisodes = 100;
+
+    static LearnConfig paper();
+    static LearnConfig lean();
+    // "paper" or "lean"; throws PatrolError for other names.
+    static LearnConfig fromPreset(const QString &name);
+
+    // The sequence length actually used (resolves 0).
+    int effectiveSequenceLength() const;
+    int effectiveMinibatchSteps(int episodeLength) const;
+    int effectiveEvaluationEvery(int iterations) const;
+
+    QJsonObject toJson() const;
+    // Missing keys keep their defaults; wrong types or values throw PatrolError naming the key.
+    static LearnConfig fromJson(const QJsonObject &json);
+
+    friend bool operator==(const LearnConfig &, const LearnConfig &) = default;
+};
+
+} // namespace patrol

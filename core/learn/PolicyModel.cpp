@@ -1,0 +1,62 @@
+#include "PolicyModel.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+namespace patrol {
+
+PolicyModelImpl::PolicyModelImpl(const LearnConfig &config, const ModelShape &shape)
+    : m_algorithm(config.algorithm), m_mixerKind(config.mixer), m_shape(shape),
+      m_normalise(config.normaliseObservations)
+{
+    const int n = shape.agents;
+    const int d = shape.observationSize;
+    auto isPosition = torch::zeros({d}, torch::kBool);
+    isPosition.slice(0, 0, n).fill_(true);
+    auto logScale = torch::zeros({d});
+    const int box = (d - n) / 2;
+    logScale.slice(0, n, n + box).fill_(1.0 / std::log1p(std::max(shape.maxEst, 1.0)));
+    logScale.slice(0, n + box, d).fill_(1.0 / std::log1p(std::max(n * shape.steps, 1)));
+    m_isPosition = register_buffer("obs_is_position", isPosition);
+    m_logScale = register_buffer("obs_log_scale", logScale);
+
+    m_actor = register_module("actor", ActorNetwork(d, config.encoderLayers, config.gruSize));
+    const int criticInput = config.algorithm == LearnAlgorithm::Mappo ? n * d : d;
+    m_critic = register_module("critic", CriticNetwork(criticInput, config.criticLayers));
+    if (config.algorithm == LearnAlgorithm::Vdppo && config.mixer == ValueMixer::Qmix)
+        m_mixer = register_module("mixer", QMixer(n, n * d, config.mixerEmbedding));
+}
+
+torch::Tensor PolicyModelImpl::normalise(const torch::Tensor &obs) const
+{
+    if (!m_normalise)
+        return obs;
+    // Positions → id / (M−1); box values ≥ 0 → log1p(x)·scale; sentinels −1/−2 → −0.5/−1.
+    const int d = m_shape.observationSize;
+    const auto reps = obs.size(-1) / d; // 1, or N for joint inputs
+    auto isPos = m_isPosition.repeat({reps});
+    auto logScale = m_logScale.repeat({reps});
+    const double posScale = 1.0 / std::max(m_shape.nodeCount - 1, 1);
+    auto box = torch::where(obs >= 0, torch::log1p(torch::clamp_min(obs, 0)) * logScale, obs * 0.5);
+    return torch::where(isPos, obs * posScale, box);
+}
+
+ActorOutput PolicyModelImpl::actor(const torch::Tensor &obs, const torch::Tensor &hidden)
+{
+    return m_actor->forward(normalise(obs), hidden);
+}
+
+torch::Tensor PolicyModelImpl::value(const torch::Tensor &obs)
+{
+    return m_critic->forward(normalise(obs));
+}
+
+torch::Tensor PolicyModelImpl::mix(const torch::Tensor &values, const torch::Tensor &state)
+{
+    if (!m_mixer)
+        return values.sum(-1);
+    return m_mixer->forward(values, normalise(state));
+}
+
+} // namespace patrol

@@ -1,0 +1,58 @@
+#pragma once
+
+#include "ActorNetwork.h"
+#include "CriticNetwork.h"
+#include "LearnConfig.h"
+#include "QMixer.h"
+
+#include <torch/nn/module.h>
+
+namespace patrol {
+
+// What the networks need to know about the scenario; checked against a checkpoint on load.
+struct ModelShape
+{
+    int agents = 0;          // N
+    int observationSize = 0; // D
+    int nodeCount = 0;       // M (normalisation of node ids)
+    double maxEst = 0.0;     // largest est (normalisation of the CRIMES box)
+    int steps = 50;          // T (normalisation of the VISITS box)
+};
+
+// All trainable parameters of one run: the shared actor, the critic (individual, or central for
+// MAPPO) and the QMIX mixer (VDPPO with qmix only), plus the fixed observation scaling.
+class PolicyModelImpl : public torch::nn::Module
+{
+public:
+    PolicyModelImpl(const LearnConfig &config, const ModelShape &shape);
+
+    // Raw float32 observations [..., D] → network input (identity unless normaliseObservations).
+    torch::Tensor normalise(const torch::Tensor &obs) const;
+
+    // Actor over sequences of raw observations [S, T, D].
+    ActorOutput actor(const torch::Tensor &obs, const torch::Tensor &hidden = {});
+    // Individual critic on raw [..., D] (VDPPO, IPPO) or central critic on raw [..., N·D] (MAPPO,
+    // agent order 0..N−1).
+    torch::Tensor value(const torch::Tensor &obs);
+    // Vtot for values [B, N] (self first) and raw agent-relative states [B, N·D]; VDN sums (state unused, may be undefined).
+    torch::Tensor mix(const torch::Tensor &values, const torch::Tensor &state);
+
+    bool hasMixer() const { return m_algorithm == LearnAlgorithm::Vdppo; }
+    bool hasQmix() const { return static_cast<bool>(m_mixer); } // VDN needs no state
+    const ModelShape &shape() const { return m_shape; }
+    int gruSize() const { return m_actor->gruSize(); }
+
+private:
+    LearnAlgorithm m_algorithm;
+    ValueMixer m_mixerKind;
+    ModelShape m_shape;
+    bool m_normalise = false;
+    torch::Tensor m_isPosition; // [D] bool
+    torch::Tensor m_logScale;   // [D]
+    ActorNetwork m_actor{nullptr};
+    CriticNetwork m_critic{nullptr};
+    QMixer m_mixer{nullptr};
+};
+TORCH_MODULE(PolicyModel);
+
+} // namespace patrol

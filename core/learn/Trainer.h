@@ -1,0 +1,75 @@
+#pragma once
+
+#include "LearnConfig.h"
+#include "TrainingRecords.h"
+#include "env/ScenarioConfig.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace patrol {
+
+class Feedback;
+
+// What to train, where.
+struct TrainerSettings
+{
+    QString cellsPath;               // cells.jsonl
+    ScenarioConfig scenario;
+    LearnConfig learn;
+    QString runDir;                  // metrics, config.json and checkpoints go here
+    unsigned long long seed = 1;
+    int threads = 1;                 // libtorch intra-op threads (the environment is single-threaded)
+    bool resume = false;             // continue from runDir/checkpoint.pt
+};
+
+struct TrainResult
+{
+    int iterations = 0;
+    long long envSteps = 0;
+    bool canceled = false;
+    QString checkpointPath;          // the last checkpoint written
+    EvaluationMetrics lastEvaluation;
+    EvaluationMetrics baseline;
+};
+
+// Runs VDPPO / IPPO / MAPPO (model-spec §7) on one scenario, writing into the run folder:
+//   config.json     scenario, preset, learn config, seed, threads, versions, sha256 of cells.jsonl
+//   metrics.jsonl   one line per iteration and per evaluation (deterministic for seed + threads)
+//   timing.jsonl    wall time and env-steps/s per iteration (not deterministic)
+//   checkpoint.pt   the latest checkpoint (every checkpointEvery iterations, at the end and on cancel)
+// Feedback: cancel (a checkpoint of the last complete iteration is written), pause/resume between
+// iterations, progress = env steps / total. Records also go to the callback (GUI thread: queue it).
+class Trainer
+{
+public:
+    // Reads the cells and (with settings.resume) the checkpoint; throws PatrolError on bad input,
+    // an unwritable run folder, or a checkpoint that does not match the scenario.
+    explicit Trainer(TrainerSettings settings);
+    ~Trainer();
+
+    void setRecordCallback(std::function<void(const QJsonObject &record)> callback);
+
+    TrainResult run(Feedback *feedback = nullptr);
+
+    int iteration() const;
+    long long envSteps() const;
+    int totalIterations() const;
+    const TrainerSettings &settings() const;
+
+    static QString checkpointPath(const QString &runDir);
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d;
+};
+
+// Sets at::set_num_threads and glibc malloc thresholds (M_MMAP_THRESHOLD 256 MiB,
+// M_TRIM_THRESHOLD 1 GiB): without them large freed tensors go back to the kernel and updates
+// run 3.7–5× slower. OPENBLAS_CORETYPE is left alone.
+void tuneForTraining(int threads);
+
+} // namespace patrol

@@ -1,0 +1,50 @@
+#include "TrainingRecords.h"
+
+namespace patrol {
+
+QJsonObject IterationMetrics::toJson() const
+{
+    QJsonObject o;
+    o[QStringLiteral("type")] = QStringLiteral("iteration");
+    o[QStringLiteral("iteration")] = iteration;
+    o[QStringLiteral("env_steps")] = static_cast<double>(envSteps);
+    o[QStringLiteral("reward_mean")] = rewardMean;
+    o[QStringLiteral("reward_min")] = rewardMin;
+    o[QStringLiteral("reward_max")] = rewardMax;
+    o[QStringLiteral("policy_loss")] = policyLoss;
+    o[QStringLiteral("value_loss")] = valueLoss;
+    o[QStringLiteral("entropy")] = entropy;
+    o[QStringLiteral("kl")] = kl;
+    o[QStringLiteral("kl_coeff")] = klCoeff;
+    o[QStringLiteral("clip_fraction")] = clipFraction;
+    o[QStringLiteral("lr")] = learningRate;
+    return o;
+}
+
+QJsonObject IterationMetrics::timingJson() const
+{
+    QJsonObject o;
+    o[QStringLiteral("iteration")] = iteration;
+    o[QStringLiteral("env_steps")] = static_cast<double>(envSteps);
+    o[QStringLiteral("wall_s")] = wallSeconds;
+    o[QStringLiteral("env_steps_per_s")] = envStepsPerSecond;
+    return o;
+}
+
+QJsonObject EvaluationMetrics::toJson() const
+{
+    QJsonObject o;
+    o[QStringLiteral("type")] = baseline ? QStringLiteral("baseline") : QStringLiteral("evaluation");
+    o[QStringLiteral("iteration")] = iteration;
+    o[QStringLiteral("env_steps")] = static_cast<double>(envSteps);
+    o[QStringLiteral("policy")] = baseline ? QStringLiteral("greedy") : (argmax ? QStringLiteral("argmax") : QStringLiteral("stochastic"));
+    o[QStringLiteral("episodes")] = episodes;
+    o[QStringLiteral("w3")] = w3;
+    o[QStringLiteral("w5")] = w5;
+    o[QStringLiteral("w10")] = w10;
+    o[QStringLiteral("w20")] = w20;
+    o[QStringLiteral("entropy")] = entropy;
+    return o;
+}
+
+} // namespace patrol
