@@ -1,0 +1,199 @@
+// The trainer end to end on a small graph built here (TestLearnFixtures.h): learning beats the
+// greedy, determinism, resume equivalence, the run folder's files.
+
+#include "TestLearnFixtures.h"
+
+#include "Feedback.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "learn/PolicyEvaluation.h"
+#include "learn/Trainer.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+class TestTrainer : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void greedyBaselineFromTheBestStart();
+    void learnsToBeatTheGreedy();
+    void sameSeedSameMetrics();
+    void resumeEqualsUninterrupted_data();
+    void resumeEqualsUninterrupted();
+    void pauseAndCancel();
+
+private:
+    static QByteArray readAll(const QString &path);
+    QTemporaryDir m_dir;
+    QString m_cells;
+};
+
+QByteArray TestTrainer::readAll(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+void TestTrainer::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    m_cells = m_dir.filePath(QStringLiteral("cells.jsonl"));
+    patrol::testing::hotspotGrid().writeJsonl(m_cells);
+}
+
+void TestTrainer::greedyBaselineFromTheBestStart()
+{
+    // Best start on the hotspot grid, N = 3: the agents start on the three hotspots (est 120, 90,
+    // 60), and greedy routes include the start node (§6.1), so Top_3 = {corner} and
+    // Top_5 = {corner, est 90} are covered in the single deterministic episode: W3 = W5 = 1.000,
+    // entropy printed 0.00 (§6.3 [QUIRK]).
+    const patrol::PatrolGraph graph(patrol::testing::hotspotGrid());
+    patrol::ScenarioConfig scenario;
+    scenario.agents = 3;
+    scenario.start = patrol::StartMode::Best;
+    const auto m = patrol::evaluateGreedyBaseline(graph, scenario, 100, 1);
+    QCOMPARE(m.episodes, 1);
+    QCOMPARE(m.w3, 1.0);
+    QCOMPARE(m.w5, 1.0);
+    QCOMPARE(m.entropy, 0.0);
+    // From a random start: 100 episodes.
+    scenario.start = patrol::StartMode::Random;
+    QCOMPARE(patrol::evaluateGreedyBaseline(graph, scenario, 100, 1).episodes, 100);
+}
+
+void TestTrainer::learnsToBeatTheGreedy()
+{
+    // 3 patrols from random starts on the 40-node hotspot grid. The greedy mostly drifts north-west
+    // and misses the south-east corner; a short seeded VDPPO run learns to go there.
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("learn")), 40);
+    s.scenario.lineOfSight = 3;
+    s.learn.episodesPerIteration = 64;
+    s.learn.minibatchSteps = 1600;
+    s.learn.epochs = 3;
+    s.learn.learningRate = 3e-3;
+    s.learn.totalEnvSteps = 40LL * 64 * 50;
+    s.learn.evaluationEvery = 40;
+    s.learn.evaluationEpisodes = 100;
+    s.learn.checkpointEvery = 40;
+    patrol::Trainer trainer(s);
+    const auto result = trainer.run(nullptr);
+    QCOMPARE(result.iterations, 40);
+    QCOMPARE(result.envSteps, 40LL * 64 * 50);
+    QCOMPARE(result.baseline.episodes, 100);
+    qInfo("greedy W3 %.3f W5 %.3f; trained W3 %.3f W5 %.3f W10 %.3f", result.baseline.w3, result.baseline.w5,
+          result.lastEvaluation.w3, result.lastEvaluation.w5, result.lastEvaluation.w10);
+    QVERIFY(result.baseline.w3 < 0.6);
+    QVERIFY2(result.lastEvaluation.w3 > result.baseline.w3 + 0.2, "the trained policy does not beat the greedy");
+}
+
+void TestTrainer::sameSeedSameMetrics()
+{
+    auto run = [&](const QString &name, unsigned long long seed) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 3);
+        s.seed = seed;
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+        return readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
+    };
+    const auto a = run(QStringLiteral("det-a"), 7);
+    const auto b = run(QStringLiteral("det-b"), 7);
+    const auto c = run(QStringLiteral("det-c"), 8);
+    QVERIFY(!a.isEmpty());
+    QCOMPARE(a.count('\n'), 1 + 3 + 2); // baseline, 3 iterations, evaluations at 2 and 3 (the end)
+    QCOMPARE(a, b);
+    QVERIFY(a != c);
+
+    // config.json: scenario, preset, seed, threads, versions and the cells' sha256.
+    const auto config = QJsonDocument::fromJson(readAll(m_dir.filePath(QStringLiteral("det-a/config.json")))).object();
+    QCOMPARE(config.value(QStringLiteral("preset")).toString(), QStringLiteral("lean"));
+    QCOMPARE(config.value(QStringLiteral("seed")).toString(), QStringLiteral("7"));
+    QCOMPARE(config.value(QStringLiteral("threads")).toInt(), 1);
+    QCOMPARE(config.value(QStringLiteral("scenario")).toObject().value(QStringLiteral("agents")).toInt(), 3);
+    QVERIFY(config.value(QStringLiteral("versions")).toObject().contains(QStringLiteral("libtorch")));
+    QCOMPARE(config.value(QStringLiteral("cells")).toObject().value(QStringLiteral("sha256")).toString().size(), 64);
+    // Every iteration record has the fields of the issue.
+    const auto first = QJsonDocument::fromJson(a.split('\n').at(1)).object();
+    for (const char *key : {"iteration", "env_steps", "reward_mean", "reward_min", "reward_max", "policy_loss", "value_loss",
+                            "entropy", "kl", "kl_coeff", "clip_fraction", "lr"})
+        QVERIFY2(first.contains(QLatin1String(key)), key);
+    QVERIFY(QFile::exists(m_dir.filePath(QStringLiteral("det-a/timing.jsonl"))));
+}
+
+void TestTrainer::resumeEqualsUninterrupted_data()
+{
+    QTest::addColumn<QString>("algorithm");
+    QTest::newRow("vdppo") << QStringLiteral("vdppo");
+    QTest::newRow("ippo") << QStringLiteral("ippo");
+    QTest::newRow("mappo") << QStringLiteral("mappo");
+}
+
+void TestTrainer::resumeEqualsUninterrupted()
+{
+    QFETCH(QString, algorithm);
+    auto settings = [&](const QString &name) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 4);
+        s.learn.algorithm = patrol::learnAlgorithmFromString(algorithm);
+        return s;
+    };
+    const QString whole = QStringLiteral("whole-") + algorithm;
+    const QString parts = QStringLiteral("parts-") + algorithm;
+    {
+        patrol::Trainer trainer(settings(whole));
+        QCOMPARE(trainer.run(nullptr).iterations, 4);
+    }
+    {
+        // Cancel after iteration 2 (as Ctrl-C does): a checkpoint of iteration 2 is written.
+        patrol::Feedback feedback;
+        patrol::Trainer trainer(settings(parts));
+        trainer.setRecordCallback([&](const QJsonObject &r) {
+            if (r.value(QStringLiteral("type")).toString() == QLatin1String("iteration") && r.value(QStringLiteral("iteration")).toInt() == 2)
+                feedback.cancel();
+        });
+        const auto result = trainer.run(&feedback);
+        QVERIFY(result.canceled);
+        QCOMPARE(result.iterations, 2);
+    }
+    {
+        auto s = settings(parts);
+        s.resume = true;
+        patrol::Trainer trainer(s);
+        QCOMPARE(trainer.iteration(), 2);
+        const auto result = trainer.run(nullptr);
+        QVERIFY(!result.canceled);
+        QCOMPARE(result.iterations, 4);
+    }
+    const auto a = readAll(m_dir.filePath(whole + QStringLiteral("/metrics.jsonl")));
+    const auto b = readAll(m_dir.filePath(parts + QStringLiteral("/metrics.jsonl")));
+    QVERIFY(a.count('\n') >= 5);
+    QCOMPARE(b, a);
+}
+
+void TestTrainer::pauseAndCancel()
+{
+    // Cancelled before the first iteration: nothing trained, a checkpoint of iteration 0 exists.
+    patrol::Feedback feedback;
+    feedback.cancel();
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("cancel")), 3);
+    patrol::Trainer trainer(s);
+    const auto r = trainer.run(&feedback);
+    QVERIFY(r.canceled);
+    QCOMPARE(r.iterations, 0);
+    QVERIFY(QFile::exists(patrol::Trainer::checkpointPath(s.runDir)));
+    // Progress is reported in env steps (percent of the budget).
+    patrol::Feedback progress;
+    auto s2 = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("progress")), 2);
+    patrol::Trainer t2(s2);
+    t2.run(&progress);
+    QCOMPARE(progress.progress(), 100.0);
+}
+
+QTEST_GUILESS_MAIN(TestTrainer)
+#include "TestTrainer.moc"

@@ -1,0 +1,7 @@
+# Learning core tests (issue 4).
+patrol_add_test(TestGae LIBS patrol_core)
+patrol_add_test(TestMixer LIBS patrol_core)
+patrol_add_test(TestLearnPolicy LIBS patrol_core)
+patrol_add_test(TestCheckpoint LIBS patrol_core)
+patrol_add_test(TestTrainer LIBS patrol_core)
+set_tests_properties(TestTrainer TestCheckpoint PROPERTIES TIMEOUT 300)
