@@ -85,7 +85,7 @@ QString TrainCommand::usage()
         "  --checkpoint-every M      checkpoint period in iterations (the preset's)\n"
         "  --seed S                  seed (1)\n"
         "  --threads T               libtorch threads (1; see docs/training.md)\n"
-        "  --resume                  continue the run in --out from its checkpoint.pt\n"
+        "  --resume [RUN_DIR]        continue the run (RUN_DIR or --out) from its checkpoint.pt\n"
         "Ctrl-C writes a checkpoint of the last complete iteration and exits.\n");
 }
 
@@ -167,8 +167,11 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
             s.seed = static_cast<unsigned long long>(toInt(a, takeValue(args, k), 0));
         else if (a == QLatin1String("--threads"))
             s.threads = toInt(a, takeValue(args, k), 1);
-        else if (a == QLatin1String("--resume"))
-            s.resume = true;
+        else if (a == QLatin1String("--resume")) {
+            s.resume = true; // `--resume RUN_DIR` or `--out RUN_DIR --resume`
+            if (k + 1 < args.size() && !args[k + 1].startsWith(QLatin1String("--")))
+                s.runDir = args[++k];
+        }
         else if (a == QLatin1String("--json") || a == QLatin1String("--iterations"))
             ++k; // bench options, handled by the caller
         else
