@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
+#include "CsvImportDialog.h"
 #include "LayersDock.h"
+#include "OpenLayerDialog.h"
 #include "MapView.h"
 #include "PanZoomTool.h"
 #include "PatrolError.h"
@@ -49,6 +51,16 @@
 #include <QToolButton>
 
 namespace patrol::studio {
+
+namespace {
+
+bool isCsvFile(const QString &path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("csv") || suffix == QLatin1String("tsv");
+}
+
+} // namespace
 
 MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     : QMainWindow(parent), m_options(std::move(options))
@@ -107,6 +119,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     connect(m_map, &MapView::cursorMoved, this, &MainWindow::showCursor);
     connect(m_map, &MapView::cursorLeft, this, [this] { m_cursorLabel->clear(); });
     connect(m_map, &MapView::viewportChanged, this, &MainWindow::updateScale);
+    connect(m_map, &MapView::filesDropped, this, &MainWindow::openDroppedFiles);
 
     connect(m_task, &GridBuildTask::started, this, [this] { setBusy(true); });
     connect(m_task, &GridBuildTask::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p)); });
@@ -194,11 +207,31 @@ void MainWindow::createActions()
     });
     QAction *quit = action(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit, "application-exit");
     connect(quit, &QAction::triggered, this, &QWidget::close);
+    QAction *openStreetsAction = action(QStringLiteral("actionOpenStreets"), tr("Open S&treets…"), QKeySequence(tr("Ctrl+Alt+S")));
+    connect(openStreetsAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Streets"), QFileInfo(m_projectPath).absolutePath(),
+                                                          tr("Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)"));
+        if (!path.isEmpty())
+            openStreets(path);
+    });
+    QAction *openCrimesAction = action(QStringLiteral("actionOpenCrimes"), tr("Open &Crimes…"), QKeySequence(tr("Ctrl+Alt+C")));
+    connect(openCrimesAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Crimes"), QFileInfo(m_projectPath).absolutePath(),
+                                                          tr("Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)"));
+        if (path.isEmpty())
+            return;
+        if (isCsvFile(path))
+            importCsvCrimes(path);
+        else
+            openCrimes(CrimeSource{path, {}, {}, {}, {}, {}, {}});
+    });
     m_recentMenu = new QMenu(tr("Open &Recent"), this);
     m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
     file->addAction(open);
     file->addMenu(m_recentMenu);
     file->addActions({save, saveAs});
+    file->addSeparator();
+    file->addActions({openStreetsAction, openCrimesAction});
     file->addSeparator();
     file->addAction(exportMapAction);
     file->addSeparator();
@@ -838,7 +871,7 @@ void MainWindow::editZoneRing(int row, const std::vector<QPointF> &ring, const Q
     }
 }
 
-void MainWindow::importZone(const QString &path, const QString &attribute, const QString &value)
+void MainWindow::importZone(const QString &path, const QString &attribute, const QString &value, const QString &layer)
 {
     if (!QFileInfo::exists(path)) {
         reportError(tr("Import zone: the file %1 does not exist").arg(path));
@@ -849,6 +882,7 @@ void MainWindow::importZone(const QString &path, const QString &attribute, const
     entry.zone.source.path = QFileInfo(path).absoluteFilePath();
     entry.zone.source.attribute = attribute;
     entry.zone.source.value = value;
+    entry.zone.source.layer = layer;
     const int row = m_zones->rowCount();
     m_undo->push(new AddZoneCommand(m_zones, row, std::move(entry)));
     selectZone(row);
@@ -868,6 +902,147 @@ void MainWindow::deleteZone(int row)
     if (row < 0 || row >= m_zones->rowCount())
         return;
     m_undo->push(new RemoveZoneCommand(m_zones, row));
+}
+
+std::optional<QString> MainWindow::chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role)
+{
+    std::vector<VectorLayerInfo> layers;
+    try {
+        layers = VectorLayerInfo::list(path);
+    } catch (const PatrolError &e) {
+        reportError(tr("Open %1: %2").arg(role, e.message()));
+        return std::nullopt;
+    }
+    if (layers.empty()) {
+        reportError(tr("Open %1: the file %2 has no layer").arg(role, path));
+        return std::nullopt;
+    }
+    if (layers.size() == 1)
+        return layers[0].name;
+    if (m_options.showDialogs) {
+        OpenLayerDialog dialog(path, layers, kind, this);
+        if (dialog.exec() != QDialog::Accepted || dialog.selectedLayer().isEmpty())
+            return std::nullopt;
+        return dialog.selectedLayer();
+    }
+    const int index = VectorLayerInfo::firstOfKind(layers, kind);
+    if (index < 0) {
+        reportError(tr("Open %1: the file %2 has no layer of that geometry").arg(role, path));
+        return std::nullopt;
+    }
+    return layers[index].name;
+}
+
+bool MainWindow::openStreets(const QString &path, const QString &layer)
+{
+    if (!QFileInfo::exists(path)) {
+        reportError(tr("Open streets: the file %1 does not exist").arg(path));
+        return false;
+    }
+    QString chosen = layer;
+    if (chosen.isEmpty()) {
+        const std::optional<QString> picked = chooseLayer(path, VectorLayerInfo::Kind::Line, tr("streets"));
+        if (!picked)
+            return false;
+        chosen = *picked;
+    }
+    m_project.streets.path = QFileInfo(path).absoluteFilePath();
+    m_project.streets.layer = chosen;
+    m_project.streets.crs.clear();
+    sourcesChanged();
+    return true;
+}
+
+bool MainWindow::openCrimes(const CrimeSource &source)
+{
+    if (!QFileInfo::exists(source.path)) {
+        reportError(tr("Open crimes: the file %1 does not exist").arg(source.path));
+        return false;
+    }
+    CrimeSource crimes = source;
+    crimes.path = QFileInfo(source.path).absoluteFilePath();
+    if (crimes.layer.isEmpty() && !isCsvFile(crimes.path)) {
+        const std::optional<QString> picked = chooseLayer(crimes.path, VectorLayerInfo::Kind::Point, tr("crimes"));
+        if (!picked)
+            return false;
+        crimes.layer = *picked;
+    }
+    m_project.crimes = crimes;
+    sourcesChanged();
+    return true;
+}
+
+bool MainWindow::importCsvCrimes(const QString &path)
+{
+    CsvImportDialog dialog(path, this);
+    if (!dialog.isReadable()) {
+        reportError(dialog.errorText());
+        return false;
+    }
+    if (m_options.showDialogs && dialog.exec() != QDialog::Accepted)
+        return false;
+    return openCrimes(dialog.crimeSource());
+}
+
+int MainWindow::openDroppedFiles(const QStringList &paths)
+{
+    int taken = 0;
+    for (const QString &path : paths) {
+        if (isCsvFile(path)) {
+            taken += importCsvCrimes(path) ? 1 : 0;
+            continue;
+        }
+        std::vector<VectorLayerInfo> layers;
+        try {
+            layers = VectorLayerInfo::list(path);
+        } catch (const PatrolError &e) {
+            reportError(tr("Dropped file: %1").arg(e.message()));
+            continue;
+        }
+        // A single-layer file goes by its geometry; a multi-layer one by its first line, point
+        // or polygon layer, with the chooser when dialogs are shown.
+        VectorLayerInfo::Kind kind = VectorLayerInfo::Kind::None;
+        for (const auto k : {VectorLayerInfo::Kind::Line, VectorLayerInfo::Kind::Point, VectorLayerInfo::Kind::Polygon})
+            if (VectorLayerInfo::firstOfKind(layers, k) >= 0) {
+                kind = k;
+                break;
+            }
+        QString layer;
+        if (layers.size() == 1) {
+            layer = layers[0].name;
+        } else if (kind != VectorLayerInfo::Kind::None) {
+            const std::optional<QString> picked = chooseLayer(path, kind, tr("dropped file"));
+            if (!picked)
+                continue;
+            layer = *picked;
+            for (const VectorLayerInfo &l : layers)
+                if (l.name == layer)
+                    kind = l.kind;
+        }
+        switch (kind) {
+        case VectorLayerInfo::Kind::Line:
+            taken += openStreets(path, layer) ? 1 : 0;
+            break;
+        case VectorLayerInfo::Kind::Point:
+            taken += openCrimes(CrimeSource{path, layer, {}, {}, {}, {}, {}}) ? 1 : 0;
+            break;
+        case VectorLayerInfo::Kind::Polygon:
+            importZone(path, {}, {}, layers.size() == 1 ? QString() : layer);
+            ++taken;
+            break;
+        default:
+            reportError(tr("Dropped file %1: no line, point or polygon layer").arg(path));
+        }
+    }
+    return taken;
+}
+
+void MainWindow::sourcesChanged()
+{
+    m_modified = true;
+    updateTitle();
+    if (!m_project.zones.empty())
+        buildGrid();
 }
 
 void MainWindow::showWarning(const QString &message)

@@ -2,10 +2,12 @@
 
 #include "GridBuildTask.h"
 #include "StudioProject.h"
+#include "grid/VectorLayerInfo.h"
 
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
 
 class QLabel;
 class QMenu;
@@ -87,7 +89,17 @@ public:
     void selectZone(int row);
     // Adds a zone read from a polygon file (the first polygon, or the feature whose `attribute`
     // equals `value`) as an undoable edit; its outline appears once its grid is built.
-    void importZone(const QString &path, const QString &attribute = {}, const QString &value = {});
+    void importZone(const QString &path, const QString &attribute = {}, const QString &value = {}, const QString &layer = {});
+
+    // Data import: sets the project's streets or crimes and rebuilds the grid (when there is a zone).
+    // An empty layer means: ask with the layer chooser when the file holds several layers (with
+    // dialogs), else take the first layer of the right kind. False (and errorReported) when the
+    // file cannot be read or has no such layer.
+    bool openStreets(const QString &path, const QString &layer = {});
+    bool openCrimes(const CrimeSource &source);
+    // Files dropped on the map: a line layer becomes the streets, a point layer or a CSV the crimes,
+    // a polygon layer is imported as a zone. Returns how many files were taken.
+    int openDroppedFiles(const QStringList &paths);
 
 public Q_SLOTS:
     void buildGrid();
@@ -129,6 +141,10 @@ private:
     void locateMissingFiles();
     void addRecentProject(const QString &path);
     void updateRecentMenu();
+    // The layer of `path` to read for `kind` (empty optional: cancelled or none fits).
+    std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
+    bool importCsvCrimes(const QString &path);
+    void sourcesChanged();
 
     StudioOptions m_options;
     StudioProject m_project;

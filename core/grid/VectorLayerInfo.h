@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace patrol {
+
+// What a vector layer holds, as the studio's layer chooser shows it.
+struct VectorLayerInfo
+{
+    enum class Kind { None, Point, Line, Polygon, Other };
+    QString name;
+    QString geometryType; // OGR's name, e.g. "Line String", "Point", "None"
+    Kind kind = Kind::None;
+    long long featureCount = -1; // -1 when the driver cannot tell cheaply
+    QString crs;                 // "EPSG:n" when known, else the CRS name; empty when none
+
+    // Lists the layers of any GDAL vector file; throws PatrolError naming the file when GDAL
+    // cannot open it.
+    static std::vector<VectorLayerInfo> list(const QString &path);
+    // The first layer of that kind, or -1.
+    static int firstOfKind(const std::vector<VectorLayerInfo> &layers, Kind kind);
+};
+
+} // namespace patrol
