@@ -60,6 +60,7 @@ private Q_SLOTS:
     void openActionsHaveShortcuts();
     void multiLayerFileTakesTheLayerOfTheRightKind();
     void droppedFilesGoByGeometry();
+    void droppedCsvBecomesTheCrimes();
     void badFilesAreReported();
     void init();
     void cleanup();
@@ -276,6 +277,26 @@ void TestStudioImport::droppedFilesGoByGeometry()
     QCOMPARE(m_window->openDroppedFiles({m_gpkg}), 1);
     QCOMPARE(m_window->project().streets.path, m_gpkg);
     QCOMPARE(m_window->project().streets.layer, QStringLiteral("streets"));
+}
+
+void TestStudioImport::droppedCsvBecomesTheCrimes()
+{
+    // Without dialogs the CSV import takes the columns and CRS it recognises: lon/lat, WGS 84.
+    const QString path = m_dir->filePath(QStringLiteral("points.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("id,latitude,longitude,category,date\n1,33.41,-111.83,theft,2020-01-01\n");
+    f.close();
+    const size_t before = m_log->count();
+    QCOMPARE(m_window->openDroppedFiles({path}), 1);
+    QVERIFY(waitForRequests(before + 1));
+    const CrimeSource c = m_log->last().crimes;
+    QCOMPARE(c.path, path);
+    QCOMPARE(c.xColumn, QStringLiteral("longitude"));
+    QCOMPARE(c.yColumn, QStringLiteral("latitude"));
+    QCOMPARE(c.crs, QStringLiteral("EPSG:4326"));
+    QCOMPARE(c.typeField, QStringLiteral("category"));
+    QCOMPARE(c.dateField, QStringLiteral("date"));
 }
 
 void TestStudioImport::badFilesAreReported()
