@@ -110,6 +110,18 @@ void TestStudioImportCsv::previewShowsTheFirstRows()
     QCOMPARE(m->item(0, 2)->text().toUtf8(), m_firstY);
     QCOMPARE(m->item(1, 3)->text(), QStringLiteral("burglary"));
     QCOMPARE(m->item(4, 1)->text(), QStringLiteral("abc"));
+    // The bad coordinates are tinted (row 5's x, row 9's y), the good ones are not.
+    QVERIFY(m->item(4, 1)->data(Qt::BackgroundRole).isValid());
+    QVERIFY(m->item(8, 2)->data(Qt::BackgroundRole).isValid());
+    QVERIFY(!m->item(0, 1)->data(Qt::BackgroundRole).isValid());
+    QVERIFY(!m->item(4, 2)->data(Qt::BackgroundRole).isValid());
+    // PATROL_SCREENSHOT_DIR set: a picture of the dialog for the docs (nothing is checked on it).
+    if (const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR"); !dir.isEmpty()) {
+        dialog.crsEdit()->setText(QStringLiteral("EPSG:2223 — NAD83 / Arizona Central (ft)"));
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QVERIFY(dialog.grab().save(dir + QStringLiteral("/csv-import.png")));
+    }
 }
 
 void TestStudioImportCsv::reportsBadRows()

@@ -2,6 +2,7 @@
 
 #include "grid/CrsCatalog.h"
 
+#include <QColor>
 #include <QComboBox>
 #include <QCompleter>
 #include <QDialogButtonBox>
@@ -214,6 +215,11 @@ void CsvImportDialog::validate()
     m_firstBadReason.clear();
     const int xi = m_x->currentIndex();
     const int yi = m_y->currentIndex();
+    // Preview cells of bad coordinates are tinted.
+    for (int r = 0; r < m_model->rowCount(); ++r)
+        for (int c = 0; c < m_model->columnCount(); ++c)
+            if (QStandardItem *item = m_model->item(r, c))
+                item->setData(QVariant(), Qt::BackgroundRole);
     if (xi >= 0 && yi >= 0) {
         for (size_t r = 0; r < m_rows.size(); ++r) {
             QString reason;
@@ -225,8 +231,11 @@ void CsvImportDialog::validate()
                     reason = tr("the %1 coordinate (column “%2”) is empty").arg(axis, m_header[index]);
                 else if (!ok || !std::isfinite(v))
                     reason = tr("the %1 coordinate (column “%2”) is “%3”, not a number").arg(axis, m_header[index], value);
-                if (!reason.isEmpty())
+                if (!reason.isEmpty()) {
+                    if (QStandardItem *item = r < static_cast<size_t>(m_model->rowCount()) ? m_model->item(static_cast<int>(r), index) : nullptr)
+                        item->setBackground(QColor(255, 205, 205));
                     break;
+                }
             }
             if (reason.isEmpty())
                 continue;
