@@ -120,19 +120,24 @@ bool EvaluateCommand::parseScenarioFlag(const QStringList &args, int &k, Scenari
     return true;
 }
 
-std::vector<std::vector<int>> EvaluateCommand::readStarts(const QString &path, int agents, int nodes)
+QJsonArray EvaluateCommand::readJsonList(const QString &flag, const QString &path, const QString &expected)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        throw PatrolError(QStringLiteral("--starts %1: cannot read the file: %2").arg(path, file.errorString()));
+        throw PatrolError(QStringLiteral("%1 %2: cannot read the file: %3").arg(flag, path, file.errorString()));
     QJsonParseError error;
     const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
     if (error.error != QJsonParseError::NoError)
-        throw PatrolError(QStringLiteral("--starts %1: not JSON (%2)").arg(path, error.errorString()));
+        throw PatrolError(QStringLiteral("%1 %2: not JSON (%3)").arg(flag, path, error.errorString()));
     if (!doc.isArray() || doc.array().isEmpty())
-        throw PatrolError(QStringLiteral("--starts %1: expected a non-empty list of lists of node ids, one list per episode").arg(path));
+        throw PatrolError(QStringLiteral("%1 %2: expected %3").arg(flag, path, expected));
+    return doc.array();
+}
+
+std::vector<std::vector<int>> EvaluateCommand::readStarts(const QString &path, int agents, int nodes)
+{
+    const QJsonArray episodes = readJsonList(QStringLiteral("--starts"), path, QStringLiteral("a non-empty list of lists of node ids, one list per episode"));
     std::vector<std::vector<int>> starts;
-    const QJsonArray episodes = doc.array();
     for (qsizetype e = 0; e < episodes.size(); ++e) {
         const QJsonArray row = episodes[e].toArray();
         if (!episodes[e].isArray() || row.size() != agents)

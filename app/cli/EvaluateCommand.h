@@ -6,6 +6,8 @@
 #include "env/PatrolPolicy.h"
 #include "env/ScenarioConfig.h"
 
+#include <QJsonArray>
+
 #include <memory>
 #include <optional>
 
@@ -53,6 +55,8 @@ public:
     static double toNumber(const QString &flag, const QString &text);
 
     // Reads --starts: a JSON list of lists of node ids, N per episode.
+    // Reads a JSON file that must hold a non-empty list; errors name the flag and the file.
+    static QJsonArray readJsonList(const QString &flag, const QString &path, const QString &expected);
     static std::vector<std::vector<int>> readStarts(const QString &path, int agents, int nodes);
 
     // The results row in the layout of the paper's tables: LoS, Init, N, W3, W5, W10, W20, Entropy.

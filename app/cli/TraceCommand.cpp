@@ -26,16 +26,8 @@ QString TraceCommand::usage()
 
 std::vector<std::vector<int>> TraceCommand::readActions(const QString &path, int agents, int steps)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        throw PatrolError(QStringLiteral("--actions %1: cannot read the file: %2").arg(path, file.errorString()));
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
-    if (error.error != QJsonParseError::NoError)
-        throw PatrolError(QStringLiteral("--actions %1: not JSON (%2)").arg(path, error.errorString()));
-    if (!doc.isArray() || doc.array().isEmpty())
-        throw PatrolError(QStringLiteral("--actions %1: expected a non-empty list of steps, each a list of %2 actions").arg(path).arg(agents));
-    const QJsonArray rows = doc.array();
+    const QJsonArray rows = EvaluateCommand::readJsonList(QStringLiteral("--actions"), path,
+                                                         QStringLiteral("a non-empty list of steps, each a list of %1 actions").arg(agents));
     if (rows.size() > steps)
         throw PatrolError(QStringLiteral("--actions %1: %2 steps, but an episode has at most T = %3").arg(path).arg(rows.size()).arg(steps));
     std::vector<std::vector<int>> actions;
