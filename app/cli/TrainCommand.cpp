@@ -74,7 +74,7 @@ QString TrainCommand::usage()
         "Usage: patrol train --cells cells.jsonl --out RUN_DIR [options]\n"
         "  --algo vdppo|ippo|mappo   algorithm (vdppo)\n"
         "  --preset lean|paper       hyperparameter preset (lean)\n"
-        "  --mixer qmix|vdn          VDPPO mixer (qmix)\n"
+        "  --mixer qmix|vdn          VDPPO mixer (the preset's: paper qmix, lean vdn)\n"
         "  --agents N --los L        patrols (5) and line of sight (3)\n"
         "  --init best|random|hybrid start positions (best)\n"
         "  --nu -25 --alpha 5 --eta 10   reward parameters\n"
