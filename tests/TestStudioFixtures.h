@@ -4,6 +4,7 @@
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "studio/GridBuildTask.h"
+#include "studio/MainWindow.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -68,6 +69,20 @@ inline GridBuildTask::Function fakeBuilder(BuildLog *log, QThread *guiThread)
         }
         return fakeResult(request.parameters.cellSize);
     };
+}
+
+// A main window for the offscreen tests: the given builder, no dialogs, no saved window state,
+// shown at 1200 x 800. The caller owns it and waits for it to be exposed.
+inline MainWindow *newTestWindow(GridBuildTask::Function builder)
+{
+    StudioOptions options;
+    options.builder = std::move(builder);
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    auto *window = new MainWindow(options);
+    window->resize(1200, 800);
+    window->show();
+    return window;
 }
 
 inline QString writeProject(const QTemporaryDir &dir, const QByteArray &extra = {})

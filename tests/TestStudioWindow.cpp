@@ -58,13 +58,7 @@ void TestStudioWindow::init()
 {
     m_log = new BuildLog;
     m_dir = new QTemporaryDir;
-    StudioOptions options;
-    options.builder = fakeBuilder(m_log, QThread::currentThread());
-    options.showDialogs = false;
-    options.restoreWindowState = false;
-    m_window = new MainWindow(options);
-    m_window->resize(1200, 800);
-    m_window->show();
+    m_window = newTestWindow(fakeBuilder(m_log, QThread::currentThread()));
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
 }
 
