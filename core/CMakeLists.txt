@@ -9,6 +9,7 @@ add_library(patrol_core SHARED
 include(grid/sources.cmake OPTIONAL)
 include(env/sources.cmake OPTIONAL)
 include(learn/sources.cmake OPTIONAL)
+include(synth/sources.cmake OPTIONAL)
 
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_core

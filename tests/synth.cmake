@@ -1,0 +1,2 @@
+# Tests of the synthetic city generator (issue 6, teaching mode); they read the GeoPackage back with GDAL.
+patrol_add_test(TestSyntheticCity LIBS patrol_core GDAL::GDAL)
