@@ -1,0 +1,208 @@
+#include "PatrolCountStudy.h"
+
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "env/CoverageMetrics.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "env/PatrolPolicy.h"
+
+#include <QJsonArray>
+
+#include <algorithm>
+#include <charconv>
+
+namespace patrol {
+
+namespace {
+
+// The shortest decimal that reads back as the same double (as cells.jsonl writes est).
+QString shortest(double v)
+{
+    char buffer[64];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return QString::fromLatin1(buffer, static_cast<qsizetype>(r.ptr - buffer));
+}
+
+} // namespace
+
+StudyMethod StudyMethod::greedy()
+{
+    StudyMethod m;
+    m.name = QStringLiteral("Greedy");
+    m.make = [](const ScenarioConfig &scenario, const PatrolGraph &) -> std::optional<StudyPolicy> {
+        StudyPolicy p;
+        p.scenario = scenario;
+        p.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the study says
+        p.policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
+        p.routes = RouteKind::StartAndPostStep;
+        return p;
+    };
+    return m;
+}
+
+void PatrolCountStudyConfig::validate() const
+{
+    if (minAgents < 1 || maxAgents < minAgents)
+        throw PatrolError(QStringLiteral("--agents: expected a range MIN..MAX with 1 <= MIN <= MAX, got %1..%2").arg(minAgents).arg(maxAgents));
+    if (scenario.start != StartMode::Random && maxAgents > PatrolGraph::kBestStartCount)
+        throw PatrolError(QStringLiteral("--agents: at most %1 patrols with --init %2, got %3")
+                              .arg(PatrolGraph::kBestStartCount).arg(startModeName(scenario.start)).arg(maxAgents));
+    if (episodes < 1)
+        throw PatrolError(QStringLiteral("--episodes: expected an integer >= 1, got %1").arg(episodes));
+}
+
+QJsonObject PatrolCountStudyConfig::toJson() const
+{
+    QJsonObject o;
+    o.insert(QStringLiteral("min_agents"), minAgents);
+    o.insert(QStringLiteral("max_agents"), maxAgents);
+    o.insert(QStringLiteral("scenario"), scenario.toJson());
+    o.insert(QStringLiteral("episodes"), episodes);
+    o.insert(QStringLiteral("seed"), QString::number(seed));
+    return o;
+}
+
+std::optional<int> PatrolCountStudy::knee(const std::vector<int> &x, const std::vector<double> &y)
+{
+    const size_t n = std::min(x.size(), y.size());
+    if (n < 3 || x[n - 1] <= x[0] || !(y[n - 1] > y[0]))
+        return std::nullopt;
+    const double dx = x[n - 1] - x[0];
+    const double dy = y[n - 1] - y[0];
+    std::optional<int> best;
+    double bestDistance = 0.0;
+    for (size_t i = 1; i + 1 < n; ++i) {
+        const double d = (y[i] - y[0]) / dy - (x[i] - x[0]) / dx;
+        if (d > bestDistance + 1e-12) { // strictly above the chord, and the first of equals
+            bestDistance = d;
+            best = x[i];
+        }
+    }
+    return best;
+}
+
+PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const PatrolCountStudyConfig &config,
+                                             const std::vector<StudyMethod> &methods, Feedback *feedback)
+{
+    config.validate();
+    if (methods.empty())
+        throw PatrolError(QStringLiteral("--policy: the study needs at least one method"));
+    PatrolCountStudyResult result;
+    result.config = config;
+    const int counts = config.maxAgents - config.minAgents + 1;
+    const int total = counts * static_cast<int>(methods.size());
+    int done = 0;
+    if (feedback)
+        feedback->setProgress(0.0);
+    for (const StudyMethod &method : methods) {
+        StudyCurve curve;
+        curve.method = method.name;
+        for (int n = config.minAgents; n <= config.maxAgents; ++n, ++done) {
+            if (feedback && !feedback->waitWhilePaused())
+                throw PatrolError(QStringLiteral("cancelled"));
+            ScenarioConfig scenario = config.scenario;
+            scenario.agents = n;
+            if (n > graph.zoneNodeCount())
+                continue; // more patrols than zone nodes: nothing to learn
+            std::optional<StudyPolicy> policy = method.make(scenario, graph);
+            if (!policy)
+                continue;
+            policy->scenario.validate(graph.zoneNodeCount());
+            EvaluationRequest request;
+            request.scenario = policy->scenario;
+            request.seed = config.seed;
+            request.routes = policy->routes;
+            // §5/§6.1: a deterministic policy from the best start needs a single episode.
+            const bool single = policy->policy->isDeterministic() && scenario.start == StartMode::Best;
+            request.episodes = single ? 1 : config.episodes;
+            const EvaluationResult r = EvaluationRunner::run(graph, request, *policy->policy, nullptr);
+            StudyPoint point;
+            point.agents = n;
+            point.episodes = r.coverage.episodes;
+            for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+                if (const PsiCoverage *p = r.coverage.find(CoverageMetrics::kPsi[k])) {
+                    point.w[k] = p->w;
+                    point.wRaw[k] = p->wRaw;
+                }
+            }
+            point.entropy = r.coverage.entropyPaper;
+            point.crimesSurveilled = r.coverage.crimesSurveilled;
+            curve.points.push_back(point);
+            if (feedback)
+                feedback->setProgress(100.0 * (done + 1) / total);
+        }
+        for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+            std::vector<int> xs;
+            std::vector<double> ys;
+            bool complete = true;
+            for (const StudyPoint &p : curve.points) {
+                complete = complete && p.wRaw[k].has_value();
+                xs.push_back(p.agents);
+                ys.push_back(p.wRaw[k].value_or(0.0));
+            }
+            if (complete)
+                curve.knee[k] = knee(xs, ys);
+        }
+        result.curves.push_back(std::move(curve));
+    }
+    if (feedback)
+        feedback->setProgress(100.0);
+    return result;
+}
+
+QJsonObject PatrolCountStudyResult::toJson() const
+{
+    QJsonArray curvesJson;
+    for (const StudyCurve &c : curves) {
+        QJsonArray points;
+        for (const StudyPoint &p : c.points) {
+            QJsonObject w, raw;
+            for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+                const QString key = QString::number(CoverageMetrics::kPsi[k]);
+                w.insert(key, p.w[k] ? QJsonValue(*p.w[k]) : QJsonValue(QJsonValue::Null));
+                raw.insert(key, p.wRaw[k] ? QJsonValue(*p.wRaw[k]) : QJsonValue(QJsonValue::Null));
+            }
+            points.append(QJsonObject{{QStringLiteral("agents"), p.agents},
+                                      {QStringLiteral("episodes"), p.episodes},
+                                      {QStringLiteral("W"), w},
+                                      {QStringLiteral("W_raw"), raw},
+                                      {QStringLiteral("entropy"), p.entropy},
+                                      {QStringLiteral("crimes_surveilled"), p.crimesSurveilled}});
+        }
+        QJsonObject knees;
+        for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k)
+            knees.insert(QString::number(CoverageMetrics::kPsi[k]), c.knee[k] ? QJsonValue(*c.knee[k]) : QJsonValue(QJsonValue::Null));
+        curvesJson.append(QJsonObject{{QStringLiteral("method"), c.method}, {QStringLiteral("points"), points}, {QStringLiteral("knee"), knees}});
+    }
+    return QJsonObject{{QStringLiteral("config"), config.toJson()},
+                       {QStringLiteral("knee_rule"), QStringLiteral("max distance above the chord, axes scaled to [0, 1] (Kneedle without smoothing), on W_raw")},
+                       {QStringLiteral("curves"), curvesJson}};
+}
+
+QString PatrolCountStudyResult::toCsv() const
+{
+    QString text = QStringLiteral("Method,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,W5_raw,W10_raw,W20_raw,Knee\n");
+    for (const StudyCurve &c : curves) {
+        QString method = c.method;
+        if (method.contains(QLatin1Char(',')) || method.contains(QLatin1Char('"')))
+            method = QLatin1Char('"') + method.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
+        for (const StudyPoint &p : c.points) {
+            QStringList cells{method, QString::number(p.agents), QString::number(p.episodes)};
+            for (const auto &w : p.w)
+                cells << (w ? QString::number(*w, 'f', 3) : QStringLiteral("n/a"));
+            cells << QString::number(p.entropy, 'f', 2);
+            for (const auto &w : p.wRaw)
+                cells << (w ? shortest(*w) : QStringLiteral("n/a"));
+            QStringList knees;
+            for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k)
+                if (c.knee[k] && *c.knee[k] == p.agents)
+                    knees << QStringLiteral("W%1").arg(CoverageMetrics::kPsi[k]);
+            cells << knees.join(QLatin1Char(';'));
+            text += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
+        }
+    }
+    return text;
+}
+
+} // namespace patrol

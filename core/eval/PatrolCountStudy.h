@@ -1,0 +1,101 @@
+#pragma once
+
+#include "env/EvaluationRunner.h"
+#include "env/ScenarioConfig.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace patrol {
+
+class Feedback;
+class PatrolGraph;
+class PatrolPolicy;
+
+// A policy ready to run with one patrol count.
+struct StudyPolicy
+{
+    std::unique_ptr<PatrolPolicy> policy;
+    ScenarioConfig scenario;                // what the environment runs (agents = N)
+    RouteKind routes = RouteKind::PostStep; // model-spec §6.1
+};
+
+// One method of the study: makes its policy for N patrols from the study's base scenario (agents
+// already set to N), or returns std::nullopt when it cannot run with N (a trained network's input
+// size fixes its N). May throw PatrolError.
+struct StudyMethod
+{
+    QString name;
+    std::function<std::optional<StudyPolicy>(const ScenarioConfig &scenario, const PatrolGraph &graph)> make;
+
+    // The greedy baseline (model-spec §5: its environment always has L = 6, start + 50 routes).
+    static StudyMethod greedy();
+};
+
+struct PatrolCountStudyConfig
+{
+    int minAgents = 1;                      // --agents 1..10
+    int maxAgents = 10;
+    ScenarioConfig scenario;                // start mode, ν, α, η, ...; agents is set per point
+    int episodes = 100;                     // S; a deterministic policy from the best start runs 1
+    uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
+
+    void validate() const;                  // throws PatrolError naming the flag
+    QJsonObject toJson() const;
+};
+
+// One point of a coverage curve.
+struct StudyPoint
+{
+    int agents = 0;
+    int episodes = 0;
+    std::array<std::optional<double>, 4> w;    // ψ = 3, 5, 10, 20, rounded to 3 (as printed)
+    std::array<std::optional<double>, 4> wRaw; // unrounded
+    double entropy = 0.0;                      // the paper's entropy
+    double crimesSurveilled = 0.0;
+};
+
+// Coverage against N for one method, with the knee of each ψ's curve.
+struct StudyCurve
+{
+    QString method;
+    std::vector<StudyPoint> points;            // ascending N; only the N the method can run with
+    std::array<std::optional<int>, 4> knee;    // N at the knee of W_ψ (raw values), if any
+};
+
+struct PatrolCountStudyResult
+{
+    PatrolCountStudyConfig config;
+    std::vector<StudyCurve> curves;
+
+    QJsonObject toJson() const;
+    // One line per method and N: Method,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,...,W20_raw,Knee
+    // (Knee lists the ψ whose knee is at this N, e.g. "W3;W10").
+    QString toCsv() const;
+};
+
+// The paper's question "how many patrols does a zone need": every method for N = min..max.
+class PatrolCountStudy
+{
+public:
+    // Throws PatrolError for a bad config or "cancelled". Progress: one step per (method, N).
+    static PatrolCountStudyResult run(const PatrolGraph &graph, const PatrolCountStudyConfig &config,
+                                      const std::vector<StudyMethod> &methods, Feedback *feedback = nullptr);
+
+    // The knee of a curve y(x) (x ascending, at least 3 points): the point farthest from the chord
+    // joining the first and last points, on the concave side, after scaling both axes to [0, 1]
+    // (Kneedle, Satopää et al. 2011, without smoothing): with x' = (x − x₀)/(xₙ − x₀) and
+    // y' = (y − y₀)/(yₙ − y₀), the knee is the x maximising y' − x' (the perpendicular distance to
+    // the chord times √2), the smallest such x on a tie. There is none when y does not grow
+    // (yₙ <= y₀) or no point lies above the chord (a straight or convex curve): more patrols keep
+    // paying off at the same or a growing rate.
+    static std::optional<int> knee(const std::vector<int> &x, const std::vector<double> &y);
+};
+
+} // namespace patrol
