@@ -11,6 +11,8 @@ add_library(patrol_app SHARED
 include(cli/grid.cmake OPTIONAL)
 include(cli/env.cmake OPTIONAL)
 include(cli/learn.cmake OPTIONAL)
+include(cli/synth.cmake OPTIONAL)
+include(cli/study.cmake OPTIONAL)
 include(studio/studio.cmake OPTIONAL)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_widgets Qt6::Widgets Qt6::Concurrent)

@@ -3,6 +3,8 @@
 #include "BenchCommand.h"
 #include "EvaluateCommand.h"
 #include "GridCommand.h"
+#include "StudyCommand.h"
+#include "SynthCommand.h"
 #include "TraceCommand.h"
 #include "TrainCommand.h"
 
@@ -16,6 +18,8 @@ std::vector<CommandFactory> commandFactories()
         [] { return std::make_unique<TrainCommand>(); },
         [] { auto f = builtinPolicyFactories(); f.push_back(TrainCommand::trainedPolicyFactory()); return std::make_unique<EvaluateCommand>(std::move(f)); },
         [] { return std::make_unique<TraceCommand>(); },
+        [] { return std::make_unique<StudyCommand>(TrainCommand::trainedPolicyFactory()); },
+        [] { return std::make_unique<SynthCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },
     };
 }

@@ -1,0 +1,183 @@
+#include "StudyCommand.h"
+
+#include "CellTable.h"
+#include "PatrolError.h"
+#include "env/PatrolGraph.h"
+#include "eval/PatrolCountStudy.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <QTextStream>
+
+namespace patrol::cli {
+
+namespace {
+
+void writeText(const QString &flag, const QString &path, const QByteArray &bytes)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+    file.write(bytes);
+    if (!file.commit())
+        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+}
+
+// A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.
+StudyMethod trainedMethod(const QString &runDir, const PolicyFactory &factory, StartMode start)
+{
+    QFile file(QDir(runDir).filePath(QStringLiteral("config.json")));
+    if (!file.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("--policy %1: not a trained run folder (no readable config.json)").arg(runDir));
+    const QJsonObject config = QJsonDocument::fromJson(file.readAll()).object();
+    if (!config.value(QStringLiteral("scenario")).isObject())
+        throw PatrolError(QStringLiteral("--policy %1: config.json has no \"scenario\" object").arg(runDir));
+    ScenarioConfig trained = ScenarioConfig::fromJson(config.value(QStringLiteral("scenario")).toObject());
+    trained.start = start;
+    const QString algorithm = config.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString(QStringLiteral("policy"));
+    StudyMethod m;
+    m.name = QStringLiteral("%1 L=%2 (%3)").arg(algorithm.toUpper()).arg(trained.lineOfSight).arg(QFileInfo(runDir).fileName());
+    m.make = [runDir, factory, trained](const ScenarioConfig &scenario, const PatrolGraph &graph) -> std::optional<StudyPolicy> {
+        if (scenario.agents != trained.agents)
+            return std::nullopt; // the network's input size fixes N
+        std::optional<PolicyChoice> choice = factory(runDir, trained, graph);
+        if (!choice)
+            throw PatrolError(QStringLiteral("--policy %1: not a trained run folder").arg(runDir));
+        StudyPolicy p;
+        p.policy = std::move(choice->policy);
+        p.scenario = choice->scenario;
+        p.routes = choice->routes;
+        return p;
+    };
+    return m;
+}
+
+} // namespace
+
+StudyCommand::StudyCommand(PolicyFactory trainedFactory)
+    : m_trainedFactory(std::move(trainedFactory))
+{
+}
+
+QString StudyCommand::usage()
+{
+    return QStringLiteral(
+        "Usage: patrol study --cells cells.jsonl [options]\n"
+        "Coverage W3, W5, W10, W20 against the number of patrols N, for the greedy baseline (L = 6) and any\n"
+        "trained runs (each at the N it was trained for), with the knee of every curve: the point farthest\n"
+        "above the chord from the first to the last N, both axes scaled to [0, 1] (Kneedle).\n"
+        "  --agents MIN..MAX     patrol counts (1..10); a single N is allowed\n"
+        "  --init best|random    start positions (best)\n"
+        "  --episodes S          episodes per point (100; the greedy from the best start runs 1)\n"
+        "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
+        "  --policy RUN_DIR      add a trained run (repeatable)\n"
+        "  --no-greedy           leave the greedy baseline out\n"
+        "  --nu -25 --alpha 5 --eta 10 [--alpha-plus 10*alpha] [--phi 10]   reward parameters\n"
+        "  --json out.json       the curves, knees and settings\n"
+        "  --csv out.csv         one line per method and N\n");
+}
+
+int StudyCommand::run(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << usage();
+        return 0;
+    }
+    try {
+        PatrolCountStudyConfig config;
+        config.scenario.start = StartMode::Best;
+        QString cellsPath, jsonPath, csvPath;
+        QStringList runs;
+        bool greedy = true;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (a == QLatin1String("--agents")) {
+                const QString v = EvaluateCommand::takeValue(args, k);
+                const QStringList parts = v.split(QStringLiteral(".."));
+                if (parts.size() > 2)
+                    throw PatrolError(QStringLiteral("--agents: expected MIN..MAX or N, got \"%1\"").arg(v));
+                config.minAgents = EvaluateCommand::toInt(a, parts.first(), 1);
+                config.maxAgents = EvaluateCommand::toInt(a, parts.last(), 1);
+            } else if (a == QLatin1String("--los")) {
+                throw PatrolError(QStringLiteral("--los: the greedy always sees L = 6 and a trained run uses its own L"));
+            } else if (EvaluateCommand::parseScenarioFlag(args, k, config.scenario)) {
+                continue;
+            } else if (a == QLatin1String("--cells")) {
+                cellsPath = EvaluateCommand::takeValue(args, k);
+            } else if (a == QLatin1String("--episodes")) {
+                config.episodes = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            } else if (a == QLatin1String("--seed")) {
+                config.seed = static_cast<uint64_t>(EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0));
+            } else if (a == QLatin1String("--policy")) {
+                runs << EvaluateCommand::takeValue(args, k);
+            } else if (a == QLatin1String("--no-greedy")) {
+                greedy = false;
+            } else if (a == QLatin1String("--json")) {
+                jsonPath = EvaluateCommand::takeValue(args, k);
+            } else if (a == QLatin1String("--csv")) {
+                csvPath = EvaluateCommand::takeValue(args, k);
+            } else {
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol study --help)").arg(a));
+            }
+        }
+        if (cellsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--cells: the cell table is required"));
+        config.validate();
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, config.scenario.skipEdgesTowardNodeZero);
+        std::vector<StudyMethod> methods;
+        if (greedy)
+            methods.push_back(StudyMethod::greedy());
+        for (const QString &run : runs) {
+            if (!m_trainedFactory)
+                throw PatrolError(QStringLiteral("--policy %1: trained runs are not available in this build").arg(run));
+            methods.push_back(trainedMethod(run, m_trainedFactory, config.scenario.start));
+        }
+        if (methods.empty())
+            throw PatrolError(QStringLiteral("--no-greedy: name at least one --policy RUN_DIR"));
+        const PatrolCountStudyResult result = PatrolCountStudy::run(graph, config, methods);
+
+        out << QStringLiteral("Coverage against the number of patrols (%1, init %2, seed %3)\n")
+                   .arg(QFileInfo(cellsPath).fileName(), startModeName(config.scenario.start))
+                   .arg(config.seed);
+        out << "| Method | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|\n";
+        for (const StudyCurve &c : result.curves) {
+            for (const StudyPoint &p : c.points) {
+                QStringList cellsText{c.method, QString::number(p.agents), QString::number(p.episodes)};
+                for (int k = 0; k < 4; ++k) {
+                    QString v = p.w[k] ? QString::number(*p.w[k], 'f', 3) : QStringLiteral("n/a");
+                    if (c.knee[k] && *c.knee[k] == p.agents)
+                        v += QLatin1Char('*');
+                    cellsText << v;
+                }
+                cellsText << QString::number(p.entropy, 'f', 2);
+                out << "| " << cellsText.join(QStringLiteral(" | ")) << " |\n";
+            }
+        }
+        out << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1])\n";
+        for (const StudyCurve &c : result.curves) {
+            QStringList knees;
+            for (int k = 0; k < 4; ++k)
+                knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1").arg(*c.knee[k]) : QStringLiteral("none"));
+            out << QStringLiteral("knee  %1: %2\n").arg(c.method, knees.join(QStringLiteral(", ")));
+        }
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o = result.toJson();
+            o.insert(QStringLiteral("cells"), cellsPath);
+            writeText(QStringLiteral("--json"), jsonPath, QJsonDocument(o).toJson(QJsonDocument::Indented));
+        }
+        if (!csvPath.isEmpty())
+            writeText(QStringLiteral("--csv"), csvPath, result.toCsv().toUtf8());
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol study: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli
