@@ -136,25 +136,33 @@ void TestComparisonTable::tiesAndMissingValues()
     // 0.9996 prints as 1.000: a tie with 1.0, both bold. Entropies 4.004 and 4.0 both print 4.00.
     t.addRow(row(QStringLiteral("Greedy"), QStringLiteral("Greedy"), 5, 100, {0.9996, 0.5, 0.2, 0.1}, 4.004));
     t.addRow(row(QStringLiteral("VDPPO"), QStringLiteral("3"), 5, 100, {1.0, 0.6, 0.1, 0.1}, 4.0));
-    ComparisonRow missing = row(QStringLiteral("VDPPO"), QStringLiteral("1"), 5, 100, {0.0, 0.7, 0.3, 0.2}, 3.5);
-    missing.w[0].reset(); // |Top_3| = 0
+    ComparisonRow missing = row(QStringLiteral("VDPPO"), QStringLiteral("1"), 5, 100, {0.9, 0.0, 0.3, 0.2}, 3.5);
+    missing.w[1].reset(); // |Top_5| = 0
     t.addRow(missing);
     QCOMPARE(t.bestRows(0), (std::vector<int>{0, 1}));
-    QCOMPARE(t.bestRows(1), (std::vector<int>{2}));
+    QCOMPARE(t.bestRows(1), (std::vector<int>{1}));
+    QCOMPARE(t.bestRows(2), (std::vector<int>{2}));
     QCOMPARE(t.bestRows(3), (std::vector<int>{2}));
     QCOMPARE(t.bestRows(4), (std::vector<int>{0, 1}));
     QCOMPARE(ComparisonTable::printedValue(t.rows()[0], 0), std::optional<double>(1.0));
-    QCOMPARE(ComparisonTable::printedValue(t.rows()[2], 0), std::optional<double>());
+    QCOMPARE(ComparisonTable::printedValue(t.rows()[2], 1), std::optional<double>());
     const QStringList lines = t.toMarkdown().split(QLatin1Char('\n'));
-    QCOMPARE(t.bestRows(2), (std::vector<int>{2}));
     QCOMPARE(lines[2], QStringLiteral("| Greedy | best | 5 | **1.000** | 0.500 | 0.200 | 0.100 | **4.00** |"));
-    QCOMPARE(lines[3], QStringLiteral("| 3 | best | 5 | **1.000** | 0.600 | 0.100 | 0.100 | **4.00** |"));
-    QCOMPARE(lines[4], QStringLiteral("| 1 | best | 5 | n/a | **0.700** | **0.300** | **0.200** | 3.50 |"));
-    // A column where every row is n/a has no best.
-    ComparisonTable none;
-    none.addRow(missing);
-    QVERIFY(none.bestRows(0).empty());
+    QCOMPARE(lines[3], QStringLiteral("| 3 | best | 5 | **1.000** | **0.600** | 0.100 | 0.100 | **4.00** |"));
+    QCOMPARE(lines[4], QStringLiteral("| 1 | best | 5 | 0.900 | n/a | **0.300** | **0.200** | 3.50 |"));
+    QCOMPARE(t.spreadText(2, 1), QStringLiteral("n/a: Top_5 is empty"));
+    // Nothing stands out in a column where every row is n/a or prints the same value.
+    ComparisonTable alone;
+    alone.addRow(missing);
+    QVERIFY(alone.bestRows(0).empty());
+    QVERIFY(alone.bestRows(1).empty());
     QVERIFY(ComparisonTable().bestRows(0).empty());
+    alone.addRow(row(QStringLiteral("Greedy"), QStringLiteral("Greedy"), 2, 1, {0.1, 0.7, 0.3, 0.25}, 3.5));
+    QVERIFY(alone.bestRows(1).empty()); // n/a and 0.700: one value
+    QVERIFY(alone.bestRows(2).empty()); // 0.300 twice
+    QVERIFY(alone.bestRows(4).empty()); // 3.50 twice
+    QCOMPARE(alone.bestRows(0), std::vector<int>{0});
+    QCOMPARE(alone.bestRows(3), std::vector<int>{1});
 }
 
 void TestComparisonTable::methodColumn()

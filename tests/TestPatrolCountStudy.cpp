@@ -152,13 +152,21 @@ void TestPatrolCountStudy::mesaCurveAndOutputs()
         QCOMPARE(c.knee[k], PatrolCountStudy::knee(xs, ys));
     }
     const QStringList lines = r.toCsv().split(QLatin1Char('\n'));
-    QCOMPARE(lines[0], QStringLiteral("Method,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,W5_raw,W10_raw,W20_raw,Knee"));
-    QVERIFY2(lines[1].startsWith(QStringLiteral("Greedy,2,1,0.222,0.133,0.067,0.049,0.00,0.2222222222222222,0.13333333333333333,"
+    QCOMPARE(lines[0], QStringLiteral("Method,Init,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,W5_raw,W10_raw,W20_raw,Knee"));
+    QVERIFY2(lines[1].startsWith(QStringLiteral("Greedy,best,2,1,0.222,0.133,0.067,0.049,0.00,0.2222222222222222,0.13333333333333333,"
                                                 "0.06666666666666667,0.04918032786885246,")),
              qPrintable(lines[1]));
-    QVERIFY2(lines[4].startsWith(QStringLiteral("Greedy,5,1,0.667,0.400,0.200,0.115,0.00,0.6666666666666666,0.4,0.2,0.11475409836065574,")),
+    QVERIFY2(lines[4].startsWith(QStringLiteral("Greedy,best,5,1,0.667,0.400,0.200,0.115,0.00,0.6666666666666666,0.4,0.2,0.11475409836065574,")),
              qPrintable(lines[4]));
     QCOMPARE(lines.size(), 6); // header, 4 points, final empty line
+    QVERIFY(!r.toCsv(false).startsWith(QLatin1String("Method")));
+    // As comparison-table rows: N = 2..5 from the best start, W3 best at N = 5 (0.667).
+    ComparisonTable table;
+    r.appendTo(table);
+    QCOMPARE(table.rows().size(), size_t(4));
+    QCOMPARE(table.bestRows(0), std::vector<int>{3});
+    QCOMPARE(table.toMarkdown().split(QLatin1Char('\n'))[2], QStringLiteral("| Greedy | best | 2 | 0.222 | 0.133 | 0.067 | 0.049 | 0.00 |"));
+    QCOMPARE(table.spreadText(0, 0), QStringLiteral("mean 0.222, sd 0.000, min 0.222, max 0.222 over 1 episode"));
     const QJsonObject json = r.toJson();
     const QJsonObject first = json.value(QStringLiteral("curves")).toArray().at(0).toObject();
     QCOMPARE(first.value(QStringLiteral("method")).toString(), QStringLiteral("Greedy"));

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <QTextStream>
@@ -29,6 +30,7 @@ void writeText(const QString &flag, const QString &path, const QByteArray &bytes
 // A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.
 StudyMethod trainedMethod(const QString &runDir, const PolicyFactory &factory, StartMode start)
 {
+    // The trained run's scenario with the study's start mode.
     QFile file(QDir(runDir).filePath(QStringLiteral("config.json")));
     if (!file.open(QIODevice::ReadOnly))
         throw PatrolError(QStringLiteral("--policy %1: not a trained run folder (no readable config.json)").arg(runDir));
@@ -40,6 +42,7 @@ StudyMethod trainedMethod(const QString &runDir, const PolicyFactory &factory, S
     const QString algorithm = config.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString(QStringLiteral("policy"));
     StudyMethod m;
     m.name = QStringLiteral("%1 L=%2 (%3)").arg(algorithm.toUpper()).arg(trained.lineOfSight).arg(QFileInfo(runDir).fileName());
+    m.losLabel = QString::number(trained.lineOfSight);
     m.make = [runDir, factory, trained](const ScenarioConfig &scenario, const PatrolGraph &graph) -> std::optional<StudyPolicy> {
         if (scenario.agents != trained.agents)
             return std::nullopt; // the network's input size fixes N
@@ -70,14 +73,16 @@ QString StudyCommand::usage()
         "trained runs (each at the N it was trained for), with the knee of every curve: the point farthest\n"
         "above the chord from the first to the last N, both axes scaled to [0, 1] (Kneedle).\n"
         "  --agents MIN..MAX     patrol counts (1..10); a single N is allowed\n"
-        "  --init best|random    start positions (best)\n"
+        "  --init best|random|best,random   start positions (best); both: one study per start\n"
         "  --episodes S          episodes per point (100; the greedy from the best start runs 1)\n"
         "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
         "  --policy RUN_DIR      add a trained run (repeatable)\n"
         "  --no-greedy           leave the greedy baseline out\n"
         "  --nu -25 --alpha 5 --eta 10 [--alpha-plus 10*alpha] [--phi 10]   reward parameters\n"
         "  --json out.json       the curves, knees and settings\n"
-        "  --csv out.csv         one line per method and N\n");
+        "  --csv out.csv         one line per method, start and N\n"
+        "  --table FILE          every point as a comparison table in the paper's layout (best in bold):\n"
+        "                        .md, .tex or .csv (with the per-episode spread)\n");
 }
 
 int StudyCommand::run(const QStringList &args)
@@ -91,7 +96,8 @@ int StudyCommand::run(const QStringList &args)
     try {
         PatrolCountStudyConfig config;
         config.scenario.start = StartMode::Best;
-        QString cellsPath, jsonPath, csvPath;
+        QString cellsPath, jsonPath, csvPath, tablePath;
+        std::vector<StartMode> starts{StartMode::Best};
         QStringList runs;
         bool greedy = true;
         for (int k = 0; k < args.size(); ++k) {
@@ -103,6 +109,13 @@ int StudyCommand::run(const QStringList &args)
                     throw PatrolError(QStringLiteral("--agents: expected MIN..MAX or N, got \"%1\"").arg(v));
                 config.minAgents = EvaluateCommand::toInt(a, parts.first(), 1);
                 config.maxAgents = EvaluateCommand::toInt(a, parts.last(), 1);
+            } else if (a == QLatin1String("--init")) {
+                starts.clear();
+                for (const QString &name : EvaluateCommand::takeValue(args, k).split(QLatin1Char(',')))
+                    starts.push_back(startModeFromName(name.trimmed(), a));
+            } else if (a == QLatin1String("--table")) {
+                tablePath = EvaluateCommand::takeValue(args, k);
+                ComparisonTable::formatForPath(tablePath); // fail before the work
             } else if (a == QLatin1String("--los")) {
                 throw PatrolError(QStringLiteral("--los: the greedy always sees L = 6 and a trained run uses its own L"));
             } else if (EvaluateCommand::parseScenarioFlag(args, k, config.scenario)) {
@@ -127,52 +140,73 @@ int StudyCommand::run(const QStringList &args)
         }
         if (cellsPath.isEmpty())
             throw PatrolError(QStringLiteral("--cells: the cell table is required"));
-        config.validate();
+        for (StartMode start : starts) {
+            config.scenario.start = start;
+            config.validate();
+        }
         const CellTable cells = CellTable::readJsonl(cellsPath);
         const PatrolGraph graph(cells, config.scenario.skipEdgesTowardNodeZero);
-        std::vector<StudyMethod> methods;
-        if (greedy)
-            methods.push_back(StudyMethod::greedy());
-        for (const QString &run : runs) {
-            if (!m_trainedFactory)
-                throw PatrolError(QStringLiteral("--policy %1: trained runs are not available in this build").arg(run));
-            methods.push_back(trainedMethod(run, m_trainedFactory, config.scenario.start));
+        std::vector<PatrolCountStudyResult> results;
+        for (StartMode start : starts) {
+            config.scenario.start = start;
+            std::vector<StudyMethod> methods;
+            if (greedy)
+                methods.push_back(StudyMethod::greedy());
+            for (const QString &run : runs) {
+                if (!m_trainedFactory)
+                    throw PatrolError(QStringLiteral("--policy %1: trained runs are not available in this build").arg(run));
+                methods.push_back(trainedMethod(run, m_trainedFactory, start));
+            }
+            if (methods.empty())
+                throw PatrolError(QStringLiteral("--no-greedy: name at least one --policy RUN_DIR"));
+            results.push_back(PatrolCountStudy::run(graph, config, methods));
         }
-        if (methods.empty())
-            throw PatrolError(QStringLiteral("--no-greedy: name at least one --policy RUN_DIR"));
-        const PatrolCountStudyResult result = PatrolCountStudy::run(graph, config, methods);
 
-        out << QStringLiteral("Coverage against the number of patrols (%1, init %2, seed %3)\n")
-                   .arg(QFileInfo(cellsPath).fileName(), startModeName(config.scenario.start))
-                   .arg(config.seed);
-        out << "| Method | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|\n";
-        for (const StudyCurve &c : result.curves) {
-            for (const StudyPoint &p : c.points) {
-                QStringList cellsText{c.method, QString::number(p.agents), QString::number(p.episodes)};
-                for (int k = 0; k < 4; ++k) {
-                    QString v = p.w[k] ? QString::number(*p.w[k], 'f', 3) : QStringLiteral("n/a");
-                    if (c.knee[k] && *c.knee[k] == p.agents)
-                        v += QLatin1Char('*');
-                    cellsText << v;
+        out << QStringLiteral("Coverage against the number of patrols (%1, seed %2)\n").arg(QFileInfo(cellsPath).fileName()).arg(config.seed);
+        out << "| Method | Init | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|---|\n";
+        for (const PatrolCountStudyResult &result : results) {
+            for (const StudyCurve &c : result.curves) {
+                for (const StudyPoint &p : c.points) {
+                    QStringList cellsText{c.method, startModeName(result.config.scenario.start), QString::number(p.agents), QString::number(p.episodes)};
+                    for (int k = 0; k < 4; ++k) {
+                        QString v = p.w[k] ? QString::number(*p.w[k], 'f', 3) : QStringLiteral("n/a");
+                        if (c.knee[k] && *c.knee[k] == p.agents)
+                            v += QLatin1Char('*');
+                        cellsText << v;
+                    }
+                    cellsText << QString::number(p.entropy, 'f', 2);
+                    out << "| " << cellsText.join(QStringLiteral(" | ")) << " |\n";
                 }
-                cellsText << QString::number(p.entropy, 'f', 2);
-                out << "| " << cellsText.join(QStringLiteral(" | ")) << " |\n";
             }
         }
         out << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1])\n";
-        for (const StudyCurve &c : result.curves) {
-            QStringList knees;
-            for (int k = 0; k < 4; ++k)
-                knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1").arg(*c.knee[k]) : QStringLiteral("none"));
-            out << QStringLiteral("knee  %1: %2\n").arg(c.method, knees.join(QStringLiteral(", ")));
+        for (const PatrolCountStudyResult &result : results) {
+            for (const StudyCurve &c : result.curves) {
+                QStringList knees;
+                for (int k = 0; k < 4; ++k)
+                    knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1").arg(*c.knee[k]) : QStringLiteral("none"));
+                out << QStringLiteral("knee  %1, %2 start: %3\n").arg(c.method, startModeName(result.config.scenario.start), knees.join(QStringLiteral(", ")));
+            }
         }
         if (!jsonPath.isEmpty()) {
-            QJsonObject o = result.toJson();
-            o.insert(QStringLiteral("cells"), cellsPath);
+            QJsonArray studies;
+            for (const PatrolCountStudyResult &result : results)
+                studies.append(result.toJson());
+            const QJsonObject o{{QStringLiteral("cells"), cellsPath}, {QStringLiteral("studies"), studies}};
             writeText(QStringLiteral("--json"), jsonPath, QJsonDocument(o).toJson(QJsonDocument::Indented));
         }
-        if (!csvPath.isEmpty())
-            writeText(QStringLiteral("--csv"), csvPath, result.toCsv().toUtf8());
+        if (!csvPath.isEmpty()) {
+            QString csv;
+            for (size_t r = 0; r < results.size(); ++r)
+                csv += results[r].toCsv(r == 0);
+            writeText(QStringLiteral("--csv"), csvPath, csv.toUtf8());
+        }
+        if (!tablePath.isEmpty()) {
+            ComparisonTable table;
+            for (const PatrolCountStudyResult &result : results)
+                result.appendTo(table);
+            table.write(tablePath, ComparisonTable::formatForPath(tablePath));
+        }
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol study: " << e.message() << "\n";

@@ -95,14 +95,16 @@ std::optional<double> ComparisonTable::printedValue(const ComparisonRow &row, in
 
 std::vector<int> ComparisonTable::bestRows(int column) const
 {
-    std::optional<double> best;
+    std::optional<double> best, worst;
     for (const ComparisonRow &row : m_rows) {
         const auto v = printedValue(row, column);
         if (v && (!best || *v > *best))
             best = v;
+        if (v && (!worst || *v < *worst))
+            worst = v;
     }
     std::vector<int> rows;
-    if (!best)
+    if (!best || *best == *worst)
         return rows;
     for (size_t r = 0; r < m_rows.size(); ++r) {
         const auto v = printedValue(m_rows[r], column);

@@ -47,8 +47,9 @@ public:
 
     // The value of a column as printed (W to 3 decimals, entropy to 2); empty for n/a.
     static std::optional<double> printedValue(const ComparisonRow &row, int column);
-    // The rows that hold the largest printed value of the column (all of them on a tie; none when
-    // every row is n/a). Higher is better for every column, as in the paper.
+    // The rows that hold the largest printed value of the column (all of them on a tie). None when
+    // every row is n/a or every row prints the same value (nothing stands out, e.g. the 0.00
+    // entropy of greedy-best rows alone). Higher is better for every column, as in the paper.
     std::vector<int> bestRows(int column) const;
     bool isBest(int row, int column) const;
     // "mean 0.812, sd 0.105, min 0.600, max 1.000 over 100 episodes" (W columns; a tooltip).

@@ -30,6 +30,7 @@ StudyMethod StudyMethod::greedy()
 {
     StudyMethod m;
     m.name = QStringLiteral("Greedy");
+    m.losLabel = QStringLiteral("Greedy");
     m.make = [](const ScenarioConfig &scenario, const PatrolGraph &) -> std::optional<StudyPolicy> {
         StudyPolicy p;
         p.scenario = scenario;
@@ -98,6 +99,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
     for (const StudyMethod &method : methods) {
         StudyCurve curve;
         curve.method = method.name;
+        curve.losLabel = method.losLabel;
         for (int n = config.minAgents; n <= config.maxAgents; ++n, ++done) {
             if (feedback && !feedback->waitWhilePaused())
                 throw PatrolError(QStringLiteral("cancelled"));
@@ -124,6 +126,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
                 if (const PsiCoverage *p = r.coverage.find(CoverageMetrics::kPsi[k])) {
                     point.w[k] = p->w;
                     point.wRaw[k] = p->wRaw;
+                    point.spread[k] = p->perEpisode;
                 }
             }
             point.entropy = r.coverage.entropyPaper;
@@ -180,15 +183,15 @@ QJsonObject PatrolCountStudyResult::toJson() const
                        {QStringLiteral("curves"), curvesJson}};
 }
 
-QString PatrolCountStudyResult::toCsv() const
+QString PatrolCountStudyResult::toCsv(bool header) const
 {
-    QString text = QStringLiteral("Method,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,W5_raw,W10_raw,W20_raw,Knee\n");
+    QString text = header ? QStringLiteral("Method,Init,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,W5_raw,W10_raw,W20_raw,Knee\n") : QString();
     for (const StudyCurve &c : curves) {
         QString method = c.method;
         if (method.contains(QLatin1Char(',')) || method.contains(QLatin1Char('"')))
             method = QLatin1Char('"') + method.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
         for (const StudyPoint &p : c.points) {
-            QStringList cells{method, QString::number(p.agents), QString::number(p.episodes)};
+            QStringList cells{method, startModeName(config.scenario.start), QString::number(p.agents), QString::number(p.episodes)};
             for (const auto &w : p.w)
                 cells << (w ? QString::number(*w, 'f', 3) : QStringLiteral("n/a"));
             cells << QString::number(p.entropy, 'f', 2);
@@ -203,6 +206,24 @@ QString PatrolCountStudyResult::toCsv() const
         }
     }
     return text;
+}
+
+void PatrolCountStudyResult::appendTo(ComparisonTable &table) const
+{
+    for (const StudyCurve &c : curves) {
+        for (const StudyPoint &p : c.points) {
+            ComparisonRow row;
+            row.method = c.method;
+            row.losLabel = c.losLabel.isEmpty() ? c.method : c.losLabel;
+            row.init = startModeName(config.scenario.start);
+            row.agents = p.agents;
+            row.episodes = p.episodes;
+            row.w = p.w;
+            row.spread = p.spread;
+            row.entropy = p.entropy;
+            table.addRow(std::move(row));
+        }
+    }
 }
 
 } // namespace patrol

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "env/EvaluationRunner.h"
+#include "eval/ComparisonTable.h"
 #include "env/ScenarioConfig.h"
 
 #include <QJsonObject>
@@ -32,6 +33,7 @@ struct StudyPolicy
 struct StudyMethod
 {
     QString name;
+    QString losLabel;     // the comparison table's first column: "Greedy", or the trained L
     std::function<std::optional<StudyPolicy>(const ScenarioConfig &scenario, const PatrolGraph &graph)> make;
 
     // The greedy baseline (model-spec §5: its environment always has L = 6, start + 50 routes).
@@ -57,6 +59,7 @@ struct StudyPoint
     int episodes = 0;
     std::array<std::optional<double>, 4> w;    // ψ = 3, 5, 10, 20, rounded to 3 (as printed)
     std::array<std::optional<double>, 4> wRaw; // unrounded
+    std::array<std::optional<Spread>, 4> spread; // per-episode fraction of Top_ψ covered
     double entropy = 0.0;                      // the paper's entropy
     double crimesSurveilled = 0.0;
 };
@@ -65,6 +68,7 @@ struct StudyPoint
 struct StudyCurve
 {
     QString method;
+    QString losLabel;
     std::vector<StudyPoint> points;            // ascending N; only the N the method can run with
     std::array<std::optional<int>, 4> knee;    // N at the knee of W_ψ (raw values), if any
 };
@@ -75,9 +79,11 @@ struct PatrolCountStudyResult
     std::vector<StudyCurve> curves;
 
     QJsonObject toJson() const;
-    // One line per method and N: Method,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,...,W20_raw,Knee
-    // (Knee lists the ψ whose knee is at this N, e.g. "W3;W10").
-    QString toCsv() const;
+    // One line per method and N: Method,Init,N,Episodes,W3,W5,W10,W20,Entropy,W3_raw,...,W20_raw,Knee
+    // (Knee lists the ψ whose knee is at this N, e.g. "W3;W10"); header optional.
+    QString toCsv(bool header = true) const;
+    // Every point as a row of the comparison table (method × start × N).
+    void appendTo(ComparisonTable &table) const;
 };
 
 // The paper's question "how many patrols does a zone need": every method for N = min..max.
