@@ -31,6 +31,7 @@ private Q_SLOTS:
     void mesaGreedyBest_data();
     void mesaGreedyBest();
     void mesaCurveAndOutputs();
+    void agentList();
     void methodsWithFixedN();
     void randomStartEpisodes();
     void errors_data();
@@ -173,6 +174,29 @@ void TestPatrolCountStudy::mesaCurveAndOutputs()
     QCOMPARE(first.value(QStringLiteral("points")).toArray().at(3).toObject().value(QStringLiteral("W_raw")).toObject().value(QStringLiteral("20")).toDouble(),
              0.11475409836065574);
     QCOMPARE(json.value(QStringLiteral("config")).toObject().value(QStringLiteral("max_agents")).toInt(), 5);
+}
+
+void TestPatrolCountStudy::agentList()
+{
+    // The paper's N = 2, 5, 10 only; W3 from expected.md; the knee rule on uneven N: with
+    // W3 = 2/9, 6/9, 1 at N = 2, 5, 10, y' − x' at N = 5 is (4/9)/(7/9) − 3/8 = 4/7 − 3/8 > 0.
+    const PatrolGraph graph(m_mesa);
+    PatrolCountStudyConfig config;
+    config.scenario.start = StartMode::Best;
+    config.agentList = {2, 5, 10};
+    const PatrolCountStudyResult r = PatrolCountStudy::run(graph, config, {StudyMethod::greedy()});
+    const StudyCurve &c = r.curves[0];
+    QCOMPARE(c.points.size(), size_t(3));
+    QCOMPARE(c.points[1].agents, 5);
+    QCOMPARE(*c.points[0].wRaw[0], 0.2222222222222222);
+    QCOMPARE(*c.points[1].wRaw[0], 0.6666666666666666);
+    QCOMPARE(*c.points[2].wRaw[0], 1.0);
+    QCOMPARE(c.knee[0], std::optional<int>(5));
+    QCOMPARE(r.config.toJson().value(QStringLiteral("agents")).toArray(), (QJsonArray{2, 5, 10}));
+    config.agentList = {5, 2};
+    QVERIFY_THROWS_EXCEPTION(PatrolError, PatrolCountStudy::run(graph, config, {StudyMethod::greedy()}));
+    config.agentList = {2, 31};
+    QVERIFY_THROWS_EXCEPTION(PatrolError, PatrolCountStudy::run(graph, config, {StudyMethod::greedy()}));
 }
 
 void TestPatrolCountStudy::methodsWithFixedN()

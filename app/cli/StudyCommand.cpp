@@ -72,7 +72,7 @@ QString StudyCommand::usage()
         "Coverage W3, W5, W10, W20 against the number of patrols N, for the greedy baseline (L = 6) and any\n"
         "trained runs (each at the N it was trained for), with the knee of every curve: the point farthest\n"
         "above the chord from the first to the last N, both axes scaled to [0, 1] (Kneedle).\n"
-        "  --agents MIN..MAX     patrol counts (1..10); a single N is allowed\n"
+        "  --agents MIN..MAX     patrol counts (1..10); also a list (2,5,10) or a single N\n"
         "  --init best|random|best,random   start positions (best); both: one study per start\n"
         "  --episodes S          episodes per point (100; the greedy from the best start runs 1)\n"
         "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
@@ -104,11 +104,17 @@ int StudyCommand::run(const QStringList &args)
             const QString a = args[k];
             if (a == QLatin1String("--agents")) {
                 const QString v = EvaluateCommand::takeValue(args, k);
-                const QStringList parts = v.split(QStringLiteral(".."));
-                if (parts.size() > 2)
-                    throw PatrolError(QStringLiteral("--agents: expected MIN..MAX or N, got \"%1\"").arg(v));
-                config.minAgents = EvaluateCommand::toInt(a, parts.first(), 1);
-                config.maxAgents = EvaluateCommand::toInt(a, parts.last(), 1);
+                config.agentList.clear();
+                if (v.contains(QLatin1Char(','))) {
+                    for (const QString &part : v.split(QLatin1Char(',')))
+                        config.agentList.push_back(EvaluateCommand::toInt(a, part.trimmed(), 1));
+                } else {
+                    const QStringList parts = v.split(QStringLiteral(".."));
+                    if (parts.size() > 2)
+                        throw PatrolError(QStringLiteral("--agents: expected MIN..MAX, a list such as 2,5,10, or N, got \"%1\"").arg(v));
+                    config.minAgents = EvaluateCommand::toInt(a, parts.first(), 1);
+                    config.maxAgents = EvaluateCommand::toInt(a, parts.last(), 1);
+                }
             } else if (a == QLatin1String("--init")) {
                 starts.clear();
                 for (const QString &name : EvaluateCommand::takeValue(args, k).split(QLatin1Char(',')))

@@ -44,13 +44,28 @@ StudyMethod StudyMethod::greedy()
 
 void PatrolCountStudyConfig::validate() const
 {
-    if (minAgents < 1 || maxAgents < minAgents)
+    if (agentList.empty() && (minAgents < 1 || maxAgents < minAgents))
         throw PatrolError(QStringLiteral("--agents: expected a range MIN..MAX with 1 <= MIN <= MAX, got %1..%2").arg(minAgents).arg(maxAgents));
-    if (scenario.start != StartMode::Random && maxAgents > PatrolGraph::kBestStartCount)
+    for (size_t k = 0; k < agentList.size(); ++k) {
+        if (agentList[k] < 1 || (k > 0 && agentList[k] <= agentList[k - 1]))
+            throw PatrolError(QStringLiteral("--agents: expected ascending patrol counts >= 1, such as 2,5,10"));
+    }
+    const int largest = agentCounts().back();
+    if (scenario.start != StartMode::Random && largest > PatrolGraph::kBestStartCount)
         throw PatrolError(QStringLiteral("--agents: at most %1 patrols with --init %2, got %3")
-                              .arg(PatrolGraph::kBestStartCount).arg(startModeName(scenario.start)).arg(maxAgents));
+                              .arg(PatrolGraph::kBestStartCount).arg(startModeName(scenario.start)).arg(largest));
     if (episodes < 1)
         throw PatrolError(QStringLiteral("--episodes: expected an integer >= 1, got %1").arg(episodes));
+}
+
+std::vector<int> PatrolCountStudyConfig::agentCounts() const
+{
+    if (!agentList.empty())
+        return agentList;
+    std::vector<int> counts;
+    for (int n = minAgents; n <= maxAgents; ++n)
+        counts.push_back(n);
+    return counts;
 }
 
 QJsonObject PatrolCountStudyConfig::toJson() const
@@ -58,6 +73,10 @@ QJsonObject PatrolCountStudyConfig::toJson() const
     QJsonObject o;
     o.insert(QStringLiteral("min_agents"), minAgents);
     o.insert(QStringLiteral("max_agents"), maxAgents);
+    QJsonArray counts;
+    for (int n : agentCounts())
+        counts.append(n);
+    o.insert(QStringLiteral("agents"), counts);
     o.insert(QStringLiteral("scenario"), scenario.toJson());
     o.insert(QStringLiteral("episodes"), episodes);
     o.insert(QStringLiteral("seed"), QString::number(seed));
@@ -91,7 +110,8 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
         throw PatrolError(QStringLiteral("--policy: the study needs at least one method"));
     PatrolCountStudyResult result;
     result.config = config;
-    const int counts = config.maxAgents - config.minAgents + 1;
+    const std::vector<int> agentCounts = config.agentCounts();
+    const int counts = static_cast<int>(agentCounts.size());
     const int total = counts * static_cast<int>(methods.size());
     int done = 0;
     if (feedback)
@@ -100,7 +120,8 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
         StudyCurve curve;
         curve.method = method.name;
         curve.losLabel = method.losLabel;
-        for (int n = config.minAgents; n <= config.maxAgents; ++n, ++done) {
+        for (int n : agentCounts) {
+            ++done;
             if (feedback && !feedback->waitWhilePaused())
                 throw PatrolError(QStringLiteral("cancelled"));
             ScenarioConfig scenario = config.scenario;
@@ -133,7 +154,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
             point.crimesSurveilled = r.coverage.crimesSurveilled;
             curve.points.push_back(point);
             if (feedback)
-                feedback->setProgress(100.0 * (done + 1) / total);
+                feedback->setProgress(100.0 * done / total);
         }
         for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
             std::vector<int> xs;

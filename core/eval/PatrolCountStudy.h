@@ -44,6 +44,9 @@ struct PatrolCountStudyConfig
 {
     int minAgents = 1;                      // --agents 1..10
     int maxAgents = 10;
+    std::vector<int> agentList;             // --agents 2,5,10: these N instead of min..max (ascending)
+
+    std::vector<int> agentCounts() const;   // agentList, or min..max
     ScenarioConfig scenario;                // start mode, ν, α, η, ...; agents is set per point
     int episodes = 100;                     // S; a deterministic policy from the best start runs 1
     uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
