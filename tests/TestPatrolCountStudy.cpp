@@ -4,6 +4,7 @@
 
 #include "CellTable.h"
 #include "Feedback.h"
+#include "GridCli.h"
 #include "PatrolError.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
@@ -12,6 +13,8 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <gdal_priv.h>
@@ -37,6 +40,7 @@ private Q_SLOTS:
     void errors_data();
     void errors();
     void cancel();
+    void cli();
 
 private:
     CellTable m_mesa;       // snapped Mesa table, built from the sample (as TestGreedyMesa)
@@ -289,6 +293,51 @@ void TestPatrolCountStudy::cancel()
     } catch (const PatrolError &e) {
         QCOMPARE(e.message(), QStringLiteral("cancelled"));
     }
+}
+
+void TestPatrolCountStudy::cli()
+{
+    // `patrol study` writes what PatrolCountStudy::run computes for the same seed.
+    QTemporaryDir dir;
+    const QString cells = QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl");
+    const QString json = dir.filePath(QStringLiteral("study.json"));
+    const QString table = dir.filePath(QStringLiteral("table.md"));
+    const test::CliRun run = test::runPatrol({QStringLiteral("study"), QStringLiteral("--cells"), cells, QStringLiteral("--agents"), QStringLiteral("2,4"),
+                                              QStringLiteral("--init"), QStringLiteral("best,random"), QStringLiteral("--episodes"), QStringLiteral("5"),
+                                              QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--json"), json, QStringLiteral("--table"), table});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QFile file(json);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonArray studies = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("studies")).toArray();
+    QCOMPARE(studies.size(), 2);
+    const PatrolGraph graph(m_reference);
+    PatrolCountStudyConfig config;
+    config.agentList = {2, 4};
+    config.episodes = 5;
+    config.seed = 3;
+    config.scenario.start = StartMode::Random;
+    const PatrolCountStudyResult r = PatrolCountStudy::run(graph, config, {StudyMethod::greedy()});
+    const QJsonArray points = studies[1].toObject().value(QStringLiteral("curves")).toArray()[0].toObject().value(QStringLiteral("points")).toArray();
+    QCOMPARE(points.size(), 2);
+    for (int p = 0; p < 2; ++p) {
+        const QJsonObject raw = points[p].toObject().value(QStringLiteral("W_raw")).toObject();
+        QCOMPARE(points[p].toObject().value(QStringLiteral("episodes")).toInt(), 5);
+        for (int k = 0; k < 4; ++k)
+            QCOMPARE(raw.value(QString::number(CoverageMetrics::kPsi[k])).toDouble(), *r.curves[0].points[p].wRaw[k]);
+    }
+    QFile md(table);
+    QVERIFY(md.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(md.readAll()).split(QLatin1Char('\n'));
+    QCOMPARE(lines[0], QStringLiteral("| LoS | Init | N | W3 | W5 | W10 | W20 | Entropy |"));
+    QCOMPARE(lines.size(), 7); // header, rule, 2 best rows, 2 random rows, final empty line
+    QVERIFY(lines[4].startsWith(QLatin1String("| Greedy | random | 2 | ")));
+    // Errors name the flag.
+    const test::CliRun bad = test::runPatrol({QStringLiteral("study"), QStringLiteral("--cells"), cells, QStringLiteral("--table"), dir.filePath(QStringLiteral("t.txt"))});
+    QCOMPARE(bad.exitCode, 1);
+    QVERIFY2(bad.err.contains(QLatin1String("expected .csv, .md or .tex")), qPrintable(bad.err));
+    const test::CliRun los = test::runPatrol({QStringLiteral("study"), QStringLiteral("--cells"), cells, QStringLiteral("--los"), QStringLiteral("3")});
+    QCOMPARE(los.exitCode, 1);
+    QVERIFY2(los.err.startsWith(QLatin1String("patrol study: --los:")), qPrintable(los.err));
 }
 
 QTEST_GUILESS_MAIN(TestPatrolCountStudy)

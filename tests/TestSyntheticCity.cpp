@@ -3,6 +3,7 @@
 // the grid GridBuilder builds from it, and bad configs and outputs.
 
 #include "Feedback.h"
+#include "GridCli.h"
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
 #include "synth/SyntheticCity.h"
@@ -11,6 +12,7 @@
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
@@ -122,6 +124,7 @@ private Q_SLOTS:
     void unwritableOutput();
     void overwriteIsAtomic();
     void cancelLeavesNothing();
+    void cli();
 };
 
 void TestSyntheticCity::names_data()
@@ -537,6 +540,41 @@ void TestSyntheticCity::cancelLeavesNothing()
     const SyntheticCityData data = SyntheticCity::generateData(SyntheticCityConfig::classroom());
     QVERIFY_THROWS_EXCEPTION(PatrolError, SyntheticCity::write(data, dir.filePath(QStringLiteral("c.gpkg")), &feedback));
     QVERIFY(entries(dir.path()).isEmpty());
+}
+
+void TestSyntheticCity::cli()
+{
+    // `patrol synth` with the flags of the 3 x 2 row of counts(): 9 features, 13 segments.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("cli.gpkg"));
+    const test::CliRun run = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), path, QStringLiteral("--blocks-x"), QStringLiteral("3"),
+                                              QStringLiteral("--blocks-y"), QStringLiteral("2"), QStringLiteral("--removed-block"), QStringLiteral("1,0"),
+                                              QStringLiteral("--crimes"), QStringLiteral("40"), QStringLiteral("--hotspots"), QStringLiteral("1"),
+                                              QStringLiteral("--margin"), QStringLiteral("30"), QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--json")});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject o = QJsonDocument::fromJson(run.out.toUtf8()).object();
+    QCOMPARE(o.value(QStringLiteral("street_features")).toInt(), 9);
+    QCOMPARE(o.value(QStringLiteral("street_segments")).toInt(), 13);
+    QCOMPARE(o.value(QStringLiteral("crimes")).toInt(), 40);
+    QCOMPARE(o.value(QStringLiteral("background_crimes")).toInt(), 12);
+    QCOMPARE(o.value(QStringLiteral("config")).toObject().value(QStringLiteral("seed")).toString(), QStringLiteral("7"));
+    // The file holds what generate() makes from the same config.
+    SyntheticCityConfig c = small(3, 2, {{1, 0}});
+    c.seed = 7;
+    const SyntheticCityData d = SyntheticCity::generateData(c);
+    const LayerCounts back = readBack(path);
+    QCOMPARE(back.crimePoints.size(), size_t(40));
+    QCOMPARE(back.crimePoints[17], d.crimes[17].position);
+    // Presets and a bad flag.
+    const test::CliRun large = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), dir.filePath(QStringLiteral("bad.gpkg")),
+                                                QStringLiteral("--preset"), QStringLiteral("large"), QStringLiteral("--spread"), QStringLiteral("0")});
+    QCOMPARE(large.exitCode, 1);
+    QVERIFY2(large.err.contains(QLatin1String("spread (--spread): expected a number 1..10000, got 0")), qPrintable(large.err));
+    const test::CliRun preset = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), dir.filePath(QStringLiteral("bad.gpkg")),
+                                                 QStringLiteral("--preset"), QStringLiteral("town")});
+    QCOMPARE(preset.exitCode, 1);
+    QVERIFY2(preset.err.contains(QLatin1String("--preset: expected classroom or large")), qPrintable(preset.err));
+    QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("cli.gpkg")});
 }
 
 QTEST_GUILESS_MAIN(TestSyntheticCity)

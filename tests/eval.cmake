@@ -1,3 +1,4 @@
 # Tests of core/eval: the comparison table and the patrol-count study (issue 6).
 patrol_add_test(TestComparisonTable LIBS patrol_core)
 patrol_add_test(TestPatrolCountStudy LIBS patrol_core GDAL::GDAL)
+add_dependencies(TestPatrolCountStudy patrol) # cli() runs `patrol study`
