@@ -293,6 +293,31 @@ void TestPatrolCountStudy::cancel()
     } catch (const PatrolError &e) {
         QCOMPARE(e.message(), QStringLiteral("cancelled"));
     }
+    // Cancelled while the last point is set up: its evaluation stops (it does not run to the end).
+    Feedback late;
+    StudyMethod cancelling = StudyMethod::greedy();
+    const auto inner = cancelling.make;
+    cancelling.make = [inner, &late](const ScenarioConfig &s, const PatrolGraph &g) {
+        if (s.agents == 3)
+            late.cancel();
+        return inner(s, g);
+    };
+    PatrolCountStudyConfig config;
+    config.maxAgents = 3;
+    config.episodes = 50;
+    std::vector<double> progress;
+    late.setProgressIntervalMs(0);
+    late.setProgressCallback([&progress](double p) { progress.push_back(p); });
+    try {
+        PatrolCountStudy::run(graph, config, {cancelling}, &late);
+        QFAIL("no error");
+    } catch (const PatrolError &e) {
+        QCOMPARE(e.message(), QStringLiteral("cancelled"));
+    }
+    // Progress went through the first two points (each ending at 100·k/3) and stopped in the third.
+    QVERIFY(!progress.empty());
+    QVERIFY(std::find(progress.begin(), progress.end(), 200.0 / 3.0) != progress.end());
+    QVERIFY(*std::max_element(progress.begin(), progress.end()) < 100.0);
 }
 
 void TestPatrolCountStudy::cli()

@@ -139,7 +139,31 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
             // §5/§6.1: a deterministic policy from the best start needs a single episode.
             const bool single = policy->policy->isDeterministic() && scenario.start == StartMode::Best;
             request.episodes = single ? 1 : config.episodes;
-            const EvaluationResult r = EvaluationRunner::run(graph, request, *policy->policy, nullptr);
+            // Batches of 10 episodes (the values do not depend on it), so that a cancel stops a
+            // point within a tenth of its episodes.
+            request.batch = 10;
+            EvaluationResult r;
+            {
+                // The runner reports 0..100 per point: a child feedback maps it into the study's
+                // progress and receives the study's cancel.
+                Feedback inner;
+                QMetaObject::Connection forward;
+                if (feedback) {
+                    forward = QObject::connect(feedback, &Feedback::canceled, &inner, &Feedback::cancel, Qt::DirectConnection);
+                    if (feedback->isCanceled())
+                        inner.cancel();
+                    inner.setProgressCallback([feedback, done, total](double p) { feedback->setProgress(100.0 * (done - 1 + p / 100.0) / total); });
+                }
+                try {
+                    r = EvaluationRunner::run(graph, request, *policy->policy, feedback ? &inner : nullptr);
+                } catch (const PatrolError &) {
+                    QObject::disconnect(forward);
+                    if (canceled(feedback))
+                        throw PatrolError(QStringLiteral("cancelled"));
+                    throw;
+                }
+                QObject::disconnect(forward);
+            }
             StudyPoint point;
             point.agents = n;
             point.episodes = r.coverage.episodes;
