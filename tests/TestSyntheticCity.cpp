@@ -2,6 +2,7 @@
 // lattices, determinism per seed, hotspot concentration against a bound derived from the Gaussian,
 // the grid GridBuilder builds from it, and bad configs and outputs.
 
+#include "CellTable.h"
 #include "Feedback.h"
 #include "GridCli.h"
 #include "PatrolError.h"
@@ -575,6 +576,18 @@ void TestSyntheticCity::cli()
     QCOMPARE(preset.exitCode, 1);
     QVERIFY2(preset.err.contains(QLatin1String("--preset: expected classroom or large")), qPrintable(preset.err));
     QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("cli.gpkg")});
+    // --cells builds the grid as well: the same table as GridBuilder on the written file.
+    const QString cells = dir.filePath(QStringLiteral("cells.jsonl"));
+    const test::CliRun withGrid = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), dir.filePath(QStringLiteral("class.gpkg")),
+                                                   QStringLiteral("--cells"), cells, QStringLiteral("--json")});
+    QVERIFY2(withGrid.exitCode == 0, qPrintable(withGrid.err));
+    const QJsonObject grid = QJsonDocument::fromJson(withGrid.out.toUtf8()).object().value(QStringLiteral("grid")).toObject();
+    const GridBuildResult g = GridBuilder::build(SyntheticCity::generate(SyntheticCityConfig::classroom(), dir.filePath(QStringLiteral("again.gpkg"))).gridRequest());
+    QCOMPARE(grid.value(QStringLiteral("kept_nodes")).toInt(), g.statistics.keptNodes);
+    QCOMPARE(grid.value(QStringLiteral("crimes_kept")).toInt(), g.statistics.crimesKept);
+    const CellTable table = CellTable::readJsonl(cells);
+    QCOMPARE(table.size(), g.cells.size());
+    QCOMPARE(table.cell(7).est, g.cells.cell(7).est);
 }
 
 QTEST_GUILESS_MAIN(TestSyntheticCity)

@@ -2,6 +2,7 @@
 
 #include "Feedback.h"
 #include "PatrolError.h"
+#include "grid/GridBuilder.h"
 #include "synth/SyntheticCity.h"
 #include "synth/SyntheticCityConfig.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace patrol::cli {
 
@@ -75,6 +77,7 @@ QString SynthCommand::usage()
         "  --epsg N              projected CRS in metres (32612)\n"
         "  --margin M            the zone is the city shrunk by M metres (75)\n"
         "  --zone-name NAME      the zone's name\n"
+        "  --cells cells.jsonl   also build the grid (cell 50 m, snap 100 m, T = 50) and write the cell table\n"
         "  --json                print the config and what was written as JSON\n");
 }
 
@@ -119,6 +122,8 @@ SyntheticCityConfig SynthCommand::parse(const QStringList &args, QString &outPat
             outPath = takeValue(args, k);
         else if (a == QLatin1String("--json"))
             json = true;
+        else if (a == QLatin1String("--cells"))
+            ++k; // read by run()
         else if (a == QLatin1String("--blocks-x"))
             c.blocksX = clampedInt(a, takeValue(args, k));
         else if (a == QLatin1String("--blocks-y"))
@@ -187,10 +192,24 @@ int SynthCommand::run(const QStringList &arguments)
         QString outPath;
         bool json = false;
         const SyntheticCityConfig config = parse(arguments, outPath, json);
+        QString cellsPath;
+        for (int k = 0; k + 1 < arguments.size(); ++k)
+            if (arguments[k] == QLatin1String("--cells"))
+                cellsPath = arguments[k + 1];
+        if (arguments.endsWith(QStringLiteral("--cells")))
+            throw PatrolError(QStringLiteral("--cells: a value is required"));
         const SyntheticCityResult r = SyntheticCity::generate(config, outPath);
+        std::optional<GridStatistics> grid;
+        if (!cellsPath.isEmpty()) {
+            const GridBuildResult built = GridBuilder::build(r.gridRequest());
+            built.cells.writeJsonl(cellsPath);
+            grid = built.statistics;
+        }
         if (json) {
             QJsonObject o = r.toJson();
             o.insert(QStringLiteral("config"), config.toJson());
+            if (grid)
+                o.insert(QStringLiteral("grid"), grid->toJson());
             out << QJsonDocument(o).toJson(QJsonDocument::Indented);
         } else {
             out << QStringLiteral("Synthetic city written to %1 (EPSG:%2)\n").arg(outPath).arg(r.epsg);
@@ -203,6 +222,15 @@ int SynthCommand::run(const QStringList &arguments)
             out << QStringLiteral("  zone                  \"%1\", %2 x %3 km\n")
                        .arg(config.zoneName).arg(r.zoneRect.width() / 1000.0, 0, 'f', 2).arg(r.zoneRect.height() / 1000.0, 0, 'f', 2);
             out << QStringLiteral("  seed                  %1\n").arg(config.seed);
+            if (grid)
+                out << QStringLiteral("Grid written to %1: box %2 x %3, M = %4 nodes (%5 in the zone), %6 edges, %7 crimes kept\n")
+                           .arg(cellsPath)
+                           .arg(grid->boxRowMax - grid->boxRowMin + 1)
+                           .arg(grid->boxColMax - grid->boxColMin + 1)
+                           .arg(grid->keptNodes)
+                           .arg(grid->zoneNodes)
+                           .arg(grid->edges)
+                           .arg(grid->crimesKept);
         }
         return 0;
     } catch (const PatrolError &e) {
