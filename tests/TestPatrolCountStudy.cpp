@@ -67,26 +67,27 @@ void TestPatrolCountStudy::knee_data()
     QTest::addColumn<std::vector<int>>("x");
     QTest::addColumn<std::vector<double>>("y");
     QTest::addColumn<int>("knee"); // 0: none
+    QTest::addColumn<double>("distance");
     // y' − x' = 0, .35, .30, .15, 0 -> N = 2.
-    QTest::newRow("diminishing returns") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.6, 0.8, 0.9, 1.0} << 2;
+    QTest::newRow("diminishing returns") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.6, 0.8, 0.9, 1.0} << 2 << 0.35;
     // y = 1 − 2^−N, N = 1..10: y' − x' = 0, .390, .529, .543, .495, ... -> N = 4.
     std::vector<double> halving;
     for (int n = 1; n <= 10; ++n)
         halving.push_back(1.0 - std::pow(0.5, n));
-    QTest::newRow("1 - 2^-N") << std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10} << halving << 4;
+    QTest::newRow("1 - 2^-N") << std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10} << halving << 4 << (0.4375 / (0.5 - std::pow(0.5, 10))) - 1.0 / 3.0;
     // Equal distances at N = 2 and 3 (.25 each, exact in binary): the smaller N.
-    QTest::newRow("tie") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.5, 0.75, 0.9, 1.0} << 2;
+    QTest::newRow("tie") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.5, 0.75, 0.9, 1.0} << 2 << 0.25;
     // A late jump: y' − x' = 0, −.05, −.10, .20, 0 -> N = 4.
-    QTest::newRow("late") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.2, 0.4, 0.95, 1.0} << 4;
+    QTest::newRow("late") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.0, 0.2, 0.4, 0.95, 1.0} << 4 << 0.2;
     // Uneven N: x' = 0, 1/9, 4/9, 1; y' − x' = 0, .389, .356, 0 -> N = 2.
-    QTest::newRow("uneven N") << std::vector<int>{1, 2, 5, 10} << std::vector<double>{0.0, 0.5, 0.8, 1.0} << 2;
+    QTest::newRow("uneven N") << std::vector<int>{1, 2, 5, 10} << std::vector<double>{0.0, 0.5, 0.8, 1.0} << 2 << 0.5 - 1.0 / 9.0;
     // Scale does not matter: the first row times 0.3, plus 0.2.
-    QTest::newRow("scaled") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.2, 0.38, 0.44, 0.47, 0.5} << 2;
-    QTest::newRow("straight line") << std::vector<int>{1, 2, 3, 4} << std::vector<double>{0.25, 0.5, 0.75, 1.0} << 0;
-    QTest::newRow("convex") << std::vector<int>{1, 2, 3, 4} << std::vector<double>{1.0, 4.0, 9.0, 16.0} << 0;
-    QTest::newRow("flat") << std::vector<int>{1, 2, 3} << std::vector<double>{0.5, 0.5, 0.5} << 0;
-    QTest::newRow("decreasing") << std::vector<int>{1, 2, 3} << std::vector<double>{0.9, 0.8, 0.1} << 0;
-    QTest::newRow("two points") << std::vector<int>{1, 2} << std::vector<double>{0.0, 1.0} << 0;
+    QTest::newRow("scaled") << std::vector<int>{1, 2, 3, 4, 5} << std::vector<double>{0.2, 0.38, 0.44, 0.47, 0.5} << 2 << 0.35;
+    QTest::newRow("straight line") << std::vector<int>{1, 2, 3, 4} << std::vector<double>{0.25, 0.5, 0.75, 1.0} << 0 << 0.0;
+    QTest::newRow("convex") << std::vector<int>{1, 2, 3, 4} << std::vector<double>{1.0, 4.0, 9.0, 16.0} << 0 << 0.0;
+    QTest::newRow("flat") << std::vector<int>{1, 2, 3} << std::vector<double>{0.5, 0.5, 0.5} << 0 << 0.0;
+    QTest::newRow("decreasing") << std::vector<int>{1, 2, 3} << std::vector<double>{0.9, 0.8, 0.1} << 0 << 0.0;
+    QTest::newRow("two points") << std::vector<int>{1, 2} << std::vector<double>{0.0, 1.0} << 0 << 0.0;
 }
 
 void TestPatrolCountStudy::knee()
@@ -94,8 +95,11 @@ void TestPatrolCountStudy::knee()
     QFETCH(std::vector<int>, x);
     QFETCH(std::vector<double>, y);
     QFETCH(int, knee);
-    const std::optional<int> k = PatrolCountStudy::knee(x, y);
+    QFETCH(double, distance);
+    double d = -1.0;
+    const std::optional<int> k = PatrolCountStudy::knee(x, y, &d);
     QCOMPARE(k.value_or(0), knee);
+    QVERIFY2(std::abs(d - distance) < 1e-12, qPrintable(QStringLiteral("%1 vs %2").arg(d, 0, 'g', 17).arg(distance, 0, 'g', 17)));
 }
 
 void TestPatrolCountStudy::mesaGreedyBest_data()

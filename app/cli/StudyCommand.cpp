@@ -185,12 +185,13 @@ int StudyCommand::run(const QStringList &args)
                 }
             }
         }
-        out << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1])\n";
+        out << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1]);\n"
+               "  in brackets its distance y' - x' (near 0: a weak knee, the curve is almost straight)\n";
         for (const PatrolCountStudyResult &result : results) {
             for (const StudyCurve &c : result.curves) {
                 QStringList knees;
                 for (int k = 0; k < 4; ++k)
-                    knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1").arg(*c.knee[k]) : QStringLiteral("none"));
+                    knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1 (%2)").arg(*c.knee[k]).arg(c.kneeDistance[k], 0, 'f', 2) : QStringLiteral("none"));
                 out << QStringLiteral("knee  %1, %2 start: %3\n").arg(c.method, startModeName(result.config.scenario.start), knees.join(QStringLiteral(", ")));
             }
         }

@@ -83,8 +83,10 @@ QJsonObject PatrolCountStudyConfig::toJson() const
     return o;
 }
 
-std::optional<int> PatrolCountStudy::knee(const std::vector<int> &x, const std::vector<double> &y)
+std::optional<int> PatrolCountStudy::knee(const std::vector<int> &x, const std::vector<double> &y, double *distance)
 {
+    if (distance)
+        *distance = 0.0;
     const size_t n = std::min(x.size(), y.size());
     if (n < 3 || x[n - 1] <= x[0] || !(y[n - 1] > y[0]))
         return std::nullopt;
@@ -99,6 +101,8 @@ std::optional<int> PatrolCountStudy::knee(const std::vector<int> &x, const std::
             best = x[i];
         }
     }
+    if (distance && best)
+        *distance = bestDistance;
     return best;
 }
 
@@ -190,7 +194,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
                 ys.push_back(p.wRaw[k].value_or(0.0));
             }
             if (complete)
-                curve.knee[k] = knee(xs, ys);
+                curve.knee[k] = knee(xs, ys, &curve.kneeDistance[k]);
         }
         result.curves.push_back(std::move(curve));
     }
@@ -218,10 +222,16 @@ QJsonObject PatrolCountStudyResult::toJson() const
                                       {QStringLiteral("entropy"), p.entropy},
                                       {QStringLiteral("crimes_surveilled"), p.crimesSurveilled}});
         }
-        QJsonObject knees;
-        for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k)
+        QJsonObject knees, distances;
+        for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
             knees.insert(QString::number(CoverageMetrics::kPsi[k]), c.knee[k] ? QJsonValue(*c.knee[k]) : QJsonValue(QJsonValue::Null));
-        curvesJson.append(QJsonObject{{QStringLiteral("method"), c.method}, {QStringLiteral("points"), points}, {QStringLiteral("knee"), knees}});
+            distances.insert(QString::number(CoverageMetrics::kPsi[k]), c.kneeDistance[k]);
+        }
+        curvesJson.append(QJsonObject{{QStringLiteral("method"), c.method},
+                                      {QStringLiteral("los_label"), c.losLabel},
+                                      {QStringLiteral("points"), points},
+                                      {QStringLiteral("knee"), knees},
+                                      {QStringLiteral("knee_distance"), distances}});
     }
     return QJsonObject{{QStringLiteral("config"), config.toJson()},
                        {QStringLiteral("knee_rule"), QStringLiteral("max distance above the chord, axes scaled to [0, 1] (Kneedle without smoothing), on W_raw")},

@@ -74,6 +74,7 @@ struct StudyCurve
     QString losLabel;
     std::vector<StudyPoint> points;            // ascending N; only the N the method can run with
     std::array<std::optional<int>, 4> knee;    // N at the knee of W_ψ (raw values), if any
+    std::array<double, 4> kneeDistance{};      // y' − x' there (0..1; small: a weak knee), 0 without one
 };
 
 struct PatrolCountStudyResult
@@ -104,7 +105,8 @@ public:
     // the chord times √2), the smallest such x on a tie. There is none when y does not grow
     // (yₙ <= y₀) or no point lies above the chord (a straight or convex curve): more patrols keep
     // paying off at the same or a growing rate.
-    static std::optional<int> knee(const std::vector<int> &x, const std::vector<double> &y);
+    // distance, when given, receives y' − x' at the knee (0 without one).
+    static std::optional<int> knee(const std::vector<int> &x, const std::vector<double> &y, double *distance = nullptr);
 };
 
 } // namespace patrol
