@@ -67,6 +67,7 @@ private Q_SLOTS:
     void keysPanAndZoom();
     void cacheRendersOnlyOnChange();
     void paintsTheHeatMapThroughTheCache();
+    void backgroundRenderReplacesTheCacheWhenReady();
     void activeToolGetsTheEvents();
     void reportsTheCursorPosition();
 
@@ -219,6 +220,54 @@ void TestMapView::paintsTheHeatMapThroughTheCache()
     const QImage shifted = m_view->grab().toImage();
     QCOMPARE(shifted.pixelColor(QPoint(112, 137) * dpr), QColor(253, 231, 37));
     QCOMPARE(shifted.pixelColor(QPoint(212, 137) * dpr), MapRenderer::backgroundColour());
+}
+
+void TestMapView::backgroundRenderReplacesTheCacheWhenReady()
+{
+    MapStyle style = m_view->mapStyle();
+    style.layer(MapLayer::HeatMap).opacity = 1.0;
+    style.showLegend = style.showNorthArrow = style.showScaleBar = false;
+    m_view->setMapStyle(style);
+    m_view->repaint(); // synchronous: the cache shows cell 0 at pixels x [200, 225), y [125, 150)
+    const int base = m_view->renderCount();
+    m_view->setBackgroundRendering(true);
+    QSignalSpy finished(m_view, &MapView::renderFinished);
+    // Pan 100 px left: the paint shows the old image shifted at once and starts a render of the
+    // new view on a worker thread, which replaces the cache when it is done.
+    m_view->panByPixels(QPointF(-100, 0));
+    m_view->repaint();
+    QCOMPARE(m_view->renderCount(), base); // nothing rendered on the GUI thread
+    QVERIFY(m_view->isRendering() || !finished.isEmpty());
+    const double dpr = m_view->devicePixelRatioF();
+    const QImage shifted = m_view->grab().toImage();
+    QCOMPARE(shifted.pixelColor(QPoint(112, 137) * dpr), QColor(253, 231, 37));
+    if (finished.isEmpty())
+        QVERIFY(finished.wait(10000));
+    QVERIFY(!m_view->isRendering());
+    QCOMPARE(m_view->renderCount(), base + 1);
+    // The new cache is of the new view: the cell sits 100 px left and its old place is background.
+    const QImage rendered = m_view->grab().toImage();
+    QCOMPARE(rendered.pixelColor(QPoint(112, 137) * dpr), QColor(253, 231, 37));
+    QCOMPARE(rendered.pixelColor(QPoint(112, 162) * dpr), QColor(68, 1, 84));
+    QCOMPARE(rendered.pixelColor(QPoint(212, 137) * dpr), MapRenderer::backgroundColour());
+    // Nothing changed since: painting again starts no render.
+    m_view->repaint();
+    QVERIFY(!m_view->isRendering());
+    QCOMPARE(m_view->renderCount(), base + 1);
+    // A style change while a render runs makes that render stale: exactly one more follows it.
+    finished.clear();
+    style.logScale = true;
+    m_view->setMapStyle(style);
+    m_view->repaint();
+    QVERIFY(m_view->isRendering()); // until its finished signal is handled
+    style.layer(MapLayer::HeatMap).opacity = 0.9;
+    m_view->setMapStyle(style);
+    m_view->repaint();
+    while (finished.size() < 2)
+        QVERIFY(finished.wait(10000));
+    QVERIFY(!m_view->isRendering());
+    QCOMPARE(m_view->renderCount(), base + 3);
+    QVERIFY(!finished.wait(300)); // and then no more
 }
 
 void TestMapView::activeToolGetsTheEvents()

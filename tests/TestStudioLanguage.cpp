@@ -1,7 +1,11 @@
 #include "studio/MainWindow.h"
 
 #include <QAction>
+#include <QDirIterator>
 #include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QSet>
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QTest>
@@ -15,6 +19,7 @@ class TestStudioLanguage : public QObject
     Q_OBJECT
 private Q_SLOTS:
     void spanishIsComplete();
+    void everySourceStringIsInTheTranslation();
     void spanishIsEmbeddedAndUsed();
 };
 
@@ -38,6 +43,54 @@ void TestStudioLanguage::spanishIsComplete()
     QVERIFY(!xml.hasError());
     QVERIFY(messages > 100);
     QCOMPARE(unfinished, 0);
+}
+
+void TestStudioLanguage::everySourceStringIsInTheTranslation()
+{
+    // The .ts file is only as complete as its last lupdate: check that every one-literal tr("...")
+    // of the translated sources (translations/CMakeLists.txt) has a finished translation there.
+    QSet<QString> translated;
+    {
+        QFile file(QStringLiteral(PATROL_SOURCE_DIR "/translations/patrolstudio_es.ts"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&file);
+        QString source;
+        while (!xml.atEnd()) {
+            xml.readNext();
+            if (!xml.isStartElement())
+                continue;
+            if (xml.name() == QLatin1String("source")) {
+                source = xml.readElementText();
+            } else if (xml.name() == QLatin1String("translation")) {
+                const QString type = xml.attributes().value(QLatin1String("type")).toString();
+                const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+                if (type.isEmpty() && !text.trimmed().isEmpty())
+                    translated.insert(source);
+            }
+        }
+        QVERIFY(!xml.hasError());
+    }
+    const QRegularExpression trCall(QStringLiteral(R"re(\btr\(\s*"((?:[^"\\]|\\.)*)"\s*[,)])re"));
+    QStringList missing;
+    int literals = 0;
+    for (const char *folder : {"/app/studio", "/widgets"}) {
+        QDirIterator it(QStringLiteral(PATROL_SOURCE_DIR) + QLatin1String(folder), {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files);
+        while (it.hasNext()) {
+            const QString path = it.next();
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const QString code = QString::fromUtf8(file.readAll());
+            for (const QRegularExpressionMatch &m : trCall.globalMatch(code)) {
+                QString text = m.captured(1);
+                text.replace(QLatin1String("\\n"), QLatin1String("\n")).replace(QLatin1String("\\\""), QLatin1String("\""));
+                ++literals;
+                if (!translated.contains(text))
+                    missing << QStringLiteral("%1: \"%2\"").arg(QFileInfo(path).fileName(), text);
+            }
+        }
+    }
+    QVERIFY(literals > 100);
+    QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("not translated (run the update_translations target, then translate): ") + missing.join(QStringLiteral("; "))));
 }
 
 void TestStudioLanguage::spanishIsEmbeddedAndUsed()

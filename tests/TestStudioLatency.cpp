@@ -1,10 +1,13 @@
 #include "studio/MainWindow.h"
 #include "studio/StudioMain.h"
+#include "studio/StudioProject.h"
+#include "synth/SyntheticCity.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
@@ -54,23 +57,55 @@ private:
 using namespace patrol;
 using namespace patrol::studio;
 
-// The GUI-latency probe: while the real GridBuilder builds the Mesa sample grid on its worker
-// thread (five times in a row), no event handled on the GUI thread (progress, results, repaints of
-// the map and the docks) may take more than 50 ms of the thread's CPU time. A 5 ms timer also
+// The GUI-latency probe: while the real GridBuilder builds a grid on its worker thread (several
+// times in a row), no event handled on the GUI thread (progress, results, repaints of the map and
+// the docks) may take more than 50 ms of the thread's CPU time. Two cities: the Mesa sample
+// (311 nodes) and the large synthetic city of the benchmarks (SyntheticCityConfig::large(): a
+// 59,049-cell box, M = 30,219), whose map layers are rendered in the background. A 5 ms timer also
 // reports the longest wall-clock wait it saw (informative: on a loaded 2-core machine it includes
 // waiting for a core). Every build must finish and show the grid.
 class TestStudioLatency : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void guiStaysResponsiveDuringGridBuilds_data();
     void guiStaysResponsiveDuringGridBuilds();
+
+private:
+    QTemporaryDir m_dir;
 };
+
+void TestStudioLatency::guiStaysResponsiveDuringGridBuilds_data()
+{
+    QTest::addColumn<QString>("city");
+    QTest::addColumn<int>("builds");
+    QTest::addColumn<int>("nodes");
+    QTest::newRow("Mesa sample") << "mesa" << 5 << 311;                       // expected.md
+    QTest::newRow("large synthetic city") << "large" << 3 << 30219;           // SyntheticCityConfig.h
+}
 
 void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
 {
+    QFETCH(QString, city);
+    QFETCH(int, builds);
+    QFETCH(int, nodes);
     QStandardPaths::setTestModeEnabled(true);
-    if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
-        QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
+    QString projectPath = defaultProjectPath();
+    if (city == QLatin1String("mesa")) {
+        if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+            QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
+    } else {
+        QVERIFY(m_dir.isValid());
+        const SyntheticCityResult generated = SyntheticCity::generate(SyntheticCityConfig::large(), m_dir.filePath(QStringLiteral("large.gpkg")));
+        const GridRequest request = generated.gridRequest();
+        StudioProject project;
+        project.name = QStringLiteral("Large synthetic city");
+        project.streets = request.streets;
+        project.crimes = request.crimes;
+        project.zones = {ProjectZone{QStringLiteral("City"), request.zone}};
+        projectPath = m_dir.filePath(QStringLiteral("large.patrolproj"));
+        project.save(projectPath);
+    }
     StudioOptions options;
     options.showDialogs = false;
     options.restoreWindowState = false;
@@ -99,8 +134,8 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     app->measuring = true;
     clock.start();
     probe.start();
-    QVERIFY(window.openProject(defaultProjectPath()));
-    for (int build = 1; build <= 5; ++build) {
+    QVERIFY(window.openProject(projectPath));
+    for (int build = 1; build <= builds; ++build) {
         if (build > 1)
             window.buildGrid();
         QVERIFY2(shown.wait(60000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
@@ -108,8 +143,8 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     }
     probe.stop();
     app->measuring = false;
-    QCOMPARE(window.result()->statistics.keptNodes, 311); // expected.md
-    qInfo("probe: %d timer ticks, longest wall-clock wait %lld ms; longest event on the GUI thread %.1f ms CPU", ticks,
+    QCOMPARE(window.result()->statistics.keptNodes, nodes);
+    qInfo("%s probe: %d timer ticks, longest wall-clock wait %lld ms; longest event on the GUI thread %.1f ms CPU", qPrintable(city), ticks,
           worst, app->longestMs);
     QVERIFY(ticks > 0);
     QVERIFY2(app->longestMs < 50.0, qPrintable(QStringLiteral("an event blocked the GUI thread for %1 ms").arg(app->longestMs)));

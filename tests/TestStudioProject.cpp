@@ -124,6 +124,8 @@ void TestStudioProject::rejectsBadFiles_data()
                                     << QStringLiteral("field \"scenario.cell_size\" must be a number");
     QTest::newRow("zone without source") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "zones": [{"name": "A"}]})")
                                          << QStringLiteral("field \"zones[0].path\" must be a polygon file");
+    QTest::newRow("no such filter day") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "filter": {"from": "2020-02-30"}})")
+                                        << QStringLiteral("crime filter \"from\" is \"2020-02-30\"; expected a date as yyyy-MM-dd");
     QTest::newRow("bad style") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "style": {"logScale": 3}})")
                                << QStringLiteral("\"logScale\" must be true or false");
 }

@@ -1,4 +1,5 @@
 #include "TestStudioFixtures.h"
+#include "studio/CrimeFilterPanel.h"
 #include "studio/LayersDock.h"
 #include "MapView.h"
 #include "PatrolError.h"
@@ -6,6 +7,7 @@
 #include "studio/MainWindow.h"
 #include "studio/ScenarioDock.h"
 #include "studio/StatisticsDock.h"
+#include "studio/ZoneListModel.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -17,7 +19,9 @@
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QStandardItemModel>
 #include <QStandardPaths>
+#include <QUndoStack>
 #include <QTest>
 #include <QThread>
 
@@ -45,6 +49,7 @@ private Q_SLOTS:
     void cursorShowsWorkingCrsAndLonLat();
     void exportsPngAndSvg();
     void saveAsThenReopen();
+    void newProjectStartsEmpty();
     void exportsTheGrid();
     void missingFilesAreReportedAndTheRestOpens();
 
@@ -212,6 +217,30 @@ void TestStudioWindow::saveAsThenReopen()
     QVERIFY(m_window->mapView()->mapStyle().logScale);
     QVERIFY(m_window->layersDock()->logScaleBox()->isChecked());
     QVERIFY(shown.wait(5000));
+}
+
+void TestStudioWindow::newProjectStartsEmpty()
+{
+    QSignalSpy shown(m_window, &MainWindow::gridShown);
+    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(shown.wait(5000));
+    m_window->scenarioDock()->snapBox()->setValue(20.0);
+    QVERIFY(m_window->isModified());
+    const int builds = m_log->calls;
+    QSignalSpy opened(m_window, &MainWindow::projectOpened);
+    QVERIFY(m_window->newProject()); // no dialogs in tests: unsaved changes are discarded
+    QCOMPARE(opened.size(), 1);
+    QVERIFY(m_window->project() == StudioProject());
+    QVERIFY(m_window->projectPath().isEmpty());
+    QVERIFY(!m_window->isModified());
+    QVERIFY(!m_window->result());
+    QCOMPARE(m_window->zoneModel()->rowCount(), 0);
+    QCOMPARE(m_window->undoStack()->count(), 0);
+    QCOMPARE(m_window->scenarioDock()->snapBox()->value(), GridParameters().snapDistance);
+    QCOMPARE(m_window->scenarioDock()->filterPanel()->typeModel()->rowCount(), 0);
+    QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("Untitled")));
+    QVERIFY(!shown.wait(300)); // no zone: nothing to build
+    QCOMPARE(int(m_log->calls), builds);
 }
 
 void TestStudioWindow::exportsTheGrid()

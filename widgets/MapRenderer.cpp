@@ -49,6 +49,12 @@ QPolygonF toScreen(const std::vector<QPointF> &points, const MapViewport &viewpo
     return polygon;
 }
 
+// Crimes left out by the crime filter: faint, so the analyst still sees where they were.
+QColor filteredCrimeColour()
+{
+    return QColor(0x99, 0x99, 0x99, 0xb0);
+}
+
 // Category colours (Tableau 10 without red, which the kept-crime default uses).
 const std::array<QColor, 8> &typePalette()
 {
@@ -398,21 +404,35 @@ void MapRenderer::drawCrimes(QPainter &painter, const MapViewport &viewport) con
     const auto &crimes = m_result->crimes;
     const auto &snapped = m_result->snappedCrimes;
     const bool haveFates = snapped.size() == crimes.size();
-    // Dropped crimes first (hollow, grey), so the kept ones stay on top.
-    for (int pass = 0; pass < 2; ++pass) {
+    // Filtered-out crimes first (small, faint), then dropped ones (hollow, grey), so the kept ones
+    // stay on top.
+    const auto passOf = [&](size_t i) {
+        if (!haveFates)
+            return 2;
+        switch (snapped[i].fate) {
+        case CrimeFate::FilteredOut: return 0;
+        case CrimeFate::Kept: return 2;
+        default: return 1;
+        }
+    };
+    for (int pass = 0; pass < 3; ++pass) {
         for (size_t i = 0; i < crimes.size(); ++i) {
-            const bool kept = !haveFates || snapped[i].fate == CrimeFate::Kept;
-            if (kept != (pass == 1) || !visible.contains(crimes[i].position))
+            if (passOf(i) != pass || !visible.contains(crimes[i].position))
                 continue;
             const QPointF p = viewport.worldToScreen(crimes[i].position);
-            if (kept) {
+            if (pass == 2) {
                 painter.setPen(QPen(Qt::white, 1.0));
                 painter.setBrush(crimeColour(static_cast<int>(i)));
-            } else {
+                painter.drawEllipse(p, r, r);
+            } else if (pass == 1) {
                 painter.setPen(QPen(QColor(0x55, 0x55, 0x55), 1.2));
                 painter.setBrush(Qt::NoBrush);
+                painter.drawEllipse(p, r, r);
+            } else {
+                painter.setPen(Qt::NoPen);
+                painter.setBrush(filteredCrimeColour());
+                painter.drawEllipse(p, 0.5 * r, 0.5 * r);
             }
-            painter.drawEllipse(p, r, r);
         }
     }
 }
@@ -508,7 +528,7 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     const double pad = 10.0, barW = 14.0, barH = 130.0, line = fm.height() + 3.0;
 
     // Entries under the colour bar: crimes (by type or kept/dropped) and the zone outline.
-    struct Entry { QString text; QColor colour; int kind; }; // kind 0 filled dot, 1 hollow dot, 2 line
+    struct Entry { QString text; QColor colour; int kind; }; // kind 0 filled dot, 1 hollow dot, 2 line, 3 box, 4 small dot
     std::vector<Entry> entries;
     const bool crimesShown = m_style.layer(MapLayer::Crimes).visible && !m_result->crimes.empty();
     if (crimesShown) {
@@ -518,9 +538,11 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
         } else {
             entries.push_back({tr("Crime, kept (%1)").arg(m_result->statistics.crimesKept), m_style.layer(MapLayer::Crimes).colour, 0});
         }
+        const GridStatistics &st = m_result->statistics;
         if (m_result->snappedCrimes.size() == m_result->crimes.size())
-            entries.push_back({tr("Crime, dropped (%1)").arg(m_result->statistics.crimePoints - m_result->statistics.crimesKept),
-                               QColor(0x55, 0x55, 0x55), 1});
+            entries.push_back({tr("Crime, dropped (%1)").arg(st.crimePoints - st.crimesKept - st.crimesFilteredOut), QColor(0x55, 0x55, 0x55), 1});
+        if (st.crimesFilteredOut > 0)
+            entries.push_back({tr("Crime, filtered out (%1)").arg(st.crimesFilteredOut), filteredCrimeColour(), 4});
     }
     if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
         entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, 2});
@@ -588,6 +610,10 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
             painter.setPen(QPen(e.colour, 1.2));
             painter.setBrush(Qt::NoBrush);
             painter.drawEllipse(c, 4, 4);
+        } else if (e.kind == 4) {
+            painter.setPen(Qt::NoPen);
+            painter.setBrush(e.colour);
+            painter.drawEllipse(c, 2.5, 2.5);
         } else if (e.kind == 2) {
             painter.setPen(QPen(e.colour, 2.5));
             painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));

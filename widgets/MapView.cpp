@@ -9,6 +9,7 @@
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -33,11 +34,19 @@ MapView::MapView(QWidget *parent)
     m_zoomSettle.setSingleShot(true);
     m_zoomSettle.setInterval(zoomSettleMs);
     connect(&m_zoomSettle, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    connect(&m_job, &QFutureWatcher<RenderedImage>::finished, this, &MapView::finishBackgroundRender);
 }
 
 MapView::~MapView()
 {
     m_tool = nullptr;
+    m_job.waitForFinished(); // the job only holds its own snapshot, but must not outlive the view's thread pool use
+}
+
+void MapView::setBackgroundRendering(bool on)
+{
+    m_background = on;
+    refresh();
 }
 
 void MapView::setResult(std::shared_ptr<const GridBuildResult> result)
@@ -158,6 +167,7 @@ void MapView::zoomToWorldRect(const QRectF &world)
 void MapView::refresh()
 {
     m_cacheStale = true;
+    ++m_generation;
     update();
 }
 
@@ -177,15 +187,64 @@ void MapView::renderCache()
     ++m_renderCount;
 }
 
+void MapView::startBackgroundRender()
+{
+    if (m_rendering)
+        return; // finishBackgroundRender() schedules the next one
+    m_rendering = true;
+    const double dpr = devicePixelRatioF();
+    const QSize pixels(static_cast<int>(std::ceil(width() * dpr)), static_cast<int>(std::ceil(height() * dpr)));
+    // A copy: the GUI may change the renderer (new result, zones, style) while the job runs. The
+    // heavy members (result, heat image) are shared, so the copy is cheap.
+    auto snapshot = std::make_shared<const MapRenderer>(m_renderer);
+    const MapViewport viewport = m_viewport;
+    const quint64 generation = m_generation;
+    m_job.setFuture(QtConcurrent::run([snapshot, viewport, generation, pixels, dpr] {
+        RenderedImage out;
+        out.image = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+        out.image.setDevicePixelRatio(dpr);
+        QPainter painter(&out.image);
+        snapshot->renderBackground(painter, viewport);
+        snapshot->renderLayers(painter, viewport);
+        painter.end();
+        out.viewport = viewport;
+        out.generation = generation;
+        return out;
+    }));
+}
+
+void MapView::finishBackgroundRender()
+{
+    const RenderedImage rendered = m_job.result();
+    m_rendering = false;
+    m_cache = rendered.image;
+    m_cacheViewport = rendered.viewport;
+    m_cacheStale = rendered.generation != m_generation;
+    ++m_renderCount;
+    Q_EMIT renderFinished();
+    update(); // draws it, and starts the next render if the view moved on meanwhile
+}
+
 void MapView::paintEvent(QPaintEvent *)
 {
     const bool sameSize = !m_cache.isNull() && m_cacheViewport.size() == m_viewport.size() && m_cache.devicePixelRatio() == devicePixelRatioF();
     const bool sameScale = sameSize && m_cacheViewport.metresPerPixel() == m_viewport.metresPerPixel();
     const bool preview = sameSize && !m_cacheStale && (m_interacting || m_zoomSettle.isActive());
-    if (!preview && (m_cacheStale || !sameScale || m_cacheViewport.centre() != m_viewport.centre()))
-        renderCache();
+    if (!preview && (m_cacheStale || !sameScale || m_cacheViewport.centre() != m_viewport.centre())) {
+        if (m_background)
+            startBackgroundRender();
+        else
+            renderCache();
+    }
 
     QPainter painter(this);
+    if (m_cache.isNull()) {
+        m_renderer.renderBackground(painter, m_viewport);
+        m_renderer.renderOverlays(painter, m_viewport);
+        if (m_tool)
+            m_tool->paint(painter, m_viewport);
+        return;
+    }
     // Where the cached image lies now: shifted while dragging, scaled while a zoom settles.
     const QRectF target(m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(0, 0))),
                         m_viewport.worldToScreen(m_cacheViewport.screenToWorld(QPointF(m_cacheViewport.size().width(), m_cacheViewport.size().height()))));

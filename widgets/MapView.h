@@ -3,6 +3,7 @@
 #include "MapRenderer.h"
 #include "MapViewport.h"
 
+#include <QFutureWatcher>
 #include <QImage>
 #include <QPointer>
 #include <QTimer>
@@ -54,6 +55,15 @@ public:
     // How many times the layers were rendered into the cache (for tests and benchmarks).
     int renderCount() const { return m_renderCount; }
 
+    // In the background (after QGIS's parallel map render job), a render of the layers runs on a
+    // worker thread over a snapshot of the renderer, while the GUI keeps drawing the previous
+    // image shifted or scaled to the current view; the new image replaces it when it is ready.
+    // Off by default (renders happen inside paintEvent, which is simplest for pixel tests).
+    void setBackgroundRendering(bool on);
+    bool backgroundRendering() const { return m_background; }
+    // From the start of a background render until its image is taken (renderFinished).
+    bool isRendering() const { return m_rendering; }
+
     // While the wheel (or +/-) keeps zooming, the cached image is drawn scaled and the layers are
     // rendered again only once the zoom has been still for this long.
     static constexpr int zoomSettleMs = 150;
@@ -79,6 +89,8 @@ Q_SIGNALS:
     void cursorLeft();
     // Files dropped onto the map (local paths).
     void filesDropped(const QStringList &paths);
+    // A background render finished and its image is now the cache.
+    void renderFinished();
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -95,6 +107,8 @@ protected:
 
 private:
     void renderCache();
+    void startBackgroundRender();
+    void finishBackgroundRender();
     void changeViewport(const MapViewport &viewport);
 
     MapRenderer m_renderer;
@@ -109,6 +123,17 @@ private:
     bool m_interacting = false;
     int m_renderCount = 0;
     QTimer m_zoomSettle;
+
+    bool m_background = false;
+    bool m_rendering = false;
+    struct RenderedImage
+    {
+        QImage image;
+        MapViewport viewport;
+        quint64 generation = 0;
+    };
+    QFutureWatcher<RenderedImage> m_job;
+    quint64 m_generation = 0; // bumped by refresh(): a render of an older generation is stale
 };
 
 } // namespace patrol

@@ -7,6 +7,7 @@
 #include "grid/GridExport.h"
 #include "grid/ReferenceCellImport.h"
 
+#include <QDate>
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
@@ -28,7 +29,8 @@ const QStringList kValueFlags{
     QStringLiteral("--zone-where"),  QStringLiteral("--zone-crs"),       QStringLiteral("--zone-wkt"),
     QStringLiteral("--cell"),        QStringLiteral("--steps"),          QStringLiteral("--snap"),
     QStringLiteral("--out"),         QStringLiteral("--gpkg"),           QStringLiteral("--stats"),
-    QStringLiteral("--reference-cells"), QStringLiteral("--zone-id")};
+    QStringLiteral("--reference-cells"), QStringLiteral("--zone-id"), QStringLiteral("--filter-types"),
+    QStringLiteral("--filter-from"), QStringLiteral("--filter-to")};
 const QStringList kSwitches{QStringLiteral("--help"), QStringLiteral("-h"), QStringLiteral("--keep-node-zero-edges"),
                             QStringLiteral("--quiet")};
 
@@ -84,6 +86,10 @@ void printStatistics(QTextStream &out, const GridBuildResult &result)
     row(QStringLiteral("crimes kept"), QStringLiteral("%1 (%2 in zone nodes)").arg(s.crimesKept).arg(s.crimesInZoneNodes));
     row(QStringLiteral("dropped: farther than D from a street"), QString::number(s.crimesDroppedTooFar));
     row(QStringLiteral("dropped: outside the kept cells"), QString::number(s.crimesDroppedOutsideKept));
+    if (s.crimesFilteredOut > 0)
+        row(QStringLiteral("left out by the crime filter"), QStringLiteral("%1 (type %2, date %3, undated %4)")
+                                                                 .arg(s.crimesFilteredOut).arg(s.crimesFilteredByType)
+                                                                 .arg(s.crimesFilteredByDate).arg(s.crimesUndated));
     row(QStringLiteral("snap distance median (m)"), text(s.medianSnapDistance));
     row(QStringLiteral("snap distance max (m)"), text(s.maxSnapDistance));
 }
@@ -149,6 +155,11 @@ QString GridCommand::helpText()
         "                          type, crime_type, primary_type, category, offense, ...)\n"
         "  --crimes-date FIELD     the date/time field kept with each crime (default: recognised from\n"
         "                          datetime, date_time, date, timestamp, occurred, time, ...)\n"
+        "  --filter-types A,B,...  count only crimes of these types (exact values of the type field,\n"
+        "                          comma-separated); sigma then comes from the filtered crimes\n"
+        "  --filter-from DATE      count only crimes on or after DATE (yyyy-MM-dd); crimes without a\n"
+        "                          readable date are left out while a date bound is set\n"
+        "  --filter-to DATE        count only crimes on or before DATE (yyyy-MM-dd)\n"
         "  --zone FILE             the zone: a polygon layer (its first polygon, or see --zone-where)\n"
         "  --zone-layer L          the layer of the zone file to read\n"
         "  --zone-where ATTR=VALUE the zone polygon whose attribute ATTR equals VALUE\n"
@@ -229,7 +240,8 @@ int GridCommand::run(const QStringList &arguments)
         GridBuildResult result;
         if (values.contains(QStringLiteral("--reference-cells"))) {
             for (const QString &flag : {QStringLiteral("--streets"), QStringLiteral("--crimes"), QStringLiteral("--zone"), QStringLiteral("--zone-wkt"),
-                                        QStringLiteral("--gpkg"), QStringLiteral("--snap"), QStringLiteral("--cell")}) {
+                                        QStringLiteral("--gpkg"), QStringLiteral("--snap"), QStringLiteral("--cell"),
+                                        QStringLiteral("--filter-types"), QStringLiteral("--filter-from"), QStringLiteral("--filter-to")}) {
                 if (values.contains(flag))
                     throw PatrolError(QStringLiteral("%1 cannot be combined with --reference-cells").arg(flag));
             }
@@ -251,6 +263,21 @@ int GridCommand::run(const QStringList &arguments)
             request.crimes.crs = values.value(QStringLiteral("--crimes-crs"));
             request.crimes.typeField = values.value(QStringLiteral("--crimes-type"));
             request.crimes.dateField = values.value(QStringLiteral("--crimes-date"));
+            if (values.contains(QStringLiteral("--filter-types"))) {
+                for (const QString &t : values.value(QStringLiteral("--filter-types")).split(QLatin1Char(','), Qt::SkipEmptyParts))
+                    request.filter.types << t.trimmed();
+                if (request.filter.types.isEmpty())
+                    throw PatrolError(QStringLiteral("--filter-types \"%1\": expected one or more crime types separated by commas")
+                                          .arg(values.value(QStringLiteral("--filter-types"))));
+            }
+            for (const auto &[flag, bound] : {std::pair{QStringLiteral("--filter-from"), &request.filter.from},
+                                              std::pair{QStringLiteral("--filter-to"), &request.filter.to}}) {
+                *bound = values.value(flag);
+                if (values.contains(flag) && !QDate::fromString(*bound, Qt::ISODate).isValid())
+                    throw PatrolError(QStringLiteral("%1 \"%2\": expected a date as yyyy-MM-dd (for example 2021-01-31)").arg(flag, *bound));
+            }
+            if (!request.filter.from.isEmpty() && !request.filter.to.isEmpty() && request.filter.from > request.filter.to)
+                throw PatrolError(QStringLiteral("--filter-from %1 is after --filter-to %2; expected from <= to").arg(request.filter.from, request.filter.to));
             request.zone.path = values.value(QStringLiteral("--zone"));
             request.zone.layer = values.value(QStringLiteral("--zone-layer"));
             request.zone.crs = values.value(QStringLiteral("--zone-crs"));

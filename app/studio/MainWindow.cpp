@@ -7,11 +7,13 @@
 #include "PanZoomTool.h"
 #include "PatrolError.h"
 #include "ScenarioDock.h"
+#include "CrimeFilterPanel.h"
 #include "StatisticsDock.h"
 #include "AddZoneCommand.h"
 #include "RemoveZoneCommand.h"
 #include "ReplaceZoneCommand.h"
 #include "VertexEditTool.h"
+#include "ZoneSelectTool.h"
 #include "ZoneDrawTool.h"
 #include "ZoneListModel.h"
 #include "grid/GridExport.h"
@@ -68,12 +70,14 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     setObjectName(QStringLiteral("MainWindow"));
     m_map = new MapView(this);
     m_map->setObjectName(QStringLiteral("MapView"));
+    m_map->setBackgroundRendering(m_options.backgroundRendering);
     setCentralWidget(m_map);
     m_task = new GridBuildTask(m_options.builder, this);
     m_zones = new ZoneListModel(this);
     m_undo = new QUndoStack(this);
     m_drawTool = new ZoneDrawTool(m_map);
     m_editTool = new VertexEditTool(m_map);
+    m_selectTool = new ZoneSelectTool(m_map);
 
     m_layers = new LayersDock(this);
     m_scenario = new ScenarioDock(this);
@@ -104,11 +108,14 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         m_project.scenario = m_scenario->parameters();
         markModified();
     });
+    connect(m_scenario->filterPanel(), &CrimeFilterPanel::filterChanged, this, &MainWindow::applyCrimeFilter);
     connect(m_scenario, &ScenarioDock::selectedZoneChanged, this, &MainWindow::selectZone);
     connect(m_zones, &ZoneListModel::zonesChanged, this, &MainWindow::onZonesChanged);
     connect(m_drawTool, &ZoneDrawTool::polygonFinished, this, &MainWindow::addDrawnZone);
     connect(m_drawTool, &ZoneDrawTool::vertexRejected, this, &MainWindow::showWarning);
     connect(m_editTool, &VertexEditTool::editRejected, this, &MainWindow::showWarning);
+    connect(m_selectTool, &ZoneSelectTool::zoneClicked, this, &MainWindow::selectZone);
+    connect(m_selectTool, &ZoneSelectTool::deleteRequested, this, &MainWindow::deleteZone);
     connect(m_editTool, &VertexEditTool::vertexMoved, this, [this](int zone, int vertex, const std::vector<QPointF> &ring) {
         editZoneRing(zone, ring, tr("Move vertex %1").arg(vertex + 1));
     });
@@ -145,8 +152,14 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         connect(this, &MainWindow::gridShown, this, [this] {
             // Let the layout settle and the map paint once, then save the window and quit.
             QTimer::singleShot(300, this, [this] {
-                const bool saved = grab().save(m_options.screenshotPath);
-                QCoreApplication::exit(saved ? 0 : 1);
+                const auto save = [this] {
+                    const bool saved = grab().save(m_options.screenshotPath);
+                    QCoreApplication::exit(saved ? 0 : 1);
+                };
+                if (m_map->isRendering())
+                    connect(m_map, &MapView::renderFinished, this, [save] { QTimer::singleShot(50, save); }, Qt::SingleShotConnection);
+                else
+                    save();
             });
         });
         connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
@@ -176,6 +189,9 @@ void MainWindow::createActions()
     };
 
     QMenu *file = menuBar()->addMenu(tr("&File"));
+    QAction *newAction = action(QStringLiteral("actionNewProject"), tr("&New Project"), QKeySequence::New, "document-new");
+    newAction->setToolTip(tr("Start an empty project: then open streets and crimes, draw a zone and build the grid"));
+    connect(newAction, &QAction::triggered, this, &MainWindow::newProject);
     QAction *open = action(QStringLiteral("actionOpenProject"), tr("&Open Project…"), QKeySequence::Open, "document-open");
     connect(open, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QFileInfo(m_projectPath).absolutePath(),
@@ -227,7 +243,7 @@ void MainWindow::createActions()
     });
     m_recentMenu = new QMenu(tr("Open &Recent"), this);
     m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
-    file->addAction(open);
+    file->addActions({newAction, open});
     file->addMenu(m_recentMenu);
     file->addActions({save, saveAs});
     file->addSeparator();
@@ -280,8 +296,13 @@ void MainWindow::createActions()
     editVertices->setToolTip(tr("Drag a vertex of the selected zone to move it; double-click an edge to insert one"));
     m_editTool->setAction(editVertices);
     connect(editVertices, &QAction::triggered, this, [this] { m_map->setTool(m_editTool); });
+    QAction *select = action(QStringLiteral("actionSelectZone"), tr("&Select Zone"), QKeySequence(tr("S")), "edit-select");
+    select->setToolTip(tr("Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan"));
+    m_selectTool->setAction(select);
+    connect(select, &QAction::triggered, this, [this] { m_map->setTool(m_selectTool); });
     auto *tools = new QActionGroup(this);
     tools->addAction(pan);
+    tools->addAction(select);
     tools->addAction(draw);
     tools->addAction(editVertices);
     QAction *rename = action(QStringLiteral("actionRenameZone"), tr("&Rename Zone…"), QKeySequence(tr("F2")));
@@ -315,7 +336,7 @@ void MainWindow::createActions()
         }
         importZone(path, attribute.trimmed(), value);
     });
-    zoneMenu->addActions({draw, editVertices, importZoneAction});
+    zoneMenu->addActions({select, draw, editVertices, importZoneAction});
     zoneMenu->addSeparator();
     zoneMenu->addActions({rename, remove, zoomZone});
     panels->addAction(m_history->toggleViewAction());
@@ -366,11 +387,11 @@ void MainWindow::createActions()
     QToolBar *toolbar = addToolBar(tr("Main"));
     toolbar->setObjectName(QStringLiteral("MainToolBar"));
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    toolbar->addActions({open, save});
+    toolbar->addActions({newAction, open, save});
     toolbar->addSeparator();
     toolbar->addActions({undo, redo});
     toolbar->addSeparator();
-    toolbar->addActions({pan, draw, editVertices, zoomIn, zoomOut, zoomFull, zoomZone});
+    toolbar->addActions({pan, select, draw, editVertices, zoomIn, zoomOut, zoomFull, zoomZone});
     toolbar->addSeparator();
     toolbar->addActions({m_buildAction, m_cancelAction});
 }
@@ -431,13 +452,21 @@ bool MainWindow::openProject(const QString &path)
             QFile::remove(side);
         Q_EMIT recoveryOffered(side, recovered);
     }
+    installProject(std::move(project), QFileInfo(path).absoluteFilePath(), recovered);
+    addRecentProject(m_projectPath);
+    return true;
+}
+
+void MainWindow::installProject(StudioProject project, const QString &path, bool modified)
+{
     m_task->cancel();
     m_loading = true;
     m_project = std::move(project);
-    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_projectPath = path;
     m_result.reset();
     m_toLonLat.reset();
     m_map->setResult(nullptr);
+    m_scenario->filterPanel()->setCrimes({});
     m_undo->clear();
     {
         std::vector<ZoneEntry> entries;
@@ -454,14 +483,38 @@ bool MainWindow::openProject(const QString &path)
     m_statsLabel->clear();
     syncProjectToDocks();
     m_loading = false;
-    m_modified = recovered;
+    m_modified = modified;
     locateMissingFiles();
-    addRecentProject(m_projectPath);
     updateTitle();
     Q_EMIT projectOpened();
     if (!m_project.zones.empty())
         buildGrid();
+}
+
+bool MainWindow::newProject()
+{
+    if (!maybeSaveChanges())
+        return false;
+    QFile::remove(autosavePath()); // the changes were saved or discarded on purpose
+    installProject(StudioProject(), QString(), false);
+    statusBar()->showMessage(tr("New project: open streets and crimes (File menu), draw a zone, then build the grid"), 10000);
     return true;
+}
+
+bool MainWindow::maybeSaveChanges()
+{
+    if (!m_modified || !m_options.showDialogs)
+        return true;
+    const auto answer = QMessageBox::question(this, tr("PatrolStudio"), tr("Save the changes to the project first?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    if (answer == QMessageBox::Discard)
+        return true;
+    QString path = m_projectPath;
+    if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), tr("PatrolStudio projects (*.patrolproj)"));
+    return !path.isEmpty() && saveProject(path);
 }
 
 bool MainWindow::saveProject(const QString &path)
@@ -559,6 +612,7 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
     if (first)
         m_map->zoomToLayer(MapLayer::Zones);
     m_statistics->setStatistics(m_result->statistics, m_result->warnings);
+    m_scenario->filterPanel()->setCrimes(m_result->crimes);
     m_statsLabel->setText(statisticsText());
     statusBar()->clearMessage();
     for (const QString &w : m_result->warnings)
@@ -623,9 +677,20 @@ void MainWindow::setBusy(bool busy)
     m_cancelAction->setEnabled(busy);
 }
 
+void MainWindow::applyCrimeFilter()
+{
+    m_project.filter = m_scenario->filterPanel()->filter();
+    markModified();
+    // σ comes from the filtered crimes: rebuild the grid on show (a build takes well under a
+    // second, and a newer start cancels the running one).
+    if (m_result && !m_project.zones.empty())
+        buildGrid();
+}
+
 void MainWindow::syncProjectToDocks()
 {
     m_scenario->setParameters(m_project.scenario);
+    m_scenario->filterPanel()->setFilter(m_project.filter);
     const QSignalBlocker blocker(m_scenario->zoneBox());
     m_scenario->zoneBox()->setCurrentIndex(m_project.selectedZone);
     m_layers->setMapStyle(m_project.style);
@@ -1053,13 +1118,9 @@ void MainWindow::showWarning(const QString &message)
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (m_modified && m_options.showDialogs) {
-        const auto answer = QMessageBox::question(this, tr("PatrolStudio"), tr("Save the changes to the project before closing?"),
-                                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-        if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !(m_projectPath.isEmpty() ? false : saveProject(m_projectPath)))) {
-            event->ignore();
-            return;
-        }
+    if (!maybeSaveChanges()) {
+        event->ignore();
+        return;
     }
     // A normal close leaves no autosave behind (one that remains means a crash).
     QFile::remove(autosavePath());

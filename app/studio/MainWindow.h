@@ -21,6 +21,7 @@ class MapView;
 class PointTransformer;
 class VertexEditTool;
 class ZoneDrawTool;
+class ZoneSelectTool;
 }
 
 namespace patrol::studio {
@@ -37,6 +38,7 @@ struct StudioOptions
     QString screenshotPath;          // save the window there once the grid is shown, then quit
     bool showDialogs = true;         // false in tests: errors only go to errorReported()
     bool restoreWindowState = true;  // QSettings geometry and dock state
+    bool backgroundRendering = true; // map layers rendered on a worker thread (MapView)
     int autosaveIntervalMs = 3 * 60 * 1000;
     // An autosave left by a crash: ask (dialogs), or recover / ignore without asking (tests).
     enum class Recovery { Ask, Always, Never } recovery = Recovery::Ask;
@@ -61,6 +63,7 @@ public:
     QUndoStack *undoStack() const { return m_undo; }
     ZoneDrawTool *zoneDrawTool() const { return m_drawTool; }
     VertexEditTool *vertexEditTool() const { return m_editTool; }
+    ZoneSelectTool *zoneSelectTool() const { return m_selectTool; }
     const StudioProject &project() const { return m_project; }
     const QString &projectPath() const { return m_projectPath; }
     std::shared_ptr<const GridBuildResult> result() const { return m_result; }
@@ -75,6 +78,8 @@ public:
     // Opens a project and starts building its grid; on error the current project stays as it was
     // and false is returned (the message goes to errorReported and, with dialogs, a message box).
     bool openProject(const QString &path);
+    // Replaces the project by an empty one (after offering to save unsaved changes, with dialogs).
+    bool newProject();
     bool saveProject(const QString &path);
     // Renders the current map view (with legend and scale bar) to a .png or .svg file.
     bool exportMap(const QString &path);
@@ -132,6 +137,11 @@ private:
     void reportError(const QString &message);
     void setBusy(bool busy);
     void syncProjectToDocks();
+    // Makes `project` the current one (path empty: not saved yet) and builds its grid.
+    void installProject(StudioProject project, const QString &path, bool modified);
+    // With unsaved changes and dialogs: asks to save (Save As for a new project); false: cancelled.
+    bool maybeSaveChanges();
+    void applyCrimeFilter();
     void updateTitle();
     void onZonesChanged();
     void addDrawnZone(const std::vector<QPointF> &ring);
@@ -159,6 +169,7 @@ private:
     QUndoStack *m_undo = nullptr;
     ZoneDrawTool *m_drawTool = nullptr;
     VertexEditTool *m_editTool = nullptr;
+    ZoneSelectTool *m_selectTool = nullptr;
     LayersDock *m_layers = nullptr;
     ScenarioDock *m_scenario = nullptr;
     StatisticsDock *m_statistics = nullptr;

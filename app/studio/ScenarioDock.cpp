@@ -1,8 +1,11 @@
 #include "ScenarioDock.h"
 
+#include "CrimeFilterPanel.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -35,6 +38,11 @@ ScenarioDock::ScenarioDock(QWidget *parent)
     m_steps->setToolTip(tr("Shift length T: the steps of one patrol episode"));
     form->addRow(tr("S&teps:"), m_steps);
     layout->addLayout(form);
+    auto *filterBox = new QGroupBox(tr("Crime filter"), content);
+    auto *filterLayout = new QVBoxLayout(filterBox);
+    m_filter = new CrimeFilterPanel(filterBox);
+    filterLayout->addWidget(m_filter);
+    layout->addWidget(filterBox);
     m_build = new QPushButton(tr("&Build grid"), content);
     layout->addWidget(m_build);
     layout->addStretch();

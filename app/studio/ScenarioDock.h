@@ -5,14 +5,17 @@
 #include <QDockWidget>
 
 class QComboBox;
+class QGroupBox;
 class QDoubleSpinBox;
 class QPushButton;
 class QSpinBox;
 
 namespace patrol::studio {
 
+class CrimeFilterPanel;
+
 // The Scenario dock: the zone to build and the grid parameters (cell size s, snap distance D,
-// steps T), with a Build button.
+// steps T), the crime filter, and a Build button.
 class ScenarioDock : public QDockWidget
 {
     Q_OBJECT
@@ -29,6 +32,7 @@ public:
     QSpinBox *stepsBox() const { return m_steps; }
     QComboBox *zoneBox() const { return m_zone; }
     QPushButton *buildButton() const { return m_build; }
+    CrimeFilterPanel *filterPanel() const { return m_filter; }
 
 Q_SIGNALS:
     void parametersChanged();
@@ -41,6 +45,7 @@ private:
     QDoubleSpinBox *m_snap = nullptr;
     QSpinBox *m_steps = nullptr;
     QPushButton *m_build = nullptr;
+    CrimeFilterPanel *m_filter = nullptr;
     bool m_syncing = false;
 };
 

@@ -58,6 +58,7 @@ void StatisticsDock::setStatistics(const GridStatistics &s, const QStringList &w
         {tr("Crimes in zone nodes"), integer(s.crimesInZoneNodes)},
         {tr("Dropped: too far from a street"), integer(s.crimesDroppedTooFar)},
         {tr("Dropped: outside the kept cells"), integer(s.crimesDroppedOutsideKept)},
+        {tr("Left out by the crime filter"), integer(s.crimesFilteredOut)},
         {tr("Median snap distance"), tr("%1 m").arg(real(s.medianSnapDistance, 1))},
         {tr("Maximum snap distance"), tr("%1 m").arg(real(s.maxSnapDistance, 1))},
     };

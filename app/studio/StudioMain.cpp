@@ -38,6 +38,8 @@ int runStudio(int argc, char **argv)
                                       QApplication::translate("main", "User interface language (en, es); default: the system's, or the one saved in the settings."),
                                       QStringLiteral("CODE"));
     parser.addOption(language);
+    const QCommandLineOption empty(QStringLiteral("new"), QApplication::translate("main", "Start with a new, empty project instead of the sample."));
+    parser.addOption(empty);
     parser.process(app);
 
     // The language follows the system locale unless overridden (command line, then settings).
@@ -49,7 +51,7 @@ int runStudio(int argc, char **argv)
         QApplication::installTranslator(&translator);
 
     StudioOptions options;
-    options.projectPath = parser.positionalArguments().value(0, defaultProjectPath());
+    options.projectPath = parser.isSet(empty) ? QString() : parser.positionalArguments().value(0, defaultProjectPath());
     options.screenshotPath = parser.value(screenshot);
     if (!options.screenshotPath.isEmpty()) {
         options.showDialogs = false;

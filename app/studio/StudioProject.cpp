@@ -87,6 +87,7 @@ GridRequest StudioProject::gridRequest(int zone) const
     if (index >= 0 && index < static_cast<int>(zones.size()))
         r.zone = zones[static_cast<size_t>(index)].source;
     r.parameters = scenario;
+    r.filter = filter;
     return r;
 }
 
@@ -122,9 +123,7 @@ QJsonObject StudioProject::toJson(const QDir &base) const
     o[QStringLiteral("scenario")] = QJsonObject{{QStringLiteral("cell_size"), scenario.cellSize},
                                                 {QStringLiteral("steps"), scenario.steps},
                                                 {QStringLiteral("snap_distance"), scenario.snapDistance}};
-    o[QStringLiteral("filter")] = QJsonObject{{QStringLiteral("types"), QJsonArray::fromStringList(filter.types)},
-                                              {QStringLiteral("from"), filter.from},
-                                              {QStringLiteral("to"), filter.to}};
+    o[QStringLiteral("filter")] = filter.toJson();
     o[QStringLiteral("style")] = style.toJson();
     QJsonArray runArray;
     for (const QString &run : runs)
@@ -193,6 +192,7 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
         p.filter.types << t.toString();
     p.filter.from = rf.text(f, "from");
     p.filter.to = rf.text(f, "to");
+    p.filter.validate(QStringLiteral("project file %1").arg(file));
     try {
         p.style = MapStyle::fromJson(read.object(object, "style"));
     } catch (const PatrolError &e) {

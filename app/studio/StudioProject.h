@@ -25,15 +25,6 @@ struct ProjectZone
     }
 };
 
-// Which crimes count: empty lists and dates mean "all".
-struct CrimeFilter
-{
-    QStringList types;
-    QString from; // ISO 8601 date, inclusive
-    QString to;
-    friend bool operator==(const CrimeFilter &, const CrimeFilter &) = default;
-};
-
 // The .patrolproj file: JSON, versioned, with every data path relative to the project file.
 //   {"format": "patrolstudio-project", "version": 1, "name": ...,
 //    "streets": {"path", "layer"}, "crimes": {"path", "layer", "x_column", "y_column", "crs",

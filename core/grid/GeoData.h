@@ -30,7 +30,8 @@ enum class CrimeFate
 {
     Kept,            // counted in a kept cell
     TooFarFromStreet,// farther than the snap distance D from every street
-    OutsideKeptCells // snapped (or raw) point falls in a cell that is not kept
+    OutsideKeptCells,// snapped (or raw) point falls in a cell that is not kept
+    FilteredOut      // left out by the crime filter (type or date), never snapped
 };
 
 struct SnappedCrime

@@ -826,6 +826,7 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     Progress progress(feedback);
     const GridParameters &params = request.parameters;
     checkParameters(params);
+    request.filter.validate(QStringLiteral("crimes"));
     const double s = params.cellSize;
 
     // Rule a: the zone fixes the working CRS.
@@ -946,12 +947,28 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     progress.stage(80, 97);
     const double D = params.snapDistance;
     std::vector<SnappedCrime> snapped(crimes.size());
+    const bool filtering = request.filter.isActive();
     {
         const SegmentIndex index(streets.segments, streets.extent, std::max(D, 2.0 * s));
         for (size_t i = 0; i < crimes.size(); ++i) {
             progress.tick(i, crimes.size());
             const QPointF p = crimes[i].position;
             SnappedCrime &out = snapped[i];
+            if (filtering) {
+                const CrimeFilter::Verdict verdict = request.filter.judge(crimes[i]);
+                if (verdict != CrimeFilter::Verdict::Accepted) {
+                    out.snapped = p;
+                    out.fate = CrimeFate::FilteredOut;
+                    ++stats.crimesFilteredOut;
+                    if (verdict == CrimeFilter::Verdict::OtherType)
+                        ++stats.crimesFilteredByType;
+                    else if (verdict == CrimeFilter::Verdict::OutsideDates)
+                        ++stats.crimesFilteredByDate;
+                    else
+                        ++stats.crimesUndated;
+                    continue;
+                }
+            }
             if (D == 0.0) {
                 out.snapped = p;
                 out.snapDistance = 0.0;
@@ -1000,6 +1017,8 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     stats.crimePoints = static_cast<int>(crimes.size());
     std::vector<double> snappedDistances;
     for (const SnappedCrime &c : snapped) {
+        if (c.fate == CrimeFate::FilteredOut)
+            continue;
         if (c.fate == CrimeFate::Kept)
             ++stats.crimesKept;
         else if (c.fate == CrimeFate::TooFarFromStreet)
@@ -1014,7 +1033,13 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     stats.medianSnapDistance = median(snappedDistances);
     stats.maxSnapDistance = snappedDistances.empty() ? 0.0 : *std::max_element(snappedDistances.begin(), snappedDistances.end());
     stats.crimeDensityPerKm2 = stats.zoneAreaKm2 > 0.0 ? stats.crimesInZoneNodes / stats.zoneAreaKm2 : 0.0;
-    if (stats.crimesKept == 0)
+    if (stats.crimesUndated > 0)
+        result.warnings << QStringLiteral("%1 of %2 crimes have no readable date (expected yyyy-MM-dd at the start of the date field) and were left out by the date filter")
+                               .arg(stats.crimesUndated).arg(stats.crimePoints);
+    if (filtering && stats.crimesFilteredOut == stats.crimePoints && stats.crimePoints > 0)
+        result.warnings << QStringLiteral("the crime filter leaves out all %1 crimes (%2 by type, %3 by date, %4 undated)")
+                               .arg(stats.crimePoints).arg(stats.crimesFilteredByType).arg(stats.crimesFilteredByDate).arg(stats.crimesUndated);
+    else if (stats.crimesKept == 0)
         result.warnings << QStringLiteral("no crime was kept (%1 read, %2 farther than %3 m from a street, %4 outside the kept cells): sigma is zero everywhere")
                                .arg(stats.crimePoints).arg(stats.crimesDroppedTooFar).arg(D).arg(stats.crimesDroppedOutsideKept);
 

@@ -40,6 +40,7 @@ QJsonObject GridRequest::toJson() const
                   {QStringLiteral("wkt"), zone.wkt},             {QStringLiteral("crs"), zone.crs}};
     return {{QStringLiteral("streets"), s},
             {QStringLiteral("crimes"), c},
+            {QStringLiteral("filter"), filter.toJson()},
             {QStringLiteral("zone"), z},
             {QStringLiteral("parameters"), parameters.toJson()}};
 }
@@ -59,6 +60,7 @@ GridRequest GridRequest::fromJson(const QJsonObject &object)
     r.crimes.crs = text(c, "crs");
     r.crimes.typeField = text(c, "type_field");
     r.crimes.dateField = text(c, "date_field");
+    r.filter = CrimeFilter::fromJson(object.value(QLatin1String("filter")).toObject());
     const QJsonObject z = object.value(QLatin1String("zone")).toObject();
     r.zone.path = text(z, "path");
     r.zone.layer = text(z, "layer");

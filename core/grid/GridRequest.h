@@ -1,5 +1,7 @@
 #pragma once
 
+#include "CrimeFilter.h"
+
 #include <QJsonObject>
 #include <QString>
 
@@ -54,6 +56,7 @@ struct GridRequest
 {
     StreetSource streets;
     CrimeSource crimes;
+    CrimeFilter filter; // which crimes count towards sigma
     ZoneSource zone;
     GridParameters parameters;
 

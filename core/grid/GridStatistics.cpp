@@ -22,6 +22,10 @@ QJsonObject GridStatistics::toJson() const
         {QStringLiteral("crimes_in_zone_nodes"), crimesInZoneNodes},
         {QStringLiteral("crimes_dropped_too_far"), crimesDroppedTooFar},
         {QStringLiteral("crimes_dropped_outside_kept"), crimesDroppedOutsideKept},
+        {QStringLiteral("crimes_filtered_out"), crimesFilteredOut},
+        {QStringLiteral("crimes_filtered_by_type"), crimesFilteredByType},
+        {QStringLiteral("crimes_filtered_by_date"), crimesFilteredByDate},
+        {QStringLiteral("crimes_undated"), crimesUndated},
         {QStringLiteral("median_snap_distance_m"), medianSnapDistance},
         {QStringLiteral("max_snap_distance_m"), maxSnapDistance},
         {QStringLiteral("street_features"), streetFeatures},
@@ -53,6 +57,10 @@ GridStatistics GridStatistics::fromJson(const QJsonObject &o)
     s.crimesInZoneNodes = i("crimes_in_zone_nodes", 0);
     s.crimesDroppedTooFar = i("crimes_dropped_too_far", 0);
     s.crimesDroppedOutsideKept = i("crimes_dropped_outside_kept", 0);
+    s.crimesFilteredOut = i("crimes_filtered_out", 0);
+    s.crimesFilteredByType = i("crimes_filtered_by_type", 0);
+    s.crimesFilteredByDate = i("crimes_filtered_by_date", 0);
+    s.crimesUndated = i("crimes_undated", 0);
     s.medianSnapDistance = d("median_snap_distance_m", 0.0);
     s.maxSnapDistance = d("max_snap_distance_m", 0.0);
     s.streetFeatures = i("street_features", 0);

@@ -22,6 +22,10 @@ struct GridStatistics
     int crimesInZoneNodes = 0;
     int crimesDroppedTooFar = 0;
     int crimesDroppedOutsideKept = 0;
+    int crimesFilteredOut = 0;    // left out by the crime filter (all reasons below)
+    int crimesFilteredByType = 0;
+    int crimesFilteredByDate = 0;
+    int crimesUndated = 0;        // no readable date while a date range was set
     double medianSnapDistance = 0.0;
     double maxSnapDistance = 0.0;
     int streetFeatures = 0;       // line features read (after the OSM highway filter)
