@@ -443,6 +443,9 @@ void TestSyntheticCity::badConfig_data()
     QTest::newRow("dates reversed") << QJsonObject{{"date_to", "2023-12-31"}} << "date_to (--date-to): expected a date on or after";
     QTest::newRow("margin too large") << QJsonObject{{"zone_margin", 600}} << "zone_margin (--margin): expected a number 0..600";
     QTest::newRow("negative margin") << QJsonObject{{"zone_margin", -1}} << "zone_margin (--margin)";
+    // One block: its four streets are the city's edge, outside any zone, so no hotspot fits.
+    QTest::newRow("no street in the zone") << QJsonObject{{"blocks_x", 1}, {"blocks_y", 1}, {"zone_margin", 30}}
+                                           << "hotspots (--hotspots): no street lies inside the zone";
 }
 
 void TestSyntheticCity::badConfig()
