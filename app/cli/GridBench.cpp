@@ -2,6 +2,7 @@
 
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
+#include "synth/SyntheticCity.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -154,7 +155,8 @@ int run(const QStringList &arguments)
                    "Times GridBuilder::build on the Mesa sample (DIR/streets.shp, DIR/crimes.shp and the bundled\n"
                    "zone; default DIR " PATROL_SOURCE_DIR "/data/samples/mesa) and on a synthetic city of\n"
                    "20,200 street segments over 150 km² with 20,000 crimes (fixed seed), N times each\n"
-                   "(default 5); prints the best and median wall time and the peak RSS of the process.\n"
+                   "(default 5), and on the synthetic city generator's large preset (patrol synth --preset large);\n"
+                   "prints the best and median wall time and the peak RSS of the process.\n"
                    "  --json   print the figures as one JSON object\n";
             return 0;
         } else {
@@ -199,6 +201,17 @@ int run(const QStringList &arguments)
         figures.insert(QStringLiteral("synthetic_zone_km2"), s.zoneAreaKm2);
         figures.insert(QStringLiteral("peak_rss_mib"), rss);
         figures.insert(QStringLiteral("peak_rss_before_synthetic_mib"), rssBefore);
+        // The synthetic city generator's large preset (the studio's latency tests use it).
+        const SyntheticCityResult large = SyntheticCity::generate(SyntheticCityConfig::large(), dir.filePath(QStringLiteral("large.gpkg")));
+        const Timing tl = timeBuild(large.gridRequest(), std::max(1, std::min(repeats, 3)));
+        const GridStatistics &sl = tl.statistics;
+        const int largeBox = (sl.boxRowMax - sl.boxRowMin + 1) * (sl.boxColMax - sl.boxColMin + 1);
+        figures.insert(QStringLiteral("synth_large_best_s"), tl.best);
+        figures.insert(QStringLiteral("synth_large_median_s"), tl.median);
+        figures.insert(QStringLiteral("synth_large_box_cells"), largeBox);
+        figures.insert(QStringLiteral("synth_large_nodes"), sl.keptNodes);
+        figures.insert(QStringLiteral("synth_large_edges"), sl.edges);
+        figures.insert(QStringLiteral("peak_rss_after_synth_large_mib"), peakRssMiB());
         if (json) {
             out << QJsonDocument(figures).toJson(QJsonDocument::Compact) << "\n";
         } else {
@@ -206,6 +219,9 @@ int run(const QStringList &arguments)
                        .arg(s.streetSegments).arg(boxCells).arg(s.walkableCells).arg(s.keptNodes).arg(s.edges).arg(s.zoneAreaKm2, 0, 'f', 1);
             out << QStringLiteral("           best %1 s  median %2 s\n").arg(t.best, 0, 'f', 3).arg(t.median, 0, 'f', 3);
             out << QStringLiteral("peak RSS   %1 MiB (before the synthetic city: %2 MiB)\n").arg(rss, 0, 'f', 1).arg(rssBefore, 0, 'f', 1);
+            out << QStringLiteral("synth large  %1 segments, box %2 cells, %3 nodes, %4 edges (SyntheticCityConfig::large())\n")
+                       .arg(sl.streetSegments).arg(largeBox).arg(sl.keptNodes).arg(sl.edges);
+            out << QStringLiteral("           best %1 s  median %2 s  (peak RSS %3 MiB)\n").arg(tl.best, 0, 'f', 3).arg(tl.median, 0, 'f', 3).arg(peakRssMiB(), 0, 'f', 1);
         }
         return 0;
     } catch (const PatrolError &e) {

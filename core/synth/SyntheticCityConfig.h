@@ -71,7 +71,7 @@ struct SyntheticCityConfig
     // GridBuilder (cell 50 m, snap 100 m): box (grid-rules.md rule f) 243 x 243 = 59,049 cells,
     // 31,467 walkable cells, M = 30,219 nodes (all in the zone), 35,389 edges, 1,307 street
     // features of 12,306 segments, 19,699 crimes kept, zone 147.6 km²; generated in 0.55 s, built
-    // in 0.22-0.27 s (same machine).
+    // in 0.07-0.27 s (same machine; `patrol bench grid` times it, docs/benchmarks.md).
     static SyntheticCityConfig large();
 
     friend bool operator==(const SyntheticCityConfig &, const SyntheticCityConfig &) = default;
