@@ -125,6 +125,17 @@ private Q_SLOTS:
                                          << QStringList{QStringLiteral("--cell 1001"), QStringLiteral("absurdly large")};
         QTest::newRow("cell size text") << (mesa() + mesaZone() + QStringList{QStringLiteral("--cell"), QStringLiteral("big")})
                                         << QStringList{QStringLiteral("--cell \"big\""), QStringLiteral("expected a number")};
+        QTest::newRow("filter date not a date") << (mesa() + mesaZone() + QStringList{QStringLiteral("--filter-from"), QStringLiteral("2021-13-01")})
+                                                << QStringList{QStringLiteral("--filter-from \"2021-13-01\""), QStringLiteral("expected a date as yyyy-MM-dd")};
+        QTest::newRow("filter dates reversed") << (mesa() + mesaZone() + QStringList{QStringLiteral("--filter-from"), QStringLiteral("2021-03-01"),
+                                                                                   QStringLiteral("--filter-to"), QStringLiteral("2021-02-01")})
+                                               << QStringList{QStringLiteral("--filter-from 2021-03-01 is after --filter-to 2021-02-01")};
+        QTest::newRow("filter types empty") << (mesa() + mesaZone() + QStringList{QStringLiteral("--filter-types"), QStringLiteral(",")})
+                                            << QStringList{QStringLiteral("--filter-types \",\""), QStringLiteral("one or more crime types")};
+        QTest::newRow("filter with reference cells")
+            << QStringList{QStringLiteral("--reference-cells"), path(QStringLiteral("badref.jsonl")), QStringLiteral("--zone-id"), QStringLiteral("3"),
+                           QStringLiteral("--filter-types"), QStringLiteral("theft")}
+            << QStringList{QStringLiteral("--filter-types cannot be combined with --reference-cells")};
         QTest::newRow("reference file missing a field")
             << QStringList{QStringLiteral("--reference-cells"), path(QStringLiteral("badref.jsonl")), QStringLiteral("--zone-id"), QStringLiteral("3")}
             << QStringList{QStringLiteral("badref.jsonl"), QStringLiteral("line 1"), QStringLiteral("field \"walkable\" is missing")};
