@@ -117,6 +117,7 @@ private Q_SLOTS:
     void typesAndDates();
     void gridOfATinyCity();
     void classroomBuilds();
+    void largePresetBox();
     void configJsonRoundTrip();
     void badConfig_data();
     void badConfig();
@@ -403,6 +404,29 @@ void TestSyntheticCity::classroomBuilds()
     QCOMPARE(g.statistics.boxColMax - g.statistics.boxColMin + 1, 27);
     QVERIFY(g.statistics.crimesKept > 300);
     QCOMPARE(g.zone.name, QStringLiteral("Synthetic city"));
+}
+
+void TestSyntheticCity::largePresetBox()
+{
+    // 82 x 82 blocks of 150 m from local x = 25 (x = 400025): the zone is [100, 12250] (margin 75),
+    // which holds the cell centres 25 + 50k for k = 2..244: 243 columns and rows, all inside the
+    // zone (no auxiliary cell), and streets cross the edge cells, so the box is 243 x 243 = 59,049.
+    // Walkable zone cells of the whole lattice: 81 street rows and 81 street columns (k = 3j) of
+    // 243 cells: 2·81·243 − 81² = 32,805. The 336 removed blocks drop at most 4·336 = 1,344
+    // segments, each taking its 2 inner cells, and can leave at most 2·1,344 / 4 = 672 junctions
+    // with no segment: at least 32,805 − 2,688 − 672 = 29,445 nodes remain.
+    const SyntheticCityConfig c = SyntheticCityConfig::large();
+    QCOMPARE(c.removedCount(), 336); // round(0.05 · 6,724)
+    QTemporaryDir dir;
+    const SyntheticCityResult r = SyntheticCity::generate(c, dir.filePath(QStringLiteral("large.gpkg")));
+    const GridBuildResult g = GridBuilder::build(r.gridRequest());
+    const GridStatistics &s = g.statistics;
+    QCOMPARE(s.boxRowMax - s.boxRowMin + 1, 243);
+    QCOMPARE(s.boxColMax - s.boxColMin + 1, 243);
+    QCOMPARE(s.auxiliaryNodes, 0);
+    QVERIFY2(s.keptNodes >= 29445 && s.keptNodes <= 32805, qPrintable(QString::number(s.keptNodes)));
+    QCOMPARE(s.streetSegments, r.streetSegments);
+    QVERIFY(r.streetSegments >= 2 * 83 * 82 - 1344 && r.streetSegments < 2 * 83 * 82); // 13,612 in the full lattice
 }
 
 void TestSyntheticCity::configJsonRoundTrip()
