@@ -578,7 +578,8 @@ void TestSyntheticCity::cli()
     const test::CliRun run = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), path, QStringLiteral("--blocks-x"), QStringLiteral("3"),
                                               QStringLiteral("--blocks-y"), QStringLiteral("2"), QStringLiteral("--removed-block"), QStringLiteral("1,0"),
                                               QStringLiteral("--crimes"), QStringLiteral("40"), QStringLiteral("--hotspots"), QStringLiteral("1"),
-                                              QStringLiteral("--margin"), QStringLiteral("30"), QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--json")});
+                                              QStringLiteral("--margin"), QStringLiteral("30"), QStringLiteral("--seed"), QStringLiteral("7"),
+                                              QStringLiteral("--types"), QStringLiteral("robbery:3,fraud"), QStringLiteral("--json")});
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QJsonObject o = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QCOMPARE(o.value(QStringLiteral("street_features")).toInt(), 9);
@@ -589,10 +590,13 @@ void TestSyntheticCity::cli()
     // The file holds what generate() makes from the same config.
     SyntheticCityConfig c = small(3, 2, {{1, 0}});
     c.seed = 7;
+    c.crimeTypes = {{QStringLiteral("robbery"), 3.0}, {QStringLiteral("fraud"), 1.0}};
     const SyntheticCityData d = SyntheticCity::generateData(c);
     const LayerCounts back = readBack(path);
     QCOMPARE(back.crimePoints.size(), size_t(40));
     QCOMPARE(back.crimePoints[17], d.crimes[17].position);
+    QCOMPARE(back.crimeTypes[17], d.crimes[17].type);
+    QCOMPARE(QSet<QString>(back.crimeTypes.begin(), back.crimeTypes.end()), (QSet<QString>{QStringLiteral("robbery"), QStringLiteral("fraud")}));
     // Presets and a bad flag.
     const test::CliRun large = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), dir.filePath(QStringLiteral("bad.gpkg")),
                                                 QStringLiteral("--preset"), QStringLiteral("large"), QStringLiteral("--spread"), QStringLiteral("0")});
@@ -602,6 +606,10 @@ void TestSyntheticCity::cli()
                                                  QStringLiteral("--preset"), QStringLiteral("town")});
     QCOMPARE(preset.exitCode, 1);
     QVERIFY2(preset.err.contains(QLatin1String("--preset: expected classroom or large")), qPrintable(preset.err));
+    const test::CliRun types = test::runPatrol({QStringLiteral("synth"), QStringLiteral("--out"), dir.filePath(QStringLiteral("bad.gpkg")),
+                                                QStringLiteral("--types"), QStringLiteral("theft:2,fraud:0")});
+    QCOMPARE(types.exitCode, 1);
+    QVERIFY2(types.err.contains(QLatin1String("crime_types (--types): expected weights > 0, got 0 for \"fraud\"")), qPrintable(types.err));
     QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("cli.gpkg")});
     // --cells builds the grid as well: the same table as GridBuilder on the written file.
     const QString cells = dir.filePath(QStringLiteral("cells.jsonl"));
