@@ -49,14 +49,18 @@ int runTrainBench(const QStringList &arguments)
         settings.learn.evaluationEvery = 1000000;
         settings.learn.checkpointEvery = 1000000;
         settings.learn.evaluationEpisodes = 1;
-        tuneForTraining(settings.threads);
+        tuneForTraining(settings.intraOpThreads());
         Trainer trainer(settings);
         std::vector<double> rates;
         trainer.setRecordCallback([&](const QJsonObject &r) {
             if (r.value(QStringLiteral("type")).toString() == QLatin1String("timing")) {
                 rates.push_back(r.value(QStringLiteral("env_steps_per_s")).toDouble());
                 out << "  iteration " << r.value(QStringLiteral("iteration")).toInt() << ": "
-                    << QString::number(rates.back(), 'f', 0) << " env-steps/s" << (rates.size() == 1 ? " (warm-up)" : "") << "\n"
+                    << QString::number(rates.back(), 'f', 0) << " env-steps/s (rollout "
+                    << QString::number(r.value(QStringLiteral("rollout_s")).toDouble(), 'f', 2) << " s, prepare "
+                    << QString::number(r.value(QStringLiteral("prepare_s")).toDouble(), 'f', 2) << " s, update "
+                    << QString::number(r.value(QStringLiteral("update_s")).toDouble(), 'f', 2) << " s)"
+                    << (rates.size() == 1 ? " (warm-up)" : "") << "\n"
                     << Qt::flush;
             }
         });
@@ -69,13 +73,15 @@ int runTrainBench(const QStringList &arguments)
         const double rate = timedSeconds > 0 ? timedSteps / timedSeconds : 0.0;
         out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents
             << " L=" << settings.scenario.lineOfSight << ", " << settings.learn.episodesPerIteration << " episodes/iteration, threads "
-            << settings.threads << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n";
+            << settings.threads << " (" << toString(settings.threadSplit) << ")" << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n";
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
             o[QStringLiteral("env_steps_per_s")] = rate;
             o[QStringLiteral("algorithm")] = toString(settings.learn.algorithm);
             o[QStringLiteral("preset")] = settings.learn.preset;
             o[QStringLiteral("threads")] = settings.threads;
+            o[QStringLiteral("thread_split")] = toString(settings.threadSplit);
+            o[QStringLiteral("intra_op_threads")] = settings.intraOpThreads();
             o[QStringLiteral("timed_iterations")] = static_cast<int>(rates.size()) - 1;
             o[QStringLiteral("env_steps_per_iteration")] = static_cast<double>(perIteration);
             o[QStringLiteral("scenario")] = settings.scenario.toJson();

@@ -8,6 +8,8 @@
 #include <QDir>
 
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
 
@@ -83,8 +85,12 @@ QString TrainCommand::usage()
         "  --epochs K --lr X         update epochs and Adam learning rate (the preset's)\n"
         "  --eval-every K            evaluation period in iterations (about 5 % of the run)\n"
         "  --checkpoint-every M      checkpoint period in iterations (the preset's)\n"
+        "  --set KEY=JSON            any learn-config key (docs/training.md), e.g. --set gru_size=0\n"
+        "                            --set encoder_layers=[128,128] --set entropy_coeff=0.02 (repeatable)\n"
         "  --seed S                  seed (1)\n"
-        "  --threads T               libtorch threads (1; see docs/training.md)\n"
+        "  --threads T               update threads (1; see docs/training.md)\n"
+        "  --thread-split S          actor-critic (actor and critic losses on two threads, T/2\n"
+        "                            intra-op threads each) or intra-op (T libtorch threads) (actor-critic)\n"
         "  --resume [RUN_DIR]        continue the run (RUN_DIR or --out) from its checkpoint.pt\n"
         "Ctrl-C writes a checkpoint of the last complete iteration and exits.\n");
 }
@@ -127,6 +133,7 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
         if (args[k] == QLatin1String("--preset"))
             preset = takeValue(args, k);
     s.learn = LearnConfig::fromPreset(preset);
+    QStringList overrides;
     for (int k = 0; k < args.size(); ++k) {
         const QString a = args[k];
         if (a == QLatin1String("--preset"))
@@ -167,15 +174,41 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
             s.seed = static_cast<unsigned long long>(toInt(a, takeValue(args, k), 0));
         else if (a == QLatin1String("--threads"))
             s.threads = toInt(a, takeValue(args, k), 1);
+        else if (a == QLatin1String("--thread-split"))
+            s.threadSplit = threadSplitFromString(takeValue(args, k), a);
         else if (a == QLatin1String("--resume")) {
             s.resume = true; // `--resume RUN_DIR` or `--out RUN_DIR --resume`
             if (k + 1 < args.size() && !args[k + 1].startsWith(QLatin1String("--")))
                 s.runDir = args[++k];
         }
+        else if (a == QLatin1String("--set"))
+            overrides << takeValue(args, k);
         else if (a == QLatin1String("--json") || a == QLatin1String("--iterations"))
             ++k; // bench options, handled by the caller
         else
             throw PatrolError(QStringLiteral("%1: unknown option").arg(a));
+    }
+    if (!overrides.isEmpty()) {
+        // Applied after the other flags, through the config's own JSON reader (same checks).
+        QJsonObject o = s.learn.toJson();
+        for (const QString &kv : overrides) {
+            const auto eq = kv.indexOf(QLatin1Char('='));
+            if (eq <= 0)
+                throw PatrolError(QStringLiteral("--set %1: expected KEY=JSON").arg(kv));
+            const QString key = kv.left(eq);
+            if (!o.contains(key))
+                throw PatrolError(QStringLiteral("--set %1: unknown learn-config key \"%2\"").arg(kv, key));
+            const QByteArray wrapped = "[" + kv.mid(eq + 1).toUtf8() + "]";
+            QJsonParseError error{};
+            const auto doc = QJsonDocument::fromJson(wrapped, &error);
+            QJsonValue value;
+            if (doc.isArray() && doc.array().size() == 1)
+                value = doc.array().at(0);
+            else
+                value = kv.mid(eq + 1); // a bare word is a string (e.g. --set mixer=qmix)
+            o[key] = value;
+        }
+        s.learn = LearnConfig::fromJson(o);
     }
     if (s.learn.totalEnvSteps < 1)
         throw PatrolError(QStringLiteral("--env-steps: expected a positive number"));
@@ -196,7 +229,7 @@ int TrainCommand::run(const QStringList &arguments)
     }
     try {
         auto settings = parseSettings(arguments, true);
-        tuneForTraining(settings.threads);
+        tuneForTraining(settings.intraOpThreads());
         Trainer trainer(settings);
         const auto &s = trainer.settings();
         const bool tty = isatty(fileno(stdout));

@@ -4,6 +4,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 
 namespace patrol {
@@ -101,6 +102,28 @@ int LearnConfig::effectiveEvaluationEvery(int iterations) const
 
 namespace {
 
+double linear(double start, double final, int iteration, int iterations)
+{
+    if (final < 0 || iterations <= 1)
+        return start;
+    const double f = std::clamp(static_cast<double>(iteration) / (iterations - 1), 0.0, 1.0);
+    return start + (final - start) * f;
+}
+
+} // namespace
+
+double LearnConfig::learningRateAt(int iteration, int iterations) const
+{
+    return linear(learningRate, learningRateFinal, iteration, iterations);
+}
+
+double LearnConfig::entropyCoeffAt(int iteration, int iterations) const
+{
+    return linear(entropyCoeff, entropyCoeffFinal, iteration, iterations);
+}
+
+namespace {
+
 QJsonArray intArray(const std::vector<int> &values)
 {
     QJsonArray a;
@@ -172,6 +195,7 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("critic_layers")] = intArray(criticLayers);
     o[QStringLiteral("mixer_embedding")] = mixerEmbedding;
     o[QStringLiteral("normalise_observations")] = normaliseObservations;
+    o[QStringLiteral("critic_time_input")] = criticTimeInput;
     o[QStringLiteral("gamma")] = gamma;
     o[QStringLiteral("lambda")] = lambda;
     o[QStringLiteral("clip")] = clip;
@@ -188,6 +212,8 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("shuffle_sequences")] = shuffleSequences;
     o[QStringLiteral("sequence_length")] = sequenceLength;
     o[QStringLiteral("learning_rate")] = learningRate;
+    o[QStringLiteral("learning_rate_final")] = learningRateFinal;
+    o[QStringLiteral("entropy_coeff_final")] = entropyCoeffFinal;
     o[QStringLiteral("adam_epsilon")] = adamEpsilon;
     o[QStringLiteral("total_env_steps")] = static_cast<double>(totalEnvSteps);
     o[QStringLiteral("checkpoint_every")] = checkpointEvery;
@@ -215,6 +241,7 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readLayers(o, QStringLiteral("critic_layers"), c.criticLayers);
     readInt(o, QStringLiteral("mixer_embedding"), c.mixerEmbedding, 1);
     readBool(o, QStringLiteral("normalise_observations"), c.normaliseObservations);
+    readBool(o, QStringLiteral("critic_time_input"), c.criticTimeInput);
     readDouble(o, QStringLiteral("gamma"), c.gamma);
     readDouble(o, QStringLiteral("lambda"), c.lambda);
     readDouble(o, QStringLiteral("clip"), c.clip);
@@ -238,6 +265,8 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readBool(o, QStringLiteral("shuffle_sequences"), c.shuffleSequences);
     readInt(o, QStringLiteral("sequence_length"), c.sequenceLength, 0);
     readDouble(o, QStringLiteral("learning_rate"), c.learningRate);
+    readDouble(o, QStringLiteral("learning_rate_final"), c.learningRateFinal);
+    readDouble(o, QStringLiteral("entropy_coeff_final"), c.entropyCoeffFinal);
     readDouble(o, QStringLiteral("adam_epsilon"), c.adamEpsilon);
     if (o.contains(QStringLiteral("total_env_steps"))) {
         const double v = o.value(QStringLiteral("total_env_steps")).toDouble(-1);

@@ -34,6 +34,9 @@ struct LearnConfig
     int mixerEmbedding = 256;                 // QMIX embedding E
     // Scale node ids to [0,1] and log-compress the CRIMES/VISITS boxes (spec §9 #14: off = raw).
     bool normaliseObservations = false;
+    // Append the episode time t/T to the critic's input (not the actor's): the return of a 50-step
+    // episode depends strongly on t, which the observation does not show (spec: off).
+    bool criticTimeInput = false;
 
     // Returns and loss (§7.4–7.5).
     double gamma = 0.99;
@@ -53,6 +56,9 @@ struct LearnConfig
     bool shuffleSequences = false; // false: contiguous blocks, block order reshuffled per epoch
     int sequenceLength = 0;        // GRU training sequence; 0 = 50 (VDPPO, IPPO) or 20 (MAPPO)
     double learningRate = 5e-4;
+    // Linear schedules over the run's iterations (iteration 0 → the last one); < 0: constant.
+    double learningRateFinal = -1.0;
+    double entropyCoeffFinal = -1.0;
     double adamEpsilon = 1e-8;
 
     // Run control.
@@ -70,6 +76,9 @@ struct LearnConfig
     int effectiveSequenceLength() const;
     int effectiveMinibatchSteps(int episodeLength) const;
     int effectiveEvaluationEvery(int iterations) const;
+    // The scheduled values for iteration `iteration` (0-based) of `iterations`.
+    double learningRateAt(int iteration, int iterations) const;
+    double entropyCoeffAt(int iteration, int iterations) const;
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; wrong types or values throw PatrolError naming the key.

@@ -8,7 +8,7 @@ namespace patrol {
 
 PolicyModelImpl::PolicyModelImpl(const LearnConfig &config, const ModelShape &shape)
     : m_algorithm(config.algorithm), m_mixerKind(config.mixer), m_shape(shape),
-      m_normalise(config.normaliseObservations)
+      m_normalise(config.normaliseObservations), m_criticTime(config.criticTimeInput)
 {
     const int n = shape.agents;
     const int d = shape.observationSize;
@@ -22,7 +22,7 @@ PolicyModelImpl::PolicyModelImpl(const LearnConfig &config, const ModelShape &sh
     m_logScale = register_buffer("obs_log_scale", logScale);
 
     m_actor = register_module("actor", ActorNetwork(d, config.encoderLayers, config.gruSize));
-    const int criticInput = config.algorithm == LearnAlgorithm::Mappo ? n * d : d;
+    const int criticInput = (config.algorithm == LearnAlgorithm::Mappo ? n * d : d) + (m_criticTime ? 1 : 0);
     m_critic = register_module("critic", CriticNetwork(criticInput, config.criticLayers));
     if (config.algorithm == LearnAlgorithm::Vdppo && config.mixer == ValueMixer::Qmix)
         m_mixer = register_module("mixer", QMixer(n, n * d, config.mixerEmbedding));
@@ -47,9 +47,9 @@ ActorOutput PolicyModelImpl::actor(const torch::Tensor &obs, const torch::Tensor
     return m_actor->forward(normalise(obs), hidden);
 }
 
-torch::Tensor PolicyModelImpl::value(const torch::Tensor &obs)
+torch::Tensor PolicyModelImpl::value(const torch::Tensor &obs, const torch::Tensor &timeFraction)
 {
-    return m_critic->forward(normalise(obs));
+    return valueNormalised(normalise(obs), timeFraction);
 }
 
 torch::Tensor PolicyModelImpl::mix(const torch::Tensor &values, const torch::Tensor &state)
@@ -57,6 +57,26 @@ torch::Tensor PolicyModelImpl::mix(const torch::Tensor &values, const torch::Ten
     if (!m_mixer)
         return values.sum(-1);
     return m_mixer->forward(values, normalise(state));
+}
+
+ActorOutput PolicyModelImpl::actorNormalised(const torch::Tensor &input, const torch::Tensor &hidden)
+{
+    return m_actor->forward(input, hidden);
+}
+
+torch::Tensor PolicyModelImpl::valueNormalised(const torch::Tensor &input, const torch::Tensor &timeFraction)
+{
+    if (!m_criticTime)
+        return m_critic->forward(input);
+    TORCH_CHECK(timeFraction.defined(), "PolicyModel::value: the critic takes t/T (critic_time_input)");
+    return m_critic->forward(torch::cat({input, timeFraction.unsqueeze(-1).expand_as(input.narrow(-1, 0, 1))}, -1));
+}
+
+torch::Tensor PolicyModelImpl::mixNormalised(const torch::Tensor &values, const torch::Tensor &stateInput)
+{
+    if (!m_mixer)
+        return values.sum(-1);
+    return m_mixer->forward(values, stateInput);
 }
 
 } // namespace patrol

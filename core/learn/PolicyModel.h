@@ -32,12 +32,19 @@ public:
     // Actor over sequences of raw observations [S, T, D].
     ActorOutput actor(const torch::Tensor &obs, const torch::Tensor &hidden = {});
     // Individual critic on raw [..., D] (VDPPO, IPPO) or central critic on raw [..., N·D] (MAPPO,
-    // agent order 0..N−1).
-    torch::Tensor value(const torch::Tensor &obs);
+    // agent order 0..N−1). `timeFraction` [...] = t/T is required with criticTimeInput, ignored otherwise.
+    torch::Tensor value(const torch::Tensor &obs, const torch::Tensor &timeFraction = {});
     // Vtot for values [B, N] (self first) and raw agent-relative states [B, N·D]; VDN sums (state unused, may be undefined).
     torch::Tensor mix(const torch::Tensor &values, const torch::Tensor &state);
 
+    // The same on inputs already passed through normalise() (the trainer normalises a batch once
+    // per iteration instead of once per minibatch and epoch).
+    ActorOutput actorNormalised(const torch::Tensor &input, const torch::Tensor &hidden = {});
+    torch::Tensor valueNormalised(const torch::Tensor &input, const torch::Tensor &timeFraction = {});
+    torch::Tensor mixNormalised(const torch::Tensor &values, const torch::Tensor &stateInput);
+
     bool hasMixer() const { return m_algorithm == LearnAlgorithm::Vdppo; }
+    bool criticTimeInput() const { return m_criticTime; }
     bool hasQmix() const { return static_cast<bool>(m_mixer); } // VDN needs no state
     const ModelShape &shape() const { return m_shape; }
     int gruSize() const { return m_actor->gruSize(); }
@@ -47,6 +54,7 @@ private:
     ValueMixer m_mixerKind;
     ModelShape m_shape;
     bool m_normalise = false;
+    bool m_criticTime = false;
     torch::Tensor m_isPosition; // [D] bool
     torch::Tensor m_logScale;   // [D]
     ActorNetwork m_actor{nullptr};

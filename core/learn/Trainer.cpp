@@ -27,12 +27,32 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <future>
 #include <optional>
 #include <cmath>
 #include <random>
 #include <sstream>
 
 namespace patrol {
+
+int TrainerSettings::intraOpThreads() const
+{
+    return threadSplit == ThreadSplit::ActorCritic ? std::max(1, threads / 2) : std::max(1, threads);
+}
+
+QString toString(ThreadSplit split)
+{
+    return split == ThreadSplit::ActorCritic ? QStringLiteral("actor-critic") : QStringLiteral("intra-op");
+}
+
+ThreadSplit threadSplitFromString(const QString &text, const QString &field)
+{
+    if (text == QLatin1String("actor-critic"))
+        return ThreadSplit::ActorCritic;
+    if (text == QLatin1String("intra-op"))
+        return ThreadSplit::IntraOp;
+    throw PatrolError(QStringLiteral("%1: expected actor-critic or intra-op, got \"%2\"").arg(field, text));
+}
 
 void tuneForTraining(int threads)
 {
@@ -133,7 +153,9 @@ struct UpdateStats
 // The prepared training batch: sequences q = (e·N + i)·C + c of length L.
 struct TrainingBatch
 {
-    torch::Tensor obs, masks, actions, logpOld, logitsOld, advantages, returns, clipCentre, valid;
+    torch::Tensor obs; // normalised network input (PolicyModel::normalise)
+    torch::Tensor masks, actions, logpOld, logitsOld, advantages, returns, clipCentre, valid;
+    torch::Tensor time;          // [Q, L] t/T, only with criticTimeInput
     torch::Tensor individualOld; // [Q, L] VDPPO: v_i,old (mixer input of the other agents)
     torch::Tensor hidden;        // [Q, H] or undefined
     int64_t sequences = 0;
@@ -196,6 +218,7 @@ struct Trainer::Private
         o[QStringLiteral("learn")] = settings.learn.toJson();
         o[QStringLiteral("seed")] = QString::number(settings.seed);
         o[QStringLiteral("threads")] = settings.threads;
+        o[QStringLiteral("thread_split")] = toString(settings.threadSplit);
         QJsonObject versions;
         versions[QStringLiteral("patrol")] = QStringLiteral(PATROL_VERSION);
         versions[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
@@ -233,6 +256,9 @@ TrainingBatch Trainer::Private::prepare(const RolloutBatch &batch)
     const int c = (t + l - 1) / l;
     const int tp = c * l;
 
+    const auto input = model->normalise(batch.observations); // network input, normalised once per iteration
+    // t/T of every step (the critic's time input, when the config asks for it).
+    const auto time = model->criticTimeInput() ? (torch::arange(t, torch::kFloat32) / t).unsqueeze(0).expand({rows, t}).contiguous() : torch::Tensor();
     const auto rowIds = torch::arange(rows, torch::kInt64);
     const int64_t chunkRows = 256;
     torch::Tensor individual, baseline;
@@ -241,12 +267,12 @@ TrainingBatch Trainer::Private::prepare(const RolloutBatch &batch)
         std::vector<torch::Tensor> parts;
         for (int64_t r0 = 0; r0 < rows; r0 += chunkRows) {
             const auto ids = rowIds.slice(0, r0, std::min(rows, r0 + chunkRows));
-            auto joint = gatherJoint(batch.observations, ids, order, n, 1);
-            parts.push_back(model->value(joint.view({ids.size(0), t, n * d})));
+            auto joint = gatherJoint(input, ids, order, n, 1);
+            parts.push_back(model->valueNormalised(joint.view({ids.size(0), t, n * d}), time.defined() ? time.slice(0, r0, r0 + ids.size(0)) : time));
         }
         baseline = torch::cat(parts, 0);
     } else {
-        individual = model->value(batch.observations);
+        individual = model->valueNormalised(input, time);
         baseline = individual;
         if (learn.algorithm == LearnAlgorithm::Vdppo) {
             const auto order = agentRelativeOrder(n);
@@ -255,9 +281,9 @@ TrainingBatch Trainer::Private::prepare(const RolloutBatch &batch)
             for (int64_t r0 = 0; r0 < rows; r0 += chunkRows) {
                 const auto ids = rowIds.slice(0, r0, std::min(rows, r0 + chunkRows));
                 const auto b = ids.size(0);
-                auto state = model->hasQmix() ? gatherJoint(batch.observations, ids, order, n, 1).view({b * t, n * d}) : torch::Tensor();
+                auto state = model->hasQmix() ? gatherJoint(input, ids, order, n, 1).view({b * t, n * d}) : torch::Tensor();
                 auto values = gatherJoint(vPer, ids, order, n, 1).view({b * t, n});
-                parts.push_back(model->mix(values, state).view({b, t}));
+                parts.push_back(model->mixNormalised(values, state).view({b, t}));
             }
             baseline = torch::cat(parts, 0);
         }
@@ -285,7 +311,7 @@ TrainingBatch Trainer::Private::prepare(const RolloutBatch &batch)
         return p.view(shape);
     };
     TrainingBatch b;
-    b.obs = toSeq(batch.observations);
+    b.obs = toSeq(input);
     b.masks = toSeq(batch.masks);
     b.actions = toSeq(batch.actions);
     b.logpOld = toSeq(batch.logProbs);
@@ -294,6 +320,8 @@ TrainingBatch Trainer::Private::prepare(const RolloutBatch &batch)
     b.returns = toSeq(ret);
     b.clipCentre = toSeq(centre);
     b.valid = toSeq(torch::ones({rows, t}));
+    if (time.defined())
+        b.time = toSeq(time);
     if (individual.defined())
         b.individualOld = toSeq(individual);
     if (batch.chunkHidden.defined())
@@ -316,6 +344,8 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
     const auto central = centralOrder(n);
     const float clip = static_cast<float>(learn.clip);
     const double vclip = learn.valueClip;
+    const double entropyCoeff = learn.entropyCoeffAt(iteration, totalIterations);
+    const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
 
     UpdateStats stats;
     for (int epoch = 0; epoch < learn.epochs; ++epoch) {
@@ -336,11 +366,54 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
             }
             const auto bs = ids.size(0);
             auto obs = b.obs.index_select(0, ids);
+            auto valid = b.valid.index_select(0, ids);
+            const auto count = valid.sum();
+            auto mean = [&](const torch::Tensor &x) { return (x * valid).sum() / count; };
+
+            // The critic side (critic and mixer parameters) and the actor side share no parameters,
+            // so their losses are back-propagated separately: on two threads with the actor-critic
+            // split, one after the other otherwise. The gradients are the same either way.
+            auto criticSide = [&]() -> torch::Tensor {
+                const auto time = b.time.defined() ? b.time.index_select(0, ids) : torch::Tensor();
+                torch::Tensor predicted;
+                if (learn.algorithm == LearnAlgorithm::Vdppo) {
+                    auto vNew = model->valueNormalised(obs, time);
+                    auto others = gatherJoint(b.individualOld.unsqueeze(-1), ids, relative, n, c).view({bs, l, n});
+                    auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);
+                    auto state = model->hasQmix() ? gatherJoint(b.obs, ids, relative, n, c).view({bs * l, n * d}) : torch::Tensor();
+                    predicted = model->mixNormalised(values.view({bs * l, n}), state).view({bs, l});
+                } else if (learn.algorithm == LearnAlgorithm::Ippo) {
+                    predicted = model->valueNormalised(obs, time);
+                } else {
+                    auto state = gatherJoint(b.obs, ids, central, n, c).view({bs, l, n * d});
+                    predicted = model->valueNormalised(state, time);
+                }
+                auto ret = b.returns.index_select(0, ids);
+                auto centre = b.clipCentre.index_select(0, ids);
+                auto vf1 = (predicted - ret).pow(2);
+                auto clipped = centre + torch::clamp(predicted - centre, -vclip, vclip);
+                auto vf2 = (clipped - ret).pow(2);
+                auto valueLoss = mean(torch::max(vf1, vf2));
+                (learn.valueLossCoeff * valueLoss).backward();
+                return valueLoss.detach();
+            };
+
+            optimizer->zero_grad();
+            std::future<torch::Tensor> criticFuture;
+            if (splitActorCritic)
+                criticFuture = std::async(std::launch::async, [&] {
+                    at::init_num_threads(); // this thread's intra-op count (OpenMP settings are per thread)
+                    return criticSide();
+                });
+            torch::Tensor valueLoss;
+            if (!splitActorCritic)
+                valueLoss = criticSide();
+
             auto masks = b.masks.index_select(0, ids);
             torch::Tensor h0;
             if (b.hidden.defined())
                 h0 = b.hidden.index_select(0, ids).unsqueeze(0);
-            auto out = model->actor(obs, h0);
+            auto out = model->actorNormalised(obs, h0);
             auto logp = torch::log_softmax(maskLogits(out.logits, masks), -1);
             auto logpA = logp.gather(-1, b.actions.index_select(0, ids).unsqueeze(-1)).squeeze(-1);
             auto ratio = torch::exp(logpA - b.logpOld.index_select(0, ids));
@@ -349,41 +422,19 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
             auto oldLogp = torch::log_softmax(b.logitsOld.index_select(0, ids), -1);
             auto kl = (oldLogp.exp() * (oldLogp - logp)).sum(-1);
             auto entropy = -(logp.exp() * logp).sum(-1);
-
-            torch::Tensor predicted;
-            if (learn.algorithm == LearnAlgorithm::Vdppo) {
-                auto vNew = model->value(obs);
-                auto others = gatherJoint(b.individualOld.unsqueeze(-1), ids, relative, n, c).view({bs, l, n});
-                auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);
-                auto state = model->hasQmix() ? gatherJoint(b.obs, ids, relative, n, c).view({bs * l, n * d}) : torch::Tensor();
-                predicted = model->mix(values.view({bs * l, n}), state).view({bs, l});
-            } else if (learn.algorithm == LearnAlgorithm::Ippo) {
-                predicted = model->value(obs);
-            } else {
-                auto state = gatherJoint(b.obs, ids, central, n, c).view({bs, l, n * d});
-                predicted = model->value(state);
-            }
-            auto ret = b.returns.index_select(0, ids);
-            auto centre = b.clipCentre.index_select(0, ids);
-            auto vf1 = (predicted - ret).pow(2);
-            auto clipped = centre + torch::clamp(predicted - centre, -vclip, vclip);
-            auto vf2 = (clipped - ret).pow(2);
-            auto vf = torch::max(vf1, vf2);
-
-            auto valid = b.valid.index_select(0, ids);
-            const auto count = valid.sum();
-            auto mean = [&](const torch::Tensor &x) { return (x * valid).sum() / count; };
             auto policyLoss = mean(-surrogate);
-            auto valueLoss = mean(vf);
             auto meanKl = mean(kl);
             auto meanEntropy = mean(entropy);
-            auto loss = policyLoss + klCoeff * meanKl + learn.valueLossCoeff * valueLoss - learn.entropyCoeff * meanEntropy;
-            if (!std::isfinite(loss.item<double>())) {
-                stats.nonFinite = true;
+            (policyLoss + klCoeff * meanKl - entropyCoeff * meanEntropy).backward();
+            if (splitActorCritic)
+                valueLoss = criticFuture.get();
+
+            const double total = policyLoss.item<double>() + klCoeff * meanKl.item<double>()
+                + learn.valueLossCoeff * valueLoss.item<double>() - entropyCoeff * meanEntropy.item<double>();
+            if (!std::isfinite(total)) {
+                stats.nonFinite = true; // no optimiser step with a non-finite loss
                 return stats;
             }
-            optimizer->zero_grad();
-            loss.backward();
             optimizer->step();
 
             torch::NoGradGuard noGrad;
@@ -454,7 +505,7 @@ Trainer::Trainer(TrainerSettings settings)
     if (resumed)
         Checkpoint::validate(*resumed, s.scenario, d->observationSize, requestedPreset, ckpt);
 
-    tuneForTraining(s.threads);
+    tuneForTraining(s.intraOpThreads());
     torch::manual_seed(s.seed);
     d->model = PolicyModel(s.learn, d->shape);
     d->optimizer = std::make_unique<torch::optim::Adam>(
@@ -546,9 +597,15 @@ TrainResult Trainer::run(Feedback *feedback)
             result.canceled = true;
             break;
         }
+        const double rolloutSeconds = timer.nsecsElapsed() / 1e9;
+        const double lr = learn.learningRateAt(d->iteration, d->totalIterations);
+        for (auto &group : d->optimizer->param_groups())
+            static_cast<torch::optim::AdamOptions &>(group.options()).lr(lr);
         const auto prepared = d->prepare(batch);
+        const double prepareSeconds = timer.nsecsElapsed() / 1e9 - rolloutSeconds;
         const double klUsed = d->klCoeff;
         const auto stats = d->update(prepared, feedback);
+        const double updateSeconds = timer.nsecsElapsed() / 1e9 - rolloutSeconds - prepareSeconds;
         if (stats.canceled) {
             Checkpoint::writeAtomically(ckpt, snapshot); // the state of the last complete iteration
             result.checkpointPath = ckpt;
@@ -573,7 +630,10 @@ TrainResult Trainer::run(Feedback *feedback)
         m.iteration = d->iteration;
         m.envSteps = d->envSteps;
         m.wallSeconds = wall.elapsed() / 1000.0;
-        m.envStepsPerSecond = perIteration / std::max(1e-9, timer.nsecsElapsed() / 1e9);
+        m.envStepsPerSecond = perIteration / std::max(1e-9, rolloutSeconds + prepareSeconds + updateSeconds);
+        m.rolloutSeconds = rolloutSeconds;
+        m.prepareSeconds = prepareSeconds;
+        m.updateSeconds = updateSeconds;
         m.rewardMean = batch.episodeRewards.mean().item<double>();
         m.rewardMin = batch.episodeRewards.min().item<double>();
         m.rewardMax = batch.episodeRewards.max().item<double>();
@@ -583,7 +643,8 @@ TrainResult Trainer::run(Feedback *feedback)
         m.kl = stats.kl;
         m.klCoeff = klUsed;
         m.clipFraction = stats.clipFraction;
-        m.learningRate = learn.learningRate;
+        m.learningRate = lr;
+        m.entropyCoeff = learn.entropyCoeffAt(d->iteration - 1, d->totalIterations);
         appendLine(d->timingPath(), m.timingJson());
         QJsonObject full = m.toJson();
         d->emitRecord(full, true);

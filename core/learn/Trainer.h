@@ -14,6 +14,15 @@ namespace patrol {
 
 class Feedback;
 
+// How --threads T >= 2 is used (docs/training.md, "Threads"):
+//   ActorCritic: every minibatch back-propagates the actor loss on the calling thread and the
+//                critic/mixer loss on a second one (they share no parameters), each with T/2
+//                intra-op threads; the results do not depend on T.
+//   IntraOp:     one thread of control, libtorch's intra-op parallelism at T threads.
+enum class ThreadSplit { ActorCritic, IntraOp };
+QString toString(ThreadSplit split);
+ThreadSplit threadSplitFromString(const QString &text, const QString &field = QStringLiteral("--thread-split"));
+
 // What to train, where.
 struct TrainerSettings
 {
@@ -22,8 +31,12 @@ struct TrainerSettings
     LearnConfig learn;
     QString runDir;                  // metrics, config.json and checkpoints go here
     unsigned long long seed = 1;
-    int threads = 1;                 // libtorch intra-op threads (the environment is single-threaded)
+    int threads = 1;                 // threads of the update (see ThreadSplit; the environment is single-threaded)
+    ThreadSplit threadSplit = ThreadSplit::ActorCritic;
     bool resume = false;             // continue from runDir/checkpoint.pt
+
+    // libtorch intra-op threads for `threads` and `threadSplit`.
+    int intraOpThreads() const;
 };
 
 struct TrainResult

@@ -18,6 +18,7 @@ QJsonObject IterationMetrics::toJson() const
     o[QStringLiteral("kl_coeff")] = klCoeff;
     o[QStringLiteral("clip_fraction")] = clipFraction;
     o[QStringLiteral("lr")] = learningRate;
+    o[QStringLiteral("entropy_coeff")] = entropyCoeff;
     return o;
 }
 
@@ -28,6 +29,9 @@ QJsonObject IterationMetrics::timingJson() const
     o[QStringLiteral("env_steps")] = static_cast<double>(envSteps);
     o[QStringLiteral("wall_s")] = wallSeconds;
     o[QStringLiteral("env_steps_per_s")] = envStepsPerSecond;
+    o[QStringLiteral("rollout_s")] = rolloutSeconds;
+    o[QStringLiteral("prepare_s")] = prepareSeconds;
+    o[QStringLiteral("update_s")] = updateSeconds;
     return o;
 }
 

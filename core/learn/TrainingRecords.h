@@ -12,11 +12,13 @@ struct IterationMetrics
     long long envSteps = 0;
     double wallSeconds = 0.0;        // since the run (or resume) started
     double envStepsPerSecond = 0.0;  // of this iteration
+    double rolloutSeconds = 0.0, prepareSeconds = 0.0, updateSeconds = 0.0; // phases of this iteration
     double rewardMean = 0.0, rewardMin = 0.0, rewardMax = 0.0; // episode reward Σ_t Σ_i R_i
     double policyLoss = 0.0, valueLoss = 0.0, entropy = 0.0, kl = 0.0;
     double klCoeff = 0.0;            // κ used by this iteration
     double clipFraction = 0.0;
     double learningRate = 0.0;
+    double entropyCoeff = 0.0;       // the (scheduled) entropy coefficient used
 
     // The deterministic part (metrics.jsonl) and the timing part (timing.jsonl).
     QJsonObject toJson() const;
