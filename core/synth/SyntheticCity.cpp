@@ -156,8 +156,7 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
     // Streets: maximal runs of kept segments, east-west lines first (south to north), then
     // north-south lines (west to east).
     std::vector<Segment> kept;
-    const auto addRuns = [&](int lineCount, int segmentCount, const QString &name, auto keptSegment, auto point) {
-        (void)lineCount;
+    const auto addRuns = [&](int segmentCount, const QString &name, auto keptSegment, auto point) {
         SyntheticStreet current;
         for (int k = 0; k < segmentCount; ++k) {
             if (keptSegment(k)) {
@@ -177,10 +176,10 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
         }
     };
     for (int j = 0; j <= by; ++j)
-        addRuns(by + 1, bx, ordinal(j + 1) + QStringLiteral(" Street"),
+        addRuns(bx, ordinal(j + 1) + QStringLiteral(" Street"),
                 [&](int i) { return !isRemoved(i, j - 1) && !isRemoved(i, j); }, [&](int i) { return junction(i, j); });
     for (int i = 0; i <= bx; ++i)
-        addRuns(bx + 1, by, letters(i) + QStringLiteral(" Avenue"),
+        addRuns(by, letters(i) + QStringLiteral(" Avenue"),
                 [&](int j) { return !isRemoved(i - 1, j) && !isRemoved(i, j); }, [&](int j) { return junction(i, j); });
     data.streetSegments = static_cast<int>(kept.size());
     progress(feedback, 10.0);
@@ -188,7 +187,6 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
 
     // Without hotspots every crime is background.
     const int background = config.hotspots == 0 ? config.crimes : static_cast<int>(std::lround(config.backgroundShare * config.crimes));
-    const int hot = config.crimes - background;
     const bool needStreets = config.hotspots > 0 || background > 0;
     if (kept.empty() && needStreets)
         throw PatrolError(QStringLiteral("synthetic city: removed_blocks (--removed): every street segment was removed; remove fewer blocks"));
@@ -270,7 +268,6 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
             data.crimes.push_back(std::move(crime));
         }
         data.backgroundCrimes = background;
-        (void)hot;
     }
     progress(feedback, 60.0);
     return data;
