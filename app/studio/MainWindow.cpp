@@ -14,6 +14,8 @@
 #include "ReplaceZoneCommand.h"
 #include "VertexEditTool.h"
 #include "ZoneSelectTool.h"
+#include "ZoneImportDialog.h"
+#include "grid/ZoneCatalog.h"
 #include "ZoneDrawTool.h"
 #include "ZoneListModel.h"
 #include "grid/GridExport.h"
@@ -317,24 +319,30 @@ void MainWindow::createActions()
     });
     QAction *remove = action(QStringLiteral("actionDeleteZone"), tr("De&lete Zone"), QKeySequence(tr("Ctrl+Del")), "edit-delete");
     connect(remove, &QAction::triggered, this, [this] { deleteZone(m_project.selectedZone); });
-    QAction *importZoneAction = action(QStringLiteral("actionImportZone"), tr("&Import Zone…"), QKeySequence(tr("Ctrl+Shift+I")));
+    QAction *importZoneAction = action(QStringLiteral("actionImportZone"), tr("&Import Zones…"), QKeySequence(tr("Ctrl+Shift+I")));
+    importZoneAction->setToolTip(tr("Add zones from a polygon layer (police beats, districts), named by an attribute"));
     connect(importZoneAction, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Import Zone"), QFileInfo(m_projectPath).absolutePath(),
                                                           tr("Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)"));
         if (path.isEmpty())
             return;
-        bool ok = false;
-        const QString attribute = QInputDialog::getText(this, tr("Import Zone"), tr("Attribute that names the zone (empty: the first polygon):"),
-                                                        QLineEdit::Normal, QString(), &ok);
-        if (!ok)
+        const std::optional<QString> layer = chooseLayer(path, VectorLayerInfo::Kind::Polygon, tr("zones"));
+        if (!layer)
             return;
-        QString value;
-        if (!attribute.trimmed().isEmpty()) {
-            value = QInputDialog::getText(this, tr("Import Zone"), tr("Value of %1 for the zone:").arg(attribute.trimmed()), QLineEdit::Normal, QString(), &ok);
-            if (!ok)
-                return;
+        ZoneCatalog catalog;
+        try {
+            catalog = ZoneCatalog::read(path, *layer);
+        } catch (const PatrolError &e) {
+            reportError(e.message());
+            return;
         }
-        importZone(path, attribute.trimmed(), value);
+        if (catalog.features.size() == 1) {
+            importZone(path, {}, {}, catalog.layer);
+            return;
+        }
+        ZoneImportDialog dialog(std::move(catalog), this);
+        if (dialog.exec() == QDialog::Accepted)
+            importZones(path, dialog.nameField(), dialog.selectedValues(), *layer);
     });
     zoneMenu->addActions({select, draw, editVertices, importZoneAction});
     zoneMenu->addSeparator();
@@ -951,6 +959,30 @@ void MainWindow::importZone(const QString &path, const QString &attribute, const
     const int row = m_zones->rowCount();
     m_undo->push(new AddZoneCommand(m_zones, row, std::move(entry)));
     selectZone(row);
+}
+
+void MainWindow::importZones(const QString &path, const QString &attribute, const QStringList &values, const QString &layer)
+{
+    if (values.isEmpty())
+        return;
+    if (!QFileInfo::exists(path)) {
+        reportError(tr("Import zone: the file %1 does not exist").arg(path));
+        return;
+    }
+    // One undo step for the whole import.
+    m_undo->beginMacro(tr("Import %n zone(s)", nullptr, static_cast<int>(values.size())));
+    const int first = m_zones->rowCount();
+    for (const QString &value : values) {
+        ZoneEntry entry;
+        entry.zone.name = value;
+        entry.zone.source.path = QFileInfo(path).absoluteFilePath();
+        entry.zone.source.layer = layer;
+        entry.zone.source.attribute = attribute;
+        entry.zone.source.value = value;
+        m_undo->push(new AddZoneCommand(m_zones, m_zones->rowCount(), std::move(entry)));
+    }
+    m_undo->endMacro();
+    selectZone(first);
 }
 
 void MainWindow::renameZone(int row, const QString &name)

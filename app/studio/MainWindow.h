@@ -95,6 +95,9 @@ public:
     // Adds a zone read from a polygon file (the first polygon, or the feature whose `attribute`
     // equals `value`) as an undoable edit; its outline appears once its grid is built.
     void importZone(const QString &path, const QString &attribute = {}, const QString &value = {}, const QString &layer = {});
+    // Adds one zone per value (the feature whose `attribute` equals it, named after it) as a single
+    // undoable edit, and selects the first.
+    void importZones(const QString &path, const QString &attribute, const QStringList &values, const QString &layer = {});
 
     // Data import: sets the project's streets or crimes and rebuilds the grid (when there is a zone).
     // An empty layer means: ask with the layer chooser when the file holds several layers (with

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "grid/ZoneCatalog.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QDialogButtonBox;
+class QLabel;
+class QTreeWidget;
+
+namespace patrol::studio {
+
+// "Import Zones": the polygons of a zone layer, one row each with the value of the naming
+// attribute, its area and its parts; the analyst picks the attribute that names the zones and
+// ticks the ones to import. A row can be imported only when its name is unique in the layer (the
+// project addresses a zone as attribute = value) and it is a single polygon.
+class ZoneImportDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    explicit ZoneImportDialog(ZoneCatalog catalog, QWidget *parent = nullptr);
+
+    // The naming attribute, and the values of the ticked zones in file order.
+    QString nameField() const;
+    QStringList selectedValues() const;
+
+    QComboBox *fieldBox() const { return m_field; }
+    QTreeWidget *featureList() const { return m_list; }
+    QLabel *noteLabel() const { return m_note; }
+    void setAllChecked(bool checked);
+
+private:
+    void fillRows();
+    void updateButtons();
+
+    ZoneCatalog m_catalog;
+    QComboBox *m_field = nullptr;
+    QTreeWidget *m_list = nullptr;
+    QLabel *m_note = nullptr;
+    QDialogButtonBox *m_buttons = nullptr;
+};
+
+} // namespace patrol::studio
