@@ -9,6 +9,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -62,6 +63,7 @@ private Q_SLOTS:
     void methodColumn();
     void spreadText();
     void fromEvaluation();
+    void jsonRoundTrip();
     void writeFiles_data();
     void writeFiles();
     void writeErrors();
@@ -224,6 +226,28 @@ void TestComparisonTable::fromEvaluation()
     QCOMPARE(r.entropy, 4.08);
     QCOMPARE(r.toJson().value(QStringLiteral("W")).toObject().value(QStringLiteral("3")).toDouble(), 0.778);
     QVERIFY(r.toJson().value(QStringLiteral("W")).toObject().value(QStringLiteral("20")).isNull());
+}
+
+void TestComparisonTable::jsonRoundTrip()
+{
+    ComparisonTable t = paperTable();
+    t.addRow(row(QStringLiteral("VDPPO"), QStringLiteral("1"), 2, 100, {0.5, 0.4, 0.3, 0.2}, 4.2));
+    const QJsonObject json = t.toJson();
+    QCOMPARE(json.value(QStringLiteral("best_rows")).toObject().value(QStringLiteral("W5")).toArray(), (QJsonArray{3}));
+    const ComparisonTable back = ComparisonTable::fromJson(json);
+    QCOMPARE(back.toMarkdown(), t.toMarkdown());
+    QCOMPARE(back.toCsv(), t.toCsv());
+    QCOMPARE(back.rows()[1].spread[0]->sd, 0.0099);
+    QVERIFY(!back.rows()[2].spread[0]);
+    QJsonObject bad = t.rows()[0].toJson();
+    bad.insert(QStringLiteral("agents"), QStringLiteral("two"));
+    try {
+        ComparisonRow::fromJson(bad);
+        QFAIL("no error");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().contains(QLatin1String("\"agents\"")), qPrintable(e.message()));
+    }
+    QVERIFY_THROWS_EXCEPTION(PatrolError, ComparisonTable::fromJson(QJsonObject{}));
 }
 
 void TestComparisonTable::writeFiles_data()

@@ -78,6 +78,46 @@ QJsonObject ComparisonRow::toJson() const
     return o;
 }
 
+ComparisonRow ComparisonRow::fromJson(const QJsonObject &o)
+{
+    const auto fail = [](const QString &key) {
+        return PatrolError(QStringLiteral("comparison table: row key \"%1\" is missing or has the wrong type").arg(key));
+    };
+    ComparisonRow row;
+    for (const char *key : {"method", "los_label", "init"})
+        if (!o.value(QLatin1String(key)).isString())
+            throw fail(QLatin1String(key));
+    row.method = o.value(QStringLiteral("method")).toString();
+    row.losLabel = o.value(QStringLiteral("los_label")).toString();
+    row.init = o.value(QStringLiteral("init")).toString();
+    if (!o.value(QStringLiteral("agents")).isDouble())
+        throw fail(QStringLiteral("agents"));
+    row.agents = o.value(QStringLiteral("agents")).toInt();
+    row.episodes = o.value(QStringLiteral("episodes")).toInt();
+    if (!o.value(QStringLiteral("entropy")).isDouble())
+        throw fail(QStringLiteral("entropy"));
+    row.entropy = o.value(QStringLiteral("entropy")).toDouble();
+    const QJsonObject ws = o.value(QStringLiteral("W")).toObject();
+    const QJsonObject spreads = o.value(QStringLiteral("spread")).toObject();
+    for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+        const QString key = QString::number(CoverageMetrics::kPsi[k]);
+        const QJsonValue w = ws.value(key);
+        if (w.isDouble())
+            row.w[k] = w.toDouble();
+        else if (!w.isNull() && !w.isUndefined())
+            throw fail(QStringLiteral("W.%1").arg(key));
+        const QJsonValue s = spreads.value(key);
+        if (s.isObject()) {
+            const QJsonObject so = s.toObject();
+            row.spread[k] = Spread{so.value(QStringLiteral("mean")).toDouble(), so.value(QStringLiteral("sd")).toDouble(),
+                                   so.value(QStringLiteral("min")).toDouble(), so.value(QStringLiteral("max")).toDouble()};
+        } else if (!s.isNull() && !s.isUndefined()) {
+            throw fail(QStringLiteral("spread.%1").arg(key));
+        }
+    }
+    return row;
+}
+
 QString ComparisonTable::columnName(int column)
 {
     static const char *names[kColumns] = {"W3", "W5", "W10", "W20", "Entropy"};
@@ -249,6 +289,19 @@ QJsonObject ComparisonTable::toJson() const
         best.insert(columnName(c), indices);
     }
     return QJsonObject{{QStringLiteral("rows"), rows}, {QStringLiteral("best_rows"), best}};
+}
+
+ComparisonTable ComparisonTable::fromJson(const QJsonObject &object)
+{
+    if (!object.value(QStringLiteral("rows")).isArray())
+        throw PatrolError(QStringLiteral("comparison table: expected a \"rows\" list"));
+    ComparisonTable table;
+    for (const QJsonValue &v : object.value(QStringLiteral("rows")).toArray()) {
+        if (!v.isObject())
+            throw PatrolError(QStringLiteral("comparison table: every row must be an object"));
+        table.addRow(ComparisonRow::fromJson(v.toObject()));
+    }
+    return table;
 }
 
 ComparisonTable::Format ComparisonTable::formatForPath(const QString &path)

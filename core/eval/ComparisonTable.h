@@ -30,6 +30,8 @@ struct ComparisonRow
     // The row of an evaluation (EvaluationRunner) under a method name and LoS label.
     static ComparisonRow fromEvaluation(const QString &method, const QString &losLabel, const EvaluationResult &result);
     QJsonObject toJson() const;
+    // Reads toJson()'s layout back; throws PatrolError naming the key for a malformed row.
+    static ComparisonRow fromJson(const QJsonObject &object);
 };
 
 // The comparison table of issue 6: rows of method × start × N; columns W3, W5, W10, W20 and
@@ -63,7 +65,8 @@ public:
     QString toMarkdown() const;
     QString toLatex() const;
     QString text(Format format) const;
-    QJsonObject toJson() const;
+    QJsonObject toJson() const;                        // {"rows": [...], "best_rows": {"W3": [...], ...}}
+    static ComparisonTable fromJson(const QJsonObject &object); // reads "rows"
 
     // Writes the table atomically (QSaveFile); throws PatrolError naming the path.
     void write(const QString &path, Format format) const;
