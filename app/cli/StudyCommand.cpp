@@ -168,6 +168,10 @@ int StudyCommand::run(const QStringList &args)
             results.push_back(PatrolCountStudy::run(graph, config, methods));
         }
 
+        for (const PatrolCountStudyResult &result : results)
+            for (const StudyCurve &c : result.curves)
+                if (c.points.empty())
+                    err << "patrol study: warning: " << c.method << " has no point: its N is not among --agents\n";
         out << QStringLiteral("Coverage against the number of patrols (%1, seed %2)\n").arg(QFileInfo(cellsPath).fileName()).arg(config.seed);
         out << "| Method | Init | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const PatrolCountStudyResult &result : results) {
