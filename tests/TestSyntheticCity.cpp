@@ -348,10 +348,43 @@ void TestSyntheticCity::typesAndDates()
     QVERIFY(dates.count(QStringLiteral("2023-02-27")) && dates.count(QStringLiteral("2023-02-28")) && dates.count(QStringLiteral("2023-03-01"))
             && dates.count(QStringLiteral("2023-03-02")));
     QCOMPARE(types.size(), c.crimeTypes.size());
-    for (const CrimeTypeWeight &t : c.crimeTypes) { // weights sum to 1; each share within 4 sd
+    // Classroom: weights .45 .2 .15 .2; 3 hotspots of intensity 6/11, 3/11, 2/11 favour theft,
+    // burglary and assault (weight × 3): hotspot 0 draws from {1.35, .2, .15, .2} / 1.9, hotspot 1
+    // from {.45, .6, .15, .2} / 1.4, hotspot 2 from {.45, .2, .45, .2} / 1.3; 30 % background
+    // crimes draw from the base weights.
+    const double mixes[4][4] = {{0.45, 0.2, 0.15, 0.2},
+                                {1.35 / 1.9, 0.2 / 1.9, 0.15 / 1.9, 0.2 / 1.9},
+                                {0.45 / 1.4, 0.6 / 1.4, 0.15 / 1.4, 0.2 / 1.4},
+                                {0.45 / 1.3, 0.2 / 1.3, 0.45 / 1.3, 0.2 / 1.3}};
+    const double intensity[3] = {6.0 / 11.0, 3.0 / 11.0, 2.0 / 11.0};
+    QCOMPARE(d.backgroundCrimes, 1200);
+    for (size_t k = 0; k < 4; ++k) {
+        const CrimeTypeWeight &t = c.crimeTypes[k];
+        double expected = 0.3 * mixes[0][k];
+        for (int h = 0; h < 3; ++h)
+            expected += 0.7 * intensity[h] * mixes[1 + h][k];
         const double share = types[t.type] / 4000.0;
-        QVERIFY2(std::abs(share - t.weight) < 4.0 * std::sqrt(t.weight * (1.0 - t.weight) / 4000.0), qPrintable(t.type));
+        QVERIFY2(std::abs(share - expected) < 4.0 * std::sqrt(expected * (1.0 - expected) / 4000.0),
+                 qPrintable(QStringLiteral("%1: %2 vs %3").arg(t.type).arg(share).arg(expected)));
+        for (int h = 0; h < 4; ++h)
+            QVERIFY(std::abs(d.typeWeights[h][k] - mixes[h][k]) < 1e-15);
     }
+    // Hotspot 0's own crimes are mostly thefts (1.35 / 1.9 = 71 %), the background's 45 %.
+    int own = 0, thefts = 0;
+    for (const SyntheticCrime &crime : d.crimes) {
+        if (crime.hotspot == 0) {
+            ++own;
+            thefts += crime.type == QLatin1String("theft");
+        }
+    }
+    const double p = 1.35 / 1.9;
+    QVERIFY(own > 1000);
+    QVERIFY2(std::abs(double(thefts) / own - p) < 4.0 * std::sqrt(p * (1.0 - p) / own), qPrintable(QString::number(double(thefts) / own)));
+    // Boost 1: one mix everywhere.
+    c.hotspotTypeBoost = 1.0;
+    for (const std::vector<double> &mix : SyntheticCity::typeMixes(c))
+        for (size_t k = 0; k < 4; ++k)
+            QVERIFY(std::abs(mix[k] - c.crimeTypes[k].weight) < 1e-15); // the weights sum to 1
 }
 
 void TestSyntheticCity::gridOfATinyCity()
@@ -463,6 +496,7 @@ void TestSyntheticCity::badConfig_data()
     QTest::newRow("background 1.5") << QJsonObject{{"background", 1.5}} << "background (--background): expected a number 0..1";
     QTest::newRow("no types") << QJsonObject{{"crime_types", QJsonArray{}}} << "crime_types (--types): expected at least one";
     QTest::newRow("zero weight") << QJsonObject{{"crime_types", QJsonArray{QJsonObject{{"type", "theft"}, {"weight", 0}}}}} << "crime_types (--types): expected weights > 0";
+    QTest::newRow("type boost 0.5") << QJsonObject{{"hotspot_type_boost", 0.5}} << "hotspot_type_boost (--type-boost): expected a number 1..100";
     QTest::newRow("bad date") << QJsonObject{{"date_from", "2024-13-01"}} << "date_from (--date-from): expected an ISO date";
     QTest::newRow("dates reversed") << QJsonObject{{"date_to", "2023-12-31"}} << "date_to (--date-to): expected a date on or after";
     QTest::newRow("margin too large") << QJsonObject{{"zone_margin", 600}} << "zone_margin (--margin): expected a number 0..600";

@@ -72,6 +72,7 @@ QString SynthCommand::usage()
         "  --crimes C            crime points (600)\n"
         "  --background F        share of crimes spread uniformly over the streets (0.3)\n"
         "  --types T:W,...       crime types and weights (theft:0.45,burglary:0.2,assault:0.15,vandalism:0.2)\n"
+        "  --type-boost B        hotspot k favours type k: its weight times B (3; 1 = one mix everywhere)\n"
         "  --date-from D --date-to D   ISO dates of the crimes (2024-01-01 .. 2024-12-31)\n"
         "  --seed S              random seed (1); the same seed gives the same city\n"
         "  --origin X,Y          south-west corner in the CRS (400025,3700025)\n"
@@ -156,7 +157,9 @@ SyntheticCityConfig SynthCommand::parse(const QStringList &args, QString &outPat
                     throw PatrolError(QStringLiteral("--types: expected TYPE[:WEIGHT],..., such as theft:3,burglary:1, got \"%1\"").arg(v));
                 c.crimeTypes.push_back({parts[0].trimmed(), parts.size() == 2 ? toNumber(a, parts[1].trimmed()) : 1.0});
             }
-        } else if (a == QLatin1String("--date-from"))
+        } else if (a == QLatin1String("--type-boost"))
+            c.hotspotTypeBoost = toNumber(a, takeValue(args, k));
+        else if (a == QLatin1String("--date-from"))
             c.dateFrom = takeValue(args, k);
         else if (a == QLatin1String("--date-to"))
             c.dateTo = takeValue(args, k);

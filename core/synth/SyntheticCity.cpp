@@ -120,6 +120,24 @@ QString SyntheticCity::letters(int index)
     return s;
 }
 
+std::vector<std::vector<double>> SyntheticCity::typeMixes(const SyntheticCityConfig &config)
+{
+    std::vector<std::vector<double>> mixes;
+    const size_t types = config.crimeTypes.size();
+    for (int k = -1; k < config.hotspots; ++k) {
+        std::vector<double> w(types);
+        double total = 0.0;
+        for (size_t t = 0; t < types; ++t) {
+            w[t] = config.crimeTypes[t].weight * (k >= 0 && t == static_cast<size_t>(k) % types ? config.hotspotTypeBoost : 1.0);
+            total += w[t];
+        }
+        for (double &v : w)
+            v /= total;
+        mixes.push_back(std::move(w));
+    }
+    return mixes;
+}
+
 SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config, Feedback *feedback)
 {
     config.validate();
@@ -218,9 +236,8 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
     // Crimes.
     {
         Stream random(config.seed, CrimeStream);
-        double typeTotal = 0.0;
-        for (const CrimeTypeWeight &t : config.crimeTypes)
-            typeTotal += t.weight;
+        data.typeWeights = SyntheticCity::typeMixes(config);
+        const std::vector<std::vector<double>> &typeWeights = data.typeWeights;
         const QDate from = QDate::fromString(config.dateFrom, Qt::ISODate);
         const qint64 days = from.daysTo(QDate::fromString(config.dateTo, Qt::ISODate)) + 1;
         data.crimes.reserve(config.crimes);
@@ -257,10 +274,12 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
                     p = centre;
                 crime.position = p;
             }
-            double u = random.uniform() * typeTotal;
+            // Type: the base weights, with hotspot k's own type (k mod types) boosted.
+            const std::vector<double> &weights = crime.hotspot < 0 ? typeWeights[0] : typeWeights[1 + crime.hotspot];
+            double u = random.uniform();
             size_t t = 0;
-            while (t + 1 < config.crimeTypes.size() && u >= config.crimeTypes[t].weight) {
-                u -= config.crimeTypes[t].weight;
+            while (t + 1 < weights.size() && u >= weights[t]) {
+                u -= weights[t];
                 ++t;
             }
             crime.type = config.crimeTypes[t].type;

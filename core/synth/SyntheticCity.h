@@ -44,6 +44,7 @@ struct SyntheticCityData
     std::vector<double> hotspotWeights; // relative intensities (1, 1/2, 1/3, ...), sum 1
     std::vector<SyntheticCrime> crimes;
     int backgroundCrimes = 0;
+    std::vector<std::vector<double>> typeWeights; // typeMixes(config): [0] background, [1 + k] hotspot k
 };
 
 // What generate() wrote.
@@ -80,8 +81,8 @@ struct SyntheticCityResult
 // - Crimes: exactly round(background · crimes) background crimes, at uniform points of the kept
 //   street network (uniform segment, uniform position), in random order among the hotspot crimes;
 //   a hotspot crime picks a hotspot by intensity and lies at centre + spread · (Z1, Z2) with
-//   Z standard normal, redrawn until it lies inside the city's rectangle. Type by weight, date
-//   uniform over [date_from, date_to].
+//   Z standard normal, redrawn until it lies inside the city's rectangle. Type by weight (see
+//   typeMixes: each hotspot favours one type), date uniform over [date_from, date_to].
 //
 // The presets' measured grids are in SyntheticCityConfig.h.
 class SyntheticCity
@@ -97,6 +98,11 @@ public:
 
     // Writes already generated data (same file layout and atomicity as generate()).
     static SyntheticCityResult write(const SyntheticCityData &data, const QString &path, Feedback *feedback = nullptr);
+
+    // The type probabilities (sum 1, in crime_types order): [0] for background crimes (the base
+    // weights), [1 + k] for hotspot k, whose own type k mod |types| has its weight multiplied by
+    // hotspot_type_boost, so that filtering by type moves the heat map.
+    static std::vector<std::vector<double>> typeMixes(const SyntheticCityConfig &config);
 
     // "1st", "2nd", "3rd", "4th", "11th", "21st", ...
     static QString ordinal(int n);

@@ -98,6 +98,7 @@ void SyntheticCityConfig::validate() const
         if (!std::isfinite(t.weight) || t.weight <= 0.0)
             fail("crime_types", "--types", QStringLiteral("weights > 0"), QStringLiteral("%1 for \"%2\"").arg(t.weight).arg(t.type));
     }
+    checkNumber(hotspotTypeBoost, 1.0, 100.0, "hotspot_type_boost", "--type-boost");
     const QDate from = QDate::fromString(dateFrom, Qt::ISODate);
     const QDate to = QDate::fromString(dateTo, Qt::ISODate);
     if (!from.isValid())
@@ -135,6 +136,7 @@ QJsonObject SyntheticCityConfig::toJson() const
     for (const CrimeTypeWeight &t : crimeTypes)
         types.append(QJsonObject{{QStringLiteral("type"), t.type}, {QStringLiteral("weight"), t.weight}});
     o.insert(QStringLiteral("crime_types"), types);
+    o.insert(QStringLiteral("hotspot_type_boost"), hotspotTypeBoost);
     o.insert(QStringLiteral("date_from"), dateFrom);
     o.insert(QStringLiteral("date_to"), dateTo);
     // JSON numbers are doubles: the seed is kept exact as a decimal string.
@@ -181,6 +183,7 @@ SyntheticCityConfig SyntheticCityConfig::fromJson(const QJsonObject &o)
             c.crimeTypes.push_back({text(t, "type", QString()), number(t, "weight", 1.0)});
         }
     }
+    c.hotspotTypeBoost = number(o, "hotspot_type_boost", c.hotspotTypeBoost);
     c.dateFrom = text(o, "date_from", c.dateFrom);
     c.dateTo = text(o, "date_to", c.dateTo);
     const QJsonValue seed = o.value(QLatin1String("seed"));

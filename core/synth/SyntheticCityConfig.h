@@ -40,6 +40,7 @@ struct SyntheticCityConfig
                                             {QStringLiteral("burglary"), 0.2},
                                             {QStringLiteral("assault"), 0.15},
                                             {QStringLiteral("vandalism"), 0.2}};
+    double hotspotTypeBoost = 3.0;      // hotspot_type_boost: hotspot k's own type (k mod types) weighs this much more, 1..100
     QString dateFrom = QStringLiteral("2024-01-01"); // date_from, ISO date
     QString dateTo = QStringLiteral("2024-12-31");   // date_to, ISO date, >= date_from
     uint64_t seed = 1;
