@@ -69,8 +69,11 @@ struct SyntheticCityResult
 
 // Generates a synthetic city from its config (issue 6 teaching mode). Deterministic: the same
 // config (seed included) gives the same features. std::mt19937_64 is used with our own uniform and
-// Gaussian transforms, because the standard distributions differ between standard libraries. Lattice, hotspots and crimes use separate streams derived from the seed,
-// so changing the crime count does not move the streets or the hotspots.
+// Gaussian transforms, because the standard distributions differ between standard libraries.
+// Lattice, hotspots and crimes use separate streams derived from the seed, so changing the crime
+// count does not move the streets or the hotspots. Without hotspots every crime is background.
+//
+// For the studio: generate(config, path), then GridBuilder::build(result.gridRequest()).
 //
 // Rules:
 // - Removed blocks: removed_blocks when given, else round(removed · blocks) blocks drawn without
