@@ -64,6 +64,7 @@ private Q_SLOTS:
     void spreadText();
     void fromEvaluation();
     void jsonRoundTrip();
+    void paperOrder();
     void writeFiles_data();
     void writeFiles();
     void writeErrors();
@@ -248,6 +249,32 @@ void TestComparisonTable::jsonRoundTrip()
         QVERIFY2(e.message().contains(QLatin1String("\"agents\"")), qPrintable(e.message()));
     }
     QVERIFY_THROWS_EXCEPTION(PatrolError, ComparisonTable::fromJson(QJsonObject{}));
+}
+
+void TestComparisonTable::paperOrder()
+{
+    // Added out of order; the paper lists Greedy random 2, 5, Greedy best 2, then LoS 1 before
+    // LoS 3 (not "10" before "3" as text would), random before best, N ascending.
+    ComparisonTable t;
+    auto add = [&t](const QString &method, const QString &los, const QString &init, int n) {
+        ComparisonRow r = row(method, los, n, 100, {0.1, 0.1, 0.1, 0.1}, 1.0);
+        r.init = init;
+        t.addRow(r);
+    };
+    add(QStringLiteral("VDPPO"), QStringLiteral("10"), QStringLiteral("best"), 2);
+    add(QStringLiteral("VDPPO"), QStringLiteral("3"), QStringLiteral("best"), 5);
+    add(QStringLiteral("Greedy"), QStringLiteral("Greedy"), QStringLiteral("best"), 2);
+    add(QStringLiteral("VDPPO"), QStringLiteral("3"), QStringLiteral("random"), 5);
+    add(QStringLiteral("Greedy"), QStringLiteral("Greedy"), QStringLiteral("random"), 5);
+    add(QStringLiteral("VDPPO"), QStringLiteral("3"), QStringLiteral("best"), 2);
+    add(QStringLiteral("Greedy"), QStringLiteral("Greedy"), QStringLiteral("random"), 2);
+    add(QStringLiteral("VDPPO"), QStringLiteral("1"), QStringLiteral("best"), 10);
+    t.sortPaperOrder();
+    QStringList order;
+    for (const ComparisonRow &r : t.rows())
+        order << QStringLiteral("%1 %2 %3").arg(r.losLabel, r.init).arg(r.agents);
+    QCOMPARE(order, (QStringList{"Greedy random 2", "Greedy random 5", "Greedy best 2", "1 best 10", "3 random 5", "3 best 2",
+                                 "3 best 5", "10 best 2"}));
 }
 
 void TestComparisonTable::writeFiles_data()

@@ -359,7 +359,8 @@ void TestPatrolCountStudy::cli()
     const QStringList lines = QString::fromUtf8(md.readAll()).split(QLatin1Char('\n'));
     QCOMPARE(lines[0], QStringLiteral("| LoS | Init | N | W3 | W5 | W10 | W20 | Entropy |"));
     QCOMPARE(lines.size(), 7); // header, rule, 2 best rows, 2 random rows, final empty line
-    QVERIFY(lines[4].startsWith(QLatin1String("| Greedy | random | 2 | ")));
+    QVERIFY(lines[2].startsWith(QLatin1String("| Greedy | random | 2 | "))); // the paper's order: random first
+    QVERIFY(lines[4].startsWith(QLatin1String("| Greedy | best | 2 | ")));
     // Errors name the flag.
     const test::CliRun bad = test::runPatrol({QStringLiteral("study"), QStringLiteral("--cells"), cells, QStringLiteral("--table"), dir.filePath(QStringLiteral("t.txt"))});
     QCOMPARE(bad.exitCode, 1);

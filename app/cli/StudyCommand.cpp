@@ -216,6 +216,7 @@ int StudyCommand::run(const QStringList &args)
             ComparisonTable table;
             for (const PatrolCountStudyResult &result : results)
                 result.appendTo(table);
+            table.sortPaperOrder();
             table.write(tablePath, ComparisonTable::formatForPath(tablePath));
         }
         return 0;

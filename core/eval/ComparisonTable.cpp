@@ -118,6 +118,35 @@ ComparisonRow ComparisonRow::fromJson(const QJsonObject &o)
     return row;
 }
 
+void ComparisonTable::sortPaperOrder()
+{
+    const auto isGreedy = [](const ComparisonRow &r) { return r.method.compare(QLatin1String("Greedy"), Qt::CaseInsensitive) == 0; };
+    const auto initRank = [](const QString &init) {
+        if (init == QLatin1String("random"))
+            return 0;
+        if (init == QLatin1String("best"))
+            return 1;
+        return init == QLatin1String("hybrid") ? 2 : 3;
+    };
+    std::stable_sort(m_rows.begin(), m_rows.end(), [&](const ComparisonRow &a, const ComparisonRow &b) {
+        if (isGreedy(a) != isGreedy(b))
+            return isGreedy(a);
+        if (a.method != b.method)
+            return a.method < b.method;
+        bool okA = false, okB = false;
+        const int losA = a.losLabel.toInt(&okA), losB = b.losLabel.toInt(&okB);
+        if (okA && okB && losA != losB)
+            return losA < losB;
+        if (okA != okB)
+            return okA; // numeric labels before others
+        if (!okA && a.losLabel != b.losLabel)
+            return a.losLabel < b.losLabel;
+        if (initRank(a.init) != initRank(b.init))
+            return initRank(a.init) < initRank(b.init);
+        return a.agents < b.agents;
+    });
+}
+
 QString ComparisonTable::columnName(int column)
 {
     static const char *names[kColumns] = {"W3", "W5", "W10", "W20", "Entropy"};

@@ -46,6 +46,9 @@ public:
     void addRow(ComparisonRow row) { m_rows.push_back(std::move(row)); }
     const std::vector<ComparisonRow> &rows() const { return m_rows; }
     bool isEmpty() const { return m_rows.empty(); }
+    // The paper's row order (model-spec §8.3): Greedy first, then the learned rows by method and
+    // LoS (numeric), each by start (random, best, hybrid) and N; stable otherwise.
+    void sortPaperOrder();
 
     // The value of a column as printed (W to 3 decimals, entropy to 2); empty for n/a.
     static std::optional<double> printedValue(const ComparisonRow &row, int column);
