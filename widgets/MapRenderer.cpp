@@ -521,8 +521,10 @@ void MapRenderer::drawNorthArrow(QPainter &painter, const MapViewport &viewport)
 
 void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) const
 {
-    if (!m_result || m_result->cells.size() == 0)
+    if (!m_result)
         return;
+    // Before a grid is built (a data preview) there is no heat map: only the crime and zone entries.
+    const bool heat = m_result->cells.size() > 0;
     painter.setFont(overlayFont(painter));
     const QFontMetricsF fm(painter.font());
     const double pad = 10.0, barW = 14.0, barH = 130.0, line = fm.height() + 3.0;
@@ -539,7 +541,7 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
             entries.push_back({tr("Crime, kept (%1)").arg(m_result->statistics.crimesKept), m_style.layer(MapLayer::Crimes).colour, 0});
         }
         const GridStatistics &st = m_result->statistics;
-        if (m_result->snappedCrimes.size() == m_result->crimes.size())
+        if (heat && m_result->snappedCrimes.size() == m_result->crimes.size())
             entries.push_back({tr("Crime, dropped (%1)").arg(st.crimePoints - st.crimesKept - st.crimesFilteredOut), QColor(0x55, 0x55, 0x55), 1});
         if (st.crimesFilteredOut > 0)
             entries.push_back({tr("Crime, filtered out (%1)").arg(st.crimesFilteredOut), filteredCrimeColour(), 4});
@@ -549,7 +551,9 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
         entries.push_back({tr("Top %1 cells").arg(m_topCells.size()), m_style.layer(MapLayer::TopCells).colour, 3});
 
-    const QString title = m_style.logScale ? tr("σ (est), log scale") : tr("σ (est)");
+    if (!heat && entries.empty())
+        return;
+    const QString title = heat ? (m_style.logScale ? tr("σ (est), log scale") : tr("σ (est)")) : tr("Data (no grid yet)");
     std::vector<double> ticks;
     if (m_style.logScale) {
         ticks.push_back(0.0);
@@ -565,10 +569,11 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     double labelW = 0.0;
     for (double v : ticks)
         labelW = std::max(labelW, fm.horizontalAdvance(formatNumber(v)));
-    double width = std::max(fm.horizontalAdvance(title), barW + 6 + labelW);
+    const double barHeight = heat ? barH : 0.0;
+    double width = std::max(fm.horizontalAdvance(title), heat ? barW + 6 + labelW : 0.0);
     for (const Entry &e : entries)
         width = std::max(width, 18.0 + fm.horizontalAdvance(e.text));
-    const double height = line + 6 + barH + (entries.empty() ? 0.0 : 8.0 + entries.size() * line);
+    const double height = line + 6 + barHeight + (entries.empty() ? 0.0 : 8.0 + entries.size() * line);
     const QRectF box(viewport.size().width() - width - 2 * pad - 12, viewport.size().height() - height - 2 * pad - 12,
                      width + 2 * pad, height + 2 * pad);
     painter.setPen(QPen(QColor(0, 0, 0, 60), 1.0));
@@ -584,22 +589,24 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     painter.setFont(overlayFont(painter));
     y += line + 6;
     const QRectF bar(box.left() + pad, y, barW, barH);
-    QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
-    for (int i = 0; i <= 16; ++i)
-        gradient.setColorAt(i / 16.0, ColorRamp::viridis(i / 16.0));
-    painter.setPen(QPen(QColor(0, 0, 0, 120), 1.0));
-    painter.setBrush(gradient);
-    painter.drawRect(bar);
-    for (double v : ticks) {
-        double t = 0.0;
-        if (m_maxEst > 0.0)
-            t = m_style.logScale ? std::log1p(v) / std::log1p(m_maxEst) : v / m_maxEst;
-        const double ty = bar.bottom() - t * barH;
-        painter.setPen(Qt::black);
-        painter.drawLine(QPointF(bar.right(), ty), QPointF(bar.right() + 3, ty));
-        painter.drawText(QRectF(bar.right() + 6, ty - line / 2, labelW + 2, line), Qt::AlignLeft | Qt::AlignVCenter, formatNumber(v));
+    if (heat) {
+        QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+        for (int i = 0; i <= 16; ++i)
+            gradient.setColorAt(i / 16.0, ColorRamp::viridis(i / 16.0));
+        painter.setPen(QPen(QColor(0, 0, 0, 120), 1.0));
+        painter.setBrush(gradient);
+        painter.drawRect(bar);
+        for (double v : ticks) {
+            double t = 0.0;
+            if (m_maxEst > 0.0)
+                t = m_style.logScale ? std::log1p(v) / std::log1p(m_maxEst) : v / m_maxEst;
+            const double ty = bar.bottom() - t * barH;
+            painter.setPen(Qt::black);
+            painter.drawLine(QPointF(bar.right(), ty), QPointF(bar.right() + 3, ty));
+            painter.drawText(QRectF(bar.right() + 6, ty - line / 2, labelW + 2, line), Qt::AlignLeft | Qt::AlignVCenter, formatNumber(v));
+        }
     }
-    y += barH + 8;
+    y += barHeight + 8;
     for (const Entry &e : entries) {
         const QPointF c(box.left() + pad + 6, y + line / 2);
         if (e.kind == 0) {

@@ -9,8 +9,23 @@
 namespace patrol::studio {
 
 GridBuildTask::GridBuildTask(Function function, QObject *parent)
-    : QObject(parent), m_function(function ? std::move(function) : Function(&GridBuilder::build))
+    : QObject(parent), m_function(function ? std::move(function) : Function(&GridBuilder::build)), m_previewFunction(&GridBuilder::loadData)
 {
+}
+
+void GridBuildTask::setPreviewFunction(Function function)
+{
+    m_previewFunction = function ? std::move(function) : Function(&GridBuilder::loadData);
+}
+
+void GridBuildTask::start(const GridRequest &request)
+{
+    run(request, m_function);
+}
+
+void GridBuildTask::startPreview(const GridRequest &request)
+{
+    run(request, m_previewFunction);
 }
 
 GridBuildTask::~GridBuildTask()
@@ -25,7 +40,7 @@ GridBuildTask::~GridBuildTask()
     }
 }
 
-void GridBuildTask::start(const GridRequest &request)
+void GridBuildTask::run(const GridRequest &request, const Function &function)
 {
     cancel();
     m_request = request;
@@ -35,7 +50,6 @@ void GridBuildTask::start(const GridRequest &request)
     auto *watcher = new QFutureWatcher<Outcome>(this);
     m_watcher = watcher;
     connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, feedback] { onFinished(watcher, feedback); });
-    const Function function = m_function;
     watcher->setFuture(QtConcurrent::run([function, request, feedback]() -> Outcome {
         Outcome outcome;
         try {

@@ -32,8 +32,13 @@ public:
     bool isRunning() const { return m_running; }
     const GridRequest &request() const { return m_request; }
 
+    // The work of startPreview(); GridBuilder::loadData by default.
+    void setPreviewFunction(Function function);
+
 public Q_SLOTS:
     void start(const patrol::GridRequest &request);
+    // Reads the data for the map without a zone (no cells): same signals as start().
+    void startPreview(const patrol::GridRequest &request);
     void cancel();
 
 Q_SIGNALS:
@@ -51,8 +56,10 @@ private:
         bool canceled = false;
     };
     void onFinished(QFutureWatcher<Outcome> *watcher, Feedback *feedback);
+    void run(const GridRequest &request, const Function &function);
 
     Function m_function;
+    Function m_previewFunction;
     GridRequest m_request;
     QPointer<Feedback> m_feedback;
     QFutureWatcher<Outcome> *m_watcher = nullptr;

@@ -75,6 +75,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     m_map->setBackgroundRendering(m_options.backgroundRendering);
     setCentralWidget(m_map);
     m_task = new GridBuildTask(m_options.builder, this);
+    m_task->setPreviewFunction(m_options.previewer);
     m_zones = new ZoneListModel(this);
     m_undo = new QUndoStack(this);
     m_drawTool = new ZoneDrawTool(m_map);
@@ -153,16 +154,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     if (!m_options.screenshotPath.isEmpty()) {
         connect(this, &MainWindow::gridShown, this, [this] {
             // Let the layout settle and the map paint once, then save the window and quit.
-            QTimer::singleShot(300, this, [this] {
-                const auto save = [this] {
-                    const bool saved = grab().save(m_options.screenshotPath);
-                    QCoreApplication::exit(saved ? 0 : 1);
-                };
-                if (m_map->isRendering())
-                    connect(m_map, &MapView::renderFinished, this, [save] { QTimer::singleShot(50, save); }, Qt::SingleShotConnection);
-                else
-                    save();
-            });
+            QTimer::singleShot(300, this, &MainWindow::saveScreenshotWhenRendered);
         });
         connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
     }
@@ -495,8 +487,7 @@ void MainWindow::installProject(StudioProject project, const QString &path, bool
     locateMissingFiles();
     updateTitle();
     Q_EMIT projectOpened();
-    if (!m_project.zones.empty())
-        buildGrid();
+    refreshGrid();
 }
 
 bool MainWindow::newProject()
@@ -617,12 +608,24 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
         onZonesChanged();
         m_loading = wasLoading;
     }
-    if (first)
-        m_map->zoomToLayer(MapLayer::Zones);
-    m_statistics->setStatistics(m_result->statistics, m_result->warnings);
+    if (first) {
+        if (m_project.zones.empty())
+            m_map->zoomToExtent();
+        else
+            m_map->zoomToLayer(MapLayer::Zones);
+    }
     m_scenario->filterPanel()->setCrimes(m_result->crimes);
-    m_statsLabel->setText(statisticsText());
     statusBar()->clearMessage();
+    if (m_result->cells.size() == 0) {
+        // A preview of the data: no grid statistics yet.
+        m_statistics->clear();
+        m_statsLabel->setText(tr("%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)", nullptr,
+                                 static_cast<int>(m_result->streets.size()))
+                                  .arg(m_result->crimes.size()));
+    } else {
+        m_statistics->setStatistics(m_result->statistics, m_result->warnings);
+        m_statsLabel->setText(statisticsText());
+    }
     for (const QString &w : m_result->warnings)
         statusBar()->showMessage(w, 10000);
     Q_EMIT gridShown();
@@ -683,6 +686,18 @@ void MainWindow::setBusy(bool busy)
     m_progress->setVisible(busy);
     m_cancel->setVisible(busy);
     m_cancelAction->setEnabled(busy);
+}
+
+void MainWindow::saveScreenshotWhenRendered()
+{
+    // A paint that starts no background render means the map shows the current data.
+    m_map->repaint();
+    if (m_map->isRendering()) {
+        connect(m_map, &MapView::renderFinished, this, &MainWindow::saveScreenshotWhenRendered, Qt::SingleShotConnection);
+        return;
+    }
+    const bool saved = grab().save(m_options.screenshotPath);
+    QCoreApplication::exit(saved ? 0 : 1);
 }
 
 void MainWindow::applyCrimeFilter()
@@ -911,7 +926,7 @@ void MainWindow::selectZone(int row)
 void MainWindow::addDrawnZone(const std::vector<QPointF> &ring)
 {
     if (!m_toLonLat) {
-        showWarning(tr("Draw zone: build a grid first, so that the studio knows the working CRS"));
+        showWarning(tr("Draw zone: open the streets first (File > Open Streets), so that the studio knows where and in which CRS to draw"));
         return;
     }
     // A name not yet taken: "Zone N".
@@ -1138,8 +1153,22 @@ void MainWindow::sourcesChanged()
 {
     m_modified = true;
     updateTitle();
+    refreshGrid();
+}
+
+void MainWindow::refreshGrid()
+{
     if (!m_project.zones.empty())
         buildGrid();
+    else if (!m_project.streets.path.isEmpty())
+        previewData();
+}
+
+void MainWindow::previewData()
+{
+    statusBar()->showMessage(tr("Reading the streets and crimes…"));
+    m_buildZone = -1;
+    m_task->startPreview(m_project.gridRequest());
 }
 
 void MainWindow::showWarning(const QString &message)

@@ -35,6 +35,7 @@ struct StudioOptions
 {
     QString projectPath;             // empty: no project opened at start
     GridBuildTask::Function builder; // empty: GridBuilder::build
+    GridBuildTask::Function previewer; // data without a zone; empty: GridBuilder::loadData
     QString screenshotPath;          // save the window there once the grid is shown, then quit
     bool showDialogs = true;         // false in tests: errors only go to errorReported()
     bool restoreWindowState = true;  // QSettings geometry and dock state
@@ -145,6 +146,11 @@ private:
     // With unsaved changes and dialogs: asks to save (Save As for a new project); false: cancelled.
     bool maybeSaveChanges();
     void applyCrimeFilter();
+    void saveScreenshotWhenRendered();
+    // Shows the streets and crimes without a zone (so that one can be drawn on them).
+    void previewData();
+    // A zone to build for: build the grid; none: preview the data when there is some.
+    void refreshGrid();
     void updateTitle();
     void onZonesChanged();
     void addDrawnZone(const std::vector<QPointF> &ring);

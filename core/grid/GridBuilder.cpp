@@ -334,14 +334,18 @@ void appendLine(const OGRLineString &line, OGRCoordinateTransformation &ct, Stre
     feature.parts.push_back(std::move(part));
 }
 
-LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference &working, Progress &progress)
+bool isOsm(const gdal::OpenedVector &dataset)
 {
-    auto dataset = gdal::openVector(source.path, QStringLiteral("streets"));
-    const bool osm = QString::fromUtf8(dataset->GetDriver()->GetDescription()) == QLatin1String("OSM");
+    return QString::fromUtf8(dataset->GetDriver()->GetDescription()) == QLatin1String("OSM");
+}
+
+// The streets layer: the named one, OSM's `lines`, or the first line layer.
+OGRLayer &streetLayer(const gdal::OpenedVector &dataset, const StreetSource &source)
+{
     OGRLayer *layer = nullptr;
     if (!source.layer.isEmpty()) {
         layer = namedLayer(*dataset, source.layer, QStringLiteral("streets"), source.path);
-    } else if (osm) {
+    } else if (isOsm(dataset)) {
         layer = namedLayer(*dataset, QStringLiteral("lines"), QStringLiteral("streets"), source.path);
     } else {
         for (OGRLayer *l : dataset->GetLayers()) {
@@ -355,6 +359,31 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     }
     if (!layer)
         throw PatrolError(QStringLiteral("streets file %1: it has no layer").arg(source.path));
+    return *layer;
+}
+
+// Without a zone (a data preview), the UTM zone of the centre of the streets' extent.
+int streetsUtmEpsg(const StreetSource &source)
+{
+    auto dataset = gdal::openVector(source.path, QStringLiteral("streets"));
+    OGRLayer &layer = streetLayer(dataset, source);
+    auto srs = layerCrs(layer, source.crs, QStringLiteral("streets"), source.path, QStringLiteral("--streets-crs"));
+    OGREnvelope extent;
+    if (layer.GetExtent(&extent, TRUE) != OGRERR_NONE)
+        throw PatrolError(QStringLiteral("streets file %1: the layer has no extent (is it empty?)").arg(source.path));
+    auto wgs84 = gdal::epsg(4326);
+    auto ct = gdal::transformation(*srs, *wgs84, QStringLiteral("streets"));
+    std::vector<double> x{(extent.MinX + extent.MaxX) / 2.0}, y{(extent.MinY + extent.MaxY) / 2.0};
+    transformPoints(*ct, x, y, QStringLiteral("streets"));
+    const int zz = std::clamp(static_cast<int>(std::floor((x[0] + 180.0) / 6.0)) + 1, 1, 60);
+    return (y[0] < 0.0 ? 32700 : 32600) + zz;
+}
+
+LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference &working, Progress &progress)
+{
+    auto dataset = gdal::openVector(source.path, QStringLiteral("streets"));
+    const bool osm = isOsm(dataset);
+    OGRLayer *layer = &streetLayer(dataset, source);
     const QString layerName = QString::fromUtf8(layer->GetName());
     const QString what = QStringLiteral("streets file %1, layer \"%2\"").arg(source.path, layerName);
     // OSM: only highway features; the driver is read through the data set's interleaved
@@ -819,6 +848,33 @@ void checkParameters(const GridParameters &p)
 }
 
 } // namespace
+
+GridBuildResult GridBuilder::loadData(const GridRequest &request, Feedback *feedback)
+{
+    gdal::ensureRegistered();
+    Progress progress(feedback);
+    if (request.streets.path.isEmpty())
+        throw PatrolError(QStringLiteral("streets: no streets file is set"));
+    GridBuildResult result;
+    result.cellSize = request.parameters.cellSize;
+    progress.stage(0, 5);
+    result.epsg = streetsUtmEpsg(request.streets);
+    auto working = gdal::epsg(result.epsg);
+    result.statistics.workingCrs = QStringLiteral("EPSG:%1").arg(result.epsg);
+    progress.stage(5, 60);
+    LoadedStreets streets = loadStreets(request.streets, *working, progress);
+    result.statistics.streetFeatures = static_cast<int>(streets.features.size());
+    result.statistics.streetSegments = static_cast<int>(streets.segments.size());
+    result.streets = std::move(streets.features);
+    if (!request.crimes.path.isEmpty()) {
+        progress.stage(60, 100);
+        result.crimes = loadCrimes(request.crimes, *working, progress);
+        result.statistics.crimePoints = static_cast<int>(result.crimes.size());
+    }
+    if (feedback)
+        feedback->setProgress(100.0);
+    return result;
+}
 
 GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedback)
 {

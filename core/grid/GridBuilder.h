@@ -14,6 +14,11 @@ class GridBuilder
 {
 public:
     static GridBuildResult build(const GridRequest &request, Feedback *feedback = nullptr);
+
+    // Without a zone: reads the streets and the crimes (when set) for the map, in the UTM zone of
+    // the centre of the streets' extent; no cells, no snapping. Lets the analyst see the data and
+    // draw a zone on it. Same errors as build() for the data sources.
+    static GridBuildResult loadData(const GridRequest &request, Feedback *feedback = nullptr);
 };
 
 } // namespace patrol
