@@ -28,23 +28,28 @@ CrimeFilterPanel::CrimeFilterPanel(QWidget *parent)
     setObjectName(QStringLiteral("CrimeFilterPanel"));
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    auto *typesLabel = new QLabel(tr("Crime &types:"), this);
-    layout->addWidget(typesLabel);
+    // The type list only shows when the crimes have types (Mesa's have none).
+    m_typesBox = new QWidget(this);
+    auto *typesLayout = new QVBoxLayout(m_typesBox);
+    typesLayout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_typesBox);
+    auto *typesLabel = new QLabel(tr("Crime &types:"), m_typesBox);
+    typesLayout->addWidget(typesLabel);
     m_types = new QStandardItemModel(this);
-    m_typeView = new QListView(this);
+    m_typeView = new QListView(m_typesBox);
     m_typeView->setObjectName(QStringLiteral("crimeTypeList"));
     m_typeView->setModel(m_types);
     m_typeView->setMaximumHeight(110);
     m_typeView->setToolTip(tr("σ counts only the checked types; uncheck a type to leave it out"));
     typesLabel->setBuddy(m_typeView);
-    layout->addWidget(m_typeView);
+    typesLayout->addWidget(m_typeView);
     auto *buttons = new QHBoxLayout;
-    auto *all = new QPushButton(tr("All"), this);
-    auto *none = new QPushButton(tr("None"), this);
+    auto *all = new QPushButton(tr("All"), m_typesBox);
+    auto *none = new QPushButton(tr("None"), m_typesBox);
     buttons->addWidget(all);
     buttons->addWidget(none);
     buttons->addStretch();
-    layout->addLayout(buttons);
+    typesLayout->addLayout(buttons);
 
     auto *dates = new QGridLayout;
     m_useFrom = new QCheckBox(tr("&From:"), this);
@@ -67,6 +72,7 @@ CrimeFilterPanel::CrimeFilterPanel(QWidget *parent)
     m_summary = new QLabel(this);
     m_summary->setWordWrap(true);
     layout->addWidget(m_summary);
+    m_typesBox->setVisible(false); // until crimes with types are loaded
     updateSummary();
 
     connect(all, &QPushButton::clicked, this, [this] { setAllChecked(true); });
@@ -168,7 +174,7 @@ void CrimeFilterPanel::setTypeRows(const std::vector<std::pair<QString, int>> &t
         if (!present)
             addRow(type, tr("%1 (not in the data)").arg(type));
     }
-    m_typeView->setEnabled(m_types->rowCount() > 0);
+    m_typesBox->setVisible(m_types->rowCount() > 0);
     m_typeView->reset();
 }
 

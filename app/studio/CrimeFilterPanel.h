@@ -47,6 +47,7 @@ private:
     void emitChanged();
 
     QStandardItemModel *m_types = nullptr;
+    QWidget *m_typesBox = nullptr;
     QListView *m_typeView = nullptr;
     QCheckBox *m_useFrom = nullptr;
     QCheckBox *m_useTo = nullptr;
