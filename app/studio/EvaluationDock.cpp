@@ -1,0 +1,432 @@
+#include "EvaluationDock.h"
+
+#include "ComparisonTableModel.h"
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "learn/LearnConfig.h"
+#include "learn/Trainer.h"
+#include "learn/TrainedPolicy.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableView>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "QCustomPlotSupport.h"
+
+namespace patrol::studio {
+
+namespace {
+
+// One evaluation of a press of Evaluate: a policy from one start mode.
+struct Job
+{
+    bool trained = false;
+    StartMode start = StartMode::Best;
+};
+
+} // namespace
+
+EvaluationDock::EvaluationDock(QWidget *parent)
+    : QDockWidget(tr("Evaluation"), parent)
+{
+    setObjectName(QStringLiteral("EvaluationDock"));
+    m_model = new ComparisonTableModel(this);
+
+    auto *body = new QWidget(this);
+    auto *layout = new QVBoxLayout(body);
+    auto *form = new QFormLayout;
+    m_episodes = new QSpinBox(body);
+    m_episodes->setObjectName(QStringLiteral("evaluationEpisodes"));
+    m_episodes->setRange(1, 100000);
+    m_episodes->setValue(100);
+    m_episodes->setToolTip(tr("Episodes S per evaluation (the greedy from the best start is deterministic and runs once)"));
+    form->addRow(tr("&Episodes:"), m_episodes);
+    m_start = new QComboBox(body);
+    m_start->setObjectName(QStringLiteral("evaluationStart"));
+    m_start->addItem(tr("best"), QStringLiteral("best"));
+    m_start->addItem(tr("random"), QStringLiteral("random"));
+    m_start->addItem(tr("both"), QStringLiteral("both"));
+    m_start->setToolTip(tr("Start positions: the N highest-σ cells, random cells, or one row of each"));
+    form->addRow(tr("&Start:"), m_start);
+    m_agents = new QSpinBox(body);
+    m_agents->setObjectName(QStringLiteral("evaluationAgents"));
+    m_agents->setRange(1, PatrolGraph::kBestStartCount);
+    m_agents->setValue(5);
+    m_agents->setToolTip(tr("Number of patrols N"));
+    form->addRow(tr("&Patrols (N):"), m_agents);
+    m_los = new QSpinBox(body);
+    m_los->setObjectName(QStringLiteral("evaluationLos"));
+    m_los->setRange(1, PatrolGraph::kMaxLineOfSight);
+    m_los->setValue(3);
+    m_los->setToolTip(tr("Line of sight L of the trained policy (the greedy always sees L = 6)"));
+    form->addRow(tr("&Line of sight (L):"), m_los);
+    auto *runRow = new QHBoxLayout;
+    m_runDir = new QLineEdit(body);
+    m_runDir->setObjectName(QStringLiteral("evaluationRunDir"));
+    m_runDir->setPlaceholderText(tr("greedy only"));
+    m_runDir->setToolTip(tr("Folder of a trained run (patrol train --out); empty: the greedy baseline only"));
+    m_browse = new QToolButton(body);
+    m_browse->setText(tr("Browse…"));
+    runRow->addWidget(m_runDir);
+    runRow->addWidget(m_browse);
+    form->addRow(tr("&Trained run:"), runRow);
+    layout->addLayout(form);
+
+    auto *actions = new QHBoxLayout;
+    m_evaluate = new QPushButton(tr("E&valuate"), body);
+    m_evaluate->setObjectName(QStringLiteral("evaluateButton"));
+    m_cancel = new QPushButton(tr("Cancel"), body);
+    m_cancel->setObjectName(QStringLiteral("evaluationCancel"));
+    m_clear = new QPushButton(tr("Clear"), body);
+    m_clear->setToolTip(tr("Remove every row of the comparison table"));
+    m_progress = new QProgressBar(body);
+    m_progress->setRange(0, 100);
+    m_progress->setValue(0);
+    actions->addWidget(m_evaluate);
+    actions->addWidget(m_cancel);
+    actions->addWidget(m_progress, 1);
+    actions->addWidget(m_clear);
+    layout->addLayout(actions);
+    m_status = new QLabel(body);
+    m_status->setWordWrap(true);
+    layout->addWidget(m_status);
+
+    auto *splitter = new QSplitter(Qt::Vertical, body);
+    m_view = new QTableView(splitter);
+    m_view->setObjectName(QStringLiteral("comparisonTable"));
+    m_view->setModel(m_model);
+    m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_view->verticalHeader()->hide();
+    m_view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_plot = new QCustomPlot(splitter);
+    m_plot->setObjectName(QStringLiteral("comparisonPlot"));
+    m_plot->setMinimumHeight(180);
+    m_plot->yAxis->setLabel(tr("Coverage index W"));
+    m_plot->yAxis->setRange(0.0, 1.05);
+    auto ticker = QSharedPointer<QCPAxisTickerText>::create();
+    for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k)
+        ticker->addTick(static_cast<double>(k + 1), ComparisonTable::columnName(static_cast<int>(k)));
+    m_plot->xAxis->setTicker(ticker);
+    m_plot->xAxis->setRange(0.4, 4.6);
+    m_plot->legend->setVisible(false);
+    splitter->addWidget(m_view);
+    splitter->addWidget(m_plot);
+    layout->addWidget(splitter, 1);
+
+    auto *exports = new QHBoxLayout;
+    exports->addWidget(new QLabel(tr("Export:"), body));
+    const std::pair<ComparisonTable::Format, QString> formats[] = {
+        {ComparisonTable::Format::Csv, tr("CSV…")},
+        {ComparisonTable::Format::Markdown, tr("Markdown…")},
+        {ComparisonTable::Format::Latex, tr("LaTeX…")},
+    };
+    for (const auto &[format, label] : formats) {
+        auto *button = new QPushButton(label, body);
+        connect(button, &QPushButton::clicked, this, [this, format] { exportAs(format); });
+        m_exportButtons << button;
+        exports->addWidget(button);
+    }
+    exports->addStretch();
+    layout->addLayout(exports);
+    setWidget(body);
+
+    connect(m_evaluate, &QPushButton::clicked, this, &EvaluationDock::evaluate);
+    connect(m_cancel, &QPushButton::clicked, this, &EvaluationDock::cancel);
+    connect(m_clear, &QPushButton::clicked, this, &EvaluationDock::clearResults);
+    connect(m_browse, &QToolButton::clicked, this, &EvaluationDock::browseRunDir);
+    connect(m_model, &QAbstractItemModel::modelReset, this, &EvaluationDock::updatePlot);
+    connect(m_model, &QAbstractItemModel::modelReset, this, &EvaluationDock::updateEnabled);
+    updateEnabled();
+}
+
+EvaluationDock::~EvaluationDock()
+{
+    // A running evaluation must not outlive the Feedback it reports to: cancel and wait.
+    for (Feedback *feedback : findChildren<Feedback *>())
+        feedback->cancel();
+    for (auto *watcher : findChildren<QFutureWatcher<Outcome> *>()) {
+        watcher->disconnect(this);
+        watcher->waitForFinished();
+    }
+}
+
+void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells)
+{
+    // Results of another grid no longer compare with new ones: a new grid starts a new table.
+    if (cells != m_cells) {
+        cancel();
+        m_model->clear();
+    }
+    m_cells = std::move(cells);
+    updateEnabled();
+}
+
+EvaluationSettings EvaluationDock::settings() const
+{
+    EvaluationSettings s;
+    s.episodes = m_episodes->value();
+    const QString start = m_start->currentData().toString();
+    if (start == QLatin1String("both"))
+        s.starts = {StartMode::Random, StartMode::Best};
+    else
+        s.starts = {startModeFromName(start)};
+    s.agents = m_agents->value();
+    s.lineOfSight = m_los->value();
+    s.runDir = m_runDir->text().trimmed();
+    return s;
+}
+
+void EvaluationDock::evaluate()
+{
+    if (m_running || !m_cells)
+        return;
+    const EvaluationSettings s = settings();
+    auto *feedback = new Feedback(this);
+    m_feedback = feedback;
+    connect(feedback, &Feedback::progressChanged, this, [this](double p) {
+        m_progress->setValue(static_cast<int>(p));
+        Q_EMIT progressChanged(p);
+    });
+    auto *watcher = new QFutureWatcher<Outcome>(this);
+    m_watcher = watcher;
+    connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, feedback] { onFinished(watcher, feedback); });
+    watcher->setFuture(QtConcurrent::run(&EvaluationDock::run, m_cells, s, feedback));
+    m_running = true;
+    m_progress->setValue(0);
+    m_status->setText(tr("Evaluating…"));
+    updateEnabled();
+    Q_EMIT evaluationStarted();
+}
+
+void EvaluationDock::cancel()
+{
+    if (m_running && m_feedback)
+        m_feedback->cancel();
+}
+
+void EvaluationDock::clearResults()
+{
+    m_model->clear();
+    m_status->clear();
+}
+
+EvaluationDock::Outcome EvaluationDock::run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback)
+{
+    Outcome outcome;
+    try {
+        const PatrolGraph graph(*cells);
+        std::vector<Job> jobs;
+        for (StartMode start : settings.starts) {
+            jobs.push_back({false, start});
+            if (!settings.runDir.isEmpty())
+                jobs.push_back({true, start});
+        }
+        for (size_t j = 0; j < jobs.size(); ++j) {
+            if (feedback->isCanceled())
+                throw PatrolError(QStringLiteral("cancelled"));
+            EvaluationRequest request;
+            request.scenario.agents = settings.agents;
+            request.scenario.start = jobs[j].start;
+            request.seed = settings.seed;
+            std::unique_ptr<PatrolPolicy> policy;
+            QString method, losLabel;
+            if (jobs[j].trained) {
+                request.scenario.lineOfSight = settings.lineOfSight;
+                request.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
+                if (!QFileInfo(settings.runDir).isDir() || !QFile::exists(Trainer::checkpointPath(settings.runDir)))
+                    throw PatrolError(QStringLiteral("%1: not a trained run folder (no checkpoint.pt)").arg(settings.runDir));
+                request.scenario.validate(graph.zoneNodeCount());
+                auto trained = TrainedPolicy::load(settings.runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
+                method = toString(trained->checkpointState().learn.algorithm).toUpper();
+                losLabel = QString::number(settings.lineOfSight);
+                policy = std::move(trained);
+            } else {
+                request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the dock says
+                request.routes = RouteKind::StartAndPostStep;
+                request.scenario.validate(graph.zoneNodeCount());
+                policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
+                method = QStringLiteral("Greedy");
+                losLabel = QStringLiteral("Greedy");
+            }
+            // §5/§6.1: a deterministic policy from the best start needs a single episode.
+            const bool single = policy->isDeterministic() && request.scenario.start == StartMode::Best;
+            request.episodes = single ? 1 : settings.episodes;
+
+            // The runner reports 0..100 per job: a child feedback maps it into the whole press.
+            Feedback inner;
+            const QMetaObject::Connection forward = QObject::connect(feedback, &Feedback::canceled, &inner, &Feedback::cancel, Qt::DirectConnection);
+            if (feedback->isCanceled())
+                inner.cancel();
+            const double total = static_cast<double>(jobs.size());
+            inner.setProgressCallback([feedback, j, total](double p) { feedback->setProgress(100.0 * (static_cast<double>(j) + p / 100.0) / total); });
+            EvaluationResult result;
+            try {
+                result = EvaluationRunner::run(graph, request, *policy, &inner);
+            } catch (...) {
+                QObject::disconnect(forward);
+                throw;
+            }
+            QObject::disconnect(forward);
+            if (feedback->isCanceled())
+                throw PatrolError(QStringLiteral("cancelled"));
+            outcome.rows.push_back(ComparisonRow::fromEvaluation(method, losLabel, result));
+            feedback->setProgress(100.0 * static_cast<double>(j + 1) / total);
+        }
+    } catch (const PatrolError &e) {
+        outcome.error = e.message();
+    } catch (const std::exception &e) {
+        outcome.error = QString::fromUtf8(e.what());
+    }
+    outcome.canceled = feedback->isCanceled();
+    return outcome;
+}
+
+void EvaluationDock::onFinished(QFutureWatcher<Outcome> *watcher, Feedback *feedback)
+{
+    const Outcome outcome = watcher->result();
+    watcher->deleteLater();
+    feedback->deleteLater();
+    if (watcher != m_watcher)
+        return;
+    m_watcher = nullptr;
+    m_running = false;
+    if (outcome.canceled) {
+        m_progress->setValue(0);
+        m_status->setText(tr("Evaluation cancelled"));
+        updateEnabled();
+        Q_EMIT evaluationCanceled();
+    } else if (!outcome.error.isEmpty()) {
+        m_progress->setValue(0);
+        m_status->setText(tr("Evaluation failed: %1").arg(outcome.error));
+        updateEnabled();
+        Q_EMIT evaluationFailed(outcome.error);
+    } else {
+        m_model->addRows(outcome.rows);
+        m_progress->setValue(100);
+        m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(outcome.rows.size())));
+        updateEnabled();
+        Q_EMIT evaluationFinished();
+    }
+}
+
+void EvaluationDock::browseRunDir()
+{
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Trained run folder"), m_runDir->text());
+    if (!dir.isEmpty())
+        m_runDir->setText(dir);
+}
+
+bool EvaluationDock::exportTo(const QString &path)
+{
+    m_lastError.clear();
+    if (m_model->table().isEmpty()) {
+        m_lastError = tr("The comparison table is empty: evaluate first");
+        return false;
+    }
+    try {
+        m_model->table().write(path, ComparisonTable::formatForPath(path));
+    } catch (const PatrolError &e) {
+        m_lastError = e.message();
+        return false;
+    }
+    m_status->setText(tr("Exported to %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+void EvaluationDock::exportAs(ComparisonTable::Format format)
+{
+    if (!m_showDialogs)
+        return; // tests call exportTo()
+    QString filter, suffix;
+    switch (format) {
+    case ComparisonTable::Format::Csv:
+        filter = tr("CSV (*.csv)");
+        suffix = QStringLiteral(".csv");
+        break;
+    case ComparisonTable::Format::Markdown:
+        filter = tr("Markdown (*.md)");
+        suffix = QStringLiteral(".md");
+        break;
+    case ComparisonTable::Format::Latex:
+        filter = tr("LaTeX (*.tex)");
+        suffix = QStringLiteral(".tex");
+        break;
+    }
+    QString path = QFileDialog::getSaveFileName(this, tr("Export comparison table"), QStringLiteral("comparison") + suffix, filter);
+    if (path.isEmpty())
+        return;
+    if (!path.endsWith(suffix, Qt::CaseInsensitive))
+        path += suffix;
+    if (!exportTo(path))
+        QMessageBox::warning(this, tr("Export comparison table"), m_lastError);
+}
+
+void EvaluationDock::updatePlot()
+{
+    // One group per ψ (x = 1..4), one bar per row of the table, in the table's order and colours.
+    m_plot->clearPlottables();
+    const auto &rows = m_model->table().rows();
+    const int count = static_cast<int>(rows.size());
+    if (count > 0) {
+        auto *group = new QCPBarsGroup(m_plot);
+        group->setSpacingType(QCPBarsGroup::stAbsolute);
+        group->setSpacing(1);
+        const double width = 0.8 / count;
+        for (int r = 0; r < count; ++r) {
+            const ComparisonRow &row = rows[static_cast<size_t>(r)];
+            auto *bars = new QCPBars(m_plot->xAxis, m_plot->yAxis);
+            const QString method = m_model->data(m_model->index(r, ComparisonTableModel::MethodColumn)).toString();
+            const QString start = ComparisonTableModel::startText(row.init);
+            bars->setName(row.losLabel == QLatin1String("Greedy") ? tr("%1, %2, N=%3").arg(method, start).arg(row.agents)
+                                                                  : tr("%1 L=%2, %3, N=%4").arg(method, row.losLabel, start).arg(row.agents));
+            const QColor colour = QColor::fromHsv((r * 360 / std::max(count, 1) + 210) % 360, 170, 210);
+            bars->setBrush(colour);
+            bars->setPen(colour.darker(130));
+            bars->setWidth(width);
+            QVector<double> keys, values;
+            for (int k = 0; k < 4; ++k) {
+                if (row.w[static_cast<size_t>(k)]) {
+                    keys << k + 1;
+                    values << *row.w[static_cast<size_t>(k)];
+                }
+            }
+            bars->setData(keys, values, true);
+            bars->setBarsGroup(group);
+        }
+    }
+    m_plot->legend->setVisible(count > 0);
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void EvaluationDock::updateEnabled()
+{
+    m_evaluate->setEnabled(!m_running && m_cells != nullptr);
+    m_cancel->setEnabled(m_running);
+    for (QWidget *w : {static_cast<QWidget *>(m_episodes), static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents),
+                       static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse)})
+        w->setEnabled(!m_running);
+    for (QPushButton *b : m_exportButtons)
+        b->setEnabled(!m_model->table().isEmpty());
+    m_clear->setEnabled(!m_running && !m_model->table().isEmpty());
+}
+
+} // namespace patrol::studio

@@ -1,0 +1,131 @@
+#pragma once
+
+#include "CellTable.h"
+#include "env/ScenarioConfig.h"
+#include "eval/ComparisonTable.h"
+
+#include <QDockWidget>
+#include <QFutureWatcher>
+#include <QPointer>
+
+#include <memory>
+#include <vector>
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableView;
+class QToolButton;
+
+namespace patrol {
+class Feedback;
+}
+
+namespace patrol::studio {
+
+class ComparisonTableModel;
+
+// What one press of Evaluate runs (issue 6): the greedy baseline and, when a trained run folder
+// is given, its policy, from each start mode, with N patrols.
+struct EvaluationSettings
+{
+    int episodes = 100;                     // S; the greedy from the best start is deterministic: 1
+    std::vector<StartMode> starts{StartMode::Best};
+    int agents = 5;                         // N
+    int lineOfSight = 3;                    // L of the trained policy (the greedy always sees 6)
+    QString runDir;                         // trained run folder; empty = greedy only
+    uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
+};
+
+// The Evaluation dock: evaluates the greedy baseline and a trained policy on the grid shown,
+// on a worker thread (progress bar, Cancel), and collects the results in the paper's comparison
+// table with a bar chart of W3..W20 and exports to CSV, Markdown and LaTeX.
+class EvaluationDock : public QDockWidget
+{
+    Q_OBJECT
+public:
+    explicit EvaluationDock(QWidget *parent = nullptr);
+    ~EvaluationDock() override;
+
+    // The cell table to evaluate on (the grid shown); null disables Evaluate.
+    void setCells(std::shared_ptr<const CellTable> cells);
+    std::shared_ptr<const CellTable> cells() const { return m_cells; }
+
+    // File dialogs and message boxes for the Export buttons (off in tests).
+    void setShowDialogs(bool show) { m_showDialogs = show; }
+
+    EvaluationSettings settings() const; // from the controls
+    bool isRunning() const { return m_running; }
+    ComparisonTableModel *model() const { return m_model; }
+
+    // Writes the comparison table atomically, in the format of the suffix (.csv, .md, .tex).
+    // Returns false (lastError() says why) for an empty table, another suffix or a write error.
+    bool exportTo(const QString &path);
+    QString lastError() const { return m_lastError; }
+
+    QSpinBox *episodesSpin() const { return m_episodes; }
+    QComboBox *startCombo() const { return m_start; }
+    QSpinBox *agentsSpin() const { return m_agents; }
+    QSpinBox *losSpin() const { return m_los; }
+    QLineEdit *runEdit() const { return m_runDir; }
+    QPushButton *evaluateButton() const { return m_evaluate; }
+    QPushButton *cancelButton() const { return m_cancel; }
+    QProgressBar *progressBar() const { return m_progress; }
+    QTableView *tableView() const { return m_view; }
+    QCustomPlot *plot() const { return m_plot; }
+    QLabel *statusLabel() const { return m_status; }
+
+public Q_SLOTS:
+    void evaluate();
+    void cancel();
+    void clearResults();
+
+Q_SIGNALS:
+    void evaluationStarted();
+    void progressChanged(double percent);
+    void evaluationFinished();
+    void evaluationFailed(const QString &message);
+    void evaluationCanceled();
+
+private:
+    struct Outcome
+    {
+        std::vector<ComparisonRow> rows;
+        QString error;
+        bool canceled = false;
+    };
+    static Outcome run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback);
+    void onFinished(QFutureWatcher<Outcome> *watcher, Feedback *feedback);
+    void browseRunDir();
+    void exportAs(ComparisonTable::Format format);
+    void updatePlot();
+    void updateEnabled();
+
+    std::shared_ptr<const CellTable> m_cells;
+    ComparisonTableModel *m_model = nullptr;
+    QSpinBox *m_episodes = nullptr;
+    QComboBox *m_start = nullptr;
+    QSpinBox *m_agents = nullptr;
+    QSpinBox *m_los = nullptr;
+    QLineEdit *m_runDir = nullptr;
+    QToolButton *m_browse = nullptr;
+    QPushButton *m_evaluate = nullptr;
+    QPushButton *m_cancel = nullptr;
+    QPushButton *m_clear = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_status = nullptr;
+    QTableView *m_view = nullptr;
+    QCustomPlot *m_plot = nullptr;
+    QList<QPushButton *> m_exportButtons;
+    QPointer<Feedback> m_feedback;
+    QFutureWatcher<Outcome> *m_watcher = nullptr;
+    bool m_running = false;
+    bool m_showDialogs = false;
+    QString m_lastError;
+};
+
+} // namespace patrol::studio
