@@ -14,6 +14,7 @@
 #include "ReplaceZoneCommand.h"
 #include "VertexEditTool.h"
 #include "ZoneSelectTool.h"
+#include "PreferencesDialog.h"
 #include "ZoneImportDialog.h"
 #include "grid/ZoneCatalog.h"
 #include "ZoneDrawTool.h"
@@ -159,7 +160,9 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
     }
     m_autosaveTimer = new QTimer(this);
-    m_autosaveTimer->setInterval(m_options.autosaveIntervalMs);
+    // Tests set their own interval; otherwise the one of the preferences.
+    m_autosaveTimer->setInterval(m_options.autosaveIntervalMs > 0 ? m_options.autosaveIntervalMs
+                                                                   : PreferencesDialog::savedAutosaveMinutes() * 60 * 1000);
     connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
     m_autosaveTimer->start();
     updateRecentMenu();
@@ -358,21 +361,10 @@ void MainWindow::createActions()
     grid->addSeparator();
     grid->addAction(exportGridAction);
 
-    QMenu *languageMenu = view->addMenu(tr("&Language"));
-    auto *languages = new QActionGroup(this);
-    const QString current = QSettings().value(QStringLiteral("language")).toString();
-    for (const auto &[code, label] : {std::pair{QString(), tr("System default")}, std::pair{QStringLiteral("en"), QStringLiteral("English")},
-                                      std::pair{QStringLiteral("es"), QStringLiteral("Español")}}) {
-        QAction *a = languageMenu->addAction(label);
-        a->setCheckable(true);
-        a->setChecked(code == current);
-        a->setData(code);
-        languages->addAction(a);
-        connect(a, &QAction::triggered, this, [this, code] {
-            QSettings().setValue(QStringLiteral("language"), code);
-            statusBar()->showMessage(tr("The language changes the next time PatrolStudio starts"), 10000);
-        });
-    }
+    QAction *preferences = action(QStringLiteral("actionPreferences"), tr("&Preferences…"), QKeySequence::Preferences, "preferences-system");
+    connect(preferences, &QAction::triggered, this, &MainWindow::showPreferences);
+    edit->addSeparator();
+    edit->addAction(preferences);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     QAction *about = action(QStringLiteral("actionAbout"), tr("&About PatrolStudio"), QKeySequence());
@@ -686,6 +678,23 @@ void MainWindow::setBusy(bool busy)
     m_progress->setVisible(busy);
     m_cancel->setVisible(busy);
     m_cancelAction->setEnabled(busy);
+}
+
+int MainWindow::autosaveInterval() const
+{
+    return m_autosaveTimer->interval();
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(this);
+    const QString language = PreferencesDialog::savedLanguage();
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    if (m_options.autosaveIntervalMs <= 0)
+        m_autosaveTimer->setInterval(PreferencesDialog::savedAutosaveMinutes() * 60 * 1000);
+    if (PreferencesDialog::savedLanguage() != language)
+        statusBar()->showMessage(tr("The language changes the next time PatrolStudio starts"), 10000);
 }
 
 void MainWindow::saveScreenshotWhenRendered()

@@ -40,7 +40,7 @@ struct StudioOptions
     bool showDialogs = true;         // false in tests: errors only go to errorReported()
     bool restoreWindowState = true;  // QSettings geometry and dock state
     bool backgroundRendering = true; // map layers rendered on a worker thread (MapView)
-    int autosaveIntervalMs = 3 * 60 * 1000;
+    int autosaveIntervalMs = 0;      // 0: the Preferences' interval (3 minutes by default)
     // An autosave left by a crash: ask (dialogs), or recover / ignore without asking (tests).
     enum class Recovery { Ask, Always, Never } recovery = Recovery::Ask;
 };
@@ -73,6 +73,7 @@ public:
     // The side file autosaves go to: "<project>.autosave", or one in the app data folder when the
     // project has no file yet.
     QString autosavePath() const;
+    int autosaveInterval() const; // ms
     QStringList recentProjects() const;
     QString cursorText() const;
 
@@ -147,6 +148,7 @@ private:
     bool maybeSaveChanges();
     void applyCrimeFilter();
     void saveScreenshotWhenRendered();
+    void showPreferences();
     // Shows the streets and crimes without a zone (so that one can be drawn on them).
     void previewData();
     // A zone to build for: build the grid; none: preview the data when there is some.
