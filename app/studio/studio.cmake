@@ -15,7 +15,6 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
-  ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
