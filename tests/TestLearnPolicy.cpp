@@ -19,6 +19,7 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
 #include <random>
 
 class TestLearnPolicy : public QObject
@@ -32,6 +33,9 @@ private Q_SLOTS:
     void trainedPolicyOnlyPlaysAvailableMoves();
     void paperPresetIsTheSpec();
     void configJsonRoundTrip();
+    void schedules_data();
+    void schedules();
+    void criticTimeInput();
     void configRejectsBadValues();
 };
 
@@ -177,8 +181,99 @@ void TestLearnPolicy::configJsonRoundTrip()
     c.algorithm = patrol::LearnAlgorithm::Ippo;
     c.valueClipCentre = patrol::ValueClipCentre::OldTotal;
     c.gruSize = 0;
+    c.criticTimeInput = !c.criticTimeInput;
+    c.learningRateFinal = 2.5e-4;
+    c.entropyCoeffFinal = 0.002;
     QCOMPARE(patrol::LearnConfig::fromJson(c.toJson()), c);
+    const auto json = c.toJson();
+    QCOMPARE(json.value(QStringLiteral("critic_time_input")).toBool(), c.criticTimeInput);
+    QCOMPARE(json.value(QStringLiteral("learning_rate_final")).toDouble(), 2.5e-4);
+    QCOMPARE(json.value(QStringLiteral("entropy_coeff_final")).toDouble(), 0.002);
+    // The paper preset has no schedules and a critic on the observation only (§7.2, §7.9).
+    QVERIFY(!patrol::LearnConfig::paper().criticTimeInput);
+    QCOMPARE(patrol::LearnConfig::paper().learningRateFinal, -1.0);
+    QCOMPARE(patrol::LearnConfig::paper().entropyCoeffFinal, -1.0);
     QCOMPARE(patrol::LearnConfig::fromPreset(QStringLiteral("lean")).preset, QStringLiteral("lean"));
+}
+
+void TestLearnPolicy::schedules_data()
+{
+    QTest::addColumn<double>("start");
+    QTest::addColumn<double>("final");
+    QTest::addColumn<int>("iteration");
+    QTest::addColumn<int>("iterations");
+    QTest::addColumn<double>("expected");
+    // Linear from iteration 0 (start) to the last iteration, iterations − 1 (final).
+    QTest::newRow("first") << 1e-3 << 1e-4 << 0 << 10 << 1e-3;
+    QTest::newRow("last") << 1e-3 << 1e-4 << 9 << 10 << 1e-4;
+    QTest::newRow("a third") << 1e-3 << 1e-4 << 3 << 10 << 7e-4;          // 1e-3 − 0.9e-3 · 3/9
+    QTest::newRow("to zero, middle") << 0.02 << 0.0 << 50 << 101 << 0.01;
+    QTest::newRow("past the end") << 0.02 << 0.0 << 120 << 101 << 0.0;   // a resumed run with a larger budget
+    QTest::newRow("constant") << 0.01 << -1.0 << 7 << 10 << 0.01;        // final < 0: no schedule
+    QTest::newRow("one iteration") << 0.01 << 0.0 << 0 << 1 << 0.01;
+}
+
+void TestLearnPolicy::schedules()
+{
+    QFETCH(double, start);
+    QFETCH(double, final);
+    QFETCH(int, iteration);
+    QFETCH(int, iterations);
+    QFETCH(double, expected);
+    patrol::LearnConfig c;
+    c.learningRate = start;
+    c.learningRateFinal = final;
+    c.entropyCoeff = start;
+    c.entropyCoeffFinal = final;
+    QVERIFY(std::abs(c.learningRateAt(iteration, iterations) - expected) < 1e-12);
+    QVERIFY(std::abs(c.entropyCoeffAt(iteration, iterations) - expected) < 1e-12);
+}
+
+void TestLearnPolicy::criticTimeInput()
+{
+    // With critic_time_input the critic reads [obs, t/T] (D + 1 inputs), so the same observation
+    // gets different values at different times; the actor is unchanged.
+    patrol::ModelShape shape;
+    shape.agents = 3;
+    shape.observationSize = 21;
+    shape.nodeCount = 40;
+    shape.maxEst = 120;
+    auto c = patrol::LearnConfig::lean();
+    c.criticTimeInput = true;
+    c.criticLayers = {16, 16};
+    auto widthOfCriticInput = [](patrol::PolicyModel &m) {
+        for (const auto &p : m->named_parameters())
+            if (p.key() == "critic.fc1.weight")
+                return p.value().size(1);
+        return int64_t{-1};
+    };
+    torch::manual_seed(3);
+    patrol::PolicyModel withTime(c, shape);
+    QCOMPARE(widthOfCriticInput(withTime), int64_t{22});
+    // The output layer is initialised with normc(0.01), so give it weight to see the input.
+    {
+        torch::NoGradGuard g;
+        for (auto &p : withTime->named_parameters())
+            if (p.key() == "critic.value.weight")
+                p.value().fill_(1.0f);
+    }
+    const auto obs = torch::full({2, 21}, 1.0f);
+    const auto early = withTime->value(obs, torch::tensor({0.0f, 0.0f}));
+    const auto late = withTime->value(obs, torch::tensor({0.5f, 0.5f}));
+    QCOMPARE(early.size(0), int64_t{2});
+    QVERIFY((early - late).abs().min().item<float>() > 1e-6f);
+    QCOMPARE(early[0].item<float>(), early[1].item<float>());
+    bool threw = false;
+    try {
+        withTime->value(obs);
+    } catch (const c10::Error &) {
+        threw = true; // the time is required
+    }
+    QVERIFY(threw);
+    c.criticTimeInput = false;
+    patrol::PolicyModel without(c, shape);
+    QCOMPARE(widthOfCriticInput(without), int64_t{21});
+    QCOMPARE(without->value(obs, torch::tensor({0.0f, 0.0f})).size(0), int64_t{2}); // the time is ignored
 }
 
 void TestLearnPolicy::configRejectsBadValues()

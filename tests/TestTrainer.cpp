@@ -16,6 +16,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+#include <vector>
+
 class TestTrainer : public QObject
 {
     Q_OBJECT
@@ -27,6 +30,8 @@ private Q_SLOTS:
     void resumeEqualsUninterrupted_data();
     void resumeEqualsUninterrupted();
     void pauseAndCancel();
+    void actorCriticSplitSameMetrics();
+    void schedulesInTheRecords();
 
 private:
     static QByteArray readAll(const QString &path);
@@ -193,6 +198,74 @@ void TestTrainer::pauseAndCancel()
     patrol::Trainer t2(s2);
     t2.run(&progress);
     QCOMPARE(progress.progress(), 100.0);
+}
+
+void TestTrainer::actorCriticSplitSameMetrics()
+{
+    // --threads 2 with the actor-critic split back-propagates the two losses on two threads: the
+    // gradients, hence the metrics, are those of the single-threaded run (VDPPO with QMIX, and
+    // MAPPO's central critic with the time input).
+    for (const auto algorithm : {patrol::LearnAlgorithm::Vdppo, patrol::LearnAlgorithm::Mappo}) {
+        auto run = [&](const QString &name, int threads) {
+            auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 2);
+            s.learn.algorithm = algorithm;
+            s.learn.criticTimeInput = algorithm == patrol::LearnAlgorithm::Mappo;
+            s.threads = threads;
+            s.threadSplit = patrol::ThreadSplit::ActorCritic;
+            patrol::Trainer trainer(s);
+            trainer.run(nullptr);
+            return readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
+        };
+        const QString tag = patrol::toString(algorithm);
+        const auto one = run(QStringLiteral("split1-") + tag, 1);
+        const auto two = run(QStringLiteral("split2-") + tag, 2);
+        QVERIFY(one.count('\n') >= 3);
+        QCOMPARE(two, one);
+    }
+    patrol::TrainerSettings s;
+    s.threads = 2;
+    QCOMPARE(s.intraOpThreads(), 1); // actor-critic: T/2 intra-op threads on each side
+    s.threadSplit = patrol::ThreadSplit::IntraOp;
+    QCOMPARE(s.intraOpThreads(), 2);
+    QVERIFY(patrol::threadSplitFromString(QStringLiteral("intra-op")) == patrol::ThreadSplit::IntraOp);
+}
+
+void TestTrainer::schedulesInTheRecords()
+{
+    // 3 iterations, lr 1e-3 → 2e-4 and entropy 0.02 → 0: the iteration records carry the values
+    // used, and the scheduled run differs from the constant one.
+    auto run = [&](const QString &name, bool scheduled) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 3);
+        s.learn.learningRate = 1e-3;
+        s.learn.entropyCoeff = 0.02;
+        if (scheduled) {
+            s.learn.learningRateFinal = 2e-4;
+            s.learn.entropyCoeffFinal = 0.0;
+        }
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+        std::vector<QJsonObject> records;
+        for (const QByteArray &line : readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl"))).split('\n')) {
+            const auto o = QJsonDocument::fromJson(line).object();
+            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
+                records.push_back(o);
+        }
+        return records;
+    };
+    const auto scheduled = run(QStringLiteral("sched"), true);
+    const auto constant = run(QStringLiteral("const"), false);
+    QCOMPARE(scheduled.size(), size_t{3});
+    const double lr[] = {1e-3, 6e-4, 2e-4};
+    const double entropy[] = {0.02, 0.01, 0.0};
+    for (int k = 0; k < 3; ++k) {
+        QVERIFY(std::abs(scheduled[k].value(QStringLiteral("lr")).toDouble() - lr[k]) < 1e-12);
+        QVERIFY(std::abs(scheduled[k].value(QStringLiteral("entropy_coeff")).toDouble() - entropy[k]) < 1e-12);
+        QCOMPARE(constant[k].value(QStringLiteral("lr")).toDouble(), 1e-3);
+        QCOMPARE(constant[k].value(QStringLiteral("entropy_coeff")).toDouble(), 0.02);
+    }
+    // Iteration 1 uses the start values in both runs (same update); iteration 3 differs.
+    QCOMPARE(scheduled[0].value(QStringLiteral("policy_loss")).toDouble(), constant[0].value(QStringLiteral("policy_loss")).toDouble());
+    QVERIFY(scheduled[2].value(QStringLiteral("policy_loss")).toDouble() != constant[2].value(QStringLiteral("policy_loss")).toDouble());
 }
 
 QTEST_GUILESS_MAIN(TestTrainer)

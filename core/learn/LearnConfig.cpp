@@ -57,8 +57,9 @@ LearnConfig LearnConfig::lean()
     LearnConfig c;
     c.preset = QStringLiteral("lean");
     c.encoderLayers = {64, 64};
-    c.gruSize = 64;
+    c.gruSize = 0;                // no GRU: W3 0.87 against 0.78 with a GRU of 64 at 1 M env steps, and faster
     c.criticLayers = {64, 64};
+    c.criticTimeInput = true;     // the critic sees t/T (better W5–W20 at equal steps)
     c.mixer = ValueMixer::Vdn; // the QMIX hypernetworks on N·D inputs cost 2.4× the whole update here
     c.mixerEmbedding = 64;
     c.normaliseObservations = true;
