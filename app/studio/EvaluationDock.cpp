@@ -6,9 +6,7 @@
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
-#include "learn/LearnConfig.h"
-#include "learn/Trainer.h"
-#include "learn/TrainedPolicy.h"
+#include "learn/TrainedRunLoader.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -252,13 +250,11 @@ EvaluationDock::Outcome EvaluationDock::run(std::shared_ptr<const CellTable> cel
             if (jobs[j].trained) {
                 request.scenario.lineOfSight = settings.lineOfSight;
                 request.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
-                if (!QFileInfo(settings.runDir).isDir() || !QFile::exists(Trainer::checkpointPath(settings.runDir)))
-                    throw PatrolError(QStringLiteral("%1: not a trained run folder (no checkpoint.pt)").arg(settings.runDir));
                 request.scenario.validate(graph.zoneNodeCount());
-                auto trained = TrainedPolicy::load(settings.runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
-                method = toString(trained->checkpointState().learn.algorithm).toUpper();
+                TrainedRun trained = loadTrainedRun(settings.runDir, request.scenario, graph);
+                method = trained.method;
+                policy = std::move(trained.policy);
                 losLabel = QString::number(settings.lineOfSight);
-                policy = std::move(trained);
             } else {
                 request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the dock says
                 request.routes = RouteKind::StartAndPostStep;

@@ -12,9 +12,13 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.h
   ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.h
   ${CMAKE_CURRENT_LIST_DIR}/QCustomPlotSupport.h
+  ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.cpp ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.h
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
+  ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
+  ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h
   ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h

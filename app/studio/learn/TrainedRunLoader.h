@@ -1,0 +1,29 @@
+#pragma once
+
+#include "env/ScenarioConfig.h"
+
+#include <QString>
+
+#include <memory>
+
+namespace patrol {
+class PatrolGraph;
+class PatrolPolicy;
+}
+
+namespace patrol::studio {
+
+// A trained policy for the Evaluation dock, and the name of its algorithm ("VDPPO", ...).
+struct TrainedRun
+{
+    std::unique_ptr<PatrolPolicy> policy;
+    QString method;
+};
+
+// Loads RUN_DIR/checkpoint.pt for the scenario (checked against the checkpoint's N, L, D, T;
+// sampling, not argmax, as patrol evaluate). Throws PatrolError naming the folder.
+// Kept out of app/studio/*.cpp on purpose: it pulls in libtorch's headers, which lupdate would
+// otherwise parse for every translation update.
+TrainedRun loadTrainedRun(const QString &runDir, const ScenarioConfig &scenario, const PatrolGraph &graph);
+
+} // namespace patrol::studio
