@@ -132,69 +132,171 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::ComparisonTableModel</name>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="56"/>
+        <source>best</source>
+        <translation>mejor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="58"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="60"/>
+        <source>hybrid</source>
+        <translation>híbrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="71"/>
+        <source>n/a: Top_%1 is empty</source>
+        <translation>n/d: Top_%1 está vacío</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="73"/>
+        <source>mean %1, sd %2, min %3, max %4 over %n episode(s)</source>
+        <translation>
+            <numerusform>media %1, desv. %2, mín. %3, máx. %4 en %n episodio</numerusform>
+            <numerusform>media %1, desv. %2, mín. %3, máx. %4 en %n episodios</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="81"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="82"/>
+        <source>Greedy</source>
+        <translation>Voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="90"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="123"/>
+        <source>Entropy of the visits over the zone cells (higher: less predictable routes)</source>
+        <translation>Entropía de las visitas sobre las celdas de la zona (mayor: rutas menos predecibles)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="145"/>
+        <source>Method</source>
+        <translation>Método</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="146"/>
+        <source>LoS</source>
+        <translation>LoS</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="147"/>
+        <source>Start</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="148"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="149"/>
+        <source>Entropy</source>
+        <translation>Entropía</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="155"/>
+        <source>Greedy baseline or trained policy</source>
+        <translation>Referencia voraz o política entrenada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="156"/>
+        <source>Line of sight L of the policy (the greedy always sees L = 6)</source>
+        <translation>Línea de visión L de la política (la voraz siempre ve L = 6)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="157"/>
+        <source>Start positions of the patrols</source>
+        <translation>Posiciones iniciales de las patrullas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="158"/>
+        <source>Number of patrols</source>
+        <translation>Número de patrullas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="159"/>
+        <source>Entropy of the routes, to 2 decimals</source>
+        <translation>Entropía de las rutas, con 2 decimales</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="161"/>
+        <source>Coverage index: share of the top %1 % crime cells visited, to 3 decimals</source>
+        <translation>Índice de cobertura: fracción visitada del %1 % de celdas con más delitos, con 3 decimales</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::CrimeFilterPanel</name>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="31"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="36"/>
         <source>Crime &amp;types:</source>
         <translation>&amp;Tipos de delito:</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="38"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="43"/>
         <source>σ counts only the checked types; uncheck a type to leave it out</source>
         <translation>σ cuenta solo los tipos marcados; desmarque un tipo para excluirlo</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="42"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="47"/>
         <source>All</source>
         <translation>Todos</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="43"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="48"/>
         <source>None</source>
         <translation>Ninguno</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="50"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="55"/>
         <source>&amp;From:</source>
         <translation>&amp;Desde:</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="51"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="56"/>
         <source>T&amp;o:</source>
         <translation>&amp;Hasta:</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="60"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="65"/>
         <source>First day counted (inclusive). Crimes without a readable date are left out while a bound is set</source>
         <translation>Primer día contado (incluido). Los delitos sin una fecha legible se excluyen mientras haya un límite</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="61"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="66"/>
         <source>Last day counted (inclusive)</source>
         <translation>Último día contado (incluido)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="164"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="170"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="169"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="175"/>
         <source>%1 (not in the data)</source>
         <translation>%1 (no está en los datos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="190"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="196"/>
         <source>The crimes have no type field; a date range still applies when they have dates.</source>
         <translation>Los delitos no tienen campo de tipo; un intervalo de fechas se aplica igualmente si tienen fechas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="196"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
         <source>all types</source>
         <translation>todos los tipos</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="196"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
         <source>%n type(s)</source>
         <translation>
             <numerusform>%n tipo</numerusform>
@@ -202,32 +304,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="198"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="204"/>
         <source>all types (none checked: a filter must keep at least one type)</source>
         <translation>todos los tipos (ninguno marcado: un filtro debe conservar al menos un tipo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="199"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="205"/>
         <source>any date</source>
         <translation>cualquier fecha</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="201"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="207"/>
         <source>%1 to %2</source>
         <translation>del %1 al %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="203"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="209"/>
         <source>from %1</source>
         <translation>desde el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="205"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="211"/>
         <source>up to %1</source>
         <translation>hasta el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="206"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="212"/>
         <source>σ counts %1, %2.</source>
         <translation>σ cuenta %1, %2.</translation>
     </message>
@@ -331,6 +433,203 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::EvaluationDock</name>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="47"/>
+        <source>Evaluation</source>
+        <translation>Evaluación</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="59"/>
+        <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
+        <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
+        <source>&amp;Episodes:</source>
+        <translation>&amp;Episodios:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="63"/>
+        <source>best</source>
+        <translation>mejor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <source>both</source>
+        <translation>ambos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
+        <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <source>&amp;Start:</source>
+        <translation>&amp;Inicio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
+        <source>Number of patrols N</source>
+        <translation>Número de patrullas N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <source>&amp;Patrols (N):</source>
+        <translation>&amp;Patrullas (N):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
+        <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
+        <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <source>&amp;Line of sight (L):</source>
+        <translation>&amp;Línea de visión (L):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="83"/>
+        <source>greedy only</source>
+        <translation>solo voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
+        <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
+        <source>&amp;Trained run:</source>
+        <translation>En&amp;trenamiento:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
+        <source>E&amp;valuate</source>
+        <translation>E&amp;valuar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="97"/>
+        <source>Clear</source>
+        <translation>Vaciar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="98"/>
+        <source>Remove every row of the comparison table</source>
+        <translation>Quitar todas las filas de la tabla comparativa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="121"/>
+        <source>Coverage index W</source>
+        <translation>Índice de cobertura W</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="134"/>
+        <source>Export:</source>
+        <translation>Exportar:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="136"/>
+        <source>CSV…</source>
+        <translation>CSV…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="137"/>
+        <source>Markdown…</source>
+        <translation>Markdown…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="138"/>
+        <source>LaTeX…</source>
+        <translation>LaTeX…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="213"/>
+        <source>Evaluating…</source>
+        <translation>Evaluando…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="310"/>
+        <source>Evaluation cancelled</source>
+        <translation>Evaluación cancelada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="315"/>
+        <source>Evaluation failed: %1</source>
+        <translation>La evaluación falló: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/EvaluationDock.cpp" line="321"/>
+        <source>%n row(s) added</source>
+        <translation>
+            <numerusform>%n fila añadida</numerusform>
+            <numerusform>%n filas añadidas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="329"/>
+        <source>Trained run folder</source>
+        <translation>Carpeta del entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="338"/>
+        <source>The comparison table is empty: evaluate first</source>
+        <translation>La tabla comparativa está vacía: evalúe primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="347"/>
+        <source>Exported to %1</source>
+        <translation>Exportado a %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="358"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="362"/>
+        <source>Markdown (*.md)</source>
+        <translation>Markdown (*.md)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="366"/>
+        <source>LaTeX (*.tex)</source>
+        <translation>LaTeX (*.tex)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="370"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="376"/>
+        <source>Export comparison table</source>
+        <translation>Exportar tabla comparativa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="395"/>
+        <source>%1, %2, N=%3</source>
+        <translation>%1, %2, N=%3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="396"/>
+        <source>%1 L=%2, %3, N=%4</source>
+        <translation>%1 L=%2, %3, N=%4</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::LayersDock</name>
     <message>
         <location filename="../app/studio/LayersDock.cpp" line="17"/>
@@ -406,481 +705,476 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="93"/>
+        <location filename="../app/studio/MainWindow.cpp" line="94"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="96"/>
+        <location filename="../app/studio/MainWindow.cpp" line="97"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="123"/>
+        <location filename="../app/studio/MainWindow.cpp" line="124"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="126"/>
+        <location filename="../app/studio/MainWindow.cpp" line="127"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="146"/>
+        <location filename="../app/studio/MainWindow.cpp" line="147"/>
         <source>Grid build cancelled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="185"/>
+        <location filename="../app/studio/MainWindow.cpp" line="188"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="186"/>
+        <location filename="../app/studio/MainWindow.cpp" line="189"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="187"/>
+        <location filename="../app/studio/MainWindow.cpp" line="190"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="189"/>
+        <location filename="../app/studio/MainWindow.cpp" line="192"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="191"/>
+        <location filename="../app/studio/MainWindow.cpp" line="194"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="192"/>
-        <location filename="../app/studio/MainWindow.cpp" line="199"/>
-        <location filename="../app/studio/MainWindow.cpp" line="208"/>
-        <location filename="../app/studio/MainWindow.cpp" line="515"/>
+        <location filename="../app/studio/MainWindow.cpp" line="195"/>
+        <location filename="../app/studio/MainWindow.cpp" line="202"/>
+        <location filename="../app/studio/MainWindow.cpp" line="211"/>
+        <location filename="../app/studio/MainWindow.cpp" line="507"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="196"/>
+        <location filename="../app/studio/MainWindow.cpp" line="199"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="199"/>
-        <location filename="../app/studio/MainWindow.cpp" line="515"/>
+        <location filename="../app/studio/MainWindow.cpp" line="202"/>
+        <location filename="../app/studio/MainWindow.cpp" line="507"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="206"/>
+        <location filename="../app/studio/MainWindow.cpp" line="209"/>
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="208"/>
+        <location filename="../app/studio/MainWindow.cpp" line="211"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="212"/>
+        <location filename="../app/studio/MainWindow.cpp" line="215"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="212"/>
+        <location filename="../app/studio/MainWindow.cpp" line="215"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214"/>
+        <location filename="../app/studio/MainWindow.cpp" line="217"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214"/>
+        <location filename="../app/studio/MainWindow.cpp" line="217"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="218"/>
+        <location filename="../app/studio/MainWindow.cpp" line="221"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="220"/>
+        <location filename="../app/studio/MainWindow.cpp" line="223"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="220"/>
+        <location filename="../app/studio/MainWindow.cpp" line="223"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="222"/>
+        <location filename="../app/studio/MainWindow.cpp" line="225"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="223"/>
+        <location filename="../app/studio/MainWindow.cpp" line="226"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="227"/>
+        <location filename="../app/studio/MainWindow.cpp" line="230"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="227"/>
+        <location filename="../app/studio/MainWindow.cpp" line="230"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="229"/>
+        <location filename="../app/studio/MainWindow.cpp" line="232"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="230"/>
+        <location filename="../app/studio/MainWindow.cpp" line="233"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="238"/>
+        <location filename="../app/studio/MainWindow.cpp" line="241"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="250"/>
+        <location filename="../app/studio/MainWindow.cpp" line="253"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251"/>
+        <location filename="../app/studio/MainWindow.cpp" line="254"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="255"/>
+        <location filename="../app/studio/MainWindow.cpp" line="258"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="257"/>
-        <location filename="../app/studio/MainWindow.cpp" line="268"/>
+        <location filename="../app/studio/MainWindow.cpp" line="260"/>
+        <location filename="../app/studio/MainWindow.cpp" line="271"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="261"/>
+        <location filename="../app/studio/MainWindow.cpp" line="264"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="262"/>
+        <location filename="../app/studio/MainWindow.cpp" line="265"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="264"/>
+        <location filename="../app/studio/MainWindow.cpp" line="267"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="266"/>
+        <location filename="../app/studio/MainWindow.cpp" line="269"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="266"/>
+        <location filename="../app/studio/MainWindow.cpp" line="269"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="268"/>
+        <location filename="../app/studio/MainWindow.cpp" line="271"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="269"/>
+        <location filename="../app/studio/MainWindow.cpp" line="272"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="271"/>
+        <location filename="../app/studio/MainWindow.cpp" line="274"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="271"/>
+        <location filename="../app/studio/MainWindow.cpp" line="274"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="275"/>
+        <location filename="../app/studio/MainWindow.cpp" line="278"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="275"/>
+        <location filename="../app/studio/MainWindow.cpp" line="278"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="281"/>
+        <location filename="../app/studio/MainWindow.cpp" line="284"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="284"/>
+        <location filename="../app/studio/MainWindow.cpp" line="287"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="285"/>
+        <location filename="../app/studio/MainWindow.cpp" line="288"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="285"/>
+        <location filename="../app/studio/MainWindow.cpp" line="288"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="286"/>
+        <location filename="../app/studio/MainWindow.cpp" line="289"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="289"/>
+        <location filename="../app/studio/MainWindow.cpp" line="292"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="289"/>
+        <location filename="../app/studio/MainWindow.cpp" line="292"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="290"/>
+        <location filename="../app/studio/MainWindow.cpp" line="293"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="296"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="296"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="294"/>
+        <location filename="../app/studio/MainWindow.cpp" line="297"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <location filename="../app/studio/MainWindow.cpp" line="305"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <location filename="../app/studio/MainWindow.cpp" line="305"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="308"/>
+        <location filename="../app/studio/MainWindow.cpp" line="311"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="308"/>
+        <location filename="../app/studio/MainWindow.cpp" line="311"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
+        <location filename="../app/studio/MainWindow.cpp" line="315"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
+        <location filename="../app/studio/MainWindow.cpp" line="315"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="314"/>
+        <location filename="../app/studio/MainWindow.cpp" line="317"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="317"/>
+        <location filename="../app/studio/MainWindow.cpp" line="320"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="318"/>
+        <location filename="../app/studio/MainWindow.cpp" line="321"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="344"/>
+        <location filename="../app/studio/MainWindow.cpp" line="347"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="345"/>
+        <location filename="../app/studio/MainWindow.cpp" line="348"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="345"/>
+        <location filename="../app/studio/MainWindow.cpp" line="348"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="347"/>
+        <location filename="../app/studio/MainWindow.cpp" line="350"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="347"/>
+        <location filename="../app/studio/MainWindow.cpp" line="350"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="350"/>
+        <location filename="../app/studio/MainWindow.cpp" line="353"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="350"/>
+        <location filename="../app/studio/MainWindow.cpp" line="353"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="352"/>
+        <location filename="../app/studio/MainWindow.cpp" line="355"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="353"/>
+        <location filename="../app/studio/MainWindow.cpp" line="356"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="361"/>
-        <source>&amp;Language</source>
-        <translation>&amp;Idioma</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="364"/>
-        <source>System default</source>
-        <translation>Predeterminado del sistema</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="697"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="377"/>
+        <location filename="../app/studio/MainWindow.cpp" line="369"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
+        <location filename="../app/studio/MainWindow.cpp" line="364"/>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Preferencias…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="370"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="380"/>
+        <location filename="../app/studio/MainWindow.cpp" line="372"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
+        <location filename="../app/studio/MainWindow.cpp" line="373"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="379"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="438"/>
+        <location filename="../app/studio/MainWindow.cpp" line="430"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="439"/>
+        <location filename="../app/studio/MainWindow.cpp" line="431"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="475"/>
-        <location filename="../app/studio/MainWindow.cpp" line="935"/>
+        <location filename="../app/studio/MainWindow.cpp" line="467"/>
+        <location filename="../app/studio/MainWindow.cpp" line="944"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="499"/>
+        <location filename="../app/studio/MainWindow.cpp" line="491"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="507"/>
+        <location filename="../app/studio/MainWindow.cpp" line="499"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="534"/>
+        <location filename="../app/studio/MainWindow.cpp" line="526"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="547"/>
+        <location filename="../app/studio/MainWindow.cpp" line="539"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="550"/>
+        <location filename="../app/studio/MainWindow.cpp" line="542"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="564"/>
+        <location filename="../app/studio/MainWindow.cpp" line="556"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="568"/>
-        <location filename="../app/studio/MainWindow.cpp" line="788"/>
+        <location filename="../app/studio/MainWindow.cpp" line="560"/>
+        <location filename="../app/studio/MainWindow.cpp" line="797"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="575"/>
+        <location filename="../app/studio/MainWindow.cpp" line="567"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="579"/>
+        <location filename="../app/studio/MainWindow.cpp" line="571"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="622"/>
+        <location filename="../app/studio/MainWindow.cpp" line="614"/>
         <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
         <translation>
             <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
@@ -888,27 +1182,27 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="639"/>
+        <location filename="../app/studio/MainWindow.cpp" line="631"/>
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="656"/>
+        <location filename="../app/studio/MainWindow.cpp" line="648"/>
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="672"/>
+        <location filename="../app/studio/MainWindow.cpp" line="664"/>
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="929"/>
+        <location filename="../app/studio/MainWindow.cpp" line="938"/>
         <source>Draw zone: open the streets first (File &gt; Open Streets), so that the studio knows where and in which CRS to draw</source>
         <translation>Dibujar zona: abra primero las calles (Archivo &gt; Abrir calles), para que el estudio sepa dónde y en qué SRC dibujar</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="988"/>
+        <location filename="../app/studio/MainWindow.cpp" line="997"/>
         <source>Import %n zone(s)</source>
         <translation>
             <numerusform>Importar %n zona</numerusform>
@@ -916,136 +1210,136 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1025"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1034"/>
         <source>Open %1: %2</source>
         <translation>Abrir %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1029"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1038"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1042"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1051"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1051"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1060"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1071"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1080"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1111"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1120"/>
         <source>Dropped file: %1</source>
         <translation>Archivo soltado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1126"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1135"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1146"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1155"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1169"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1178"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="507"/>
-        <location filename="../app/studio/MainWindow.cpp" line="680"/>
+        <location filename="../app/studio/MainWindow.cpp" line="499"/>
+        <location filename="../app/studio/MainWindow.cpp" line="672"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="314"/>
+        <location filename="../app/studio/MainWindow.cpp" line="317"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="315"/>
+        <location filename="../app/studio/MainWindow.cpp" line="318"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="321"/>
+        <location filename="../app/studio/MainWindow.cpp" line="324"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="725"/>
+        <location filename="../app/studio/MainWindow.cpp" line="734"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="727"/>
+        <location filename="../app/studio/MainWindow.cpp" line="736"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="737"/>
+        <location filename="../app/studio/MainWindow.cpp" line="746"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="740"/>
+        <location filename="../app/studio/MainWindow.cpp" line="749"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="747"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1056"/>
+        <location filename="../app/studio/MainWindow.cpp" line="756"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1065"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="748"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1077"/>
+        <location filename="../app/studio/MainWindow.cpp" line="757"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1086"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="751"/>
+        <location filename="../app/studio/MainWindow.cpp" line="760"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="771"/>
+        <location filename="../app/studio/MainWindow.cpp" line="780"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="776"/>
+        <location filename="../app/studio/MainWindow.cpp" line="785"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="854"/>
+        <location filename="../app/studio/MainWindow.cpp" line="863"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="884"/>
+        <location filename="../app/studio/MainWindow.cpp" line="893"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="965"/>
-        <location filename="../app/studio/MainWindow.cpp" line="984"/>
+        <location filename="../app/studio/MainWindow.cpp" line="974"/>
+        <location filename="../app/studio/MainWindow.cpp" line="993"/>
         <source>Import zone: the file %1 does not exist</source>
         <translation>Importar zona: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1009"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1018"/>
         <source>Rename zone to “%1”</source>
         <translation>Renombrar la zona a «%1»</translation>
     </message>
@@ -1091,6 +1385,44 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/OpenLayerDialog.cpp" line="30"/>
         <source>none</source>
         <translation>ninguno</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::PreferencesDialog</name>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="17"/>
+        <source>Preferences</source>
+        <translation>Preferencias</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="21"/>
+        <source>System default</source>
+        <translation>Predeterminado del sistema</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="25"/>
+        <source>&amp;Language:</source>
+        <translation>&amp;Idioma:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="28"/>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="30"/>
+        <source>Unsaved changes are written to a side file this often, for recovery after a crash</source>
+        <translation>Los cambios sin guardar se escriben en un archivo aparte con esta frecuencia, para recuperarlos tras un cierre inesperado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="31"/>
+        <source>&amp;Autosave every:</source>
+        <translation>&amp;Autoguardado cada:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/PreferencesDialog.cpp" line="33"/>
+        <source>A new language applies the next time PatrolStudio starts.</source>
+        <translation>Un idioma nuevo se aplica la próxima vez que se inicie PatrolStudio.</translation>
     </message>
 </context>
 <context>
@@ -1282,6 +1614,246 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/StatisticsDock.cpp" line="63"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::TrainingDock</name>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="36"/>
+        <source>env steps</source>
+        <translation>pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="58"/>
+        <source>Training</source>
+        <translation>Entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="70"/>
+        <source>&amp;Algorithm:</source>
+        <translation>&amp;Algoritmo:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="72"/>
+        <source>lean (for this CPU)</source>
+        <translation>ligero (para esta CPU)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="73"/>
+        <source>paper (§7, slow on a CPU)</source>
+        <translation>artículo (§7, lento en una CPU)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="74"/>
+        <source>&amp;Preset:</source>
+        <translation>&amp;Preajuste:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="79"/>
+        <source>N = </source>
+        <translation>N = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="83"/>
+        <source>L = </source>
+        <translation>L = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="86"/>
+        <source>Patrols, line of &amp;sight:</source>
+        <translation>Patrullas, línea de &amp;visión:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="88"/>
+        <source>best (highest σ)</source>
+        <translation>mejor (mayor σ)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="89"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="90"/>
+        <source>S&amp;tart:</source>
+        <translation>I&amp;nicio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
+        <source>ν = </source>
+        <translation>ν = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="100"/>
+        <source>η = </source>
+        <translation>η = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="104"/>
+        <source>α = </source>
+        <translation>α = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="107"/>
+        <source>Reward:</source>
+        <translation>Recompensa:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="112"/>
+        <source>seed </source>
+        <translation>semilla </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="116"/>
+        <source> k steps</source>
+        <translation> k pasos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="117"/>
+        <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
+        <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="121"/>
+        <source> thr.</source>
+        <translation> hilos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
+        <source>Seed, &amp;budget, threads:</source>
+        <translation>Semilla, &amp;presupuesto, hilos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
+        <source>&amp;Start</source>
+        <translation>&amp;Iniciar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="294"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pausar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="131"/>
+        <source>Save &amp;Plot…</source>
+        <translation>Guardar &amp;gráfico…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="143"/>
+        <source>episode reward</source>
+        <translation>recompensa del episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="144"/>
+        <source>loss, entropy, KL</source>
+        <translation>pérdida, entropía, KL</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
+        <source>coverage W</source>
+        <translation>cobertura W</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="146"/>
+        <source>Reward</source>
+        <translation>Recompensa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="147"/>
+        <source>Losses</source>
+        <translation>Pérdidas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="148"/>
+        <source>Coverage</source>
+        <translation>Cobertura</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <source>max</source>
+        <translation>máx.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <source>min</source>
+        <translation>mín.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="157"/>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="158"/>
+        <source>policy loss</source>
+        <translation>pérdida de la política</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
+        <source>value loss</source>
+        <translation>pérdida del valor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
+        <source>entropy</source>
+        <translation>entropía</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
+        <source>KL</source>
+        <translation>KL</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <source>%1 greedy</source>
+        <translation>%1 voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
+        <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
+        <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
+        <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
+        <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="211"/>
+        <source>Save Plot</source>
+        <translation>Guardar gráfico</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="211"/>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
+        <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="258"/>
+        <source>Train: build a grid first</source>
+        <translation>Entrenar: construya primero una cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="294"/>
+        <source>&amp;Resume</source>
+        <translation>&amp;Reanudar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="307"/>
+        <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
+        <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="376"/>
+        <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
+        <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>
 </context>
 <context>
