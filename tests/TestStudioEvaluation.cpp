@@ -4,6 +4,9 @@
 // tests/data/mesa-reference/expected.md, runs off the GUI thread, can be cancelled, and exports
 // exactly the ComparisonTable's own CSV, Markdown and LaTeX.
 
+#include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
 #include "grid/GridBuilder.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
@@ -88,6 +91,7 @@ private Q_SLOTS:
     void modelBoldAndTooltips();
     void modelAddRowsKeepsPaperOrder();
     void dockGreedyBestMatchesExpected();
+    void dockBothStarts();
     void dockCancel();
     void dockBadRunFails();
     void dockExport_data();
@@ -242,6 +246,42 @@ void TestStudioEvaluation::dockGreedyBestMatchesExpected()
     QCOMPARE(bars->data()->size(), 4);
     QCOMPARE(bars->data()->at(0)->value, 1.0);
     QCOMPARE(bars->data()->at(3)->value, 0.213);
+}
+
+void TestStudioEvaluation::dockBothStarts()
+{
+    // "both": a random-start row (S episodes) before the best-start row (one deterministic
+    // episode), the random one as patrol evaluate --policy greedy --init random --episodes 10 --seed 1.
+    EvaluationDock dock;
+    dock.setCells(m_mesa);
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("both")));
+    dock.episodesSpin()->setValue(10);
+    QVERIFY(runDock(dock, 5));
+    const auto &rows = dock.model()->table().rows();
+    QCOMPARE(rows.size(), size_t{2});
+    QCOMPARE(rows[0].init, QStringLiteral("random"));
+    QCOMPARE(rows[0].episodes, 10);
+    QCOMPARE(rows[1].init, QStringLiteral("best"));
+    QCOMPARE(rows[1].episodes, 1);
+    QCOMPARE(*rows[1].w[0], 0.667); // expected.md, N = 5
+
+    const PatrolGraph graph(*m_mesa);
+    EvaluationRequest request;
+    request.scenario.agents = 5;
+    request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
+    request.scenario.start = StartMode::Random;
+    request.episodes = 10;
+    request.seed = 1;
+    request.routes = RouteKind::StartAndPostStep;
+    GreedyPolicy greedy;
+    const EvaluationResult direct = EvaluationRunner::run(graph, request, greedy);
+    for (size_t k = 0; k < 4; ++k) {
+        QCOMPARE(rows[0].w[k], direct.coverage.psi[k].w);
+        QCOMPARE(rows[0].spread[k]->sd, direct.coverage.psi[k].perEpisode->sd);
+    }
+    QCOMPARE(rows[0].entropy, direct.coverage.entropyPaper);
+    // The tooltip of a random row shows a real spread (10 episodes).
+    QVERIFY(dock.model()->data(dock.model()->index(0, ComparisonTableModel::W3Column), Qt::ToolTipRole).toString().endsWith(QStringLiteral("over 10 episode(s)")));
 }
 
 void TestStudioEvaluation::dockCancel()
