@@ -1,6 +1,9 @@
 #include "studio/MainWindow.h"
 #include "studio/StudioMain.h"
 #include "studio/StudioProject.h"
+#include "studio/TrainingCurves.h"
+#include "studio/TrainingDock.h"
+#include "studio/TrainingTask.h"
 #include "synth/SyntheticCity.h"
 
 #include <QElapsedTimer>
@@ -70,6 +73,7 @@ class TestStudioLatency : public QObject
 private Q_SLOTS:
     void guiStaysResponsiveDuringGridBuilds_data();
     void guiStaysResponsiveDuringGridBuilds();
+    void guiStaysResponsiveDuringTraining();
 
 private:
     QTemporaryDir m_dir;
@@ -147,6 +151,47 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     qInfo("%s probe: %d timer ticks, longest wall-clock wait %lld ms; longest event on the GUI thread %.1f ms CPU", qPrintable(city), ticks,
           worst, app->longestMs);
     QVERIFY(ticks > 0);
+    QVERIFY2(app->longestMs < 50.0, qPrintable(QStringLiteral("an event blocked the GUI thread for %1 ms").arg(app->longestMs)));
+}
+
+// The same probe while the training panel trains VDPPO (lean networks, 40 episodes per iteration,
+// 6 iterations) on the Mesa grid on its worker thread, with the curves redrawn on their timer.
+void TestStudioLatency::guiStaysResponsiveDuringTraining()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+        QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
+    StudioOptions options;
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    MainWindow window(options);
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy shown(&window, &MainWindow::gridShown);
+    QVERIFY(window.openProject(defaultProjectPath()));
+    QVERIFY(shown.wait(60000));
+    TrainingDock *dock = window.trainingDock();
+    dock->setRunsFolder(m_dir.filePath(QStringLiteral("runs")));
+    dock->setLearnOverride([](LearnConfig &c) {
+        c.episodesPerIteration = 40;
+        c.totalEnvSteps = 6 * 40 * 50;
+        c.evaluationEvery = 2;
+        c.evaluationEpisodes = 20;
+    });
+    dock->show();
+    dock->raise();
+    QSignalSpy finished(dock->task(), &TrainingTask::finished);
+    QSignalSpy errors(dock, &TrainingDock::errorReported);
+    auto *app = static_cast<ProbeApplication *>(QCoreApplication::instance());
+    app->longestMs = 0.0;
+    app->measuring = true;
+    QVERIFY(dock->startTraining());
+    QVERIFY2(finished.wait(120000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
+    app->measuring = false;
+    QCOMPARE(dock->curves()->steps.size(), 6);
+    QVERIFY(dock->redraws() > 0);
+    qInfo("training probe: longest event on the GUI thread %.1f ms CPU, %d redraws", app->longestMs, dock->redraws());
     QVERIFY2(app->longestMs < 50.0, qPrintable(QStringLiteral("an event blocked the GUI thread for %1 ms").arg(app->longestMs)));
 }
 

@@ -14,7 +14,9 @@
 #include "ReplaceZoneCommand.h"
 #include "VertexEditTool.h"
 #include "ZoneSelectTool.h"
+#include "EvaluationDock.h"
 #include "PreferencesDialog.h"
+#include "TrainingDock.h"
 #include "ZoneImportDialog.h"
 #include "grid/ZoneCatalog.h"
 #include "ZoneDrawTool.h"
@@ -89,6 +91,23 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_layers);
     addDockWidget(Qt::LeftDockWidgetArea, m_scenario);
     addDockWidget(Qt::RightDockWidgetArea, m_statistics);
+    // Training and evaluation (issue 6) share the right side with Statistics, as tabs.
+    m_training = new TrainingDock(this);
+    m_training->setShowDialogs(m_options.showDialogs);
+    m_evaluation = new EvaluationDock(this);
+    m_evaluation->setShowDialogs(m_options.showDialogs);
+    addDockWidget(Qt::RightDockWidgetArea, m_training);
+    addDockWidget(Qt::RightDockWidgetArea, m_evaluation);
+    tabifyDockWidget(m_statistics, m_training);
+    tabifyDockWidget(m_training, m_evaluation);
+    m_statistics->raise();
+    connect(m_training, &TrainingDock::errorReported, this, &MainWindow::reportError);
+    connect(m_evaluation, &EvaluationDock::evaluationFailed, this, &MainWindow::reportError);
+    connect(m_training, &TrainingDock::runStarted, this, [this](const QString &runDir) {
+        // The project refers to its runs; the Evaluation dock can evaluate the newest one.
+        m_project.runs << runDir;
+        markModified();
+    });
     m_layers->setMapStyle(m_map->mapStyle());
     m_scenario->zoneBox()->setModel(m_zones);
     auto *history = new QDockWidget(tr("History"), this);
@@ -282,7 +301,8 @@ void MainWindow::createActions()
     view->addAction(pan);
     view->addSeparator();
     QMenu *panels = view->addMenu(tr("&Panels"));
-    panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction()});
+    panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction(),
+                        m_training->toggleViewAction(), m_evaluation->toggleViewAction()});
 
     QMenu *zoneMenu = menuBar()->addMenu(tr("&Zone"));
     QAction *draw = action(QStringLiteral("actionDrawZone"), tr("&Draw Zone"), QKeySequence(tr("Ctrl+D")), "draw-polygon");
@@ -478,8 +498,21 @@ void MainWindow::installProject(StudioProject project, const QString &path, bool
     m_modified = modified;
     locateMissingFiles();
     updateTitle();
+    m_training->setRunsFolder(runsFolder());
+    m_training->setCells(nullptr);
+    m_evaluation->setCells(nullptr);
     Q_EMIT projectOpened();
     refreshGrid();
+}
+
+QString MainWindow::runsFolder() const
+{
+    // Next to the project file ("city.patrolproj" -> "city-runs/"); an unsaved project trains into
+    // the application's data folder.
+    if (m_projectPath.isEmpty())
+        return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/runs");
+    const QFileInfo info(m_projectPath);
+    return info.absolutePath() + QLatin1Char('/') + info.completeBaseName() + QStringLiteral("-runs");
 }
 
 bool MainWindow::newProject()
@@ -518,6 +551,7 @@ bool MainWindow::saveProject(const QString &path)
     }
     const QString previousSide = autosavePath();
     m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_training->setRunsFolder(runsFolder());
     m_modified = false;
     QFile::remove(previousSide);
     QFile::remove(autosavePath());
@@ -608,6 +642,10 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
     }
     m_scenario->filterPanel()->setCrimes(m_result->crimes);
     statusBar()->clearMessage();
+    // The docks share the result's cell table (aliasing: it lives as long as the result).
+    const std::shared_ptr<const CellTable> cells = m_result->cells.size() > 0 ? std::shared_ptr<const CellTable>(m_result, &m_result->cells) : nullptr;
+    m_training->setCells(cells);
+    m_evaluation->setCells(cells);
     if (m_result->cells.size() == 0) {
         // A preview of the data: no grid statistics yet.
         m_statistics->clear();

@@ -28,7 +28,9 @@ namespace patrol::studio {
 
 class LayersDock;
 class ScenarioDock;
+class EvaluationDock;
 class StatisticsDock;
+class TrainingDock;
 class ZoneListModel;
 
 struct StudioOptions
@@ -59,6 +61,10 @@ public:
     LayersDock *layersDock() const { return m_layers; }
     ScenarioDock *scenarioDock() const { return m_scenario; }
     StatisticsDock *statisticsDock() const { return m_statistics; }
+    TrainingDock *trainingDock() const { return m_training; }
+    EvaluationDock *evaluationDock() const { return m_evaluation; }
+    // Where the training panel puts new runs: "<project>-runs/" next to the project file.
+    QString runsFolder() const;
     GridBuildTask *buildTask() const { return m_task; }
     ZoneListModel *zoneModel() const { return m_zones; }
     QUndoStack *undoStack() const { return m_undo; }
@@ -184,6 +190,8 @@ private:
     LayersDock *m_layers = nullptr;
     ScenarioDock *m_scenario = nullptr;
     StatisticsDock *m_statistics = nullptr;
+    TrainingDock *m_training = nullptr;
+    EvaluationDock *m_evaluation = nullptr;
     QDockWidget *m_history = nullptr;
     QLabel *m_statsLabel = nullptr;
     QLabel *m_cursorLabel = nullptr;

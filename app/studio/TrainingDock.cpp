@@ -1,0 +1,385 @@
+#include "TrainingDock.h"
+
+#include "CellTable.h"
+#include "PatrolError.h"
+#include "QCustomPlotSupport.h"
+#include "TrainingCurves.h"
+#include "TrainingTask.h"
+
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSvgGenerator>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace patrol::studio {
+
+namespace {
+
+QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
+{
+    auto *plot = new QCustomPlot(parent);
+    plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot->xAxis->setLabel(QCoreApplication::translate("patrol::studio::TrainingDock", "env steps"));
+    plot->yAxis->setLabel(yLabel);
+    plot->legend->setVisible(true);
+    plot->legend->setFont(QFont(plot->font().family(), 8));
+    plot->setMinimumHeight(180);
+    return plot;
+}
+
+QCPGraph *addGraph(QCustomPlot *plot, const QString &name, const QColor &colour, Qt::PenStyle style = Qt::SolidLine)
+{
+    QCPGraph *g = plot->addGraph();
+    g->setName(name);
+    g->setPen(QPen(colour, 1.6, style));
+    return g;
+}
+
+// Tableau colours, as the map's crime types.
+const QColor kBlue(0x1f, 0x77, 0xb4), kOrange(0xff, 0x7f, 0x0e), kGreen(0x2c, 0xa0, 0x2c), kRed(0xd6, 0x27, 0x28), kPurple(0x94, 0x67, 0xbd);
+
+} // namespace
+
+TrainingDock::TrainingDock(QWidget *parent)
+    : QDockWidget(tr("Training"), parent)
+{
+    setObjectName(QStringLiteral("TrainingDock"));
+    m_task = new TrainingTask(this);
+    m_curves = new TrainingCurves(this);
+    auto *content = new QWidget(this);
+    auto *layout = new QVBoxLayout(content);
+    auto *form = new QFormLayout;
+    m_algorithm = new QComboBox(content);
+    m_algorithm->addItem(QStringLiteral("VDPPO"), int(LearnAlgorithm::Vdppo));
+    m_algorithm->addItem(QStringLiteral("IPPO"), int(LearnAlgorithm::Ippo));
+    m_algorithm->addItem(QStringLiteral("MAPPO"), int(LearnAlgorithm::Mappo));
+    form->addRow(tr("&Algorithm:"), m_algorithm);
+    m_preset = new QComboBox(content);
+    m_preset->addItem(tr("lean (for this CPU)"), QStringLiteral("lean"));
+    m_preset->addItem(tr("paper (§7, slow on a CPU)"), QStringLiteral("paper"));
+    form->addRow(tr("&Preset:"), m_preset);
+    auto *nl = new QHBoxLayout;
+    m_agents = new QSpinBox(content);
+    m_agents->setRange(1, 30);
+    m_agents->setValue(5);
+    m_agents->setPrefix(tr("N = "));
+    m_los = new QSpinBox(content);
+    m_los->setRange(0, 20);
+    m_los->setValue(3);
+    m_los->setPrefix(tr("L = "));
+    nl->addWidget(m_agents);
+    nl->addWidget(m_los);
+    form->addRow(tr("Patrols, line of &sight:"), nl);
+    m_start = new QComboBox(content);
+    m_start->addItem(tr("best (highest σ)"), int(StartMode::Best));
+    m_start->addItem(tr("random"), int(StartMode::Random));
+    form->addRow(tr("S&tart:"), m_start);
+    const ScenarioConfig defaults;
+    auto *rewards = new QHBoxLayout;
+    m_nu = new QDoubleSpinBox(content);
+    m_nu->setRange(-1000, 0);
+    m_nu->setValue(defaults.nu);
+    m_nu->setPrefix(tr("ν = "));
+    m_eta = new QDoubleSpinBox(content);
+    m_eta->setRange(0.1, 1000);
+    m_eta->setValue(defaults.eta);
+    m_eta->setPrefix(tr("η = "));
+    m_alpha = new QDoubleSpinBox(content);
+    m_alpha->setRange(0, 1000);
+    m_alpha->setValue(defaults.alpha);
+    m_alpha->setPrefix(tr("α = "));
+    for (QDoubleSpinBox *b : {m_nu, m_eta, m_alpha})
+        rewards->addWidget(b);
+    form->addRow(tr("Reward:"), rewards);
+    auto *run = new QHBoxLayout;
+    m_seed = new QSpinBox(content);
+    m_seed->setRange(0, 1000000000);
+    m_seed->setValue(1);
+    m_seed->setPrefix(tr("seed "));
+    m_budget = new QSpinBox(content);
+    m_budget->setRange(1, 1000000);
+    m_budget->setValue(3000);
+    m_budget->setSuffix(tr(" k steps"));
+    m_budget->setToolTip(tr("Training budget in thousands of env steps (one env step moves all N patrols once)"));
+    m_threads = new QSpinBox(content);
+    m_threads->setRange(1, 16);
+    m_threads->setValue(1);
+    m_threads->setSuffix(tr(" thr."));
+    for (QSpinBox *b : {m_seed, m_budget, m_threads})
+        run->addWidget(b);
+    form->addRow(tr("Seed, &budget, threads:"), run);
+    layout->addLayout(form);
+
+    auto *buttons = new QHBoxLayout;
+    m_startButton = new QPushButton(tr("&Start"), content);
+    m_pauseButton = new QPushButton(tr("&Pause"), content);
+    m_cancelButton = new QPushButton(tr("&Cancel"), content);
+    auto *exportButton = new QPushButton(tr("Save &Plot…"), content);
+    for (QPushButton *b : {m_startButton, m_pauseButton, m_cancelButton, exportButton})
+        buttons->addWidget(b);
+    layout->addLayout(buttons);
+    m_progress = new QProgressBar(content);
+    m_progress->setRange(0, 1000);
+    layout->addWidget(m_progress);
+    m_progressLabel = new QLabel(content);
+    m_progressLabel->setWordWrap(true);
+    layout->addWidget(m_progressLabel);
+
+    m_tabs = new QTabWidget(content);
+    m_rewardPlot = newPlot(m_tabs, tr("episode reward"));
+    m_lossPlot = newPlot(m_tabs, tr("loss, entropy, KL"));
+    m_coveragePlot = newPlot(m_tabs, tr("coverage W"));
+    m_tabs->addTab(m_rewardPlot, tr("Reward"));
+    m_tabs->addTab(m_lossPlot, tr("Losses"));
+    m_tabs->addTab(m_coveragePlot, tr("Coverage"));
+    layout->addWidget(m_tabs, 1);
+    setWidget(content);
+
+    // Reward: the min-max band (graph 1 filled down to graph 2), then the mean.
+    QCPGraph *max = addGraph(m_rewardPlot, tr("max"), QColor(0x1f, 0x77, 0xb4, 60));
+    QCPGraph *min = addGraph(m_rewardPlot, tr("min"), QColor(0x1f, 0x77, 0xb4, 60));
+    max->setBrush(QColor(0x1f, 0x77, 0xb4, 40));
+    max->setChannelFillGraph(min);
+    addGraph(m_rewardPlot, tr("mean"), kBlue);
+    addGraph(m_lossPlot, tr("policy loss"), kBlue);
+    addGraph(m_lossPlot, tr("value loss"), kOrange);
+    addGraph(m_lossPlot, tr("entropy"), kGreen);
+    addGraph(m_lossPlot, tr("KL"), kRed);
+    m_lossPlot->graph(1)->setValueAxis(m_lossPlot->yAxis2); // the value loss is orders larger
+    m_lossPlot->yAxis2->setVisible(true);
+    m_lossPlot->yAxis2->setLabel(tr("value loss"));
+    const QColor wColours[4]{kBlue, kOrange, kGreen, kPurple};
+    const QString wNames[4]{QStringLiteral("W3"), QStringLiteral("W5"), QStringLiteral("W10"), QStringLiteral("W20")};
+    for (int i = 0; i < 4; ++i)
+        addGraph(m_coveragePlot, wNames[i], wColours[i]);
+    for (int i = 0; i < 4; ++i)
+        addGraph(m_coveragePlot, tr("%1 greedy").arg(wNames[i]), wColours[i], Qt::DashLine);
+    m_coveragePlot->yAxis->setRange(0, 1.05);
+
+    m_redrawTimer.setInterval(500);
+    connect(&m_redrawTimer, &QTimer::timeout, this, &TrainingDock::redraw);
+    m_redrawTimer.start();
+    connect(m_curves, &TrainingCurves::recordAdded, this, [this] { m_dirty = true; });
+    connect(m_task, &TrainingTask::recordReceived, m_curves, &TrainingCurves::add);
+    connect(m_task, &TrainingTask::progressChanged, this, [this](double percent) {
+        m_progress->setValue(qRound(percent * 10.0));
+        updateProgress();
+    });
+    connect(m_task, &TrainingTask::finished, this, [this](const TrainResult &result) {
+        m_dirty = true;
+        redraw();
+        updateButtons();
+        m_progressLabel->setText(result.canceled ? tr("Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2")
+                                                       .arg(QLocale().toString(result.envSteps), QDir::toNativeSeparators(m_runDir))
+                                                 : tr("Finished: %1 env steps, W3 %2 (greedy %3)")
+                                                       .arg(QLocale().toString(result.envSteps))
+                                                       .arg(result.lastEvaluation.w3, 0, 'f', 3)
+                                                       .arg(result.baseline.w3, 0, 'f', 3));
+        Q_EMIT runFinished(m_runDir, result.canceled);
+    });
+    connect(m_task, &TrainingTask::failed, this, [this](const QString &message) {
+        updateButtons();
+        m_progressLabel->setText(message);
+        Q_EMIT errorReported(message);
+    });
+    connect(m_startButton, &QPushButton::clicked, this, &TrainingDock::startTraining);
+    connect(m_pauseButton, &QPushButton::clicked, this, [this] {
+        if (m_task->isPaused())
+            m_task->resume();
+        else
+            m_task->pause();
+        updateButtons();
+    });
+    connect(m_cancelButton, &QPushButton::clicked, m_task, &TrainingTask::cancel);
+    connect(exportButton, &QPushButton::clicked, this, [this] {
+        if (!m_showDialogs)
+            return;
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Plot"), m_runDir, tr("PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)"));
+        if (!path.isEmpty())
+            exportPlot(path);
+    });
+    updateButtons();
+}
+
+TrainingDock::~TrainingDock() = default;
+
+void TrainingDock::setCells(std::shared_ptr<const CellTable> cells)
+{
+    m_cells = std::move(cells);
+    updateButtons();
+}
+
+void TrainingDock::setRunsFolder(const QString &folder)
+{
+    m_runsFolder = folder;
+}
+
+QCustomPlot *TrainingDock::plot(int tab) const
+{
+    return tab == 0 ? m_rewardPlot : tab == 1 ? m_lossPlot : m_coveragePlot;
+}
+
+TrainerSettings TrainingDock::settings() const
+{
+    TrainerSettings s;
+    s.learn = LearnConfig::fromPreset(m_preset->currentData().toString());
+    s.learn.algorithm = static_cast<LearnAlgorithm>(m_algorithm->currentData().toInt());
+    s.learn.totalEnvSteps = static_cast<long long>(m_budget->value()) * 1000;
+    if (m_override)
+        m_override(s.learn);
+    s.scenario.agents = m_agents->value();
+    s.scenario.lineOfSight = m_los->value();
+    s.scenario.start = static_cast<StartMode>(m_start->currentData().toInt());
+    s.scenario.nu = m_nu->value();
+    s.scenario.eta = m_eta->value();
+    s.scenario.alpha = m_alpha->value();
+    s.seed = static_cast<unsigned long long>(m_seed->value());
+    s.threads = m_threads->value();
+    return s;
+}
+
+bool TrainingDock::startTraining()
+{
+    if (!m_cells || m_cells->size() == 0) {
+        Q_EMIT errorReported(tr("Train: build a grid first"));
+        return false;
+    }
+    if (m_task->isRunning())
+        return false;
+    const QString base = m_runsFolder.isEmpty() ? QDir::currentPath() : m_runsFolder;
+    QString dir = QDir(base).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+    for (int k = 2; QFileInfo::exists(dir); ++k)
+        dir = QDir(base).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) + QStringLiteral("-%1").arg(k));
+    TrainerSettings s = settings();
+    s.runDir = dir;
+    s.cellsPath = QDir(dir).filePath(QStringLiteral("cells.jsonl"));
+    try {
+        if (!QDir().mkpath(dir))
+            throw PatrolError(QStringLiteral("run folder %1: cannot be created").arg(dir));
+        m_cells->writeJsonl(s.cellsPath);
+    } catch (const PatrolError &e) {
+        Q_EMIT errorReported(e.message());
+        return false;
+    }
+    m_runDir = dir;
+    m_curves->clear();
+    m_dirty = true;
+    m_clock.start();
+    m_progress->setValue(0);
+    m_task->start(s);
+    updateButtons();
+    Q_EMIT runStarted(dir);
+    return true;
+}
+
+void TrainingDock::updateButtons()
+{
+    const bool running = m_task->isRunning();
+    m_startButton->setEnabled(!running && m_cells && m_cells->size() > 0);
+    m_pauseButton->setEnabled(running);
+    m_pauseButton->setText(m_task->isPaused() ? tr("&Resume") : tr("&Pause"));
+    m_cancelButton->setEnabled(running);
+}
+
+void TrainingDock::updateProgress()
+{
+    if (!m_task->isRunning() || m_curves->steps.isEmpty())
+        return;
+    const double done = m_curves->steps.last();
+    const double total = static_cast<double>(m_task->settings().learn.totalEnvSteps);
+    const double elapsed = m_clock.elapsed() / 1000.0;
+    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+    const int eta = rate > 0.0 ? static_cast<int>((total - done) / rate) : 0;
+    m_progressLabel->setText(tr("%1 of %2 env steps · %3 env-steps/s · ETA %4:%5")
+                                 .arg(QLocale().toString(static_cast<qlonglong>(done)), QLocale().toString(static_cast<qlonglong>(total)))
+                                 .arg(QLocale().toString(rate, 'f', 0))
+                                 .arg(eta / 60)
+                                 .arg(eta % 60, 2, 10, QLatin1Char('0')));
+}
+
+void TrainingDock::redraw()
+{
+    if (!m_dirty)
+        return;
+    m_dirty = false;
+    ++m_redraws;
+    const TrainingCurves &c = *m_curves;
+    m_rewardPlot->graph(0)->setData(c.steps, c.rewardMax, true);
+    m_rewardPlot->graph(1)->setData(c.steps, c.rewardMin, true);
+    m_rewardPlot->graph(2)->setData(c.steps, c.rewardMean, true);
+    m_lossPlot->graph(0)->setData(c.steps, c.policyLoss, true);
+    m_lossPlot->graph(1)->setData(c.steps, c.valueLoss, true);
+    m_lossPlot->graph(2)->setData(c.steps, c.entropy, true);
+    m_lossPlot->graph(3)->setData(c.steps, c.kl, true);
+    const QVector<double> *w[4]{&c.w3, &c.w5, &c.w10, &c.w20};
+    for (int i = 0; i < 4; ++i) {
+        m_coveragePlot->graph(i)->setData(c.evalSteps, *w[i], true);
+        if (std::isfinite(c.baselineW[i]) && !c.steps.isEmpty()) {
+            const double total = std::max(c.steps.last(), static_cast<double>(m_task->settings().learn.totalEnvSteps));
+            m_coveragePlot->graph(4 + i)->setData(QVector<double>{0.0, total}, QVector<double>{c.baselineW[i], c.baselineW[i]}, true);
+        } else {
+            m_coveragePlot->graph(4 + i)->data()->clear();
+        }
+    }
+    for (QCustomPlot *p : {m_rewardPlot, m_lossPlot}) {
+        p->rescaleAxes();
+        p->replot(QCustomPlot::rpQueuedReplot);
+    }
+    m_coveragePlot->xAxis->rescale();
+    m_coveragePlot->replot(QCustomPlot::rpQueuedReplot);
+    updateProgress();
+}
+
+bool TrainingDock::exportPlot(const QString &path)
+{
+    m_dirty = true;
+    redraw();
+    QCustomPlot *p = plot(m_tabs->currentIndex());
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    const int w = std::max(p->width(), 800), h = std::max(p->height(), 500);
+    // Written to a temporary file and renamed, so a failed export leaves nothing behind.
+    const QString temp = path + QStringLiteral(".part");
+    bool ok = false;
+    if (suffix == QLatin1String("png")) {
+        ok = p->savePng(temp, w, h);
+    } else if (suffix == QLatin1String("pdf")) {
+        ok = p->savePdf(temp, w, h);
+    } else if (suffix == QLatin1String("svg")) {
+        // QCustomPlot has no SVG writer of its own: paint it through QSvgGenerator.
+        QSvgGenerator svg;
+        svg.setFileName(temp);
+        svg.setSize(QSize(w, h));
+        svg.setViewBox(QRect(0, 0, w, h));
+        QCPPainter painter(&svg);
+        ok = painter.isActive();
+        if (ok) {
+            p->toPainter(&painter, w, h);
+            ok = painter.end();
+        }
+    }
+    if (ok) {
+        QFile::remove(path);
+        ok = QFile::rename(temp, path);
+    }
+    if (!ok)
+        QFile::remove(temp);
+    if (!ok)
+        Q_EMIT errorReported(tr("Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)").arg(path));
+    return ok;
+}
+
+} // namespace patrol::studio

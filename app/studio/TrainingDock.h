@@ -1,0 +1,122 @@
+#pragma once
+
+#include "learn/Trainer.h"
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTabWidget;
+class QCustomPlot;
+
+namespace patrol {
+class CellTable;
+}
+
+namespace patrol::studio {
+
+class TrainingCurves;
+class TrainingTask;
+
+// The training panel: the run's settings (algorithm, preset, N, L, start mode, ν, η, α, seed,
+// budget in env steps, threads), Start / Pause / Resume / Cancel, progress (env steps, rate, ETA)
+// and live curves against env steps on three tabs: episode reward (mean with the min–max band),
+// losses (policy, value, entropy, KL) and coverage (W3…W20 of the periodic evaluations with the
+// greedy values dashed). The trainer runs on a worker thread (TrainingTask); the plots are redrawn
+// on a timer, not once per record. Zoom and pan with the wheel and drag; plots export to PNG, SVG
+// and PDF.
+class TrainingDock : public QDockWidget
+{
+    Q_OBJECT
+public:
+    explicit TrainingDock(QWidget *parent = nullptr);
+    ~TrainingDock() override;
+
+    // The cell table to train on (the built grid); null disables Start.
+    void setCells(std::shared_ptr<const CellTable> cells);
+    // Where new runs go: a folder per run, named by its start time, under `folder`.
+    void setRunsFolder(const QString &folder);
+    const QString &runsFolder() const { return m_runsFolder; }
+    void setShowDialogs(bool show) { m_showDialogs = show; }
+
+    // The settings Start would use (run folder not yet created).
+    TrainerSettings settings() const;
+    // Writes cells.jsonl into a new run folder and starts training; false (and errorReported) if
+    // there is no grid or the folder cannot be written.
+    bool startTraining();
+    // Exports the current tab's plot by suffix: .png, .svg or .pdf.
+    bool exportPlot(const QString &path);
+
+    TrainingTask *task() const { return m_task; }
+    TrainingCurves *curves() const { return m_curves; }
+    QString currentRunDir() const { return m_runDir; }
+    QSpinBox *agentsBox() const { return m_agents; }
+    QSpinBox *losBox() const { return m_los; }
+    QComboBox *presetBox() const { return m_preset; }
+    QComboBox *algorithmBox() const { return m_algorithm; }
+    QComboBox *startBox() const { return m_start; }
+    QSpinBox *budgetBox() const { return m_budget; }
+    QSpinBox *seedBox() const { return m_seed; }
+    QPushButton *startButton() const { return m_startButton; }
+    QPushButton *pauseButton() const { return m_pauseButton; }
+    QPushButton *cancelButton() const { return m_cancelButton; }
+    QLabel *progressLabel() const { return m_progressLabel; }
+    QCustomPlot *plot(int tab) const;
+    // How many times the plots were redrawn (for tests: they follow the timer, not the records).
+    int redraws() const { return m_redraws; }
+    // Learn config overrides applied on top of the preset (tests use small networks).
+    void setLearnOverride(std::function<void(LearnConfig &)> override) { m_override = std::move(override); }
+
+Q_SIGNALS:
+    void errorReported(const QString &message);
+    void runStarted(const QString &runDir);
+    void runFinished(const QString &runDir, bool canceled);
+
+private:
+    void updateButtons();
+    void redraw();
+    void updateProgress();
+
+    std::shared_ptr<const CellTable> m_cells;
+    QString m_runsFolder;
+    QString m_runDir;
+    bool m_showDialogs = true;
+    std::function<void(LearnConfig &)> m_override;
+    TrainingTask *m_task = nullptr;
+    TrainingCurves *m_curves = nullptr;
+    QComboBox *m_algorithm = nullptr;
+    QComboBox *m_preset = nullptr;
+    QSpinBox *m_agents = nullptr;
+    QSpinBox *m_los = nullptr;
+    QComboBox *m_start = nullptr;
+    QDoubleSpinBox *m_nu = nullptr;
+    QDoubleSpinBox *m_eta = nullptr;
+    QDoubleSpinBox *m_alpha = nullptr;
+    QSpinBox *m_seed = nullptr;
+    QSpinBox *m_budget = nullptr; // thousands of env steps
+    QSpinBox *m_threads = nullptr;
+    QPushButton *m_startButton = nullptr;
+    QPushButton *m_pauseButton = nullptr;
+    QPushButton *m_cancelButton = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_progressLabel = nullptr;
+    QTabWidget *m_tabs = nullptr;
+    QCustomPlot *m_rewardPlot = nullptr;
+    QCustomPlot *m_lossPlot = nullptr;
+    QCustomPlot *m_coveragePlot = nullptr;
+    QTimer m_redrawTimer;
+    QElapsedTimer m_clock;
+    bool m_dirty = false;
+    int m_redraws = 0;
+};
+
+} // namespace patrol::studio
