@@ -86,7 +86,9 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_browse->setText(tr("Browse…"));
     runRow->addWidget(m_runDir);
     runRow->addWidget(m_browse);
-    form->addRow(tr("&Trained run:"), runRow);
+    auto *runLabel = new QLabel(tr("&Trained run:"), body); // a layout row gets no buddy by itself
+    runLabel->setBuddy(m_runDir);
+    form->addRow(runLabel, runRow);
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;
