@@ -10,11 +10,17 @@
 #include "ZoneDrawTool.h"
 #include "grid/GridBuilder.h"
 #include "studio/StudioProject.h"
+#include "studio/TrainingCurves.h"
+#include "studio/TrainingDock.h"
+#include "studio/TrainingTask.h"
+
+#include "studio/QCustomPlotSupport.h"
 #include "studio/ZoneListModel.h"
 #include "synth/SyntheticCity.h"
 
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTest>
 
 using namespace patrol;
@@ -132,6 +138,29 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     QCOMPARE(saved.crimes.layer, QStringLiteral("crimes"));
     QCOMPARE(saved.zones.size(), size_t(1));
     QCOMPARE(GridBuilder::build(saved.gridRequest()).cells.size(), direct.cells.size());
+
+    // A short training run from the Training dock (lean networks, 8 iterations of 40 episodes),
+    // into "<project>-runs/" next to the project.
+    TrainingDock *training = window.trainingDock();
+    training->show();
+    training->raise();
+    training->setLearnOverride([](LearnConfig &c) {
+        c.episodesPerIteration = 40;
+        c.totalEnvSteps = 8 * 40 * 50;
+        c.evaluationEvery = 2;
+        c.evaluationEpisodes = 20;
+    });
+    QSignalSpy finished(training->task(), &TrainingTask::finished);
+    QVERIFY(training->startTraining());
+    QVERIFY(training->currentRunDir().startsWith(dir.filePath(QStringLiteral("my-city-runs/"))));
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(training->curves()->steps.size(), 8);
+    QCOMPARE(window.project().runs.size(), 1);
+    QVERIFY(window.isModified()); // the project now refers to the run
+    waitForMap(map);
+    training->tabs()->setCurrentIndex(2); // coverage, with the greedy dashed
+    training->plot(2)->replot();
+    shoot(&window, "walkthrough-training.png");
     QVERIFY(errors.isEmpty());
 }
 

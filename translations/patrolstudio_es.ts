@@ -1660,8 +1660,8 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/TrainingDock.cpp" line="86"/>
-        <source>Patrols, line of &amp;sight:</source>
-        <translation>Patrullas, línea de &amp;visión:</translation>
+        <source>Patrols, line of sight:</source>
+        <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
         <location filename="../app/studio/TrainingDock.cpp" line="88"/>
@@ -1720,8 +1720,8 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/TrainingDock.cpp" line="124"/>
-        <source>Seed, &amp;budget, threads:</source>
-        <translation>Semilla, &amp;presupuesto, hilos:</translation>
+        <source>Seed, budget, threads:</source>
+        <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
         <location filename="../app/studio/TrainingDock.cpp" line="128"/>

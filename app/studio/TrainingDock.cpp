@@ -83,7 +83,7 @@ TrainingDock::TrainingDock(QWidget *parent)
     m_los->setPrefix(tr("L = "));
     nl->addWidget(m_agents);
     nl->addWidget(m_los);
-    form->addRow(tr("Patrols, line of &sight:"), nl);
+    form->addRow(tr("Patrols, line of sight:"), nl);
     m_start = new QComboBox(content);
     m_start->addItem(tr("best (highest σ)"), int(StartMode::Best));
     m_start->addItem(tr("random"), int(StartMode::Random));
@@ -121,7 +121,7 @@ TrainingDock::TrainingDock(QWidget *parent)
     m_threads->setSuffix(tr(" thr."));
     for (QSpinBox *b : {m_seed, m_budget, m_threads})
         run->addWidget(b);
-    form->addRow(tr("Seed, &budget, threads:"), run);
+    form->addRow(tr("Seed, budget, threads:"), run);
     layout->addLayout(form);
 
     auto *buttons = new QHBoxLayout;

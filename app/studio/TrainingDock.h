@@ -71,6 +71,7 @@ public:
     QPushButton *cancelButton() const { return m_cancelButton; }
     QLabel *progressLabel() const { return m_progressLabel; }
     QCustomPlot *plot(int tab) const;
+    QTabWidget *tabs() const { return m_tabs; }
     // How many times the plots were redrawn (for tests: they follow the timer, not the records).
     int redraws() const { return m_redraws; }
     // Learn config overrides applied on top of the preset (tests use small networks).
