@@ -1,13 +1,17 @@
 // The Evaluation dock of the studio (issue 6): the comparison table model on a hand-made table
 // (printed values, bold best cells, spread tooltips), and the dock on the snapped Mesa grid: the
 // greedy from the best start with N = 2, 5, 10 gives the rows of
-// tests/data/mesa-reference/expected.md, runs off the GUI thread, can be cancelled, and exports
-// exactly the ComparisonTable's own CSV, Markdown and LaTeX.
+// tests/data/mesa-reference/expected.md, runs off the GUI thread, can be cancelled, evaluates a
+// tiny trained run as TrainedPolicy + EvaluationRunner do, and exports exactly the
+// ComparisonTable's own CSV, Markdown and LaTeX.
 
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "grid/GridBuilder.h"
+#include "learn/TrainedPolicy.h"
+#include "learn/Trainer.h"
+#include "TestLearnFixtures.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
 
@@ -94,6 +98,7 @@ private Q_SLOTS:
     void dockBothStarts();
     void dockCancel();
     void dockBadRunFails();
+    void dockTrainedRun();
     void dockExport_data();
     void dockExport();
 
@@ -318,6 +323,54 @@ void TestStudioEvaluation::dockBadRunFails()
     QVERIFY(failed.wait(30000));
     QVERIFY2(failed.first().first().toString().contains(dir.path()), qPrintable(failed.first().first().toString()));
     QCOMPARE(dock.model()->rowCount(), 0);
+}
+
+void TestStudioEvaluation::dockTrainedRun()
+{
+    // A tiny trained VDPPO run (N = 3, L = 1, TestLearnFixtures.h) beside the greedy: its row is
+    // what TrainedPolicy + EvaluationRunner give directly (sampling, seed 1, 5 episodes).
+    QTemporaryDir dir;
+    const CellTable cells = testing::hotspotGrid();
+    const QString cellsPath = dir.filePath(QStringLiteral("cells.jsonl"));
+    cells.writeJsonl(cellsPath);
+    const QString runDir = dir.filePath(QStringLiteral("run"));
+    Trainer(testing::tinySettings(cellsPath, runDir, 1)).run(nullptr);
+    QVERIFY(QFile::exists(Trainer::checkpointPath(runDir)));
+
+    EvaluationDock dock;
+    dock.setCells(std::make_shared<const CellTable>(cells));
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
+    dock.episodesSpin()->setValue(5);
+    dock.losSpin()->setValue(1);
+    dock.runEdit()->setText(runDir);
+    QVERIFY(runDock(dock, 3));
+    const auto &rows = dock.model()->table().rows();
+    QCOMPARE(rows.size(), size_t{2});
+    QCOMPARE(rows[0].method, QStringLiteral("Greedy")); // greedy first, beside the learned row
+    QCOMPARE(rows[1].method, QStringLiteral("VDPPO"));
+    QCOMPARE(rows[1].losLabel, QStringLiteral("1"));
+    QCOMPARE(rows[1].episodes, 5);
+
+    const PatrolGraph graph(cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = StartMode::Random;
+    request.episodes = 5;
+    request.seed = 1;
+    request.routes = RouteKind::PostStep;
+    auto policy = TrainedPolicy::load(runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
+    const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    for (size_t k = 0; k < 4; ++k)
+        QCOMPARE(rows[1].w[k], direct.coverage.psi[k].w);
+    QCOMPARE(rows[1].entropy, direct.coverage.entropyPaper);
+
+    // Another N than the run was trained with: refused, nothing added.
+    QSignalSpy failed(&dock, &EvaluationDock::evaluationFailed);
+    dock.agentsSpin()->setValue(4);
+    dock.evaluate();
+    QVERIFY(failed.wait(30000));
+    QCOMPARE(dock.model()->rowCount(), 2);
 }
 
 void TestStudioEvaluation::dockExport_data()
