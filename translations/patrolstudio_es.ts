@@ -705,476 +705,476 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="113"/>
+        <location filename="../app/studio/MainWindow.cpp" line="118"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="116"/>
+        <location filename="../app/studio/MainWindow.cpp" line="121"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="143"/>
+        <location filename="../app/studio/MainWindow.cpp" line="148"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="146"/>
+        <location filename="../app/studio/MainWindow.cpp" line="151"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="166"/>
+        <location filename="../app/studio/MainWindow.cpp" line="171"/>
         <source>Grid build cancelled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="207"/>
+        <location filename="../app/studio/MainWindow.cpp" line="212"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="208"/>
+        <location filename="../app/studio/MainWindow.cpp" line="213"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="209"/>
+        <location filename="../app/studio/MainWindow.cpp" line="214"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="211"/>
+        <location filename="../app/studio/MainWindow.cpp" line="216"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="213"/>
+        <location filename="../app/studio/MainWindow.cpp" line="218"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214"/>
-        <location filename="../app/studio/MainWindow.cpp" line="221"/>
-        <location filename="../app/studio/MainWindow.cpp" line="230"/>
-        <location filename="../app/studio/MainWindow.cpp" line="540"/>
+        <location filename="../app/studio/MainWindow.cpp" line="219"/>
+        <location filename="../app/studio/MainWindow.cpp" line="226"/>
+        <location filename="../app/studio/MainWindow.cpp" line="235"/>
+        <location filename="../app/studio/MainWindow.cpp" line="546"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="218"/>
+        <location filename="../app/studio/MainWindow.cpp" line="223"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="221"/>
-        <location filename="../app/studio/MainWindow.cpp" line="540"/>
+        <location filename="../app/studio/MainWindow.cpp" line="226"/>
+        <location filename="../app/studio/MainWindow.cpp" line="546"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="228"/>
+        <location filename="../app/studio/MainWindow.cpp" line="233"/>
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="230"/>
+        <location filename="../app/studio/MainWindow.cpp" line="235"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="234"/>
+        <location filename="../app/studio/MainWindow.cpp" line="239"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="234"/>
+        <location filename="../app/studio/MainWindow.cpp" line="239"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="236"/>
+        <location filename="../app/studio/MainWindow.cpp" line="241"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="236"/>
+        <location filename="../app/studio/MainWindow.cpp" line="241"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="240"/>
+        <location filename="../app/studio/MainWindow.cpp" line="245"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="242"/>
+        <location filename="../app/studio/MainWindow.cpp" line="247"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="242"/>
+        <location filename="../app/studio/MainWindow.cpp" line="247"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="244"/>
+        <location filename="../app/studio/MainWindow.cpp" line="249"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="245"/>
+        <location filename="../app/studio/MainWindow.cpp" line="250"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="249"/>
+        <location filename="../app/studio/MainWindow.cpp" line="254"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="249"/>
+        <location filename="../app/studio/MainWindow.cpp" line="254"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251"/>
+        <location filename="../app/studio/MainWindow.cpp" line="256"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="252"/>
+        <location filename="../app/studio/MainWindow.cpp" line="257"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="260"/>
+        <location filename="../app/studio/MainWindow.cpp" line="265"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="272"/>
+        <location filename="../app/studio/MainWindow.cpp" line="277"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="273"/>
+        <location filename="../app/studio/MainWindow.cpp" line="278"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="277"/>
+        <location filename="../app/studio/MainWindow.cpp" line="282"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="279"/>
-        <location filename="../app/studio/MainWindow.cpp" line="290"/>
+        <location filename="../app/studio/MainWindow.cpp" line="284"/>
+        <location filename="../app/studio/MainWindow.cpp" line="295"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="283"/>
+        <location filename="../app/studio/MainWindow.cpp" line="288"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="284"/>
+        <location filename="../app/studio/MainWindow.cpp" line="289"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="286"/>
+        <location filename="../app/studio/MainWindow.cpp" line="291"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="288"/>
+        <location filename="../app/studio/MainWindow.cpp" line="293"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="288"/>
+        <location filename="../app/studio/MainWindow.cpp" line="293"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="290"/>
+        <location filename="../app/studio/MainWindow.cpp" line="295"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="291"/>
+        <location filename="../app/studio/MainWindow.cpp" line="296"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="298"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="298"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="297"/>
+        <location filename="../app/studio/MainWindow.cpp" line="302"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="297"/>
+        <location filename="../app/studio/MainWindow.cpp" line="302"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="303"/>
+        <location filename="../app/studio/MainWindow.cpp" line="308"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="307"/>
+        <location filename="../app/studio/MainWindow.cpp" line="312"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="308"/>
+        <location filename="../app/studio/MainWindow.cpp" line="313"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="308"/>
+        <location filename="../app/studio/MainWindow.cpp" line="313"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="309"/>
+        <location filename="../app/studio/MainWindow.cpp" line="314"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
+        <location filename="../app/studio/MainWindow.cpp" line="317"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
+        <location filename="../app/studio/MainWindow.cpp" line="317"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="313"/>
+        <location filename="../app/studio/MainWindow.cpp" line="318"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="316"/>
+        <location filename="../app/studio/MainWindow.cpp" line="321"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="316"/>
+        <location filename="../app/studio/MainWindow.cpp" line="321"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="317"/>
+        <location filename="../app/studio/MainWindow.cpp" line="322"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="325"/>
+        <location filename="../app/studio/MainWindow.cpp" line="330"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="325"/>
+        <location filename="../app/studio/MainWindow.cpp" line="330"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="331"/>
+        <location filename="../app/studio/MainWindow.cpp" line="336"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="331"/>
+        <location filename="../app/studio/MainWindow.cpp" line="336"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="335"/>
+        <location filename="../app/studio/MainWindow.cpp" line="340"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="335"/>
+        <location filename="../app/studio/MainWindow.cpp" line="340"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="337"/>
+        <location filename="../app/studio/MainWindow.cpp" line="342"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="340"/>
+        <location filename="../app/studio/MainWindow.cpp" line="345"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="341"/>
+        <location filename="../app/studio/MainWindow.cpp" line="346"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="367"/>
+        <location filename="../app/studio/MainWindow.cpp" line="372"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
+        <location filename="../app/studio/MainWindow.cpp" line="373"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
+        <location filename="../app/studio/MainWindow.cpp" line="373"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="370"/>
+        <location filename="../app/studio/MainWindow.cpp" line="375"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="370"/>
+        <location filename="../app/studio/MainWindow.cpp" line="375"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="378"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="378"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="380"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="376"/>
+        <location filename="../app/studio/MainWindow.cpp" line="381"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="735"/>
+        <location filename="../app/studio/MainWindow.cpp" line="742"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="389"/>
+        <location filename="../app/studio/MainWindow.cpp" line="394"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="384"/>
+        <location filename="../app/studio/MainWindow.cpp" line="389"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="390"/>
+        <location filename="../app/studio/MainWindow.cpp" line="395"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="392"/>
+        <location filename="../app/studio/MainWindow.cpp" line="397"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="393"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="399"/>
+        <location filename="../app/studio/MainWindow.cpp" line="404"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="450"/>
+        <location filename="../app/studio/MainWindow.cpp" line="455"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="451"/>
+        <location filename="../app/studio/MainWindow.cpp" line="456"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="487"/>
-        <location filename="../app/studio/MainWindow.cpp" line="982"/>
+        <location filename="../app/studio/MainWindow.cpp" line="492"/>
+        <location filename="../app/studio/MainWindow.cpp" line="989"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="524"/>
+        <location filename="../app/studio/MainWindow.cpp" line="530"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="532"/>
+        <location filename="../app/studio/MainWindow.cpp" line="538"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="560"/>
+        <location filename="../app/studio/MainWindow.cpp" line="566"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="573"/>
+        <location filename="../app/studio/MainWindow.cpp" line="579"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="576"/>
+        <location filename="../app/studio/MainWindow.cpp" line="582"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="590"/>
+        <location filename="../app/studio/MainWindow.cpp" line="596"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="594"/>
-        <location filename="../app/studio/MainWindow.cpp" line="835"/>
+        <location filename="../app/studio/MainWindow.cpp" line="600"/>
+        <location filename="../app/studio/MainWindow.cpp" line="842"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="601"/>
+        <location filename="../app/studio/MainWindow.cpp" line="607"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="605"/>
+        <location filename="../app/studio/MainWindow.cpp" line="611"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="652"/>
+        <location filename="../app/studio/MainWindow.cpp" line="659"/>
         <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
         <translation>
             <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
@@ -1182,27 +1182,27 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="669"/>
+        <location filename="../app/studio/MainWindow.cpp" line="676"/>
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="686"/>
+        <location filename="../app/studio/MainWindow.cpp" line="693"/>
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="702"/>
+        <location filename="../app/studio/MainWindow.cpp" line="709"/>
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="976"/>
+        <location filename="../app/studio/MainWindow.cpp" line="983"/>
         <source>Draw zone: open the streets first (File &gt; Open Streets), so that the studio knows where and in which CRS to draw</source>
         <translation>Dibujar zona: abra primero las calles (Archivo &gt; Abrir calles), para que el estudio sepa dónde y en qué SRC dibujar</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="1035"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1042"/>
         <source>Import %n zone(s)</source>
         <translation>
             <numerusform>Importar %n zona</numerusform>
@@ -1210,136 +1210,136 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1072"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1079"/>
         <source>Open %1: %2</source>
         <translation>Abrir %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1076"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1083"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1089"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1096"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1098"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1105"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1118"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1125"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1158"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1165"/>
         <source>Dropped file: %1</source>
         <translation>Archivo soltado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1173"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1180"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1193"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1200"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1216"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1223"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="532"/>
-        <location filename="../app/studio/MainWindow.cpp" line="710"/>
+        <location filename="../app/studio/MainWindow.cpp" line="538"/>
+        <location filename="../app/studio/MainWindow.cpp" line="717"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="337"/>
+        <location filename="../app/studio/MainWindow.cpp" line="342"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="338"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="344"/>
+        <location filename="../app/studio/MainWindow.cpp" line="349"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="772"/>
+        <location filename="../app/studio/MainWindow.cpp" line="779"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="774"/>
+        <location filename="../app/studio/MainWindow.cpp" line="781"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="784"/>
+        <location filename="../app/studio/MainWindow.cpp" line="791"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="787"/>
+        <location filename="../app/studio/MainWindow.cpp" line="794"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="794"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1103"/>
+        <location filename="../app/studio/MainWindow.cpp" line="801"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1110"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="795"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1124"/>
+        <location filename="../app/studio/MainWindow.cpp" line="802"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1131"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="798"/>
+        <location filename="../app/studio/MainWindow.cpp" line="805"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="818"/>
+        <location filename="../app/studio/MainWindow.cpp" line="825"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="823"/>
+        <location filename="../app/studio/MainWindow.cpp" line="830"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="901"/>
+        <location filename="../app/studio/MainWindow.cpp" line="908"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="931"/>
+        <location filename="../app/studio/MainWindow.cpp" line="938"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1012"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1031"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1019"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1038"/>
         <source>Import zone: the file %1 does not exist</source>
         <translation>Importar zona: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1056"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1063"/>
         <source>Rename zone to “%1”</source>
         <translation>Renombrar la zona a «%1»</translation>
     </message>
@@ -1614,6 +1614,99 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/StatisticsDock.cpp" line="63"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::StudyDock</name>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="29"/>
+        <source>Patrol Count</source>
+        <translation>Número de patrullas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="42"/>
+        <source>from N = </source>
+        <translation>desde N = </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="43"/>
+        <source>to </source>
+        <translation>hasta </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="46"/>
+        <source>Patrols:</source>
+        <translation>Patrullas:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="48"/>
+        <source>best (highest σ)</source>
+        <translation>mejor (mayor σ)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="49"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="50"/>
+        <source>S&amp;tart:</source>
+        <translation>I&amp;nicio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="54"/>
+        <source>Episodes per N from a random start (the greedy from the best start is deterministic: 1)</source>
+        <translation>Episodios por N desde un inicio aleatorio (el voraz desde el mejor inicio es determinista: 1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="55"/>
+        <source>&amp;Episodes:</source>
+        <translation>&amp;Episodios:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="58"/>
+        <source>&amp;Run Study</source>
+        <translation>&amp;Ejecutar estudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="59"/>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="70"/>
+        <source>patrols N</source>
+        <translation>patrullas N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="71"/>
+        <source>coverage W (greedy)</source>
+        <translation>cobertura W (voraz)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="84"/>
+        <source>knee of %1</source>
+        <translation>codo de %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="106"/>
+        <source>Study cancelled.</source>
+        <translation>Estudio cancelado.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="213"/>
+        <source>%1 at N = %2</source>
+        <translation>%1 en N = %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="215"/>
+        <source>%1: none (more patrols keep paying off)</source>
+        <translation>%1: ninguno (más patrullas siguen compensando)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="222"/>
+        <source>Knee (circled): %1.</source>
+        <translation>Codo (en un círculo): %1.</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,7 @@
 #include "ZoneSelectTool.h"
 #include "EvaluationDock.h"
 #include "PreferencesDialog.h"
+#include "StudyDock.h"
 #include "TrainingDock.h"
 #include "ZoneImportDialog.h"
 #include "grid/ZoneCatalog.h"
@@ -98,8 +99,12 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     m_evaluation->setShowDialogs(m_options.showDialogs);
     addDockWidget(Qt::RightDockWidgetArea, m_training);
     addDockWidget(Qt::RightDockWidgetArea, m_evaluation);
+    m_study = new StudyDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, m_study);
     tabifyDockWidget(m_statistics, m_training);
     tabifyDockWidget(m_training, m_evaluation);
+    tabifyDockWidget(m_evaluation, m_study);
+    connect(m_study, &StudyDock::studyFailed, this, &MainWindow::reportError);
     m_statistics->raise();
     connect(m_training, &TrainingDock::errorReported, this, &MainWindow::reportError);
     connect(m_evaluation, &EvaluationDock::evaluationFailed, this, &MainWindow::reportError);
@@ -302,7 +307,7 @@ void MainWindow::createActions()
     view->addSeparator();
     QMenu *panels = view->addMenu(tr("&Panels"));
     panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction(),
-                        m_training->toggleViewAction(), m_evaluation->toggleViewAction()});
+                        m_training->toggleViewAction(), m_evaluation->toggleViewAction(), m_study->toggleViewAction()});
 
     QMenu *zoneMenu = menuBar()->addMenu(tr("&Zone"));
     QAction *draw = action(QStringLiteral("actionDrawZone"), tr("&Draw Zone"), QKeySequence(tr("Ctrl+D")), "draw-polygon");
@@ -501,6 +506,7 @@ void MainWindow::installProject(StudioProject project, const QString &path, bool
     m_training->setRunsFolder(runsFolder());
     m_training->setCells(nullptr);
     m_evaluation->setCells(nullptr);
+    m_study->setCells(nullptr);
     Q_EMIT projectOpened();
     refreshGrid();
 }
@@ -646,6 +652,7 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
     const std::shared_ptr<const CellTable> cells = m_result->cells.size() > 0 ? std::shared_ptr<const CellTable>(m_result, &m_result->cells) : nullptr;
     m_training->setCells(cells);
     m_evaluation->setCells(cells);
+    m_study->setCells(cells);
     if (m_result->cells.size() == 0) {
         // A preview of the data: no grid statistics yet.
         m_statistics->clear();

@@ -30,6 +30,7 @@ class LayersDock;
 class ScenarioDock;
 class EvaluationDock;
 class StatisticsDock;
+class StudyDock;
 class TrainingDock;
 class ZoneListModel;
 
@@ -63,6 +64,7 @@ public:
     StatisticsDock *statisticsDock() const { return m_statistics; }
     TrainingDock *trainingDock() const { return m_training; }
     EvaluationDock *evaluationDock() const { return m_evaluation; }
+    StudyDock *studyDock() const { return m_study; }
     // Where the training panel puts new runs: "<project>-runs/" next to the project file.
     QString runsFolder() const;
     GridBuildTask *buildTask() const { return m_task; }
@@ -192,6 +194,7 @@ private:
     StatisticsDock *m_statistics = nullptr;
     TrainingDock *m_training = nullptr;
     EvaluationDock *m_evaluation = nullptr;
+    StudyDock *m_study = nullptr;
     QDockWidget *m_history = nullptr;
     QLabel *m_statsLabel = nullptr;
     QLabel *m_cursorLabel = nullptr;

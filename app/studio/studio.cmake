@@ -16,6 +16,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudyDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StudyDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h

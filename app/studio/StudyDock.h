@@ -1,0 +1,80 @@
+#pragma once
+
+#include "eval/PatrolCountStudy.h"
+
+#include <QDockWidget>
+#include <QFutureWatcher>
+#include <QPointer>
+
+#include <memory>
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace patrol {
+class CellTable;
+class Feedback;
+}
+
+namespace patrol::studio {
+
+// "How many patrols does this zone need?": the greedy baseline for N = min..max patrols on the
+// grid shown (PatrolCountStudy, on a worker thread), plotted as coverage W3…W20 against N with the
+// knee of each curve marked (the point farthest above the chord, Kneedle).
+class StudyDock : public QDockWidget
+{
+    Q_OBJECT
+public:
+    explicit StudyDock(QWidget *parent = nullptr);
+    ~StudyDock() override;
+
+    void setCells(std::shared_ptr<const CellTable> cells);
+    PatrolCountStudyConfig config() const; // from the controls
+    bool isRunning() const { return m_running; }
+    bool runStudy();
+    void cancel();
+    // The last finished study (empty before one).
+    const PatrolCountStudyResult &result() const { return m_result; }
+
+    QSpinBox *minBox() const { return m_min; }
+    QSpinBox *maxBox() const { return m_max; }
+    QComboBox *startBox() const { return m_start; }
+    QSpinBox *episodesBox() const { return m_episodes; }
+    QCustomPlot *plot() const { return m_plot; }
+    QLabel *kneeLabel() const { return m_knee; }
+
+Q_SIGNALS:
+    void studyFinished();
+    void studyFailed(const QString &message);
+    void studyCanceled();
+
+private:
+    struct Outcome
+    {
+        PatrolCountStudyResult result;
+        QString error;
+    };
+    void showResult();
+    void updateEnabled();
+
+    std::shared_ptr<const CellTable> m_cells;
+    PatrolCountStudyResult m_result;
+    QFutureWatcher<Outcome> m_watcher;
+    QPointer<Feedback> m_feedback;
+    bool m_running = false;
+    QSpinBox *m_min = nullptr;
+    QSpinBox *m_max = nullptr;
+    QComboBox *m_start = nullptr;
+    QSpinBox *m_episodes = nullptr;
+    QPushButton *m_run = nullptr;
+    QPushButton *m_cancel = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QCustomPlot *m_plot = nullptr;
+    QLabel *m_knee = nullptr;
+};
+
+} // namespace patrol::studio
