@@ -6,6 +6,9 @@
 #include <QFileInfo>
 #include <QLibrary>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cpl_conv.h>
 #include <cpl_string.h>
 
@@ -43,6 +46,12 @@ SpatialReferencePtr epsg(int code)
     if (srs->importFromEPSG(code) != OGRERR_NONE)
         throw PatrolError(QStringLiteral("EPSG:%1 is not known to PROJ").arg(code));
     return srs;
+}
+
+int utmEpsg(double lon, double lat)
+{
+    const int zone = std::clamp(static_cast<int>(std::floor((lon + 180.0) / 6.0)) + 1, 1, 60);
+    return (lat < 0.0 ? 32700 : 32600) + zone;
 }
 
 CoordinateTransformationPtr transformation(const OGRSpatialReference &from, const OGRSpatialReference &to, const QString &what)

@@ -40,6 +40,8 @@ SpatialReferencePtr spatialReferenceFromUserInput(const QString &text, const QSt
 // A copy of srs in the traditional GIS axis order.
 SpatialReferencePtr traditionalOrderCopy(const OGRSpatialReference &srs);
 SpatialReferencePtr epsg(int code);
+// WGS 84 / UTM zone of a lon/lat point (grid-rules.md rule a): 326zz north of the equator, 327zz south.
+int utmEpsg(double lon, double lat);
 CoordinateTransformationPtr transformation(const OGRSpatialReference &from, const OGRSpatialReference &to, const QString &what);
 
 // Collects GDAL's errors (instead of printing them) for the lifetime of the object, on this thread.

@@ -303,10 +303,7 @@ int utmEpsg(const LoadedZone &zone)
     auto ct = gdal::transformation(*zone.srs, *wgs84, QStringLiteral("zone"));
     std::vector<double> x{centroid.getX()}, y{centroid.getY()};
     transformPoints(*ct, x, y, QStringLiteral("zone"));
-    const double lon = x[0];
-    const double lat = y[0];
-    const int zz = std::clamp(static_cast<int>(std::floor((lon + 180.0) / 6.0)) + 1, 1, 60);
-    return (lat < 0.0 ? 32700 : 32600) + zz;
+    return gdal::utmEpsg(x[0], y[0]);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -375,8 +372,7 @@ int streetsUtmEpsg(const StreetSource &source)
     auto ct = gdal::transformation(*srs, *wgs84, QStringLiteral("streets"));
     std::vector<double> x{(extent.MinX + extent.MaxX) / 2.0}, y{(extent.MinY + extent.MaxY) / 2.0};
     transformPoints(*ct, x, y, QStringLiteral("streets"));
-    const int zz = std::clamp(static_cast<int>(std::floor((x[0] + 180.0) / 6.0)) + 1, 1, 60);
-    return (y[0] < 0.0 ? 32700 : 32600) + zz;
+    return gdal::utmEpsg(x[0], y[0]);
 }
 
 LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference &working, Progress &progress)

@@ -5,9 +5,6 @@
 
 #include <QSet>
 
-#include <algorithm>
-#include <cmath>
-
 #include <ogr_geometry.h>
 #include <ogrsf_frmts.h>
 
@@ -107,8 +104,7 @@ ZoneCatalog ZoneCatalog::read(const QString &path, const QString &layerName)
             gdal::ErrorCapture quiet;
             OGRPoint centre;
             if (copy->transform(toWgs84.get()) == OGRERR_NONE && copy->Centroid(&centre) == OGRERR_NONE) {
-                const int zone = std::clamp(static_cast<int>(std::floor((centre.getX() + 180.0) / 6.0)) + 1, 1, 60);
-                gdal::SpatialReferencePtr utm = gdal::epsg((centre.getY() >= 0.0 ? 32600 : 32700) + zone);
+                gdal::SpatialReferencePtr utm = gdal::epsg(gdal::utmEpsg(centre.getX(), centre.getY()));
                 gdal::CoordinateTransformationPtr toUtm(OGRCreateCoordinateTransformation(wgs84.get(), utm.get()));
                 if (toUtm && copy->transform(toUtm.get()) == OGRERR_NONE) {
                     const auto flat = wkbFlatten(copy->getGeometryType());
