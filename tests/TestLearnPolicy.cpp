@@ -184,15 +184,18 @@ void TestLearnPolicy::configJsonRoundTrip()
     c.criticTimeInput = !c.criticTimeInput;
     c.learningRateFinal = 2.5e-4;
     c.entropyCoeffFinal = 0.002;
+    c.firstStepEntropyCoeff = 0.2;
     QCOMPARE(patrol::LearnConfig::fromJson(c.toJson()), c);
     const auto json = c.toJson();
     QCOMPARE(json.value(QStringLiteral("critic_time_input")).toBool(), c.criticTimeInput);
     QCOMPARE(json.value(QStringLiteral("learning_rate_final")).toDouble(), 2.5e-4);
     QCOMPARE(json.value(QStringLiteral("entropy_coeff_final")).toDouble(), 0.002);
+    QCOMPARE(json.value(QStringLiteral("first_step_entropy_coeff")).toDouble(), 0.2);
     // The paper preset has no schedules and a critic on the observation only (§7.2, §7.9).
     QVERIFY(!patrol::LearnConfig::paper().criticTimeInput);
     QCOMPARE(patrol::LearnConfig::paper().learningRateFinal, -1.0);
     QCOMPARE(patrol::LearnConfig::paper().entropyCoeffFinal, -1.0);
+    QCOMPARE(patrol::LearnConfig::paper().firstStepEntropyCoeff, -1.0);
     QCOMPARE(patrol::LearnConfig::fromPreset(QStringLiteral("lean")).preset, QStringLiteral("lean"));
 }
 

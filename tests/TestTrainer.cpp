@@ -32,6 +32,7 @@ private Q_SLOTS:
     void pauseAndCancel();
     void actorCriticSplitSameMetrics();
     void schedulesInTheRecords();
+    void firstStepEntropy();
 
 private:
     static QByteArray readAll(const QString &path);
@@ -266,6 +267,26 @@ void TestTrainer::schedulesInTheRecords()
     // Iteration 1 uses the start values in both runs (same update); iteration 3 differs.
     QCOMPARE(scheduled[0].value(QStringLiteral("policy_loss")).toDouble(), constant[0].value(QStringLiteral("policy_loss")).toDouble());
     QVERIFY(scheduled[2].value(QStringLiteral("policy_loss")).toDouble() != constant[2].value(QStringLiteral("policy_loss")).toDouble());
+}
+
+void TestTrainer::firstStepEntropy()
+{
+    // first_step_entropy_coeff replaces the entropy coefficient on t = 0 only: equal to the
+    // coefficient it changes nothing (byte-identical metrics), larger it changes the updates.
+    auto run = [&](const QString &name, double firstStep) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 3);
+        s.learn.entropyCoeff = 0.02;
+        s.learn.firstStepEntropyCoeff = firstStep;
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+        return readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
+    };
+    const auto off = run(QStringLiteral("first-off"), -1.0);
+    const auto same = run(QStringLiteral("first-same"), 0.02);
+    const auto more = run(QStringLiteral("first-more"), 2.0);
+    QVERIFY(off.count('\n') >= 3);
+    QCOMPARE(same, off);
+    QVERIFY(more != off);
 }
 
 QTEST_GUILESS_MAIN(TestTrainer)

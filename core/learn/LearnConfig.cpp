@@ -215,6 +215,7 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("learning_rate")] = learningRate;
     o[QStringLiteral("learning_rate_final")] = learningRateFinal;
     o[QStringLiteral("entropy_coeff_final")] = entropyCoeffFinal;
+    o[QStringLiteral("first_step_entropy_coeff")] = firstStepEntropyCoeff;
     o[QStringLiteral("adam_epsilon")] = adamEpsilon;
     o[QStringLiteral("total_env_steps")] = static_cast<double>(totalEnvSteps);
     o[QStringLiteral("checkpoint_every")] = checkpointEvery;
@@ -268,6 +269,7 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readDouble(o, QStringLiteral("learning_rate"), c.learningRate);
     readDouble(o, QStringLiteral("learning_rate_final"), c.learningRateFinal);
     readDouble(o, QStringLiteral("entropy_coeff_final"), c.entropyCoeffFinal);
+    readDouble(o, QStringLiteral("first_step_entropy_coeff"), c.firstStepEntropyCoeff);
     readDouble(o, QStringLiteral("adam_epsilon"), c.adamEpsilon);
     if (o.contains(QStringLiteral("total_env_steps"))) {
         const double v = o.value(QStringLiteral("total_env_steps")).toDouble(-1);

@@ -59,6 +59,9 @@ struct LearnConfig
     // Linear schedules over the run's iterations (iteration 0 → the last one); < 0: constant.
     double learningRateFinal = -1.0;
     double entropyCoeffFinal = -1.0;
+    // < 0: off. Else the entropy coefficient of each episode's first step (t = 0) instead of the
+    // scheduled one: more exploration of the first move only (a lean option, not in the reference).
+    double firstStepEntropyCoeff = -1.0;
     double adamEpsilon = 1e-8;
 
     // Run control.

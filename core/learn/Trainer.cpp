@@ -425,12 +425,19 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
             auto policyLoss = mean(-surrogate);
             auto meanKl = mean(kl);
             auto meanEntropy = mean(entropy);
-            (policyLoss + klCoeff * meanKl - entropyCoeff * meanEntropy).backward();
+            // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
+            torch::Tensor entropyTerm = entropyCoeff * meanEntropy;
+            if (learn.firstStepEntropyCoeff >= 0) {
+                auto first = (ids.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
+                auto firstEntropy = (entropy.select(1, 0) * first).sum() / count;
+                entropyTerm = entropyTerm + (learn.firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+            }
+            (policyLoss + klCoeff * meanKl - entropyTerm).backward();
             if (splitActorCritic)
                 valueLoss = criticFuture.get();
 
             const double total = policyLoss.item<double>() + klCoeff * meanKl.item<double>()
-                + learn.valueLossCoeff * valueLoss.item<double>() - entropyCoeff * meanEntropy.item<double>();
+                + learn.valueLossCoeff * valueLoss.item<double>() - entropyTerm.item<double>();
             if (!std::isfinite(total)) {
                 stats.nonFinite = true; // no optimiser step with a non-finite loss
                 return stats;
