@@ -2,3 +2,7 @@
 patrol_add_test(TestComparisonTable LIBS patrol_core)
 patrol_add_test(TestPatrolCountStudy LIBS patrol_core GDAL::GDAL)
 add_dependencies(TestPatrolCountStudy patrol) # cli() runs `patrol study`
+# The route replay (issue 6): timeline, worked examples, GIS export.
+patrol_add_test(TestEpisodeReplay LIBS patrol_core GDAL::GDAL)
+patrol_add_test(TestReplayWorkedExamples LIBS patrol_core)
+patrol_add_test(TestRouteExport LIBS patrol_core GDAL::GDAL)

@@ -1,0 +1,310 @@
+#include "RouteExport.h"
+
+#include "PatrolError.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "grid/GdalSupport.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <filesystem>
+
+namespace patrol {
+
+namespace {
+
+// Removes the temporary file unless it was committed.
+struct TemporaryFile
+{
+    QString path;
+    bool committed = false;
+    ~TemporaryFile()
+    {
+        if (!committed)
+            QFile::remove(path);
+    }
+};
+
+QString isoUtc(const QDateTime &time)
+{
+    return time.toUTC().toString(Qt::ISODate); // "2026-12-17T08:00:00Z"
+}
+
+void setDateTime(OGRFeature &feature, const char *field, const QDateTime &time)
+{
+    const QDateTime utc = time.toUTC();
+    const QDate d = utc.date();
+    const QTime t = utc.time();
+    feature.SetField(field, d.year(), d.month(), d.day(), t.hour(), t.minute(), static_cast<float>(t.second()), 100); // 100 = UTC
+}
+
+const char *driverName(RouteExport::Format format)
+{
+    switch (format) {
+    case RouteExport::Format::GeoJson:
+        return "GeoJSON";
+    case RouteExport::Format::Gpx:
+        return "GPX";
+    case RouteExport::Format::GeoPackage:
+        return "GPKG";
+    }
+    return "";
+}
+
+QString suffixOf(RouteExport::Format format)
+{
+    switch (format) {
+    case RouteExport::Format::GeoJson:
+        return QStringLiteral("geojson");
+    case RouteExport::Format::Gpx:
+        return QStringLiteral("gpx");
+    case RouteExport::Format::GeoPackage:
+        return QStringLiteral("gpkg");
+    }
+    return {};
+}
+
+struct Writer
+{
+    const EpisodeReplay &replay;
+    const RouteExportSettings &settings;
+    const QString &path;
+    std::vector<std::vector<QPointF>> routes;
+
+    [[noreturn]] void fail(const QString &what) const
+    {
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: %2 (%3)").arg(path, what, QString::fromUtf8(CPLGetLastErrorMsg())));
+    }
+
+    OGRLayer *layer(GDALDataset &dataset, const char *name, OGRwkbGeometryType type, OGRSpatialReference *srs, char **options = nullptr) const
+    {
+        OGRLayer *l = dataset.CreateLayer(name, srs, type, options);
+        if (!l)
+            fail(QStringLiteral("layer %1").arg(QLatin1String(name)));
+        return l;
+    }
+
+    void field(OGRLayer *l, const char *name, OGRFieldType type) const
+    {
+        OGRFieldDefn f(name, type);
+        if (l->CreateField(&f) != OGRERR_NONE)
+            fail(QStringLiteral("field %1").arg(QLatin1String(name)));
+    }
+
+    void create(OGRLayer *l, OGRFeature &feature) const
+    {
+        if (l->CreateFeature(&feature) != OGRERR_NONE)
+            fail(QStringLiteral("feature"));
+    }
+
+    OGRLineString line(int patrol) const
+    {
+        OGRLineString ls;
+        for (const QPointF &p : routes[static_cast<size_t>(patrol)])
+            ls.addPoint(p.x(), p.y());
+        return ls;
+    }
+
+    void writeGeoJson(GDALDataset &dataset, OGRSpatialReference *wgs84) const
+    {
+        char **options = nullptr;
+        options = CSLSetNameValue(options, "RFC7946", "YES");
+        options = CSLSetNameValue(options, "COORDINATE_PRECISION", "8");
+        OGRLayer *l = layer(dataset, "routes", wkbLineString, wgs84, options);
+        CSLDestroy(options);
+        field(l, "patrol", OFTInteger);
+        field(l, "name", OFTString);
+        field(l, "start_time", OFTString);
+        field(l, "end_time", OFTString);
+        field(l, "coordTimes", OFTStringList);
+        field(l, "steps", OFTIntegerList);
+        field(l, "nodes", OFTIntegerList);
+        const int frames = replay.frameCount();
+        for (int i = 0; i < replay.agents(); ++i) {
+            OGRFeature feature(l->GetLayerDefn());
+            feature.SetField("patrol", i);
+            feature.SetField("name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
+            feature.SetField("start_time", isoUtc(RouteExport::stepTime(settings, 0)).toUtf8().constData());
+            feature.SetField("end_time", isoUtc(RouteExport::stepTime(settings, frames - 1)).toUtf8().constData());
+            CPLStringList times;
+            std::vector<int> steps, nodes;
+            const std::vector<int> route = replay.route(i);
+            for (int t = 0; t < frames; ++t) {
+                times.AddString(isoUtc(RouteExport::stepTime(settings, t)).toUtf8().constData());
+                steps.push_back(t);
+                nodes.push_back(route[static_cast<size_t>(t)]);
+            }
+            feature.SetField("coordTimes", times.List());
+            feature.SetField(feature.GetFieldIndex("steps"), frames, steps.data());
+            feature.SetField(feature.GetFieldIndex("nodes"), frames, nodes.data());
+            OGRLineString ls = line(i);
+            feature.SetGeometry(&ls);
+            create(l, feature);
+        }
+    }
+
+    void writeGpx(GDALDataset &dataset, OGRSpatialReference *wgs84) const
+    {
+        // Track points with track_fid / track_seg_id become <trk><trkseg><trkpt><time>.
+        OGRLayer *l = layer(dataset, "track_points", wkbPoint, wgs84);
+        const int frames = replay.frameCount();
+        for (int i = 0; i < replay.agents(); ++i) {
+            const std::vector<int> route = replay.route(i);
+            for (int t = 0; t < frames; ++t) {
+                OGRFeature feature(l->GetLayerDefn());
+                feature.SetField("track_fid", i);
+                feature.SetField("track_seg_id", 0);
+                if (t == 0 && feature.GetFieldIndex("track_name") >= 0)
+                    feature.SetField("track_name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
+                feature.SetField("name", QStringLiteral("patrol_%1 t=%2 node %3").arg(i).arg(t).arg(route[static_cast<size_t>(t)]).toUtf8().constData());
+                setDateTime(feature, "time", RouteExport::stepTime(settings, t));
+                const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
+                OGRPoint point(p.x(), p.y());
+                feature.SetGeometry(&point);
+                create(l, feature);
+            }
+        }
+    }
+
+    void writeGeoPackage(GDALDataset &dataset, OGRSpatialReference *wgs84) const
+    {
+        OGRLayer *lines = layer(dataset, "routes", wkbLineString, wgs84);
+        field(lines, "patrol", OFTInteger);
+        field(lines, "name", OFTString);
+        field(lines, "start_time", OFTDateTime);
+        field(lines, "end_time", OFTDateTime);
+        OGRLayer *points = layer(dataset, "route_points", wkbPoint, wgs84);
+        field(points, "patrol", OFTInteger);
+        field(points, "step", OFTInteger);
+        field(points, "minutes", OFTInteger);
+        field(points, "node", OFTInteger);
+        field(points, "time", OFTDateTime);
+        const int frames = replay.frameCount();
+        dataset.StartTransaction();
+        for (int i = 0; i < replay.agents(); ++i) {
+            OGRFeature feature(lines->GetLayerDefn());
+            feature.SetField("patrol", i);
+            feature.SetField("name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
+            setDateTime(feature, "start_time", RouteExport::stepTime(settings, 0));
+            setDateTime(feature, "end_time", RouteExport::stepTime(settings, frames - 1));
+            OGRLineString ls = line(i);
+            feature.SetGeometry(&ls);
+            create(lines, feature);
+            const std::vector<int> route = replay.route(i);
+            for (int t = 0; t < frames; ++t) {
+                OGRFeature pf(points->GetLayerDefn());
+                pf.SetField("patrol", i);
+                pf.SetField("step", t);
+                pf.SetField("minutes", EpisodeReplay::minutesIntoShift(t));
+                pf.SetField("node", route[static_cast<size_t>(t)]);
+                setDateTime(pf, "time", RouteExport::stepTime(settings, t));
+                const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
+                OGRPoint point(p.x(), p.y());
+                pf.SetGeometry(&point);
+                create(points, pf);
+            }
+        }
+        if (dataset.CommitTransaction() != OGRERR_NONE)
+            fail(QStringLiteral("commit"));
+    }
+};
+
+} // namespace
+
+std::optional<RouteExport::Format> RouteExport::formatForPath(const QString &path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("geojson") || suffix == QLatin1String("json"))
+        return Format::GeoJson;
+    if (suffix == QLatin1String("gpx"))
+        return Format::Gpx;
+    if (suffix == QLatin1String("gpkg"))
+        return Format::GeoPackage;
+    return std::nullopt;
+}
+
+QDateTime RouteExport::stepTime(const RouteExportSettings &settings, int t)
+{
+    return settings.shiftStart.addSecs(60LL * EpisodeReplay::minutesIntoShift(t));
+}
+
+std::vector<std::vector<QPointF>> RouteExport::lonLatRoutes(const EpisodeReplay &replay, const RouteExportSettings &settings)
+{
+    gdal::ensureRegistered();
+    auto from = gdal::epsg(settings.epsg);
+    auto to = gdal::epsg(4326);
+    auto ct = gdal::transformation(*from, *to, QStringLiteral("routes: EPSG:%1 to EPSG:4326").arg(settings.epsg));
+    const PatrolGraph &g = replay.graph();
+    const double s = settings.cellSize;
+    std::vector<std::vector<QPointF>> out(static_cast<size_t>(replay.agents()));
+    for (int i = 0; i < replay.agents(); ++i) {
+        for (int node : replay.route(i)) {
+            double x = (g.col(node) + 0.5) * s, y = (g.row(node) + 0.5) * s;
+            if (!ct->Transform(1, &x, &y))
+                throw PatrolError(QStringLiteral("routes: node %1 cannot be transformed from EPSG:%2 to lon/lat").arg(node).arg(settings.epsg));
+            out[static_cast<size_t>(i)].emplace_back(x, y);
+        }
+    }
+    return out;
+}
+
+void RouteExport::write(const EpisodeReplay &replay, const RouteExportSettings &settings, const QString &path)
+{
+    const auto format = formatForPath(path);
+    if (!format)
+        throw PatrolError(QStringLiteral("%1: unknown route format (expected .geojson, .gpx or .gpkg)").arg(path));
+    write(replay, settings, path, *format);
+}
+
+void RouteExport::write(const EpisodeReplay &replay, const RouteExportSettings &settings, const QString &path, Format format)
+{
+    gdal::ensureRegistered();
+    if (!settings.shiftStart.isValid())
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: no shift start time").arg(path));
+    const QFileInfo target(path);
+    if (!target.absoluteDir().exists())
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: the folder %2 does not exist").arg(path, target.absolutePath()));
+    Writer writer{replay, settings, path, {}};
+    try {
+        writer.routes = lonLatRoutes(replay, settings);
+    } catch (const PatrolError &e) {
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, e.message()));
+    }
+    TemporaryFile temporary{target.absoluteDir().filePath(
+        QStringLiteral(".%1.%2.partial.%3").arg(target.fileName()).arg(QCoreApplication::applicationPid()).arg(suffixOf(format)))};
+    QFile::remove(temporary.path);
+    GDALDriver *driver = GetGDALDriverManager()->GetDriverByName(driverName(format));
+    if (!driver)
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: GDAL has no %2 driver").arg(path, QLatin1String(driverName(format))));
+    auto wgs84 = gdal::epsg(4326);
+    {
+        gdal::ErrorCapture errors;
+        GDALDatasetUniquePtr dataset(driver->Create(temporary.path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+        if (!dataset)
+            throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, errors.firstFailure()));
+        switch (format) {
+        case Format::GeoJson:
+            writer.writeGeoJson(*dataset, wgs84.get());
+            break;
+        case Format::Gpx:
+            writer.writeGpx(*dataset, wgs84.get());
+            break;
+        case Format::GeoPackage:
+            writer.writeGeoPackage(*dataset, wgs84.get());
+            break;
+        }
+        dataset.reset(); // closes and flushes the file
+        if (errors.hasFailure())
+            throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, errors.firstFailure()));
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary.path.toStdString(), target.absoluteFilePath().toStdString(), error);
+    if (error)
+        throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, QString::fromStdString(error.message())));
+    temporary.committed = true;
+}
+
+} // namespace patrol

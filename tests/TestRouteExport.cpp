@@ -1,0 +1,229 @@
+// The route export of the replay (issue 6): GeoJSON, GPX and GeoPackage written for a greedy Mesa
+// episode and read back with GDAL: one feature per patrol, T + 1 vertices, first and last vertices
+// at the cell centres transformed to lon/lat here (independently of RouteExport), and the per-step
+// times (10 minutes a step from the shift start).
+
+#include "PatrolError.h"
+#include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "eval/RouteExport.h"
+#include "grid/GridBuilder.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+using namespace patrol;
+
+class TestRouteExport : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void geoJson();
+    void gpx();
+    void geoPackage();
+    void errors();
+
+private:
+    // Lon/lat of a node's cell centre, by GDAL here.
+    QPointF lonLat(int node) const;
+    void checkLine(const OGRLineString &line, int patrol) const;
+    QDateTime time(int t) const { return m_settings.shiftStart.addSecs(600LL * t); }
+
+    std::shared_ptr<const PatrolGraph> m_graph;
+    std::unique_ptr<EpisodeReplay> m_replay;
+    RouteExportSettings m_settings;
+    QTemporaryDir m_dir;
+};
+
+void TestRouteExport::initTestCase()
+{
+    GDALAllRegister();
+    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+        QFAIL("sample data missing: run scripts/setup.sh");
+    GridRequest request;
+    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
+    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
+    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    const GridBuildResult result = GridBuilder::build(request);
+    m_graph = std::make_shared<const PatrolGraph>(result.cells);
+    EvaluationRequest eval;
+    eval.scenario.agents = 3;
+    eval.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
+    eval.scenario.start = StartMode::Random;
+    eval.episodes = 1;
+    eval.seed = 5;
+    eval.routes = RouteKind::StartAndPostStep;
+    GreedyPolicy greedy;
+    const EvaluationResult r = EvaluationRunner::run(*m_graph, eval, greedy);
+    m_replay = std::make_unique<EpisodeReplay>(m_graph, r.scenario, r.runs[0], r.routes);
+    m_settings.epsg = result.epsg;
+    m_settings.cellSize = result.cellSize;
+    m_settings.shiftStart = QDateTime(QDate(2026, 12, 17), QTime(8, 0), Qt::UTC);
+    QCOMPARE(m_settings.epsg, 32612); // Mesa: WGS 84 / UTM 12 N
+    // The patrols must move, or first == last would prove little.
+    QVERIFY(m_replay->node(0, 0) != m_replay->node(50, 0));
+    QVERIFY(m_dir.isValid());
+}
+
+QPointF TestRouteExport::lonLat(int node) const
+{
+    OGRSpatialReference utm, wgs84;
+    utm.importFromEPSG(m_settings.epsg);
+    wgs84.importFromEPSG(4326);
+    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&utm, &wgs84));
+    double x = (m_graph->col(node) + 0.5) * 50.0, y = (m_graph->row(node) + 0.5) * 50.0;
+    ct->Transform(1, &x, &y);
+    return {x, y};
+}
+
+void TestRouteExport::checkLine(const OGRLineString &line, int patrol) const
+{
+    QCOMPARE(line.getNumPoints(), 51); // T + 1: the start, then 50 steps
+    const QPointF first = lonLat(m_replay->node(0, patrol)), last = lonLat(m_replay->node(50, patrol));
+    // Mesa is near (−111.8°, 33.4°).
+    QVERIFY(first.x() < -111 && first.x() > -113 && first.y() > 33 && first.y() < 34);
+    QVERIFY2(std::abs(line.getX(0) - first.x()) < 1e-7 && std::abs(line.getY(0) - first.y()) < 1e-7,
+             qPrintable(QStringLiteral("%1 %2 vs %3 %4").arg(line.getX(0), 0, 'f', 9).arg(line.getY(0), 0, 'f', 9).arg(first.x(), 0, 'f', 9).arg(first.y(), 0, 'f', 9)));
+    QVERIFY(std::abs(line.getX(50) - last.x()) < 1e-7 && std::abs(line.getY(50) - last.y()) < 1e-7);
+}
+
+namespace {
+
+QDateTime fieldTime(OGRFeature &f, const char *name)
+{
+    int y, mo, d, h, mi, tz;
+    float s;
+    if (!f.GetFieldAsDateTime(f.GetFieldIndex(name), &y, &mo, &d, &h, &mi, &s, &tz))
+        return {};
+    QDateTime t(QDate(y, mo, d), QTime(h, mi, static_cast<int>(s)), Qt::UTC);
+    if (tz > 1 && tz != 100)
+        t = t.addSecs(-(tz - 100) * 15 * 60);
+    return t;
+}
+
+} // namespace
+
+void TestRouteExport::geoJson()
+{
+    const QString path = m_dir.filePath(QStringLiteral("routes.geojson"));
+    RouteExport::write(*m_replay, m_settings, path);
+    QVERIFY(QDir(m_dir.path()).entryList(QStringList() << QStringLiteral("*partial*"), QDir::Files | QDir::Hidden).isEmpty());
+    GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_VECTOR));
+    QVERIFY(ds);
+    QCOMPARE(ds->GetLayerCount(), 1);
+    OGRLayer *layer = ds->GetLayer(0);
+    QCOMPARE(layer->GetFeatureCount(), 3);
+    int patrol = 0;
+    for (auto &f : *layer) {
+        QCOMPARE(f->GetFieldAsInteger("patrol"), patrol);
+        QCOMPARE(QString::fromUtf8(f->GetFieldAsString("name")), QStringLiteral("patrol_%1").arg(patrol));
+        QVERIFY(wkbFlatten(f->GetGeometryRef()->getGeometryType()) == wkbLineString);
+        checkLine(*f->GetGeometryRef()->toLineString(), patrol);
+        char **times = f->GetFieldAsStringList("coordTimes");
+        QCOMPARE(CSLCount(times), 51);
+        QCOMPARE(QString::fromUtf8(times[0]), QStringLiteral("2026-12-17T08:00:00Z"));
+        QCOMPARE(QString::fromUtf8(times[12]), QStringLiteral("2026-12-17T10:00:00Z"));
+        QCOMPARE(QString::fromUtf8(times[50]), QStringLiteral("2026-12-17T16:20:00Z"));
+        int count = 0;
+        const int *nodes = f->GetFieldAsIntegerList("nodes", &count);
+        QCOMPARE(count, 51);
+        for (int t = 0; t <= 50; ++t)
+            QCOMPARE(nodes[t], m_replay->node(t, patrol));
+        ++patrol;
+    }
+    QCOMPARE(patrol, 3);
+}
+
+void TestRouteExport::gpx()
+{
+    const QString path = m_dir.filePath(QStringLiteral("routes.gpx"));
+    RouteExport::write(*m_replay, m_settings, path);
+    QFile raw(path);
+    QVERIFY(raw.open(QIODevice::ReadOnly));
+    const QByteArray text = raw.readAll();
+    QCOMPARE(text.count("<trk>"), 3);
+    QCOMPARE(text.count("<trkpt "), 3 * 51);
+    QVERIFY(text.contains("<time>2026-12-17T08:00:00Z</time>"));
+    GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_VECTOR));
+    QVERIFY(ds);
+    OGRLayer *tracks = ds->GetLayerByName("tracks");
+    QVERIFY(tracks);
+    QCOMPARE(tracks->GetFeatureCount(), 3);
+    int patrol = 0;
+    for (auto &f : *tracks) {
+        const OGRMultiLineString *multi = f->GetGeometryRef()->toMultiLineString();
+        QCOMPARE(multi->getNumGeometries(), 1);
+        checkLine(*multi->getGeometryRef(0), patrol);
+        ++patrol;
+    }
+    OGRLayer *points = ds->GetLayerByName("track_points");
+    QVERIFY(points);
+    QCOMPARE(points->GetFeatureCount(), 3 * 51);
+    int k = 0;
+    for (auto &f : *points) {
+        const int i = k / 51, t = k % 51;
+        QCOMPARE(f->GetFieldAsInteger("track_fid"), i);
+        QCOMPARE(f->GetFieldAsInteger("track_seg_point_id"), t);
+        QCOMPARE(fieldTime(*f, "time"), time(t));
+        ++k;
+    }
+}
+
+void TestRouteExport::geoPackage()
+{
+    const QString path = m_dir.filePath(QStringLiteral("routes.gpkg"));
+    RouteExport::write(*m_replay, m_settings, path);
+    GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_VECTOR));
+    QVERIFY(ds);
+    OGRLayer *routes = ds->GetLayerByName("routes");
+    QVERIFY(routes);
+    QCOMPARE(routes->GetFeatureCount(), 3);
+    const OGRSpatialReference *srs = routes->GetSpatialRef();
+    QVERIFY(srs);
+    QCOMPARE(QString::fromUtf8(srs->GetAuthorityCode(nullptr)), QStringLiteral("4326"));
+    int patrol = 0;
+    for (auto &f : *routes) {
+        checkLine(*f->GetGeometryRef()->toLineString(), patrol);
+        QCOMPARE(fieldTime(*f, "start_time"), time(0));
+        QCOMPARE(fieldTime(*f, "end_time"), time(50));
+        ++patrol;
+    }
+    OGRLayer *points = ds->GetLayerByName("route_points");
+    QVERIFY(points);
+    QCOMPARE(points->GetFeatureCount(), 3 * 51);
+    for (auto &f : *points) {
+        const int i = f->GetFieldAsInteger("patrol"), t = f->GetFieldAsInteger("step");
+        QCOMPARE(f->GetFieldAsInteger("node"), m_replay->node(t, i));
+        QCOMPARE(f->GetFieldAsInteger("minutes"), 10 * t);
+        QCOMPARE(fieldTime(*f, "time"), time(t));
+        const OGRPoint *p = f->GetGeometryRef()->toPoint();
+        const QPointF expected = lonLat(m_replay->node(t, i));
+        QVERIFY(std::abs(p->getX() - expected.x()) < 1e-9 && std::abs(p->getY() - expected.y()) < 1e-9);
+    }
+}
+
+void TestRouteExport::errors()
+{
+    QVERIFY_THROWS_EXCEPTION(PatrolError, RouteExport::write(*m_replay, m_settings, m_dir.filePath(QStringLiteral("routes.kml"))));
+    try {
+        RouteExport::write(*m_replay, m_settings, m_dir.filePath(QStringLiteral("missing/routes.gpx")));
+        QFAIL("a missing folder was accepted");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().contains(QStringLiteral("does not exist")), qPrintable(e.message()));
+    }
+    QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("routes.kml"))));
+}
+
+QTEST_GUILESS_MAIN(TestRouteExport)
+#include "TestRouteExport.moc"
