@@ -124,6 +124,14 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     history->hide();
     m_history = history;
 
+    // The report (issue 6): written on a worker thread by ReportTask.
+    m_reportTask = new ReportTask(this);
+    connect(m_reportTask, &ReportTask::finished, this, [this](const QString &pdf, const QString &html) {
+        statusBar()->showMessage(tr("Report written: %1 and %2").arg(QDir::toNativeSeparators(pdf), QDir::toNativeSeparators(html)), 8000);
+        Q_EMIT reportWritten(pdf, html);
+    });
+    connect(m_reportTask, &ReportTask::failed, this, &MainWindow::reportError);
+
     createActions();
     createStatusBar();
 
@@ -242,6 +250,14 @@ void MainWindow::createActions()
         if (!path.isEmpty())
             exportMap(path);
     });
+    QAction *reportAction = action(QStringLiteral("actionReport"), tr("&Report…"), QKeySequence(tr("Ctrl+Shift+P")), "document-print");
+    reportAction->setToolTip(tr("Write the report for a commander or a class: a PDF and an HTML version beside it"));
+    connect(reportAction, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Report"), QFileInfo(m_projectPath).absoluteDir().filePath(tr("report.pdf")),
+                                                          tr("PDF and HTML report (*.pdf)"));
+        if (!path.isEmpty())
+            writeReport(path);
+    });
     QAction *quit = action(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit, "application-exit");
     connect(quit, &QAction::triggered, this, &QWidget::close);
     QAction *openStreetsAction = action(QStringLiteral("actionOpenStreets"), tr("Open S&treets…"), QKeySequence(tr("Ctrl+Alt+S")));
@@ -271,6 +287,7 @@ void MainWindow::createActions()
     file->addActions({openStreetsAction, openCrimesAction});
     file->addSeparator();
     file->addAction(exportMapAction);
+    file->addAction(reportAction);
     file->addSeparator();
     file->addAction(quit);
 
@@ -817,6 +834,11 @@ void MainWindow::locateMissingFiles()
         m_loading = wasLoading;
     }
     updateTitle();
+}
+
+bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
+{
+    return m_reportTask->start(path, options);
 }
 
 bool MainWindow::exportGrid(const QString &path)

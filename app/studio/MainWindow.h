@@ -1,6 +1,7 @@
 #pragma once
 
 #include "GridBuildTask.h"
+#include "ReportTask.h"
 #include "StudioProject.h"
 #include "grid/VectorLayerInfo.h"
 
@@ -97,6 +98,11 @@ public:
     // (the kept-cell table), .csv (statistics, one "key,value" row each) or .json (statistics).
     // Reports through gridExported or errorReported; false when there is no grid or no such format.
     bool exportGrid(const QString &path);
+    // Writes the report of issue 6 on a worker thread: "<path>.pdf", "<path>.html" and the
+    // "<path>_files/" folder (SVG images, config.json, cells.jsonl). Reports through reportWritten
+    // or errorReported; false when there is no grid or a report is being written.
+    bool writeReport(const QString &path, const ReportOptions &options = {});
+    ReportTask *reportTask() const { return m_reportTask; }
 
     // Undoable zone edits.
     void renameZone(int row, const QString &name);
@@ -128,6 +134,7 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void gridExported(const QString &path);
+    void reportWritten(const QString &pdfPath, const QString &htmlPath);
     // A data file of the opened project does not exist (role: "streets", "crimes" or "zone N").
     void missingFile(const QString &role, const QString &path);
     void autosaved(const QString &path);
@@ -204,6 +211,7 @@ private:
     QAction *m_buildAction = nullptr;
     QAction *m_cancelAction = nullptr;
     QMenu *m_recentMenu = nullptr;
+    ReportTask *m_reportTask = nullptr;
     QTimer *m_autosaveTimer = nullptr;
     bool m_modified = false;
     bool m_loading = false;

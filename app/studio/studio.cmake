@@ -21,6 +21,8 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h
   ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/ReportTask.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportTask.h
+  ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
 )

@@ -1,0 +1,176 @@
+#include "ReportTask.h"
+
+#include "EvaluationDock.h"
+#include "ComparisonTableModel.h"
+#include "Feedback.h"
+#include "MainWindow.h"
+#include "MapView.h"
+#include "PatrolError.h"
+#include "ReportWriter.h"
+#include "TrainingCurves.h"
+#include "TrainingDock.h"
+#include "report/ReportBuilder.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QJsonDocument>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace patrol::studio {
+
+namespace {
+
+struct Outcome
+{
+    QString error;
+    int pages = 0;
+};
+
+QString basePath(const QString &path)
+{
+    const QFileInfo info(path);
+    const QString suffix = info.suffix().toLower();
+    if (suffix == QLatin1String("pdf") || suffix == QLatin1String("html") || suffix == QLatin1String("htm"))
+        return info.absoluteDir().filePath(info.completeBaseName());
+    return info.absoluteFilePath();
+}
+
+} // namespace
+
+ReportTask::ReportTask(MainWindow *window)
+    : QObject(window)
+    , m_window(window)
+{
+}
+
+ReportTask::~ReportTask()
+{
+    cancel();
+    for (auto *watcher : findChildren<QFutureWatcher<Outcome> *>()) {
+        watcher->disconnect(this);
+        watcher->waitForFinished();
+    }
+}
+
+QString ReportTask::pdfPath(const QString &path)
+{
+    return basePath(path) + QStringLiteral(".pdf");
+}
+
+QString ReportTask::htmlPath(const QString &path)
+{
+    return basePath(path) + QStringLiteral(".html");
+}
+
+void ReportTask::cancel()
+{
+    if (m_feedback)
+        m_feedback->cancel();
+}
+
+bool ReportTask::start(const QString &path, const ReportOptions &options)
+{
+    if (m_running) {
+        Q_EMIT failed(tr("Report: a report is being written; wait for it to finish"));
+        return false;
+    }
+    const std::shared_ptr<const GridBuildResult> result = m_window->result();
+    if (!result || result->cells.zoneNodeCount() == 0) {
+        Q_EMIT failed(tr("Report: there is no grid with zone cells yet; build the grid first"));
+        return false;
+    }
+    const StudioProject &project = m_window->project();
+    ReportRequest request;
+    request.projectName = project.name;
+    request.zoneName = result->zone.name;
+    if (project.selectedZone >= 0 && project.selectedZone < static_cast<int>(project.zones.size())) {
+        const ProjectZone &zone = project.zones[static_cast<size_t>(project.selectedZone)];
+        if (!zone.name.isEmpty())
+            request.zoneName = zone.name;
+        request.zone = zone.source;
+    }
+    request.streets = project.streets;
+    request.crimes = project.crimes;
+    request.grid = project.scenario;
+    request.filter = project.filter;
+    request.result = result;
+    const TrainerSettings settings = m_window->trainingDock()->settings();
+    request.scenario = settings.scenario;
+    request.seed = settings.seed;
+    request.table = m_window->evaluationDock()->model()->table();
+    request.shiftStart = options.shiftStart;
+
+    // The chosen run: its scenario, seed and curves.
+    QString runDir = options.runDir;
+    if (runDir.isEmpty() && options.useRun)
+        runDir = m_window->trainingDock()->currentRunDir();
+    ReportCurves curves;
+    if (options.useRun && !runDir.isEmpty()) {
+        QFile config(QDir(runDir).filePath(QStringLiteral("config.json")));
+        if (!config.open(QIODevice::ReadOnly)) {
+            if (!options.runDir.isEmpty()) {
+                Q_EMIT failed(tr("Report: the run folder %1 has no readable config.json").arg(runDir));
+                return false;
+            }
+            runDir.clear(); // the Training dock's run folder before its first record: no run yet
+        } else {
+            const QJsonObject o = QJsonDocument::fromJson(config.readAll()).object();
+            request.scenario = ScenarioConfig::fromJson(o.value(QStringLiteral("scenario")).toObject());
+            request.seed = o.value(QStringLiteral("seed")).toString().toULongLong();
+            request.runMethod = o.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString().toUpper();
+            request.runDir = QFileInfo(runDir).absoluteFilePath();
+            TrainingCurves trainingCurves;
+            trainingCurves.load(runDir);
+            curves = ReportWriter::renderCurves(trainingCurves); // QCustomPlot: on the GUI thread
+        }
+    }
+    if (options.agents)
+        request.scenario.agents = *options.agents;
+    if (options.start)
+        request.scenario.start = *options.start;
+    if (options.seed)
+        request.seed = *options.seed;
+
+    const QString pdf = pdfPath(path), html = htmlPath(path);
+    const QString folder = ReportWriter::filesFolder(html);
+    request.cellsPath = QDir(folder).filePath(QStringLiteral("cells.jsonl"));
+    const MapRenderer renderer = m_window->mapView()->renderer();
+
+    auto *feedback = new Feedback(this);
+    m_feedback = feedback;
+    connect(feedback, &Feedback::progressChanged, this, &ReportTask::progressChanged);
+    auto *watcher = new QFutureWatcher<Outcome>(this);
+    connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, feedback, pdf, html] {
+        const Outcome outcome = watcher->result();
+        watcher->deleteLater();
+        feedback->deleteLater();
+        m_running = false;
+        if (outcome.error.isEmpty())
+            Q_EMIT finished(pdf, html, outcome.pages);
+        else
+            Q_EMIT failed(outcome.error);
+    });
+    m_running = true;
+    watcher->setFuture(QtConcurrent::run([request, renderer, curves, feedback, pdf, html, folder]() -> Outcome {
+        Outcome outcome;
+        try {
+            if (!QDir().mkpath(folder))
+                throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
+            ReportContent content = ReportBuilder::build(request, feedback);
+            const ReportWriter writer(std::move(content), renderer, curves);
+            writer.writePdf(pdf);
+            writer.writeHtml(html, request.cellsPath);
+            outcome.pages = writer.pageCount();
+        } catch (const PatrolError &e) {
+            outcome.error = e.message();
+        } catch (const std::exception &e) {
+            outcome.error = QString::fromUtf8(e.what());
+        }
+        return outcome;
+    }));
+    return true;
+}
+
+} // namespace patrol::studio

@@ -1,0 +1,85 @@
+#pragma once
+
+#include "MapRenderer.h"
+#include "report/ReportContent.h"
+
+#include <QByteArray>
+#include <QCoreApplication>
+#include <QRectF>
+#include <QString>
+
+#include <vector>
+
+class QPainter;
+
+namespace patrol::studio {
+
+class TrainingCurves;
+
+// The training curves of the report, as SVG drawings of QCustomPlot plots. QCustomPlot is a widget:
+// render them on the GUI thread (renderCurves), then hand the bytes to the writer's thread.
+struct ReportCurves
+{
+    QByteArray reward;   // episode reward mean with the min–max band
+    QByteArray losses;   // policy and value loss, entropy, KL
+    QByteArray coverage; // W3…W20 of the periodic evaluations, greedy dashed
+    bool isEmpty() const { return reward.isEmpty(); }
+};
+
+// Lays a ReportContent out as a PDF (A4 portrait, QPdfWriter at 96 units per inch so that the map
+// and the plots paint in their own logical pixels) and as an XHTML page with its SVG images, the
+// canonical config.json and cells.jsonl in "<name>_files/" beside it. Everything is vector: the
+// maps are painted by MapRenderer straight onto the PDF painter and into SVG, the plots are SVG.
+// Writes are atomic (QSaveFile). Runs on any thread; only renderCurves needs the GUI thread.
+//
+// Layout rules (pageCount() follows them):
+//   page 1            title, scenario, data sources with attributions, reproducibility block;
+//   page 2            the zone map with the heat map, and the grid statistics;
+//   page 3            the training curves (only when there is a run with curves);
+//   next page         the coverage table and, below it, the replay map of the episode with the
+//                     patrols' colours, when the table has at most kTableRowsBesideMap rows;
+//                     a longer table takes pages of its own first (kTableRowsPerPage rows a page),
+//                     and the replay map its own page after them;
+//   then              one route sheet per patrol, each starting on a new page, kRouteRowsPerPage
+//                     rows (steps) a page.
+class ReportWriter
+{
+    Q_DECLARE_TR_FUNCTIONS(patrol::studio::ReportWriter)
+public:
+    static constexpr int kRouteRowsPerPage = 54;
+    static constexpr int kTableRowsPerPage = 36;
+    static constexpr int kTableRowsBesideMap = 8;
+
+    // `renderer` carries the grid result, the zones and the map style of the studio.
+    ReportWriter(ReportContent content, MapRenderer renderer, ReportCurves curves = {});
+
+    static int pageCount(const ReportContent &content, bool hasCurves);
+    int pageCount() const { return pageCount(m_content, !m_curves.isEmpty()); }
+
+    // Throw PatrolError naming the path when a file cannot be written.
+    void writePdf(const QString &path) const;
+    // Also writes filesFolder(path) with the images, config.json and cells.jsonl (when given).
+    void writeHtml(const QString &path, const QString &cellsJsonl = {}) const;
+    QString html(const QString &filesFolderName) const;
+    static QString filesFolder(const QString &htmlPath); // "<dir>/<base>_files"
+
+    // The colour of patrol i (0-based) on the replay map and its legend.
+    static QColor patrolColour(int patrol);
+
+    // GUI thread: the plots of a run's curves as SVG (width × height logical pixels).
+    static ReportCurves renderCurves(const TrainingCurves &curves, int width = 680, int height = 290);
+
+    const ReportContent &content() const { return m_content; }
+
+private:
+    void paintZoneMap(QPainter &painter, const QRectF &target) const;
+    void paintReplayMap(QPainter &painter, const QRectF &target) const;
+    QByteArray mapSvg(bool replay, QSize size) const;
+    MapRenderer replayRenderer() const;
+
+    ReportContent m_content;
+    MapRenderer m_renderer;
+    ReportCurves m_curves;
+};
+
+} // namespace patrol::studio
