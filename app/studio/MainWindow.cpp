@@ -16,6 +16,7 @@
 #include "ZoneSelectTool.h"
 #include "EvaluationDock.h"
 #include "PreferencesDialog.h"
+#include "RunsDock.h"
 #include "StudyDock.h"
 #include "TrainingDock.h"
 #include "ZoneImportDialog.h"
@@ -104,13 +105,28 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     tabifyDockWidget(m_statistics, m_training);
     tabifyDockWidget(m_training, m_evaluation);
     tabifyDockWidget(m_evaluation, m_study);
+    // The project's runs (reopen, resume, duplicate, delete), with the other training docks.
+    m_runs = new RunsDock(m_training, this);
+    m_runs->setShowDialogs(m_options.showDialogs);
+    addDockWidget(Qt::RightDockWidgetArea, m_runs);
+    tabifyDockWidget(m_study, m_runs);
+    connect(m_runs, &RunsDock::errorReported, this, &MainWindow::reportError);
+    connect(m_runs, &RunsDock::runDeleted, this, [this](const QString &runDir) {
+        const QString deleted = QFileInfo(runDir).absoluteFilePath();
+        m_project.runs.removeIf([&](const QString &run) { return QFileInfo(run).absoluteFilePath() == deleted; });
+        m_study->setTrainedRuns(m_project.runs);
+        markModified();
+    });
     connect(m_study, &StudyDock::studyFailed, this, &MainWindow::reportError);
     m_statistics->raise();
     connect(m_training, &TrainingDock::errorReported, this, &MainWindow::reportError);
     connect(m_evaluation, &EvaluationDock::evaluationFailed, this, &MainWindow::reportError);
     connect(m_training, &TrainingDock::runStarted, this, [this](const QString &runDir) {
         // The project refers to its runs; the Evaluation dock can evaluate the newest one.
+        if (m_project.runs.contains(runDir))
+            return; // a resumed run
         m_project.runs << runDir;
+        m_study->setTrainedRuns(m_project.runs);
         markModified();
     });
     m_layers->setMapStyle(m_map->mapStyle());
@@ -325,6 +341,7 @@ void MainWindow::createActions()
     QMenu *panels = view->addMenu(tr("&Panels"));
     panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction(),
                         m_training->toggleViewAction(), m_evaluation->toggleViewAction(), m_study->toggleViewAction()});
+    panels->addAction(m_runs->toggleViewAction());
 
     QMenu *zoneMenu = menuBar()->addMenu(tr("&Zone"));
     QAction *draw = action(QStringLiteral("actionDrawZone"), tr("&Draw Zone"), QKeySequence(tr("Ctrl+D")), "draw-polygon");
@@ -524,6 +541,8 @@ void MainWindow::installProject(StudioProject project, const QString &path, bool
     m_training->setCells(nullptr);
     m_evaluation->setCells(nullptr);
     m_study->setCells(nullptr);
+    m_runs->setRuns(m_project.runs);
+    m_study->setTrainedRuns(m_project.runs);
     Q_EMIT projectOpened();
     refreshGrid();
 }

@@ -32,6 +32,7 @@ class ScenarioDock;
 class EvaluationDock;
 class StatisticsDock;
 class StudyDock;
+class RunsDock;
 class TrainingDock;
 class ZoneListModel;
 
@@ -66,6 +67,7 @@ public:
     TrainingDock *trainingDock() const { return m_training; }
     EvaluationDock *evaluationDock() const { return m_evaluation; }
     StudyDock *studyDock() const { return m_study; }
+    RunsDock *runsDock() const { return m_runs; }
     // Where the training panel puts new runs: "<project>-runs/" next to the project file.
     QString runsFolder() const;
     GridBuildTask *buildTask() const { return m_task; }
@@ -202,6 +204,7 @@ private:
     TrainingDock *m_training = nullptr;
     EvaluationDock *m_evaluation = nullptr;
     StudyDock *m_study = nullptr;
+    RunsDock *m_runs = nullptr;
     QDockWidget *m_history = nullptr;
     QLabel *m_statsLabel = nullptr;
     QLabel *m_cursorLabel = nullptr;

@@ -5,6 +5,10 @@
 #include "PatrolError.h"
 #include "QCustomPlotSupport.h"
 #include "env/PatrolGraph.h"
+#include "learn/RunSummary.h"
+#include "learn/TrainedStudyMethod.h"
+
+#include <QCryptographicHash>
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -22,6 +26,20 @@ namespace {
 
 const QColor kColours[4]{QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c), QColor(0x94, 0x67, 0xbd)};
 const char *const kNames[4]{"W3", "W5", "W10", "W20"};
+// One marker shape per trained run (the colour is ψ's, as the greedy curves).
+const QCPScatterStyle::ScatterShape kShapes[]{QCPScatterStyle::ssTriangle, QCPScatterStyle::ssSquare, QCPScatterStyle::ssDiamond,
+                                              QCPScatterStyle::ssTriangleInverted, QCPScatterStyle::ssCross, QCPScatterStyle::ssStar};
+
+// sha256 of the table as cells.jsonl holds it (config.json's cells.sha256 of a run trained on it).
+QString cellsSha256(const CellTable &cells)
+{
+    QCryptographicHash h(QCryptographicHash::Sha256);
+    for (const GridCell &c : cells.cells()) {
+        h.addData(CellTable::toJsonLine(c));
+        h.addData(QByteArrayView("\n"));
+    }
+    return QString::fromLatin1(h.result().toHex());
+}
 
 } // namespace
 
@@ -68,7 +86,7 @@ StudyDock::StudyDock(QWidget *parent)
     m_plot->setMinimumHeight(220);
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->xAxis->setLabel(tr("patrols N"));
-    m_plot->yAxis->setLabel(tr("coverage W (greedy)"));
+    m_plot->yAxis->setLabel(tr("coverage W"));
     m_plot->yAxis->setRange(0, 1.05);
     m_plot->legend->setVisible(true);
     m_plot->legend->setFont(QFont(m_plot->font().family(), 8));
@@ -87,6 +105,8 @@ StudyDock::StudyDock(QWidget *parent)
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 14));
         g->removeFromLegend();
     }
+    m_curveGraphs.push_back({m_plot->graph(0), m_plot->graph(1), m_plot->graph(2), m_plot->graph(3)});
+    m_kneeGraphs.push_back({m_plot->graph(4), m_plot->graph(5), m_plot->graph(6), m_plot->graph(7)});
     layout->addWidget(m_plot, 1);
     m_knee = new QLabel(content);
     m_knee->setWordWrap(true);
@@ -113,6 +133,7 @@ StudyDock::StudyDock(QWidget *parent)
             return;
         }
         m_result = outcome.result;
+        m_skipped = outcome.skipped;
         showResult();
         Q_EMIT studyFinished();
     });
@@ -163,11 +184,28 @@ bool StudyDock::runStudy()
     m_progress->setValue(0);
     updateEnabled();
     const std::shared_ptr<const CellTable> cells = m_cells;
-    m_watcher.setFuture(QtConcurrent::run([cells, c, feedback]() -> Outcome {
+    const QStringList runs = m_trainedRuns;
+    m_watcher.setFuture(QtConcurrent::run([cells, c, feedback, runs]() -> Outcome {
         Outcome outcome;
         try {
             const PatrolGraph graph(*cells);
-            outcome.result = PatrolCountStudy::run(graph, c, {StudyMethod::greedy()}, feedback);
+            std::vector<StudyMethod> methods{StudyMethod::greedy()};
+            // The trained runs of this grid (the cells they were trained on), with a checkpoint.
+            const QString sha = runs.isEmpty() ? QString() : cellsSha256(*cells);
+            for (const QString &dir : runs) {
+                try {
+                    const RunSummary run = RunSummary::read(dir);
+                    if (!run.hasCheckpoint)
+                        outcome.skipped << tr("%1: no checkpoint").arg(run.name);
+                    else if (run.cellsSha256 != sha)
+                        outcome.skipped << tr("%1: trained on another grid").arg(run.name);
+                    else
+                        methods.push_back(trainedStudyMethod(run));
+                } catch (const PatrolError &e) {
+                    outcome.skipped << e.message();
+                }
+            }
+            outcome.result = PatrolCountStudy::run(graph, c, methods, feedback);
         } catch (const PatrolError &e) {
             outcome.error = e.message();
         } catch (const std::exception &e) {
@@ -190,13 +228,55 @@ void StudyDock::updateEnabled()
     m_cancel->setEnabled(m_running);
 }
 
+QCPGraph *StudyDock::curveGraph(int curve, int psi) const
+{
+    return curve >= 0 && curve < static_cast<int>(m_curveGraphs.size()) && psi >= 0 && psi < 4 ? m_curveGraphs[static_cast<size_t>(curve)][static_cast<size_t>(psi)] : nullptr;
+}
+
+QCPGraph *StudyDock::kneeGraph(int curve, int psi) const
+{
+    return curve >= 0 && curve < static_cast<int>(m_kneeGraphs.size()) && psi >= 0 && psi < 4 ? m_kneeGraphs[static_cast<size_t>(curve)][static_cast<size_t>(psi)] : nullptr;
+}
+
 void StudyDock::showResult()
 {
-    for (int i = 0; i < 8; ++i)
-        m_plot->graph(i)->data()->clear();
-    QStringList knees;
-    if (!m_result.curves.empty()) {
-        const StudyCurve &curve = m_result.curves.front();
+    // Graphs of the trained runs of the previous study go; the greedy's (curve 0) are reused.
+    for (size_t k = 1; k < m_curveGraphs.size(); ++k)
+        for (int i = 0; i < 4; ++i) {
+            m_plot->removeGraph(m_curveGraphs[k][static_cast<size_t>(i)]);
+            m_plot->removeGraph(m_kneeGraphs[k][static_cast<size_t>(i)]);
+        }
+    m_curveGraphs.resize(1);
+    m_kneeGraphs.resize(1);
+    for (int i = 0; i < 4; ++i) {
+        m_curveGraphs[0][static_cast<size_t>(i)]->data()->clear();
+        m_kneeGraphs[0][static_cast<size_t>(i)]->data()->clear();
+    }
+    for (size_t k = 1; k < m_result.curves.size(); ++k) {
+        const QCPScatterStyle::ScatterShape shape = kShapes[(k - 1) % std::size(kShapes)];
+        std::array<QCPGraph *, 4> curve{}, knee{};
+        for (int i = 0; i < 4; ++i) {
+            QCPGraph *g = m_plot->addGraph();
+            g->setPen(QPen(kColours[i], 1.4, Qt::DashLine));
+            g->setScatterStyle(QCPScatterStyle(shape, kColours[i], kColours[i], 9));
+            g->setName(i == 0 ? tr("%1 (W3…W20)").arg(m_result.curves[k].method) : QString());
+            if (i > 0)
+                g->removeFromLegend();
+            curve[static_cast<size_t>(i)] = g;
+            QCPGraph *kg = m_plot->addGraph();
+            kg->setLineStyle(QCPGraph::lsNone);
+            kg->setPen(QPen(kColours[i], 2.0));
+            kg->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 16));
+            kg->removeFromLegend();
+            knee[static_cast<size_t>(i)] = kg;
+        }
+        m_curveGraphs.push_back(curve);
+        m_kneeGraphs.push_back(knee);
+    }
+    QStringList knees, trained;
+    for (size_t k = 0; k < m_result.curves.size(); ++k) {
+        const StudyCurve &curve = m_result.curves[k];
+        QStringList values;
         for (int i = 0; i < 4; ++i) {
             QVector<double> x, y;
             for (const StudyPoint &p : curve.points) {
@@ -205,21 +285,39 @@ void StudyDock::showResult()
                     y << *p.w[i];
                 }
             }
-            m_plot->graph(i)->setData(x, y, true);
+            m_curveGraphs[k][static_cast<size_t>(i)]->setData(x, y, true);
             if (const std::optional<int> knee = curve.knee[i]) {
                 for (const StudyPoint &p : curve.points)
                     if (p.agents == *knee && p.w[i])
-                        m_plot->graph(4 + i)->setData(QVector<double>{double(*knee)}, QVector<double>{*p.w[i]}, true);
-                knees << tr("%1 at N = %2").arg(QLatin1String(kNames[i])).arg(*knee);
-            } else {
+                        m_kneeGraphs[k][static_cast<size_t>(i)]->setData(QVector<double>{double(*knee)}, QVector<double>{*p.w[i]}, true);
+                if (k == 0)
+                    knees << tr("%1 at N = %2").arg(QLatin1String(kNames[i])).arg(*knee);
+                else
+                    values << tr("knee of %1 at N = %2").arg(QLatin1String(kNames[i])).arg(*knee);
+            } else if (k == 0) {
                 knees << tr("%1: none (more patrols keep paying off)").arg(QLatin1String(kNames[i]));
             }
         }
+        if (k == 0)
+            continue;
+        if (curve.points.empty()) {
+            trained << tr("%1: not in N = %2…%3").arg(curve.method).arg(m_result.config.agentCounts().front()).arg(m_result.config.agentCounts().back());
+            continue;
+        }
+        QStringList points;
+        for (const StudyPoint &p : curve.points)
+            points << tr("N = %1: W3 %2").arg(p.agents).arg(p.w[0] ? QString::number(*p.w[0], 'f', 3) : tr("n/a"));
+        trained << curve.method + QStringLiteral(": ") + (points + values).join(QStringLiteral(", "));
     }
     m_plot->xAxis->setRange(m_result.config.agentCounts().empty() ? 0.5 : m_result.config.agentCounts().front() - 0.5,
                             m_result.config.agentCounts().empty() ? 10.5 : m_result.config.agentCounts().back() + 0.5);
     m_plot->replot();
-    m_knee->setText(tr("Knee (circled): %1.").arg(knees.join(QStringLiteral("; "))));
+    QString text = tr("Knee (circled): %1.").arg(knees.join(QStringLiteral("; ")));
+    if (!trained.isEmpty())
+        text += QLatin1Char('\n') + tr("Trained runs (each at the N it was trained for): %1.").arg(trained.join(QStringLiteral("; ")));
+    if (!m_skipped.isEmpty())
+        text += QLatin1Char('\n') + tr("Left out: %1.").arg(m_skipped.join(QStringLiteral("; ")));
+    m_knee->setText(text);
 }
 
 } // namespace patrol::studio

@@ -5,10 +5,12 @@
 #include <QDockWidget>
 #include <QFutureWatcher>
 #include <QPointer>
+#include <QStringList>
 
 #include <memory>
 
 class QComboBox;
+class QCPGraph;
 class QCustomPlot;
 class QLabel;
 class QProgressBar;
@@ -24,7 +26,9 @@ namespace patrol::studio {
 
 // "How many patrols does this zone need?": the greedy baseline for N = min..max patrols on the
 // grid shown (PatrolCountStudy, on a worker thread), plotted as coverage W3…W20 against N with the
-// knee of each curve marked (the point farthest above the chord, Kneedle).
+// knee of each curve marked (the point farthest above the chord, Kneedle). The project's trained
+// runs on this grid (same cells.jsonl, with a checkpoint) are studied beside it, each at the N it
+// was trained for (learn/TrainedStudyMethod.h): one curve per run, markers at its evaluable N.
 class StudyDock : public QDockWidget
 {
     Q_OBJECT
@@ -33,6 +37,9 @@ public:
     ~StudyDock() override;
 
     void setCells(std::shared_ptr<const CellTable> cells);
+    // The project's run folders; those trained on the current grid join the next study.
+    void setTrainedRuns(const QStringList &runDirs) { m_trainedRuns = runDirs; }
+    const QStringList &trainedRuns() const { return m_trainedRuns; }
     PatrolCountStudyConfig config() const; // from the controls
     bool isRunning() const { return m_running; }
     bool runStudy();
@@ -46,6 +53,10 @@ public:
     QSpinBox *episodesBox() const { return m_episodes; }
     QCustomPlot *plot() const { return m_plot; }
     QLabel *kneeLabel() const { return m_knee; }
+    // The plotted W_ψ (psi 0..3 for W3..W20) of the result's curve `curve` (0: greedy), and the
+    // marker of its knee; null when there is no such curve.
+    QCPGraph *curveGraph(int curve, int psi) const;
+    QCPGraph *kneeGraph(int curve, int psi) const;
 
 Q_SIGNALS:
     void studyFinished();
@@ -57,11 +68,15 @@ private:
     {
         PatrolCountStudyResult result;
         QString error;
+        QStringList skipped; // trained runs left out, and why
     };
     void showResult();
     void updateEnabled();
 
     std::shared_ptr<const CellTable> m_cells;
+    QStringList m_trainedRuns;
+    QStringList m_skipped;
+    std::vector<std::array<QCPGraph *, 4>> m_curveGraphs, m_kneeGraphs; // [curve][ψ]; 0 = greedy
     PatrolCountStudyResult m_result;
     QFutureWatcher<Outcome> m_watcher;
     QPointer<Feedback> m_feedback;

@@ -5,6 +5,7 @@
 #include "QCustomPlotSupport.h"
 #include "TrainingCurves.h"
 #include "TrainingTask.h"
+#include "learn/RunSummary.h"
 
 #include <QComboBox>
 #include <QDateTime>
@@ -23,6 +24,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace patrol::studio {
@@ -276,13 +278,103 @@ bool TrainingDock::startTraining()
         return false;
     }
     m_runDir = dir;
+    m_viewedRun.clear();
     m_curves->clear();
     m_dirty = true;
     m_clock.start();
+    m_stepsAtStart = 0.0;
     m_progress->setValue(0);
     m_task->start(s);
     updateButtons();
     Q_EMIT runStarted(dir);
+    return true;
+}
+
+void TrainingDock::applyRunSettings(const RunSummary &run)
+{
+    const auto select = [](QComboBox *box, const QVariant &data) {
+        const int index = box->findData(data);
+        if (index >= 0)
+            box->setCurrentIndex(index);
+    };
+    select(m_algorithm, int(run.learn.algorithm));
+    select(m_preset, run.learn.preset);
+    select(m_start, int(run.scenario.start));
+    m_agents->setValue(run.scenario.agents);
+    m_los->setValue(run.scenario.lineOfSight);
+    m_nu->setValue(run.scenario.nu);
+    m_eta->setValue(run.scenario.eta);
+    m_alpha->setValue(run.scenario.alpha);
+    m_seed->setValue(static_cast<int>(std::min<unsigned long long>(run.seed, static_cast<unsigned long long>(m_seed->maximum()))));
+    m_budget->setValue(static_cast<int>(std::max<long long>(1, (run.learn.totalEnvSteps + 999) / 1000)));
+    m_threads->setValue(run.threads);
+}
+
+bool TrainingDock::reopenRun(const QString &runDir)
+{
+    if (m_task->isRunning()) {
+        Q_EMIT errorReported(tr("Reopen: a run is training; cancel it or wait for it to finish"));
+        return false;
+    }
+    RunSummary run;
+    try {
+        run = RunSummary::read(runDir);
+    } catch (const PatrolError &e) {
+        Q_EMIT errorReported(e.message());
+        return false;
+    }
+    applyRunSettings(run);
+    m_curves->clear();
+    m_curves->load(run.runDir);
+    m_viewedRun = run.runDir;
+    m_runDir = run.runDir;
+    m_dirty = true;
+    redraw();
+    m_progress->setValue(run.learn.totalEnvSteps > 0 ? static_cast<int>(std::min<long long>(1000, run.envSteps * 1000 / run.learn.totalEnvSteps)) : 0);
+    m_progressLabel->setText(tr("Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.")
+                                 .arg(run.name, QLocale().toString(run.envSteps), QLocale().toString(run.learn.totalEnvSteps))
+                                 .arg(run.bestW3 ? QString::number(*run.bestW3, 'f', 3) : tr("n/a"))
+                                 .arg(run.greedyW3 ? QString::number(*run.greedyW3, 'f', 3) : tr("n/a")));
+    return true;
+}
+
+bool TrainingDock::resumeRun(const QString &runDir)
+{
+    if (m_task->isRunning()) {
+        Q_EMIT errorReported(tr("Resume: a run is training; cancel it or wait for it to finish"));
+        return false;
+    }
+    RunSummary run;
+    try {
+        run = RunSummary::read(runDir);
+    } catch (const PatrolError &e) {
+        Q_EMIT errorReported(e.message());
+        return false;
+    }
+    if (!run.isResumable()) {
+        Q_EMIT errorReported(tr("Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)")
+                                 .arg(QDir::toNativeSeparators(run.runDir), runStatusName(run.status)));
+        return false;
+    }
+    applyRunSettings(run);
+    // The run's own cells and settings; the trainer takes the learn config from the checkpoint.
+    TrainerSettings s;
+    s.scenario = run.scenario;
+    s.learn = run.learn;
+    s.seed = run.seed;
+    s.threads = run.threads;
+    s.runDir = run.runDir;
+    s.cellsPath = QDir(run.runDir).filePath(QStringLiteral("cells.jsonl"));
+    s.resume = true;
+    m_runDir = run.runDir;
+    m_viewedRun.clear();
+    m_curves->clear();
+    m_dirty = true;
+    m_clock.start();
+    m_stepsAtStart = static_cast<double>(run.envSteps);
+    m_task->start(s);
+    updateButtons();
+    Q_EMIT runStarted(run.runDir);
     return true;
 }
 
@@ -302,7 +394,7 @@ void TrainingDock::updateProgress()
     const double done = m_curves->steps.last();
     const double total = static_cast<double>(m_task->settings().learn.totalEnvSteps);
     const double elapsed = m_clock.elapsed() / 1000.0;
-    const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+    const double rate = elapsed > 0.0 ? std::max(0.0, done - m_stepsAtStart) / elapsed : 0.0;
     const int eta = rate > 0.0 ? static_cast<int>((total - done) / rate) : 0;
     m_progressLabel->setText(tr("%1 of %2 env steps · %3 env-steps/s · ETA %4:%5")
                                  .arg(QLocale().toString(static_cast<qlonglong>(done)), QLocale().toString(static_cast<qlonglong>(total)))

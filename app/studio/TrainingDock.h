@@ -20,6 +20,7 @@ class QCustomPlot;
 
 namespace patrol {
 class CellTable;
+struct RunSummary;
 }
 
 namespace patrol::studio {
@@ -53,6 +54,16 @@ public:
     // Writes cells.jsonl into a new run folder and starts training; false (and errorReported) if
     // there is no grid or the folder cannot be written.
     bool startTraining();
+    // The Runs dock's actions (learn/RunSummary.h). Reopen shows a run's curves (read-only) and puts
+    // its settings in the panel; Resume continues a canceled or interrupted run in its own folder
+    // from checkpoint.pt, its curves continuing; applyRunSettings copies a run's settings into the
+    // panel (Duplicate: edit them, Start makes a new run). False (and errorReported) when the run
+    // cannot be read, is not resumable, or a run is training.
+    bool reopenRun(const QString &runDir);
+    bool resumeRun(const QString &runDir);
+    void applyRunSettings(const RunSummary &run);
+    // The run whose curves are shown after reopenRun (empty while training or before).
+    QString viewedRun() const { return m_viewedRun; }
     // Exports the current tab's plot by suffix: .png, .svg or .pdf.
     bool exportPlot(const QString &path);
 
@@ -66,6 +77,7 @@ public:
     QComboBox *startBox() const { return m_start; }
     QSpinBox *budgetBox() const { return m_budget; }
     QSpinBox *seedBox() const { return m_seed; }
+    QSpinBox *threadsBox() const { return m_threads; }
     QPushButton *startButton() const { return m_startButton; }
     QPushButton *pauseButton() const { return m_pauseButton; }
     QPushButton *cancelButton() const { return m_cancelButton; }
@@ -90,6 +102,8 @@ private:
     std::shared_ptr<const CellTable> m_cells;
     QString m_runsFolder;
     QString m_runDir;
+    QString m_viewedRun;
+    double m_stepsAtStart = 0.0; // env steps a resumed run had (the rate counts the new ones)
     bool m_showDialogs = true;
     std::function<void(LearnConfig &)> m_override;
     TrainingTask *m_task = nullptr;

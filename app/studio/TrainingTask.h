@@ -7,6 +7,9 @@
 #include <QObject>
 #include <QPointer>
 
+#include <atomic>
+#include <memory>
+
 namespace patrol {
 class Feedback;
 }
@@ -17,6 +20,9 @@ namespace patrol::studio {
 // records arrive here as queued signals on the GUI thread, and start/pause/resume/cancel go through
 // a patrol::Feedback. Cancel takes effect at the next iteration boundary or evaluation step of the
 // trainer, which writes a checkpoint of the last complete iteration first.
+// The run folder's status.json (learn/RunSummary.h) says running while it trains, then finished,
+// canceled (Cancel), interrupted (the task was destroyed mid-run: the studio closed) or failed.
+// A resumed run (settings.resume) first re-emits the records the folder holds up to its checkpoint.
 class TrainingTask : public QObject
 {
     Q_OBJECT
@@ -53,6 +59,7 @@ private:
     QPointer<Feedback> m_feedback;
     QFutureWatcher<Outcome> m_watcher;
     bool m_running = false;
+    std::shared_ptr<std::atomic<bool>> m_shuttingDown = std::make_shared<std::atomic<bool>>(false);
 };
 
 } // namespace patrol::studio

@@ -13,10 +13,13 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.h
   ${CMAKE_CURRENT_LIST_DIR}/QCustomPlotSupport.h
   ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.cpp ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.h
+  ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedStudyMethod.cpp ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedStudyMethod.h
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/StudyDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StudyDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/RunListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/RunListModel.h
+  ${CMAKE_CURRENT_LIST_DIR}/RunsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/RunsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h
