@@ -9,6 +9,7 @@
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
+#include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 #include "MapView.h"
 #include "report/ReportBuilder.h"
@@ -431,6 +432,28 @@ void TestStudioReport::reportWithTrainingRun()
     QCOMPARE(page.images.size(), 5); // zone map, 3 training plots, replay map
     for (const char *name : {"training-reward.svg", "training-losses.svg", "training-coverage.svg"})
         QVERIFY(QFile::exists(ReportWriter::filesFolder(base + QStringLiteral(".html")) + QLatin1Char('/') + QLatin1String(name)));
+    // The episode is the run's policy (sampling, seed 7, from its random start), as TrainedPolicy +
+    // EvaluationRunner give it directly: step 0 is the start, steps 1..T the post-step route.
+    QVERIFY(pdfText.contains(QStringLiteral("Replay map: VDPPO policy, episode 1")));
+    const PatrolGraph graph(m_window->result()->cells);
+    EvaluationRequest request;
+    request.scenario = patrol::testing::tinySettings(cellsPath, runDir, 2).scenario;
+    request.scenario.steps = steps;
+    request.episodes = 1;
+    request.seed = 7;
+    request.routes = RouteKind::PostStep;
+    auto policy = TrainedPolicy::load(runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
+    const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    QCOMPARE(page.sheets.size(), agents);
+    for (int i = 0; i < agents; ++i) {
+        const QList<QStringList> &rows = page.sheets.value(i + 1);
+        QCOMPARE(rows.size(), steps + 1);
+        QCOMPARE(rows[0].at(2), QString::number(direct.runs[0].starts[size_t(i)]));
+        QCOMPARE(rows[0].at(1), QStringLiteral("08:00"));
+        for (int t = 1; t <= steps; ++t)
+            QCOMPARE(rows[t].at(2), QString::number(direct.runs[0].routes[size_t(i)][size_t(t - 1)]));
+        QCOMPARE(rows[steps].at(1), QStringLiteral("16:20"));
+    }
     // The run's config is part of the hashed config.
     QFile config(ReportWriter::filesFolder(base + QStringLiteral(".html")) + QStringLiteral("/config.json"));
     QVERIFY(config.open(QIODevice::ReadOnly));

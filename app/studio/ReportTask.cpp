@@ -9,6 +9,10 @@
 #include "ReportWriter.h"
 #include "TrainingCurves.h"
 #include "TrainingDock.h"
+#include "env/EvaluationRunner.h"
+#include "env/PatrolGraph.h"
+#include "env/PatrolPolicy.h"
+#include "learn/TrainedRunLoader.h"
 #include "report/ReportBuilder.h"
 
 #include <QDir>
@@ -158,7 +162,22 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
         try {
             if (!QDir().mkpath(folder))
                 throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
-            ReportContent content = ReportBuilder::build(request, feedback);
+            ReportRequest withEpisode = request;
+            if (!request.runDir.isEmpty() && QFile::exists(QDir(request.runDir).filePath(QStringLiteral("checkpoint.pt")))) {
+                // The chosen run's episode: its policy (sampling) from its start, one episode.
+                const PatrolGraph graph(request.result->cells);
+                EvaluationRequest eval;
+                eval.scenario = request.scenario;
+                eval.scenario.steps = request.grid.steps;
+                eval.scenario.validate(graph.zoneNodeCount());
+                eval.routes = RouteKind::PostStep; // §6.1: MARL routes are the post-step nodes
+                eval.episodes = 1;
+                eval.seed = request.seed;
+                TrainedRun trained = loadTrainedRun(request.runDir, eval.scenario, graph);
+                withEpisode.evaluation = EvaluationRunner::run(graph, eval, *trained.policy, feedback);
+                withEpisode.evaluationMethod = trained.method;
+            }
+            ReportContent content = ReportBuilder::build(withEpisode, feedback);
             const ReportWriter writer(std::move(content), renderer, curves);
             writer.writePdf(pdf);
             writer.writeHtml(html, request.cellsPath);

@@ -33,7 +33,9 @@ struct ReportOptions
 // Writes the report of the studio's current state off the GUI thread: gathers what it needs on the
 // GUI thread (the grid, the map renderer, the comparison table, the run's curves as SVG), then
 // ReportBuilder + ReportWriter on a worker thread write "<path>.pdf", "<path>.html" and the
-// "<path>_files" folder beside them.
+// "<path>_files" folder beside them. The episode of the replay map and the route sheets is one
+// episode of the chosen run's policy (its scenario and seed) when the run has a checkpoint, else
+// the greedy baseline's from the scenario's start.
 class ReportTask : public QObject
 {
     Q_OBJECT
