@@ -254,9 +254,8 @@ void TestStudioRuns::resumeToTheEnd(RunsDock &runs, TrainingDock &dock, int row)
 
 void TestStudioRuns::cancelThenResume()
 {
-    QTemporaryDir dir;
     TrainingDock dock;
-    configure(dock, dir.path(), kIterations);
+    configure(dock, m_dir.filePath(QStringLiteral("resumed")), kIterations);
     RunsDock runs(&dock);
     runs.setShowDialogs(false);
     QSignalSpy finished(dock.task(), &TrainingTask::finished);

@@ -17,6 +17,8 @@
 #include "EvaluationDock.h"
 #include "PreferencesDialog.h"
 #include "RunsDock.h"
+#include "SyntheticCityDialog.h"
+#include "synth/SyntheticCity.h"
 #include "StudyDock.h"
 #include "TrainingDock.h"
 #include "ZoneImportDialog.h"
@@ -237,6 +239,15 @@ void MainWindow::createActions()
     QAction *newAction = action(QStringLiteral("actionNewProject"), tr("&New Project"), QKeySequence::New, "document-new");
     newAction->setToolTip(tr("Start an empty project: then open streets and crimes, draw a zone and build the grid"));
     connect(newAction, &QAction::triggered, this, &MainWindow::newProject);
+    QAction *newSynthetic = action(QStringLiteral("actionNewSyntheticCity"), tr("New S&ynthetic City…"), QKeySequence());
+    newSynthetic->setToolTip(tr("Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid"));
+    connect(newSynthetic, &QAction::triggered, this, [this] {
+        SyntheticCityDialog dialog(this);
+        if (!m_projectPath.isEmpty())
+            dialog.setFolder(QFileInfo(m_projectPath).absolutePath());
+        if (dialog.exec() == QDialog::Accepted)
+            newSyntheticCity(dialog.config(), dialog.folder(), dialog.cityName());
+    });
     QAction *open = action(QStringLiteral("actionOpenProject"), tr("&Open Project…"), QKeySequence::Open, "document-open");
     connect(open, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QFileInfo(m_projectPath).absolutePath(),
@@ -296,7 +307,7 @@ void MainWindow::createActions()
     });
     m_recentMenu = new QMenu(tr("Open &Recent"), this);
     m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
-    file->addActions({newAction, open});
+    file->addActions({newAction, newSynthetic, open});
     file->addMenu(m_recentMenu);
     file->addActions({save, saveAs});
     file->addSeparator();
@@ -564,6 +575,74 @@ bool MainWindow::newProject()
     QFile::remove(autosavePath()); // the changes were saved or discarded on purpose
     installProject(StudioProject(), QString(), false);
     statusBar()->showMessage(tr("New project: open streets and crimes (File menu), draw a zone, then build the grid"), 10000);
+    return true;
+}
+
+bool MainWindow::newSyntheticCity(const SyntheticCityConfig &config, const QString &folder, const QString &name)
+{
+    if (!maybeSaveChanges())
+        return false;
+    try {
+        config.validate();
+    } catch (const PatrolError &e) {
+        reportError(e.message());
+        return false;
+    }
+    if (name.isEmpty() || name.contains(QLatin1Char('/')) || name.contains(QLatin1Char('\\'))) {
+        reportError(tr("New synthetic city: the name “%1” cannot be a file name").arg(name));
+        return false;
+    }
+    if (!QDir().mkpath(folder)) {
+        reportError(tr("New synthetic city: the folder %1 cannot be created").arg(QDir::toNativeSeparators(folder)));
+        return false;
+    }
+    const QString gpkg = QDir(folder).absoluteFilePath(name + QStringLiteral(".gpkg"));
+    const QString projectPath = QDir(folder).absoluteFilePath(name + QStringLiteral(".patrolproj"));
+    if (m_options.showDialogs && (QFileInfo::exists(gpkg) || QFileInfo::exists(projectPath))
+        && QMessageBox::question(this, tr("New Synthetic City"), tr("%1 already holds “%2”. Replace it?").arg(QDir::toNativeSeparators(folder), name),
+                                 QMessageBox::Yes | QMessageBox::No, QMessageBox::No)
+               != QMessageBox::Yes)
+        return false;
+    statusBar()->showMessage(tr("Generating the synthetic city…"));
+    // Generated on a worker thread into a temporary file renamed over the target (SyntheticCity).
+    auto *watcher = new QFutureWatcher<QString>(this);
+    connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, config, gpkg, projectPath, name] {
+        watcher->deleteLater();
+        if (const QString error = watcher->result(); !error.isEmpty()) {
+            statusBar()->clearMessage();
+            reportError(error);
+            return;
+        }
+        StudioProject project;
+        project.name = name;
+        project.streets.path = gpkg;
+        project.streets.layer = QStringLiteral("streets");
+        project.crimes.path = gpkg;
+        project.crimes.layer = QStringLiteral("crimes");
+        project.crimes.typeField = QStringLiteral("type");
+        project.crimes.dateField = QStringLiteral("date");
+        ProjectZone zone;
+        zone.name = config.zoneName;
+        zone.source.path = gpkg;
+        zone.source.layer = QStringLiteral("zone");
+        project.zones.push_back(zone);
+        try {
+            project.save(projectPath);
+        } catch (const PatrolError &e) {
+            reportError(e.message());
+            return;
+        }
+        if (openProject(projectPath)) // builds the grid
+            Q_EMIT syntheticCityCreated(projectPath);
+    });
+    watcher->setFuture(QtConcurrent::run([config, gpkg]() -> QString {
+        try {
+            SyntheticCity::generate(config, gpkg);
+            return {};
+        } catch (const PatrolError &e) {
+            return e.message();
+        }
+    }));
     return true;
 }
 

@@ -18,6 +18,7 @@ class QToolButton;
 class QUndoStack;
 
 namespace patrol {
+struct SyntheticCityConfig;
 class MapView;
 class PointTransformer;
 class VertexEditTool;
@@ -94,6 +95,11 @@ public:
     // Replaces the project by an empty one (after offering to save unsaved changes, with dialogs).
     bool newProject();
     bool saveProject(const QString &path);
+    // File › New Synthetic City…: generates <folder>/<name>.gpkg from `config` on a worker thread
+    // (atomically), writes <name>.patrolproj beside it (its streets, crimes with type and date, and
+    // zone layers) and opens it, which builds the grid; syntheticCityCreated follows. False (and
+    // errorReported) for a bad config, name or folder; a failed generation reports later.
+    bool newSyntheticCity(const SyntheticCityConfig &config, const QString &folder, const QString &name);
     // Renders the current map view (with legend and scale bar) to a .png or .svg file.
     bool exportMap(const QString &path);
     // Writes the built grid on a worker thread, by suffix: .gpkg (cells and edges layers), .jsonl
@@ -144,6 +150,7 @@ Q_SIGNALS:
     // was loaded instead.
     void recoveryOffered(const QString &autosavePath, bool recovered);
     void projectOpened();
+    void syntheticCityCreated(const QString &projectPath);
     void gridShown();
     void errorReported(const QString &message);
 

@@ -283,6 +283,7 @@ bool TrainingDock::startTraining()
     m_dirty = true;
     m_clock.start();
     m_stepsAtStart = 0.0;
+    m_budgetSteps = s.learn.totalEnvSteps;
     m_progress->setValue(0);
     m_task->start(s);
     updateButtons();
@@ -328,6 +329,7 @@ bool TrainingDock::reopenRun(const QString &runDir)
     m_curves->load(run.runDir);
     m_viewedRun = run.runDir;
     m_runDir = run.runDir;
+    m_budgetSteps = run.learn.totalEnvSteps;
     m_dirty = true;
     redraw();
     m_progress->setValue(run.learn.totalEnvSteps > 0 ? static_cast<int>(std::min<long long>(1000, run.envSteps * 1000 / run.learn.totalEnvSteps)) : 0);
@@ -372,6 +374,7 @@ bool TrainingDock::resumeRun(const QString &runDir)
     m_dirty = true;
     m_clock.start();
     m_stepsAtStart = static_cast<double>(run.envSteps);
+    m_budgetSteps = run.learn.totalEnvSteps;
     m_task->start(s);
     updateButtons();
     Q_EMIT runStarted(run.runDir);
@@ -421,7 +424,7 @@ void TrainingDock::redraw()
     for (int i = 0; i < 4; ++i) {
         m_coveragePlot->graph(i)->setData(c.evalSteps, *w[i], true);
         if (std::isfinite(c.baselineW[i]) && !c.steps.isEmpty()) {
-            const double total = std::max(c.steps.last(), static_cast<double>(m_task->settings().learn.totalEnvSteps));
+            const double total = std::max(c.steps.last(), static_cast<double>(m_budgetSteps));
             m_coveragePlot->graph(4 + i)->setData(QVector<double>{0.0, total}, QVector<double>{c.baselineW[i], c.baselineW[i]}, true);
         } else {
             m_coveragePlot->graph(4 + i)->data()->clear();

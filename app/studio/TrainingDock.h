@@ -104,6 +104,7 @@ private:
     QString m_runDir;
     QString m_viewedRun;
     double m_stepsAtStart = 0.0; // env steps a resumed run had (the rate counts the new ones)
+    long long m_budgetSteps = 0; // the shown run's budget (the greedy lines span it)
     bool m_showDialogs = true;
     std::function<void(LearnConfig &)> m_override;
     TrainingTask *m_task = nullptr;
