@@ -224,6 +224,7 @@ private Q_SLOTS:
     void greedyReport();
     void reportWithTrainingRun();
     void longShiftSpansPages();
+    void cliReportMatchesStudio();
     void noGridIsRefused();
 
 private:
@@ -231,6 +232,9 @@ private:
 
     MainWindow *m_window = nullptr;
     QTemporaryDir m_dir;
+    // greedyReport's route sheets and config hash, for the CLI's report of the same settings.
+    QMap<int, QList<QStringList>> m_greedySheets;
+    QString m_greedyConfigHash;
 };
 
 void TestStudioReport::initTestCase()
@@ -391,6 +395,8 @@ void TestStudioReport::greedyReport()
         }
     }
     QCOMPARE(page.sheets.value(1).last().at(1), QStringLiteral("06:20")); // 22:00 + 500 min
+    m_greedySheets = page.sheets;
+    m_greedyConfigHash = configHash;
     // The PDF holds the same rows: every patrol's last row, as pdftotext -layout lines it up.
     const QString pdfLayout = run(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")}).simplified();
     for (int i = 1; i <= agents; ++i) {
@@ -507,6 +513,38 @@ void TestStudioReport::longShiftSpansPages()
     const QString text = run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}).simplified();
     QVERIFY(text.contains(QStringLiteral("Route sheet: Patrol 2 (continued)")));
     QVERIFY(text.contains(QStringLiteral("20:00"))); // 08:00 + 72 · 10 min
+}
+
+void TestStudioReport::cliReportMatchesStudio()
+{
+    // `patrol report` on the project file with greedyReport's settings: the same route sheets and
+    // the same config hash (the config holds no paths), and the pages of the same layout rules
+    // (the CLI has no comparison table of its own: one row, above the replay map).
+    QVERIFY(!m_greedySheets.isEmpty());
+    const QString base = m_dir.filePath(QStringLiteral("cli-report"));
+    QProcess p;
+    p.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"),
+            {QStringLiteral("report"), QStringLiteral("--project"), QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj"),
+             QStringLiteral("--out"), base + QStringLiteral(".pdf"), QStringLiteral("--agents"), QStringLiteral("3"), QStringLiteral("--init"),
+             QStringLiteral("best"), QStringLiteral("--seed"), QStringLiteral("11"), QStringLiteral("--shift-start"), QStringLiteral("22:00")});
+    QVERIFY(p.waitForFinished(120000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const int agents = 3, steps = 50;
+    const int perSheet = (steps + 1 + ReportWriter::kRouteRowsPerPage - 1) / ReportWriter::kRouteRowsPerPage;
+    QCOMPARE(pdfPages(base + QStringLiteral(".pdf")), 2 + 1 + agents * perSheet);
+    const Html page = parseHtml(base + QStringLiteral(".html"));
+    QVERIFY2(page.error.isEmpty(), qPrintable(page.error));
+    QCOMPARE(page.sheets, m_greedySheets);
+    QCOMPARE(sha256(ReportWriter::filesFolder(base + QStringLiteral(".html")) + QStringLiteral("/config.json")), m_greedyConfigHash);
+    QVERIFY(page.text.contains(QStringLiteral("sha256 ") + m_greedyConfigHash));
+
+    // A bad option fails with one clear line and writes nothing.
+    QProcess bad;
+    bad.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), {QStringLiteral("report"), QStringLiteral("--out"), m_dir.filePath(QStringLiteral("bad"))});
+    QVERIFY(bad.waitForFinished(60000));
+    QCOMPARE(bad.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(bad.readAllStandardError()).contains(QStringLiteral("--project")));
+    QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("bad.pdf"))));
 }
 
 void TestStudioReport::noGridIsRefused()

@@ -15,6 +15,7 @@ patrol_add_test(TestStudioTraining LIBS patrol_app)
 patrol_add_test(TestStudioStudy LIBS patrol_app)
 patrol_add_test(TestStudioEvaluation LIBS patrol_app)
 patrol_add_test(TestStudioReport LIBS patrol_app GDAL::GDAL)
+add_dependencies(TestStudioReport patrol) # cliReportMatchesStudio runs `patrol report`
 patrol_add_test(TestStudioRuns LIBS patrol_app)
 set_tests_properties(TestStudioRuns PROPERTIES TIMEOUT 300)
 patrol_add_test(TestStudioStudyRuns LIBS patrol_app)

@@ -3,6 +3,7 @@
 #include "BenchCommand.h"
 #include "EvaluateCommand.h"
 #include "GridCommand.h"
+#include "ReportCommand.h"
 #include "StudyCommand.h"
 #include "SynthCommand.h"
 #include "TraceCommand.h"
@@ -20,6 +21,7 @@ std::vector<CommandFactory> commandFactories()
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<StudyCommand>(TrainCommand::trainedPolicyFactory()); },
         [] { return std::make_unique<SynthCommand>(); },
+        [] { return std::make_unique<ReportCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },
     };
 }

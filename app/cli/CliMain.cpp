@@ -1,10 +1,13 @@
 #include "CliCommand.h"
 #include "CliCommands.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QTextStream>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
 
 namespace patrol::cli {
 
@@ -18,7 +21,13 @@ std::vector<std::unique_ptr<CliCommand>> allCommands()
 
 int runPatrolCli(int argc, char **argv)
 {
-    QCoreApplication app(argc, argv);
+    // `patrol report` paints (fonts, PDF, SVG, QCustomPlot plots): it needs a QApplication, offscreen
+    // when there is no display. Every other command stays a QCoreApplication.
+    const bool paints = argc > 1 && std::strcmp(argv[1], "report") == 0;
+    if (paints && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
+        && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    const std::unique_ptr<QCoreApplication> app = paints ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("patrol"));
     QCoreApplication::setApplicationVersion(QStringLiteral(PATROL_VERSION));
     QStringList args = QCoreApplication::arguments();

@@ -74,6 +74,54 @@ void ReportTask::cancel()
         m_feedback->cancel();
 }
 
+bool ReportTask::applyRun(const QString &runDir, ReportRequest &request)
+{
+    QFile config(QDir(runDir).filePath(QStringLiteral("config.json")));
+    if (!config.open(QIODevice::ReadOnly))
+        return false;
+    const QJsonObject o = QJsonDocument::fromJson(config.readAll()).object();
+    request.scenario = ScenarioConfig::fromJson(o.value(QStringLiteral("scenario")).toObject());
+    request.seed = o.value(QStringLiteral("seed")).toString().toULongLong();
+    request.runMethod = o.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString().toUpper();
+    request.runDir = QFileInfo(runDir).absoluteFilePath();
+    return true;
+}
+
+ReportCurves ReportTask::runCurves(const QString &runDir)
+{
+    TrainingCurves curves;
+    curves.load(runDir);
+    return ReportWriter::renderCurves(curves);
+}
+
+int ReportTask::write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf, const QString &html,
+                      Feedback *feedback)
+{
+    const QString folder = ReportWriter::filesFolder(html);
+    if (!QDir().mkpath(folder))
+        throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
+    request.cellsPath = QDir(folder).filePath(QStringLiteral("cells.jsonl"));
+    if (!request.evaluation && !request.runDir.isEmpty() && QFile::exists(QDir(request.runDir).filePath(QStringLiteral("checkpoint.pt")))) {
+        // The chosen run's episode: its policy (sampling) from its start, one episode.
+        const PatrolGraph graph(request.result->cells);
+        EvaluationRequest eval;
+        eval.scenario = request.scenario;
+        eval.scenario.steps = request.grid.steps;
+        eval.scenario.validate(graph.zoneNodeCount());
+        eval.routes = RouteKind::PostStep; // §6.1: MARL routes are the post-step nodes
+        eval.episodes = 1;
+        eval.seed = request.seed;
+        TrainedRun trained = loadTrainedRun(request.runDir, eval.scenario, graph);
+        request.evaluation = EvaluationRunner::run(graph, eval, *trained.policy, feedback);
+        request.evaluationMethod = trained.method;
+    }
+    ReportContent content = ReportBuilder::build(request, feedback);
+    const ReportWriter writer(std::move(content), renderer, curves);
+    writer.writePdf(pdf);
+    writer.writeHtml(html, request.cellsPath);
+    return writer.pageCount();
+}
+
 bool ReportTask::start(const QString &path, const ReportOptions &options)
 {
     if (m_running) {
@@ -112,22 +160,14 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
         runDir = m_window->trainingDock()->currentRunDir();
     ReportCurves curves;
     if (options.useRun && !runDir.isEmpty()) {
-        QFile config(QDir(runDir).filePath(QStringLiteral("config.json")));
-        if (!config.open(QIODevice::ReadOnly)) {
+        if (!applyRun(runDir, request)) {
             if (!options.runDir.isEmpty()) {
                 Q_EMIT failed(tr("Report: the run folder %1 has no readable config.json").arg(runDir));
                 return false;
             }
-            runDir.clear(); // the Training dock's run folder before its first record: no run yet
+            // The Training dock's run folder before its first record: no run yet.
         } else {
-            const QJsonObject o = QJsonDocument::fromJson(config.readAll()).object();
-            request.scenario = ScenarioConfig::fromJson(o.value(QStringLiteral("scenario")).toObject());
-            request.seed = o.value(QStringLiteral("seed")).toString().toULongLong();
-            request.runMethod = o.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString().toUpper();
-            request.runDir = QFileInfo(runDir).absoluteFilePath();
-            TrainingCurves trainingCurves;
-            trainingCurves.load(runDir);
-            curves = ReportWriter::renderCurves(trainingCurves); // QCustomPlot: on the GUI thread
+            curves = runCurves(runDir); // QCustomPlot: on the GUI thread
         }
     }
     if (options.agents)
@@ -138,8 +178,6 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
         request.seed = *options.seed;
 
     const QString pdf = pdfPath(path), html = htmlPath(path);
-    const QString folder = ReportWriter::filesFolder(html);
-    request.cellsPath = QDir(folder).filePath(QStringLiteral("cells.jsonl"));
     const MapRenderer renderer = m_window->mapView()->renderer();
 
     auto *feedback = new Feedback(this);
@@ -157,31 +195,10 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
             Q_EMIT failed(outcome.error);
     });
     m_running = true;
-    watcher->setFuture(QtConcurrent::run([request, renderer, curves, feedback, pdf, html, folder]() -> Outcome {
+    watcher->setFuture(QtConcurrent::run([request, renderer, curves, feedback, pdf, html]() -> Outcome {
         Outcome outcome;
         try {
-            if (!QDir().mkpath(folder))
-                throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
-            ReportRequest withEpisode = request;
-            if (!request.runDir.isEmpty() && QFile::exists(QDir(request.runDir).filePath(QStringLiteral("checkpoint.pt")))) {
-                // The chosen run's episode: its policy (sampling) from its start, one episode.
-                const PatrolGraph graph(request.result->cells);
-                EvaluationRequest eval;
-                eval.scenario = request.scenario;
-                eval.scenario.steps = request.grid.steps;
-                eval.scenario.validate(graph.zoneNodeCount());
-                eval.routes = RouteKind::PostStep; // §6.1: MARL routes are the post-step nodes
-                eval.episodes = 1;
-                eval.seed = request.seed;
-                TrainedRun trained = loadTrainedRun(request.runDir, eval.scenario, graph);
-                withEpisode.evaluation = EvaluationRunner::run(graph, eval, *trained.policy, feedback);
-                withEpisode.evaluationMethod = trained.method;
-            }
-            ReportContent content = ReportBuilder::build(withEpisode, feedback);
-            const ReportWriter writer(std::move(content), renderer, curves);
-            writer.writePdf(pdf);
-            writer.writeHtml(html, request.cellsPath);
-            outcome.pages = writer.pageCount();
+            outcome.pages = write(request, renderer, curves, pdf, html, feedback);
         } catch (const PatrolError &e) {
             outcome.error = e.message();
         } catch (const std::exception &e) {

@@ -1,6 +1,9 @@
 #pragma once
 
+#include "MapRenderer.h"
+#include "ReportWriter.h"
 #include "env/ScenarioConfig.h"
+#include "report/ReportBuilder.h"
 
 #include <QObject>
 #include <QPointer>
@@ -51,6 +54,16 @@ public:
     // The PDF and HTML paths for a path the user chose (with or without a suffix).
     static QString pdfPath(const QString &path);
     static QString htmlPath(const QString &path);
+
+    // The pieces, for `patrol report` too. applyRun: the run's scenario, seed, method and folder
+    // into the request (false: no readable config.json). runCurves: GUI thread (QCustomPlot).
+    static bool applyRun(const QString &runDir, ReportRequest &request);
+    static ReportCurves runCurves(const QString &runDir);
+    // Any thread: the run's episode when the request names a run with a checkpoint, then
+    // ReportBuilder and ReportWriter; writes pdf, html and html's files folder (with cells.jsonl).
+    // Returns the PDF's page count; throws PatrolError.
+    static int write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf, const QString &html,
+                     Feedback *feedback = nullptr);
 
 Q_SIGNALS:
     void progressChanged(double percent);
