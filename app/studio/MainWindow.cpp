@@ -21,6 +21,7 @@
 #include "synth/SyntheticCity.h"
 #include "StudyDock.h"
 #include "TrainingDock.h"
+#include "TrainingTask.h"
 #include "ZoneImportDialog.h"
 #include "grid/ZoneCatalog.h"
 #include "ZoneDrawTool.h"
@@ -1353,6 +1354,15 @@ void MainWindow::showWarning(const QString &message)
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    // Closing stops a training run at its last checkpoint; the Runs dock can resume it later.
+    if (m_training->task()->isRunning() && m_options.showDialogs
+        && QMessageBox::question(this, tr("PatrolStudio"),
+                                 tr("A run is training. Close anyway?\nIt stops at its last checkpoint, and Resume in the Runs panel continues it."),
+                                 QMessageBox::Yes | QMessageBox::No, QMessageBox::No)
+               != QMessageBox::Yes) {
+        event->ignore();
+        return;
+    }
     if (!maybeSaveChanges()) {
         event->ignore();
         return;
