@@ -7,6 +7,8 @@ add_library(patrol_widgets SHARED
   MapViewport.cpp MapViewport.h
   PanZoomTool.cpp PanZoomTool.h
   PolygonCheck.cpp PolygonCheck.h
+  ReplayOverlay.cpp ReplayOverlay.h
+  ReplayTool.cpp ReplayTool.h
   VertexEditTool.cpp VertexEditTool.h
   ZoneDrawTool.cpp ZoneDrawTool.h
   ZoneSelectTool.cpp ZoneSelectTool.h

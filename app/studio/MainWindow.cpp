@@ -16,6 +16,7 @@
 #include "ZoneSelectTool.h"
 #include "EvaluationDock.h"
 #include "PreferencesDialog.h"
+#include "ReplayDock.h"
 #include "RunsDock.h"
 #include "SyntheticCityDialog.h"
 #include "synth/SyntheticCity.h"
@@ -108,6 +109,13 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     tabifyDockWidget(m_statistics, m_training);
     tabifyDockWidget(m_training, m_evaluation);
     tabifyDockWidget(m_evaluation, m_study);
+    // The route replay (issue 6): its patrols move over the map; a tab beside the others.
+    m_replayDock = new ReplayDock(this);
+    m_replayDock->setShowDialogs(m_options.showDialogs);
+    m_replayDock->setMapView(m_map);
+    addDockWidget(Qt::RightDockWidgetArea, m_replayDock);
+    tabifyDockWidget(m_study, m_replayDock);
+    connect(m_replayDock, &ReplayDock::episodeFailed, this, &MainWindow::reportError);
     // The project's runs (reopen, resume, duplicate, delete), with the other training docks.
     m_runs = new RunsDock(m_training, this);
     m_runs->setShowDialogs(m_options.showDialogs);
@@ -132,6 +140,8 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         m_study->setTrainedRuns(m_project.runs);
         markModified();
     });
+    // After the project took the new run: the Replay dock offers it.
+    connect(m_training, &TrainingDock::runStarted, this, [this] { m_replayDock->setRuns(m_project.runs); });
     m_layers->setMapStyle(m_map->mapStyle());
     m_scenario->zoneBox()->setModel(m_zones);
     auto *history = new QDockWidget(tr("History"), this);
@@ -353,6 +363,7 @@ void MainWindow::createActions()
     QMenu *panels = view->addMenu(tr("&Panels"));
     panels->addActions({m_layers->toggleViewAction(), m_scenario->toggleViewAction(), m_statistics->toggleViewAction(),
                         m_training->toggleViewAction(), m_evaluation->toggleViewAction(), m_study->toggleViewAction()});
+    panels->addAction(m_replayDock->toggleViewAction());
     panels->addAction(m_runs->toggleViewAction());
 
     QMenu *zoneMenu = menuBar()->addMenu(tr("&Zone"));
@@ -553,6 +564,8 @@ void MainWindow::installProject(StudioProject project, const QString &path, bool
     m_training->setCells(nullptr);
     m_evaluation->setCells(nullptr);
     m_study->setCells(nullptr);
+    m_replayDock->setResult(nullptr);
+    m_replayDock->setRuns(m_project.runs);
     m_runs->setRuns(m_project.runs);
     m_study->setTrainedRuns(m_project.runs);
     Q_EMIT projectOpened();
@@ -769,6 +782,7 @@ void MainWindow::showResult(std::shared_ptr<const GridBuildResult> result)
     m_training->setCells(cells);
     m_evaluation->setCells(cells);
     m_study->setCells(cells);
+    m_replayDock->setResult(m_result);
     if (m_result->cells.size() == 0) {
         // A preview of the data: no grid statistics yet.
         m_statistics->clear();

@@ -33,6 +33,7 @@ class ScenarioDock;
 class EvaluationDock;
 class StatisticsDock;
 class StudyDock;
+class ReplayDock;
 class RunsDock;
 class TrainingDock;
 class ZoneListModel;
@@ -68,6 +69,7 @@ public:
     TrainingDock *trainingDock() const { return m_training; }
     EvaluationDock *evaluationDock() const { return m_evaluation; }
     StudyDock *studyDock() const { return m_study; }
+    ReplayDock *replayDock() const { return m_replayDock; }
     RunsDock *runsDock() const { return m_runs; }
     // Where the training panel puts new runs: "<project>-runs/" next to the project file.
     QString runsFolder() const;
@@ -211,6 +213,7 @@ private:
     TrainingDock *m_training = nullptr;
     EvaluationDock *m_evaluation = nullptr;
     StudyDock *m_study = nullptr;
+    ReplayDock *m_replayDock = nullptr;
     RunsDock *m_runs = nullptr;
     QDockWidget *m_history = nullptr;
     QLabel *m_statsLabel = nullptr;

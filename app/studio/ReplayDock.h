@@ -1,0 +1,194 @@
+#pragma once
+
+#include "env/ScenarioConfig.h"
+#include "grid/GridBuildResult.h"
+
+#include <QDockWidget>
+#include <QFutureWatcher>
+#include <QPointer>
+#include <QTime>
+
+#include <array>
+#include <memory>
+
+class QComboBox;
+class QPainter;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTimeEdit;
+class QTimer;
+class QToolButton;
+
+namespace patrol {
+class EpisodeReplay;
+class MapView;
+class MapViewport;
+class ReplayTool;
+}
+
+namespace patrol::studio {
+
+class ObservationBoxWidget;
+
+// Which episode the Replay dock shows.
+struct ReplaySource
+{
+    QString runDir;       // a trained run folder of the project; empty = the greedy baseline
+    int episode = 0;      // k: the episode that patrol evaluate --seed S would record as number k
+    uint64_t seed = 1;    // S (episode k uses mt19937_64(S + k))
+    StartMode start = StartMode::Random;
+    int agents = 5;       // N of the greedy (a trained run has its own N and L)
+};
+
+// The route replay (issue 6): one recorded episode of the greedy baseline or of a trained run,
+// replayed over the heat map with play / pause / step / speed / a timeline slider and the clock
+// time in the shift; distinct patrol colours, fading trails, cells dimmed as σ/vis falls, the Top_ψ
+// cells outlined with a visited counter. Selecting a patrol (list or click on its marker) shows its
+// observation window, action mask and the last reward broken into its terms. Exports the frame
+// (PNG, SVG), the whole episode as PNG frames and the routes (GeoJSON, GPX, GeoPackage).
+//
+// Episodes are computed on a worker thread; episodeShown() says when one is on screen.
+class ReplayDock : public QDockWidget
+{
+    Q_OBJECT
+public:
+    explicit ReplayDock(QWidget *parent = nullptr);
+    ~ReplayDock() override;
+
+    // The map to draw on (its renderer and viewport are also used for frame exports).
+    void setMapView(MapView *view);
+    // The grid shown (cells, cell size and CRS); null or an empty grid disables the dock.
+    void setResult(std::shared_ptr<const GridBuildResult> result);
+    // The project's trained runs (folders), offered as sources besides the greedy.
+    void setRuns(const QStringList &runDirs);
+    void setShowDialogs(bool show) { m_showDialogs = show; }
+
+    ReplaySource source() const; // from the controls
+    std::shared_ptr<const EpisodeReplay> replay() const { return m_replay; }
+    int step() const { return m_step; }
+    int selectedPatrol() const { return m_selected; }
+    bool isPlaying() const;
+    bool isLoading() const { return m_loading; }
+    double speed() const; // steps per second
+    ReplayTool *tool() const { return m_tool; }
+
+    // "t = 12 · 2 h 00 min into the shift (10:00)"
+    QString clockText(int t) const;
+    // "Top 5 %: 7 / 15 visited"
+    QString topText() const;
+    QTime shiftStart() const;
+
+    // Exports (atomic writes); false with lastError() on failure.
+    bool exportFrame(const QString &path);          // .png or .svg, the current view and frame
+    bool exportFrames(const QString &folder);       // frame_000.png … frame_050.png
+    bool exportRoutes(const QString &path);         // .geojson, .gpx or .gpkg
+    QString lastError() const { return m_lastError; }
+
+    // Widgets, for tests and the teaching walkthrough.
+    QComboBox *sourceCombo() const { return m_sourceCombo; }
+    QSpinBox *seedSpin() const { return m_seed; }
+    QSpinBox *episodeSpin() const { return m_episode; }
+    QComboBox *startCombo() const { return m_start; }
+    QSpinBox *agentsSpin() const { return m_agents; }
+    QPushButton *showButton() const { return m_show; }
+    QToolButton *backButton() const { return m_back; }
+    QToolButton *playButton() const { return m_play; }
+    QToolButton *forwardButton() const { return m_forward; }
+    QComboBox *speedCombo() const { return m_speed; }
+    QSlider *slider() const { return m_slider; }
+    QLabel *clockLabel() const { return m_clock; }
+    QComboBox *psiCombo() const { return m_psi; }
+    QLabel *topLabel() const { return m_top; }
+    QSpinBox *trailSpin() const { return m_trail; }
+    QListWidget *patrolList() const { return m_patrols; }
+    ObservationBoxWidget *observationBox() const { return m_box; }
+    QLabel *directionLabel(int direction) const { return m_directions[static_cast<size_t>(direction)]; }
+    // Reward terms: 0 ratio, 1 exploration bonus, 2 low-interest penalty, 3 R', 4 Σ R', 5 R.
+    QLabel *rewardLabel(int term) const { return m_rewards[static_cast<size_t>(term)]; }
+    QLabel *statusLabel() const { return m_status; }
+
+    static QString formatReward(double value);
+
+public Q_SLOTS:
+    // Computes and shows an episode (off the GUI thread); the controls follow the source.
+    void showEpisode(const patrol::studio::ReplaySource &source);
+    void showEpisode(); // from the controls
+    // Shows a replay computed elsewhere, at t = 0.
+    void showReplay(std::shared_ptr<const patrol::EpisodeReplay> replay);
+    void setStep(int t);
+    void stepForward();
+    void stepBack();
+    void play();
+    void pause();
+    void selectPatrol(int patrol); // -1: none
+    void setPsi(int psi);           // 3, 5, 10 or 20
+    void setSpeed(double stepsPerSecond);
+
+Q_SIGNALS:
+    void episodeShown();
+    void episodeFailed(const QString &message);
+    void stepChanged(int t);
+    void patrolSelected(int patrol);
+    void playingChanged(bool playing);
+
+private:
+    struct Outcome
+    {
+        std::shared_ptr<const EpisodeReplay> replay;
+        QString error;
+    };
+    static Outcome compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source);
+    void onComputed();
+    void refresh();          // labels, list, selected-patrol panel, overlay
+    void refreshPatrolPanel();
+    void updateOverlay();
+    void updateEnabled();
+    void exportFrameDialog();
+    void exportFramesDialog();
+    void exportRoutesDialog();
+    bool fail(const QString &message);
+    bool renderFrame(const QString &path, const QString &format);
+    void paintFrame(QPainter &painter, const MapViewport &viewport) const;
+
+    std::shared_ptr<const GridBuildResult> m_result;
+    std::shared_ptr<const EpisodeReplay> m_replay;
+    QPointer<MapView> m_view;
+    ReplayTool *m_tool = nullptr;
+    QFutureWatcher<Outcome> m_watcher;
+    bool m_loading = false;
+    int m_step = 0;
+    int m_selected = -1;
+    bool m_showDialogs = false;
+    QString m_lastError;
+
+    QComboBox *m_sourceCombo = nullptr;
+    QSpinBox *m_seed = nullptr;
+    QSpinBox *m_episode = nullptr;
+    QComboBox *m_start = nullptr;
+    QSpinBox *m_agents = nullptr;
+    QPushButton *m_show = nullptr;
+    QToolButton *m_back = nullptr;
+    QToolButton *m_play = nullptr;
+    QToolButton *m_forward = nullptr;
+    QComboBox *m_speed = nullptr;
+    QSlider *m_slider = nullptr;
+    QLabel *m_clock = nullptr;
+    QTimeEdit *m_shiftStart = nullptr;
+    QComboBox *m_psi = nullptr;
+    QLabel *m_top = nullptr;
+    QSpinBox *m_trail = nullptr;
+    QListWidget *m_patrols = nullptr;
+    ObservationBoxWidget *m_box = nullptr;
+    QLabel *m_patrolTitle = nullptr;
+    std::array<QLabel *, 9> m_directions{};
+    std::array<QLabel *, 6> m_rewards{};
+    QLabel *m_penaltyName = nullptr;
+    QLabel *m_status = nullptr;
+    QList<QPushButton *> m_exportButtons;
+    QTimer *m_timer = nullptr;
+};
+
+} // namespace patrol::studio
