@@ -11,6 +11,7 @@
 #include "studio/SyntheticCityPreview.h"
 #include "synth/SyntheticCity.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -154,6 +155,10 @@ void TestStudioSyntheticCity::generatesAndBuildsTheGrid()
     window.resize(1200, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // File › New Synthetic City… is the dialog's entry point.
+    const QAction *menuAction = window.findChild<QAction *>(QStringLiteral("actionNewSyntheticCity"));
+    QVERIFY(menuAction);
+    QVERIFY(menuAction->isEnabled());
     QSignalSpy created(&window, &MainWindow::syntheticCityCreated);
     QSignalSpy shown(&window, &MainWindow::gridShown);
     QSignalSpy errors(&window, &MainWindow::errorReported);
