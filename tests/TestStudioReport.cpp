@@ -20,6 +20,7 @@
 #include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QCryptographicHash>
 #include <QDir>
@@ -550,6 +551,10 @@ void TestStudioReport::cliReportMatchesStudio()
 void TestStudioReport::noGridIsRefused()
 {
     MainWindow *window = studio::testing::newTestWindow({});
+    // File > Report… is the studio's way in.
+    auto *action = window->findChild<QAction *>(QStringLiteral("actionReport"));
+    QVERIFY(action);
+    QCOMPARE(action->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+P")));
     QSignalSpy failed(window, &MainWindow::errorReported);
     QVERIFY(!window->writeReport(m_dir.filePath(QStringLiteral("nothing"))));
     QCOMPARE(failed.size(), 1);

@@ -215,7 +215,9 @@ QList<QPair<QString, QString>> scenarioRows(const ReportContent &c)
         {ReportWriter::tr("Snap distance D"), ReportWriter::tr("%1 m").arg(number(c.snapDistance, 0))},
         {ReportWriter::tr("Crimes counted"), c.crimeFilter},
         {ReportWriter::tr("Patrols N"), QString::number(s.agents)},
-        {ReportWriter::tr("Line of sight L"), QString::number(s.lineOfSight)},
+        {ReportWriter::tr("Line of sight L"), c.episodePolicy == QLatin1String("Greedy")
+                                                  ? ReportWriter::tr("%1 (the greedy baseline of the episode sees L = 6)").arg(s.lineOfSight)
+                                                  : QString::number(s.lineOfSight)},
         {ReportWriter::tr("Steps T"), ReportWriter::tr("%1 (%2 min each, shift %3–%4)")
                                           .arg(s.steps)
                                           .arg(c.minutesPerStep)
