@@ -369,13 +369,20 @@ void TestStudioReplay::exports()
     QVERIFY(m_dock->lastError().contains(QStringLiteral(".png or .svg")));
 
     const QString folder = dir.filePath(QStringLiteral("frames"));
+    QSignalSpy written(m_dock.get(), &ReplayDock::framesExported);
     QVERIFY2(m_dock->exportFrames(folder), qPrintable(m_dock->lastError()));
+    QVERIFY(m_dock->isExporting());
+    m_dock->setStep(30); // the GUI goes on while the frames are written
+    QVERIFY(written.wait(20000));
+    QCOMPARE(written.first().at(1).toInt(), 51);
+    QVERIFY(!m_dock->isExporting());
     const QStringList frames = QDir(folder).entryList(QStringList() << QStringLiteral("*.png"), QDir::Files, QDir::Name);
     QCOMPARE(frames.size(), 51);
     QCOMPARE(frames.first(), QStringLiteral("frame_000.png"));
     QCOMPARE(frames.last(), QStringLiteral("frame_050.png"));
     QVERIFY(QImage(QDir(folder).filePath(QStringLiteral("frame_000.png"))) != QImage(QDir(folder).filePath(QStringLiteral("frame_050.png"))));
-    QCOMPARE(m_dock->step(), 25); // back where it was
+    // Frame 25 of the sequence is the frame exported at t = 25 (same view, same overlay).
+    QCOMPARE(QImage(QDir(folder).filePath(QStringLiteral("frame_025.png"))).convertToFormat(QImage::Format_ARGB32), image.convertToFormat(QImage::Format_ARGB32));
 
     const QString gpx = dir.filePath(QStringLiteral("routes.gpx"));
     QVERIFY2(m_dock->exportRoutes(gpx), qPrintable(m_dock->lastError()));

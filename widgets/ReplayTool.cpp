@@ -52,7 +52,12 @@ void ReplayTool::mouseReleaseEvent(QMouseEvent *event)
 
 void ReplayTool::paint(QPainter &painter, const MapViewport &viewport)
 {
+    if (!m_overlay.replay())
+        return;
     m_overlay.paint(painter, viewport);
+    // The legend, scale bar and north arrow stay on top of the replay.
+    if (view())
+        view()->renderer().renderOverlays(painter, viewport);
 }
 
 void ReplayTool::deactivate()

@@ -1,5 +1,6 @@
 #include "ReplayDock.h"
 
+#include "Feedback.h"
 #include "MapView.h"
 #include "ObservationBoxWidget.h"
 #include "PatrolError.h"
@@ -301,6 +302,10 @@ ReplayDock::~ReplayDock()
 {
     m_watcher.disconnect(this);
     m_watcher.waitForFinished();
+    if (m_exportFeedback)
+        m_exportFeedback->cancel();
+    m_frameWatcher.disconnect(this);
+    m_frameWatcher.waitForFinished();
     if (m_view && m_view->tool() == m_tool)
         m_view->setTool(nullptr);
 }
@@ -721,6 +726,8 @@ void ReplayDock::updateEnabled()
         w->setEnabled(has);
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(has);
+    if (m_exporting)
+        m_exportButtons[1]->setEnabled(false);
 }
 
 bool ReplayDock::fail(const QString &message)
@@ -793,19 +800,81 @@ bool ReplayDock::exportFrames(const QString &folder)
 {
     if (!m_replay)
         return fail(tr("frames export %1: no episode shown").arg(folder));
+    if (m_exporting)
+        return fail(tr("frames export %1: an export is running").arg(folder));
+    if (!m_view || !m_tool || !m_view->viewport().isValid())
+        return fail(tr("frames export %1: no map").arg(folder));
     if (!QDir().mkpath(folder))
         return fail(tr("frames export %1: the folder cannot be created").arg(folder));
     pause();
-    const int current = m_step;
-    bool ok = true;
-    for (int t = 0; t < m_replay->frameCount() && ok; ++t) {
-        setStep(t);
-        ok = renderFrame(QDir(folder).filePath(QStringLiteral("frame_%1.png").arg(t, 3, 10, QLatin1Char('0'))), QStringLiteral("png"));
+    QStringList captions;
+    for (int t = 0; t < m_replay->frameCount(); ++t)
+        captions << clockText(t);
+    // Copies: the GUI may go on replaying while the frames are written.
+    auto renderer = std::make_shared<const MapRenderer>(m_view->renderer());
+    auto *feedback = new Feedback(this);
+    m_exportFeedback = feedback;
+    connect(feedback, &Feedback::progressChanged, this, [this](double p) { m_status->setText(tr("Writing frames… %1 %").arg(static_cast<int>(p))); });
+    m_exporting = true;
+    updateEnabled();
+    const int count = m_replay->frameCount();
+    connect(&m_frameWatcher, &QFutureWatcher<QString>::finished, this, [this, folder, count, feedback] {
+        feedback->deleteLater();
+        onFramesWritten(folder, count);
+    }, Qt::SingleShotConnection);
+    m_frameWatcher.setFuture(QtConcurrent::run(&ReplayDock::writeFrames, renderer, m_tool->overlay(), m_view->viewport(), folder, captions, feedback));
+    return true;
+}
+
+void ReplayDock::cancelExport()
+{
+    if (m_exporting && m_exportFeedback)
+        m_exportFeedback->cancel();
+}
+
+QString ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
+                                QStringList captions, Feedback *feedback)
+{
+    // The layers do not change from frame to frame: render them once.
+    QImage base(viewport.size(), QImage::Format_ARGB32_Premultiplied);
+    {
+        QPainter painter(&base);
+        renderer->renderBackground(painter, viewport);
+        renderer->renderLayers(painter, viewport);
     }
-    setStep(current);
-    if (ok)
-        m_status->setText(tr("Exported %n frame(s) to %1", nullptr, m_replay->frameCount()).arg(QDir::toNativeSeparators(folder)));
-    return ok;
+    const int count = static_cast<int>(captions.size());
+    for (int t = 0; t < count; ++t) {
+        if (feedback->isCanceled())
+            return tr("frames export %1: cancelled").arg(folder);
+        QImage frame = base;
+        {
+            QPainter painter(&frame);
+            overlay.setStep(t);
+            overlay.setCaption(captions[t]);
+            overlay.paint(painter, viewport);
+            renderer->renderOverlays(painter, viewport);
+        }
+        const QString path = QDir(folder).filePath(QStringLiteral("frame_%1.png").arg(t, 3, 10, QLatin1Char('0')));
+        QSaveFile file(path);
+        if (!file.open(QIODevice::WriteOnly) || !frame.save(&file, "PNG") || !file.commit())
+            return tr("frames export %1: the file cannot be written (%2)").arg(path, file.errorString());
+        feedback->setProgress(100.0 * (t + 1) / count);
+    }
+    return {};
+}
+
+void ReplayDock::onFramesWritten(const QString &folder, int count)
+{
+    const QString error = m_frameWatcher.result();
+    m_exporting = false;
+    updateEnabled();
+    if (!error.isEmpty()) {
+        fail(error);
+        Q_EMIT exportFailed(error);
+        return;
+    }
+    m_status->setText(tr("Exported %n frame(s) to %1", nullptr, count).arg(QDir::toNativeSeparators(folder)));
+    Q_EMIT framesExported(folder, count);
 }
 
 bool ReplayDock::exportRoutes(const QString &path)
@@ -838,6 +907,9 @@ void ReplayDock::exportFramesDialog()
     const QString folder = QFileDialog::getExistingDirectory(this, tr("Export frames into"));
     if (!folder.isEmpty() && !exportFrames(folder) && m_showDialogs)
         QMessageBox::warning(this, tr("Export frames"), m_lastError);
+    else if (!folder.isEmpty() && m_showDialogs)
+        connect(this, &ReplayDock::exportFailed, this, [this](const QString &message) { QMessageBox::warning(this, tr("Export frames"), message); },
+                Qt::SingleShotConnection);
 }
 
 void ReplayDock::exportRoutesDialog()

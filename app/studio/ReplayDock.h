@@ -1,5 +1,7 @@
 #pragma once
 
+#include "MapViewport.h"
+#include "ReplayOverlay.h"
 #include "env/ScenarioConfig.h"
 #include "grid/GridBuildResult.h"
 
@@ -24,8 +26,9 @@ class QToolButton;
 
 namespace patrol {
 class EpisodeReplay;
+class Feedback;
+class MapRenderer;
 class MapView;
-class MapViewport;
 class ReplayTool;
 }
 
@@ -83,7 +86,12 @@ public:
 
     // Exports (atomic writes); false with lastError() on failure.
     bool exportFrame(const QString &path);          // .png or .svg, the current view and frame
-    bool exportFrames(const QString &folder);       // frame_000.png … frame_050.png
+    // frame_000.png … frame_050.png, written on a worker thread (the map layers are rendered once,
+    // each frame adds the replay and the legend): false when it cannot start; framesExported or
+    // exportFailed follow (cancelExport() stops it).
+    bool exportFrames(const QString &folder);
+    bool isExporting() const { return m_exporting; }
+    void cancelExport();
     bool exportRoutes(const QString &path);         // .geojson, .gpx or .gpkg
     QString lastError() const { return m_lastError; }
 
@@ -133,6 +141,8 @@ Q_SIGNALS:
     void stepChanged(int t);
     void patrolSelected(int patrol);
     void playingChanged(bool playing);
+    void framesExported(const QString &folder, int count);
+    void exportFailed(const QString &message);
 
 private:
     struct Outcome
@@ -140,6 +150,9 @@ private:
         std::shared_ptr<const EpisodeReplay> replay;
         QString error;
     };
+    static QString writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
+                               QStringList captions, Feedback *feedback);
+    void onFramesWritten(const QString &folder, int count);
     static Outcome compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source);
     void onComputed();
     void refresh();          // labels, list, selected-patrol panel, overlay
@@ -158,6 +171,9 @@ private:
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;
     QFutureWatcher<Outcome> m_watcher;
+    QFutureWatcher<QString> m_frameWatcher;
+    QPointer<Feedback> m_exportFeedback;
+    bool m_exporting = false;
     bool m_loading = false;
     int m_step = 0;
     int m_selected = -1;

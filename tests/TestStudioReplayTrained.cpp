@@ -1,0 +1,121 @@
+// The Replay dock on a trained run (issue 6): a tiny VDPPO run (TestLearnFixtures.h) replayed as
+// episode k of seed S is the episode k that TrainedPolicy + EvaluationRunner record for seed S
+// with all episodes in one batch (its post-step route, start node first), with the run's own N
+// and L (the observation window is (2L+1)²); a folder that is not a run is refused.
+
+#include "MapView.h"
+#include "TestLearnFixtures.h"
+#include "env/EvaluationRunner.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "learn/TrainedPolicy.h"
+#include "learn/Trainer.h"
+#include "studio/ObservationBoxWidget.h"
+#include "studio/ReplayDock.h"
+
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace patrol;
+using namespace patrol::studio;
+
+class TestStudioReplayTrained : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void replaysTrainedEpisode_data();
+    void replaysTrainedEpisode();
+    void refusesNonRun();
+
+private:
+    QTemporaryDir m_dir;
+    QString m_runDir;
+    CellTable m_cells;
+    std::shared_ptr<const GridBuildResult> m_result;
+};
+
+void TestStudioReplayTrained::initTestCase()
+{
+    m_cells = testing::hotspotGrid();
+    const QString cellsPath = m_dir.filePath(QStringLiteral("cells.jsonl"));
+    m_cells.writeJsonl(cellsPath);
+    m_runDir = m_dir.filePath(QStringLiteral("run"));
+    Trainer(testing::tinySettings(cellsPath, m_runDir, 1)).run(nullptr);
+    QVERIFY(QFile::exists(Trainer::checkpointPath(m_runDir)));
+    auto result = std::make_shared<GridBuildResult>();
+    result->epsg = 32631;
+    result->cellSize = 50.0;
+    result->cells = m_cells;
+    m_result = result;
+}
+
+void TestStudioReplayTrained::replaysTrainedEpisode_data()
+{
+    QTest::addColumn<int>("episode");
+    QTest::addColumn<int>("start");
+    QTest::newRow("random start, episode 3") << 3 << int(StartMode::Random);
+    QTest::newRow("random start, episode 0") << 0 << int(StartMode::Random);
+    QTest::newRow("best start, episode 2") << 2 << int(StartMode::Best);
+}
+
+void TestStudioReplayTrained::replaysTrainedEpisode()
+{
+    QFETCH(int, episode);
+    QFETCH(int, start);
+    MapView view;
+    view.resize(400, 300);
+    view.setResult(m_result);
+    ReplayDock dock;
+    dock.setMapView(&view);
+    dock.setResult(m_result);
+    dock.setRuns({m_runDir});
+    QCOMPARE(dock.sourceCombo()->count(), 2);
+    QSignalSpy shown(&dock, &ReplayDock::episodeShown);
+    dock.showEpisode(ReplaySource{m_runDir, episode, 5, StartMode(start), 5});
+    QVERIFY(shown.wait(30000));
+    const EpisodeReplay &r = *dock.replay();
+    // The run's N = 3 and L = 1, whatever the greedy's N says.
+    QCOMPARE(r.agents(), 3);
+    QCOMPARE(r.scenario().lineOfSight, 1);
+    QCOMPARE(r.routeKind(), RouteKind::PostStep);
+    QCOMPARE(dock.sourceCombo()->currentData().toString(), m_runDir);
+
+    // Episodes 0..3 of seed 5 in one batch, straight from the trained policy.
+    const PatrolGraph graph(m_cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = StartMode(start);
+    request.episodes = 4;
+    request.seed = 5;
+    request.routes = RouteKind::PostStep;
+    auto policy = TrainedPolicy::load(m_runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
+    const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    const EpisodeRun &run = direct.runs[static_cast<size_t>(episode)];
+    for (int i = 0; i < 3; ++i) {
+        QCOMPARE(r.node(0, i), run.starts[static_cast<size_t>(i)]);
+        for (int t = 1; t <= 50; ++t)
+            QCOMPARE(r.node(t, i), run.routes[static_cast<size_t>(i)][static_cast<size_t>(t - 1)]);
+    }
+    dock.selectPatrol(2);
+    dock.setStep(30);
+    QCOMPARE(dock.observationBox()->rows(), 3);
+    QCOMPARE(dock.observationBox()->crimes(), r.frame(30).patrols[2].crimes);
+}
+
+void TestStudioReplayTrained::refusesNonRun()
+{
+    ReplayDock dock;
+    dock.setResult(m_result);
+    QSignalSpy failed(&dock, &ReplayDock::episodeFailed);
+    dock.showEpisode(ReplaySource{m_dir.path(), 0, 1, StartMode::Random, 3});
+    QVERIFY(failed.wait(30000));
+    QVERIFY2(failed.first().first().toString().contains(m_dir.path()), qPrintable(failed.first().first().toString()));
+    QVERIFY(!dock.replay());
+}
+
+QTEST_MAIN(TestStudioReplayTrained)
+#include "TestStudioReplayTrained.moc"
