@@ -951,7 +951,10 @@ void MainWindow::locateMissingFiles()
 
 bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
 {
-    return m_reportTask->start(path, options);
+    if (!m_reportTask->start(path, options))
+        return false;
+    statusBar()->showMessage(tr("Writing the report %1…").arg(QDir::toNativeSeparators(ReportTask::pdfPath(path))));
+    return true;
 }
 
 bool MainWindow::exportGrid(const QString &path)
