@@ -526,8 +526,7 @@ void ReplayDock::showReplay(std::shared_ptr<const EpisodeReplay> replay)
                               .arg(m_replay->scenario().lineOfSight)
                               .arg(m_replay->run().episode));
     }
-    if (m_view && m_tool && m_replay)
-        m_view->setTool(m_tool);
+    activateTool();
     refresh();
     updateEnabled();
     if (m_replay)
@@ -546,6 +545,7 @@ void ReplayDock::setStep(int t)
         const QSignalBlocker block(m_slider);
         m_slider->setValue(t);
     }
+    activateTool();
     refresh();
     Q_EMIT stepChanged(t);
 }
@@ -623,6 +623,7 @@ void ReplayDock::selectPatrol(int patrol)
         patrol = -1;
     const bool changed = patrol != m_selected;
     m_selected = patrol;
+    activateTool();
     {
         const QSignalBlocker block(m_patrols);
         m_patrols->setCurrentRow(patrol);
@@ -713,6 +714,13 @@ void ReplayDock::updateOverlay()
     overlay.setStyle(style);
     overlay.setCaption(m_replay ? clockText(m_step) : QString());
     m_tool->update();
+}
+
+void ReplayDock::activateTool()
+{
+    // Using the replay brings its drawing back (another map tool may have replaced it).
+    if (m_view && m_tool && m_replay && m_view->tool() != m_tool)
+        m_view->setTool(m_tool);
 }
 
 void ReplayDock::updateEnabled()

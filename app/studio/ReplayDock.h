@@ -158,6 +158,7 @@ private:
     void refresh();          // labels, list, selected-patrol panel, overlay
     void refreshPatrolPanel();
     void updateOverlay();
+    void activateTool();
     void updateEnabled();
     void exportFrameDialog();
     void exportFramesDialog();
