@@ -10,6 +10,7 @@
 #include "PatrolError.h"
 #include "ReplayOverlay.h"
 #include "ReplayTool.h"
+#include "TestEnvFixtures.h"
 #include "TestStudioFixtures.h"
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
@@ -49,6 +50,8 @@ private Q_SLOTS:
     void forwardBackAndSeekAgree();
     void patrolPanelShowsReplayValues_data();
     void patrolPanelShowsReplayValues();
+    void rewardBreakdownShownForSpecExample_data();
+    void rewardBreakdownShownForSpecExample();
     void clickOnMarkerSelectsPatrol();
     void playAdvances();
     void exports();
@@ -308,6 +311,47 @@ void TestStudioReplay::patrolPanelShowsReplayValues()
     QCOMPARE(ReplayDock::formatReward(0.4), QStringLiteral("0.4"));
 }
 
+void TestStudioReplay::rewardBreakdownShownForSpecExample_data()
+{
+    QTest::addColumn<int>("patrol");
+    QTest::addColumn<QStringList>("labels"); // ratio, bonus, penalty, R', ΣR', R as shown
+    // model-spec §4.4 (ν = −25, η = 10, α = 5, N = 3), printed by the dock.
+    QTest::newRow("agent 0 enters est 37.5") << 0 << QStringList{"3.75", "50", "0", "53.75", "16.65", "70.4"};
+    QTest::newRow("agent 1 stays, vis 3") << 1 << QStringList{"0.4", "0", "−12.5", "−12.1", "16.65", "4.55"};
+    QTest::newRow("agent 2 auxiliary") << 2 << QStringList{"0", "0", "−25", "−25", "16.65", "−8.35"};
+}
+
+void TestStudioReplay::rewardBreakdownShownForSpecExample()
+{
+    QFETCH(int, patrol);
+    QFETCH(QStringList, labels);
+    // The fixture of TestEnvWorkedExamples::rewardExample: starts 0, 2, 3; everyone waits once,
+    // then agent 0 enters node 1 (est 37.5), agent 1 stays on node 2 (est 12), agent 2 steps onto
+    // the auxiliary node 4.
+    auto graph = std::make_shared<const PatrolGraph>(patrol::testing::makeTable(
+        {{5, 0, true, 0.0}, {5, 1, true, 37.5}, {5, 5, true, 12.0}, {5, 8, true, 1.0}, {5, 9, false, 3.0}}, {{{5, 0}, {5, 1}}, {{5, 8}, {5, 9}}}));
+    ScenarioConfig config;
+    config.agents = 3;
+    config.lineOfSight = 1;
+    config.steps = 2;
+    EpisodeRun run;
+    run.starts = {0, 2, 3};
+    run.routes = {{0, 1}, {2, 2}, {3, 4}};
+    m_dock->showReplay(std::make_shared<const EpisodeReplay>(graph, config, run, RouteKind::PostStep));
+    QCOMPARE(m_dock->slider()->maximum(), 2);
+    m_dock->selectPatrol(patrol);
+    m_dock->setStep(2);
+    QStringList shown;
+    for (int k = 0; k < 6; ++k)
+        shown << m_dock->rewardLabel(k)->text();
+    QCOMPARE(shown, labels);
+    // The patrol's mask: agent 0 on node 1 may go west (to node 0) or stay.
+    if (patrol == 0) {
+        for (int d = 0; d < 9; ++d)
+            QCOMPARE(m_dock->directionLabel(d)->isEnabled(), d == 3 || d == 4);
+    }
+}
+
 void TestStudioReplay::clickOnMarkerSelectsPatrol()
 {
     m_dock->setStep(5);
@@ -393,8 +437,8 @@ void TestStudioReplay::exports()
 
 void TestStudioReplay::mainWindowHasReplayDock()
 {
-    testing::BuildLog log;
-    std::unique_ptr<MainWindow> window(testing::newTestWindow(testing::fakeBuilder(&log, QThread::currentThread())));
+    studio::testing::BuildLog log;
+    std::unique_ptr<MainWindow> window(studio::testing::newTestWindow(studio::testing::fakeBuilder(&log, QThread::currentThread())));
     QVERIFY(QTest::qWaitForWindowExposed(window.get()));
     ReplayDock *dock = window->replayDock();
     QVERIFY(dock);
