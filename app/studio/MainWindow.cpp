@@ -21,6 +21,7 @@
 #include "SyntheticCityDialog.h"
 #include "synth/SyntheticCity.h"
 #include "StudyDock.h"
+#include "TeachingDock.h"
 #include "TrainingDock.h"
 #include "TrainingTask.h"
 #include "ZoneImportDialog.h"
@@ -153,6 +154,12 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     history->hide();
     m_history = history;
 
+    // Teaching mode: the guided class walkthrough, beside the Layers dock (Help › Teaching Mode).
+    m_teaching = new TeachingDock(this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_teaching);
+    tabifyDockWidget(m_layers, m_teaching);
+    m_teaching->setVisible(m_options.teaching);
+
     // The report (issue 6): written on a worker thread by ReportTask.
     m_reportTask = new ReportTask(this);
     connect(m_reportTask, &ReportTask::finished, this, [this](const QString &pdf, const QString &html) {
@@ -212,6 +219,10 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
         QSettings settings;
         restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
         restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    }
+    if (m_options.teaching) { // asked for on the command line: shown whatever the saved state says
+        m_teaching->show();
+        m_teaching->raise();
     }
     if (!m_options.screenshotPath.isEmpty()) {
         connect(this, &MainWindow::gridShown, this, [this] {
@@ -456,6 +467,12 @@ void MainWindow::createActions()
                               "reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).</p>")
                                .arg(QStringLiteral(PATROL_VERSION)));
     });
+    QAction *teaching = m_teaching->toggleViewAction();
+    teaching->setObjectName(QStringLiteral("actionTeachingMode"));
+    teaching->setText(tr("&Teaching Mode"));
+    teaching->setShortcut(QKeySequence(Qt::Key_F1 | Qt::ShiftModifier));
+    help->addAction(teaching);
+    help->addSeparator();
     help->addAction(about);
 
     QToolBar *toolbar = addToolBar(tr("Main"));
@@ -589,6 +606,15 @@ bool MainWindow::newProject()
     QFile::remove(autosavePath()); // the changes were saved or discarded on purpose
     installProject(StudioProject(), QString(), false);
     statusBar()->showMessage(tr("New project: open streets and crimes (File menu), draw a zone, then build the grid"), 10000);
+    return true;
+}
+
+bool MainWindow::newProjectFrom(StudioProject project)
+{
+    if (!maybeSaveChanges())
+        return false;
+    QFile::remove(autosavePath());
+    installProject(std::move(project), QString(), true);
     return true;
 }
 

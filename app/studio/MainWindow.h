@@ -35,6 +35,7 @@ class StatisticsDock;
 class StudyDock;
 class ReplayDock;
 class RunsDock;
+class TeachingDock;
 class TrainingDock;
 class ZoneListModel;
 
@@ -48,6 +49,7 @@ struct StudioOptions
     bool restoreWindowState = true;  // QSettings geometry and dock state
     bool backgroundRendering = true; // map layers rendered on a worker thread (MapView)
     int autosaveIntervalMs = 0;      // 0: the Preferences' interval (3 minutes by default)
+    bool teaching = false;           // show the teaching walkthrough (Help › Teaching Mode) at start
     // An autosave left by a crash: ask (dialogs), or recover / ignore without asking (tests).
     enum class Recovery { Ask, Always, Never } recovery = Recovery::Ask;
 };
@@ -71,6 +73,7 @@ public:
     StudyDock *studyDock() const { return m_study; }
     ReplayDock *replayDock() const { return m_replayDock; }
     RunsDock *runsDock() const { return m_runs; }
+    TeachingDock *teachingDock() const { return m_teaching; }
     // Where the training panel puts new runs: "<project>-runs/" next to the project file.
     QString runsFolder() const;
     GridBuildTask *buildTask() const { return m_task; }
@@ -96,6 +99,9 @@ public:
     bool openProject(const QString &path);
     // Replaces the project by an empty one (after offering to save unsaved changes, with dialogs).
     bool newProject();
+    // Replaces the project by `project`, untitled and unsaved (after offering to save changes), and
+    // builds its grid or shows its data. The teaching walkthrough starts from the sample's data so.
+    bool newProjectFrom(StudioProject project);
     bool saveProject(const QString &path);
     // File › New Synthetic City…: generates <folder>/<name>.gpkg from `config` on a worker thread
     // (atomically), writes <name>.patrolproj beside it (its streets, crimes with type and date, and
@@ -215,6 +221,7 @@ private:
     StudyDock *m_study = nullptr;
     ReplayDock *m_replayDock = nullptr;
     RunsDock *m_runs = nullptr;
+    TeachingDock *m_teaching = nullptr;
     QDockWidget *m_history = nullptr;
     QLabel *m_statsLabel = nullptr;
     QLabel *m_cursorLabel = nullptr;

@@ -40,6 +40,9 @@ int runStudio(int argc, char **argv)
     parser.addOption(language);
     const QCommandLineOption empty(QStringLiteral("new"), QApplication::translate("main", "Start with a new, empty project instead of the sample."));
     parser.addOption(empty);
+    const QCommandLineOption teach(QStringLiteral("teach"),
+                                   QApplication::translate("main", "Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison)."));
+    parser.addOption(teach);
     parser.process(app);
 
     // The language follows the system locale unless overridden (command line, then settings).
@@ -53,6 +56,9 @@ int runStudio(int argc, char **argv)
     StudioOptions options;
     options.projectPath = parser.isSet(empty) ? QString() : parser.positionalArguments().value(0, defaultProjectPath());
     options.screenshotPath = parser.value(screenshot);
+    options.teaching = parser.isSet(teach);
+    if (options.teaching && !parser.isSet(empty) && parser.positionalArguments().isEmpty())
+        options.projectPath.clear(); // the lesson opens its data itself
     if (!options.screenshotPath.isEmpty()) {
         options.showDialogs = false;
         options.restoreWindowState = false;

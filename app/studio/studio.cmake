@@ -24,6 +24,9 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RunsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/RunsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.h
+  ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.h
+  ${CMAKE_CURRENT_LIST_DIR}/TeachingStep.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h

@@ -1,0 +1,240 @@
+// Teaching mode (issue 6): the guided walkthrough driven through its dock, on the Mesa sample and
+// on the classroom synthetic city: data, zone, grid, greedy (stepped by hand), a short training,
+// the trained replay and the comparison. Every step is checked against what the core computes on
+// its own for the same input. With PATROL_SCREENSHOT_DIR set it saves docs/teaching-*.png there.
+
+#include "MapView.h"
+#include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "learn/TrainedPolicy.h"
+#include "grid/GridBuilder.h"
+#include "studio/ComparisonTableModel.h"
+#include "studio/EvaluationDock.h"
+#include "studio/MainWindow.h"
+#include "studio/ReplayDock.h"
+#include "studio/StudioProject.h"
+#include "studio/TeachingDock.h"
+#include "studio/TeachingLesson.h"
+#include "studio/TrainingDock.h"
+#include "studio/TrainingTask.h"
+#include "studio/ZoneListModel.h"
+#include "synth/SyntheticCity.h"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+
+using namespace patrol;
+using namespace patrol::studio;
+
+class TestStudioTeaching : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void wholeLesson_data();
+    void wholeLesson();
+    void stepsNeedTheirPredecessors();
+
+private:
+    static void shoot(QWidget *window, const QString &name)
+    {
+        const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
+        if (!dir.isEmpty())
+            QVERIFY(window->grab().save(dir + QLatin1Char('/') + name));
+    }
+    static StudioOptions options()
+    {
+        StudioOptions o;
+        o.showDialogs = false;
+        o.restoreWindowState = false;
+        o.teaching = true;
+        return o;
+    }
+};
+
+void TestStudioTeaching::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+}
+
+void TestStudioTeaching::wholeLesson_data()
+{
+    QTest::addColumn<int>("source");
+    QTest::addColumn<QString>("tag");
+    QTest::newRow("mesa") << int(TeachingLesson::Source::MesaSample) << QStringLiteral("mesa");
+    QTest::newRow("synthetic") << int(TeachingLesson::Source::SyntheticCity) << QStringLiteral("synthetic");
+}
+
+void TestStudioTeaching::wholeLesson()
+{
+    QFETCH(int, source);
+    QFETCH(QString, tag);
+    if (source == int(TeachingLesson::Source::MesaSample))
+        QVERIFY2(TeachingLesson::mesaAvailable(), "the Mesa sample data (scripts/setup.sh fetches it)");
+    QTemporaryDir dir;
+    MainWindow window(options());
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    TeachingDock *dock = window.teachingDock();
+    QVERIFY(dock->isVisible());
+    TeachingLesson *lesson = dock->lesson();
+    lesson->setWorkFolder(dir.path());
+    dock->sourceBox()->setCurrentIndex(dock->sourceBox()->findData(source));
+    QCOMPARE(int(lesson->source()), source);
+    QCOMPARE(dock->stepList()->count(), 7);
+    QSignalSpy shown(&window, &MainWindow::gridShown);
+    QSignalSpy done(lesson, &TeachingLesson::stepDone);
+    QSignalSpy failures(lesson, &TeachingLesson::failed);
+    auto waitDone = [&](int step, int ms) {
+        for (int i = 0; i < 100 && !lesson->steps()[step].done; ++i)
+            if (!done.wait(ms))
+                break;
+        return lesson->steps()[step].done;
+    };
+
+    // 1. Data: streets and crimes without a zone.
+    QCOMPARE(lesson->current(), 0);
+    QVERIFY(dock->explanation()->toPlainText().contains(QStringLiteral("streets")));
+    QVERIFY(!dock->stepButton()->isVisible());
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(0, 20000), qPrintable(lesson->lastError()));
+    QVERIFY(window.project().zones.empty());
+    QVERIFY(window.projectPath().isEmpty()); // the sample itself is never overwritten
+    QVERIFY(window.result()->crimes.size() > 0);
+    QCOMPARE(window.result()->cells.size(), 0);
+
+    // 2. Zone, 3. grid: the cells equal a GridBuilder run on the same request.
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QCOMPARE(lesson->current(), 1);
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY(lesson->steps()[1].done);
+    QCOMPARE(window.zoneModel()->rowCount(), 1);
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(2, 30000), qPrintable(lesson->lastError()));
+    while (window.buildTask()->isRunning())
+        QVERIFY(shown.wait(30000));
+    const GridBuildResult direct = GridBuilder::build(window.project().gridRequest());
+    QCOMPARE(window.result()->cells.size(), direct.cells.size());
+    QCOMPARE(window.result()->statistics.zoneNodes, direct.statistics.zoneNodes);
+    QCOMPARE(window.result()->statistics.crimesKept, direct.statistics.crimesKept);
+    shoot(&window, QStringLiteral("teaching-%1-grid.png").arg(tag));
+
+    // 4. Greedy: the shown episode is the greedy's best-start run (EvaluationRunner, L = 6), and
+    // the Step buttons move it one step (10 minutes) at a time, the reward terms following.
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QCOMPARE(lesson->current(), 3);
+    QVERIFY(dock->stepButton()->isVisible());
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(3, 30000), qPrintable(lesson->lastError()));
+    ReplayDock *replayDock = window.replayDock();
+    QVERIFY(replayDock->isVisible());
+    const auto greedyReplay = replayDock->replay();
+    QVERIFY(greedyReplay);
+    const PatrolGraph graph(window.result()->cells);
+    {
+        EvaluationRequest request;
+        request.scenario.agents = 5;
+        request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
+        request.scenario.start = StartMode::Best;
+        request.episodes = 1;
+        request.routes = RouteKind::StartAndPostStep;
+        GreedyPolicy greedy;
+        const EvaluationResult direct = EvaluationRunner::run(graph, request, greedy);
+        for (int i = 0; i < 5; ++i)
+            QCOMPARE(greedyReplay->route(i), direct.runs[0].routes[size_t(i)]);
+    }
+    QCOMPARE(replayDock->selectedPatrol(), 0);
+    QCOMPARE(replayDock->step(), 0);
+    for (int k = 0; k < 3; ++k)
+        QTest::mouseClick(dock->stepButton(), Qt::LeftButton);
+    QCOMPARE(replayDock->step(), 3);
+    QCOMPARE(replayDock->rewardLabel(5)->text(), ReplayDock::formatReward(greedyReplay->frame(3).patrols[0].reward.total));
+    QTest::mouseClick(dock->stepBackButton(), Qt::LeftButton);
+    QCOMPARE(replayDock->step(), 2);
+    QCOMPARE(replayDock->rewardLabel(0)->text(), ReplayDock::formatReward(greedyReplay->frame(2).patrols[0].reward.ratio));
+    shoot(&window, QStringLiteral("teaching-%1-greedy.png").arg(tag));
+
+    // 5. A short training (tiny networks here: 8 iterations of 40 episodes).
+    window.trainingDock()->setLearnOverride([](LearnConfig &c) {
+        c.episodesPerIteration = 40;
+        c.evaluationEvery = 4;
+        c.evaluationEpisodes = 20;
+    });
+    lesson->setTrainingBudget(8 * 40 * 50);
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QSignalSpy trained(window.trainingDock()->task(), &TrainingTask::finished);
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(trained.wait(120000), qPrintable(lesson->lastError()));
+    QVERIFY(waitDone(4, 5000));
+    QVERIFY(!lesson->runDir().isEmpty());
+    QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, 8LL * 40 * 50);
+
+    // 6. The trained replay: the policy's episode as TrainedPolicy + EvaluationRunner give it.
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(5, 30000), qPrintable(lesson->lastError()));
+    const auto trainedReplay = replayDock->replay();
+    QVERIFY(trainedReplay && trainedReplay != greedyReplay);
+    {
+        EvaluationRequest request;
+        request.scenario = trainedReplay->scenario();
+        request.episodes = 1;
+        request.batch = 1;
+        request.routes = RouteKind::PostStep;
+        auto policy = TrainedPolicy::load(lesson->runDir(), QString(), request.scenario, graph.observationSize(request.scenario), false);
+        const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+        QCOMPARE(trainedReplay->run().routes, direct.runs[0].routes);
+        QCOMPARE(trainedReplay->run().starts, direct.runs[0].starts);
+    }
+    QTest::mouseClick(dock->stepButton(), Qt::LeftButton);
+    QCOMPARE(replayDock->step(), 1);
+    shoot(&window, QStringLiteral("teaching-%1-replay.png").arg(tag));
+
+    // 7. Comparison: the trained policy and the greedy side by side in the paper's table.
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QVERIFY(!dock->nextButton()->isEnabled()); // the last step
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(6, 120000), qPrintable(lesson->lastError()));
+    QStringList methods;
+    for (const ComparisonRow &row : window.evaluationDock()->model()->table().rows())
+        methods << row.method;
+    QVERIFY2(methods.contains(QStringLiteral("Greedy")) && methods.contains(QStringLiteral("VDPPO")), qPrintable(methods.join(u',')));
+    shoot(&window, QStringLiteral("teaching-%1-comparison.png").arg(tag));
+    for (const TeachingStep &s : lesson->steps())
+        QVERIFY2(s.done, qPrintable(s.title));
+    QVERIFY2(failures.isEmpty(), qPrintable(failures.isEmpty() ? QString() : failures.last().at(0).toString()));
+}
+
+void TestStudioTeaching::stepsNeedTheirPredecessors()
+{
+    QTemporaryDir dir;
+    MainWindow window(options());
+    TeachingLesson *lesson = window.teachingDock()->lesson();
+    lesson->setWorkFolder(dir.path());
+    QSignalSpy failures(lesson, &TeachingLesson::failed);
+    // Each step done out of order says which step comes first, and changes nothing.
+    const QStringList expected{QString(), QStringLiteral("step 1"), QStringLiteral("step 2"), QStringLiteral("step 3"),
+                               QStringLiteral("step 3"), QStringLiteral("step 5"), QStringLiteral("step 5")};
+    for (int step = 1; step < 7; ++step) {
+        lesson->setCurrent(step);
+        QVERIFY(!lesson->performCurrent());
+        QVERIFY2(lesson->lastError().contains(expected[step]), qPrintable(lesson->lastError()));
+    }
+    QCOMPARE(failures.size(), 6);
+    QVERIFY(window.project() == StudioProject());
+    QCOMPARE(window.trainingDock()->task()->isRunning(), false);
+}
+
+QTEST_MAIN(TestStudioTeaching)
+#include "TestStudioTeaching.moc"
