@@ -28,6 +28,7 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTest>
 #include <QToolButton>
 
@@ -53,6 +54,7 @@ private Q_SLOTS:
     void rewardBreakdownShownForSpecExample_data();
     void rewardBreakdownShownForSpecExample();
     void clickOnMarkerSelectsPatrol();
+    void secondRequestWhileLoading();
     void playAdvances();
     void exports();
     void mainWindowHasReplayDock();
@@ -368,6 +370,21 @@ void TestStudioReplay::clickOnMarkerSelectsPatrol()
     const QRectF box = m_dock->tool()->overlay().observationBoxWorld(i);
     QCOMPARE(box.width(), 13 * m_result->cellSize);
     QCOMPARE(box.center(), cellCentre(m_dock->replay()->node(5, i)));
+}
+
+void TestStudioReplay::secondRequestWhileLoading()
+{
+    // Two requests in a row: the second is shown (once), the first is not lost in between.
+    QSignalSpy shown(m_dock.get(), &ReplayDock::episodeShown);
+    m_dock->showEpisode(ReplaySource{QString(), 0, kSeed, StartMode::Random, 5});
+    m_dock->showEpisode(ReplaySource{QString(), 1, kSeed, StartMode::Random, 5});
+    QVERIFY(shown.wait(10000));
+    QTest::qWait(100);
+    QCOMPARE(shown.count(), 1);
+    QCOMPARE(m_dock->replay()->run().episode, 1);
+    QCOMPARE(m_dock->episodeSpin()->value(), 1);
+    for (int i = 0; i < 5; ++i)
+        QCOMPARE(m_dock->replay()->node(50, i), m_reference.runs[1].routes[static_cast<size_t>(i)][50]);
 }
 
 void TestStudioReplay::playAdvances()

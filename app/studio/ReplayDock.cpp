@@ -332,6 +332,7 @@ void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result)
         result = nullptr;
     if (result != m_result) {
         pause();
+        m_pendingSource.reset();
         // A replay belongs to its grid.
         if (m_replay && m_view && m_view->tool() == m_tool)
             m_view->setTool(nullptr);
@@ -430,8 +431,10 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         Q_EMIT episodeFailed(m_lastError);
         return;
     }
-    if (m_loading)
+    if (m_loading) {
+        m_pendingSource = source; // shown once the running computation is done
         return;
+    }
     // The controls follow the source (the walkthrough calls this directly).
     {
         const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents);
@@ -491,6 +494,12 @@ void ReplayDock::onComputed()
 {
     const Outcome outcome = m_watcher.result();
     m_loading = false;
+    if (m_pendingSource) {
+        // Another episode was asked for meanwhile: that one is what the user wants to see.
+        const ReplaySource next = *std::exchange(m_pendingSource, std::nullopt);
+        showEpisode(next);
+        return;
+    }
     if (!outcome.error.isEmpty()) {
         fail(tr("Replay failed: %1").arg(outcome.error));
         updateEnabled();

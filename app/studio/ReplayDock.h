@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QPainter;
@@ -176,6 +177,7 @@ private:
     QPointer<Feedback> m_exportFeedback;
     bool m_exporting = false;
     bool m_loading = false;
+    std::optional<ReplaySource> m_pendingSource;
     int m_step = 0;
     int m_selected = -1;
     bool m_showDialogs = false;
