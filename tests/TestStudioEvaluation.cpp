@@ -11,6 +11,7 @@
 #include "grid/GridBuilder.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
+#include "GridCli.h"
 #include "TestLearnFixtures.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
@@ -19,6 +20,8 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFont>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -364,6 +367,31 @@ void TestStudioEvaluation::dockTrainedRun()
     for (size_t k = 0; k < 4; ++k)
         QCOMPARE(rows[1].w[k], direct.coverage.psi[k].w);
     QCOMPARE(rows[1].entropy, direct.coverage.entropyPaper);
+
+    // The table's values equal the JSON of `patrol evaluate` for the same seed (W and entropy as
+    // printed: three and two decimals), for the greedy row and the trained one.
+    auto cliJson = [&](const QString &policy, const QString &name) {
+        const QString out = dir.filePath(name);
+        const auto run = patrol::test::runPatrol({QStringLiteral("evaluate"), QStringLiteral("--cells"), cellsPath,
+                                                  QStringLiteral("--policy"), policy, QStringLiteral("--agents"), QStringLiteral("3"),
+                                                  QStringLiteral("--los"), QStringLiteral("1"), QStringLiteral("--init"), QStringLiteral("random"),
+                                                  QStringLiteral("--episodes"), QStringLiteral("5"), QStringLiteral("--seed"), QStringLiteral("1"),
+                                                  QStringLiteral("--json"), out});
+        if (run.exitCode != 0)
+            qWarning("%s", qPrintable(run.err));
+        QFile f(out);
+        return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object() : QJsonObject();
+    };
+    const QStringList psi{QStringLiteral("3"), QStringLiteral("5"), QStringLiteral("10"), QStringLiteral("20")};
+    const QJsonObject cliGreedy = cliJson(QStringLiteral("greedy"), QStringLiteral("greedy.json"));
+    const QJsonObject cliTrained = cliJson(runDir, QStringLiteral("trained.json"));
+    QVERIFY(!cliGreedy.isEmpty() && !cliTrained.isEmpty());
+    for (int k = 0; k < 4; ++k) {
+        QCOMPARE(*rows[0].w[size_t(k)], cliGreedy.value(QStringLiteral("W")).toObject().value(psi[k]).toDouble());
+        QCOMPARE(*rows[1].w[size_t(k)], cliTrained.value(QStringLiteral("W")).toObject().value(psi[k]).toDouble());
+    }
+    QCOMPARE(rows[0].entropy, cliGreedy.value(QStringLiteral("entropy")).toDouble());
+    QCOMPARE(rows[1].entropy, cliTrained.value(QStringLiteral("entropy")).toDouble());
 
     // Another N than the run was trained with: refused, nothing added.
     QSignalSpy failed(&dock, &EvaluationDock::evaluationFailed);
