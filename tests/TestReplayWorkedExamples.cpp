@@ -4,6 +4,7 @@
 // and tie-to-even rounding, and the action mask), each reached by replaying recorded routes.
 
 #include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
 
@@ -25,6 +26,7 @@ private Q_SLOTS:
     void observationWindow_data();
     void observationWindow();
     void actionMaskAndActions();
+    void greedyMaskedStay();
 };
 
 namespace {
@@ -207,6 +209,36 @@ void TestReplayWorkedExamples::actionMaskAndActions()
     QVERIFY(replay.frame(2).remaining[3] == 4.0);
     QVERIFY(replay.frame(2).remaining[7] == 7.6 / 3);
     QVERIFY(replay.frame(0).remaining[7] == 7.6 / 2);
+}
+
+void TestReplayWorkedExamples::greedyMaskedStay()
+{
+    // §5 [QUIRK]: a greedy agent on an auxiliary node whose only neighbour is auxiliary scores −1
+    // everywhere and takes direction 0 (NW), which is masked: it stays without a visit (§2.3).
+    // Nodes: 0 (5,0) auxiliary, 1 (5,1) auxiliary, 2 (5,2) zone est 5; street 0-1-2.
+    auto graph = std::make_shared<const PatrolGraph>(makeTable({{5, 0, false, 0.0}, {5, 1, false, 0.0}, {5, 2, true, 5.0}},
+                                                               {{{5, 0}, {5, 1}}, {{5, 1}, {5, 2}}}));
+    EvaluationRequest request;
+    request.scenario.agents = 1;
+    request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
+    request.scenario.steps = 5;
+    request.starts = {{0}};
+    request.routes = RouteKind::StartAndPostStep;
+    GreedyPolicy policy;
+    const EvaluationResult recorded = EvaluationRunner::run(*graph, request, policy);
+    QCOMPARE(recorded.policy, QStringLiteral("greedy"));
+    QCOMPARE(recorded.runs[0].routes[0], (std::vector<int>{0, 0, 0, 0, 0, 0}));
+    QCOMPARE(recorded.runs[0].counts[0], 1); // the start placement only
+
+    // Replayed as the greedy's run: the same visits, and the masked action 0 is the one shown.
+    const EpisodeReplay exact(graph, recorded.scenario, recorded.runs[0], recorded.routes, QStringLiteral("episode"), recorded.policy);
+    QCOMPARE(exact.frame(5).visits, recorded.runs[0].counts);
+    QCOMPARE(exact.frame(1).patrols[0].action, 0);
+    QVERIFY(exact.frame(1).patrols[0].reward.individual == -25.0);
+    // Without the policy's name a stay is action 4, which counts a visit at every step.
+    const EpisodeReplay plain(graph, recorded.scenario, recorded.runs[0], recorded.routes);
+    QCOMPARE(plain.frame(5).visits[0], 6);
+    QCOMPARE(plain.frame(1).patrols[0].action, 4);
 }
 
 QTEST_GUILESS_MAIN(TestReplayWorkedExamples)

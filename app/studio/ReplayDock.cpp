@@ -481,7 +481,7 @@ ReplayDock::Outcome ReplayDock::compute(std::shared_ptr<const GridBuildResult> r
         EvaluationResult evaluation = EvaluationRunner::run(*graph, request, *policy);
         EpisodeRun run = evaluation.runs.front();
         run.episode = source.episode;
-        outcome.replay = std::make_shared<const EpisodeReplay>(graph, evaluation.scenario, run, evaluation.routes);
+        outcome.replay = std::make_shared<const EpisodeReplay>(graph, evaluation.scenario, run, evaluation.routes, QStringLiteral("episode"), evaluation.policy);
     } catch (const PatrolError &e) {
         outcome.error = e.message();
     } catch (const std::exception &e) {

@@ -3,6 +3,7 @@
 #include "PatrolError.h"
 #include "env/BatchedPatrolEnv.h"
 #include "env/CoverageMetrics.h"
+#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 
 #include <QFile>
@@ -126,7 +127,7 @@ EpisodeReplay EpisodeReplay::fromRunsJson(const QString &file, std::shared_ptr<c
     if (episode < 0 || episode >= static_cast<int>(runs.episodes.size()))
         throw PatrolError(QStringLiteral("%1: field \"episodes\": no episode %2 (the file holds %3)").arg(file).arg(episode).arg(runs.episodes.size()));
     return EpisodeReplay(std::move(graph), runs.scenario, runs.episodes[static_cast<size_t>(episode)], runs.routes,
-                         QStringLiteral("%1: episodes[%2]").arg(file).arg(episode));
+                         QStringLiteral("%1: episodes[%2]").arg(file).arg(episode), runs.policy);
 }
 
 int EpisodeReplay::psiIndex(int psi)
@@ -138,7 +139,7 @@ int EpisodeReplay::psiIndex(int psi)
 }
 
 EpisodeReplay::EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind,
-                             const QString &context)
+                             const QString &context, const QString &policy)
     : m_graph(std::move(graph)), m_scenario(scenario), m_run(run), m_kind(kind)
 {
     if (!m_graph)
@@ -247,11 +248,20 @@ EpisodeReplay::EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const Sce
 
     std::vector<int32_t> actions(static_cast<size_t>(n));
     const int offset = withStart ? 1 : 0;
+    // A greedy run: its masked choices left agents in place without a visit (§5 [QUIRK]).
+    std::unique_ptr<GreedyPolicy> greedy;
+    if (policy == QLatin1String("greedy") && m_scenario.lineOfSight >= 1)
+        greedy = std::make_unique<GreedyPolicy>(m_scenario.lineOfSight);
     for (int t = 1; t <= steps; ++t) {
         for (int i = 0; i < n; ++i) {
             const int from = env.positions()[i];
             const int to = run.routes[static_cast<size_t>(i)][static_cast<size_t>(t - 1 + offset)];
-            const int a = directionBetween(g, from, to);
+            int a = directionBetween(g, from, to);
+            if (a == 4 && greedy) {
+                const int32_t choice = greedy->choose(obs.data() + static_cast<size_t>(i) * d, masks.data() + static_cast<size_t>(i) * 9, n);
+                if (g.actionTarget(from, choice) == PatrolGraph::kNoTarget)
+                    a = choice;
+            }
             if (a < 0)
                 throw PatrolError(QStringLiteral("%1.routes[%2][%3]: node %4 cannot be reached from node %5 in one step (no action leads there)")
                                       .arg(context)

@@ -58,10 +58,11 @@ struct ReplayFrame
 // node is visited once vis > 0 (start nodes at t = 0); for PostStep (MARL) once it occurs in the
 // post-step route, so a start node counts only when a patrol comes back to it.
 //
-// Fidelity note: a recorded "stay" is replayed as action 4, which counts a visit. The reference
-// also leaves an agent in place, without a visit, for a masked action (§2.3 [QUIRK]); a masked
-// policy never takes one, and the greedy does only on an auxiliary node with no better move, whose
-// extra visit changes neither rewards (ν off the zone), observations (−1) nor coverage.
+// A recorded "stay" is replayed as action 4, which counts a visit. The environment also leaves an
+// agent in place, without a visit, for a masked action (§2.3 [QUIRK]): a masked policy never takes
+// one, but the greedy does when every option scores −1 (on an auxiliary node with no better move,
+// §5). For a run recorded from the greedy (policy "greedy", as the runs file names it) a stay is
+// therefore replayed as the greedy's own choice when that choice is masked, which is exact.
 class EpisodeReplay
 {
 public:
@@ -86,9 +87,10 @@ public:
 
     // Throws PatrolError (prefixed with `context`, e.g. "runs.json: episodes[3]") for a run that
     // does not fit the graph and scenario: wrong counts, nodes out of range, or a move between two
-    // nodes that no action joins.
+    // nodes that no action joins. `policy` is the recording policy's name ("greedy" enables the
+    // masked-stay rule above).
     EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind,
-                  const QString &context = QStringLiteral("episode"));
+                  const QString &context = QStringLiteral("episode"), const QString &policy = QString());
 
     const PatrolGraph &graph() const { return *m_graph; }
     std::shared_ptr<const PatrolGraph> sharedGraph() const { return m_graph; }
