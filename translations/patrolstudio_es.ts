@@ -28,6 +28,11 @@
         <source>Start with a new, empty project instead of the sample.</source>
         <translation>Empezar con un proyecto nuevo y vacío en lugar del ejemplo.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/StudioMain.cpp" line="44"/>
+        <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison).</source>
+        <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación).</translation>
+    </message>
 </context>
 <context>
     <name>patrol::MapRenderer</name>
@@ -705,476 +710,558 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="118"/>
+        <location filename="../app/studio/MainWindow.cpp" line="148"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="121"/>
+        <location filename="../app/studio/MainWindow.cpp" line="151"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="148"/>
+        <location filename="../app/studio/MainWindow.cpp" line="166"/>
+        <source>Report written: %1 and %2</source>
+        <translation>Informe escrito: %1 y %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="192"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="151"/>
+        <location filename="../app/studio/MainWindow.cpp" line="195"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="171"/>
+        <location filename="../app/studio/MainWindow.cpp" line="215"/>
         <source>Grid build cancelled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="212"/>
+        <location filename="../app/studio/MainWindow.cpp" line="260"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="213"/>
+        <location filename="../app/studio/MainWindow.cpp" line="261"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="214"/>
+        <location filename="../app/studio/MainWindow.cpp" line="262"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="216"/>
+        <location filename="../app/studio/MainWindow.cpp" line="264"/>
+        <source>New S&amp;ynthetic City…</source>
+        <translation>Nueva ciudad sin&amp;tética…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="265"/>
+        <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
+        <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="273"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="218"/>
+        <location filename="../app/studio/MainWindow.cpp" line="275"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="219"/>
-        <location filename="../app/studio/MainWindow.cpp" line="226"/>
-        <location filename="../app/studio/MainWindow.cpp" line="235"/>
-        <location filename="../app/studio/MainWindow.cpp" line="546"/>
+        <location filename="../app/studio/MainWindow.cpp" line="276"/>
+        <location filename="../app/studio/MainWindow.cpp" line="283"/>
+        <location filename="../app/studio/MainWindow.cpp" line="292"/>
+        <location filename="../app/studio/MainWindow.cpp" line="701"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="223"/>
+        <location filename="../app/studio/MainWindow.cpp" line="280"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="226"/>
-        <location filename="../app/studio/MainWindow.cpp" line="546"/>
+        <location filename="../app/studio/MainWindow.cpp" line="283"/>
+        <location filename="../app/studio/MainWindow.cpp" line="701"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="233"/>
+        <location filename="../app/studio/MainWindow.cpp" line="290"/>
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="235"/>
+        <location filename="../app/studio/MainWindow.cpp" line="292"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="239"/>
+        <location filename="../app/studio/MainWindow.cpp" line="296"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="239"/>
+        <location filename="../app/studio/MainWindow.cpp" line="296"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="241"/>
+        <location filename="../app/studio/MainWindow.cpp" line="298"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="241"/>
+        <location filename="../app/studio/MainWindow.cpp" line="298"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="245"/>
+        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <source>&amp;Report…</source>
+        <translation>&amp;Informe…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <source>Ctrl+Shift+P</source>
+        <translation>Ctrl+Shift+P</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="303"/>
+        <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
+        <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="305"/>
+        <source>Report</source>
+        <translation>Informe</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="305"/>
+        <source>report.pdf</source>
+        <translation>informe.pdf</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="306"/>
+        <source>PDF and HTML report (*.pdf)</source>
+        <translation>Informe PDF y HTML (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="310"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="247"/>
+        <location filename="../app/studio/MainWindow.cpp" line="312"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="247"/>
+        <location filename="../app/studio/MainWindow.cpp" line="312"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="249"/>
+        <location filename="../app/studio/MainWindow.cpp" line="314"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="250"/>
+        <location filename="../app/studio/MainWindow.cpp" line="315"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="254"/>
+        <location filename="../app/studio/MainWindow.cpp" line="319"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="254"/>
+        <location filename="../app/studio/MainWindow.cpp" line="319"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="256"/>
+        <location filename="../app/studio/MainWindow.cpp" line="321"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="257"/>
+        <location filename="../app/studio/MainWindow.cpp" line="322"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265"/>
+        <location filename="../app/studio/MainWindow.cpp" line="330"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="277"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="278"/>
+        <location filename="../app/studio/MainWindow.cpp" line="344"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="282"/>
+        <location filename="../app/studio/MainWindow.cpp" line="348"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="284"/>
-        <location filename="../app/studio/MainWindow.cpp" line="295"/>
+        <location filename="../app/studio/MainWindow.cpp" line="350"/>
+        <location filename="../app/studio/MainWindow.cpp" line="361"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="288"/>
+        <location filename="../app/studio/MainWindow.cpp" line="354"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="289"/>
+        <location filename="../app/studio/MainWindow.cpp" line="355"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="291"/>
+        <location filename="../app/studio/MainWindow.cpp" line="357"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="359"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="293"/>
+        <location filename="../app/studio/MainWindow.cpp" line="359"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="295"/>
+        <location filename="../app/studio/MainWindow.cpp" line="361"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="296"/>
+        <location filename="../app/studio/MainWindow.cpp" line="362"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="298"/>
+        <location filename="../app/studio/MainWindow.cpp" line="364"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="298"/>
+        <location filename="../app/studio/MainWindow.cpp" line="364"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <location filename="../app/studio/MainWindow.cpp" line="368"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
+        <location filename="../app/studio/MainWindow.cpp" line="368"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="308"/>
+        <location filename="../app/studio/MainWindow.cpp" line="374"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
+        <location filename="../app/studio/MainWindow.cpp" line="380"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="313"/>
+        <location filename="../app/studio/MainWindow.cpp" line="381"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="313"/>
+        <location filename="../app/studio/MainWindow.cpp" line="381"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="314"/>
+        <location filename="../app/studio/MainWindow.cpp" line="382"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="317"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="317"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="318"/>
+        <location filename="../app/studio/MainWindow.cpp" line="386"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="321"/>
+        <location filename="../app/studio/MainWindow.cpp" line="389"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="321"/>
+        <location filename="../app/studio/MainWindow.cpp" line="389"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="322"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="330"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="330"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="336"/>
+        <location filename="../app/studio/MainWindow.cpp" line="404"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="336"/>
+        <location filename="../app/studio/MainWindow.cpp" line="404"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="340"/>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="340"/>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="342"/>
+        <location filename="../app/studio/MainWindow.cpp" line="410"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="345"/>
+        <location filename="../app/studio/MainWindow.cpp" line="413"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="346"/>
+        <location filename="../app/studio/MainWindow.cpp" line="414"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="372"/>
+        <location filename="../app/studio/MainWindow.cpp" line="440"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="441"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="441"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="443"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="443"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
+        <location filename="../app/studio/MainWindow.cpp" line="446"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
+        <location filename="../app/studio/MainWindow.cpp" line="446"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="380"/>
+        <location filename="../app/studio/MainWindow.cpp" line="448"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
+        <location filename="../app/studio/MainWindow.cpp" line="449"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="742"/>
+        <location filename="../app/studio/MainWindow.cpp" line="472"/>
+        <source>&amp;Teaching Mode</source>
+        <translation>&amp;Modo de enseñanza</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="632"/>
+        <source>New synthetic city: the name “%1” cannot be a file name</source>
+        <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="636"/>
+        <source>New synthetic city: the folder %1 cannot be created</source>
+        <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="642"/>
+        <source>New Synthetic City</source>
+        <translation>Nueva ciudad sintética</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="642"/>
+        <source>%1 already holds “%2”. Replace it?</source>
+        <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="646"/>
+        <source>Generating the synthetic city…</source>
+        <translation>Generando la ciudad sintética…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="898"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="394"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1403"/>
+        <source>A run is training. Close anyway?
+It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
+        <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
+Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="462"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="389"/>
+        <location filename="../app/studio/MainWindow.cpp" line="457"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="395"/>
+        <location filename="../app/studio/MainWindow.cpp" line="463"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="397"/>
+        <location filename="../app/studio/MainWindow.cpp" line="465"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="466"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="404"/>
+        <location filename="../app/studio/MainWindow.cpp" line="478"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="455"/>
+        <location filename="../app/studio/MainWindow.cpp" line="529"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="456"/>
+        <location filename="../app/studio/MainWindow.cpp" line="530"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="492"/>
-        <location filename="../app/studio/MainWindow.cpp" line="989"/>
+        <location filename="../app/studio/MainWindow.cpp" line="566"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1153"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="530"/>
+        <location filename="../app/studio/MainWindow.cpp" line="608"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="538"/>
+        <location filename="../app/studio/MainWindow.cpp" line="693"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="566"/>
+        <location filename="../app/studio/MainWindow.cpp" line="721"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="579"/>
+        <location filename="../app/studio/MainWindow.cpp" line="734"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="582"/>
+        <location filename="../app/studio/MainWindow.cpp" line="737"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="596"/>
+        <location filename="../app/studio/MainWindow.cpp" line="751"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="600"/>
-        <location filename="../app/studio/MainWindow.cpp" line="842"/>
+        <location filename="../app/studio/MainWindow.cpp" line="755"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1006"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="607"/>
+        <location filename="../app/studio/MainWindow.cpp" line="762"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="611"/>
+        <location filename="../app/studio/MainWindow.cpp" line="766"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="659"/>
+        <location filename="../app/studio/MainWindow.cpp" line="815"/>
         <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
         <translation>
             <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
@@ -1182,27 +1269,32 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="676"/>
+        <location filename="../app/studio/MainWindow.cpp" line="832"/>
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="693"/>
+        <location filename="../app/studio/MainWindow.cpp" line="849"/>
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="709"/>
+        <location filename="../app/studio/MainWindow.cpp" line="865"/>
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="983"/>
+        <location filename="../app/studio/MainWindow.cpp" line="982"/>
+        <source>Writing the report %1…</source>
+        <translation>Escribiendo el informe %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="1147"/>
         <source>Draw zone: open the streets first (File &gt; Open Streets), so that the studio knows where and in which CRS to draw</source>
         <translation>Dibujar zona: abra primero las calles (Archivo &gt; Abrir calles), para que el estudio sepa dónde y en qué SRC dibujar</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="1042"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1206"/>
         <source>Import %n zone(s)</source>
         <translation>
             <numerusform>Importar %n zona</numerusform>
@@ -1210,138 +1302,157 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1079"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1243"/>
         <source>Open %1: %2</source>
         <translation>Abrir %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1083"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1247"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1096"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1260"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1105"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1269"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1125"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1289"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1165"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1329"/>
         <source>Dropped file: %1</source>
         <translation>Archivo soltado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1180"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1344"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1200"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1364"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1223"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1387"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="538"/>
-        <location filename="../app/studio/MainWindow.cpp" line="717"/>
+        <location filename="../app/studio/MainWindow.cpp" line="693"/>
+        <location filename="../app/studio/MainWindow.cpp" line="873"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1402"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="342"/>
+        <location filename="../app/studio/MainWindow.cpp" line="410"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="411"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="349"/>
+        <location filename="../app/studio/MainWindow.cpp" line="417"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="779"/>
+        <location filename="../app/studio/MainWindow.cpp" line="935"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="781"/>
+        <location filename="../app/studio/MainWindow.cpp" line="937"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="791"/>
+        <location filename="../app/studio/MainWindow.cpp" line="947"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="794"/>
+        <location filename="../app/studio/MainWindow.cpp" line="950"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="801"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1110"/>
+        <location filename="../app/studio/MainWindow.cpp" line="957"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1274"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="802"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1131"/>
+        <location filename="../app/studio/MainWindow.cpp" line="958"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1295"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="805"/>
+        <location filename="../app/studio/MainWindow.cpp" line="961"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="825"/>
+        <location filename="../app/studio/MainWindow.cpp" line="989"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="830"/>
+        <location filename="../app/studio/MainWindow.cpp" line="994"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="908"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1072"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="938"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1102"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1019"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1038"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1183"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1202"/>
         <source>Import zone: the file %1 does not exist</source>
         <translation>Importar zona: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1063"/>
+        <location filename="../app/studio/MainWindow.cpp" line="1227"/>
         <source>Rename zone to “%1”</source>
         <translation>Renombrar la zona a «%1»</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ObservationBoxWidget</name>
+    <message>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="19"/>
+        <source>The patrol&apos;s observation window: in each cell the remaining crimes round(σ / visits) above and the visits below; hatched: no cell, grey: outside the zone; the centre is the patrol&apos;s own cell</source>
+        <translation>La ventana de observación de la patrulla: en cada celda, arriba los delitos restantes round(σ / visitas) y abajo las visitas; rayado: sin celda; gris: fuera de la zona; el centro es la celda de la propia patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="54"/>
+        <source>aux</source>
+        <translation>aux</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="77"/>
+        <source>Select a patrol to see its observation window</source>
+        <translation>Seleccione una patrulla para ver su ventana de observación</translation>
     </message>
 </context>
 <context>
@@ -1431,6 +1542,1258 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/RemoveZoneCommand.cpp" line="10"/>
         <source>Delete zone “%1”</source>
         <translation>Borrar la zona «%1»</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ReplayDock</name>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="77"/>
+        <source>Replay</source>
+        <translation>Reproducción</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="84"/>
+        <source>Episode</source>
+        <translation>Episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="93"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="531"/>
+        <source>Greedy baseline</source>
+        <translation>Referencia voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
+        <source>Replay the greedy baseline or a trained run of the project</source>
+        <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
+        <source>&amp;Policy:</source>
+        <translation>&amp;Política:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
+        <source>best</source>
+        <translation>mejor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
+        <source>Start positions: random zone cells, or the N highest-σ cells</source>
+        <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <source>&amp;Start:</source>
+        <translation>&amp;Inicio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="106"/>
+        <source>Number of patrols N of the greedy (a trained run has its own)</source>
+        <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
+        <source>&amp;N:</source>
+        <translation>&amp;N:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="112"/>
+        <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
+        <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
+        <source>S&amp;eed:</source>
+        <translation>S&amp;emilla:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
+        <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
+        <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="118"/>
+        <source>E&amp;pisode:</source>
+        <translation>Epi&amp;sodio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
+        <source>Sho&amp;w episode</source>
+        <translation>&amp;Mostrar episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
+        <source>Step back</source>
+        <translation>Paso atrás</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="136"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
+        <source>Play</source>
+        <translation>Reproducir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="138"/>
+        <source>Play or pause the episode</source>
+        <translation>Reproducir o pausar el episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="142"/>
+        <source>Step forward</source>
+        <translation>Paso adelante</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="147"/>
+        <source>%1 steps/s</source>
+        <translation>%1 pasos/s</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
+        <source>Playback speed</source>
+        <translation>Velocidad de reproducción</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="162"/>
+        <source>Timeline: one step is 10 minutes of the shift</source>
+        <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="172"/>
+        <source>Clock time at which the shift starts</source>
+        <translation>Hora a la que empieza el turno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="174"/>
+        <source>shift starts</source>
+        <translation>inicio del turno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="183"/>
+        <source>Top %1 %</source>
+        <translation>Top %1 %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="185"/>
+        <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
+        <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
+        <source> steps</source>
+        <translation> pasos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
+        <source>Length of the fading trails</source>
+        <translation>Longitud de las estelas que se desvanecen</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="195"/>
+        <source>Trail:</source>
+        <translation>Estela:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
+        <source>Select a patrol (or click its marker on the map) to see what it observes</source>
+        <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="213"/>
+        <source>Action mask</source>
+        <translation>Máscara de acciones</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>NW</source>
+        <translation>NO</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>NE</source>
+        <translation>NE</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>W</source>
+        <translation>O</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>stay</source>
+        <translation>quieto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>SW</source>
+        <translation>SO</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <source>SE</source>
+        <translation>SE</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="227"/>
+        <source>Last reward</source>
+        <translation>Última recompensa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <source>Ratio (σ/vis)/η:</source>
+        <translation>Razón (σ/vis)/η:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <source>Exploration bonus:</source>
+        <translation>Bonificación por exploración:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <source>Low-interest penalty:</source>
+        <translation>Penalización por bajo interés:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <source>Own reward R′:</source>
+        <translation>Recompensa propia R′:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="230"/>
+        <source>Cooperative sum ΣR′:</source>
+        <translation>Suma cooperativa ΣR′:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="230"/>
+        <source>Reward R = R′ + ΣR′:</source>
+        <translation>Recompensa R = R′ + ΣR′:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="251"/>
+        <source>Export:</source>
+        <translation>Exportar:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="253"/>
+        <source>Frame…</source>
+        <translation>Fotograma…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="254"/>
+        <source>Frames…</source>
+        <translation>Fotogramas…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="255"/>
+        <source>Routes…</source>
+        <translation>Rutas…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="263"/>
+        <source>The current frame as PNG or SVG</source>
+        <translation>El fotograma actual como PNG o SVG</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="264"/>
+        <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
+        <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="265"/>
+        <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
+        <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="359"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
+        <source>Trained: %1</source>
+        <translation>Entrenado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="395"/>
+        <source>t = %1 · %2 h %3 min into the shift (%4)</source>
+        <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="407"/>
+        <source>Top %1 %: no episode</source>
+        <translation>Top %1 %: sin episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="408"/>
+        <source>Top %1 %: %2 / %3 visited</source>
+        <translation>Top %1 %: %2 / %3 visitadas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="430"/>
+        <source>Replay: build a grid first</source>
+        <translation>Reproducción: construya primero una cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="452"/>
+        <source>Computing the episode…</source>
+        <translation>Calculando el episodio…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="504"/>
+        <source>Replay failed: %1</source>
+        <translation>La reproducción falló: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="532"/>
+        <source>%1, %2 start, N = %3, L = %4, episode %5</source>
+        <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="585"/>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="654"/>
+        <source>patrol_%1 — node %2%3, reward %4</source>
+        <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="657"/>
+        <source> (outside the zone)</source>
+        <translation> (fuera de la zona)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
+        <source>Select a patrol to see its observation window, action mask and reward.</source>
+        <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="682"/>
+        <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
+        <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="689"/>
+        <source> — outside the zone</source>
+        <translation> — fuera de la zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <source>available</source>
+        <translation>disponible</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <source>masked: no street that way</source>
+        <translation>enmascarada: no hay calle en esa dirección</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <source>Outside the zone ν:</source>
+        <translation>Fuera de la zona ν:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="770"/>
+        <source>frame export %1: no map</source>
+        <translation>exportación del fotograma %1: no hay mapa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="773"/>
+        <source>frame export %1: the map has no size yet</source>
+        <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="776"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="799"/>
+        <source>frame export %1: the file cannot be written (%2)</source>
+        <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
+        <source>PatrolStudio replay</source>
+        <translation>Reproducción de PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <source>frame export %1: the file cannot be written</source>
+        <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
+        <source>frame export %1: the image cannot be written</source>
+        <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="806"/>
+        <source>frame export %1: no episode shown</source>
+        <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
+        <source>frame export %1: use .png or .svg</source>
+        <translation>exportación del fotograma %1: use .png o .svg</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="812"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
+        <source>Exported %1</source>
+        <translation>Exportado %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="819"/>
+        <source>frames export %1: no episode shown</source>
+        <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="821"/>
+        <source>frames export %1: an export is running</source>
+        <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="823"/>
+        <source>frames export %1: no map</source>
+        <translation>exportación de fotogramas %1: no hay mapa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
+        <source>frames export %1: the folder cannot be created</source>
+        <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="834"/>
+        <source>Writing frames… %1 %</source>
+        <translation>Escribiendo fotogramas… %1 %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="865"/>
+        <source>frames export %1: cancelled</source>
+        <translation>exportación de fotogramas %1: cancelada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="877"/>
+        <source>frames export %1: the file cannot be written (%2)</source>
+        <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/ReplayDock.cpp" line="893"/>
+        <source>Exported %n frame(s) to %1</source>
+        <translation>
+            <numerusform>Exportado %n fotograma a %1</numerusform>
+            <numerusform>Exportados %n fotogramas a %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
+        <source>route export %1: no episode shown</source>
+        <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="916"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
+        <source>Export frame</source>
+        <translation>Exportar fotograma</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="924"/>
+        <source>Export frames into</source>
+        <translation>Exportar fotogramas en</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
+        <source>Export frames</source>
+        <translation>Exportar fotogramas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="934"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="937"/>
+        <source>Export routes</source>
+        <translation>Exportar rutas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="935"/>
+        <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
+        <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ReportTask</name>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="128"/>
+        <source>Report: a report is being written; wait for it to finish</source>
+        <translation>Informe: se está escribiendo un informe; espere a que termine</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="133"/>
+        <source>Report: there is no grid with zone cells yet; build the grid first</source>
+        <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="165"/>
+        <source>Report: the run folder %1 has no readable config.json</source>
+        <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ReportWriter</name>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="190"/>
+        <source>PatrolStudio %1 · %2 · %3</source>
+        <translation>PatrolStudio %1 · %2 · %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="191"/>
+        <source>Page %1 of %2</source>
+        <translation>Página %1 de %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="199"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="201"/>
+        <source>best (highest-σ cells)</source>
+        <translation>mejor (celdas de mayor σ)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="203"/>
+        <source>hybrid</source>
+        <translation>híbrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="212"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="299"/>
+        <source>Zone</source>
+        <translation>Zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="213"/>
+        <source>Project</source>
+        <translation>Proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="214"/>
+        <source>Cell size s</source>
+        <translation>Tamaño de celda s</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="214"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="215"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="250"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="251"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="215"/>
+        <source>Snap distance D</source>
+        <translation>Distancia de ajuste D</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="216"/>
+        <source>Crimes counted</source>
+        <translation>Delitos contados</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="217"/>
+        <source>Patrols N</source>
+        <translation>Patrullas N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="218"/>
+        <source>Line of sight L</source>
+        <translation>Línea de visión L</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="219"/>
+        <source>%1 (the greedy baseline of the episode sees L = 6)</source>
+        <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="221"/>
+        <source>Steps T</source>
+        <translation>Pasos T</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="221"/>
+        <source>%1 (%2 min each, shift %3–%4)</source>
+        <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="225"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="264"/>
+        <source>Start</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="226"/>
+        <source>ν (out of zone)</source>
+        <translation>ν (fuera de la zona)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="227"/>
+        <source>η (normaliser)</source>
+        <translation>η (normalizador)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="228"/>
+        <source>α (exploration)</source>
+        <translation>α (exploración)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="235"/>
+        <source>Working CRS</source>
+        <translation>SRC de trabajo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="236"/>
+        <source>Zone area</source>
+        <translation>Área de la zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="236"/>
+        <source>%1 km²</source>
+        <translation>%1 km²</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="237"/>
+        <source>Crime density</source>
+        <translation>Densidad de delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="237"/>
+        <source>%1 per km²</source>
+        <translation>%1 por km²</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="238"/>
+        <source>Nodes (M)</source>
+        <translation>Nodos (M)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="239"/>
+        <source>Zone nodes</source>
+        <translation>Nodos de zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="240"/>
+        <source>Auxiliary nodes</source>
+        <translation>Nodos auxiliares</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="241"/>
+        <source>Edges</source>
+        <translation>Aristas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="242"/>
+        <source>Box (rows × cols)</source>
+        <translation>Caja (filas × columnas)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="242"/>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="243"/>
+        <source>Street features</source>
+        <translation>Entidades de calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="244"/>
+        <source>Crime points</source>
+        <translation>Puntos de delito</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="245"/>
+        <source>Crimes kept</source>
+        <translation>Delitos conservados</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="246"/>
+        <source>Crimes in zone nodes</source>
+        <translation>Delitos en nodos de zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="247"/>
+        <source>Dropped: too far</source>
+        <translation>Descartados: demasiado lejos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="248"/>
+        <source>Dropped: outside cells</source>
+        <translation>Descartados: fuera de las celdas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="249"/>
+        <source>Left out by the filter</source>
+        <translation>Excluidos por el filtro</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="250"/>
+        <source>Median snap distance</source>
+        <translation>Mediana de la distancia de ajuste</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="251"/>
+        <source>Maximum snap distance</source>
+        <translation>Distancia de ajuste máxima</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="252"/>
+        <source>Walkable cells (map)</source>
+        <translation>Celdas transitables (mapa)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="262"/>
+        <source>Method</source>
+        <translation>Método</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="263"/>
+        <source>LoS</source>
+        <translation>LoS</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="295"/>
+        <source>Step</source>
+        <translation>Paso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="296"/>
+        <source>Time</source>
+        <translation>Hora</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="297"/>
+        <source>Cell</source>
+        <translation>Celda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="298"/>
+        <source>Row, col</source>
+        <translation>Fila, col.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="300"/>
+        <source>Street</source>
+        <translation>Calle</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="309"/>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="309"/>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="316"/>
+        <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
+        <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="327"/>
+        <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
+        <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="501"/>
+        <source>Replay map: %1</source>
+        <translation>Mapa de la reproducción: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="501"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="587"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="741"/>
+        <source>Zone map: %1</source>
+        <translation>Mapa de la zona: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="546"/>
+        <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
+        <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="551"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="725"/>
+        <source>Scenario</source>
+        <translation>Escenario</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="553"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="726"/>
+        <source>Data sources</source>
+        <translation>Fuentes de datos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="555"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="575"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="729"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="802"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="555"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="729"/>
+        <source> (layer %1)</source>
+        <translation> (capa %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="558"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="732"/>
+        <source>No copyright or licence file beside the data.</source>
+        <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="561"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="737"/>
+        <source>(from %1)</source>
+        <translation>(de %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="565"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="795"/>
+        <source>Reproducibility</source>
+        <translation>Reproducibilidad</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="567"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <source>Product version</source>
+        <translation>Versión del producto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="567"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <source>PatrolStudio %1 (Qt %2)</source>
+        <translation>PatrolStudio %1 (Qt %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="568"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="569"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="799"/>
+        <source>Config hash</source>
+        <translation>Hash de la configuración</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="581"/>
+        <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
+        <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="591"/>
+        <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
+        <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="593"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="742"/>
+        <source>Grid statistics</source>
+        <translation>Estadísticas de la cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="609"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="745"/>
+        <source>Training curves</source>
+        <translation>Curvas de entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="610"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="745"/>
+        <source>%1 run %2</source>
+        <translation>Entrenamiento %1, %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="612"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="746"/>
+        <source>Episode reward (mean, min–max band)</source>
+        <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="612"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="746"/>
+        <source>Policy and value loss, entropy, KL</source>
+        <translation>Pérdida de la política y del valor, entropía, KL</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="613"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="747"/>
+        <source>Coverage W of the periodic evaluations (greedy dashed)</source>
+        <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="627"/>
+        <source>Coverage (continued)</source>
+        <translation>Cobertura (continuación)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="627"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="753"/>
+        <source>Coverage</source>
+        <translation>Cobertura</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="645"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="770"/>
+        <source>Replay map: %1 policy, episode %2</source>
+        <translation>Mapa de la reproducción: política %1, episodio %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="646"/>
+        <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
+        <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="663"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="773"/>
+        <source>Patrol %1: %2 cells</source>
+        <translation>Patrulla %1: %2 celdas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="674"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="780"/>
+        <source>Route sheet: Patrol %1</source>
+        <translation>Hoja de ruta: patrulla %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="674"/>
+        <source>Route sheet: Patrol %1 (continued)</source>
+        <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="718"/>
+        <source>Made with PatrolStudio %1 on %2.</source>
+        <translation>Elaborado con PatrolStudio %1 el %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="741"/>
+        <source>Zone map with the σ heat map</source>
+        <translation>Mapa de la zona con el mapa de calor de σ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="770"/>
+        <source>The patrols&apos; routes over the heat map</source>
+        <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="804"/>
+        <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
+        <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="847"/>
+        <source>env steps</source>
+        <translation>pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="876"/>
+        <source>episode reward</source>
+        <translation>recompensa del episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="877"/>
+        <source>max</source>
+        <translation>máx.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="878"/>
+        <source>min</source>
+        <translation>mín.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="881"/>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="888"/>
+        <source>loss, entropy, KL</source>
+        <translation>pérdida, entropía, KL</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="889"/>
+        <source>policy loss</source>
+        <translation>pérdida de la política</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="890"/>
+        <location filename="../app/studio/ReportWriter.cpp" line="894"/>
+        <source>value loss</source>
+        <translation>pérdida del valor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="895"/>
+        <source>entropy</source>
+        <translation>entropía</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="896"/>
+        <source>KL</source>
+        <translation>KL</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="900"/>
+        <source>coverage W</source>
+        <translation>cobertura W</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportWriter.cpp" line="907"/>
+        <source>%1 greedy</source>
+        <translation>%1 voraz</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::RunListModel</name>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="30"/>
+        <source>running</source>
+        <translation>en curso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="32"/>
+        <source>finished</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="34"/>
+        <source>canceled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="36"/>
+        <source>interrupted</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="38"/>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="47"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="49"/>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="50"/>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="59"/>
+        <source>Run</source>
+        <translation>Entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="61"/>
+        <source>Algorithm</source>
+        <translation>Algoritmo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="63"/>
+        <source>Preset</source>
+        <translation>Preajuste</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="65"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="67"/>
+        <source>L</source>
+        <translation>L</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="69"/>
+        <source>Start</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="71"/>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="73"/>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="75"/>
+        <source>Env steps</source>
+        <translation>Pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="77"/>
+        <source>Best W3</source>
+        <translation>Mejor W3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="79"/>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="98"/>
+        <source>starting</source>
+        <translation>iniciando</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="100"/>
+        <source>unreadable</source>
+        <translation>ilegible</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="110"/>
+        <source>greedy W3 %1</source>
+        <translation>W3 voraz %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="137"/>
+        <source>%1 of %2</source>
+        <translation>%1 de %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="140"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::RunsDock</name>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="22"/>
+        <source>Runs</source>
+        <translation>Entrenamientos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="39"/>
+        <source>Re&amp;open</source>
+        <translation>Re&amp;abrir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="40"/>
+        <source>Show the run&apos;s curves and settings in the Training panel</source>
+        <translation>Mostrar las curvas y la configuración del entrenamiento en el panel Entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="41"/>
+        <source>Res&amp;ume</source>
+        <translation>&amp;Reanudar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="42"/>
+        <source>Continue a canceled or interrupted run from its checkpoint, in its folder</source>
+        <translation>Continuar un entrenamiento cancelado o interrumpido desde su punto de control, en su carpeta</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="43"/>
+        <source>D&amp;uplicate…</source>
+        <translation>&amp;Duplicar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="44"/>
+        <source>Copy the run&apos;s settings into the Training panel; change them and Start a new run</source>
+        <translation>Copiar la configuración del entrenamiento en el panel Entrenamiento; modifíquela y pulse Iniciar para un entrenamiento nuevo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="45"/>
+        <source>&amp;Delete…</source>
+        <translation>&amp;Borrar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="46"/>
+        <source>Delete the run&apos;s folder and remove it from the project</source>
+        <translation>Borrar la carpeta del entrenamiento y quitarlo del proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="141"/>
+        <source>No runs yet: train one in the Training panel.</source>
+        <translation>Aún no hay entrenamientos: entrene uno en el panel Entrenamiento.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="141"/>
+        <source>Select a run.</source>
+        <translation>Seleccione un entrenamiento.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="173"/>
+        <source>Duplicate: the run cannot be read</source>
+        <translation>Duplicar: no se puede leer el entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="178"/>
+        <source>The settings of %1 are in the Training panel: change them, then Start a new run.</source>
+        <translation>La configuración de %1 está en el panel Entrenamiento: modifíquela y pulse Iniciar para un entrenamiento nuevo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="189"/>
+        <source>Delete %1: the run is training; cancel it first</source>
+        <translation>Borrar %1: el entrenamiento está en curso; cancélelo primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="196"/>
+        <source>Delete %1: not a run folder (no config.json or cells.jsonl); left as it is</source>
+        <translation>Borrar %1: no es una carpeta de entrenamiento (no hay config.json ni cells.jsonl); se deja como está</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="200"/>
+        <source>Delete Run</source>
+        <translation>Borrar entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="201"/>
+        <source>Delete the run %1 and its folder?
+%2
+Its checkpoint and metrics cannot be recovered.</source>
+        <translation>¿Borrar el entrenamiento %1 y su carpeta?
+%2
+Su punto de control y sus métricas no se podrán recuperar.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="207"/>
+        <source>Delete %1: the folder could not be removed entirely</source>
+        <translation>Borrar %1: no se pudo eliminar la carpeta por completo</translation>
     </message>
 </context>
 <context>
@@ -1619,332 +2982,809 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::StudyDock</name>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="29"/>
+        <location filename="../app/studio/StudyDock.cpp" line="47"/>
         <source>Patrol Count</source>
         <translation>Número de patrullas</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="42"/>
+        <location filename="../app/studio/StudyDock.cpp" line="60"/>
         <source>from N = </source>
         <translation>desde N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="43"/>
+        <location filename="../app/studio/StudyDock.cpp" line="61"/>
         <source>to </source>
         <translation>hasta </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="46"/>
+        <location filename="../app/studio/StudyDock.cpp" line="64"/>
         <source>Patrols:</source>
         <translation>Patrullas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="48"/>
+        <location filename="../app/studio/StudyDock.cpp" line="66"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="49"/>
+        <location filename="../app/studio/StudyDock.cpp" line="67"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="50"/>
+        <location filename="../app/studio/StudyDock.cpp" line="68"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="54"/>
+        <location filename="../app/studio/StudyDock.cpp" line="72"/>
         <source>Episodes per N from a random start (the greedy from the best start is deterministic: 1)</source>
         <translation>Episodios por N desde un inicio aleatorio (el voraz desde el mejor inicio es determinista: 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="55"/>
+        <location filename="../app/studio/StudyDock.cpp" line="73"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="58"/>
+        <location filename="../app/studio/StudyDock.cpp" line="76"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="59"/>
+        <location filename="../app/studio/StudyDock.cpp" line="77"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="70"/>
+        <location filename="../app/studio/StudyDock.cpp" line="88"/>
         <source>patrols N</source>
         <translation>patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="71"/>
-        <source>coverage W (greedy)</source>
-        <translation>cobertura W (voraz)</translation>
+        <location filename="../app/studio/StudyDock.cpp" line="89"/>
+        <source>coverage W</source>
+        <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="84"/>
+        <location filename="../app/studio/StudyDock.cpp" line="317"/>
+        <source>Trained runs (each at the N it was trained for): %1.</source>
+        <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="319"/>
+        <source>Left out: %1.</source>
+        <translation>Excluidos: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="102"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="106"/>
+        <location filename="../app/studio/StudyDock.cpp" line="126"/>
         <source>Study cancelled.</source>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="213"/>
+        <location filename="../app/studio/StudyDock.cpp" line="199"/>
+        <source>%1: no checkpoint</source>
+        <translation>%1: sin punto de control</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="201"/>
+        <source>%1: trained on another grid</source>
+        <translation>%1: entrenado en otra cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="262"/>
+        <source>%1 (W3…W20)</source>
+        <translation>%1 (W3…W20)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="294"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="215"/>
+        <location filename="../app/studio/StudyDock.cpp" line="296"/>
+        <source>knee of %1 at N = %2</source>
+        <translation>codo de %1 en N = %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="298"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="222"/>
+        <location filename="../app/studio/StudyDock.cpp" line="304"/>
+        <source>%1: not in N = %2…%3</source>
+        <translation>%1: fuera de N = %2…%3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="309"/>
+        <source>N = %1: W3 %2</source>
+        <translation>N = %1: W3 %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="309"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="315"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>
 </context>
 <context>
-    <name>patrol::studio::TrainingDock</name>
+    <name>patrol::studio::SyntheticCityDialog</name>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="36"/>
-        <source>env steps</source>
-        <translation>pasos de entorno</translation>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="32"/>
+        <source>New Synthetic City</source>
+        <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="58"/>
-        <source>Training</source>
-        <translation>Entrenamiento</translation>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="37"/>
+        <source>classroom (10 × 8 blocks, 600 crimes)</source>
+        <translation>aula (10 × 8 manzanas, 600 delitos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="70"/>
-        <source>&amp;Algorithm:</source>
-        <translation>&amp;Algoritmo:</translation>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="38"/>
+        <source>large (82 × 82 blocks, 20,000 crimes)</source>
+        <translation>grande (82 × 82 manzanas, 20 000 delitos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="72"/>
-        <source>lean (for this CPU)</source>
-        <translation>ligero (para esta CPU)</translation>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="39"/>
+        <source>custom</source>
+        <translation>personalizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="73"/>
-        <source>paper (§7, slow on a CPU)</source>
-        <translation>artículo (§7, lento en una CPU)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="74"/>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="40"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="79"/>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="43"/>
+        <source>Street grid</source>
+        <translation>Red de calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="48"/>
+        <source> east</source>
+        <translation> al este</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="51"/>
+        <source> north</source>
+        <translation> al norte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="54"/>
+        <source>&amp;Blocks:</source>
+        <translation>&amp;Manzanas:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="60"/>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="80"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="61"/>
+        <source>Distance between parallel streets</source>
+        <translation>Distancia entre calles paralelas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="62"/>
+        <source>&amp;Spacing:</source>
+        <translation>&amp;Separación:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="66"/>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="67"/>
+        <source>Share of the blocks removed (parks, rail yards): their streets are dropped</source>
+        <translation>Fracción de manzanas quitadas (parques, patios ferroviarios): se descartan sus calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="68"/>
+        <source>&amp;Removed blocks:</source>
+        <translation>Manzanas &amp;quitadas:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="71"/>
+        <source>Crimes</source>
+        <translation>Delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="75"/>
+        <source>0: every crime is background, spread uniformly over the streets</source>
+        <translation>0: todos los delitos son de fondo, repartidos uniformemente por las calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="76"/>
+        <source>&amp;Hotspots:</source>
+        <translation>&amp;Focos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="81"/>
+        <source>Gaussian σ of the crimes around a hotspot, per axis</source>
+        <translation>σ gaussiana de los delitos alrededor de un foco, por eje</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="82"/>
+        <source>S&amp;pread:</source>
+        <translation>D&amp;ispersión:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="86"/>
+        <source>&amp;Crimes:</source>
+        <translation>&amp;Delitos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="89"/>
+        <source>The same parameters and seed always give the same city</source>
+        <translation>Los mismos parámetros y la misma semilla dan siempre la misma ciudad</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="90"/>
+        <source>S&amp;eed:</source>
+        <translation>S&amp;emilla:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="93"/>
+        <source>Generate into</source>
+        <translation>Generar en</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="98"/>
+        <source>&amp;Browse…</source>
+        <translation>E&amp;xaminar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="101"/>
+        <source>&amp;Folder:</source>
+        <translation>&amp;Carpeta:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="105"/>
+        <source>&lt;name&gt;.gpkg (streets, crimes, zone) and &lt;name&gt;.patrolproj are written in the folder</source>
+        <translation>&lt;nombre&gt;.gpkg (calles, delitos, zona) y &lt;nombre&gt;.patrolproj se escriben en la carpeta</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="106"/>
+        <source>&amp;Name:</source>
+        <translation>&amp;Nombre:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="110"/>
+        <source>&amp;Generate</source>
+        <translation>&amp;Generar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="134"/>
+        <source>%1 × %2 km, %3 street features, %4 blocks removed, %5 crimes (%6 background) around %7 hotspots; the zone is the city less %8 m at the edges.</source>
+        <translation>%1 × %2 km, %3 entidades de calles, %4 manzanas quitadas, %5 delitos (%6 de fondo) alrededor de %7 focos; la zona es la ciudad menos %8 m en los bordes.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="157"/>
+        <source>Generate Into</source>
+        <translation>Generar en</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::SyntheticCityPreview</name>
+    <message>
+        <location filename="../app/studio/SyntheticCityPreview.cpp" line="30"/>
+        <source>Generating the preview…</source>
+        <translation>Generando la vista previa…</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::TeachingDock</name>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="19"/>
+        <source>Teaching</source>
+        <translation>Enseñanza</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="29"/>
+        <source>Mesa sample (Arizona, USA)</source>
+        <translation>Muestra de Mesa (Arizona, EE. UU.)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="30"/>
+        <source>Synthetic city (no data files)</source>
+        <translation>Ciudad sintética (sin archivos de datos)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="33"/>
+        <source>The data of the lesson: the bundled Mesa sample, or a seeded synthetic city for a class without data</source>
+        <translation>Los datos de la lección: la muestra de Mesa incluida, o una ciudad sintética con semilla para una clase sin datos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="34"/>
+        <source>&amp;Data:</source>
+        <translation>&amp;Datos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="64"/>
+        <source>◀ Step back</source>
+        <translation>◀ Paso atrás</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="66"/>
+        <source>Move the shift back by one step (10 minutes)</source>
+        <translation>Retroceder el turno un paso (10 minutos)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="67"/>
+        <source>Step ▶</source>
+        <translation>Paso ▶</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="69"/>
+        <source>Move the shift on by one step (10 minutes)</source>
+        <translation>Avanzar el turno un paso (10 minutos)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="75"/>
+        <source>Back</source>
+        <translation>Atrás</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="77"/>
+        <source>Next</source>
+        <translation>Siguiente</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="128"/>
+        <source>Done</source>
+        <translation>Hecho</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="130"/>
+        <source>Done. Press Next for the next step.</source>
+        <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::TeachingLesson</name>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="96"/>
+        <source>1. Data</source>
+        <translation>1. Datos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="97"/>
+        <source>&lt;p&gt;A patrol plan starts from two layers: the city&apos;s &lt;b&gt;streets&lt;/b&gt; and its &lt;b&gt;crime records&lt;/b&gt; (points with a date and a type).&lt;/p&gt;&lt;p&gt;Patrols can only walk where there are streets. Every crime is attached to the streets near it, so that busy corners weigh more than empty blocks.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Un plan de patrullaje parte de dos capas: las &lt;b&gt;calles&lt;/b&gt; de la ciudad y sus &lt;b&gt;registros de delitos&lt;/b&gt; (puntos con una fecha y un tipo).&lt;/p&gt;&lt;p&gt;Las patrullas solo pueden recorrer lugares donde hay calles. Cada delito se asocia a las calles cercanas, de modo que las esquinas concurridas pesan más que las manzanas vacías.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="100"/>
+        <source>Open the data</source>
+        <translation>Abrir los datos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="101"/>
+        <source>2. Patrol zone</source>
+        <translation>2. Zona de patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
+        <source>&lt;p&gt;A &lt;b&gt;zone&lt;/b&gt; is the area that one shift of N patrols covers. Here the lesson imports a zone; you can also draw your own with &lt;i&gt;Zone › Draw Zone&lt;/i&gt; (Ctrl+D): click the corners, press Enter.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Una &lt;b&gt;zona&lt;/b&gt; es el área que cubre un turno de N patrullas. Aquí la lección importa una zona; también puede dibujar la suya con &lt;i&gt;Zona › Dibujar zona&lt;/i&gt; (Ctrl+D): haga clic en las esquinas y pulse Intro.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
+        <source>Add the zone</source>
+        <translation>Añadir la zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="105"/>
+        <source>3. Grid and heat map</source>
+        <translation>3. Cuadrícula y mapa de calor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
+        <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="110"/>
+        <source>Build the grid</source>
+        <translation>Construir la cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
+        <source>4. Greedy patrols</source>
+        <translation>4. Patrullas voraces</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
+        <source>&lt;p&gt;The &lt;b&gt;greedy baseline&lt;/b&gt;: at every step each patrol moves to the neighbouring cell with the most remaining crime value σ / visits. It starts on the hottest cells.&lt;/p&gt;&lt;p&gt;Press &lt;b&gt;Step&lt;/b&gt; to move the shift on by 10 minutes. Select a patrol in the Replay panel: its &lt;b&gt;observation box&lt;/b&gt; is what it sees around itself (crimes and visits), its &lt;b&gt;action mask&lt;/b&gt; the moves the streets allow, and the &lt;b&gt;reward&lt;/b&gt; of its last move is split into its terms.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La &lt;b&gt;referencia voraz&lt;/b&gt;: en cada paso, cada patrulla se mueve a la celda vecina con mayor valor de delito restante σ / visitas. Parte de las celdas más calientes.&lt;/p&gt;&lt;p&gt;Pulse &lt;b&gt;Paso&lt;/b&gt; para avanzar el turno 10 minutos. Seleccione una patrulla en el panel Reproducción: su &lt;b&gt;caja de observación&lt;/b&gt; es lo que ve a su alrededor (delitos y visitas); su &lt;b&gt;máscara de acciones&lt;/b&gt;, los movimientos que permiten las calles; y la &lt;b&gt;recompensa&lt;/b&gt; de su último movimiento se desglosa en sus términos.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
+        <source>Show a greedy shift</source>
+        <translation>Mostrar un turno voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
+        <source>5. Learning to cooperate</source>
+        <translation>5. Aprender a cooperar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
+        <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
+        <source>Start a short training</source>
+        <translation>Iniciar un entrenamiento corto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
+        <source>6. Replay the learned routes</source>
+        <translation>6. Reproducir las rutas aprendidas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
+        <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="129"/>
+        <source>Replay the trained patrols</source>
+        <translation>Reproducir las patrullas entrenadas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="130"/>
+        <source>7. Compare</source>
+        <translation>7. Comparar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="134"/>
+        <source>Evaluate both</source>
+        <translation>Evaluar ambas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="194"/>
+        <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
+        <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="198"/>
+        <source>Lesson: %1</source>
+        <translation>Lección: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="201"/>
+        <source>Cannot create the lesson folder %1</source>
+        <translation>No se puede crear la carpeta de la lección %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
+        <source>Lesson: synthetic city</source>
+        <translation>Lección: ciudad sintética</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="219"/>
+        <source>Open the data first (step 1)</source>
+        <translation>Abra primero los datos (paso 1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="228"/>
+        <source>The zone could not be added</source>
+        <translation>No se pudo añadir la zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="234"/>
+        <source>Add a zone first (step 2)</source>
+        <translation>Añada primero una zona (paso 2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="242"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="263"/>
+        <source>Build the grid first (step 3)</source>
+        <translation>Construya primero la cuadrícula (paso 3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="271"/>
+        <source>The training could not start</source>
+        <translation>No se pudo iniciar el entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="277"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="291"/>
+        <source>Train a policy first (step 5)</source>
+        <translation>Entrene primero una política (paso 5)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="279"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="293"/>
+        <source>Wait for the training to finish (step 5)</source>
+        <translation>Espere a que termine el entrenamiento (paso 5)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="302"/>
+        <source>The evaluation could not start</source>
+        <translation>No se pudo iniciar la evaluación</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::TrainingDock</name>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="38"/>
+        <source>env steps</source>
+        <translation>pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="60"/>
+        <source>Training</source>
+        <translation>Entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="72"/>
+        <source>&amp;Algorithm:</source>
+        <translation>&amp;Algoritmo:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="74"/>
+        <source>lean (for this CPU)</source>
+        <translation>ligero (para esta CPU)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="75"/>
+        <source>paper (§7, slow on a CPU)</source>
+        <translation>artículo (§7, lento en una CPU)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="76"/>
+        <source>&amp;Preset:</source>
+        <translation>&amp;Preajuste:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="81"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="83"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="85"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="86"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="88"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="88"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="90"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="89"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="91"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="90"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="92"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="98"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="100"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="102"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="104"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="107"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="112"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="114"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="116"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="118"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="117"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="119"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="121"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
         <source> thr.</source>
         <translation> hilos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="294"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="131"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="389"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="132"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="131"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="143"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="144"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="146"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="147"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="146"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="148"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="147"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="148"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="157"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="158"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
         <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="190"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="211"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="213"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="211"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="213"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="258"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="260"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="294"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="317"/>
+        <source>Reopen: a run is training; cancel it or wait for it to finish</source>
+        <translation>Reabrir: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="336"/>
+        <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
+        <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="338"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="346"/>
+        <source>Resume: a run is training; cancel it or wait for it to finish</source>
+        <translation>Reanudar: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="357"/>
+        <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
+        <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="389"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="307"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="402"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="381"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="476"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>
