@@ -22,6 +22,8 @@
 #include "studio/ZoneListModel.h"
 #include "synth/SyntheticCity.h"
 
+#include "studio/QCustomPlotSupport.h"
+
 #include <QComboBox>
 #include <QLabel>
 #include <QListWidget>
@@ -171,14 +173,24 @@ void TestStudioTeaching::wholeLesson()
         c.evaluationEvery = 4;
         c.evaluationEpisodes = 20;
     });
-    lesson->setTrainingBudget(8 * 40 * 50);
+    // For the README's screenshot of the panel mid-run, a longer run (the redraw timer needs time).
+    const bool screenshots = !qEnvironmentVariableIsEmpty("PATROL_SCREENSHOT_DIR");
+    const long long iterations = screenshots ? 60 : 8;
+    lesson->setTrainingBudget(iterations * 40 * 50);
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
     QSignalSpy trained(window.trainingDock()->task(), &TrainingTask::finished);
+    QSignalSpy records(window.trainingDock()->task(), &TrainingTask::recordReceived);
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
-    QVERIFY2(trained.wait(120000), qPrintable(lesson->lastError()));
+    if (screenshots) {
+        while (records.size() < 30 && trained.isEmpty())
+            QVERIFY(records.wait(60000));
+        QTest::qWait(1200); // two redraws of the curves
+        shoot(&window, QStringLiteral("teaching-%1-training.png").arg(tag));
+    }
+    QVERIFY2(!trained.isEmpty() || trained.wait(180000), qPrintable(lesson->lastError()));
     QVERIFY(waitDone(4, 5000));
     QVERIFY(!lesson->runDir().isEmpty());
-    QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, 8LL * 40 * 50);
+    QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, iterations * 40 * 50);
 
     // 6. The trained replay: the policy's episode as TrainedPolicy + EvaluationRunner give it.
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
@@ -210,6 +222,7 @@ void TestStudioTeaching::wholeLesson()
     for (const ComparisonRow &row : window.evaluationDock()->model()->table().rows())
         methods << row.method;
     QVERIFY2(methods.contains(QStringLiteral("Greedy")) && methods.contains(QStringLiteral("VDPPO")), qPrintable(methods.join(u',')));
+    window.evaluationDock()->plot()->replot(); // the dock queues its replot; the grab would miss it
     shoot(&window, QStringLiteral("teaching-%1-comparison.png").arg(tag));
     for (const TeachingStep &s : lesson->steps())
         QVERIFY2(s.done, qPrintable(s.title));

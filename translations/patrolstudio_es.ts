@@ -3252,8 +3252,8 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/SyntheticCityDialog.cpp" line="105"/>
-        <source>&lt;name&gt;.gpkg (streets, crimes, zone) and &lt;name&gt;.patrolproj are written in the folder</source>
-        <translation>&lt;nombre&gt;.gpkg (calles, delitos, zona) y &lt;nombre&gt;.patrolproj se escriben en la carpeta</translation>
+        <source>NAME.gpkg (streets, crimes, zone) and NAME.patrolproj are written in the folder</source>
+        <translation>NOMBRE.gpkg (calles, delitos, zona) y NOMBRE.patrolproj se escriben en la carpeta</translation>
     </message>
     <message>
         <location filename="../app/studio/SyntheticCityDialog.cpp" line="106"/>
@@ -3312,42 +3312,42 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>&amp;Datos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="64"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="68"/>
         <source>◀ Step back</source>
         <translation>◀ Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="66"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="70"/>
         <source>Move the shift back by one step (10 minutes)</source>
         <translation>Retroceder el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="67"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="71"/>
         <source>Step ▶</source>
         <translation>Paso ▶</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="69"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="73"/>
         <source>Move the shift on by one step (10 minutes)</source>
         <translation>Avanzar el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="75"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="79"/>
         <source>Back</source>
         <translation>Atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="77"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="81"/>
         <source>Next</source>
         <translation>Siguiente</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="128"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="132"/>
         <source>Done</source>
         <translation>Hecho</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="130"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="134"/>
         <source>Done. Press Next for the next step.</source>
         <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
     </message>

@@ -102,7 +102,7 @@ SyntheticCityDialog::SyntheticCityDialog(QWidget *parent)
     folderLabel->setBuddy(m_folder);
     of->addRow(folderLabel, folderRow);
     m_name = new QLineEdit(QStringLiteral("synthetic-city"), output);
-    m_name->setToolTip(tr("<name>.gpkg (streets, crimes, zone) and <name>.patrolproj are written in the folder"));
+    m_name->setToolTip(tr("NAME.gpkg (streets, crimes, zone) and NAME.patrolproj are written in the folder"));
     of->addRow(tr("&Name:"), m_name);
     left->addWidget(output);
     left->addStretch();

@@ -36,11 +36,15 @@ TeachingDock::TeachingDock(MainWindow *window)
 
     m_steps = new QListWidget(body);
     m_steps->setObjectName(QStringLiteral("teachingSteps"));
-    for (const TeachingStep &s : m_lesson->steps())
-        m_steps->addItem(s.title);
-    // All seven steps at once: the checklist is the lesson's outline.
-    const int listHeight = m_steps->sizeHintForRow(0) * static_cast<int>(m_lesson->steps().size()) + 2 * m_steps->frameWidth() + 4;
-    m_steps->setFixedHeight(listHeight);
+    // All seven steps at once, each row tall enough for its check mark: the lesson's outline.
+    const int iconSide = style()->pixelMetric(QStyle::PM_SmallIconSize);
+    m_steps->setIconSize(QSize(iconSide, iconSide));
+    const int rowHeight = std::max(fontMetrics().height(), iconSide) + 6;
+    for (const TeachingStep &s : m_lesson->steps()) {
+        auto *item = new QListWidgetItem(s.title, m_steps);
+        item->setSizeHint(QSize(0, rowHeight));
+    }
+    m_steps->setFixedHeight(rowHeight * static_cast<int>(m_lesson->steps().size()) + 2 * m_steps->frameWidth() + 2);
     m_steps->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     layout->addWidget(m_steps);
 
