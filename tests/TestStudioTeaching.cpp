@@ -167,22 +167,24 @@ void TestStudioTeaching::wholeLesson()
     QCOMPARE(replayDock->rewardLabel(0)->text(), ReplayDock::formatReward(greedyReplay->frame(2).patrols[0].reward.ratio));
     shoot(&window, QStringLiteral("teaching-%1-greedy.png").arg(tag));
 
-    // 5. A short training (tiny networks here: 8 iterations of 40 episodes).
-    window.trainingDock()->setLearnOverride([](LearnConfig &c) {
-        c.episodesPerIteration = 40;
-        c.evaluationEvery = 4;
-        c.evaluationEpisodes = 20;
-    });
-    // For the README's screenshot of the panel mid-run, a longer run (the redraw timer needs time).
+    // 5. A short training: 8 iterations of 40 episodes here; for the README's screenshots the
+    // lesson's own (300,000 env steps of the lean preset), so that they show what a class sees.
     const bool screenshots = !qEnvironmentVariableIsEmpty("PATROL_SCREENSHOT_DIR");
-    const long long iterations = screenshots ? 60 : 8;
-    lesson->setTrainingBudget(iterations * 40 * 50);
+    if (!screenshots) {
+        window.trainingDock()->setLearnOverride([](LearnConfig &c) {
+            c.episodesPerIteration = 40;
+            c.evaluationEvery = 4;
+            c.evaluationEpisodes = 20;
+        });
+        lesson->setTrainingBudget(8 * 40 * 50);
+    }
+    const long long budget = lesson->trainingBudget();
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
     QSignalSpy trained(window.trainingDock()->task(), &TrainingTask::finished);
     QSignalSpy records(window.trainingDock()->task(), &TrainingTask::recordReceived);
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     if (screenshots) {
-        while (records.size() < 30 && trained.isEmpty())
+        while (records.size() < 15 && trained.isEmpty())
             QVERIFY(records.wait(60000));
         QTest::qWait(1200); // two redraws of the curves
         shoot(&window, QStringLiteral("teaching-%1-training.png").arg(tag));
@@ -190,7 +192,7 @@ void TestStudioTeaching::wholeLesson()
     QVERIFY2(!trained.isEmpty() || trained.wait(180000), qPrintable(lesson->lastError()));
     QVERIFY(waitDone(4, 5000));
     QVERIFY(!lesson->runDir().isEmpty());
-    QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, iterations * 40 * 50);
+    QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, budget);
 
     // 6. The trained replay: the policy's episode as TrainedPolicy + EvaluationRunner give it.
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
