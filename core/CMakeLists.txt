@@ -2,6 +2,7 @@
 add_library(patrol_core SHARED
   CellTable.cpp CellTable.h
   Feedback.cpp Feedback.h
+  PartialFile.cpp PartialFile.h
   GridCell.h
   PatrolError.h
 )

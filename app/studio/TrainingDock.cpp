@@ -311,19 +311,26 @@ void TrainingDock::applyRunSettings(const RunSummary &run)
     m_threads->setValue(run.threads);
 }
 
+std::optional<RunSummary> TrainingDock::readRun(const QString &runDir)
+{
+    try {
+        return RunSummary::read(runDir);
+    } catch (const PatrolError &e) {
+        Q_EMIT errorReported(e.message());
+        return std::nullopt;
+    }
+}
+
 bool TrainingDock::reopenRun(const QString &runDir)
 {
     if (m_task->isRunning()) {
         Q_EMIT errorReported(tr("Reopen: a run is training; cancel it or wait for it to finish"));
         return false;
     }
-    RunSummary run;
-    try {
-        run = RunSummary::read(runDir);
-    } catch (const PatrolError &e) {
-        Q_EMIT errorReported(e.message());
+    const std::optional<RunSummary> read = readRun(runDir);
+    if (!read)
         return false;
-    }
+    const RunSummary &run = *read;
     applyRunSettings(run);
     m_curves->clear();
     m_curves->load(run.runDir);
@@ -346,13 +353,10 @@ bool TrainingDock::resumeRun(const QString &runDir)
         Q_EMIT errorReported(tr("Resume: a run is training; cancel it or wait for it to finish"));
         return false;
     }
-    RunSummary run;
-    try {
-        run = RunSummary::read(runDir);
-    } catch (const PatrolError &e) {
-        Q_EMIT errorReported(e.message());
+    const std::optional<RunSummary> read = readRun(runDir);
+    if (!read)
         return false;
-    }
+    const RunSummary &run = *read;
     if (!run.isResumable()) {
         Q_EMIT errorReported(tr("Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)")
                                  .arg(QDir::toNativeSeparators(run.runDir), runStatusName(run.status)));

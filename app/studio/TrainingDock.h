@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -95,6 +96,8 @@ Q_SIGNALS:
     void runFinished(const QString &runDir, bool canceled);
 
 private:
+    // The run's summary, or nothing (and errorReported) when its files cannot be read.
+    std::optional<RunSummary> readRun(const QString &runDir);
     void updateButtons();
     void redraw();
     void updateProgress();

@@ -10,23 +10,12 @@
 #include <QFile>
 #include <QFileInfo>
 
-#include <filesystem>
+
+#include "PartialFile.h"
 
 namespace patrol {
 
 namespace {
-
-// Removes the temporary file unless it was committed.
-struct TemporaryFile
-{
-    QString path;
-    bool committed = false;
-    ~TemporaryFile()
-    {
-        if (!committed)
-            QFile::remove(path);
-    }
-};
 
 QString isoUtc(const QDateTime &time)
 {
@@ -273,16 +262,14 @@ void RouteExport::write(const EpisodeReplay &replay, const RouteExportSettings &
     } catch (const PatrolError &e) {
         throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, e.message()));
     }
-    TemporaryFile temporary{target.absoluteDir().filePath(
-        QStringLiteral(".%1.%2.partial.%3").arg(target.fileName()).arg(QCoreApplication::applicationPid()).arg(suffixOf(format)))};
-    QFile::remove(temporary.path);
+    PartialFile temporary(target.absoluteFilePath(), suffixOf(format));
     GDALDriver *driver = GetGDALDriverManager()->GetDriverByName(driverName(format));
     if (!driver)
         throw PatrolError(QStringLiteral("%1: cannot write the routes: GDAL has no %2 driver").arg(path, QLatin1String(driverName(format))));
     auto wgs84 = gdal::epsg(4326);
     {
         gdal::ErrorCapture errors;
-        GDALDatasetUniquePtr dataset(driver->Create(temporary.path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+        GDALDatasetUniquePtr dataset(driver->Create(temporary.path().toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
         if (!dataset)
             throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, errors.firstFailure()));
         switch (format) {
@@ -300,11 +287,7 @@ void RouteExport::write(const EpisodeReplay &replay, const RouteExportSettings &
         if (errors.hasFailure())
             throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, errors.firstFailure()));
     }
-    std::error_code error;
-    std::filesystem::rename(temporary.path.toStdString(), target.absoluteFilePath().toStdString(), error);
-    if (error)
-        throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, QString::fromStdString(error.message())));
-    temporary.committed = true;
+    temporary.commit(QStringLiteral("%1: cannot write the routes").arg(path));
 }
 
 } // namespace patrol

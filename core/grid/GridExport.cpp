@@ -11,23 +11,12 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 
-#include <filesystem>
+
+#include "PartialFile.h"
 
 namespace patrol {
 
 namespace {
-
-// Removes the temporary file unless it was committed.
-struct TemporaryFile
-{
-    QString path;
-    bool committed = false;
-    ~TemporaryFile()
-    {
-        if (!committed)
-            QFile::remove(path);
-    }
-};
 
 void writeLayers(GDALDataset &dataset, const GridBuildResult &result, const QString &path)
 {
@@ -99,14 +88,13 @@ void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &p
     const QFileInfo target(path);
     if (!target.absoluteDir().exists())
         throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: the folder %2 does not exist").arg(path, target.absolutePath()));
-    TemporaryFile temporary{target.absoluteDir().filePath(QStringLiteral(".%1.%2.partial.gpkg").arg(target.fileName()).arg(QCoreApplication::applicationPid()))};
-    QFile::remove(temporary.path);
+    PartialFile temporary(target.absoluteFilePath(), QStringLiteral("gpkg"));
     GDALDriver *driver = GetGDALDriverManager()->GetDriverByName("GPKG");
     if (!driver)
         throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: GDAL has no GPKG driver").arg(path));
     {
         gdal::ErrorCapture errors;
-        GDALDatasetUniquePtr dataset(driver->Create(temporary.path.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+        GDALDatasetUniquePtr dataset(driver->Create(temporary.path().toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
         if (!dataset)
             throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
         writeLayers(*dataset, result, path);
@@ -114,11 +102,7 @@ void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &p
         if (errors.hasFailure())
             throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
     }
-    std::error_code error;
-    std::filesystem::rename(temporary.path.toStdString(), target.absoluteFilePath().toStdString(), error);
-    if (error)
-        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, QString::fromStdString(error.message())));
-    temporary.committed = true;
+    temporary.commit(QStringLiteral("%1: cannot write the GeoPackage").arg(path));
 }
 
 void GridExport::writeStatistics(const GridBuildResult &result, const QString &path)
