@@ -39,6 +39,12 @@ QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
     plot->yAxis->setLabel(yLabel);
     plot->legend->setVisible(true);
     plot->legend->setFont(QFont(plot->font().family(), 8));
+    // The legend goes under the axes, four entries a row, so that it never covers a curve.
+    plot->plotLayout()->addElement(1, 0, plot->legend);
+    plot->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot->legend->setWrap(4);
+    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot->legend->setBorderPen(Qt::NoPen);
     plot->setMinimumHeight(180);
     return plot;
 }
