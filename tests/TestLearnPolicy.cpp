@@ -185,6 +185,7 @@ void TestLearnPolicy::configJsonRoundTrip()
     c.learningRateFinal = 2.5e-4;
     c.entropyCoeffFinal = 0.002;
     c.firstStepEntropyCoeff = 0.2;
+    c.firstStepEntropyCoeffFinal = 0.05;
     QCOMPARE(patrol::LearnConfig::fromJson(c.toJson()), c);
     const auto json = c.toJson();
     QCOMPARE(json.value(QStringLiteral("critic_time_input")).toBool(), c.criticTimeInput);
@@ -230,6 +231,11 @@ void TestLearnPolicy::schedules()
     c.entropyCoeffFinal = final;
     QVERIFY(std::abs(c.learningRateAt(iteration, iterations) - expected) < 1e-12);
     QVERIFY(std::abs(c.entropyCoeffAt(iteration, iterations) - expected) < 1e-12);
+    c.firstStepEntropyCoeff = start;
+    c.firstStepEntropyCoeffFinal = final;
+    QVERIFY(std::abs(c.firstStepEntropyCoeffAt(iteration, iterations) - expected) < 1e-12);
+    c.firstStepEntropyCoeff = -1.0; // off, whatever the final value
+    QCOMPARE(c.firstStepEntropyCoeffAt(iteration, iterations), -1.0);
 }
 
 void TestLearnPolicy::criticTimeInput()

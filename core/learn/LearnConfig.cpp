@@ -123,6 +123,11 @@ double LearnConfig::entropyCoeffAt(int iteration, int iterations) const
     return linear(entropyCoeff, entropyCoeffFinal, iteration, iterations);
 }
 
+double LearnConfig::firstStepEntropyCoeffAt(int iteration, int iterations) const
+{
+    return firstStepEntropyCoeff < 0 ? -1.0 : linear(firstStepEntropyCoeff, firstStepEntropyCoeffFinal, iteration, iterations);
+}
+
 namespace {
 
 QJsonArray intArray(const std::vector<int> &values)
@@ -216,6 +221,7 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("learning_rate_final")] = learningRateFinal;
     o[QStringLiteral("entropy_coeff_final")] = entropyCoeffFinal;
     o[QStringLiteral("first_step_entropy_coeff")] = firstStepEntropyCoeff;
+    o[QStringLiteral("first_step_entropy_coeff_final")] = firstStepEntropyCoeffFinal;
     o[QStringLiteral("adam_epsilon")] = adamEpsilon;
     o[QStringLiteral("total_env_steps")] = static_cast<double>(totalEnvSteps);
     o[QStringLiteral("checkpoint_every")] = checkpointEvery;
@@ -270,6 +276,7 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readDouble(o, QStringLiteral("learning_rate_final"), c.learningRateFinal);
     readDouble(o, QStringLiteral("entropy_coeff_final"), c.entropyCoeffFinal);
     readDouble(o, QStringLiteral("first_step_entropy_coeff"), c.firstStepEntropyCoeff);
+    readDouble(o, QStringLiteral("first_step_entropy_coeff_final"), c.firstStepEntropyCoeffFinal);
     readDouble(o, QStringLiteral("adam_epsilon"), c.adamEpsilon);
     if (o.contains(QStringLiteral("total_env_steps"))) {
         const double v = o.value(QStringLiteral("total_env_steps")).toDouble(-1);

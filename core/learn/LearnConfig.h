@@ -62,6 +62,7 @@ struct LearnConfig
     // < 0: off. Else the entropy coefficient of each episode's first step (t = 0) instead of the
     // scheduled one: more exploration of the first move only (a lean option, not in the reference).
     double firstStepEntropyCoeff = -1.0;
+    double firstStepEntropyCoeffFinal = -1.0; // < 0: constant; else linear to it over the run
     double adamEpsilon = 1e-8;
 
     // Run control.
@@ -82,6 +83,8 @@ struct LearnConfig
     // The scheduled values for iteration `iteration` (0-based) of `iterations`.
     double learningRateAt(int iteration, int iterations) const;
     double entropyCoeffAt(int iteration, int iterations) const;
+    // The first step's coefficient at an iteration; < 0: off (the scheduled one applies).
+    double firstStepEntropyCoeffAt(int iteration, int iterations) const;
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; wrong types or values throw PatrolError naming the key.

@@ -345,6 +345,7 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
     const float clip = static_cast<float>(learn.clip);
     const double vclip = learn.valueClip;
     const double entropyCoeff = learn.entropyCoeffAt(iteration, totalIterations);
+    const double firstStepEntropyCoeff = learn.firstStepEntropyCoeffAt(iteration, totalIterations);
     const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
 
     UpdateStats stats;
@@ -427,10 +428,10 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
             auto meanEntropy = mean(entropy);
             // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
             torch::Tensor entropyTerm = entropyCoeff * meanEntropy;
-            if (learn.firstStepEntropyCoeff >= 0) {
+            if (firstStepEntropyCoeff >= 0) {
                 auto first = (ids.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
                 auto firstEntropy = (entropy.select(1, 0) * first).sum() / count;
-                entropyTerm = entropyTerm + (learn.firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+                entropyTerm = entropyTerm + (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
             }
             (policyLoss + klCoeff * meanKl - entropyTerm).backward();
             if (splitActorCritic)
