@@ -5,6 +5,7 @@
 // at t = T equal CoverageMetrics' per-episode coverage for both route kinds; broken runs files are
 // refused with messages naming the file and the field.
 
+#include "MesaSample.h"
 #include "PatrolError.h"
 #include "env/BatchedPatrolEnv.h"
 #include "env/CoverageMetrics.h"
@@ -56,10 +57,7 @@ void TestEpisodeReplay::initTestCase()
     GDALAllRegister();
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     const CellTable cells = GridBuilder::build(request).cells;
     QCOMPARE(cells.size(), 311);
     m_graph = std::make_shared<const PatrolGraph>(cells);

@@ -1,3 +1,4 @@
+#include "MesaSample.h"
 #include "grid/GridBuilder.h"
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
@@ -30,10 +31,7 @@ void TestGreedyMesa::initTestCase()
     GDALAllRegister();
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     m_cells = GridBuilder::build(request).cells;
     QCOMPARE(m_cells.size(), 311);
     QCOMPARE(m_cells.zoneNodeCount(), 308);

@@ -1,3 +1,4 @@
+#include "MesaSample.h"
 #include "CellTable.h"
 #include "GridCli.h"
 #include "grid/GridBuilder.h"
@@ -41,10 +42,7 @@ private Q_SLOTS:
         QVERIFY(run.out.contains(QRegularExpression(QStringLiteral("snap distance median \\(m\\)\\s+29.888523222546432\\n"))));
 
         // cells.jsonl reads back as the builder's table.
-        GridRequest request;
-        request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-        request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-        request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+        GridRequest request = patrol::test::mesaSampleRequest();
         const GridBuildResult built = GridBuilder::build(request);
         QVERIFY(CellTable::readJsonl(cells) == built.cells);
 

@@ -2,6 +2,7 @@
 // against tests/data/mesa-reference/expected.md, methods that only run with some N, episodes,
 // errors and cancellation.
 
+#include "MesaSample.h"
 #include "CellTable.h"
 #include "Feedback.h"
 #include "GridCli.h"
@@ -54,10 +55,7 @@ void TestPatrolCountStudy::initTestCase()
     QVERIFY(m_reference.size() > 100);
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     m_mesa = GridBuilder::build(request).cells;
     QCOMPARE(m_mesa.size(), 311);
 }

@@ -140,19 +140,7 @@ void TestReplayWorkedExamples::rewardBreakdown()
 
 void TestReplayWorkedExamples::observationWindow_data()
 {
-    QTest::addColumn<int>("lat");
-    QTest::addColumn<int>("lon");
-    QTest::addColumn<float>("crimes");
-    QTest::addColumn<float>("visits");
-    QTest::newRow("(11,19) no node") << 11 << 19 << -2.0f << -2.0f;
-    QTest::newRow("(11,20) est 37.4 vis 0") << 11 << 20 << 37.0f << 0.0f;
-    QTest::newRow("(11,21) auxiliary") << 11 << 21 << -1.0f << -1.0f;
-    QTest::newRow("(10,19) est 12.5 tie to even") << 10 << 19 << 12.0f << 0.0f;
-    QTest::newRow("(10,20) own, est 8 vis 2") << 10 << 20 << 4.0f << 2.0f;
-    QTest::newRow("(10,21) est 2.5 vis 1 tie to even") << 10 << 21 << 2.0f << 1.0f;
-    QTest::newRow("(9,19) est 0") << 9 << 19 << 0.0f << 0.0f;
-    QTest::newRow("(9,20) no node") << 9 << 20 << -2.0f << -2.0f;
-    QTest::newRow("(9,21) est 7.6 vis 3") << 9 << 21 << 3.0f << 3.0f;
+    patrol::testing::addObservationExampleRows();
 }
 
 void TestReplayWorkedExamples::observationWindow()

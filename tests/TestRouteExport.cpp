@@ -3,6 +3,7 @@
 // at the cell centres transformed to lon/lat here (independently of RouteExport), and the per-step
 // times (10 minutes a step from the shift start).
 
+#include "MesaSample.h"
 #include "PatrolError.h"
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
@@ -49,10 +50,7 @@ void TestRouteExport::initTestCase()
     GDALAllRegister();
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     const GridBuildResult result = GridBuilder::build(request);
     m_graph = std::make_shared<const PatrolGraph>(result.cells);
     EvaluationRequest eval;

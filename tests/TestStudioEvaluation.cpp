@@ -5,6 +5,7 @@
 // tiny trained run as TrainedPolicy + EvaluationRunner do, and exports exactly the
 // ComparisonTable's own CSV, Markdown and LaTeX.
 
+#include "MesaSample.h"
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
@@ -116,10 +117,7 @@ void TestStudioEvaluation::initTestCase()
 {
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     m_mesa = std::make_shared<const CellTable>(GridBuilder::build(request).cells);
     QCOMPARE(m_mesa->size(), 311);
     QCOMPARE(m_mesa->zoneNodeCount(), 308);

@@ -6,6 +6,7 @@
 // export as PNG/SVG (and the whole episode as PNG frames), routes as GPX; and the main window
 // holds the dock as a tab with a View › Panels toggle.
 
+#include "MesaSample.h"
 #include "MapView.h"
 #include "PatrolError.h"
 #include "ReplayOverlay.h"
@@ -87,10 +88,7 @@ void TestStudioReplay::initTestCase()
     GDALAllRegister();
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     m_result = std::make_shared<const GridBuildResult>(GridBuilder::build(request));
     QCOMPARE(m_result->cells.size(), 311);
     m_graph = std::make_shared<const PatrolGraph>(m_result->cells);

@@ -3,6 +3,7 @@
 // tests/data/mesa-reference/expected.md (greedy from the best start); the knee is recomputed here
 // from the plotted points with the Kneedle rule (max of y' − x' after scaling both axes to [0, 1]).
 
+#include "MesaSample.h"
 #include "grid/GridBuilder.h"
 #include "studio/QCustomPlotSupport.h"
 #include "studio/StudyDock.h"
@@ -27,10 +28,7 @@ void TestStudioStudy::greedyCurvesAndKnees()
 {
     if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
         QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
-    GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    GridRequest request = patrol::test::mesaSampleRequest();
     auto cells = std::make_shared<const CellTable>(GridBuilder::build(request).cells);
     QCOMPARE(cells->size(), 311);
 
