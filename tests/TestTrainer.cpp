@@ -6,7 +6,9 @@
 #include "Feedback.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
+#include "learn/Checkpoint.h"
 #include "learn/PolicyEvaluation.h"
+#include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 
 #include <QDir>
@@ -33,6 +35,7 @@ private Q_SLOTS:
     void actorCriticSplitSameMetrics();
     void schedulesInTheRecords();
     void firstStepEntropy();
+    void bestCheckpointHoldsTheBestEvaluation();
 
 private:
     static QByteArray readAll(const QString &path);
@@ -180,6 +183,11 @@ void TestTrainer::resumeEqualsUninterrupted()
     const auto b = readAll(m_dir.filePath(parts + QStringLiteral("/metrics.jsonl")));
     QVERIFY(a.count('\n') >= 5);
     QCOMPARE(b, a);
+    // best.pt: the resumed run ends with the same best checkpoint as the uninterrupted one.
+    const auto bestWhole = patrol::Checkpoint::readState(patrol::Trainer::bestCheckpointPath(m_dir.filePath(whole)));
+    const auto bestParts = patrol::Checkpoint::readState(patrol::Trainer::bestCheckpointPath(m_dir.filePath(parts)));
+    QCOMPARE(bestParts.iteration, bestWhole.iteration);
+    QCOMPARE(bestParts.extra.value(QStringLiteral("evaluation")).toObject(), bestWhole.extra.value(QStringLiteral("evaluation")).toObject());
 }
 
 void TestTrainer::pauseAndCancel()
@@ -287,6 +295,68 @@ void TestTrainer::firstStepEntropy()
     QVERIFY(off.count('\n') >= 3);
     QCOMPARE(same, off);
     QVERIFY(more != off);
+}
+
+
+void TestTrainer::bestCheckpointHoldsTheBestEvaluation()
+{
+    // An evaluation after every iteration; best.pt must hold the weights of the best one, found
+    // here from metrics.jsonl (highest W3, then W5, W10, W20; the first of equal ones).
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("best")), 8);
+    s.learn.evaluationEvery = 1;
+    s.learn.learningRate = 3e-3;
+    patrol::Trainer trainer(s);
+    const auto result = trainer.run(nullptr);
+    QCOMPARE(result.iterations, 8);
+
+    QJsonObject best;
+    int evaluations = 0;
+    for (const QByteArray &line : readAll(m_dir.filePath(QStringLiteral("best/metrics.jsonl"))).split('\n')) {
+        const auto o = QJsonDocument::fromJson(line).object();
+        if (o.value(QStringLiteral("type")).toString() != QLatin1String("evaluation"))
+            continue;
+        ++evaluations;
+        bool better = best.isEmpty();
+        for (const char *key : {"w3", "w5", "w10", "w20"}) {
+            if (better)
+                break;
+            const double a = o.value(QLatin1String(key)).toDouble(), b = best.value(QLatin1String(key)).toDouble();
+            if (a != b) {
+                better = a > b;
+                break;
+            }
+        }
+        if (better)
+            best = o;
+    }
+    QCOMPARE(evaluations, 8);
+    const QString bestPath = patrol::Trainer::bestCheckpointPath(s.runDir);
+    QCOMPARE(result.bestCheckpointPath, bestPath);
+    QCOMPARE(result.bestEvaluation.iteration, best.value(QStringLiteral("iteration")).toInt());
+    QCOMPARE(result.bestEvaluation.w3, best.value(QStringLiteral("w3")).toDouble());
+
+    const auto state = patrol::Checkpoint::readState(bestPath);
+    QCOMPARE(state.iteration, best.value(QStringLiteral("iteration")).toInt());
+    QCOMPARE(state.extra.value(QStringLiteral("evaluation")).toObject(), best);
+
+    // Evaluated again as `patrol evaluate --best` does, the weights give the recorded values.
+    const patrol::PatrolGraph graph(patrol::CellTable::readJsonl(m_cells), s.scenario.skipEdgesTowardNodeZero);
+    auto policy = patrol::TrainedPolicy::load(s.runDir, bestPath, s.scenario, graph.observationSize(s.scenario), false);
+    const auto again = patrol::evaluatePolicy(graph, s.scenario, *policy, s.learn.evaluationEpisodes, patrol::evaluationSeed(s.seed));
+    QCOMPARE(again.w3, best.value(QStringLiteral("w3")).toDouble());
+    QCOMPARE(again.w5, best.value(QStringLiteral("w5")).toDouble());
+    QCOMPARE(again.w10, best.value(QStringLiteral("w10")).toDouble());
+    QCOMPARE(again.w20, best.value(QStringLiteral("w20")).toDouble());
+
+    // The ordering itself.
+    patrol::EvaluationMetrics none, a, b;
+    a.episodes = b.episodes = 1;
+    a.w3 = 0.5, a.w5 = 0.2;
+    b.w3 = 0.5, b.w5 = 0.3;
+    QVERIFY(patrol::Trainer::isBetterEvaluation(a, none));
+    QVERIFY(patrol::Trainer::isBetterEvaluation(b, a));
+    QVERIFY(!patrol::Trainer::isBetterEvaluation(a, b));
+    QVERIFY(!patrol::Trainer::isBetterEvaluation(a, a));
 }
 
 QTEST_GUILESS_MAIN(TestTrainer)

@@ -53,6 +53,7 @@ QString EvaluateCommand::usage()
     return QStringLiteral(
         "Usage: patrol evaluate --cells cells.jsonl --policy greedy|random|RUN_DIR [options]\n"
         "  --checkpoint FILE     with a trained RUN_DIR: this checkpoint instead of RUN_DIR/checkpoint.pt\n"
+        "  --best                with a trained RUN_DIR: RUN_DIR/best.pt, the run's best periodic evaluation\n"
         "  --argmax              with a trained RUN_DIR: most probable action instead of sampling\n"
         "  --agents N            patrols (5)\n"
         "  --los L               line of sight (3; the greedy always uses 6)\n"
@@ -220,6 +221,8 @@ int EvaluateCommand::run(const QStringList &args)
                 policyOptions += QStringLiteral("\n--checkpoint\n") + takeValue(args, k);
             else if (a == QLatin1String("--argmax"))
                 policyOptions += QStringLiteral("\n--argmax");
+            else if (a == QLatin1String("--best"))
+                policyOptions += QStringLiteral("\n--best");
             else if (a == QLatin1String("--episodes"))
                 episodes = toInt(a, takeValue(args, k), 1);
             else if (a == QLatin1String("--seed"))

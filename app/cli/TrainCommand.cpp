@@ -102,16 +102,26 @@ PolicyFactory TrainCommand::trainedPolicyFactory()
         const QString runDir = parts.value(0);
         QString checkpoint;
         bool argmax = false;
+        bool best = false;
         for (int k = 1; k < parts.size(); ++k) {
             if (parts[k] == QLatin1String("--checkpoint") && k + 1 < parts.size())
                 checkpoint = parts[++k];
             else if (parts[k] == QLatin1String("--argmax"))
                 argmax = true;
+            else if (parts[k] == QLatin1String("--best"))
+                best = true;
         }
         if (!QFileInfo(runDir).isDir()) {
-            if (!checkpoint.isEmpty() || argmax)
-                throw PatrolError(QStringLiteral("--policy %1: --checkpoint and --argmax need a trained run folder").arg(runDir));
+            if (!checkpoint.isEmpty() || argmax || best)
+                throw PatrolError(QStringLiteral("--policy %1: --checkpoint, --best and --argmax need a trained run folder").arg(runDir));
             return std::nullopt;
+        }
+        if (best) {
+            if (!checkpoint.isEmpty())
+                throw PatrolError(QStringLiteral("--best: give either --best or --checkpoint FILE, not both"));
+            checkpoint = Trainer::bestCheckpointPath(runDir);
+            if (!QFile::exists(checkpoint))
+                throw PatrolError(QStringLiteral("--best: %1 has no best.pt (the run has not reached its first evaluation)").arg(runDir));
         }
         if (checkpoint.isEmpty() && !QFile::exists(Trainer::checkpointPath(runDir)))
             throw PatrolError(QStringLiteral("--policy %1: not a run folder (no checkpoint.pt)").arg(runDir));
@@ -308,6 +318,10 @@ int TrainCommand::run(const QStringList &arguments)
                 << result.lastEvaluation.w3 << " W5 " << result.lastEvaluation.w5 << " W10 " << result.lastEvaluation.w10
                 << " W20 " << result.lastEvaluation.w20 << " entropy " << result.lastEvaluation.entropy << "\n  checkpoint "
                 << result.checkpointPath << "\n";
+        if (!result.bestCheckpointPath.isEmpty())
+            out << "best evaluation: W3 " << result.bestEvaluation.w3 << " W5 " << result.bestEvaluation.w5 << " W10 "
+                << result.bestEvaluation.w10 << " W20 " << result.bestEvaluation.w20 << " at iteration " << result.bestEvaluation.iteration
+                << "\n  checkpoint " << result.bestCheckpointPath << " (patrol evaluate ... --policy " << s.runDir << " --best)\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol train: " << e.message() << "\n";

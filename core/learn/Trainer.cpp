@@ -537,9 +537,18 @@ Trainer::Trainer(TrainerSettings settings)
                                   .arg(ckpt, s.cellsPath));
         truncateJsonLines(d->metricsPath(), d->iteration);
         truncateJsonLines(d->timingPath(), d->iteration);
+        // best.pt may come from after the checkpoint (an interrupted stretch that is now redone):
+        // it is still a policy this run produced and evaluated, so it stays the one to beat.
+        const QString best = bestCheckpointPath(s.runDir);
+        if (QFile::exists(best)) {
+            const auto bestState = Checkpoint::readState(best);
+            d->result.bestEvaluation = EvaluationMetrics::fromJson(bestState.extra.value(QStringLiteral("evaluation")).toObject());
+            d->result.bestCheckpointPath = best;
+        }
     } else {
         if (QFile::exists(ckpt))
             throw PatrolError(QStringLiteral("--out %1: the folder already holds a run (use --resume, or another folder)").arg(s.runDir));
+        QFile::remove(bestCheckpointPath(s.runDir)); // a stale one from a run whose checkpoint was deleted
         d->writeConfig();
         QFile::remove(d->metricsPath());
         QFile::remove(d->timingPath());
@@ -560,11 +569,30 @@ void Trainer::setRecordCallback(std::function<void(const QJsonObject &)> callbac
 int Trainer::iteration() const { return d->iteration; }
 long long Trainer::envSteps() const { return d->envSteps; }
 int Trainer::totalIterations() const { return d->totalIterations; }
+int Trainer::observationSize() const { return d->observationSize; }
 const TrainerSettings &Trainer::settings() const { return d->settings; }
 
 QString Trainer::checkpointPath(const QString &runDir)
 {
     return runDir + QStringLiteral("/checkpoint.pt");
+}
+
+QString Trainer::bestCheckpointPath(const QString &runDir)
+{
+    return runDir + QStringLiteral("/best.pt");
+}
+
+bool Trainer::isBetterEvaluation(const EvaluationMetrics &candidate, const EvaluationMetrics &best)
+{
+    if (best.episodes == 0)
+        return candidate.episodes > 0;
+    const double a[] = {candidate.w3, candidate.w5, candidate.w10, candidate.w20};
+    const double b[] = {best.w3, best.w5, best.w10, best.w20};
+    for (int k = 0; k < 4; ++k) {
+        if (a[k] != b[k])
+            return a[k] > b[k];
+    }
+    return false;
 }
 
 TrainResult Trainer::run(Feedback *feedback)
@@ -665,6 +693,14 @@ TrainResult Trainer::run(Feedback *feedback)
         if (d->iteration % evalEvery == 0 || d->iteration == d->totalIterations) {
             result.lastEvaluation = d->evaluate(false);
             d->emitRecord(result.lastEvaluation.toJson());
+            if (isBetterEvaluation(result.lastEvaluation, result.bestEvaluation)) {
+                auto state = d->state();
+                state.extra[QStringLiteral("evaluation")] = result.lastEvaluation.toJson();
+                const QString best = bestCheckpointPath(s.runDir);
+                Checkpoint::save(best, state, d->model, *d->optimizer);
+                result.bestEvaluation = result.lastEvaluation;
+                result.bestCheckpointPath = best;
+            }
         }
         if (d->iteration % learn.checkpointEvery == 0 || d->iteration == d->totalIterations)
             writeCheckpoint();

@@ -46,6 +46,8 @@ struct TrainResult
     bool canceled = false;
     QString checkpointPath;          // the last checkpoint written
     EvaluationMetrics lastEvaluation;
+    EvaluationMetrics bestEvaluation; // the best periodic evaluation so far (episodes 0: none yet)
+    QString bestCheckpointPath;      // best.pt, the weights of bestEvaluation
     EvaluationMetrics baseline;
 };
 
@@ -54,6 +56,8 @@ struct TrainResult
 //   metrics.jsonl   one line per iteration and per evaluation (deterministic for seed + threads)
 //   timing.jsonl    wall time and env-steps/s per iteration (not deterministic)
 //   checkpoint.pt   the latest checkpoint (every checkpointEvery iterations, at the end and on cancel)
+//   best.pt         a checkpoint of the best periodic evaluation (W3, then W5, W10, W20), written
+//                   when an evaluation beats it: PPO can leave a good policy late in a run
 // Feedback: cancel (a checkpoint of the last complete iteration is written), pause/resume between
 // iterations, progress = env steps / total. Records also go to the callback (GUI thread: queue it).
 class Trainer
@@ -71,9 +75,14 @@ public:
     int iteration() const;
     long long envSteps() const;
     int totalIterations() const;
+    int observationSize() const; // D of the scenario on these cells
     const TrainerSettings &settings() const;
 
     static QString checkpointPath(const QString &runDir);
+    static QString bestCheckpointPath(const QString &runDir);
+    // True when `candidate` beats `best`: higher W3, ties broken by W5, W10, W20; `best` with no
+    // episodes is beaten by any evaluation.
+    static bool isBetterEvaluation(const EvaluationMetrics &candidate, const EvaluationMetrics &best);
 
 private:
     struct Private;

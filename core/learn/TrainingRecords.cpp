@@ -51,4 +51,20 @@ QJsonObject EvaluationMetrics::toJson() const
     return o;
 }
 
+EvaluationMetrics EvaluationMetrics::fromJson(const QJsonObject &json)
+{
+    EvaluationMetrics m;
+    m.baseline = json.value(QStringLiteral("type")).toString() == QLatin1String("baseline");
+    m.argmax = json.value(QStringLiteral("policy")).toString() == QLatin1String("argmax");
+    m.iteration = json.value(QStringLiteral("iteration")).toInt();
+    m.envSteps = static_cast<long long>(json.value(QStringLiteral("env_steps")).toDouble());
+    m.episodes = json.value(QStringLiteral("episodes")).toInt();
+    m.w3 = json.value(QStringLiteral("w3")).toDouble();
+    m.w5 = json.value(QStringLiteral("w5")).toDouble();
+    m.w10 = json.value(QStringLiteral("w10")).toDouble();
+    m.w20 = json.value(QStringLiteral("w20")).toDouble();
+    m.entropy = json.value(QStringLiteral("entropy")).toDouble();
+    return m;
+}
+
 } // namespace patrol

@@ -36,6 +36,8 @@ struct EvaluationMetrics
     double w3 = 0.0, w5 = 0.0, w10 = 0.0, w20 = 0.0, entropy = 0.0;
 
     QJsonObject toJson() const;
+    // The inverse of toJson (missing keys keep their defaults).
+    static EvaluationMetrics fromJson(const QJsonObject &json);
 };
 
 } // namespace patrol

@@ -1,0 +1,163 @@
+// `patrol train` and `patrol evaluate --policy RUN_DIR` end to end on the 40-node hotspot grid
+// (TestLearnFixtures.h): the run's best checkpoint as the CLI reports it and reads it back.
+
+#include "GridCli.h"
+#include "TestLearnFixtures.h"
+
+#include "env/EvaluationRunner.h"
+#include "env/PatrolGraph.h"
+#include "learn/Checkpoint.h"
+#include "learn/TrainedPolicy.h"
+#include "learn/Trainer.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+class TestTrainCli : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void trainReportsTheBestCheckpoint();
+    void evaluateBestReadsBestPt();
+    void evaluateBestErrors_data();
+    void evaluateBestErrors();
+
+private:
+    QStringList scenarioArgs() const;
+    QJsonObject evaluateJson(const QStringList &policyArgs, const QString &name);
+    QTemporaryDir m_dir;
+    QString m_cells;
+    QString m_run;
+};
+
+QStringList TestTrainCli::scenarioArgs() const
+{
+    return {QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("3"), QStringLiteral("--los"),
+            QStringLiteral("1"), QStringLiteral("--init"), QStringLiteral("random")};
+}
+
+void TestTrainCli::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    m_cells = m_dir.filePath(QStringLiteral("cells.jsonl"));
+    patrol::testing::hotspotGrid().writeJsonl(m_cells);
+    m_run = m_dir.filePath(QStringLiteral("run"));
+}
+
+void TestTrainCli::trainReportsTheBestCheckpoint()
+{
+    // Six iterations of 32 episodes, an evaluation of 20 episodes after each.
+    QStringList args{QStringLiteral("train")};
+    args << scenarioArgs()
+         << QStringList{QStringLiteral("--env-steps"), QString::number(6 * 32 * 50), QStringLiteral("--eval-every"), QStringLiteral("1"),
+                        QStringLiteral("--set"), QStringLiteral("episodes_per_iteration=32"), QStringLiteral("--set"), QStringLiteral("epochs=2"),
+                        QStringLiteral("--set"), QStringLiteral("minibatch_steps=800"), QStringLiteral("--set"), QStringLiteral("evaluation_episodes=20"),
+                        QStringLiteral("--set"), QStringLiteral("learning_rate=3e-3"), QStringLiteral("--out"), m_run};
+    const auto run = patrol::test::runPatrol(args);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY(QFile::exists(patrol::Trainer::bestCheckpointPath(m_run)));
+
+    // The best evaluation of metrics.jsonl (W3 first; ties are not expected on 20 episodes but are
+    // resolved by W5 as the trainer does).
+    QFile metrics(m_run + QStringLiteral("/metrics.jsonl"));
+    QVERIFY(metrics.open(QIODevice::ReadOnly));
+    QJsonObject best;
+    for (const QByteArray &line : metrics.readAll().split('\n')) {
+        const auto o = QJsonDocument::fromJson(line).object();
+        if (o.value(QStringLiteral("type")).toString() != QLatin1String("evaluation"))
+            continue;
+        const double w3 = o.value(QStringLiteral("w3")).toDouble(), bestW3 = best.value(QStringLiteral("w3")).toDouble();
+        if (best.isEmpty() || w3 > bestW3 || (w3 == bestW3 && o.value(QStringLiteral("w5")).toDouble() > best.value(QStringLiteral("w5")).toDouble()))
+            best = o;
+    }
+    QVERIFY(!best.isEmpty());
+    const QRegularExpression line(QStringLiteral("best evaluation: W3 ([0-9.]+) .* at iteration (\\d+)\\n  checkpoint (\\S+best\\.pt)"));
+    const auto match = line.match(run.out);
+    QVERIFY2(match.hasMatch(), qPrintable(run.out));
+    QCOMPARE(match.captured(2).toInt(), best.value(QStringLiteral("iteration")).toInt());
+    QCOMPARE(match.captured(1).toDouble(), QString::number(best.value(QStringLiteral("w3")).toDouble()).toDouble());
+    QCOMPARE(patrol::Checkpoint::readState(match.captured(3)).iteration, best.value(QStringLiteral("iteration")).toInt());
+}
+
+QJsonObject TestTrainCli::evaluateJson(const QStringList &policyArgs, const QString &name)
+{
+    const QString out = m_dir.filePath(name);
+    QStringList args{QStringLiteral("evaluate")};
+    args << scenarioArgs() << QStringLiteral("--policy") << m_run << policyArgs
+         << QStringList{QStringLiteral("--episodes"), QStringLiteral("10"), QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--json"), out};
+    const auto run = patrol::test::runPatrol(args);
+    if (run.exitCode != 0)
+        qWarning("%s", qPrintable(run.err));
+    QFile f(out);
+    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object() : QJsonObject();
+}
+
+void TestTrainCli::evaluateBestReadsBestPt()
+{
+    const QString bestPath = patrol::Trainer::bestCheckpointPath(m_run);
+    QVERIFY(QFile::exists(bestPath));
+    const QJsonObject viaBest = evaluateJson({QStringLiteral("--best")}, QStringLiteral("best.json"));
+    QVERIFY(!viaBest.isEmpty());
+
+    // The same episodes played in-process with best.pt's weights.
+    const patrol::CellTable cells = patrol::CellTable::readJsonl(m_cells);
+    const patrol::PatrolGraph graph(cells);
+    patrol::EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = patrol::StartMode::Random;
+    request.episodes = 10;
+    request.seed = 5;
+    request.routes = patrol::RouteKind::PostStep;
+    auto policy = patrol::TrainedPolicy::load(m_run, bestPath, request.scenario, graph.observationSize(request.scenario), false);
+    const auto direct = patrol::EvaluationRunner::run(graph, request, *policy);
+    const QJsonObject raw = viaBest.value(QStringLiteral("W_raw")).toObject();
+    const QStringList psi{QStringLiteral("3"), QStringLiteral("5"), QStringLiteral("10"), QStringLiteral("20")};
+    for (int k = 0; k < 4; ++k)
+        QCOMPARE(raw.value(psi[k]).toDouble(), direct.coverage.psi[size_t(k)].w);
+
+    // --checkpoint RUN/best.pt reads the same file.
+    QCOMPARE(evaluateJson({QStringLiteral("--checkpoint"), bestPath}, QStringLiteral("checkpoint.json")).value(QStringLiteral("W_raw")), viaBest.value(QStringLiteral("W_raw")));
+}
+
+void TestTrainCli::evaluateBestErrors_data()
+{
+    QTest::addColumn<QString>("policy");
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("greedy") << "greedy" << QStringList{"--best"} << "--checkpoint, --best and --argmax need a trained run folder";
+    QTest::newRow("both") << "run" << QStringList{"--best", "--checkpoint", "x.pt"} << "--best: give either --best or --checkpoint FILE, not both";
+    QTest::newRow("no best.pt") << "nobest" << QStringList{"--best"} << "has no best.pt";
+}
+
+void TestTrainCli::evaluateBestErrors()
+{
+    QFETCH(QString, policy);
+    QFETCH(QStringList, extra);
+    QFETCH(QString, message);
+    QString policyArg = policy;
+    if (policy == QLatin1String("run"))
+        policyArg = m_run;
+    if (policy == QLatin1String("nobest")) {
+        // A run folder with a checkpoint but no evaluation yet (no best.pt).
+        policyArg = m_dir.filePath(QStringLiteral("nobest"));
+        auto s = patrol::testing::tinySettings(m_cells, policyArg, 1);
+        s.learn.evaluationEvery = 1000; // the end of the run still evaluates; remove best.pt below
+        patrol::Trainer(s).run(nullptr);
+        QVERIFY(QFile::remove(patrol::Trainer::bestCheckpointPath(policyArg)));
+    }
+    QStringList args{QStringLiteral("evaluate")};
+    args << scenarioArgs() << QStringLiteral("--policy") << policyArg << extra;
+    const auto run = patrol::test::runPatrol(args);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.err.contains(message), qPrintable(run.err));
+}
+
+QTEST_GUILESS_MAIN(TestTrainCli)
+#include "TestTrainCli.moc"
