@@ -1,7 +1,10 @@
 # Learning core tests (issue 4).
 patrol_add_test(TestGae LIBS patrol_core)
 patrol_add_test(TestMixer LIBS patrol_core)
+patrol_add_test(TestUpdateCost LIBS patrol_core)
 patrol_add_test(TestLearnPolicy LIBS patrol_core)
 patrol_add_test(TestCheckpoint LIBS patrol_core)
 patrol_add_test(TestTrainer LIBS patrol_core)
 set_tests_properties(TestTrainer TestCheckpoint PROPERTIES TIMEOUT 300)
+patrol_add_test(TestTrainCli LIBS patrol_core)
+add_dependencies(TestTrainCli patrol) # runs `patrol train` and `patrol evaluate --best`

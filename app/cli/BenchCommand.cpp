@@ -1,5 +1,6 @@
 #include "BenchCommand.h"
 #include "EnvBench.h"
+#include "GemmBench.h"
 #include "GridBench.h"
 #include "TrainBench.h"
 #include "studio/MapBench.h"
@@ -17,6 +18,7 @@ std::vector<BenchmarkEntry> benchmarkEntries()
         studio::mapBenchmark(),
         {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
         {QStringLiteral("train"), QStringLiteral("Training env-steps/s of a preset (a few iterations after warm-up)"), runTrainBench},
+        {QStringLiteral("gemm"), QStringLiteral("GFLOP/s of the matrix products of the paper preset's update"), runGemmBench},
     };
 }
 

@@ -2,8 +2,9 @@
 
 #include "PatrolError.h"
 #include "TrainCommand.h"
+#include "learn/UpdateCost.h"
 
-#include <QFile>
+#include <QSaveFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -71,9 +72,12 @@ int runTrainBench(const QStringList &arguments)
             timedSeconds += perIteration / rates[k];
         }
         const double rate = timedSeconds > 0 ? timedSteps / timedSeconds : 0.0;
+        const UpdateCost cost = UpdateCost::count(settings.learn, settings.scenario.agents, trainer.observationSize());
         out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents
             << " L=" << settings.scenario.lineOfSight << ", " << settings.learn.episodesPerIteration << " episodes/iteration, threads "
-            << settings.threads << " (" << toString(settings.threadSplit) << ")" << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n";
+            << settings.threads << " (" << toString(settings.threadSplit) << ")" << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n"
+            << "  matrix products: " << QString::number(cost.flopsPerEnvStep() / 1e6, 'f', 1) << " MFLOP per env step (UpdateCost), "
+            << QString::number(cost.flopsPerEnvStep() * rate / 1e9, 'f', 1) << " GFLOP/s at this rate\n";
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
             o[QStringLiteral("env_steps_per_s")] = rate;
@@ -88,10 +92,14 @@ int runTrainBench(const QStringList &arguments)
             o[QStringLiteral("learn")] = settings.learn.toJson();
             o[QStringLiteral("cells")] = settings.cellsPath;
             o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
-            QFile f(jsonPath);
+            o[QStringLiteral("cost")] = cost.toJson();
+            o[QStringLiteral("gflop_per_s")] = cost.flopsPerEnvStep() * rate / 1e9;
+            QSaveFile f(jsonPath);
             if (!f.open(QIODevice::WriteOnly))
                 throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
             f.write(QJsonDocument(o).toJson());
+            if (!f.commit())
+                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
         }
         return 0;
     } catch (const PatrolError &e) {

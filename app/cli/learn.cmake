@@ -1,5 +1,6 @@
-# `patrol train` and `patrol bench train` (issue 4).
+# `patrol train`, `patrol bench train` and `patrol bench gemm` (issue 4).
 target_sources(patrol_app PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/GemmBench.cpp ${CMAKE_CURRENT_LIST_DIR}/GemmBench.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainBench.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainBench.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainCommand.h
 )

@@ -16,4 +16,5 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Trainer.cpp ${CMAKE_CURRENT_LIST_DIR}/Trainer.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingRecords.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingRecords.h
   ${CMAKE_CURRENT_LIST_DIR}/RunSummary.cpp ${CMAKE_CURRENT_LIST_DIR}/RunSummary.h
+  ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.cpp ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.h
 )
