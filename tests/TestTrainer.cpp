@@ -36,6 +36,8 @@ private Q_SLOTS:
     void schedulesInTheRecords();
     void firstStepEntropy();
     void bestCheckpointHoldsTheBestEvaluation();
+    void stabilisers_data();
+    void stabilisers();
 
 private:
     static QByteArray readAll(const QString &path);
@@ -357,6 +359,57 @@ void TestTrainer::bestCheckpointHoldsTheBestEvaluation()
     QVERIFY(patrol::Trainer::isBetterEvaluation(b, a));
     QVERIFY(!patrol::Trainer::isBetterEvaluation(a, b));
     QVERIFY(!patrol::Trainer::isBetterEvaluation(a, a));
+}
+
+void TestTrainer::stabilisers_data()
+{
+    // The tiny config: 32 episodes × 3 patrols = 96 sequences of 50 steps, minibatches of 800 rows
+    // = 16 sequences → 6 minibatches × 2 epochs = 12 optimiser steps per iteration.
+    QTest::addColumn<double>("gradClip");
+    QTest::addColumn<double>("klStop");
+    QTest::addColumn<bool>("sameAsOff");
+    QTest::addColumn<int>("maxSteps");
+    QTest::newRow("clip that never binds") << 1e12 << 0.0 << true << 12;
+    QTest::newRow("clip at 1e-3") << 1e-3 << 0.0 << false << 12;
+    QTest::newRow("kl stop that never fires") << 0.0 << 1e12 << true << 12;
+    QTest::newRow("kl stop at 1e-3 of the target") << 0.0 << 1e-3 << false << 11;
+}
+
+void TestTrainer::stabilisers()
+{
+    QFETCH(double, gradClip);
+    QFETCH(double, klStop);
+    QFETCH(bool, sameAsOff);
+    QFETCH(int, maxSteps);
+    auto iterations = [&](const QString &name, double clipNorm, double stop) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 3);
+        s.learn.gradClipNorm = clipNorm;
+        s.learn.klEarlyStop = stop;
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+        std::vector<QJsonObject> records;
+        for (const QByteArray &line : readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl"))).split('\n')) {
+            const auto o = QJsonDocument::fromJson(line).object();
+            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
+                records.push_back(o);
+        }
+        return records;
+    };
+    static const auto off = iterations(QStringLiteral("stab-off"), 0.0, 0.0);
+    QCOMPARE(off.size(), size_t{3});
+    for (const auto &r : off)
+        QCOMPARE(r.value(QStringLiteral("optimizer_steps")).toInt(), 12);
+    const auto on = iterations(QStringLiteral("stab-") + QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-')),
+                               gradClip, klStop);
+    QCOMPARE(on.size(), size_t{3});
+    bool same = true;
+    for (size_t k = 0; k < 3; ++k) {
+        const int steps = on[k].value(QStringLiteral("optimizer_steps")).toInt();
+        QVERIFY2(steps >= 1 && steps <= maxSteps, qPrintable(QString::number(steps)));
+        same = same && on[k].value(QStringLiteral("policy_loss")) == off[k].value(QStringLiteral("policy_loss"))
+            && on[k].value(QStringLiteral("kl")) == off[k].value(QStringLiteral("kl"));
+    }
+    QCOMPARE(same, sameAsOff);
 }
 
 QTEST_GUILESS_MAIN(TestTrainer)

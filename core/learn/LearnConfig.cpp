@@ -223,6 +223,8 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("first_step_entropy_coeff")] = firstStepEntropyCoeff;
     o[QStringLiteral("first_step_entropy_coeff_final")] = firstStepEntropyCoeffFinal;
     o[QStringLiteral("adam_epsilon")] = adamEpsilon;
+    o[QStringLiteral("grad_clip_norm")] = gradClipNorm;
+    o[QStringLiteral("kl_early_stop")] = klEarlyStop;
     o[QStringLiteral("total_env_steps")] = static_cast<double>(totalEnvSteps);
     o[QStringLiteral("checkpoint_every")] = checkpointEvery;
     o[QStringLiteral("evaluation_every")] = evaluationEvery;
@@ -278,6 +280,8 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readDouble(o, QStringLiteral("first_step_entropy_coeff"), c.firstStepEntropyCoeff);
     readDouble(o, QStringLiteral("first_step_entropy_coeff_final"), c.firstStepEntropyCoeffFinal);
     readDouble(o, QStringLiteral("adam_epsilon"), c.adamEpsilon);
+    readDouble(o, QStringLiteral("grad_clip_norm"), c.gradClipNorm);
+    readDouble(o, QStringLiteral("kl_early_stop"), c.klEarlyStop);
     if (o.contains(QStringLiteral("total_env_steps"))) {
         const double v = o.value(QStringLiteral("total_env_steps")).toDouble(-1);
         if (v < 1 || v != std::floor(v))

@@ -64,6 +64,13 @@ struct LearnConfig
     double firstStepEntropyCoeff = -1.0;
     double firstStepEntropyCoeffFinal = -1.0; // < 0: constant; else linear to it over the run
     double adamEpsilon = 1e-8;
+    // Stabilisers the reference does not have (§7.6: no gradient clipping), off in `paper`:
+    // > 0: clip the gradient norm of the actor and of the critic side (critic + mixer) separately
+    //      to this before each step (the value loss is orders of magnitude larger than the policy's);
+    // > 0: end an iteration's epochs when a minibatch's KL to the rollout policy exceeds
+    //      klEarlyStop · klTarget (that minibatch takes no step).
+    double gradClipNorm = 0.0;
+    double klEarlyStop = 0.0;
 
     // Run control.
     long long totalEnvSteps = 100'000'000;

@@ -145,7 +145,8 @@ bool allFinite(torch::nn::Module &m)
 struct UpdateStats
 {
     double policyLoss = 0, valueLoss = 0, entropy = 0, kl = 0, clipFraction = 0;
-    int minibatches = 0;
+    int minibatches = 0; // evaluated
+    int steps = 0;       // optimiser steps taken (fewer with klEarlyStop)
     bool nonFinite = false;
     bool canceled = false;
 };
@@ -347,9 +348,16 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
     const double entropyCoeff = learn.entropyCoeffAt(iteration, totalIterations);
     const double firstStepEntropyCoeff = learn.firstStepEntropyCoeffAt(iteration, totalIterations);
     const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
+    const double klStop = learn.klEarlyStop > 0 ? learn.klEarlyStop * learn.klTarget : 0.0;
+    std::vector<torch::Tensor> actorParameters, criticParameters;
+    if (learn.gradClipNorm > 0) {
+        for (const auto &p : model->named_parameters())
+            (p.key().rfind("actor.", 0) == 0 ? actorParameters : criticParameters).push_back(p.value());
+    }
 
     UpdateStats stats;
-    for (int epoch = 0; epoch < learn.epochs; ++epoch) {
+    bool stopped = false;
+    for (int epoch = 0; epoch < learn.epochs && !stopped; ++epoch) {
         std::vector<torch::Tensor> blockIds;
         if (learn.shuffleSequences) {
             auto perm = permutation(q, shuffleRng);
@@ -443,15 +451,25 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
                 stats.nonFinite = true; // no optimiser step with a non-finite loss
                 return stats;
             }
+            {
+                torch::NoGradGuard noGrad;
+                stats.policyLoss += policyLoss.item<double>();
+                stats.valueLoss += valueLoss.item<double>();
+                stats.kl += meanKl.item<double>();
+                stats.entropy += meanEntropy.item<double>();
+                stats.clipFraction += mean(((ratio - 1.0f).abs() > clip).to(torch::kFloat32)).item<double>();
+                ++stats.minibatches;
+            }
+            if (klStop > 0 && meanKl.item<double>() > klStop) {
+                stopped = true; // the policy has moved far enough this iteration: no step, no more epochs
+                break;
+            }
+            if (learn.gradClipNorm > 0) {
+                torch::nn::utils::clip_grad_norm_(actorParameters, learn.gradClipNorm);
+                torch::nn::utils::clip_grad_norm_(criticParameters, learn.gradClipNorm);
+            }
             optimizer->step();
-
-            torch::NoGradGuard noGrad;
-            stats.policyLoss += policyLoss.item<double>();
-            stats.valueLoss += valueLoss.item<double>();
-            stats.kl += meanKl.item<double>();
-            stats.entropy += meanEntropy.item<double>();
-            stats.clipFraction += mean(((ratio - 1.0f).abs() > clip).to(torch::kFloat32)).item<double>();
-            ++stats.minibatches;
+            ++stats.steps;
         }
     }
     const double m = std::max(1, stats.minibatches);
@@ -680,6 +698,7 @@ TrainResult Trainer::run(Feedback *feedback)
         m.klCoeff = klUsed;
         m.clipFraction = stats.clipFraction;
         m.learningRate = lr;
+        m.optimizerSteps = stats.steps;
         m.entropyCoeff = learn.entropyCoeffAt(d->iteration - 1, d->totalIterations);
         appendLine(d->timingPath(), m.timingJson());
         QJsonObject full = m.toJson();

@@ -19,6 +19,7 @@ QJsonObject IterationMetrics::toJson() const
     o[QStringLiteral("clip_fraction")] = clipFraction;
     o[QStringLiteral("lr")] = learningRate;
     o[QStringLiteral("entropy_coeff")] = entropyCoeff;
+    o[QStringLiteral("optimizer_steps")] = optimizerSteps;
     return o;
 }
 

@@ -19,6 +19,7 @@ struct IterationMetrics
     double clipFraction = 0.0;
     double learningRate = 0.0;
     double entropyCoeff = 0.0;       // the (scheduled) entropy coefficient used
+    int optimizerSteps = 0;          // minibatch steps taken (fewer than epochs × minibatches with kl_early_stop)
 
     // The deterministic part (metrics.jsonl) and the timing part (timing.jsonl).
     QJsonObject toJson() const;
