@@ -66,6 +66,11 @@ inline LearnConfig tinyLearnConfig(int iterations)
     c.criticLayers = {32, 32};
     c.mixer = ValueMixer::Qmix; // keep the QMIX path covered end to end
     c.mixerEmbedding = 32;
+    // The plain algorithm: the lean stabilisers and the first-step schedule have tests of their own.
+    c.firstStepEntropyCoeff = -1.0;
+    c.firstStepEntropyCoeffFinal = -1.0;
+    c.gradClipNorm = 0.0;
+    c.klEarlyStop = 0.0;
     c.totalEnvSteps = static_cast<long long>(iterations) * c.episodesPerIteration * 50;
     c.evaluationEvery = 2;
     c.evaluationEpisodes = 20;

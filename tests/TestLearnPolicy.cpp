@@ -186,6 +186,8 @@ void TestLearnPolicy::configJsonRoundTrip()
     c.entropyCoeffFinal = 0.002;
     c.firstStepEntropyCoeff = 0.2;
     c.firstStepEntropyCoeffFinal = 0.05;
+    c.gradClipNorm = 2.5;
+    c.klEarlyStop = 1.5;
     QCOMPARE(patrol::LearnConfig::fromJson(c.toJson()), c);
     const auto json = c.toJson();
     QCOMPARE(json.value(QStringLiteral("critic_time_input")).toBool(), c.criticTimeInput);
@@ -197,6 +199,10 @@ void TestLearnPolicy::configJsonRoundTrip()
     QCOMPARE(patrol::LearnConfig::paper().learningRateFinal, -1.0);
     QCOMPARE(patrol::LearnConfig::paper().entropyCoeffFinal, -1.0);
     QCOMPARE(patrol::LearnConfig::paper().firstStepEntropyCoeff, -1.0);
+    QCOMPARE(patrol::LearnConfig::paper().gradClipNorm, 0.0); // §7.6: no gradient clipping
+    QCOMPARE(patrol::LearnConfig::paper().klEarlyStop, 0.0);
+    QCOMPARE(json.value(QStringLiteral("grad_clip_norm")).toDouble(), 2.5);
+    QCOMPARE(json.value(QStringLiteral("kl_early_stop")).toDouble(), 1.5);
     QCOMPARE(patrol::LearnConfig::fromPreset(QStringLiteral("lean")).preset, QStringLiteral("lean"));
 }
 

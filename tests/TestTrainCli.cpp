@@ -118,9 +118,14 @@ void TestTrainCli::evaluateBestReadsBestPt()
     auto policy = patrol::TrainedPolicy::load(m_run, bestPath, request.scenario, graph.observationSize(request.scenario), false);
     const auto direct = patrol::EvaluationRunner::run(graph, request, *policy);
     const QJsonObject raw = viaBest.value(QStringLiteral("W_raw")).toObject();
+    const QJsonObject rounded = viaBest.value(QStringLiteral("W")).toObject();
     const QStringList psi{QStringLiteral("3"), QStringLiteral("5"), QStringLiteral("10"), QStringLiteral("20")};
-    for (int k = 0; k < 4; ++k)
-        QCOMPARE(raw.value(psi[k]).toDouble(), direct.coverage.psi[size_t(k)].w);
+    for (int k = 0; k < 4; ++k) {
+        const auto &metrics = direct.coverage.psi[size_t(k)];
+        QVERIFY(metrics.wRaw && metrics.w);
+        QCOMPARE(raw.value(psi[k]).toDouble(), *metrics.wRaw);
+        QCOMPARE(rounded.value(psi[k]).toDouble(), *metrics.w);
+    }
 
     // --checkpoint RUN/best.pt reads the same file.
     QCOMPARE(evaluateJson({QStringLiteral("--checkpoint"), bestPath}, QStringLiteral("checkpoint.json")).value(QStringLiteral("W_raw")), viaBest.value(QStringLiteral("W_raw")));

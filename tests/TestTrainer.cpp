@@ -41,6 +41,7 @@ private Q_SLOTS:
 
 private:
     static QByteArray readAll(const QString &path);
+    static std::vector<QJsonObject> iterationRecords(const QString &metricsPath);
     QTemporaryDir m_dir;
     QString m_cells;
 };
@@ -51,6 +52,17 @@ QByteArray TestTrainer::readAll(const QString &path)
     if (!f.open(QIODevice::ReadOnly))
         return {};
     return f.readAll();
+}
+
+std::vector<QJsonObject> TestTrainer::iterationRecords(const QString &metricsPath)
+{
+    std::vector<QJsonObject> records;
+    for (const QByteArray &line : readAll(metricsPath).split('\n')) {
+        const auto o = QJsonDocument::fromJson(line).object();
+        if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
+            records.push_back(o);
+    }
+    return records;
 }
 
 void TestTrainer::initTestCase()
@@ -255,13 +267,7 @@ void TestTrainer::schedulesInTheRecords()
         }
         patrol::Trainer trainer(s);
         trainer.run(nullptr);
-        std::vector<QJsonObject> records;
-        for (const QByteArray &line : readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl"))).split('\n')) {
-            const auto o = QJsonDocument::fromJson(line).object();
-            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
-                records.push_back(o);
-        }
-        return records;
+        return iterationRecords(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
     };
     const auto scheduled = run(QStringLiteral("sched"), true);
     const auto constant = run(QStringLiteral("const"), false);
@@ -387,13 +393,7 @@ void TestTrainer::stabilisers()
         s.learn.klEarlyStop = stop;
         patrol::Trainer trainer(s);
         trainer.run(nullptr);
-        std::vector<QJsonObject> records;
-        for (const QByteArray &line : readAll(m_dir.filePath(name + QStringLiteral("/metrics.jsonl"))).split('\n')) {
-            const auto o = QJsonDocument::fromJson(line).object();
-            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
-                records.push_back(o);
-        }
-        return records;
+        return iterationRecords(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
     };
     static const auto off = iterations(QStringLiteral("stab-off"), 0.0, 0.0);
     QCOMPARE(off.size(), size_t{3});

@@ -1,5 +1,6 @@
 #include "GemmBench.h"
 
+#include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "learn/Trainer.h"
 
@@ -7,7 +8,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QTextStream>
 
 #include <torch/torch.h>
@@ -119,12 +119,7 @@ int runGemmBench(const QStringList &arguments)
             o[QStringLiteral("threads")] = threads;
             o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
             o[QStringLiteral("products")] = results;
-            QSaveFile f(jsonPath);
-            if (!f.open(QIODevice::WriteOnly))
-                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
-            f.write(QJsonDocument(o).toJson());
-            if (!f.commit())
-                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
         }
         return 0;
     } catch (const PatrolError &e) {

@@ -1,10 +1,10 @@
 #include "TrainBench.h"
 
+#include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "TrainCommand.h"
 #include "learn/UpdateCost.h"
 
-#include <QSaveFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -94,12 +94,7 @@ int runTrainBench(const QStringList &arguments)
             o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
             o[QStringLiteral("cost")] = cost.toJson();
             o[QStringLiteral("gflop_per_s")] = cost.flopsPerEnvStep() * rate / 1e9;
-            QSaveFile f(jsonPath);
-            if (!f.open(QIODevice::WriteOnly))
-                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
-            f.write(QJsonDocument(o).toJson());
-            if (!f.commit())
-                throw PatrolError(QStringLiteral("--json %1: cannot write the file").arg(jsonPath));
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
         }
         return 0;
     } catch (const PatrolError &e) {

@@ -68,7 +68,13 @@ LearnConfig LearnConfig::lean()
     c.minibatchSteps = 5000;
     c.shuffleSequences = true;
     c.learningRate = 1e-3;
-    c.totalEnvSteps = 6'000'000;
+    // The first move of each episode explores more early in the run (0.3 → 0): the patrol that
+    // starts on a Top_3 node must learn to stay there (docs/training.md, "Time to quality").
+    c.firstStepEntropyCoeff = 0.3;
+    c.firstStepEntropyCoeffFinal = 0.0;
+    c.gradClipNorm = 0.5;         // without these two, runs that had reached W3 0.99 fell apart late
+    c.klEarlyStop = 2.0;
+    c.totalEnvSteps = 8'000'000;  // 7–8 minutes on the 2 cores with --threads 2
     c.checkpointEvery = 50;
     return c;
 }
