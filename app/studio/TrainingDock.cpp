@@ -262,6 +262,11 @@ TrainerSettings TrainingDock::settings() const
 
 bool TrainingDock::startTraining()
 {
+    return startTrainingWith({});
+}
+
+bool TrainingDock::startTrainingWith(const std::function<void(LearnConfig &)> &adjust)
+{
     if (!m_cells || m_cells->size() == 0) {
         Q_EMIT errorReported(tr("Train: build a grid first"));
         return false;
@@ -273,6 +278,8 @@ bool TrainingDock::startTraining()
     for (int k = 2; QFileInfo::exists(dir); ++k)
         dir = QDir(base).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) + QStringLiteral("-%1").arg(k));
     TrainerSettings s = settings();
+    if (adjust)
+        adjust(s.learn);
     s.runDir = dir;
     s.cellsPath = QDir(dir).filePath(QStringLiteral("cells.jsonl"));
     try {

@@ -55,6 +55,9 @@ public:
     // Writes cells.jsonl into a new run folder and starts training; false (and errorReported) if
     // there is no grid or the folder cannot be written.
     bool startTraining();
+    // The same with `adjust` applied to this run's learn config after the panel's settings (the
+    // teaching lesson's short run); the panel itself is unchanged.
+    bool startTrainingWith(const std::function<void(LearnConfig &)> &adjust);
     // The Runs dock's actions (learn/RunSummary.h). Reopen shows a run's curves (read-only) and puts
     // its settings in the panel; Resume continues a canceled or interrupted run in its own folder
     // from checkpoint.pt, its curves continuing; applyRunSettings copies a run's settings into the
