@@ -18,6 +18,7 @@
 #include "studio/EvaluationDock.h"
 
 #include <QAbstractItemModelTester>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QFont>
@@ -103,6 +104,7 @@ private Q_SLOTS:
     void dockCancel();
     void dockBadRunFails();
     void dockTrainedRun();
+    void dockBestCheckpoint();
     void dockExport_data();
     void dockExport();
 
@@ -397,6 +399,66 @@ void TestStudioEvaluation::dockTrainedRun()
     dock.evaluate();
     QVERIFY(failed.wait(30000));
     QCOMPARE(dock.model()->rowCount(), 2);
+}
+
+void TestStudioEvaluation::dockBestCheckpoint()
+{
+    // "Best evaluation" reads the run's best.pt, not checkpoint.pt. To see which file was read,
+    // best.pt is replaced here by the checkpoint of another, shorter run of the same scenario.
+    QTemporaryDir dir;
+    const CellTable cells = testing::hotspotGrid();
+    const QString cellsPath = dir.filePath(QStringLiteral("cells.jsonl"));
+    cells.writeJsonl(cellsPath);
+    const QString shortRun = dir.filePath(QStringLiteral("short"));
+    const QString runDir = dir.filePath(QStringLiteral("run"));
+    Trainer(testing::tinySettings(cellsPath, shortRun, 1)).run(nullptr);
+    Trainer(testing::tinySettings(cellsPath, runDir, 3)).run(nullptr);
+    QVERIFY(QFile::remove(Trainer::bestCheckpointPath(runDir)));
+
+    EvaluationDock dock;
+    dock.setCells(std::make_shared<const CellTable>(cells));
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
+    dock.episodesSpin()->setValue(5);
+    dock.losSpin()->setValue(1);
+    dock.runEdit()->setText(runDir);
+    dock.agentsSpin()->setValue(3);
+    dock.bestCheckBox()->setChecked(true);
+    QCOMPARE(dock.settings().bestCheckpoint, true);
+
+    // No best.pt: refused, naming the folder.
+    QSignalSpy failed(&dock, &EvaluationDock::evaluationFailed);
+    dock.evaluate();
+    QVERIFY(failed.wait(30000));
+    QVERIFY2(failed.first().first().toString().contains(QStringLiteral("no best.pt")), qPrintable(failed.first().first().toString()));
+    QCOMPARE(dock.model()->rowCount(), 0);
+
+    QVERIFY(QFile::copy(Trainer::checkpointPath(shortRun), Trainer::bestCheckpointPath(runDir)));
+    QVERIFY2(runDock(dock, 3), qPrintable(dock.lastError()));
+    const auto &rows = dock.model()->table().rows();
+    QCOMPARE(rows.size(), size_t{2});
+    QCOMPARE(rows[1].method, QStringLiteral("VDPPO (best)"));
+
+    const PatrolGraph graph(cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = StartMode::Random;
+    request.episodes = 5;
+    request.seed = 1;
+    request.routes = RouteKind::PostStep;
+    auto evaluate = [&](const QString &checkpoint) {
+        auto policy = TrainedPolicy::load(runDir, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
+        return EvaluationRunner::run(graph, request, *policy);
+    };
+    const EvaluationResult best = evaluate(Trainer::bestCheckpointPath(runDir));
+    const EvaluationResult latest = evaluate(QString());
+    bool differs = false;
+    for (size_t k = 0; k < 4; ++k) {
+        QCOMPARE(rows[1].w[k], best.coverage.psi[k].w);
+        differs = differs || best.coverage.psi[k].wRaw != latest.coverage.psi[k].wRaw;
+    }
+    QCOMPARE(rows[1].entropy, best.coverage.entropyPaper);
+    QVERIFY2(differs || best.coverage.entropyPaper != latest.coverage.entropyPaper, "the two checkpoints play alike: the test shows nothing");
 }
 
 void TestStudioEvaluation::dockExport_data()

@@ -440,147 +440,157 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="47"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="48"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="59"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="61"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="63"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="83"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
+        <source>Best evaluation (best.pt)</source>
+        <translation>Mejor evaluación (best.pt)</translation>
+    </message>
+    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
+        <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
+        <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="101"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="97"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="99"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="123"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="129"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="136"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="142"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="138"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="139"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="145"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="140"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="146"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="215"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="222"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="312"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="320"/>
         <source>Evaluation cancelled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="317"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="325"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="323"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="331"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -588,48 +598,48 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="331"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="339"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="340"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="348"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="349"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="357"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="360"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="368"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="364"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="372"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="368"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="376"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="372"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="378"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="380"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="386"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="397"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="405"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="398"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="406"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -3501,24 +3511,24 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="271"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="274"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="277"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="291"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="280"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="294"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="279"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="293"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="282"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="296"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="302"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="305"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>
@@ -3531,260 +3541,260 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="60"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="66"/>
         <source>Training</source>
         <translation>Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="72"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="78"/>
         <source>&amp;Algorithm:</source>
         <translation>&amp;Algoritmo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="74"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="80"/>
         <source>lean (for this CPU)</source>
         <translation>ligero (para esta CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="75"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="81"/>
         <source>paper (§7, slow on a CPU)</source>
         <translation>artículo (§7, lento en una CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="76"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="82"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="81"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="87"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="85"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="91"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="88"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="90"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="91"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="97"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="92"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="98"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="98"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="104"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="102"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="108"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="112"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="115"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="114"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="120"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="118"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="119"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="125"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
         <source> thr.</source>
         <translation> hilos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="132"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="136"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="131"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="389"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="132"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="146"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="147"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="148"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="178"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="194"/>
         <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="190"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="196"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="213"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="213"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="260"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="317"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="340"/>
         <source>Reopen: a run is training; cancel it or wait for it to finish</source>
         <translation>Reabrir: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="336"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="356"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="338"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="358"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="359"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="346"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="366"/>
         <source>Resume: a run is training; cancel it or wait for it to finish</source>
         <translation>Reanudar: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="357"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="374"/>
         <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
         <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="389"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="402"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="419"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="476"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="493"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>

@@ -8,6 +8,7 @@
 #include "env/PatrolGraph.h"
 #include "learn/TrainedRunLoader.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -89,6 +90,11 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     auto *runLabel = new QLabel(tr("&Trained run:"), body); // a layout row gets no buddy by itself
     runLabel->setBuddy(m_runDir);
     form->addRow(runLabel, runRow);
+    m_best = new QCheckBox(tr("Best evaluation (best.pt)"), body);
+    m_best->setObjectName(QStringLiteral("evaluationBestCheckpoint"));
+    m_best->setToolTip(tr("Evaluate the run's checkpoint of its best periodic evaluation during training "
+                          "instead of its latest checkpoint"));
+    form->addRow(QString(), m_best);
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;
@@ -192,6 +198,7 @@ EvaluationSettings EvaluationDock::settings() const
     s.agents = m_agents->value();
     s.lineOfSight = m_los->value();
     s.runDir = m_runDir->text().trimmed();
+    s.bestCheckpoint = m_best->isChecked();
     return s;
 }
 
@@ -253,8 +260,9 @@ EvaluationDock::Outcome EvaluationDock::run(std::shared_ptr<const CellTable> cel
                 request.scenario.lineOfSight = settings.lineOfSight;
                 request.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
                 request.scenario.validate(graph.zoneNodeCount());
-                TrainedRun trained = loadTrainedRun(settings.runDir, request.scenario, graph);
-                method = trained.method;
+                TrainedRun trained = loadTrainedRun(settings.runDir, request.scenario, graph,
+                                                    settings.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest);
+                method = settings.bestCheckpoint ? trained.method + QStringLiteral(" (best)") : trained.method;
                 policy = std::move(trained.policy);
                 losLabel = QString::number(settings.lineOfSight);
             } else {
@@ -420,7 +428,8 @@ void EvaluationDock::updateEnabled()
     m_evaluate->setEnabled(!m_running && m_cells != nullptr);
     m_cancel->setEnabled(m_running);
     for (QWidget *w : {static_cast<QWidget *>(m_episodes), static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents),
-                       static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse)})
+                       static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse),
+                       static_cast<QWidget *>(m_best)})
         w->setEnabled(!m_running);
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(!m_model->table().isEmpty());

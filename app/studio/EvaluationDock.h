@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QCustomPlot;
 class QLabel;
@@ -38,6 +39,7 @@ struct EvaluationSettings
     int agents = 5;                         // N
     int lineOfSight = 3;                    // L of the trained policy (the greedy always sees 6)
     QString runDir;                         // trained run folder; empty = greedy only
+    bool bestCheckpoint = false;            // the run's best.pt instead of checkpoint.pt (row "VDPPO (best)")
     uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
 };
 
@@ -72,6 +74,7 @@ public:
     QSpinBox *agentsSpin() const { return m_agents; }
     QSpinBox *losSpin() const { return m_los; }
     QLineEdit *runEdit() const { return m_runDir; }
+    QCheckBox *bestCheckBox() const { return m_best; }
     QPushButton *evaluateButton() const { return m_evaluate; }
     QPushButton *cancelButton() const { return m_cancel; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -112,6 +115,7 @@ private:
     QSpinBox *m_agents = nullptr;
     QSpinBox *m_los = nullptr;
     QLineEdit *m_runDir = nullptr;
+    QCheckBox *m_best = nullptr;
     QToolButton *m_browse = nullptr;
     QPushButton *m_evaluate = nullptr;
     QPushButton *m_cancel = nullptr;

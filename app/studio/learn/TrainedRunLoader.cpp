@@ -11,11 +11,17 @@
 
 namespace patrol::studio {
 
-TrainedRun loadTrainedRun(const QString &runDir, const ScenarioConfig &scenario, const PatrolGraph &graph)
+TrainedRun loadTrainedRun(const QString &runDir, const ScenarioConfig &scenario, const PatrolGraph &graph, RunCheckpoint which)
 {
     if (!QFileInfo(runDir).isDir() || !QFile::exists(Trainer::checkpointPath(runDir)))
         throw PatrolError(QStringLiteral("%1: not a trained run folder (no checkpoint.pt)").arg(runDir));
-    auto trained = TrainedPolicy::load(runDir, QString(), scenario, graph.observationSize(scenario), false);
+    QString checkpoint;
+    if (which == RunCheckpoint::Best) {
+        checkpoint = Trainer::bestCheckpointPath(runDir);
+        if (!QFile::exists(checkpoint))
+            throw PatrolError(QStringLiteral("%1: no best.pt (the run has not reached its first evaluation)").arg(runDir));
+    }
+    auto trained = TrainedPolicy::load(runDir, checkpoint, scenario, graph.observationSize(scenario), false);
     TrainedRun run;
     run.method = toString(trained->checkpointState().learn.algorithm).toUpper();
     run.policy = std::move(trained);
