@@ -113,6 +113,10 @@ private:
     // The dock after dockGreedyBestMatchesExpected (three greedy rows), for the export tests.
     std::unique_ptr<EvaluationDock> m_dock;
     static bool runDock(EvaluationDock &dock, int agents);
+    // The tiny trained runs' evaluation (N = 3, L = 1, random start, 5 episodes, seed 1) in the dock
+    // and directly with TrainedPolicy + EvaluationRunner on `checkpoint` (empty: checkpoint.pt).
+    static void setUpTrainedDock(EvaluationDock &dock, const CellTable &cells, const QString &runDir);
+    static EvaluationResult evaluateTrained(const CellTable &cells, const QString &runDir, const QString &checkpoint);
 };
 
 void TestStudioEvaluation::initTestCase()
@@ -203,6 +207,30 @@ bool TestStudioEvaluation::runDock(EvaluationDock &dock, int agents)
     if (!dock.isRunning())
         return false;
     return finished.wait(60000) && failed.isEmpty();
+}
+
+void TestStudioEvaluation::setUpTrainedDock(EvaluationDock &dock, const CellTable &cells, const QString &runDir)
+{
+    dock.setCells(std::make_shared<const CellTable>(cells));
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
+    dock.episodesSpin()->setValue(5);
+    dock.losSpin()->setValue(1);
+    dock.agentsSpin()->setValue(3);
+    dock.runEdit()->setText(runDir);
+}
+
+EvaluationResult TestStudioEvaluation::evaluateTrained(const CellTable &cells, const QString &runDir, const QString &checkpoint)
+{
+    const PatrolGraph graph(cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = StartMode::Random;
+    request.episodes = 5;
+    request.seed = 1;
+    request.routes = RouteKind::PostStep;
+    auto policy = TrainedPolicy::load(runDir, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
+    return EvaluationRunner::run(graph, request, *policy);
 }
 
 void TestStudioEvaluation::dockGreedyBestMatchesExpected()
@@ -341,11 +369,7 @@ void TestStudioEvaluation::dockTrainedRun()
     QVERIFY(QFile::exists(Trainer::checkpointPath(runDir)));
 
     EvaluationDock dock;
-    dock.setCells(std::make_shared<const CellTable>(cells));
-    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
-    dock.episodesSpin()->setValue(5);
-    dock.losSpin()->setValue(1);
-    dock.runEdit()->setText(runDir);
+    setUpTrainedDock(dock, cells, runDir);
     QVERIFY(runDock(dock, 3));
     const auto &rows = dock.model()->table().rows();
     QCOMPARE(rows.size(), size_t{2});
@@ -354,16 +378,7 @@ void TestStudioEvaluation::dockTrainedRun()
     QCOMPARE(rows[1].losLabel, QStringLiteral("1"));
     QCOMPARE(rows[1].episodes, 5);
 
-    const PatrolGraph graph(cells);
-    EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = StartMode::Random;
-    request.episodes = 5;
-    request.seed = 1;
-    request.routes = RouteKind::PostStep;
-    auto policy = TrainedPolicy::load(runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
-    const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    const EvaluationResult direct = evaluateTrained(cells, runDir, QString());
     for (size_t k = 0; k < 4; ++k)
         QCOMPARE(rows[1].w[k], direct.coverage.psi[k].w);
     QCOMPARE(rows[1].entropy, direct.coverage.entropyPaper);
@@ -416,12 +431,7 @@ void TestStudioEvaluation::dockBestCheckpoint()
     QVERIFY(QFile::remove(Trainer::bestCheckpointPath(runDir)));
 
     EvaluationDock dock;
-    dock.setCells(std::make_shared<const CellTable>(cells));
-    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
-    dock.episodesSpin()->setValue(5);
-    dock.losSpin()->setValue(1);
-    dock.runEdit()->setText(runDir);
-    dock.agentsSpin()->setValue(3);
+    setUpTrainedDock(dock, cells, runDir);
     dock.bestCheckBox()->setChecked(true);
     QCOMPARE(dock.settings().bestCheckpoint, true);
 
@@ -438,20 +448,8 @@ void TestStudioEvaluation::dockBestCheckpoint()
     QCOMPARE(rows.size(), size_t{2});
     QCOMPARE(rows[1].method, QStringLiteral("VDPPO (best)"));
 
-    const PatrolGraph graph(cells);
-    EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = StartMode::Random;
-    request.episodes = 5;
-    request.seed = 1;
-    request.routes = RouteKind::PostStep;
-    auto evaluate = [&](const QString &checkpoint) {
-        auto policy = TrainedPolicy::load(runDir, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
-        return EvaluationRunner::run(graph, request, *policy);
-    };
-    const EvaluationResult best = evaluate(Trainer::bestCheckpointPath(runDir));
-    const EvaluationResult latest = evaluate(QString());
+    const EvaluationResult best = evaluateTrained(cells, runDir, Trainer::bestCheckpointPath(runDir));
+    const EvaluationResult latest = evaluateTrained(cells, runDir, QString());
     bool differs = false;
     for (size_t k = 0; k < 4; ++k) {
         QCOMPARE(rows[1].w[k], best.coverage.psi[k].w);
