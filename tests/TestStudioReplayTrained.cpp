@@ -13,6 +13,7 @@
 #include "studio/ObservationBoxWidget.h"
 #include "studio/ReplayDock.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -29,6 +30,7 @@ private Q_SLOTS:
     void replaysTrainedEpisode_data();
     void replaysTrainedEpisode();
     void refusesNonRun();
+    void replaysBestCheckpoint();
 
 private:
     QTemporaryDir m_dir;
@@ -115,6 +117,53 @@ void TestStudioReplayTrained::refusesNonRun()
     QVERIFY(failed.wait(30000));
     QVERIFY2(failed.first().first().toString().contains(m_dir.path()), qPrintable(failed.first().first().toString()));
     QVERIFY(!dock.replay());
+}
+
+void TestStudioReplayTrained::replaysBestCheckpoint()
+{
+    // "Best evaluation" replays best.pt. To see which file is read, a second run's best.pt is
+    // replaced by the first run's checkpoint: the replay must follow the first run's policy.
+    const QString other = m_dir.filePath(QStringLiteral("other"));
+    Trainer(testing::tinySettings(m_dir.filePath(QStringLiteral("cells.jsonl")), other, 3)).run(nullptr);
+    QVERIFY(QFile::remove(Trainer::bestCheckpointPath(other)));
+    QVERIFY(QFile::copy(Trainer::checkpointPath(m_runDir), Trainer::bestCheckpointPath(other)));
+
+    ReplayDock dock;
+    dock.setResult(m_result);
+    dock.setRuns({other});
+    QVERIFY(!dock.bestCheckBox()->isEnabled()); // the greedy is selected
+    QSignalSpy shown(&dock, &ReplayDock::episodeShown);
+    ReplaySource source{other, 1, 5, StartMode::Random, 3};
+    source.bestCheckpoint = true;
+    dock.showEpisode(source);
+    QVERIFY(shown.wait(30000));
+    QVERIFY(dock.bestCheckBox()->isChecked() && dock.bestCheckBox()->isEnabled());
+    QVERIFY(dock.source().bestCheckpoint);
+
+    const PatrolGraph graph(m_cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = StartMode::Random;
+    request.episodes = 2;
+    request.seed = 5;
+    request.routes = RouteKind::PostStep;
+    auto routesOf = [&](const QString &checkpoint) {
+        auto policy = TrainedPolicy::load(other, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
+        return EvaluationRunner::run(graph, request, *policy).runs[1].routes;
+    };
+    const auto best = routesOf(Trainer::bestCheckpointPath(other));
+    QVERIFY2(best != routesOf(QString()), "the two checkpoints play alike: the test shows nothing");
+    for (int i = 0; i < 3; ++i)
+        for (int t = 1; t <= 50; ++t)
+            QCOMPARE(dock.replay()->node(t, i), best[static_cast<size_t>(i)][static_cast<size_t>(t - 1)]);
+
+    // Without best.pt the replay is refused, naming the folder.
+    QVERIFY(QFile::remove(Trainer::bestCheckpointPath(other)));
+    QSignalSpy failed(&dock, &ReplayDock::episodeFailed);
+    dock.showEpisode(source);
+    QVERIFY(failed.wait(30000));
+    QVERIFY2(failed.first().first().toString().contains(QStringLiteral("no best.pt")), qPrintable(failed.first().first().toString()));
 }
 
 QTEST_MAIN(TestStudioReplayTrained)

@@ -1557,453 +1557,463 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="77"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="78"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="84"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="85"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="93"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="531"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="540"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="106"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="112"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="118"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="118"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
+        <source>Best evaluation (best.pt)</source>
+        <translation>Mejor evaluación (best.pt)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="123"/>
+        <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
+        <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="126"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="138"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="136"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="142"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="606"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="138"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="142"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="147"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="153"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="162"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="168"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="172"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="178"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="174"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="180"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="183"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="189"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="185"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="197"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="195"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="201"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="213"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="219"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="216"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="227"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="233"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="708"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="229"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="230"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="230"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="251"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="253"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="254"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="255"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="263"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="264"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="265"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="359"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="365"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="450"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="395"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="402"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="407"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="414"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="408"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="415"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="430"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="437"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="452"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="460"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="504"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="513"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="532"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="541"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="585"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="594"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="654"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="663"/>
         <source>patrol_%1 — node %2%3, reward %4</source>
         <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="657"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="666"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="678"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="682"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="691"/>
         <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="689"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="698"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="706"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="706"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="708"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="770"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="780"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="773"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="776"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="799"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="792"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="806"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="806"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="816"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="819"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="812"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="920"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="819"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="829"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="821"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="831"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="823"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="833"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="835"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="834"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="844"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="865"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="875"/>
         <source>frames export %1: cancelled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="877"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="893"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2011,40 +2021,40 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="916"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="929"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="924"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="934"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="936"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="938"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="934"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="937"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="944"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="947"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="935"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>

@@ -13,6 +13,7 @@
 #include "eval/RouteExport.h"
 #include "learn/TrainedRunLoader.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -117,9 +118,14 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_episode->setToolTip(tr("Episode k of that evaluation (episode k draws from seed S + k)"));
     grid->addWidget(label(tr("E&pisode:"), m_episode), 2, 2);
     grid->addWidget(m_episode, 2, 3);
+    m_best = new QCheckBox(tr("Best evaluation (best.pt)"), sourceBox);
+    m_best->setObjectName(QStringLiteral("replayBestCheckpoint"));
+    m_best->setToolTip(tr("Replay the run's checkpoint of its best periodic evaluation during training "
+                          "instead of its latest checkpoint"));
+    grid->addWidget(m_best, 3, 1, 1, 3);
     m_show = new QPushButton(tr("Sho&w episode"), sourceBox);
     m_show->setObjectName(QStringLiteral("replayShow"));
-    grid->addWidget(m_show, 3, 0, 1, 4);
+    grid->addWidget(m_show, 4, 0, 1, 4);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(3, 1);
     layout->addWidget(sourceBox);
@@ -366,6 +372,7 @@ ReplaySource ReplayDock::source() const
 {
     ReplaySource s;
     s.runDir = m_sourceCombo->currentData().toString();
+    s.bestCheckpoint = !s.runDir.isEmpty() && m_best->isChecked();
     s.episode = m_episode->value();
     s.seed = static_cast<uint64_t>(m_seed->value());
     s.start = startModeFromName(m_start->currentData().toString());
@@ -437,7 +444,7 @@ void ReplayDock::showEpisode(const ReplaySource &source)
     }
     // The controls follow the source (the walkthrough calls this directly).
     {
-        const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents);
+        const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents), b6(m_best);
         const int index = m_sourceCombo->findData(source.runDir);
         if (index < 0 && !source.runDir.isEmpty())
             m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(source.runDir).fileName()), source.runDir);
@@ -446,6 +453,7 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         m_episode->setValue(source.episode);
         m_start->setCurrentIndex(m_start->findData(startModeName(source.start)));
         m_agents->setValue(source.agents);
+        m_best->setChecked(source.bestCheckpoint);
     }
     pause();
     m_loading = true;
@@ -473,7 +481,8 @@ ReplayDock::Outcome ReplayDock::compute(std::shared_ptr<const GridBuildResult> r
         request.scenario.start = source.start;
         request.scenario.validate(graph->zoneNodeCount());
         if (!source.runDir.isEmpty())
-            policy = loadTrainedRun(source.runDir, request.scenario, *graph).policy;
+            policy = loadTrainedRun(source.runDir, request.scenario, *graph,
+                                    source.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest).policy;
         // Episode k of seed S is episode 0 of seed S + k (BatchedPatrolEnv seeding).
         request.episodes = 1;
         request.seed = source.seed + static_cast<uint64_t>(source.episode);
@@ -738,6 +747,7 @@ void ReplayDock::updateEnabled()
     m_show->setEnabled(ready);
     const bool greedy = m_sourceCombo->currentIndex() <= 0;
     m_agents->setEnabled(greedy);
+    m_best->setEnabled(!greedy);
     const bool has = m_replay != nullptr && !m_loading;
     for (QWidget *w : std::initializer_list<QWidget *>{m_back, m_play, m_forward, m_slider, m_patrols})
         w->setEnabled(has);

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+class QCheckBox;
 class QComboBox;
 class QPainter;
 class QLabel;
@@ -45,6 +46,7 @@ struct ReplaySource
     uint64_t seed = 1;    // S (episode k uses mt19937_64(S + k))
     StartMode start = StartMode::Random;
     int agents = 5;       // N of the greedy (a trained run has its own N and L)
+    bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt
 };
 
 // The route replay (issue 6): one recorded episode of the greedy baseline or of a trained run,
@@ -98,6 +100,7 @@ public:
 
     // Widgets, for tests and the teaching walkthrough.
     QComboBox *sourceCombo() const { return m_sourceCombo; }
+    QCheckBox *bestCheckBox() const { return m_best; }
     QSpinBox *seedSpin() const { return m_seed; }
     QSpinBox *episodeSpin() const { return m_episode; }
     QComboBox *startCombo() const { return m_start; }
@@ -184,6 +187,7 @@ private:
     QString m_lastError;
 
     QComboBox *m_sourceCombo = nullptr;
+    QCheckBox *m_best = nullptr;
     QSpinBox *m_seed = nullptr;
     QSpinBox *m_episode = nullptr;
     QComboBox *m_start = nullptr;
