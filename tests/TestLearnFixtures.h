@@ -3,7 +3,10 @@
 // Shared fixtures of the learning tests (TestTrainer, TestCheckpoint).
 
 #include "CellTable.h"
+#include "env/EvaluationRunner.h"
+#include "env/PatrolGraph.h"
 #include "learn/LearnConfig.h"
+#include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 
 #include <QString>
@@ -90,6 +93,24 @@ inline TrainerSettings tinySettings(const QString &cellsPath, const QString &run
     s.seed = 7;
     s.threads = 1;
     return s;
+}
+
+// Episodes 0..episodes−1 of seed `seed` of a tinySettings run's policy (N = 3, L = 1, sampled;
+// post-step routes), straight from TrainedPolicy + EvaluationRunner; `checkpoint` empty:
+// runDir/checkpoint.pt.
+inline EvaluationResult evaluateTinyRun(const CellTable &cells, const QString &runDir, const QString &checkpoint, StartMode start,
+                                        int episodes, uint64_t seed)
+{
+    const PatrolGraph graph(cells);
+    EvaluationRequest request;
+    request.scenario.agents = 3;
+    request.scenario.lineOfSight = 1;
+    request.scenario.start = start;
+    request.episodes = episodes;
+    request.seed = seed;
+    request.routes = RouteKind::PostStep;
+    auto policy = TrainedPolicy::load(runDir, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
+    return EvaluationRunner::run(graph, request, *policy);
 }
 
 } // namespace patrol::testing

@@ -221,16 +221,7 @@ void TestStudioEvaluation::setUpTrainedDock(EvaluationDock &dock, const CellTabl
 
 EvaluationResult TestStudioEvaluation::evaluateTrained(const CellTable &cells, const QString &runDir, const QString &checkpoint)
 {
-    const PatrolGraph graph(cells);
-    EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = StartMode::Random;
-    request.episodes = 5;
-    request.seed = 1;
-    request.routes = RouteKind::PostStep;
-    auto policy = TrainedPolicy::load(runDir, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
-    return EvaluationRunner::run(graph, request, *policy);
+    return testing::evaluateTinyRun(cells, runDir, checkpoint, StartMode::Random, 5, 1);
 }
 
 void TestStudioEvaluation::dockGreedyBestMatchesExpected()

@@ -86,16 +86,7 @@ void TestStudioReplayTrained::replaysTrainedEpisode()
     QCOMPARE(dock.sourceCombo()->currentData().toString(), m_runDir);
 
     // Episodes 0..3 of seed 5 in one batch, straight from the trained policy.
-    const PatrolGraph graph(m_cells);
-    EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = StartMode(start);
-    request.episodes = 4;
-    request.seed = 5;
-    request.routes = RouteKind::PostStep;
-    auto policy = TrainedPolicy::load(m_runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
-    const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    const EvaluationResult direct = testing::evaluateTinyRun(m_cells, m_runDir, QString(), StartMode(start), 4, 5);
     const EpisodeRun &run = direct.runs[static_cast<size_t>(episode)];
     for (int i = 0; i < 3; ++i) {
         QCOMPARE(r.node(0, i), run.starts[static_cast<size_t>(i)]);
@@ -140,17 +131,8 @@ void TestStudioReplayTrained::replaysBestCheckpoint()
     QVERIFY(dock.bestCheckBox()->isChecked() && dock.bestCheckBox()->isEnabled());
     QVERIFY(dock.source().bestCheckpoint);
 
-    const PatrolGraph graph(m_cells);
-    EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = StartMode::Random;
-    request.episodes = 2;
-    request.seed = 5;
-    request.routes = RouteKind::PostStep;
     auto routesOf = [&](const QString &checkpoint) {
-        auto policy = TrainedPolicy::load(other, checkpoint, request.scenario, graph.observationSize(request.scenario), false);
-        return EvaluationRunner::run(graph, request, *policy).runs[1].routes;
+        return testing::evaluateTinyRun(m_cells, other, checkpoint, StartMode::Random, 2, 5).runs[1].routes;
     };
     const auto best = routesOf(Trainer::bestCheckpointPath(other));
     QVERIFY2(best != routesOf(QString()), "the two checkpoints play alike: the test shows nothing");

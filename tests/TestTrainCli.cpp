@@ -106,17 +106,7 @@ void TestTrainCli::evaluateBestReadsBestPt()
     QVERIFY(!viaBest.isEmpty());
 
     // The same episodes played in-process with best.pt's weights.
-    const patrol::CellTable cells = patrol::CellTable::readJsonl(m_cells);
-    const patrol::PatrolGraph graph(cells);
-    patrol::EvaluationRequest request;
-    request.scenario.agents = 3;
-    request.scenario.lineOfSight = 1;
-    request.scenario.start = patrol::StartMode::Random;
-    request.episodes = 10;
-    request.seed = 5;
-    request.routes = patrol::RouteKind::PostStep;
-    auto policy = patrol::TrainedPolicy::load(m_run, bestPath, request.scenario, graph.observationSize(request.scenario), false);
-    const auto direct = patrol::EvaluationRunner::run(graph, request, *policy);
+    const auto direct = patrol::testing::evaluateTinyRun(patrol::CellTable::readJsonl(m_cells), m_run, bestPath, patrol::StartMode::Random, 10, 5);
     const QJsonObject raw = viaBest.value(QStringLiteral("W_raw")).toObject();
     const QJsonObject rounded = viaBest.value(QStringLiteral("W")).toObject();
     const QStringList psi{QStringLiteral("3"), QStringLiteral("5"), QStringLiteral("10"), QStringLiteral("20")};

@@ -119,9 +119,7 @@ PolicyFactory TrainCommand::trainedPolicyFactory()
         if (best) {
             if (!checkpoint.isEmpty())
                 throw PatrolError(QStringLiteral("--best: give either --best or --checkpoint FILE, not both"));
-            checkpoint = Trainer::bestCheckpointPath(runDir);
-            if (!QFile::exists(checkpoint))
-                throw PatrolError(QStringLiteral("--best: %1 has no best.pt (the run has not reached its first evaluation)").arg(runDir));
+            checkpoint = Trainer::existingBestCheckpoint(runDir);
         }
         if (checkpoint.isEmpty() && !QFile::exists(Trainer::checkpointPath(runDir)))
             throw PatrolError(QStringLiteral("--policy %1: not a run folder (no checkpoint.pt)").arg(runDir));

@@ -28,6 +28,16 @@ PolicyModelImpl::PolicyModelImpl(const LearnConfig &config, const ModelShape &sh
         m_mixer = register_module("mixer", QMixer(n, n * d, config.mixerEmbedding));
 }
 
+std::vector<torch::Tensor> PolicyModelImpl::criticSideParameters() const
+{
+    auto parameters = m_critic->parameters();
+    if (m_mixer) {
+        const auto mixer = m_mixer->parameters();
+        parameters.insert(parameters.end(), mixer.begin(), mixer.end());
+    }
+    return parameters;
+}
+
 torch::Tensor PolicyModelImpl::normalise(const torch::Tensor &obs) const
 {
     if (!m_normalise)

@@ -7,6 +7,8 @@
 
 #include <torch/nn/module.h>
 
+#include <vector>
+
 namespace patrol {
 
 // What the networks need to know about the scenario; checked against a checkpoint on load.
@@ -42,6 +44,10 @@ public:
     ActorOutput actorNormalised(const torch::Tensor &input, const torch::Tensor &hidden = {});
     torch::Tensor valueNormalised(const torch::Tensor &input, const torch::Tensor &timeFraction = {});
     torch::Tensor mixNormalised(const torch::Tensor &values, const torch::Tensor &stateInput);
+
+    // The two sides that share no parameters: the actor, and the critic with the mixer.
+    std::vector<torch::Tensor> actorParameters() const { return m_actor->parameters(); }
+    std::vector<torch::Tensor> criticSideParameters() const;
 
     bool hasMixer() const { return m_algorithm == LearnAlgorithm::Vdppo; }
     bool criticTimeInput() const { return m_criticTime; }

@@ -349,11 +349,8 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
     const double firstStepEntropyCoeff = learn.firstStepEntropyCoeffAt(iteration, totalIterations);
     const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
     const double klStop = learn.klEarlyStop > 0 ? learn.klEarlyStop * learn.klTarget : 0.0;
-    std::vector<torch::Tensor> actorParameters, criticParameters;
-    if (learn.gradClipNorm > 0) {
-        for (const auto &p : model->named_parameters())
-            (p.key().rfind("actor.", 0) == 0 ? actorParameters : criticParameters).push_back(p.value());
-    }
+    const auto actorParameters = model->actorParameters();
+    const auto criticParameters = model->criticSideParameters();
 
     UpdateStats stats;
     bool stopped = false;
@@ -445,22 +442,22 @@ UpdateStats Trainer::Private::update(const TrainingBatch &b, const Feedback *fee
             if (splitActorCritic)
                 valueLoss = criticFuture.get();
 
-            const double total = policyLoss.item<double>() + klCoeff * meanKl.item<double>()
-                + learn.valueLossCoeff * valueLoss.item<double>() - entropyTerm.item<double>();
+            const double policyValue = policyLoss.item<double>(), klValue = meanKl.item<double>(), value = valueLoss.item<double>();
+            const double total = policyValue + klCoeff * klValue + learn.valueLossCoeff * value - entropyTerm.item<double>();
             if (!std::isfinite(total)) {
                 stats.nonFinite = true; // no optimiser step with a non-finite loss
                 return stats;
             }
             {
                 torch::NoGradGuard noGrad;
-                stats.policyLoss += policyLoss.item<double>();
-                stats.valueLoss += valueLoss.item<double>();
-                stats.kl += meanKl.item<double>();
+                stats.policyLoss += policyValue;
+                stats.valueLoss += value;
+                stats.kl += klValue;
                 stats.entropy += meanEntropy.item<double>();
                 stats.clipFraction += mean(((ratio - 1.0f).abs() > clip).to(torch::kFloat32)).item<double>();
                 ++stats.minibatches;
             }
-            if (klStop > 0 && meanKl.item<double>() > klStop) {
+            if (klStop > 0 && klValue > klStop) {
                 stopped = true; // the policy has moved far enough this iteration: no step, no more epochs
                 break;
             }
@@ -598,6 +595,14 @@ QString Trainer::checkpointPath(const QString &runDir)
 QString Trainer::bestCheckpointPath(const QString &runDir)
 {
     return runDir + QStringLiteral("/best.pt");
+}
+
+QString Trainer::existingBestCheckpoint(const QString &runDir)
+{
+    const QString path = bestCheckpointPath(runDir);
+    if (!QFile::exists(path))
+        throw PatrolError(QStringLiteral("%1 has no best.pt (the run has not reached its first evaluation)").arg(runDir));
+    return path;
 }
 
 bool Trainer::isBetterEvaluation(const EvaluationMetrics &candidate, const EvaluationMetrics &best)

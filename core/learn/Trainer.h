@@ -80,6 +80,8 @@ public:
 
     static QString checkpointPath(const QString &runDir);
     static QString bestCheckpointPath(const QString &runDir);
+    // runDir/best.pt; throws PatrolError naming the folder when the run has none yet.
+    static QString existingBestCheckpoint(const QString &runDir);
     // True when `candidate` beats `best`: higher W3, ties broken by W5, W10, W20; `best` with no
     // episodes is beaten by any evaluation.
     static bool isBetterEvaluation(const EvaluationMetrics &candidate, const EvaluationMetrics &best);

@@ -42,7 +42,7 @@ UpdateCost UpdateCost::count(const LearnConfig &config, int agents, int observat
     // Actor: encoder (data in), GRU (input gates 3H·in, hidden gates 3H·H), 9 logits.
     double actorBackward = 0;
     {
-        std::vector<int> encoder = config.encoderLayers;
+        const std::vector<int> &encoder = config.encoderLayers;
         const int encoded = encoder.empty() ? d : encoder.back();
         if (config.gruSize > 0) {
             const StackCost enc = encoder.empty() ? StackCost{} : linearStack(d, {encoder.begin(), encoder.end() - 1}, encoder.back());

@@ -15,12 +15,7 @@ TrainedRun loadTrainedRun(const QString &runDir, const ScenarioConfig &scenario,
 {
     if (!QFileInfo(runDir).isDir() || !QFile::exists(Trainer::checkpointPath(runDir)))
         throw PatrolError(QStringLiteral("%1: not a trained run folder (no checkpoint.pt)").arg(runDir));
-    QString checkpoint;
-    if (which == RunCheckpoint::Best) {
-        checkpoint = Trainer::bestCheckpointPath(runDir);
-        if (!QFile::exists(checkpoint))
-            throw PatrolError(QStringLiteral("%1: no best.pt (the run has not reached its first evaluation)").arg(runDir));
-    }
+    const QString checkpoint = which == RunCheckpoint::Best ? Trainer::existingBestCheckpoint(runDir) : QString();
     auto trained = TrainedPolicy::load(runDir, checkpoint, scenario, graph.observationSize(scenario), false);
     TrainedRun run;
     run.method = toString(trained->checkpointState().learn.algorithm).toUpper();
