@@ -9,6 +9,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# ccache, when installed, caches every compile; BASEDIR makes its hits independent of the clone's
+# folder, and the sloppiness lets it cache the units that use a precompiled header.
+find_program(PATROL_CCACHE ccache)
+if(PATROL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${PATROL_CCACHE})
+endif()
+function(patrol_ccache_pch target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -fpch-preprocess)
+  endif()
+endfunction()
+
+include(GNUInstallDirs)
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent PrintSupport Svg Test LinguistTools)
 find_package(Torch REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -21,8 +36,7 @@ qt_standard_project_setup()
 add_library(patrol_options INTERFACE)
 target_compile_definitions(patrol_options INTERFACE
   QT_NO_KEYWORDS
-  PATROL_VERSION="${PROJECT_VERSION}"
-  PATROL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PATROL_VERSION="${PROJECT_VERSION}")
 target_compile_features(patrol_options INTERFACE cxx_std_20)
 
 enable_testing()
@@ -31,4 +45,6 @@ add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(translations)
+add_subdirectory(resources)
 add_subdirectory(tests)
+include(cmake/Packaging.cmake)

@@ -1,9 +1,12 @@
+include(report/report.cmake)
+
 # patrol_app: the main window and the CLI, as a library; the executables are thin mains.
 add_library(patrol_app SHARED
   cli/BenchCommand.cpp cli/BenchCommand.h
   cli/CliCommand.h
   cli/CliCommands.cpp cli/CliCommands.h
   cli/CliMain.cpp
+  cli/MapBench.cpp cli/MapBench.h
   studio/MainWindow.cpp studio/MainWindow.h
   studio/StudioMain.cpp studio/StudioMain.h
 )
@@ -16,7 +19,7 @@ include(cli/study.cmake OPTIONAL)
 include(cli/report.cmake OPTIONAL)
 include(studio/studio.cmake OPTIONAL)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_widgets Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_render patrol_report patrol_widgets Qt6::Widgets Qt6::Concurrent)
 
 qt_add_executable(patrol main_cli.cpp)
 target_link_libraries(patrol PRIVATE patrol_app)

@@ -1,6 +1,7 @@
 # patrol_core: GDAL, Torch, Eigen and Qt Core only; never Gui or Widgets.
 add_library(patrol_core SHARED
   CellTable.cpp CellTable.h
+  DataPaths.cpp DataPaths.h
   Feedback.cpp Feedback.h
   PartialFile.cpp PartialFile.h
   GridCell.h

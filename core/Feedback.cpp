@@ -18,9 +18,21 @@ bool Feedback::waitWhilePaused() const
     return !isCanceled();
 }
 
+std::unique_ptr<Feedback> Feedback::child(double from, double to)
+{
+    auto child = std::make_unique<Feedback>();
+    child->m_parent = this;
+    child->m_from = from;
+    child->m_to = to;
+    child->m_intervalMs = m_intervalMs;
+    return child;
+}
+
 void Feedback::setProgress(double percent)
 {
     percent = std::clamp(percent, 0.0, 100.0);
+    if (m_parent)
+        m_parent->setProgress(m_from + (m_to - m_from) * percent / 100.0);
     m_progress.store(percent, std::memory_order_relaxed);
     std::function<void(double)> callback;
     {

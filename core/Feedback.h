@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 
 namespace patrol {
@@ -19,8 +20,9 @@ class Feedback : public QObject
 public:
     explicit Feedback(QObject *parent = nullptr);
 
-    bool isCanceled() const { return m_canceled.load(std::memory_order_relaxed); }
-    bool isPaused() const { return m_paused.load(std::memory_order_relaxed); }
+    // A child's state includes its parent's: cancelling or pausing the parent stops the child too.
+    bool isCanceled() const { return m_canceled.load(std::memory_order_relaxed) || (m_parent && m_parent->isCanceled()); }
+    bool isPaused() const { return m_paused.load(std::memory_order_relaxed) || (m_parent && m_parent->isPaused()); }
 
     // Blocks while paused; returns false when cancelled (while paused or before).
     bool waitWhilePaused() const;
@@ -33,6 +35,11 @@ public:
     void setProgressCallback(std::function<void(double)> callback);
 
     void setProgressIntervalMs(int ms) { m_intervalMs = ms; }
+
+    // One stage of staged work: the child's 0..100 % is this feedback's from..to %. Cancelling or
+    // pausing this feedback reaches the child; the child's own cancel stays with the child. The
+    // child must not outlive this feedback.
+    std::unique_ptr<Feedback> child(double from, double to);
 
 public Q_SLOTS:
     void cancel();
@@ -52,6 +59,9 @@ private:
     QElapsedTimer m_sinceEmit;
     double m_lastEmitted = -1.0;
     std::function<void(double)> m_callback;
+    Feedback *m_parent = nullptr;
+    double m_from = 0.0;
+    double m_to = 100.0;
 };
 
 // Cheap helper for loops: check cancellation every `stride` iterations.

@@ -8,7 +8,9 @@ function(patrol_add_test name)
     PATROL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PATROL_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data/samples"
     PATROL_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
-    PATROL_BINARY_DIR="${CMAKE_BINARY_DIR}/bin")
+    PATROL_BINARY_DIR="${CMAKE_BINARY_DIR}/bin"
+    PATROL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PATROL_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()

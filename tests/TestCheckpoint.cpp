@@ -5,6 +5,7 @@
 #include "PatrolError.h"
 #include "env/PatrolGraph.h"
 #include "learn/Checkpoint.h"
+#include "learn/PolicyModel.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 

@@ -1,4 +1,4 @@
-// The comparison table (issue 6): best values per column, the paper's Markdown and LaTeX layout
+// The comparison table: best values per column, the paper's Markdown and LaTeX layout
 // with the best in bold, CSV with the spread over episodes, and atomic writing. The rows are the
 // paper's zone 3 rows (model-spec §8.3) and hand-made spreads, so every expected text is written
 // out by hand below.

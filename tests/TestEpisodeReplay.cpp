@@ -1,4 +1,4 @@
-// The route replay (issue 6) on a real greedy evaluation of the Mesa sample: the runs file written
+// The route replay on a real greedy evaluation of the Mesa sample: the runs file written
 // as `patrol evaluate --runs` writes it is read back, and the replay places every patrol at the
 // recorded node for every t; its visit counts, observation windows, masks and reward terms equal
 // those of an independent live run of the environment with the greedy policy; its Top_ψ counters

@@ -8,7 +8,7 @@
 
 using namespace patrol::test;
 
-// Every bullet of issue 2's bad-input list, through `patrol grid`: a non-zero exit, a message that
+// Every kind of bad input, through `patrol grid`: a non-zero exit, a message that
 // names the file or flag and what was expected, and no output file left behind.
 class TestGridErrors : public QObject
 {

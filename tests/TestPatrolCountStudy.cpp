@@ -1,4 +1,4 @@
-// The patrol-count study (issue 6): the knee rule on hand-made curves, the greedy values on Mesa
+// The patrol-count study: the knee rule on hand-made curves, the greedy values on Mesa
 // against tests/data/mesa-reference/expected.md, methods that only run with some N, episodes,
 // errors and cancellation.
 
@@ -212,7 +212,7 @@ void TestPatrolCountStudy::methodsWithFixedN()
     StudyMethod fixed = StudyMethod::greedy();
     fixed.name = QStringLiteral("only N = 3");
     const auto inner = fixed.make;
-    fixed.make = [inner](const ScenarioConfig &s, const PatrolGraph &g) -> std::optional<StudyPolicy> {
+    fixed.make = [inner](const ScenarioConfig &s, const PatrolGraph &g) -> std::optional<PolicyChoice> {
         if (s.agents != 3)
             return std::nullopt;
         return inner(s, g);

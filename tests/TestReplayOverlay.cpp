@@ -4,6 +4,7 @@
 // patrol in its colour (patrols sharing a cell spread apart), the selected patrol's (2L+1)² box,
 // and hit-testing of the markers.
 
+#include "PatrolPalette.h"
 #include "MapRenderer.h"
 #include "ReplayOverlay.h"
 #include "TestEnvFixtures.h"
@@ -134,14 +135,14 @@ void TestReplayOverlay::markersAndHits()
     for (int i = 0; i < 3; ++i) {
         const QPointF p = m_viewport.worldToScreen(overlay.markerWorldPosition(i, 2));
         const QPointF beside = p + QPointF(0.6 * overlay.markerRadius(m_viewport), 0.0);
-        QCOMPARE(image.pixelColor(beside.toPoint()), ReplayOverlay::patrolColour(i));
+        QCOMPARE(image.pixelColor(beside.toPoint()), PatrolPalette::colour(i));
         QCOMPARE(overlay.patrolAt(m_viewport, p), i);
     }
     QCOMPARE(overlay.patrolAt(m_viewport, m_viewport.worldToScreen(QPointF(19.5 * kCell, 9.5 * kCell))), -1);
     // Distinct colours for the first ten patrols.
     for (int i = 0; i < 10; ++i)
         for (int j = i + 1; j < 10; ++j)
-            QVERIFY(ReplayOverlay::patrolColour(i) != ReplayOverlay::patrolColour(j));
+            QVERIFY(PatrolPalette::colour(i) != PatrolPalette::colour(j));
 }
 
 void TestReplayOverlay::topCellOutlined()
@@ -195,7 +196,7 @@ void TestReplayOverlay::svgDevice()
     const QByteArray text = buffer.data();
     QVERIFY(text.contains("<svg"));
     for (int i = 0; i < 3; ++i)
-        QVERIFY(text.contains(ReplayOverlay::patrolColour(i).name().toLatin1()));
+        QVERIFY(text.contains(PatrolPalette::colour(i).name().toLatin1()));
     QVERIFY(text.contains("t = 2"));
 }
 

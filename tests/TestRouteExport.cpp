@@ -1,4 +1,4 @@
-// The route export of the replay (issue 6): GeoJSON, GPX and GeoPackage written for a greedy Mesa
+// The route export of the replay: GeoJSON, GPX and GeoPackage written for a greedy Mesa
 // episode and read back with GDAL: one feature per patrol, T + 1 vertices, first and last vertices
 // at the cell centres transformed to lon/lat here (independently of RouteExport), and the per-step
 // times (10 minutes a step from the shift start).

@@ -6,7 +6,7 @@
 #include "TestStudioFixtures.h"
 #include "studio/CrimeFilterPanel.h"
 #include "studio/ScenarioDock.h"
-#include "studio/StudioProject.h"
+#include "StudioProject.h"
 
 #include <QAbstractItemModelTester>
 #include <QCheckBox>

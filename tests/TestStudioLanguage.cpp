@@ -73,7 +73,7 @@ void TestStudioLanguage::everySourceStringIsInTheTranslation()
     const QRegularExpression trCall(QStringLiteral(R"re(\btr\(\s*"((?:[^"\\]|\\.)*)"\s*[,)])re"));
     QStringList missing;
     int literals = 0;
-    for (const char *folder : {"/app/studio", "/widgets"}) {
+    for (const char *folder : {"/app/studio", "/app/report", "/widgets"}) {
         QDirIterator it(QStringLiteral(PATROL_SOURCE_DIR) + QLatin1String(folder), {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files);
         while (it.hasNext()) {
             const QString path = it.next();

@@ -1,5 +1,5 @@
 #include "PatrolError.h"
-#include "studio/StudioProject.h"
+#include "StudioProject.h"
 
 #include <QDir>
 #include <QFile>

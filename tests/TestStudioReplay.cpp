@@ -1,4 +1,4 @@
-// The Replay dock (issue 6) offscreen on the Mesa grid: it replays the greedy episode that an
+// The Replay dock offscreen on the Mesa grid: it replays the greedy episode that an
 // independent EvaluationRunner records; the slider and the step buttons move the markers to the
 // recorded nodes; stepping forward, back and seeking reach the same state; the observation box,
 // action mask and reward labels show the replay's values (checked against the graph and the
@@ -6,6 +6,7 @@
 // export as PNG/SVG (and the whole episode as PNG frames), routes as GPX; and the main window
 // holds the dock as a tab with a View › Panels toggle.
 
+#include "PatrolPalette.h"
 #include "MesaSample.h"
 #include "MapView.h"
 #include "PatrolError.h"
@@ -219,7 +220,7 @@ void TestStudioReplay::sliderAndButtonsMoveMarkers()
     const qreal dpr = image.devicePixelRatio();
     const QPointF sample = after + QPointF(0.6 * overlay.markerRadius(m_view->viewport()), 0.0);
     const QColor seen = image.pixelColor((sample * dpr).toPoint());
-    const QColor colour = ReplayOverlay::patrolColour(i);
+    const QColor colour = PatrolPalette::colour(i);
     QVERIFY2(std::abs(seen.red() - colour.red()) < 40 && std::abs(seen.green() - colour.green()) < 40 && std::abs(seen.blue() - colour.blue()) < 40,
              qPrintable(seen.name() + QStringLiteral(" vs ") + colour.name()));
     Q_UNUSED(before);
@@ -414,7 +415,7 @@ void TestStudioReplay::exports()
     // The exported frame shows the selected patrol at its node.
     const ReplayOverlay &overlay = m_dock->tool()->overlay();
     const QPointF at = m_view->viewport().worldToScreen(overlay.markerWorldPosition(0, 25)) + QPointF(0.6 * overlay.markerRadius(m_view->viewport()), 0.0);
-    const QColor seen = image.pixelColor(at.toPoint()), colour = ReplayOverlay::patrolColour(0);
+    const QColor seen = image.pixelColor(at.toPoint()), colour = PatrolPalette::colour(0);
     QVERIFY2(std::abs(seen.red() - colour.red()) < 30 && std::abs(seen.green() - colour.green()) < 30 && std::abs(seen.blue() - colour.blue()) < 30,
              qPrintable(seen.name() + QStringLiteral(" vs ") + colour.name()));
     const QString svg = dir.filePath(QStringLiteral("frame.svg"));
@@ -423,7 +424,7 @@ void TestStudioReplay::exports()
     QVERIFY(svgFile.open(QIODevice::ReadOnly));
     const QByteArray svgText = svgFile.readAll();
     QVERIFY(svgText.contains("<svg"));
-    QVERIFY(svgText.contains(ReplayOverlay::patrolColour(0).name().toLatin1()));
+    QVERIFY(svgText.contains(PatrolPalette::colour(0).name().toLatin1()));
     QVERIFY(!m_dock->exportFrame(dir.filePath(QStringLiteral("frame.bmp"))));
     QVERIFY(m_dock->lastError().contains(QStringLiteral(".png or .svg")));
 

@@ -1,4 +1,4 @@
-// The Replay dock on a trained run (issue 6): a tiny VDPPO run (TestLearnFixtures.h) replayed as
+// The Replay dock on a trained run: a tiny VDPPO run (TestLearnFixtures.h) replayed as
 // episode k of seed S is the episode k that TrainedPolicy + EvaluationRunner record for seed S
 // with all episodes in one batch (its post-step route, start node first), with the run's own N
 // and L (the observation window is (2L+1)²); a folder that is not a run is refused.

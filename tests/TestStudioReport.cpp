@@ -1,4 +1,4 @@
-// The report of issue 6 ("Reports") on the Mesa sample: File > Report writes a PDF and an XHTML
+// The studio's report on the Mesa sample: File > Report writes a PDF and an XHTML
 // version. Checked independently of the writer: the PDF's page count (pdfinfo) against the layout
 // rules of ReportWriter applied to the counts of the content; its text (pdftotext) and the HTML's
 // (QXmlStreamReader) hold the table header, the zone name, every route sheet heading, the seed and
@@ -16,7 +16,7 @@
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
 #include "studio/MainWindow.h"
-#include "studio/ReportWriter.h"
+#include "ReportWriter.h"
 #include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
 

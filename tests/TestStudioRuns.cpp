@@ -1,4 +1,4 @@
-// The Runs dock (issue 6): every run of the project with its config, seed, status, best W3 and
+// The Runs dock: every run of the project with its config, seed, status, best W3 and
 // duration, read back from the run folders; Reopen, Resume, Duplicate and Delete; runs kept in the
 // project file. Real tiny VDPPO runs on the 40-node hotspot grid of TestLearnFixtures.h (N = 3,
 // L = 1, random start, seed 7; 1,600 env steps per iteration), as TestStudioTraining. The expected
@@ -6,11 +6,12 @@
 
 #include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
+#include "learn/RunFolder.h"
 #include "learn/RunSummary.h"
 #include "studio/RunListModel.h"
 #include "studio/RunsDock.h"
-#include "studio/StudioProject.h"
-#include "studio/TrainingCurves.h"
+#include "StudioProject.h"
+#include "TrainingCurves.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 
@@ -239,7 +240,7 @@ void TestStudioRuns::resumeToTheEnd(RunsDock &runs, TrainingDock &dock, int row)
     QCOMPARE(dock.curves()->w3, expected.w3);
     QCOMPARE(dock.curves()->baselineW[0], expected.baselineW[0]);
     // Two training sessions: the duration adds the first's wall time up to the checkpoint.
-    const RunStatusMarker marker = *RunStatusMarker::read(dir);
+    const RunStatusMarker marker = *RunFolder(dir).readStatus();
     QCOMPARE(marker.segments.size(), 2);
     QCOMPARE(marker.segments[0], 0);
     QVERIFY(marker.segments[1] >= 0 && marker.segments[1] < kIterations);
@@ -294,7 +295,7 @@ void TestStudioRuns::closedMidRunIsInterrupted()
     const RunSummary summary = RunSummary::read(runDir);
     QCOMPARE(summary.status, RunStatus::Interrupted);
     QVERIFY(summary.isResumable());
-    QCOMPARE(RunStatusMarker::read(runDir)->status, RunStatus::Interrupted);
+    QCOMPARE(RunFolder(runDir).readStatus()->status, RunStatus::Interrupted);
     // A new studio lists it as interrupted and resumes it.
     TrainingDock dock;
     dock.setShowDialogs(false);

@@ -1,4 +1,4 @@
-// The Patrol Count dock with the project's trained runs (issue 6): beside the greedy, one curve per
+// The Patrol Count dock with the project's trained runs: beside the greedy, one curve per
 // run trained on the grid shown, with markers at the N it can be evaluated at (the N it was
 // trained for: D = N + 2·(2L+1)² fixes the network's input). The plotted values must equal
 // TrainedPolicy + EvaluationRunner computed here for the same seed and episodes; a run trained on

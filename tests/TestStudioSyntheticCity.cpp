@@ -1,4 +1,4 @@
-// File › New Synthetic City… (issue 6, teaching mode): the dialog's presets and parameters give
+// File › New Synthetic City… (teaching mode): the dialog's presets and parameters give
 // the SyntheticCityConfig they show; the studio generates exactly what SyntheticCity::generate
 // writes for that config (every feature compared, read back with OGR), opens a project on it
 // with streets, crimes and the zone, and ends with the grid GridBuilder builds from the same file

@@ -1,4 +1,4 @@
-// Teaching mode (issue 6): the guided walkthrough driven through its dock, on the Mesa sample and
+// Teaching mode: the guided walkthrough driven through its dock, on the Mesa sample and
 // on the classroom synthetic city: data, zone, grid, greedy (stepped by hand), a short training,
 // the trained replay and the comparison. Every step is checked against what the core computes on
 // its own for the same input. With PATROL_SCREENSHOT_DIR set it saves docs/teaching-*.png there.
@@ -14,7 +14,7 @@
 #include "studio/EvaluationDock.h"
 #include "studio/MainWindow.h"
 #include "studio/ReplayDock.h"
-#include "studio/StudioProject.h"
+#include "StudioProject.h"
 #include "studio/TeachingDock.h"
 #include "studio/TeachingLesson.h"
 #include "studio/TrainingDock.h"

@@ -5,7 +5,7 @@
 
 #include "TestLearnFixtures.h"
 #include "learn/Checkpoint.h"
-#include "studio/TrainingCurves.h"
+#include "TrainingCurves.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 

@@ -9,8 +9,8 @@
 #include "TestStudioFixtures.h"
 #include "ZoneDrawTool.h"
 #include "grid/GridBuilder.h"
-#include "studio/StudioProject.h"
-#include "studio/TrainingCurves.h"
+#include "StudioProject.h"
+#include "TrainingCurves.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 

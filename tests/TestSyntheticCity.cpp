@@ -1,4 +1,4 @@
-// The synthetic city generator (issue 6, teaching mode): counts worked out by hand on small
+// The synthetic city generator (teaching mode): counts worked out by hand on small
 // lattices, determinism per seed, hotspot concentration against a bound derived from the Gaussian,
 // the grid GridBuilder builds from it, and bad configs and outputs.
 

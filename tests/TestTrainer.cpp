@@ -142,7 +142,7 @@ void TestTrainer::sameSeedSameMetrics()
     QCOMPARE(config.value(QStringLiteral("scenario")).toObject().value(QStringLiteral("agents")).toInt(), 3);
     QVERIFY(config.value(QStringLiteral("versions")).toObject().contains(QStringLiteral("libtorch")));
     QCOMPARE(config.value(QStringLiteral("cells")).toObject().value(QStringLiteral("sha256")).toString().size(), 64);
-    // Every iteration record has the fields of the issue.
+    // Every iteration record has all the training-metric fields below.
     const auto first = QJsonDocument::fromJson(a.split('\n').at(1)).object();
     for (const char *key : {"iteration", "env_steps", "reward_mean", "reward_min", "reward_max", "policy_loss", "value_loss",
                             "entropy", "kl", "kl_coeff", "clip_fraction", "lr"})

@@ -1,4 +1,4 @@
-# Tests of the environment, the greedy baseline and the coverage metrics (issue 3).
+# Tests of the environment, the greedy baseline and the coverage metrics.
 patrol_add_test(TestEnvTraces LIBS patrol_core)
 patrol_add_test(TestEnvWorkedExamples LIBS patrol_core)
 patrol_add_test(TestMetricsCoverage LIBS patrol_core)

@@ -1,4 +1,4 @@
-# Learning core tests (issue 4).
+# Learning core tests.
 patrol_add_test(TestGae LIBS patrol_core)
 patrol_add_test(TestMixer LIBS patrol_core)
 patrol_add_test(TestUpdateCost LIBS patrol_core)

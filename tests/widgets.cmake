@@ -7,5 +7,5 @@ patrol_add_test(TestMapZoneSelect LIBS patrol_widgets)
 # The same view tests on a 2x (HiDPI) screen.
 add_test(NAME TestMapViewHiDpi COMMAND TestMapView)
 set_tests_properties(TestMapViewHiDpi PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")
-# The route replay overlay (issue 6), on a plain image and an SVG generator.
+# The route replay overlay, on a plain image and an SVG generator.
 patrol_add_test(TestReplayOverlay LIBS patrol_widgets Qt6::Svg)

@@ -4,32 +4,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="28"/>
+        <location filename="../app/studio/StudioMain.cpp" line="29"/>
         <source>PatrolStudio: plan police patrol routes with cooperative multi-agent RL.</source>
         <translation>PatrolStudio: planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="32"/>
+        <location filename="../app/studio/StudioMain.cpp" line="33"/>
         <source>Project file (.patrolproj) to open; default: the bundled Mesa sample.</source>
         <translation>Archivo de proyecto (.patrolproj) que abrir; por defecto, la muestra de Mesa incluida.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="34"/>
+        <location filename="../app/studio/StudioMain.cpp" line="35"/>
         <source>Save the window to FILE once the grid is shown, then quit.</source>
         <translation>Guarda la ventana en FILE cuando se muestre la cuadrícula y sale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="38"/>
+        <location filename="../app/studio/StudioMain.cpp" line="39"/>
         <source>User interface language (en, es); default: the system&apos;s, or the one saved in the settings.</source>
         <translation>Idioma de la interfaz (en, es); por defecto, el del sistema o el guardado en la configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="41"/>
+        <location filename="../app/studio/StudioMain.cpp" line="42"/>
         <source>Start with a new, empty project instead of the sample.</source>
         <translation>Empezar con un proyecto nuevo y vacío en lugar del ejemplo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="44"/>
+        <location filename="../app/studio/StudioMain.cpp" line="45"/>
         <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison).</source>
         <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación).</translation>
     </message>
@@ -440,157 +440,157 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="48"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="47"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="59"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="61"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="63"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="83"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="92"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="94"/>
         <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="101"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="102"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="104"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="129"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="128"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="142"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="141"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="143"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="145"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="146"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="145"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="222"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="230"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="320"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
         <source>Evaluation cancelled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="325"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="331"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -598,48 +598,48 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="339"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="283"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="348"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="292"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="357"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="301"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="368"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="312"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="372"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="316"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="376"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="320"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="380"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="386"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="324"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="330"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="405"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="349"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="406"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="350"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -1557,463 +1557,463 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="78"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="79"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="85"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="86"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="540"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="531"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="118"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="123"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="126"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="127"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="138"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="139"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="142"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="606"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="143"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="145"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="153"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="156"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="168"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="169"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="178"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="179"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="180"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="181"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="189"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="190"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="197"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="201"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="202"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="219"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="220"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="233"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="708"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="262"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="365"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="450"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="369"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="454"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="402"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="406"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="414"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="418"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="415"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="419"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="437"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="441"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="460"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="463"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="513"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="504"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="541"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="532"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="594"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="585"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="663"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="654"/>
         <source>patrol_%1 — node %2%3, reward %4</source>
         <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="666"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="657"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="678"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="691"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="682"/>
         <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="698"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="689"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="706"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="706"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="708"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="780"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="771"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="774"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="777"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="800"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="792"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="787"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="806"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="797"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="816"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="807"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="819"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="810"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="920"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="813"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="901"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="829"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="820"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="831"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="833"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="835"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="844"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="307"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="875"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="310"/>
         <source>frames export %1: cancelled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="875"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="838"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2021,40 +2021,40 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="891"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="929"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="907"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="908"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="934"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="915"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="936"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="938"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="944"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="947"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="925"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -2062,17 +2062,22 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportTask</name>
     <message>
-        <location filename="../app/studio/ReportTask.cpp" line="128"/>
+        <location filename="../app/studio/ReportTask.cpp" line="25"/>
+        <source>Report: cancelled</source>
+        <translation>Informe: cancelado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="31"/>
         <source>Report: a report is being written; wait for it to finish</source>
         <translation>Informe: se está escribiendo un informe; espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportTask.cpp" line="133"/>
+        <location filename="../app/studio/ReportTask.cpp" line="36"/>
         <source>Report: there is no grid with zone cells yet; build the grid first</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportTask.cpp" line="165"/>
+        <location filename="../app/studio/ReportTask.cpp" line="68"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
     </message>
@@ -2080,518 +2085,515 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportWriter</name>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="190"/>
+        <location filename="../app/report/ReportWriter.cpp" line="191"/>
         <source>PatrolStudio %1 · %2 · %3</source>
         <translation>PatrolStudio %1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="191"/>
+        <location filename="../app/report/ReportWriter.cpp" line="192"/>
         <source>Page %1 of %2</source>
         <translation>Página %1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="199"/>
+        <location filename="../app/report/ReportWriter.cpp" line="200"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="201"/>
+        <location filename="../app/report/ReportWriter.cpp" line="202"/>
         <source>best (highest-σ cells)</source>
         <translation>mejor (celdas de mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="203"/>
+        <location filename="../app/report/ReportWriter.cpp" line="204"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="212"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="299"/>
+        <location filename="../app/report/ReportWriter.cpp" line="213"/>
+        <location filename="../app/report/ReportWriter.cpp" line="300"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="213"/>
+        <location filename="../app/report/ReportWriter.cpp" line="214"/>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="214"/>
+        <location filename="../app/report/ReportWriter.cpp" line="215"/>
         <source>Cell size s</source>
         <translation>Tamaño de celda s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="214"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="215"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="250"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="215"/>
+        <location filename="../app/report/ReportWriter.cpp" line="216"/>
+        <location filename="../app/report/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="252"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="215"/>
+        <location filename="../app/report/ReportWriter.cpp" line="216"/>
         <source>Snap distance D</source>
         <translation>Distancia de ajuste D</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="216"/>
+        <location filename="../app/report/ReportWriter.cpp" line="217"/>
         <source>Crimes counted</source>
         <translation>Delitos contados</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="217"/>
+        <location filename="../app/report/ReportWriter.cpp" line="218"/>
         <source>Patrols N</source>
         <translation>Patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="218"/>
+        <location filename="../app/report/ReportWriter.cpp" line="219"/>
         <source>Line of sight L</source>
         <translation>Línea de visión L</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="219"/>
+        <location filename="../app/report/ReportWriter.cpp" line="220"/>
         <source>%1 (the greedy baseline of the episode sees L = 6)</source>
         <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="221"/>
+        <location filename="../app/report/ReportWriter.cpp" line="222"/>
         <source>Steps T</source>
         <translation>Pasos T</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="221"/>
+        <location filename="../app/report/ReportWriter.cpp" line="222"/>
         <source>%1 (%2 min each, shift %3–%4)</source>
         <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="225"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="264"/>
+        <location filename="../app/report/ReportWriter.cpp" line="226"/>
+        <location filename="../app/report/ReportWriter.cpp" line="265"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="226"/>
+        <location filename="../app/report/ReportWriter.cpp" line="227"/>
         <source>ν (out of zone)</source>
         <translation>ν (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="227"/>
+        <location filename="../app/report/ReportWriter.cpp" line="228"/>
         <source>η (normaliser)</source>
         <translation>η (normalizador)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="228"/>
+        <location filename="../app/report/ReportWriter.cpp" line="229"/>
         <source>α (exploration)</source>
         <translation>α (exploración)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="235"/>
+        <location filename="../app/report/ReportWriter.cpp" line="236"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="236"/>
+        <location filename="../app/report/ReportWriter.cpp" line="237"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="236"/>
+        <location filename="../app/report/ReportWriter.cpp" line="237"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="237"/>
+        <location filename="../app/report/ReportWriter.cpp" line="238"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="237"/>
+        <location filename="../app/report/ReportWriter.cpp" line="238"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="238"/>
+        <location filename="../app/report/ReportWriter.cpp" line="239"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="239"/>
+        <location filename="../app/report/ReportWriter.cpp" line="240"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="240"/>
+        <location filename="../app/report/ReportWriter.cpp" line="241"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="241"/>
+        <location filename="../app/report/ReportWriter.cpp" line="242"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="242"/>
+        <location filename="../app/report/ReportWriter.cpp" line="243"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="242"/>
+        <location filename="../app/report/ReportWriter.cpp" line="243"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="243"/>
+        <location filename="../app/report/ReportWriter.cpp" line="244"/>
         <source>Street features</source>
         <translation>Entidades de calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="244"/>
+        <location filename="../app/report/ReportWriter.cpp" line="245"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="246"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="246"/>
+        <location filename="../app/report/ReportWriter.cpp" line="247"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="247"/>
+        <location filename="../app/report/ReportWriter.cpp" line="248"/>
         <source>Dropped: too far</source>
         <translation>Descartados: demasiado lejos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="248"/>
+        <location filename="../app/report/ReportWriter.cpp" line="249"/>
         <source>Dropped: outside cells</source>
         <translation>Descartados: fuera de las celdas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="249"/>
+        <location filename="../app/report/ReportWriter.cpp" line="250"/>
         <source>Left out by the filter</source>
         <translation>Excluidos por el filtro</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="250"/>
+        <location filename="../app/report/ReportWriter.cpp" line="251"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="252"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="253"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="262"/>
+        <location filename="../app/report/ReportWriter.cpp" line="263"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="263"/>
+        <location filename="../app/report/ReportWriter.cpp" line="264"/>
         <source>LoS</source>
         <translation>LoS</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="295"/>
+        <location filename="../app/report/ReportWriter.cpp" line="296"/>
         <source>Step</source>
         <translation>Paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="296"/>
+        <location filename="../app/report/ReportWriter.cpp" line="297"/>
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="297"/>
+        <location filename="../app/report/ReportWriter.cpp" line="298"/>
         <source>Cell</source>
         <translation>Celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="298"/>
+        <location filename="../app/report/ReportWriter.cpp" line="299"/>
         <source>Row, col</source>
         <translation>Fila, col.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="300"/>
+        <location filename="../app/report/ReportWriter.cpp" line="301"/>
         <source>Street</source>
         <translation>Calle</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="309"/>
+        <location filename="../app/report/ReportWriter.cpp" line="310"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="309"/>
+        <location filename="../app/report/ReportWriter.cpp" line="310"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="316"/>
+        <location filename="../app/report/ReportWriter.cpp" line="317"/>
         <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
         <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="327"/>
+        <location filename="../app/report/ReportWriter.cpp" line="328"/>
         <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="501"/>
+        <location filename="../app/report/ReportWriter.cpp" line="491"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="501"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="587"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="741"/>
+        <location filename="../app/report/ReportWriter.cpp" line="491"/>
+        <location filename="../app/report/ReportWriter.cpp" line="577"/>
+        <location filename="../app/report/ReportWriter.cpp" line="731"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="546"/>
+        <location filename="../app/report/ReportWriter.cpp" line="536"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="551"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="725"/>
+        <location filename="../app/report/ReportWriter.cpp" line="541"/>
+        <location filename="../app/report/ReportWriter.cpp" line="715"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="553"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="726"/>
+        <location filename="../app/report/ReportWriter.cpp" line="543"/>
+        <location filename="../app/report/ReportWriter.cpp" line="716"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="555"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="575"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="729"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="802"/>
+        <location filename="../app/report/ReportWriter.cpp" line="545"/>
+        <location filename="../app/report/ReportWriter.cpp" line="565"/>
+        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="792"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="555"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="729"/>
+        <location filename="../app/report/ReportWriter.cpp" line="545"/>
+        <location filename="../app/report/ReportWriter.cpp" line="719"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="558"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="732"/>
+        <location filename="../app/report/ReportWriter.cpp" line="548"/>
+        <location filename="../app/report/ReportWriter.cpp" line="722"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="561"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="737"/>
+        <location filename="../app/report/ReportWriter.cpp" line="551"/>
+        <location filename="../app/report/ReportWriter.cpp" line="727"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="565"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="795"/>
+        <location filename="../app/report/ReportWriter.cpp" line="555"/>
+        <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="567"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <location filename="../app/report/ReportWriter.cpp" line="557"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="567"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <location filename="../app/report/ReportWriter.cpp" line="557"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="568"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="798"/>
+        <location filename="../app/report/ReportWriter.cpp" line="558"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="569"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="799"/>
+        <location filename="../app/report/ReportWriter.cpp" line="559"/>
+        <location filename="../app/report/ReportWriter.cpp" line="789"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="581"/>
+        <location filename="../app/report/ReportWriter.cpp" line="571"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="591"/>
+        <location filename="../app/report/ReportWriter.cpp" line="581"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="593"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="742"/>
+        <location filename="../app/report/ReportWriter.cpp" line="583"/>
+        <location filename="../app/report/ReportWriter.cpp" line="732"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="609"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="745"/>
+        <location filename="../app/report/ReportWriter.cpp" line="599"/>
+        <location filename="../app/report/ReportWriter.cpp" line="735"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="610"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="745"/>
+        <location filename="../app/report/ReportWriter.cpp" line="600"/>
+        <location filename="../app/report/ReportWriter.cpp" line="735"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="612"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="746"/>
+        <location filename="../app/report/ReportWriter.cpp" line="602"/>
+        <location filename="../app/report/ReportWriter.cpp" line="736"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="612"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="746"/>
+        <location filename="../app/report/ReportWriter.cpp" line="602"/>
+        <location filename="../app/report/ReportWriter.cpp" line="736"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="613"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="747"/>
+        <location filename="../app/report/ReportWriter.cpp" line="603"/>
+        <location filename="../app/report/ReportWriter.cpp" line="737"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="627"/>
+        <location filename="../app/report/ReportWriter.cpp" line="617"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="627"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="753"/>
+        <location filename="../app/report/ReportWriter.cpp" line="617"/>
+        <location filename="../app/report/ReportWriter.cpp" line="743"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="645"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="770"/>
+        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="760"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="646"/>
+        <location filename="../app/report/ReportWriter.cpp" line="636"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="663"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="773"/>
+        <location filename="../app/report/ReportWriter.cpp" line="653"/>
+        <location filename="../app/report/ReportWriter.cpp" line="763"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="674"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="780"/>
+        <location filename="../app/report/ReportWriter.cpp" line="664"/>
+        <location filename="../app/report/ReportWriter.cpp" line="770"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="674"/>
+        <location filename="../app/report/ReportWriter.cpp" line="664"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="718"/>
+        <location filename="../app/report/ReportWriter.cpp" line="708"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="741"/>
+        <location filename="../app/report/ReportWriter.cpp" line="731"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="770"/>
+        <location filename="../app/report/ReportWriter.cpp" line="760"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="804"/>
+        <location filename="../app/report/ReportWriter.cpp" line="794"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="847"/>
+        <location filename="../app/report/ReportWriter.cpp" line="836"/>
+        <location filename="../app/report/ReportWriter.cpp" line="843"/>
+        <location filename="../app/report/ReportWriter.cpp" line="853"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="876"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="877"/>
-        <source>max</source>
-        <translation>máx.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="878"/>
-        <source>min</source>
-        <translation>mín.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="881"/>
+        <location filename="../app/report/ReportWriter.cpp" line="839"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="888"/>
+        <location filename="../app/report/ReportWriter.cpp" line="844"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="889"/>
+        <location filename="../app/report/ReportWriter.cpp" line="846"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="890"/>
-        <location filename="../app/studio/ReportWriter.cpp" line="894"/>
+        <location filename="../app/report/ReportWriter.cpp" line="845"/>
+        <location filename="../app/report/ReportWriter.cpp" line="847"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="895"/>
+        <location filename="../app/report/ReportWriter.cpp" line="838"/>
+        <source>min–max</source>
+        <translation>mín.–máx.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="848"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="896"/>
+        <location filename="../app/report/ReportWriter.cpp" line="849"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="900"/>
+        <location filename="../app/report/ReportWriter.cpp" line="854"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportWriter.cpp" line="907"/>
+        <location filename="../app/report/ReportWriter.cpp" line="861"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -3002,137 +3004,137 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudyDock</name>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="47"/>
+        <location filename="../app/studio/StudyDock.cpp" line="46"/>
         <source>Patrol Count</source>
         <translation>Número de patrullas</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="60"/>
+        <location filename="../app/studio/StudyDock.cpp" line="59"/>
         <source>from N = </source>
         <translation>desde N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="61"/>
+        <location filename="../app/studio/StudyDock.cpp" line="60"/>
         <source>to </source>
         <translation>hasta </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="64"/>
+        <location filename="../app/studio/StudyDock.cpp" line="63"/>
         <source>Patrols:</source>
         <translation>Patrullas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="66"/>
+        <location filename="../app/studio/StudyDock.cpp" line="65"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="67"/>
+        <location filename="../app/studio/StudyDock.cpp" line="66"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="68"/>
+        <location filename="../app/studio/StudyDock.cpp" line="67"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="72"/>
+        <location filename="../app/studio/StudyDock.cpp" line="71"/>
         <source>Episodes per N from a random start (the greedy from the best start is deterministic: 1)</source>
         <translation>Episodios por N desde un inicio aleatorio (el voraz desde el mejor inicio es determinista: 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="73"/>
+        <location filename="../app/studio/StudyDock.cpp" line="72"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="76"/>
+        <location filename="../app/studio/StudyDock.cpp" line="75"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="77"/>
+        <location filename="../app/studio/StudyDock.cpp" line="76"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="88"/>
+        <location filename="../app/studio/StudyDock.cpp" line="87"/>
         <source>patrols N</source>
         <translation>patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="89"/>
+        <location filename="../app/studio/StudyDock.cpp" line="88"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="317"/>
+        <location filename="../app/studio/StudyDock.cpp" line="303"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="319"/>
+        <location filename="../app/studio/StudyDock.cpp" line="305"/>
         <source>Left out: %1.</source>
         <translation>Excluidos: %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="102"/>
+        <location filename="../app/studio/StudyDock.cpp" line="101"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="126"/>
+        <location filename="../app/studio/StudyDock.cpp" line="121"/>
         <source>Study cancelled.</source>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="199"/>
+        <location filename="../app/studio/StudyDock.cpp" line="181"/>
         <source>%1: no checkpoint</source>
         <translation>%1: sin punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="201"/>
+        <location filename="../app/studio/StudyDock.cpp" line="183"/>
         <source>%1: trained on another grid</source>
         <translation>%1: entrenado en otra cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="262"/>
+        <location filename="../app/studio/StudyDock.cpp" line="248"/>
         <source>%1 (W3…W20)</source>
         <translation>%1 (W3…W20)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="294"/>
+        <location filename="../app/studio/StudyDock.cpp" line="280"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="296"/>
+        <location filename="../app/studio/StudyDock.cpp" line="282"/>
         <source>knee of %1 at N = %2</source>
         <translation>codo de %1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="298"/>
+        <location filename="../app/studio/StudyDock.cpp" line="284"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="304"/>
+        <location filename="../app/studio/StudyDock.cpp" line="290"/>
         <source>%1: not in N = %2…%3</source>
         <translation>%1: fuera de N = %2…%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="309"/>
+        <location filename="../app/studio/StudyDock.cpp" line="295"/>
         <source>N = %1: W3 %2</source>
         <translation>N = %1: W3 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="309"/>
+        <location filename="../app/studio/StudyDock.cpp" line="295"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="315"/>
+        <location filename="../app/studio/StudyDock.cpp" line="301"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>
@@ -3286,12 +3288,12 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>&amp;Generar</translation>
     </message>
     <message>
-        <location filename="../app/studio/SyntheticCityDialog.cpp" line="134"/>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="260"/>
         <source>%1 × %2 km, %3 street features, %4 blocks removed, %5 crimes (%6 background) around %7 hotspots; the zone is the city less %8 m at the edges.</source>
         <translation>%1 × %2 km, %3 entidades de calles, %4 manzanas quitadas, %5 delitos (%6 de fondo) alrededor de %7 focos; la zona es la ciudad menos %8 m en los bordes.</translation>
     </message>
     <message>
-        <location filename="../app/studio/SyntheticCityDialog.cpp" line="157"/>
+        <location filename="../app/studio/SyntheticCityDialog.cpp" line="140"/>
         <source>Generate Into</source>
         <translation>Generar en</translation>
     </message>
@@ -3375,170 +3377,170 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TeachingLesson</name>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="96"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="98"/>
         <source>1. Data</source>
         <translation>1. Datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="97"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="99"/>
         <source>&lt;p&gt;A patrol plan starts from two layers: the city&apos;s &lt;b&gt;streets&lt;/b&gt; and its &lt;b&gt;crime records&lt;/b&gt; (points with a date and a type).&lt;/p&gt;&lt;p&gt;Patrols can only walk where there are streets. Every crime is attached to the streets near it, so that busy corners weigh more than empty blocks.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Un plan de patrullaje parte de dos capas: las &lt;b&gt;calles&lt;/b&gt; de la ciudad y sus &lt;b&gt;registros de delitos&lt;/b&gt; (puntos con una fecha y un tipo).&lt;/p&gt;&lt;p&gt;Las patrullas solo pueden recorrer lugares donde hay calles. Cada delito se asocia a las calles cercanas, de modo que las esquinas concurridas pesan más que las manzanas vacías.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="100"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
         <source>Open the data</source>
         <translation>Abrir los datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="101"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
         <source>2. Patrol zone</source>
         <translation>2. Zona de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
         <source>&lt;p&gt;A &lt;b&gt;zone&lt;/b&gt; is the area that one shift of N patrols covers. Here the lesson imports a zone; you can also draw your own with &lt;i&gt;Zone › Draw Zone&lt;/i&gt; (Ctrl+D): click the corners, press Enter.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Una &lt;b&gt;zona&lt;/b&gt; es el área que cubre un turno de N patrullas. Aquí la lección importa una zona; también puede dibujar la suya con &lt;i&gt;Zona › Dibujar zona&lt;/i&gt; (Ctrl+D): haga clic en las esquinas y pulse Intro.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
         <source>Add the zone</source>
         <translation>Añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="105"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
         <source>3. Grid and heat map</source>
         <translation>3. Cuadrícula y mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
         <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="110"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
         <source>Build the grid</source>
         <translation>Construir la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
         <source>4. Greedy patrols</source>
         <translation>4. Patrullas voraces</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="114"/>
         <source>&lt;p&gt;The &lt;b&gt;greedy baseline&lt;/b&gt;: at every step each patrol moves to the neighbouring cell with the most remaining crime value σ / visits. It starts on the hottest cells.&lt;/p&gt;&lt;p&gt;Press &lt;b&gt;Step&lt;/b&gt; to move the shift on by 10 minutes. Select a patrol in the Replay panel: its &lt;b&gt;observation box&lt;/b&gt; is what it sees around itself (crimes and visits), its &lt;b&gt;action mask&lt;/b&gt; the moves the streets allow, and the &lt;b&gt;reward&lt;/b&gt; of its last move is split into its terms.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La &lt;b&gt;referencia voraz&lt;/b&gt;: en cada paso, cada patrulla se mueve a la celda vecina con mayor valor de delito restante σ / visitas. Parte de las celdas más calientes.&lt;/p&gt;&lt;p&gt;Pulse &lt;b&gt;Paso&lt;/b&gt; para avanzar el turno 10 minutos. Seleccione una patrulla en el panel Reproducción: su &lt;b&gt;caja de observación&lt;/b&gt; es lo que ve a su alrededor (delitos y visitas); su &lt;b&gt;máscara de acciones&lt;/b&gt;, los movimientos que permiten las calles; y la &lt;b&gt;recompensa&lt;/b&gt; de su último movimiento se desglosa en sus términos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
         <source>Show a greedy shift</source>
         <translation>Mostrar un turno voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="120"/>
         <source>5. Learning to cooperate</source>
         <translation>5. Aprender a cooperar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="121"/>
         <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="127"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="128"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="129"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="130"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="134"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="194"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="196"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="198"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="200"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="201"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="203"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="210"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="219"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="221"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="228"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="230"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="234"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="236"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="242"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="263"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="244"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="265"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="274"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="276"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="280"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="294"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="282"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="296"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="282"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="296"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="284"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="298"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="305"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

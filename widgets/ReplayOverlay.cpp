@@ -1,5 +1,7 @@
 #include "ReplayOverlay.h"
 
+#include "PatrolPalette.h"
+
 #include "MapRenderer.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
@@ -18,22 +20,6 @@ void ReplayOverlay::setReplay(std::shared_ptr<const EpisodeReplay> replay)
     m_replay = std::move(replay);
     if (!m_replay || m_selected >= m_replay->agents())
         m_selected = -1;
-}
-
-QColor ReplayOverlay::patrolColour(int patrol)
-{
-    // Okabe–Ito (colour-blind safe) without its black and yellow, then Tableau's extras.
-    static const QColor palette[] = {
-        QColor(0xe6, 0x9f, 0x00), QColor(0x56, 0xb4, 0xe9), QColor(0xd5, 0x5e, 0x00), QColor(0xcc, 0x79, 0xa7),
-        QColor(0x00, 0x9e, 0x73), QColor(0x00, 0x72, 0xb2), QColor(0xe1, 0x57, 0x59), QColor(0x9c, 0x75, 0x5f),
-        QColor(0xb0, 0x7a, 0xa1), QColor(0xff, 0x9d, 0xa7), QColor(0x76, 0xb7, 0xb2), QColor(0xed, 0xc9, 0x48),
-    };
-    constexpr int count = static_cast<int>(sizeof(palette) / sizeof(palette[0]));
-    const int k = ((patrol % count) + count) % count;
-    QColor c = palette[k];
-    if (patrol >= count) // more patrols than colours: darker shades of the same hues
-        c = c.darker(100 + 40 * (patrol / count));
-    return c;
 }
 
 int ReplayOverlay::clampedStep() const
@@ -155,12 +141,12 @@ void ReplayOverlay::paint(QPainter &painter, const MapViewport &viewport) const
     // The selected patrol's observation box.
     if (m_style.showObservationBox && m_selected >= 0 && m_selected < r.agents()) {
         const QRectF box = viewport.worldToScreen(observationBoxWorld(m_selected));
-        QColor fill = patrolColour(m_selected);
+        QColor fill = PatrolPalette::colour(m_selected);
         fill.setAlphaF(0.10);
         painter.setBrush(fill);
         painter.setPen(QPen(Qt::white, 5.0));
         painter.drawRect(box);
-        painter.setPen(QPen(patrolColour(m_selected).darker(130), 2.5, Qt::DashLine));
+        painter.setPen(QPen(PatrolPalette::colour(m_selected).darker(130), 2.5, Qt::DashLine));
         painter.setBrush(Qt::NoBrush);
         painter.drawRect(box);
     }
@@ -175,7 +161,7 @@ void ReplayOverlay::paint(QPainter &painter, const MapViewport &viewport) const
                 const QPointF b = viewport.worldToScreen(markerWorldPosition(i, s));
                 if (a == b)
                     continue;
-                QColor c = patrolColour(i);
+                QColor c = PatrolPalette::colour(i);
                 const double age = static_cast<double>(t - s) / m_style.trailSteps; // 0 newest .. <1
                 c.setAlphaF(std::clamp(1.0 - age, 0.12, 1.0));
                 const double width = (i == m_selected ? 1.6 : 1.0) * std::max(2.0, 0.45 * radius) * (1.0 - 0.5 * age);
@@ -206,10 +192,10 @@ void ReplayOverlay::paint(QPainter &painter, const MapViewport &viewport) const
             painter.drawEllipse(p, rr + 3.5, rr + 3.5);
         }
         painter.setPen(QPen(Qt::white, 1.8));
-        painter.setBrush(patrolColour(i));
+        painter.setBrush(PatrolPalette::colour(i));
         painter.drawEllipse(p, rr, rr);
         if (rr >= 6.0) {
-            const QColor c = patrolColour(i);
+            const QColor c = PatrolPalette::colour(i);
             painter.setPen(0.299 * c.redF() + 0.587 * c.greenF() + 0.114 * c.blueF() > 0.6 ? Qt::black : Qt::white);
             painter.drawText(QRectF(p.x() - rr, p.y() - rr, 2 * rr, 2 * rr), Qt::AlignCenter, QString::number(i));
         }

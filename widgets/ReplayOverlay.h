@@ -53,8 +53,6 @@ public:
     void setCaption(const QString &caption) { m_caption = caption; }
     const QString &caption() const { return m_caption; }
 
-    // A distinct colour per patrol (a qualitative palette that stays readable over viridis).
-    static QColor patrolColour(int patrol);
 
     void paint(QPainter &painter, const MapViewport &viewport) const;
 

@@ -3,7 +3,7 @@
 #include "GemmBench.h"
 #include "GridBench.h"
 #include "TrainBench.h"
-#include "studio/MapBench.h"
+#include "MapBench.h"
 
 #include <QTextStream>
 

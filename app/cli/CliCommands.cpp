@@ -17,9 +17,9 @@ std::vector<CommandFactory> commandFactories()
     return {
         [] { return std::make_unique<GridCommand>(); },
         [] { return std::make_unique<TrainCommand>(); },
-        [] { auto f = builtinPolicyFactories(); f.push_back(TrainCommand::trainedPolicyFactory()); return std::make_unique<EvaluateCommand>(std::move(f)); },
+        [] { return std::make_unique<EvaluateCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
-        [] { return std::make_unique<StudyCommand>(TrainCommand::trainedPolicyFactory()); },
+        [] { return std::make_unique<StudyCommand>(); },
         [] { return std::make_unique<SynthCommand>(); },
         [] { return std::make_unique<ReportCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },

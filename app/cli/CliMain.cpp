@@ -1,7 +1,7 @@
 #include "CliCommand.h"
 #include "CliCommands.h"
 
-#include <QApplication>
+#include <QGuiApplication>
 #include <QCoreApplication>
 #include <QTextStream>
 
@@ -21,13 +21,13 @@ std::vector<std::unique_ptr<CliCommand>> allCommands()
 
 int runPatrolCli(int argc, char **argv)
 {
-    // `patrol report` paints (fonts, PDF, SVG, QCustomPlot plots): it needs a QApplication, offscreen
+    // `patrol report` paints (fonts, PDF, SVG): it needs a QGuiApplication, offscreen
     // when there is no display. Every other command stays a QCoreApplication.
     const bool paints = argc > 1 && std::strcmp(argv[1], "report") == 0;
     if (paints && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
         && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    const std::unique_ptr<QCoreApplication> app = paints ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    const std::unique_ptr<QCoreApplication> app = paints ? std::make_unique<QGuiApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("patrol"));
     QCoreApplication::setApplicationVersion(QStringLiteral(PATROL_VERSION));
     QStringList args = QCoreApplication::arguments();

@@ -1,11 +1,13 @@
 #include "EnvBench.h"
 
+#include "DataPaths.h"
+
 #include "CellTable.h"
 #include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "env/BatchedPatrolEnv.h"
 #include "env/EvaluationRunner.h"
-#include "env/GreedyPolicy.h"
+#include "eval/PolicyChoice.h"
 
 #include <QJsonObject>
 #include <QTextStream>
@@ -52,7 +54,7 @@ int runEnvBench(const QStringList &args)
         scenario.agents = 5;
         scenario.lineOfSight = 3;
         scenario.start = StartMode::Random;
-        QString cellsPath = QStringLiteral(PATROL_SOURCE_DIR "/tests/data/mesa-reference/cells.jsonl");
+        QString cellsPath = DataPaths::benchmarkCellsPath();
         QString jsonPath;
         int episodes = 256;
         double budget = 2.0;
@@ -128,17 +130,13 @@ int runEnvBench(const QStringList &args)
         // 100 greedy episodes with N = 10 from random starts (the evaluation protocol of §5/§6.1).
         ScenarioConfig greedyScenario = scenario;
         greedyScenario.agents = 10;
-        greedyScenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
         greedyScenario.start = StartMode::Random;
-        EvaluationRequest request;
-        request.scenario = greedyScenario;
-        request.episodes = 100;
-        request.routes = RouteKind::StartAndPostStep;
-        GreedyPolicy greedy;
+        const PolicyChoice greedy = PolicyChoice::greedy(greedyScenario);
+        const EvaluationRequest request = greedy.evaluationRequest(1, 100);
         std::vector<double> evalTimes;
         for (int rep = 0; rep < 7; ++rep) {
             const auto t0 = Clock::now();
-            const EvaluationResult result = EvaluationRunner::run(graph, request, greedy);
+            const EvaluationResult result = EvaluationRunner::run(graph, request, *greedy.policy);
             evalTimes.push_back(seconds(t0, Clock::now()) * 1000.0);
         }
         std::sort(evalTimes.begin(), evalTimes.end());

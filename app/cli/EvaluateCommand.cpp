@@ -2,11 +2,11 @@
 
 #include "CellTable.h"
 #include "PatrolError.h"
-#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
-#include "env/RandomPolicy.h"
+#include "eval/PolicyChoice.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -16,36 +16,22 @@
 
 namespace patrol::cli {
 
-std::vector<PolicyFactory> builtinPolicyFactories()
+PolicySpec EvaluateCommand::policySpec(const QString &policy, const QString &checkpoint, bool best, bool argmax)
 {
-    return {
-        [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &) -> std::optional<PolicyChoice> {
-            if (policy != QLatin1String("greedy"))
-                return std::nullopt;
-            PolicyChoice c;
-            c.scenario = requested;
-            c.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the row says
-            c.policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
-            c.routes = RouteKind::StartAndPostStep;
-            c.losLabel = QStringLiteral("Greedy");
-            return c;
-        },
-        [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &) -> std::optional<PolicyChoice> {
-            if (policy != QLatin1String("random"))
-                return std::nullopt;
-            PolicyChoice c;
-            c.scenario = requested;
-            c.policy = std::make_unique<RandomPolicy>();
-            c.routes = RouteKind::PostStep;
-            c.losLabel = QString::number(requested.lineOfSight);
-            return c;
-        },
-    };
-}
-
-EvaluateCommand::EvaluateCommand(std::vector<PolicyFactory> factories)
-    : m_factories(std::move(factories))
-{
+    if (policy == QLatin1String("greedy") || policy == QLatin1String("random") || !QFileInfo(policy).isDir()) {
+        if (!checkpoint.isEmpty() || best || argmax)
+            throw PatrolError(QStringLiteral("--policy %1: --checkpoint, --best and --argmax need a trained run folder").arg(policy));
+        if (policy == QLatin1String("greedy"))
+            return PolicySpec::greedy();
+        if (policy == QLatin1String("random"))
+            return PolicySpec::random();
+        throw PatrolError(QStringLiteral("--policy: unknown policy \"%1\": expected greedy, random or a trained run folder").arg(policy));
+    }
+    if (best && !checkpoint.isEmpty())
+        throw PatrolError(QStringLiteral("--best: give either --best or --checkpoint FILE, not both"));
+    PolicySpec spec = PolicySpec::trained(policy, best ? RunCheckpoint::Best : RunCheckpoint::Latest, argmax);
+    spec.checkpoint = checkpoint;
+    return spec;
 }
 
 QString EvaluateCommand::usage()
@@ -206,7 +192,8 @@ int EvaluateCommand::run(const QStringList &args)
         ScenarioConfig scenario;
         QString cellsPath, policyName = QStringLiteral("greedy"), startsPath, jsonPath, runsPath, table = QStringLiteral("md");
         std::optional<int> episodes;
-        QString policyOptions;
+        QString checkpoint;
+        bool best = false, argmax = false;
         uint64_t seed = 1;
         int batch = 100;
         for (int k = 0; k < args.size(); ++k) {
@@ -217,12 +204,12 @@ int EvaluateCommand::run(const QStringList &args)
                 cellsPath = takeValue(args, k);
             else if (a == QLatin1String("--policy"))
                 policyName = takeValue(args, k);
-            else if (a == QLatin1String("--checkpoint")) // trained runs (learn): handed on as extra lines
-                policyOptions += QStringLiteral("\n--checkpoint\n") + takeValue(args, k);
+            else if (a == QLatin1String("--checkpoint"))
+                checkpoint = takeValue(args, k);
             else if (a == QLatin1String("--argmax"))
-                policyOptions += QStringLiteral("\n--argmax");
+                argmax = true;
             else if (a == QLatin1String("--best"))
-                policyOptions += QStringLiteral("\n--best");
+                best = true;
             else if (a == QLatin1String("--episodes"))
                 episodes = toInt(a, takeValue(args, k), 1);
             else if (a == QLatin1String("--seed"))
@@ -244,26 +231,21 @@ int EvaluateCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--cells: the cell table is required"));
         if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
             throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
+        const PolicySpec spec = policySpec(policyName, checkpoint, best, argmax);
         const CellTable cells = CellTable::readJsonl(cellsPath);
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::optional<PolicyChoice> choice;
-        for (const auto &factory : m_factories) {
-            choice = factory(policyName + policyOptions, scenario, graph);
-            if (choice)
-                break;
+        try {
+            choice = PolicyChoice::resolve(spec, scenario, graph);
+        } catch (const PatrolError &e) {
+            throw PatrolError(QStringLiteral("--policy %1").arg(e.message()));
         }
-        if (!choice)
-            throw PatrolError(QStringLiteral("--policy: unknown policy \"%1\": expected greedy, random or a trained run folder").arg(policyName));
         choice->scenario.validate(graph.zoneNodeCount());
 
-        EvaluationRequest request;
-        request.scenario = choice->scenario;
-        request.seed = seed;
+        EvaluationRequest request = choice->evaluationRequest(seed, 100);
+        if (episodes)
+            request.episodes = *episodes;
         request.batch = batch;
-        request.routes = choice->routes;
-        // §5/§6.1: a deterministic policy from the best start needs a single episode.
-        const bool single = choice->policy->isDeterministic() && scenario.start == StartMode::Best;
-        request.episodes = episodes.value_or(single ? 1 : 100);
         if (!startsPath.isEmpty())
             request.starts = readStarts(startsPath, scenario.agents, graph.nodeCount());
         const EvaluationResult result = EvaluationRunner::run(graph, request, *choice->policy);

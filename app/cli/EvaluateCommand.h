@@ -3,7 +3,7 @@
 #include "CliCommand.h"
 
 #include "env/EvaluationRunner.h"
-#include "env/PatrolPolicy.h"
+#include "eval/PolicySpec.h"
 #include "env/ScenarioConfig.h"
 
 #include <QJsonArray>
@@ -17,34 +17,19 @@ class PatrolGraph;
 
 namespace patrol::cli {
 
-// What `--policy VALUE` resolves to.
-struct PolicyChoice
-{
-    std::unique_ptr<PatrolPolicy> policy;
-    ScenarioConfig scenario;                 // what the environment runs (the greedy forces L = 6)
-    RouteKind routes = RouteKind::PostStep;  // §6.1 recording kind
-    QString losLabel;                        // the table's LoS column: "Greedy" or L
-};
-
-// Resolves a --policy value, or returns std::nullopt when the value is not this factory's
-// (e.g. a trained-run factory accepts a RUN_DIR). May throw PatrolError for bad settings.
-using PolicyFactory = std::function<std::optional<PolicyChoice>(const QString &policy, const ScenarioConfig &requested,
-                                                                 const PatrolGraph &graph)>;
-
-// greedy (L = 6 environment, start + 50 route kind) and random (the scenario's L, post-step kind).
-std::vector<PolicyFactory> builtinPolicyFactories();
-
 // `patrol evaluate`: S episodes of a policy, one paper-layout results row, optional JSON outputs.
 class EvaluateCommand : public CliCommand
 {
 public:
-    explicit EvaluateCommand(std::vector<PolicyFactory> factories = builtinPolicyFactories());
-
     QString name() const override { return QStringLiteral("evaluate"); }
     QString summary() const override { return QStringLiteral("Evaluate a policy: coverage index W3..W20, entropy, PAI*"); }
     int run(const QStringList &arguments) override;
 
     static QString usage();
+
+    // --policy greedy|random|RUN_DIR with --checkpoint FILE, --best and --argmax (which need a run
+    // folder, and --best excludes --checkpoint). Throws PatrolError naming the flag.
+    static PolicySpec policySpec(const QString &policy, const QString &checkpoint, bool best, bool argmax);
 
     // Shared by evaluate, trace and bench env: consumes args[k] (and its value) when it is one of
     // --agents --los --init --nu --alpha --alpha-plus --eta --phi --no-skip-node-zero; returns
@@ -62,9 +47,6 @@ public:
     // The results row in the layout of the paper's tables: LoS, Init, N, W3, W5, W10, W20, Entropy.
     // format: "md", "csv" or "latex"; header adds the column names.
     static QString formatRow(const EvaluationResult &result, const QString &losLabel, const QString &format, bool header);
-
-private:
-    std::vector<PolicyFactory> m_factories;
 };
 
 // Writes a JSON object through QSaveFile; throws PatrolError naming the flag and file.

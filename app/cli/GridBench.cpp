@@ -1,5 +1,7 @@
 #include "GridBench.h"
 
+#include "DataPaths.h"
+
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
 #include "synth/SyntheticCity.h"
@@ -141,7 +143,7 @@ int run(const QStringList &arguments)
     QTextStream err(stderr);
     bool json = false;
     int repeats = 5;
-    QString mesa = QStringLiteral(PATROL_SOURCE_DIR "/data/samples/mesa");
+    QString mesa = DataPaths::sampleDataDir();
     for (int i = 0; i < arguments.size(); ++i) {
         const QString &a = arguments.at(i);
         if (a == QLatin1String("--json")) {
@@ -153,7 +155,7 @@ int run(const QStringList &arguments)
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
             out << "Usage: patrol bench grid [--repeat N] [--mesa DIR] [--json]\n\n"
                    "Times GridBuilder::build on the Mesa sample (DIR/streets.shp, DIR/crimes.shp and the bundled\n"
-                   "zone; default DIR " PATROL_SOURCE_DIR "/data/samples/mesa) and on a synthetic city of\n"
+                   "zone; default DIR: share/patrolstudio/samples/mesa beside the program) and on a synthetic city of\n"
                    "20,200 street segments over 150 km² with 20,000 crimes (fixed seed), N times each\n"
                    "(default 5), and on the synthetic city generator's large preset (patrol synth --preset large);\n"
                    "prints the best and median wall time and the peak RSS of the process.\n"
@@ -169,7 +171,7 @@ int run(const QStringList &arguments)
         GridRequest mesaRequest;
         mesaRequest.streets.path = mesa + QStringLiteral("/streets.shp");
         mesaRequest.crimes.path = mesa + QStringLiteral("/crimes.shp");
-        mesaRequest.zone.path = QStringLiteral(PATROL_SOURCE_DIR "/resources/samples/mesa/zone.geojson");
+        mesaRequest.zone.path = DataPaths::sampleDataDir() + QStringLiteral("/zone.geojson");
         if (QFile::exists(mesaRequest.streets.path)) {
             const Timing first = timeBuild(mesaRequest, 1); // includes driver registration and the PROJ database
             const Timing t = timeBuild(mesaRequest, repeats);

@@ -3,8 +3,8 @@
 #include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
-#include "studio/ReportTask.h"
-#include "studio/StudioProject.h"
+#include "ReportJob.h"
+#include "StudioProject.h"
 
 #include <QTextStream>
 #include <QTime>
@@ -103,7 +103,7 @@ int ReportCommand::run(const QStringList &args)
         request.scenario = scenario;
         if (!runDir.isEmpty()) {
             const ScenarioConfig given = scenario;
-            if (!studio::ReportTask::applyRun(runDir, request))
+            if (!studio::ReportJob::applyRun(runDir, request))
                 throw PatrolError(QStringLiteral("--run %1: not a trained run folder (no readable config.json)").arg(runDir));
             if (scenarioGiven) // flags override the run's scenario (N and L must still match its network)
                 request.scenario = given;
@@ -123,10 +123,10 @@ int ReportCommand::run(const QStringList &args)
         renderer.setStyle(project.style);
         renderer.setZones({result->zone});
         renderer.setSelectedZone(0);
-        const studio::ReportCurves curves = request.runDir.isEmpty() ? studio::ReportCurves{} : studio::ReportTask::runCurves(request.runDir);
+        const studio::ReportCurves curves = request.runDir.isEmpty() ? studio::ReportCurves{} : studio::ReportJob::runCurves(request.runDir);
 
-        const QString pdf = studio::ReportTask::pdfPath(outPath), html = studio::ReportTask::htmlPath(outPath);
-        const int pages = studio::ReportTask::write(request, renderer, curves, pdf, html);
+        const QString pdf = studio::ReportJob::pdfPath(outPath), html = studio::ReportJob::htmlPath(outPath);
+        const int pages = studio::ReportJob::write(request, renderer, curves, pdf, html);
         out << pdf << " (" << pages << " pages)\n" << html << "\n";
         return 0;
     } catch (const PatrolError &e) {

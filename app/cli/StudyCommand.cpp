@@ -28,42 +28,21 @@ void writeText(const QString &flag, const QString &path, const QByteArray &bytes
 }
 
 // A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.
-StudyMethod trainedMethod(const QString &runDir, const PolicyFactory &factory, StartMode start)
+StudyMethod trainedMethod(const QString &runDir)
 {
-    // The trained run's scenario with the study's start mode.
     QFile file(QDir(runDir).filePath(QStringLiteral("config.json")));
     if (!file.open(QIODevice::ReadOnly))
         throw PatrolError(QStringLiteral("--policy %1: not a trained run folder (no readable config.json)").arg(runDir));
     const QJsonObject config = QJsonDocument::fromJson(file.readAll()).object();
     if (!config.value(QStringLiteral("scenario")).isObject())
         throw PatrolError(QStringLiteral("--policy %1: config.json has no \"scenario\" object").arg(runDir));
-    ScenarioConfig trained = ScenarioConfig::fromJson(config.value(QStringLiteral("scenario")).toObject());
-    trained.start = start;
+    const ScenarioConfig trained = ScenarioConfig::fromJson(config.value(QStringLiteral("scenario")).toObject());
     const QString algorithm = config.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString(QStringLiteral("policy"));
-    StudyMethod m;
-    m.name = QStringLiteral("%1 L=%2 (%3)").arg(algorithm.toUpper()).arg(trained.lineOfSight).arg(QFileInfo(runDir).fileName());
-    m.losLabel = QString::number(trained.lineOfSight);
-    m.make = [runDir, factory, trained](const ScenarioConfig &scenario, const PatrolGraph &graph) -> std::optional<StudyPolicy> {
-        if (scenario.agents != trained.agents)
-            return std::nullopt; // the network's input size fixes N
-        std::optional<PolicyChoice> choice = factory(runDir, trained, graph);
-        if (!choice)
-            throw PatrolError(QStringLiteral("--policy %1: not a trained run folder").arg(runDir));
-        StudyPolicy p;
-        p.policy = std::move(choice->policy);
-        p.scenario = choice->scenario;
-        p.routes = choice->routes;
-        return p;
-    };
-    return m;
+    const QString name = QStringLiteral("%1 L=%2 (%3)").arg(algorithm.toUpper()).arg(trained.lineOfSight).arg(QFileInfo(runDir).fileName());
+    return StudyMethod::trained(name, runDir, trained);
 }
 
 } // namespace
-
-StudyCommand::StudyCommand(PolicyFactory trainedFactory)
-    : m_trainedFactory(std::move(trainedFactory))
-{
-}
 
 QString StudyCommand::usage()
 {
@@ -158,11 +137,8 @@ int StudyCommand::run(const QStringList &args)
             std::vector<StudyMethod> methods;
             if (greedy)
                 methods.push_back(StudyMethod::greedy());
-            for (const QString &run : runs) {
-                if (!m_trainedFactory)
-                    throw PatrolError(QStringLiteral("--policy %1: trained runs are not available in this build").arg(run));
-                methods.push_back(trainedMethod(run, m_trainedFactory, start));
-            }
+            for (const QString &run : runs)
+                methods.push_back(trainedMethod(run));
             if (methods.empty())
                 throw PatrolError(QStringLiteral("--no-greedy: name at least one --policy RUN_DIR"));
             results.push_back(PatrolCountStudy::run(graph, config, methods));

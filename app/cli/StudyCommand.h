@@ -12,17 +12,11 @@ namespace patrol::cli {
 class StudyCommand : public CliCommand
 {
 public:
-    // trainedFactory resolves --policy RUN_DIR (TrainCommand::trainedPolicyFactory()).
-    explicit StudyCommand(PolicyFactory trainedFactory = {});
-
     QString name() const override { return QStringLiteral("study"); }
     QString summary() const override { return QStringLiteral("Patrol-count study: coverage W3..W20 against N = 1..10, with the knee"); }
     int run(const QStringList &arguments) override;
 
     static QString usage();
-
-private:
-    PolicyFactory m_trainedFactory;
 };
 
 } // namespace patrol::cli

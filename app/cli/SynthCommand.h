@@ -9,7 +9,7 @@ struct SyntheticCityConfig;
 namespace patrol::cli {
 
 // `patrol synth`: writes a synthetic city (streets, crimes, zone) to one GeoPackage, for classes
-// and tests without any data files (issue 6, teaching mode).
+// and tests without any data files (teaching mode).
 class SynthCommand : public CliCommand
 {
 public:

@@ -1,5 +1,7 @@
 #include "TrainBench.h"
 
+#include "DataPaths.h"
+
 #include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "TrainCommand.h"
@@ -30,7 +32,7 @@ int runTrainBench(const QStringList &arguments)
     try {
         QStringList args = arguments;
         if (!args.contains(QStringLiteral("--cells")))
-            args << QStringLiteral("--cells") << QStringLiteral(PATROL_SOURCE_DIR "/tests/data/mesa-reference/cells.jsonl");
+            args << QStringLiteral("--cells") << DataPaths::benchmarkCellsPath();
         int iterations = 3;
         QString jsonPath;
         for (int k = 0; k + 1 < args.size(); ++k) {

@@ -2,8 +2,7 @@
 
 #include "Feedback.h"
 #include "PatrolError.h"
-#include "env/PatrolGraph.h"
-#include "learn/TrainedPolicy.h"
+#include "learn/RunFolder.h"
 
 #include <QDir>
 
@@ -93,43 +92,6 @@ QString TrainCommand::usage()
         "                            intra-op threads each) or intra-op (T libtorch threads) (actor-critic)\n"
         "  --resume [RUN_DIR]        continue the run (RUN_DIR or --out) from its checkpoint.pt\n"
         "Ctrl-C writes a checkpoint of the last complete iteration and exits.\n");
-}
-
-PolicyFactory TrainCommand::trainedPolicyFactory()
-{
-    return [](const QString &policy, const ScenarioConfig &requested, const PatrolGraph &graph) -> std::optional<PolicyChoice> {
-        const QStringList parts = policy.split(QLatin1Char('\n'));
-        const QString runDir = parts.value(0);
-        QString checkpoint;
-        bool argmax = false;
-        bool best = false;
-        for (int k = 1; k < parts.size(); ++k) {
-            if (parts[k] == QLatin1String("--checkpoint") && k + 1 < parts.size())
-                checkpoint = parts[++k];
-            else if (parts[k] == QLatin1String("--argmax"))
-                argmax = true;
-            else if (parts[k] == QLatin1String("--best"))
-                best = true;
-        }
-        if (!QFileInfo(runDir).isDir()) {
-            if (!checkpoint.isEmpty() || argmax || best)
-                throw PatrolError(QStringLiteral("--policy %1: --checkpoint, --best and --argmax need a trained run folder").arg(runDir));
-            return std::nullopt;
-        }
-        if (best) {
-            if (!checkpoint.isEmpty())
-                throw PatrolError(QStringLiteral("--best: give either --best or --checkpoint FILE, not both"));
-            checkpoint = Trainer::existingBestCheckpoint(runDir);
-        }
-        if (checkpoint.isEmpty() && !QFile::exists(Trainer::checkpointPath(runDir)))
-            throw PatrolError(QStringLiteral("--policy %1: not a run folder (no checkpoint.pt)").arg(runDir));
-        PolicyChoice c;
-        c.scenario = requested;
-        c.policy = TrainedPolicy::load(runDir, checkpoint, requested, graph.observationSize(requested), argmax);
-        c.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
-        c.losLabel = QString::number(requested.lineOfSight);
-        return c;
-    };
 }
 
 TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requireOut)
@@ -294,18 +256,29 @@ int TrainCommand::run(const QStringList &arguments)
                     << Qt::flush;
             }
         });
+        // status.json, as the studio writes it: running now; finished, canceled (Ctrl-C) or failed
+        // at the end. A killed process leaves "running", which the run list reads as interrupted.
+        const RunFolder folder(s.runDir);
+        const RunStatusMarker marker = folder.beginSession(trainer.iteration());
         TrainResult result;
         try {
             result = trainer.run(&feedback);
-        } catch (...) {
+        } catch (const std::exception &e) {
             finished.store(true);
             watcher.join();
             std::signal(SIGINT, SIG_DFL);
+            const PatrolError *patrolError = dynamic_cast<const PatrolError *>(&e);
+            try {
+                folder.endSession(marker, RunStatus::Failed, patrolError ? patrolError->message() : QString::fromUtf8(e.what()));
+            } catch (const PatrolError &) {
+                // The training error is the one to report; an unwritable status.json follows from it.
+            }
             throw;
         }
         finished.store(true);
         watcher.join();
         std::signal(SIGINT, SIG_DFL);
+        folder.endSession(marker, result.canceled ? RunStatus::Canceled : RunStatus::Finished);
         if (tty)
             out << "\n";
         if (result.canceled)

@@ -19,11 +19,6 @@ public:
     // naming the flag. `requireOut` = false lets the bench run without --out.
     static TrainerSettings parseSettings(const QStringList &arguments, bool requireOut);
     static QString usage();
-
-    // `patrol evaluate --policy RUN_DIR [--checkpoint FILE] [--argmax]`: resolves a run folder (one
-    // holding checkpoint.pt) to its trained policy. EvaluateCommand hands the two options on as
-    // extra lines of the policy value ("RUN_DIR\n--checkpoint\nFILE\n--argmax").
-    static PolicyFactory trainedPolicyFactory();
 };
 
 } // namespace patrol::cli

@@ -1,4 +1,4 @@
-# `patrol train`, `patrol bench train` and `patrol bench gemm` (issue 4).
+# `patrol train`, `patrol bench train` and `patrol bench gemm`.
 target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/GemmBench.cpp ${CMAKE_CURRENT_LIST_DIR}/GemmBench.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainBench.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainBench.h

@@ -1,4 +1,4 @@
-# `patrol report` (issue 6, reports): the studio's report from a project file.
+# `patrol report`: the studio's report from a project file.
 target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ReportCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportCommand.h
 )

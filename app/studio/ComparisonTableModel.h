@@ -8,7 +8,7 @@
 
 namespace patrol::studio {
 
-// The comparison table of the Evaluation dock (issue 6) as a Qt model: one row per method × start
+// The comparison table of the Evaluation dock as a Qt model: one row per method × start
 // × N in the paper's order (greedy first, beside the learned rows), columns Method, LoS, Start, N,
 // W3, W5, W10, W20, Entropy. W is shown to 3 decimals and the entropy to 2, as printed in the paper;
 // the best value of each column is bold (ComparisonTable::isBest) and a W cell's tooltip gives the

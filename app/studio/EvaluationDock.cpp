@@ -4,9 +4,8 @@
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "env/EvaluationRunner.h"
-#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
-#include "learn/TrainedRunLoader.h"
+#include "eval/PolicyChoice.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -159,6 +158,23 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     connect(m_cancel, &QPushButton::clicked, this, &EvaluationDock::cancel);
     connect(m_clear, &QPushButton::clicked, this, &EvaluationDock::clearResults);
     connect(m_browse, &QToolButton::clicked, this, &EvaluationDock::browseRunDir);
+    m_task = new StudioTask<std::vector<ComparisonRow>>(this);
+    connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
+        m_progress->setValue(static_cast<int>(p));
+        Q_EMIT progressChanged(p);
+    });
+    connect(m_task, &StudioTaskBase::canceled, this, [this] {
+        m_progress->setValue(0);
+        m_status->setText(tr("Evaluation cancelled"));
+        updateEnabled();
+        Q_EMIT evaluationCanceled();
+    });
+    connect(m_task, &StudioTaskBase::failed, this, [this](const QString &message) {
+        m_progress->setValue(0);
+        m_status->setText(tr("Evaluation failed: %1").arg(message));
+        updateEnabled();
+        Q_EMIT evaluationFailed(message);
+    });
     connect(m_model, &QAbstractItemModel::modelReset, this, &EvaluationDock::updatePlot);
     connect(m_model, &QAbstractItemModel::modelReset, this, &EvaluationDock::updateEnabled);
     updateEnabled();
@@ -166,13 +182,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
 
 EvaluationDock::~EvaluationDock()
 {
-    // A running evaluation must not outlive the Feedback it reports to: cancel and wait.
-    for (Feedback *feedback : findChildren<Feedback *>())
-        feedback->cancel();
-    for (auto *watcher : findChildren<QFutureWatcher<Outcome> *>()) {
-        watcher->disconnect(this);
-        watcher->waitForFinished();
-    }
+    m_task->cancelAndWait();
 }
 
 void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells)
@@ -204,20 +214,18 @@ EvaluationSettings EvaluationDock::settings() const
 
 void EvaluationDock::evaluate()
 {
-    if (m_running || !m_cells)
+    if (m_task->isRunning() || !m_cells)
         return;
     const EvaluationSettings s = settings();
-    auto *feedback = new Feedback(this);
-    m_feedback = feedback;
-    connect(feedback, &Feedback::progressChanged, this, [this](double p) {
-        m_progress->setValue(static_cast<int>(p));
-        Q_EMIT progressChanged(p);
-    });
-    auto *watcher = new QFutureWatcher<Outcome>(this);
-    m_watcher = watcher;
-    connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, feedback] { onFinished(watcher, feedback); });
-    watcher->setFuture(QtConcurrent::run(&EvaluationDock::run, m_cells, s, feedback));
-    m_running = true;
+    const std::shared_ptr<const CellTable> cells = m_cells;
+    m_task->startJob([cells, s](Feedback *feedback) { return run(cells, s, feedback); },
+                     [this](std::vector<ComparisonRow> rows) {
+                         m_model->addRows(rows);
+                         m_progress->setValue(100);
+                         m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(rows.size())));
+                         updateEnabled();
+                         Q_EMIT evaluationFinished();
+                     });
     m_progress->setValue(0);
     m_status->setText(tr("Evaluating…"));
     updateEnabled();
@@ -226,8 +234,7 @@ void EvaluationDock::evaluate()
 
 void EvaluationDock::cancel()
 {
-    if (m_running && m_feedback)
-        m_feedback->cancel();
+    m_task->cancel();
 }
 
 void EvaluationDock::clearResults()
@@ -236,102 +243,39 @@ void EvaluationDock::clearResults()
     m_status->clear();
 }
 
-EvaluationDock::Outcome EvaluationDock::run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback)
+std::vector<ComparisonRow> EvaluationDock::run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback)
 {
-    Outcome outcome;
-    try {
-        const PatrolGraph graph(*cells);
-        std::vector<Job> jobs;
-        for (StartMode start : settings.starts) {
-            jobs.push_back({false, start});
-            if (!settings.runDir.isEmpty())
-                jobs.push_back({true, start});
-        }
-        for (size_t j = 0; j < jobs.size(); ++j) {
-            if (feedback->isCanceled())
-                throw PatrolError(QStringLiteral("cancelled"));
-            EvaluationRequest request;
-            request.scenario.agents = settings.agents;
-            request.scenario.start = jobs[j].start;
-            request.seed = settings.seed;
-            std::unique_ptr<PatrolPolicy> policy;
-            QString method, losLabel;
-            if (jobs[j].trained) {
-                request.scenario.lineOfSight = settings.lineOfSight;
-                request.routes = RouteKind::PostStep; // §6.1: MARL routes are the 50 post-step nodes
-                request.scenario.validate(graph.zoneNodeCount());
-                TrainedRun trained = loadTrainedRun(settings.runDir, request.scenario, graph,
-                                                    settings.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest);
-                method = settings.bestCheckpoint ? trained.method + QStringLiteral(" (best)") : trained.method;
-                policy = std::move(trained.policy);
-                losLabel = QString::number(settings.lineOfSight);
-            } else {
-                request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the dock says
-                request.routes = RouteKind::StartAndPostStep;
-                request.scenario.validate(graph.zoneNodeCount());
-                policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
-                method = QStringLiteral("Greedy");
-                losLabel = QStringLiteral("Greedy");
-            }
-            // §5/§6.1: a deterministic policy from the best start needs a single episode.
-            const bool single = policy->isDeterministic() && request.scenario.start == StartMode::Best;
-            request.episodes = single ? 1 : settings.episodes;
-
-            // The runner reports 0..100 per job: a child feedback maps it into the whole press.
-            Feedback inner;
-            const QMetaObject::Connection forward = QObject::connect(feedback, &Feedback::canceled, &inner, &Feedback::cancel, Qt::DirectConnection);
-            if (feedback->isCanceled())
-                inner.cancel();
-            const double total = static_cast<double>(jobs.size());
-            inner.setProgressCallback([feedback, j, total](double p) { feedback->setProgress(100.0 * (static_cast<double>(j) + p / 100.0) / total); });
-            EvaluationResult result;
-            try {
-                result = EvaluationRunner::run(graph, request, *policy, &inner);
-            } catch (...) {
-                QObject::disconnect(forward);
-                throw;
-            }
-            QObject::disconnect(forward);
-            if (feedback->isCanceled())
-                throw PatrolError(QStringLiteral("cancelled"));
-            outcome.rows.push_back(ComparisonRow::fromEvaluation(method, losLabel, result));
-            feedback->setProgress(100.0 * static_cast<double>(j + 1) / total);
-        }
-    } catch (const PatrolError &e) {
-        outcome.error = e.message();
-    } catch (const std::exception &e) {
-        outcome.error = QString::fromUtf8(e.what());
+    std::vector<ComparisonRow> rows;
+    const PatrolGraph graph(*cells);
+    std::vector<Job> jobs;
+    for (StartMode start : settings.starts) {
+        jobs.push_back({false, start});
+        if (!settings.runDir.isEmpty())
+            jobs.push_back({true, start});
     }
-    outcome.canceled = feedback->isCanceled();
-    return outcome;
-}
-
-void EvaluationDock::onFinished(QFutureWatcher<Outcome> *watcher, Feedback *feedback)
-{
-    const Outcome outcome = watcher->result();
-    watcher->deleteLater();
-    feedback->deleteLater();
-    if (watcher != m_watcher)
-        return;
-    m_watcher = nullptr;
-    m_running = false;
-    if (outcome.canceled) {
-        m_progress->setValue(0);
-        m_status->setText(tr("Evaluation cancelled"));
-        updateEnabled();
-        Q_EMIT evaluationCanceled();
-    } else if (!outcome.error.isEmpty()) {
-        m_progress->setValue(0);
-        m_status->setText(tr("Evaluation failed: %1").arg(outcome.error));
-        updateEnabled();
-        Q_EMIT evaluationFailed(outcome.error);
-    } else {
-        m_model->addRows(outcome.rows);
-        m_progress->setValue(100);
-        m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(outcome.rows.size())));
-        updateEnabled();
-        Q_EMIT evaluationFinished();
+    const double total = static_cast<double>(jobs.size());
+    for (size_t j = 0; j < jobs.size(); ++j) {
+        if (feedback->isCanceled())
+            throw PatrolError(QStringLiteral("cancelled"));
+        ScenarioConfig scenario;
+        scenario.agents = settings.agents;
+        scenario.start = jobs[j].start;
+        scenario.lineOfSight = settings.lineOfSight;
+        const PolicySpec spec = jobs[j].trained
+            ? PolicySpec::trained(settings.runDir, settings.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest)
+            : PolicySpec::greedy();
+        const PolicyChoice choice = PolicyChoice::resolve(spec, scenario, graph);
+        choice.scenario.validate(graph.zoneNodeCount());
+        const EvaluationRequest request = choice.evaluationRequest(settings.seed, settings.episodes);
+        // Each job is one stage of the press's progress.
+        const auto stage = feedback->child(100.0 * static_cast<double>(j) / total, 100.0 * static_cast<double>(j + 1) / total);
+        const EvaluationResult result = EvaluationRunner::run(graph, request, *choice.policy, stage.get());
+        if (feedback->isCanceled())
+            throw PatrolError(QStringLiteral("cancelled"));
+        rows.push_back(ComparisonRow::fromEvaluation(choice.method, choice.losLabel, result));
+        feedback->setProgress(100.0 * static_cast<double>(j + 1) / total);
     }
+    return rows;
 }
 
 void EvaluationDock::browseRunDir()
@@ -425,15 +369,15 @@ void EvaluationDock::updatePlot()
 
 void EvaluationDock::updateEnabled()
 {
-    m_evaluate->setEnabled(!m_running && m_cells != nullptr);
-    m_cancel->setEnabled(m_running);
+    m_evaluate->setEnabled(!m_task->isRunning() && m_cells != nullptr);
+    m_cancel->setEnabled(m_task->isRunning());
     for (QWidget *w : {static_cast<QWidget *>(m_episodes), static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents),
                        static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse),
                        static_cast<QWidget *>(m_best)})
-        w->setEnabled(!m_running);
+        w->setEnabled(!m_task->isRunning());
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(!m_model->table().isEmpty());
-    m_clear->setEnabled(!m_running && !m_model->table().isEmpty());
+    m_clear->setEnabled(!m_task->isRunning() && !m_model->table().isEmpty());
 }
 
 } // namespace patrol::studio

@@ -5,8 +5,7 @@
 #include "eval/ComparisonTable.h"
 
 #include <QDockWidget>
-#include <QFutureWatcher>
-#include <QPointer>
+#include "StudioTask.h"
 
 #include <memory>
 #include <vector>
@@ -30,7 +29,7 @@ namespace patrol::studio {
 
 class ComparisonTableModel;
 
-// What one press of Evaluate runs (issue 6): the greedy baseline and, when a trained run folder
+// What one press of Evaluate runs: the greedy baseline and, when a trained run folder
 // is given, its policy, from each start mode, with N patrols.
 struct EvaluationSettings
 {
@@ -61,7 +60,7 @@ public:
     void setShowDialogs(bool show) { m_showDialogs = show; }
 
     EvaluationSettings settings() const; // from the controls
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_task->isRunning(); }
     ComparisonTableModel *model() const { return m_model; }
 
     // Writes the comparison table atomically, in the format of the suffix (.csv, .md, .tex).
@@ -95,14 +94,8 @@ Q_SIGNALS:
     void evaluationCanceled();
 
 private:
-    struct Outcome
-    {
-        std::vector<ComparisonRow> rows;
-        QString error;
-        bool canceled = false;
-    };
-    static Outcome run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback);
-    void onFinished(QFutureWatcher<Outcome> *watcher, Feedback *feedback);
+    // The rows of one press (on a worker thread); throws PatrolError.
+    static std::vector<ComparisonRow> run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback);
     void browseRunDir();
     void exportAs(ComparisonTable::Format format);
     void updatePlot();
@@ -125,9 +118,7 @@ private:
     QTableView *m_view = nullptr;
     QCustomPlot *m_plot = nullptr;
     QList<QPushButton *> m_exportButtons;
-    QPointer<Feedback> m_feedback;
-    QFutureWatcher<Outcome> *m_watcher = nullptr;
-    bool m_running = false;
+    StudioTask<std::vector<ComparisonRow>> *m_task = nullptr;
     bool m_showDialogs = false;
     QString m_lastError;
 };

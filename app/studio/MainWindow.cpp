@@ -98,7 +98,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_layers);
     addDockWidget(Qt::LeftDockWidgetArea, m_scenario);
     addDockWidget(Qt::RightDockWidgetArea, m_statistics);
-    // Training and evaluation (issue 6) share the right side with Statistics, as tabs.
+    // Training and evaluation share the right side with Statistics, as tabs.
     m_training = new TrainingDock(this);
     m_training->setShowDialogs(m_options.showDialogs);
     m_evaluation = new EvaluationDock(this);
@@ -110,7 +110,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     tabifyDockWidget(m_statistics, m_training);
     tabifyDockWidget(m_training, m_evaluation);
     tabifyDockWidget(m_evaluation, m_study);
-    // The route replay (issue 6): its patrols move over the map; a tab beside the others.
+    // The route replay: its patrols move over the map; a tab beside the others.
     m_replayDock = new ReplayDock(this);
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
@@ -160,7 +160,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     tabifyDockWidget(m_layers, m_teaching);
     m_teaching->setVisible(m_options.teaching);
 
-    // The report (issue 6): written on a worker thread by ReportTask.
+    // The report: written on a worker thread by ReportTask.
     m_reportTask = new ReportTask(this);
     connect(m_reportTask, &ReportTask::finished, this, [this](const QString &pdf, const QString &html) {
         statusBar()->showMessage(tr("Report written: %1 and %2").arg(QDir::toNativeSeparators(pdf), QDir::toNativeSeparators(html)), 8000);
@@ -979,7 +979,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
 {
     if (!m_reportTask->start(path, options))
         return false;
-    statusBar()->showMessage(tr("Writing the report %1…").arg(QDir::toNativeSeparators(ReportTask::pdfPath(path))));
+    statusBar()->showMessage(tr("Writing the report %1…").arg(QDir::toNativeSeparators(ReportJob::pdfPath(path))));
     return true;
 }
 

@@ -114,7 +114,7 @@ public:
     // (the kept-cell table), .csv (statistics, one "key,value" row each) or .json (statistics).
     // Reports through gridExported or errorReported; false when there is no grid or no such format.
     bool exportGrid(const QString &path);
-    // Writes the report of issue 6 on a worker thread: "<path>.pdf", "<path>.html" and the
+    // Writes the report on a worker thread: "<path>.pdf", "<path>.html" and the
     // "<path>_files/" folder (SVG images, config.json, cells.jsonl). Reports through reportWritten
     // or errorReported; false when there is no grid or a report is being written.
     bool writeReport(const QString &path, const ReportOptions &options = {});

@@ -1,5 +1,7 @@
 #include "ReplayDock.h"
 
+#include "PatrolPalette.h"
+
 #include "Feedback.h"
 #include "MapView.h"
 #include "ObservationBoxWidget.h"
@@ -7,11 +9,10 @@
 #include "ReplayOverlay.h"
 #include "ReplayTool.h"
 #include "env/EvaluationRunner.h"
-#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
 #include "eval/RouteExport.h"
-#include "learn/TrainedRunLoader.h"
+#include "eval/PolicyChoice.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -299,19 +300,22 @@ ReplayDock::ReplayDock(QWidget *parent)
     connect(m_shiftStart, &QTimeEdit::timeChanged, this, &ReplayDock::refresh);
     connect(m_patrols, &QListWidget::currentRowChanged, this, &ReplayDock::selectPatrol);
     connect(m_sourceCombo, &QComboBox::currentIndexChanged, this, &ReplayDock::updateEnabled);
-    connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, &ReplayDock::onComputed);
+    m_computeTask = new StudioTask<std::shared_ptr<const EpisodeReplay>>(this);
+    connect(m_computeTask, &StudioTaskBase::failed, this, [this](const QString &message) { onComputed(nullptr, message); });
+    m_frameTask = new StudioTask<int>(this);
+    connect(m_frameTask, &StudioTaskBase::progressChanged, this, [this](double p) {
+        m_status->setText(tr("Writing frames… %1 %").arg(static_cast<int>(p)));
+    });
+    connect(m_frameTask, &StudioTaskBase::failed, this, &ReplayDock::onFramesFailed);
+    connect(m_frameTask, &StudioTaskBase::canceled, this, [this] { onFramesFailed(tr("frames export %1: cancelled").arg(m_exportFolder)); });
     refresh();
     updateEnabled();
 }
 
 ReplayDock::~ReplayDock()
 {
-    m_watcher.disconnect(this);
-    m_watcher.waitForFinished();
-    if (m_exportFeedback)
-        m_exportFeedback->cancel();
-    m_frameWatcher.disconnect(this);
-    m_frameWatcher.waitForFinished();
+    m_computeTask->cancelAndWait();
+    m_frameTask->cancelAndWait();
     if (m_view && m_view->tool() == m_tool)
         m_view->setTool(nullptr);
 }
@@ -438,7 +442,7 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         Q_EMIT episodeFailed(m_lastError);
         return;
     }
-    if (m_loading) {
+    if (m_computeTask->isRunning()) {
         m_pendingSource = source; // shown once the running computation is done
         return;
     }
@@ -456,66 +460,53 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         m_best->setChecked(source.bestCheckpoint);
     }
     pause();
-    m_loading = true;
     m_status->setText(tr("Computing the episode…"));
+    const std::shared_ptr<const GridBuildResult> result = m_result;
+    m_computeTask->startJob([result, source](Feedback *) { return compute(result, source); },
+                            [this](std::shared_ptr<const EpisodeReplay> replay) { onComputed(std::move(replay), QString()); });
     updateEnabled();
-    m_watcher.setFuture(QtConcurrent::run(&ReplayDock::compute, m_result, source));
 }
 
-ReplayDock::Outcome ReplayDock::compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source)
+std::shared_ptr<const EpisodeReplay> ReplayDock::compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source)
 {
-    Outcome outcome;
-    try {
+    {
         auto graph = std::make_shared<const PatrolGraph>(result->cells);
-        EvaluationRequest request;
-        std::unique_ptr<PatrolPolicy> policy;
+        ScenarioConfig scenario;
+        PolicySpec spec = PolicySpec::greedy();
         if (source.runDir.isEmpty()) {
-            request.scenario.agents = source.agents;
-            request.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5
-            request.routes = RouteKind::StartAndPostStep;
-            policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
+            scenario.agents = source.agents;
         } else {
-            request.scenario = runScenario(source.runDir);
-            request.routes = RouteKind::PostStep; // §6.1
+            scenario = runScenario(source.runDir);
+            spec = PolicySpec::trained(source.runDir, source.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest);
         }
-        request.scenario.start = source.start;
-        request.scenario.validate(graph->zoneNodeCount());
-        if (!source.runDir.isEmpty())
-            policy = loadTrainedRun(source.runDir, request.scenario, *graph,
-                                    source.bestCheckpoint ? RunCheckpoint::Best : RunCheckpoint::Latest).policy;
+        scenario.start = source.start;
+        const PolicyChoice choice = PolicyChoice::resolve(spec, scenario, *graph);
+        choice.scenario.validate(graph->zoneNodeCount());
         // Episode k of seed S is episode 0 of seed S + k (BatchedPatrolEnv seeding).
-        request.episodes = 1;
-        request.seed = source.seed + static_cast<uint64_t>(source.episode);
+        EvaluationRequest request = choice.evaluationRequest(source.seed + static_cast<uint64_t>(source.episode), 1);
         request.batch = 1;
-        EvaluationResult evaluation = EvaluationRunner::run(*graph, request, *policy);
+        EvaluationResult evaluation = EvaluationRunner::run(*graph, request, *choice.policy);
         EpisodeRun run = evaluation.runs.front();
         run.episode = source.episode;
-        outcome.replay = std::make_shared<const EpisodeReplay>(graph, evaluation.scenario, run, evaluation.routes, QStringLiteral("episode"), evaluation.policy);
-    } catch (const PatrolError &e) {
-        outcome.error = e.message();
-    } catch (const std::exception &e) {
-        outcome.error = QString::fromUtf8(e.what());
+        return std::make_shared<const EpisodeReplay>(graph, evaluation.scenario, run, evaluation.routes, QStringLiteral("episode"), evaluation.policy);
     }
-    return outcome;
 }
 
-void ReplayDock::onComputed()
+void ReplayDock::onComputed(std::shared_ptr<const EpisodeReplay> replay, const QString &error)
 {
-    const Outcome outcome = m_watcher.result();
-    m_loading = false;
     if (m_pendingSource) {
         // Another episode was asked for meanwhile: that one is what the user wants to see.
         const ReplaySource next = *std::exchange(m_pendingSource, std::nullopt);
         showEpisode(next);
         return;
     }
-    if (!outcome.error.isEmpty()) {
-        fail(tr("Replay failed: %1").arg(outcome.error));
+    if (!error.isEmpty()) {
+        fail(tr("Replay failed: %1").arg(error));
         updateEnabled();
-        Q_EMIT episodeFailed(outcome.error);
+        Q_EMIT episodeFailed(error);
         return;
     }
-    showReplay(outcome.replay);
+    showReplay(std::move(replay));
 }
 
 void ReplayDock::showReplay(std::shared_ptr<const EpisodeReplay> replay)
@@ -529,7 +520,7 @@ void ReplayDock::showReplay(std::shared_ptr<const EpisodeReplay> replay)
         m_patrols->clear();
         if (m_replay)
             for (int i = 0; i < m_replay->agents(); ++i)
-                m_patrols->addItem(new QListWidgetItem(colourIcon(ReplayOverlay::patrolColour(i)), QString()));
+                m_patrols->addItem(new QListWidgetItem(colourIcon(PatrolPalette::colour(i)), QString()));
     }
     {
         const QSignalBlocker block(m_slider);
@@ -701,7 +692,7 @@ void ReplayDock::refreshPatrolPanel()
     for (int d = 0; d < 9; ++d) {
         QLabel *label = m_directions[static_cast<size_t>(d)];
         label->setEnabled(p.mask[static_cast<size_t>(d)] != 0.0f);
-        label->setStyleSheet(d == p.action ? QStringLiteral("QLabel { border: 2px solid %1; font-weight: bold; }").arg(ReplayOverlay::patrolColour(m_selected).darker(120).name())
+        label->setStyleSheet(d == p.action ? QStringLiteral("QLabel { border: 2px solid %1; font-weight: bold; }").arg(PatrolPalette::colour(m_selected).darker(120).name())
                                            : QString());
         label->setToolTip(p.mask[static_cast<size_t>(d)] != 0.0f ? tr("available") : tr("masked: no street that way"));
     }
@@ -743,17 +734,17 @@ void ReplayDock::activateTool()
 
 void ReplayDock::updateEnabled()
 {
-    const bool ready = m_result && !m_loading;
+    const bool ready = m_result && !m_computeTask->isRunning();
     m_show->setEnabled(ready);
     const bool greedy = m_sourceCombo->currentIndex() <= 0;
     m_agents->setEnabled(greedy);
     m_best->setEnabled(!greedy);
-    const bool has = m_replay != nullptr && !m_loading;
+    const bool has = m_replay != nullptr && !m_computeTask->isRunning();
     for (QWidget *w : std::initializer_list<QWidget *>{m_back, m_play, m_forward, m_slider, m_patrols})
         w->setEnabled(has);
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(has);
-    if (m_exporting)
+    if (m_frameTask->isRunning())
         m_exportButtons[1]->setEnabled(false);
 }
 
@@ -827,7 +818,7 @@ bool ReplayDock::exportFrames(const QString &folder)
 {
     if (!m_replay)
         return fail(tr("frames export %1: no episode shown").arg(folder));
-    if (m_exporting)
+    if (m_frameTask->isRunning())
         return fail(tr("frames export %1: an export is running").arg(folder));
     if (!m_view || !m_tool || !m_view->viewport().isValid())
         return fail(tr("frames export %1: no map").arg(folder));
@@ -839,27 +830,24 @@ bool ReplayDock::exportFrames(const QString &folder)
         captions << clockText(t);
     // Copies: the GUI may go on replaying while the frames are written.
     auto renderer = std::make_shared<const MapRenderer>(m_view->renderer());
-    auto *feedback = new Feedback(this);
-    m_exportFeedback = feedback;
-    connect(feedback, &Feedback::progressChanged, this, [this](double p) { m_status->setText(tr("Writing frames… %1 %").arg(static_cast<int>(p))); });
-    m_exporting = true;
+    m_exportFolder = folder;
+    m_frameTask->startJob([renderer, overlay = m_tool->overlay(), viewport = m_view->viewport(), folder, captions](Feedback *feedback) {
+        return writeFrames(renderer, overlay, viewport, folder, captions, feedback);
+    }, [this, folder](int count) {
+        updateEnabled();
+        m_status->setText(tr("Exported %n frame(s) to %1", nullptr, count).arg(QDir::toNativeSeparators(folder)));
+        Q_EMIT framesExported(folder, count);
+    });
     updateEnabled();
-    const int count = m_replay->frameCount();
-    connect(&m_frameWatcher, &QFutureWatcher<QString>::finished, this, [this, folder, count, feedback] {
-        feedback->deleteLater();
-        onFramesWritten(folder, count);
-    }, Qt::SingleShotConnection);
-    m_frameWatcher.setFuture(QtConcurrent::run(&ReplayDock::writeFrames, renderer, m_tool->overlay(), m_view->viewport(), folder, captions, feedback));
     return true;
 }
 
 void ReplayDock::cancelExport()
 {
-    if (m_exporting && m_exportFeedback)
-        m_exportFeedback->cancel();
+    m_frameTask->cancel();
 }
 
-QString ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
+int ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
                                 QStringList captions, Feedback *feedback)
 {
     // The layers do not change from frame to frame: render them once.
@@ -872,7 +860,7 @@ QString ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, Rep
     const int count = static_cast<int>(captions.size());
     for (int t = 0; t < count; ++t) {
         if (feedback->isCanceled())
-            return tr("frames export %1: cancelled").arg(folder);
+            return t;
         QImage frame = base;
         {
             QPainter painter(&frame);
@@ -884,24 +872,17 @@ QString ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, Rep
         const QString path = QDir(folder).filePath(QStringLiteral("frame_%1.png").arg(t, 3, 10, QLatin1Char('0')));
         QSaveFile file(path);
         if (!file.open(QIODevice::WriteOnly) || !frame.save(&file, "PNG") || !file.commit())
-            return tr("frames export %1: the file cannot be written (%2)").arg(path, file.errorString());
+            throw PatrolError(tr("frames export %1: the file cannot be written (%2)").arg(path, file.errorString()));
         feedback->setProgress(100.0 * (t + 1) / count);
     }
-    return {};
+    return count;
 }
 
-void ReplayDock::onFramesWritten(const QString &folder, int count)
+void ReplayDock::onFramesFailed(const QString &message)
 {
-    const QString error = m_frameWatcher.result();
-    m_exporting = false;
     updateEnabled();
-    if (!error.isEmpty()) {
-        fail(error);
-        Q_EMIT exportFailed(error);
-        return;
-    }
-    m_status->setText(tr("Exported %n frame(s) to %1", nullptr, count).arg(QDir::toNativeSeparators(folder)));
-    Q_EMIT framesExported(folder, count);
+    fail(message);
+    Q_EMIT exportFailed(message);
 }
 
 bool ReplayDock::exportRoutes(const QString &path)

@@ -6,7 +6,7 @@
 #include "grid/GridBuildResult.h"
 
 #include <QDockWidget>
-#include <QFutureWatcher>
+#include "StudioTask.h"
 #include <QPointer>
 #include <QTime>
 
@@ -49,7 +49,7 @@ struct ReplaySource
     bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt
 };
 
-// The route replay (issue 6): one recorded episode of the greedy baseline or of a trained run,
+// The route replay: one recorded episode of the greedy baseline or of a trained run,
 // replayed over the heat map with play / pause / step / speed / a timeline slider and the clock
 // time in the shift; distinct patrol colours, fading trails, cells dimmed as σ/vis falls, the Top_ψ
 // cells outlined with a visited counter. Selecting a patrol (list or click on its marker) shows its
@@ -77,7 +77,7 @@ public:
     int step() const { return m_step; }
     int selectedPatrol() const { return m_selected; }
     bool isPlaying() const;
-    bool isLoading() const { return m_loading; }
+    bool isLoading() const { return m_computeTask->isRunning(); }
     double speed() const; // steps per second
     ReplayTool *tool() const { return m_tool; }
 
@@ -93,7 +93,7 @@ public:
     // each frame adds the replay and the legend): false when it cannot start; framesExported or
     // exportFailed follow (cancelExport() stops it).
     bool exportFrames(const QString &folder);
-    bool isExporting() const { return m_exporting; }
+    bool isExporting() const { return m_frameTask->isRunning(); }
     void cancelExport();
     bool exportRoutes(const QString &path);         // .geojson, .gpx or .gpkg
     QString lastError() const { return m_lastError; }
@@ -149,16 +149,13 @@ Q_SIGNALS:
     void exportFailed(const QString &message);
 
 private:
-    struct Outcome
-    {
-        std::shared_ptr<const EpisodeReplay> replay;
-        QString error;
-    };
-    static QString writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
-                               QStringList captions, Feedback *feedback);
-    void onFramesWritten(const QString &folder, int count);
-    static Outcome compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source);
-    void onComputed();
+    // Writes frame_000.png… (on a worker thread): the frames written; throws PatrolError.
+    static int writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
+                           QStringList captions, Feedback *feedback);
+    void onFramesFailed(const QString &message);
+    // The episode of `source` (on a worker thread); throws PatrolError.
+    static std::shared_ptr<const EpisodeReplay> compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source);
+    void onComputed(std::shared_ptr<const EpisodeReplay> replay, const QString &error);
     void refresh();          // labels, list, selected-patrol panel, overlay
     void refreshPatrolPanel();
     void updateOverlay();
@@ -175,11 +172,9 @@ private:
     std::shared_ptr<const EpisodeReplay> m_replay;
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;
-    QFutureWatcher<Outcome> m_watcher;
-    QFutureWatcher<QString> m_frameWatcher;
-    QPointer<Feedback> m_exportFeedback;
-    bool m_exporting = false;
-    bool m_loading = false;
+    StudioTask<std::shared_ptr<const EpisodeReplay>> *m_computeTask = nullptr;
+    StudioTask<int> *m_frameTask = nullptr;
+    QString m_exportFolder;
     std::optional<ReplaySource> m_pendingSource;
     int m_step = 0;
     int m_selected = -1;

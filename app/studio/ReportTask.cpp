@@ -7,124 +7,27 @@
 #include "MapView.h"
 #include "PatrolError.h"
 #include "ReportWriter.h"
-#include "TrainingCurves.h"
 #include "TrainingDock.h"
-#include "env/EvaluationRunner.h"
-#include "env/PatrolGraph.h"
-#include "env/PatrolPolicy.h"
-#include "learn/TrainedRunLoader.h"
 #include "report/ReportBuilder.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QJsonDocument>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace patrol::studio {
 
-namespace {
-
-struct Outcome
-{
-    QString error;
-    int pages = 0;
-};
-
-QString basePath(const QString &path)
-{
-    const QFileInfo info(path);
-    const QString suffix = info.suffix().toLower();
-    if (suffix == QLatin1String("pdf") || suffix == QLatin1String("html") || suffix == QLatin1String("htm"))
-        return info.absoluteDir().filePath(info.completeBaseName());
-    return info.absoluteFilePath();
-}
-
-} // namespace
-
 ReportTask::ReportTask(MainWindow *window)
-    : QObject(window)
+    : StudioTask(window)
     , m_window(window)
 {
-}
-
-ReportTask::~ReportTask()
-{
-    cancel();
-    for (auto *watcher : findChildren<QFutureWatcher<Outcome> *>()) {
-        watcher->disconnect(this);
-        watcher->waitForFinished();
-    }
-}
-
-QString ReportTask::pdfPath(const QString &path)
-{
-    return basePath(path) + QStringLiteral(".pdf");
-}
-
-QString ReportTask::htmlPath(const QString &path)
-{
-    return basePath(path) + QStringLiteral(".html");
-}
-
-void ReportTask::cancel()
-{
-    if (m_feedback)
-        m_feedback->cancel();
-}
-
-bool ReportTask::applyRun(const QString &runDir, ReportRequest &request)
-{
-    QFile config(QDir(runDir).filePath(QStringLiteral("config.json")));
-    if (!config.open(QIODevice::ReadOnly))
-        return false;
-    const QJsonObject o = QJsonDocument::fromJson(config.readAll()).object();
-    request.scenario = ScenarioConfig::fromJson(o.value(QStringLiteral("scenario")).toObject());
-    request.seed = o.value(QStringLiteral("seed")).toString().toULongLong();
-    request.runMethod = o.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString().toUpper();
-    request.runDir = QFileInfo(runDir).absoluteFilePath();
-    return true;
-}
-
-ReportCurves ReportTask::runCurves(const QString &runDir)
-{
-    TrainingCurves curves;
-    curves.load(runDir);
-    return ReportWriter::renderCurves(curves);
-}
-
-int ReportTask::write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf, const QString &html,
-                      Feedback *feedback)
-{
-    const QString folder = ReportWriter::filesFolder(html);
-    if (!QDir().mkpath(folder))
-        throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
-    request.cellsPath = QDir(folder).filePath(QStringLiteral("cells.jsonl"));
-    if (!request.evaluation && !request.runDir.isEmpty() && QFile::exists(QDir(request.runDir).filePath(QStringLiteral("checkpoint.pt")))) {
-        // The chosen run's episode: its policy (sampling) from its start, one episode.
-        const PatrolGraph graph(request.result->cells);
-        EvaluationRequest eval;
-        eval.scenario = request.scenario;
-        eval.scenario.steps = request.grid.steps;
-        eval.scenario.validate(graph.zoneNodeCount());
-        eval.routes = RouteKind::PostStep; // §6.1: MARL routes are the post-step nodes
-        eval.episodes = 1;
-        eval.seed = request.seed;
-        TrainedRun trained = loadTrainedRun(request.runDir, eval.scenario, graph);
-        request.evaluation = EvaluationRunner::run(graph, eval, *trained.policy, feedback);
-        request.evaluationMethod = trained.method;
-    }
-    ReportContent content = ReportBuilder::build(request, feedback);
-    const ReportWriter writer(std::move(content), renderer, curves);
-    writer.writePdf(pdf);
-    writer.writeHtml(html, request.cellsPath);
-    return writer.pageCount();
+    // A cancelled report is reported like a failed one: nothing was written.
+    connect(this, &StudioTaskBase::canceled, this, [this] { Q_EMIT failed(tr("Report: cancelled")); });
 }
 
 bool ReportTask::start(const QString &path, const ReportOptions &options)
 {
-    if (m_running) {
+    if (isRunning()) {
         Q_EMIT failed(tr("Report: a report is being written; wait for it to finish"));
         return false;
     }
@@ -160,14 +63,14 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
         runDir = m_window->trainingDock()->currentRunDir();
     ReportCurves curves;
     if (options.useRun && !runDir.isEmpty()) {
-        if (!applyRun(runDir, request)) {
+        if (!ReportJob::applyRun(runDir, request)) {
             if (!options.runDir.isEmpty()) {
                 Q_EMIT failed(tr("Report: the run folder %1 has no readable config.json").arg(runDir));
                 return false;
             }
             // The Training dock's run folder before its first record: no run yet.
         } else {
-            curves = runCurves(runDir); // QCustomPlot: on the GUI thread
+            curves = ReportJob::runCurves(runDir);
         }
     }
     if (options.agents)
@@ -177,35 +80,10 @@ bool ReportTask::start(const QString &path, const ReportOptions &options)
     if (options.seed)
         request.seed = *options.seed;
 
-    const QString pdf = pdfPath(path), html = htmlPath(path);
+    const QString pdf = ReportJob::pdfPath(path), html = ReportJob::htmlPath(path);
     const MapRenderer renderer = m_window->mapView()->renderer();
-
-    auto *feedback = new Feedback(this);
-    m_feedback = feedback;
-    connect(feedback, &Feedback::progressChanged, this, &ReportTask::progressChanged);
-    auto *watcher = new QFutureWatcher<Outcome>(this);
-    connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher, feedback, pdf, html] {
-        const Outcome outcome = watcher->result();
-        watcher->deleteLater();
-        feedback->deleteLater();
-        m_running = false;
-        if (outcome.error.isEmpty())
-            Q_EMIT finished(pdf, html, outcome.pages);
-        else
-            Q_EMIT failed(outcome.error);
-    });
-    m_running = true;
-    watcher->setFuture(QtConcurrent::run([request, renderer, curves, feedback, pdf, html]() -> Outcome {
-        Outcome outcome;
-        try {
-            outcome.pages = write(request, renderer, curves, pdf, html, feedback);
-        } catch (const PatrolError &e) {
-            outcome.error = e.message();
-        } catch (const std::exception &e) {
-            outcome.error = QString::fromUtf8(e.what());
-        }
-        return outcome;
-    }));
+    startJob([request, renderer, curves, pdf, html](Feedback *feedback) { return ReportJob::write(request, renderer, curves, pdf, html, feedback); },
+             [this, pdf, html](int pages) { Q_EMIT finished(pdf, html, pages); });
     return true;
 }
 

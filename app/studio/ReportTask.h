@@ -1,7 +1,8 @@
 #pragma once
 
 #include "MapRenderer.h"
-#include "ReportWriter.h"
+#include "ReportJob.h"
+#include "StudioTask.h"
 #include "env/ScenarioConfig.h"
 #include "report/ReportBuilder.h"
 
@@ -39,41 +40,21 @@ struct ReportOptions
 // "<path>_files" folder beside them. The episode of the replay map and the route sheets is one
 // episode of the chosen run's policy (its scenario and seed) when the run has a checkpoint, else
 // the greedy baseline's from the scenario's start.
-class ReportTask : public QObject
+class ReportTask : public StudioTask<int>
 {
     Q_OBJECT
 public:
     explicit ReportTask(MainWindow *window);
-    ~ReportTask() override;
 
     // False (and failed) when there is no grid or a report is being written.
     bool start(const QString &path, const ReportOptions &options = {});
-    bool isRunning() const { return m_running; }
-    void cancel();
 
-    // The PDF and HTML paths for a path the user chose (with or without a suffix).
-    static QString pdfPath(const QString &path);
-    static QString htmlPath(const QString &path);
-
-    // The pieces, for `patrol report` too. applyRun: the run's scenario, seed, method and folder
-    // into the request (false: no readable config.json). runCurves: GUI thread (QCustomPlot).
-    static bool applyRun(const QString &runDir, ReportRequest &request);
-    static ReportCurves runCurves(const QString &runDir);
-    // Any thread: the run's episode when the request names a run with a checkpoint, then
-    // ReportBuilder and ReportWriter; writes pdf, html and html's files folder (with cells.jsonl).
-    // Returns the PDF's page count; throws PatrolError.
-    static int write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf, const QString &html,
-                     Feedback *feedback = nullptr);
 
 Q_SIGNALS:
-    void progressChanged(double percent);
     void finished(const QString &pdfPath, const QString &htmlPath, int pages);
-    void failed(const QString &message);
 
 private:
     MainWindow *m_window;
-    QPointer<Feedback> m_feedback;
-    bool m_running = false;
 };
 
 } // namespace patrol::studio

@@ -1,5 +1,6 @@
 #include "StudioMain.h"
 
+#include "DataPaths.h"
 #include "MainWindow.h"
 
 #include <QApplication>
@@ -14,7 +15,7 @@ namespace patrol::studio {
 
 QString defaultProjectPath()
 {
-    return QStringLiteral(PATROL_SOURCE_DIR "/resources/samples/mesa/mesa.patrolproj");
+    return DataPaths::sampleProjectPath();
 }
 
 int runStudio(int argc, char **argv)

@@ -6,7 +6,6 @@
 #include "QCustomPlotSupport.h"
 #include "env/PatrolGraph.h"
 #include "learn/RunSummary.h"
-#include "learn/TrainedStudyMethod.h"
 
 #include <QCryptographicHash>
 
@@ -115,36 +114,24 @@ StudyDock::StudyDock(QWidget *parent)
 
     connect(m_run, &QPushButton::clicked, this, &StudyDock::runStudy);
     connect(m_cancel, &QPushButton::clicked, this, &StudyDock::cancel);
-    connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, [this] {
-        const Outcome outcome = m_watcher.result();
-        m_running = false;
-        const bool canceled = m_feedback && m_feedback->isCanceled();
-        if (m_feedback)
-            m_feedback->deleteLater();
+    m_task = new StudioTask<Outcome>(this);
+    connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p * 10.0)); });
+    connect(m_task, &StudioTaskBase::canceled, this, [this] {
         updateEnabled();
-        if (canceled) {
-            m_knee->setText(tr("Study cancelled."));
-            Q_EMIT studyCanceled();
-            return;
-        }
-        if (!outcome.error.isEmpty()) {
-            m_knee->setText(outcome.error);
-            Q_EMIT studyFailed(outcome.error);
-            return;
-        }
-        m_result = outcome.result;
-        m_skipped = outcome.skipped;
-        showResult();
-        Q_EMIT studyFinished();
+        m_knee->setText(tr("Study cancelled."));
+        Q_EMIT studyCanceled();
+    });
+    connect(m_task, &StudioTaskBase::failed, this, [this](const QString &message) {
+        updateEnabled();
+        m_knee->setText(message);
+        Q_EMIT studyFailed(message);
     });
     updateEnabled();
 }
 
 StudyDock::~StudyDock()
 {
-    cancel();
-    m_watcher.disconnect(this);
-    m_watcher.waitForFinished();
+    m_task->cancelAndWait();
 }
 
 void StudyDock::setCells(std::shared_ptr<const CellTable> cells)
@@ -167,7 +154,7 @@ PatrolCountStudyConfig StudyDock::config() const
 
 bool StudyDock::runStudy()
 {
-    if (m_running || !m_cells || m_cells->size() == 0)
+    if (m_task->isRunning() || !m_cells || m_cells->size() == 0)
         return false;
     const PatrolCountStudyConfig c = config();
     try {
@@ -177,17 +164,12 @@ bool StudyDock::runStudy()
         Q_EMIT studyFailed(e.message());
         return false;
     }
-    auto *feedback = new Feedback(this);
-    m_feedback = feedback;
-    connect(feedback, &Feedback::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p * 10.0)); });
-    m_running = true;
     m_progress->setValue(0);
-    updateEnabled();
     const std::shared_ptr<const CellTable> cells = m_cells;
     const QStringList runs = m_trainedRuns;
-    m_watcher.setFuture(QtConcurrent::run([cells, c, feedback, runs]() -> Outcome {
+    m_task->startJob([cells, c, runs](Feedback *feedback) {
         Outcome outcome;
-        try {
+        {
             const PatrolGraph graph(*cells);
             std::vector<StudyMethod> methods{StudyMethod::greedy()};
             // The trained runs of this grid (the cells they were trained on), with a checkpoint.
@@ -200,32 +182,36 @@ bool StudyDock::runStudy()
                     else if (run.cellsSha256 != sha)
                         outcome.skipped << tr("%1: trained on another grid").arg(run.name);
                     else
-                        methods.push_back(trainedStudyMethod(run));
+                        methods.push_back(StudyMethod::trained(
+                            QStringLiteral("%1 L=%2 N=%3 (%4)").arg(run.algorithmName()).arg(run.scenario.lineOfSight).arg(run.scenario.agents).arg(run.name),
+                            run.runDir, run.scenario));
                 } catch (const PatrolError &e) {
                     outcome.skipped << e.message();
                 }
             }
             outcome.result = PatrolCountStudy::run(graph, c, methods, feedback);
-        } catch (const PatrolError &e) {
-            outcome.error = e.message();
-        } catch (const std::exception &e) {
-            outcome.error = QString::fromUtf8(e.what());
         }
         return outcome;
-    }));
+    }, [this](Outcome outcome) {
+        updateEnabled();
+        m_result = std::move(outcome.result);
+        m_skipped = std::move(outcome.skipped);
+        showResult();
+        Q_EMIT studyFinished();
+    });
+    updateEnabled();
     return true;
 }
 
 void StudyDock::cancel()
 {
-    if (m_running && m_feedback)
-        m_feedback->cancel();
+    m_task->cancel();
 }
 
 void StudyDock::updateEnabled()
 {
-    m_run->setEnabled(!m_running && m_cells && m_cells->size() > 0);
-    m_cancel->setEnabled(m_running);
+    m_run->setEnabled(!m_task->isRunning() && m_cells && m_cells->size() > 0);
+    m_cancel->setEnabled(m_task->isRunning());
 }
 
 QCPGraph *StudyDock::curveGraph(int curve, int psi) const

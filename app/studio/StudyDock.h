@@ -1,10 +1,9 @@
 #pragma once
 
+#include "StudioTask.h"
 #include "eval/PatrolCountStudy.h"
 
 #include <QDockWidget>
-#include <QFutureWatcher>
-#include <QPointer>
 #include <QStringList>
 
 #include <memory>
@@ -28,7 +27,7 @@ namespace patrol::studio {
 // grid shown (PatrolCountStudy, on a worker thread), plotted as coverage W3…W20 against N with the
 // knee of each curve marked (the point farthest above the chord, Kneedle). The project's trained
 // runs on this grid (same cells.jsonl, with a checkpoint) are studied beside it, each at the N it
-// was trained for (learn/TrainedStudyMethod.h): one curve per run, markers at its evaluable N.
+// was trained for (StudyMethod::trained): one curve per run, markers at its evaluable N.
 class StudyDock : public QDockWidget
 {
     Q_OBJECT
@@ -41,7 +40,7 @@ public:
     void setTrainedRuns(const QStringList &runDirs) { m_trainedRuns = runDirs; }
     const QStringList &trainedRuns() const { return m_trainedRuns; }
     PatrolCountStudyConfig config() const; // from the controls
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_task->isRunning(); }
     bool runStudy();
     void cancel();
     // The last finished study (empty before one).
@@ -67,7 +66,6 @@ private:
     struct Outcome
     {
         PatrolCountStudyResult result;
-        QString error;
         QStringList skipped; // trained runs left out, and why
     };
     void showResult();
@@ -78,9 +76,7 @@ private:
     QStringList m_skipped;
     std::vector<std::array<QCPGraph *, 4>> m_curveGraphs, m_kneeGraphs; // [curve][ψ]; 0 = greedy
     PatrolCountStudyResult m_result;
-    QFutureWatcher<Outcome> m_watcher;
-    QPointer<Feedback> m_feedback;
-    bool m_running = false;
+    StudioTask<Outcome> *m_task = nullptr;
     QSpinBox *m_min = nullptr;
     QSpinBox *m_max = nullptr;
     QComboBox *m_start = nullptr;

@@ -122,27 +122,10 @@ SyntheticCityDialog::SyntheticCityDialog(QWidget *parent)
     m_previewTimer.setSingleShot(true);
     m_previewTimer.setInterval(200);
     connect(&m_previewTimer, &QTimer::timeout, this, &SyntheticCityDialog::startPreview);
-    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const SyntheticCityData>>::finished, this, [this] {
-        const std::shared_ptr<const SyntheticCityData> data = m_watcher.result();
-        if (m_previewAgain) {
-            m_previewAgain = false;
-            startPreview();
-            return;
-        }
-        m_previewWidget->setData(data);
-        if (data) {
-            m_summary->setText(tr("%1 × %2 km, %3 street features, %4 blocks removed, %5 crimes (%6 background) around %7 hotspots; "
-                                  "the zone is the city less %8 m at the edges.")
-                                   .arg(QLocale().toString(data->extent.width() / 1000.0, 'f', 2), QLocale().toString(data->extent.height() / 1000.0, 'f', 2))
-                                   .arg(data->streets.size())
-                                   .arg(data->removedBlocks.size())
-                                   .arg(QLocale().toString(static_cast<qlonglong>(data->crimes.size())))
-                                   .arg(QLocale().toString(data->backgroundCrimes))
-                                   .arg(data->hotspots.size())
-                                   .arg(m_base.zoneMargin));
-        }
-        Q_EMIT previewUpdated();
-    });
+    m_previewTask = new StudioTask<std::shared_ptr<const SyntheticCityData>>(this);
+    connect(m_previewTask, &StudioTaskBase::failed, this, [this] { showPreview(nullptr); });
+
+
     connect(m_preset, &QComboBox::currentIndexChanged, this, [this] {
         if (!m_applying)
             setPreset(m_preset->currentData().toString());
@@ -165,8 +148,7 @@ SyntheticCityDialog::SyntheticCityDialog(QWidget *parent)
 
 SyntheticCityDialog::~SyntheticCityDialog()
 {
-    m_watcher.disconnect(this);
-    m_watcher.waitForFinished();
+    m_previewTask->cancelAndWait();
 }
 
 void SyntheticCityDialog::setPreset(const QString &name)
@@ -257,18 +239,35 @@ void SyntheticCityDialog::startPreview()
         updateOk();
         return;
     }
-    if (m_watcher.isRunning()) {
+    if (m_previewTask->isRunning()) {
         m_previewAgain = true; // once this one is done, with the newest parameters
         return;
     }
-    m_watcher.setFuture(QtConcurrent::run([c]() -> std::shared_ptr<const SyntheticCityData> {
-        try {
-            return std::make_shared<const SyntheticCityData>(SyntheticCity::generateData(c));
-        } catch (const PatrolError &) {
-            return nullptr;
-        }
-    }));
+    m_previewTask->startJob([c](Feedback *) { return std::make_shared<const SyntheticCityData>(SyntheticCity::generateData(c)); },
+                            [this](std::shared_ptr<const SyntheticCityData> data) { showPreview(std::move(data)); });
     updateOk();
+}
+
+void SyntheticCityDialog::showPreview(std::shared_ptr<const SyntheticCityData> data)
+{
+    if (m_previewAgain) {
+        m_previewAgain = false;
+        startPreview();
+        return;
+    }
+    m_previewWidget->setData(data);
+    if (data) {
+        m_summary->setText(tr("%1 × %2 km, %3 street features, %4 blocks removed, %5 crimes (%6 background) around %7 hotspots; "
+                              "the zone is the city less %8 m at the edges.")
+                               .arg(QLocale().toString(data->extent.width() / 1000.0, 'f', 2), QLocale().toString(data->extent.height() / 1000.0, 'f', 2))
+                               .arg(data->streets.size())
+                               .arg(data->removedBlocks.size())
+                               .arg(QLocale().toString(static_cast<qlonglong>(data->crimes.size())))
+                               .arg(QLocale().toString(data->backgroundCrimes))
+                               .arg(data->hotspots.size())
+                               .arg(m_base.zoneMargin));
+    }
+    Q_EMIT previewUpdated();
 }
 
 void SyntheticCityDialog::updateOk()

@@ -3,7 +3,7 @@
 #include "synth/SyntheticCityConfig.h"
 
 #include <QDialog>
-#include <QFutureWatcher>
+#include "StudioTask.h"
 #include <QTimer>
 
 #include <memory>
@@ -65,6 +65,7 @@ Q_SIGNALS:
 private:
     void schedulePreview();
     void startPreview();
+    void showPreview(std::shared_ptr<const SyntheticCityData> data);
     void updateOk();
 
     SyntheticCityConfig m_base;
@@ -84,7 +85,7 @@ private:
     QLabel *m_summary = nullptr;
     QDialogButtonBox *m_buttons = nullptr;
     QTimer m_previewTimer;
-    QFutureWatcher<std::shared_ptr<const SyntheticCityData>> m_watcher;
+    StudioTask<std::shared_ptr<const SyntheticCityData>> *m_previewTask = nullptr;
     bool m_previewAgain = false;
     QString m_previewError;
 };

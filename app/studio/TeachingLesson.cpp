@@ -1,5 +1,7 @@
 #include "TeachingLesson.h"
 
+#include "DataPaths.h"
+
 #include "EvaluationDock.h"
 #include "MainWindow.h"
 #include "ReplayDock.h"
@@ -77,7 +79,7 @@ bool TeachingLesson::mesaAvailable()
 
 QString TeachingLesson::mesaProjectPath()
 {
-    return QStringLiteral(PATROL_SOURCE_DIR "/resources/samples/mesa/mesa.patrolproj");
+    return DataPaths::sampleProjectPath();
 }
 
 void TeachingLesson::buildSteps()

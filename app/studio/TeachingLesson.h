@@ -13,7 +13,7 @@ namespace patrol::studio {
 class MainWindow;
 struct ReplaySource;
 
-// The guided class demonstration of issue 6: data, zone, grid, greedy, a short training, replay
+// The guided class demonstration of teaching mode: data, zone, grid, greedy, a short training, replay
 // and comparison, each step explained and done by the studio on request ("Do it") through the
 // main window's public API, or by hand (a drawn zone, a started training: the lesson notices).
 // The data is the bundled Mesa sample or, without any data files, the classroom synthetic city.

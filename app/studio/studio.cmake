@@ -4,7 +4,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.h
-  ${CMAKE_CURRENT_LIST_DIR}/MapBench.cpp ${CMAKE_CURRENT_LIST_DIR}/MapBench.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudioTask.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioTask.h
   ${CMAKE_CURRENT_LIST_DIR}/LayersDock.cpp ${CMAKE_CURRENT_LIST_DIR}/LayersDock.h
   ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.h
@@ -12,8 +12,6 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.h
   ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.h
   ${CMAKE_CURRENT_LIST_DIR}/QCustomPlotSupport.h
-  ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.cpp ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedRunLoader.h
-  ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedStudyMethod.cpp ${CMAKE_CURRENT_LIST_DIR}/learn/TrainedStudyMethod.h
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/PreferencesDialog.h
@@ -27,12 +25,9 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingStep.h
-  ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h
   ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportTask.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportTask.h
-  ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.h
-  ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
 )

@@ -34,7 +34,7 @@ struct ComparisonRow
     static ComparisonRow fromJson(const QJsonObject &object);
 };
 
-// The comparison table of issue 6: rows of method × start × N; columns W3, W5, W10, W20 and
+// The comparison table: rows of method × start × N; columns W3, W5, W10, W20 and
 // Entropy; the best value of each column marked. Exports CSV (with the spread), Markdown and LaTeX
 // (the paper's layout, best in bold).
 class ComparisonTable

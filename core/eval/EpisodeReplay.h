@@ -47,7 +47,7 @@ struct ReplayFrame
     std::array<int, 4> topVisited{};   // per ψ of CoverageMetrics::kPsi: Top_ψ nodes visited by t
 };
 
-// The replay of one recorded episode (issue 6, route replay): the environment is run again with
+// The replay of one recorded episode: the environment is run again with
 // E = 1 from the recorded start nodes, each step forcing the action that leads from a patrol's
 // node to its next recorded node (looked up in the graph's action table; staying is action 4), and
 // every frame t = 0..T keeps the patrols' nodes, the visit counts, the remaining value σ/vis, each

@@ -3,7 +3,6 @@
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "env/CoverageMetrics.h"
-#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "env/PatrolPolicy.h"
 
@@ -31,13 +30,23 @@ StudyMethod StudyMethod::greedy()
     StudyMethod m;
     m.name = QStringLiteral("Greedy");
     m.losLabel = QStringLiteral("Greedy");
-    m.make = [](const ScenarioConfig &scenario, const PatrolGraph &) -> std::optional<StudyPolicy> {
-        StudyPolicy p;
-        p.scenario = scenario;
-        p.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: L = 6 whatever the study says
-        p.policy = std::make_unique<GreedyPolicy>(GreedyPolicy::kGreedyLineOfSight);
-        p.routes = RouteKind::StartAndPostStep;
-        return p;
+    m.make = [](const ScenarioConfig &scenario, const PatrolGraph &) -> std::optional<PolicyChoice> {
+        return PolicyChoice::greedy(scenario);
+    };
+    return m;
+}
+
+StudyMethod StudyMethod::trained(const QString &name, const QString &runDir, const ScenarioConfig &trainedScenario)
+{
+    StudyMethod m;
+    m.name = name;
+    m.losLabel = QString::number(trainedScenario.lineOfSight);
+    m.make = [runDir, trainedScenario](const ScenarioConfig &scenario, const PatrolGraph &graph) -> std::optional<PolicyChoice> {
+        if (scenario.agents != trainedScenario.agents)
+            return std::nullopt;
+        ScenarioConfig s = trainedScenario;
+        s.start = scenario.start;
+        return PolicyChoice::trained(PolicySpec::trained(runDir), s, graph);
     };
     return m;
 }
@@ -132,17 +141,11 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
             scenario.agents = n;
             if (n > graph.zoneNodeCount())
                 continue; // more patrols than zone nodes: nothing to learn
-            std::optional<StudyPolicy> policy = method.make(scenario, graph);
+            std::optional<PolicyChoice> policy = method.make(scenario, graph);
             if (!policy)
                 continue;
             policy->scenario.validate(graph.zoneNodeCount());
-            EvaluationRequest request;
-            request.scenario = policy->scenario;
-            request.seed = config.seed;
-            request.routes = policy->routes;
-            // §5/§6.1: a deterministic policy from the best start needs a single episode.
-            const bool single = policy->policy->isDeterministic() && scenario.start == StartMode::Best;
-            request.episodes = single ? 1 : config.episodes;
+            EvaluationRequest request = policy->evaluationRequest(config.seed, config.episodes);
             // Batches of 10 episodes (the values do not depend on it), so that a cancel stops a
             // point within a tenth of its episodes.
             request.batch = 10;

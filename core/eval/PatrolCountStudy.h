@@ -2,6 +2,7 @@
 
 #include "env/EvaluationRunner.h"
 #include "eval/ComparisonTable.h"
+#include "eval/PolicyChoice.h"
 #include "env/ScenarioConfig.h"
 
 #include <QJsonObject>
@@ -19,14 +20,6 @@ class Feedback;
 class PatrolGraph;
 class PatrolPolicy;
 
-// A policy ready to run with one patrol count.
-struct StudyPolicy
-{
-    std::unique_ptr<PatrolPolicy> policy;
-    ScenarioConfig scenario;                // what the environment runs (agents = N)
-    RouteKind routes = RouteKind::PostStep; // model-spec §6.1
-};
-
 // One method of the study: makes its policy for N patrols from the study's base scenario (agents
 // already set to N), or returns std::nullopt when it cannot run with N (a trained network's input
 // size fixes its N). May throw PatrolError.
@@ -34,10 +27,14 @@ struct StudyMethod
 {
     QString name;
     QString losLabel;     // the comparison table's first column: "Greedy", or the trained L
-    std::function<std::optional<StudyPolicy>(const ScenarioConfig &scenario, const PatrolGraph &graph)> make;
+    std::function<std::optional<PolicyChoice>(const ScenarioConfig &scenario, const PatrolGraph &graph)> make;
 
-    // The greedy baseline (model-spec §5: its environment always has L = 6, start + 50 routes).
+    // The greedy baseline (PolicyChoice::greedy).
     static StudyMethod greedy();
+    // A trained run folder, at the N it was trained for only: the network's input is
+    // D = N + 2·(2L+1)², so a shared actor cannot be fed another N. `trainedScenario` is the run's
+    // own (its config.json); the study's start mode replaces its start. Latest checkpoint, sampled.
+    static StudyMethod trained(const QString &name, const QString &runDir, const ScenarioConfig &trainedScenario);
 };
 
 struct PatrolCountStudyConfig

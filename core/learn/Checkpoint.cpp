@@ -1,6 +1,7 @@
 #include "Checkpoint.h"
 
 #include "PatrolError.h"
+#include "PolicyModel.h"
 
 #include <QFile>
 #include <QJsonDocument>

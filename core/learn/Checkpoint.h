@@ -1,7 +1,7 @@
 #pragma once
 
 #include "LearnConfig.h"
-#include "PolicyModel.h"
+#include "ModelShape.h"
 #include "env/ScenarioConfig.h"
 
 #include <QJsonObject>
@@ -14,6 +14,8 @@ class Adam;
 }
 
 namespace patrol {
+
+class PolicyModel;
 
 // Everything of a run besides the tensors: where it stands, what it was trained on, RNG state.
 struct CheckpointState

@@ -1,7 +1,7 @@
 #include "PolicyEvaluation.h"
 
 #include "env/EvaluationRunner.h"
-#include "env/GreedyPolicy.h"
+#include "eval/PolicyChoice.h"
 #include "env/PatrolGraph.h"
 #include "env/PatrolPolicy.h"
 
@@ -39,11 +39,9 @@ EvaluationMetrics evaluatePolicy(const PatrolGraph &graph, const ScenarioConfig 
 
 EvaluationMetrics evaluateGreedyBaseline(const PatrolGraph &graph, const ScenarioConfig &scenario, int episodes, uint64_t seed)
 {
-    ScenarioConfig greedyScenario = scenario;
-    greedyScenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
-    GreedyPolicy greedy;
-    const int runs = scenario.start == StartMode::Best ? 1 : episodes;
-    return evaluatePolicy(graph, greedyScenario, greedy, runs, evaluationSeed(seed), true);
+    const PolicyChoice greedy = PolicyChoice::greedy(scenario);
+    return evaluatePolicy(graph, greedy.scenario, *greedy.policy, greedy.episodesFor(episodes), evaluationSeed(seed),
+                          greedy.routes == RouteKind::StartAndPostStep);
 }
 
 } // namespace patrol

@@ -3,6 +3,7 @@
 #include "ActorNetwork.h"
 #include "CriticNetwork.h"
 #include "LearnConfig.h"
+#include "ModelShape.h"
 #include "QMixer.h"
 
 #include <torch/nn/module.h>
@@ -10,16 +11,6 @@
 #include <vector>
 
 namespace patrol {
-
-// What the networks need to know about the scenario; checked against a checkpoint on load.
-struct ModelShape
-{
-    int agents = 0;          // N
-    int observationSize = 0; // D
-    int nodeCount = 0;       // M (normalisation of node ids)
-    double maxEst = 0.0;     // largest est (normalisation of the CRIMES box)
-    int steps = 50;          // T (normalisation of the VISITS box)
-};
 
 // All trainable parameters of one run: the shared actor, the critic (individual, or central for
 // MAPPO) and the QMIX mixer (VDPPO with qmix only), plus the fixed observation scaling.

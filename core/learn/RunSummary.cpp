@@ -1,5 +1,7 @@
 #include "RunSummary.h"
 
+#include "RunFolder.h"
+
 #include "PatrolError.h"
 
 #include <QDateTime>
@@ -18,41 +20,6 @@ namespace patrol {
 namespace {
 
 const char *const kStatusNames[]{"running", "finished", "canceled", "interrupted", "failed"};
-
-QJsonObject readObject(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw PatrolError(QStringLiteral("%1: cannot be read (%2)").arg(path, f.errorString()));
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject())
-        throw PatrolError(QStringLiteral("%1: expected a JSON object (%2 at offset %3)")
-                              .arg(path, error.error != QJsonParseError::NoError ? error.errorString() : QStringLiteral("not an object"))
-                              .arg(error.offset));
-    return doc.object();
-}
-
-// Calls `line` for every non-empty line of a JSON-lines file; a missing file has none.
-void forEachLine(const QString &path, const std::function<void(const QJsonObject &, int)> &line)
-{
-    QFile f(path);
-    if (!f.exists())
-        return;
-    if (!f.open(QIODevice::ReadOnly))
-        throw PatrolError(QStringLiteral("%1: cannot be read (%2)").arg(path, f.errorString()));
-    int number = 0;
-    while (!f.atEnd()) {
-        const QByteArray text = f.readLine().trimmed();
-        ++number;
-        if (text.isEmpty())
-            continue;
-        const QJsonDocument doc = QJsonDocument::fromJson(text);
-        if (!doc.isObject())
-            throw PatrolError(QStringLiteral("%1 line %2: expected a JSON object").arg(path).arg(number));
-        line(doc.object(), number);
-    }
-}
 
 double number(const QJsonObject &o, const char *key, const QString &path, int line)
 {
@@ -75,11 +42,6 @@ RunStatus runStatusFromName(const QString &name, const QString &context)
         if (name == QLatin1String(kStatusNames[k]))
             return static_cast<RunStatus>(k);
     throw PatrolError(QStringLiteral("%1: expected running, finished, canceled, interrupted or failed, got \"%2\"").arg(context, name));
-}
-
-QString RunStatusMarker::path(const QString &runDir)
-{
-    return QDir(runDir).filePath(QStringLiteral("status.json"));
 }
 
 QJsonObject RunStatusMarker::toJson() const
@@ -112,27 +74,6 @@ RunStatusMarker RunStatusMarker::fromJson(const QJsonObject &o, const QString &f
     return m;
 }
 
-std::optional<RunStatusMarker> RunStatusMarker::read(const QString &runDir)
-{
-    const QString file = path(runDir);
-    if (!QFileInfo::exists(file))
-        return std::nullopt;
-    return fromJson(readObject(file), file);
-}
-
-void RunStatusMarker::write(const QString &runDir) const
-{
-    RunStatusMarker stamped = *this;
-    stamped.updated = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    const QString file = path(runDir);
-    QSaveFile f(file);
-    if (!f.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(file, f.errorString()));
-    f.write(QJsonDocument(stamped.toJson()).toJson(QJsonDocument::Indented));
-    if (!f.commit())
-        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(file, f.errorString()));
-}
-
 QString RunSummary::algorithmName() const
 {
     return toString(learn.algorithm).toUpper();
@@ -143,11 +84,12 @@ bool RunSummary::isResumable() const
     return hasCheckpoint && (status == RunStatus::Canceled || status == RunStatus::Interrupted);
 }
 
-double RunSummary::duration(const QString &timingPath, const QVector<int> &segments)
+double RunSummary::duration(const RunFolder &folder, const QVector<int> &segments)
 {
+    const QString timingPath = folder.timingPath();
     double total = 0.0, sessionLast = 0.0, previous = -1.0;
     int session = -1;
-    forEachLine(timingPath, [&](const QJsonObject &o, int line) {
+    folder.forEachTiming([&](const QJsonObject &o, int line) {
         const int iteration = static_cast<int>(number(o, "iteration", timingPath, line));
         const double wall = number(o, "wall_s", timingPath, line);
         // The session of this line: the last segment start before it, or a drop in wall_s.
@@ -175,11 +117,11 @@ RunSummary RunSummary::read(const QString &runDir, bool live)
     RunSummary r;
     r.runDir = QFileInfo(runDir).absoluteFilePath();
     r.name = QFileInfo(runDir).fileName();
-    const QDir dir(runDir);
-    const QString configPath = dir.filePath(QStringLiteral("config.json"));
+    const RunFolder folder(runDir);
+    const QString configPath = folder.configPath();
     if (!QFileInfo::exists(configPath))
         throw PatrolError(QStringLiteral("%1: not a run folder (no config.json)").arg(runDir));
-    const QJsonObject config = readObject(configPath);
+    const QJsonObject config = folder.readConfig();
     if (!config.value(QLatin1String("scenario")).isObject())
         throw PatrolError(QStringLiteral("%1: field \"scenario\": expected an object").arg(configPath));
     if (!config.value(QLatin1String("learn")).isObject())
@@ -198,8 +140,8 @@ RunSummary RunSummary::read(const QString &runDir, bool live)
     r.observationSize = config.value(QLatin1String("observation_size")).toInt();
     r.cellsSha256 = config.value(QLatin1String("cells")).toObject().value(QLatin1String("sha256")).toString();
 
-    const QString metricsPath = dir.filePath(QStringLiteral("metrics.jsonl"));
-    forEachLine(metricsPath, [&](const QJsonObject &o, int line) {
+    const QString metricsPath = folder.metricsPath();
+    folder.forEachMetrics([&](const QJsonObject &o, int line) {
         const QString type = o.value(QLatin1String("type")).toString();
         if (type == QLatin1String("iteration")) {
             r.iterations = static_cast<int>(number(o, "iteration", metricsPath, line));
@@ -218,9 +160,9 @@ RunSummary RunSummary::read(const QString &runDir, bool live)
             throw PatrolError(QStringLiteral("%1 line %2: field \"type\": expected iteration, evaluation or baseline").arg(metricsPath).arg(line));
         }
     });
-    const std::optional<RunStatusMarker> marker = RunStatusMarker::read(runDir);
-    r.durationSeconds = duration(dir.filePath(QStringLiteral("timing.jsonl")), marker ? marker->segments : QVector<int>());
-    r.hasCheckpoint = QFileInfo::exists(dir.filePath(QStringLiteral("checkpoint.pt")));
+    const std::optional<RunStatusMarker> marker = folder.readStatus();
+    r.durationSeconds = duration(folder, marker ? marker->segments : QVector<int>());
+    r.hasCheckpoint = QFileInfo::exists(folder.checkpointPath());
     if (marker)
         r.message = marker->message;
     const bool budgetReached = r.iterations > 0 && r.envSteps >= r.learn.totalEnvSteps;

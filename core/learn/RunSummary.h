@@ -11,6 +11,8 @@
 
 namespace patrol {
 
+class RunFolder;
+
 // Where a training run stands (the Runs dock's "status" column).
 //   running      the studio that shows it is training it now
 //   finished     the metrics reached the budget (learn.total_env_steps)
@@ -24,7 +26,7 @@ QString runStatusName(RunStatus status); // "running", "finished", ...
 // Throws PatrolError "<context>: expected running, finished, canceled, interrupted or failed".
 RunStatus runStatusFromName(const QString &name, const QString &context);
 
-// RUN_DIR/status.json, written atomically by whoever runs the trainer (the studio's TrainingTask):
+// RUN_DIR/status.json, written atomically by whoever runs the trainer (the studio's TrainingTask, patrol train):
 //   {"status": "running", "updated": ISO time, "message": "...", "segments": [0, 3]}
 // segments: the iteration each training session started from (0, then the checkpoint's iteration
 // for every resume); timing.jsonl's wall_s restarts at each of them.
@@ -35,14 +37,10 @@ struct RunStatusMarker
     QString updated;
     QVector<int> segments;
 
-    static QString path(const QString &runDir);
     QJsonObject toJson() const;
     // Throws PatrolError naming the file and the field.
     static RunStatusMarker fromJson(const QJsonObject &object, const QString &file);
-    // std::nullopt without a status.json; throws PatrolError for an unreadable one.
-    static std::optional<RunStatusMarker> read(const QString &runDir);
-    // Through QSaveFile (stamps `updated`); throws PatrolError naming the file.
-    void write(const QString &runDir) const;
+    // Read and written by RunFolder (readStatus, writeStatus).
 };
 
 // What one run folder of the trainer holds (core/learn/Trainer.h): config.json, metrics.jsonl,
@@ -82,7 +80,7 @@ struct RunSummary
     static RunSummary read(const QString &runDir, bool live = false);
     // Wall time of timing.jsonl: the sum over sessions of the last wall_s of each. Sessions start
     // at the iterations `segments` (status.json); without them, where wall_s goes down.
-    static double duration(const QString &timingPath, const QVector<int> &segments);
+    static double duration(const RunFolder &folder, const QVector<int> &segments);
 };
 
 } // namespace patrol

@@ -2,15 +2,24 @@
 
 #include "ActionSampling.h"
 #include "PatrolError.h"
+#include "PolicyModel.h"
 
 #include <torch/torch.h>
 
 namespace patrol {
 
-TrainedPolicy::TrainedPolicy(PolicyModel model, bool argmax)
-    : m_model(std::move(model)), m_argmax(argmax)
+struct TrainedPolicy::Network
+{
+    PolicyModel model;
+    torch::Tensor hidden;
+};
+
+TrainedPolicy::TrainedPolicy(const PolicyModel &model, bool argmax)
+    : m_network(std::make_unique<Network>(Network{model, {}})), m_argmax(argmax)
 {
 }
+
+TrainedPolicy::~TrainedPolicy() = default;
 
 std::unique_ptr<TrainedPolicy> TrainedPolicy::load(const QString &runDir, const QString &checkpoint,
                                                    const ScenarioConfig &scenario, int observationSize, bool argmax)
@@ -33,19 +42,21 @@ QString TrainedPolicy::name() const
 
 void TrainedPolicy::beginEpisodes(int rows)
 {
-    m_hidden = m_model->gruSize() > 0 ? torch::zeros({1, rows, m_model->gruSize()}) : torch::Tensor();
+    const int gru = m_network->model->gruSize();
+    m_network->hidden = gru > 0 ? torch::zeros({1, rows, gru}) : torch::Tensor();
 }
 
 void TrainedPolicy::act(const PolicyInput &input, int32_t *actionsOut)
 {
     torch::NoGradGuard noGrad;
     const int b = input.rows;
-    if (m_model->gruSize() > 0 && (!m_hidden.defined() || m_hidden.size(1) != b))
+    torch::Tensor &hidden = m_network->hidden;
+    if (m_network->model->gruSize() > 0 && (!hidden.defined() || hidden.size(1) != b))
         beginEpisodes(b);
     auto obs = torch::from_blob(const_cast<float *>(input.observations), {b, 1, input.observationSize});
     auto mask = torch::from_blob(const_cast<float *>(input.masks), {b, 9});
-    auto out = m_model->actor(obs, m_hidden);
-    m_hidden = out.hidden;
+    auto out = m_network->model->actor(obs, hidden);
+    hidden = out.hidden;
     auto probs = torch::softmax(maskLogits(out.logits.squeeze(1), mask), -1).contiguous();
     const float *p = probs.data_ptr<float>();
     const int n = std::max(input.agentsPerEpisode, 1);

@@ -4,7 +4,7 @@
 
 namespace patrol {
 
-// One training iteration (issue 4, "Trainer"). Wall time and rate are measured, everything else is
+// One training iteration. Wall time and rate are measured, everything else is
 // a deterministic function of the seed and thread count.
 struct IterationMetrics
 {

@@ -3,7 +3,7 @@
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "StreetNameIndex.h"
-#include "env/GreedyPolicy.h"
+#include "eval/PolicyChoice.h"
 #include "env/PatrolGraph.h"
 
 #include <QCryptographicHash>
@@ -261,15 +261,10 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
         c.episodePolicy = request.evaluationMethod.isEmpty() ? QStringLiteral("Greedy") : request.evaluationMethod;
     } else {
         const PatrolGraph graph(result.cells);
-        EvaluationRequest eval;
-        eval.scenario = c.scenario;
-        eval.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight; // §5: the greedy sees L = 6
-        eval.scenario.validate(graph.zoneNodeCount());
-        eval.routes = RouteKind::StartAndPostStep;
-        eval.episodes = 1;
-        eval.seed = request.seed;
-        GreedyPolicy greedy;
-        evaluation = EvaluationRunner::run(graph, eval, greedy, nullptr);
+        const PolicyChoice greedy = PolicyChoice::greedy(c.scenario);
+        greedy.scenario.validate(graph.zoneNodeCount());
+        const EvaluationRequest eval = greedy.evaluationRequest(request.seed, 1);
+        evaluation = EvaluationRunner::run(graph, eval, *greedy.policy, nullptr);
         c.episodePolicy = QStringLiteral("Greedy");
     }
     checkCanceled(feedback);

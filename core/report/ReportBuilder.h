@@ -15,7 +15,7 @@ namespace patrol {
 class Feedback;
 class StreetNameIndex;
 
-// What a report is made of (issue 6, "Reports"): the project's sources and scenario, the built grid,
+// What a report is made of: the project's sources and scenario, the built grid,
 // the comparison table and, optionally, the chosen training run and the episode to show.
 struct ReportRequest
 {

@@ -9,7 +9,7 @@
 
 namespace patrol {
 
-// The street names of a route sheet (issue 6, "Reports"). The rule:
+// The street names of a route sheet. The rule:
 //  1. the label field of the streets layer is the first of name, street, street_name, fullname,
 //     nombre (case-insensitive, the grid builder's list); else the layer's first text field;
 //  2. a layer with no text field at all (Mesa's GeoDaNet streets: ID and Length) is labelled by its

@@ -1,4 +1,4 @@
-# core/report: the content of the studio's report (issue 6, "Reports"): no Gui, no layout.
+# core/report: the content of the studio's report: no Gui, no layout.
 target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ReportBuilder.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportBuilder.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportContent.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportContent.h

@@ -67,7 +67,7 @@ struct SyntheticCityResult
     QJsonObject toJson() const;
 };
 
-// Generates a synthetic city from its config (issue 6 teaching mode). Deterministic: the same
+// Generates a synthetic city from its config (teaching mode). Deterministic: the same
 // config (seed included) gives the same features. std::mt19937_64 is used with our own uniform and
 // Gaussian transforms, because the standard distributions differ between standard libraries.
 // Lattice, hotspots and crimes use separate streams derived from the seed, so changing the crime

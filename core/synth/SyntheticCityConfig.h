@@ -18,7 +18,7 @@ struct CrimeTypeWeight
     friend bool operator==(const CrimeTypeWeight &, const CrimeTypeWeight &) = default;
 };
 
-// Parameters of a synthetic city for classes (issue 6, teaching mode): a lattice of blocks with
+// Parameters of a synthetic city for classes (teaching mode): a lattice of blocks with
 // some blocks removed (parks, rail yards), crimes around hotspots on the street network plus a
 // uniform background, and a rectangular zone inside the city. Defaults are the classroom preset.
 //

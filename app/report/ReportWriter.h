@@ -16,8 +16,7 @@ namespace patrol::studio {
 
 class TrainingCurves;
 
-// The training curves of the report, as SVG drawings of QCustomPlot plots. QCustomPlot is a widget:
-// render them on the GUI thread (renderCurves), then hand the bytes to the writer's thread.
+// The training curves of the report, as SVG drawings (ReportChart, painted on any thread).
 struct ReportCurves
 {
     QByteArray reward;   // episode reward mean with the min–max band
@@ -30,7 +29,7 @@ struct ReportCurves
 // and the plots paint in their own logical pixels) and as an XHTML page with its SVG images, the
 // canonical config.json and cells.jsonl in "<name>_files/" beside it. Everything is vector: the
 // maps are painted by MapRenderer straight onto the PDF painter and into SVG, the plots are SVG.
-// Writes are atomic (QSaveFile). Runs on any thread; only renderCurves needs the GUI thread.
+// Writes are atomic (QSaveFile). Runs on any thread.
 //
 // Layout rules (pageCount() follows them):
 //   page 1            title, scenario, data sources with attributions, reproducibility block;
@@ -63,8 +62,6 @@ public:
     QString html(const QString &filesFolderName) const;
     static QString filesFolder(const QString &htmlPath); // "<dir>/<base>_files"
 
-    // The colour of patrol i (0-based) on the replay map and its legend.
-    static QColor patrolColour(int patrol);
 
     // GUI thread: the plots of a run's curves as SVG (width × height logical pixels).
     static ReportCurves renderCurves(const TrainingCurves &curves, int width = 680, int height = 290);

@@ -1,5 +1,7 @@
 #include "TrainingCurves.h"
 
+#include "learn/RunFolder.h"
+
 #include <QFile>
 #include <QJsonDocument>
 
@@ -62,18 +64,8 @@ bool TrainingCurves::add(const QJsonObject &r)
 int TrainingCurves::load(const QString &runDir)
 {
     int n = 0;
-    for (const char *name : {"metrics.jsonl", "timing.jsonl"}) {
-        QFile file(runDir + QLatin1Char('/') + QLatin1String(name));
-        if (!file.open(QIODevice::ReadOnly))
-            continue;
-        const bool timing = QLatin1String(name) == QLatin1String("timing.jsonl");
-        while (!file.atEnd()) {
-            QJsonObject record = QJsonDocument::fromJson(file.readLine()).object();
-            if (timing)
-                record[QStringLiteral("type")] = QStringLiteral("timing");
-            n += add(record) ? 1 : 0;
-        }
-    }
+    for (const QJsonObject &record : RunFolder(runDir).curveRecords())
+        n += add(record) ? 1 : 0;
     return n;
 }
 

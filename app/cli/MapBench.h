@@ -1,6 +1,6 @@
 #pragma once
 
-#include "cli/BenchCommand.h"
+#include "BenchCommand.h"
 
 namespace patrol::studio {
 

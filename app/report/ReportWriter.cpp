@@ -19,7 +19,8 @@
 #include <QSvgGenerator>
 #include <QSvgRenderer>
 
-#include "QCustomPlotSupport.h"
+#include "PatrolPalette.h"
+#include "ReportChart.h"
 
 #include <algorithm>
 #include <cmath>
@@ -375,17 +376,6 @@ int ReportWriter::pageCount(const ReportContent &content, bool hasCurves)
     return pages;
 }
 
-QColor ReportWriter::patrolColour(int patrol)
-{
-    static const QColor palette[] = {QColor(0xd6, 0x27, 0x28), QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e), QColor(0x2c, 0xa0, 0x2c),
-                                     QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf),
-                                     QColor(0x7f, 0x7f, 0x7f), QColor(0xbc, 0xbd, 0x22)};
-    constexpr int n = static_cast<int>(std::size(palette));
-    if (patrol < n)
-        return palette[patrol];
-    return QColor::fromHsv((patrol * 47) % 360, 200, 190);
-}
-
 MapRenderer ReportWriter::replayRenderer() const
 {
     MapRenderer r = m_renderer;
@@ -442,7 +432,7 @@ void ReportWriter::paintReplayMap(QPainter &painter, const QRectF &target) const
             if (line.isEmpty() || line.back() != p)
                 line << p;
         }
-        const QColor colour = patrolColour(i);
+        const QColor colour = PatrolPalette::colour(i);
         painter.setPen(QPen(QColor(255, 255, 255, 200), 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         painter.drawPolyline(line);
         painter.setPen(QPen(colour, 2.2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
@@ -453,7 +443,7 @@ void ReportWriter::paintReplayMap(QPainter &painter, const QRectF &target) const
     painter.setBrush(Qt::NoBrush);
     for (int i = 0; i < n; ++i) {
         const double offset = n > 1 ? (i - (n - 1) / 2.0) * spread / n : 0.0;
-        painter.setPen(QPen(patrolColour(i), 1.6));
+        painter.setPen(QPen(PatrolPalette::colour(i), 1.6));
         QSet<int> drawn;
         for (const RouteSheetRow &row : sheets[static_cast<size_t>(i)].rows) {
             if (drawn.contains(row.node))
@@ -472,7 +462,7 @@ void ReportWriter::paintReplayMap(QPainter &painter, const QRectF &target) const
         const auto at = [&](const RouteSheetRow &row) {
             return viewport.worldToScreen(QPointF((row.col + 0.5) * m_content.cellSize, (row.row + 0.5) * m_content.cellSize)) + QPointF(offset, offset);
         };
-        const QColor colour = patrolColour(i);
+        const QColor colour = PatrolPalette::colour(i);
         const QPointF end = at(rows.back());
         painter.setPen(QPen(Qt::white, 1.2));
         painter.setBrush(colour);
@@ -658,7 +648,7 @@ void ReportWriter::writePdf(const QString &path) const
         for (size_t i = 0; i < c.routeSheets.size(); ++i) {
             const double x = (i % 4) * (kPageWidth / 4);
             const double y = cur.y + (i / 4) * 16;
-            painter.fillRect(QRectF(x, y + 3, 18, 9), patrolColour(static_cast<int>(i)));
+            painter.fillRect(QRectF(x, y + 3, 18, 9), PatrolPalette::colour(static_cast<int>(i)));
             painter.drawText(QRectF(x + 24, y, kPageWidth / 4 - 26, 16), Qt::AlignLeft | Qt::AlignVCenter,
                              tr("Patrol %1: %2 cells").arg(c.routeSheets[i].patrol).arg(c.routeSheets[i].distinctCells));
         }
@@ -672,7 +662,7 @@ void ReportWriter::writePdf(const QString &path) const
             const int sheetPages = std::max(1, ceilDiv(rows, kRouteRowsPerPage));
             for (int p = 0; p < sheetPages; ++p) {
                 cur.heading(p == 0 ? tr("Route sheet: Patrol %1").arg(sheet.patrol) : tr("Route sheet: Patrol %1 (continued)").arg(sheet.patrol));
-                painter.fillRect(QRectF(kPageWidth - 14, 2, 14, 14), patrolColour(static_cast<int>(s)));
+                painter.fillRect(QRectF(kPageWidth - 14, 2, 14, 14), PatrolPalette::colour(static_cast<int>(s)));
                 cur.paragraph(routeSummary(c, sheet) + QLatin1Char(' ') + c.streetRule, 8.5, QColor(0x40, 0x48, 0x52));
                 cur.y += 2;
                 cur.tableHeader(routeCols, 18);
@@ -770,7 +760,7 @@ QString ReportWriter::html(const QString &folder) const
              .arg(esc(tr("Replay map: %1 policy, episode %2").arg(c.episodePolicy).arg(c.episodeNumber + 1)), esc(folder), esc(tr("The patrols' routes over the heat map")));
     for (size_t i = 0; i < c.routeSheets.size(); ++i)
         h += QStringLiteral("<span class=\"swatch\" style=\"background: %1\"></span>%2 &#160; ")
-                 .arg(patrolColour(static_cast<int>(i)).name(), esc(tr("Patrol %1: %2 cells").arg(c.routeSheets[i].patrol).arg(c.routeSheets[i].distinctCells)));
+                 .arg(PatrolPalette::colour(static_cast<int>(i)).name(), esc(tr("Patrol %1: %2 cells").arg(c.routeSheets[i].patrol).arg(c.routeSheets[i].distinctCells)));
     h += QStringLiteral("</p>\n");
     // Route sheets.
     const std::vector<Column> routeCols = routeColumns();
@@ -841,76 +831,43 @@ ReportCurves ReportWriter::renderCurves(const TrainingCurves &c, int width, int 
     if (c.steps.isEmpty())
         return out;
     const QColor blue(0x1f, 0x77, 0xb4), orange(0xff, 0x7f, 0x0e), green(0x2c, 0xa0, 0x2c), red(0xd6, 0x27, 0x28), purple(0x94, 0x67, 0xbd);
-    const auto newPlot = [](const QString &yLabel) {
-        auto plot = std::make_unique<QCustomPlot>();
-        plot->setAttribute(Qt::WA_DontShowOnScreen);
-        plot->xAxis->setLabel(tr("env steps"));
-        plot->yAxis->setLabel(yLabel);
-        plot->legend->setVisible(true);
-        plot->legend->setFont(QFont(plot->font().family(), 8));
-        plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
-        return plot;
-    };
-    const auto addGraph = [](QCustomPlot &plot, const QString &name, const QColor &colour, Qt::PenStyle style = Qt::SolidLine) {
-        QCPGraph *g = plot.addGraph();
-        g->setName(name);
-        g->setPen(QPen(colour, 1.6, style));
-        return g;
-    };
-    const auto toSvg = [width, height](QCustomPlot &plot) {
-        plot.resize(width, height);
-        plot.replot();
-        QBuffer buffer;
-        buffer.open(QIODevice::WriteOnly);
-        QSvgGenerator svg;
-        svg.setOutputDevice(&buffer);
-        svg.setSize(QSize(width, height));
-        svg.setViewBox(QRect(0, 0, width, height));
-        svg.setResolution(kDpi);
-        QCPPainter painter(&svg);
-        plot.toPainter(&painter, width, height);
-        painter.end();
-        return buffer.data();
-    };
 
-    auto reward = newPlot(tr("episode reward"));
-    QCPGraph *max = addGraph(*reward, tr("max"), QColor(0x1f, 0x77, 0xb4, 60));
-    QCPGraph *min = addGraph(*reward, tr("min"), QColor(0x1f, 0x77, 0xb4, 60));
-    max->setBrush(QColor(0x1f, 0x77, 0xb4, 40));
-    max->setChannelFillGraph(min);
-    addGraph(*reward, tr("mean"), blue);
-    reward->graph(0)->setData(c.steps, c.rewardMax, true);
-    reward->graph(1)->setData(c.steps, c.rewardMin, true);
-    reward->graph(2)->setData(c.steps, c.rewardMean, true);
-    reward->rescaleAxes();
-    out.reward = toSvg(*reward);
+    ReportChart reward;
+    reward.xLabel = tr("env steps");
+    reward.yLabel = tr("episode reward");
+    reward.bands.push_back({tr("min–max"), c.steps, c.rewardMin, c.rewardMax, QColor(0x1f, 0x77, 0xb4, 50)});
+    reward.series.push_back({tr("mean"), c.steps, c.rewardMean, blue});
+    out.reward = reward.toSvg(width, height, kDpi);
 
-    auto losses = newPlot(tr("loss, entropy, KL"));
-    addGraph(*losses, tr("policy loss"), blue)->setData(c.steps, c.policyLoss, true);
-    QCPGraph *value = addGraph(*losses, tr("value loss"), orange);
-    value->setValueAxis(losses->yAxis2);
-    value->setData(c.steps, c.valueLoss, true);
-    losses->yAxis2->setVisible(true);
-    losses->yAxis2->setLabel(tr("value loss"));
-    addGraph(*losses, tr("entropy"), green)->setData(c.steps, c.entropy, true);
-    addGraph(*losses, tr("KL"), red)->setData(c.steps, c.kl, true);
-    losses->rescaleAxes();
-    out.losses = toSvg(*losses);
+    ReportChart losses;
+    losses.xLabel = tr("env steps");
+    losses.yLabel = tr("loss, entropy, KL");
+    losses.y2Label = tr("value loss");
+    losses.series.push_back({tr("policy loss"), c.steps, c.policyLoss, blue});
+    losses.series.push_back({tr("value loss"), c.steps, c.valueLoss, orange, Qt::SolidLine, true});
+    losses.series.push_back({tr("entropy"), c.steps, c.entropy, green});
+    losses.series.push_back({tr("KL"), c.steps, c.kl, red});
+    out.losses = losses.toSvg(width, height, kDpi);
 
-    auto coverage = newPlot(tr("coverage W"));
+    ReportChart coverage;
+    coverage.xLabel = tr("env steps");
+    coverage.yLabel = tr("coverage W");
     const QColor colours[4]{blue, orange, green, purple};
     const QVector<double> *w[4]{&c.w3, &c.w5, &c.w10, &c.w20};
     const double last = c.steps.last();
     for (int i = 0; i < 4; ++i)
-        addGraph(*coverage, ComparisonTable::columnName(i), colours[i])->setData(c.evalSteps, *w[i], true);
+        coverage.series.push_back({ComparisonTable::columnName(i), c.evalSteps, *w[i], colours[i]});
     for (int i = 0; i < 4; ++i) {
-        QCPGraph *g = addGraph(*coverage, tr("%1 greedy").arg(ComparisonTable::columnName(i)), colours[i], Qt::DashLine);
-        if (std::isfinite(c.baselineW[i]))
-            g->setData(QVector<double>{0.0, last}, QVector<double>{c.baselineW[i], c.baselineW[i]}, true);
+        ChartSeries greedy{tr("%1 greedy").arg(ComparisonTable::columnName(i)), {}, {}, colours[i], Qt::DashLine};
+        if (std::isfinite(c.baselineW[i])) {
+            greedy.x = {0.0, last};
+            greedy.y = {c.baselineW[i], c.baselineW[i]};
+        }
+        coverage.series.push_back(greedy);
     }
-    coverage->xAxis->setRange(0.0, std::max(last, 1.0));
-    coverage->yAxis->setRange(0.0, 1.05);
-    out.coverage = toSvg(*coverage);
+    coverage.xRange = std::make_pair(0.0, std::max(last, 1.0));
+    coverage.yRange = std::make_pair(0.0, 1.05);
+    out.coverage = coverage.toSvg(width, height, kDpi);
     return out;
 }
 

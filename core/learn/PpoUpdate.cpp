@@ -1,0 +1,266 @@
+#include "PpoUpdate.h"
+
+#include "Feedback.h"
+#include "Gae.h"
+#include "JointObservation.h"
+#include "RolloutCollector.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <future>
+#include <cmath>
+
+namespace patrol {
+
+namespace {
+
+// Fisher–Yates with our own generator (identical on every platform).
+std::vector<int64_t> permutation(int64_t n, std::mt19937_64 &rng)
+{
+    std::vector<int64_t> p(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i)
+        p[static_cast<size_t>(i)] = i;
+    for (int64_t i = n - 1; i > 0; --i) {
+        const auto j = static_cast<int64_t>(rng() % static_cast<uint64_t>(i + 1));
+        std::swap(p[static_cast<size_t>(i)], p[static_cast<size_t>(j)]);
+    }
+    return p;
+}
+
+} // namespace
+
+TrainingBatch PpoUpdate::prepare(const RolloutBatch &batch) const
+{
+    torch::NoGradGuard noGrad;
+    const auto &learn = settings.learn;
+    const int n = shape.agents;
+    const int d = observationSize;
+    const int t = settings.scenario.steps;
+    const int64_t rows = batch.observations.size(0);
+    const int l = std::min(learn.effectiveSequenceLength(), t);
+    const int c = (t + l - 1) / l;
+    const int tp = c * l;
+
+    const auto input = model->normalise(batch.observations); // network input, normalised once per iteration
+    // t/T of every step (the critic's time input, when the config asks for it).
+    const auto time = model->criticTimeInput() ? (torch::arange(t, torch::kFloat32) / t).unsqueeze(0).expand({rows, t}).contiguous() : torch::Tensor();
+    const auto rowIds = torch::arange(rows, torch::kInt64);
+    const int64_t chunkRows = 256;
+    torch::Tensor individual, baseline;
+    if (learn.algorithm == LearnAlgorithm::Mappo) {
+        const auto order = centralOrder(n);
+        std::vector<torch::Tensor> parts;
+        for (int64_t r0 = 0; r0 < rows; r0 += chunkRows) {
+            const auto ids = rowIds.slice(0, r0, std::min(rows, r0 + chunkRows));
+            auto joint = gatherJoint(input, ids, order, n, 1);
+            parts.push_back(model->valueNormalised(joint.view({ids.size(0), t, n * d}), time.defined() ? time.slice(0, r0, r0 + ids.size(0)) : time));
+        }
+        baseline = torch::cat(parts, 0);
+    } else {
+        individual = model->valueNormalised(input, time);
+        baseline = individual;
+        if (learn.algorithm == LearnAlgorithm::Vdppo) {
+            const auto order = agentRelativeOrder(n);
+            const auto vPer = individual.unsqueeze(-1);
+            std::vector<torch::Tensor> parts;
+            for (int64_t r0 = 0; r0 < rows; r0 += chunkRows) {
+                const auto ids = rowIds.slice(0, r0, std::min(rows, r0 + chunkRows));
+                const auto b = ids.size(0);
+                auto state = model->hasQmix() ? gatherJoint(input, ids, order, n, 1).view({b * t, n * d}) : torch::Tensor();
+                auto values = gatherJoint(vPer, ids, order, n, 1).view({b * t, n});
+                parts.push_back(model->mixNormalised(values, state).view({b, t}));
+            }
+            baseline = torch::cat(parts, 0);
+        }
+    }
+    auto gae = computeGae(batch.rewards, baseline, learn.gamma, learn.lambda);
+    auto adv = standardiseAdvantages(gae.advantages).to(torch::kFloat32);
+    auto ret = gae.returns.to(torch::kFloat32);
+
+    torch::Tensor centre = baseline;
+    if (learn.algorithm == LearnAlgorithm::Vdppo && learn.valueClipCentre == ValueClipCentre::OldIndividual)
+        centre = individual; // [QUIRK] model-spec §7.5
+
+    auto pad = [&](const torch::Tensor &x) {
+        if (tp == t)
+            return x.contiguous();
+        std::vector<int64_t> shape(x.sizes().begin(), x.sizes().end());
+        shape[1] = tp - t;
+        return torch::cat({x, torch::zeros(shape, x.options())}, 1).contiguous();
+    };
+    auto toSeq = [&](const torch::Tensor &x) {
+        auto p = pad(x);
+        std::vector<int64_t> shape{rows * c, l};
+        for (int64_t k = 2; k < p.dim(); ++k)
+            shape.push_back(p.size(k));
+        return p.view(shape);
+    };
+    TrainingBatch b;
+    b.obs = toSeq(input);
+    b.masks = toSeq(batch.masks);
+    b.actions = toSeq(batch.actions);
+    b.logpOld = toSeq(batch.logProbs);
+    b.logitsOld = toSeq(batch.logits);
+    b.advantages = toSeq(adv);
+    b.returns = toSeq(ret);
+    b.clipCentre = toSeq(centre);
+    b.valid = toSeq(torch::ones({rows, t}));
+    if (time.defined())
+        b.time = toSeq(time);
+    if (individual.defined())
+        b.individualOld = toSeq(individual);
+    if (batch.chunkHidden.defined())
+        b.hidden = batch.chunkHidden.reshape({rows * c, batch.chunkHidden.size(2)});
+    b.sequences = rows * c;
+    return b;
+}
+
+UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIterations, double klCoeff, const Feedback *feedback)
+{
+    const auto &learn = settings.learn;
+    const int n = shape.agents;
+    const int d = observationSize;
+    const int l = static_cast<int>(b.obs.size(1));
+    const int c = (settings.scenario.steps + l - 1) / l;
+    const int64_t q = b.sequences;
+    const int64_t perBlock = std::clamp<int64_t>(learn.effectiveMinibatchSteps(settings.scenario.steps) / l, 1, q);
+    const int64_t blocks = std::max<int64_t>(1, q / perBlock);
+    const auto relative = agentRelativeOrder(n);
+    const auto central = centralOrder(n);
+    const float clip = static_cast<float>(learn.clip);
+    const double vclip = learn.valueClip;
+    const double entropyCoeff = learn.entropyCoeffAt(iteration, totalIterations);
+    const double firstStepEntropyCoeff = learn.firstStepEntropyCoeffAt(iteration, totalIterations);
+    const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
+    const double klStop = learn.klEarlyStop > 0 ? learn.klEarlyStop * learn.klTarget : 0.0;
+    const auto actorParameters = model->actorParameters();
+    const auto criticParameters = model->criticSideParameters();
+
+    UpdateStats stats;
+    bool stopped = false;
+    for (int epoch = 0; epoch < learn.epochs && !stopped; ++epoch) {
+        std::vector<torch::Tensor> blockIds;
+        if (learn.shuffleSequences) {
+            auto perm = permutation(q, shuffleRng);
+            auto permT = torch::from_blob(perm.data(), {q}, torch::kInt64).clone();
+            for (int64_t k = 0; k < blocks; ++k)
+                blockIds.push_back(permT.slice(0, k * perBlock, (k + 1) * perBlock));
+        } else {
+            for (int64_t k : permutation(blocks, shuffleRng))
+                blockIds.push_back(torch::arange(k * perBlock, (k + 1) * perBlock, torch::kInt64));
+        }
+        for (const auto &ids : blockIds) {
+            if (canceled(feedback)) {
+                stats.canceled = true;
+                return stats;
+            }
+            const auto bs = ids.size(0);
+            auto obs = b.obs.index_select(0, ids);
+            auto valid = b.valid.index_select(0, ids);
+            const auto count = valid.sum();
+            auto mean = [&](const torch::Tensor &x) { return (x * valid).sum() / count; };
+
+            // The critic side (critic and mixer parameters) and the actor side share no parameters,
+            // so their losses are back-propagated separately: on two threads with the actor-critic
+            // split, one after the other otherwise. The gradients are the same either way.
+            auto criticSide = [&]() -> torch::Tensor {
+                const auto time = b.time.defined() ? b.time.index_select(0, ids) : torch::Tensor();
+                torch::Tensor predicted;
+                if (learn.algorithm == LearnAlgorithm::Vdppo) {
+                    auto vNew = model->valueNormalised(obs, time);
+                    auto others = gatherJoint(b.individualOld.unsqueeze(-1), ids, relative, n, c).view({bs, l, n});
+                    auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);
+                    auto state = model->hasQmix() ? gatherJoint(b.obs, ids, relative, n, c).view({bs * l, n * d}) : torch::Tensor();
+                    predicted = model->mixNormalised(values.view({bs * l, n}), state).view({bs, l});
+                } else if (learn.algorithm == LearnAlgorithm::Ippo) {
+                    predicted = model->valueNormalised(obs, time);
+                } else {
+                    auto state = gatherJoint(b.obs, ids, central, n, c).view({bs, l, n * d});
+                    predicted = model->valueNormalised(state, time);
+                }
+                auto ret = b.returns.index_select(0, ids);
+                auto centre = b.clipCentre.index_select(0, ids);
+                auto vf1 = (predicted - ret).pow(2);
+                auto clipped = centre + torch::clamp(predicted - centre, -vclip, vclip);
+                auto vf2 = (clipped - ret).pow(2);
+                auto valueLoss = mean(torch::max(vf1, vf2));
+                (learn.valueLossCoeff * valueLoss).backward();
+                return valueLoss.detach();
+            };
+
+            optimizer->zero_grad();
+            std::future<torch::Tensor> criticFuture;
+            if (splitActorCritic)
+                criticFuture = std::async(std::launch::async, [&] {
+                    at::init_num_threads(); // this thread's intra-op count (OpenMP settings are per thread)
+                    return criticSide();
+                });
+            torch::Tensor valueLoss;
+            if (!splitActorCritic)
+                valueLoss = criticSide();
+
+            auto masks = b.masks.index_select(0, ids);
+            torch::Tensor h0;
+            if (b.hidden.defined())
+                h0 = b.hidden.index_select(0, ids).unsqueeze(0);
+            auto out = model->actorNormalised(obs, h0);
+            auto logp = torch::log_softmax(maskLogits(out.logits, masks), -1);
+            auto logpA = logp.gather(-1, b.actions.index_select(0, ids).unsqueeze(-1)).squeeze(-1);
+            auto ratio = torch::exp(logpA - b.logpOld.index_select(0, ids));
+            auto adv = b.advantages.index_select(0, ids);
+            auto surrogate = torch::min(adv * ratio, adv * torch::clamp(ratio, 1.0f - clip, 1.0f + clip));
+            auto oldLogp = torch::log_softmax(b.logitsOld.index_select(0, ids), -1);
+            auto kl = (oldLogp.exp() * (oldLogp - logp)).sum(-1);
+            auto entropy = -(logp.exp() * logp).sum(-1);
+            auto policyLoss = mean(-surrogate);
+            auto meanKl = mean(kl);
+            auto meanEntropy = mean(entropy);
+            // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
+            torch::Tensor entropyTerm = entropyCoeff * meanEntropy;
+            if (firstStepEntropyCoeff >= 0) {
+                auto first = (ids.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
+                auto firstEntropy = (entropy.select(1, 0) * first).sum() / count;
+                entropyTerm = entropyTerm + (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+            }
+            (policyLoss + klCoeff * meanKl - entropyTerm).backward();
+            if (splitActorCritic)
+                valueLoss = criticFuture.get();
+
+            const double policyValue = policyLoss.item<double>(), klValue = meanKl.item<double>(), value = valueLoss.item<double>();
+            const double total = policyValue + klCoeff * klValue + learn.valueLossCoeff * value - entropyTerm.item<double>();
+            if (!std::isfinite(total)) {
+                stats.nonFinite = true; // no optimiser step with a non-finite loss
+                return stats;
+            }
+            {
+                torch::NoGradGuard noGrad;
+                stats.policyLoss += policyValue;
+                stats.valueLoss += value;
+                stats.kl += klValue;
+                stats.entropy += meanEntropy.item<double>();
+                stats.clipFraction += mean(((ratio - 1.0f).abs() > clip).to(torch::kFloat32)).item<double>();
+                ++stats.minibatches;
+            }
+            if (klStop > 0 && klValue > klStop) {
+                stopped = true; // the policy has moved far enough this iteration: no step, no more epochs
+                break;
+            }
+            if (learn.gradClipNorm > 0) {
+                torch::nn::utils::clip_grad_norm_(actorParameters, learn.gradClipNorm);
+                torch::nn::utils::clip_grad_norm_(criticParameters, learn.gradClipNorm);
+            }
+            optimizer->step();
+            ++stats.steps;
+        }
+    }
+    const double m = std::max(1, stats.minibatches);
+    stats.policyLoss /= m;
+    stats.valueLoss /= m;
+    stats.kl /= m;
+    stats.entropy /= m;
+    stats.clipFraction /= m;
+    return stats;
+}
+
+} // namespace patrol

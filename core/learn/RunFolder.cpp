@@ -1,0 +1,206 @@
+#include "RunFolder.h"
+
+#include "PatrolError.h"
+
+#include <QDateTime>
+#include <QFile>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace patrol {
+
+namespace {
+
+void writeAtomically(const QString &path, const QByteArray &bytes, const QString &what)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(what, f.errorString()));
+    f.write(bytes);
+    if (!f.commit())
+        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(what, f.errorString()));
+}
+
+QJsonObject readObject(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("%1: cannot be read (%2)").arg(path, f.errorString()));
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject())
+        throw PatrolError(QStringLiteral("%1: expected a JSON object (%2 at offset %3)")
+                              .arg(path, error.error != QJsonParseError::NoError ? error.errorString() : QStringLiteral("not an object"))
+                              .arg(error.offset));
+    return doc.object();
+}
+
+void appendLine(const QString &path, const QJsonObject &o)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
+        throw PatrolError(QStringLiteral("run folder: cannot append to %1").arg(path));
+    const QByteArray line = QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n';
+    if (f.write(line) != line.size() || !f.flush())
+        throw PatrolError(QStringLiteral("run folder: cannot append to %1 (%2)").arg(path, f.errorString()));
+}
+
+void forEachLine(const QString &path, const std::function<void(const QJsonObject &, int)> &line)
+{
+    QFile f(path);
+    if (!f.exists())
+        return;
+    if (!f.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("%1: cannot be read (%2)").arg(path, f.errorString()));
+    int number = 0;
+    while (!f.atEnd()) {
+        const QByteArray text = f.readLine().trimmed();
+        ++number;
+        if (text.isEmpty())
+            continue;
+        const QJsonDocument doc = QJsonDocument::fromJson(text);
+        if (!doc.isObject())
+            throw PatrolError(QStringLiteral("%1 line %2: expected a JSON object").arg(path).arg(number));
+        line(doc.object(), number);
+    }
+}
+
+void truncateLines(const QString &path, int iteration)
+{
+    QFile f(path);
+    if (!f.exists())
+        return;
+    if (!f.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("run folder: cannot read %1").arg(path));
+    QByteArray kept;
+    for (const QByteArray &line : f.readAll().split('\n')) {
+        if (line.trimmed().isEmpty())
+            continue;
+        const auto doc = QJsonDocument::fromJson(line);
+        if (doc.isObject() && doc.object().value(QStringLiteral("iteration")).toInt() <= iteration)
+            kept += line + '\n';
+    }
+    f.close();
+    writeAtomically(path, kept, QStringLiteral("run folder: %1").arg(path));
+}
+
+} // namespace
+
+RunFolder::RunFolder(QString dir)
+    : m_dir(std::move(dir))
+{
+}
+
+QString RunFolder::file(const char *name) const
+{
+    return m_dir + QLatin1Char('/') + QLatin1String(name);
+}
+
+QString RunFolder::configPath() const { return file("config.json"); }
+QString RunFolder::metricsPath() const { return file("metrics.jsonl"); }
+QString RunFolder::timingPath() const { return file("timing.jsonl"); }
+QString RunFolder::statusPath() const { return file("status.json"); }
+QString RunFolder::checkpointPath() const { return file("checkpoint.pt"); }
+QString RunFolder::bestCheckpointPath() const { return file("best.pt"); }
+
+void RunFolder::writeConfig(const QJsonObject &config, const QString &context) const
+{
+    QSaveFile f(configPath());
+    if (!f.open(QIODevice::WriteOnly))
+        throw PatrolError(QStringLiteral("%1 %2: run folder is not writable").arg(context, m_dir));
+    f.write(QJsonDocument(config).toJson(QJsonDocument::Indented));
+    if (!f.commit())
+        throw PatrolError(QStringLiteral("%1 %2: run folder is not writable").arg(context, m_dir));
+}
+
+QJsonObject RunFolder::readConfig() const
+{
+    return readObject(configPath());
+}
+
+void RunFolder::appendMetrics(const QJsonObject &record) const
+{
+    appendLine(metricsPath(), record);
+}
+
+void RunFolder::appendTiming(const QJsonObject &record) const
+{
+    appendLine(timingPath(), record);
+}
+
+void RunFolder::truncateRecords(int iteration) const
+{
+    truncateLines(metricsPath(), iteration);
+    truncateLines(timingPath(), iteration);
+}
+
+void RunFolder::clearRecords() const
+{
+    QFile::remove(metricsPath());
+    QFile::remove(timingPath());
+}
+
+void RunFolder::forEachMetrics(const std::function<void(const QJsonObject &, int)> &record) const
+{
+    forEachLine(metricsPath(), record);
+}
+
+void RunFolder::forEachTiming(const std::function<void(const QJsonObject &, int)> &record) const
+{
+    forEachLine(timingPath(), record);
+}
+
+QList<QJsonObject> RunFolder::curveRecords() const
+{
+    QList<QJsonObject> records;
+    for (const QString &path : {metricsPath(), timingPath()}) {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            continue;
+        const bool timing = path == timingPath();
+        while (!f.atEnd()) {
+            const QJsonDocument doc = QJsonDocument::fromJson(f.readLine().trimmed());
+            if (!doc.isObject())
+                continue;
+            QJsonObject record = doc.object();
+            if (timing)
+                record[QStringLiteral("type")] = QStringLiteral("timing");
+            records << record;
+        }
+    }
+    return records;
+}
+
+std::optional<RunStatusMarker> RunFolder::readStatus() const
+{
+    const QString path = statusPath();
+    if (!QFile::exists(path))
+        return std::nullopt;
+    return RunStatusMarker::fromJson(readObject(path), path);
+}
+
+void RunFolder::writeStatus(const RunStatusMarker &marker) const
+{
+    RunStatusMarker stamped = marker;
+    stamped.updated = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    writeAtomically(statusPath(), QJsonDocument(stamped.toJson()).toJson(QJsonDocument::Indented), statusPath());
+}
+
+RunStatusMarker RunFolder::beginSession(int iteration) const
+{
+    RunStatusMarker marker = readStatus().value_or(RunStatusMarker());
+    marker.status = RunStatus::Running;
+    marker.message.clear();
+    marker.segments << iteration;
+    writeStatus(marker);
+    return marker;
+}
+
+void RunFolder::endSession(RunStatusMarker marker, RunStatus status, const QString &message) const
+{
+    marker.status = status;
+    marker.message = message;
+    writeStatus(marker);
+}
+
+} // namespace patrol
