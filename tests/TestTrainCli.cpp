@@ -7,6 +7,8 @@
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
 #include "learn/Checkpoint.h"
+#include "learn/RunFolder.h"
+#include "learn/RunSummary.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 
@@ -14,9 +16,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <csignal>
+#include <sys/types.h>
 
 class TestTrainCli : public QObject
 {
@@ -24,6 +30,8 @@ class TestTrainCli : public QObject
 private Q_SLOTS:
     void initTestCase();
     void trainReportsTheBestCheckpoint();
+    void trainWritesItsStatus();
+    void interruptedTrainIsCanceledThenResumed();
     void evaluateBestReadsBestPt();
     void evaluateBestErrors_data();
     void evaluateBestErrors();
@@ -83,6 +91,57 @@ void TestTrainCli::trainReportsTheBestCheckpoint()
     QCOMPARE(match.captured(2).toInt(), best.value(QStringLiteral("iteration")).toInt());
     QCOMPARE(match.captured(1).toDouble(), QString::number(best.value(QStringLiteral("w3")).toDouble()).toDouble());
     QCOMPARE(patrol::Checkpoint::readState(match.captured(3)).iteration, best.value(QStringLiteral("iteration")).toInt());
+}
+
+void TestTrainCli::trainWritesItsStatus()
+{
+    // The run of trainReportsTheBestCheckpoint: one session from iteration 0, finished.
+    const std::optional<patrol::RunStatusMarker> marker = patrol::RunFolder(m_run).readStatus();
+    QVERIFY(marker);
+    QCOMPARE(marker->status, patrol::RunStatus::Finished);
+    QCOMPARE(marker->segments, QVector<int>{0});
+    QVERIFY(marker->message.isEmpty());
+    QVERIFY(!marker->updated.isEmpty());
+    const patrol::RunSummary summary = patrol::RunSummary::read(m_run);
+    QCOMPARE(summary.status, patrol::RunStatus::Finished);
+    QCOMPARE(summary.iterations, 6);
+}
+
+void TestTrainCli::interruptedTrainIsCanceledThenResumed()
+{
+    // Ctrl-C after the first iteration: a checkpoint, status "canceled"; --resume continues in a
+    // second session that starts at the checkpoint's iteration and ends "finished".
+    const QString runDir = m_dir.filePath(QStringLiteral("interrupted"));
+    QStringList args{QStringLiteral("train")};
+    args << scenarioArgs()
+         << QStringList{QStringLiteral("--env-steps"), QString::number(40 * 32 * 50), QStringLiteral("--eval-every"), QStringLiteral("1000"),
+                        QStringLiteral("--set"), QStringLiteral("episodes_per_iteration=32"), QStringLiteral("--set"), QStringLiteral("epochs=1"),
+                        QStringLiteral("--set"), QStringLiteral("minibatch_steps=800"), QStringLiteral("--set"), QStringLiteral("evaluation_episodes=4"),
+                        QStringLiteral("--out"), runDir};
+    QProcess train;
+    train.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), args);
+    QVERIFY(train.waitForStarted());
+    const QString timing = runDir + QStringLiteral("/timing.jsonl");
+    QTRY_VERIFY_WITH_TIMEOUT(QFile(timing).size() > 0, 60000);
+    QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
+    ::kill(static_cast<pid_t>(train.processId()), SIGINT);
+    QVERIFY(train.waitForFinished(60000));
+    QCOMPARE(train.exitCode(), 0);
+    const std::optional<patrol::RunStatusMarker> canceled = patrol::RunFolder(runDir).readStatus();
+    QCOMPARE(canceled->status, patrol::RunStatus::Canceled);
+    QCOMPARE(canceled->segments, QVector<int>{0});
+    const int checkpointIteration = patrol::Checkpoint::readState(patrol::Trainer::checkpointPath(runDir)).iteration;
+    QVERIFY(checkpointIteration >= 1 && checkpointIteration < 40);
+
+    QStringList resume = args;
+    resume[resume.indexOf(QString::number(40 * 32 * 50))] = QString::number((checkpointIteration + 1) * 32 * 50);
+    resume << QStringLiteral("--resume");
+    const auto resumed = patrol::test::runPatrol(resume);
+    QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err));
+    const std::optional<patrol::RunStatusMarker> finished = patrol::RunFolder(runDir).readStatus();
+    QCOMPARE(finished->status, patrol::RunStatus::Finished);
+    QCOMPARE(finished->segments, (QVector<int>{0, checkpointIteration}));
+    QCOMPARE(patrol::RunSummary::read(runDir).iterations, checkpointIteration + 1);
 }
 
 QJsonObject TestTrainCli::evaluateJson(const QStringList &policyArgs, const QString &name)

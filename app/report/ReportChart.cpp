@@ -107,6 +107,9 @@ void ReportChart::paint(QPainter &painter, const QRectF &rect) const
     std::vector<double> yTicks = niceTicks(yLow, yHigh, 5);
     const double ya = yRange ? yLow : (yTicks.empty() ? yLow : yTicks.front());
     const double yb = yRange ? yHigh : (yTicks.empty() ? yHigh : yTicks.back());
+    // A fixed range keeps only the ticks inside it: the others would be drawn outside the plot.
+    const double ySlack = (yb - ya) * 1e-9;
+    std::erase_if(yTicks, [&](double v) { return v < ya - ySlack || v > yb + ySlack; });
     std::vector<double> y2Ticks;
     double y2a = 0.0, y2b = 1.0;
     if (hasSecondary) {
