@@ -20,6 +20,10 @@ include(cli/report.cmake OPTIONAL)
 include(studio/studio.cmake OPTIONAL)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_render patrol_report patrol_widgets Qt6::Widgets Qt6::Concurrent)
+# Every unit of the studio parses Qt Widgets, most of them QCustomPlot too: once, precompiled.
+target_precompile_headers(patrol_app PRIVATE <QtWidgets/QtWidgets> <QtConcurrent/QtConcurrent>
+                          "${CMAKE_CURRENT_SOURCE_DIR}/studio/QCustomPlotSupport.h")
+patrol_ccache_pch(patrol_app)
 
 qt_add_executable(patrol main_cli.cpp)
 target_link_libraries(patrol PRIVATE patrol_app)

@@ -22,6 +22,7 @@ private Q_SLOTS:
     void rpathIsRelative();
     void studioOpensTheInstalledSample();
     void cliFindsItsData();
+    void debianPackage();
 
 private:
     QString run(const QString &program, const QStringList &arguments, int *exitCode, int timeoutMs = 120000) const;
@@ -135,6 +136,30 @@ void TestInstall::cliFindsItsData()
                                {QStringLiteral("bench"), QStringLiteral("env"), QStringLiteral("--seconds"), QStringLiteral("0.2")}, &code);
     QVERIFY2(code == 0, qPrintable(output));
     QVERIFY2(output.contains(QStringLiteral("M = %1,").arg(nodes)), qPrintable(output));
+}
+
+void TestInstall::debianPackage()
+{
+    // CPack's .deb: the same files under /usr, and the shared libraries' packages as dependencies.
+    const QString out = m_scratch.filePath(QStringLiteral("deb"));
+    int code = 0;
+    QString output = run(QStringLiteral(PATROL_CPACK_COMMAND), {QStringLiteral("-G"), QStringLiteral("DEB"), QStringLiteral("-B"), out,
+                                                              QStringLiteral("--config"), QStringLiteral(PATROL_BUILD_DIR "/CPackConfig.cmake")},
+                         &code, 300000);
+    QVERIFY2(code == 0, qPrintable(output));
+    const QStringList debs = QDir(out).entryList({QStringLiteral("*.deb")}, QDir::Files);
+    QCOMPARE(debs.size(), 1);
+    const QString deb = QDir(out).filePath(debs.first());
+    const QString contents = run(QStringLiteral("dpkg-deb"), {QStringLiteral("--contents"), deb}, &code);
+    QCOMPARE(code, 0);
+    for (const char *path : {"./usr/bin/patrol-studio", "./usr/bin/patrol", "./usr/share/patrolstudio/samples/mesa/mesa.patrolproj",
+                             "./usr/share/applications/org.patrolstudio.PatrolStudio.desktop",
+                             "./usr/share/metainfo/org.patrolstudio.PatrolStudio.metainfo.xml"})
+        QVERIFY2(contents.contains(QLatin1String(path)), path);
+    const QString depends = run(QStringLiteral("dpkg-deb"), {QStringLiteral("--field"), deb, QStringLiteral("Depends")}, &code);
+    QCOMPARE(code, 0);
+    for (const char *package : {"libtorch", "libgdal", "libqt6gui6", "libqt6widgets6"})
+        QVERIFY2(depends.contains(QLatin1String(package)), qPrintable(depends));
 }
 
 QTEST_GUILESS_MAIN(TestInstall)

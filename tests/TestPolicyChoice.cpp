@@ -53,6 +53,7 @@ private Q_SLOTS:
 
 private:
     PolicySpec spec(const QString &policy) const;
+    static ScenarioConfig scenario(int agents, int lineOfSight, StartMode start);
     QTemporaryDir m_dir;
     QString m_cellsPath;
     QString m_runDir;
@@ -75,6 +76,15 @@ void TestPolicyChoice::initTestCase()
     Trainer trainer(testing::tinySettings(m_cellsPath, m_runDir, 2));
     trainer.run(nullptr);
     QVERIFY(QFile::exists(Trainer::checkpointPath(m_runDir)));
+}
+
+ScenarioConfig TestPolicyChoice::scenario(int agents, int lineOfSight, StartMode start)
+{
+    ScenarioConfig s;
+    s.agents = agents;
+    s.lineOfSight = lineOfSight;
+    s.start = start;
+    return s;
 }
 
 PolicySpec TestPolicyChoice::spec(const QString &policy) const
@@ -110,9 +120,7 @@ void TestPolicyChoice::rules()
     QFETCH(QString, method);
     QFETCH(QString, losLabel);
     const PatrolGraph graph(*m_cells);
-    ScenarioConfig asked;
-    asked.agents = 3;
-    asked.lineOfSight = askedLos;
+    const ScenarioConfig asked = scenario(3, askedLos, StartMode::Random);
     const PolicyChoice c = PolicyChoice::resolve(spec(policy), asked, graph);
     QCOMPARE(c.scenario.lineOfSight, environmentLos);
     QCOMPARE(c.scenario.agents, 3);
@@ -142,10 +150,7 @@ void TestPolicyChoice::episodesFor()
     QFETCH(QString, start);
     QFETCH(int, expected);
     const PatrolGraph graph(*m_cells);
-    ScenarioConfig asked;
-    asked.agents = 3;
-    asked.lineOfSight = 1;
-    asked.start = startModeFromName(start);
+    const ScenarioConfig asked = scenario(3, 1, startModeFromName(start));
     const PolicyChoice c = PolicyChoice::resolve(spec(policy), asked, graph);
     QCOMPARE(c.episodesFor(40), expected);
     QCOMPARE(c.evaluationRequest(9, 40).episodes, expected);
@@ -155,9 +160,7 @@ void TestPolicyChoice::episodesFor()
 void TestPolicyChoice::trainedErrors()
 {
     const PatrolGraph graph(*m_cells);
-    ScenarioConfig asked;
-    asked.agents = 3;
-    asked.lineOfSight = 1;
+    ScenarioConfig asked = scenario(3, 1, StartMode::Random);
     const QString missing = m_dir.filePath(QStringLiteral("no-such-run"));
     try {
         PolicyChoice::trained(PolicySpec::trained(missing), asked, graph);
@@ -199,10 +202,7 @@ void TestPolicyChoice::sameEpisodesEverywhere()
     const PatrolGraph graph(*m_cells);
 
     // In process.
-    ScenarioConfig asked;
-    asked.agents = agents;
-    asked.lineOfSight = los;
-    asked.start = startModeFromName(start);
+    const ScenarioConfig asked = scenario(agents, los, startModeFromName(start));
     const PolicyChoice choice = PolicyChoice::resolve(spec(policy), asked, graph);
     const EvaluationResult reference = EvaluationRunner::run(graph, choice.evaluationRequest(seed, episodes), *choice.policy);
     const int played = static_cast<int>(reference.runs.size());

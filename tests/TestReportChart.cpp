@@ -27,6 +27,23 @@ private Q_SLOTS:
     void fixedRangeDrawsNothingOutside();
 };
 
+namespace {
+
+// The text elements of an SVG drawing, in order; empty when it is not well-formed XML.
+QStringList svgTexts(const QByteArray &svg)
+{
+    QXmlStreamReader xml(svg);
+    QStringList texts;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement() && xml.name() == QLatin1String("text"))
+            texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).trimmed();
+    }
+    return xml.hasError() ? QStringList() : texts;
+}
+
+} // namespace
+
 void TestReportChart::niceTicks_data()
 {
     QTest::addColumn<double>("low");
@@ -85,15 +102,7 @@ void TestReportChart::svgNamesEverySeries()
     chart.bands.push_back({QStringLiteral("spread"), {0, 1, 2}, {0.1, 0.2, 0.3}, {0.3, 0.4, 0.5}, QColor(0, 0, 255, 60)});
     chart.series.push_back({QStringLiteral("W3"), {0, 1, 2}, {0.2, 0.3, 0.4}, Qt::blue});
     chart.series.push_back({QStringLiteral("W3 greedy"), {0, 2}, {0.25, 0.25}, Qt::blue, Qt::DashLine});
-    const QByteArray svg = chart.toSvg(680, 290, 96);
-    QXmlStreamReader xml(svg);
-    QStringList texts;
-    while (!xml.atEnd()) {
-        xml.readNext();
-        if (xml.isStartElement() && xml.name() == QLatin1String("text"))
-            texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).trimmed();
-    }
-    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    const QStringList texts = svgTexts(chart.toSvg(680, 290, 96));
     for (const char *name : {"spread", "W3", "W3 greedy", "env steps", "coverage W"})
         QVERIFY2(texts.contains(QLatin1String(name)), qPrintable(texts.join(QLatin1Char('|'))));
 }
@@ -142,14 +151,7 @@ void TestReportChart::fixedRangeDrawsNothingOutside()
     chart.yLabel = QStringLiteral("coverage W");
     chart.series.push_back({QStringLiteral("W3"), {0.0, 1.0}, {0.2, 0.9}, Qt::blue});
     chart.yRange = std::make_pair(0.0, 1.05);
-    const QByteArray svg = chart.toSvg(400, 300, 96);
-    QXmlStreamReader xml(svg);
-    QStringList texts;
-    while (!xml.atEnd()) {
-        xml.readNext();
-        if (xml.isStartElement() && xml.name() == QLatin1String("text"))
-            texts << xml.readElementText(QXmlStreamReader::IncludeChildElements).trimmed();
-    }
+    const QStringList texts = svgTexts(chart.toSvg(400, 300, 96));
     QVERIFY(texts.contains(QStringLiteral("1.0")));
     QVERIFY(texts.contains(QStringLiteral("0.5")));
     QVERIFY2(!texts.contains(QStringLiteral("1.5")), qPrintable(texts.join(QLatin1Char('|'))));

@@ -28,7 +28,7 @@ patrol_add_test(TestStudioReplayTrained LIBS patrol_app)
 patrol_add_test(TestStudioSyntheticCity LIBS patrol_app GDAL::GDAL)
 # The install: a temporary prefix, moved, then the installed programs run from there.
 patrol_add_test(TestInstall LIBS Qt6::Gui)
-target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}")
+target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}" PATROL_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")
 add_dependencies(TestInstall patrol patrol-studio patrol_stage_sample)
 set_tests_properties(TestInstall PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # One policy choice, the same episodes in the CLI, in process and in every dock.

@@ -26,6 +26,13 @@ namespace patrol::cli {
 
 namespace {
 
+// The benchmark's synthetic city is written like any data file: a feature that is not stored stops it.
+void createFeature(OGRLayer *layer, OGRFeature &feature)
+{
+    if (layer->CreateFeature(&feature) != OGRERR_NONE)
+        throw PatrolError(QStringLiteral("bench: cannot write a feature to the layer %1").arg(QString::fromUtf8(layer->GetName())));
+}
+
 double peakRssMiB()
 {
     rusage usage{};
@@ -91,7 +98,7 @@ void writeSyntheticCity(const QString &folder, GridRequest &request)
         for (int j : junctions)
             line.addPoint(jx[j], jy[j]);
         f.SetGeometry(&line);
-        streets->CreateFeature(&f);
+        createFeature(streets, f);
         segments += static_cast<int>(junctions.size()) - 1;
     };
     for (int r = 0; r < n; ++r) {
@@ -111,7 +118,7 @@ void writeSyntheticCity(const QString &folder, GridRequest &request)
         OGRFeature f(crimes->GetLayerDefn());
         OGRPoint p(ux(random), uy(random));
         f.SetGeometry(&p);
-        crimes->CreateFeature(&f);
+        createFeature(crimes, f);
     }
     OGRLayer *zone = ds->CreateLayer("zone", &srs, wkbPolygon, nullptr);
     {
@@ -125,7 +132,7 @@ void writeSyntheticCity(const QString &folder, GridRequest &request)
         polygon.addRing(&ring);
         OGRFeature f(zone->GetLayerDefn());
         f.SetGeometry(&polygon);
-        zone->CreateFeature(&f);
+        createFeature(zone, f);
     }
     ds->CommitTransaction();
     (void)segments;

@@ -111,7 +111,8 @@ int run(const QStringList &arguments)
     const double pan = medianMs(51, [&] {
         QPainter p(&screen);
         renderer.renderBackground(p, whole);
-        p.drawImage(QPointF(++step % 50, step % 30), cache);
+        ++step;
+        p.drawImage(QPointF(step % 50, step % 30), cache);
     });
     const double zoomPreview = medianMs(51, [&] {
         QPainter p(&screen);
