@@ -17,5 +17,7 @@ include(report/sources.cmake OPTIONAL)
 
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_core
-  PUBLIC patrol_options Qt6::Core Eigen3::Eigen ${TORCH_LIBRARIES}
-  PRIVATE GDAL::GDAL)
+  PUBLIC patrol_options Qt6::Core Eigen3::Eigen
+  PRIVATE GDAL::GDAL ${TORCH_LIBRARIES})
+# libtorch is private: no public header includes it (core/learn keeps it inside), so the CLI, the
+# studio and their tests compile without its headers. Tests of the learning internals link it.

@@ -1,9 +1,9 @@
-# Learning core tests.
-patrol_add_test(TestGae LIBS patrol_core)
-patrol_add_test(TestMixer LIBS patrol_core)
+# Learning core tests; those of the networks and checkpoints use libtorch themselves.
+patrol_add_test(TestGae LIBS patrol_core ${TORCH_LIBRARIES})
+patrol_add_test(TestMixer LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestUpdateCost LIBS patrol_core)
-patrol_add_test(TestLearnPolicy LIBS patrol_core)
-patrol_add_test(TestCheckpoint LIBS patrol_core)
+patrol_add_test(TestLearnPolicy LIBS patrol_core ${TORCH_LIBRARIES})
+patrol_add_test(TestCheckpoint LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestTrainer LIBS patrol_core)
 set_tests_properties(TestTrainer TestCheckpoint PROPERTIES TIMEOUT 300)
 patrol_add_test(TestTrainCli LIBS patrol_core)

@@ -2,46 +2,15 @@
 
 #include "EvaluateCommand.h"
 #include "PatrolError.h"
-#include "learn/Trainer.h"
+#include "learn/GemmBenchmark.h"
 
-#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
 
-#include <torch/torch.h>
-#include <torch/version.h>
-
-#include <algorithm>
 
 namespace patrol::cli {
-
-namespace {
-
-struct GemmShape
-{
-    const char *name;
-    int64_t inputs;
-    int64_t outputs;
-};
-
-// Seconds per call of f, the best of `repeats` after one warm-up call.
-template<typename F>
-double bestSeconds(int repeats, F &&f)
-{
-    f();
-    double best = 1e30;
-    for (int k = 0; k < repeats; ++k) {
-        QElapsedTimer t;
-        t.start();
-        f();
-        best = std::min(best, t.nsecsElapsed() / 1e9);
-    }
-    return best;
-}
-
-} // namespace
 
 int runGemmBench(const QStringList &arguments)
 {
@@ -83,41 +52,25 @@ int runGemmBench(const QStringList &arguments)
             else
                 throw PatrolError(QStringLiteral("unknown option \"%1\" (see patrol bench gemm --help)").arg(a));
         }
-        tuneForTraining(threads);
-        torch::NoGradGuard noGrad;
-        torch::manual_seed(1);
-        // N = 5, D = 103 (L = 3): the QMIX hypernetworks fused (E·N + 3E = 2,048 outputs of the
-        // 515-wide state), the GRU's 3H gates, a 256-wide layer.
-        const GemmShape shapes[] = {
-            {"qmix hypernetworks 515 -> 2048", 515, 2048},
-            {"gru gates 256 -> 768", 256, 768},
-            {"layer 256 -> 256", 256, 256},
-        };
+        out << "bench gemm: libtorch " << GemmBenchmark::libtorchVersion() << ", " << threads << " thread(s), " << rows << " rows\n";
+        out.flush();
         QJsonArray results;
-        out << "bench gemm: libtorch " << TORCH_VERSION << ", " << threads << " thread(s), " << rows << " rows\n";
-        for (const auto &s : shapes) {
-            const auto x = torch::randn({rows, s.inputs});
-            const auto w = torch::randn({s.outputs, s.inputs});
-            const auto g = torch::randn({rows, s.outputs});
-            const double flops = 2.0 * rows * s.inputs * s.outputs;
-            const double forward = bestSeconds(repeats, [&] { (void)torch::mm(x, w.t()); });
-            const double weightGrad = bestSeconds(repeats, [&] { (void)torch::mm(g.t(), x); });
-            const double fwdRate = flops / forward / 1e9, gradRate = flops / weightGrad / 1e9;
-            out << "  " << QString::fromLatin1(s.name).leftJustified(34) << " forward " << QString::number(fwdRate, 'f', 1)
-                << " GFLOP/s, weight gradient " << QString::number(gradRate, 'f', 1) << " GFLOP/s\n";
+        for (const GemmMeasurement &m : GemmBenchmark::run(threads, rows, repeats)) {
+            out << "  " << m.shape.leftJustified(34) << " forward " << QString::number(m.forwardGflops, 'f', 1)
+                << " GFLOP/s, weight gradient " << QString::number(m.weightGradientGflops, 'f', 1) << " GFLOP/s\n";
             QJsonObject o;
-            o[QStringLiteral("shape")] = QString::fromLatin1(s.name);
-            o[QStringLiteral("rows")] = static_cast<double>(rows);
-            o[QStringLiteral("inputs")] = static_cast<double>(s.inputs);
-            o[QStringLiteral("outputs")] = static_cast<double>(s.outputs);
-            o[QStringLiteral("forward_gflop_per_s")] = fwdRate;
-            o[QStringLiteral("weight_gradient_gflop_per_s")] = gradRate;
+            o[QStringLiteral("shape")] = m.shape;
+            o[QStringLiteral("rows")] = static_cast<double>(m.rows);
+            o[QStringLiteral("inputs")] = static_cast<double>(m.inputs);
+            o[QStringLiteral("outputs")] = static_cast<double>(m.outputs);
+            o[QStringLiteral("forward_gflop_per_s")] = m.forwardGflops;
+            o[QStringLiteral("weight_gradient_gflop_per_s")] = m.weightGradientGflops;
             results.append(o);
         }
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
             o[QStringLiteral("threads")] = threads;
-            o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
+            o[QStringLiteral("libtorch")] = GemmBenchmark::libtorchVersion();
             o[QStringLiteral("products")] = results;
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);
         }

@@ -1,5 +1,7 @@
 #include "TrainBench.h"
 
+#include "learn/GemmBenchmark.h"
+
 #include "DataPaths.h"
 
 #include "EvaluateCommand.h"
@@ -12,7 +14,6 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 
-#include <torch/version.h>
 
 #include <algorithm>
 #include <vector>
@@ -93,7 +94,7 @@ int runTrainBench(const QStringList &arguments)
             o[QStringLiteral("scenario")] = settings.scenario.toJson();
             o[QStringLiteral("learn")] = settings.learn.toJson();
             o[QStringLiteral("cells")] = settings.cellsPath;
-            o[QStringLiteral("libtorch")] = QStringLiteral(TORCH_VERSION);
+            o[QStringLiteral("libtorch")] = GemmBenchmark::libtorchVersion();
             o[QStringLiteral("cost")] = cost.toJson();
             o[QStringLiteral("gflop_per_s")] = cost.flopsPerEnvStep() * rate / 1e9;
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);

@@ -14,6 +14,7 @@ add_library(patrol_learn_torch OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/Trainer.cpp ${CMAKE_CURRENT_LIST_DIR}/Trainer.h
   ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.cpp ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.h
+  ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.cpp ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.h
 )
 set_target_properties(patrol_learn_torch PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(patrol_learn_torch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
