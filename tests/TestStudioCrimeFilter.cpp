@@ -26,7 +26,7 @@ private:
     // Waits for the grid build(s) started by the last change to finish and the grid to be shown.
     static bool waitForGrid(MainWindow *window, QSignalSpy &shown)
     {
-        while (window->buildTask()->isRunning() || shown.isEmpty()) {
+        while (window->session()->buildTask()->isRunning() || shown.isEmpty()) {
             if (!shown.wait(20000))
                 return false;
         }
@@ -36,7 +36,7 @@ private:
     {
         QList<double> out;
         for (int node = 0; node < 4; ++node)
-            out << window->result()->cells.cell(node).est;
+            out << window->session()->result()->cells.cell(node).est;
         return out;
     }
     static void compareEst(const QList<double> &actual, const QList<double> &expected)
@@ -68,7 +68,7 @@ void TestStudioCrimeFilter::filterPanelRebuildsSigmaAndIsSaved()
     CrimeFilterPanel *panel = window->scenarioDock()->filterPanel();
     QAbstractItemModelTester tester(panel->typeModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     QSignalSpy shown(window.get(), &MainWindow::gridShown);
-    QVERIFY(window->openProject(path));
+    QVERIFY(window->session()->openProject(path));
     QVERIFY(waitForGrid(window.get(), shown));
     // No filter: counts 1, 1, 2, 1 of 5.
     compareEst(est(window.get()), {1000, 1000, 2000, 1000});
@@ -90,10 +90,10 @@ void TestStudioCrimeFilter::filterPanelRebuildsSigmaAndIsSaved()
     }
     types->item(2)->setCheckState(Qt::Unchecked);
     QVERIFY(waitForGrid(window.get(), shown));
-    QCOMPARE(window->project().filter.types, QStringList{QStringLiteral("theft")});
+    QCOMPARE(window->session()->project().filter.types, QStringList{QStringLiteral("theft")});
     compareEst(est(window.get()), {5000.0 / 3, 5000.0 / 3, 5000.0 / 3, 0});
-    QCOMPARE(window->result()->statistics.crimesFilteredByType, 2);
-    QVERIFY(window->isModified());
+    QCOMPARE(window->session()->result()->statistics.crimesFilteredByType, 2);
+    QVERIFY(window->session()->isModified());
 
     // All types again, February only (inclusive): crimes 2 and 5 -> 2500 at nodes 2 and 3.
     shown.clear();
@@ -108,22 +108,22 @@ void TestStudioCrimeFilter::filterPanelRebuildsSigmaAndIsSaved()
     panel->toCheck()->setChecked(true);
     QVERIFY(waitForGrid(window.get(), shown));
     const CrimeFilter february{{}, QStringLiteral("2021-02-01"), QStringLiteral("2021-02-28")};
-    QCOMPARE(window->project().filter, february);
+    QCOMPARE(window->session()->project().filter, february);
     compareEst(est(window.get()), {0, 0, 2500, 2500});
-    QCOMPARE(window->result()->statistics.crimesUndated, 1);
+    QCOMPARE(window->session()->result()->statistics.crimesUndated, 1);
 
     // Saved with the project, and restored into the panel when the project is opened again.
-    QVERIFY(window->saveProject(path));
+    QVERIFY(window->session()->saveProject(path));
     QCOMPARE(StudioProject::load(path).filter, february);
     window.reset(testing::newTestWindow({}));
     QVERIFY(QTest::qWaitForWindowExposed(window.get()));
     QSignalSpy reopened(window.get(), &MainWindow::gridShown);
-    QVERIFY(window->openProject(path));
+    QVERIFY(window->session()->openProject(path));
     QVERIFY(waitForGrid(window.get(), reopened));
     QCOMPARE(window->scenarioDock()->filterPanel()->filter(), february);
     QVERIFY(window->scenarioDock()->filterPanel()->fromCheck()->isChecked());
     compareEst(est(window.get()), {0, 0, 2500, 2500});
-    QVERIFY(!window->isModified());
+    QVERIFY(!window->session()->isModified());
 }
 
 QTEST_MAIN(TestStudioCrimeFilter)

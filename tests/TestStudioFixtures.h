@@ -4,7 +4,11 @@
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "studio/GridBuildTask.h"
+#include "studio/DataImporter.h"
 #include "studio/MainWindow.h"
+#include "studio/StudioSession.h"
+#include "studio/ZoneEditor.h"
+#include "studio/ZoneListModel.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -66,7 +66,7 @@ private Q_SLOTS:
     void cleanup();
 
 private:
-    bool waitForRequests(size_t n) { return QTest::qWaitFor([&] { return m_log->count() >= n && !m_window->buildTask()->isRunning(); }, 10000); }
+    bool waitForRequests(size_t n) { return QTest::qWaitFor([&] { return m_log->count() >= n && !m_window->session()->buildTask()->isRunning(); }, 10000); }
 
     QTemporaryDir m_data;
     QString m_gpkg;
@@ -141,7 +141,7 @@ void TestStudioImport::init()
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
     // The fixture project has one zone, so every change of the sources rebuilds the grid.
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(waitForRequests(1));
 }
 
@@ -205,19 +205,19 @@ void TestStudioImport::openStreetsAndCrimesRebuild()
 {
     const QString streets = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
     const QString crimes = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    QVERIFY(m_window->openStreets(streets));
+    QVERIFY(m_window->importer()->openStreets(streets));
     QVERIFY(waitForRequests(2));
     QCOMPARE(m_log->last().streets.path, QFileInfo(streets).absoluteFilePath());
     QCOMPARE(m_log->last().streets.layer, QStringLiteral("streets"));
-    QVERIFY(m_window->isModified());
-    QVERIFY(m_window->openCrimes(CrimeSource{crimes, {}, {}, {}, {}, {}, {}}));
+    QVERIFY(m_window->session()->isModified());
+    QVERIFY(m_window->importer()->openCrimes(CrimeSource{crimes, {}, {}, {}, {}, {}, {}}));
     QVERIFY(waitForRequests(3));
     QCOMPARE(m_log->last().crimes.path, QFileInfo(crimes).absoluteFilePath());
     QCOMPARE(m_log->last().streets.path, QFileInfo(streets).absoluteFilePath());
-    QCOMPARE(m_window->project().crimes.path, QFileInfo(crimes).absoluteFilePath());
+    QCOMPARE(m_window->session()->project().crimes.path, QFileInfo(crimes).absoluteFilePath());
     // Saved with the project, relative to its file.
     const QString saved = m_dir->filePath(QStringLiteral("saved.patrolproj"));
-    QVERIFY(m_window->saveProject(saved));
+    QVERIFY(m_window->session()->saveProject(saved));
     QCOMPARE(StudioProject::load(saved).streets.path, QFileInfo(streets).absoluteFilePath());
 }
 
@@ -238,8 +238,8 @@ void TestStudioImport::openActionsHaveShortcuts()
 
 void TestStudioImport::multiLayerFileTakesTheLayerOfTheRightKind()
 {
-    QVERIFY(m_window->openStreets(m_gpkg));
-    QVERIFY(m_window->openCrimes(CrimeSource{m_gpkg, {}, {}, {}, {}, {}, {}}));
+    QVERIFY(m_window->importer()->openStreets(m_gpkg));
+    QVERIFY(m_window->importer()->openCrimes(CrimeSource{m_gpkg, {}, {}, {}, {}, {}, {}}));
     QVERIFY(waitForRequests(3));
     const GridRequest r = m_log->last();
     QCOMPARE(r.streets.path, m_gpkg);
@@ -247,13 +247,13 @@ void TestStudioImport::multiLayerFileTakesTheLayerOfTheRightKind()
     QCOMPARE(r.crimes.path, m_gpkg);
     QCOMPARE(r.crimes.layer, QStringLiteral("crimes"));
     // An explicit layer is kept as given.
-    QVERIFY(m_window->openStreets(m_gpkg, QStringLiteral("crimes")));
-    QCOMPARE(m_window->project().streets.layer, QStringLiteral("crimes"));
+    QVERIFY(m_window->importer()->openStreets(m_gpkg, QStringLiteral("crimes")));
+    QCOMPARE(m_window->session()->project().streets.layer, QStringLiteral("crimes"));
 }
 
 void TestStudioImport::droppedFilesGoByGeometry()
 {
-    const int zonesBefore = m_window->zoneModel()->rowCount();
+    const int zonesBefore = m_window->session()->zoneModel()->rowCount();
     // A real drop event on the map: streets.shp (lines), crimes.shp (points), zones.gpkg (polygons).
     auto *mime = new QMimeData;
     mime->setUrls({QUrl::fromLocalFile(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")),
@@ -264,19 +264,19 @@ void TestStudioImport::droppedFilesGoByGeometry()
     static_cast<QObject *>(map)->event(&drop); // as the drag manager delivers it
     delete mime;
     QCOMPARE(dropped.count(), 1);
-    QCOMPARE(m_window->project().streets.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")).absoluteFilePath());
-    QCOMPARE(m_window->project().crimes.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")).absoluteFilePath());
-    QCOMPARE(m_window->zoneModel()->rowCount(), zonesBefore + 1);
-    QCOMPARE(m_window->project().zones.back().source.path, m_zones);
-    QCOMPARE(m_window->project().zones.back().name, QStringLiteral("zones"));
+    QCOMPARE(m_window->session()->project().streets.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")).absoluteFilePath());
+    QCOMPARE(m_window->session()->project().crimes.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")).absoluteFilePath());
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), zonesBefore + 1);
+    QCOMPARE(m_window->session()->project().zones.back().source.path, m_zones);
+    QCOMPARE(m_window->session()->project().zones.back().name, QStringLiteral("zones"));
     // The zone import is undoable like any other.
-    m_window->undoStack()->undo();
-    QCOMPARE(m_window->zoneModel()->rowCount(), zonesBefore);
+    m_window->session()->undoStack()->undo();
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), zonesBefore);
 
     // From the two-layer file, the drop takes its first line layer as the streets.
-    QCOMPARE(m_window->openDroppedFiles({m_gpkg}), 1);
-    QCOMPARE(m_window->project().streets.path, m_gpkg);
-    QCOMPARE(m_window->project().streets.layer, QStringLiteral("streets"));
+    QCOMPARE(m_window->importer()->openDroppedFiles({m_gpkg}), 1);
+    QCOMPARE(m_window->session()->project().streets.path, m_gpkg);
+    QCOMPARE(m_window->session()->project().streets.layer, QStringLiteral("streets"));
 }
 
 void TestStudioImport::droppedCsvBecomesTheCrimes()
@@ -288,7 +288,7 @@ void TestStudioImport::droppedCsvBecomesTheCrimes()
     f.write("id,latitude,longitude,category,date\n1,33.41,-111.83,theft,2020-01-01\n");
     f.close();
     const size_t before = m_log->count();
-    QCOMPARE(m_window->openDroppedFiles({path}), 1);
+    QCOMPARE(m_window->importer()->openDroppedFiles({path}), 1);
     QVERIFY(waitForRequests(before + 1));
     const CrimeSource c = m_log->last().crimes;
     QCOMPARE(c.path, path);
@@ -302,19 +302,19 @@ void TestStudioImport::droppedCsvBecomesTheCrimes()
 void TestStudioImport::badFilesAreReported()
 {
     QSignalSpy errors(m_window, &MainWindow::errorReported);
-    const StreetSource before = m_window->project().streets;
-    QVERIFY(!m_window->openStreets(m_dir->filePath(QStringLiteral("missing.shp"))));
+    const StreetSource before = m_window->session()->project().streets;
+    QVERIFY(!m_window->importer()->openStreets(m_dir->filePath(QStringLiteral("missing.shp"))));
     const QString junk = m_dir->filePath(QStringLiteral("junk.geojson"));
     {
         QFile f(junk);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("this is not geojson");
     }
-    QCOMPARE(m_window->openDroppedFiles({junk}), 0);
-    QVERIFY(!m_window->openCrimes(CrimeSource{junk, {}, {}, {}, {}, {}, {}}));
+    QCOMPARE(m_window->importer()->openDroppedFiles({junk}), 0);
+    QVERIFY(!m_window->importer()->openCrimes(CrimeSource{junk, {}, {}, {}, {}, {}, {}}));
     QCOMPARE(errors.count(), 3);
     QVERIFY2(errors.at(1).at(0).toString().contains(junk), qPrintable(errors.at(1).at(0).toString()));
-    QCOMPARE(m_window->project().streets.path, before.path);
+    QCOMPARE(m_window->session()->project().streets.path, before.path);
 }
 
 QTEST_MAIN(TestStudioImport)

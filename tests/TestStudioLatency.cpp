@@ -1,4 +1,7 @@
 #include "studio/MainWindow.h"
+#include "studio/StudioSession.h"
+#include "studio/ZoneEditor.h"
+#include "studio/ZoneListModel.h"
 #include "studio/StudioMain.h"
 #include "StudioProject.h"
 #include "TrainingCurves.h"
@@ -138,7 +141,7 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     app->measuring = true;
     clock.start();
     probe.start();
-    QVERIFY(window.openProject(projectPath));
+    QVERIFY(window.session()->openProject(projectPath));
     for (int build = 1; build <= builds; ++build) {
         if (build > 1)
             window.buildGrid();
@@ -147,7 +150,7 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     }
     probe.stop();
     app->measuring = false;
-    QCOMPARE(window.result()->statistics.keptNodes, nodes);
+    QCOMPARE(window.session()->result()->statistics.keptNodes, nodes);
     qInfo("%s probe: %d timer ticks, longest wall-clock wait %lld ms; longest event on the GUI thread %.1f ms CPU", qPrintable(city), ticks,
           worst, app->longestMs);
     QVERIFY(ticks > 0);
@@ -169,7 +172,7 @@ void TestStudioLatency::guiStaysResponsiveDuringTraining()
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QSignalSpy shown(&window, &MainWindow::gridShown);
-    QVERIFY(window.openProject(defaultProjectPath()));
+    QVERIFY(window.session()->openProject(defaultProjectPath()));
     QVERIFY(shown.wait(60000));
     TrainingDock *dock = window.trainingDock();
     dock->setRunsFolder(m_dir.filePath(QStringLiteral("runs")));

@@ -53,26 +53,26 @@ void TestStudioRecovery::autosavesUnsavedChangesToASideFile()
     const QString path = writeProject(dir);
     auto window = makeWindow(StudioOptions::Recovery::Never, 50);
     QSignalSpy shown(window.get(), &MainWindow::gridShown);
-    QVERIFY(window->openProject(path));
+    QVERIFY(window->session()->openProject(path));
     QVERIFY(shown.wait(5000));
-    QVERIFY(!window->isModified()); // building the grid is not an edit
-    QVERIFY(!window->autosave());   // nothing to save
+    QVERIFY(!window->session()->isModified()); // building the grid is not an edit
+    QVERIFY(!window->session()->autosave());   // nothing to save
     window->scenarioDock()->cellSizeBox()->setValue(40.0);
-    QVERIFY(window->isModified());
+    QVERIFY(window->session()->isModified());
     QVERIFY(window->windowTitle().startsWith(QLatin1Char('*')));
-    QSignalSpy saved(window.get(), &MainWindow::autosaved);
+    QSignalSpy saved(window.get()->session(), &StudioSession::autosaved);
     QVERIFY(saved.wait(5000)); // the 50 ms timer
     const QString side = path + QStringLiteral(".autosave");
     QCOMPARE(saved.at(0).at(0).toString(), side);
     QCOMPARE(StudioProject::load(side).scenario.cellSize, 40.0);
     QCOMPARE(StudioProject::load(path).scenario.cellSize, 50.0); // the project itself is untouched
     // Saving clears the modified flag and the side file.
-    QVERIFY(window->saveProject(path));
-    QVERIFY(!window->isModified());
+    QVERIFY(window->session()->saveProject(path));
+    QVERIFY(!window->session()->isModified());
     QVERIFY(!QFileInfo::exists(side));
     // A normal close removes the side file as well.
     window->scenarioDock()->cellSizeBox()->setValue(45.0);
-    QVERIFY(window->autosave());
+    QVERIFY(window->session()->autosave());
     QVERIFY(QFileInfo::exists(side));
     window->close();
     QVERIFY(!QFileInfo::exists(side));
@@ -85,23 +85,23 @@ void TestStudioRecovery::recoversAnAutosaveLeftByACrash()
     {
         // A session that changes the project, autosaves, then "crashes" (never closes normally).
         auto crashed = makeWindow(StudioOptions::Recovery::Never);
-        QVERIFY(crashed->openProject(path));
+        QVERIFY(crashed->session()->openProject(path));
         crashed->scenarioDock()->snapBox()->setValue(0.0);
-        crashed->renameZone(0, QStringLiteral("Renamed before the crash"));
-        QVERIFY(crashed->autosave());
+        crashed->session()->zoneEditor()->renameZone(0, QStringLiteral("Renamed before the crash"));
+        QVERIFY(crashed->session()->autosave());
         // Destroyed without closeEvent: like a crash, the side file stays.
     }
     QVERIFY(QFileInfo::exists(path + QStringLiteral(".autosave")));
     auto window = makeWindow(StudioOptions::Recovery::Always);
-    QSignalSpy offered(window.get(), &MainWindow::recoveryOffered);
-    QVERIFY(window->openProject(path));
+    QSignalSpy offered(window.get()->session(), &StudioSession::recoveryOffered);
+    QVERIFY(window->session()->openProject(path));
     QCOMPARE(offered.count(), 1);
     QCOMPARE(offered.at(0).at(0).toString(), path + QStringLiteral(".autosave"));
     QCOMPARE(offered.at(0).at(1).toBool(), true);
-    QCOMPARE(window->project().scenario.snapDistance, 0.0);
-    QCOMPARE(window->project().zones[0].name, QStringLiteral("Renamed before the crash"));
-    QCOMPARE(window->projectPath(), QFileInfo(path).absoluteFilePath()); // still the project's own file
-    QVERIFY(window->isModified());                                      // recovered changes are unsaved
+    QCOMPARE(window->session()->project().scenario.snapDistance, 0.0);
+    QCOMPARE(window->session()->project().zones[0].name, QStringLiteral("Renamed before the crash"));
+    QCOMPARE(window->session()->projectPath(), QFileInfo(path).absoluteFilePath()); // still the project's own file
+    QVERIFY(window->session()->isModified());                                      // recovered changes are unsaved
 }
 
 void TestStudioRecovery::ignoresARefusedAutosave()
@@ -112,11 +112,11 @@ void TestStudioRecovery::ignoresARefusedAutosave()
     other.name = QStringLiteral("From the autosave");
     other.save(path + QStringLiteral(".autosave"));
     auto window = makeWindow(StudioOptions::Recovery::Never);
-    QSignalSpy offered(window.get(), &MainWindow::recoveryOffered);
-    QVERIFY(window->openProject(path));
+    QSignalSpy offered(window.get()->session(), &StudioSession::recoveryOffered);
+    QVERIFY(window->session()->openProject(path));
     QCOMPARE(offered.count(), 1);
     QCOMPARE(offered.at(0).at(1).toBool(), false);
-    QCOMPARE(window->project().name, QStringLiteral("Fake city"));
+    QCOMPARE(window->session()->project().name, QStringLiteral("Fake city"));
     QVERIFY(!QFileInfo::exists(path + QStringLiteral(".autosave"))); // refused: discarded
 }
 
@@ -127,11 +127,11 @@ void TestStudioRecovery::recentProjectsAreRemembered()
     const QString pa = QFileInfo(writeProject(a)).absoluteFilePath();
     const QString pb = QFileInfo(writeProject(b)).absoluteFilePath();
     auto window = makeWindow(StudioOptions::Recovery::Never);
-    QVERIFY(window->openProject(pa));
-    QVERIFY(window->openProject(pb));
-    QCOMPARE(window->recentProjects(), (QStringList{pb, pa}));
-    QVERIFY(window->openProject(pa));
-    QCOMPARE(window->recentProjects(), (QStringList{pa, pb}));
+    QVERIFY(window->session()->openProject(pa));
+    QVERIFY(window->session()->openProject(pb));
+    QCOMPARE(window->session()->recentProjects(), (QStringList{pb, pa}));
+    QVERIFY(window->session()->openProject(pa));
+    QCOMPARE(window->session()->recentProjects(), (QStringList{pa, pb}));
     QMenu *menu = window->findChild<QMenu *>(QStringLiteral("recentMenu"));
     QCOMPARE(menu->actions().size(), 2);
     // A new window (the next session) lists them too.

@@ -253,10 +253,10 @@ void TestStudioReport::initTestCase()
     m_window = studio::testing::newTestWindow({});
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj")));
+    QVERIFY(m_window->session()->openProject(QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj")));
     QVERIFY(shown.wait(60000));
-    QVERIFY(m_window->result());
-    QCOMPARE(m_window->result()->cells.zoneNodeCount(), 308);
+    QVERIFY(m_window->session()->result());
+    QCOMPARE(m_window->session()->result()->cells.zoneNodeCount(), 308);
 
     // The Evaluation dock's table: the greedy from the best start with N = 3 and N = 5.
     EvaluationDock *dock = m_window->evaluationDock();
@@ -305,8 +305,8 @@ void TestStudioReport::greedyReport()
     QVERIFY(!QFile::exists(pdf + QStringLiteral(".part")));
 
     // The episode, recomputed: the greedy (L = 6) from the best start, N = 3, T = 50.
-    const GridBuildResult &result = *m_window->result();
-    const int steps = m_window->project().scenario.steps;
+    const GridBuildResult &result = *m_window->session()->result();
+    const int steps = m_window->session()->project().scenario.steps;
     QCOMPARE(steps, 50);
     const PatrolGraph graph(result.cells);
     EvaluationRequest request;
@@ -413,7 +413,7 @@ void TestStudioReport::reportWithTrainingRun()
     // are the report's.
     QTemporaryDir dir;
     const QString cellsPath = dir.filePath(QStringLiteral("cells.jsonl"));
-    m_window->result()->cells.writeJsonl(cellsPath);
+    m_window->session()->result()->cells.writeJsonl(cellsPath);
     const QString runDir = dir.filePath(QStringLiteral("run"));
     Trainer(patrol::testing::tinySettings(cellsPath, runDir, 2)).run(nullptr);
     QVERIFY(QFile::exists(runDir + QStringLiteral("/config.json")));
@@ -423,7 +423,7 @@ void TestStudioReport::reportWithTrainingRun()
     options.runDir = runDir;
     QVERIFY(writeReport(base, options));
     const int agents = patrol::testing::tinySettings(cellsPath, runDir, 2).scenario.agents;
-    const int steps = m_window->project().scenario.steps;
+    const int steps = m_window->session()->project().scenario.steps;
     const int tableRows = m_window->evaluationDock()->model()->rowCount();
     const int perSheet = (steps + 1 + ReportWriter::kRouteRowsPerPage - 1) / ReportWriter::kRouteRowsPerPage;
     const int tablePages = tableRows > ReportWriter::kTableRowsBesideMap ? (tableRows + ReportWriter::kTableRowsPerPage - 1) / ReportWriter::kTableRowsPerPage : 0;
@@ -442,7 +442,7 @@ void TestStudioReport::reportWithTrainingRun()
     // The episode is the run's policy (sampling, seed 7, from its random start), as TrainedPolicy +
     // EvaluationRunner give it directly: step 0 is the start, steps 1..T the post-step route.
     QVERIFY(pdfText.contains(QStringLiteral("Replay map: VDPPO policy, episode 1")));
-    const PatrolGraph graph(m_window->result()->cells);
+    const PatrolGraph graph(m_window->session()->result()->cells);
     EvaluationRequest request;
     request.scenario = patrol::testing::tinySettings(cellsPath, runDir, 2).scenario;
     request.scenario.steps = steps;
@@ -477,7 +477,7 @@ void TestStudioReport::longShiftSpansPages()
     request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
     request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
     request.grid.steps = 72;
-    request.result = m_window->result();
+    request.result = m_window->session()->result();
     request.scenario.agents = 2;
     request.scenario.start = StartMode::Best;
     {
@@ -487,7 +487,7 @@ void TestStudioReport::longShiftSpansPages()
         QCOMPARE(alone.table.rows()[0].agents, 2);
     }
     // A table longer than fits above the replay map (the greedy for N = 1..10): pages of its own.
-    const PatrolGraph graph(m_window->result()->cells);
+    const PatrolGraph graph(m_window->session()->result()->cells);
     for (int n = 1; n <= 10; ++n) {
         EvaluationRequest eval;
         eval.scenario.agents = n;

@@ -322,13 +322,13 @@ void TestStudioRuns::projectKeepsItsRuns()
         // Open, check, close (twice: what a reopened project shows survives a close).
         std::unique_ptr<MainWindow> window(patrol::studio::testing::newTestWindow(patrol::studio::testing::fakeBuilder(&log, QThread::currentThread())));
         QVERIFY(QTest::qWaitForWindowExposed(window.get()));
-        QVERIFY(window->openProject(path));
+        QVERIFY(window->session()->openProject(path));
         const RunListModel &m = *window->runsDock()->model();
         QCOMPARE(m.rowCount(), 1);
         QCOMPARE(QFileInfo(m.runDir(0)).absoluteFilePath(), QFileInfo(m_reference).absoluteFilePath());
         QCOMPARE(value(m, 0, RunListModel::Status).toString(), QStringLiteral("finished"));
         QCOMPARE(value(m, 0, RunListModel::Seed).toString(), QStringLiteral("7"));
-        QVERIFY(window->saveProject(path));
+        QVERIFY(window->session()->saveProject(path));
         window->close();
     }
 }
@@ -430,7 +430,7 @@ void TestStudioRuns::screenshot()
     std::unique_ptr<MainWindow> window(patrol::studio::testing::newTestWindow(patrol::studio::testing::fakeBuilder(&log, QThread::currentThread())));
     window->resize(1500, 900);
     QVERIFY(QTest::qWaitForWindowExposed(window.get()));
-    QVERIFY(window->openProject(path));
+    QVERIFY(window->session()->openProject(path));
     window->addDockWidget(Qt::BottomDockWidgetArea, window->runsDock());
     window->runsDock()->show();
     window->runsDock()->selectRow(0);

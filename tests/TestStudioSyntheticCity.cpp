@@ -159,7 +159,7 @@ void TestStudioSyntheticCity::generatesAndBuildsTheGrid()
     const QAction *menuAction = window.findChild<QAction *>(QStringLiteral("actionNewSyntheticCity"));
     QVERIFY(menuAction);
     QVERIFY(menuAction->isEnabled());
-    QSignalSpy created(&window, &MainWindow::syntheticCityCreated);
+    QSignalSpy created(window.session(), &StudioSession::syntheticCityCreated);
     QSignalSpy shown(&window, &MainWindow::gridShown);
     QSignalSpy errors(&window, &MainWindow::errorReported);
     QVERIFY(window.newSyntheticCity(config, dialog.folder(), dialog.cityName()));
@@ -167,8 +167,8 @@ void TestStudioSyntheticCity::generatesAndBuildsTheGrid()
     const QString projectPath = dir.filePath(QStringLiteral("class/town.patrolproj"));
     const QString gpkg = dir.filePath(QStringLiteral("class/town.gpkg"));
     QCOMPARE(created.at(0).at(0).toString(), projectPath);
-    QCOMPARE(window.projectPath(), projectPath);
-    while (!window.result() || window.result()->cells.size() == 0)
+    QCOMPARE(window.session()->projectPath(), projectPath);
+    while (!window.session()->result() || window.session()->result()->cells.size() == 0)
         QVERIFY(shown.wait(30000));
     QVERIFY(errors.isEmpty());
 
@@ -179,7 +179,7 @@ void TestStudioSyntheticCity::generatesAndBuildsTheGrid()
     QCOMPARE(expectedFeatures.size(), generated.streetFeatures + 800 + 1);
     QCOMPARE(features(gpkg), expectedFeatures);
     // The project: the three layers, with crime types and dates.
-    const StudioProject &p = window.project();
+    const StudioProject &p = window.session()->project();
     QCOMPARE(p.name, QStringLiteral("town"));
     QCOMPARE(p.streets.path, gpkg);
     QCOMPARE(p.streets.layer, QStringLiteral("streets"));
@@ -189,21 +189,21 @@ void TestStudioSyntheticCity::generatesAndBuildsTheGrid()
     QCOMPARE(p.zones.size(), size_t{1});
     QCOMPARE(p.zones[0].source.layer, QStringLiteral("zone"));
     QCOMPARE(p.zones[0].name, config.zoneName);
-    QVERIFY(!window.isModified());
+    QVERIFY(!window.session()->isModified());
     // The grid equals GridBuilder's on the reference file (same cells, same statistics).
     GridRequest request = generated.gridRequest();
     const GridBuildResult built = GridBuilder::build(request);
     QVERIFY(built.cells.size() > 0);
-    QVERIFY(window.result()->cells == built.cells);
-    QCOMPARE(window.result()->statistics.toJson(), built.statistics.toJson());
-    QCOMPARE(window.result()->statistics.crimePoints, 800);
+    QVERIFY(window.session()->result()->cells == built.cells);
+    QCOMPARE(window.session()->result()->statistics.toJson(), built.statistics.toJson());
+    QCOMPARE(window.session()->result()->statistics.crimePoints, 800);
     // Reopened from its file, the project builds the same grid again.
     MainWindow again(options);
     QSignalSpy shownAgain(&again, &MainWindow::gridShown);
-    QVERIFY(again.openProject(projectPath));
-    while (!again.result() || again.result()->cells.size() == 0)
+    QVERIFY(again.session()->openProject(projectPath));
+    while (!again.session()->result() || again.session()->result()->cells.size() == 0)
         QVERIFY(shownAgain.wait(30000));
-    QCOMPARE(again.result()->statistics.toJson(), built.statistics.toJson());
+    QCOMPARE(again.session()->result()->statistics.toJson(), built.statistics.toJson());
 }
 
 void TestStudioSyntheticCity::badFolderIsReported()

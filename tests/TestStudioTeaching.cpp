@@ -13,6 +13,9 @@
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
 #include "studio/MainWindow.h"
+#include "studio/StudioSession.h"
+#include "studio/ZoneEditor.h"
+#include "studio/ZoneListModel.h"
 #include "studio/ReplayDock.h"
 #include "StudioProject.h"
 #include "studio/TeachingDock.h"
@@ -113,26 +116,26 @@ void TestStudioTeaching::wholeLesson()
     QVERIFY(!dock->stepButton()->isVisible());
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     QVERIFY2(waitDone(0, 20000), qPrintable(lesson->lastError()));
-    QVERIFY(window.project().zones.empty());
-    QVERIFY(window.projectPath().isEmpty()); // the sample itself is never overwritten
-    QVERIFY(window.result()->crimes.size() > 0);
-    QCOMPARE(window.result()->cells.size(), 0);
+    QVERIFY(window.session()->project().zones.empty());
+    QVERIFY(window.session()->projectPath().isEmpty()); // the sample itself is never overwritten
+    QVERIFY(window.session()->result()->crimes.size() > 0);
+    QCOMPARE(window.session()->result()->cells.size(), 0);
 
     // 2. Zone, 3. grid: the cells equal a GridBuilder run on the same request.
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
     QCOMPARE(lesson->current(), 1);
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     QVERIFY(lesson->steps()[1].done);
-    QCOMPARE(window.zoneModel()->rowCount(), 1);
+    QCOMPARE(window.session()->zoneModel()->rowCount(), 1);
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     QVERIFY2(waitDone(2, 30000), qPrintable(lesson->lastError()));
-    while (window.buildTask()->isRunning())
+    while (window.session()->buildTask()->isRunning())
         QVERIFY(shown.wait(30000));
-    const GridBuildResult direct = GridBuilder::build(window.project().gridRequest());
-    QCOMPARE(window.result()->cells.size(), direct.cells.size());
-    QCOMPARE(window.result()->statistics.zoneNodes, direct.statistics.zoneNodes);
-    QCOMPARE(window.result()->statistics.crimesKept, direct.statistics.crimesKept);
+    const GridBuildResult direct = GridBuilder::build(window.session()->project().gridRequest());
+    QCOMPARE(window.session()->result()->cells.size(), direct.cells.size());
+    QCOMPARE(window.session()->result()->statistics.zoneNodes, direct.statistics.zoneNodes);
+    QCOMPARE(window.session()->result()->statistics.crimesKept, direct.statistics.crimesKept);
     shoot(&window, QStringLiteral("teaching-%1-grid.png").arg(tag));
 
     // 4. Greedy: the shown episode is the greedy's best-start run (EvaluationRunner, L = 6), and
@@ -146,7 +149,7 @@ void TestStudioTeaching::wholeLesson()
     QVERIFY(replayDock->isVisible());
     const auto greedyReplay = replayDock->replay();
     QVERIFY(greedyReplay);
-    const PatrolGraph graph(window.result()->cells);
+    const PatrolGraph graph(window.session()->result()->cells);
     {
         EvaluationRequest request;
         request.scenario.agents = 5;
@@ -260,7 +263,7 @@ void TestStudioTeaching::stepsNeedTheirPredecessors()
         QVERIFY2(lesson->lastError().contains(expected[step]), qPrintable(lesson->lastError()));
     }
     QCOMPARE(failures.size(), 6);
-    QVERIFY(window.project() == StudioProject());
+    QVERIFY(window.session()->project() == StudioProject());
     QCOMPARE(window.trainingDock()->task()->isRunning(), false);
 }
 

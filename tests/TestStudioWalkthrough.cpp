@@ -71,19 +71,19 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
 
     // File > New Project (Ctrl+N), then File > Open Streets / Open Crimes.
     QTest::keyClick(&window, Qt::Key_N, Qt::ControlModifier);
-    QVERIFY(window.project() == StudioProject());
-    QVERIFY(window.openStreets(city.path, QStringLiteral("streets")));
+    QVERIFY(window.session()->project() == StudioProject());
+    QVERIFY(window.importer()->openStreets(city.path, QStringLiteral("streets")));
     CrimeSource crimes;
     crimes.path = city.path;
     crimes.layer = QStringLiteral("crimes");
-    QVERIFY(window.openCrimes(crimes));
-    while (window.buildTask()->isRunning() || shown.isEmpty())
+    QVERIFY(window.importer()->openCrimes(crimes));
+    while (window.session()->buildTask()->isRunning() || shown.isEmpty())
         QVERIFY2(shown.wait(20000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
     // Without a zone the data is shown (no cells yet), in the UTM zone of the streets: EPSG:32612.
-    QCOMPARE(window.result()->epsg, 32612);
-    QCOMPARE(int(window.result()->streets.size()), city.streetFeatures);
-    QCOMPARE(int(window.result()->crimes.size()), city.crimes);
-    QCOMPARE(window.result()->cells.size(), 0);
+    QCOMPARE(window.session()->result()->epsg, 32612);
+    QCOMPARE(int(window.session()->result()->streets.size()), city.streetFeatures);
+    QCOMPARE(int(window.session()->result()->crimes.size()), city.crimes);
+    QCOMPARE(window.session()->result()->cells.size(), 0);
     waitForMap(window.mapView());
     shoot(&window, "walkthrough-data.png");
 
@@ -106,10 +106,10 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     QTest::mouseMove(map, map->viewport().worldToScreen(corners[0]).toPoint() + QPoint(30, 10));
     shoot(&window, "walkthrough-draw.png");
     QTest::keyClick(map, Qt::Key_Return);
-    QCOMPARE(window.zoneModel()->rowCount(), 1);
-    QCOMPARE(window.project().zones.size(), size_t(1));
-    QVERIFY(window.project().zones[0].source.wkt.startsWith(QStringLiteral("POLYGON")));
-    const std::vector<QPointF> &ring = window.zoneModel()->entry(0).ring;
+    QCOMPARE(window.session()->zoneModel()->rowCount(), 1);
+    QCOMPARE(window.session()->project().zones.size(), size_t(1));
+    QVERIFY(window.session()->project().zones[0].source.wkt.startsWith(QStringLiteral("POLYGON")));
+    const std::vector<QPointF> &ring = window.session()->zoneModel()->entry(0).ring;
     QCOMPARE(ring.size(), clicked.size());
     for (size_t i = 0; i < ring.size(); ++i)
         QVERIFY(QLineF(ring[i], clicked[i]).length() < 1e-6);
@@ -117,23 +117,23 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     // Grid > Build Grid (Ctrl+B).
     shown.clear();
     QTest::keyClick(&window, Qt::Key_B, Qt::ControlModifier);
-    while (window.buildTask()->isRunning() || shown.isEmpty())
+    while (window.session()->buildTask()->isRunning() || shown.isEmpty())
         QVERIFY2(shown.wait(20000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
-    const GridBuildResult direct = GridBuilder::build(window.project().gridRequest());
+    const GridBuildResult direct = GridBuilder::build(window.session()->project().gridRequest());
     QVERIFY(direct.cells.size() > 50);
-    QCOMPARE(window.result()->cells.size(), direct.cells.size());
-    QCOMPARE(window.result()->statistics.zoneNodes, direct.statistics.zoneNodes);
-    QCOMPARE(window.result()->statistics.crimesKept, direct.statistics.crimesKept);
+    QCOMPARE(window.session()->result()->cells.size(), direct.cells.size());
+    QCOMPARE(window.session()->result()->statistics.zoneNodes, direct.statistics.zoneNodes);
+    QCOMPARE(window.session()->result()->statistics.crimesKept, direct.statistics.crimesKept);
     map->setTool(nullptr);
     waitForMap(map);
     shoot(&window, "walkthrough-grid.png");
 
     // File > Save Project: everything needed to reopen it is in the file.
     const QString projectPath = dir.filePath(QStringLiteral("my-city.patrolproj"));
-    QVERIFY(window.saveProject(projectPath));
-    QVERIFY(!window.isModified());
+    QVERIFY(window.session()->saveProject(projectPath));
+    QVERIFY(!window.session()->isModified());
     const StudioProject saved = StudioProject::load(projectPath);
-    QVERIFY(saved == window.project());
+    QVERIFY(saved == window.session()->project());
     QCOMPARE(saved.streets.path, city.path);
     QCOMPARE(saved.crimes.layer, QStringLiteral("crimes"));
     QCOMPARE(saved.zones.size(), size_t(1));
@@ -155,8 +155,8 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     QVERIFY(training->currentRunDir().startsWith(dir.filePath(QStringLiteral("my-city-runs/"))));
     QVERIFY(finished.wait(120000));
     QCOMPARE(training->curves()->steps.size(), 8);
-    QCOMPARE(window.project().runs.size(), 1);
-    QVERIFY(window.isModified()); // the project now refers to the run
+    QCOMPARE(window.session()->project().runs.size(), 1);
+    QVERIFY(window.session()->isModified()); // the project now refers to the run
     waitForMap(map);
     training->tabs()->setCurrentIndex(2); // coverage, with the greedy dashed
     training->plot(2)->replot();

@@ -77,12 +77,12 @@ void TestStudioWindow::cleanup()
 void TestStudioWindow::opensAProjectAndShowsTheGrid()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
-    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
+    QCOMPARE(m_window->session()->project().name, QStringLiteral("Fake city"));
     QVERIFY(shown.wait(5000));
     QCOMPARE(m_log->calls.load(), 1);
     QVERIFY(m_log->offGuiThread.load());
-    QVERIFY(m_window->result());
+    QVERIFY(m_window->session()->result());
     QCOMPARE(m_window->mapView()->renderer().result()->cells.size(), 2);
     QCOMPARE(m_window->statisticsText(), QStringLiteral("M 2 · zone nodes 2 · aux 0 · edges 1 · 0.01 km² · crimes kept 2, dropped 0"));
     const auto rows = m_window->statisticsDock()->rows();
@@ -95,54 +95,54 @@ void TestStudioWindow::opensAProjectAndShowsTheGrid()
 void TestStudioWindow::corruptProjectChangesNothing()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
-    const QString before = m_window->projectPath();
+    const QString before = m_window->session()->projectPath();
     const QString bad = m_dir->filePath(QStringLiteral("bad.patrolproj"));
     QFile f(bad);
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("{ not json");
     f.close();
     QSignalSpy errors(m_window, &MainWindow::errorReported);
-    QVERIFY(!m_window->openProject(bad));
+    QVERIFY(!m_window->session()->openProject(bad));
     QCOMPARE(errors.count(), 1);
     QVERIFY(errors.at(0).at(0).toString().contains(QStringLiteral("not valid JSON")));
-    QCOMPARE(m_window->projectPath(), before);
-    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
-    QVERIFY(m_window->result());
+    QCOMPARE(m_window->session()->projectPath(), before);
+    QCOMPARE(m_window->session()->project().name, QStringLiteral("Fake city"));
+    QVERIFY(m_window->session()->result());
     QCOMPARE(m_log->calls.load(), 1);
 }
 
 void TestStudioWindow::scenarioDockDrivesTheBuild()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     QCOMPARE(m_window->scenarioDock()->cellSizeBox()->value(), 50.0);
     m_window->scenarioDock()->cellSizeBox()->setValue(25.0);
-    QCOMPARE(m_window->project().scenario.cellSize, 25.0);
+    QCOMPARE(m_window->session()->project().scenario.cellSize, 25.0);
     m_window->findChild<QAction *>(QStringLiteral("actionBuildGrid"))->trigger();
     QVERIFY(shown.wait(5000));
     QCOMPARE(m_log->calls.load(), 2);
     QCOMPARE(m_log->cellSize.load(), 25.0);
-    QCOMPARE(m_window->result()->cellSize, 25.0);
+    QCOMPARE(m_window->session()->result()->cellSize, 25.0);
 }
 
 void TestStudioWindow::cancelStopsTheBuild()
 {
     m_log->waitForCancel = true;
-    QSignalSpy canceled(m_window->buildTask(), &GridBuildTask::canceled);
+    QSignalSpy canceled(m_window->session()->buildTask(), &GridBuildTask::canceled);
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
-    QVERIFY(m_window->buildTask()->isRunning());
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->buildTask()->isRunning());
     QAction *cancel = m_window->findChild<QAction *>(QStringLiteral("actionCancelBuild"));
     QVERIFY(cancel->isEnabled());
     cancel->trigger();
     QVERIFY(canceled.wait(5000));
-    QVERIFY(!m_window->buildTask()->isRunning());
+    QVERIFY(!m_window->session()->buildTask()->isRunning());
     QVERIFY(!cancel->isEnabled());
     QCOMPARE(shown.count(), 0);
-    QVERIFY(!m_window->result());
+    QVERIFY(!m_window->session()->result());
 }
 
 void TestStudioWindow::layersDockChangesTheMap()
@@ -152,7 +152,7 @@ void TestStudioWindow::layersDockChangesTheMap()
     QVERIFY(m_window->mapView()->mapStyle().layer(MapLayer::Streets).visible);
     streets->setCheckState(Qt::Unchecked);
     QVERIFY(!m_window->mapView()->mapStyle().layer(MapLayer::Streets).visible);
-    QVERIFY(!m_window->project().style.layer(MapLayer::Streets).visible);
+    QVERIFY(!m_window->session()->project().style.layer(MapLayer::Streets).visible);
     list->setCurrentRow(LayersDock::rowOf(MapLayer::HeatMap));
     m_window->layersDock()->opacitySlider()->setValue(40);
     QCOMPARE(m_window->mapView()->mapStyle().layer(MapLayer::HeatMap).opacity, 0.4);
@@ -167,7 +167,7 @@ void TestStudioWindow::cursorShowsWorkingCrsAndLonLat()
     QVERIFY(std::abs(ll.x() + 111.0) < 1e-9 && std::abs(ll.y()) < 1e-9);
 
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     MapView *map = m_window->mapView();
     const QPoint pixel(map->width() / 2, map->height() / 2);
@@ -185,7 +185,7 @@ void TestStudioWindow::cursorShowsWorkingCrsAndLonLat()
 void TestStudioWindow::exportsPngAndSvg()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     const QString png = m_dir->filePath(QStringLiteral("map.png"));
     QVERIFY(m_window->exportMap(png));
@@ -203,17 +203,17 @@ void TestStudioWindow::exportsPngAndSvg()
 void TestStudioWindow::saveAsThenReopen()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     m_window->scenarioDock()->snapBox()->setValue(0.0);
     m_window->layersDock()->logScaleBox()->setChecked(true);
     const QString copy = m_dir->filePath(QStringLiteral("copy.patrolproj"));
-    QVERIFY(m_window->saveProject(copy));
-    QCOMPARE(m_window->projectPath(), copy);
-    const StudioProject saved = m_window->project();
-    QVERIFY(m_window->openProject(copy));
-    QVERIFY(m_window->project() == saved);
-    QCOMPARE(m_window->project().scenario.snapDistance, 0.0);
+    QVERIFY(m_window->session()->saveProject(copy));
+    QCOMPARE(m_window->session()->projectPath(), copy);
+    const StudioProject saved = m_window->session()->project();
+    QVERIFY(m_window->session()->openProject(copy));
+    QVERIFY(m_window->session()->project() == saved);
+    QCOMPARE(m_window->session()->project().scenario.snapDistance, 0.0);
     QVERIFY(m_window->mapView()->mapStyle().logScale);
     QVERIFY(m_window->layersDock()->logScaleBox()->isChecked());
     QVERIFY(shown.wait(5000));
@@ -222,20 +222,20 @@ void TestStudioWindow::saveAsThenReopen()
 void TestStudioWindow::newProjectStartsEmpty()
 {
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     m_window->scenarioDock()->snapBox()->setValue(20.0);
-    QVERIFY(m_window->isModified());
+    QVERIFY(m_window->session()->isModified());
     const int builds = m_log->calls;
-    QSignalSpy opened(m_window, &MainWindow::projectOpened);
+    QSignalSpy opened(m_window->session(), &StudioSession::projectChanged);
     QVERIFY(m_window->newProject()); // no dialogs in tests: unsaved changes are discarded
     QCOMPARE(opened.size(), 1);
-    QVERIFY(m_window->project() == StudioProject());
-    QVERIFY(m_window->projectPath().isEmpty());
-    QVERIFY(!m_window->isModified());
-    QVERIFY(!m_window->result());
-    QCOMPARE(m_window->zoneModel()->rowCount(), 0);
-    QCOMPARE(m_window->undoStack()->count(), 0);
+    QVERIFY(m_window->session()->project() == StudioProject());
+    QVERIFY(m_window->session()->projectPath().isEmpty());
+    QVERIFY(!m_window->session()->isModified());
+    QVERIFY(!m_window->session()->result());
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), 0);
+    QCOMPARE(m_window->session()->undoStack()->count(), 0);
     QCOMPARE(m_window->scenarioDock()->snapBox()->value(), GridParameters().snapDistance);
     QCOMPARE(m_window->scenarioDock()->filterPanel()->typeModel()->rowCount(), 0);
     QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("Untitled")));
@@ -246,20 +246,20 @@ void TestStudioWindow::newProjectStartsEmpty()
 void TestStudioWindow::exportsTheGrid()
 {
     QSignalSpy errors(m_window, &MainWindow::errorReported);
-    QVERIFY(!m_window->exportGrid(m_dir->filePath(QStringLiteral("early.jsonl")))); // no grid yet
+    QVERIFY(!m_window->session()->exportGrid(m_dir->filePath(QStringLiteral("early.jsonl")))); // no grid yet
     QCOMPARE(errors.count(), 1);
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
-    QVERIFY(!m_window->exportGrid(m_dir->filePath(QStringLiteral("grid.shp")))); // not a grid format
+    QVERIFY(!m_window->session()->exportGrid(m_dir->filePath(QStringLiteral("grid.shp")))); // not a grid format
     QVERIFY(errors.last().at(0).toString().contains(QStringLiteral(".gpkg, .jsonl, .csv or .json")));
-    QSignalSpy exported(m_window, &MainWindow::gridExported);
+    QSignalSpy exported(m_window->session(), &StudioSession::gridExported);
     const QString jsonl = m_dir->filePath(QStringLiteral("cells.jsonl"));
-    QVERIFY(m_window->exportGrid(jsonl));
+    QVERIFY(m_window->session()->exportGrid(jsonl));
     QVERIFY(exported.wait(5000));
     QVERIFY(CellTable::readJsonl(jsonl) == fakeResult(50).cells);
     const QString csv = m_dir->filePath(QStringLiteral("stats.csv"));
-    QVERIFY(m_window->exportGrid(csv));
+    QVERIFY(m_window->session()->exportGrid(csv));
     QVERIFY(exported.wait(5000));
     QFile f(csv);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -272,7 +272,7 @@ void TestStudioWindow::exportsTheGrid()
     QVERIFY2(text.contains("\nbox_rows,0 0\n"), text.constData());
     QVERIFY2(text.contains("\nworking_crs,EPSG:32612\n"), text.constData());
     const QString gpkg = m_dir->filePath(QStringLiteral("grid.gpkg"));
-    QVERIFY(m_window->exportGrid(gpkg));
+    QVERIFY(m_window->session()->exportGrid(gpkg));
     QVERIFY(exported.wait(10000));
     QVERIFY(QFileInfo(gpkg).size() > 0);
 }
@@ -280,17 +280,17 @@ void TestStudioWindow::exportsTheGrid()
 void TestStudioWindow::missingFilesAreReportedAndTheRestOpens()
 {
     // The fake project's streets.shp and crimes.shp do not exist; its zone file does not either.
-    QSignalSpy missing(m_window, &MainWindow::missingFile);
+    QSignalSpy missing(m_window->session(), &StudioSession::missingFile);
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QCOMPARE(missing.count(), 3);
     QCOMPARE(missing.at(0).at(0).toString(), QStringLiteral("streets"));
     QCOMPARE(missing.at(0).at(1).toString(), m_dir->filePath(QStringLiteral("streets.shp")));
     QCOMPARE(missing.at(1).at(0).toString(), QStringLiteral("crimes"));
     QCOMPARE(missing.at(2).at(0).toString(), QStringLiteral("zone 1"));
     // Everything else opened: the name, the scenario, the zone, and the build goes ahead.
-    QCOMPARE(m_window->project().name, QStringLiteral("Fake city"));
-    QCOMPARE(m_window->project().zones.size(), size_t(1));
+    QCOMPARE(m_window->session()->project().name, QStringLiteral("Fake city"));
+    QCOMPARE(m_window->session()->project().zones.size(), size_t(1));
     QVERIFY(shown.wait(5000));
     // With the files present nothing is reported.
     for (const char *name : {"streets.shp", "crimes.shp", "zone.geojson"}) {
@@ -298,7 +298,7 @@ void TestStudioWindow::missingFilesAreReportedAndTheRestOpens()
         QVERIFY(touch.open(QIODevice::WriteOnly));
     }
     missing.clear();
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QCOMPARE(missing.count(), 0);
 }
 

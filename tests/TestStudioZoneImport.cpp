@@ -156,22 +156,22 @@ void TestStudioZoneImport::importIsOneUndoStep()
     testing::BuildLog log;
     std::unique_ptr<MainWindow> window(testing::newTestWindow(testing::fakeBuilder(&log, QThread::currentThread())));
     QVERIFY(QTest::qWaitForWindowExposed(window.get()));
-    window->importZones(m_path, QStringLiteral("code"), {QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("4")});
-    ZoneListModel *zones = window->zoneModel();
+    window->session()->zoneEditor()->importZones(m_path, QStringLiteral("code"), {QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("4")});
+    ZoneListModel *zones = window->session()->zoneModel();
     QCOMPARE(zones->rowCount(), 3);
-    QCOMPARE(window->project().zones.size(), size_t(3));
-    const ProjectZone &second = window->project().zones[1];
+    QCOMPARE(window->session()->project().zones.size(), size_t(3));
+    const ProjectZone &second = window->session()->project().zones[1];
     QCOMPARE(second.name, QStringLiteral("2"));
     QCOMPARE(second.source.attribute, QStringLiteral("code"));
     QCOMPARE(second.source.value, QStringLiteral("2"));
     QCOMPARE(second.source.path, QFileInfo(m_path).absoluteFilePath());
-    QCOMPARE(window->project().selectedZone, 0);
-    QCOMPARE(window->undoStack()->count(), 1);
-    window->undoStack()->undo();
+    QCOMPARE(window->session()->project().selectedZone, 0);
+    QCOMPARE(window->session()->undoStack()->count(), 1);
+    window->session()->undoStack()->undo();
     QCOMPARE(zones->rowCount(), 0);
-    window->undoStack()->redo();
+    window->session()->undoStack()->redo();
     QCOMPARE(zones->rowCount(), 3);
-    QCOMPARE(window->project().zones[2].source.value, QStringLiteral("4"));
+    QCOMPARE(window->session()->project().zones[2].source.value, QStringLiteral("4"));
 }
 
 QTEST_MAIN(TestStudioZoneImport)

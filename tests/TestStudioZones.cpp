@@ -52,9 +52,9 @@ void TestStudioZones::init()
     m_window = newTestWindow(fakeBuilder(m_log, QThread::currentThread()));
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
     // Every model change below is checked by the model tester as it happens.
-    m_tester = new QAbstractItemModelTester(m_window->zoneModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    m_tester = new QAbstractItemModelTester(m_window->session()->zoneModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(writeProject(*m_dir)));
+    QVERIFY(m_window->session()->openProject(writeProject(*m_dir)));
     QVERIFY(shown.wait(5000));
     // 0.5 m/px around the fake grid.
     m_window->mapView()->setViewport(MapViewport(QPointF(500050, 3700025), 0.5, m_window->mapView()->size()));
@@ -90,7 +90,7 @@ std::vector<QPoint> TestStudioZones::drawSquare()
 
 void TestStudioZones::drawnZoneUndoRedo()
 {
-    ZoneListModel *zones = m_window->zoneModel();
+    ZoneListModel *zones = m_window->session()->zoneModel();
     QCOMPARE(zones->rowCount(), 1); // the project's zone, with the outline the build gave it
     QCOMPARE(zones->entry(0).ring, fakeResult(50).zone.rings[0]);
     const std::vector<QPoint> pixels = drawSquare();
@@ -101,14 +101,14 @@ void TestStudioZones::drawnZoneUndoRedo()
     QCOMPARE(zones->rowCount(), 2);
     QCOMPARE(zones->entry(1).zone.name, QStringLiteral("Zone 2"));
     QCOMPARE(zones->entry(1).ring, expected);
-    QCOMPARE(m_window->project().zones.size(), size_t(2));
-    QCOMPARE(m_window->project().selectedZone, 1);
+    QCOMPARE(m_window->session()->project().zones.size(), size_t(2));
+    QCOMPARE(m_window->session()->project().selectedZone, 1);
     QCOMPARE(m_window->mapView()->renderer().zones().size(), size_t(2));
-    QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Add zone “Zone 2”"));
+    QCOMPARE(m_window->session()->undoStack()->undoText(), QStringLiteral("Add zone “Zone 2”"));
 
     m_window->findChild<QAction *>(QStringLiteral("actionUndo"))->trigger();
     QCOMPARE(zones->rowCount(), 1);
-    QCOMPARE(m_window->project().zones.size(), size_t(1));
+    QCOMPARE(m_window->session()->project().zones.size(), size_t(1));
     QCOMPARE(m_window->mapView()->renderer().zones().size(), size_t(1));
     m_window->findChild<QAction *>(QStringLiteral("actionRedo"))->trigger();
     QCOMPARE(zones->rowCount(), 2);
@@ -128,8 +128,8 @@ void TestStudioZones::drawnZoneIsKeptInLonLat()
     QTest::mouseClick(map, Qt::LeftButton, {}, p + QPoint(60, 0));
     QTest::mouseClick(map, Qt::LeftButton, {}, p + QPoint(30, -50));
     QTest::keyClick(map, Qt::Key_Enter);
-    QCOMPARE(m_window->zoneModel()->rowCount(), 2);
-    const QString wkt = m_window->zoneModel()->entry(1).zone.source.wkt;
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), 2);
+    const QString wkt = m_window->session()->zoneModel()->entry(1).zone.source.wkt;
     const QRegularExpression re(QStringLiteral("^POLYGON \\(\\((\\S+) (\\S+), .*, (\\S+) (\\S+)\\)\\)$"));
     const auto m = re.match(wkt);
     QVERIFY2(m.hasMatch(), qPrintable(wkt));
@@ -143,9 +143,9 @@ void TestStudioZones::drawnZoneIsKeptInLonLat()
 
 void TestStudioZones::movedVertexUndoRestoresExactly()
 {
-    ZoneListModel *zones = m_window->zoneModel();
+    ZoneListModel *zones = m_window->session()->zoneModel();
     const ZoneEntry original = zones->entry(0);
-    m_window->selectZone(0);
+    m_window->session()->selectZone(0);
     m_window->findChild<QAction *>(QStringLiteral("actionEditVertices"))->trigger();
     MapView *map = m_window->mapView();
     QCOMPARE(map->tool(), static_cast<MapTool *>(m_window->vertexEditTool()));
@@ -158,44 +158,44 @@ void TestStudioZones::movedVertexUndoRestoresExactly()
     QCOMPARE(zones->entry(0).ring[0], dropped);
     QCOMPARE(zones->entry(0).ring[1], original.ring[1]);
     QVERIFY(!zones->entry(0).zone.source.wkt.isEmpty()); // an edited file zone is kept as WKT
-    QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Move vertex 1"));
-    m_window->undoStack()->undo();
+    QCOMPARE(m_window->session()->undoStack()->undoText(), QStringLiteral("Move vertex 1"));
+    m_window->session()->undoStack()->undo();
     QVERIFY(zones->entry(0) == original); // exact coordinates and the file source again
-    m_window->undoStack()->redo();
+    m_window->session()->undoStack()->redo();
     QCOMPARE(zones->entry(0).ring[0], dropped);
 }
 
 void TestStudioZones::renameAndDeleteUndo()
 {
-    ZoneListModel *zones = m_window->zoneModel();
-    m_window->renameZone(0, QStringLiteral("  Centre  "));
+    ZoneListModel *zones = m_window->session()->zoneModel();
+    m_window->session()->zoneEditor()->renameZone(0, QStringLiteral("  Centre  "));
     QCOMPARE(zones->entry(0).zone.name, QStringLiteral("Centre"));
     QCOMPARE(zones->data(zones->index(0)).toString(), QStringLiteral("Centre"));
-    QCOMPARE(m_window->project().zones[0].name, QStringLiteral("Centre"));
-    m_window->deleteZone(0);
+    QCOMPARE(m_window->session()->project().zones[0].name, QStringLiteral("Centre"));
+    m_window->session()->zoneEditor()->deleteZone(0);
     QCOMPARE(zones->rowCount(), 0);
-    QVERIFY(m_window->project().zones.empty());
-    m_window->undoStack()->undo();
+    QVERIFY(m_window->session()->project().zones.empty());
+    m_window->session()->undoStack()->undo();
     QCOMPARE(zones->rowCount(), 1);
     QCOMPARE(zones->entry(0).zone.name, QStringLiteral("Centre"));
-    m_window->undoStack()->undo();
+    m_window->session()->undoStack()->undo();
     QCOMPARE(zones->entry(0).zone.name, QStringLiteral("Z"));
-    QVERIFY(!m_window->undoStack()->canUndo());
+    QVERIFY(!m_window->session()->undoStack()->canUndo());
 }
 
 void TestStudioZones::drawnZoneSurvivesSaveAndOpen()
 {
     drawSquare();
-    QCOMPARE(m_window->zoneModel()->rowCount(), 2);
-    const QString wkt = m_window->zoneModel()->entry(1).zone.source.wkt;
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), 2);
+    const QString wkt = m_window->session()->zoneModel()->entry(1).zone.source.wkt;
     const QString path = m_dir->filePath(QStringLiteral("saved.patrolproj"));
-    QVERIFY(m_window->saveProject(path));
+    QVERIFY(m_window->session()->saveProject(path));
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->openProject(path));
-    QCOMPARE(m_window->zoneModel()->rowCount(), 2);
-    QCOMPARE(m_window->zoneModel()->entry(1).zone.source.wkt, wkt);
-    QCOMPARE(m_window->project().selectedZone, 1);
-    QVERIFY(!m_window->undoStack()->canUndo()); // a fresh history for the opened project
+    QVERIFY(m_window->session()->openProject(path));
+    QCOMPARE(m_window->session()->zoneModel()->rowCount(), 2);
+    QCOMPARE(m_window->session()->zoneModel()->entry(1).zone.source.wkt, wkt);
+    QCOMPARE(m_window->session()->project().selectedZone, 1);
+    QVERIFY(!m_window->session()->undoStack()->canUndo()); // a fresh history for the opened project
     QVERIFY(shown.wait(5000));                   // the selected (drawn) zone is built
 }
 
@@ -217,20 +217,20 @@ void TestStudioZones::shortcuts()
 void TestStudioZones::importedZoneIsUndoable()
 {
     const QString file = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
-    m_window->importZone(file, QStringLiteral("zone"), QStringLiteral("1"));
-    ZoneListModel *zones = m_window->zoneModel();
+    m_window->session()->zoneEditor()->importZone(file, QStringLiteral("zone"), QStringLiteral("1"));
+    ZoneListModel *zones = m_window->session()->zoneModel();
     QCOMPARE(zones->rowCount(), 2);
     QCOMPARE(zones->entry(1).zone.name, QStringLiteral("1"));
     QCOMPARE(zones->entry(1).zone.source.path, QFileInfo(file).absoluteFilePath());
     QCOMPARE(zones->entry(1).zone.source.attribute, QStringLiteral("zone"));
     QVERIFY(zones->entry(1).ring.empty()); // known once built
-    QCOMPARE(m_window->project().selectedZone, 1);
+    QCOMPARE(m_window->session()->project().selectedZone, 1);
     // The grid request of the selected zone names the file and the feature.
-    QCOMPARE(m_window->project().gridRequest().zone.value, QStringLiteral("1"));
-    m_window->undoStack()->undo();
+    QCOMPARE(m_window->session()->project().gridRequest().zone.value, QStringLiteral("1"));
+    m_window->session()->undoStack()->undo();
     QCOMPARE(zones->rowCount(), 1);
     QSignalSpy errors(m_window, &MainWindow::errorReported);
-    m_window->importZone(m_dir->filePath(QStringLiteral("nothing.geojson")));
+    m_window->session()->zoneEditor()->importZone(m_dir->filePath(QStringLiteral("nothing.geojson")));
     QCOMPARE(errors.count(), 1);
     QCOMPARE(zones->rowCount(), 1);
 }

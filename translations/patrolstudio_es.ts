@@ -438,6 +438,94 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::DataImporter</name>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="38"/>
+        <source>Open %1: %2</source>
+        <translation>Abrir %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="42"/>
+        <source>Open %1: the file %2 has no layer</source>
+        <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="55"/>
+        <source>Open %1: the file %2 has no layer of that geometry</source>
+        <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="64"/>
+        <source>Open streets: the file %1 does not exist</source>
+        <translation>Abrir calles: el archivo %1 no existe</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="69"/>
+        <source>streets</source>
+        <translation>calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="85"/>
+        <source>Open crimes: the file %1 does not exist</source>
+        <translation>Abrir delitos: el archivo %1 no existe</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="91"/>
+        <source>crimes</source>
+        <translation>delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="124"/>
+        <source>Dropped file: %1</source>
+        <translation>Archivo soltado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="139"/>
+        <source>dropped file</source>
+        <translation>archivo soltado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="159"/>
+        <source>Dropped file %1: no line, point or polygon layer</source>
+        <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="167"/>
+        <source>zones</source>
+        <translation>zonas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="190"/>
+        <source>Open Streets</source>
+        <translation>Abrir calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="191"/>
+        <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
+        <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="198"/>
+        <source>Open Crimes</source>
+        <translation>Abrir delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
+        <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="210"/>
+        <source>Import Zone</source>
+        <translation>Importar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="211"/>
+        <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
+        <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="47"/>
@@ -720,558 +808,106 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="148"/>
+        <location filename="../app/studio/MainWindow.cpp" line="145"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="151"/>
+        <location filename="../app/studio/MainWindow.cpp" line="148"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="166"/>
+        <location filename="../app/studio/MainWindow.cpp" line="239"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="192"/>
+        <location filename="../app/studio/MainWindow.cpp" line="261"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="195"/>
+        <location filename="../app/studio/MainWindow.cpp" line="264"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="215"/>
+        <location filename="../app/studio/MainWindow.cpp" line="210"/>
         <source>Grid build cancelled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="260"/>
-        <source>&amp;File</source>
-        <translation>&amp;Archivo</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="261"/>
-        <source>&amp;New Project</source>
-        <translation>&amp;Nuevo proyecto</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="262"/>
-        <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
-        <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="264"/>
-        <source>New S&amp;ynthetic City…</source>
-        <translation>Nueva ciudad sin&amp;tética…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265"/>
-        <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
-        <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="273"/>
-        <source>&amp;Open Project…</source>
-        <translation>&amp;Abrir proyecto…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="275"/>
-        <source>Open Project</source>
-        <translation>Abrir proyecto</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="276"/>
-        <location filename="../app/studio/MainWindow.cpp" line="283"/>
-        <location filename="../app/studio/MainWindow.cpp" line="292"/>
-        <location filename="../app/studio/MainWindow.cpp" line="701"/>
+        <location filename="../app/studio/MainWindow.cpp" line="405"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="280"/>
-        <source>&amp;Save Project</source>
-        <translation>&amp;Guardar proyecto</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="283"/>
-        <location filename="../app/studio/MainWindow.cpp" line="701"/>
+        <location filename="../app/studio/MainWindow.cpp" line="405"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="290"/>
-        <source>Save Project &amp;As…</source>
-        <translation>Guardar proyecto &amp;como…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="292"/>
-        <source>Save Project As</source>
-        <translation>Guardar proyecto como</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="296"/>
-        <source>&amp;Export Map…</source>
-        <translation>&amp;Exportar mapa…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="296"/>
-        <source>Ctrl+E</source>
-        <translation>Ctrl+E</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="298"/>
-        <source>Export Map</source>
-        <translation>Exportar mapa</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="298"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
-        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
-        <source>&amp;Report…</source>
-        <translation>&amp;Informe…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="302"/>
-        <source>Ctrl+Shift+P</source>
-        <translation>Ctrl+Shift+P</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="303"/>
-        <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
-        <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="305"/>
-        <source>Report</source>
-        <translation>Informe</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="305"/>
-        <source>report.pdf</source>
-        <translation>informe.pdf</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="306"/>
-        <source>PDF and HTML report (*.pdf)</source>
-        <translation>Informe PDF y HTML (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="310"/>
-        <source>&amp;Quit</source>
-        <translation>&amp;Salir</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
-        <source>Open S&amp;treets…</source>
-        <translation>Abrir &amp;calles…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="312"/>
-        <source>Ctrl+Alt+S</source>
-        <translation>Ctrl+Alt+S</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="314"/>
-        <source>Open Streets</source>
-        <translation>Abrir calles</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="315"/>
-        <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
-        <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="319"/>
-        <source>Open &amp;Crimes…</source>
-        <translation>Abrir &amp;delitos…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="319"/>
-        <source>Ctrl+Alt+C</source>
-        <translation>Ctrl+Alt+C</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="321"/>
-        <source>Open Crimes</source>
-        <translation>Abrir delitos</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="322"/>
-        <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
-        <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="330"/>
-        <source>Open &amp;Recent</source>
-        <translation>Abrir &amp;reciente</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
-        <source>&amp;Edit</source>
-        <translation>&amp;Editar</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="344"/>
-        <source>&amp;Undo</source>
-        <translation>&amp;Deshacer</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="348"/>
-        <source>&amp;Redo</source>
-        <translation>&amp;Rehacer</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="350"/>
-        <location filename="../app/studio/MainWindow.cpp" line="361"/>
-        <source>Ctrl+Shift+Z</source>
-        <translation>Ctrl+Shift+Z</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="354"/>
-        <source>&amp;View</source>
-        <translation>&amp;Ver</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="355"/>
-        <source>Zoom &amp;In</source>
-        <translation>&amp;Acercar</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="357"/>
-        <source>Zoom &amp;Out</source>
-        <translation>A&amp;lejar</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="359"/>
-        <source>Zoom to &amp;Extent</source>
-        <translation>Ver &amp;todo</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="359"/>
-        <source>Ctrl+Shift+F</source>
-        <translation>Ctrl+Shift+F</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="361"/>
-        <source>Zoom to &amp;Zone</source>
-        <translation>Ver la &amp;zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="362"/>
-        <source>Ctrl+Shift+J</source>
-        <translation>Ctrl+Shift+J</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="364"/>
-        <source>Zoom to &amp;Grid</source>
-        <translation>Ver la &amp;cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="364"/>
-        <source>Ctrl+Shift+G</source>
-        <translation>Ctrl+Shift+G</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
-        <source>&amp;Pan</source>
-        <translation>&amp;Desplazar</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
-        <source>P</source>
-        <translation>P</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="374"/>
-        <source>&amp;Panels</source>
-        <translation>&amp;Paneles</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="380"/>
-        <source>&amp;Zone</source>
-        <translation>&amp;Zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
-        <source>&amp;Draw Zone</source>
-        <translation>&amp;Dibujar zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
-        <source>Ctrl+D</source>
-        <translation>Ctrl+D</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="382"/>
-        <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
-        <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="385"/>
-        <source>&amp;Edit Vertices</source>
-        <translation>&amp;Editar vértices</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="385"/>
-        <source>Ctrl+Shift+E</source>
-        <translation>Ctrl+Shift+E</translation>
-    </message>
-    <message>
         <location filename="../app/studio/MainWindow.cpp" line="386"/>
-        <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
-        <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="389"/>
-        <source>&amp;Select Zone</source>
-        <translation>&amp;Seleccionar zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="389"/>
-        <source>S</source>
-        <translation>S</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="390"/>
-        <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
-        <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
-        <source>&amp;Rename Zone…</source>
-        <translation>&amp;Renombrar zona…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
-        <source>F2</source>
-        <translation>F2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="404"/>
-        <source>Rename Zone</source>
-        <translation>Renombrar zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="404"/>
-        <source>Name:</source>
-        <translation>Nombre:</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="408"/>
-        <source>De&amp;lete Zone</source>
-        <translation>&amp;Borrar zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="408"/>
-        <source>Ctrl+Del</source>
-        <translation>Ctrl+Del</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="410"/>
-        <source>Ctrl+Shift+I</source>
-        <translation>Ctrl+Shift+I</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="413"/>
-        <source>Import Zone</source>
-        <translation>Importar zona</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="414"/>
-        <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
-        <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="440"/>
-        <source>&amp;Grid</source>
-        <translation>&amp;Cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="441"/>
-        <source>&amp;Build Grid</source>
-        <translation>&amp;Construir cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="441"/>
-        <source>Ctrl+B</source>
-        <translation>Ctrl+B</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="443"/>
-        <source>&amp;Cancel Build</source>
-        <translation>Ca&amp;ncelar construcción</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="443"/>
-        <source>Ctrl+.</source>
-        <translation>Ctrl+.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="446"/>
-        <source>E&amp;xport Grid…</source>
-        <translation>E&amp;xportar cuadrícula…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="446"/>
-        <source>Ctrl+Shift+X</source>
-        <translation>Ctrl+Shift+X</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="448"/>
-        <source>Export Grid</source>
-        <translation>Exportar cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="449"/>
-        <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
-        <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="472"/>
-        <source>&amp;Teaching Mode</source>
-        <translation>&amp;Modo de enseñanza</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="632"/>
-        <source>New synthetic city: the name “%1” cannot be a file name</source>
-        <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="636"/>
-        <source>New synthetic city: the folder %1 cannot be created</source>
-        <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="642"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="642"/>
+        <location filename="../app/studio/MainWindow.cpp" line="386"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="646"/>
-        <source>Generating the synthetic city…</source>
-        <translation>Generando la ciudad sintética…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="898"/>
+        <location filename="../app/studio/MainWindow.cpp" line="546"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1403"/>
+        <location filename="../app/studio/MainWindow.cpp" line="566"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="462"/>
-        <source>&amp;Help</source>
-        <translation>A&amp;yuda</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="457"/>
-        <source>&amp;Preferences…</source>
-        <translation>&amp;Preferencias…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="463"/>
-        <source>&amp;About PatrolStudio</source>
-        <translation>&amp;Acerca de PatrolStudio</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="465"/>
-        <source>About PatrolStudio</source>
-        <translation>Acerca de PatrolStudio</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="466"/>
-        <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
-        <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="478"/>
-        <source>Main</source>
-        <translation>Principal</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="529"/>
+        <location filename="../app/studio/MainWindow.cpp" line="221"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="530"/>
+        <location filename="../app/studio/MainWindow.cpp" line="222"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="566"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1153"/>
-        <source>Zone %1</source>
-        <translation>Zona %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="608"/>
-        <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
-        <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="693"/>
+        <location filename="../app/studio/MainWindow.cpp" line="397"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="721"/>
-        <source>Saved %1</source>
-        <translation>Guardado %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="734"/>
+        <location filename="../app/studio/MainWindow.cpp" line="418"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="737"/>
+        <location filename="../app/studio/MainWindow.cpp" line="421"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="751"/>
+        <location filename="../app/studio/MainWindow.cpp" line="435"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="755"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1006"/>
+        <location filename="../app/studio/MainWindow.cpp" line="439"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="762"/>
-        <source>Build grid: the project has no zone; draw or import one first</source>
-        <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="766"/>
-        <source>Building the grid…</source>
-        <translation>Construyendo la cuadrícula…</translation>
-    </message>
     <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="815"/>
+        <location filename="../app/studio/MainWindow.cpp" line="314"/>
         <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
         <translation>
             <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
@@ -1279,172 +915,46 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="832"/>
+        <location filename="../app/studio/MainWindow.cpp" line="466"/>
         <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
         <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="849"/>
+        <location filename="../app/studio/MainWindow.cpp" line="483"/>
         <source>E %1  N %2 m</source>
         <translation>E %1  N %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="865"/>
+        <location filename="../app/studio/MainWindow.cpp" line="499"/>
         <source>1 : %1</source>
         <translation>1 : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="982"/>
+        <location filename="../app/studio/MainWindow.cpp" line="456"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1147"/>
-        <source>Draw zone: open the streets first (File &gt; Open Streets), so that the studio knows where and in which CRS to draw</source>
-        <translation>Dibujar zona: abra primero las calles (Archivo &gt; Abrir calles), para que el estudio sepa dónde y en qué SRC dibujar</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="1206"/>
-        <source>Import %n zone(s)</source>
-        <translation>
-            <numerusform>Importar %n zona</numerusform>
-            <numerusform>Importar %n zonas</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1243"/>
-        <source>Open %1: %2</source>
-        <translation>Abrir %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1247"/>
-        <source>Open %1: the file %2 has no layer</source>
-        <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1260"/>
-        <source>Open %1: the file %2 has no layer of that geometry</source>
-        <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1269"/>
-        <source>Open streets: the file %1 does not exist</source>
-        <translation>Abrir calles: el archivo %1 no existe</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1289"/>
-        <source>Open crimes: the file %1 does not exist</source>
-        <translation>Abrir delitos: el archivo %1 no existe</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1329"/>
-        <source>Dropped file: %1</source>
-        <translation>Archivo soltado: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1344"/>
-        <source>dropped file</source>
-        <translation>archivo soltado</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1364"/>
-        <source>Dropped file %1: no line, point or polygon layer</source>
-        <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1387"/>
-        <source>Reading the streets and crimes…</source>
-        <translation>Leyendo las calles y los delitos…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="693"/>
-        <location filename="../app/studio/MainWindow.cpp" line="873"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1402"/>
+        <location filename="../app/studio/MainWindow.cpp" line="397"/>
+        <location filename="../app/studio/MainWindow.cpp" line="515"/>
+        <location filename="../app/studio/MainWindow.cpp" line="565"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="410"/>
-        <source>&amp;Import Zones…</source>
-        <translation>&amp;Importar zonas…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="411"/>
-        <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
-        <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="417"/>
-        <source>zones</source>
-        <translation>zonas</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="935"/>
+        <location filename="../app/studio/MainWindow.cpp" line="506"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="937"/>
+        <location filename="../app/studio/MainWindow.cpp" line="507"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="947"/>
-        <source>The %1 file %2 is missing</source>
-        <translation>Falta el archivo de %1 %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="950"/>
+        <location filename="../app/studio/MainWindow.cpp" line="215"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="957"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1274"/>
-        <source>streets</source>
-        <translation>calles</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="958"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1295"/>
-        <source>crimes</source>
-        <translation>delitos</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="961"/>
-        <source>zone %1</source>
-        <translation>zona %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="989"/>
-        <source>Export grid: there is no grid yet; build one first</source>
-        <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="994"/>
-        <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
-        <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1072"/>
-        <source>Autosave failed: %1</source>
-        <translation>Falló el autoguardado: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1102"/>
-        <source>&amp;%1 %2</source>
-        <translation>&amp;%1 %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1183"/>
-        <location filename="../app/studio/MainWindow.cpp" line="1202"/>
-        <source>Import zone: the file %1 does not exist</source>
-        <translation>Importar zona: el archivo %1 no existe</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="1227"/>
-        <source>Rename zone to “%1”</source>
-        <translation>Renombrar la zona a «%1»</translation>
     </message>
 </context>
 <context>
@@ -2060,26 +1570,29 @@ Recover them from the autosave of %2?</source>
     </message>
 </context>
 <context>
-    <name>patrol::studio::ReportTask</name>
+    <name>patrol::studio::ReportRequestFactory</name>
     <message>
-        <location filename="../app/studio/ReportTask.cpp" line="25"/>
-        <source>Report: cancelled</source>
-        <translation>Informe: cancelado</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReportTask.cpp" line="31"/>
-        <source>Report: a report is being written; wait for it to finish</source>
-        <translation>Informe: se está escribiendo un informe; espere a que termine</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReportTask.cpp" line="36"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="15"/>
         <source>Report: there is no grid with zone cells yet; build the grid first</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportTask.cpp" line="68"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="40"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ReportTask</name>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="12"/>
+        <source>Report: cancelled</source>
+        <translation>Informe: cancelado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportTask.cpp" line="18"/>
+        <source>Report: a report is being written; wait for it to finish</source>
+        <translation>Informe: se está escribiendo un informe; espere a que termine</translation>
     </message>
 </context>
 <context>
@@ -3002,6 +2515,499 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
 </context>
 <context>
+    <name>patrol::studio::StudioActions</name>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="62"/>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="63"/>
+        <source>&amp;New Project</source>
+        <translation>&amp;Nuevo proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="64"/>
+        <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
+        <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="66"/>
+        <source>New S&amp;ynthetic City…</source>
+        <translation>Nueva ciudad sin&amp;tética…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="67"/>
+        <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
+        <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="69"/>
+        <source>&amp;Open Project…</source>
+        <translation>&amp;Abrir proyecto…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="71"/>
+        <source>Open Project</source>
+        <translation>Abrir proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="71"/>
+        <location filename="../app/studio/StudioActions.cpp" line="79"/>
+        <location filename="../app/studio/StudioActions.cpp" line="86"/>
+        <source>PatrolStudio projects (*.patrolproj)</source>
+        <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="75"/>
+        <source>&amp;Save Project</source>
+        <translation>&amp;Guardar proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="79"/>
+        <source>Save Project</source>
+        <translation>Guardar proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="83"/>
+        <source>Save Project &amp;As…</source>
+        <translation>Guardar proyecto &amp;como…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="85"/>
+        <source>Save Project As</source>
+        <translation>Guardar proyecto como</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <source>&amp;Export Map…</source>
+        <translation>&amp;Exportar mapa…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <source>Export Map</source>
+        <translation>Exportar mapa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <source>&amp;Report…</source>
+        <translation>&amp;Informe…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <source>Ctrl+Shift+P</source>
+        <translation>Ctrl+Shift+P</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="97"/>
+        <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
+        <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <source>Report</source>
+        <translation>Informe</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <source>report.pdf</source>
+        <translation>informe.pdf</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="100"/>
+        <source>PDF and HTML report (*.pdf)</source>
+        <translation>Informe PDF y HTML (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="104"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <source>Open S&amp;treets…</source>
+        <translation>Abrir &amp;calles…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <source>Ctrl+Alt+S</source>
+        <translation>Ctrl+Alt+S</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <source>Open &amp;Crimes…</source>
+        <translation>Abrir &amp;delitos…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <source>Ctrl+Alt+C</source>
+        <translation>Ctrl+Alt+C</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="110"/>
+        <source>Open &amp;Recent</source>
+        <translation>Abrir &amp;reciente</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="126"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="127"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="131"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="133"/>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="137"/>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Preferencias…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="145"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="146"/>
+        <source>Zoom &amp;In</source>
+        <translation>&amp;Acercar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="148"/>
+        <source>Zoom &amp;Out</source>
+        <translation>A&amp;lejar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <source>Zoom to &amp;Extent</source>
+        <translation>Ver &amp;todo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <source>Ctrl+Shift+F</source>
+        <translation>Ctrl+Shift+F</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <source>Zoom to &amp;Zone</source>
+        <translation>Ver la &amp;zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <source>Ctrl+Shift+J</source>
+        <translation>Ctrl+Shift+J</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <source>Zoom to &amp;Grid</source>
+        <translation>Ver la &amp;cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <source>Ctrl+Shift+G</source>
+        <translation>Ctrl+Shift+G</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <source>&amp;Pan</source>
+        <translation>&amp;Desplazar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <source>P</source>
+        <translation>P</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="165"/>
+        <source>&amp;Panels</source>
+        <translation>&amp;Paneles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="174"/>
+        <source>&amp;Zone</source>
+        <translation>&amp;Zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <source>&amp;Draw Zone</source>
+        <translation>&amp;Dibujar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="176"/>
+        <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
+        <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <source>&amp;Edit Vertices</source>
+        <translation>&amp;Editar vértices</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="180"/>
+        <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
+        <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <source>&amp;Select Zone</source>
+        <translation>&amp;Seleccionar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="184"/>
+        <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
+        <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <source>&amp;Rename Zone…</source>
+        <translation>&amp;Renombrar zona…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <source>F2</source>
+        <translation>F2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <source>Rename Zone</source>
+        <translation>Renombrar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <source>Name:</source>
+        <translation>Nombre:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <source>De&amp;lete Zone</source>
+        <translation>&amp;Borrar zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <source>Ctrl+Del</source>
+        <translation>Ctrl+Del</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <source>&amp;Import Zones…</source>
+        <translation>&amp;Importar zonas…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <source>Ctrl+Shift+I</source>
+        <translation>Ctrl+Shift+I</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="204"/>
+        <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
+        <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="214"/>
+        <source>&amp;Grid</source>
+        <translation>&amp;Cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <source>&amp;Build Grid</source>
+        <translation>&amp;Construir cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <source>Ctrl+B</source>
+        <translation>Ctrl+B</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <source>&amp;Cancel Build</source>
+        <translation>Ca&amp;ncelar construcción</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <source>Ctrl+.</source>
+        <translation>Ctrl+.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <source>E&amp;xport Grid…</source>
+        <translation>E&amp;xportar cuadrícula…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <source>Ctrl+Shift+X</source>
+        <translation>Ctrl+Shift+X</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <source>Export Grid</source>
+        <translation>Exportar cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="223"/>
+        <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
+        <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="235"/>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="236"/>
+        <source>&amp;About PatrolStudio</source>
+        <translation>&amp;Acerca de PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="238"/>
+        <source>About PatrolStudio</source>
+        <translation>Acerca de PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="239"/>
+        <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
+        <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="245"/>
+        <source>&amp;Teaching Mode</source>
+        <translation>&amp;Modo de enseñanza</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="254"/>
+        <source>Main</source>
+        <translation>Principal</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="271"/>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::StudioSession</name>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="150"/>
+        <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
+        <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="173"/>
+        <source>Zone %1</source>
+        <translation>Zona %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="235"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="248"/>
+        <source>New synthetic city: the name “%1” cannot be a file name</source>
+        <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="252"/>
+        <source>New synthetic city: the folder %1 cannot be created</source>
+        <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="257"/>
+        <source>Generating the synthetic city…</source>
+        <translation>Generando la ciudad sintética…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="294"/>
+        <source>Export grid: there is no grid yet; build one first</source>
+        <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="299"/>
+        <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
+        <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="309"/>
+        <source>Exported %1</source>
+        <translation>Exportado %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="332"/>
+        <source>Autosave failed: %1</source>
+        <translation>Falló el autoguardado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="367"/>
+        <source>The %1 file %2 is missing</source>
+        <translation>Falta el archivo de %1 %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="376"/>
+        <source>streets</source>
+        <translation>calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="377"/>
+        <source>crimes</source>
+        <translation>delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="380"/>
+        <source>zone %1</source>
+        <translation>zona %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="473"/>
+        <source>Build grid: the project has no zone; draw or import one first</source>
+        <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="476"/>
+        <source>Building the grid…</source>
+        <translation>Construyendo la cuadrícula…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioSession.cpp" line="491"/>
+        <source>Reading the streets and crimes…</source>
+        <translation>Leyendo las calles y los delitos…</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::StudyDock</name>
     <message>
         <location filename="../app/studio/StudyDock.cpp" line="46"/>
@@ -3309,67 +3315,67 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TeachingDock</name>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="19"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="18"/>
         <source>Teaching</source>
         <translation>Enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="29"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="28"/>
         <source>Mesa sample (Arizona, USA)</source>
         <translation>Muestra de Mesa (Arizona, EE. UU.)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="30"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="29"/>
         <source>Synthetic city (no data files)</source>
         <translation>Ciudad sintética (sin archivos de datos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="33"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="32"/>
         <source>The data of the lesson: the bundled Mesa sample, or a seeded synthetic city for a class without data</source>
         <translation>Los datos de la lección: la muestra de Mesa incluida, o una ciudad sintética con semilla para una clase sin datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="34"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="33"/>
         <source>&amp;Data:</source>
         <translation>&amp;Datos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="68"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="67"/>
         <source>◀ Step back</source>
         <translation>◀ Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="70"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="69"/>
         <source>Move the shift back by one step (10 minutes)</source>
         <translation>Retroceder el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="71"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="70"/>
         <source>Step ▶</source>
         <translation>Paso ▶</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="73"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="72"/>
         <source>Move the shift on by one step (10 minutes)</source>
         <translation>Avanzar el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="79"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="78"/>
         <source>Back</source>
         <translation>Atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="81"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="80"/>
         <source>Next</source>
         <translation>Siguiente</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="132"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="131"/>
         <source>Done</source>
         <translation>Hecho</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="134"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="133"/>
         <source>Done. Press Next for the next step.</source>
         <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
     </message>
@@ -3502,45 +3508,45 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="221"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="224"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="230"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="233"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="236"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="239"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="244"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="265"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="247"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="268"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="276"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="279"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="282"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="296"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="285"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="299"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="284"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="298"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="287"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="301"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="310"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>
@@ -3809,6 +3815,38 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/TrainingDock.cpp" line="493"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::ZoneEditor</name>
+    <message>
+        <location filename="../app/studio/ZoneEditor.cpp" line="25"/>
+        <source>Draw zone: open the streets first (File &gt; Open Streets), so that the studio knows where and in which CRS to draw</source>
+        <translation>Dibujar zona: abra primero las calles (Archivo &gt; Abrir calles), para que el estudio sepa dónde y en qué SRC dibujar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneEditor.cpp" line="30"/>
+        <source>Zone %1</source>
+        <translation>Zona %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneEditor.cpp" line="60"/>
+        <location filename="../app/studio/ZoneEditor.cpp" line="79"/>
+        <source>Import zone: the file %1 does not exist</source>
+        <translation>Importar zona: el archivo %1 no existe</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/ZoneEditor.cpp" line="83"/>
+        <source>Import %n zone(s)</source>
+        <translation>
+            <numerusform>Importar %n zona</numerusform>
+            <numerusform>Importar %n zonas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneEditor.cpp" line="104"/>
+        <source>Rename zone to “%1”</source>
+        <translation>Renombrar la zona a «%1»</translation>
     </message>
 </context>
 <context>

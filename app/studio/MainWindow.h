@@ -1,26 +1,22 @@
 #pragma once
 
 #include "GridBuildTask.h"
+#include "ReportRequestFactory.h"
 #include "ReportTask.h"
 #include "StudioProject.h"
-#include "grid/VectorLayerInfo.h"
 
 #include <QMainWindow>
 
 #include <memory>
-#include <optional>
 
 class QLabel;
-class QMenu;
-class QTimer;
 class QProgressBar;
+class QTimer;
 class QToolButton;
-class QUndoStack;
 
 namespace patrol {
 struct SyntheticCityConfig;
 class MapView;
-class PointTransformer;
 class VertexEditTool;
 class ZoneDrawTool;
 class ZoneSelectTool;
@@ -28,16 +24,18 @@ class ZoneSelectTool;
 
 namespace patrol::studio {
 
+class DataImporter;
 class LayersDock;
 class ScenarioDock;
 class EvaluationDock;
 class StatisticsDock;
+class StudioActions;
+class StudioSession;
 class StudyDock;
 class ReplayDock;
 class RunsDock;
 class TeachingDock;
 class TrainingDock;
-class ZoneListModel;
 
 struct StudioOptions
 {
@@ -54,9 +52,10 @@ struct StudioOptions
     enum class Recovery { Ask, Always, Never } recovery = Recovery::Ask;
 };
 
-// The studio's main window: the map in the middle, the Layers, Scenario and Statistics docks, menus,
-// a toolbar and a status bar (statistics, cursor position, scale, progress with Cancel). Grid builds
-// run on a worker thread through GridBuildTask, so the GUI never waits for them.
+// The studio's shell: the map in the middle, the docks around it, the menus and toolbar
+// (StudioActions), a status bar (statistics, cursor position, scale, progress with Cancel), and
+// the questions only a window can ask (save first? recover? where is the missing file?). The
+// document is the StudioSession; the window wires each dock to it, never docks to docks.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -64,6 +63,8 @@ public:
     explicit MainWindow(StudioOptions options = {}, QWidget *parent = nullptr);
     ~MainWindow() override;
 
+    StudioSession *session() const { return m_session; }
+    DataImporter *importer() const { return m_importer; }
     MapView *mapView() const { return m_map; }
     LayersDock *layersDock() const { return m_layers; }
     ScenarioDock *scenarioDock() const { return m_scenario; }
@@ -74,142 +75,68 @@ public:
     ReplayDock *replayDock() const { return m_replayDock; }
     RunsDock *runsDock() const { return m_runs; }
     TeachingDock *teachingDock() const { return m_teaching; }
-    // Where the training panel puts new runs: "<project>-runs/" next to the project file.
-    QString runsFolder() const;
-    GridBuildTask *buildTask() const { return m_task; }
-    ZoneListModel *zoneModel() const { return m_zones; }
-    QUndoStack *undoStack() const { return m_undo; }
     ZoneDrawTool *zoneDrawTool() const { return m_drawTool; }
     VertexEditTool *vertexEditTool() const { return m_editTool; }
     ZoneSelectTool *zoneSelectTool() const { return m_selectTool; }
-    const StudioProject &project() const { return m_project; }
-    const QString &projectPath() const { return m_projectPath; }
-    std::shared_ptr<const GridBuildResult> result() const { return m_result; }
+    ReportTask *reportTask() const { return m_reportTask; }
     QString statisticsText() const;
-    bool isModified() const { return m_modified; }
-    // The side file autosaves go to: "<project>.autosave", or one in the app data folder when the
-    // project has no file yet.
-    QString autosavePath() const;
-    int autosaveInterval() const; // ms
-    QStringList recentProjects() const;
     QString cursorText() const;
+    int autosaveInterval() const; // ms
 
-    // Opens a project and starts building its grid; on error the current project stays as it was
-    // and false is returned (the message goes to errorReported and, with dialogs, a message box).
-    bool openProject(const QString &path);
-    // Replaces the project by an empty one (after offering to save unsaved changes, with dialogs).
+    // Replaces the project by an empty one, or by `project` (untitled and unsaved), after
+    // offering to save unsaved changes (with dialogs); false: cancelled.
     bool newProject();
-    // Replaces the project by `project`, untitled and unsaved (after offering to save changes), and
-    // builds its grid or shows its data. The teaching walkthrough starts from the sample's data so.
     bool newProjectFrom(StudioProject project);
-    bool saveProject(const QString &path);
-    // File › New Synthetic City…: generates <folder>/<name>.gpkg from `config` on a worker thread
-    // (atomically), writes <name>.patrolproj beside it (its streets, crimes with type and date, and
-    // zone layers) and opens it, which builds the grid; syntheticCityCreated follows. False (and
-    // errorReported) for a bad config, name or folder; a failed generation reports later.
+    // File › New Synthetic City…: after offering to save changes and to replace an existing city of
+    // that name, the session generates and opens it (StudioSession::newSyntheticCity).
     bool newSyntheticCity(const SyntheticCityConfig &config, const QString &folder, const QString &name);
     // Renders the current map view (with legend and scale bar) to a .png or .svg file.
     bool exportMap(const QString &path);
-    // Writes the built grid on a worker thread, by suffix: .gpkg (cells and edges layers), .jsonl
-    // (the kept-cell table), .csv (statistics, one "key,value" row each) or .json (statistics).
-    // Reports through gridExported or errorReported; false when there is no grid or no such format.
-    bool exportGrid(const QString &path);
     // Writes the report on a worker thread: "<path>.pdf", "<path>.html" and the
     // "<path>_files/" folder (SVG images, config.json, cells.jsonl). Reports through reportWritten
     // or errorReported; false when there is no grid or a report is being written.
     bool writeReport(const QString &path, const ReportOptions &options = {});
-    ReportTask *reportTask() const { return m_reportTask; }
-
-    // Undoable zone edits.
-    void renameZone(int row, const QString &name);
-    void deleteZone(int row);
-    void selectZone(int row);
-    // Adds a zone read from a polygon file (the first polygon, or the feature whose `attribute`
-    // equals `value`) as an undoable edit; its outline appears once its grid is built.
-    void importZone(const QString &path, const QString &attribute = {}, const QString &value = {}, const QString &layer = {});
-    // Adds one zone per value (the feature whose `attribute` equals it, named after it) as a single
-    // undoable edit, and selects the first.
-    void importZones(const QString &path, const QString &attribute, const QStringList &values, const QString &layer = {});
-
-    // Data import: sets the project's streets or crimes and rebuilds the grid (when there is a zone).
-    // An empty layer means: ask with the layer chooser when the file holds several layers (with
-    // dialogs), else take the first layer of the right kind. False (and errorReported) when the
-    // file cannot be read or has no such layer.
-    bool openStreets(const QString &path, const QString &layer = {});
-    bool openCrimes(const CrimeSource &source);
-    // Files dropped on the map: a line layer becomes the streets, a point layer or a CSV the crimes,
-    // a polygon layer is imported as a zone. Returns how many files were taken.
-    int openDroppedFiles(const QStringList &paths);
 
 public Q_SLOTS:
+    // Builds the selected zone's grid with the Scenario dock's parameters.
     void buildGrid();
-    void cancelBuild();
-
-    // Writes the autosave side file now (when there are unsaved changes).
-    bool autosave();
 
 Q_SIGNALS:
-    void gridExported(const QString &path);
     void reportWritten(const QString &pdfPath, const QString &htmlPath);
-    // A data file of the opened project does not exist (role: "streets", "crimes" or "zone N").
-    void missingFile(const QString &role, const QString &path);
-    void autosaved(const QString &path);
-    // An autosave newer than the project was found when opening it; recovered tells whether it
-    // was loaded instead.
-    void recoveryOffered(const QString &autosavePath, bool recovered);
-    void projectOpened();
-    void syntheticCityCreated(const QString &projectPath);
+    // The session's grid is on the map and in every dock.
     void gridShown();
+    // Every error of the session and of the docks, once each.
     void errorReported(const QString &message);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
-    void createActions();
+    void createDocks();
     void createStatusBar();
-    void showResult(std::shared_ptr<const GridBuildResult> result);
+    void connectSession();
+    void connectDocks();
+    void showProject();
+    void showGrid(const std::shared_ptr<const GridBuildResult> &result);
+    void showZones();
+    void showSelectedZone(int row);
     void showCursor(QPointF world);
     void updateScale();
+    void updateTitle();
     void reportError(const QString &message);
+    void showWarning(const QString &message);
     void setBusy(bool busy);
-    void syncProjectToDocks();
-    // Makes `project` the current one (path empty: not saved yet) and builds its grid.
-    void installProject(StudioProject project, const QString &path, bool modified);
     // With unsaved changes and dialogs: asks to save (Save As for a new project); false: cancelled.
     bool maybeSaveChanges();
-    void applyCrimeFilter();
-    void saveScreenshotWhenRendered();
+    void askSyntheticCity();
     void showPreferences();
-    // Shows the streets and crimes without a zone (so that one can be drawn on them).
-    void previewData();
-    // A zone to build for: build the grid; none: preview the data when there is some.
-    void refreshGrid();
-    void updateTitle();
-    void onZonesChanged();
-    void addDrawnZone(const std::vector<QPointF> &ring);
-    void editZoneRing(int row, const std::vector<QPointF> &ring, const QString &text);
-    void showWarning(const QString &message);
-    void markModified();
-    void locateMissingFiles();
-    void addRecentProject(const QString &path);
-    void updateRecentMenu();
-    // The layer of `path` to read for `kind` (empty optional: cancelled or none fits).
-    std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
-    bool importCsvCrimes(const QString &path);
-    void sourcesChanged();
+    void saveScreenshotWhenRendered();
 
     StudioOptions m_options;
-    StudioProject m_project;
-    QString m_projectPath;
-    std::shared_ptr<const GridBuildResult> m_result;
-    std::unique_ptr<PointTransformer> m_toLonLat;
-
+    StudioSession *m_session = nullptr;
+    DataImporter *m_importer = nullptr;
+    StudioActions *m_actions = nullptr;
     MapView *m_map = nullptr;
-    GridBuildTask *m_task = nullptr;
-    int m_buildZone = -1;
-    ZoneListModel *m_zones = nullptr;
-    QUndoStack *m_undo = nullptr;
     ZoneDrawTool *m_drawTool = nullptr;
     VertexEditTool *m_editTool = nullptr;
     ZoneSelectTool *m_selectTool = nullptr;
@@ -228,13 +155,9 @@ private:
     QLabel *m_scaleLabel = nullptr;
     QProgressBar *m_progress = nullptr;
     QToolButton *m_cancel = nullptr;
-    QAction *m_buildAction = nullptr;
-    QAction *m_cancelAction = nullptr;
-    QMenu *m_recentMenu = nullptr;
     ReportTask *m_reportTask = nullptr;
     QTimer *m_autosaveTimer = nullptr;
-    bool m_modified = false;
-    bool m_loading = false;
+    bool m_zoomed = false; // the map zoomed to the project's first grid
 };
 
 } // namespace patrol::studio

@@ -1,6 +1,5 @@
 #include "TeachingDock.h"
 
-#include "MainWindow.h"
 #include "TeachingLesson.h"
 
 #include <QComboBox>
@@ -15,11 +14,11 @@
 
 namespace patrol::studio {
 
-TeachingDock::TeachingDock(MainWindow *window)
-    : QDockWidget(tr("Teaching"), window)
+TeachingDock::TeachingDock(TeachingLesson::Studio studio, QWidget *parent)
+    : QDockWidget(tr("Teaching"), parent)
 {
     setObjectName(QStringLiteral("TeachingDock"));
-    m_lesson = new TeachingLesson(window, this);
+    m_lesson = new TeachingLesson(std::move(studio), this);
 
     auto *body = new QWidget(this);
     auto *layout = new QVBoxLayout(body);

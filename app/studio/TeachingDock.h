@@ -1,5 +1,7 @@
 #pragma once
 
+#include "TeachingLesson.h"
+
 #include <QDockWidget>
 
 class QComboBox;
@@ -10,8 +12,6 @@ class QTextBrowser;
 
 namespace patrol::studio {
 
-class MainWindow;
-class TeachingLesson;
 
 // Teaching mode (Help › Teaching Mode, or patrol-studio --teach): the lesson's steps as a checklist,
 // the current step's explanation, "Do it", Back / Next, and Step buttons that move the replayed
@@ -20,7 +20,7 @@ class TeachingDock : public QDockWidget
 {
     Q_OBJECT
 public:
-    explicit TeachingDock(MainWindow *window);
+    explicit TeachingDock(TeachingLesson::Studio studio, QWidget *parent = nullptr);
 
     TeachingLesson *lesson() const { return m_lesson; }
     QComboBox *sourceBox() const { return m_source; }

@@ -3,11 +3,12 @@
 #include "DataPaths.h"
 
 #include "EvaluationDock.h"
-#include "MainWindow.h"
 #include "ReplayDock.h"
+#include "StudioSession.h"
 #include "StudioProject.h"
 #include "TrainingDock.h"
 #include "TrainingTask.h"
+#include "ZoneEditor.h"
 #include "ZoneListModel.h"
 #include "PatrolError.h"
 #include "synth/SyntheticCity.h"
@@ -28,41 +29,40 @@ constexpr int kLineOfSight = 3;
 
 } // namespace
 
-TeachingLesson::TeachingLesson(MainWindow *window, QObject *parent)
-    : QObject(parent), m_window(window)
+TeachingLesson::TeachingLesson(Studio studio, QObject *parent)
+    : QObject(parent), m_studio(std::move(studio))
 {
     m_workFolder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/teaching");
     buildSteps();
     // Steps done by hand count too: a drawn or imported zone, a grid built with Ctrl+B, a training
     // started from the panel, an evaluation run from its dock.
-    connect(m_window->zoneModel(), &QAbstractItemModel::rowsInserted, this, [this] { markDone(TeachingStep::Id::Zone); });
-    connect(m_window, &MainWindow::gridShown, this, [this] {
-        const auto result = m_window->result();
+    connect(m_studio.session->zoneModel(), &QAbstractItemModel::rowsInserted, this, [this] { markDone(TeachingStep::Id::Zone); });
+    connect(m_studio.session, &StudioSession::gridChanged, this, [this](const std::shared_ptr<const GridBuildResult> &result) {
         if (result && result->cells.size() > 0)
             markDone(TeachingStep::Id::Grid);
         else if (result)
             markDone(TeachingStep::Id::Data);
     });
-    connect(m_window->trainingDock(), &TrainingDock::runStarted, this, [this](const QString &runDir) { m_runDir = runDir; });
-    connect(m_window->trainingDock(), &TrainingDock::runFinished, this, [this](const QString &runDir, bool canceled) {
+    connect(m_studio.training, &TrainingDock::runStarted, this, [this](const QString &runDir) { m_runDir = runDir; });
+    connect(m_studio.training, &TrainingDock::runFinished, this, [this](const QString &runDir, bool canceled) {
         if (!canceled && runDir == m_runDir)
             markDone(TeachingStep::Id::Training);
     });
     // A replay the lesson asked for is done once on screen, with the first patrol selected so that
     // its observation box, action mask and reward terms show while the class steps through it.
-    connect(m_window->replayDock(), &ReplayDock::episodeShown, this, [this] {
+    connect(m_studio.replay, &ReplayDock::episodeShown, this, [this] {
         if (!m_pendingReplay)
             return;
         const TeachingStep::Id step = *std::exchange(m_pendingReplay, std::nullopt);
-        m_window->replayDock()->selectPatrol(0);
+        m_studio.replay->selectPatrol(0);
         markDone(step);
     });
-    connect(m_window->replayDock(), &ReplayDock::episodeFailed, this, [this](const QString &message) {
+    connect(m_studio.replay, &ReplayDock::episodeFailed, this, [this](const QString &message) {
         if (std::exchange(m_pendingReplay, std::nullopt))
             fail(message);
     });
-    connect(m_window->evaluationDock(), &EvaluationDock::evaluationFinished, this, [this] {
-        if (!m_runDir.isEmpty() && m_window->evaluationDock()->settings().runDir == m_runDir)
+    connect(m_studio.evaluation, &EvaluationDock::evaluationFinished, this, [this] {
+        if (!m_runDir.isEmpty() && m_studio.evaluation->settings().runDir == m_runDir)
             markDone(TeachingStep::Id::Comparison);
     });
 }
@@ -212,35 +212,38 @@ bool TeachingLesson::openData()
             return fail(e.message());
         }
     }
-    return m_window->newProjectFrom(std::move(project));
+    if (m_studio.maySwitchProject && !m_studio.maySwitchProject())
+        return false;
+    m_studio.session->newProjectFrom(std::move(project));
+    return true;
 }
 
 bool TeachingLesson::openZone()
 {
-    if (m_window->project().streets.path.isEmpty())
+    if (m_studio.session->project().streets.path.isEmpty())
         return fail(tr("Open the data first (step 1)"));
-    if (m_window->zoneModel()->rowCount() > 0) {
+    if (m_studio.session->zoneModel()->rowCount() > 0) {
         markDone(TeachingStep::Id::Zone);
         return true;
     }
     if (m_source == Source::MesaSample)
-        m_window->importZone(QFileInfo(mesaProjectPath()).absolutePath() + QStringLiteral("/zone.geojson"));
+        m_studio.session->zoneEditor()->importZone(QFileInfo(mesaProjectPath()).absolutePath() + QStringLiteral("/zone.geojson"));
     else
-        m_window->importZone(syntheticCityPath(), {}, {}, QStringLiteral("zone"));
-    return m_window->zoneModel()->rowCount() > 0 || fail(tr("The zone could not be added"));
+        m_studio.session->zoneEditor()->importZone(syntheticCityPath(), {}, {}, QStringLiteral("zone"));
+    return m_studio.session->zoneModel()->rowCount() > 0 || fail(tr("The zone could not be added"));
 }
 
 bool TeachingLesson::buildGrid()
 {
-    if (m_window->zoneModel()->rowCount() == 0)
+    if (m_studio.session->zoneModel()->rowCount() == 0)
         return fail(tr("Add a zone first (step 2)"));
-    m_window->buildGrid();
+    m_studio.session->buildGrid();
     return true;
 }
 
 bool TeachingLesson::showGreedy()
 {
-    if (!m_window->result() || m_window->result()->cells.size() == 0)
+    if (!m_studio.session->result() || m_studio.session->result()->cells.size() == 0)
         return fail(tr("Build the grid first (step 3)"));
     ReplaySource source;
     source.start = StartMode::Best; // the greedy from the best start is the paper's baseline row
@@ -251,7 +254,7 @@ bool TeachingLesson::showGreedy()
 
 void TeachingLesson::showReplay(const ReplaySource &source, TeachingStep::Id step)
 {
-    ReplayDock *dock = m_window->replayDock();
+    ReplayDock *dock = m_studio.replay;
     dock->show();
     dock->raise();
     m_pendingReplay = step;
@@ -260,8 +263,8 @@ void TeachingLesson::showReplay(const ReplaySource &source, TeachingStep::Id ste
 
 bool TeachingLesson::startTraining()
 {
-    TrainingDock *dock = m_window->trainingDock();
-    if (!m_window->result() || m_window->result()->cells.size() == 0)
+    TrainingDock *dock = m_studio.training;
+    if (!m_studio.session->result() || m_studio.session->result()->cells.size() == 0)
         return fail(tr("Build the grid first (step 3)"));
     dock->algorithmBox()->setCurrentIndex(dock->algorithmBox()->findData(int(LearnAlgorithm::Vdppo)));
     dock->presetBox()->setCurrentIndex(dock->presetBox()->findData(QStringLiteral("lean")));
@@ -280,7 +283,7 @@ bool TeachingLesson::showTrainedReplay()
 {
     if (m_runDir.isEmpty())
         return fail(tr("Train a policy first (step 5)"));
-    if (m_window->trainingDock()->task()->isRunning())
+    if (m_studio.training->task()->isRunning())
         return fail(tr("Wait for the training to finish (step 5)"));
     ReplaySource source;
     source.runDir = m_runDir;
@@ -294,9 +297,9 @@ bool TeachingLesson::compare()
 {
     if (m_runDir.isEmpty())
         return fail(tr("Train a policy first (step 5)"));
-    if (m_window->trainingDock()->task()->isRunning())
+    if (m_studio.training->task()->isRunning())
         return fail(tr("Wait for the training to finish (step 5)"));
-    EvaluationDock *dock = m_window->evaluationDock();
+    EvaluationDock *dock = m_studio.evaluation;
     dock->runEdit()->setText(m_runDir);
     dock->agentsSpin()->setValue(kAgents);
     dock->losSpin()->setValue(kLineOfSight);
@@ -309,14 +312,14 @@ bool TeachingLesson::compare()
 
 void TeachingLesson::stepEnvironment()
 {
-    m_window->replayDock()->pause();
-    m_window->replayDock()->stepForward();
+    m_studio.replay->pause();
+    m_studio.replay->stepForward();
 }
 
 void TeachingLesson::stepEnvironmentBack()
 {
-    m_window->replayDock()->pause();
-    m_window->replayDock()->stepBack();
+    m_studio.replay->pause();
+    m_studio.replay->stepBack();
 }
 
 } // namespace patrol::studio

@@ -5,17 +5,21 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
 namespace patrol::studio {
 
-class MainWindow;
+class EvaluationDock;
+class ReplayDock;
+class StudioSession;
+class TrainingDock;
 struct ReplaySource;
 
 // The guided class demonstration of teaching mode: data, zone, grid, greedy, a short training, replay
 // and comparison, each step explained and done by the studio on request ("Do it") through the
-// main window's public API, or by hand (a drawn zone, a started training: the lesson notices).
+// session and the docks it drives, or by hand (a drawn zone, a started training: the lesson notices).
 // The data is the bundled Mesa sample or, without any data files, the classroom synthetic city.
 class TeachingLesson : public QObject
 {
@@ -23,7 +27,19 @@ class TeachingLesson : public QObject
 public:
     enum class Source { MesaSample, SyntheticCity };
 
-    explicit TeachingLesson(MainWindow *window, QObject *parent = nullptr);
+    // What the lesson drives: the session's project and grid, and the three docks whose panels
+    // the class watches. maySwitchProject offers to save unsaved changes before the lesson's
+    // project replaces them (false: the user cancelled); unset, the lesson just replaces them.
+    struct Studio
+    {
+        StudioSession *session = nullptr;
+        TrainingDock *training = nullptr;
+        ReplayDock *replay = nullptr;
+        EvaluationDock *evaluation = nullptr;
+        std::function<bool()> maySwitchProject;
+    };
+
+    explicit TeachingLesson(Studio studio, QObject *parent = nullptr);
 
     const std::vector<TeachingStep> &steps() const { return m_steps; }
     int current() const { return m_current; }
@@ -71,7 +87,7 @@ private:
     bool compare();
     QString syntheticCityPath() const;
 
-    MainWindow *m_window = nullptr;
+    Studio m_studio;
     std::vector<TeachingStep> m_steps;
     int m_current = 0;
     Source m_source = Source::MesaSample;

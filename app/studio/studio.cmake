@@ -30,4 +30,9 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StatisticsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportTask.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportTask.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
+  ${CMAKE_CURRENT_LIST_DIR}/ZoneEditor.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneEditor.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudioSession.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioSession.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudioActions.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioActions.h
+  ${CMAKE_CURRENT_LIST_DIR}/DataImporter.cpp ${CMAKE_CURRENT_LIST_DIR}/DataImporter.h
+  ${CMAKE_CURRENT_LIST_DIR}/ReportRequestFactory.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportRequestFactory.h
 )

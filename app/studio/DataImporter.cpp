@@ -1,0 +1,216 @@
+#include "DataImporter.h"
+
+#include "CsvImportDialog.h"
+#include "OpenLayerDialog.h"
+#include "PatrolError.h"
+#include "StudioSession.h"
+#include "ZoneEditor.h"
+#include "ZoneImportDialog.h"
+#include "grid/ZoneCatalog.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+
+namespace patrol::studio {
+
+DataImporter::DataImporter(StudioSession *session, QWidget *dialogParent, bool showDialogs, QObject *parent)
+    : QObject(parent), m_session(session), m_dialogParent(dialogParent), m_showDialogs(showDialogs)
+{
+}
+
+bool DataImporter::isCsvFile(const QString &path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("csv") || suffix == QLatin1String("tsv");
+}
+
+QString DataImporter::startFolder() const
+{
+    return QFileInfo(m_session->projectPath()).absolutePath();
+}
+
+std::optional<QString> DataImporter::chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role)
+{
+    std::vector<VectorLayerInfo> layers;
+    try {
+        layers = VectorLayerInfo::list(path);
+    } catch (const PatrolError &e) {
+        m_session->reportError(tr("Open %1: %2").arg(role, e.message()));
+        return std::nullopt;
+    }
+    if (layers.empty()) {
+        m_session->reportError(tr("Open %1: the file %2 has no layer").arg(role, path));
+        return std::nullopt;
+    }
+    if (layers.size() == 1)
+        return layers[0].name;
+    if (m_showDialogs) {
+        OpenLayerDialog dialog(path, layers, kind, m_dialogParent);
+        if (dialog.exec() != QDialog::Accepted || dialog.selectedLayer().isEmpty())
+            return std::nullopt;
+        return dialog.selectedLayer();
+    }
+    const int index = VectorLayerInfo::firstOfKind(layers, kind);
+    if (index < 0) {
+        m_session->reportError(tr("Open %1: the file %2 has no layer of that geometry").arg(role, path));
+        return std::nullopt;
+    }
+    return layers[index].name;
+}
+
+bool DataImporter::openStreets(const QString &path, const QString &layer)
+{
+    if (!QFileInfo::exists(path)) {
+        m_session->reportError(tr("Open streets: the file %1 does not exist").arg(path));
+        return false;
+    }
+    QString chosen = layer;
+    if (chosen.isEmpty()) {
+        const std::optional<QString> picked = chooseLayer(path, VectorLayerInfo::Kind::Line, tr("streets"));
+        if (!picked)
+            return false;
+        chosen = *picked;
+    }
+    StreetSource streets = m_session->project().streets;
+    streets.path = QFileInfo(path).absoluteFilePath();
+    streets.layer = chosen;
+    streets.crs.clear(); // another file: its own CRS
+    m_session->setStreets(streets);
+    return true;
+}
+
+bool DataImporter::openCrimes(const CrimeSource &source)
+{
+    if (!QFileInfo::exists(source.path)) {
+        m_session->reportError(tr("Open crimes: the file %1 does not exist").arg(source.path));
+        return false;
+    }
+    CrimeSource crimes = source;
+    crimes.path = QFileInfo(source.path).absoluteFilePath();
+    if (crimes.layer.isEmpty() && !isCsvFile(crimes.path)) {
+        const std::optional<QString> picked = chooseLayer(crimes.path, VectorLayerInfo::Kind::Point, tr("crimes"));
+        if (!picked)
+            return false;
+        crimes.layer = *picked;
+    }
+    m_session->setCrimes(crimes);
+    return true;
+}
+
+bool DataImporter::importCsvCrimes(const QString &path)
+{
+    CsvImportDialog dialog(path, m_dialogParent);
+    if (!dialog.isReadable()) {
+        m_session->reportError(dialog.errorText());
+        return false;
+    }
+    if (m_showDialogs && dialog.exec() != QDialog::Accepted)
+        return false;
+    return openCrimes(dialog.crimeSource());
+}
+
+int DataImporter::openDroppedFiles(const QStringList &paths)
+{
+    int taken = 0;
+    for (const QString &path : paths) {
+        if (isCsvFile(path)) {
+            taken += importCsvCrimes(path) ? 1 : 0;
+            continue;
+        }
+        std::vector<VectorLayerInfo> layers;
+        try {
+            layers = VectorLayerInfo::list(path);
+        } catch (const PatrolError &e) {
+            m_session->reportError(tr("Dropped file: %1").arg(e.message()));
+            continue;
+        }
+        // A single-layer file goes by its geometry; a multi-layer one by its first line, point
+        // or polygon layer, with the chooser when dialogs are shown.
+        VectorLayerInfo::Kind kind = VectorLayerInfo::Kind::None;
+        for (const auto k : {VectorLayerInfo::Kind::Line, VectorLayerInfo::Kind::Point, VectorLayerInfo::Kind::Polygon})
+            if (VectorLayerInfo::firstOfKind(layers, k) >= 0) {
+                kind = k;
+                break;
+            }
+        QString layer;
+        if (layers.size() == 1) {
+            layer = layers[0].name;
+        } else if (kind != VectorLayerInfo::Kind::None) {
+            const std::optional<QString> picked = chooseLayer(path, kind, tr("dropped file"));
+            if (!picked)
+                continue;
+            layer = *picked;
+            for (const VectorLayerInfo &l : layers)
+                if (l.name == layer)
+                    kind = l.kind;
+        }
+        switch (kind) {
+        case VectorLayerInfo::Kind::Line:
+            taken += openStreets(path, layer) ? 1 : 0;
+            break;
+        case VectorLayerInfo::Kind::Point:
+            taken += openCrimes(CrimeSource{path, layer, {}, {}, {}, {}, {}}) ? 1 : 0;
+            break;
+        case VectorLayerInfo::Kind::Polygon:
+            m_session->zoneEditor()->importZone(path, {}, {}, layers.size() == 1 ? QString() : layer);
+            ++taken;
+            break;
+        default:
+            m_session->reportError(tr("Dropped file %1: no line, point or polygon layer").arg(path));
+        }
+    }
+    return taken;
+}
+
+void DataImporter::importZonesFrom(const QString &path)
+{
+    const std::optional<QString> layer = chooseLayer(path, VectorLayerInfo::Kind::Polygon, tr("zones"));
+    if (!layer)
+        return;
+    ZoneCatalog catalog;
+    try {
+        catalog = ZoneCatalog::read(path, *layer);
+    } catch (const PatrolError &e) {
+        m_session->reportError(e.message());
+        return;
+    }
+    if (catalog.features.size() == 1) {
+        m_session->zoneEditor()->importZone(path, {}, {}, catalog.layer);
+        return;
+    }
+    if (!m_showDialogs)
+        return;
+    ZoneImportDialog dialog(std::move(catalog), m_dialogParent);
+    if (dialog.exec() == QDialog::Accepted)
+        m_session->zoneEditor()->importZones(path, dialog.nameField(), dialog.selectedValues(), *layer);
+}
+
+void DataImporter::askStreets()
+{
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Streets"), startFolder(),
+                                                      tr("Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)"));
+    if (!path.isEmpty())
+        openStreets(path);
+}
+
+void DataImporter::askCrimes()
+{
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Crimes"), startFolder(),
+                                                      tr("Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    if (isCsvFile(path))
+        importCsvCrimes(path);
+    else
+        openCrimes(CrimeSource{path, {}, {}, {}, {}, {}, {}});
+}
+
+void DataImporter::askZones()
+{
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Import Zone"), startFolder(),
+                                                      tr("Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)"));
+    if (!path.isEmpty())
+        importZonesFrom(path);
+}
+
+} // namespace patrol::studio

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "grid/GridRequest.h"
+#include "grid/VectorLayerInfo.h"
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+class QWidget;
+
+namespace patrol::studio {
+
+class StudioSession;
+
+// Brings data files into the session's project: streets, crimes (with the CSV column dialog),
+// zones from a polygon layer (with the zone chooser), and files dropped on the map. It picks the
+// layer of a multi-layer file (asking with dialogs, else the first of the right kind) and checks
+// that the file exists; the session then takes the source and rebuilds. Errors go through the
+// session's errorReported, so that every front end sees them in one place.
+class DataImporter : public QObject
+{
+    Q_OBJECT
+public:
+    // `dialogParent` parents the file, layer and CSV dialogs; without dialogs none is shown.
+    DataImporter(StudioSession *session, QWidget *dialogParent, bool showDialogs, QObject *parent = nullptr);
+
+    // Sets the project's streets or crimes and rebuilds the grid (when there is a zone). An empty
+    // layer: the layer chooser (dialogs) or the first layer of the right kind. False (and
+    // errorReported) when the file cannot be read or has no such layer.
+    bool openStreets(const QString &path, const QString &layer = {});
+    bool openCrimes(const CrimeSource &source);
+    // A CSV or TSV table of crimes: the column dialog (with dialogs), then openCrimes.
+    bool importCsvCrimes(const QString &path);
+    // A line layer becomes the streets, a point layer or a CSV the crimes, a polygon layer is
+    // imported as a zone. Returns how many files were taken.
+    int openDroppedFiles(const QStringList &paths);
+    // The zones of a polygon file: one feature is added directly, several through the chooser.
+    void importZonesFrom(const QString &path);
+
+    // The File and Zone menus: a file dialog, then the import above.
+    void askStreets();
+    void askCrimes();
+    void askZones();
+
+    static bool isCsvFile(const QString &path);
+
+private:
+    // The layer of `path` to read for `kind` (empty optional: cancelled or none fits).
+    std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
+    QString startFolder() const;
+
+    StudioSession *m_session;
+    QWidget *m_dialogParent;
+    bool m_showDialogs;
+};
+
+} // namespace patrol::studio
