@@ -185,7 +185,7 @@ EvaluationDock::~EvaluationDock()
     m_task->cancelAndWait();
 }
 
-void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells)
+void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr<const PatrolGraph> graph)
 {
     // Results of another grid no longer compare with new ones: a new grid starts a new table.
     if (cells != m_cells) {
@@ -193,6 +193,7 @@ void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells)
         m_model->clear();
     }
     m_cells = std::move(cells);
+    m_graph = m_cells ? std::move(graph) : nullptr;
     updateEnabled();
 }
 
@@ -218,7 +219,10 @@ void EvaluationDock::evaluate()
         return;
     const EvaluationSettings s = settings();
     const std::shared_ptr<const CellTable> cells = m_cells;
-    m_task->startJob([cells, s](Feedback *feedback) { return run(cells, s, feedback); },
+    const std::shared_ptr<const PatrolGraph> graph = m_graph;
+    m_task->startJob([cells, graph, s](Feedback *feedback) {
+        return run(graph ? *graph : *std::make_shared<const PatrolGraph>(*cells), s, feedback);
+    },
                      [this](std::vector<ComparisonRow> rows) {
                          m_model->addRows(rows);
                          m_progress->setValue(100);
@@ -243,10 +247,9 @@ void EvaluationDock::clearResults()
     m_status->clear();
 }
 
-std::vector<ComparisonRow> EvaluationDock::run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback)
+std::vector<ComparisonRow> EvaluationDock::run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback)
 {
     std::vector<ComparisonRow> rows;
-    const PatrolGraph graph(*cells);
     std::vector<Job> jobs;
     for (StartMode start : settings.starts) {
         jobs.push_back({false, start});

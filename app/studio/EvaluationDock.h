@@ -22,6 +22,7 @@ class QTableView;
 class QToolButton;
 
 namespace patrol {
+class PatrolGraph;
 class Feedback;
 }
 
@@ -53,7 +54,9 @@ public:
     ~EvaluationDock() override;
 
     // The cell table to evaluate on (the grid shown); null disables Evaluate.
-    void setCells(std::shared_ptr<const CellTable> cells);
+    // graph: the session's graph of these cells, shared rather than rebuilt per job; null: the
+    // dock builds one itself (a dock used on its own, as in tests).
+    void setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr<const PatrolGraph> graph = nullptr);
     std::shared_ptr<const CellTable> cells() const { return m_cells; }
 
     // File dialogs and message boxes for the Export buttons (off in tests).
@@ -95,13 +98,14 @@ Q_SIGNALS:
 
 private:
     // The rows of one press (on a worker thread); throws PatrolError.
-    static std::vector<ComparisonRow> run(std::shared_ptr<const CellTable> cells, const EvaluationSettings &settings, Feedback *feedback);
+    static std::vector<ComparisonRow> run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback);
     void browseRunDir();
     void exportAs(ComparisonTable::Format format);
     void updatePlot();
     void updateEnabled();
 
     std::shared_ptr<const CellTable> m_cells;
+    std::shared_ptr<const PatrolGraph> m_graph;
     ComparisonTableModel *m_model = nullptr;
     QSpinBox *m_episodes = nullptr;
     QComboBox *m_start = nullptr;

@@ -1,5 +1,6 @@
 #include "GridBuildTask.h"
 
+#include "env/PatrolGraph.h"
 #include "grid/GridBuilder.h"
 
 namespace patrol::studio {
@@ -28,8 +29,13 @@ void GridBuildTask::startPreview(const GridRequest &request)
 void GridBuildTask::run(const GridRequest &request, const Function &function)
 {
     m_request = request;
-    startJob([function, request](Feedback *feedback) { return std::make_shared<const GridBuildResult>(function(request, feedback)); },
-             [this](std::shared_ptr<const GridBuildResult> result) { Q_EMIT finished(std::move(result)); });
+    startJob(
+        [function, request](Feedback *feedback) {
+            auto result = std::make_shared<const GridBuildResult>(function(request, feedback));
+            auto graph = result->cells.size() > 0 ? std::make_shared<const PatrolGraph>(result->cells) : nullptr;
+            return std::make_pair(std::shared_ptr<const GridBuildResult>(std::move(result)), std::shared_ptr<const PatrolGraph>(std::move(graph)));
+        },
+        [this](auto built) { Q_EMIT finished(std::move(built.first), std::move(built.second)); });
 }
 
 } // namespace patrol::studio

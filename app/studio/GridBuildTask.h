@@ -6,12 +6,19 @@
 
 #include <functional>
 #include <memory>
+#include <utility>
+
+namespace patrol {
+class PatrolGraph;
+}
 
 namespace patrol::studio {
 
 // Runs a grid build on a worker thread and reports back on the GUI thread (StudioTask). Starting
-// a new build cancels the running one; its result is then discarded.
-class GridBuildTask : public StudioTask<std::shared_ptr<const GridBuildResult>>
+// a new build cancels the running one; its result is then discarded. The worker also builds the
+// PatrolGraph of the cells (a large grid's graph takes tens of milliseconds, too long for the GUI
+// thread), the one graph the docks share.
+class GridBuildTask : public StudioTask<std::pair<std::shared_ptr<const GridBuildResult>, std::shared_ptr<const PatrolGraph>>>
 {
     Q_OBJECT
 public:
@@ -31,7 +38,8 @@ public Q_SLOTS:
     void startPreview(const patrol::GridRequest &request);
 
 Q_SIGNALS:
-    void finished(std::shared_ptr<const patrol::GridBuildResult> result);
+    // graph: null for a preview (no cells).
+    void finished(std::shared_ptr<const patrol::GridBuildResult> result, std::shared_ptr<const patrol::PatrolGraph> graph);
 
 private:
     void run(const GridRequest &request, const Function &function);

@@ -303,11 +303,12 @@ void MainWindow::showGrid(const std::shared_ptr<const GridBuildResult> &result)
     }
     m_scenario->filterPanel()->setCrimes(result->crimes);
     statusBar()->clearMessage();
+    // The docks share the session's cells and its one graph of them.
     const std::shared_ptr<const CellTable> cells = m_session->cells();
     m_training->setCells(cells);
-    m_evaluation->setCells(cells);
-    m_study->setCells(cells);
-    m_replayDock->setResult(result);
+    m_evaluation->setCells(cells, m_session->graph());
+    m_study->setCells(cells, m_session->graph());
+    m_replayDock->setResult(result, m_session->graph());
     if (result->cells.size() == 0) {
         // A preview of the data: no grid statistics yet.
         m_statistics->clear();

@@ -336,7 +336,7 @@ void ReplayDock::setMapView(MapView *view)
     }
 }
 
-void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result)
+void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph)
 {
     if (result && result->cells.size() == 0)
         result = nullptr;
@@ -351,6 +351,7 @@ void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result)
         m_step = 0;
     }
     m_result = std::move(result);
+    m_graph = m_result ? std::move(graph) : nullptr;
     if (m_result) {
         const int zone = m_result->cells.zoneNodeCount();
         m_agents->setMaximum(std::max(1, std::min(PatrolGraph::kBestStartCount, zone)));
@@ -462,15 +463,18 @@ void ReplayDock::showEpisode(const ReplaySource &source)
     pause();
     m_status->setText(tr("Computing the episode…"));
     const std::shared_ptr<const GridBuildResult> result = m_result;
-    m_computeTask->startJob([result, source](Feedback *) { return compute(result, source); },
+    const std::shared_ptr<const PatrolGraph> graph = m_graph;
+    m_computeTask->startJob([result, graph, source](Feedback *) { return compute(result, graph, source); },
                             [this](std::shared_ptr<const EpisodeReplay> replay) { onComputed(std::move(replay), QString()); });
     updateEnabled();
 }
 
-std::shared_ptr<const EpisodeReplay> ReplayDock::compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source)
+std::shared_ptr<const EpisodeReplay> ReplayDock::compute(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph,
+                                                         const ReplaySource &source)
 {
     {
-        auto graph = std::make_shared<const PatrolGraph>(result->cells);
+        if (!graph)
+            graph = std::make_shared<const PatrolGraph>(result->cells);
         ScenarioConfig scenario;
         PolicySpec spec = PolicySpec::greedy();
         if (source.runDir.isEmpty()) {

@@ -27,6 +27,7 @@ class QTimer;
 class QToolButton;
 
 namespace patrol {
+class PatrolGraph;
 class EpisodeReplay;
 class Feedback;
 class MapRenderer;
@@ -67,7 +68,9 @@ public:
     // The map to draw on (its renderer and viewport are also used for frame exports).
     void setMapView(MapView *view);
     // The grid shown (cells, cell size and CRS); null or an empty grid disables the dock.
-    void setResult(std::shared_ptr<const GridBuildResult> result);
+    // graph: the session's graph of the result's cells, shared by the episodes; null: each
+    // episode builds its own (the dock used on its own).
+    void setResult(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph = nullptr);
     // The project's trained runs (folders), offered as sources besides the greedy.
     void setRuns(const QStringList &runDirs);
     void setShowDialogs(bool show) { m_showDialogs = show; }
@@ -154,7 +157,8 @@ private:
                            QStringList captions, Feedback *feedback);
     void onFramesFailed(const QString &message);
     // The episode of `source` (on a worker thread); throws PatrolError.
-    static std::shared_ptr<const EpisodeReplay> compute(std::shared_ptr<const GridBuildResult> result, const ReplaySource &source);
+    static std::shared_ptr<const EpisodeReplay> compute(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph,
+                                                        const ReplaySource &source);
     void onComputed(std::shared_ptr<const EpisodeReplay> replay, const QString &error);
     void refresh();          // labels, list, selected-patrol panel, overlay
     void refreshPatrolPanel();
@@ -169,6 +173,7 @@ private:
     void paintFrame(QPainter &painter, const MapViewport &viewport) const;
 
     std::shared_ptr<const GridBuildResult> m_result;
+    std::shared_ptr<const PatrolGraph> m_graph;
     std::shared_ptr<const EpisodeReplay> m_replay;
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;

@@ -77,7 +77,8 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     m_cityTask = new StudioTask<QString>(this);
 
     connect(m_zones, &ZoneListModel::zonesChanged, this, &StudioSession::onZonesChanged);
-    connect(m_zoneEditor, &ZoneEditor::zonesAdded, this, &StudioSession::selectZone);
+    connect(m_zoneEditor, &ZoneEditor::zonesAdded, this, &StudioSession::selectAddedZone);
+    connect(m_zoneEditor->undoStack(), &QUndoStack::cleanChanged, this, &StudioSession::updateModified);
     connect(m_zoneEditor, &ZoneEditor::errorReported, this, &StudioSession::reportError);
     connect(m_zoneEditor, &ZoneEditor::editRejected, this, &StudioSession::warningReported);
     connect(m_task, &GridBuildTask::finished, this, &StudioSession::onBuilt);
@@ -178,8 +179,9 @@ void StudioSession::installProject(StudioProject project, const QString &path, b
         m_project.selectedZone = selected;
     }
     setProjectPath(path);
-    m_modified = modified;
+    m_dirty = modified;
     locateMissingFiles();
+    m_modified = isModified();
     // Still loading: the docks that take the project's settings echo them back, which is no edit.
     Q_EMIT projectChanged();
     Q_EMIT modifiedChanged(m_modified);
@@ -194,18 +196,29 @@ void StudioSession::setProjectPath(const QString &path)
     Q_EMIT projectPathChanged(path);
 }
 
-void StudioSession::setModified(bool modified)
+bool StudioSession::isModified() const
 {
-    if (m_modified == modified)
+    return m_dirty || !m_zoneEditor->undoStack()->isClean();
+}
+
+void StudioSession::updateModified()
+{
+    if (m_modified == isModified())
         return;
-    m_modified = modified;
-    Q_EMIT modifiedChanged(modified);
+    m_modified = isModified();
+    Q_EMIT modifiedChanged(m_modified);
+}
+
+void StudioSession::setDirty(bool dirty)
+{
+    m_dirty = dirty;
+    updateModified();
 }
 
 void StudioSession::markModified()
 {
     if (!m_loading)
-        setModified(true);
+        setDirty(true);
 }
 
 QString StudioSession::runsFolder() const
@@ -230,7 +243,8 @@ bool StudioSession::saveProject(const QString &path)
     setProjectPath(QFileInfo(path).absoluteFilePath());
     QFile::remove(previousSide);
     QFile::remove(autosavePath());
-    setModified(false);
+    m_zoneEditor->undoStack()->setClean();
+    setDirty(false);
     addRecentProject(m_projectPath);
     Q_EMIT statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     return true;
@@ -323,7 +337,7 @@ QString StudioSession::autosavePath() const
 
 bool StudioSession::autosave()
 {
-    if (!m_modified)
+    if (!isModified())
         return false;
     const QString path = autosavePath();
     try {
@@ -370,7 +384,7 @@ void StudioSession::locateMissingFiles()
         const QString found = m_fileLocator(role, path);
         if (!found.isEmpty()) {
             path = found;
-            m_modified = true;
+            m_dirty = true;
         }
     };
     check(tr("streets"), m_project.streets.path);
@@ -437,6 +451,16 @@ void StudioSession::selectZone(int row)
     Q_EMIT selectedZoneChanged(row);
 }
 
+void StudioSession::selectAddedZone(int row)
+{
+    // The selection that follows an added zone belongs to that edit: undoing it leaves the
+    // project as saved.
+    if (row < 0 || row >= m_zones->rowCount())
+        return;
+    m_project.selectedZone = row;
+    Q_EMIT selectedZoneChanged(row);
+}
+
 void StudioSession::addRun(const QString &runDir)
 {
     if (m_project.runs.contains(runDir))
@@ -457,7 +481,7 @@ void StudioSession::removeRun(const QString &runDir)
 
 void StudioSession::onZonesChanged()
 {
-    markModified();
+    // Edits reach the model only through the zone history, which tracks whether they are saved.
     m_project.zones = m_zones->projectZones();
     const int count = m_zones->rowCount();
     if (m_project.selectedZone >= count)
@@ -496,11 +520,11 @@ void StudioSession::refreshGrid()
 
 void StudioSession::sourcesChanged()
 {
-    setModified(true);
+    setDirty(true);
     refreshGrid();
 }
 
-void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result)
+void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph)
 {
     m_result = std::move(result);
     try {
@@ -509,8 +533,8 @@ void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result)
         m_toLonLat.reset();
     }
     m_zoneEditor->setToLonLat(m_toLonLat.get());
-    // One graph per grid for every dock that runs episodes on it (a preview has no cells).
-    m_graph = m_result->cells.size() > 0 ? std::make_shared<const PatrolGraph>(m_result->cells) : nullptr;
+    // One graph per grid (built by the task's worker) for every dock that runs episodes on it.
+    m_graph = std::move(graph);
     // A zone read from a file gets its outline (in the working CRS) from the build; that is no edit.
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);

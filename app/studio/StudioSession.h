@@ -50,7 +50,9 @@ public:
 
     const StudioProject &project() const { return m_project; }
     const QString &projectPath() const { return m_projectPath; }
-    bool isModified() const { return m_modified; }
+    // Unsaved changes: an edit besides the zones, or zone edits since the last save (undoing
+    // them back to the saved state leaves the project unmodified).
+    bool isModified() const;
     // Where new runs go: "<project>-runs/" next to the project file.
     QString runsFolder() const;
     // The side file autosaves go to: "<project>.autosave", or one in the app data folder when the
@@ -136,19 +138,23 @@ private:
     // Makes `project` the current one (path empty: not saved yet) and builds its grid.
     void installProject(StudioProject project, const QString &path, bool modified);
     void setProjectPath(const QString &path);
-    void setModified(bool modified);
+    // Sets the edits besides the zones (saving also marks the zone history clean).
+    void setDirty(bool dirty);
     void markModified();
+    void updateModified();
+    void selectAddedZone(int row);
     void locateMissingFiles();
     void addRecentProject(const QString &path);
     void onZonesChanged();
-    void onBuilt(std::shared_ptr<const GridBuildResult> result);
+    void onBuilt(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph);
     // A zone to build for: build the grid; none: preview the data when there is some.
     void refreshGrid();
     void sourcesChanged();
 
     StudioProject m_project;
     QString m_projectPath;
-    bool m_modified = false;
+    bool m_dirty = false;     // an edit outside the zone history
+    bool m_modified = false;  // the last isModified() announced
     bool m_loading = false; // installing a project or taking a build's outline: not an edit
     RecoveryPrompt m_recoveryPrompt;
     FileLocator m_fileLocator;

@@ -134,11 +134,12 @@ StudyDock::~StudyDock()
     m_task->cancelAndWait();
 }
 
-void StudyDock::setCells(std::shared_ptr<const CellTable> cells)
+void StudyDock::setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr<const PatrolGraph> graph)
 {
     if (cells != m_cells)
         cancel();
     m_cells = std::move(cells);
+    m_graph = m_cells ? std::move(graph) : nullptr;
     updateEnabled();
 }
 
@@ -166,11 +167,13 @@ bool StudyDock::runStudy()
     }
     m_progress->setValue(0);
     const std::shared_ptr<const CellTable> cells = m_cells;
+    const std::shared_ptr<const PatrolGraph> sharedGraph = m_graph;
     const QStringList runs = m_trainedRuns;
-    m_task->startJob([cells, c, runs](Feedback *feedback) {
+    m_task->startJob([cells, sharedGraph, c, runs](Feedback *feedback) {
         Outcome outcome;
         {
-            const PatrolGraph graph(*cells);
+            const std::shared_ptr<const PatrolGraph> ownGraph = sharedGraph ? nullptr : std::make_shared<const PatrolGraph>(*cells);
+            const PatrolGraph &graph = sharedGraph ? *sharedGraph : *ownGraph;
             std::vector<StudyMethod> methods{StudyMethod::greedy()};
             // The trained runs of this grid (the cells they were trained on), with a checkpoint.
             const QString sha = runs.isEmpty() ? QString() : cellsSha256(*cells);

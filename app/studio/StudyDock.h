@@ -17,6 +17,7 @@ class QPushButton;
 class QSpinBox;
 
 namespace patrol {
+class PatrolGraph;
 class CellTable;
 class Feedback;
 }
@@ -35,7 +36,9 @@ public:
     explicit StudyDock(QWidget *parent = nullptr);
     ~StudyDock() override;
 
-    void setCells(std::shared_ptr<const CellTable> cells);
+    // graph: the session's graph of these cells, shared rather than rebuilt per job; null: the
+    // dock builds one itself (a dock used on its own, as in tests).
+    void setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr<const PatrolGraph> graph = nullptr);
     // The project's run folders; those trained on the current grid join the next study.
     void setTrainedRuns(const QStringList &runDirs) { m_trainedRuns = runDirs; }
     const QStringList &trainedRuns() const { return m_trainedRuns; }
@@ -72,6 +75,7 @@ private:
     void updateEnabled();
 
     std::shared_ptr<const CellTable> m_cells;
+    std::shared_ptr<const PatrolGraph> m_graph;
     QStringList m_trainedRuns;
     QStringList m_skipped;
     std::vector<std::array<QCPGraph *, 4>> m_curveGraphs, m_kneeGraphs; // [curve][ψ]; 0 = greedy
