@@ -663,7 +663,7 @@
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="230"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="234"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
@@ -678,7 +678,7 @@
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="229"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -686,48 +686,48 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="283"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="286"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="292"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="295"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="301"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="304"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="312"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="315"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="316"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="319"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="320"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="323"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="324"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="330"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="327"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="333"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="349"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="352"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="350"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="353"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -808,151 +808,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="145"/>
+        <location filename="../app/studio/MainWindow.cpp" line="142"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="148"/>
+        <location filename="../app/studio/MainWindow.cpp" line="145"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="239"/>
+        <location filename="../app/studio/MainWindow.cpp" line="197"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="261"/>
+        <location filename="../app/studio/MainWindow.cpp" line="219"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="264"/>
+        <location filename="../app/studio/MainWindow.cpp" line="222"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="210"/>
-        <source>Grid build cancelled</source>
-        <translation>Construcción de la cuadrícula cancelada</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="405"/>
+        <location filename="../app/studio/MainWindow.cpp" line="351"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="405"/>
+        <location filename="../app/studio/MainWindow.cpp" line="351"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="332"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="332"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="546"/>
+        <location filename="../app/studio/MainWindow.cpp" line="452"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="566"/>
+        <location filename="../app/studio/MainWindow.cpp" line="472"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="221"/>
+        <location filename="../app/studio/MainWindow.cpp" line="179"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="222"/>
+        <location filename="../app/studio/MainWindow.cpp" line="180"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="397"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="418"/>
+        <location filename="../app/studio/MainWindow.cpp" line="364"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="421"/>
+        <location filename="../app/studio/MainWindow.cpp" line="367"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="435"/>
+        <location filename="../app/studio/MainWindow.cpp" line="381"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="439"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
-    <message numerus="yes">
-        <location filename="../app/studio/MainWindow.cpp" line="314"/>
-        <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
-        <translation>
-            <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
-            <numerusform>%n calles, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
-        </translation>
-    </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="466"/>
-        <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
-        <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="483"/>
-        <source>E %1  N %2 m</source>
-        <translation>E %1  N %2 m</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="499"/>
-        <source>1 : %1</source>
-        <translation>1 : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/MainWindow.cpp" line="456"/>
+        <location filename="../app/studio/MainWindow.cpp" line="402"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="397"/>
-        <location filename="../app/studio/MainWindow.cpp" line="515"/>
-        <location filename="../app/studio/MainWindow.cpp" line="565"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="429"/>
+        <location filename="../app/studio/MainWindow.cpp" line="471"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="506"/>
+        <location filename="../app/studio/MainWindow.cpp" line="420"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="507"/>
+        <location filename="../app/studio/MainWindow.cpp" line="421"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="215"/>
+        <location filename="../app/studio/MainWindow.cpp" line="173"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1078,7 +1050,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="95"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="531"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="535"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
@@ -1164,7 +1136,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="143"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="601"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
@@ -1300,7 +1272,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="236"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="703"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
@@ -1355,155 +1327,155 @@ Recover them from the autosave of %2?</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="369"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="454"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="370"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="455"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="406"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="407"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="418"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="419"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="419"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="420"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="441"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="442"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="463"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="464"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="504"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="508"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="532"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="536"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="585"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="589"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="654"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
         <source>patrol_%1 — node %2%3, reward %4</source>
         <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="657"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="661"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="673"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="682"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
         <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="689"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="693"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="697"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="699"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="703"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="771"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="775"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="774"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="778"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="777"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="800"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="781"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="804"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="787"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="787"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="791"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="797"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="801"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="807"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="811"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="810"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="814"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="813"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="901"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="817"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="905"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="820"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
@@ -1518,12 +1490,12 @@ Recover them from the autosave of %2?</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="875"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="879"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="838"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="842"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -1531,40 +1503,40 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="891"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="895"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="907"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="910"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="911"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="914"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="908"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="912"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="915"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="923"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="925"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="929"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -2922,89 +2894,120 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="150"/>
+        <location filename="../app/studio/StudioSession.cpp" line="151"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="173"/>
+        <location filename="../app/studio/StudioSession.cpp" line="174"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="235"/>
+        <location filename="../app/studio/StudioSession.cpp" line="249"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="248"/>
+        <location filename="../app/studio/StudioSession.cpp" line="262"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="252"/>
+        <location filename="../app/studio/StudioSession.cpp" line="266"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="257"/>
+        <location filename="../app/studio/StudioSession.cpp" line="271"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="294"/>
+        <location filename="../app/studio/StudioSession.cpp" line="308"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="299"/>
+        <location filename="../app/studio/StudioSession.cpp" line="313"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="309"/>
+        <location filename="../app/studio/StudioSession.cpp" line="323"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="332"/>
+        <location filename="../app/studio/StudioSession.cpp" line="346"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="367"/>
+        <location filename="../app/studio/StudioSession.cpp" line="381"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="376"/>
+        <location filename="../app/studio/StudioSession.cpp" line="390"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="377"/>
+        <location filename="../app/studio/StudioSession.cpp" line="391"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="380"/>
+        <location filename="../app/studio/StudioSession.cpp" line="394"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="473"/>
+        <location filename="../app/studio/StudioSession.cpp" line="497"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="476"/>
+        <location filename="../app/studio/StudioSession.cpp" line="500"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="491"/>
+        <location filename="../app/studio/StudioSession.cpp" line="515"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::StudioStatusBar</name>
+    <message>
+        <location filename="../app/studio/StudioStatusBar.cpp" line="59"/>
+        <source>Grid build cancelled</source>
+        <translation>Construcción de la cuadrícula cancelada</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/StudioStatusBar.cpp" line="71"/>
+        <source>%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)</source>
+        <translation>
+            <numerusform>%n calle, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
+            <numerusform>%n calles, %1 delitos — dibuje una zona (Ctrl+D) y construya la cuadrícula (Ctrl+B)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioStatusBar.cpp" line="87"/>
+        <source>M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7</source>
+        <translation>M %1 · nodos de zona %2 · aux %3 · aristas %4 · %5 km² · delitos conservados %6, descartados %7</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioStatusBar.cpp" line="104"/>
+        <source>E %1  N %2 m</source>
+        <translation>E %1  N %2 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioStatusBar.cpp" line="120"/>
+        <source>1 : %1</source>
+        <translation>1 : %1</translation>
     </message>
 </context>
 <context>
@@ -3075,12 +3078,12 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="303"/>
+        <location filename="../app/studio/StudyDock.cpp" line="306"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="305"/>
+        <location filename="../app/studio/StudyDock.cpp" line="308"/>
         <source>Left out: %1.</source>
         <translation>Excluidos: %1.</translation>
     </message>
@@ -3095,52 +3098,52 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="181"/>
+        <location filename="../app/studio/StudyDock.cpp" line="184"/>
         <source>%1: no checkpoint</source>
         <translation>%1: sin punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="183"/>
+        <location filename="../app/studio/StudyDock.cpp" line="186"/>
         <source>%1: trained on another grid</source>
         <translation>%1: entrenado en otra cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="248"/>
+        <location filename="../app/studio/StudyDock.cpp" line="251"/>
         <source>%1 (W3…W20)</source>
         <translation>%1 (W3…W20)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="280"/>
+        <location filename="../app/studio/StudyDock.cpp" line="283"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="282"/>
+        <location filename="../app/studio/StudyDock.cpp" line="285"/>
         <source>knee of %1 at N = %2</source>
         <translation>codo de %1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="284"/>
+        <location filename="../app/studio/StudyDock.cpp" line="287"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="290"/>
+        <location filename="../app/studio/StudyDock.cpp" line="293"/>
         <source>%1: not in N = %2…%3</source>
         <translation>%1: fuera de N = %2…%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="295"/>
+        <location filename="../app/studio/StudyDock.cpp" line="298"/>
         <source>N = %1: W3 %2</source>
         <translation>N = %1: W3 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="295"/>
+        <location filename="../app/studio/StudyDock.cpp" line="298"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="301"/>
+        <location filename="../app/studio/StudyDock.cpp" line="304"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>

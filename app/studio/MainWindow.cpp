@@ -15,6 +15,7 @@
 #include "StatisticsDock.h"
 #include "StudioActions.h"
 #include "StudioSession.h"
+#include "StudioStatusBar.h"
 #include "StudyDock.h"
 #include "SyntheticCityDialog.h"
 #include "TeachingDock.h"
@@ -25,7 +26,6 @@
 #include "ZoneEditor.h"
 #include "ZoneListModel.h"
 #include "ZoneSelectTool.h"
-#include "grid/PointTransformer.h"
 #include "synth/SyntheticCity.h"
 
 #include <QCloseEvent>
@@ -33,18 +33,13 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
-#include <QLabel>
 #include <QMessageBox>
 #include <QPainter>
-#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QTimer>
-#include <QToolButton>
 #include <QUndoView>
-
-#include <cmath>
 
 namespace patrol::studio {
 
@@ -80,7 +75,8 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     connect(m_actions, &StudioActions::reportRequested, this, [this](const QString &path) { writeReport(path); });
     connect(m_actions, &StudioActions::buildRequested, this, &MainWindow::buildGrid);
     connect(m_actions, &StudioActions::preferencesRequested, this, &MainWindow::showPreferences);
-    createStatusBar();
+    m_status = new StudioStatusBar(m_session, m_map, m_actions->cancelAction(), this);
+    setStatusBar(m_status);
     connectDocks();
 
     if (m_options.restoreWindowState) {
@@ -152,41 +148,11 @@ void MainWindow::createDocks()
 
 }
 
-void MainWindow::createStatusBar()
-{
-    m_statsLabel = new QLabel(this);
-    m_statsLabel->setObjectName(QStringLiteral("statisticsLabel"));
-    statusBar()->addWidget(m_statsLabel, 1);
-    m_cursorLabel = new QLabel(this);
-    m_cursorLabel->setObjectName(QStringLiteral("cursorLabel"));
-    m_cursorLabel->setMinimumWidth(m_cursorLabel->fontMetrics().horizontalAdvance(QStringLiteral("E 000000.0  N 0000000.0 m  ·  000.000000°W 00.000000°N")));
-    statusBar()->addPermanentWidget(m_cursorLabel);
-    m_scaleLabel = new QLabel(this);
-    m_scaleLabel->setObjectName(QStringLiteral("scaleLabel"));
-    statusBar()->addPermanentWidget(m_scaleLabel);
-    m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 100);
-    m_progress->setMaximumWidth(160);
-    m_progress->hide();
-    statusBar()->addPermanentWidget(m_progress);
-    m_cancel = new QToolButton(this);
-    m_cancel->setDefaultAction(m_actions->cancelAction());
-    m_cancel->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    m_cancel->hide();
-    statusBar()->addPermanentWidget(m_cancel);
-}
-
 void MainWindow::connectSession()
 {
     StudioSession *s = m_session;
     connect(s, &StudioSession::errorReported, this, &MainWindow::reportError);
     connect(s, &StudioSession::warningReported, this, &MainWindow::showWarning);
-    connect(s, &StudioSession::statusMessage, this, [this](const QString &text, int timeoutMs) {
-        if (text.isEmpty())
-            statusBar()->clearMessage();
-        else
-            statusBar()->showMessage(text, timeoutMs);
-    });
     connect(s, &StudioSession::projectChanged, this, &MainWindow::showProject);
     connect(s, &StudioSession::projectPathChanged, this, [this] {
         m_training->setRunsFolder(m_session->runsFolder());
@@ -199,15 +165,6 @@ void MainWindow::connectSession()
     connect(s, &StudioSession::runsChanged, this, [this](const QStringList &runs) {
         m_study->setTrainedRuns(runs);
         m_replayDock->setRuns(runs);
-    });
-    GridBuildTask *task = s->buildTask();
-    connect(task, &GridBuildTask::started, this, [this] { setBusy(true); });
-    connect(task, &GridBuildTask::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p)); });
-    connect(task, &GridBuildTask::finished, this, [this] { setBusy(false); });
-    connect(task, &GridBuildTask::failed, this, [this] { setBusy(false); });
-    connect(task, &GridBuildTask::canceled, this, [this] {
-        setBusy(false);
-        statusBar()->showMessage(tr("Grid build cancelled"), 5000);
     });
     // A missing data file: the window asks where it went, when it may ask.
     if (m_options.showDialogs)
@@ -263,9 +220,6 @@ void MainWindow::connectDocks()
     connect(m_editTool, &VertexEditTool::vertexInserted, zones, [zones](int zone, int vertex, const std::vector<QPointF> &ring) {
         zones->editRing(zone, ring, tr("Insert vertex %1").arg(vertex + 1));
     });
-    connect(m_map, &MapView::cursorMoved, this, &MainWindow::showCursor);
-    connect(m_map, &MapView::cursorLeft, this, [this] { m_cursorLabel->clear(); });
-    connect(m_map, &MapView::viewportChanged, this, &MainWindow::updateScale);
     connect(m_map, &MapView::filesDropped, m_importer, &DataImporter::openDroppedFiles);
 }
 
@@ -276,7 +230,6 @@ void MainWindow::showProject()
     m_map->setResult(nullptr);
     m_scenario->filterPanel()->setCrimes({});
     m_statistics->clear();
-    m_statsLabel->clear();
     m_scenario->setParameters(project.scenario);
     m_scenario->filterPanel()->setFilter(project.filter);
     showSelectedZone(project.selectedZone);
@@ -302,25 +255,16 @@ void MainWindow::showGrid(const std::shared_ptr<const GridBuildResult> &result)
             m_map->zoomToLayer(MapLayer::Zones);
     }
     m_scenario->filterPanel()->setCrimes(result->crimes);
-    statusBar()->clearMessage();
     // The docks share the session's cells and its one graph of them.
     const std::shared_ptr<const CellTable> cells = m_session->cells();
     m_training->setCells(cells);
     m_evaluation->setCells(cells, m_session->graph());
     m_study->setCells(cells, m_session->graph());
     m_replayDock->setResult(result, m_session->graph());
-    if (result->cells.size() == 0) {
-        // A preview of the data: no grid statistics yet.
-        m_statistics->clear();
-        m_statsLabel->setText(tr("%n street(s), %1 crimes — draw a zone (Ctrl+D), then build the grid (Ctrl+B)", nullptr,
-                                 static_cast<int>(result->streets.size()))
-                                  .arg(result->crimes.size()));
-    } else {
+    if (result->cells.size() == 0)
+        m_statistics->clear(); // a preview of the data: no grid statistics yet
+    else
         m_statistics->setStatistics(result->statistics, result->warnings);
-        m_statsLabel->setText(statisticsText());
-    }
-    for (const QString &w : result->warnings)
-        statusBar()->showMessage(w, 10000);
     Q_EMIT gridShown();
 }
 
@@ -460,44 +404,12 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
 
 QString MainWindow::statisticsText() const
 {
-    const std::shared_ptr<const GridBuildResult> result = m_session->result();
-    if (!result)
-        return {};
-    const GridStatistics &s = result->statistics;
-    return tr("M %1 · zone nodes %2 · aux %3 · edges %4 · %5 km² · crimes kept %6, dropped %7")
-        .arg(s.keptNodes)
-        .arg(s.zoneNodes)
-        .arg(s.auxiliaryNodes)
-        .arg(s.edges)
-        .arg(QLocale().toString(s.zoneAreaKm2, 'f', 2))
-        .arg(s.crimesKept)
-        .arg(s.crimesDroppedTooFar + s.crimesDroppedOutsideKept);
+    return m_status->statisticsText();
 }
 
 QString MainWindow::cursorText() const
 {
-    return m_cursorLabel->text();
-}
-
-void MainWindow::showCursor(QPointF world)
-{
-    QString text = tr("E %1  N %2 m").arg(world.x(), 0, 'f', 1).arg(world.y(), 0, 'f', 1);
-    if (const PointTransformer *toLonLat = m_session->toLonLat()) {
-        if (const auto ll = toLonLat->transform(world)) {
-            const auto hemi = [](double v, QChar pos, QChar neg) {
-                return QStringLiteral("%1°%2").arg(std::abs(v), 0, 'f', 6).arg(v < 0 ? neg : pos);
-            };
-            text += QStringLiteral("  ·  ") + hemi(ll->x(), QLatin1Char('E'), QLatin1Char('W')) + QLatin1Char(' ')
-                    + hemi(ll->y(), QLatin1Char('N'), QLatin1Char('S'));
-        }
-    }
-    m_cursorLabel->setText(text);
-}
-
-void MainWindow::updateScale()
-{
-    const double n = m_map->viewport().scaleDenominator(m_map->logicalDpiX());
-    m_scaleLabel->setText(tr("1 : %1").arg(QLocale().toString(qRound64(n))));
+    return m_status->cursorText();
 }
 
 void MainWindow::updateTitle()
@@ -520,14 +432,6 @@ void MainWindow::showWarning(const QString &message)
 {
     statusBar()->showMessage(message, 10000);
     Q_EMIT errorReported(message);
-}
-
-void MainWindow::setBusy(bool busy)
-{
-    m_progress->setValue(0);
-    m_progress->setVisible(busy);
-    m_cancel->setVisible(busy);
-    m_actions->cancelAction()->setEnabled(busy);
 }
 
 int MainWindow::autosaveInterval() const

@@ -9,10 +9,7 @@
 
 #include <memory>
 
-class QLabel;
-class QProgressBar;
 class QTimer;
-class QToolButton;
 
 namespace patrol {
 struct SyntheticCityConfig;
@@ -31,6 +28,7 @@ class EvaluationDock;
 class StatisticsDock;
 class StudioActions;
 class StudioSession;
+class StudioStatusBar;
 class StudyDock;
 class ReplayDock;
 class RunsDock;
@@ -113,19 +111,15 @@ protected:
 
 private:
     void createDocks();
-    void createStatusBar();
     void connectSession();
     void connectDocks();
     void showProject();
     void showGrid(const std::shared_ptr<const GridBuildResult> &result);
     void showZones();
     void showSelectedZone(int row);
-    void showCursor(QPointF world);
-    void updateScale();
     void updateTitle();
     void reportError(const QString &message);
     void showWarning(const QString &message);
-    void setBusy(bool busy);
     // With unsaved changes and dialogs: asks to save (Save As for a new project); false: cancelled.
     bool maybeSaveChanges();
     void askSyntheticCity();
@@ -150,11 +144,7 @@ private:
     RunsDock *m_runs = nullptr;
     TeachingDock *m_teaching = nullptr;
     QDockWidget *m_history = nullptr;
-    QLabel *m_statsLabel = nullptr;
-    QLabel *m_cursorLabel = nullptr;
-    QLabel *m_scaleLabel = nullptr;
-    QProgressBar *m_progress = nullptr;
-    QToolButton *m_cancel = nullptr;
+    StudioStatusBar *m_status = nullptr;
     ReportTask *m_reportTask = nullptr;
     QTimer *m_autosaveTimer = nullptr;
     bool m_zoomed = false; // the map zoomed to the project's first grid

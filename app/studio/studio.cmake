@@ -32,6 +32,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneListModel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneEditor.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneEditor.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioSession.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioSession.h
+  ${CMAKE_CURRENT_LIST_DIR}/StudioStatusBar.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioStatusBar.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioActions.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioActions.h
   ${CMAKE_CURRENT_LIST_DIR}/DataImporter.cpp ${CMAKE_CURRENT_LIST_DIR}/DataImporter.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportRequestFactory.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportRequestFactory.h
