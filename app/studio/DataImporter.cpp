@@ -179,7 +179,7 @@ void DataImporter::importZonesFrom(const QString &path)
         return;
     }
     if (!m_showDialogs)
-        return;
+        return; // several features and no one to choose among them: nothing is guessed
     ZoneImportDialog dialog(std::move(catalog), m_dialogParent);
     if (dialog.exec() == QDialog::Accepted)
         m_session->zoneEditor()->importZones(path, dialog.nameField(), dialog.selectedValues(), *layer);
