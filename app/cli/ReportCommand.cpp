@@ -91,14 +91,7 @@ int ReportCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--project %1: the project has no zone to report on").arg(projectPath));
         const studio::ProjectZone &projectZone = project.zones[static_cast<size_t>(zone)];
 
-        ReportRequest request;
-        request.projectName = project.name;
-        request.zoneName = projectZone.name;
-        request.streets = project.streets;
-        request.crimes = project.crimes;
-        request.zone = projectZone.source;
-        request.grid = project.scenario;
-        request.filter = project.filter;
+        ReportRequest request = studio::ReportJob::projectRequest(project, zone);
         request.shiftStart = shiftStart;
         request.scenario = scenario;
         if (!runDir.isEmpty()) {
@@ -123,7 +116,7 @@ int ReportCommand::run(const QStringList &args)
         renderer.setStyle(project.style);
         renderer.setZones({result->zone});
         renderer.setSelectedZone(0);
-        const studio::ReportCurves curves = request.runDir.isEmpty() ? studio::ReportCurves{} : studio::ReportJob::runCurves(request.runDir);
+        const studio::ReportCurves curves = studio::ReportJob::runCurves(request.runDir);
 
         const QString pdf = studio::ReportJob::pdfPath(outPath), html = studio::ReportJob::htmlPath(outPath);
         const int pages = studio::ReportJob::write(request, renderer, curves, pdf, html);

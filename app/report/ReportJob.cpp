@@ -54,8 +54,25 @@ bool ReportJob::applyRun(const QString &runDir, ReportRequest &request)
     return true;
 }
 
+ReportRequest ReportJob::projectRequest(const StudioProject &project, int zone)
+{
+    ReportRequest request;
+    request.projectName = project.name;
+    if (zone >= 0 && zone < static_cast<int>(project.zones.size())) {
+        request.zoneName = project.zones[static_cast<size_t>(zone)].name;
+        request.zone = project.zones[static_cast<size_t>(zone)].source;
+    }
+    request.streets = project.streets;
+    request.crimes = project.crimes;
+    request.grid = project.scenario;
+    request.filter = project.filter;
+    return request;
+}
+
 ReportCurves ReportJob::runCurves(const QString &runDir)
 {
+    if (runDir.isEmpty())
+        return {};
     TrainingCurves curves;
     curves.load(runDir);
     return ReportWriter::renderCurves(curves);

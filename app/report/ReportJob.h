@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ReportWriter.h"
+#include "StudioProject.h"
 #include "report/ReportBuilder.h"
 
 #include <QString>
@@ -24,8 +25,11 @@ public:
 
     // The run's scenario, seed, method and folder into the request (false: no readable config.json).
     static bool applyRun(const QString &runDir, ReportRequest &request);
-    // The run's training curves as the report draws them (empty without records).
+    // The run's training curves as the report draws them (empty without a run or records).
     static ReportCurves runCurves(const QString &runDir);
+    // The project's part of a request: its name, sources, grid parameters and crime filter, and
+    // zone `zone` (its name and source; an index out of range leaves both empty).
+    static ReportRequest projectRequest(const StudioProject &project, int zone);
     // Writes pdf, html and html's files folder (with cells.jsonl). Returns the PDF's page count;
     // throws PatrolError naming the file.
     static int write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf,

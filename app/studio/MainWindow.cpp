@@ -395,7 +395,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
         reportError(e.message());
         return false;
     }
-    const ReportCurves curves = ReportRequestFactory::curves(request);
+    const ReportCurves curves = ReportJob::runCurves(request.runDir);
     if (!m_reportTask->start(path, std::move(request), m_map->renderer(), curves))
         return false;
     statusBar()->showMessage(tr("Writing the report %1…").arg(QDir::toNativeSeparators(ReportJob::pdfPath(path))));

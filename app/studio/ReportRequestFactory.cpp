@@ -13,26 +13,16 @@ ReportRequest ReportRequestFactory::fromProject(const StudioProject &project, st
 {
     if (!result || result->cells.zoneNodeCount() == 0)
         throw PatrolError(tr("Report: there is no grid with zone cells yet; build the grid first"));
-    ReportRequest request;
-    request.projectName = project.name;
-    request.zoneName = result->zone.name;
-    if (project.selectedZone >= 0 && project.selectedZone < static_cast<int>(project.zones.size())) {
-        const ProjectZone &zone = project.zones[static_cast<size_t>(project.selectedZone)];
-        if (!zone.name.isEmpty())
-            request.zoneName = zone.name;
-        request.zone = zone.source;
-    }
-    request.streets = project.streets;
-    request.crimes = project.crimes;
-    request.grid = project.scenario;
-    request.filter = project.filter;
+    ReportRequest request = ReportJob::projectRequest(project, project.selectedZone);
+    if (request.zoneName.isEmpty())
+        request.zoneName = result->zone.name;
     request.result = std::move(result);
     request.scenario = training.scenario;
     request.seed = training.seed;
     request.table = table;
     request.shiftStart = options.shiftStart;
 
-    // The chosen run: its scenario and seed (and, in curves(), its training curves).
+    // The chosen run: its scenario and seed (ReportJob::runCurves draws its curves).
     QString runDir = options.runDir;
     if (runDir.isEmpty() && options.useRun)
         runDir = currentRunDir;
@@ -46,11 +36,6 @@ ReportRequest ReportRequestFactory::fromProject(const StudioProject &project, st
     if (options.seed)
         request.seed = *options.seed;
     return request;
-}
-
-ReportCurves ReportRequestFactory::curves(const ReportRequest &request)
-{
-    return request.runDir.isEmpty() ? ReportCurves{} : ReportJob::runCurves(request.runDir);
 }
 
 } // namespace patrol::studio

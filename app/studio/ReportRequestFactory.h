@@ -45,8 +45,6 @@ public:
     static ReportRequest fromProject(const StudioProject &project, std::shared_ptr<const GridBuildResult> result,
                                      const TrainerSettings &training, const ComparisonTable &table, const QString &currentRunDir,
                                      const ReportOptions &options);
-    // The training curves of the request's run (none without a run).
-    static ReportCurves curves(const ReportRequest &request);
 };
 
 } // namespace patrol::studio
