@@ -9,5 +9,3 @@ add_library(patrol_report SHARED
 )
 target_include_directories(patrol_report PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(patrol_report PUBLIC patrol_options patrol_core patrol_render Qt6::Gui Qt6::Svg)
-target_precompile_headers(patrol_report PRIVATE <QtGui/QtGui> <QtSvg/QtSvg>)
-patrol_ccache_pch(patrol_report)

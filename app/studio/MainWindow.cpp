@@ -254,6 +254,18 @@ void MainWindow::showGrid(const std::shared_ptr<const GridBuildResult> &result)
         else
             m_map->zoomToLayer(MapLayer::Zones);
     }
+    // The docks follow in an event of their own: a city-sized grid's map and docks together would
+    // hold the GUI thread for too long at once. The session's newest grid is the one they get.
+    if (!std::exchange(m_docksPending, true))
+        QTimer::singleShot(0, this, &MainWindow::showGridInDocks);
+}
+
+void MainWindow::showGridInDocks()
+{
+    m_docksPending = false;
+    const std::shared_ptr<const GridBuildResult> result = m_session->result();
+    if (!result)
+        return;
     m_scenario->filterPanel()->setCrimes(result->crimes);
     // The docks share the session's cells and its one graph of them.
     const std::shared_ptr<const CellTable> cells = m_session->cells();

@@ -115,6 +115,7 @@ private:
     void connectDocks();
     void showProject();
     void showGrid(const std::shared_ptr<const GridBuildResult> &result);
+    void showGridInDocks();
     void showZones();
     void showSelectedZone(int row);
     void updateTitle();
@@ -148,6 +149,7 @@ private:
     ReportTask *m_reportTask = nullptr;
     QTimer *m_autosaveTimer = nullptr;
     bool m_zoomed = false; // the map zoomed to the project's first grid
+    bool m_docksPending = false; // showGridInDocks queued
 };
 
 } // namespace patrol::studio

@@ -38,10 +38,14 @@ TeachingLesson::TeachingLesson(Studio studio, QObject *parent)
     // started from the panel, an evaluation run from its dock.
     connect(m_studio.session->zoneModel(), &QAbstractItemModel::rowsInserted, this, [this] { markDone(TeachingStep::Id::Zone); });
     connect(m_studio.session, &StudioSession::gridChanged, this, [this](const std::shared_ptr<const GridBuildResult> &result) {
-        if (result && result->cells.size() > 0)
-            markDone(TeachingStep::Id::Grid);
-        else if (result)
-            markDone(TeachingStep::Id::Data);
+        // The docks take a new grid in an event after this one (MainWindow::showGridInDocks):
+        // the next step uses them, so the step is done once they have it.
+        QMetaObject::invokeMethod(this, [this, result] {
+            if (result && result->cells.size() > 0)
+                markDone(TeachingStep::Id::Grid);
+            else if (result)
+                markDone(TeachingStep::Id::Data);
+        }, Qt::QueuedConnection);
     });
     connect(m_studio.training, &TrainingDock::runStarted, this, [this](const QString &runDir) { m_runDir = runDir; });
     connect(m_studio.training, &TrainingDock::runFinished, this, [this](const QString &runDir, bool canceled) {

@@ -16,7 +16,8 @@ add_library(patrol_learn_torch OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.cpp ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.h
   ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.cpp ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.h
 )
-set_target_properties(patrol_learn_torch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No QObject in these units: no moc run, and no moc unit that would load the large header.
+set_target_properties(patrol_learn_torch PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
 target_include_directories(patrol_learn_torch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_learn_torch PRIVATE patrol_options Qt6::Core Eigen3::Eigen ${TORCH_LIBRARIES})
 target_precompile_headers(patrol_learn_torch PRIVATE <torch/torch.h>)
