@@ -4,6 +4,7 @@
 #include "PatrolError.h"
 #include "env/PatrolGraph.h"
 #include "eval/PatrolCountStudy.h"
+#include "learn/RunFolder.h"
 
 #include <QDir>
 #include <QFile>
@@ -30,10 +31,12 @@ void writeText(const QString &flag, const QString &path, const QByteArray &bytes
 // A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.
 StudyMethod trainedMethod(const QString &runDir)
 {
-    QFile file(QDir(runDir).filePath(QStringLiteral("config.json")));
-    if (!file.open(QIODevice::ReadOnly))
+    QJsonObject config;
+    try {
+        config = RunFolder(runDir).readConfig();
+    } catch (const PatrolError &) {
         throw PatrolError(QStringLiteral("--policy %1: not a trained run folder (no readable config.json)").arg(runDir));
-    const QJsonObject config = QJsonDocument::fromJson(file.readAll()).object();
+    }
     if (!config.value(QStringLiteral("scenario")).isObject())
         throw PatrolError(QStringLiteral("--policy %1: config.json has no \"scenario\" object").arg(runDir));
     const ScenarioConfig trained = ScenarioConfig::fromJson(config.value(QStringLiteral("scenario")).toObject());

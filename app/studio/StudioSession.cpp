@@ -6,7 +6,6 @@
 #include "env/PatrolGraph.h"
 #include "grid/GridExport.h"
 #include "grid/PointTransformer.h"
-#include "synth/SyntheticCity.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -74,7 +73,7 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     m_zones = new ZoneListModel(this);
     m_zoneEditor = new ZoneEditor(m_zones, this);
     m_exportTask = new StudioTask<QString>(this);
-    m_cityTask = new StudioTask<QString>(this);
+    m_cityTask = new StudioTask<SyntheticCityResult>(this);
 
     connect(m_zones, &ZoneListModel::zonesChanged, this, &StudioSession::onZonesChanged);
     connect(m_zoneEditor, &ZoneEditor::zonesAdded, this, &StudioSession::selectAddedZone);
@@ -272,24 +271,15 @@ bool StudioSession::newSyntheticCity(const SyntheticCityConfig &config, const QS
     // SyntheticCity writes a temporary file and renames it over the target: a failed generation
     // leaves no half-written city behind.
     m_cityTask->startJob(
-        [config, gpkg](Feedback *feedback) {
-            SyntheticCity::generate(config, gpkg, feedback);
-            return gpkg;
-        },
-        [this, zoneName = config.zoneName, projectPath, name](const QString &written) {
+        [config, gpkg](Feedback *feedback) { return SyntheticCity::generate(config, gpkg, feedback); },
+        [this, zoneName = config.zoneName, projectPath, name](const SyntheticCityResult &city) {
+            // The city's layers, as SyntheticCityResult::gridRequest names them.
+            const GridRequest layers = city.gridRequest();
             StudioProject project;
             project.name = name;
-            project.streets.path = written;
-            project.streets.layer = QStringLiteral("streets");
-            project.crimes.path = written;
-            project.crimes.layer = QStringLiteral("crimes");
-            project.crimes.typeField = QStringLiteral("type");
-            project.crimes.dateField = QStringLiteral("date");
-            ProjectZone zone;
-            zone.name = zoneName;
-            zone.source.path = written;
-            zone.source.layer = QStringLiteral("zone");
-            project.zones.push_back(zone);
+            project.streets = layers.streets;
+            project.crimes = layers.crimes;
+            project.zones.push_back(ProjectZone{zoneName, layers.zone});
             try {
                 project.save(projectPath);
             } catch (const PatrolError &e) {

@@ -4,6 +4,7 @@
 #include "StudioProject.h"
 #include "StudioTask.h"
 #include "grid/GridBuildResult.h"
+#include "synth/SyntheticCity.h"
 
 #include <QObject>
 #include <QPointF>
@@ -166,7 +167,7 @@ private:
     std::shared_ptr<const PatrolGraph> m_graph;
     std::unique_ptr<PointTransformer> m_toLonLat;
     StudioTask<QString> *m_exportTask = nullptr;   // result: the written path
-    StudioTask<QString> *m_cityTask = nullptr;     // result: the generated GeoPackage
+    StudioTask<SyntheticCityResult> *m_cityTask = nullptr; // result: the generated GeoPackage
 };
 
 } // namespace patrol::studio
