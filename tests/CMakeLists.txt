@@ -1,20 +1,22 @@
 # One Qt Test class per file; each is its own executable registered with CTest.
-# Test data: PATROL_TEST_DATA (committed fixtures) and PATROL_SAMPLE_DATA (fetched by scripts/setup.sh).
+# Test data: TestPaths.h (committed fixtures in tests/data, the sample fetched by scripts/setup.sh).
 # The tests' own code is light (the work happens in the -O3 libraries): -O1 compiles it faster.
 set(PATROL_TEST_OPTIONS -O1)
-set(PATROL_TEST_DEFINITIONS
-  PATROL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PATROL_SAMPLE_DATA="${PROJECT_SOURCE_DIR}/data/samples"
-  PATROL_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
-  PATROL_BINARY_DIR="${CMAKE_BINARY_DIR}/bin"
-  PATROL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PATROL_BUILD_DIR="${CMAKE_BINARY_DIR}")
+# Where the tests find their data, read at run time (TestPaths.h): compiled-in paths would differ
+# from clone to clone and defeat the compiler cache.
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/bin/test-paths.txt CONTENT
+"test_data=${CMAKE_CURRENT_SOURCE_DIR}/data
+sample_data=${PROJECT_SOURCE_DIR}/data/samples
+resources=${PROJECT_SOURCE_DIR}/resources
+source_dir=${PROJECT_SOURCE_DIR}
+binary_dir=${CMAKE_BINARY_DIR}/bin
+build_dir=${CMAKE_BINARY_DIR}
+")
 
 # The studio's tests all parse Qt Test and Qt Widgets: one precompiled header, built once with the
 # same definitions and libraries as those tests and reused by each of them.
 add_library(patrol_test_pch OBJECT PrecompiledHeader.cpp)
 target_link_libraries(patrol_test_pch PRIVATE patrol_options Qt6::Test patrol_app)
-target_compile_definitions(patrol_test_pch PRIVATE ${PATROL_TEST_DEFINITIONS})
 target_compile_options(patrol_test_pch PRIVATE ${PATROL_TEST_OPTIONS})
 target_precompile_headers(patrol_test_pch PRIVATE <QtTest/QtTest> <QtWidgets/QtWidgets>)
 patrol_ccache_pch(patrol_test_pch)
@@ -23,7 +25,6 @@ function(patrol_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE patrol_options Qt6::Test ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE ${PATROL_TEST_DEFINITIONS})
   target_compile_options(${name} PRIVATE ${PATROL_TEST_OPTIONS})
   if("patrol_app" IN_LIST ARG_LIBS)
     target_precompile_headers(${name} REUSE_FROM patrol_test_pch)

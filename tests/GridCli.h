@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QString>
 #include <QStringList>
+#include "TestPaths.h"
 
 namespace patrol::test {
 
@@ -18,7 +19,7 @@ struct CliRun
 inline CliRun runPatrol(const QStringList &arguments)
 {
     QProcess process;
-    process.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), arguments);
+    process.start(TestPaths::binaryDir(u"/patrol"), arguments);
     CliRun run;
     if (!process.waitForFinished(120000))
         return run;

@@ -3,6 +3,7 @@
 // data/samples/mesa, and our zone (resources/samples/mesa/zone.geojson).
 
 #include "grid/GridRequest.h"
+#include "TestPaths.h"
 
 namespace patrol::test {
 
@@ -10,9 +11,9 @@ namespace patrol::test {
 inline GridRequest mesaSampleRequest()
 {
     GridRequest request;
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-    request.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+    request.zone.path = TestPaths::resources(u"/samples/mesa/zone.geojson");
     return request;
 }
 

@@ -1,5 +1,6 @@
 #include "CellTable.h"
 #include "PatrolError.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -22,7 +23,7 @@ private Q_SLOTS:
 
 void TestCellTable::readsReferenceTable()
 {
-    const CellTable table = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    const CellTable table = CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
     QCOMPARE(table.size(), 311);
     // First line of the file: node 0 at (73965, 8442), 1 crime, est 83.33333333333334.
     QCOMPARE(table.cell(0).row, 73965);
@@ -35,7 +36,7 @@ void TestCellTable::readsReferenceTable()
 
 void TestCellTable::roundTripsBitForBit()
 {
-    const QString source = QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl");
+    const QString source = TestPaths::testData(u"/mesa-reference/cells.jsonl");
     const CellTable table = CellTable::readJsonl(source);
     QTemporaryDir dir;
     const QString copy = dir.filePath(QStringLiteral("cells.jsonl"));

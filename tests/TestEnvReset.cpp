@@ -4,6 +4,7 @@
 #include "env/BatchedPatrolEnv.h"
 #include "env/EvaluationRunner.h"
 #include "env/RandomPolicy.h"
+#include "TestPaths.h"
 
 #include <QTest>
 
@@ -40,7 +41,7 @@ private:
 
 void TestEnvReset::initTestCase()
 {
-    m_mesa = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    m_mesa = CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
 }
 
 void TestEnvReset::randomStartsAreUniform()

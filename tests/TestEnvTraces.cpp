@@ -1,5 +1,6 @@
 #include "CellTable.h"
 #include "env/BatchedPatrolEnv.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -27,8 +28,8 @@ private:
 
 void TestEnvTraces::initTestCase()
 {
-    m_cells = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
-    QFile file(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/traces.json"));
+    m_cells = CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
+    QFile file(TestPaths::testData(u"/mesa-reference/traces.json"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     m_cases = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("cases")).toArray();
     QCOMPARE(m_cases.size(), 4);

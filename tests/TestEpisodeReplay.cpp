@@ -14,6 +14,7 @@
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
 #include "grid/GridBuilder.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -55,7 +56,7 @@ private:
 void TestEpisodeReplay::initTestCase()
 {
     GDALAllRegister();
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     const CellTable cells = GridBuilder::build(request).cells;

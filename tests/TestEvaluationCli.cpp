@@ -1,6 +1,7 @@
 #include "CellTable.h"
 #include "cli/CliCommand.h"
 #include "TestEnvFixtures.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -44,7 +45,7 @@ private:
     QJsonObject readJson(const QString &path) const;
 
     QTemporaryDir m_dir;
-    QString m_cells = QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl");
+    QString m_cells = TestPaths::testData(u"/mesa-reference/cells.jsonl");
 };
 
 void TestEvaluationCli::initTestCase()
@@ -191,7 +192,7 @@ void TestEvaluationCli::smallZonePrintsNotAvailable()
 
 void TestEvaluationCli::traceMatchesReference()
 {
-    QFile file(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/traces.json"));
+    QFile file(TestPaths::testData(u"/mesa-reference/traces.json"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QJsonArray cases = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("cases")).toArray();
     const QJsonObject ref = cases[3].toObject(); // N5 L1 with masked actions

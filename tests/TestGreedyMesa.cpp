@@ -3,6 +3,7 @@
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QTest>
@@ -29,7 +30,7 @@ private:
 void TestGreedyMesa::initTestCase()
 {
     GDALAllRegister();
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     m_cells = GridBuilder::build(request).cells;

@@ -2,6 +2,7 @@
 #include "CellTable.h"
 #include "GridCli.h"
 #include "grid/GridBuilder.h"
+#include "TestPaths.h"
 
 #include <QDir>
 #include <QJsonDocument>
@@ -27,9 +28,9 @@ private Q_SLOTS:
         const QString cells = dir.filePath(QStringLiteral("cells.jsonl"));
         const QString gpkg = dir.filePath(QStringLiteral("grid.gpkg"));
         const QString stats = dir.filePath(QStringLiteral("stats.json"));
-        const CliRun run = runPatrol({QStringLiteral("grid"), QStringLiteral("--streets"), QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"),
-                                      QStringLiteral("--crimes"), QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp"), QStringLiteral("--zone"),
-                                      QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson"), QStringLiteral("--out"), cells,
+        const CliRun run = runPatrol({QStringLiteral("grid"), QStringLiteral("--streets"), TestPaths::sampleData(u"/mesa/streets.shp"),
+                                      QStringLiteral("--crimes"), TestPaths::sampleData(u"/mesa/crimes.shp"), QStringLiteral("--zone"),
+                                      TestPaths::resources(u"/samples/mesa/zone.geojson"), QStringLiteral("--out"), cells,
                                       QStringLiteral("--gpkg"), gpkg, QStringLiteral("--stats"), stats});
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         // The table, as printed.

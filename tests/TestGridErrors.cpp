@@ -1,5 +1,6 @@
 #include "GridCli.h"
 #include "GridFixture.h"
+#include "TestPaths.h"
 
 #include <QDir>
 #include <QFile>
@@ -27,18 +28,18 @@ private:
         f.write(content);
     }
 
-    static QStringList mesa(const QString &streets = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"),
-                            const QString &crimes = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp"))
+    static QStringList mesa(const QString &streets = TestPaths::sampleData(u"/mesa/streets.shp"),
+                            const QString &crimes = TestPaths::sampleData(u"/mesa/crimes.shp"))
     {
         return {QStringLiteral("--streets"), streets, QStringLiteral("--crimes"), crimes};
     }
-    static QStringList mesaZone() { return {QStringLiteral("--zone"), QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson")}; }
+    static QStringList mesaZone() { return {QStringLiteral("--zone"), TestPaths::resources(u"/samples/mesa/zone.geojson")}; }
 
 private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());
-        const QString sample = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/");
+        const QString sample = TestPaths::sampleData(u"/mesa/");
         // Streets without their .prj (no CRS), and a truncated copy (the .shp cut to 60 %).
         for (const char *ext : {"shp", "shx", "dbf"})
             QVERIFY(QFile::copy(sample + QStringLiteral("streets.") + QLatin1String(ext), path(QStringLiteral("noprj.") + QLatin1String(ext))));
@@ -78,30 +79,30 @@ private Q_SLOTS:
                                          << QStringList{QStringLiteral("garbage.gpkg"), QStringLiteral("GDAL cannot open it")};
         QTest::newRow("truncated shapefile") << (mesa(path(QStringLiteral("cut.shp"))) + mesaZone())
                                              << QStringList{QStringLiteral("cut.shp"), QStringLiteral("truncated or damaged")};
-        QTest::newRow("no line features") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")) + mesaZone())
+        QTest::newRow("no line features") << (mesa(TestPaths::sampleData(u"/mesa/crimes.shp")) + mesaZone())
                                           << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("no line features")};
-        QTest::newRow("no point features") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")) + mesaZone())
+        QTest::newRow("no point features") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), TestPaths::sampleData(u"/mesa/streets.shp")) + mesaZone())
                                            << QStringList{QStringLiteral("streets.shp"), QStringLiteral("no point features")};
         QTest::newRow("no CRS") << (mesa(path(QStringLiteral("noprj.shp"))) + mesaZone())
                                 << QStringList{QStringLiteral("noprj.shp"), QStringLiteral("has no CRS"), QStringLiteral("--streets-crs")};
-        QTest::newRow("CSV without CRS") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), path(QStringLiteral("notnum.csv"))) + mesaZone())
+        QTest::newRow("CSV without CRS") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), path(QStringLiteral("notnum.csv"))) + mesaZone())
                                          << QStringList{QStringLiteral("notnum.csv"), QStringLiteral("--crimes-crs")};
-        QTest::newRow("CSV columns missing") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), path(QStringLiteral("cols.csv"))) + mesaZone()
+        QTest::newRow("CSV columns missing") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), path(QStringLiteral("cols.csv"))) + mesaZone()
                                                  + QStringList{QStringLiteral("--crimes-crs"), QStringLiteral("EPSG:4326")})
                                              << QStringList{QStringLiteral("cols.csv"), QStringLiteral("no x coordinate column"), QStringLiteral("--crimes-x")};
-        QTest::newRow("CSV named column missing") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), path(QStringLiteral("cols.csv"))) + mesaZone()
+        QTest::newRow("CSV named column missing") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), path(QStringLiteral("cols.csv"))) + mesaZone()
                                                       + QStringList{QStringLiteral("--crimes-crs"), QStringLiteral("EPSG:4326"), QStringLiteral("--crimes-x"), QStringLiteral("east"),
                                                                     QStringLiteral("--crimes-y"), QStringLiteral("b")})
                                                   << QStringList{QStringLiteral("cols.csv"), QStringLiteral("no column \"east\" (--crimes-x)")};
-        QTest::newRow("CSV not numeric") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), path(QStringLiteral("notnum.csv"))) + mesaZone()
+        QTest::newRow("CSV not numeric") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), path(QStringLiteral("notnum.csv"))) + mesaZone()
                                              + QStringList{QStringLiteral("--crimes-crs"), QStringLiteral("EPSG:4326")})
                                          << QStringList{QStringLiteral("notnum.csv"), QStringLiteral("row 3"), QStringLiteral("\"abc\""), QStringLiteral("expected a number")};
-        QTest::newRow("CSV out of range") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), path(QStringLiteral("range.csv"))) + mesaZone()
+        QTest::newRow("CSV out of range") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), path(QStringLiteral("range.csv"))) + mesaZone()
                                               + QStringList{QStringLiteral("--crimes-crs"), QStringLiteral("EPSG:4326")})
                                           << QStringList{QStringLiteral("range.csv"), QStringLiteral("row 2"), QStringLiteral("out of range")};
         QTest::newRow("zone not a polygon") << (mesa() + QStringList{QStringLiteral("--zone-wkt"), QStringLiteral("LINESTRING(-111.83 33.41, -111.82 33.42)")})
                                             << QStringList{QStringLiteral("--zone-wkt"), QStringLiteral("not a polygon")};
-        QTest::newRow("zone file not a polygon") << (mesa() + QStringList{QStringLiteral("--zone"), QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")})
+        QTest::newRow("zone file not a polygon") << (mesa() + QStringList{QStringLiteral("--zone"), TestPaths::sampleData(u"/mesa/crimes.shp")})
                                                  << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("not a polygon")};
         QTest::newRow("zone empty") << (mesa() + QStringList{QStringLiteral("--zone-wkt"), QStringLiteral("POLYGON EMPTY")})
                                     << QStringList{QStringLiteral("--zone-wkt"), QStringLiteral("empty")};

@@ -2,6 +2,7 @@
 #include "PatrolError.h"
 #include "grid/GdalSupport.h"
 #include "grid/GridBuilder.h"
+#include "TestPaths.h"
 
 #include <QTemporaryDir>
 #include <QJsonDocument>
@@ -29,9 +30,9 @@ private:
     static GridRequest mesaRequest()
     {
         GridRequest r;
-        r.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-        r.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
-        r.zone.path = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+        r.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+        r.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+        r.zone.path = TestPaths::resources(u"/samples/mesa/zone.geojson");
         return r;
     }
 
@@ -39,7 +40,7 @@ private Q_SLOTS:
     void initTestCase()
     {
         GDALAllRegister();
-        if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+        if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
             QFAIL("sample data missing: run scripts/setup.sh");
     }
 
@@ -76,7 +77,7 @@ private Q_SLOTS:
         GridRequest request = mesaRequest();
         request.parameters.snapDistance = 0.0;
         const GridBuildResult r = GridBuilder::build(request);
-        const CellTable reference = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+        const CellTable reference = CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
         QCOMPARE(r.cells.size(), reference.size());
         for (int k = 0; k < reference.size(); ++k) {
             const QByteArray ours = CellTable::toJsonLine(r.cells.cell(k));
@@ -126,7 +127,7 @@ private Q_SLOTS:
         const QString csv = dir.filePath(QStringLiteral("crimes.csv"));
         QString crsWkt;
         {
-            GDALDatasetUniquePtr in(GDALDataset::Open(PATROL_SAMPLE_DATA "/mesa/crimes.shp", GDAL_OF_VECTOR));
+            GDALDatasetUniquePtr in(GDALDataset::Open(TestPaths::sampleData(u"/mesa/crimes.shp").toUtf8().constData(), GDAL_OF_VECTOR));
             QVERIFY(in);
             OGRLayer *layer = in->GetLayer(0);
             char *wkt = nullptr;
@@ -179,7 +180,7 @@ private Q_SLOTS:
     // .osm.bz2); none of them is an area, so all 31 come through the `lines` layer.
     void osmInput()
     {
-        const QString osm = QStringLiteral(PATROL_SAMPLE_DATA "/oakland/West-Oakland.osm.bz2");
+        const QString osm = TestPaths::sampleData(u"/oakland/West-Oakland.osm.bz2");
         // The zone: the data's own extent, shrunk by a quarter on every side, in EPSG:4326.
         OGREnvelope extent;
         {
@@ -196,7 +197,7 @@ private Q_SLOTS:
         const double x0 = extent.MinX + w / 4, x1 = extent.MaxX - w / 4, y0 = extent.MinY + h / 4, y1 = extent.MaxY - h / 4;
         GridRequest request;
         request.streets.path = osm;
-        request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp"); // far away: all dropped
+        request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp"); // far away: all dropped
         request.zone.wkt = QStringLiteral("POLYGON((%1 %2, %3 %2, %3 %4, %1 %4, %1 %2))")
                                .arg(x0, 0, 'g', 17).arg(y0, 0, 'g', 17).arg(x1, 0, 'g', 17).arg(y1, 0, 'g', 17);
         const GridBuildResult r = GridBuilder::build(request);

@@ -10,6 +10,7 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+#include "TestPaths.h"
 
 class TestInstall : public QObject
 {
@@ -61,7 +62,7 @@ void TestInstall::initTestCase()
     const QString staging = m_scratch.filePath(QStringLiteral("staging"));
     int code = 0;
     const QString output = run(QStringLiteral(PATROL_CMAKE_COMMAND),
-                               {QStringLiteral("--install"), QStringLiteral(PATROL_BUILD_DIR), QStringLiteral("--prefix"), staging}, &code);
+                               {QStringLiteral("--install"), TestPaths::buildDir(), QStringLiteral("--prefix"), staging}, &code);
     QVERIFY2(code == 0, qPrintable(output));
     // Moved after the install: what the programs find, they find relative to themselves.
     m_prefix = m_scratch.filePath(QStringLiteral("moved/prefix"));
@@ -107,7 +108,7 @@ void TestInstall::rpathIsRelative()
     const QRegularExpressionMatch m = QRegularExpression(QStringLiteral(R"((?:RUNPATH|RPATH)\)\s+Library (?:runpath|rpath): \[([^\]]*)\])")).match(dynamic);
     QVERIFY2(m.hasMatch(), qPrintable(dynamic));
     QVERIFY2(m.captured(1).startsWith(QLatin1String("$ORIGIN/../")), qPrintable(m.captured(1)));
-    QVERIFY2(!m.captured(1).contains(QLatin1String(PATROL_BUILD_DIR)), qPrintable(m.captured(1)));
+    QVERIFY2(!m.captured(1).contains(TestPaths::buildDir()), qPrintable(m.captured(1)));
 }
 
 void TestInstall::studioOpensTheInstalledSample()
@@ -126,7 +127,7 @@ void TestInstall::studioOpensTheInstalledSample()
 void TestInstall::cliFindsItsData()
 {
     // `patrol bench env` defaults to the installed Mesa reference cells: M = one node per line.
-    QFile cells(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QFile cells(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
     QVERIFY(cells.open(QIODevice::ReadOnly));
     int nodes = 0;
     for (const QByteArray &line : cells.readAll().split('\n'))
@@ -144,7 +145,7 @@ void TestInstall::debianPackage()
     const QString out = m_scratch.filePath(QStringLiteral("deb"));
     int code = 0;
     QString output = run(QStringLiteral(PATROL_CPACK_COMMAND), {QStringLiteral("-G"), QStringLiteral("DEB"), QStringLiteral("-B"), out,
-                                                              QStringLiteral("--config"), QStringLiteral(PATROL_BUILD_DIR "/CPackConfig.cmake")},
+                                                              QStringLiteral("--config"), TestPaths::buildDir(u"/CPackConfig.cmake")},
                          &code, 300000);
     QVERIFY2(code == 0, qPrintable(output));
     const QStringList debs = QDir(out).entryList({QStringLiteral("*.deb")}, QDir::Files);

@@ -11,6 +11,7 @@
 #include "env/PatrolGraph.h"
 #include "eval/PatrolCountStudy.h"
 #include "grid/GridBuilder.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -51,9 +52,9 @@ private:
 void TestPatrolCountStudy::initTestCase()
 {
     GDALAllRegister();
-    m_reference = CellTable::readJsonl(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    m_reference = CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
     QVERIFY(m_reference.size() > 100);
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     m_mesa = GridBuilder::build(request).cells;
@@ -326,7 +327,7 @@ void TestPatrolCountStudy::cli()
 {
     // `patrol study` writes what PatrolCountStudy::run computes for the same seed.
     QTemporaryDir dir;
-    const QString cells = QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl");
+    const QString cells = TestPaths::testData(u"/mesa-reference/cells.jsonl");
     const QString json = dir.filePath(QStringLiteral("study.json"));
     const QString table = dir.filePath(QStringLiteral("table.md"));
     const test::CliRun run = test::runPatrol({QStringLiteral("study"), QStringLiteral("--cells"), cells, QStringLiteral("--agents"), QStringLiteral("2,4"),

@@ -6,6 +6,7 @@
 #include "GridCli.h"
 #include "MesaSample.h"
 #include "TestLearnFixtures.h"
+#include "TestPaths.h"
 
 #include "CellTable.h"
 #include "studio/EvaluationDock.h"
@@ -65,7 +66,7 @@ void TestPolicyChoice::initTestCase()
 {
     GDALAllRegister();
     QVERIFY(m_dir.isValid());
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     m_result = std::make_shared<const GridBuildResult>(GridBuilder::build(patrol::test::mesaSampleRequest()));
     m_cells = std::make_shared<const CellTable>(m_result->cells);

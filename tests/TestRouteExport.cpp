@@ -11,6 +11,7 @@
 #include "eval/EpisodeReplay.h"
 #include "eval/RouteExport.h"
 #include "grid/GridBuilder.h"
+#include "TestPaths.h"
 
 #include <QDir>
 #include <QFile>
@@ -48,7 +49,7 @@ private:
 void TestRouteExport::initTestCase()
 {
     GDALAllRegister();
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     const GridBuildResult result = GridBuilder::build(request);

@@ -16,6 +16,7 @@
 #include "TestLearnFixtures.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
+#include "TestPaths.h"
 
 #include <QAbstractItemModelTester>
 #include <QCheckBox>
@@ -121,7 +122,7 @@ private:
 
 void TestStudioEvaluation::initTestCase()
 {
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     m_mesa = std::make_shared<const CellTable>(GridBuilder::build(request).cells);

@@ -1,6 +1,7 @@
 // Data import in the studio: File > Open streets / crimes, the layer chooser's listing, files
 // dropped on the map, on the real Mesa sample (and a two-layer GeoPackage written from it).
 #include "TestStudioFixtures.h"
+#include "TestPaths.h"
 
 #include "MapView.h"
 #include "grid/VectorLayerInfo.h"
@@ -89,7 +90,7 @@ void TestStudioImport::initTestCase()
         GDALDatasetUniquePtr out(gpkg->Create(m_gpkg.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
         QVERIFY(out);
         for (const char *name : {"streets", "crimes"}) {
-            const QByteArray src = QByteArray(PATROL_SAMPLE_DATA "/mesa/") + name + ".shp";
+            const QByteArray src = TestPaths::sampleData(u"/mesa/").toUtf8() + name + ".shp";
             GDALDatasetUniquePtr in(GDALDataset::Open(src.constData(), GDAL_OF_VECTOR));
             QVERIFY(in);
             QVERIFY(out->CopyLayer(in->GetLayer(0), name));
@@ -98,7 +99,7 @@ void TestStudioImport::initTestCase()
     // A polygon layer: a square of 200 ft around the first Mesa crime, in the crimes' CRS.
     m_zones = m_data.filePath(QStringLiteral("zones.gpkg"));
     {
-        GDALDatasetUniquePtr in(GDALDataset::Open(PATROL_SAMPLE_DATA "/mesa/crimes.shp", GDAL_OF_VECTOR));
+        GDALDatasetUniquePtr in(GDALDataset::Open(TestPaths::sampleData(u"/mesa/crimes.shp").toUtf8().constData(), GDAL_OF_VECTOR));
         QVERIFY(in);
         OGRLayer *crimes = in->GetLayer(0);
         crimes->ResetReading();
@@ -162,9 +163,9 @@ void TestStudioImport::listsLayers_data()
     const int line = int(VectorLayerInfo::Kind::Line);
     const int point = int(VectorLayerInfo::Kind::Point);
     // expected.md: 293 street lines, 287 crime points.
-    QTest::newRow("streets.shp") << QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp") << QStringList{QStringLiteral("streets")}
+    QTest::newRow("streets.shp") << TestPaths::sampleData(u"/mesa/streets.shp") << QStringList{QStringLiteral("streets")}
                                  << QList<int>{line} << QList<qlonglong>{293};
-    QTest::newRow("crimes.shp") << QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp") << QStringList{QStringLiteral("crimes")}
+    QTest::newRow("crimes.shp") << TestPaths::sampleData(u"/mesa/crimes.shp") << QStringList{QStringLiteral("crimes")}
                                 << QList<int>{point} << QList<qlonglong>{287};
     QTest::newRow("two-layer gpkg") << QString() << QStringList{QStringLiteral("streets"), QStringLiteral("crimes")}
                                     << QList<int>{line, point} << QList<qlonglong>{293, 287};
@@ -203,8 +204,8 @@ void TestStudioImport::layerDialogPreselectsTheWantedKind()
 
 void TestStudioImport::openStreetsAndCrimesRebuild()
 {
-    const QString streets = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    const QString crimes = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
+    const QString streets = TestPaths::sampleData(u"/mesa/streets.shp");
+    const QString crimes = TestPaths::sampleData(u"/mesa/crimes.shp");
     QVERIFY(m_window->importer()->openStreets(streets));
     QVERIFY(waitForRequests(2));
     QCOMPARE(m_log->last().streets.path, QFileInfo(streets).absoluteFilePath());
@@ -256,16 +257,16 @@ void TestStudioImport::droppedFilesGoByGeometry()
     const int zonesBefore = m_window->session()->zoneModel()->rowCount();
     // A real drop event on the map: streets.shp (lines), crimes.shp (points), zones.gpkg (polygons).
     auto *mime = new QMimeData;
-    mime->setUrls({QUrl::fromLocalFile(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")),
-                   QUrl::fromLocalFile(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")), QUrl::fromLocalFile(m_zones)});
+    mime->setUrls({QUrl::fromLocalFile(TestPaths::sampleData(u"/mesa/streets.shp")),
+                   QUrl::fromLocalFile(TestPaths::sampleData(u"/mesa/crimes.shp")), QUrl::fromLocalFile(m_zones)});
     MapView *map = m_window->mapView();
     QDropEvent drop(QPointF(map->width() / 2.0, map->height() / 2.0), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
     QSignalSpy dropped(map, &MapView::filesDropped);
     static_cast<QObject *>(map)->event(&drop); // as the drag manager delivers it
     delete mime;
     QCOMPARE(dropped.count(), 1);
-    QCOMPARE(m_window->session()->project().streets.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")).absoluteFilePath());
-    QCOMPARE(m_window->session()->project().crimes.path, QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")).absoluteFilePath());
+    QCOMPARE(m_window->session()->project().streets.path, QFileInfo(TestPaths::sampleData(u"/mesa/streets.shp")).absoluteFilePath());
+    QCOMPARE(m_window->session()->project().crimes.path, QFileInfo(TestPaths::sampleData(u"/mesa/crimes.shp")).absoluteFilePath());
     QCOMPARE(m_window->session()->zoneModel()->rowCount(), zonesBefore + 1);
     QCOMPARE(m_window->session()->project().zones.back().source.path, m_zones);
     QCOMPARE(m_window->session()->project().zones.back().name, QStringLiteral("zones"));

@@ -2,6 +2,7 @@
 // deliberately broken: row 5's x is "abc" and row 9's y is empty.
 #include "studio/CsvImportDialog.h"
 #include "grid/CrsCatalog.h"
+#include "TestPaths.h"
 
 #include <QComboBox>
 #include <QCompleter>
@@ -44,7 +45,7 @@ void TestStudioImportCsv::initTestCase()
 {
     GDALAllRegister();
     m_csv = m_dir.filePath(QStringLiteral("crimes.csv"));
-    GDALDatasetUniquePtr in(GDALDataset::Open(PATROL_SAMPLE_DATA "/mesa/crimes.shp", GDAL_OF_VECTOR));
+    GDALDatasetUniquePtr in(GDALDataset::Open(TestPaths::sampleData(u"/mesa/crimes.shp").toUtf8().constData(), GDAL_OF_VECTOR));
     QVERIFY(in);
     GDALDriver *driver = GetGDALDriverManager()->GetDriverByName("CSV");
     GDALDatasetUniquePtr out(driver->Create(m_csv.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));

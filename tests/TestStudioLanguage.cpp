@@ -1,4 +1,5 @@
 #include "studio/MainWindow.h"
+#include "TestPaths.h"
 
 #include <QAction>
 #include <QDirIterator>
@@ -26,7 +27,7 @@ private Q_SLOTS:
 void TestStudioLanguage::spanishIsComplete()
 {
     // Every message of the .ts file has a finished translation.
-    QFile file(QStringLiteral(PATROL_SOURCE_DIR "/translations/patrolstudio_es.ts"));
+    QFile file(TestPaths::sourceDir(u"/translations/patrolstudio_es.ts"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     QXmlStreamReader xml(&file);
     int messages = 0, unfinished = 0;
@@ -51,7 +52,7 @@ void TestStudioLanguage::everySourceStringIsInTheTranslation()
     // of the translated sources (translations/CMakeLists.txt) has a finished translation there.
     QSet<QString> translated;
     {
-        QFile file(QStringLiteral(PATROL_SOURCE_DIR "/translations/patrolstudio_es.ts"));
+        QFile file(TestPaths::sourceDir(u"/translations/patrolstudio_es.ts"));
         QVERIFY(file.open(QIODevice::ReadOnly));
         QXmlStreamReader xml(&file);
         QString source;
@@ -74,7 +75,7 @@ void TestStudioLanguage::everySourceStringIsInTheTranslation()
     QStringList missing;
     int literals = 0;
     for (const char *folder : {"/app/studio", "/app/report", "/widgets"}) {
-        QDirIterator it(QStringLiteral(PATROL_SOURCE_DIR) + QLatin1String(folder), {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files);
+        QDirIterator it(TestPaths::sourceDir() + QLatin1String(folder), {QStringLiteral("*.cpp"), QStringLiteral("*.h")}, QDir::Files);
         while (it.hasNext()) {
             const QString path = it.next();
             QFile file(path);

@@ -5,9 +5,11 @@
 #include "studio/StudioMain.h"
 #include "StudioProject.h"
 #include "TrainingCurves.h"
+#include "studio/RunController.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 #include "synth/SyntheticCity.h"
+#include "TestPaths.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -99,7 +101,7 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
     QStandardPaths::setTestModeEnabled(true);
     QString projectPath = defaultProjectPath();
     if (city == QLatin1String("mesa")) {
-        if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+        if (!QFileInfo::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
             QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
     } else {
         QVERIFY(m_dir.isValid());
@@ -162,7 +164,7 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
 void TestStudioLatency::guiStaysResponsiveDuringTraining()
 {
     QStandardPaths::setTestModeEnabled(true);
-    if (!QFileInfo::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFileInfo::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
     StudioOptions options;
     options.showDialogs = false;
@@ -175,7 +177,7 @@ void TestStudioLatency::guiStaysResponsiveDuringTraining()
     QVERIFY(window.session()->openProject(defaultProjectPath()));
     QVERIFY(shown.wait(60000));
     TrainingDock *dock = window.trainingDock();
-    dock->setRunsFolder(m_dir.filePath(QStringLiteral("runs")));
+    dock->runs()->setRunsFolder(m_dir.filePath(QStringLiteral("runs")));
     dock->setLearnOverride([](LearnConfig &c) {
         c.episodesPerIteration = 40;
         c.totalEnvSteps = 6 * 40 * 50;
@@ -185,7 +187,7 @@ void TestStudioLatency::guiStaysResponsiveDuringTraining()
     dock->show();
     dock->raise();
     QSignalSpy finished(dock->task(), &TrainingTask::finished);
-    QSignalSpy errors(dock, &TrainingDock::errorReported);
+    QSignalSpy errors(dock->runs(), &RunController::errorReported);
     auto *app = static_cast<ProbeApplication *>(QCoreApplication::instance());
     app->longestMs = 0.0;
     app->measuring = true;

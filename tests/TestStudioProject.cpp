@@ -1,5 +1,6 @@
 #include "PatrolError.h"
 #include "StudioProject.h"
+#include "TestPaths.h"
 
 #include <QDir>
 #include <QFile>
@@ -98,11 +99,11 @@ void TestStudioProject::pathsAreRelativeToTheProjectFile()
 
 void TestStudioProject::bundledSampleOpens()
 {
-    const StudioProject p = StudioProject::load(QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj"));
-    QCOMPARE(p.streets.path, QDir::cleanPath(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")));
-    QCOMPARE(p.crimes.path, QDir::cleanPath(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")));
+    const StudioProject p = StudioProject::load(TestPaths::resources(u"/samples/mesa/mesa.patrolproj"));
+    QCOMPARE(p.streets.path, QDir::cleanPath(TestPaths::sampleData(u"/mesa/streets.shp")));
+    QCOMPARE(p.crimes.path, QDir::cleanPath(TestPaths::sampleData(u"/mesa/crimes.shp")));
     QCOMPARE(p.zones.size(), size_t(1));
-    QCOMPARE(p.zones[0].source.path, QDir::cleanPath(QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson")));
+    QCOMPARE(p.zones[0].source.path, QDir::cleanPath(TestPaths::resources(u"/samples/mesa/zone.geojson")));
     QVERIFY(QFile::exists(p.zones[0].source.path));
     QCOMPARE(p.scenario.cellSize, 50.0);
     QCOMPARE(p.scenario.steps, 50);

@@ -22,6 +22,7 @@
 #include "studio/ObservationBoxWidget.h"
 #include "studio/ReplayDock.h"
 #include "studio/StatisticsDock.h"
+#include "TestPaths.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -87,7 +88,7 @@ private:
 void TestStudioReplay::initTestCase()
 {
     GDALAllRegister();
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     GridRequest request = patrol::test::mesaSampleRequest();
     m_result = std::make_shared<const GridBuildResult>(GridBuilder::build(request));

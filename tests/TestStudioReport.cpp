@@ -19,6 +19,7 @@
 #include "ReportWriter.h"
 #include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
+#include "TestPaths.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -240,7 +241,7 @@ private:
 
 void TestStudioReport::initTestCase()
 {
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QFAIL("sample data missing: run scripts/setup.sh");
     // PATROL_KEEP_REPORT=1 keeps the reports written (to look at them) and prints where.
     if (!qEnvironmentVariableIsEmpty("PATROL_KEEP_REPORT")) {
@@ -253,7 +254,7 @@ void TestStudioReport::initTestCase()
     m_window = studio::testing::newTestWindow({});
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
     QSignalSpy shown(m_window, &MainWindow::gridShown);
-    QVERIFY(m_window->session()->openProject(QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj")));
+    QVERIFY(m_window->session()->openProject(TestPaths::resources(u"/samples/mesa/mesa.patrolproj")));
     QVERIFY(shown.wait(60000));
     QVERIFY(m_window->session()->result());
     QCOMPARE(m_window->session()->result()->cells.zoneNodeCount(), 308);
@@ -361,8 +362,8 @@ void TestStudioReport::greedyReport()
     QTemporaryDir scratch;
     result.cells.writeJsonl(scratch.filePath(QStringLiteral("cells.jsonl")));
     QVERIFY(page.text.contains(sha256(scratch.filePath(QStringLiteral("cells.jsonl")))));
-    QVERIFY(page.text.contains(sha256(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"))));
-    QVERIFY(page.text.contains(sha256(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.dbf"))));
+    QVERIFY(page.text.contains(sha256(TestPaths::sampleData(u"/mesa/streets.shp"))));
+    QVERIFY(page.text.contains(sha256(TestPaths::sampleData(u"/mesa/crimes.dbf"))));
     // The images are there and are SVG (XML).
     QCOMPARE(page.images.size(), 2);
     for (const QString &image : page.images) {
@@ -376,7 +377,7 @@ void TestStudioReport::greedyReport()
 
     // The route sheets: step, time (22:00 + 10 min per step), cell id, row/col and nearest street.
     bool hasText = true;
-    const std::vector<TestStreet> streets = readStreets(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp"), result.epsg, &hasText);
+    const std::vector<TestStreet> streets = readStreets(TestPaths::sampleData(u"/mesa/streets.shp"), result.epsg, &hasText);
     QCOMPARE(streets.size(), size_t{293});
     QVERIFY(!hasText); // Mesa's streets have no name: the rule labels them by their ID field
     QCOMPARE(page.sheets.size(), agents);
@@ -474,8 +475,8 @@ void TestStudioReport::longShiftSpansPages()
     ReportRequest request;
     request.projectName = QStringLiteral("Mesa");
     request.zoneName = QStringLiteral("Long shift");
-    request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
-    request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
+    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
     request.grid.steps = 72;
     request.result = m_window->session()->result();
     request.scenario.agents = 2;
@@ -524,8 +525,8 @@ void TestStudioReport::cliReportMatchesStudio()
     QVERIFY(!m_greedySheets.isEmpty());
     const QString base = m_dir.filePath(QStringLiteral("cli-report"));
     QProcess p;
-    p.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"),
-            {QStringLiteral("report"), QStringLiteral("--project"), QStringLiteral(PATROL_RESOURCES "/samples/mesa/mesa.patrolproj"),
+    p.start(TestPaths::binaryDir(u"/patrol"),
+            {QStringLiteral("report"), QStringLiteral("--project"), TestPaths::resources(u"/samples/mesa/mesa.patrolproj"),
              QStringLiteral("--out"), base + QStringLiteral(".pdf"), QStringLiteral("--agents"), QStringLiteral("3"), QStringLiteral("--init"),
              QStringLiteral("best"), QStringLiteral("--seed"), QStringLiteral("11"), QStringLiteral("--shift-start"), QStringLiteral("22:00")});
     QVERIFY(p.waitForFinished(120000));
@@ -541,7 +542,7 @@ void TestStudioReport::cliReportMatchesStudio()
 
     // A bad option fails with one clear line and writes nothing.
     QProcess bad;
-    bad.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), {QStringLiteral("report"), QStringLiteral("--out"), m_dir.filePath(QStringLiteral("bad"))});
+    bad.start(TestPaths::binaryDir(u"/patrol"), {QStringLiteral("report"), QStringLiteral("--out"), m_dir.filePath(QStringLiteral("bad"))});
     QVERIFY(bad.waitForFinished(60000));
     QCOMPARE(bad.exitCode(), 1);
     QVERIFY(QString::fromUtf8(bad.readAllStandardError()).contains(QStringLiteral("--project")));

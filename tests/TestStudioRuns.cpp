@@ -12,6 +12,7 @@
 #include "studio/RunsDock.h"
 #include "StudioProject.h"
 #include "TrainingCurves.h"
+#include "studio/RunController.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 
@@ -97,8 +98,8 @@ private:
     static void configure(TrainingDock &dock, const QString &runs, int iterations)
     {
         dock.setShowDialogs(false);
-        dock.setCells(std::make_shared<CellTable>(patrol::testing::hotspotGrid()));
-        dock.setRunsFolder(runs);
+        dock.runs()->setCells(std::make_shared<CellTable>(patrol::testing::hotspotGrid()));
+        dock.runs()->setRunsFolder(runs);
         dock.agentsBox()->setValue(3);
         dock.losBox()->setValue(1);
         dock.startBox()->setCurrentIndex(dock.startBox()->findData(int(StartMode::Random)));
@@ -124,20 +125,22 @@ private:
 void TestStudioRuns::initTestCase()
 {
     QVERIFY(m_dir.isValid());
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     configure(dock, m_dir.filePath(QStringLiteral("reference")), kIterations);
     QSignalSpy finished(dock.task(), &TrainingTask::finished);
-    QSignalSpy errors(&dock, &TrainingDock::errorReported);
+    QSignalSpy errors(dock.runs(), &RunController::errorReported);
     QVERIFY(dock.startTraining());
     QVERIFY2(finished.wait(120000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
-    m_reference = dock.currentRunDir();
+    m_reference = dock.runs()->currentRunDir();
     QVERIFY(!finished.at(0).at(0).value<TrainResult>().canceled);
 }
 
 void TestStudioRuns::listShowsTheRun()
 {
-    TrainingDock dock;
-    RunsDock runs(&dock);
+    RunController controller;
+    TrainingDock dock(&controller);
+    RunsDock runs(&controller);
     QAbstractItemModelTester tester(runs.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     runs.setRuns({m_reference});
     const RunListModel &m = *runs.model();
@@ -178,21 +181,22 @@ void TestStudioRuns::listShowsTheRun()
     QVERIFY(!runs.resumeButton()->isEnabled());
     QVERIFY(runs.duplicateButton()->isEnabled());
     QVERIFY(runs.deleteButton()->isEnabled());
-    QSignalSpy errors(&dock, &TrainingDock::errorReported);
+    QSignalSpy errors(dock.runs(), &RunController::errorReported);
     QVERIFY(!runs.resume(0));
     QCOMPARE(errors.size(), 1);
 }
 
 void TestStudioRuns::reopenAndDuplicate()
 {
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     dock.setShowDialogs(false);
-    RunsDock runs(&dock);
+    RunsDock runs(&controller);
     runs.setRuns({m_reference});
     dock.agentsBox()->setValue(6);
     dock.seedBox()->setValue(99);
     QVERIFY(runs.reopen(0));
-    QCOMPARE(dock.viewedRun(), QFileInfo(m_reference).absoluteFilePath());
+    QCOMPARE(dock.runs()->viewedRun(), QFileInfo(m_reference).absoluteFilePath());
     TrainingCurves expected;
     QVERIFY(expected.load(m_reference) > 0);
     QCOMPARE(dock.curves()->steps, expected.steps);
@@ -215,7 +219,7 @@ void TestStudioRuns::reopenAndDuplicate()
 void TestStudioRuns::resumeToTheEnd(RunsDock &runs, TrainingDock &dock, int row)
 {
     QSignalSpy finished(dock.task(), &TrainingTask::finished);
-    QSignalSpy errors(&dock, &TrainingDock::errorReported);
+    QSignalSpy errors(dock.runs(), &RunController::errorReported);
     const QString dir = runs.model()->runDir(row);
     QVERIFY(runs.resume(row));
     QCOMPARE(value(*runs.model(), row, RunListModel::Status).toString(), QStringLiteral("running"));
@@ -255,9 +259,10 @@ void TestStudioRuns::resumeToTheEnd(RunsDock &runs, TrainingDock &dock, int row)
 
 void TestStudioRuns::cancelThenResume()
 {
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     configure(dock, m_dir.filePath(QStringLiteral("resumed")), kIterations);
-    RunsDock runs(&dock);
+    RunsDock runs(&controller);
     runs.setShowDialogs(false);
     QSignalSpy finished(dock.task(), &TrainingTask::finished);
     startAndWaitForOneIteration(dock);
@@ -269,16 +274,16 @@ void TestStudioRuns::cancelThenResume()
     QSignalSpy refused(&runs, &RunsDock::errorReported);
     QVERIFY(!runs.deleteRun(0));
     QCOMPARE(refused.size(), 1);
-    QVERIFY(QFileInfo::exists(dock.currentRunDir()));
+    QVERIFY(QFileInfo::exists(dock.runs()->currentRunDir()));
     dock.cancelButton()->click();
     QVERIFY(finished.wait(5000));
     QVERIFY(finished.at(0).at(0).value<TrainResult>().canceled);
     QCOMPARE(value(*runs.model(), 0, RunListModel::Status).toString(), QStringLiteral("canceled"));
     QVERIFY(value(*runs.model(), 0, RunListModel::EnvSteps).toLongLong() < kIterations * 1600);
     QVERIFY(runs.resumeButton()->isEnabled());
-    m_shots << copyRun(dock.currentRunDir(), m_dir.filePath(QStringLiteral("canceled")));
+    m_shots << copyRun(dock.runs()->currentRunDir(), m_dir.filePath(QStringLiteral("canceled")));
     resumeToTheEnd(runs, dock, 0);
-    m_shots << dock.currentRunDir();
+    m_shots << dock.runs()->currentRunDir();
 }
 
 void TestStudioRuns::closedMidRunIsInterrupted()
@@ -287,19 +292,21 @@ void TestStudioRuns::closedMidRunIsInterrupted()
     QString runDir;
     {
         // The studio closes while it trains: the task is destroyed mid-run.
-        TrainingDock dock;
+        RunController controller;
+        TrainingDock dock(&controller);
         configure(dock, dir.path(), kIterations);
         startAndWaitForOneIteration(dock);
-        runDir = dock.currentRunDir();
+        runDir = dock.runs()->currentRunDir();
     }
     const RunSummary summary = RunSummary::read(runDir);
     QCOMPARE(summary.status, RunStatus::Interrupted);
     QVERIFY(summary.isResumable());
     QCOMPARE(RunFolder(runDir).readStatus()->status, RunStatus::Interrupted);
     // A new studio lists it as interrupted and resumes it.
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     dock.setShowDialogs(false);
-    RunsDock runs(&dock);
+    RunsDock runs(&controller);
     runs.setRuns({runDir});
     QCOMPARE(value(*runs.model(), 0, RunListModel::Status).toString(), QStringLiteral("interrupted"));
     runs.selectRow(0);
@@ -341,8 +348,9 @@ void TestStudioRuns::deleteRemovesTheFolder()
     QVERIFY(QDir().mkpath(copy));
     for (const QString &name : QDir(m_reference).entryList(QDir::Files))
         QVERIFY(QFile::copy(QDir(m_reference).filePath(name), QDir(copy).filePath(name)));
-    TrainingDock dock;
-    RunsDock runs(&dock);
+    RunController controller;
+    TrainingDock dock(&controller);
+    RunsDock runs(&controller);
     runs.setShowDialogs(false);
     runs.setRuns({copy, m_reference});
     QCOMPARE(value(*runs.model(), 0, RunListModel::Status).toString(), QStringLiteral("finished"));
@@ -404,8 +412,9 @@ void TestStudioRuns::unreadableRun()
     for (const QString &n : named)
         QVERIFY2(message.contains(n), qPrintable(message));
     // The dock keeps the row, says it is unreadable and why.
-    TrainingDock dock;
-    RunsDock runs(&dock);
+    RunController controller;
+    TrainingDock dock(&controller);
+    RunsDock runs(&controller);
     runs.setRuns({run});
     QCOMPARE(runs.model()->rowCount(), 1);
     QVERIFY(!runs.model()->summary(0).has_value());

@@ -3,11 +3,15 @@
 
 #include "DataPaths.h"
 #include "MesaSample.h"
+#include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
+#include "TestPaths.h"
 
 #include "env/PatrolGraph.h"
 #include "grid/GridBuilder.h"
+#include "studio/RunController.h"
 #include "studio/StudioSession.h"
+#include "studio/TrainingTask.h"
 #include "studio/ZoneEditor.h"
 #include "studio/ZoneListModel.h"
 
@@ -32,6 +36,7 @@ private Q_SLOTS:
     void zoneEditsAreUndoable();
     void failedOpenKeepsTheProject();
     void runsChangedWhenARunIsAdded();
+    void trainingFollowsTheProject();
     void exportsTheGridOnAWorker_data();
     void exportsTheGridOnAWorker();
 
@@ -116,7 +121,7 @@ void TestStudioSession::zoneEditsAreUndoable()
 
     QSignalSpy zonesChanged(session.get(), &StudioSession::zonesChanged);
     QSignalSpy modified(session.get(), &StudioSession::modifiedChanged);
-    const QString zoneFile = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    const QString zoneFile = TestPaths::resources(u"/samples/mesa/zone.geojson");
     ZoneEditor *editor = session->zoneEditor();
     if (edit == QLatin1String("import"))
         editor->importZone(zoneFile);
@@ -187,6 +192,35 @@ void TestStudioSession::runsChangedWhenARunIsAdded()
     QCOMPARE(runs.size(), 2);
     QVERIFY(runs.last().first().toStringList().isEmpty());
     QVERIFY(session->project().runs.isEmpty());
+}
+
+void TestStudioSession::trainingFollowsTheProject()
+{
+    QTemporaryDir dir;
+    const auto session = openedFakeSession(dir);
+    QVERIFY(session);
+    RunController *training = session->training();
+    // It trains on the grid's cells and puts its runs beside the project, which refers to them.
+    QVERIFY(training->hasCells());
+    QCOMPARE(training->runsFolder(), session->runsFolder());
+    TrainerSettings settings;
+    settings.learn = patrol::testing::tinyLearnConfig(1);
+    settings.scenario.agents = 1;
+    settings.scenario.lineOfSight = 1;
+    QSignalSpy finished(training->task(), &TrainingTask::finished);
+    QSignalSpy runs(session.get(), &StudioSession::runsChanged);
+    QVERIFY(training->start(settings));
+    QCOMPARE(runs.size(), 1);
+    const QString runDir = training->currentRunDir();
+    QCOMPARE(QFileInfo(runDir).absolutePath(), QFileInfo(session->runsFolder()).absoluteFilePath());
+    QCOMPARE(session->project().runs, QStringList{runDir});
+    QVERIFY(QFileInfo::exists(runDir + QStringLiteral("/cells.jsonl")));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(!finished.first().first().value<TrainResult>().canceled);
+    // Another project: nothing to train on until its grid is built.
+    session->newProject();
+    QVERIFY(!training->hasCells());
+    QVERIFY(!training->start(settings));
 }
 
 void TestStudioSession::exportsTheGridOnAWorker_data()

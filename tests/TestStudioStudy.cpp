@@ -7,6 +7,7 @@
 #include "grid/GridBuilder.h"
 #include "studio/QCustomPlotSupport.h"
 #include "studio/StudyDock.h"
+#include "TestPaths.h"
 
 #include <QFile>
 #include <QLabel>
@@ -26,7 +27,7 @@ private Q_SLOTS:
 
 void TestStudioStudy::greedyCurvesAndKnees()
 {
-    if (!QFile::exists(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp")))
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QSKIP("Mesa sample data not fetched (scripts/setup.sh)");
     GridRequest request = patrol::test::mesaSampleRequest();
     auto cells = std::make_shared<const CellTable>(GridBuilder::build(request).cells);

@@ -6,6 +6,7 @@
 #include "TestLearnFixtures.h"
 #include "learn/Checkpoint.h"
 #include "TrainingCurves.h"
+#include "studio/RunController.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 
@@ -36,8 +37,8 @@ private:
     static void configure(TrainingDock &dock, const QString &runs, int iterations)
     {
         dock.setShowDialogs(false);
-        dock.setCells(std::make_shared<CellTable>(testing::hotspotGrid()));
-        dock.setRunsFolder(runs);
+        dock.runs()->setCells(std::make_shared<CellTable>(testing::hotspotGrid()));
+        dock.runs()->setRunsFolder(runs);
         dock.agentsBox()->setValue(3);
         dock.losBox()->setValue(1);
         dock.startBox()->setCurrentIndex(dock.startBox()->findData(int(StartMode::Random)));
@@ -52,18 +53,19 @@ private:
 void TestStudioTraining::runFeedsTheCurves()
 {
     QTemporaryDir runs;
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     configure(dock, runs.path(), 5);
     QVERIFY(dock.startButton()->isEnabled());
     QSignalSpy records(dock.curves(), &TrainingCurves::recordAdded);
     QSignalSpy finished(dock.task(), &TrainingTask::finished);
-    QSignalSpy errors(&dock, &TrainingDock::errorReported);
+    QSignalSpy errors(dock.runs(), &RunController::errorReported);
     QElapsedTimer clock;
     clock.start();
     QVERIFY(dock.startTraining());
     QVERIFY(!dock.startButton()->isEnabled());
     QVERIFY(dock.cancelButton()->isEnabled());
-    QVERIFY(QFile::exists(dock.currentRunDir() + QStringLiteral("/cells.jsonl")));
+    QVERIFY(QFile::exists(dock.runs()->currentRunDir() + QStringLiteral("/cells.jsonl")));
     QVERIFY2(finished.wait(120000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
     const qint64 elapsed = clock.elapsed();
     const TrainResult result = finished.at(0).at(0).value<TrainResult>();
@@ -87,7 +89,7 @@ void TestStudioTraining::runFeedsTheCurves()
     QCOMPARE(dock.plot(2)->graph(4)->pen().style(), Qt::DashLine);
     // The run folder reads back into the same curves (reopening a run).
     TrainingCurves reread;
-    QCOMPARE(reread.load(dock.currentRunDir()), records.size());
+    QCOMPARE(reread.load(dock.runs()->currentRunDir()), records.size());
     QCOMPARE(reread.steps, c.steps);
     QCOMPARE(reread.w10, c.w10);
     QVERIFY(dock.startButton()->isEnabled());
@@ -96,7 +98,8 @@ void TestStudioTraining::runFeedsTheCurves()
 void TestStudioTraining::cancelStopsWithinASecond()
 {
     QTemporaryDir runs;
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     configure(dock, runs.path(), 400);
     QSignalSpy records(dock.curves(), &TrainingCurves::recordAdded);
     QSignalSpy finished(dock.task(), &TrainingTask::finished);
@@ -112,7 +115,7 @@ void TestStudioTraining::cancelStopsWithinASecond()
     QVERIFY(result.canceled);
     QVERIFY(result.iterations < 400);
     // The checkpoint of the last complete iteration is there and loads as tensors and JSON.
-    const CheckpointState state = Checkpoint::readState(Trainer::checkpointPath(dock.currentRunDir()));
+    const CheckpointState state = Checkpoint::readState(Trainer::checkpointPath(dock.runs()->currentRunDir()));
     QCOMPARE(state.iteration, result.iterations);
     QCOMPARE(state.envSteps, result.envSteps);
     QCOMPARE(state.scenario.agents, 3);
@@ -133,7 +136,8 @@ void TestStudioTraining::plotsExport()
     QFETCH(QString, file);
     QFETCH(QByteArray, magic);
     QTemporaryDir dir;
-    TrainingDock dock;
+    RunController controller;
+    TrainingDock dock(&controller);
     dock.setShowDialogs(false);
     QJsonObject record{{QStringLiteral("type"), QStringLiteral("iteration")}, {QStringLiteral("env_steps"), 1000.0},
                        {QStringLiteral("reward_mean"), 10.0}, {QStringLiteral("reward_min"), 5.0}, {QStringLiteral("reward_max"), 15.0}};

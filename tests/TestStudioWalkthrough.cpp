@@ -11,6 +11,7 @@
 #include "grid/GridBuilder.h"
 #include "StudioProject.h"
 #include "TrainingCurves.h"
+#include "studio/RunController.h"
 #include "studio/TrainingDock.h"
 #include "studio/TrainingTask.h"
 
@@ -152,7 +153,7 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     });
     QSignalSpy finished(training->task(), &TrainingTask::finished);
     QVERIFY(training->startTraining());
-    QVERIFY(training->currentRunDir().startsWith(dir.filePath(QStringLiteral("my-city-runs/"))));
+    QVERIFY(training->runs()->currentRunDir().startsWith(dir.filePath(QStringLiteral("my-city-runs/"))));
     QVERIFY(finished.wait(120000));
     QCOMPARE(training->curves()->steps.size(), 8);
     QCOMPARE(window.session()->project().runs.size(), 1);

@@ -1,4 +1,5 @@
 #include "TestStudioFixtures.h"
+#include "TestPaths.h"
 
 #include "MapView.h"
 #include "VertexEditTool.h"
@@ -216,7 +217,7 @@ void TestStudioZones::shortcuts()
 
 void TestStudioZones::importedZoneIsUndoable()
 {
-    const QString file = QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson");
+    const QString file = TestPaths::resources(u"/samples/mesa/zone.geojson");
     m_window->session()->zoneEditor()->importZone(file, QStringLiteral("zone"), QStringLiteral("1"));
     ZoneListModel *zones = m_window->session()->zoneModel();
     QCOMPARE(zones->rowCount(), 2);

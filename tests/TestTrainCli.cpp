@@ -3,6 +3,7 @@
 
 #include "GridCli.h"
 #include "TestLearnFixtures.h"
+#include "TestPaths.h"
 
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
@@ -119,7 +120,7 @@ void TestTrainCli::interruptedTrainIsCanceledThenResumed()
                         QStringLiteral("--set"), QStringLiteral("minibatch_steps=800"), QStringLiteral("--set"), QStringLiteral("evaluation_episodes=4"),
                         QStringLiteral("--out"), runDir};
     QProcess train;
-    train.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), args);
+    train.start(TestPaths::binaryDir(u"/patrol"), args);
     QVERIFY(train.waitForStarted());
     const QString timing = runDir + QStringLiteral("/timing.jsonl");
     QTRY_VERIFY_WITH_TIMEOUT(QFile(timing).size() > 0, 60000);

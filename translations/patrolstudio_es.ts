@@ -818,113 +818,113 @@
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="197"/>
+        <location filename="../app/studio/MainWindow.cpp" line="194"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="219"/>
+        <location filename="../app/studio/MainWindow.cpp" line="215"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="222"/>
+        <location filename="../app/studio/MainWindow.cpp" line="218"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="351"/>
+        <location filename="../app/studio/MainWindow.cpp" line="356"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="351"/>
+        <location filename="../app/studio/MainWindow.cpp" line="356"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="332"/>
+        <location filename="../app/studio/MainWindow.cpp" line="337"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="332"/>
+        <location filename="../app/studio/MainWindow.cpp" line="337"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="452"/>
+        <location filename="../app/studio/MainWindow.cpp" line="457"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="472"/>
+        <location filename="../app/studio/MainWindow.cpp" line="477"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="179"/>
+        <location filename="../app/studio/MainWindow.cpp" line="176"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="180"/>
+        <location filename="../app/studio/MainWindow.cpp" line="177"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="348"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="364"/>
+        <location filename="../app/studio/MainWindow.cpp" line="369"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="367"/>
+        <location filename="../app/studio/MainWindow.cpp" line="372"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
+        <location filename="../app/studio/MainWindow.cpp" line="386"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="385"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="402"/>
+        <location filename="../app/studio/MainWindow.cpp" line="407"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
-        <location filename="../app/studio/MainWindow.cpp" line="429"/>
-        <location filename="../app/studio/MainWindow.cpp" line="471"/>
+        <location filename="../app/studio/MainWindow.cpp" line="348"/>
+        <location filename="../app/studio/MainWindow.cpp" line="434"/>
+        <location filename="../app/studio/MainWindow.cpp" line="476"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="420"/>
+        <location filename="../app/studio/MainWindow.cpp" line="425"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="421"/>
+        <location filename="../app/studio/MainWindow.cpp" line="426"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="173"/>
+        <location filename="../app/studio/MainWindow.cpp" line="170"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1549,7 +1549,7 @@ Recover them from the autosave of %2?</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="40"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="30"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
     </message>
@@ -2084,6 +2084,34 @@ Recover them from the autosave of %2?</source>
     </message>
 </context>
 <context>
+    <name>patrol::studio::RunController</name>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="49"/>
+        <source>Train: build a grid first</source>
+        <translation>Entrenar: construya primero una cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="80"/>
+        <source>%1: a run is training; cancel it or wait for it to finish</source>
+        <translation>%1: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="93"/>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="98"/>
+        <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
+        <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="121"/>
+        <source>Reopen</source>
+        <translation>Reabrir</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::RunListModel</name>
     <message>
         <location filename="../app/studio/RunListModel.cpp" line="30"/>
@@ -2264,32 +2292,32 @@ Recover them from the autosave of %2?</source>
         <translation>Seleccione un entrenamiento.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="173"/>
+        <location filename="../app/studio/RunsDock.cpp" line="167"/>
         <source>Duplicate: the run cannot be read</source>
         <translation>Duplicar: no se puede leer el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="178"/>
+        <location filename="../app/studio/RunsDock.cpp" line="171"/>
         <source>The settings of %1 are in the Training panel: change them, then Start a new run.</source>
         <translation>La configuración de %1 está en el panel Entrenamiento: modifíquela y pulse Iniciar para un entrenamiento nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="189"/>
+        <location filename="../app/studio/RunsDock.cpp" line="182"/>
         <source>Delete %1: the run is training; cancel it first</source>
         <translation>Borrar %1: el entrenamiento está en curso; cancélelo primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="196"/>
+        <location filename="../app/studio/RunsDock.cpp" line="189"/>
         <source>Delete %1: not a run folder (no config.json or cells.jsonl); left as it is</source>
         <translation>Borrar %1: no es una carpeta de entrenamiento (no hay config.json ni cells.jsonl); se deja como está</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="200"/>
+        <location filename="../app/studio/RunsDock.cpp" line="193"/>
         <source>Delete Run</source>
         <translation>Borrar entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="201"/>
+        <location filename="../app/studio/RunsDock.cpp" line="194"/>
         <source>Delete the run %1 and its folder?
 %2
 Its checkpoint and metrics cannot be recovered.</source>
@@ -2298,7 +2326,7 @@ Its checkpoint and metrics cannot be recovered.</source>
 Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="207"/>
+        <location filename="../app/studio/RunsDock.cpp" line="200"/>
         <source>Delete %1: the folder could not be removed entirely</source>
         <translation>Borrar %1: no se pudo eliminar la carpeta por completo</translation>
     </message>
@@ -2894,87 +2922,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="151"/>
+        <location filename="../app/studio/StudioSession.cpp" line="155"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="174"/>
+        <location filename="../app/studio/StudioSession.cpp" line="179"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="249"/>
+        <location filename="../app/studio/StudioSession.cpp" line="255"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="262"/>
+        <location filename="../app/studio/StudioSession.cpp" line="268"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="266"/>
+        <location filename="../app/studio/StudioSession.cpp" line="272"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="271"/>
+        <location filename="../app/studio/StudioSession.cpp" line="277"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="308"/>
+        <location filename="../app/studio/StudioSession.cpp" line="305"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="313"/>
+        <location filename="../app/studio/StudioSession.cpp" line="310"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="323"/>
+        <location filename="../app/studio/StudioSession.cpp" line="320"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="346"/>
+        <location filename="../app/studio/StudioSession.cpp" line="343"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="381"/>
+        <location filename="../app/studio/StudioSession.cpp" line="378"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="390"/>
+        <location filename="../app/studio/StudioSession.cpp" line="387"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="391"/>
+        <location filename="../app/studio/StudioSession.cpp" line="388"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="394"/>
+        <location filename="../app/studio/StudioSession.cpp" line="391"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="497"/>
+        <location filename="../app/studio/StudioSession.cpp" line="494"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="500"/>
+        <location filename="../app/studio/StudioSession.cpp" line="497"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="515"/>
+        <location filename="../app/studio/StudioSession.cpp" line="512"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
@@ -3386,170 +3414,170 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TeachingLesson</name>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="98"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
         <source>1. Data</source>
         <translation>1. Datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="99"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
         <source>&lt;p&gt;A patrol plan starts from two layers: the city&apos;s &lt;b&gt;streets&lt;/b&gt; and its &lt;b&gt;crime records&lt;/b&gt; (points with a date and a type).&lt;/p&gt;&lt;p&gt;Patrols can only walk where there are streets. Every crime is attached to the streets near it, so that busy corners weigh more than empty blocks.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Un plan de patrullaje parte de dos capas: las &lt;b&gt;calles&lt;/b&gt; de la ciudad y sus &lt;b&gt;registros de delitos&lt;/b&gt; (puntos con una fecha y un tipo).&lt;/p&gt;&lt;p&gt;Las patrullas solo pueden recorrer lugares donde hay calles. Cada delito se asocia a las calles cercanas, de modo que las esquinas concurridas pesan más que las manzanas vacías.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
         <source>Open the data</source>
         <translation>Abrir los datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
         <source>2. Patrol zone</source>
         <translation>2. Zona de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="109"/>
         <source>&lt;p&gt;A &lt;b&gt;zone&lt;/b&gt; is the area that one shift of N patrols covers. Here the lesson imports a zone; you can also draw your own with &lt;i&gt;Zone › Draw Zone&lt;/i&gt; (Ctrl+D): click the corners, press Enter.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Una &lt;b&gt;zona&lt;/b&gt; es el área que cubre un turno de N patrullas. Aquí la lección importa una zona; también puede dibujar la suya con &lt;i&gt;Zona › Dibujar zona&lt;/i&gt; (Ctrl+D): haga clic en las esquinas y pulse Intro.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
         <source>Add the zone</source>
         <translation>Añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
         <source>3. Grid and heat map</source>
         <translation>3. Cuadrícula y mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
         <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
         <source>Build the grid</source>
         <translation>Construir la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
         <source>4. Greedy patrols</source>
         <translation>4. Patrullas voraces</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="114"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
         <source>&lt;p&gt;The &lt;b&gt;greedy baseline&lt;/b&gt;: at every step each patrol moves to the neighbouring cell with the most remaining crime value σ / visits. It starts on the hottest cells.&lt;/p&gt;&lt;p&gt;Press &lt;b&gt;Step&lt;/b&gt; to move the shift on by 10 minutes. Select a patrol in the Replay panel: its &lt;b&gt;observation box&lt;/b&gt; is what it sees around itself (crimes and visits), its &lt;b&gt;action mask&lt;/b&gt; the moves the streets allow, and the &lt;b&gt;reward&lt;/b&gt; of its last move is split into its terms.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La &lt;b&gt;referencia voraz&lt;/b&gt;: en cada paso, cada patrulla se mueve a la celda vecina con mayor valor de delito restante σ / visitas. Parte de las celdas más calientes.&lt;/p&gt;&lt;p&gt;Pulse &lt;b&gt;Paso&lt;/b&gt; para avanzar el turno 10 minutos. Seleccione una patrulla en el panel Reproducción: su &lt;b&gt;caja de observación&lt;/b&gt; es lo que ve a su alrededor (delitos y visitas); su &lt;b&gt;máscara de acciones&lt;/b&gt;, los movimientos que permiten las calles; y la &lt;b&gt;recompensa&lt;/b&gt; de su último movimiento se desglosa en sus términos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
         <source>Show a greedy shift</source>
         <translation>Mostrar un turno voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="120"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
         <source>5. Learning to cooperate</source>
         <translation>5. Aprender a cooperar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="121"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
         <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="127"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="128"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="137"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="138"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="141"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="196"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="201"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="200"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="205"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="203"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="210"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="215"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="224"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="229"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="233"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="238"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="239"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="244"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="247"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="268"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="252"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="273"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="279"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="284"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="285"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="299"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="290"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="304"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="287"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="301"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="292"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="306"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="310"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="315"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>
@@ -3557,265 +3585,245 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TrainingDock</name>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="38"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="37"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="66"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="65"/>
         <source>Training</source>
         <translation>Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="78"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="76"/>
         <source>&amp;Algorithm:</source>
         <translation>&amp;Algoritmo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="80"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="78"/>
         <source>lean (for this CPU)</source>
         <translation>ligero (para esta CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="81"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="79"/>
         <source>paper (§7, slow on a CPU)</source>
         <translation>artículo (§7, lento en una CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="82"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="80"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="87"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="85"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="91"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="89"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="92"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="97"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="95"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="98"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="104"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="102"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="108"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="112"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="115"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="113"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="120"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="118"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="122"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="125"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
         <source> thr.</source>
         <translation> hilos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="132"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="136"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="134"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="135"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="136"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="178"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="176"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="194"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="192"/>
         <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="196"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="194"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
-        <source>Train: build a grid first</source>
-        <translation>Entrenar: construya primero una cuadrícula</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="340"/>
-        <source>Reopen: a run is training; cancel it or wait for it to finish</source>
-        <translation>Reabrir: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="356"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="328"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="358"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="359"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="330"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="331"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="366"/>
-        <source>Resume: a run is training; cancel it or wait for it to finish</source>
-        <translation>Reanudar: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="374"/>
-        <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
-        <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="419"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="352"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="493"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="426"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>

@@ -19,6 +19,7 @@
 #include "StudyDock.h"
 #include "SyntheticCityDialog.h"
 #include "TeachingDock.h"
+#include "RunController.h"
 #include "TrainingDock.h"
 #include "TrainingTask.h"
 #include "VertexEditTool.h"
@@ -117,7 +118,7 @@ void MainWindow::createDocks()
     addDockWidget(Qt::LeftDockWidgetArea, m_scenario);
     addDockWidget(Qt::RightDockWidgetArea, m_statistics);
     // Training, evaluation, study, replay and runs share the right side with Statistics, as tabs.
-    m_training = new TrainingDock(this);
+    m_training = new TrainingDock(m_session->training(), this);
     m_training->setShowDialogs(m_options.showDialogs);
     m_evaluation = new EvaluationDock(this);
     m_evaluation->setShowDialogs(m_options.showDialogs);
@@ -125,7 +126,7 @@ void MainWindow::createDocks()
     m_replayDock = new ReplayDock(this);
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
-    m_runs = new RunsDock(m_training, this);
+    m_runs = new RunsDock(m_session->training(), this);
     m_runs->setShowDialogs(m_options.showDialogs);
     for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_study, m_replayDock, m_runs})
         addDockWidget(Qt::RightDockWidgetArea, dock);
@@ -154,10 +155,7 @@ void MainWindow::connectSession()
     connect(s, &StudioSession::errorReported, this, &MainWindow::reportError);
     connect(s, &StudioSession::warningReported, this, &MainWindow::showWarning);
     connect(s, &StudioSession::projectChanged, this, &MainWindow::showProject);
-    connect(s, &StudioSession::projectPathChanged, this, [this] {
-        m_training->setRunsFolder(m_session->runsFolder());
-        updateTitle();
-    });
+    connect(s, &StudioSession::projectPathChanged, this, &MainWindow::updateTitle);
     connect(s, &StudioSession::modifiedChanged, this, &MainWindow::updateTitle);
     connect(s, &StudioSession::zonesChanged, this, &MainWindow::showZones);
     connect(s, &StudioSession::selectedZoneChanged, this, &MainWindow::showSelectedZone);
@@ -197,7 +195,6 @@ void MainWindow::connectDocks()
         Q_EMIT reportWritten(pdf, html);
     });
     connect(m_runs, &RunsDock::runDeleted, m_session, &StudioSession::removeRun);
-    connect(m_training, &TrainingDock::runStarted, m_session, &StudioSession::addRun);
     connect(m_layers, &LayersDock::mapStyleChanged, this, [this](const MapStyle &style) {
         m_map->setMapStyle(style);
         m_session->setStyle(style);
@@ -235,8 +232,6 @@ void MainWindow::showProject()
     showSelectedZone(project.selectedZone);
     m_layers->setMapStyle(project.style);
     m_map->setMapStyle(project.style);
-    m_training->setRunsFolder(m_session->runsFolder());
-    m_training->setCells(nullptr);
     m_evaluation->setCells(nullptr);
     m_study->setCells(nullptr);
     m_replayDock->setResult(nullptr);
@@ -269,7 +264,6 @@ void MainWindow::showGridInDocks()
     m_scenario->filterPanel()->setCrimes(result->crimes);
     // The docks share the session's cells and its one graph of them.
     const std::shared_ptr<const CellTable> cells = m_session->cells();
-    m_training->setCells(cells);
     m_evaluation->setCells(cells, m_session->graph());
     m_study->setCells(cells, m_session->graph());
     m_replayDock->setResult(result, m_session->graph());
@@ -402,7 +396,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
     ReportRequest request;
     try {
         request = ReportRequestFactory::fromProject(m_session->project(), m_session->result(), m_training->settings(),
-                                                    m_evaluation->model()->table(), m_training->currentRunDir(), options);
+                                                    m_evaluation->model()->table(), m_session->training()->currentRunDir(), options);
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;
@@ -478,7 +472,7 @@ void MainWindow::saveScreenshotWhenRendered()
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     // Closing stops a training run at its last checkpoint; the Runs dock can resume it later.
-    if (m_training->task()->isRunning() && m_options.showDialogs
+    if (m_session->training()->isTraining() && m_options.showDialogs
         && QMessageBox::question(this, tr("PatrolStudio"),
                                  tr("A run is training. Close anyway?\nIt stops at its last checkpoint, and Resume in the Runs panel continues it."),
                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No)

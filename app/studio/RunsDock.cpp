@@ -1,9 +1,9 @@
 #include "RunsDock.h"
 
+#include "RunController.h"
 #include "RunListModel.h"
-#include "TrainingCurves.h"
-#include "TrainingDock.h"
 #include "TrainingTask.h"
+#include "learn/RunSummary.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -18,7 +18,7 @@
 
 namespace patrol::studio {
 
-RunsDock::RunsDock(TrainingDock *training, QWidget *parent)
+RunsDock::RunsDock(RunController *training, QWidget *parent)
     : QDockWidget(tr("Runs"), parent), m_training(training)
 {
     setObjectName(QStringLiteral("RunsDock"));
@@ -61,7 +61,7 @@ RunsDock::RunsDock(TrainingDock *training, QWidget *parent)
     connect(m_resume, &QPushButton::clicked, this, [this] { resume(selectedRow()); });
     connect(m_duplicate, &QPushButton::clicked, this, [this] { duplicate(selectedRow()); });
     connect(m_delete, &QPushButton::clicked, this, [this] { deleteRun(selectedRow()); });
-    connect(m_training, &TrainingDock::runStarted, this, [this](const QString &runDir) {
+    connect(m_training, &RunController::runStarted, this, [this](const QString &runDir) {
         QStringList list = runs();
         if (m_model->rowOf(runDir) < 0)
             list << runDir;
@@ -69,7 +69,7 @@ RunsDock::RunsDock(TrainingDock *training, QWidget *parent)
         selectRow(m_model->rowOf(runDir));
         m_liveTimer.start();
     });
-    connect(m_training, &TrainingDock::runFinished, this, &RunsDock::refresh);
+    connect(m_training, &RunController::runFinished, this, &RunsDock::refresh);
     connect(m_training->task(), &TrainingTask::failed, this, &RunsDock::refresh);
     // The run training now: read again every 2 s, and at its first record (its config.json is
     // written by then).
@@ -111,7 +111,7 @@ void RunsDock::refresh()
 
 QString RunsDock::liveRun() const
 {
-    return m_training->task()->isRunning() ? m_training->currentRunDir() : QString();
+    return m_training->liveRun();
 }
 
 int RunsDock::selectedRow() const
@@ -131,7 +131,7 @@ void RunsDock::updateButtons()
 {
     const int row = selectedRow();
     const bool readable = row >= 0 && row < m_model->rowCount() && m_model->summary(row).has_value();
-    const bool training = m_training->task()->isRunning();
+    const bool training = m_training->isTraining();
     const bool live = readable && m_model->summary(row)->status == RunStatus::Running;
     m_reopen->setEnabled(readable && !training);
     m_resume->setEnabled(readable && !training && m_model->summary(row)->isResumable());
@@ -151,20 +151,14 @@ bool RunsDock::reopen(int row)
 {
     if (row < 0 || row >= m_model->rowCount())
         return false;
-    if (!m_training->reopenRun(m_model->runDir(row)))
-        return false;
-    m_training->raise();
-    return true;
+    return m_training->reopen(m_model->runDir(row));
 }
 
 bool RunsDock::resume(int row)
 {
     if (row < 0 || row >= m_model->rowCount())
         return false;
-    if (!m_training->resumeRun(m_model->runDir(row)))
-        return false;
-    m_training->raise();
-    return true;
+    return m_training->resume(m_model->runDir(row));
 }
 
 bool RunsDock::duplicate(int row)
@@ -173,8 +167,7 @@ bool RunsDock::duplicate(int row)
         Q_EMIT errorReported(tr("Duplicate: the run cannot be read"));
         return false;
     }
-    m_training->applyRunSettings(*m_model->summary(row));
-    m_training->raise();
+    m_training->duplicate(*m_model->summary(row));
     m_hint->setText(tr("The settings of %1 are in the Training panel: change them, then Start a new run.").arg(m_model->summary(row)->name));
     return true;
 }
@@ -211,8 +204,7 @@ bool RunsDock::deleteRun(int row)
     QStringList list = runs();
     list.removeAt(row);
     m_model->setRuns(list, live);
-    if (m_training->viewedRun() == QFileInfo(dir).absoluteFilePath())
-        m_training->curves()->clear();
+    m_training->forget(dir);
     Q_EMIT runDeleted(dir);
     return true;
 }

@@ -11,19 +11,19 @@ class QTableView;
 namespace patrol::studio {
 
 class RunListModel;
-class TrainingDock;
+class RunController;
 
 // The Runs dock: every training run of the project (RunListModel: config, seed, status, best W3,
 // duration), refreshed when a run starts or ends, and the one training every 2 s. Actions on the selected run:
-//   Reopen     its curves (read-only) and settings in the Training dock;
-//   Resume     a canceled or interrupted run continues in its folder (TrainingDock::resumeRun);
+//   Reopen     its curves (read-only) and settings in the Training dock (RunController::reopen);
+//   Resume     a canceled or interrupted run continues in its folder (RunController::resume);
 //   Duplicate  its settings go to the Training dock for editing; Start makes a new run;
 //   Delete     after a confirmation, its folder and its entry in the project (never while it trains).
 class RunsDock : public QDockWidget
 {
     Q_OBJECT
 public:
-    explicit RunsDock(TrainingDock *training, QWidget *parent = nullptr);
+    explicit RunsDock(RunController *training, QWidget *parent = nullptr);
 
     // The project's runs (folders); a run the Training dock starts is added at the end.
     void setRuns(const QStringList &runDirs);
@@ -55,7 +55,7 @@ private:
     QString liveRun() const;
     void updateButtons();
 
-    TrainingDock *m_training;
+    RunController *m_training;
     RunListModel *m_model = nullptr;
     QTableView *m_view = nullptr;
     QPushButton *m_reopen = nullptr;

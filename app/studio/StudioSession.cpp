@@ -1,5 +1,7 @@
 #include "StudioSession.h"
 
+#include "RunController.h"
+
 #include "PatrolError.h"
 #include "ZoneEditor.h"
 #include "ZoneListModel.h"
@@ -74,6 +76,7 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     m_zoneEditor = new ZoneEditor(m_zones, this);
     m_exportTask = new StudioTask<QString>(this);
     m_cityTask = new StudioTask<SyntheticCityResult>(this);
+    m_training = new RunController(this);
 
     connect(m_zones, &ZoneListModel::zonesChanged, this, &StudioSession::onZonesChanged);
     connect(m_zoneEditor, &ZoneEditor::zonesAdded, this, &StudioSession::selectAddedZone);
@@ -83,6 +86,8 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     connect(m_task, &GridBuildTask::finished, this, &StudioSession::onBuilt);
     connect(m_task, &GridBuildTask::failed, this, &StudioSession::reportError);
     connect(m_exportTask, &StudioTaskBase::failed, this, &StudioSession::reportError);
+    connect(m_training, &RunController::errorReported, this, &StudioSession::reportError);
+    connect(m_training, &RunController::runStarted, this, [this](const QString &runDir) { addRun(runDir); });
     connect(m_cityTask, &StudioTaskBase::failed, this, [this](const QString &message) {
         Q_EMIT statusMessage(QString(), 0);
         reportError(message);
@@ -163,6 +168,7 @@ void StudioSession::installProject(StudioProject project, const QString &path, b
     m_project = std::move(project);
     m_result.reset();
     m_graph.reset();
+    m_training->setCells(nullptr);
     m_toLonLat.reset();
     m_zoneEditor->setToLonLat(nullptr);
     m_zoneEditor->undoStack()->clear();
@@ -192,6 +198,7 @@ void StudioSession::installProject(StudioProject project, const QString &path, b
 void StudioSession::setProjectPath(const QString &path)
 {
     m_projectPath = path;
+    m_training->setRunsFolder(runsFolder());
     Q_EMIT projectPathChanged(path);
 }
 
@@ -525,6 +532,7 @@ void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result, std::
     m_zoneEditor->setToLonLat(m_toLonLat.get());
     // One graph per grid (built by the task's worker) for every dock that runs episodes on it.
     m_graph = std::move(graph);
+    m_training->setCells(cells());
     // A zone read from a file gets its outline (in the working CRS) from the build; that is no edit.
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);

@@ -24,6 +24,7 @@ class PointTransformer;
 
 namespace patrol::studio {
 
+class RunController;
 class ZoneEditor;
 class ZoneListModel;
 
@@ -65,6 +66,9 @@ public:
     ZoneEditor *zoneEditor() const { return m_zoneEditor; }
     QUndoStack *undoStack() const;
     GridBuildTask *buildTask() const { return m_task; }
+    // The project's training: it trains on the current grid's cells and puts new runs in
+    // runsFolder(); the runs it starts are added to the project.
+    RunController *training() const { return m_training; }
     // The last grid shown (a preview of the data has no cells), its cell table (aliasing the
     // result), and the graph on its cells, built once per grid; null before the first grid.
     std::shared_ptr<const GridBuildResult> result() const { return m_result; }
@@ -168,6 +172,7 @@ private:
     std::unique_ptr<PointTransformer> m_toLonLat;
     StudioTask<QString> *m_exportTask = nullptr;   // result: the written path
     StudioTask<SyntheticCityResult> *m_cityTask = nullptr; // result: the generated GeoPackage
+    RunController *m_training = nullptr;
 };
 
 } // namespace patrol::studio

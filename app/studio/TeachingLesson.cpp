@@ -4,6 +4,7 @@
 
 #include "EvaluationDock.h"
 #include "ReplayDock.h"
+#include "RunController.h"
 #include "StudioSession.h"
 #include "StudioProject.h"
 #include "TrainingDock.h"
@@ -47,8 +48,8 @@ TeachingLesson::TeachingLesson(Studio studio, QObject *parent)
                 markDone(TeachingStep::Id::Data);
         }, Qt::QueuedConnection);
     });
-    connect(m_studio.training, &TrainingDock::runStarted, this, [this](const QString &runDir) { m_runDir = runDir; });
-    connect(m_studio.training, &TrainingDock::runFinished, this, [this](const QString &runDir, bool canceled) {
+    connect(m_studio.session->training(), &RunController::runStarted, this, [this](const QString &runDir) { m_runDir = runDir; });
+    connect(m_studio.session->training(), &RunController::runFinished, this, [this](const QString &runDir, bool canceled) {
         if (!canceled && runDir == m_runDir)
             markDone(TeachingStep::Id::Training);
     });
@@ -287,7 +288,7 @@ bool TeachingLesson::showTrainedReplay()
 {
     if (m_runDir.isEmpty())
         return fail(tr("Train a policy first (step 5)"));
-    if (m_studio.training->task()->isRunning())
+    if (m_studio.session->training()->isTraining())
         return fail(tr("Wait for the training to finish (step 5)"));
     ReplaySource source;
     source.runDir = m_runDir;
@@ -301,7 +302,7 @@ bool TeachingLesson::compare()
 {
     if (m_runDir.isEmpty())
         return fail(tr("Train a policy first (step 5)"));
-    if (m_studio.training->task()->isRunning())
+    if (m_studio.session->training()->isTraining())
         return fail(tr("Wait for the training to finish (step 5)"));
     EvaluationDock *dock = m_studio.evaluation;
     dock->runEdit()->setText(m_runDir);

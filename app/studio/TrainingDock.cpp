@@ -1,8 +1,7 @@
 #include "TrainingDock.h"
 
-#include "CellTable.h"
-#include "PatrolError.h"
 #include "QCustomPlotSupport.h"
+#include "RunController.h"
 #include "TrainingCurves.h"
 #include "TrainingTask.h"
 #include "learn/RunSummary.h"
@@ -62,11 +61,10 @@ const QColor kBlue(0x1f, 0x77, 0xb4), kOrange(0xff, 0x7f, 0x0e), kGreen(0x2c, 0x
 
 } // namespace
 
-TrainingDock::TrainingDock(QWidget *parent)
-    : QDockWidget(tr("Training"), parent)
+TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
+    : QDockWidget(tr("Training"), parent), m_runs(runs), m_task(runs->task())
 {
     setObjectName(QStringLiteral("TrainingDock"));
-    m_task = new TrainingTask(this);
     m_curves = new TrainingCurves(this);
     auto *content = new QWidget(this);
     auto *layout = new QVBoxLayout(content);
@@ -192,18 +190,32 @@ TrainingDock::TrainingDock(QWidget *parent)
         redraw();
         updateButtons();
         m_progressLabel->setText(result.canceled ? tr("Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2")
-                                                       .arg(QLocale().toString(result.envSteps), QDir::toNativeSeparators(m_runDir))
+                                                       .arg(QLocale().toString(result.envSteps), QDir::toNativeSeparators(m_runs->currentRunDir()))
                                                  : tr("Finished: %1 env steps, W3 %2 (greedy %3)")
                                                        .arg(QLocale().toString(result.envSteps))
                                                        .arg(result.lastEvaluation.w3, 0, 'f', 3)
                                                        .arg(result.baseline.w3, 0, 'f', 3));
-        Q_EMIT runFinished(m_runDir, result.canceled);
     });
     connect(m_task, &TrainingTask::failed, this, [this](const QString &message) {
         updateButtons();
         m_progressLabel->setText(message);
-        Q_EMIT errorReported(message);
     });
+    connect(m_runs, &RunController::cellsChanged, this, &TrainingDock::updateButtons);
+    connect(m_runs, &RunController::runStarted, this,
+            [this](const QString &, long long stepsAtStart, long long budget) { showStarted(stepsAtStart, budget); });
+    connect(m_runs, &RunController::runReopened, this, [this](const RunSummary &run) {
+        showReopened(run);
+        raise();
+    });
+    connect(m_runs, &RunController::runResumed, this, [this](const RunSummary &run) {
+        applyRunSettings(run);
+        raise();
+    });
+    connect(m_runs, &RunController::settingsOffered, this, [this](const RunSummary &run) {
+        applyRunSettings(run);
+        raise();
+    });
+    connect(m_runs, &RunController::viewedRunCleared, m_curves, &TrainingCurves::clear);
     connect(m_startButton, &QPushButton::clicked, this, &TrainingDock::startTraining);
     connect(m_pauseButton, &QPushButton::clicked, this, [this] {
         if (m_task->isPaused())
@@ -216,7 +228,7 @@ TrainingDock::TrainingDock(QWidget *parent)
     connect(exportButton, &QPushButton::clicked, this, [this] {
         if (!m_showDialogs)
             return;
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save Plot"), m_runDir, tr("PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Plot"), m_runs->currentRunDir(), tr("PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)"));
         if (!path.isEmpty())
             exportPlot(path);
     });
@@ -224,17 +236,6 @@ TrainingDock::TrainingDock(QWidget *parent)
 }
 
 TrainingDock::~TrainingDock() = default;
-
-void TrainingDock::setCells(std::shared_ptr<const CellTable> cells)
-{
-    m_cells = std::move(cells);
-    updateButtons();
-}
-
-void TrainingDock::setRunsFolder(const QString &folder)
-{
-    m_runsFolder = folder;
-}
 
 QCustomPlot *TrainingDock::plot(int tab) const
 {
@@ -267,41 +268,10 @@ bool TrainingDock::startTraining()
 
 bool TrainingDock::startTrainingWith(const std::function<void(LearnConfig &)> &adjust)
 {
-    if (!m_cells || m_cells->size() == 0) {
-        Q_EMIT errorReported(tr("Train: build a grid first"));
-        return false;
-    }
-    if (m_task->isRunning())
-        return false;
-    const QString base = m_runsFolder.isEmpty() ? QDir::currentPath() : m_runsFolder;
-    QString dir = QDir(base).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
-    for (int k = 2; QFileInfo::exists(dir); ++k)
-        dir = QDir(base).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) + QStringLiteral("-%1").arg(k));
     TrainerSettings s = settings();
     if (adjust)
         adjust(s.learn);
-    s.runDir = dir;
-    s.cellsPath = QDir(dir).filePath(QStringLiteral("cells.jsonl"));
-    try {
-        if (!QDir().mkpath(dir))
-            throw PatrolError(QStringLiteral("run folder %1: cannot be created").arg(dir));
-        m_cells->writeJsonl(s.cellsPath);
-    } catch (const PatrolError &e) {
-        Q_EMIT errorReported(e.message());
-        return false;
-    }
-    m_runDir = dir;
-    m_viewedRun.clear();
-    m_curves->clear();
-    m_dirty = true;
-    m_clock.start();
-    m_stepsAtStart = 0.0;
-    m_budgetSteps = s.learn.totalEnvSteps;
-    m_progress->setValue(0);
-    m_task->start(s);
-    updateButtons();
-    Q_EMIT runStarted(dir);
-    return true;
+    return m_runs->start(s);
 }
 
 void TrainingDock::applyRunSettings(const RunSummary &run)
@@ -324,31 +294,33 @@ void TrainingDock::applyRunSettings(const RunSummary &run)
     m_threads->setValue(run.threads);
 }
 
-std::optional<RunSummary> TrainingDock::readRun(const QString &runDir)
-{
-    try {
-        return RunSummary::read(runDir);
-    } catch (const PatrolError &e) {
-        Q_EMIT errorReported(e.message());
-        return std::nullopt;
-    }
-}
-
 bool TrainingDock::reopenRun(const QString &runDir)
 {
-    if (m_task->isRunning()) {
-        Q_EMIT errorReported(tr("Reopen: a run is training; cancel it or wait for it to finish"));
-        return false;
-    }
-    const std::optional<RunSummary> read = readRun(runDir);
-    if (!read)
-        return false;
-    const RunSummary &run = *read;
+    return m_runs->reopen(runDir);
+}
+
+bool TrainingDock::resumeRun(const QString &runDir)
+{
+    return m_runs->resume(runDir);
+}
+
+void TrainingDock::showStarted(long long stepsAtStart, long long budget)
+{
+    m_curves->clear();
+    m_dirty = true;
+    m_clock.start();
+    m_stepsAtStart = static_cast<double>(stepsAtStart);
+    m_budgetSteps = budget;
+    if (stepsAtStart == 0)
+        m_progress->setValue(0);
+    updateButtons();
+}
+
+void TrainingDock::showReopened(const RunSummary &run)
+{
     applyRunSettings(run);
     m_curves->clear();
     m_curves->load(run.runDir);
-    m_viewedRun = run.runDir;
-    m_runDir = run.runDir;
     m_budgetSteps = run.learn.totalEnvSteps;
     m_dirty = true;
     redraw();
@@ -357,51 +329,12 @@ bool TrainingDock::reopenRun(const QString &runDir)
                                  .arg(run.name, QLocale().toString(run.envSteps), QLocale().toString(run.learn.totalEnvSteps))
                                  .arg(run.bestW3 ? QString::number(*run.bestW3, 'f', 3) : tr("n/a"))
                                  .arg(run.greedyW3 ? QString::number(*run.greedyW3, 'f', 3) : tr("n/a")));
-    return true;
-}
-
-bool TrainingDock::resumeRun(const QString &runDir)
-{
-    if (m_task->isRunning()) {
-        Q_EMIT errorReported(tr("Resume: a run is training; cancel it or wait for it to finish"));
-        return false;
-    }
-    const std::optional<RunSummary> read = readRun(runDir);
-    if (!read)
-        return false;
-    const RunSummary &run = *read;
-    if (!run.isResumable()) {
-        Q_EMIT errorReported(tr("Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)")
-                                 .arg(QDir::toNativeSeparators(run.runDir), runStatusName(run.status)));
-        return false;
-    }
-    applyRunSettings(run);
-    // The run's own cells and settings; the trainer takes the learn config from the checkpoint.
-    TrainerSettings s;
-    s.scenario = run.scenario;
-    s.learn = run.learn;
-    s.seed = run.seed;
-    s.threads = run.threads;
-    s.runDir = run.runDir;
-    s.cellsPath = QDir(run.runDir).filePath(QStringLiteral("cells.jsonl"));
-    s.resume = true;
-    m_runDir = run.runDir;
-    m_viewedRun.clear();
-    m_curves->clear();
-    m_dirty = true;
-    m_clock.start();
-    m_stepsAtStart = static_cast<double>(run.envSteps);
-    m_budgetSteps = run.learn.totalEnvSteps;
-    m_task->start(s);
-    updateButtons();
-    Q_EMIT runStarted(run.runDir);
-    return true;
 }
 
 void TrainingDock::updateButtons()
 {
     const bool running = m_task->isRunning();
-    m_startButton->setEnabled(!running && m_cells && m_cells->size() > 0);
+    m_startButton->setEnabled(!running && m_runs->hasCells());
     m_pauseButton->setEnabled(running);
     m_pauseButton->setText(m_task->isPaused() ? tr("&Resume") : tr("&Pause"));
     m_cancelButton->setEnabled(running);

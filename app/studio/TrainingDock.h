@@ -26,6 +26,7 @@ struct RunSummary;
 
 namespace patrol::studio {
 
+class RunController;
 class TrainingCurves;
 class TrainingTask;
 
@@ -34,46 +35,37 @@ class TrainingTask;
 // and live curves against env steps on three tabs: episode reward (mean with the min–max band),
 // losses (policy, value, entropy, KL) and coverage (W3…W20 of the periodic evaluations with the
 // greedy values dashed). The trainer runs on a worker thread (TrainingTask); the plots are redrawn
-// on a timer, not once per record. Zoom and pan with the wheel and drag; plots export to PNG, SVG
+// on a timer, not once per record. The runs themselves are the RunController's; the panel shows
+// what it announces. Zoom and pan with the wheel and drag; plots export to PNG, SVG
 // and PDF.
 class TrainingDock : public QDockWidget
 {
     Q_OBJECT
 public:
-    explicit TrainingDock(QWidget *parent = nullptr);
+    explicit TrainingDock(RunController *runs, QWidget *parent = nullptr);
     ~TrainingDock() override;
 
-    // The cell table to train on (the built grid); null disables Start.
-    void setCells(std::shared_ptr<const CellTable> cells);
-    // Where new runs go: a folder per run, named by its start time, under `folder`.
-    void setRunsFolder(const QString &folder);
-    const QString &runsFolder() const { return m_runsFolder; }
     void setShowDialogs(bool show) { m_showDialogs = show; }
 
     // The settings Start would use (run folder not yet created).
     TrainerSettings settings() const;
-    // Writes cells.jsonl into a new run folder and starts training; false (and errorReported) if
-    // there is no grid or the folder cannot be written.
+    // Starts a new run with the panel's settings (RunController::start).
     bool startTraining();
     // The same with `adjust` applied to this run's learn config after the panel's settings (the
     // teaching lesson's short run); the panel itself is unchanged.
     bool startTrainingWith(const std::function<void(LearnConfig &)> &adjust);
-    // The Runs dock's actions (learn/RunSummary.h). Reopen shows a run's curves (read-only) and puts
-    // its settings in the panel; Resume continues a canceled or interrupted run in its own folder
-    // from checkpoint.pt, its curves continuing; applyRunSettings copies a run's settings into the
-    // panel (Duplicate: edit them, Start makes a new run). False (and errorReported) when the run
-    // cannot be read, is not resumable, or a run is training.
+    // Reopen shows a run's curves (read-only) and puts its settings in the panel; Resume continues
+    // a canceled or interrupted run in its own folder, its curves continuing (RunController).
     bool reopenRun(const QString &runDir);
     bool resumeRun(const QString &runDir);
+    // Copies a run's settings into the panel (Duplicate: edit them, Start makes a new run).
     void applyRunSettings(const RunSummary &run);
-    // The run whose curves are shown after reopenRun (empty while training or before).
-    QString viewedRun() const { return m_viewedRun; }
     // Exports the current tab's plot by suffix: .png, .svg or .pdf.
     bool exportPlot(const QString &path);
 
+    RunController *runs() const { return m_runs; }
     TrainingTask *task() const { return m_task; }
     TrainingCurves *curves() const { return m_curves; }
-    QString currentRunDir() const { return m_runDir; }
     QSpinBox *agentsBox() const { return m_agents; }
     QSpinBox *losBox() const { return m_los; }
     QComboBox *presetBox() const { return m_preset; }
@@ -95,25 +87,20 @@ public:
 
 Q_SIGNALS:
     void errorReported(const QString &message);
-    void runStarted(const QString &runDir);
-    void runFinished(const QString &runDir, bool canceled);
 
 private:
-    // The run's summary, or nothing (and errorReported) when its files cannot be read.
-    std::optional<RunSummary> readRun(const QString &runDir);
+    void showStarted(long long stepsAtStart, long long budget);
+    void showReopened(const RunSummary &run);
     void updateButtons();
     void redraw();
     void updateProgress();
 
-    std::shared_ptr<const CellTable> m_cells;
-    QString m_runsFolder;
-    QString m_runDir;
-    QString m_viewedRun;
+    RunController *m_runs;
+    TrainingTask *m_task;
     double m_stepsAtStart = 0.0; // env steps a resumed run had (the rate counts the new ones)
     long long m_budgetSteps = 0; // the shown run's budget (the greedy lines span it)
     bool m_showDialogs = true;
     std::function<void(LearnConfig &)> m_override;
-    TrainingTask *m_task = nullptr;
     TrainingCurves *m_curves = nullptr;
     QComboBox *m_algorithm = nullptr;
     QComboBox *m_preset = nullptr;

@@ -18,6 +18,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/StudyDock.cpp ${CMAKE_CURRENT_LIST_DIR}/StudyDock.h
   ${CMAKE_CURRENT_LIST_DIR}/ReplayDock.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplayDock.h
   ${CMAKE_CURRENT_LIST_DIR}/ObservationBoxWidget.cpp ${CMAKE_CURRENT_LIST_DIR}/ObservationBoxWidget.h
+  ${CMAKE_CURRENT_LIST_DIR}/RunController.cpp ${CMAKE_CURRENT_LIST_DIR}/RunController.h
   ${CMAKE_CURRENT_LIST_DIR}/RunListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/RunListModel.h
   ${CMAKE_CURRENT_LIST_DIR}/RunsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/RunsDock.h
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.h
