@@ -30,6 +30,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL 3.6 CONFIG REQUIRED)
 find_package(QCustomPlotQt6 REQUIRED)
 
+# Qt Test compiles each test's source and build folders into every unit that links it (for
+# QFINDTESTDATA, which these tests do not use; they read TestPaths.h): absolute paths that would make
+# every test unit a compiler-cache miss in another clone.
+get_target_property(PATROL_QTTEST_DEFINITIONS Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER PATROL_QTTEST_DEFINITIONS EXCLUDE REGEX "^QT_TESTCASE_")
+set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${PATROL_QTTEST_DEFINITIONS}")
+
 qt_standard_project_setup()
 
 # Options shared by every target of the project (linked, never set directory-wide).

@@ -21,13 +21,28 @@ target_compile_options(patrol_test_pch PRIVATE ${PATROL_TEST_OPTIONS})
 target_precompile_headers(patrol_test_pch PRIVATE <QtTest/QtTest> <QtWidgets/QtWidgets>)
 patrol_ccache_pch(patrol_test_pch)
 
+# The tests of the core library alone parse Qt Test and Qt Core: a header of their own (a header
+# is only valid for units with the same definitions, so the studio's cannot serve them).
+add_library(patrol_test_core_pch OBJECT PrecompiledHeader.cpp)
+target_link_libraries(patrol_test_core_pch PRIVATE patrol_options Qt6::Test patrol_core)
+target_compile_options(patrol_test_core_pch PRIVATE ${PATROL_TEST_OPTIONS})
+target_precompile_headers(patrol_test_core_pch PRIVATE <QtTest/QtTest>)
+patrol_ccache_pch(patrol_test_core_pch)
+
 function(patrol_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE patrol_options Qt6::Test ${ARG_LIBS})
   target_compile_options(${name} PRIVATE ${PATROL_TEST_OPTIONS})
+  # The tests of the networks see libtorch's definitions: neither header is valid for them.
+  set(pch "")
   if("patrol_app" IN_LIST ARG_LIBS)
-    target_precompile_headers(${name} REUSE_FROM patrol_test_pch)
+    set(pch patrol_test_pch)
+  elseif("patrol_core" IN_LIST ARG_LIBS AND NOT "${ARG_LIBS}" MATCHES "torch")
+    set(pch patrol_test_core_pch)
+  endif()
+  if(pch)
+    target_precompile_headers(${name} REUSE_FROM ${pch})
     patrol_ccache_pch(${name})
     # The moc unit of a test is all but empty: loading the header would be its whole cost.
     set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
