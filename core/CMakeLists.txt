@@ -4,6 +4,7 @@ add_library(patrol_core SHARED
   DataPaths.cpp DataPaths.h
   Feedback.cpp Feedback.h
   PartialFile.cpp PartialFile.h
+  SafeWrite.cpp SafeWrite.h
   GridCell.h
   PatrolError.h
 )

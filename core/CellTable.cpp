@@ -1,6 +1,7 @@
 #include "CellTable.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -92,8 +93,7 @@ void CellTable::writeJsonl(const QString &path) const
         file.write(toJsonLine(c));
         file.write("\n");
     }
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("%1: cannot write the cell table: %2").arg(path, file.errorString()));
+    commitSaveFile(file, QStringLiteral("%1: cannot write the cell table").arg(path));
 }
 
 namespace {

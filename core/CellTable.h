@@ -35,7 +35,7 @@ public:
 
     // Reads cells.jsonl; throws PatrolError naming the file, the line and the field.
     static CellTable readJsonl(const QString &path);
-    // Writes cells.jsonl through QSaveFile; throws PatrolError on failure.
+    // Writes cells.jsonl atomically (flushed, fsync'ed, renamed); throws PatrolError on failure.
     void writeJsonl(const QString &path) const;
     // One line of cells.jsonl, without the newline.
     static QByteArray toJsonLine(const GridCell &cell);

@@ -1,6 +1,7 @@
 #include "PartialFile.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -27,11 +28,15 @@ PartialFile::~PartialFile()
 
 void PartialFile::commit(const QString &context)
 {
+    // The content reaches the disk before the name does: a power cut leaves the old file or the new
+    // one, never a new name over unwritten blocks.
+    syncFileAndFolder(m_path, context);
     std::error_code error;
     std::filesystem::rename(m_path.toStdString(), m_target.toStdString(), error);
     if (error)
         throw PatrolError(QStringLiteral("%1: %2").arg(context, QString::fromStdString(error.message())));
     m_committed = true;
+    syncFileAndFolder(m_target, context);
 }
 
 } // namespace patrol

@@ -37,6 +37,7 @@ function(patrol_add_test name)
 endfunction()
 
 patrol_add_test(TestCellTable LIBS patrol_core)
+patrol_add_test(TestFullDiskCli LIBS patrol_core)
 
 # Each area registers its own tests.
 include(grid.cmake OPTIONAL)

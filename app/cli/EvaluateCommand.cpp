@@ -2,6 +2,7 @@
 
 #include "CellTable.h"
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
 
@@ -172,12 +173,7 @@ QString EvaluateCommand::formatRow(const EvaluationResult &result, const QString
 
 void writeJsonFile(const QString &flag, const QString &path, const QJsonObject &object)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
-    file.write(QJsonDocument(object).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+    writeFileAtomically(path, QJsonDocument(object).toJson(QJsonDocument::Indented), QStringLiteral("%1 %2: cannot write").arg(flag, path));
 }
 
 int EvaluateCommand::run(const QStringList &args)

@@ -2,6 +2,7 @@
 
 #include "CellTable.h"
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "env/PatrolGraph.h"
 #include "eval/PatrolCountStudy.h"
 #include "learn/RunFolder.h"
@@ -20,12 +21,7 @@ namespace {
 
 void writeText(const QString &flag, const QString &path, const QByteArray &bytes)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
-    file.write(bytes);
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("%1 %2: cannot write: %3").arg(flag, path, file.errorString()));
+    writeFileAtomically(path, bytes, QStringLiteral("%1 %2: cannot write").arg(flag, path));
 }
 
 // A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.

@@ -1,6 +1,7 @@
 #include "ReportWriter.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "TrainingCurves.h"
 #include "report/ReportBuilder.h"
 
@@ -679,8 +680,7 @@ void ReportWriter::writePdf(const QString &path) const
     }
     if (page != pages)
         throw PatrolError(QStringLiteral("report %1: %2 pages written, %3 expected (layout error)").arg(path).arg(page).arg(pages));
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("report %1: the file cannot be written: %2").arg(path, file.errorString()));
+    commitSaveFile(file, QStringLiteral("report %1: the file cannot be written").arg(path));
 }
 
 QString ReportWriter::filesFolder(const QString &htmlPath)
@@ -803,9 +803,7 @@ void ReportWriter::writeHtml(const QString &path, const QString &cellsJsonl) con
     if (!QDir().mkpath(folder))
         throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(path, folder));
     const auto save = [&](const QString &file, const QByteArray &bytes) {
-        QSaveFile f(file);
-        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
-            throw PatrolError(QStringLiteral("report %1: %2 cannot be written: %3").arg(path, file, f.errorString()));
+        writeFileAtomically(file, bytes, QStringLiteral("report %1: %2 cannot be written").arg(path, file));
     };
     const QDir dir(folder);
     save(dir.filePath(QStringLiteral("zone-map.svg")), mapSvg(false, QSize(680, 600)));

@@ -1,6 +1,7 @@
 #include "StudioProject.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -225,8 +226,7 @@ void StudioProject::save(const QString &path) const
     if (!file.open(QIODevice::WriteOnly))
         throw PatrolError(QStringLiteral("project file %1: cannot be written (%2)").arg(path, file.errorString()));
     file.write(QJsonDocument(toJson(QFileInfo(path).absoluteDir())).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("project file %1: cannot be written (%2)").arg(path, file.errorString()));
+    commitSaveFile(file, QStringLiteral("project file %1: cannot be written").arg(path));
 }
 
 bool operator==(const StudioProject &a, const StudioProject &b)

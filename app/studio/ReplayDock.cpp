@@ -6,6 +6,7 @@
 #include "MapView.h"
 #include "ObservationBoxWidget.h"
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "ReplayOverlay.h"
 #include "ReplayTool.h"
 #include "env/EvaluationRunner.h"
@@ -800,8 +801,11 @@ bool ReplayDock::renderFrame(const QString &path, const QString &format)
         if (!image.save(&file, "PNG"))
             return fail(tr("frame export %1: the image cannot be written").arg(path));
     }
-    if (!file.commit())
-        return fail(tr("frame export %1: the file cannot be written (%2)").arg(path, file.errorString()));
+    try {
+        commitSaveFile(file, path);
+    } catch (const PatrolError &e) {
+        return fail(tr("frame export %1: the file cannot be written (%2)").arg(path, e.message().mid(path.size() + 2)));
+    }
     return true;
 }
 
@@ -875,8 +879,13 @@ int ReplayDock::writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayO
         }
         const QString path = QDir(folder).filePath(QStringLiteral("frame_%1.png").arg(t, 3, 10, QLatin1Char('0')));
         QSaveFile file(path);
-        if (!file.open(QIODevice::WriteOnly) || !frame.save(&file, "PNG") || !file.commit())
+        if (!file.open(QIODevice::WriteOnly) || !frame.save(&file, "PNG"))
             throw PatrolError(tr("frames export %1: the file cannot be written (%2)").arg(path, file.errorString()));
+        try {
+            commitSaveFile(file, path);
+        } catch (const PatrolError &e) {
+            throw PatrolError(tr("frames export %1: the file cannot be written (%2)").arg(path, e.message().mid(path.size() + 2)));
+        }
         feedback->setProgress(100.0 * (t + 1) / count);
     }
     return count;

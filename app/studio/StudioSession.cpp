@@ -1,6 +1,7 @@
 #include "StudioSession.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "ZoneEditor.h"
 #include "ZoneListModel.h"
 #include "env/PatrolGraph.h"
@@ -47,8 +48,7 @@ void writeStatisticsCsv(const GridBuildResult &result, const QString &path)
         csv += it.key().toUtf8() + ',' + (value.contains(',') ? '"' + value + '"' : value) + '\n';
     }
     file.write(csv);
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("statistics file %1: cannot be written (%2)").arg(path, file.errorString()));
+    commitSaveFile(file, QStringLiteral("statistics file %1: cannot be written").arg(path));
 }
 
 void writeGrid(const GridBuildResult &result, const QString &path, const QString &suffix)

@@ -1,6 +1,7 @@
 #include "ComparisonTable.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "env/EvaluationRunner.h"
 
 #include <QFileInfo>
@@ -347,12 +348,7 @@ ComparisonTable::Format ComparisonTable::formatForPath(const QString &path)
 
 void ComparisonTable::write(const QString &path, Format format) const
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1: cannot write the comparison table: %2").arg(path, file.errorString()));
-    file.write(text(format).toUtf8());
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("%1: cannot write the comparison table: %2").arg(path, file.errorString()));
+    writeFileAtomically(path, text(format).toUtf8(), QStringLiteral("%1: cannot write the comparison table").arg(path));
 }
 
 } // namespace patrol

@@ -2,6 +2,7 @@
 
 #include "GdalSupport.h"
 #include "PatrolError.h"
+#include "SafeWrite.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -9,7 +10,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
+#include <cerrno>
 
 
 #include "PartialFile.h"
@@ -18,11 +19,20 @@ namespace patrol {
 
 namespace {
 
+// SQLite reports a full disk as whatever statement failed next ("no such table:
+// gpkg_geometry_columns"): name the full disk first when that is what happened.
+QString gdalReason(const QString &target, const QString &gdalMessage)
+{
+    // (GDAL's own message then quotes the SQL statement that failed: it says nothing more.)
+    const QString reason = writeFailureReason(target);
+    return reason == systemError(ENOSPC) ? reason : gdalMessage;
+}
+
 void writeLayers(GDALDataset &dataset, const GridBuildResult &result, const QString &path)
 {
     auto srs = gdal::epsg(result.epsg);
     const auto fail = [&](const QString &what) {
-        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2 (%3)").arg(path, what, QString::fromUtf8(CPLGetLastErrorMsg())));
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2 (%3)").arg(path, what, gdalReason(path, QString::fromUtf8(CPLGetLastErrorMsg()))));
     };
     OGRLayer *cells = dataset.CreateLayer("cells", srs.get(), wkbPolygon, nullptr);
     if (!cells)
@@ -96,11 +106,11 @@ void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &p
         gdal::ErrorCapture errors;
         GDALDatasetUniquePtr dataset(driver->Create(temporary.path().toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
         if (!dataset)
-            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
+            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
         writeLayers(*dataset, result, path);
         dataset.reset(); // closes and flushes the file
         if (errors.hasFailure())
-            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, errors.firstFailure()));
+            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
     }
     temporary.commit(QStringLiteral("%1: cannot write the GeoPackage").arg(path));
 }
@@ -110,12 +120,7 @@ void GridExport::writeStatistics(const GridBuildResult &result, const QString &p
     QJsonObject object = result.statistics.toJson();
     object.insert(QStringLiteral("cell_size_m"), result.cellSize);
     object.insert(QStringLiteral("warnings"), QJsonArray::fromStringList(result.warnings));
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1: cannot write the statistics: %2").arg(path, file.errorString()));
-    file.write(QJsonDocument(object).toJson(QJsonDocument::Indented));
-    if (!file.commit())
-        throw PatrolError(QStringLiteral("%1: cannot write the statistics: %2").arg(path, file.errorString()));
+    writeFileAtomically(path, QJsonDocument(object).toJson(QJsonDocument::Indented), QStringLiteral("%1: cannot write the statistics").arg(path));
 }
 
 } // namespace patrol

@@ -1,6 +1,7 @@
 #include "Checkpoint.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 #include "PolicyModel.h"
 
 #include <QFile>
@@ -127,22 +128,10 @@ std::string Checkpoint::serialize(const CheckpointState &state, PolicyModel &mod
 
 void Checkpoint::writeAtomically(const QString &path, const std::string &bytes)
 {
-    const std::string tmp = (path + QStringLiteral(".tmp")).toStdString();
-    {
-        std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-        if (!file)
-            throw PatrolError(QStringLiteral("checkpoint %1: cannot write (folder missing or not writable)").arg(path));
-        file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        file.flush();
-        if (!file) {
-            std::remove(tmp.c_str());
-            throw PatrolError(QStringLiteral("checkpoint %1: write failed (disk full?)").arg(path));
-        }
-    }
-    if (std::rename(tmp.c_str(), path.toStdString().c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw PatrolError(QStringLiteral("checkpoint %1: cannot replace the file").arg(path));
-    }
+    // A temporary name of this process's own beside the target (QSaveFile), flushed, checked and
+    // fsync'ed before the rename: the previous checkpoint stays whole until the new one is.
+    writeFileAtomically(path, QByteArray::fromRawData(bytes.data(), static_cast<qsizetype>(bytes.size())),
+                        QStringLiteral("checkpoint %1: cannot write").arg(path));
 }
 
 void Checkpoint::save(const QString &path, const CheckpointState &state, PolicyModel &model, torch::optim::Adam &optimizer)

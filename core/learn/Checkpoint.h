@@ -42,7 +42,7 @@ class Checkpoint
 public:
     // Serialises to bytes (a snapshot that can be written later).
     static std::string serialize(const CheckpointState &state, PolicyModel &model, torch::optim::Adam &optimizer);
-    // Writes bytes to path atomically (path + ".tmp", then rename). Throws PatrolError naming the file.
+    // Writes bytes to path atomically (a temporary file, fsync, then rename). Throws PatrolError naming the file.
     static void writeAtomically(const QString &path, const std::string &bytes);
     static void save(const QString &path, const CheckpointState &state, PolicyModel &model, torch::optim::Adam &optimizer);
 

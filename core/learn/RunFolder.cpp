@@ -1,11 +1,11 @@
 #include "RunFolder.h"
 
 #include "PatrolError.h"
+#include "SafeWrite.h"
 
 #include <QDateTime>
 #include <QFile>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 namespace patrol {
 
@@ -13,12 +13,7 @@ namespace {
 
 void writeAtomically(const QString &path, const QByteArray &bytes, const QString &what)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(what, f.errorString()));
-    f.write(bytes);
-    if (!f.commit())
-        throw PatrolError(QStringLiteral("%1: cannot be written (%2)").arg(what, f.errorString()));
+    writeFileAtomically(path, bytes, QStringLiteral("%1: cannot be written").arg(what));
 }
 
 QJsonObject readObject(const QString &path)
@@ -37,12 +32,8 @@ QJsonObject readObject(const QString &path)
 
 void appendLine(const QString &path, const QJsonObject &o)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
-        throw PatrolError(QStringLiteral("run folder: cannot append to %1").arg(path));
-    const QByteArray line = QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n';
-    if (f.write(line) != line.size() || !f.flush())
-        throw PatrolError(QStringLiteral("run folder: cannot append to %1 (%2)").arg(path, f.errorString()));
+    // A line that does not fit is cut off again, so the file never holds a torn record.
+    appendToFile(path, QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n', QStringLiteral("run folder: cannot append to %1").arg(path));
 }
 
 void forEachLine(const QString &path, const std::function<void(const QJsonObject &, int)> &line)
@@ -105,12 +96,8 @@ QString RunFolder::bestCheckpointPath() const { return file("best.pt"); }
 
 void RunFolder::writeConfig(const QJsonObject &config, const QString &context) const
 {
-    QSaveFile f(configPath());
-    if (!f.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1 %2: run folder is not writable").arg(context, m_dir));
-    f.write(QJsonDocument(config).toJson(QJsonDocument::Indented));
-    if (!f.commit())
-        throw PatrolError(QStringLiteral("%1 %2: run folder is not writable").arg(context, m_dir));
+    writeFileAtomically(configPath(), QJsonDocument(config).toJson(QJsonDocument::Indented),
+                        QStringLiteral("%1 %2: cannot write config.json").arg(context, m_dir));
 }
 
 QJsonObject RunFolder::readConfig() const

@@ -37,7 +37,8 @@ public:
     // Throws PatrolError naming the file: missing, unreadable or not a JSON object.
     QJsonObject readConfig() const;
 
-    // One compact JSON line appended; throws PatrolError naming the file.
+    // One compact JSON line appended; a line that cannot be written whole is cut off again (no
+    // torn record) and throws PatrolError naming the file and the reason.
     void appendMetrics(const QJsonObject &record) const;
     void appendTiming(const QJsonObject &record) const;
     // Keeps the metrics and timing lines whose "iteration" is <= `iteration` (a resume drops what
