@@ -142,6 +142,9 @@ CellTable CellTable::readJsonl(const QString &path)
 
     std::vector<GridCell> cells;
     int lineNumber = 0;
+    // The box the cells span sizes the environment's grids (one entry per box cell, per episode):
+    // a stray cell far from the others would ask for gigabytes, a row near 2^31 overflows.
+    int rowMin = 0, rowMax = 0, colMin = 0, colMax = 0;
     while (!file.atEnd()) {
         const QByteArray raw = file.readLine();
         ++lineNumber;
@@ -158,6 +161,34 @@ CellTable CellTable::readJsonl(const QString &path)
         c.node = requireInt(o, "node", path, lineNumber);
         c.row = requireInt(o, "row", path, lineNumber);
         c.col = requireInt(o, "col", path, lineNumber);
+        for (const auto &[field, value] : {std::pair{"row", c.row}, std::pair{"col", c.col}}) {
+            if (std::abs(static_cast<long long>(value)) > kMaxCoordinate)
+                throw PatrolError(QStringLiteral("%1: field \"%2\" is %3, expected a cell index between -%4 and %4")
+                                      .arg(where(path, lineNumber), QLatin1String(field))
+                                      .arg(value)
+                                      .arg(kMaxCoordinate));
+        }
+        if (cells.empty()) {
+            rowMin = rowMax = c.row;
+            colMin = colMax = c.col;
+        }
+        const long long rows = static_cast<long long>(std::max(rowMax, c.row)) - std::min(rowMin, c.row) + 1;
+        const long long cols = static_cast<long long>(std::max(colMax, c.col)) - std::min(colMin, c.col) + 1;
+        if (rows * cols > kMaxBoxCells) {
+            const bool byRow = c.row < rowMin || c.row > rowMax;
+            throw PatrolError(QStringLiteral("%1: field \"%2\" is %3, which makes the cells span %4 x %5 = %6 box cells, over the limit of %7 "
+                                             "(a stray cell far from the others?)")
+                                  .arg(where(path, lineNumber), QLatin1String(byRow ? "row" : "col"))
+                                  .arg(byRow ? c.row : c.col)
+                                  .arg(rows)
+                                  .arg(cols)
+                                  .arg(rows * cols)
+                                  .arg(kMaxBoxCells));
+        }
+        rowMin = std::min(rowMin, c.row);
+        rowMax = std::max(rowMax, c.row);
+        colMin = std::min(colMin, c.col);
+        colMax = std::max(colMax, c.col);
         c.zone = requireBool(o, "zone", path, lineNumber);
         c.walkable = requireBool(o, "walkable", path, lineNumber);
         c.crimes = requireInt(o, "crimes", path, lineNumber);

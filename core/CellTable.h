@@ -33,6 +33,11 @@ public:
     // skipped; it still appears when node 0 lists the other cell).
     std::vector<std::pair<int, int>> edges(bool skipEdgesTowardNodeZero = true) const;
 
+    // Limits readJsonl enforces: |row|, |col| <= kMaxCoordinate, and the box the cells span at most
+    // kMaxBoxCells (the environment allocates per box cell and episode).
+    static constexpr int kMaxCoordinate = 100000000;
+    static constexpr long long kMaxBoxCells = 100000000;
+
     // Reads cells.jsonl; throws PatrolError naming the file, the line and the field.
     static CellTable readJsonl(const QString &path);
     // Writes cells.jsonl atomically (flushed, fsync'ed, renamed); throws PatrolError on failure.

@@ -98,6 +98,26 @@ void TestCellTable::rejectsBadLines_data()
     QTest::newRow("non-adjacent neighbour") << QByteArray(good).replace("[[1,2]]", "[[1,3]]")
                                             << QStringLiteral("line 1: street neighbour [1, 3] is not one of the 8 cells adjacent to [1, 1]");
     QTest::newRow("empty") << QByteArray("\n") << QStringLiteral("the cell table holds no cells");
+
+    // Mesa's 311 cells (rows 73939..73965, cols 8441..8466: a 27 x 26 box) and one stray cell.
+    QFile mesaFile(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QVERIFY(mesaFile.open(QIODevice::ReadOnly));
+    const QByteArray mesa = mesaFile.readAll();
+    const auto stray = [&](long long row, long long col) {
+        return mesa + "{\"node\":311,\"row\":" + QByteArray::number(row) + ",\"col\":" + QByteArray::number(col)
+               + R"(,"zone":false,"walkable":true,"street_neighbours":[],"crimes":0,"est":0.0})" + "\n";
+    };
+    QTest::newRow("row near 2^31") << stray(2147483000LL, 8441)
+                                   << QStringLiteral("line 312: field \"row\" is 2147483000, expected a cell index between -100000000 and 100000000");
+    QTest::newRow("col near -2^31") << stray(73939, -2147483000LL)
+                                    << QStringLiteral("line 312: field \"col\" is -2147483000, expected a cell index between -100000000 and 100000000");
+    // 4,000,000 rows below the others: (73965 + 3926061 + 1) x 26 = 104000702 box cells.
+    QTest::newRow("box over the limit") << stray(73939 - 4000000, 8441)
+                                        << QStringLiteral("line 312: field \"row\" is -3926061, which makes the cells span 4000027 x 26 = 104000702 box "
+                                                          "cells, over the limit of 100000000");
+    QTest::newRow("box over the limit by col") << stray(73939, 8441 + 4000000)
+                                               << QStringLiteral("line 312: field \"col\" is 4008441, which makes the cells span 27 x 4000001 = 108000027 "
+                                                                 "box cells");
 }
 
 void TestCellTable::rejectsBadLines()
