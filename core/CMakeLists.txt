@@ -5,6 +5,7 @@ add_library(patrol_core SHARED
   Feedback.cpp Feedback.h
   PartialFile.cpp PartialFile.h
   SafeWrite.cpp SafeWrite.h
+  MachineLimits.cpp MachineLimits.h
   GridCell.h
   PatrolError.h
 )

@@ -12,6 +12,7 @@
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -31,7 +32,11 @@ private Q_SLOTS:
     void initTestCase();
     void trainReportsTheBestCheckpoint();
     void trainWritesItsStatus();
+    void resumeKeepsTheRunsBudget();
+    void interruptedTrainIsCanceledThenResumed_data();
     void interruptedTrainIsCanceledThenResumed();
+    void badInputIsOneLine_data();
+    void badInputIsOneLine();
     void evaluateBestReadsBestPt();
     void evaluateBestErrors_data();
     void evaluateBestErrors();
@@ -42,6 +47,8 @@ private:
     QTemporaryDir m_dir;
     QString m_cells;
     QString m_run;
+    QString m_strayCells;  // Mesa and one cell 3,800,000 rows away: a box of 98,800,702 cells
+    QString m_farCells;    // Mesa and one cell at row 2,147,483,000
 };
 
 QStringList TestTrainCli::scenarioArgs() const
@@ -56,6 +63,21 @@ void TestTrainCli::initTestCase()
     m_cells = m_dir.filePath(QStringLiteral("cells.jsonl"));
     patrol::testing::hotspotGrid().writeJsonl(m_cells);
     m_run = m_dir.filePath(QStringLiteral("run"));
+
+    // Mesa's 311 cells (rows 73939..73965, cols 8441..8466) and one stray non-zone cell.
+    QFile mesa(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QVERIFY(mesa.open(QIODevice::ReadOnly));
+    const QByteArray cells = mesa.readAll();
+    const auto writeStray = [&](const QString &path, long long row) {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(cells + "{\"node\":311,\"row\":" + QByteArray::number(row)
+                + R"(,"col":8441,"zone":false,"walkable":true,"street_neighbours":[],"crimes":0,"est":0.0})" + "\n");
+    };
+    m_strayCells = m_dir.filePath(QStringLiteral("stray.jsonl"));
+    writeStray(m_strayCells, 73965 - 3800026);
+    m_farCells = m_dir.filePath(QStringLiteral("far.jsonl"));
+    writeStray(m_farCells, 2147483000LL);
 }
 
 void TestTrainCli::trainReportsTheBestCheckpoint()
@@ -107,11 +129,39 @@ void TestTrainCli::trainWritesItsStatus()
     QCOMPARE(summary.iterations, 6);
 }
 
+void TestTrainCli::resumeKeepsTheRunsBudget()
+{
+    // The finished six-iteration run, copied, resumed without --env-steps: it keeps its own budget
+    // of 6 x 32 x 50 = 9600 env steps (not the lean preset's 8,000,000) and has nothing left to do.
+    const QString copy = m_dir.filePath(QStringLiteral("finished-copy"));
+    QVERIFY(QDir().mkpath(copy));
+    for (const QString &name : QDir(m_run).entryList(QDir::Files))
+        QVERIFY(QFile::copy(QDir(m_run).filePath(name), QDir(copy).filePath(name)));
+    QStringList args{QStringLiteral("train")};
+    args << scenarioArgs() << QStringList{QStringLiteral("--out"), copy, QStringLiteral("--resume")};
+    const auto run = patrol::test::runPatrol(args);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err + run.out));
+    QVERIFY2(run.out.contains(QLatin1String("9600 env steps (6 iterations)")), qPrintable(run.out));
+    QVERIFY2(run.out.contains(QLatin1String("resumed at iteration 6 with the run's own budget")), qPrintable(run.out));
+    QCOMPARE(patrol::RunSummary::read(copy).iterations, 6);
+    QCOMPARE(patrol::Checkpoint::readState(patrol::Trainer::checkpointPath(copy)).envSteps, 9600LL);
+}
+
+void TestTrainCli::interruptedTrainIsCanceledThenResumed_data()
+{
+    QTest::addColumn<int>("signal");
+    QTest::newRow("SIGINT (Ctrl-C)") << int(SIGINT);
+    QTest::newRow("SIGTERM (a scheduler)") << int(SIGTERM);
+    QTest::newRow("SIGHUP (a closed terminal)") << int(SIGHUP);
+}
+
 void TestTrainCli::interruptedTrainIsCanceledThenResumed()
 {
-    // Ctrl-C after the first iteration: a checkpoint, status "canceled"; --resume continues in a
-    // second session that starts at the checkpoint's iteration and ends "finished".
-    const QString runDir = m_dir.filePath(QStringLiteral("interrupted"));
+    // A stop signal after the first iteration: a checkpoint, status "canceled", exit code 130;
+    // --resume continues in a second session that starts at the checkpoint's iteration and ends
+    // "finished".
+    QFETCH(int, signal);
+    const QString runDir = m_dir.filePath(QStringLiteral("interrupted-%1").arg(signal));
     QStringList args{QStringLiteral("train")};
     args << scenarioArgs()
          << QStringList{QStringLiteral("--env-steps"), QString::number(40 * 32 * 50), QStringLiteral("--eval-every"), QStringLiteral("1000"),
@@ -124,9 +174,11 @@ void TestTrainCli::interruptedTrainIsCanceledThenResumed()
     const QString timing = runDir + QStringLiteral("/timing.jsonl");
     QTRY_VERIFY_WITH_TIMEOUT(QFile(timing).size() > 0, 60000);
     QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
-    ::kill(static_cast<pid_t>(train.processId()), SIGINT);
+    ::kill(static_cast<pid_t>(train.processId()), signal);
     QVERIFY(train.waitForFinished(60000));
-    QCOMPARE(train.exitCode(), 0);
+    QCOMPARE(train.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(train.exitCode(), 130);
+    QVERIFY(QString::fromUtf8(train.readAllStandardOutput()).contains(QLatin1String("interrupted: checkpoint of iteration")));
     const std::optional<patrol::RunStatusMarker> canceled = patrol::RunFolder(runDir).readStatus();
     QCOMPARE(canceled->status, patrol::RunStatus::Canceled);
     QCOMPARE(canceled->segments, QVector<int>{0});
@@ -142,6 +194,50 @@ void TestTrainCli::interruptedTrainIsCanceledThenResumed()
     QCOMPARE(finished->status, patrol::RunStatus::Finished);
     QCOMPARE(finished->segments, (QVector<int>{0, checkpointIteration}));
     QCOMPARE(patrol::RunSummary::read(runDir).iterations, checkpointIteration + 1);
+}
+
+void TestTrainCli::badInputIsOneLine_data()
+{
+    // Every row was a libtorch stack trace, an abort (exit 134), a run that tried tens of GB, or
+    // an accepted overflow. Now: exit 1 and one line naming the input. %CELLS% is the hotspot grid,
+    // %STRAY% and %FAR% the Mesa cells with one stray cell.
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    const QStringList train{"train", "--cells", "%CELLS%", "--agents", "3", "--los", "1", "--init", "random", "--out", "%OUT%"};
+    const QStringList evaluate{"evaluate", "--policy", "greedy", "--agents", "2", "--episodes", "100"};
+    QTest::newRow("--lr nan") << (train + QStringList{"--lr", "nan"}) << "--lr: expected a finite number, got \"nan\"";
+    QTest::newRow("--lr -1") << (train + QStringList{"--lr", "-1"}) << "--lr: expected a learning rate > 0, got \"-1\"";
+    QTest::newRow("--set learning_rate=-1") << (train + QStringList{"--set", "learning_rate=-1"})
+                                            << "key \"learning_rate\": expected a finite number > 0, got -1";
+    QTest::newRow("--nu nan") << (train + QStringList{"--nu", "nan"}) << "--nu: expected a finite number, got \"nan\"";
+    QTest::newRow("--env-steps 9e18") << (train + QStringList{"--env-steps", "9e18"})
+                                      << "--env-steps: expected a whole number of env steps from 1 to 1000000000000000, got \"9e18\"";
+    QTest::newRow("huge encoder_layers") << (train + QStringList{"--set", "encoder_layers=[200000,200000]"}) << "training would need about";
+    QTest::newRow("train --los -1 on a stray cell") << QStringList{"train", "--cells", "%STRAY%", "--agents", "2", "--los", "-1", "--out", "%OUT%"}
+                                                   << "training would need about";
+    QTest::newRow("evaluate on a stray cell") << (evaluate + QStringList{"--cells", "%STRAY%"})
+                                             << "cells: the box of 3800027 x 26 cells (312 nodes) for 100 episodes at once would need about";
+    QTest::newRow("evaluate on row 2147483000") << (evaluate + QStringList{"--cells", "%FAR%"})
+                                                << "line 312: field \"row\" is 2147483000, expected a cell index between";
+    QTest::newRow("train on row 2147483000") << QStringList{"train", "--cells", "%FAR%", "--agents", "2", "--out", "%OUT%"}
+                                             << "line 312: field \"row\" is 2147483000, expected a cell index between";
+}
+
+void TestTrainCli::badInputIsOneLine()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const QString out = m_dir.filePath(QStringLiteral("refused-%1").arg(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_')));
+    for (QString &a : args)
+        a.replace(QLatin1String("%CELLS%"), m_cells).replace(QLatin1String("%STRAY%"), m_strayCells).replace(QLatin1String("%FAR%"), m_farCells)
+            .replace(QLatin1String("%OUT%"), out);
+    const auto run = patrol::test::runPatrol(args);
+    QCOMPARE(run.exitCode, 1);
+    const QString err = run.err.trimmed();
+    QVERIFY2(!err.contains(QLatin1Char('\n')), qPrintable(err));
+    QVERIFY2(err.startsWith(QStringLiteral("patrol %1: ").arg(args.first())), qPrintable(err));
+    QVERIFY2(err.contains(message), qPrintable(err));
+    QVERIFY(!QFile::exists(patrol::Trainer::checkpointPath(out)));
 }
 
 QJsonObject TestTrainCli::evaluateJson(const QStringList &policyArgs, const QString &name)

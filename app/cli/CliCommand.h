@@ -3,6 +3,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -23,7 +24,12 @@ public:
 // Every sub-command, in the order `patrol --help` lists them.
 std::vector<std::unique_ptr<CliCommand>> allCommands();
 
-// Entry point of the `patrol` executable.
+// The first line of an exception's message: libtorch's (c10::Error) carry a stack trace after it,
+// which is no use to a user. std::bad_alloc says "out of memory".
+QString errorLine(const std::exception &error);
+
+// Entry point of the `patrol` executable. Every exception a command lets through (std::bad_alloc,
+// std::length_error, c10::Error, ...) ends as one line on stderr and exit code 1, never an abort.
 int runPatrolCli(int argc, char **argv);
 
 } // namespace patrol::cli

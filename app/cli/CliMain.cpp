@@ -1,15 +1,29 @@
 #include "CliCommand.h"
 #include "CliCommands.h"
+#include "PatrolError.h"
 
 #include <QGuiApplication>
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QTextStream>
 
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <new>
 
 namespace patrol::cli {
+
+QString errorLine(const std::exception &error)
+{
+    if (dynamic_cast<const std::bad_alloc *>(&error))
+        return QStringLiteral("out of memory (std::bad_alloc): the input asks for more memory than this machine has");
+    if (const auto *patrolError = dynamic_cast<const PatrolError *>(&error))
+        return patrolError->message();
+    const QString text = QString::fromUtf8(error.what()).trimmed();
+    const QString first = text.section(QLatin1Char('\n'), 0, 0).trimmed();
+    return first.isEmpty() ? QStringLiteral("an unexpected error") : first;
+}
 
 std::vector<std::unique_ptr<CliCommand>> allCommands()
 {
@@ -58,8 +72,25 @@ int runPatrolCli(int argc, char **argv)
         return 0;
     }
     for (const auto &c : commands) {
-        if (c->name() == name)
+        if (c->name() != name)
+            continue;
+        try {
             return c->run(args);
+        } catch (const std::exception &e) {
+            // The inputs named on the command line (the existing files among its arguments): what
+            // the user would look at first.
+            QStringList inputs;
+            for (const QString &a : args) {
+                if (!a.startsWith(QLatin1Char('-')) && QFileInfo(a).isFile())
+                    inputs << a;
+            }
+            err << "patrol " << name << ": " << errorLine(e)
+                << (inputs.isEmpty() ? QString() : QStringLiteral(" (inputs: %1)").arg(inputs.join(QStringLiteral(", ")))) << "\n";
+            return 1;
+        } catch (...) {
+            err << "patrol " << name << ": an unexpected error (not a std::exception)\n";
+            return 1;
+        }
     }
     err << "patrol: unknown command \"" << name << "\"\n\n";
     usage(err);

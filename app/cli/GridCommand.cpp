@@ -339,7 +339,7 @@ int GridCommand::run(const QStringList &arguments)
     } catch (const std::exception &e) {
         for (const QString &w : written)
             QFile::remove(w);
-        err << "patrol grid: " << e.what() << "\n";
+        err << "patrol grid: " << errorLine(e) << "\n";
         return 1;
     }
 }

@@ -1,5 +1,7 @@
 #include "TrainCommand.h"
 
+#include "CliCommand.h"
+
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "learn/RunFolder.h"
@@ -14,6 +16,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <thread>
@@ -25,11 +28,26 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
+// SIGINT (Ctrl-C), SIGTERM (a scheduler, a shutdown) and SIGHUP (a closed terminal) all stop the
+// run at its last complete iteration, with a checkpoint to resume from.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
 extern "C" void onInterrupt(int)
 {
     g_interrupted.store(true);
-    std::signal(SIGINT, SIG_DFL); // a second Ctrl-C kills at once
+    for (int sig : kStopSignals)
+        std::signal(sig, SIG_DFL); // a second signal kills at once
 }
+
+void catchStopSignals(bool on)
+{
+    for (int sig : kStopSignals)
+        std::signal(sig, on ? onInterrupt : SIG_DFL);
+}
+
+// The shell's code for a run stopped by a signal (128 + SIGINT): a script can tell it from a
+// finished run (0) and resume it.
+constexpr int kInterruptedExitCode = 130;
 
 QString takeValue(const QStringList &args, int &k)
 {
@@ -43,9 +61,21 @@ double toNumber(const QString &flag, const QString &text)
 {
     bool ok = false;
     const double v = text.toDouble(&ok);
-    if (!ok)
-        throw PatrolError(QStringLiteral("%1: expected a number, got \"%2\"").arg(flag, text));
+    if (!ok || !std::isfinite(v))
+        throw PatrolError(QStringLiteral("%1: expected a finite number, got \"%2\"").arg(flag, text));
     return v;
+}
+
+// A budget is a whole number of env steps that the iteration count can hold: 9e18 would overflow.
+long long toEnvSteps(const QString &flag, const QString &text)
+{
+    const double v = toNumber(flag, text);
+    if (v < 1 || v > static_cast<double>(LearnConfig::kMaxEnvSteps) || v != std::floor(v))
+        throw PatrolError(QStringLiteral("%1: expected a whole number of env steps from 1 to %2, got \"%3\"")
+                              .arg(flag)
+                              .arg(LearnConfig::kMaxEnvSteps)
+                              .arg(text));
+    return static_cast<long long>(v);
 }
 
 int toInt(const QString &flag, const QString &text, int minimum)
@@ -91,7 +121,8 @@ QString TrainCommand::usage()
         "  --thread-split S          actor-critic (actor and critic losses on two threads, T/2\n"
         "                            intra-op threads each) or intra-op (T libtorch threads) (actor-critic)\n"
         "  --resume [RUN_DIR]        continue the run (RUN_DIR or --out) from its checkpoint.pt\n"
-        "Ctrl-C writes a checkpoint of the last complete iteration and exits.\n");
+        "                            (the run's own budget unless --env-steps is given)\n"
+        "Ctrl-C, SIGTERM and SIGHUP write a checkpoint of the last complete iteration and exit with 130.\n");
 }
 
 TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requireOut)
@@ -128,15 +159,19 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
             s.scenario.alpha = toNumber(a, takeValue(args, k));
         else if (a == QLatin1String("--eta"))
             s.scenario.eta = toNumber(a, takeValue(args, k));
-        else if (a == QLatin1String("--env-steps"))
-            s.learn.totalEnvSteps = static_cast<long long>(toNumber(a, takeValue(args, k)));
-        else if (a == QLatin1String("--episodes"))
+        else if (a == QLatin1String("--env-steps")) {
+            s.learn.totalEnvSteps = toEnvSteps(a, takeValue(args, k));
+            s.budgetGiven = true;
+        } else if (a == QLatin1String("--episodes"))
             s.learn.episodesPerIteration = toInt(a, takeValue(args, k), 1);
         else if (a == QLatin1String("--epochs"))
             s.learn.epochs = toInt(a, takeValue(args, k), 1);
-        else if (a == QLatin1String("--lr"))
-            s.learn.learningRate = toNumber(a, takeValue(args, k));
-        else if (a == QLatin1String("--eval-every"))
+        else if (a == QLatin1String("--lr")) {
+            const QString text = takeValue(args, k);
+            s.learn.learningRate = toNumber(a, text);
+            if (!(s.learn.learningRate > 0))
+                throw PatrolError(QStringLiteral("--lr: expected a learning rate > 0, got \"%1\"").arg(text));
+        } else if (a == QLatin1String("--eval-every"))
             s.learn.evaluationEvery = toInt(a, takeValue(args, k), 1);
         else if (a == QLatin1String("--checkpoint-every"))
             s.learn.checkpointEvery = toInt(a, takeValue(args, k), 1);
@@ -166,6 +201,8 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
             if (eq <= 0)
                 throw PatrolError(QStringLiteral("--set %1: expected KEY=JSON").arg(kv));
             const QString key = kv.left(eq);
+            if (key == QLatin1String("total_env_steps"))
+                s.budgetGiven = true;
             if (!o.contains(key))
                 throw PatrolError(QStringLiteral("--set %1: unknown learn-config key \"%2\"").arg(kv, key));
             const QByteArray wrapped = "[" + kv.mid(eq + 1).toUtf8() + "]";
@@ -206,13 +243,17 @@ int TrainCommand::run(const QStringList &arguments)
         out << "patrol train: " << toString(s.learn.algorithm) << " preset " << s.learn.preset << ", N=" << s.scenario.agents
             << " L=" << s.scenario.lineOfSight << " " << startModeName(s.scenario.start) << ", "
             << s.learn.totalEnvSteps << " env steps (" << trainer.totalIterations() << " iterations), seed " << s.seed
-            << ", threads " << s.threads << (s.resume ? ", resumed at iteration " + QString::number(trainer.iteration()) : QString())
+            << ", threads " << s.threads
+            << (s.resume ? QStringLiteral(", resumed at iteration %1 with %2 budget")
+                               .arg(trainer.iteration())
+                               .arg(s.budgetGiven ? QStringLiteral("the --env-steps") : QStringLiteral("the run's own"))
+                         : QString())
             << "\n  run folder " << QFileInfo(s.runDir).absoluteFilePath() << "\n";
         out.flush();
 
         Feedback feedback;
         g_interrupted.store(false);
-        std::signal(SIGINT, onInterrupt);
+        catchStopSignals(true);
         std::atomic<bool> finished{false};
         std::thread watcher([&] {
             while (!finished.load()) {
@@ -266,10 +307,10 @@ int TrainCommand::run(const QStringList &arguments)
         } catch (const std::exception &e) {
             finished.store(true);
             watcher.join();
-            std::signal(SIGINT, SIG_DFL);
+            catchStopSignals(false);
             const PatrolError *patrolError = dynamic_cast<const PatrolError *>(&e);
             try {
-                folder.endSession(marker, RunStatus::Failed, patrolError ? patrolError->message() : QString::fromUtf8(e.what()));
+                folder.endSession(marker, RunStatus::Failed, patrolError ? patrolError->message() : errorLine(e));
             } catch (const PatrolError &) {
                 // The training error is the one to report; an unwritable status.json follows from it.
             }
@@ -277,13 +318,15 @@ int TrainCommand::run(const QStringList &arguments)
         }
         finished.store(true);
         watcher.join();
-        std::signal(SIGINT, SIG_DFL);
+        catchStopSignals(false);
         folder.endSession(marker, result.canceled ? RunStatus::Canceled : RunStatus::Finished);
         if (tty)
             out << "\n";
-        if (result.canceled)
+        if (result.canceled) {
             out << "interrupted: checkpoint of iteration " << result.iterations << " written to " << result.checkpointPath
                 << "\n  continue with: patrol train ... --out " << s.runDir << " --resume\n";
+            return kInterruptedExitCode;
+        }
         else
             out << "done: " << result.iterations << " iterations, " << result.envSteps << " env steps; final W3 "
                 << result.lastEvaluation.w3 << " W5 " << result.lastEvaluation.w5 << " W10 " << result.lastEvaluation.w10
@@ -298,7 +341,7 @@ int TrainCommand::run(const QStringList &arguments)
         err << "patrol train: " << e.message() << "\n";
         return 1;
     } catch (const std::exception &e) {
-        err << "patrol train: " << e.what() << "\n";
+        err << "patrol train: " << errorLine(e) << "\n";
         return 1;
     }
 }

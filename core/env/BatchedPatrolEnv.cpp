@@ -1,6 +1,7 @@
 #include "BatchedPatrolEnv.h"
 
 #include "PatrolError.h"
+#include "MachineLimits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +30,18 @@ BatchedPatrolEnv::BatchedPatrolEnv(const PatrolGraph &graph, const ScenarioConfi
     m_gridRows = graph.height() + 2 * m_pad;
     m_gridCols = graph.width() + 2 * m_pad;
     m_gridSize = m_gridRows * m_gridCols;
+    // Two float grids per episode over the cells' whole box: the memory follows the box's area,
+    // not the cell count, so a cell far from the others is refused here with what it would take.
+    const double needed = 2.0 * sizeof(float) * (static_cast<double>(episodes) + 1) * m_gridSize;
+    const double available = physicalMemoryBytes();
+    if (available > 0 && needed > available)
+        throw PatrolError(QStringLiteral("cells: the box of %1 x %2 cells (%3 nodes) for %4 episodes at once would need about %5, more than this "
+                                         "machine's %6 of memory (a cell far from the others? or use a smaller --batch)")
+                              .arg(graph.height())
+                              .arg(graph.width())
+                              .arg(m_nodes)
+                              .arg(episodes)
+                              .arg(gigabytes(needed), gigabytes(available)));
     m_crimesTemplate.resize(static_cast<size_t>(m_gridSize));
     m_visitsTemplate.resize(static_cast<size_t>(m_gridSize));
     for (int k = 0; k < m_gridRows; ++k) {

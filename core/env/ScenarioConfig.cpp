@@ -54,6 +54,12 @@ void ScenarioConfig::validate(int zoneNodes) const
         throw PatrolError(QStringLiteral("steps: the episode length T must be at least 1, got %1").arg(steps));
     if (eta == 0.0 || !std::isfinite(eta))
         throw PatrolError(QStringLiteral("--eta: the normaliser must be a finite non-zero number"));
+    // NaN would pass every comparison the rewards make: refused here, for every command alike.
+    for (const auto &[flag, value] : {std::pair{"--nu", nu}, std::pair{"--alpha", alpha}, std::pair{"--alpha-plus", alphaPlusValue()},
+                                      std::pair{"--phi", phi}}) {
+        if (!std::isfinite(value))
+            throw PatrolError(QStringLiteral("%1: expected a finite number, got %2").arg(QLatin1String(flag)).arg(value));
+    }
 }
 
 QJsonObject ScenarioConfig::toJson() const

@@ -301,7 +301,30 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
         badKey(QStringLiteral("encoder_layers"), QStringLiteral("at least one layer"));
     if (c.criticLayers.empty())
         badKey(QStringLiteral("critic_layers"), QStringLiteral("at least one layer"));
+    c.validate();
     return c;
+}
+
+void LearnConfig::validate() const
+{
+    const auto got = [](double v) { return QStringLiteral(", got %1").arg(v); };
+    if (!(std::isfinite(learningRate) && learningRate > 0))
+        badKey(QStringLiteral("learning_rate"), QStringLiteral("a finite number > 0") + got(learningRate));
+    if (!std::isfinite(learningRateFinal)) // < 0: no schedule
+        badKey(QStringLiteral("learning_rate_final"), QStringLiteral("a finite number") + got(learningRateFinal));
+    if (!(std::isfinite(adamEpsilon) && adamEpsilon > 0))
+        badKey(QStringLiteral("adam_epsilon"), QStringLiteral("a finite number > 0") + got(adamEpsilon));
+    const std::pair<const char *, double> numbers[] = {
+        {"gamma", gamma}, {"lambda", lambda}, {"clip", clip}, {"value_clip", valueClip}, {"value_loss_coeff", valueLossCoeff},
+        {"entropy_coeff", entropyCoeff}, {"kl_initial", klInitial}, {"kl_target", klTarget}, {"entropy_coeff_final", entropyCoeffFinal},
+        {"first_step_entropy_coeff", firstStepEntropyCoeff}, {"first_step_entropy_coeff_final", firstStepEntropyCoeffFinal},
+        {"grad_clip_norm", gradClipNorm}, {"kl_early_stop", klEarlyStop}};
+    for (const auto &[key, value] : numbers) {
+        if (!std::isfinite(value))
+            badKey(QLatin1String(key), QStringLiteral("a finite number") + got(value));
+    }
+    if (totalEnvSteps < 1 || totalEnvSteps > kMaxEnvSteps)
+        badKey(QStringLiteral("total_env_steps"), QStringLiteral("an integer from 1 to %1, got %2").arg(kMaxEnvSteps).arg(totalEnvSteps));
 }
 
 } // namespace patrol

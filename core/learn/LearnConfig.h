@@ -96,6 +96,11 @@ struct LearnConfig
     QJsonObject toJson() const;
     // Missing keys keep their defaults; wrong types or values throw PatrolError naming the key.
     static LearnConfig fromJson(const QJsonObject &json);
+    // Refuses what would break training: a learning rate that is NaN, infinite or not > 0, any
+    // other non-finite number, a budget over kMaxEnvSteps. Throws PatrolError naming the key.
+    // fromJson calls it; the trainer calls it again after the command-line flags.
+    void validate() const;
+    static constexpr long long kMaxEnvSteps = 1000000000000000LL; // 10^15
 
     friend bool operator==(const LearnConfig &, const LearnConfig &) = default;
 };

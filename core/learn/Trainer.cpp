@@ -4,6 +4,7 @@
 #include "Feedback.h"
 #include "Gae.h"
 #include "JointObservation.h"
+#include "MachineLimits.h"
 #include "PatrolError.h"
 #include "PolicyEvaluation.h"
 #include "PolicyModel.h"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <future>
+#include <limits>
 #include <optional>
 #include <cmath>
 #include <random>
@@ -97,6 +99,50 @@ bool allFinite(torch::nn::Module &m)
     return true;
 }
 
+
+// Before any tensor is made: an estimate of what the network (weights, gradients and Adam's two
+// moments) and one iteration's rollout (observations kept for the update, the actor's and the
+// critic's inputs) need, refused with the size when it exceeds the machine's memory. A full
+// observation (--los -1) on a city grid or layers of 200,000 units would otherwise end in a
+// std::bad_alloc deep inside libtorch.
+void requireTrainingMemory(const TrainerSettings &s, const ModelShape &shape)
+{
+    const LearnConfig &l = s.learn;
+    const double d = shape.observationSize, n = shape.agents;
+    double parameters = 0;
+    const auto layers = [&](double in, const std::vector<int> &sizes) {
+        for (int size : sizes) {
+            parameters += in * size + size;
+            in = size;
+        }
+        return in;
+    };
+    double actorOut = layers(d, l.encoderLayers);
+    if (l.gruSize > 0) {
+        parameters += 3.0 * (actorOut * l.gruSize + double(l.gruSize) * l.gruSize + 2.0 * l.gruSize);
+        actorOut = l.gruSize;
+    }
+    parameters += actorOut * 9 + 9;
+    const double criticIn = (l.algorithm == LearnAlgorithm::Mappo ? n * d : d) + 1;
+    parameters += layers(criticIn, l.criticLayers) + 1;
+    if (l.algorithm == LearnAlgorithm::Vdppo && l.mixer == ValueMixer::Qmix)
+        parameters += n * d * (double(l.mixerEmbedding) * (n + 3));
+    const double network = parameters * 4.0 * sizeof(float);
+    const double observations = double(l.episodesPerIteration) * (s.scenario.steps + 1) * n * d * sizeof(float);
+    const double rollout = observations * (l.algorithm == LearnAlgorithm::Ippo ? 3.0 : 4.0);
+    const double needed = network + rollout;
+    const double available = physicalMemoryBytes();
+    if (available > 0 && needed > available)
+        throw PatrolError(QStringLiteral("training would need about %1 (network %2 for %3 parameters, rollout %4 for observations of %5 values), "
+                                         "more than this machine's %6 of memory: use a smaller --los (%7 now), smaller encoder_layers/"
+                                         "critic_layers or fewer episodes_per_iteration")
+                              .arg(gigabytes(needed), gigabytes(network))
+                              .arg(parameters, 0, 'g', 3)
+                              .arg(gigabytes(rollout))
+                              .arg(shape.observationSize)
+                              .arg(gigabytes(available))
+                              .arg(s.scenario.lineOfSight));
+}
 
 } // namespace
 
@@ -206,12 +252,13 @@ Trainer::Trainer(TrainerSettings settings)
         if (!QFile::exists(ckpt))
             throw PatrolError(QStringLiteral("--resume %1: no checkpoint.pt in the run folder").arg(s.runDir));
         resumed = Checkpoint::readState(ckpt);
-        const long long budget = s.learn.totalEnvSteps;
+        const long long budget = s.budgetGiven ? s.learn.totalEnvSteps : resumed->learn.totalEnvSteps;
         s.learn = resumed->learn;
         s.learn.totalEnvSteps = std::max(budget, resumed->envSteps);
         s.seed = resumed->seed;
     }
 
+    s.learn.validate();
     d->cells = CellTable::readJsonl(s.cellsPath);
     d->graph = PatrolGraph(d->cells, s.scenario.skipEdgesTowardNodeZero);
     s.scenario.validate(d->graph.zoneNodeCount());
@@ -225,6 +272,8 @@ Trainer::Trainer(TrainerSettings settings)
     if (resumed)
         Checkpoint::validate(*resumed, s.scenario, d->observationSize, requestedPreset, ckpt);
 
+    requireTrainingMemory(s, d->shape);
+
     tuneForTraining(s.intraOpThreads());
     torch::manual_seed(s.seed);
     d->model = PolicyModel(s.learn, d->shape);
@@ -233,7 +282,14 @@ Trainer::Trainer(TrainerSettings settings)
     d->shuffleRng.seed(s.seed ^ 0x5eed5eedULL);
     d->klCoeff = s.learn.klInitial;
     const long long perIteration = static_cast<long long>(s.learn.episodesPerIteration) * s.scenario.steps;
-    d->totalIterations = static_cast<int>((s.learn.totalEnvSteps + perIteration - 1) / perIteration);
+    const long long iterations = s.learn.totalEnvSteps / perIteration + (s.learn.totalEnvSteps % perIteration != 0);
+    if (iterations > std::numeric_limits<int>::max())
+        throw PatrolError(QStringLiteral("--env-steps %1: %2 iterations of %3 env steps, more than %4")
+                              .arg(s.learn.totalEnvSteps)
+                              .arg(iterations)
+                              .arg(perIteration)
+                              .arg(std::numeric_limits<int>::max()));
+    d->totalIterations = static_cast<int>(iterations);
 
     if (!QDir().mkpath(s.runDir) || !QFileInfo(s.runDir).isWritable())
         throw PatrolError(QStringLiteral("--out %1: run folder cannot be created or is not writable").arg(s.runDir));

@@ -34,6 +34,9 @@ struct TrainerSettings
     int threads = 1;                 // threads of the update (see ThreadSplit; the environment is single-threaded)
     ThreadSplit threadSplit = ThreadSplit::ActorCritic;
     bool resume = false;             // continue from runDir/checkpoint.pt
+    // learn.totalEnvSteps was asked for (patrol train --env-steps): a resume trains to it. Without
+    // it a resume keeps the run's own budget (the checkpoint's), not a preset's default.
+    bool budgetGiven = false;
 
     // libtorch intra-op threads for `threads` and `threadSplit`.
     int intraOpThreads() const;
