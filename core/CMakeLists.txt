@@ -4,6 +4,8 @@ add_library(patrol_core SHARED
   DataPaths.cpp DataPaths.h
   Feedback.cpp Feedback.h
   PartialFile.cpp PartialFile.h
+  SafeWrite.cpp SafeWrite.h
+  MachineLimits.cpp MachineLimits.h
   GridCell.h
   PatrolError.h
 )
