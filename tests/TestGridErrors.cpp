@@ -75,7 +75,7 @@ private Q_SLOTS:
         QTest::newRow("missing file") << (mesa(missing) + mesaZone()) << QStringList{missing, QStringLiteral("does not exist")};
         QTest::newRow("missing zone file") << (mesa() + QStringList{QStringLiteral("--zone"), missing}) << QStringList{missing, QStringLiteral("does not exist")};
         QTest::newRow("not a GDAL file") << (mesa(path(QStringLiteral("garbage.gpkg"))) + mesaZone())
-                                         << QStringList{QStringLiteral("garbage.gpkg"), QStringLiteral("GDAL cannot open it")};
+                                         << QStringList{QStringLiteral("garbage.gpkg"), QStringLiteral("is not a map file that PatrolStudio can read (GDAL: ")};
         QTest::newRow("truncated shapefile") << (mesa(path(QStringLiteral("cut.shp"))) + mesaZone())
                                              << QStringList{QStringLiteral("cut.shp"), QStringLiteral("truncated or damaged")};
         QTest::newRow("no line features") << (mesa(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp")) + mesaZone())

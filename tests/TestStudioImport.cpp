@@ -246,9 +246,13 @@ void TestStudioImport::multiLayerFileTakesTheLayerOfTheRightKind()
     QCOMPARE(r.streets.layer, QStringLiteral("streets"));
     QCOMPARE(r.crimes.path, m_gpkg);
     QCOMPARE(r.crimes.layer, QStringLiteral("crimes"));
-    // An explicit layer is kept as given.
-    QVERIFY(m_window->importer()->openStreets(m_gpkg, QStringLiteral("crimes")));
-    QCOMPARE(m_window->session()->project().streets.layer, QStringLiteral("crimes"));
+    // An explicit layer is read as given, and refused when it holds the other geometry.
+    QVERIFY(m_window->importer()->openCrimes(CrimeSource{m_gpkg, QStringLiteral("crimes"), {}, {}, {}, {}, {}}));
+    QCOMPARE(m_window->session()->project().crimes.layer, QStringLiteral("crimes"));
+    QSignalSpy errors(m_window, &MainWindow::errorReported);
+    QVERIFY(!m_window->importer()->openStreets(m_gpkg, QStringLiteral("crimes")));
+    QCOMPARE(errors.count(), 1);
+    QCOMPARE(m_window->session()->project().streets.layer, QStringLiteral("streets"));
 }
 
 void TestStudioImport::droppedFilesGoByGeometry()

@@ -440,87 +440,142 @@
 <context>
     <name>patrol::studio::DataImporter</name>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="38"/>
-        <source>Open %1: %2</source>
-        <translation>Abrir %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/DataImporter.cpp" line="42"/>
+        <location filename="../app/studio/DataImporter.cpp" line="56"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="55"/>
+        <location filename="../app/studio/DataImporter.cpp" line="69"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="64"/>
+        <location filename="../app/studio/DataImporter.cpp" line="126"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="69"/>
+        <location filename="../app/studio/DataImporter.cpp" line="131"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="85"/>
+        <location filename="../app/studio/DataImporter.cpp" line="149"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="91"/>
+        <location filename="../app/studio/DataImporter.cpp" line="156"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="124"/>
-        <source>Dropped file: %1</source>
-        <translation>Archivo soltado: %1</translation>
+        <location filename="../app/studio/DataImporter.cpp" line="40"/>
+        <source>no driver recognises it</source>
+        <translation>ningún controlador lo reconoce</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="139"/>
+        <location filename="../app/studio/DataImporter.cpp" line="41"/>
+        <source>%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)</source>
+        <translation>%1: %2 no es un archivo de mapa que PatrolStudio pueda leer (GDAL: %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="43"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="50"/>
+        <source>Open %1</source>
+        <translation>Abrir %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <source>Open streets</source>
+        <translation>Abrir calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <source>Open crimes</source>
+        <translation>Abrir delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="86"/>
+        <source>%1: the file %2 has no layer “%3”</source>
+        <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="93"/>
+        <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
+        <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="101"/>
+        <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
+        <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="108"/>
+        <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
+        <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="110"/>
+        <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
+        <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="115"/>
+        <source>%1: the layer “%2” of %3 has no geometry</source>
+        <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="188"/>
+        <source>Dropped file</source>
+        <translation>Archivo soltado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="204"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="159"/>
+        <location filename="../app/studio/DataImporter.cpp" line="224"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="167"/>
+        <location filename="../app/studio/DataImporter.cpp" line="232"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="190"/>
+        <location filename="../app/studio/DataImporter.cpp" line="255"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="191"/>
+        <location filename="../app/studio/DataImporter.cpp" line="256"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="198"/>
+        <location filename="../app/studio/DataImporter.cpp" line="263"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <location filename="../app/studio/DataImporter.cpp" line="264"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="210"/>
+        <location filename="../app/studio/DataImporter.cpp" line="275"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="211"/>
+        <location filename="../app/studio/DataImporter.cpp" line="276"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -808,123 +863,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="142"/>
+        <location filename="../app/studio/MainWindow.cpp" line="141"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="145"/>
+        <location filename="../app/studio/MainWindow.cpp" line="144"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="197"/>
+        <location filename="../app/studio/MainWindow.cpp" line="196"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="219"/>
+        <location filename="../app/studio/MainWindow.cpp" line="218"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="222"/>
+        <location filename="../app/studio/MainWindow.cpp" line="221"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="351"/>
+        <location filename="../app/studio/MainWindow.cpp" line="362"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="351"/>
+        <location filename="../app/studio/MainWindow.cpp" line="362"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="332"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="332"/>
+        <location filename="../app/studio/MainWindow.cpp" line="343"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="452"/>
+        <location filename="../app/studio/MainWindow.cpp" line="463"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="472"/>
+        <location filename="../app/studio/MainWindow.cpp" line="483"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="179"/>
+        <location filename="../app/studio/MainWindow.cpp" line="178"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="180"/>
+        <location filename="../app/studio/MainWindow.cpp" line="179"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="354"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="364"/>
+        <location filename="../app/studio/MainWindow.cpp" line="375"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="367"/>
+        <location filename="../app/studio/MainWindow.cpp" line="378"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="381"/>
+        <location filename="../app/studio/MainWindow.cpp" line="392"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="385"/>
+        <location filename="../app/studio/MainWindow.cpp" line="396"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="402"/>
+        <location filename="../app/studio/MainWindow.cpp" line="413"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
-        <location filename="../app/studio/MainWindow.cpp" line="429"/>
-        <location filename="../app/studio/MainWindow.cpp" line="471"/>
+        <location filename="../app/studio/MainWindow.cpp" line="354"/>
+        <location filename="../app/studio/MainWindow.cpp" line="440"/>
+        <location filename="../app/studio/MainWindow.cpp" line="482"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="420"/>
+        <location filename="../app/studio/MainWindow.cpp" line="431"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="421"/>
+        <location filename="../app/studio/MainWindow.cpp" line="432"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="173"/>
+        <location filename="../app/studio/MainWindow.cpp" line="172"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1549,7 +1604,7 @@ Recover them from the autosave of %2?</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="40"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="30"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
     </message>
@@ -2894,87 +2949,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="151"/>
+        <location filename="../app/studio/StudioSession.cpp" line="150"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="174"/>
+        <location filename="../app/studio/StudioSession.cpp" line="173"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="249"/>
+        <location filename="../app/studio/StudioSession.cpp" line="248"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="262"/>
+        <location filename="../app/studio/StudioSession.cpp" line="261"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="266"/>
+        <location filename="../app/studio/StudioSession.cpp" line="265"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="271"/>
+        <location filename="../app/studio/StudioSession.cpp" line="270"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="308"/>
+        <location filename="../app/studio/StudioSession.cpp" line="298"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="313"/>
+        <location filename="../app/studio/StudioSession.cpp" line="303"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="323"/>
+        <location filename="../app/studio/StudioSession.cpp" line="313"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="346"/>
+        <location filename="../app/studio/StudioSession.cpp" line="336"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="381"/>
+        <location filename="../app/studio/StudioSession.cpp" line="371"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="390"/>
+        <location filename="../app/studio/StudioSession.cpp" line="380"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="391"/>
+        <location filename="../app/studio/StudioSession.cpp" line="381"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="394"/>
+        <location filename="../app/studio/StudioSession.cpp" line="384"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="497"/>
+        <location filename="../app/studio/StudioSession.cpp" line="487"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="500"/>
+        <location filename="../app/studio/StudioSession.cpp" line="490"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="515"/>
+        <location filename="../app/studio/StudioSession.cpp" line="505"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
@@ -3386,170 +3441,170 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TeachingLesson</name>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="98"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
         <source>1. Data</source>
         <translation>1. Datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="99"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
         <source>&lt;p&gt;A patrol plan starts from two layers: the city&apos;s &lt;b&gt;streets&lt;/b&gt; and its &lt;b&gt;crime records&lt;/b&gt; (points with a date and a type).&lt;/p&gt;&lt;p&gt;Patrols can only walk where there are streets. Every crime is attached to the streets near it, so that busy corners weigh more than empty blocks.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Un plan de patrullaje parte de dos capas: las &lt;b&gt;calles&lt;/b&gt; de la ciudad y sus &lt;b&gt;registros de delitos&lt;/b&gt; (puntos con una fecha y un tipo).&lt;/p&gt;&lt;p&gt;Las patrullas solo pueden recorrer lugares donde hay calles. Cada delito se asocia a las calles cercanas, de modo que las esquinas concurridas pesan más que las manzanas vacías.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="102"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
         <source>Open the data</source>
         <translation>Abrir los datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
         <source>2. Patrol zone</source>
         <translation>2. Zona de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
         <source>&lt;p&gt;A &lt;b&gt;zone&lt;/b&gt; is the area that one shift of N patrols covers. Here the lesson imports a zone; you can also draw your own with &lt;i&gt;Zone › Draw Zone&lt;/i&gt; (Ctrl+D): click the corners, press Enter.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Una &lt;b&gt;zona&lt;/b&gt; es el área que cubre un turno de N patrullas. Aquí la lección importa una zona; también puede dibujar la suya con &lt;i&gt;Zona › Dibujar zona&lt;/i&gt; (Ctrl+D): haga clic en las esquinas y pulse Intro.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="106"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="110"/>
         <source>Add the zone</source>
         <translation>Añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
         <source>3. Grid and heat map</source>
         <translation>3. Cuadrícula y mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
         <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="116"/>
         <source>Build the grid</source>
         <translation>Construir la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
         <source>4. Greedy patrols</source>
         <translation>4. Patrullas voraces</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="114"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
         <source>&lt;p&gt;The &lt;b&gt;greedy baseline&lt;/b&gt;: at every step each patrol moves to the neighbouring cell with the most remaining crime value σ / visits. It starts on the hottest cells.&lt;/p&gt;&lt;p&gt;Press &lt;b&gt;Step&lt;/b&gt; to move the shift on by 10 minutes. Select a patrol in the Replay panel: its &lt;b&gt;observation box&lt;/b&gt; is what it sees around itself (crimes and visits), its &lt;b&gt;action mask&lt;/b&gt; the moves the streets allow, and the &lt;b&gt;reward&lt;/b&gt; of its last move is split into its terms.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La &lt;b&gt;referencia voraz&lt;/b&gt;: en cada paso, cada patrulla se mueve a la celda vecina con mayor valor de delito restante σ / visitas. Parte de las celdas más calientes.&lt;/p&gt;&lt;p&gt;Pulse &lt;b&gt;Paso&lt;/b&gt; para avanzar el turno 10 minutos. Seleccione una patrulla en el panel Reproducción: su &lt;b&gt;caja de observación&lt;/b&gt; es lo que ve a su alrededor (delitos y visitas); su &lt;b&gt;máscara de acciones&lt;/b&gt;, los movimientos que permiten las calles; y la &lt;b&gt;recompensa&lt;/b&gt; de su último movimiento se desglosa en sus términos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="123"/>
         <source>Show a greedy shift</source>
         <translation>Mostrar un turno voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="120"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
         <source>5. Learning to cooperate</source>
         <translation>5. Aprender a cooperar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="121"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
         <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="130"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="127"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="128"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="135"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="137"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="140"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="196"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="200"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="200"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="204"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="203"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="207"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="210"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="214"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="224"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="228"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="233"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="237"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="239"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="243"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="247"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="268"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="251"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="272"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="279"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="283"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="285"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="299"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="289"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="303"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="287"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="301"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="291"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="305"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="310"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="314"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

@@ -6,10 +6,13 @@
 #include "StudioSession.h"
 #include "ZoneEditor.h"
 #include "ZoneImportDialog.h"
+#include "grid/UnreadableFileError.h"
 #include "grid/ZoneCatalog.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
+
+#include <algorithm>
 
 namespace patrol::studio {
 
@@ -29,15 +32,26 @@ QString DataImporter::startFolder() const
     return QFileInfo(m_session->projectPath()).absolutePath();
 }
 
+std::optional<std::vector<VectorLayerInfo>> DataImporter::listLayers(const QString &path, const QString &action)
+{
+    try {
+        return VectorLayerInfo::list(path);
+    } catch (const UnreadableFileError &e) {
+        const QString reason = e.gdalReason().isEmpty() ? tr("no driver recognises it") : e.gdalReason();
+        m_session->reportError(tr("%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)").arg(action, path, reason));
+    } catch (const PatrolError &e) {
+        m_session->reportError(tr("%1: %2").arg(action, e.message()));
+    }
+    return std::nullopt;
+}
+
 std::optional<QString> DataImporter::chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role)
 {
-    std::vector<VectorLayerInfo> layers;
-    try {
-        layers = VectorLayerInfo::list(path);
-    } catch (const PatrolError &e) {
-        m_session->reportError(tr("Open %1: %2").arg(role, e.message()));
+    const QString action = tr("Open %1").arg(role);
+    const std::optional<std::vector<VectorLayerInfo>> listed = listLayers(path, action);
+    if (!listed)
         return std::nullopt;
-    }
+    const std::vector<VectorLayerInfo> &layers = *listed;
     if (layers.empty()) {
         m_session->reportError(tr("Open %1: the file %2 has no layer").arg(role, path));
         return std::nullopt;
@@ -58,6 +72,54 @@ std::optional<QString> DataImporter::chooseLayer(const QString &path, VectorLaye
     return layers[index].name;
 }
 
+bool DataImporter::checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted)
+{
+    // The project's source changes only once the file is known to hold the right geometry: a
+    // refused file must leave the streets or crimes (and the map built from them) as they were.
+    const bool streets = wanted == VectorLayerInfo::Kind::Line;
+    const QString action = streets ? tr("Open streets") : tr("Open crimes");
+    const std::optional<std::vector<VectorLayerInfo>> layers = listLayers(path, action);
+    if (!layers)
+        return false;
+    const auto it = std::find_if(layers->begin(), layers->end(), [&](const VectorLayerInfo &l) { return l.name == layer; });
+    if (it == layers->end()) {
+        m_session->reportError(tr("%1: the file %2 has no layer “%3”").arg(action, path, layer));
+        return false;
+    }
+    // Other (mixed or unusual geometry types) is left to the reader, which names what it found.
+    switch (it->kind) {
+    case VectorLayerInfo::Kind::Point:
+        if (streets) {
+            m_session->reportError(tr("Open streets: the layer “%1” of %2 holds points, not street lines. "
+                                      "If these are crimes, open them with File > Open Crimes.")
+                                       .arg(layer, path));
+            return false;
+        }
+        return true;
+    case VectorLayerInfo::Kind::Line:
+        if (!streets) {
+            m_session->reportError(tr("Open crimes: the layer “%1” of %2 holds lines, not crime points. "
+                                      "If these are streets, open them with File > Open Streets.")
+                                       .arg(layer, path));
+            return false;
+        }
+        return true;
+    case VectorLayerInfo::Kind::Polygon:
+        m_session->reportError((streets ? tr("Open streets: the layer “%1” of %2 holds polygons, not street lines. "
+                                             "If it is a zone outline, import it with Zone > Import Zones.")
+                                        : tr("Open crimes: the layer “%1” of %2 holds polygons, not crime points. "
+                                             "If it is a zone outline, import it with Zone > Import Zones."))
+                                   .arg(layer, path));
+        return false;
+    case VectorLayerInfo::Kind::None:
+        m_session->reportError(tr("%1: the layer “%2” of %3 has no geometry").arg(action, layer, path));
+        return false;
+    case VectorLayerInfo::Kind::Other:
+        return true;
+    }
+    return true;
+}
+
 bool DataImporter::openStreets(const QString &path, const QString &layer)
 {
     if (!QFileInfo::exists(path)) {
@@ -71,6 +133,8 @@ bool DataImporter::openStreets(const QString &path, const QString &layer)
             return false;
         chosen = *picked;
     }
+    if (!checkLayerKind(path, chosen, VectorLayerInfo::Kind::Line))
+        return false;
     StreetSource streets = m_session->project().streets;
     streets.path = QFileInfo(path).absoluteFilePath();
     streets.layer = chosen;
@@ -87,11 +151,15 @@ bool DataImporter::openCrimes(const CrimeSource &source)
     }
     CrimeSource crimes = source;
     crimes.path = QFileInfo(source.path).absoluteFilePath();
-    if (crimes.layer.isEmpty() && !isCsvFile(crimes.path)) {
-        const std::optional<QString> picked = chooseLayer(crimes.path, VectorLayerInfo::Kind::Point, tr("crimes"));
-        if (!picked)
+    if (!isCsvFile(crimes.path)) {
+        if (crimes.layer.isEmpty()) {
+            const std::optional<QString> picked = chooseLayer(crimes.path, VectorLayerInfo::Kind::Point, tr("crimes"));
+            if (!picked)
+                return false;
+            crimes.layer = *picked;
+        }
+        if (!checkLayerKind(crimes.path, crimes.layer, VectorLayerInfo::Kind::Point))
             return false;
-        crimes.layer = *picked;
     }
     m_session->setCrimes(crimes);
     return true;
@@ -117,13 +185,10 @@ int DataImporter::openDroppedFiles(const QStringList &paths)
             taken += importCsvCrimes(path) ? 1 : 0;
             continue;
         }
-        std::vector<VectorLayerInfo> layers;
-        try {
-            layers = VectorLayerInfo::list(path);
-        } catch (const PatrolError &e) {
-            m_session->reportError(tr("Dropped file: %1").arg(e.message()));
+        const std::optional<std::vector<VectorLayerInfo>> listed = listLayers(path, tr("Dropped file"));
+        if (!listed)
             continue;
-        }
+        const std::vector<VectorLayerInfo> &layers = *listed;
         // A single-layer file goes by its geometry; a multi-layer one by its first line, point
         // or polygon layer, with the chooser when dialogs are shown.
         VectorLayerInfo::Kind kind = VectorLayerInfo::Kind::None;

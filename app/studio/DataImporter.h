@@ -8,6 +8,7 @@
 #include <QStringList>
 
 #include <optional>
+#include <vector>
 
 class QWidget;
 
@@ -29,7 +30,8 @@ public:
 
     // Sets the project's streets or crimes and rebuilds the grid (when there is a zone). An empty
     // layer: the layer chooser (dialogs) or the first layer of the right kind. False (and
-    // errorReported) when the file cannot be read or has no such layer.
+    // errorReported) when the file cannot be read, has no such layer, or the layer holds another
+    // geometry (points as streets, lines as crimes); the project is then left as it was.
     bool openStreets(const QString &path, const QString &layer = {});
     bool openCrimes(const CrimeSource &source);
     // A CSV or TSV table of crimes: the column dialog (with dialogs), then openCrimes.
@@ -48,8 +50,14 @@ public:
     static bool isCsvFile(const QString &path);
 
 private:
+    // The layers of `path`; empty optional (and errorReported, prefixed with `action`) when
+    // GDAL cannot read it.
+    std::optional<std::vector<VectorLayerInfo>> listLayers(const QString &path, const QString &action);
     // The layer of `path` to read for `kind` (empty optional: cancelled or none fits).
     std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
+    // Whether `layer` of `path` can be the streets (wanted Line) or the crimes (wanted Point);
+    // false (and errorReported, with the menu command the file seems meant for) when it cannot.
+    bool checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted);
     QString startFolder() const;
 
     StudioSession *m_session;

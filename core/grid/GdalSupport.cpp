@@ -1,6 +1,7 @@
 #include "GdalSupport.h"
 
 #include "PatrolError.h"
+#include "UnreadableFileError.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -137,9 +138,11 @@ OpenedVector openVector(const QString &path, const QString &role, const QStringL
     opened.dataset.reset(GDALDataset::Open(openPath.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
                                            nullptr, options.List(), nullptr));
     if (!opened.dataset) {
-        const QString detail = errors.firstFailure();
-        throw PatrolError(QStringLiteral("%1 file %2: GDAL cannot open it as a vector data set%3")
-                              .arg(role, path, detail.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(detail)));
+        // Without GDAL_OF_VERBOSE_ERROR a file no driver recognises leaves no message behind.
+        const QString reason = errors.firstFailure();
+        throw UnreadableFileError(QStringLiteral("%1 file %2 is not a map file that PatrolStudio can read (GDAL: %3)")
+                                      .arg(role, path, reason.isEmpty() ? QStringLiteral("no driver recognises it") : reason),
+                                  path, reason);
     }
     return opened;
 }

@@ -10,7 +10,6 @@ VectorLayerInfo::Kind kindOf(OGRwkbGeometryType type)
 {
     switch (wkbFlatten(type)) {
     case wkbNone:
-    case wkbUnknown:
         return VectorLayerInfo::Kind::None;
     case wkbPoint:
     case wkbMultiPoint:

@@ -10,6 +10,7 @@ namespace patrol {
 // What a vector layer holds, as the studio's layer chooser shows it.
 struct VectorLayerInfo
 {
+    // None: no geometry at all (a plain table); Other: any other type, mixed ("Unknown") included.
     enum class Kind { None, Point, Line, Polygon, Other };
     QString name;
     QString geometryType; // OGR's name, e.g. "Line String", "Point", "None"

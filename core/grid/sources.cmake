@@ -11,6 +11,7 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.cpp ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.h
   ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.cpp ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneCatalog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneCatalog.h
+  ${CMAKE_CURRENT_LIST_DIR}/UnreadableFileError.h
   ${CMAKE_CURRENT_LIST_DIR}/VectorLayerInfo.cpp ${CMAKE_CURRENT_LIST_DIR}/VectorLayerInfo.h
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilter.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilter.h
   ${CMAKE_CURRENT_LIST_DIR}/CrsCatalog.cpp ${CMAKE_CURRENT_LIST_DIR}/CrsCatalog.h
