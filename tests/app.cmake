@@ -38,3 +38,7 @@ patrol_add_test(TestPolicyChoice LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestPolicyChoice patrol)
 patrol_add_test(TestStudioTask LIBS patrol_app)
 patrol_add_test(TestReportChart LIBS patrol_report)
+# The first start on a 1366 x 768 laptop screen, and again on a 1920 x 1080 one.
+patrol_add_test(TestStudioFirstStart LIBS patrol_app)
+add_test(NAME TestStudioFirstStart1080 COMMAND TestStudioFirstStart)
+set_tests_properties(TestStudioFirstStart1080 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PATROL_TEST_SCREEN=1920x1080")

@@ -35,11 +35,16 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QPainter>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QTimer>
 #include <QUndoView>
+
+#include <algorithm>
+#include <utility>
 
 namespace patrol::studio {
 
@@ -79,11 +84,27 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     setStatusBar(m_status);
     connectDocks();
 
+    // Dock contents scroll rather than set the window's minimum size: the tallest column of docks
+    // then fits a 1366 x 768 screen, and showing a dock (teaching mode) never grows the window
+    // past the screen. The Replay dock scrolls its own panel already.
+    for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_layers, m_scenario, m_statistics, m_training, m_evaluation,
+                                                                   m_study, m_runs, m_teaching}) {
+        QWidget *content = dock->widget();
+        auto *scroll = new QScrollArea(dock);
+        scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
+        scroll->setFrameShape(QFrame::NoFrame);
+        scroll->setWidgetResizable(true);
+        dock->setWidget(scroll);
+        scroll->setWidget(content);
+    }
+
+    bool restored = false;
     if (m_options.restoreWindowState) {
         QSettings settings;
-        restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+        restored = restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
         restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
     }
+    fitToScreen(restored);
     if (m_options.teaching) { // asked for on the command line: shown whatever the saved state says
         m_teaching->show();
         m_teaching->raise();
@@ -107,6 +128,35 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::fitToScreen(bool restored)
+{
+    // The minimum size the window is held to is the layout's, from before the docks scrolled.
+    layout()->invalidate();
+    layout()->activate();
+    const QRect available = screen()->availableGeometry();
+    if (!restored) {
+        // A laptop's 1366 x 768 or a projector's 1280 x 720 leave little room around the map:
+        // most of the screen, not the docks' preferred sizes (910 x 637 with a 120 px map).
+        m_firstStart = true;
+        resize(qRound(available.width() * 0.9), qRound(available.height() * 0.9));
+        move(available.center() - QPoint(width() / 2, height() / 2));
+        return;
+    }
+    // Saved on a larger screen: shrunk to this one.
+    if (width() > available.width() || height() > available.height())
+        resize(std::min(width(), available.width()), std::min(height(), available.height()));
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    if (!std::exchange(m_firstStart, false))
+        return;
+    // The docks' preferred widths (the Training dock's 505 px) would leave the map a strip: at
+    // the first start the map gets over half the width, the docks a fifth and a quarter of it.
+    resizeDocks({m_layers, m_statistics}, {width() / 5, width() * 7 / 25}, Qt::Horizontal);
+}
 
 void MainWindow::createDocks()
 {

@@ -108,8 +108,11 @@ Q_SIGNALS:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
+    // No saved geometry: 90 % of the available screen, centred; a saved one is kept on the screen.
+    void fitToScreen(bool restored);
     void createDocks();
     void connectSession();
     void connectDocks();
@@ -150,6 +153,7 @@ private:
     QTimer *m_autosaveTimer = nullptr;
     bool m_zoomed = false; // the map zoomed to the project's first grid
     bool m_docksPending = false; // showGridInDocks queued
+    bool m_firstStart = false;   // no saved window state: the docks get their first widths on show
 };
 
 } // namespace patrol::studio

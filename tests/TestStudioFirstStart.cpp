@@ -1,0 +1,129 @@
+// The window on its first start (no saved geometry) on a laptop-sized screen: it opens at about
+// 90 % of the available screen, the map gets at least half its width, no dock asks for more than
+// the screen, and showing the teaching dock does not grow the window past the screen.
+//
+// The offscreen platform's screen is set from a configuration file written before the
+// application starts: 1366 x 768 unless PATROL_TEST_SCREEN says otherwise ("1920x1080").
+#include "TestStudioFixtures.h"
+
+#include "MapView.h"
+#include "studio/MainWindow.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTemporaryFile>
+#include <QTest>
+
+#include <cstdlib>
+
+using namespace patrol;
+using namespace patrol::studio;
+using namespace patrol::studio::testing;
+
+namespace {
+
+QSize testScreenSize()
+{
+    const QStringList parts = qEnvironmentVariable("PATROL_TEST_SCREEN", QStringLiteral("1366x768")).split(QLatin1Char('x'));
+    return parts.size() == 2 ? QSize(parts[0].toInt(), parts[1].toInt()) : QSize(1366, 768);
+}
+
+} // namespace
+
+class TestStudioFirstStart : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void opensAtNinetyPercentOfTheScreen();
+    void docksFitTheScreen_data();
+    void docksFitTheScreen();
+};
+
+void TestStudioFirstStart::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCOMPARE(QGuiApplication::primaryScreen()->geometry().size(), testScreenSize());
+}
+
+void TestStudioFirstStart::opensAtNinetyPercentOfTheScreen()
+{
+    StudioOptions options;
+    options.builder = [](const GridRequest &request, Feedback *) { return fakeResult(request.parameters.cellSize); };
+    options.showDialogs = false;
+    options.restoreWindowState = false; // nothing saved: the first start
+    MainWindow window(options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QRect available = window.screen()->availableGeometry();
+    QCOMPARE(window.width(), qRound(available.width() * 0.9));
+    QCOMPARE(window.height(), qRound(available.height() * 0.9));
+    QVERIFY2(available.contains(window.frameGeometry()), qPrintable(QStringLiteral("%1,%2 %3x%4").arg(window.frameGeometry().x()).arg(window.frameGeometry().y()).arg(window.frameGeometry().width()).arg(window.frameGeometry().height())));
+    QVERIFY2(window.mapView()->width() * 2 >= window.width(),
+             qPrintable(QStringLiteral("map %1 of %2 px").arg(window.mapView()->width()).arg(window.width())));
+}
+
+void TestStudioFirstStart::docksFitTheScreen_data()
+{
+    QTest::addColumn<bool>("teaching");
+    QTest::newRow("analyst") << false;
+    QTest::newRow("teaching mode") << true;
+}
+
+void TestStudioFirstStart::docksFitTheScreen()
+{
+    QFETCH(bool, teaching);
+    StudioOptions options;
+    options.builder = [](const GridRequest &request, Feedback *) { return fakeResult(request.parameters.cellSize); };
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    options.teaching = teaching;
+    MainWindow window(options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QRect available = window.screen()->availableGeometry();
+    for (QDockWidget *dock : window.findChildren<QDockWidget *>()) {
+        const QSize minimum = dock->minimumSizeHint().expandedTo(dock->minimumSize());
+        QVERIFY2(minimum.width() <= available.width() && minimum.height() <= available.height(),
+                 qPrintable(QStringLiteral("%1: %2 x %3").arg(dock->objectName()).arg(minimum.width()).arg(minimum.height())));
+    }
+    // The window's own minimum (the docks beside and above one another) fits too, so that no
+    // dock shown later makes the window grow off the screen.
+    const QSize minimum = window.minimumSizeHint();
+    QVERIFY2(minimum.height() <= available.height() && minimum.width() <= available.width(),
+             qPrintable(QStringLiteral("window minimum %1 x %2").arg(minimum.width()).arg(minimum.height())));
+    // Teaching mode shown after the start (Help › Teaching Mode) as well as at it.
+    auto *dock = window.findChild<QDockWidget *>(QStringLiteral("TeachingDock"));
+    QVERIFY(dock);
+    dock->show();
+    dock->raise();
+    QTest::qWait(50); // the layout's deferred relayout
+    QVERIFY2(available.contains(window.frameGeometry()),
+             qPrintable(QStringLiteral("frame %1 x %2 at %3,%4").arg(window.frameGeometry().width()).arg(window.frameGeometry().height())
+                            .arg(window.frameGeometry().x()).arg(window.frameGeometry().y())));
+    QVERIFY2(window.mapView()->width() * 2 >= window.width(),
+             qPrintable(QStringLiteral("map %1 of %2 px").arg(window.mapView()->width()).arg(window.width())));
+}
+
+// The screen must be configured before the application connects to the platform.
+int main(int argc, char **argv)
+{
+    const QSize screen = testScreenSize();
+    QTemporaryFile config(QDir::tempPath() + QStringLiteral("/patrol-offscreen-XXXXXX.json"));
+    if (!config.open())
+        return 2;
+    config.write(QStringLiteral(R"({"screens": [{"name": "laptop", "x": 0, "y": 0, "width": %1, "height": %2, "logicalDpi": 96}]})")
+                     .arg(screen.width())
+                     .arg(screen.height())
+                     .toUtf8());
+    config.close();
+    qputenv("QT_QPA_PLATFORM", QStringLiteral("offscreen:configfile=%1").arg(config.fileName()).toUtf8());
+    QApplication app(argc, argv);
+    TestStudioFirstStart test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "TestStudioFirstStart.moc"
