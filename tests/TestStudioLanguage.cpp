@@ -1,4 +1,6 @@
+#include "studio/ComparisonTableModel.h"
 #include "studio/MainWindow.h"
+#include "studio/TrainingDock.h"
 
 #include <QAction>
 #include <QDirIterator>
@@ -6,6 +8,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QSet>
+#include <QSpinBox>
 #include <QMenuBar>
 #include <QStandardPaths>
 #include <QTest>
@@ -21,6 +24,8 @@ private Q_SLOTS:
     void spanishIsComplete();
     void everySourceStringIsInTheTranslation();
     void spanishIsEmbeddedAndUsed();
+    void spanishPluralsAndAbbreviations_data();
+    void spanishPluralsAndAbbreviations();
 };
 
 void TestStudioLanguage::spanishIsComplete()
@@ -109,6 +114,33 @@ void TestStudioLanguage::spanishIsEmbeddedAndUsed()
     QCOMPARE(menus, (QStringList{QStringLiteral("&Archivo"), QStringLiteral("&Editar"), QStringLiteral("&Ver"), QStringLiteral("&Zona"),
                                  QStringLiteral("&Cuadrícula"), QStringLiteral("A&yuda")}));
     QCOMPARE(window.findChild<QAction *>(QStringLiteral("actionBuildGrid"))->text(), QStringLiteral("&Construir cuadrícula"));
+    QCoreApplication::removeTranslator(&translator);
+}
+
+void TestStudioLanguage::spanishPluralsAndAbbreviations_data()
+{
+    QTest::addColumn<int>("threads");
+    QTest::addColumn<QString>("shown");
+    QTest::newRow("one") << 1 << QStringLiteral("1 hilo");
+    QTest::newRow("two") << 2 << QStringLiteral("2 hilos");
+    QTest::newRow("sixteen") << 16 << QStringLiteral("16 hilos");
+}
+
+void TestStudioLanguage::spanishPluralsAndAbbreviations()
+{
+    QFETCH(int, threads);
+    QFETCH(QString, shown);
+    QTranslator translator;
+    QVERIFY(translator.load(QLocale(QStringLiteral("es")), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")));
+    QVERIFY(QCoreApplication::installTranslator(&translator));
+    {
+        TrainingDock dock;
+        dock.threadsBox()->setValue(threads);
+        QCOMPARE(dock.threadsBox()->text(), shown);
+        // The line of sight, abbreviated in Spanish too ("línea de visión").
+        ComparisonTableModel model;
+        QCOMPARE(model.headerData(ComparisonTableModel::LosColumn, Qt::Horizontal).toString(), QStringLiteral("LdV"));
+    }
     QCoreApplication::removeTranslator(&translator);
 }
 

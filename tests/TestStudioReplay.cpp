@@ -179,6 +179,9 @@ void TestStudioReplay::replaysTheRecordedEpisode()
         for (int t = 0; t <= 50; ++t)
             QCOMPARE(r.node(t, i), run.routes[static_cast<size_t>(i)][static_cast<size_t>(t)]);
     QCOMPARE(m_dock->patrolList()->count(), 5);
+    // Numbered from 1, as in the report and on the map's markers.
+    QVERIFY2(m_dock->patrolList()->item(0)->text().startsWith(QStringLiteral("Patrol 1 — node ")), qPrintable(m_dock->patrolList()->item(0)->text()));
+    QVERIFY2(m_dock->patrolList()->item(4)->text().startsWith(QStringLiteral("Patrol 5 — node ")), qPrintable(m_dock->patrolList()->item(4)->text()));
     QCOMPARE(m_dock->clockLabel()->text(), m_dock->clockText(0));
     QVERIFY(m_dock->clockText(12).startsWith(QStringLiteral("t = 12 · 2 h 00 min into the shift (10:00)")));
 }

@@ -94,7 +94,7 @@ void TestStudioStudy::greedyCurvesAndKnees()
     QVERIFY(canceled.wait(30000));
     QCOMPARE(failed.size(), 0);
     QCOMPARE(static_cast<int>(dock.result().curves.front().points.size()), before); // the last result stays
-    QVERIFY(dock.kneeLabel()->text().contains(QStringLiteral("cancelled")));
+    QVERIFY(dock.kneeLabel()->text().contains(QStringLiteral("canceled")));
 }
 
 QTEST_MAIN(TestStudioStudy)

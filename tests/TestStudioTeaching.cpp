@@ -236,6 +236,12 @@ void TestStudioTeaching::wholeLesson()
     QVERIFY(!dock->nextButton()->isEnabled()); // the last step
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     QVERIFY2(waitDone(6, 120000), qPrintable(lesson->lastError()));
+    {
+        // The last step is done: nothing to press Next for (Next is disabled).
+        const QString message = window.findChild<QLabel *>(QStringLiteral("teachingMessage"))->text();
+        QVERIFY2(!message.contains(QStringLiteral("Next")), qPrintable(message));
+        QVERIFY2(message.contains(QStringLiteral("last step")), qPrintable(message));
+    }
     QStringList methods;
     for (const ComparisonRow &row : window.evaluationDock()->model()->table().rows())
         methods << row.method;

@@ -116,7 +116,7 @@ void TestStudioTraining::cancelStopsWithinASecond()
     QCOMPARE(state.iteration, result.iterations);
     QCOMPARE(state.envSteps, result.envSteps);
     QCOMPARE(state.scenario.agents, 3);
-    QVERIFY(dock.progressLabel()->text().contains(QStringLiteral("Cancelled")));
+    QVERIFY(dock.progressLabel()->text().contains(QStringLiteral("Canceled")));
 }
 
 void TestStudioTraining::plotsExport_data()

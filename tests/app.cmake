@@ -28,6 +28,7 @@ patrol_add_test(TestStudioReplayTrained LIBS patrol_app)
 patrol_add_test(TestStudioSyntheticCity LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioSession LIBS patrol_app)
 patrol_add_test(TestStudioRefusedSource LIBS patrol_app)
+patrol_add_test(TestStudioWording LIBS patrol_app)
 # The install: a temporary prefix, moved, then the installed programs run from there.
 patrol_add_test(TestInstall LIBS Qt6::Gui)
 target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}" PATROL_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")

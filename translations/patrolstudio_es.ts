@@ -190,7 +190,7 @@
     <message>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="146"/>
         <source>LoS</source>
-        <translation>LoS</translation>
+        <translation>LdV</translation>
     </message>
     <message>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="147"/>
@@ -718,14 +718,14 @@
         <translation>LaTeX…</translation>
     </message>
     <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
+        <source>Evaluation canceled</source>
+        <translation>Evaluación cancelada</translation>
+    </message>
+    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="234"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
-        <source>Evaluation cancelled</source>
-        <translation>Evaluación cancelada</translation>
     </message>
     <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
@@ -863,123 +863,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="141"/>
+        <location filename="../app/studio/MainWindow.cpp" line="191"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="144"/>
+        <location filename="../app/studio/MainWindow.cpp" line="194"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="196"/>
+        <location filename="../app/studio/MainWindow.cpp" line="246"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="218"/>
+        <location filename="../app/studio/MainWindow.cpp" line="268"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="221"/>
+        <location filename="../app/studio/MainWindow.cpp" line="271"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="362"/>
+        <location filename="../app/studio/MainWindow.cpp" line="412"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="362"/>
+        <location filename="../app/studio/MainWindow.cpp" line="412"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="343"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="463"/>
+        <location filename="../app/studio/MainWindow.cpp" line="513"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="483"/>
+        <location filename="../app/studio/MainWindow.cpp" line="533"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="178"/>
+        <location filename="../app/studio/MainWindow.cpp" line="228"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="179"/>
+        <location filename="../app/studio/MainWindow.cpp" line="229"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="354"/>
+        <location filename="../app/studio/MainWindow.cpp" line="404"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="425"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
+        <location filename="../app/studio/MainWindow.cpp" line="428"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="392"/>
+        <location filename="../app/studio/MainWindow.cpp" line="442"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="396"/>
+        <location filename="../app/studio/MainWindow.cpp" line="446"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="413"/>
+        <location filename="../app/studio/MainWindow.cpp" line="463"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="354"/>
-        <location filename="../app/studio/MainWindow.cpp" line="440"/>
-        <location filename="../app/studio/MainWindow.cpp" line="482"/>
+        <location filename="../app/studio/MainWindow.cpp" line="404"/>
+        <location filename="../app/studio/MainWindow.cpp" line="490"/>
+        <location filename="../app/studio/MainWindow.cpp" line="532"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="431"/>
+        <location filename="../app/studio/MainWindow.cpp" line="481"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="432"/>
+        <location filename="../app/studio/MainWindow.cpp" line="482"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="172"/>
+        <location filename="../app/studio/MainWindow.cpp" line="222"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1382,6 +1382,11 @@ Recover them from the autosave of %2?</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="310"/>
+        <source>frames export %1: canceled</source>
+        <translation>exportación de fotogramas %1: cancelada</translation>
+    </message>
+    <message>
         <location filename="../app/studio/ReplayDock.cpp" line="370"/>
         <location filename="../app/studio/ReplayDock.cpp" line="455"/>
         <source>Trained: %1</source>
@@ -1428,11 +1433,6 @@ Recover them from the autosave of %2?</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
-        <source>patrol_%1 — node %2%3, reward %4</source>
-        <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
-    </message>
-    <message>
         <location filename="../app/studio/ReplayDock.cpp" line="661"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
@@ -1441,11 +1441,6 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/ReplayDock.cpp" line="673"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
-        <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
-        <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="693"/>
@@ -1540,11 +1535,6 @@ Recover them from the autosave of %2?</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="310"/>
-        <source>frames export %1: cancelled</source>
-        <translation>exportación de fotogramas %1: cancelada</translation>
-    </message>
-    <message>
         <location filename="../app/studio/ReplayDock.cpp" line="879"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
@@ -1556,6 +1546,16 @@ Recover them from the autosave of %2?</source>
             <numerusform>Exportado %n fotograma a %1</numerusform>
             <numerusform>Exportados %n fotogramas a %1</numerusform>
         </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
+        <source>Patrol %1 — node %2%3, reward %4</source>
+        <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
+        <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
+        <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="895"/>
@@ -1613,7 +1613,7 @@ Recover them from the autosave of %2?</source>
     <name>patrol::studio::ReportTask</name>
     <message>
         <location filename="../app/studio/ReportTask.cpp" line="12"/>
-        <source>Report: cancelled</source>
+        <source>Report: canceled</source>
         <translation>Informe: cancelado</translation>
     </message>
     <message>
@@ -1842,7 +1842,7 @@ Recover them from the autosave of %2?</source>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="264"/>
         <source>LoS</source>
-        <translation>LoS</translation>
+        <translation>LdV</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="296"/>
@@ -2441,13 +2441,13 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
-        <source>Extension</source>
-        <translation>Extensión</translation>
+        <source>%1 km²</source>
+        <translation>%1 km²</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
-        <source>%1 km²</source>
-        <translation>%1 km²</translation>
+        <source>Zone area</source>
+        <translation>Área de la zona</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="49"/>
@@ -3038,7 +3038,7 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     <name>patrol::studio::StudioStatusBar</name>
     <message>
         <location filename="../app/studio/StudioStatusBar.cpp" line="59"/>
-        <source>Grid build cancelled</source>
+        <source>Grid build canceled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message numerus="yes">
@@ -3133,6 +3133,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>cobertura W</translation>
     </message>
     <message>
+        <location filename="../app/studio/StudyDock.cpp" line="121"/>
+        <source>Study canceled.</source>
+        <translation>Estudio cancelado.</translation>
+    </message>
+    <message>
         <location filename="../app/studio/StudyDock.cpp" line="306"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
@@ -3146,11 +3151,6 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/StudyDock.cpp" line="101"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/StudyDock.cpp" line="121"/>
-        <source>Study cancelled.</source>
-        <translation>Estudio cancelado.</translation>
     </message>
     <message>
         <location filename="../app/studio/StudyDock.cpp" line="184"/>
@@ -3437,6 +3437,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Done. Press Next for the next step.</source>
         <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="134"/>
+        <source>Done. This was the last step of the lesson.</source>
+        <translation>Hecho. Este era el último paso de la lección.</translation>
+    </message>
 </context>
 <context>
     <name>patrol::studio::TeachingLesson</name>
@@ -3477,8 +3482,8 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
-        <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
+        <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one shift of 50 steps of 10 minutes (50 × 10 min = 8 h 20 min).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 50 pasos de 10 minutos (50 × 10 min = 8 h 20 min).&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="116"/>
@@ -3706,171 +3711,175 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
-        <source> thr.</source>
-        <translation> hilos</translation>
+    <message numerus="yes">
+        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
+        <source> thread(s)</source>
+        <comment>threads spin box suffix</comment>
+        <translation>
+            <numerusform> hilo</numerusform>
+            <numerusform> hilos</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="132"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="197"/>
+        <source>Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
+        <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="135"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="136"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="140"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="409"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="141"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="142"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="157"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="158"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="175"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="171"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="178"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="181"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="194"/>
-        <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
-        <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="196"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="199"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="222"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="222"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="274"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="340"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="343"/>
         <source>Reopen: a run is training; cancel it or wait for it to finish</source>
         <translation>Reabrir: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="356"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="359"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="358"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="359"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="361"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="362"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="366"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="369"/>
         <source>Resume: a run is training; cancel it or wait for it to finish</source>
         <translation>Reanudar: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="374"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="377"/>
         <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
         <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="406"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="409"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="419"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="422"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="493"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="496"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>

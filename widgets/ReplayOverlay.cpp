@@ -197,7 +197,7 @@ void ReplayOverlay::paint(QPainter &painter, const MapViewport &viewport) const
         if (rr >= 6.0) {
             const QColor c = PatrolPalette::colour(i);
             painter.setPen(0.299 * c.redF() + 0.587 * c.greenF() + 0.114 * c.blueF() > 0.6 ? Qt::black : Qt::white);
-            painter.drawText(QRectF(p.x() - rr, p.y() - rr, 2 * rr, 2 * rr), Qt::AlignCenter, QString::number(i));
+            painter.drawText(QRectF(p.x() - rr, p.y() - rr, 2 * rr, 2 * rr), Qt::AlignCenter, QString::number(i + 1)); // numbered from 1, as in the lists
         }
     }
 

@@ -165,7 +165,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     });
     connect(m_task, &StudioTaskBase::canceled, this, [this] {
         m_progress->setValue(0);
-        m_status->setText(tr("Evaluation cancelled"));
+        m_status->setText(tr("Evaluation canceled"));
         updateEnabled();
         Q_EMIT evaluationCanceled();
     });

@@ -307,7 +307,7 @@ ReplayDock::ReplayDock(QWidget *parent)
         m_status->setText(tr("Writing frames… %1 %").arg(static_cast<int>(p)));
     });
     connect(m_frameTask, &StudioTaskBase::failed, this, &ReplayDock::onFramesFailed);
-    connect(m_frameTask, &StudioTaskBase::canceled, this, [this] { onFramesFailed(tr("frames export %1: cancelled").arg(m_exportFolder)); });
+    connect(m_frameTask, &StudioTaskBase::canceled, this, [this] { onFramesFailed(tr("frames export %1: canceled").arg(m_exportFolder)); });
     refresh();
     updateEnabled();
 }
@@ -655,8 +655,8 @@ void ReplayDock::refresh()
         for (int i = 0; i < m_replay->agents() && i < m_patrols->count(); ++i) {
             const ReplayPatrol &p = f.patrols[static_cast<size_t>(i)];
             const bool zone = m_replay->graph().isZone(p.node);
-            m_patrols->item(i)->setText(tr("patrol_%1 — node %2%3, reward %4")
-                                            .arg(i)
+            m_patrols->item(i)->setText(tr("Patrol %1 — node %2%3, reward %4")
+                                            .arg(i + 1)
                                             .arg(p.node)
                                             .arg(zone ? QString() : tr(" (outside the zone)"))
                                             .arg(m_step > 0 ? formatReward(p.reward.total) : QStringLiteral("–")));
@@ -683,8 +683,8 @@ void ReplayDock::refreshPatrolPanel()
     const ReplayPatrol &p = m_replay->frame(m_step).patrols[static_cast<size_t>(m_selected)];
     const PatrolGraph &g = m_replay->graph();
     const bool zone = g.isZone(p.node);
-    m_patrolTitle->setText(tr("<b>patrol_%1</b> on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7")
-                               .arg(m_selected)
+    m_patrolTitle->setText(tr("<b>Patrol %1</b> on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7")
+                               .arg(m_selected + 1)
                                .arg(p.node)
                                .arg(g.row(p.node))
                                .arg(g.col(p.node))

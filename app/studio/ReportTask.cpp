@@ -8,8 +8,8 @@ namespace patrol::studio {
 ReportTask::ReportTask(QObject *parent)
     : StudioTask(parent)
 {
-    // A cancelled report is reported like a failed one: nothing was written.
-    connect(this, &StudioTaskBase::canceled, this, [this] { Q_EMIT failed(tr("Report: cancelled")); });
+    // A canceled report is reported like a failed one: nothing was written.
+    connect(this, &StudioTaskBase::canceled, this, [this] { Q_EMIT failed(tr("Report: canceled")); });
 }
 
 bool ReportTask::start(const QString &path, ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves)

@@ -45,7 +45,7 @@ void StatisticsDock::setStatistics(const GridStatistics &s, const QStringList &w
     const auto real = [&](double v, int decimals) { return locale.toString(v, 'f', decimals); };
     const QList<QPair<QString, QString>> rows{
         {tr("Working CRS"), s.workingCrs},
-        {tr("Extension"), tr("%1 km²").arg(real(s.zoneAreaKm2, 3))},
+        {tr("Zone area"), tr("%1 km²").arg(real(s.zoneAreaKm2, 3))},
         {tr("Crime density"), tr("%1 per km²").arg(real(s.crimeDensityPerKm2, 1))},
         {tr("Nodes (M)"), integer(s.keptNodes)},
         {tr("Edges"), integer(s.edges)},

@@ -10,7 +10,7 @@ class QTableWidget;
 
 namespace patrol::studio {
 
-// The Statistics dock: the paper's zone-table figures (extension in km², crime density, nodes,
+// The Statistics dock: the paper's zone-table figures (zone area in km², crime density, nodes,
 // edges) plus zone and auxiliary nodes, crimes kept and dropped with reasons, and snap distances.
 class StatisticsDock : public QDockWidget
 {

@@ -56,7 +56,7 @@ StudioStatusBar::StudioStatusBar(StudioSession *session, MapView *map, QAction *
     connect(task, &GridBuildTask::failed, this, [this] { setBusy(false); });
     connect(task, &GridBuildTask::canceled, this, [this] {
         setBusy(false);
-        showMessage(tr("Grid build cancelled"), 5000);
+        showMessage(tr("Grid build canceled"), 5000);
     });
     connect(map, &MapView::cursorMoved, this, &StudioStatusBar::showCursor);
     connect(map, &MapView::cursorLeft, m_cursorLabel, &QLabel::clear);

@@ -118,7 +118,7 @@ StudyDock::StudyDock(QWidget *parent)
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p * 10.0)); });
     connect(m_task, &StudioTaskBase::canceled, this, [this] {
         updateEnabled();
-        m_knee->setText(tr("Study cancelled."));
+        m_knee->setText(tr("Study canceled."));
         Q_EMIT studyCanceled();
     });
     connect(m_task, &StudioTaskBase::failed, this, [this](const QString &message) {

@@ -130,7 +130,8 @@ void TeachingDock::updateStep(int row)
     item->setIcon(s.done ? style()->standardIcon(QStyle::SP_DialogApplyButton) : QIcon());
     item->setToolTip(s.done ? tr("Done") : QString());
     if (s.done && row == m_lesson->current())
-        m_message->setText(tr("Done. Press Next for the next step."));
+        m_message->setText(row + 1 < static_cast<int>(m_lesson->steps().size()) ? tr("Done. Press Next for the next step.")
+                                                                                 : tr("Done. This was the last step of the lesson."));
 }
 
 } // namespace patrol::studio

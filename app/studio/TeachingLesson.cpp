@@ -112,7 +112,7 @@ void TeachingLesson::buildSteps()
          tr("<p>The zone is cut into <b>50 m cells</b>. Cells without a street are removed; the others become "
             "the nodes of a graph, each linked to its 8 neighbours.</p><p>The colour of a cell is its weight "
             "<b>σ</b>, the crimes expected there: the heat map. The patrols' task is to visit the hottest cells "
-            "during one 8-hour shift of 50 steps of 10 minutes.</p>"),
+            "during one shift of 50 steps of 10 minutes (50 × 10 min = 8 h 20 min).</p>"),
          tr("Build the grid"), &TeachingLesson::buildGrid);
     step(Id::Greedy, tr("4. Greedy patrols"),
          tr("<p>The <b>greedy baseline</b>: at every step each patrol moves to the neighbouring cell with the most "

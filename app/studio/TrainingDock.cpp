@@ -126,7 +126,10 @@ TrainingDock::TrainingDock(QWidget *parent)
     m_threads = new QSpinBox(content);
     m_threads->setRange(1, 16);
     m_threads->setValue(1);
-    m_threads->setSuffix(tr(" thr."));
+    // The unit follows the count ("1 hilo", "2 hilos"): a numerus translation, updated with the value.
+    const auto threadSuffix = [this](int n) { m_threads->setSuffix(tr(" thread(s)", "threads spin box suffix", n)); };
+    threadSuffix(m_threads->value());
+    connect(m_threads, &QSpinBox::valueChanged, this, threadSuffix);
     for (QSpinBox *b : {m_seed, m_budget, m_threads})
         run->addWidget(b);
     form->addRow(tr("Seed, budget, threads:"), run);
@@ -191,7 +194,7 @@ TrainingDock::TrainingDock(QWidget *parent)
         m_dirty = true;
         redraw();
         updateButtons();
-        m_progressLabel->setText(result.canceled ? tr("Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2")
+        m_progressLabel->setText(result.canceled ? tr("Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2")
                                                        .arg(QLocale().toString(result.envSteps), QDir::toNativeSeparators(m_runDir))
                                                  : tr("Finished: %1 env steps, W3 %2 (greedy %3)")
                                                        .arg(QLocale().toString(result.envSteps))
