@@ -8,6 +8,7 @@
 
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace patrol;
@@ -21,7 +22,33 @@ private Q_SLOTS:
     void initTestCase();
     void refusedFileLeavesTheProject_data();
     void refusedFileLeavesTheProject();
+    void mixedLayerWithLinesIsTaken();
+
+private:
+    // A GeoJSON FeatureCollection of these WKT-like geometries (GeoJSON "geometry" objects) in
+    // EPSG:4326 around Mesa: GDAL declares such a mixed layer "Unknown".
+    QString writeGeoJson(const QString &name, const QStringList &geometries);
+    QTemporaryDir m_dir;
 };
+
+QString TestStudioRefusedSource::writeGeoJson(const QString &name, const QStringList &geometries)
+{
+    QStringList features;
+    for (const QString &g : geometries)
+        features << QStringLiteral(R"({"type": "Feature", "properties": {}, "geometry": %1})").arg(g);
+    const QString path = m_dir.filePath(name);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return {};
+    f.write(QStringLiteral(R"({"type": "FeatureCollection", "features": [%1]})").arg(features.join(QStringLiteral(", "))).toUtf8());
+    return path;
+}
+
+namespace {
+const QString kPoint = QStringLiteral(R"({"type": "Point", "coordinates": [-111.83, 33.41]})");
+const QString kPolygon = QStringLiteral(R"({"type": "Polygon", "coordinates": [[[-111.84, 33.40], [-111.82, 33.40], [-111.82, 33.42], [-111.84, 33.40]]]})");
+const QString kLine = QStringLiteral(R"({"type": "LineString", "coordinates": [[-111.84, 33.41], [-111.82, 33.41]]})");
+}
 
 void TestStudioRefusedSource::initTestCase()
 {
@@ -44,6 +71,10 @@ void TestStudioRefusedSource::refusedFileLeavesTheProject_data()
                                          << QStringList{zone, QStringLiteral("holds polygons"), QStringLiteral("Zone > Import Zones")};
     // Not a map file at all: the shapefile's .prj (text GDAL reads with no vector driver).
     const QString prj = QFileInfo(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.prj")).absoluteFilePath();
+    const QString mixed = writeGeoJson(QStringLiteral("points-and-polygons.geojson"), {kPoint, kPolygon});
+    QTest::newRow("mixed, no lines, as streets") << true << mixed << QStringList{mixed, QStringLiteral("holds no street lines")};
+    const QString noPoints = writeGeoJson(QStringLiteral("lines-and-polygons.geojson"), {kLine, kPolygon});
+    QTest::newRow("mixed, no points, as crimes") << false << noPoints << QStringList{noPoints, QStringLiteral("holds no crime points")};
     QTest::newRow("not a map file as crimes") << false << prj
                                               << QStringList{prj, QStringLiteral("is not a map file that PatrolStudio can read (GDAL: ")};
 }
@@ -112,6 +143,22 @@ void TestStudioRefusedSource::refusedFileLeavesTheProject()
     QCOMPARE(rebuilt->statistics.zoneNodes, built->statistics.zoneNodes);
     QCOMPARE(rebuilt->streets.size(), streetFeatures);
     QCOMPARE(rebuilt->crimes.size(), crimePoints);
+}
+
+void TestStudioRefusedSource::mixedLayerWithLinesIsTaken()
+{
+    // A mixed layer is taken when it has features of the wanted kind: the builder reads those.
+    BuildLog log;
+    StudioSession session(fakeBuilder(&log, QThread::currentThread()), fakeBuilder(&log, QThread::currentThread()));
+    DataImporter importer(&session, nullptr, false);
+    QSignalSpy errors(&session, &StudioSession::errorReported);
+    const QString streets = writeGeoJson(QStringLiteral("lines-and-points.geojson"), {kPoint, kLine});
+    QVERIFY(importer.openStreets(streets));
+    QCOMPARE(session.project().streets.path, streets);
+    QVERIFY(importer.openCrimes(CrimeSource{streets, {}, {}, {}, {}, {}, {}}));
+    QCOMPARE(session.project().crimes.path, streets);
+    QCOMPARE(errors.count(), 0);
+    QVERIFY(session.isModified());
 }
 
 QTEST_MAIN(TestStudioRefusedSource)

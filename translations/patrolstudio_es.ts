@@ -450,22 +450,22 @@
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="126"/>
+        <location filename="../app/studio/DataImporter.cpp" line="137"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="131"/>
+        <location filename="../app/studio/DataImporter.cpp" line="142"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="149"/>
+        <location filename="../app/studio/DataImporter.cpp" line="160"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="156"/>
+        <location filename="../app/studio/DataImporter.cpp" line="167"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
@@ -481,6 +481,7 @@
     </message>
     <message>
         <location filename="../app/studio/DataImporter.cpp" line="43"/>
+        <location filename="../app/studio/DataImporter.cpp" line="125"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -505,77 +506,87 @@
         <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="93"/>
+        <location filename="../app/studio/DataImporter.cpp" line="92"/>
         <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="101"/>
+        <location filename="../app/studio/DataImporter.cpp" line="100"/>
         <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="108"/>
+        <location filename="../app/studio/DataImporter.cpp" line="107"/>
         <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="110"/>
+        <location filename="../app/studio/DataImporter.cpp" line="109"/>
         <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="115"/>
+        <location filename="../app/studio/DataImporter.cpp" line="114"/>
         <source>%1: the layer “%2” of %3 has no geometry</source>
         <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="188"/>
+        <location filename="../app/studio/DataImporter.cpp" line="128"/>
+        <source>Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).</source>
+        <translation>Abrir calles: la capa «%1» de %2 no contiene líneas de calles (LineString o MultiLineString).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="129"/>
+        <source>Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).</source>
+        <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="199"/>
         <source>Dropped file</source>
         <translation>Archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="204"/>
+        <location filename="../app/studio/DataImporter.cpp" line="215"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="224"/>
+        <location filename="../app/studio/DataImporter.cpp" line="235"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="232"/>
+        <location filename="../app/studio/DataImporter.cpp" line="243"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="255"/>
+        <location filename="../app/studio/DataImporter.cpp" line="266"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="256"/>
+        <location filename="../app/studio/DataImporter.cpp" line="267"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="263"/>
+        <location filename="../app/studio/DataImporter.cpp" line="274"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="264"/>
+        <location filename="../app/studio/DataImporter.cpp" line="275"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="275"/>
+        <location filename="../app/studio/DataImporter.cpp" line="286"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="276"/>
+        <location filename="../app/studio/DataImporter.cpp" line="287"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>

@@ -86,7 +86,6 @@ bool DataImporter::checkLayerKind(const QString &path, const QString &layer, Vec
         m_session->reportError(tr("%1: the file %2 has no layer “%3”").arg(action, path, layer));
         return false;
     }
-    // Other (mixed or unusual geometry types) is left to the reader, which names what it found.
     switch (it->kind) {
     case VectorLayerInfo::Kind::Point:
         if (streets) {
@@ -115,8 +114,20 @@ bool DataImporter::checkLayerKind(const QString &path, const QString &layer, Vec
         m_session->reportError(tr("%1: the layer “%2” of %3 has no geometry").arg(action, layer, path));
         return false;
     case VectorLayerInfo::Kind::Other:
-        return true;
+        break;
     }
+    // A layer of mixed geometries: its features tell (the grid builder reads only the lines, or
+    // only the points, of such a layer).
+    try {
+        if (VectorLayerInfo::holdsKind(path, layer, wanted))
+            return true;
+    } catch (const PatrolError &e) {
+        m_session->reportError(tr("%1: %2").arg(action, e.message()));
+        return false;
+    }
+    m_session->reportError(streets ? tr("Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).").arg(layer, path)
+                                   : tr("Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).").arg(layer, path));
+    return false;
     return true;
 }
 

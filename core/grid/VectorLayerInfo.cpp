@@ -1,6 +1,7 @@
 #include "VectorLayerInfo.h"
 
 #include "GdalSupport.h"
+#include "PatrolError.h"
 
 namespace patrol {
 
@@ -49,6 +50,24 @@ std::vector<VectorLayerInfo> VectorLayerInfo::list(const QString &path)
         out.push_back(std::move(info));
     }
     return out;
+}
+
+bool VectorLayerInfo::holdsKind(const QString &path, const QString &layerName, Kind kind, int limit)
+{
+    auto dataset = gdal::openVector(path, QStringLiteral("vector"));
+    OGRLayer *layer = dataset->GetLayerByName(layerName.toUtf8().constData());
+    if (!layer)
+        throw PatrolError(QStringLiteral("vector file %1: it has no layer \"%2\"").arg(path, layerName));
+    layer->ResetReading();
+    for (int i = 0; i < limit; ++i) {
+        const OGRFeatureUniquePtr feature(layer->GetNextFeature());
+        if (!feature)
+            break;
+        const OGRGeometry *g = feature->GetGeometryRef();
+        if (g && !g->IsEmpty() && kindOf(g->getGeometryType()) == kind)
+            return true;
+    }
+    return false;
 }
 
 int VectorLayerInfo::firstOfKind(const std::vector<VectorLayerInfo> &layers, Kind kind)

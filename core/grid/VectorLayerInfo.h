@@ -21,6 +21,10 @@ struct VectorLayerInfo
     // Lists the layers of any GDAL vector file; throws PatrolError naming the file when GDAL
     // cannot open it.
     static std::vector<VectorLayerInfo> list(const QString &path);
+    // Whether one of the first `limit` features of `layer` has a geometry of `kind`: for a layer
+    // whose declared type does not tell (Other, such as a GeoJSON of mixed geometries). Throws
+    // PatrolError naming the file when it or the layer cannot be read.
+    static bool holdsKind(const QString &path, const QString &layer, Kind kind, int limit = 10000);
     // The first layer of that kind, or -1.
     static int firstOfKind(const std::vector<VectorLayerInfo> &layers, Kind kind);
 };
