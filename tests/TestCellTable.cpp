@@ -101,7 +101,7 @@ void TestCellTable::rejectsBadLines_data()
     QTest::newRow("empty") << QByteArray("\n") << QStringLiteral("the cell table holds no cells");
 
     // Mesa's 311 cells (rows 73939..73965, cols 8441..8466: a 27 x 26 box) and one stray cell.
-    QFile mesaFile(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QFile mesaFile(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
     QVERIFY(mesaFile.open(QIODevice::ReadOnly));
     const QByteArray mesa = mesaFile.readAll();
     const auto stray = [&](long long row, long long col) {

@@ -5,6 +5,7 @@
 
 #include "GridCli.h"
 #include "TestLearnFixtures.h"
+#include "TestPaths.h"
 
 #include "CellTable.h"
 #include "PatrolError.h"
@@ -28,7 +29,7 @@
 
 namespace {
 
-const char *const kMesaCells = PATROL_TEST_DATA "/mesa-reference/cells.jsonl";
+const QString kMesaCells = TestPaths::testData(u"/mesa-reference/cells.jsonl");
 
 // A tmpfs of `bytes` mounted on a fresh temporary folder, unmounted on destruction (also when a
 // check fails half-way: QVERIFY returns from the test function).
@@ -98,7 +99,7 @@ private:
 void TestFullDiskCli::initTestCase()
 {
     QVERIFY(m_work.isValid());
-    QVERIFY(QFile::exists(QString::fromLatin1(kMesaCells)));
+    QVERIFY(QFile::exists(kMesaCells));
     QFile actions(m_work.filePath(QStringLiteral("actions.json")));
     QVERIFY(actions.open(QIODevice::WriteOnly));
     actions.write("[[0,0],[1,1]]\n");
@@ -108,10 +109,10 @@ void TestFullDiskCli::smallOutputsFail_data()
 {
     // %FULL% is a folder on the full tmpfs, %WORK% one with room. `target` is the output that
     // cannot be written.
-    const QString cells = QString::fromLatin1(kMesaCells);
-    const QString mesa = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/");
+    const QString cells = kMesaCells;
+    const QString mesa = TestPaths::sampleData(u"/mesa/");
     const QStringList grid{QStringLiteral("grid"), QStringLiteral("--streets"), mesa + QStringLiteral("streets.shp"), QStringLiteral("--crimes"),
-                           mesa + QStringLiteral("crimes.shp"), QStringLiteral("--zone"), QStringLiteral(PATROL_RESOURCES "/samples/mesa/zone.geojson"),
+                           mesa + QStringLiteral("crimes.shp"), QStringLiteral("--zone"), TestPaths::resources(u"/samples/mesa/zone.geojson"),
                            QStringLiteral("--quiet")};
     const QStringList evaluate{QStringLiteral("evaluate"), QStringLiteral("--cells"), cells, QStringLiteral("--policy"), QStringLiteral("greedy"),
                                QStringLiteral("--agents"), QStringLiteral("2"), QStringLiteral("--episodes"), QStringLiteral("2")};
@@ -202,7 +203,7 @@ void TestFullDiskCli::trainingStopsAtTheFirstLostRecord()
     patrol::testing::hotspotGrid().writeJsonl(cells);
     const QString runDir = disk.path(QStringLiteral("run"));
     QProcess train;
-    train.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"),
+    train.start(TestPaths::binaryDir(u"/patrol"),
                 {QStringLiteral("train"), QStringLiteral("--cells"), cells, QStringLiteral("--agents"), QStringLiteral("3"), QStringLiteral("--los"),
                  QStringLiteral("1"), QStringLiteral("--init"), QStringLiteral("random"), QStringLiteral("--env-steps"), QString::number(200 * 32 * 50),
                  QStringLiteral("--eval-every"), QStringLiteral("1000"), QStringLiteral("--checkpoint-every"), QStringLiteral("1"), QStringLiteral("--set"),

@@ -66,7 +66,7 @@ void TestTrainCli::initTestCase()
     m_run = m_dir.filePath(QStringLiteral("run"));
 
     // Mesa's 311 cells (rows 73939..73965, cols 8441..8466) and one stray non-zone cell.
-    QFile mesa(QStringLiteral(PATROL_TEST_DATA "/mesa-reference/cells.jsonl"));
+    QFile mesa(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
     QVERIFY(mesa.open(QIODevice::ReadOnly));
     const QByteArray cells = mesa.readAll();
     const auto writeStray = [&](const QString &path, long long row) {

@@ -129,6 +129,9 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio</name>
+</context>
+<context>
     <name>patrol::studio::AddZoneCommand</name>
     <message>
         <location filename="../app/studio/AddZoneCommand.cpp" line="10"/>
@@ -190,7 +193,7 @@
     <message>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="146"/>
         <source>LoS</source>
-        <translation>LoS</translation>
+        <translation>LdV</translation>
     </message>
     <message>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="147"/>
@@ -440,87 +443,153 @@
 <context>
     <name>patrol::studio::DataImporter</name>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="38"/>
-        <source>Open %1: %2</source>
-        <translation>Abrir %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/DataImporter.cpp" line="42"/>
+        <location filename="../app/studio/DataImporter.cpp" line="56"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="55"/>
+        <location filename="../app/studio/DataImporter.cpp" line="69"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="64"/>
+        <location filename="../app/studio/DataImporter.cpp" line="137"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="69"/>
+        <location filename="../app/studio/DataImporter.cpp" line="142"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="85"/>
+        <location filename="../app/studio/DataImporter.cpp" line="160"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="91"/>
+        <location filename="../app/studio/DataImporter.cpp" line="167"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="124"/>
-        <source>Dropped file: %1</source>
-        <translation>Archivo soltado: %1</translation>
+        <location filename="../app/studio/DataImporter.cpp" line="40"/>
+        <source>no driver recognises it</source>
+        <translation>ningún controlador lo reconoce</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="139"/>
+        <location filename="../app/studio/DataImporter.cpp" line="41"/>
+        <source>%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)</source>
+        <translation>%1: %2 no es un archivo de mapa que PatrolStudio pueda leer (GDAL: %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="43"/>
+        <location filename="../app/studio/DataImporter.cpp" line="125"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="50"/>
+        <source>Open %1</source>
+        <translation>Abrir %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <source>Open streets</source>
+        <translation>Abrir calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <source>Open crimes</source>
+        <translation>Abrir delitos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="86"/>
+        <source>%1: the file %2 has no layer “%3”</source>
+        <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="92"/>
+        <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
+        <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="100"/>
+        <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
+        <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="107"/>
+        <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
+        <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="109"/>
+        <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
+        <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="114"/>
+        <source>%1: the layer “%2” of %3 has no geometry</source>
+        <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="128"/>
+        <source>Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).</source>
+        <translation>Abrir calles: la capa «%1» de %2 no contiene líneas de calles (LineString o MultiLineString).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="129"/>
+        <source>Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).</source>
+        <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <source>Dropped file</source>
+        <translation>Archivo soltado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="215"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="159"/>
+        <location filename="../app/studio/DataImporter.cpp" line="235"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="167"/>
+        <location filename="../app/studio/DataImporter.cpp" line="243"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="190"/>
+        <location filename="../app/studio/DataImporter.cpp" line="266"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="191"/>
+        <location filename="../app/studio/DataImporter.cpp" line="267"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="198"/>
+        <location filename="../app/studio/DataImporter.cpp" line="274"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <location filename="../app/studio/DataImporter.cpp" line="275"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="210"/>
+        <location filename="../app/studio/DataImporter.cpp" line="286"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="211"/>
+        <location filename="../app/studio/DataImporter.cpp" line="287"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -663,14 +732,14 @@
         <translation>LaTeX…</translation>
     </message>
     <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
+        <source>Evaluation canceled</source>
+        <translation>Evaluación cancelada</translation>
+    </message>
+    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="234"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
-        <source>Evaluation cancelled</source>
-        <translation>Evaluación cancelada</translation>
     </message>
     <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
@@ -808,123 +877,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="142"/>
+        <location filename="../app/studio/MainWindow.cpp" line="192"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="145"/>
+        <location filename="../app/studio/MainWindow.cpp" line="195"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="194"/>
+        <location filename="../app/studio/MainWindow.cpp" line="244"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="215"/>
+        <location filename="../app/studio/MainWindow.cpp" line="265"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="218"/>
+        <location filename="../app/studio/MainWindow.cpp" line="268"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="356"/>
+        <location filename="../app/studio/MainWindow.cpp" line="406"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="356"/>
+        <location filename="../app/studio/MainWindow.cpp" line="406"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="337"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="337"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="457"/>
+        <location filename="../app/studio/MainWindow.cpp" line="507"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="477"/>
+        <location filename="../app/studio/MainWindow.cpp" line="527"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="176"/>
+        <location filename="../app/studio/MainWindow.cpp" line="226"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="177"/>
+        <location filename="../app/studio/MainWindow.cpp" line="227"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="348"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="369"/>
+        <location filename="../app/studio/MainWindow.cpp" line="419"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="372"/>
+        <location filename="../app/studio/MainWindow.cpp" line="422"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="436"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="390"/>
+        <location filename="../app/studio/MainWindow.cpp" line="440"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="407"/>
+        <location filename="../app/studio/MainWindow.cpp" line="457"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="348"/>
-        <location filename="../app/studio/MainWindow.cpp" line="434"/>
-        <location filename="../app/studio/MainWindow.cpp" line="476"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="484"/>
+        <location filename="../app/studio/MainWindow.cpp" line="526"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="425"/>
+        <location filename="../app/studio/MainWindow.cpp" line="475"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="426"/>
+        <location filename="../app/studio/MainWindow.cpp" line="476"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="170"/>
+        <location filename="../app/studio/MainWindow.cpp" line="220"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1039,463 +1108,454 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="79"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="80"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="86"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="87"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="535"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="536"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="123"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="127"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="128"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="139"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="140"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="143"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="601"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="602"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="145"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="146"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="150"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="156"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="157"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="169"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="170"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="179"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="180"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="181"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="182"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="190"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="193"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="200"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="202"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="211"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="220"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="221"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="703"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="704"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="236"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="238"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="238"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="262"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="262"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="263"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="273"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="370"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="455"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="311"/>
+        <source>frames export %1: canceled</source>
+        <translation>exportación de fotogramas %1: cancelada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="371"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="456"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="407"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="408"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="419"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="420"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="420"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="421"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="442"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="464"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="465"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="508"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="509"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="536"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="537"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="589"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="590"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
-        <source>patrol_%1 — node %2%3, reward %4</source>
-        <translation>patrol_%1 — nodo %2%3, recompensa %4</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="661"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="662"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="673"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="674"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
-        <source>&lt;b&gt;patrol_%1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
-        <translation>&lt;b&gt;patrol_%1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="693"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="694"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="702"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="702"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="703"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="704"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="775"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="776"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="778"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="779"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="781"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="804"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="807"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="787"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="791"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="792"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="801"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="802"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="811"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="815"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="814"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="818"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="817"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="905"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="821"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="914"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="832"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="834"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="307"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="308"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="310"/>
-        <source>frames export %1: cancelled</source>
-        <translation>exportación de fotogramas %1: cancelada</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="879"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="883"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="842"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="846"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -1503,40 +1563,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="895"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
+        <source>Patrol %1 — node %2%3, reward %4</source>
+        <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="687"/>
+        <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
+        <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="904"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="911"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="914"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="920"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="923"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="912"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="923"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="929"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="938"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="941"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -1558,7 +1628,7 @@ Recover them from the autosave of %2?</source>
     <name>patrol::studio::ReportTask</name>
     <message>
         <location filename="../app/studio/ReportTask.cpp" line="12"/>
-        <source>Report: cancelled</source>
+        <source>Report: canceled</source>
         <translation>Informe: cancelado</translation>
     </message>
     <message>
@@ -1570,437 +1640,437 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportWriter</name>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="191"/>
+        <location filename="../app/report/ReportWriter.cpp" line="192"/>
         <source>PatrolStudio %1 · %2 · %3</source>
         <translation>PatrolStudio %1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="192"/>
+        <location filename="../app/report/ReportWriter.cpp" line="193"/>
         <source>Page %1 of %2</source>
         <translation>Página %1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="200"/>
+        <location filename="../app/report/ReportWriter.cpp" line="201"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="202"/>
+        <location filename="../app/report/ReportWriter.cpp" line="203"/>
         <source>best (highest-σ cells)</source>
         <translation>mejor (celdas de mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="204"/>
+        <location filename="../app/report/ReportWriter.cpp" line="205"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="213"/>
-        <location filename="../app/report/ReportWriter.cpp" line="300"/>
+        <location filename="../app/report/ReportWriter.cpp" line="214"/>
+        <location filename="../app/report/ReportWriter.cpp" line="301"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="214"/>
+        <location filename="../app/report/ReportWriter.cpp" line="215"/>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="215"/>
+        <location filename="../app/report/ReportWriter.cpp" line="216"/>
         <source>Cell size s</source>
         <translation>Tamaño de celda s</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="215"/>
         <location filename="../app/report/ReportWriter.cpp" line="216"/>
-        <location filename="../app/report/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="217"/>
         <location filename="../app/report/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="253"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="216"/>
+        <location filename="../app/report/ReportWriter.cpp" line="217"/>
         <source>Snap distance D</source>
         <translation>Distancia de ajuste D</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="217"/>
+        <location filename="../app/report/ReportWriter.cpp" line="218"/>
         <source>Crimes counted</source>
         <translation>Delitos contados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <location filename="../app/report/ReportWriter.cpp" line="219"/>
         <source>Patrols N</source>
         <translation>Patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="219"/>
+        <location filename="../app/report/ReportWriter.cpp" line="220"/>
         <source>Line of sight L</source>
         <translation>Línea de visión L</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="220"/>
+        <location filename="../app/report/ReportWriter.cpp" line="221"/>
         <source>%1 (the greedy baseline of the episode sees L = 6)</source>
         <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="222"/>
+        <location filename="../app/report/ReportWriter.cpp" line="223"/>
         <source>Steps T</source>
         <translation>Pasos T</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="222"/>
+        <location filename="../app/report/ReportWriter.cpp" line="223"/>
         <source>%1 (%2 min each, shift %3–%4)</source>
         <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="226"/>
-        <location filename="../app/report/ReportWriter.cpp" line="265"/>
+        <location filename="../app/report/ReportWriter.cpp" line="227"/>
+        <location filename="../app/report/ReportWriter.cpp" line="266"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="227"/>
+        <location filename="../app/report/ReportWriter.cpp" line="228"/>
         <source>ν (out of zone)</source>
         <translation>ν (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="228"/>
+        <location filename="../app/report/ReportWriter.cpp" line="229"/>
         <source>η (normaliser)</source>
         <translation>η (normalizador)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="229"/>
+        <location filename="../app/report/ReportWriter.cpp" line="230"/>
         <source>α (exploration)</source>
         <translation>α (exploración)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="236"/>
+        <location filename="../app/report/ReportWriter.cpp" line="237"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="237"/>
+        <location filename="../app/report/ReportWriter.cpp" line="238"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="237"/>
+        <location filename="../app/report/ReportWriter.cpp" line="238"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="238"/>
+        <location filename="../app/report/ReportWriter.cpp" line="239"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="238"/>
+        <location filename="../app/report/ReportWriter.cpp" line="239"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="239"/>
+        <location filename="../app/report/ReportWriter.cpp" line="240"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="240"/>
+        <location filename="../app/report/ReportWriter.cpp" line="241"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="241"/>
+        <location filename="../app/report/ReportWriter.cpp" line="242"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="242"/>
+        <location filename="../app/report/ReportWriter.cpp" line="243"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="243"/>
+        <location filename="../app/report/ReportWriter.cpp" line="244"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="243"/>
+        <location filename="../app/report/ReportWriter.cpp" line="244"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="244"/>
+        <location filename="../app/report/ReportWriter.cpp" line="245"/>
         <source>Street features</source>
         <translation>Entidades de calles</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="246"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="246"/>
+        <location filename="../app/report/ReportWriter.cpp" line="247"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="247"/>
+        <location filename="../app/report/ReportWriter.cpp" line="248"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="248"/>
+        <location filename="../app/report/ReportWriter.cpp" line="249"/>
         <source>Dropped: too far</source>
         <translation>Descartados: demasiado lejos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="249"/>
+        <location filename="../app/report/ReportWriter.cpp" line="250"/>
         <source>Dropped: outside cells</source>
         <translation>Descartados: fuera de las celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="250"/>
+        <location filename="../app/report/ReportWriter.cpp" line="251"/>
         <source>Left out by the filter</source>
         <translation>Excluidos por el filtro</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="252"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="253"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="253"/>
+        <location filename="../app/report/ReportWriter.cpp" line="254"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="263"/>
+        <location filename="../app/report/ReportWriter.cpp" line="264"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="264"/>
+        <location filename="../app/report/ReportWriter.cpp" line="265"/>
         <source>LoS</source>
-        <translation>LoS</translation>
+        <translation>LdV</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="296"/>
+        <location filename="../app/report/ReportWriter.cpp" line="297"/>
         <source>Step</source>
         <translation>Paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="297"/>
+        <location filename="../app/report/ReportWriter.cpp" line="298"/>
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="298"/>
+        <location filename="../app/report/ReportWriter.cpp" line="299"/>
         <source>Cell</source>
         <translation>Celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="299"/>
+        <location filename="../app/report/ReportWriter.cpp" line="300"/>
         <source>Row, col</source>
         <translation>Fila, col.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="301"/>
+        <location filename="../app/report/ReportWriter.cpp" line="302"/>
         <source>Street</source>
         <translation>Calle</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="310"/>
+        <location filename="../app/report/ReportWriter.cpp" line="311"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="310"/>
+        <location filename="../app/report/ReportWriter.cpp" line="311"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="317"/>
+        <location filename="../app/report/ReportWriter.cpp" line="318"/>
         <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
         <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="328"/>
+        <location filename="../app/report/ReportWriter.cpp" line="329"/>
         <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="491"/>
+        <location filename="../app/report/ReportWriter.cpp" line="492"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="491"/>
-        <location filename="../app/report/ReportWriter.cpp" line="577"/>
+        <location filename="../app/report/ReportWriter.cpp" line="492"/>
+        <location filename="../app/report/ReportWriter.cpp" line="578"/>
         <location filename="../app/report/ReportWriter.cpp" line="731"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="536"/>
+        <location filename="../app/report/ReportWriter.cpp" line="537"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="541"/>
+        <location filename="../app/report/ReportWriter.cpp" line="542"/>
         <location filename="../app/report/ReportWriter.cpp" line="715"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="543"/>
+        <location filename="../app/report/ReportWriter.cpp" line="544"/>
         <location filename="../app/report/ReportWriter.cpp" line="716"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="545"/>
-        <location filename="../app/report/ReportWriter.cpp" line="565"/>
+        <location filename="../app/report/ReportWriter.cpp" line="546"/>
+        <location filename="../app/report/ReportWriter.cpp" line="566"/>
         <location filename="../app/report/ReportWriter.cpp" line="719"/>
         <location filename="../app/report/ReportWriter.cpp" line="792"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="545"/>
+        <location filename="../app/report/ReportWriter.cpp" line="546"/>
         <location filename="../app/report/ReportWriter.cpp" line="719"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="548"/>
+        <location filename="../app/report/ReportWriter.cpp" line="549"/>
         <location filename="../app/report/ReportWriter.cpp" line="722"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
+        <location filename="../app/report/ReportWriter.cpp" line="552"/>
         <location filename="../app/report/ReportWriter.cpp" line="727"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="555"/>
+        <location filename="../app/report/ReportWriter.cpp" line="556"/>
         <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
+        <location filename="../app/report/ReportWriter.cpp" line="558"/>
         <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
+        <location filename="../app/report/ReportWriter.cpp" line="558"/>
         <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="558"/>
+        <location filename="../app/report/ReportWriter.cpp" line="559"/>
         <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="559"/>
+        <location filename="../app/report/ReportWriter.cpp" line="560"/>
         <location filename="../app/report/ReportWriter.cpp" line="789"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="571"/>
+        <location filename="../app/report/ReportWriter.cpp" line="572"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="581"/>
+        <location filename="../app/report/ReportWriter.cpp" line="582"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="583"/>
+        <location filename="../app/report/ReportWriter.cpp" line="584"/>
         <location filename="../app/report/ReportWriter.cpp" line="732"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="599"/>
+        <location filename="../app/report/ReportWriter.cpp" line="600"/>
         <location filename="../app/report/ReportWriter.cpp" line="735"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="600"/>
+        <location filename="../app/report/ReportWriter.cpp" line="601"/>
         <location filename="../app/report/ReportWriter.cpp" line="735"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="602"/>
+        <location filename="../app/report/ReportWriter.cpp" line="603"/>
         <location filename="../app/report/ReportWriter.cpp" line="736"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="602"/>
+        <location filename="../app/report/ReportWriter.cpp" line="603"/>
         <location filename="../app/report/ReportWriter.cpp" line="736"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
+        <location filename="../app/report/ReportWriter.cpp" line="604"/>
         <location filename="../app/report/ReportWriter.cpp" line="737"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
+        <location filename="../app/report/ReportWriter.cpp" line="618"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
+        <location filename="../app/report/ReportWriter.cpp" line="618"/>
         <location filename="../app/report/ReportWriter.cpp" line="743"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="636"/>
         <location filename="../app/report/ReportWriter.cpp" line="760"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="636"/>
+        <location filename="../app/report/ReportWriter.cpp" line="637"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="653"/>
+        <location filename="../app/report/ReportWriter.cpp" line="654"/>
         <location filename="../app/report/ReportWriter.cpp" line="763"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="664"/>
+        <location filename="../app/report/ReportWriter.cpp" line="665"/>
         <location filename="../app/report/ReportWriter.cpp" line="770"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="664"/>
+        <location filename="../app/report/ReportWriter.cpp" line="665"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
@@ -2025,60 +2095,60 @@ Recover them from the autosave of %2?</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="836"/>
-        <location filename="../app/report/ReportWriter.cpp" line="843"/>
-        <location filename="../app/report/ReportWriter.cpp" line="853"/>
+        <location filename="../app/report/ReportWriter.cpp" line="834"/>
+        <location filename="../app/report/ReportWriter.cpp" line="841"/>
+        <location filename="../app/report/ReportWriter.cpp" line="851"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="835"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="839"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="844"/>
+        <location filename="../app/report/ReportWriter.cpp" line="842"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="846"/>
+        <location filename="../app/report/ReportWriter.cpp" line="844"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
+        <location filename="../app/report/ReportWriter.cpp" line="843"/>
         <location filename="../app/report/ReportWriter.cpp" line="845"/>
-        <location filename="../app/report/ReportWriter.cpp" line="847"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="838"/>
+        <location filename="../app/report/ReportWriter.cpp" line="836"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="848"/>
+        <location filename="../app/report/ReportWriter.cpp" line="846"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="849"/>
+        <location filename="../app/report/ReportWriter.cpp" line="847"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="854"/>
+        <location filename="../app/report/ReportWriter.cpp" line="852"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="861"/>
+        <location filename="../app/report/ReportWriter.cpp" line="859"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -2414,13 +2484,13 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
-        <source>Extension</source>
-        <translation>Extensión</translation>
+        <source>%1 km²</source>
+        <translation>%1 km²</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
-        <source>%1 km²</source>
-        <translation>%1 km²</translation>
+        <source>Zone area</source>
+        <translation>Área de la zona</translation>
     </message>
     <message>
         <location filename="../app/studio/StatisticsDock.cpp" line="49"/>
@@ -3011,7 +3081,7 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     <name>patrol::studio::StudioStatusBar</name>
     <message>
         <location filename="../app/studio/StudioStatusBar.cpp" line="59"/>
-        <source>Grid build cancelled</source>
+        <source>Grid build canceled</source>
         <translation>Construcción de la cuadrícula cancelada</translation>
     </message>
     <message numerus="yes">
@@ -3106,6 +3176,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>cobertura W</translation>
     </message>
     <message>
+        <location filename="../app/studio/StudyDock.cpp" line="121"/>
+        <source>Study canceled.</source>
+        <translation>Estudio cancelado.</translation>
+    </message>
+    <message>
         <location filename="../app/studio/StudyDock.cpp" line="306"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
@@ -3119,11 +3194,6 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/StudyDock.cpp" line="101"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/StudyDock.cpp" line="121"/>
-        <source>Study cancelled.</source>
-        <translation>Estudio cancelado.</translation>
     </message>
     <message>
         <location filename="../app/studio/StudyDock.cpp" line="184"/>
@@ -3410,6 +3480,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Done. Press Next for the next step.</source>
         <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/TeachingDock.cpp" line="134"/>
+        <source>Done. This was the last step of the lesson.</source>
+        <translation>Hecho. Este era el último paso de la lección.</translation>
+    </message>
 </context>
 <context>
     <name>patrol::studio::TeachingLesson</name>
@@ -3450,8 +3525,8 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
-        <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one 8-hour shift of 50 steps of 10 minutes.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 8 horas de 50 pasos de 10 minutos.&lt;/p&gt;</translation>
+        <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one shift of 50 steps of 10 minutes (50 × 10 min = 8 h 20 min).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 50 pasos de 10 minutos (50 × 10 min = 8 h 20 min).&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
@@ -3679,151 +3754,155 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
-        <source> thr.</source>
-        <translation> hilos</translation>
+    <message numerus="yes">
+        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
+        <source> thread(s)</source>
+        <comment>threads spin box suffix</comment>
+        <translation>
+            <numerusform> hilo</numerusform>
+            <numerusform> hilos</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="130"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="195"/>
+        <source>Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
+        <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="134"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="135"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="342"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="136"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="140"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="157"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="173"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="176"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="179"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="192"/>
-        <source>Cancelled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
-        <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="194"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="197"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="328"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="331"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="330"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="331"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="333"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="334"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="339"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="342"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="352"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="355"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="426"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="429"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>
