@@ -10,10 +10,20 @@
 #include "learn/Trainer.h"
 
 #include <QFile>
+#include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <torch/torch.h>
+
+#include <chrono>
+#include <cstring>
+#include <future>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 class TestCheckpoint : public QObject
 {
@@ -25,12 +35,16 @@ private Q_SLOTS:
     void checkpointFromAnotherScenario();
     void corruptCheckpoint_data();
     void corruptCheckpoint();
+    void damagedCheckpointIsRefused_data();
+    void damagedCheckpointIsRefused();
+    void versionOneCheckpointStillLoads();
     void unwritableRunFolder();
     void existingRunNeedsResume();
 
 private:
     QString trainedRun(const QString &name);
     static QString errorOf(const std::function<void()> &f);
+    static void rewrite(const QString &path, const std::function<void(patrol::CheckpointState &, patrol::PolicyModel &)> &change);
     QTemporaryDir m_dir;
     QString m_cells;
 };
@@ -154,6 +168,130 @@ void TestCheckpoint::corruptCheckpoint()
     const QString message = errorOf([&] { patrol::Trainer trainer(s); });
     QVERIFY2(message.contains(path), qPrintable(message));
     QVERIFY2(message.contains(QStringLiteral("corrupt")), qPrintable(message));
+}
+
+// Loads a real checkpoint, changes its state or weights, and saves it the ordinary way (a valid
+// hash): what a diverged run or a buggy writer would leave, as opposed to damage on disk.
+void TestCheckpoint::rewrite(const QString &path, const std::function<void(patrol::CheckpointState &, patrol::PolicyModel &)> &change)
+{
+    auto state = patrol::Checkpoint::readState(path);
+    patrol::PolicyModel model(state.learn, state.shape);
+    torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(state.learn.learningRate));
+    patrol::Checkpoint::load(path, model, &optimizer);
+    change(state, model);
+    patrol::Checkpoint::save(path, state, model, optimizer);
+}
+
+void TestCheckpoint::damagedCheckpointIsRefused_data()
+{
+    // Each row evaluated with exit 0 and plausible numbers, resumed as "done", or hung (the FIFO).
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("a flipped byte in the weights") << QStringLiteral("flip") << QStringLiteral("field \"sha256\" is");
+    QTest::newRow("NaN weights") << QStringLiteral("nan") << QStringLiteral("holds NaN or Inf: expected finite weights");
+    QTest::newRow("Inf weights") << QStringLiteral("inf") << QStringLiteral("holds NaN or Inf: expected finite weights");
+    QTest::newRow("1e38-sized weights") << QStringLiteral("huge") << QStringLiteral("holds a weight of magnitude 1e+38: expected at most 1e+06");
+    QTest::newRow("iteration 99 of 1") << QStringLiteral("iteration") << QStringLiteral("field \"iteration\" is 99, expected 0 to 1");
+    QTest::newRow("a FIFO") << QStringLiteral("fifo") << QStringLiteral("not a regular file");
+}
+
+void TestCheckpoint::damagedCheckpointIsRefused()
+{
+    QFETCH(QString, kind);
+    QFETCH(QString, message);
+    const QString run = trainedRun(QStringLiteral("damaged-") + kind);
+    const QString path = patrol::Trainer::checkpointPath(run);
+    if (kind == QLatin1String("flip")) {
+        // One byte inside the first weight matrix's data, found by its own bytes in the file.
+        const auto state = patrol::Checkpoint::readState(path);
+        patrol::PolicyModel model(state.learn, state.shape);
+        patrol::Checkpoint::load(path, model, nullptr);
+        const torch::Tensor weight = model->named_parameters().front().value().contiguous();
+        QVERIFY(weight.numel() >= 16);
+        const QByteArray needle(reinterpret_cast<const char *>(weight.data_ptr<float>()), 64);
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray bytes = f.readAll();
+        f.close();
+        const qsizetype at = bytes.indexOf(needle);
+        QVERIFY(at > 0);
+        bytes[at + 10] = char(bytes[at + 10] ^ 0x10);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        QCOMPARE(f.write(bytes), bytes.size());
+        f.close();
+    } else if (kind == QLatin1String("nan") || kind == QLatin1String("inf") || kind == QLatin1String("huge")) {
+        const float value = kind == QLatin1String("nan") ? std::numeric_limits<float>::quiet_NaN()
+            : kind == QLatin1String("inf")                ? std::numeric_limits<float>::infinity()
+                                                          : 1e38f;
+        rewrite(path, [&](patrol::CheckpointState &, patrol::PolicyModel &model) {
+            torch::NoGradGuard noGrad;
+            model->named_parameters().front().value().view(-1)[3].fill_(value);
+        });
+    } else if (kind == QLatin1String("iteration")) {
+        rewrite(path, [](patrol::CheckpointState &state, patrol::PolicyModel &) {
+            state.iteration = 99;
+            state.envSteps = 99LL * state.learn.episodesPerIteration * state.scenario.steps;
+        });
+    } else {
+        QVERIFY(QFile::remove(path));
+        QCOMPARE(::mkfifo(QFile::encodeName(path).constData(), 0600), 0);
+    }
+
+    // The evaluate path (TrainedPolicy) and the resume path (Trainer) both refuse, naming the
+    // file. A reader that opens the FIFO would block: give it 20 s, then unblock it with a writer.
+    const patrol::ScenarioConfig scenario = patrol::testing::tinySettings(m_cells, run, 1).scenario;
+    const int observationSize = patrol::PatrolGraph(patrol::CellTable::readJsonl(m_cells)).observationSize(scenario);
+    auto evaluating = std::async(std::launch::async, [&] {
+        return errorOf([&] { patrol::TrainedPolicy::load(run, QString(), scenario, observationSize, false); });
+    });
+    if (evaluating.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+        const int fd = ::open(QFile::encodeName(path).constData(), O_WRONLY | O_NONBLOCK);
+        if (fd >= 0)
+            ::close(fd);
+        evaluating.wait();
+        QFAIL("loading the checkpoint blocked");
+    }
+    const QString evaluateError = evaluating.get();
+    QVERIFY2(evaluateError.contains(path) && evaluateError.contains(message), qPrintable(evaluateError));
+
+    auto s = patrol::testing::tinySettings(m_cells, run, 2);
+    s.resume = true;
+    const QString resumeError = errorOf([&] { patrol::Trainer trainer(s); });
+    QVERIFY2(resumeError.contains(path) && resumeError.contains(message), qPrintable(resumeError));
+}
+
+void TestCheckpoint::versionOneCheckpointStillLoads()
+{
+    // A checkpoint of the first format (nested archives, no hash) made from a real run's weights,
+    // as the earlier writer laid it out: it loads, bit for bit, with a notice.
+    const QString run = trainedRun(QStringLiteral("version-one"));
+    const QString path = patrol::Trainer::checkpointPath(run);
+    auto state = patrol::Checkpoint::readState(path);
+    QVERIFY(state.notice.isEmpty());
+    patrol::PolicyModel trained(state.learn, state.shape);
+    torch::optim::Adam optimizer(trained->parameters(), torch::optim::AdamOptions(state.learn.learningRate));
+    patrol::Checkpoint::load(path, trained, &optimizer);
+    {
+        torch::serialize::OutputArchive archive, modelArchive, optimArchive;
+        trained->save(modelArchive);
+        archive.write("model", modelArchive);
+        optimizer.save(optimArchive);
+        archive.write("optimizer", optimArchive);
+        QJsonObject meta = state.toJson();
+        meta[QStringLiteral("format_version")] = 1;
+        const QByteArray json = QJsonDocument(meta).toJson(QJsonDocument::Compact);
+        auto metaTensor = torch::empty({json.size()}, torch::kUInt8);
+        std::memcpy(metaTensor.data_ptr<uint8_t>(), json.constData(), size_t(json.size()));
+        archive.write("meta", metaTensor);
+        archive.save_to(path.toStdString());
+    }
+    patrol::PolicyModel loaded(state.learn, state.shape);
+    const auto old = patrol::Checkpoint::load(path, loaded, nullptr);
+    QVERIFY2(old.notice.contains(path) && old.notice.contains(QStringLiteral("without the integrity check")), qPrintable(old.notice));
+    QCOMPARE(old.iteration, 1);
+    const auto a = trained->named_parameters();
+    for (const auto &p : loaded->named_parameters())
+        QVERIFY(torch::equal(p.value(), a[p.key()]));
 }
 
 void TestCheckpoint::unwritableRunFolder()

@@ -40,6 +40,8 @@ private Q_SLOTS:
     void evaluateBestReadsBestPt();
     void evaluateBestErrors_data();
     void evaluateBestErrors();
+    void evaluateChecksTheCells_data();
+    void evaluateChecksTheCells();
 
 private:
     QStringList scenarioArgs() const;
@@ -307,6 +309,47 @@ void TestTrainCli::evaluateBestErrors()
     const auto run = patrol::test::runPatrol(args);
     QCOMPARE(run.exitCode, 1);
     QVERIFY2(run.err.contains(message), qPrintable(run.err));
+}
+
+void TestTrainCli::evaluateChecksTheCells_data()
+{
+    // The run of trainReportsTheBestCheckpoint evaluated on cells of the same shape (N, L, D and T
+    // all fit) but other crime estimates: it was accepted without a word before.
+    QTest::addColumn<bool>("force");
+    QTest::newRow("refused") << false;
+    QTest::newRow("--force warns") << true;
+}
+
+void TestTrainCli::evaluateChecksTheCells()
+{
+    QFETCH(bool, force);
+    std::vector<patrol::GridCell> cells = patrol::testing::hotspotGrid().cells();
+    cells[0].est = 75.0;
+    cells[0].crimes = 7;
+    const QString other = m_dir.filePath(QStringLiteral("other-cells.jsonl"));
+    patrol::CellTable(std::move(cells)).writeJsonl(other);
+    const QString trainedOn = patrol::Checkpoint::readState(patrol::Trainer::checkpointPath(m_run)).extra.value(QStringLiteral("cells_sha256")).toString();
+    QCOMPARE(trainedOn, patrol::Trainer::cellsSha256(m_cells));
+    const QString given = patrol::Trainer::cellsSha256(other);
+    QVERIFY(given != trainedOn);
+
+    QStringList args{QStringLiteral("evaluate"), QStringLiteral("--cells"), other, QStringLiteral("--agents"), QStringLiteral("3"),
+                     QStringLiteral("--los"), QStringLiteral("1"), QStringLiteral("--policy"), m_run, QStringLiteral("--episodes"), QStringLiteral("4")};
+    if (force)
+        args << QStringLiteral("--force");
+    const auto run = patrol::test::runPatrol(args);
+    const QString expected = QStringLiteral("--policy %1: the checkpoint's field \"cells_sha256\" is %2 but --cells %3 has %4 (trained on other cells")
+                                 .arg(m_run, trainedOn, other, given);
+    QVERIFY2(run.err.contains(expected), qPrintable(run.err));
+    if (force) {
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.err.startsWith(QLatin1String("patrol evaluate: warning: ")), qPrintable(run.err));
+        QVERIFY2(run.out.contains(QLatin1Char('|')), qPrintable(run.out)); // the result row
+    } else {
+        QCOMPARE(run.exitCode, 1);
+        QCOMPARE(run.err.trimmed().count(QLatin1Char('\n')), 0);
+        QVERIFY(run.out.isEmpty());
+    }
 }
 
 QTEST_GUILESS_MAIN(TestTrainCli)

@@ -5,6 +5,8 @@
 #include "SafeWrite.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
+#include "learn/TrainedPolicy.h"
+#include "learn/Trainer.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -42,6 +44,7 @@ QString EvaluateCommand::usage()
         "  --checkpoint FILE     with a trained RUN_DIR: this checkpoint instead of RUN_DIR/checkpoint.pt\n"
         "  --best                with a trained RUN_DIR: RUN_DIR/best.pt, the run's best periodic evaluation\n"
         "  --argmax              with a trained RUN_DIR: most probable action instead of sampling\n"
+        "  --force               with a trained RUN_DIR: go on (with a warning) when the checkpoint was trained on other cells\n"
         "  --agents N            patrols (5)\n"
         "  --los L               line of sight (3; the greedy always uses 6)\n"
         "  --init best|random|hybrid   start positions (random)\n"
@@ -189,7 +192,7 @@ int EvaluateCommand::run(const QStringList &args)
         QString cellsPath, policyName = QStringLiteral("greedy"), startsPath, jsonPath, runsPath, table = QStringLiteral("md");
         std::optional<int> episodes;
         QString checkpoint;
-        bool best = false, argmax = false;
+        bool best = false, argmax = false, force = false;
         uint64_t seed = 1;
         int batch = 100;
         for (int k = 0; k < args.size(); ++k) {
@@ -206,6 +209,8 @@ int EvaluateCommand::run(const QStringList &args)
                 argmax = true;
             else if (a == QLatin1String("--best"))
                 best = true;
+            else if (a == QLatin1String("--force"))
+                force = true;
             else if (a == QLatin1String("--episodes"))
                 episodes = toInt(a, takeValue(args, k), 1);
             else if (a == QLatin1String("--seed"))
@@ -237,6 +242,24 @@ int EvaluateCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--policy %1").arg(e.message()));
         }
         choice->scenario.validate(graph.zoneNodeCount());
+        if (const auto *trained = dynamic_cast<const TrainedPolicy *>(choice->policy.get())) {
+            const CheckpointState &state = trained->checkpointState();
+            if (!state.notice.isEmpty())
+                err << "patrol evaluate: notice: " << state.notice << "\n";
+            // The same check as `train --resume`: a policy trained on other cells plays a city it
+            // has never seen, and its numbers would be reported as if it had.
+            const QString trainedOn = state.extra.value(QStringLiteral("cells_sha256")).toString();
+            const QString given = Trainer::cellsSha256(cellsPath);
+            if (trainedOn != given) {
+                const QString message = QStringLiteral("--policy %1: the checkpoint's field \"cells_sha256\" is %2 but --cells %3 has %4 "
+                                                       "(trained on other cells; --force to evaluate anyway)")
+                                            .arg(spec.runDir, trainedOn.isEmpty() ? QStringLiteral("missing") : trainedOn, cellsPath, given);
+                if (!force)
+                    throw PatrolError(message);
+                err << "patrol evaluate: warning: " << message << "\n";
+                err.flush();
+            }
+        }
 
         EvaluationRequest request = choice->evaluationRequest(seed, 100);
         if (episodes)

@@ -29,14 +29,20 @@ struct CheckpointState
     unsigned long long seed = 1;
     QString shuffleRngState;  // std::mt19937_64 text state (minibatch order)
     QJsonObject extra;        // free-form (e.g. the cells sha256)
+    QString notice;           // set on load, not stored: why the file was read with fewer checks
+
 
     QJsonObject toJson() const;
     static CheckpointState fromJson(const QJsonObject &json, const QString &path);
 };
 
 // Checkpoint files (model-spec §7.9 "checkpoints"): a libtorch tensor archive holding the model's
-// parameters and buffers, the Adam state and a "meta" tensor of UTF-8 JSON (CheckpointState). Only
-// tensors and JSON are read back; no code. Files are written to a temporary name and renamed.
+// parameters and buffers and the Adam state (each an archive of its own, stored as bytes), a "meta"
+// tensor of UTF-8 JSON (CheckpointState) and a "sha256" over those three, checked on every read.
+// Only tensors and JSON are read back; no code. Files are written to a temporary name and renamed.
+// Reading refuses, naming the file: a non-regular file (FIFO, device) before opening it, a hash
+// mismatch, an iteration beyond the run's budget, and (load) NaN, Inf or absurdly large weights.
+// Version 1 files (no hash) still load, with CheckpointState::notice set.
 class Checkpoint
 {
 public:

@@ -327,6 +327,11 @@ Trainer::Trainer(TrainerSettings settings)
 
 Trainer::~Trainer() = default;
 
+QString Trainer::cellsSha256(const QString &cellsPath)
+{
+    return QString::fromLatin1(sha256OfFile(cellsPath));
+}
+
 void Trainer::setRecordCallback(std::function<void(const QJsonObject &)> callback)
 {
     d->callback = std::move(callback);

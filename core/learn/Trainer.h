@@ -82,6 +82,9 @@ public:
     const TrainerSettings &settings() const;
 
     static QString checkpointPath(const QString &runDir);
+    // The hex SHA-256 of a cells file, as a checkpoint's extra "cells_sha256" holds it. Throws
+    // PatrolError naming the file when it cannot be read.
+    static QString cellsSha256(const QString &cellsPath);
     static QString bestCheckpointPath(const QString &runDir);
     // runDir/best.pt; throws PatrolError naming the folder when the run has none yet.
     static QString existingBestCheckpoint(const QString &runDir);
