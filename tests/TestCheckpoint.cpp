@@ -245,11 +245,18 @@ void TestCheckpoint::damagedCheckpointIsRefused()
         return errorOf([&] { patrol::TrainedPolicy::load(run, QString(), scenario, observationSize, false); });
     });
     if (evaluating.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
-        const int fd = ::open(QFile::encodeName(path).constData(), O_WRONLY | O_NONBLOCK);
-        if (fd >= 0)
-            ::close(fd);
-        evaluating.wait();
-        QFAIL("loading the checkpoint blocked");
+        // Feed the blocked reader garbage and an end of file until it gives up (it may reopen).
+        for (int k = 0; k < 600 && evaluating.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready; ++k) {
+            const int fd = ::open(QFile::encodeName(path).constData(), O_WRONLY | O_NONBLOCK);
+            if (fd >= 0) {
+                const QByteArray garbage(4096, 'x');
+                [[maybe_unused]] const auto written = ::write(fd, garbage.constData(), size_t(garbage.size()));
+                ::close(fd);
+            }
+        }
+        if (evaluating.wait_for(std::chrono::seconds(1)) == std::future_status::ready)
+            QFAIL("loading the checkpoint blocked on the FIFO");
+        qFatal("loading the checkpoint blocked on the FIFO and could not be unblocked");
     }
     const QString evaluateError = evaluating.get();
     QVERIFY2(evaluateError.contains(path) && evaluateError.contains(message), qPrintable(evaluateError));
