@@ -14,6 +14,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -225,7 +226,10 @@ void TestFullDiskCli::trainingStopsAtTheFirstLostRecord()
     QVERIFY2(last < 200, "the run went on after the disk was full");
     const int saved = patrol::Checkpoint::readState(checkpoint).iteration;
     QVERIFY(saved >= 1 && saved <= last + 1);
-    QVERIFY(QDir(runDir).entryList({QStringLiteral("*.tmp"), QStringLiteral(".*")}, QDir::Files | QDir::Hidden).isEmpty());
+    // No temporaries left; the run folder's lock file stays by design (see RunFolderLock).
+    QStringList left = QDir(runDir).entryList({QStringLiteral("*.tmp"), QStringLiteral(".*")}, QDir::Files | QDir::Hidden);
+    left.removeAll(QFileInfo(patrol::RunFolderLock::lockPath(runDir)).fileName());
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
 }
 
 QTEST_GUILESS_MAIN(TestFullDiskCli)

@@ -13,12 +13,14 @@
 #include "learn/Trainer.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -40,6 +42,8 @@ private Q_SLOTS:
     void evaluateBestReadsBestPt();
     void evaluateBestErrors_data();
     void evaluateBestErrors();
+    void secondTrainOnOneFolderFails_data();
+    void secondTrainOnOneFolderFails();
     void evaluateChecksTheCells_data();
     void evaluateChecksTheCells();
 
@@ -309,6 +313,77 @@ void TestTrainCli::evaluateBestErrors()
     const auto run = patrol::test::runPatrol(args);
     QCOMPARE(run.exitCode, 1);
     QVERIFY2(run.err.contains(message), qPrintable(run.err));
+}
+
+void TestTrainCli::secondTrainOnOneFolderFails_data()
+{
+    // Two trainings on one --out both exited 0 and interleaved their records.
+    QTest::addColumn<bool>("resume");
+    QTest::newRow("fresh") << false;
+    QTest::newRow("--resume") << true;
+}
+
+void TestTrainCli::secondTrainOnOneFolderFails()
+{
+    QFETCH(bool, resume);
+    const QString runDir = m_dir.filePath(QStringLiteral("locked-%1").arg(resume ? QStringLiteral("resume") : QStringLiteral("fresh")));
+    QVERIFY(QDir().mkpath(runDir));
+    // What a killed earlier session left: removed when the first training starts.
+    const QStringList stale{QStringLiteral("checkpoint.pt.tmp"), QStringLiteral(".metrics.jsonl.4242.partial.jsonl")};
+    for (const QString &name : stale) {
+        QFile f(QDir(runDir).filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("half");
+    }
+    QStringList args{QStringLiteral("train")};
+    args << scenarioArgs()
+         << QStringList{QStringLiteral("--env-steps"), QString::number(400 * 32 * 50), QStringLiteral("--eval-every"), QStringLiteral("1000"),
+                        QStringLiteral("--set"), QStringLiteral("episodes_per_iteration=32"), QStringLiteral("--set"), QStringLiteral("epochs=1"),
+                        QStringLiteral("--set"), QStringLiteral("minibatch_steps=800"), QStringLiteral("--set"), QStringLiteral("evaluation_episodes=4"),
+                        QStringLiteral("--checkpoint-every"), QStringLiteral("1"), QStringLiteral("--out"), runDir};
+    QProcess first;
+    // Killed however the test ends: a failed check returns early.
+    const auto stop = qScopeGuard([&] {
+        if (first.state() != QProcess::NotRunning) {
+            first.kill();
+            first.waitForFinished(30000);
+        }
+    });
+    first.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), args);
+    QVERIFY(first.waitForStarted());
+    // Running, with a checkpoint a --resume could take.
+    QTRY_VERIFY_WITH_TIMEOUT(QFile(runDir + QStringLiteral("/timing.jsonl")).size() > 0 && QFile::exists(patrol::Trainer::checkpointPath(runDir)), 60000);
+    QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
+    for (const QString &name : stale)
+        QVERIFY2(!QFile::exists(QDir(runDir).filePath(name)), qPrintable(name));
+
+    QStringList second = args;
+    second << QStringLiteral("--seed") << QStringLiteral("2");
+    if (resume)
+        second << QStringLiteral("--resume");
+    QElapsedTimer timer;
+    timer.start();
+    const auto run = patrol::test::runPatrol(second);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(timer.elapsed() < 30000, "the second training waited for the lock instead of failing at once");
+    const QString expected = QStringLiteral("patrol train: --out %1: the run folder is in use by another training (pid %2, lock %3)")
+                                 .arg(runDir)
+                                 .arg(first.processId())
+                                 .arg(patrol::RunFolderLock::lockPath(runDir));
+    QVERIFY2(run.err.startsWith(expected), qPrintable(run.err));
+    // The first one's run is untouched: its config keeps its seed, its status stays "running".
+    QCOMPARE(patrol::RunFolder(runDir).readConfig().value(QStringLiteral("seed")).toString(), QStringLiteral("1"));
+    QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
+
+    // Once the first has ended (a stop signal), the folder can be resumed.
+    ::kill(static_cast<pid_t>(first.processId()), SIGINT);
+    QVERIFY(first.waitForFinished(60000));
+    QCOMPARE(first.exitCode(), 130);
+    QStringList after = args;
+    after[after.indexOf(QString::number(400 * 32 * 50))] = QString::number(1 * 32 * 50);
+    after << QStringLiteral("--resume");
+    const auto resumed = patrol::test::runPatrol(after);
+    QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err));
 }
 
 void TestTrainCli::evaluateChecksTheCells_data()

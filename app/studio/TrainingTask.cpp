@@ -48,9 +48,11 @@ void TrainingTask::start(const TrainerSettings &settings)
         const RunFolder folder(settings.runDir);
         std::optional<RunStatusMarker> marker;
         TrainResult result;
+        std::shared_ptr<RunFolderLock> lock; // the run folder stays ours until status.json is final
         try {
             tuneForTraining(settings.threads);
             Trainer trainer(settings);
+            lock = trainer.runLock();
             // A resumed run: what it has behind it (the trainer kept the records up to its
             // checkpoint), ahead of the new records, so the curves continue.
             if (settings.resume)

@@ -3,9 +3,19 @@
 #include "PatrolError.h"
 #include "SafeWrite.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace patrol {
 
@@ -188,6 +198,59 @@ void RunFolder::endSession(RunStatusMarker marker, RunStatus status, const QStri
     marker.status = status;
     marker.message = message;
     writeStatus(marker);
+}
+
+int RunFolder::removeStaleTemporaries() const
+{
+    int removed = 0;
+    const QDir dir(m_dir);
+    for (const QFileInfo &info : dir.entryInfoList(QDir::Files | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot)) {
+        const QString name = info.fileName();
+        if (!name.endsWith(QLatin1String(".tmp")) && !name.contains(QLatin1String(".partial.")))
+            continue;
+        if (QFile::remove(info.filePath()))
+            ++removed;
+    }
+    return removed;
+}
+
+QString RunFolderLock::lockPath(const QString &dir)
+{
+    return QDir(dir).filePath(QStringLiteral(".patrol-train.lock"));
+}
+
+std::shared_ptr<RunFolderLock> RunFolderLock::acquire(const QString &dir)
+{
+    const QString path = lockPath(dir);
+    const QByteArray native = QFile::encodeName(path);
+    // O_NOFOLLOW: a symlink planted as the lock would make us truncate whatever it points at.
+    const int fd = ::open(native.constData(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd < 0)
+        throw PatrolError(QStringLiteral("--out %1: cannot open the lock file %2 (%3)").arg(dir, path, QString::fromLocal8Bit(std::strerror(errno))));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        const int error = errno;
+        char buffer[32] = {};
+        const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
+        ::close(fd);
+        if (error != EWOULDBLOCK)
+            throw PatrolError(QStringLiteral("--out %1: cannot lock %2 (%3)").arg(dir, path, QString::fromLocal8Bit(std::strerror(error))));
+        const QByteArray pid = QByteArray(buffer, n > 0 ? int(n) : 0).trimmed();
+        throw PatrolError(QStringLiteral("--out %1: the run folder is in use by another training (pid %2, lock %3): wait for it to end, or use another folder")
+                              .arg(dir, pid.isEmpty() ? QStringLiteral("unknown") : QString::fromLatin1(pid), path));
+    }
+    const QByteArray pid = QByteArray::number(QCoreApplication::applicationPid()) + '\n';
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.constData(), size_t(pid.size()), 0) != pid.size()) {
+        // The lock holds without the pid; a second taker then says "pid unknown".
+    }
+    std::shared_ptr<RunFolderLock> lock(new RunFolderLock);
+    lock->m_fd = fd;
+    return lock;
+}
+
+RunFolderLock::~RunFolderLock()
+{
+    if (m_fd >= 0)
+        ::close(m_fd); // releases the flock
 }
 
 } // namespace patrol

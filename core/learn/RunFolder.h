@@ -7,6 +7,7 @@
 #include <QString>
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 namespace patrol {
@@ -65,9 +66,34 @@ public:
     // The session ends: `marker` (from beginSession) with this status and message, written.
     void endSession(RunStatusMarker marker, RunStatus status, const QString &message = QString()) const;
 
+    // Removes what a killed writer leaves behind: "*.tmp" and "*.partial.*" files (hidden ones too).
+    // Only safe while this process holds the folder's RunFolderLock. Returns how many went.
+    int removeStaleTemporaries() const;
+
 private:
     QString file(const char *name) const;
     QString m_dir;
+};
+
+// An exclusive flock(2) on RUN_DIR/.patrol-train.lock, holding the owner's pid: two trainings on
+// one run folder interleaved their metrics and mixed one run's config with another's checkpoint.
+// The kernel drops the lock when the process ends, however it ends, so a crash leaves no stale
+// lock; the file itself stays (removing it would race with the next taker).
+class RunFolderLock
+{
+public:
+    // Creates the lock file if needed. Throws PatrolError naming the folder and the holder's pid
+    // when another holder (another process, or another lock of this one) has it.
+    static std::shared_ptr<RunFolderLock> acquire(const QString &dir);
+    ~RunFolderLock();
+    RunFolderLock(const RunFolderLock &) = delete;
+    RunFolderLock &operator=(const RunFolderLock &) = delete;
+
+    static QString lockPath(const QString &dir);
+
+private:
+    RunFolderLock() = default;
+    int m_fd = -1;
 };
 
 } // namespace patrol

@@ -161,6 +161,7 @@ struct Trainer::Private
     int iteration = 0;
     long long envSteps = 0;
     int totalIterations = 0;
+    std::shared_ptr<RunFolderLock> lock;
     bool baselineDone = false;
     std::function<void(const QJsonObject &)> callback;
     QString cellsSha;
@@ -293,6 +294,10 @@ Trainer::Trainer(TrainerSettings settings)
 
     if (!QDir().mkpath(s.runDir) || !QFileInfo(s.runDir).isWritable())
         throw PatrolError(QStringLiteral("--out %1: run folder cannot be created or is not writable").arg(s.runDir));
+    // Before anything in the folder changes: one training per run folder, then what a killed
+    // writer of an earlier session left (nothing else can be writing it now).
+    d->lock = RunFolderLock::acquire(s.runDir);
+    d->folder().removeStaleTemporaries();
     if (resumed) {
         auto st = Checkpoint::load(ckpt, d->model, d->optimizer.get());
         d->iteration = st.iteration;
@@ -326,6 +331,11 @@ Trainer::Trainer(TrainerSettings settings)
 }
 
 Trainer::~Trainer() = default;
+
+std::shared_ptr<RunFolderLock> Trainer::runLock() const
+{
+    return d->lock;
+}
 
 QString Trainer::cellsSha256(const QString &cellsPath)
 {

@@ -13,6 +13,7 @@
 namespace patrol {
 
 class Feedback;
+class RunFolderLock;
 
 // How --threads T >= 2 is used (docs/training.md, "Threads"):
 //   ActorCritic: every minibatch back-propagates the actor loss on the calling thread and the
@@ -80,6 +81,9 @@ public:
     int totalIterations() const;
     int observationSize() const; // D of the scenario on these cells
     const TrainerSettings &settings() const;
+    // The run folder's lock, held from the constructor on: a caller that writes to the folder
+    // after the trainer is gone (status.json) keeps it as long as it needs.
+    std::shared_ptr<RunFolderLock> runLock() const;
 
     static QString checkpointPath(const QString &runDir);
     // The hex SHA-256 of a cells file, as a checkpoint's extra "cells_sha256" holds it. Throws
