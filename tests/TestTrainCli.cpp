@@ -14,12 +14,14 @@
 #include "learn/Trainer.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -41,6 +43,10 @@ private Q_SLOTS:
     void evaluateBestReadsBestPt();
     void evaluateBestErrors_data();
     void evaluateBestErrors();
+    void secondTrainOnOneFolderFails_data();
+    void secondTrainOnOneFolderFails();
+    void evaluateChecksTheCells_data();
+    void evaluateChecksTheCells();
 
 private:
     QStringList scenarioArgs() const;
@@ -308,6 +314,118 @@ void TestTrainCli::evaluateBestErrors()
     const auto run = patrol::test::runPatrol(args);
     QCOMPARE(run.exitCode, 1);
     QVERIFY2(run.err.contains(message), qPrintable(run.err));
+}
+
+void TestTrainCli::secondTrainOnOneFolderFails_data()
+{
+    // Two trainings on one --out both exited 0 and interleaved their records.
+    QTest::addColumn<bool>("resume");
+    QTest::newRow("fresh") << false;
+    QTest::newRow("--resume") << true;
+}
+
+void TestTrainCli::secondTrainOnOneFolderFails()
+{
+    QFETCH(bool, resume);
+    const QString runDir = m_dir.filePath(QStringLiteral("locked-%1").arg(resume ? QStringLiteral("resume") : QStringLiteral("fresh")));
+    QVERIFY(QDir().mkpath(runDir));
+    // What a killed earlier session left: removed when the first training starts.
+    const QStringList stale{QStringLiteral("checkpoint.pt.tmp"), QStringLiteral(".metrics.jsonl.4242.partial.jsonl")};
+    for (const QString &name : stale) {
+        QFile f(QDir(runDir).filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("half");
+    }
+    QStringList args{QStringLiteral("train")};
+    args << scenarioArgs()
+         << QStringList{QStringLiteral("--env-steps"), QString::number(400 * 32 * 50), QStringLiteral("--eval-every"), QStringLiteral("1000"),
+                        QStringLiteral("--set"), QStringLiteral("episodes_per_iteration=32"), QStringLiteral("--set"), QStringLiteral("epochs=1"),
+                        QStringLiteral("--set"), QStringLiteral("minibatch_steps=800"), QStringLiteral("--set"), QStringLiteral("evaluation_episodes=4"),
+                        QStringLiteral("--checkpoint-every"), QStringLiteral("1"), QStringLiteral("--out"), runDir};
+    QProcess first;
+    // Killed however the test ends: a failed check returns early.
+    const auto stop = qScopeGuard([&] {
+        if (first.state() != QProcess::NotRunning) {
+            first.kill();
+            first.waitForFinished(30000);
+        }
+    });
+    first.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), args);
+    QVERIFY(first.waitForStarted());
+    // Running, with a checkpoint a --resume could take.
+    QTRY_VERIFY_WITH_TIMEOUT(QFile(runDir + QStringLiteral("/timing.jsonl")).size() > 0 && QFile::exists(patrol::Trainer::checkpointPath(runDir)), 60000);
+    QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
+    for (const QString &name : stale)
+        QVERIFY2(!QFile::exists(QDir(runDir).filePath(name)), qPrintable(name));
+
+    QStringList second = args;
+    second << QStringLiteral("--seed") << QStringLiteral("2");
+    if (resume)
+        second << QStringLiteral("--resume");
+    QElapsedTimer timer;
+    timer.start();
+    const auto run = patrol::test::runPatrol(second);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(timer.elapsed() < 30000, "the second training waited for the lock instead of failing at once");
+    const QString expected = QStringLiteral("patrol train: --out %1: the run folder is in use by another training (pid %2, lock %3)")
+                                 .arg(runDir)
+                                 .arg(first.processId())
+                                 .arg(patrol::RunFolderLock::lockPath(runDir));
+    QVERIFY2(run.err.startsWith(expected), qPrintable(run.err));
+    // The first one's run is untouched: its config keeps its seed, its status stays "running".
+    QCOMPARE(patrol::RunFolder(runDir).readConfig().value(QStringLiteral("seed")).toString(), QStringLiteral("1"));
+    QCOMPARE(patrol::RunFolder(runDir).readStatus()->status, patrol::RunStatus::Running);
+
+    // Once the first has ended (a stop signal), the folder can be resumed.
+    ::kill(static_cast<pid_t>(first.processId()), SIGINT);
+    QVERIFY(first.waitForFinished(60000));
+    QCOMPARE(first.exitCode(), 130);
+    QStringList after = args;
+    after[after.indexOf(QString::number(400 * 32 * 50))] = QString::number(1 * 32 * 50);
+    after << QStringLiteral("--resume");
+    const auto resumed = patrol::test::runPatrol(after);
+    QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err));
+}
+
+void TestTrainCli::evaluateChecksTheCells_data()
+{
+    // The run of trainReportsTheBestCheckpoint evaluated on cells of the same shape (N, L, D and T
+    // all fit) but other crime estimates: it was accepted without a word before.
+    QTest::addColumn<bool>("force");
+    QTest::newRow("refused") << false;
+    QTest::newRow("--force warns") << true;
+}
+
+void TestTrainCli::evaluateChecksTheCells()
+{
+    QFETCH(bool, force);
+    std::vector<patrol::GridCell> cells = patrol::testing::hotspotGrid().cells();
+    cells[0].est = 75.0;
+    cells[0].crimes = 7;
+    const QString other = m_dir.filePath(QStringLiteral("other-cells.jsonl"));
+    patrol::CellTable(std::move(cells)).writeJsonl(other);
+    const QString trainedOn = patrol::Checkpoint::readState(patrol::Trainer::checkpointPath(m_run)).extra.value(QStringLiteral("cells_sha256")).toString();
+    QCOMPARE(trainedOn, patrol::Trainer::cellsSha256(m_cells));
+    const QString given = patrol::Trainer::cellsSha256(other);
+    QVERIFY(given != trainedOn);
+
+    QStringList args{QStringLiteral("evaluate"), QStringLiteral("--cells"), other, QStringLiteral("--agents"), QStringLiteral("3"),
+                     QStringLiteral("--los"), QStringLiteral("1"), QStringLiteral("--policy"), m_run, QStringLiteral("--episodes"), QStringLiteral("4")};
+    if (force)
+        args << QStringLiteral("--force");
+    const auto run = patrol::test::runPatrol(args);
+    const QString expected = QStringLiteral("--policy %1: the checkpoint's field \"cells_sha256\" is %2 but --cells %3 has %4 (trained on other cells")
+                                 .arg(m_run, trainedOn, other, given);
+    QVERIFY2(run.err.contains(expected), qPrintable(run.err));
+    if (force) {
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.err.startsWith(QLatin1String("patrol evaluate: warning: ")), qPrintable(run.err));
+        QVERIFY2(run.out.contains(QLatin1Char('|')), qPrintable(run.out)); // the result row
+    } else {
+        QCOMPARE(run.exitCode, 1);
+        QCOMPARE(run.err.trimmed().count(QLatin1Char('\n')), 0);
+        QVERIFY(run.out.isEmpty());
+    }
 }
 
 QTEST_GUILESS_MAIN(TestTrainCli)
