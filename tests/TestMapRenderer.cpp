@@ -1,6 +1,8 @@
 #include "MapRenderer.h"
 
+#include "MesaSample.h"
 #include "PatrolError.h"
+#include "grid/GridBuilder.h"
 
 #include <QBuffer>
 #include <QImage>
@@ -49,6 +51,8 @@ static MapStyle layersOnly(std::initializer_list<MapLayer> shown)
         style.layer(l).opacity = 1.0;
     }
     style.showLegend = style.showScaleBar = style.showNorthArrow = false;
+    style.logScale = false; // the fixtures' colours below are on the linear scale
+    style.crimesOverGrid = true;
     return style;
 }
 
@@ -78,7 +82,47 @@ private Q_SLOTS:
     void crimeTypesByCount();
     void styleRoundTripsThroughJson();
     void styleRejectsWrongTypes();
+    void paddingCellsAreDimmed_data();
+    void paddingCellsAreDimmed();
+    void legendNamesThePaddingCells();
+    void newProjectMapDefaults();
+    void legendTicksAreRound_data();
+    void legendTicksAreRound();
+    void legendTicksOfMesaAreRound_data();
+    void legendTicksOfMesaAreRound();
+    void legendTexts_data();
+    void legendTexts();
+
+private:
+    std::shared_ptr<const GridBuildResult> mesa();
+    std::shared_ptr<const GridBuildResult> m_mesa;
 };
+
+// The bundled Mesa sample at its default parameters, built once for the tests that need real data.
+std::shared_ptr<const GridBuildResult> TestMapRenderer::mesa()
+{
+    if (!m_mesa)
+        m_mesa = std::make_shared<GridBuildResult>(GridBuilder::build(patrol::test::mesaSampleRequest()));
+    return m_mesa;
+}
+
+// Colour of the most common pixel inside `rect` (a cell's pixels, of which a hatch covers a few),
+// and the share of the pixels that have it.
+static std::pair<QColor, double> dominantColour(const QImage &image, const QRect &rect)
+{
+    QHash<QRgb, int> counts;
+    for (int y = rect.top(); y <= rect.bottom(); ++y)
+        for (int x = rect.left(); x <= rect.right(); ++x)
+            ++counts[image.pixel(x, y)];
+    QRgb best = 0;
+    int bestCount = 0;
+    for (auto it = counts.constBegin(); it != counts.constEnd(); ++it)
+        if (it.value() > bestCount) {
+            best = it.key();
+            bestCount = it.value();
+        }
+    return {QColor::fromRgba(best), double(bestCount) / (rect.width() * rect.height())};
+}
 
 void TestMapRenderer::heatColours_data()
 {
@@ -304,7 +348,8 @@ void TestMapRenderer::styleRoundTripsThroughJson()
     style.layer(MapLayer::Streets).colour = QColor(1, 2, 3, 4);
     style.layer(MapLayer::Crimes).visible = false;
     style.layer(MapLayer::HeatMap).opacity = 0.25;
-    style.logScale = true;
+    style.logScale = false; // not the default
+    style.crimesOverGrid = true;
     style.topPsi = 30;
     const QByteArray json = QJsonDocument(style.toJson()).toJson();
     const MapStyle back = MapStyle::fromJson(QJsonDocument::fromJson(json).object());
@@ -323,6 +368,215 @@ void TestMapRenderer::styleRejectsWrongTypes()
     } catch (const PatrolError &e) {
         QVERIFY2(e.message().contains(QStringLiteral("opacity")), qPrintable(e.message()));
     }
+}
+
+void TestMapRenderer::paddingCellsAreDimmed_data()
+{
+    QTest::addColumn<bool>("logScale");
+    QTest::newRow("linear") << false;
+    QTest::newRow("log") << true;
+}
+
+void TestMapRenderer::paddingCellsAreDimmed()
+{
+    // The Mesa grid holds zone cells and padding cells (the rest of the zone's bounding rectangle).
+    // At 1 m/px a 50 m cell is 50 x 50 px: a zone cell is its plain heat colour, a padding cell the
+    // heat colour mixed a third over the background (plus a sparse hatch), never the plain colour.
+    QFETCH(bool, logScale);
+    const auto result = mesa();
+    const auto &cells = result->cells.cells();
+    QVERIFY(result->cells.auxiliaryNodeCount() > 0);
+    QVERIFY(result->cells.zoneNodeCount() > 0);
+    double maxEst = 0.0;
+    for (const GridCell &c : cells)
+        maxEst = std::max(maxEst, c.est);
+    // The padding cell and the zone cell of highest est (the most saturated colours).
+    const GridCell *padding = nullptr, *zone = nullptr;
+    for (const GridCell &c : cells) {
+        const GridCell *&best = c.zone ? zone : padding;
+        if (!best || c.est > best->est)
+            best = &c;
+    }
+    QVERIFY(padding && zone);
+    QVERIFY(padding->est > 0.0);
+    MapRenderer renderer;
+    renderer.setResult(result);
+    MapStyle style = layersOnly({MapLayer::HeatMap});
+    style.logScale = logScale;
+    renderer.setStyle(style);
+    const auto renderCell = [&](const GridCell &cell) {
+        const QPointF centre((cell.col + 0.5) * result->cellSize, (cell.row + 0.5) * result->cellSize);
+        QImage image(QSize(100, 100), QImage::Format_ARGB32);
+        QPainter painter(&image);
+        renderer.render(painter, MapViewport(centre, 1.0, image.size()));
+        painter.end();
+        return dominantColour(image, QRect(30, 30, 40, 40)); // well inside the 50 px cell at the centre
+    };
+    const QColor bg = MapRenderer::backgroundColour();
+    const auto dim = [&](const QColor &c) {
+        return QColor(qRound(0.35 * c.red() + 0.65 * bg.red()), qRound(0.35 * c.green() + 0.65 * bg.green()),
+                      qRound(0.35 * c.blue() + 0.65 * bg.blue()));
+    };
+    const auto [zoneColour, zoneShare] = renderCell(*zone);
+    QCOMPARE(zoneColour, MapRenderer::heatColour(zone->est, maxEst, logScale));
+    QCOMPARE(zoneShare, 1.0); // no hatch on a zone cell
+    const QColor plain = MapRenderer::heatColour(padding->est, maxEst, logScale);
+    const auto [paddingColour, paddingShare] = renderCell(*padding);
+    QCOMPARE(paddingColour, dim(plain));
+    QVERIFY(paddingColour != plain);
+    QVERIFY2(paddingShare > 0.6 && paddingShare < 1.0, qPrintable(QString::number(paddingShare))); // hatched
+}
+
+void TestMapRenderer::legendNamesThePaddingCells()
+{
+    // The legend's hatched square: its fill is the dimmed middle of the ramp.
+    MapRenderer renderer;
+    renderer.setResult(mesa());
+    MapStyle style = layersOnly({MapLayer::HeatMap});
+    style.showLegend = true;
+    renderer.setStyle(style);
+    QImage image(QSize(700, 500), QImage::Format_ARGB32);
+    {
+        QPainter painter(&image);
+        renderer.render(painter, MapViewport(renderer.extent().center(), 1e6, image.size())); // nothing but the legend
+    }
+    const QColor fill = MapRenderer::paddingColour(MapRenderer::heatColour(0.5, 1.0, false));
+    int found = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            found += image.pixelColor(x, y) == fill;
+    QVERIFY2(found >= 40, qPrintable(QString::number(found))); // most of a 12 x 12 px square
+}
+
+void TestMapRenderer::newProjectMapDefaults()
+{
+    const MapStyle style;
+    QVERIFY(style.logScale);
+    QCOMPARE(style.layer(MapLayer::HeatMap).opacity, 0.6);
+    QVERIFY(!style.crimesOverGrid);
+    QVERIFY(style.layer(MapLayer::Crimes).visible);
+    // With a grid the crimes are hidden until asked for; without one (a data preview) they show.
+    MapRenderer renderer;
+    renderer.setResult(mesa());
+    QVERIFY(!renderer.result()->crimes.empty());
+    QVERIFY(!renderer.crimesDrawn());
+    MapStyle over = style;
+    over.crimesOverGrid = true;
+    renderer.setStyle(over);
+    QVERIFY(renderer.crimesDrawn());
+    MapRenderer preview;
+    preview.setResult(std::make_shared<GridBuildResult>(GridBuilder::loadData(patrol::test::mesaSampleRequest())));
+    QCOMPARE(preview.result()->cells.size(), 0);
+    QVERIFY(preview.crimesDrawn());
+    // The crime pixels of the fixture: drawn only with crimesOverGrid.
+    auto result = fixtureResult();
+    result->crimes.push_back({QPointF(50, 525), QString(), QString()});
+    MapRenderer fixture;
+    fixture.setResult(result);
+    MapStyle crimes = layersOnly({MapLayer::Crimes});
+    crimes.crimesByType = false;
+    crimes.layer(MapLayer::Crimes).colour = QColor(250, 100, 0);
+    fixture.setStyle(crimes);
+    QCOMPARE(renderFixture(fixture).pixelColor(100, 50), QColor(250, 100, 0));
+    crimes.crimesOverGrid = false;
+    fixture.setStyle(crimes);
+    QCOMPARE(renderFixture(fixture).pixelColor(100, 50), MapRenderer::backgroundColour());
+}
+
+void TestMapRenderer::legendTicksAreRound_data()
+{
+    QTest::addColumn<double>("maxEst");
+    QTest::addColumn<bool>("logScale");
+    QTest::addColumn<std::vector<double>>("ticks");
+    // Linear: the 1-2-5 step at or above a quarter of the maximum, its multiples up to it.
+    QTest::newRow("50 linear: step 20") << 50.0 << false << std::vector<double>{0, 20, 40};
+    QTest::newRow("3.2 linear: step 1") << 3.2 << false << std::vector<double>{0, 1, 2, 3};
+    QTest::newRow("0.37 linear: step 0.1") << 0.37 << false << std::vector<double>{0, 0.1, 0.2, 0.3};
+    // Log: t = ln(1 + v) / ln(51) is 0.176 (1), 0.279 (2), 0.456 (5), 0.610 (10), 0.774 (20), 1 (50);
+    // 2 is within an eighth of the bar of 1 and left out.
+    QTest::newRow("50 log") << 50.0 << true << std::vector<double>{0, 1, 5, 10, 20, 50};
+    QTest::newRow("nothing") << 0.0 << true << std::vector<double>{0};
+}
+
+void TestMapRenderer::legendTicksAreRound()
+{
+    QFETCH(double, maxEst);
+    QFETCH(bool, logScale);
+    QFETCH(std::vector<double>, ticks);
+    const std::vector<double> got = MapRenderer::legendTicks(maxEst, logScale);
+    QCOMPARE(got.size(), ticks.size());
+    for (size_t i = 0; i < got.size(); ++i)
+        QVERIFY2(std::abs(got[i] - ticks[i]) < 1e-9, qPrintable(QStringLiteral("tick %1: %2").arg(i).arg(got[i])));
+}
+
+void TestMapRenderer::legendTicksOfMesaAreRound_data()
+{
+    QTest::addColumn<bool>("logScale");
+    QTest::newRow("linear") << false;
+    QTest::newRow("log") << true;
+}
+
+void TestMapRenderer::legendTicksOfMesaAreRound()
+{
+    // Every tick of the real sample's bar is 0 or m * 10^k with m in {1, 2, 5} (linear: a multiple
+    // of such a step), at most the maximum, and there are at least three of them.
+    QFETCH(bool, logScale);
+    double maxEst = 0.0;
+    for (const GridCell &c : mesa()->cells.cells())
+        maxEst = std::max(maxEst, c.est);
+    QVERIFY(maxEst > 0.0);
+    const std::vector<double> ticks = MapRenderer::legendTicks(maxEst, logScale);
+    QVERIFY2(ticks.size() >= 3, qPrintable(QString::number(ticks.size())));
+    QCOMPARE(ticks.front(), 0.0);
+    const double step = ticks[1];
+    for (size_t i = 1; i < ticks.size(); ++i) {
+        const double v = logScale ? ticks[i] : step;
+        const double mantissa = v / std::pow(10.0, std::floor(std::log10(v) + 1e-12));
+        QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9, qPrintable(QString::number(v)));
+        if (!logScale)
+            QVERIFY(std::abs(ticks[i] - i * step) < 1e-9 * maxEst);
+        QVERIFY(ticks[i] <= maxEst);
+    }
+}
+
+void TestMapRenderer::legendTexts_data()
+{
+    QTest::addColumn<bool>("grid");
+    QTest::addColumn<bool>("crimesOverGrid");
+    QTest::addColumn<QString>("title");
+    QTest::newRow("grid, crimes hidden") << true << false << QStringLiteral("σ: expected crime weight per shift (log scale)");
+    QTest::newRow("grid, crimes shown") << true << true << QStringLiteral("σ: expected crime weight per shift (log scale)");
+    QTest::newRow("no grid yet") << false << false << QStringLiteral("Data (no grid yet)");
+}
+
+void TestMapRenderer::legendTexts()
+{
+    QFETCH(bool, grid);
+    QFETCH(bool, crimesOverGrid);
+    QFETCH(QString, title);
+    const auto full = mesa();
+    MapRenderer renderer;
+    renderer.setResult(grid ? full : std::make_shared<GridBuildResult>(GridBuilder::loadData(patrol::test::mesaSampleRequest())));
+    MapStyle style;
+    style.crimesOverGrid = crimesOverGrid;
+    style.crimesByType = false;
+    renderer.setStyle(style);
+    QCOMPARE(renderer.legendTitle(), title);
+    QStringList texts;
+    for (const MapRenderer::LegendEntry &e : renderer.legendEntries())
+        texts << e.text;
+    const GridStatistics &st = full->statistics;
+    QVERIFY(st.crimePoints > 0);
+    QVERIFY(st.crimesKept > 0);
+    QStringList expected;
+    if (grid)
+        expected << QStringLiteral("Padding cell, outside the zone (%1)").arg(full->cells.auxiliaryNodeCount());
+    if (grid && crimesOverGrid)
+        expected << QStringLiteral("Crime, kept (%1)").arg(st.crimesKept)
+                 << QStringLiteral("Crime, dropped (%1)").arg(st.crimePoints - st.crimesKept - st.crimesFilteredOut);
+    if (!grid) // every loaded crime (the build counts the same file's points), none "kept" yet
+        expected << QStringLiteral("Crime (%1)").arg(st.crimePoints);
+    QCOMPARE(texts, expected);
 }
 
 QTEST_MAIN(TestMapRenderer)

@@ -177,6 +177,21 @@ void MapRenderer::setStyle(const MapStyle &style)
         updateHeatImage();
 }
 
+QColor MapRenderer::paddingColour(const QColor &heat)
+{
+    // A third of the heat colour over the background: the value still shows, but a padding cell
+    // cannot be mistaken for a patrolled one next to it.
+    const QColor bg = backgroundColour();
+    const auto mix = [](int h, int b) { return qRound(paddingStrength * h + (1.0 - paddingStrength) * b); };
+    return QColor(mix(heat.red(), bg.red()), mix(heat.green(), bg.green()), mix(heat.blue(), bg.blue()));
+}
+
+QColor MapRenderer::cellColour(const GridCell &cell) const
+{
+    const QColor heat = heatColour(cell.est, m_maxEst, m_style.logScale);
+    return cell.zone ? heat : paddingColour(heat);
+}
+
 void MapRenderer::updateHeatImage()
 {
     m_heatImage = QImage();
@@ -198,7 +213,7 @@ void MapRenderer::updateHeatImage()
     m_heatRowMin = r0;
     m_heatColMin = c0;
     for (const GridCell &c : cells) // image row 0 is the northernmost cell row
-        m_heatImage.setPixelColor(c.col - c0, r1 - c.row, heatColour(c.est, m_maxEst, m_style.logScale));
+        m_heatImage.setPixelColor(c.col - c0, r1 - c.row, cellColour(c));
 }
 
 void MapRenderer::updateTopCells()
@@ -273,6 +288,13 @@ QColor MapRenderer::crimeColour(int crimeIndex) const
     return m_style.layer(MapLayer::Crimes).colour;
 }
 
+bool MapRenderer::crimesDrawn() const
+{
+    if (!m_result || m_result->crimes.empty() || !m_style.layer(MapLayer::Crimes).visible)
+        return false;
+    return m_result->cells.size() == 0 || m_style.crimesOverGrid;
+}
+
 QRectF MapRenderer::cellRect(const GridCell &cell) const
 {
     const double s = m_result ? m_result->cellSize : 50.0;
@@ -307,7 +329,8 @@ void MapRenderer::renderLayers(QPainter &painter, const MapViewport &viewport) c
         draw(MapLayer::HeatMap, &MapRenderer::drawHeatMap);
         draw(MapLayer::Streets, &MapRenderer::drawStreets);
         draw(MapLayer::Edges, &MapRenderer::drawEdges);
-        draw(MapLayer::Crimes, &MapRenderer::drawCrimes);
+        if (crimesDrawn())
+            draw(MapLayer::Crimes, &MapRenderer::drawCrimes);
         draw(MapLayer::TopCells, &MapRenderer::drawTopCells);
     }
     draw(MapLayer::Zones, &MapRenderer::drawZones);
@@ -348,11 +371,20 @@ void MapRenderer::drawHeatMap(QPainter &painter, const MapViewport &viewport) co
     const int colMax = static_cast<int>(std::floor(visible.right() / s)) + 1;
     const int rowMin = static_cast<int>(std::floor(visible.top() / s)) - 1;
     const int rowMax = static_cast<int>(std::floor(visible.bottom() / s)) + 1;
+    std::vector<QRectF> padding;
     for (const GridCell &cell : m_result->cells.cells()) {
         if (cell.col < colMin || cell.col > colMax || cell.row < rowMin || cell.row > rowMax)
             continue;
-        painter.fillRect(viewport.worldToScreen(cellRect(cell)), heatColour(cell.est, m_maxEst, m_style.logScale));
+        const QRectF rect = viewport.worldToScreen(cellRect(cell));
+        painter.fillRect(rect, cellColour(cell));
+        if (!cell.zone)
+            padding.push_back(rect);
     }
+    // Padding cells (kept only to fill the zone's bounding rectangle, never patrolled) are also
+    // hatched once they are large enough for the lines to read as a pattern.
+    if (s / viewport.metresPerPixel() >= 8.0)
+        for (const QRectF &rect : padding)
+            painter.fillRect(rect, QBrush(paddingHatchColour(), Qt::BDiagPattern));
 }
 
 void MapRenderer::drawStreets(QPainter &painter, const MapViewport &viewport) const
@@ -519,6 +551,80 @@ void MapRenderer::drawNorthArrow(QPainter &painter, const MapViewport &viewport)
     painter.drawText(QRectF(tip.x() - 16, tip.y() + 30, 32, 22), Qt::AlignCenter, tr("N"));
 }
 
+std::vector<double> MapRenderer::legendTicks(double maxEst, bool logScale)
+{
+    if (!(maxEst > 0.0))
+        return {0.0};
+    std::vector<double> ticks{0.0};
+    if (!logScale) {
+        // A 1-2-5 step giving at most five ticks; every tick a multiple of it.
+        const double quarter = maxEst / 4.0;
+        const double p = std::pow(10.0, std::floor(std::log10(quarter)));
+        double step = 10.0 * p;
+        for (double m : {1.0, 2.0, 5.0})
+            if (m * p >= quarter * (1.0 - 1e-12)) {
+                step = m * p;
+                break;
+            }
+        for (int k = 1; k * step <= maxEst * (1.0 + 1e-12); ++k)
+            ticks.push_back(k * step);
+        return ticks;
+    }
+    // 1, 2 and 5 times the powers of ten up to the maximum, each at least an eighth of the bar
+    // above the one below it so that the labels do not overlap.
+    const auto t = [&](double v) { return std::log1p(v) / std::log1p(maxEst); };
+    for (int e = static_cast<int>(std::floor(std::log10(maxEst))) - 3; e <= static_cast<int>(std::floor(std::log10(maxEst))); ++e)
+        for (double m : {1.0, 2.0, 5.0}) {
+            const double v = m * std::pow(10.0, e);
+            if (v <= maxEst * (1.0 + 1e-12) && t(v) - t(ticks.back()) >= 0.125)
+                ticks.push_back(v);
+        }
+    return ticks;
+}
+
+QString MapRenderer::legendTitle() const
+{
+    if (!m_result)
+        return {};
+    if (m_result->cells.size() == 0)
+        return tr("Data (no grid yet)");
+    // σ in words (model-spec §1): what a cell's colour means to someone who has not read the spec.
+    return m_style.logScale ? tr("σ: expected crime weight per shift (log scale)") : tr("σ: expected crime weight per shift");
+}
+
+std::vector<MapRenderer::LegendEntry> MapRenderer::legendEntries() const
+{
+    std::vector<LegendEntry> entries;
+    if (!m_result)
+        return entries;
+    const bool heat = m_result->cells.size() > 0;
+    if (heat && m_style.layer(MapLayer::HeatMap).visible && m_result->cells.auxiliaryNodeCount() > 0)
+        entries.push_back({tr("Padding cell, outside the zone (%1)").arg(m_result->cells.auxiliaryNodeCount()),
+                           paddingColour(ColorRamp::viridis(0.5)), LegendEntry::Hatched});
+    if (crimesDrawn()) {
+        const GridStatistics &st = m_result->statistics;
+        if (m_style.crimesByType && !m_crimeTypes.empty()) {
+            for (const CrimeTypeEntry &t : m_crimeTypes)
+                entries.push_back({t.type.isEmpty() ? tr("Other (%1)").arg(t.count) : tr("%1 (%2)").arg(t.type).arg(t.count), t.colour, LegendEntry::Dot});
+        } else if (heat) {
+            entries.push_back({tr("Crime, kept (%1)").arg(st.crimesKept), m_style.layer(MapLayer::Crimes).colour, LegendEntry::Dot});
+        } else {
+            // No grid yet: nothing has been kept or dropped, every loaded crime is simply shown.
+            entries.push_back({tr("Crime (%1)").arg(m_result->crimes.size()), m_style.layer(MapLayer::Crimes).colour, LegendEntry::Dot});
+        }
+        if (heat && m_result->snappedCrimes.size() == m_result->crimes.size())
+            entries.push_back({tr("Crime, dropped (%1)").arg(st.crimePoints - st.crimesKept - st.crimesFilteredOut), QColor(0x55, 0x55, 0x55),
+                               LegendEntry::HollowDot});
+        if (st.crimesFilteredOut > 0)
+            entries.push_back({tr("Crime, filtered out (%1)").arg(st.crimesFilteredOut), filteredCrimeColour(), LegendEntry::SmallDot});
+    }
+    if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
+        entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, LegendEntry::Line});
+    if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
+        entries.push_back({tr("Top %1 cells").arg(m_topCells.size()), m_style.layer(MapLayer::TopCells).colour, LegendEntry::Box});
+    return entries;
+}
+
 void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) const
 {
     if (!m_result)
@@ -528,50 +634,17 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     painter.setFont(overlayFont(painter));
     const QFontMetricsF fm(painter.font());
     const double pad = 10.0, barW = 14.0, barH = 130.0, line = fm.height() + 3.0;
-
-    // Entries under the colour bar: crimes (by type or kept/dropped) and the zone outline.
-    struct Entry { QString text; QColor colour; int kind; }; // kind 0 filled dot, 1 hollow dot, 2 line, 3 box, 4 small dot
-    std::vector<Entry> entries;
-    const bool crimesShown = m_style.layer(MapLayer::Crimes).visible && !m_result->crimes.empty();
-    if (crimesShown) {
-        if (m_style.crimesByType && !m_crimeTypes.empty()) {
-            for (const CrimeTypeEntry &t : m_crimeTypes)
-                entries.push_back({t.type.isEmpty() ? tr("Other (%1)").arg(t.count) : tr("%1 (%2)").arg(t.type).arg(t.count), t.colour, 0});
-        } else {
-            entries.push_back({tr("Crime, kept (%1)").arg(m_result->statistics.crimesKept), m_style.layer(MapLayer::Crimes).colour, 0});
-        }
-        const GridStatistics &st = m_result->statistics;
-        if (heat && m_result->snappedCrimes.size() == m_result->crimes.size())
-            entries.push_back({tr("Crime, dropped (%1)").arg(st.crimePoints - st.crimesKept - st.crimesFilteredOut), QColor(0x55, 0x55, 0x55), 1});
-        if (st.crimesFilteredOut > 0)
-            entries.push_back({tr("Crime, filtered out (%1)").arg(st.crimesFilteredOut), filteredCrimeColour(), 4});
-    }
-    if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
-        entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, 2});
-    if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
-        entries.push_back({tr("Top %1 cells").arg(m_topCells.size()), m_style.layer(MapLayer::TopCells).colour, 3});
-
+    const std::vector<LegendEntry> entries = legendEntries();
     if (!heat && entries.empty())
         return;
-    const QString title = heat ? (m_style.logScale ? tr("σ (est), log scale") : tr("σ (est)")) : tr("Data (no grid yet)");
-    std::vector<double> ticks;
-    if (m_style.logScale) {
-        ticks.push_back(0.0);
-        // Powers of ten, leaving out those that would crowd the maximum's label (less than a
-        // tenth of the bar below it).
-        for (double v = 1.0; v < m_maxEst; v *= 10.0)
-            if (std::log1p(v) / std::log1p(m_maxEst) < 0.9)
-                ticks.push_back(v);
-        ticks.push_back(m_maxEst);
-    } else {
-        ticks = {0.0, m_maxEst / 4, m_maxEst / 2, 3 * m_maxEst / 4, m_maxEst};
-    }
+    const QString title = legendTitle();
+    const std::vector<double> ticks = legendTicks(m_maxEst, m_style.logScale);
     double labelW = 0.0;
     for (double v : ticks)
         labelW = std::max(labelW, fm.horizontalAdvance(formatNumber(v)));
     const double barHeight = heat ? barH : 0.0;
     double width = std::max(fm.horizontalAdvance(title), heat ? barW + 6 + labelW : 0.0);
-    for (const Entry &e : entries)
+    for (const LegendEntry &e : entries)
         width = std::max(width, 18.0 + fm.horizontalAdvance(e.text));
     const double height = line + 6 + barHeight + (entries.empty() ? 0.0 : 8.0 + entries.size() * line);
     const QRectF box(viewport.size().width() - width - 2 * pad - 12, viewport.size().height() - height - 2 * pad - 12,
@@ -607,21 +680,25 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
         }
     }
     y += barHeight + 8;
-    for (const Entry &e : entries) {
+    for (const LegendEntry &e : entries) {
         const QPointF c(box.left() + pad + 6, y + line / 2);
-        if (e.kind == 0) {
+        if (e.kind == LegendEntry::Dot) {
             painter.setPen(QPen(Qt::white, 1.0));
             painter.setBrush(e.colour);
             painter.drawEllipse(c, 4, 4);
-        } else if (e.kind == 1) {
+        } else if (e.kind == LegendEntry::HollowDot) {
             painter.setPen(QPen(e.colour, 1.2));
             painter.setBrush(Qt::NoBrush);
             painter.drawEllipse(c, 4, 4);
-        } else if (e.kind == 4) {
+        } else if (e.kind == LegendEntry::SmallDot) {
             painter.setPen(Qt::NoPen);
             painter.setBrush(e.colour);
             painter.drawEllipse(c, 2.5, 2.5);
-        } else if (e.kind == 2) {
+        } else if (e.kind == LegendEntry::Hatched) {
+            const QRectF square(c - QPointF(6, 6), QSizeF(12, 12));
+            painter.fillRect(square, e.colour);
+            painter.fillRect(square, QBrush(paddingHatchColour(), Qt::BDiagPattern));
+        } else if (e.kind == LegendEntry::Line) {
             painter.setPen(QPen(e.colour, 2.5));
             painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));
         } else {

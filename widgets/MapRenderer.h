@@ -33,6 +33,15 @@ public:
         QColor colour;
     };
 
+    // One line of the map legend below the colour bar, with its symbol.
+    struct LegendEntry
+    {
+        enum Kind { Dot, HollowDot, Line, Box, SmallDot, Hatched };
+        QString text;
+        QColor colour;
+        Kind kind = Dot;
+    };
+
     MapRenderer();
 
     void setResult(std::shared_ptr<const GridBuildResult> result);
@@ -65,11 +74,26 @@ public:
     // scale (t = 0 when maxEst is 0).
     static QColor heatColour(double est, double maxEst, bool logScale);
     static QColor backgroundColour() { return QColor(0xf2, 0xf1, 0xed); }
+    // Padding cells (outside the zone outline, there only to fill its bounding rectangle) are
+    // dimmed: their heat colour at this strength over the background, and hatched when large.
+    static constexpr double paddingStrength = 0.35;
+    static QColor paddingColour(const QColor &heat);
+    static QColor paddingHatchColour() { return QColor(0x66, 0x66, 0x66); }
 
     // Crime types by decreasing count (the first few coloured, the rest grouped as "other"); empty
     // when the crimes carry no type.
     const std::vector<CrimeTypeEntry> &crimeTypes() const { return m_crimeTypes; }
     QColor crimeColour(int crimeIndex) const;
+
+    // The legend's title, its entries and the values labelled on its colour bar (round numbers:
+    // 1, 2 or 5 times a power of ten, or multiples of one such step on a linear scale).
+    QString legendTitle() const;
+    std::vector<LegendEntry> legendEntries() const;
+    static std::vector<double> legendTicks(double maxEst, bool logScale);
+
+    // Whether the crime points are drawn: the Crimes layer is on and there are crimes, and either
+    // no grid exists yet or the style asks for them over the grid.
+    bool crimesDrawn() const;
 
     // Nodes outlined by the TopCells layer: the style's topPsi nodes of highest est (ties: lower node).
     const std::vector<int> &topCells() const { return m_topCells; }
@@ -85,6 +109,7 @@ private:
     void drawScaleBar(QPainter &painter, const MapViewport &viewport) const;
     void drawNorthArrow(QPainter &painter, const MapViewport &viewport) const;
     QRectF cellRect(const GridCell &cell) const;
+    QColor cellColour(const GridCell &cell) const;
     void updateTopCells();
     void updateHeatImage();
 

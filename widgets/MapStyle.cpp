@@ -24,7 +24,7 @@ QString mapLayerKey(MapLayer layer)
 std::array<LayerStyle, mapLayerCount> MapStyle::defaultLayers()
 {
     std::array<LayerStyle, mapLayerCount> l;
-    l[static_cast<size_t>(MapLayer::HeatMap)] = {true, 0.85, QColor(), 0.0};
+    l[static_cast<size_t>(MapLayer::HeatMap)] = {true, 0.6, QColor(), 0.0}; // the streets show through
     l[static_cast<size_t>(MapLayer::Streets)] = {true, 1.0, QColor(0x6b, 0x74, 0x7c), 1.4};
     l[static_cast<size_t>(MapLayer::Edges)] = {false, 0.8, QColor(255, 255, 255), 1.0};
     l[static_cast<size_t>(MapLayer::Crimes)] = {true, 1.0, QColor(0xe4, 0x57, 0x2e), 3.0};
@@ -82,6 +82,7 @@ QJsonObject MapStyle::toJson() const
     o[QStringLiteral("logScale")] = logScale;
     o[QStringLiteral("topPsi")] = topPsi;
     o[QStringLiteral("crimesByType")] = crimesByType;
+    o[QStringLiteral("crimesOverGrid")] = crimesOverGrid;
     o[QStringLiteral("showLegend")] = showLegend;
     o[QStringLiteral("showScaleBar")] = showScaleBar;
     o[QStringLiteral("showNorthArrow")] = showNorthArrow;
@@ -107,6 +108,7 @@ MapStyle MapStyle::fromJson(const QJsonObject &object)
     };
     flag("logScale", s.logScale);
     flag("crimesByType", s.crimesByType);
+    flag("crimesOverGrid", s.crimesOverGrid);
     flag("showLegend", s.showLegend);
     flag("showScaleBar", s.showScaleBar);
     flag("showNorthArrow", s.showNorthArrow);

@@ -40,9 +40,14 @@ struct LayerStyle
 struct MapStyle
 {
     std::array<LayerStyle, mapLayerCount> layers = defaultLayers();
-    bool logScale = false;     // heat map: colour by log(1 + est) instead of est
+    // A new project's heat map is on a log scale: on real data a few hot cells would otherwise
+    // push every other cell into the same dark colour.
+    bool logScale = true;      // heat map: colour by log(1 + est) instead of est
     int topPsi = 10;           // TopCells: how many cells to outline
     bool crimesByType = true;  // colour crimes by their type field when there is one
+    // Crime points cover the heat map they were counted into, so once a grid exists they are
+    // drawn only when asked for; before (a data preview) they are the map's main content.
+    bool crimesOverGrid = false;
     bool showLegend = true;
     bool showScaleBar = true;
     bool showNorthArrow = true;
