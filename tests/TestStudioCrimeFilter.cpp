@@ -3,6 +3,7 @@
 // writeCrimeFilterFixture), and the filter is saved in the project and restored on open.
 
 #include "GridFixture.h"
+#include "grid/GridBuilder.h"
 #include "TestStudioFixtures.h"
 #include "studio/CrimeFilterPanel.h"
 #include "studio/ScenarioDock.h"
@@ -48,7 +49,34 @@ private:
 
 private Q_SLOTS:
     void filterPanelRebuildsSigmaAndIsSaved();
+    void summaryBeforeAndAfterCrimes_data();
+    void summaryBeforeAndAfterCrimes();
 };
+
+void TestStudioCrimeFilter::summaryBeforeAndAfterCrimes_data()
+{
+    // The Mesa sample's crimes carry no type field; an empty project has no crimes at all.
+    QTest::addColumn<bool>("loadCrimes");
+    QTest::addColumn<QString>("summary");
+    QTest::newRow("empty project") << false << QStringLiteral("No crimes loaded yet: open a crimes file to filter them by type or date.");
+    QTest::newRow("Mesa crimes") << true << QStringLiteral("The crimes have no type field; a date range still applies when they have dates.");
+}
+
+void TestStudioCrimeFilter::summaryBeforeAndAfterCrimes()
+{
+    QFETCH(bool, loadCrimes);
+    QFETCH(QString, summary);
+    CrimeFilterPanel panel;
+    if (loadCrimes) {
+        GridRequest request;
+        request.streets.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/streets.shp");
+        request.crimes.path = QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp");
+        const GridBuildResult data = GridBuilder::loadData(request);
+        QVERIFY(!data.crimes.empty());
+        panel.setCrimes(data.crimes);
+    }
+    QCOMPARE(panel.summaryText(), summary);
+}
 
 void TestStudioCrimeFilter::filterPanelRebuildsSigmaAndIsSaved()
 {

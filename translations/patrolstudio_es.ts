@@ -37,67 +37,77 @@
 <context>
     <name>patrol::MapRenderer</name>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="483"/>
+        <location filename="../widgets/MapRenderer.cpp" line="515"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="483"/>
+        <location filename="../widgets/MapRenderer.cpp" line="515"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="519"/>
+        <location filename="../widgets/MapRenderer.cpp" line="551"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="539"/>
+        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <source>σ: expected crime weight per shift (log scale)</source>
+        <translation>σ: peso esperado de delitos por turno (escala logarítmica)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <source>σ: expected crime weight per shift</source>
+        <translation>σ: peso esperado de delitos por turno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="602"/>
+        <source>Padding cell, outside the zone (%1)</source>
+        <translation>Celda de relleno, fuera de la zona (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="608"/>
         <source>Other (%1)</source>
         <translation>Otros (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="539"/>
+        <location filename="../widgets/MapRenderer.cpp" line="608"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="541"/>
+        <location filename="../widgets/MapRenderer.cpp" line="610"/>
         <source>Crime, kept (%1)</source>
         <translation>Delito, conservado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="545"/>
+        <location filename="../widgets/MapRenderer.cpp" line="613"/>
+        <source>Crime (%1)</source>
+        <translation>Delito (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="616"/>
         <source>Crime, dropped (%1)</source>
         <translation>Delito, descartado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="547"/>
+        <location filename="../widgets/MapRenderer.cpp" line="619"/>
         <source>Crime, filtered out (%1)</source>
         <translation>Delito, excluido por el filtro (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="550"/>
+        <location filename="../widgets/MapRenderer.cpp" line="622"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="552"/>
+        <location filename="../widgets/MapRenderer.cpp" line="624"/>
         <source>Top %1 cells</source>
         <translation>Las %1 celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
-        <source>σ (est), log scale</source>
-        <translation>σ (est), escala logarítmica</translation>
-    </message>
-    <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
-        <source>σ (est)</source>
-        <translation>σ (est)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
+        <location filename="../widgets/MapRenderer.cpp" line="590"/>
         <source>Data (no grid yet)</source>
         <translation>Datos (aún sin cuadrícula)</translation>
     </message>
@@ -281,27 +291,32 @@
         <translation>Último día contado (incluido)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="170"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="171"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="175"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="176"/>
         <source>%1 (not in the data)</source>
         <translation>%1 (no está en los datos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="196"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="203"/>
+        <source>No crimes loaded yet: open a crimes file to filter them by type or date.</source>
+        <translation>Aún no hay delitos cargados: abra un archivo de delitos para filtrarlos por tipo o fecha.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="207"/>
         <source>The crimes have no type field; a date range still applies when they have dates.</source>
         <translation>Los delitos no tienen campo de tipo; un intervalo de fechas se aplica igualmente si tienen fechas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="213"/>
         <source>all types</source>
         <translation>todos los tipos</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="213"/>
         <source>%n type(s)</source>
         <translation>
             <numerusform>%n tipo</numerusform>
@@ -309,32 +324,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="204"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="215"/>
         <source>all types (none checked: a filter must keep at least one type)</source>
         <translation>todos los tipos (ninguno marcado: un filtro debe conservar al menos un tipo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="205"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="216"/>
         <source>any date</source>
         <translation>cualquier fecha</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="207"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="218"/>
         <source>%1 to %2</source>
         <translation>del %1 al %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="209"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="220"/>
         <source>from %1</source>
         <translation>desde el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="211"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="222"/>
         <source>up to %1</source>
         <translation>hasta el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="212"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="223"/>
         <source>σ counts %1, %2.</source>
         <translation>σ cuenta %1, %2.</translation>
     </message>
@@ -861,12 +876,27 @@
         <translation>Mapa de calor:</translation>
     </message>
     <message>
+        <location filename="../app/studio/LayersDock.cpp" line="55"/>
+        <source>Show over the &amp;grid</source>
+        <translation>Mostrar sobre la &amp;cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="56"/>
+        <source>Draw the crime points on top of a built grid as well (they are always shown before)</source>
+        <translation>Dibujar los puntos de delito también sobre una cuadrícula construida (antes de construirla siempre se muestran)</translation>
+    </message>
+    <message>
         <location filename="../app/studio/LayersDock.cpp" line="57"/>
+        <source>Crimes:</source>
+        <translation>Delitos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="60"/>
         <source>How many cells of highest σ the top-ψ layer outlines</source>
         <translation>Cuántas celdas de mayor σ resalta la capa top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="58"/>
+        <location filename="../app/studio/LayersDock.cpp" line="61"/>
         <source>Top &amp;ψ:</source>
         <translation>Top &amp;ψ:</translation>
     </message>

@@ -143,6 +143,7 @@ void CrimeFilterPanel::setCrimes(const std::vector<CrimeRecord> &crimes)
     std::sort(typeCounts.begin(), typeCounts.end(), [](const auto &a, const auto &b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
     const CrimeFilter current = filter();
     m_syncing = true;
+    m_crimeCount = crimes.size();
     m_typeCounts = std::move(typeCounts);
     setTypeRows(m_typeCounts, current.types);
     // Unused bounds follow the data, so ticking "From" starts at the first crime's day.
@@ -189,9 +190,19 @@ void CrimeFilterPanel::setAllChecked(bool checked)
     emitChanged();
 }
 
+QString CrimeFilterPanel::summaryText() const
+{
+    return m_summary->text();
+}
+
 void CrimeFilterPanel::updateSummary()
 {
     const CrimeFilter f = filter();
+    // With no crimes read yet there is nothing to say about their fields.
+    if (m_crimeCount == 0 && !f.hasDateRange()) {
+        m_summary->setText(tr("No crimes loaded yet: open a crimes file to filter them by type or date."));
+        return;
+    }
     if (m_types->rowCount() == 0 && !f.hasDateRange()) {
         m_summary->setText(tr("The crimes have no type field; a date range still applies when they have dates."));
         return;

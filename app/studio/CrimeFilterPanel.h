@@ -36,6 +36,7 @@ public:
     QCheckBox *toCheck() const { return m_useTo; }
     QDateEdit *fromEdit() const { return m_from; }
     QDateEdit *toEdit() const { return m_to; }
+    QString summaryText() const;
 
 Q_SIGNALS:
     void filterChanged();
@@ -55,6 +56,7 @@ private:
     QDateEdit *m_to = nullptr;
     QLabel *m_summary = nullptr;
     std::vector<std::pair<QString, int>> m_typeCounts;
+    size_t m_crimeCount = 0; // of the last setCrimes(); none before a crimes file is read
     bool m_syncing = false;
 };
 

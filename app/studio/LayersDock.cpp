@@ -52,6 +52,9 @@ LayersDock::LayersDock(QWidget *parent)
     m_logScale = new QCheckBox(tr("&Log scale"), content);
     m_logScale->setToolTip(tr("Colour the heat map by log(1 + σ)"));
     form->addRow(tr("Heat map:"), m_logScale);
+    m_crimesOverGrid = new QCheckBox(tr("Show over the &grid"), content);
+    m_crimesOverGrid->setToolTip(tr("Draw the crime points on top of a built grid as well (they are always shown before)"));
+    form->addRow(tr("Crimes:"), m_crimesOverGrid);
     m_topPsi = new QSpinBox(content);
     m_topPsi->setRange(1, 100000);
     m_topPsi->setToolTip(tr("How many cells of highest σ the top-ψ layer outlines"));
@@ -77,6 +80,12 @@ LayersDock::LayersDock(QWidget *parent)
         if (m_syncing)
             return;
         m_style.logScale = on;
+        emitChange();
+    });
+    connect(m_crimesOverGrid, &QCheckBox::toggled, this, [this](bool on) {
+        if (m_syncing)
+            return;
+        m_style.crimesOverGrid = on;
         emitChange();
     });
     connect(m_topPsi, &QSpinBox::valueChanged, this, [this](int value) {
@@ -109,6 +118,7 @@ void LayersDock::syncControls()
     }
     m_opacity->setValue(qRound(m_style.layer(selectedLayer()).opacity * 100.0));
     m_logScale->setChecked(m_style.logScale);
+    m_crimesOverGrid->setChecked(m_style.crimesOverGrid);
     m_topPsi->setValue(m_style.topPsi);
     m_syncing = false;
 }

@@ -26,6 +26,7 @@ public:
     QListWidget *layerList() const { return m_list; }
     QSlider *opacitySlider() const { return m_opacity; }
     QCheckBox *logScaleBox() const { return m_logScale; }
+    QCheckBox *crimesOverGridBox() const { return m_crimesOverGrid; }
     QSpinBox *topPsiBox() const { return m_topPsi; }
     static int rowOf(MapLayer layer);
 
@@ -41,6 +42,7 @@ private:
     QListWidget *m_list = nullptr;
     QSlider *m_opacity = nullptr;
     QCheckBox *m_logScale = nullptr;
+    QCheckBox *m_crimesOverGrid = nullptr;
     QSpinBox *m_topPsi = nullptr;
     bool m_syncing = false;
 };
