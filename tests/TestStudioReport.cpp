@@ -348,6 +348,23 @@ void TestStudioReport::greedyReport()
     }
     QVERIFY(!pdfText.contains(QStringLiteral("Route sheet: Patrol %1").arg(agents + 1)));
     QVERIFY(!pdfText.contains(QStringLiteral("Training curves"))); // no run
+    // Page 1's one-line result: the best W3 of the table's greedy rows with N = 3, as printed
+    // (3 decimals), in whole percent; no learned row.
+    std::optional<double> greedyW3;
+    for (const ComparisonRow &row : m_window->evaluationDock()->model()->table().rows())
+        if (row.agents == agents && row.method == QLatin1String("Greedy") && row.w[0])
+            greedyW3 = std::max(greedyW3.value_or(0.0), std::round(*row.w[0] * 1000.0) / 1000.0);
+    QVERIFY(greedyW3);
+    const QString headline = QStringLiteral("The greedy baseline covers %1 % of the top 3 % crime cells per shift.").arg(qRound(*greedyW3 * 100.0));
+    QCOMPARE(page.byId.value(QStringLiteral("headline")), headline);
+    QVERIFY2(pdfText.contains(headline), qPrintable(headline));
+    // Page 1 of the PDF starts with it, right under the title.
+    const QString firstPage = run(QStringLiteral("pdftotext"), {QStringLiteral("-l"), QStringLiteral("1"), pdf, QStringLiteral("-")}).simplified();
+    QVERIFY2(firstPage.startsWith(QStringLiteral("Patrol report: Zone 1 ") + headline), qPrintable(firstPage.left(200)));
+    // Every data-hash label is whole in the PDF: role, file name and hash on one line.
+    const QString layout1 = run(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), QStringLiteral("-l"), QStringLiteral("1"), pdf, QStringLiteral("-")});
+    QVERIFY2(layout1.contains(QRegularExpression(QStringLiteral("crimes: crimes\\.shp +%1").arg(sha256(QStringLiteral(PATROL_SAMPLE_DATA "/mesa/crimes.shp"))))),
+             qPrintable(layout1));
     // The config shown is the file hashed, and holds the episode's settings.
     QFile configFile(ReportWriter::filesFolder(html) + QStringLiteral("/config.json"));
     QVERIFY(configFile.open(QIODevice::ReadOnly));
@@ -451,6 +468,29 @@ void TestStudioReport::reportWithTrainingRun()
     request.routes = RouteKind::PostStep;
     auto policy = TrainedPolicy::load(runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
     const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    // The one-line result with a learned row beside the greedy ones: each number is the best W3
+    // of its rows with the report's N, as printed, in whole percent.
+    {
+        ReportContent content;
+        content.scenario.agents = 3;
+        content.table = m_window->evaluationDock()->model()->table();
+        QCOMPARE(request.scenario.agents, 3);
+        content.table.addRow(ComparisonRow::fromEvaluation(QStringLiteral("VDPPO"), QStringLiteral("3"), direct));
+        std::optional<double> learned, greedy;
+        for (const ComparisonRow &row : content.table.rows()) {
+            if (row.agents != 3 || !row.w[0])
+                continue;
+            std::optional<double> &best = row.method == QLatin1String("Greedy") ? greedy : learned;
+            best = std::max(best.value_or(0.0), std::round(*row.w[0] * 1000.0) / 1000.0);
+        }
+        QVERIFY(learned && greedy);
+        const ReportWriter::Headline h = ReportWriter::headline(content);
+        QCOMPARE(h.method, QStringLiteral("VDPPO"));
+        QCOMPARE(h.learned, std::optional<int>(qRound(*learned * 100.0)));
+        QCOMPARE(h.greedy, std::optional<int>(qRound(*greedy * 100.0)));
+        QCOMPARE(h.text, QStringLiteral("VDPPO covers %1 % of the top 3 % crime cells per shift; the greedy baseline %2 %.")
+                             .arg(*h.learned).arg(*h.greedy));
+    }
     QCOMPARE(page.sheets.size(), agents);
     for (int i = 0; i < agents; ++i) {
         const QList<QStringList> &rows = page.sheets.value(i + 1);

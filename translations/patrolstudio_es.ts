@@ -1937,244 +1937,260 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="491"/>
-        <location filename="../app/report/ReportWriter.cpp" line="577"/>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="590"/>
+        <location filename="../app/report/ReportWriter.cpp" line="780"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="536"/>
+        <location filename="../app/report/ReportWriter.cpp" line="541"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="541"/>
-        <location filename="../app/report/ReportWriter.cpp" line="715"/>
+        <location filename="../app/report/ReportWriter.cpp" line="546"/>
+        <location filename="../app/report/ReportWriter.cpp" line="764"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="543"/>
-        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <location filename="../app/report/ReportWriter.cpp" line="548"/>
+        <location filename="../app/report/ReportWriter.cpp" line="765"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="545"/>
-        <location filename="../app/report/ReportWriter.cpp" line="565"/>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
-        <location filename="../app/report/ReportWriter.cpp" line="792"/>
+        <location filename="../app/report/ReportWriter.cpp" line="550"/>
+        <location filename="../app/report/ReportWriter.cpp" line="572"/>
+        <location filename="../app/report/ReportWriter.cpp" line="578"/>
+        <location filename="../app/report/ReportWriter.cpp" line="768"/>
+        <location filename="../app/report/ReportWriter.cpp" line="841"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="545"/>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="550"/>
+        <location filename="../app/report/ReportWriter.cpp" line="768"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="548"/>
-        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="553"/>
+        <location filename="../app/report/ReportWriter.cpp" line="771"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
-        <location filename="../app/report/ReportWriter.cpp" line="727"/>
+        <location filename="../app/report/ReportWriter.cpp" line="556"/>
+        <location filename="../app/report/ReportWriter.cpp" line="776"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="555"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="560"/>
+        <location filename="../app/report/ReportWriter.cpp" line="834"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="562"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="562"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="558"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="563"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="559"/>
-        <location filename="../app/report/ReportWriter.cpp" line="789"/>
+        <location filename="../app/report/ReportWriter.cpp" line="564"/>
+        <location filename="../app/report/ReportWriter.cpp" line="838"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="571"/>
+        <location filename="../app/report/ReportWriter.cpp" line="584"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="581"/>
+        <location filename="../app/report/ReportWriter.cpp" line="594"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="583"/>
-        <location filename="../app/report/ReportWriter.cpp" line="732"/>
+        <location filename="../app/report/ReportWriter.cpp" line="596"/>
+        <location filename="../app/report/ReportWriter.cpp" line="781"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="599"/>
-        <location filename="../app/report/ReportWriter.cpp" line="735"/>
+        <location filename="../app/report/ReportWriter.cpp" line="612"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="600"/>
-        <location filename="../app/report/ReportWriter.cpp" line="735"/>
+        <location filename="../app/report/ReportWriter.cpp" line="613"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="602"/>
-        <location filename="../app/report/ReportWriter.cpp" line="736"/>
+        <location filename="../app/report/ReportWriter.cpp" line="615"/>
+        <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="602"/>
-        <location filename="../app/report/ReportWriter.cpp" line="736"/>
+        <location filename="../app/report/ReportWriter.cpp" line="615"/>
+        <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
-        <location filename="../app/report/ReportWriter.cpp" line="737"/>
+        <location filename="../app/report/ReportWriter.cpp" line="616"/>
+        <location filename="../app/report/ReportWriter.cpp" line="786"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
+        <location filename="../app/report/ReportWriter.cpp" line="630"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
-        <location filename="../app/report/ReportWriter.cpp" line="743"/>
+        <location filename="../app/report/ReportWriter.cpp" line="630"/>
+        <location filename="../app/report/ReportWriter.cpp" line="792"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
-        <location filename="../app/report/ReportWriter.cpp" line="760"/>
+        <location filename="../app/report/ReportWriter.cpp" line="648"/>
+        <location filename="../app/report/ReportWriter.cpp" line="809"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="636"/>
+        <location filename="../app/report/ReportWriter.cpp" line="649"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="653"/>
-        <location filename="../app/report/ReportWriter.cpp" line="763"/>
+        <location filename="../app/report/ReportWriter.cpp" line="666"/>
+        <location filename="../app/report/ReportWriter.cpp" line="812"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="664"/>
-        <location filename="../app/report/ReportWriter.cpp" line="770"/>
+        <location filename="../app/report/ReportWriter.cpp" line="677"/>
+        <location filename="../app/report/ReportWriter.cpp" line="819"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="664"/>
+        <location filename="../app/report/ReportWriter.cpp" line="677"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="708"/>
+        <location filename="../app/report/ReportWriter.cpp" line="730"/>
+        <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
+        <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="732"/>
+        <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
+        <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="734"/>
+        <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
+        <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="757"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="780"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="760"/>
+        <location filename="../app/report/ReportWriter.cpp" line="809"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="794"/>
+        <location filename="../app/report/ReportWriter.cpp" line="843"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="836"/>
-        <location filename="../app/report/ReportWriter.cpp" line="843"/>
-        <location filename="../app/report/ReportWriter.cpp" line="853"/>
+        <location filename="../app/report/ReportWriter.cpp" line="885"/>
+        <location filename="../app/report/ReportWriter.cpp" line="892"/>
+        <location filename="../app/report/ReportWriter.cpp" line="902"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="886"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="839"/>
+        <location filename="../app/report/ReportWriter.cpp" line="888"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="844"/>
+        <location filename="../app/report/ReportWriter.cpp" line="893"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="846"/>
+        <location filename="../app/report/ReportWriter.cpp" line="895"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="845"/>
-        <location filename="../app/report/ReportWriter.cpp" line="847"/>
+        <location filename="../app/report/ReportWriter.cpp" line="894"/>
+        <location filename="../app/report/ReportWriter.cpp" line="896"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="838"/>
+        <location filename="../app/report/ReportWriter.cpp" line="887"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="848"/>
+        <location filename="../app/report/ReportWriter.cpp" line="897"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="849"/>
+        <location filename="../app/report/ReportWriter.cpp" line="898"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="854"/>
+        <location filename="../app/report/ReportWriter.cpp" line="903"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="861"/>
+        <location filename="../app/report/ReportWriter.cpp" line="910"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>

@@ -533,6 +533,11 @@ void ReportWriter::writePdf(const QString &path) const
         painter.setPen(QColor(0x1a, 0x3a, 0x5c));
         painter.drawText(QRectF(0, 0, kPageWidth, 34), Qt::AlignLeft | Qt::AlignVCenter, c.title);
         cur.y = 36;
+        // The result first: the one line a commander reads before anything else.
+        if (const QString line = headline(c).text; !line.isEmpty()) {
+            cur.paragraph(line, 12.0, QColor(0x1a, 0x3a, 0x5c));
+            cur.y += 2;
+        }
         cur.paragraph(tr("Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage "
                          "table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.")
                           .arg(c.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'"))),
@@ -558,13 +563,21 @@ void ReportWriter::writePdf(const QString &path) const
                        {tr("Seed"), QString::number(r.seed)},
                        {tr("Config hash"), QStringLiteral("sha256 %1").arg(r.configSha256)}},
                       120);
-        painter.setFont(monoFont(7.0));
+        // The labels' column is as wide as the longest label ("crimes: crimes.shp" and the like),
+        // so that no file name is cut off; the hashes follow it.
+        double labelWidth = 140.0;
+        {
+            const QFontMetricsF fm(font(8.0, true), painter.device());
+            for (const DataHash &h : r.dataHashes)
+                labelWidth = std::max(labelWidth, fm.horizontalAdvance(tr("%1: %2").arg(h.role, h.path.isEmpty() ? h.role : QFileInfo(h.path).fileName())) + 4.0);
+            labelWidth = std::min(labelWidth, kPageWidth - 300.0);
+        }
         for (const DataHash &h : r.dataHashes) {
             const QString name = h.path.isEmpty() ? h.role : QFileInfo(h.path).fileName();
             painter.setFont(font(8.0, true));
-            painter.drawText(QRectF(4, cur.y, 140, 13), Qt::AlignLeft | Qt::AlignVCenter, tr("%1: %2").arg(h.role, name));
+            painter.drawText(QRectF(4, cur.y, labelWidth, 13), Qt::AlignLeft | Qt::AlignVCenter, tr("%1: %2").arg(h.role, name));
             painter.setFont(monoFont(7.0));
-            painter.drawText(QRectF(150, cur.y, kPageWidth - 150, 13), Qt::AlignLeft | Qt::AlignVCenter, h.sha256);
+            painter.drawText(QRectF(10 + labelWidth, cur.y, kPageWidth - 10 - labelWidth, 13), Qt::AlignLeft | Qt::AlignVCenter, h.sha256);
             cur.y += 13;
         }
         cur.y += 4;
@@ -689,6 +702,39 @@ QString ReportWriter::filesFolder(const QString &htmlPath)
     return info.absoluteDir().filePath(info.completeBaseName() + QStringLiteral("_files"));
 }
 
+ReportWriter::Headline ReportWriter::headline(const ReportContent &content)
+{
+    const auto &rows = content.table.rows();
+    const bool sameN = std::any_of(rows.begin(), rows.end(), [&](const ComparisonRow &r) { return r.agents == content.scenario.agents; });
+    Headline h;
+    std::optional<double> learned, greedy;
+    for (const ComparisonRow &r : rows) {
+        if (sameN && r.agents != content.scenario.agents)
+            continue;
+        const std::optional<double> w3 = ComparisonTable::printedValue(r, 0);
+        if (!w3)
+            continue;
+        const bool isGreedy = r.method == QLatin1String("Greedy");
+        std::optional<double> &best = isGreedy ? greedy : learned;
+        if (!best || *w3 > *best) {
+            best = w3;
+            if (!isGreedy)
+                h.method = r.method;
+        }
+    }
+    if (learned)
+        h.learned = qRound(*learned * 100.0);
+    if (greedy)
+        h.greedy = qRound(*greedy * 100.0);
+    if (h.learned && h.greedy)
+        h.text = tr("%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.").arg(h.method).arg(*h.learned).arg(*h.greedy);
+    else if (h.learned)
+        h.text = tr("%1 covers %2 % of the top 3 % crime cells per shift.").arg(h.method).arg(*h.learned);
+    else if (h.greedy)
+        h.text = tr("The greedy baseline covers %1 % of the top 3 % crime cells per shift.").arg(*h.greedy);
+    return h;
+}
+
 QString ReportWriter::html(const QString &folder) const
 {
     const ReportContent &c = m_content;
@@ -704,8 +750,11 @@ QString ReportWriter::html(const QString &folder) const
                         "section.sheet { page-break-before: always; } .swatch { display: inline-block; width: 1.4em; height: 0.8em; margin-right: 0.4em; }\n"
                         "@page { size: A4 portrait; margin: 15mm; }\n</style>\n</head>\n<body>\n")
              .arg(esc(c.title));
-    h += QStringLiteral("<h1>%1</h1>\n<p class=\"note\">%2</p>\n")
-             .arg(esc(c.title), esc(tr("Made with PatrolStudio %1 on %2.").arg(c.reproducibility.productVersion, c.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")))));
+    h += QStringLiteral("<h1>%1</h1>\n").arg(esc(c.title));
+    if (const QString line = headline(c).text; !line.isEmpty())
+        h += QStringLiteral("<p id=\"headline\"><strong>%1</strong></p>\n").arg(esc(line));
+    h += QStringLiteral("<p class=\"note\">%1</p>\n")
+             .arg(esc(tr("Made with PatrolStudio %1 on %2.").arg(c.reproducibility.productVersion, c.generated.toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")))));
     const auto keyValues = [&](const QList<QPair<QString, QString>> &rows, const QString &id) {
         QString t = QStringLiteral("<table id=\"%1\">\n").arg(id);
         for (const auto &[k, v] : rows)

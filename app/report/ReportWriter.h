@@ -8,6 +8,8 @@
 #include <QRectF>
 #include <QString>
 
+#include <optional>
+
 #include <vector>
 
 class QPainter;
@@ -67,6 +69,18 @@ public:
     static ReportCurves renderCurves(const TrainingCurves &curves, int width = 680, int height = 290);
 
     const ReportContent &content() const { return m_content; }
+
+    // Page 1's one-line result for a commander, from the report's own comparison table: the best
+    // W3 (printed to 3 decimals, shown as a whole percent) of the learned rows and of the greedy
+    // rows, among the rows with the report's N when there are any. Empty when no row has a W3.
+    struct Headline
+    {
+        QString method;             // the learned row's method; empty: greedy rows only
+        std::optional<int> learned; // percent
+        std::optional<int> greedy;  // percent
+        QString text;
+    };
+    static Headline headline(const ReportContent &content);
 
 private:
     void paintZoneMap(QPainter &painter, const QRectF &target) const;
