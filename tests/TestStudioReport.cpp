@@ -9,6 +9,8 @@
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
+#include "learn/RunFolder.h"
+#include "learn/RunSummary.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 #include "MapView.h"
@@ -505,6 +507,45 @@ void TestStudioReport::reportWithTrainingRun()
     QFile config(ReportWriter::filesFolder(base + QStringLiteral(".html")) + QStringLiteral("/config.json"));
     QVERIFY(config.open(QIODevice::ReadOnly));
     QVERIFY(QJsonDocument::fromJson(config.readAll()).object().contains(QStringLiteral("run")));
+    // A finished run is named plainly; the same run marked canceled is labelled so, with its env
+    // steps (the last metrics line's) out of its budget (the settings' total_env_steps).
+    const QString finished = QStringLiteral("VDPPO run %1").arg(QDir::toNativeSeparators(runDir));
+    QVERIFY2(page.text.contains(finished), qPrintable(finished));
+    QVERIFY(!page.text.contains(QStringLiteral("canceled:")));
+    long long lastSteps = -1;
+    {
+        QFile metrics(runDir + QStringLiteral("/metrics.jsonl"));
+        QVERIFY(metrics.open(QIODevice::ReadOnly));
+        for (const QByteArray &line : metrics.readAll().split('\n')) {
+            const QJsonObject o = QJsonDocument::fromJson(line).object();
+            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
+                lastSteps = std::max(lastSteps, static_cast<long long>(o.value(QStringLiteral("env_steps")).toDouble()));
+        }
+    }
+    QVERIFY(lastSteps > 0);
+    // The tiny run reached its budget; a budget twice as large makes it a run stopped half-way.
+    const long long budget = 2 * patrol::testing::tinySettings(cellsPath, runDir, 2).learn.totalEnvSteps;
+    QCOMPARE(lastSteps, budget / 2);
+    {
+        QFile runConfig(runDir + QStringLiteral("/config.json"));
+        QVERIFY(runConfig.open(QIODevice::ReadOnly));
+        QJsonObject o = QJsonDocument::fromJson(runConfig.readAll()).object();
+        runConfig.close();
+        QJsonObject learn = o.value(QStringLiteral("learn")).toObject();
+        learn.insert(QStringLiteral("total_env_steps"), double(budget));
+        o.insert(QStringLiteral("learn"), learn);
+        QVERIFY(runConfig.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        runConfig.write(QJsonDocument(o).toJson());
+    }
+    RunStatusMarker canceled;
+    canceled.status = RunStatus::Canceled;
+    RunFolder(runDir).writeStatus(canceled);
+    const QString canceledBase = m_dir.filePath(QStringLiteral("canceled-run"));
+    QVERIFY(writeReport(canceledBase, options));
+    const QString label = QStringLiteral("VDPPO run %1, canceled: %2 of its %3 environment steps").arg(QDir::toNativeSeparators(runDir)).arg(lastSteps).arg(budget);
+    const Html canceledPage = parseHtml(canceledBase + QStringLiteral(".html"));
+    QVERIFY2(canceledPage.text.contains(label), qPrintable(label));
+    QVERIFY2(run(QStringLiteral("pdftotext"), {canceledBase + QStringLiteral(".pdf"), QStringLiteral("-")}).simplified().contains(label), qPrintable(label));
 }
 
 void TestStudioReport::longShiftSpansPages()

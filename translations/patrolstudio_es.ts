@@ -1938,7 +1938,7 @@ Recover them from the autosave of %2?</source>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="491"/>
         <location filename="../app/report/ReportWriter.cpp" line="590"/>
-        <location filename="../app/report/ReportWriter.cpp" line="780"/>
+        <location filename="../app/report/ReportWriter.cpp" line="796"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
@@ -1949,13 +1949,13 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="546"/>
-        <location filename="../app/report/ReportWriter.cpp" line="764"/>
+        <location filename="../app/report/ReportWriter.cpp" line="780"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="548"/>
-        <location filename="../app/report/ReportWriter.cpp" line="765"/>
+        <location filename="../app/report/ReportWriter.cpp" line="781"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
@@ -1963,56 +1963,56 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/report/ReportWriter.cpp" line="550"/>
         <location filename="../app/report/ReportWriter.cpp" line="572"/>
         <location filename="../app/report/ReportWriter.cpp" line="578"/>
-        <location filename="../app/report/ReportWriter.cpp" line="768"/>
-        <location filename="../app/report/ReportWriter.cpp" line="841"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="550"/>
-        <location filename="../app/report/ReportWriter.cpp" line="768"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="553"/>
-        <location filename="../app/report/ReportWriter.cpp" line="771"/>
+        <location filename="../app/report/ReportWriter.cpp" line="787"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="556"/>
-        <location filename="../app/report/ReportWriter.cpp" line="776"/>
+        <location filename="../app/report/ReportWriter.cpp" line="792"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="560"/>
-        <location filename="../app/report/ReportWriter.cpp" line="834"/>
+        <location filename="../app/report/ReportWriter.cpp" line="850"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="562"/>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="853"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="562"/>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="853"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="853"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="564"/>
-        <location filename="../app/report/ReportWriter.cpp" line="838"/>
+        <location filename="../app/report/ReportWriter.cpp" line="854"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
@@ -2028,37 +2028,37 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="596"/>
-        <location filename="../app/report/ReportWriter.cpp" line="781"/>
+        <location filename="../app/report/ReportWriter.cpp" line="797"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="612"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="800"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="613"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="709"/>
+        <location filename="../app/report/ReportWriter.cpp" line="718"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="615"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="801"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="615"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="801"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="616"/>
-        <location filename="../app/report/ReportWriter.cpp" line="786"/>
+        <location filename="../app/report/ReportWriter.cpp" line="802"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
@@ -2069,13 +2069,13 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="630"/>
-        <location filename="../app/report/ReportWriter.cpp" line="792"/>
+        <location filename="../app/report/ReportWriter.cpp" line="808"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="648"/>
-        <location filename="../app/report/ReportWriter.cpp" line="809"/>
+        <location filename="../app/report/ReportWriter.cpp" line="825"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
@@ -2086,13 +2086,13 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="666"/>
-        <location filename="../app/report/ReportWriter.cpp" line="812"/>
+        <location filename="../app/report/ReportWriter.cpp" line="828"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="677"/>
-        <location filename="../app/report/ReportWriter.cpp" line="819"/>
+        <location filename="../app/report/ReportWriter.cpp" line="835"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
@@ -2102,95 +2102,115 @@ Recover them from the autosave of %2?</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="730"/>
+        <location filename="../app/report/ReportWriter.cpp" line="712"/>
+        <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="713"/>
+        <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="714"/>
+        <source>%1 run %2, failed: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="715"/>
+        <source>%1 run %2, still training: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="746"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="732"/>
+        <location filename="../app/report/ReportWriter.cpp" line="748"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="734"/>
+        <location filename="../app/report/ReportWriter.cpp" line="750"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="757"/>
+        <location filename="../app/report/ReportWriter.cpp" line="773"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="780"/>
+        <location filename="../app/report/ReportWriter.cpp" line="796"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="809"/>
+        <location filename="../app/report/ReportWriter.cpp" line="825"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="843"/>
+        <location filename="../app/report/ReportWriter.cpp" line="859"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="885"/>
-        <location filename="../app/report/ReportWriter.cpp" line="892"/>
-        <location filename="../app/report/ReportWriter.cpp" line="902"/>
+        <location filename="../app/report/ReportWriter.cpp" line="901"/>
+        <location filename="../app/report/ReportWriter.cpp" line="908"/>
+        <location filename="../app/report/ReportWriter.cpp" line="918"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="886"/>
+        <location filename="../app/report/ReportWriter.cpp" line="902"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="888"/>
+        <location filename="../app/report/ReportWriter.cpp" line="904"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="893"/>
+        <location filename="../app/report/ReportWriter.cpp" line="909"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="895"/>
+        <location filename="../app/report/ReportWriter.cpp" line="911"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="894"/>
-        <location filename="../app/report/ReportWriter.cpp" line="896"/>
+        <location filename="../app/report/ReportWriter.cpp" line="910"/>
+        <location filename="../app/report/ReportWriter.cpp" line="912"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="887"/>
+        <location filename="../app/report/ReportWriter.cpp" line="903"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="897"/>
+        <location filename="../app/report/ReportWriter.cpp" line="913"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="898"/>
+        <location filename="../app/report/ReportWriter.cpp" line="914"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="903"/>
+        <location filename="../app/report/ReportWriter.cpp" line="919"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="910"/>
+        <location filename="../app/report/ReportWriter.cpp" line="926"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>

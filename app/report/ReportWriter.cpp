@@ -610,7 +610,7 @@ void ReportWriter::writePdf(const QString &path) const
         // Page 3: training curves.
         if (!m_curves.isEmpty()) {
             cur.heading(tr("Training curves"));
-            cur.paragraph(tr("%1 run %2").arg(c.runMethod, QDir::toNativeSeparators(c.runDir)), 8.5, QColor(0x50, 0x5a, 0x66));
+            cur.paragraph(runCaption(c), 8.5, QColor(0x50, 0x5a, 0x66));
             const QByteArray *plots[3] = {&m_curves.reward, &m_curves.losses, &m_curves.coverage};
             const QString titles[3] = {tr("Episode reward (mean, min–max band)"), tr("Policy and value loss, entropy, KL"),
                                        tr("Coverage W of the periodic evaluations (greedy dashed)")};
@@ -702,6 +702,22 @@ QString ReportWriter::filesFolder(const QString &htmlPath)
     return info.absoluteDir().filePath(info.completeBaseName() + QStringLiteral("_files"));
 }
 
+QString ReportWriter::runCaption(const ReportContent &c)
+{
+    const QString dir = QDir::toNativeSeparators(c.runDir);
+    if (!c.runStatus || *c.runStatus == RunStatus::Finished)
+        return tr("%1 run %2").arg(c.runMethod, dir);
+    const QString steps = QString::number(c.runEnvSteps), budget = QString::number(c.runBudget);
+    switch (*c.runStatus) {
+    case RunStatus::Canceled: return tr("%1 run %2, canceled: %3 of its %4 environment steps").arg(c.runMethod, dir, steps, budget);
+    case RunStatus::Interrupted: return tr("%1 run %2, partial (interrupted): %3 of its %4 environment steps").arg(c.runMethod, dir, steps, budget);
+    case RunStatus::Failed: return tr("%1 run %2, failed: %3 of its %4 environment steps").arg(c.runMethod, dir, steps, budget);
+    case RunStatus::Running: return tr("%1 run %2, still training: %3 of its %4 environment steps").arg(c.runMethod, dir, steps, budget);
+    case RunStatus::Finished: break;
+    }
+    return tr("%1 run %2").arg(c.runMethod, dir);
+}
+
 ReportWriter::Headline ReportWriter::headline(const ReportContent &content)
 {
     const auto &rows = content.table.rows();
@@ -781,7 +797,7 @@ QString ReportWriter::html(const QString &folder) const
     h += QStringLiteral("<h2 id=\"statistics\">%1</h2>\n").arg(esc(tr("Grid statistics"))) + keyValues(statisticsRows(c.statistics), QStringLiteral("statistics-table"));
     if (!m_curves.isEmpty()) {
         h += QStringLiteral("<h2 id=\"training\">%1</h2>\n<p class=\"note\">%2</p>\n")
-                 .arg(esc(tr("Training curves")), esc(tr("%1 run %2").arg(c.runMethod, QDir::toNativeSeparators(c.runDir))));
+                 .arg(esc(tr("Training curves")), esc(runCaption(c)));
         const QString titles[3] = {tr("Episode reward (mean, min–max band)"), tr("Policy and value loss, entropy, KL"),
                                    tr("Coverage W of the periodic evaluations (greedy dashed)")};
         const char *files[3] = {"training-reward.svg", "training-losses.svg", "training-coverage.svg"};

@@ -81,6 +81,9 @@ public:
         QString text;
     };
     static Headline headline(const ReportContent &content);
+    // "VDPPO run <dir>", with "canceled: 40000 of its 100000 environment steps" (or partial,
+    // failed, still training) for a run that did not reach its budget.
+    static QString runCaption(const ReportContent &content);
 
 private:
     void paintZoneMap(QPainter &painter, const QRectF &target) const;

@@ -248,6 +248,16 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     c.statistics = result.statistics;
     c.runDir = request.runDir;
     c.runMethod = request.runMethod;
+    if (!request.runDir.isEmpty()) {
+        try {
+            const RunSummary run = RunSummary::read(request.runDir);
+            c.runStatus = run.status;
+            c.runEnvSteps = run.envSteps;
+            c.runBudget = run.learn.totalEnvSteps;
+        } catch (const PatrolError &) {
+            // A run without a readable summary still gets its curves; its status is just not told.
+        }
+    }
 
     c.sources.push_back(source(QStringLiteral("streets"), request.streets.path, request.streets.layer));
     c.sources.push_back(source(QStringLiteral("crimes"), request.crimes.path, request.crimes.layer));

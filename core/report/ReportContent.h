@@ -4,6 +4,7 @@
 #include "env/ScenarioConfig.h"
 #include "eval/ComparisonTable.h"
 #include "grid/GridStatistics.h"
+#include "learn/RunSummary.h"
 
 #include <QDateTime>
 #include <QJsonObject>
@@ -11,6 +12,7 @@
 #include <QStringList>
 #include <QTime>
 
+#include <optional>
 #include <vector>
 
 namespace patrol {
@@ -86,6 +88,11 @@ struct ReportContent
     // Training: the chosen run (empty: none).
     QString runDir;
     QString runMethod;        // "VDPPO", ...
+    // Where the run stands (RunSummary): a canceled, interrupted or failed run is only partly
+    // trained, and the report says so with its env steps out of its budget.
+    std::optional<RunStatus> runStatus;
+    long long runEnvSteps = 0;
+    long long runBudget = 0;  // learn.total_env_steps
     // Coverage.
     ComparisonTable table;
     // The episode of the replay map and the route sheets.
