@@ -17,6 +17,7 @@
 #include "report/ReportBuilder.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
+#include "studio/ReportRequestFactory.h"
 #include "studio/MainWindow.h"
 #include "ReportWriter.h"
 #include "TestLearnFixtures.h"
@@ -229,6 +230,8 @@ private Q_SLOTS:
     void longShiftSpansPages();
     void cliReportMatchesStudio();
     void noGridIsRefused();
+    void projectNameIsFilledIn_data();
+    void projectNameIsFilledIn();
 
 private:
     bool writeReport(const QString &base, const ReportOptions &options);
@@ -642,6 +645,33 @@ void TestStudioReport::noGridIsRefused()
     QVERIFY(failed.first().first().toString().contains(QStringLiteral("grid")));
     QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("nothing.pdf"))));
     delete window;
+}
+
+void TestStudioReport::projectNameIsFilledIn_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("projectPath");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("the project's own name") << QStringLiteral("Mesa, Arizona (GeoDaNet sample)") << QString()
+                                            << QStringLiteral("Mesa, Arizona (GeoDaNet sample)");
+    QTest::newRow("no name: the file's") << QString() << QStringLiteral("/data/Gothenburg centre.patrolproj") << QStringLiteral("Gothenburg centre");
+    QTest::newRow("no name, never saved") << QString() << QString() << QStringLiteral("Untitled");
+}
+
+void TestStudioReport::projectNameIsFilledIn()
+{
+    QFETCH(QString, name);
+    QFETCH(QString, projectPath);
+    QFETCH(QString, expected);
+    StudioProject project = m_window->session()->project();
+    project.name = name;
+    ReportOptions options;
+    options.useRun = false;
+    options.projectPath = projectPath;
+    const ReportRequest request = ReportRequestFactory::fromProject(project, m_window->session()->result(), TrainerSettings(),
+                                                                    ComparisonTable(), QString(), options);
+    QCOMPARE(request.projectName, expected);
+    QCOMPARE(ReportBuilder::build(request).projectName, expected);
 }
 
 QTEST_MAIN(TestStudioReport)

@@ -1640,12 +1640,17 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportRequestFactory</name>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="15"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="17"/>
         <source>Report: there is no grid with zone cells yet; build the grid first</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="30"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="20"/>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="34"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
     </message>

@@ -5,6 +5,8 @@
 #include "eval/ComparisonTable.h"
 #include "learn/Trainer.h"
 
+#include <QFileInfo>
+
 namespace patrol::studio {
 
 ReportRequest ReportRequestFactory::fromProject(const StudioProject &project, std::shared_ptr<const GridBuildResult> result,
@@ -14,6 +16,8 @@ ReportRequest ReportRequestFactory::fromProject(const StudioProject &project, st
     if (!result || result->cells.zoneNodeCount() == 0)
         throw PatrolError(tr("Report: there is no grid with zone cells yet; build the grid first"));
     ReportRequest request = ReportJob::projectRequest(project, project.selectedZone);
+    if (request.projectName.isEmpty())
+        request.projectName = options.projectPath.isEmpty() ? tr("Untitled") : QFileInfo(options.projectPath).completeBaseName();
     if (request.zoneName.isEmpty())
         request.zoneName = result->zone.name;
     request.result = std::move(result);

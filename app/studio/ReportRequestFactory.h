@@ -30,6 +30,9 @@ struct ReportOptions
     std::optional<StartMode> start;   // start of the episode; unset: likewise
     std::optional<uint64_t> seed;
     QTime shiftStart{8, 0};           // clock time of step 0 on the route sheets
+    // The project file: a project without a name of its own is called after it in the report,
+    // as in the window title ("Untitled" when it has not been saved).
+    QString projectPath;
 };
 
 // The ReportRequest of the studio's state, read on the GUI thread: the project's selected zone,
