@@ -25,4 +25,9 @@ QString DataPaths::benchmarkCellsPath()
     return sampleDataDir() + QStringLiteral("/mesa-cells.jsonl");
 }
 
+QString DataPaths::userGuidePath()
+{
+    return sharedDataDir() + QStringLiteral("/README.md");
+}
+
 } // namespace patrol

@@ -18,6 +18,8 @@ public:
     // The Mesa cells of the reference implementation, which the benchmarks run on.
     static QString benchmarkCellsPath();
     static QString sampleDataDir(); // the folder of the sample project
+    // The user guide: the README (Markdown) with the screenshots it shows under docs/ beside it.
+    static QString userGuidePath();
 };
 
 } // namespace patrol

@@ -6,6 +6,11 @@ add_custom_target(patrol_stage_sample ALL
           -P ${PROJECT_SOURCE_DIR}/cmake/StageSample.cmake
   COMMENT "Staging the Mesa sample under share/patrolstudio"
   VERBATIM)
+add_custom_target(patrol_stage_guide ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDEST=${PATROL_SHARE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/StageUserGuide.cmake
+  COMMENT "Staging the user guide (README and its screenshots) under share/patrolstudio"
+  VERBATIM)
 
 install(DIRECTORY ${PATROL_SHARE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/patrolstudio)
 install(FILES desktop/org.patrolstudio.PatrolStudio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

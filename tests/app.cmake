@@ -29,6 +29,8 @@ patrol_add_test(TestStudioSyntheticCity LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioSession LIBS patrol_app)
 patrol_add_test(TestStudioRefusedSource LIBS patrol_app)
 patrol_add_test(TestStudioWording LIBS patrol_app)
+patrol_add_test(TestStudioHelp LIBS patrol_app)
+add_dependencies(TestStudioHelp patrol_stage_guide) # reads the README staged in share/patrolstudio
 # The install: a temporary prefix, moved, then the installed programs run from there.
 patrol_add_test(TestInstall LIBS Qt6::Gui)
 target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}" PATROL_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")

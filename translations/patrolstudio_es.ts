@@ -814,6 +814,19 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::HelpWindow</name>
+    <message>
+        <location filename="../app/studio/HelpWindow.cpp" line="22"/>
+        <source>PatrolStudio User Guide</source>
+        <translation>Guía del usuario de PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/HelpWindow.cpp" line="37"/>
+        <source>&lt;p&gt;The user guide is not installed: %1 cannot be read.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La guía del usuario no está instalada: no se puede leer %1.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::LayersDock</name>
     <message>
         <location filename="../app/studio/LayersDock.cpp" line="17"/>
@@ -2626,404 +2639,409 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioActions</name>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="62"/>
+        <location filename="../app/studio/StudioActions.cpp" line="64"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="63"/>
+        <location filename="../app/studio/StudioActions.cpp" line="65"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="64"/>
+        <location filename="../app/studio/StudioActions.cpp" line="66"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="66"/>
+        <location filename="../app/studio/StudioActions.cpp" line="68"/>
         <source>New S&amp;ynthetic City…</source>
         <translation>Nueva ciudad sin&amp;tética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="67"/>
+        <location filename="../app/studio/StudioActions.cpp" line="69"/>
         <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
         <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="69"/>
+        <location filename="../app/studio/StudioActions.cpp" line="71"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="71"/>
+        <location filename="../app/studio/StudioActions.cpp" line="73"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="71"/>
-        <location filename="../app/studio/StudioActions.cpp" line="79"/>
-        <location filename="../app/studio/StudioActions.cpp" line="86"/>
+        <location filename="../app/studio/StudioActions.cpp" line="73"/>
+        <location filename="../app/studio/StudioActions.cpp" line="81"/>
+        <location filename="../app/studio/StudioActions.cpp" line="88"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="75"/>
+        <location filename="../app/studio/StudioActions.cpp" line="77"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="79"/>
+        <location filename="../app/studio/StudioActions.cpp" line="81"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="83"/>
+        <location filename="../app/studio/StudioActions.cpp" line="85"/>
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="85"/>
+        <location filename="../app/studio/StudioActions.cpp" line="87"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="94"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="94"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <location filename="../app/studio/StudioActions.cpp" line="98"/>
         <source>&amp;Report…</source>
         <translation>&amp;Informe…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <location filename="../app/studio/StudioActions.cpp" line="98"/>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="97"/>
+        <location filename="../app/studio/StudioActions.cpp" line="99"/>
         <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
         <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <location filename="../app/studio/StudioActions.cpp" line="101"/>
         <source>Report</source>
         <translation>Informe</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <location filename="../app/studio/StudioActions.cpp" line="101"/>
         <source>report.pdf</source>
         <translation>informe.pdf</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="100"/>
+        <location filename="../app/studio/StudioActions.cpp" line="102"/>
         <source>PDF and HTML report (*.pdf)</source>
         <translation>Informe PDF y HTML (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="104"/>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="110"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="110"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="110"/>
+        <location filename="../app/studio/StudioActions.cpp" line="112"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="126"/>
+        <location filename="../app/studio/StudioActions.cpp" line="128"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="127"/>
+        <location filename="../app/studio/StudioActions.cpp" line="129"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="131"/>
+        <location filename="../app/studio/StudioActions.cpp" line="133"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="133"/>
+        <location filename="../app/studio/StudioActions.cpp" line="135"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="137"/>
+        <location filename="../app/studio/StudioActions.cpp" line="139"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="145"/>
+        <location filename="../app/studio/StudioActions.cpp" line="147"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="146"/>
+        <location filename="../app/studio/StudioActions.cpp" line="148"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="148"/>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="152"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="152"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="157"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="157"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="165"/>
+        <location filename="../app/studio/StudioActions.cpp" line="167"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="174"/>
+        <location filename="../app/studio/StudioActions.cpp" line="176"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <location filename="../app/studio/StudioActions.cpp" line="177"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <location filename="../app/studio/StudioActions.cpp" line="177"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="176"/>
+        <location filename="../app/studio/StudioActions.cpp" line="178"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="180"/>
+        <location filename="../app/studio/StudioActions.cpp" line="182"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="184"/>
+        <location filename="../app/studio/StudioActions.cpp" line="186"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <location filename="../app/studio/StudioActions.cpp" line="192"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <location filename="../app/studio/StudioActions.cpp" line="192"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <location filename="../app/studio/StudioActions.cpp" line="198"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <location filename="../app/studio/StudioActions.cpp" line="198"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="205"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="205"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="204"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="214"/>
+        <location filename="../app/studio/StudioActions.cpp" line="216"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="224"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="223"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="235"/>
+        <location filename="../app/studio/StudioActions.cpp" line="237"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="236"/>
+        <location filename="../app/studio/StudioActions.cpp" line="238"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="238"/>
+        <location filename="../app/studio/StudioActions.cpp" line="240"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="239"/>
+        <location filename="../app/studio/StudioActions.cpp" line="241"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../app/studio/StudioActions.cpp" line="245"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guía del usuario</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="257"/>
         <source>&amp;Teaching Mode</source>
         <translation>&amp;Modo de enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="254"/>
+        <location filename="../app/studio/StudioActions.cpp" line="266"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="271"/>
+        <location filename="../app/studio/StudioActions.cpp" line="283"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -3594,104 +3612,104 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
-        <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
+        <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. Its vertical axis is the reward of a whole shift, summed over all patrols and all 50 steps (the mean over the shifts played since the last point, with the lowest and highest as a band): the higher it is, the more crime value the patrols reached together. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Su eje vertical es la recompensa de un turno completo, sumada sobre todas las patrullas y los 50 pasos (la media de los turnos jugados desde el punto anterior, con el mínimo y el máximo como banda): cuanto más alta, más valor delictivo alcanzaron juntas las patrullas. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="130"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="134"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="135"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="135"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="138"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="139"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="137"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="140"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="140"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="143"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="200"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="203"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="204"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="207"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="207"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="210"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="214"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="217"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="228"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="231"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="237"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="240"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="243"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="246"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="251"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="272"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="254"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="275"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="283"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="286"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="289"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="303"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="292"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="306"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="291"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="305"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="294"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="308"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="314"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="317"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

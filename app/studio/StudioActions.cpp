@@ -1,5 +1,7 @@
 #include "StudioActions.h"
 
+#include "HelpWindow.h"
+
 #include "DataImporter.h"
 #include "MapView.h"
 #include "PanZoomTool.h"
@@ -240,6 +242,16 @@ void StudioActions::createHelpMenu()
                               "reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).</p>")
                                .arg(QStringLiteral(PATROL_VERSION)));
     });
+    QAction *guide = action(QStringLiteral("actionUserGuide"), tr("&User Guide"), QKeySequence::HelpContents);
+    connect(guide, &QAction::triggered, this, [this, window] {
+        // One window, made on first use and raised after; it reads the guide installed beside the program.
+        if (!m_help)
+            m_help = new HelpWindow(window);
+        m_help->show();
+        m_help->raise();
+        m_help->activateWindow();
+    });
+    help->addAction(guide);
     QAction *teaching = m_targets.teaching->toggleViewAction();
     teaching->setObjectName(QStringLiteral("actionTeachingMode"));
     teaching->setText(tr("&Teaching Mode"));

@@ -18,6 +18,8 @@ class ZoneSelectTool;
 
 namespace patrol::studio {
 
+class HelpWindow;
+
 class DataImporter;
 class StudioSession;
 
@@ -77,6 +79,7 @@ private:
     QAction *m_zoomIn = nullptr, *m_zoomOut = nullptr, *m_zoomFull = nullptr, *m_zoomZone = nullptr;
     QAction *m_build = nullptr;
     QAction *m_cancel = nullptr;
+    HelpWindow *m_help = nullptr; // Help › User Guide, made on first use
 };
 
 } // namespace patrol::studio

@@ -125,8 +125,11 @@ void TeachingLesson::buildSteps()
          tr("<p>Now the patrols <b>learn</b> a shared policy by trial and error (VDPPO, multi-agent PPO with "
             "value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus "
             "for first visits and a penalty for low-value cells, plus the sum of everyone's rewards: the team "
-            "term that makes them spread out.</p><p>Watch the reward curve rise in the Training panel. This short "
-            "run takes about a minute; real plans train for longer.</p>"),
+            "term that makes them spread out.</p><p>Watch the reward curve rise in the Training panel. Its vertical "
+            "axis is the reward of a whole shift, summed over all patrols and all 50 steps (the mean over the "
+            "shifts played since the last point, with the lowest and highest as a band): the higher it is, the "
+            "more crime value the patrols reached together. This short run takes about a minute; real plans "
+            "train for longer.</p>"),
          tr("Start a short training"), &TeachingLesson::startTraining);
     step(Id::Replay, tr("6. Replay the learned routes"),
          tr("<p>The learned patrols over the same shift. Their routes change from episode to episode (the policy "

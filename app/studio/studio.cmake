@@ -6,6 +6,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioTask.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioTask.h
   ${CMAKE_CURRENT_LIST_DIR}/LayersDock.cpp ${CMAKE_CURRENT_LIST_DIR}/LayersDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/HelpWindow.cpp ${CMAKE_CURRENT_LIST_DIR}/HelpWindow.h
   ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.cpp ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.h
