@@ -80,6 +80,8 @@ void TestInstall::installedFiles_data()
     QTest::newRow("sample crimes") << "share/patrolstudio/samples/mesa/crimes.dbf";
     QTest::newRow("sample licence") << "share/patrolstudio/samples/mesa/copyright";
     QTest::newRow("benchmark cells") << "share/patrolstudio/samples/mesa/mesa-cells.jsonl";
+    QTest::newRow("user guide") << "share/patrolstudio/README.md";
+    QTest::newRow("user guide screenshot") << "share/patrolstudio/docs/screenshot-studio.png";
     QTest::newRow("desktop entry") << "share/applications/org.patrolstudio.PatrolStudio.desktop";
     QTest::newRow("metainfo") << "share/metainfo/org.patrolstudio.PatrolStudio.metainfo.xml";
     QTest::newRow("icon") << "share/icons/hicolor/scalable/apps/org.patrolstudio.PatrolStudio.svg";
@@ -153,6 +155,7 @@ void TestInstall::debianPackage()
     const QString contents = run(QStringLiteral("dpkg-deb"), {QStringLiteral("--contents"), deb}, &code);
     QCOMPARE(code, 0);
     for (const char *path : {"./usr/bin/patrol-studio", "./usr/bin/patrol", "./usr/share/patrolstudio/samples/mesa/mesa.patrolproj",
+                             "./usr/share/patrolstudio/README.md",
                              "./usr/share/applications/org.patrolstudio.PatrolStudio.desktop",
                              "./usr/share/metainfo/org.patrolstudio.PatrolStudio.metainfo.xml"})
         QVERIFY2(contents.contains(QLatin1String(path)), path);

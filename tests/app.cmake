@@ -34,7 +34,7 @@ add_dependencies(TestStudioHelp patrol_stage_guide) # reads the README staged in
 # The install: a temporary prefix, moved, then the installed programs run from there.
 patrol_add_test(TestInstall LIBS Qt6::Gui)
 target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}" PATROL_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")
-add_dependencies(TestInstall patrol patrol-studio patrol_stage_sample)
+add_dependencies(TestInstall patrol patrol-studio patrol_stage_sample patrol_stage_guide)
 set_tests_properties(TestInstall PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # One policy choice, the same episodes in the CLI, in process and in every dock.
 patrol_add_test(TestPolicyChoice LIBS patrol_app GDAL::GDAL)
