@@ -353,6 +353,9 @@ void TestStudioReport::greedyReport()
     }
     QVERIFY(!pdfText.contains(QStringLiteral("Route sheet: Patrol %1").arg(agents + 1)));
     QVERIFY(!pdfText.contains(QStringLiteral("Training curves"))); // no run
+    // The zone map's caption says what it shows: a new project's style leaves the crimes off the grid.
+    QVERIFY(!m_window->mapView()->mapStyle().crimesOverGrid);
+    QVERIFY(pdfText.contains(QStringLiteral("(viridis: dark low, yellow high), streets and the zone outline.")));
     // Page 1's one-line result: the best W3 of the table's greedy rows with N = 3, as printed
     // (3 decimals), in whole percent; no learned row.
     std::optional<double> greedyW3;

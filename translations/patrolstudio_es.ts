@@ -1956,7 +1956,7 @@ Recover them from the autosave of %2?</source>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="491"/>
         <location filename="../app/report/ReportWriter.cpp" line="590"/>
-        <location filename="../app/report/ReportWriter.cpp" line="796"/>
+        <location filename="../app/report/ReportWriter.cpp" line="800"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
@@ -1967,13 +1967,13 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="546"/>
-        <location filename="../app/report/ReportWriter.cpp" line="780"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="548"/>
-        <location filename="../app/report/ReportWriter.cpp" line="781"/>
+        <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
@@ -1981,56 +1981,56 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/report/ReportWriter.cpp" line="550"/>
         <location filename="../app/report/ReportWriter.cpp" line="572"/>
         <location filename="../app/report/ReportWriter.cpp" line="578"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="861"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="550"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="553"/>
-        <location filename="../app/report/ReportWriter.cpp" line="787"/>
+        <location filename="../app/report/ReportWriter.cpp" line="791"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="556"/>
-        <location filename="../app/report/ReportWriter.cpp" line="792"/>
+        <location filename="../app/report/ReportWriter.cpp" line="796"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="560"/>
-        <location filename="../app/report/ReportWriter.cpp" line="850"/>
+        <location filename="../app/report/ReportWriter.cpp" line="854"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="562"/>
-        <location filename="../app/report/ReportWriter.cpp" line="853"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="562"/>
-        <location filename="../app/report/ReportWriter.cpp" line="853"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="853"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="564"/>
-        <location filename="../app/report/ReportWriter.cpp" line="854"/>
+        <location filename="../app/report/ReportWriter.cpp" line="858"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
@@ -2040,195 +2040,200 @@ Recover them from the autosave of %2?</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="594"/>
+        <location filename="../app/report/ReportWriter.cpp" line="596"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="596"/>
-        <location filename="../app/report/ReportWriter.cpp" line="797"/>
+        <location filename="../app/report/ReportWriter.cpp" line="597"/>
+        <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
+        <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="600"/>
+        <location filename="../app/report/ReportWriter.cpp" line="801"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="612"/>
-        <location filename="../app/report/ReportWriter.cpp" line="800"/>
+        <location filename="../app/report/ReportWriter.cpp" line="616"/>
+        <location filename="../app/report/ReportWriter.cpp" line="804"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="709"/>
-        <location filename="../app/report/ReportWriter.cpp" line="718"/>
+        <location filename="../app/report/ReportWriter.cpp" line="713"/>
+        <location filename="../app/report/ReportWriter.cpp" line="722"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="615"/>
-        <location filename="../app/report/ReportWriter.cpp" line="801"/>
+        <location filename="../app/report/ReportWriter.cpp" line="619"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="615"/>
-        <location filename="../app/report/ReportWriter.cpp" line="801"/>
+        <location filename="../app/report/ReportWriter.cpp" line="619"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="616"/>
-        <location filename="../app/report/ReportWriter.cpp" line="802"/>
+        <location filename="../app/report/ReportWriter.cpp" line="620"/>
+        <location filename="../app/report/ReportWriter.cpp" line="806"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="630"/>
+        <location filename="../app/report/ReportWriter.cpp" line="634"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="630"/>
-        <location filename="../app/report/ReportWriter.cpp" line="808"/>
+        <location filename="../app/report/ReportWriter.cpp" line="634"/>
+        <location filename="../app/report/ReportWriter.cpp" line="812"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="648"/>
-        <location filename="../app/report/ReportWriter.cpp" line="825"/>
+        <location filename="../app/report/ReportWriter.cpp" line="652"/>
+        <location filename="../app/report/ReportWriter.cpp" line="829"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="649"/>
+        <location filename="../app/report/ReportWriter.cpp" line="653"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="666"/>
-        <location filename="../app/report/ReportWriter.cpp" line="828"/>
+        <location filename="../app/report/ReportWriter.cpp" line="670"/>
+        <location filename="../app/report/ReportWriter.cpp" line="832"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="677"/>
-        <location filename="../app/report/ReportWriter.cpp" line="835"/>
+        <location filename="../app/report/ReportWriter.cpp" line="681"/>
+        <location filename="../app/report/ReportWriter.cpp" line="839"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="677"/>
+        <location filename="../app/report/ReportWriter.cpp" line="681"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="712"/>
+        <location filename="../app/report/ReportWriter.cpp" line="716"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="713"/>
+        <location filename="../app/report/ReportWriter.cpp" line="717"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="714"/>
+        <location filename="../app/report/ReportWriter.cpp" line="718"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="715"/>
+        <location filename="../app/report/ReportWriter.cpp" line="719"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="746"/>
+        <location filename="../app/report/ReportWriter.cpp" line="750"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="748"/>
+        <location filename="../app/report/ReportWriter.cpp" line="752"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="750"/>
+        <location filename="../app/report/ReportWriter.cpp" line="754"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="773"/>
+        <location filename="../app/report/ReportWriter.cpp" line="777"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="796"/>
+        <location filename="../app/report/ReportWriter.cpp" line="800"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="825"/>
+        <location filename="../app/report/ReportWriter.cpp" line="829"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="859"/>
+        <location filename="../app/report/ReportWriter.cpp" line="863"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="901"/>
-        <location filename="../app/report/ReportWriter.cpp" line="908"/>
-        <location filename="../app/report/ReportWriter.cpp" line="918"/>
+        <location filename="../app/report/ReportWriter.cpp" line="905"/>
+        <location filename="../app/report/ReportWriter.cpp" line="912"/>
+        <location filename="../app/report/ReportWriter.cpp" line="922"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="902"/>
+        <location filename="../app/report/ReportWriter.cpp" line="906"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="904"/>
+        <location filename="../app/report/ReportWriter.cpp" line="908"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="909"/>
+        <location filename="../app/report/ReportWriter.cpp" line="913"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="911"/>
+        <location filename="../app/report/ReportWriter.cpp" line="915"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="910"/>
-        <location filename="../app/report/ReportWriter.cpp" line="912"/>
+        <location filename="../app/report/ReportWriter.cpp" line="914"/>
+        <location filename="../app/report/ReportWriter.cpp" line="916"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="903"/>
+        <location filename="../app/report/ReportWriter.cpp" line="907"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="913"/>
+        <location filename="../app/report/ReportWriter.cpp" line="917"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="914"/>
+        <location filename="../app/report/ReportWriter.cpp" line="918"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="919"/>
+        <location filename="../app/report/ReportWriter.cpp" line="923"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="926"/>
+        <location filename="../app/report/ReportWriter.cpp" line="930"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>

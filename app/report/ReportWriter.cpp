@@ -591,7 +591,11 @@ void ReportWriter::writePdf(const QString &path) const
         const QRectF mapRect(0, cur.y, kPageWidth, 600);
         paintZoneMap(painter, mapRect);
         cur.y = mapRect.bottom() + 4;
-        cur.paragraph(tr("σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.").arg(number(c.cellSize, 0)),
+        // The map is drawn in the studio's style, which may leave the crimes off over the grid.
+        cur.paragraph((m_renderer.crimesDrawn()
+                           ? tr("σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.")
+                           : tr("σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline."))
+                              .arg(number(c.cellSize, 0)),
                       8.0, QColor(0x50, 0x5a, 0x66));
         cur.heading(tr("Grid statistics"), 13.0);
         {
