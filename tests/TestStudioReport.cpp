@@ -9,12 +9,15 @@
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
+#include "learn/RunFolder.h"
+#include "learn/RunSummary.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 #include "MapView.h"
 #include "report/ReportBuilder.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
+#include "studio/ReportRequestFactory.h"
 #include "studio/MainWindow.h"
 #include "ReportWriter.h"
 #include "TestLearnFixtures.h"
@@ -228,6 +231,8 @@ private Q_SLOTS:
     void longShiftSpansPages();
     void cliReportMatchesStudio();
     void noGridIsRefused();
+    void projectNameIsFilledIn_data();
+    void projectNameIsFilledIn();
 
 private:
     bool writeReport(const QString &base, const ReportOptions &options);
@@ -349,6 +354,26 @@ void TestStudioReport::greedyReport()
     }
     QVERIFY(!pdfText.contains(QStringLiteral("Route sheet: Patrol %1").arg(agents + 1)));
     QVERIFY(!pdfText.contains(QStringLiteral("Training curves"))); // no run
+    // The zone map's caption says what it shows: a new project's style leaves the crimes off the grid.
+    QVERIFY(!m_window->mapView()->mapStyle().crimesOverGrid);
+    QVERIFY(pdfText.contains(QStringLiteral("(viridis: dark low, yellow high), streets and the zone outline.")));
+    // Page 1's one-line result: the best W3 of the table's greedy rows with N = 3, as printed
+    // (3 decimals), in whole percent; no learned row.
+    std::optional<double> greedyW3;
+    for (const ComparisonRow &row : m_window->evaluationDock()->model()->table().rows())
+        if (row.agents == agents && row.method == QLatin1String("Greedy") && row.w[0])
+            greedyW3 = std::max(greedyW3.value_or(0.0), std::round(*row.w[0] * 1000.0) / 1000.0);
+    QVERIFY(greedyW3);
+    const QString headline = QStringLiteral("The greedy baseline covers %1 % of the top 3 % crime cells per shift.").arg(qRound(*greedyW3 * 100.0));
+    QCOMPARE(page.byId.value(QStringLiteral("headline")), headline);
+    QVERIFY2(pdfText.contains(headline), qPrintable(headline));
+    // Page 1 of the PDF starts with it, right under the title.
+    const QString firstPage = run(QStringLiteral("pdftotext"), {QStringLiteral("-l"), QStringLiteral("1"), pdf, QStringLiteral("-")}).simplified();
+    QVERIFY2(firstPage.startsWith(QStringLiteral("Patrol report: Zone 1 ") + headline), qPrintable(firstPage.left(200)));
+    // Every data-hash label is whole in the PDF: role, file name and hash on one line.
+    const QString layout1 = run(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), QStringLiteral("-l"), QStringLiteral("1"), pdf, QStringLiteral("-")});
+    QVERIFY2(layout1.contains(QRegularExpression(QStringLiteral("crimes: crimes\\.shp +%1").arg(sha256(TestPaths::sampleData(u"/mesa/crimes.shp"))))),
+             qPrintable(layout1));
     // The config shown is the file hashed, and holds the episode's settings.
     QFile configFile(ReportWriter::filesFolder(html) + QStringLiteral("/config.json"));
     QVERIFY(configFile.open(QIODevice::ReadOnly));
@@ -452,6 +477,29 @@ void TestStudioReport::reportWithTrainingRun()
     request.routes = RouteKind::PostStep;
     auto policy = TrainedPolicy::load(runDir, QString(), request.scenario, graph.observationSize(request.scenario), false);
     const EvaluationResult direct = EvaluationRunner::run(graph, request, *policy);
+    // The one-line result with a learned row beside the greedy ones: each number is the best W3
+    // of its rows with the report's N, as printed, in whole percent.
+    {
+        ReportContent content;
+        content.scenario.agents = 3;
+        content.table = m_window->evaluationDock()->model()->table();
+        QCOMPARE(request.scenario.agents, 3);
+        content.table.addRow(ComparisonRow::fromEvaluation(QStringLiteral("VDPPO"), QStringLiteral("3"), direct));
+        std::optional<double> learned, greedy;
+        for (const ComparisonRow &row : content.table.rows()) {
+            if (row.agents != 3 || !row.w[0])
+                continue;
+            std::optional<double> &best = row.method == QLatin1String("Greedy") ? greedy : learned;
+            best = std::max(best.value_or(0.0), std::round(*row.w[0] * 1000.0) / 1000.0);
+        }
+        QVERIFY(learned && greedy);
+        const ReportWriter::Headline h = ReportWriter::headline(content);
+        QCOMPARE(h.method, QStringLiteral("VDPPO"));
+        QCOMPARE(h.learned, std::optional<int>(qRound(*learned * 100.0)));
+        QCOMPARE(h.greedy, std::optional<int>(qRound(*greedy * 100.0)));
+        QCOMPARE(h.text, QStringLiteral("VDPPO covers %1 % of the top 3 % crime cells per shift; the greedy baseline %2 %.")
+                             .arg(*h.learned).arg(*h.greedy));
+    }
     QCOMPARE(page.sheets.size(), agents);
     for (int i = 0; i < agents; ++i) {
         const QList<QStringList> &rows = page.sheets.value(i + 1);
@@ -466,6 +514,45 @@ void TestStudioReport::reportWithTrainingRun()
     QFile config(ReportWriter::filesFolder(base + QStringLiteral(".html")) + QStringLiteral("/config.json"));
     QVERIFY(config.open(QIODevice::ReadOnly));
     QVERIFY(QJsonDocument::fromJson(config.readAll()).object().contains(QStringLiteral("run")));
+    // A finished run is named plainly; the same run marked canceled is labelled so, with its env
+    // steps (the last metrics line's) out of its budget (the settings' total_env_steps).
+    const QString finished = QStringLiteral("VDPPO run %1").arg(QDir::toNativeSeparators(runDir));
+    QVERIFY2(page.text.contains(finished), qPrintable(finished));
+    QVERIFY(!page.text.contains(QStringLiteral("canceled:")));
+    long long lastSteps = -1;
+    {
+        QFile metrics(runDir + QStringLiteral("/metrics.jsonl"));
+        QVERIFY(metrics.open(QIODevice::ReadOnly));
+        for (const QByteArray &line : metrics.readAll().split('\n')) {
+            const QJsonObject o = QJsonDocument::fromJson(line).object();
+            if (o.value(QStringLiteral("type")).toString() == QLatin1String("iteration"))
+                lastSteps = std::max(lastSteps, static_cast<long long>(o.value(QStringLiteral("env_steps")).toDouble()));
+        }
+    }
+    QVERIFY(lastSteps > 0);
+    // The tiny run reached its budget; a budget twice as large makes it a run stopped half-way.
+    const long long budget = 2 * patrol::testing::tinySettings(cellsPath, runDir, 2).learn.totalEnvSteps;
+    QCOMPARE(lastSteps, budget / 2);
+    {
+        QFile runConfig(runDir + QStringLiteral("/config.json"));
+        QVERIFY(runConfig.open(QIODevice::ReadOnly));
+        QJsonObject o = QJsonDocument::fromJson(runConfig.readAll()).object();
+        runConfig.close();
+        QJsonObject learn = o.value(QStringLiteral("learn")).toObject();
+        learn.insert(QStringLiteral("total_env_steps"), double(budget));
+        o.insert(QStringLiteral("learn"), learn);
+        QVERIFY(runConfig.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        runConfig.write(QJsonDocument(o).toJson());
+    }
+    RunStatusMarker canceled;
+    canceled.status = RunStatus::Canceled;
+    RunFolder(runDir).writeStatus(canceled);
+    const QString canceledBase = m_dir.filePath(QStringLiteral("canceled-run"));
+    QVERIFY(writeReport(canceledBase, options));
+    const QString label = QStringLiteral("VDPPO run %1, canceled: %2 of its %3 environment steps").arg(QDir::toNativeSeparators(runDir)).arg(lastSteps).arg(budget);
+    const Html canceledPage = parseHtml(canceledBase + QStringLiteral(".html"));
+    QVERIFY2(canceledPage.text.contains(label), qPrintable(label));
+    QVERIFY2(run(QStringLiteral("pdftotext"), {canceledBase + QStringLiteral(".pdf"), QStringLiteral("-")}).simplified().contains(label), qPrintable(label));
 }
 
 void TestStudioReport::longShiftSpansPages()
@@ -562,6 +649,33 @@ void TestStudioReport::noGridIsRefused()
     QVERIFY(failed.first().first().toString().contains(QStringLiteral("grid")));
     QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("nothing.pdf"))));
     delete window;
+}
+
+void TestStudioReport::projectNameIsFilledIn_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("projectPath");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("the project's own name") << QStringLiteral("Mesa, Arizona (GeoDaNet sample)") << QString()
+                                            << QStringLiteral("Mesa, Arizona (GeoDaNet sample)");
+    QTest::newRow("no name: the file's") << QString() << QStringLiteral("/data/Gothenburg centre.patrolproj") << QStringLiteral("Gothenburg centre");
+    QTest::newRow("no name, never saved") << QString() << QString() << QStringLiteral("Untitled");
+}
+
+void TestStudioReport::projectNameIsFilledIn()
+{
+    QFETCH(QString, name);
+    QFETCH(QString, projectPath);
+    QFETCH(QString, expected);
+    StudioProject project = m_window->session()->project();
+    project.name = name;
+    ReportOptions options;
+    options.useRun = false;
+    options.projectPath = projectPath;
+    const ReportRequest request = ReportRequestFactory::fromProject(project, m_window->session()->result(), TrainerSettings(),
+                                                                    ComparisonTable(), QString(), options);
+    QCOMPARE(request.projectName, expected);
+    QCOMPARE(ReportBuilder::build(request).projectName, expected);
 }
 
 QTEST_MAIN(TestStudioReport)

@@ -350,7 +350,7 @@ void TestTrainCli::secondTrainOnOneFolderFails()
             first.waitForFinished(30000);
         }
     });
-    first.start(QStringLiteral(PATROL_BINARY_DIR "/patrol"), args);
+    first.start(TestPaths::binaryDir(u"/patrol"), args);
     QVERIFY(first.waitForStarted());
     // Running, with a checkpoint a --resume could take.
     QTRY_VERIFY_WITH_TIMEOUT(QFile(runDir + QStringLiteral("/timing.jsonl")).size() > 0 && QFile::exists(patrol::Trainer::checkpointPath(runDir)), 60000);

@@ -37,67 +37,77 @@
 <context>
     <name>patrol::MapRenderer</name>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="483"/>
+        <location filename="../widgets/MapRenderer.cpp" line="515"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="483"/>
+        <location filename="../widgets/MapRenderer.cpp" line="515"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="519"/>
+        <location filename="../widgets/MapRenderer.cpp" line="551"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="539"/>
+        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <source>σ: expected crime weight per shift (log scale)</source>
+        <translation>σ: peso esperado de delitos por turno (escala logarítmica)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <source>σ: expected crime weight per shift</source>
+        <translation>σ: peso esperado de delitos por turno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="602"/>
+        <source>Padding cell, outside the zone (%1)</source>
+        <translation>Celda de relleno, fuera de la zona (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="608"/>
         <source>Other (%1)</source>
         <translation>Otros (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="539"/>
+        <location filename="../widgets/MapRenderer.cpp" line="608"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="541"/>
+        <location filename="../widgets/MapRenderer.cpp" line="610"/>
         <source>Crime, kept (%1)</source>
         <translation>Delito, conservado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="545"/>
+        <location filename="../widgets/MapRenderer.cpp" line="613"/>
+        <source>Crime (%1)</source>
+        <translation>Delito (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="616"/>
         <source>Crime, dropped (%1)</source>
         <translation>Delito, descartado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="547"/>
+        <location filename="../widgets/MapRenderer.cpp" line="619"/>
         <source>Crime, filtered out (%1)</source>
         <translation>Delito, excluido por el filtro (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="550"/>
+        <location filename="../widgets/MapRenderer.cpp" line="622"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="552"/>
+        <location filename="../widgets/MapRenderer.cpp" line="624"/>
         <source>Top %1 cells</source>
         <translation>Las %1 celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
-        <source>σ (est), log scale</source>
-        <translation>σ (est), escala logarítmica</translation>
-    </message>
-    <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
-        <source>σ (est)</source>
-        <translation>σ (est)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/MapRenderer.cpp" line="556"/>
+        <location filename="../widgets/MapRenderer.cpp" line="590"/>
         <source>Data (no grid yet)</source>
         <translation>Datos (aún sin cuadrícula)</translation>
     </message>
@@ -127,9 +137,6 @@
         <source>Cannot close the zone: the edge from vertex %1 back to vertex 1 would cross edge %2–%3</source>
         <translation>No se puede cerrar la zona: el lado del vértice %1 al vértice 1 cortaría el lado %2–%3</translation>
     </message>
-</context>
-<context>
-    <name>patrol::studio</name>
 </context>
 <context>
     <name>patrol::studio::AddZoneCommand</name>
@@ -284,27 +291,32 @@
         <translation>Último día contado (incluido)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="170"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="171"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="175"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="176"/>
         <source>%1 (not in the data)</source>
         <translation>%1 (no está en los datos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="196"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="203"/>
+        <source>No crimes loaded yet: open a crimes file to filter them by type or date.</source>
+        <translation>Aún no hay delitos cargados: abra un archivo de delitos para filtrarlos por tipo o fecha.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="207"/>
         <source>The crimes have no type field; a date range still applies when they have dates.</source>
         <translation>Los delitos no tienen campo de tipo; un intervalo de fechas se aplica igualmente si tienen fechas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="213"/>
         <source>all types</source>
         <translation>todos los tipos</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="202"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="213"/>
         <source>%n type(s)</source>
         <translation>
             <numerusform>%n tipo</numerusform>
@@ -312,32 +324,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="204"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="215"/>
         <source>all types (none checked: a filter must keep at least one type)</source>
         <translation>todos los tipos (ninguno marcado: un filtro debe conservar al menos un tipo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="205"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="216"/>
         <source>any date</source>
         <translation>cualquier fecha</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="207"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="218"/>
         <source>%1 to %2</source>
         <translation>del %1 al %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="209"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="220"/>
         <source>from %1</source>
         <translation>desde el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="211"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="222"/>
         <source>up to %1</source>
         <translation>hasta el %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/CrimeFilterPanel.cpp" line="212"/>
+        <location filename="../app/studio/CrimeFilterPanel.cpp" line="223"/>
         <source>σ counts %1, %2.</source>
         <translation>σ cuenta %1, %2.</translation>
     </message>
@@ -802,6 +814,19 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::HelpWindow</name>
+    <message>
+        <location filename="../app/studio/HelpWindow.cpp" line="22"/>
+        <source>PatrolStudio User Guide</source>
+        <translation>Guía del usuario de PatrolStudio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/HelpWindow.cpp" line="37"/>
+        <source>&lt;p&gt;The user guide is not installed: %1 cannot be read.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;La guía del usuario no está instalada: no se puede leer %1.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::LayersDock</name>
     <message>
         <location filename="../app/studio/LayersDock.cpp" line="17"/>
@@ -864,12 +889,27 @@
         <translation>Mapa de calor:</translation>
     </message>
     <message>
+        <location filename="../app/studio/LayersDock.cpp" line="55"/>
+        <source>Show over the &amp;grid</source>
+        <translation>Mostrar sobre la &amp;cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="56"/>
+        <source>Draw the crime points on top of a built grid as well (they are always shown before)</source>
+        <translation>Dibujar los puntos de delito también sobre una cuadrícula construida (antes de construirla siempre se muestran)</translation>
+    </message>
+    <message>
         <location filename="../app/studio/LayersDock.cpp" line="57"/>
+        <source>Crimes:</source>
+        <translation>Delitos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="60"/>
         <source>How many cells of highest σ the top-ψ layer outlines</source>
         <translation>Cuántas celdas de mayor σ resalta la capa top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="58"/>
+        <location filename="../app/studio/LayersDock.cpp" line="61"/>
         <source>Top &amp;ψ:</source>
         <translation>Top &amp;ψ:</translation>
     </message>
@@ -922,12 +962,12 @@
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="507"/>
+        <location filename="../app/studio/MainWindow.cpp" line="510"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="527"/>
+        <location filename="../app/studio/MainWindow.cpp" line="530"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
@@ -971,24 +1011,24 @@ Recover them from the autosave of %2?</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="457"/>
+        <location filename="../app/studio/MainWindow.cpp" line="460"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
         <location filename="../app/studio/MainWindow.cpp" line="398"/>
-        <location filename="../app/studio/MainWindow.cpp" line="484"/>
-        <location filename="../app/studio/MainWindow.cpp" line="526"/>
+        <location filename="../app/studio/MainWindow.cpp" line="487"/>
+        <location filename="../app/studio/MainWindow.cpp" line="529"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="475"/>
+        <location filename="../app/studio/MainWindow.cpp" line="478"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="476"/>
+        <location filename="../app/studio/MainWindow.cpp" line="479"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
@@ -1614,12 +1654,17 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportRequestFactory</name>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="15"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="17"/>
         <source>Report: there is no grid with zone cells yet; build the grid first</source>
         <translation>Informe: aún no hay una cuadrícula con celdas de zona; construya primero la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReportRequestFactory.cpp" line="30"/>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="20"/>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReportRequestFactory.cpp" line="34"/>
         <source>Report: the run folder %1 has no readable config.json</source>
         <translation>Informe: la carpeta del entrenamiento %1 no tiene un config.json legible</translation>
     </message>
@@ -1911,244 +1956,285 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="492"/>
-        <location filename="../app/report/ReportWriter.cpp" line="578"/>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="591"/>
+        <location filename="../app/report/ReportWriter.cpp" line="800"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="537"/>
+        <location filename="../app/report/ReportWriter.cpp" line="542"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="542"/>
-        <location filename="../app/report/ReportWriter.cpp" line="715"/>
+        <location filename="../app/report/ReportWriter.cpp" line="547"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="544"/>
-        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <location filename="../app/report/ReportWriter.cpp" line="549"/>
+        <location filename="../app/report/ReportWriter.cpp" line="785"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="546"/>
-        <location filename="../app/report/ReportWriter.cpp" line="566"/>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
-        <location filename="../app/report/ReportWriter.cpp" line="792"/>
+        <location filename="../app/report/ReportWriter.cpp" line="551"/>
+        <location filename="../app/report/ReportWriter.cpp" line="573"/>
+        <location filename="../app/report/ReportWriter.cpp" line="579"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="861"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="546"/>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="551"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="549"/>
-        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="554"/>
+        <location filename="../app/report/ReportWriter.cpp" line="791"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="552"/>
-        <location filename="../app/report/ReportWriter.cpp" line="727"/>
+        <location filename="../app/report/ReportWriter.cpp" line="557"/>
+        <location filename="../app/report/ReportWriter.cpp" line="796"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="556"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="561"/>
+        <location filename="../app/report/ReportWriter.cpp" line="854"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="558"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="563"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="558"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="563"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="559"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="564"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="560"/>
-        <location filename="../app/report/ReportWriter.cpp" line="789"/>
+        <location filename="../app/report/ReportWriter.cpp" line="565"/>
+        <location filename="../app/report/ReportWriter.cpp" line="858"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="572"/>
+        <location filename="../app/report/ReportWriter.cpp" line="585"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="582"/>
+        <location filename="../app/report/ReportWriter.cpp" line="597"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="584"/>
-        <location filename="../app/report/ReportWriter.cpp" line="732"/>
+        <location filename="../app/report/ReportWriter.cpp" line="598"/>
+        <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
+        <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="601"/>
+        <location filename="../app/report/ReportWriter.cpp" line="801"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="600"/>
-        <location filename="../app/report/ReportWriter.cpp" line="735"/>
+        <location filename="../app/report/ReportWriter.cpp" line="617"/>
+        <location filename="../app/report/ReportWriter.cpp" line="804"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="601"/>
-        <location filename="../app/report/ReportWriter.cpp" line="735"/>
+        <location filename="../app/report/ReportWriter.cpp" line="713"/>
+        <location filename="../app/report/ReportWriter.cpp" line="722"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
-        <location filename="../app/report/ReportWriter.cpp" line="736"/>
+        <location filename="../app/report/ReportWriter.cpp" line="620"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
-        <location filename="../app/report/ReportWriter.cpp" line="736"/>
+        <location filename="../app/report/ReportWriter.cpp" line="620"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="604"/>
-        <location filename="../app/report/ReportWriter.cpp" line="737"/>
+        <location filename="../app/report/ReportWriter.cpp" line="621"/>
+        <location filename="../app/report/ReportWriter.cpp" line="806"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="618"/>
+        <location filename="../app/report/ReportWriter.cpp" line="635"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="618"/>
-        <location filename="../app/report/ReportWriter.cpp" line="743"/>
+        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="812"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="636"/>
-        <location filename="../app/report/ReportWriter.cpp" line="760"/>
+        <location filename="../app/report/ReportWriter.cpp" line="653"/>
+        <location filename="../app/report/ReportWriter.cpp" line="829"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="637"/>
+        <location filename="../app/report/ReportWriter.cpp" line="654"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="654"/>
-        <location filename="../app/report/ReportWriter.cpp" line="763"/>
+        <location filename="../app/report/ReportWriter.cpp" line="671"/>
+        <location filename="../app/report/ReportWriter.cpp" line="832"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="665"/>
-        <location filename="../app/report/ReportWriter.cpp" line="770"/>
+        <location filename="../app/report/ReportWriter.cpp" line="682"/>
+        <location filename="../app/report/ReportWriter.cpp" line="839"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="665"/>
+        <location filename="../app/report/ReportWriter.cpp" line="682"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="708"/>
+        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="717"/>
+        <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="718"/>
+        <source>%1 run %2, failed: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <source>%1 run %2, still training: %3 of its %4 environment steps</source>
+        <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="750"/>
+        <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
+        <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="752"/>
+        <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
+        <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="754"/>
+        <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
+        <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="777"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="800"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="760"/>
+        <location filename="../app/report/ReportWriter.cpp" line="829"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="794"/>
+        <location filename="../app/report/ReportWriter.cpp" line="863"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="834"/>
-        <location filename="../app/report/ReportWriter.cpp" line="841"/>
-        <location filename="../app/report/ReportWriter.cpp" line="851"/>
+        <location filename="../app/report/ReportWriter.cpp" line="903"/>
+        <location filename="../app/report/ReportWriter.cpp" line="910"/>
+        <location filename="../app/report/ReportWriter.cpp" line="920"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="835"/>
+        <location filename="../app/report/ReportWriter.cpp" line="904"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="906"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="842"/>
+        <location filename="../app/report/ReportWriter.cpp" line="911"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="844"/>
+        <location filename="../app/report/ReportWriter.cpp" line="913"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="843"/>
-        <location filename="../app/report/ReportWriter.cpp" line="845"/>
+        <location filename="../app/report/ReportWriter.cpp" line="912"/>
+        <location filename="../app/report/ReportWriter.cpp" line="914"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="836"/>
+        <location filename="../app/report/ReportWriter.cpp" line="905"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="846"/>
+        <location filename="../app/report/ReportWriter.cpp" line="915"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="847"/>
+        <location filename="../app/report/ReportWriter.cpp" line="916"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="852"/>
+        <location filename="../app/report/ReportWriter.cpp" line="921"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="859"/>
+        <location filename="../app/report/ReportWriter.cpp" line="928"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -2587,404 +2673,409 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioActions</name>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="62"/>
+        <location filename="../app/studio/StudioActions.cpp" line="64"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="63"/>
+        <location filename="../app/studio/StudioActions.cpp" line="65"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="64"/>
+        <location filename="../app/studio/StudioActions.cpp" line="66"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="66"/>
+        <location filename="../app/studio/StudioActions.cpp" line="68"/>
         <source>New S&amp;ynthetic City…</source>
         <translation>Nueva ciudad sin&amp;tética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="67"/>
+        <location filename="../app/studio/StudioActions.cpp" line="69"/>
         <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
         <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="69"/>
+        <location filename="../app/studio/StudioActions.cpp" line="71"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="71"/>
+        <location filename="../app/studio/StudioActions.cpp" line="73"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="71"/>
-        <location filename="../app/studio/StudioActions.cpp" line="79"/>
-        <location filename="../app/studio/StudioActions.cpp" line="86"/>
+        <location filename="../app/studio/StudioActions.cpp" line="73"/>
+        <location filename="../app/studio/StudioActions.cpp" line="81"/>
+        <location filename="../app/studio/StudioActions.cpp" line="88"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="75"/>
+        <location filename="../app/studio/StudioActions.cpp" line="77"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="79"/>
+        <location filename="../app/studio/StudioActions.cpp" line="81"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="83"/>
+        <location filename="../app/studio/StudioActions.cpp" line="85"/>
         <source>Save Project &amp;As…</source>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="85"/>
+        <location filename="../app/studio/StudioActions.cpp" line="87"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="90"/>
+        <location filename="../app/studio/StudioActions.cpp" line="92"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="94"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="94"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <location filename="../app/studio/StudioActions.cpp" line="98"/>
         <source>&amp;Report…</source>
         <translation>&amp;Informe…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="96"/>
+        <location filename="../app/studio/StudioActions.cpp" line="98"/>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="97"/>
+        <location filename="../app/studio/StudioActions.cpp" line="99"/>
         <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
         <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <location filename="../app/studio/StudioActions.cpp" line="101"/>
         <source>Report</source>
         <translation>Informe</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <location filename="../app/studio/StudioActions.cpp" line="101"/>
         <source>report.pdf</source>
         <translation>informe.pdf</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="100"/>
+        <location filename="../app/studio/StudioActions.cpp" line="102"/>
         <source>PDF and HTML report (*.pdf)</source>
         <translation>Informe PDF y HTML (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="104"/>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <location filename="../app/studio/StudioActions.cpp" line="108"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="110"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="110"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="110"/>
+        <location filename="../app/studio/StudioActions.cpp" line="112"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="126"/>
+        <location filename="../app/studio/StudioActions.cpp" line="128"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="127"/>
+        <location filename="../app/studio/StudioActions.cpp" line="129"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="131"/>
+        <location filename="../app/studio/StudioActions.cpp" line="133"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="133"/>
+        <location filename="../app/studio/StudioActions.cpp" line="135"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="137"/>
+        <location filename="../app/studio/StudioActions.cpp" line="139"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="145"/>
+        <location filename="../app/studio/StudioActions.cpp" line="147"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="146"/>
+        <location filename="../app/studio/StudioActions.cpp" line="148"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="148"/>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="152"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="152"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="157"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="157"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="159"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="165"/>
+        <location filename="../app/studio/StudioActions.cpp" line="167"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="174"/>
+        <location filename="../app/studio/StudioActions.cpp" line="176"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <location filename="../app/studio/StudioActions.cpp" line="177"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="175"/>
+        <location filename="../app/studio/StudioActions.cpp" line="177"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="176"/>
+        <location filename="../app/studio/StudioActions.cpp" line="178"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="180"/>
+        <location filename="../app/studio/StudioActions.cpp" line="182"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="183"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="184"/>
+        <location filename="../app/studio/StudioActions.cpp" line="186"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <location filename="../app/studio/StudioActions.cpp" line="192"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="190"/>
+        <location filename="../app/studio/StudioActions.cpp" line="192"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <location filename="../app/studio/StudioActions.cpp" line="198"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="196"/>
+        <location filename="../app/studio/StudioActions.cpp" line="198"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="203"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="205"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="205"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="204"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="214"/>
+        <location filename="../app/studio/StudioActions.cpp" line="216"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="215"/>
+        <location filename="../app/studio/StudioActions.cpp" line="217"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="224"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="223"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="235"/>
+        <location filename="../app/studio/StudioActions.cpp" line="237"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="236"/>
+        <location filename="../app/studio/StudioActions.cpp" line="238"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="238"/>
+        <location filename="../app/studio/StudioActions.cpp" line="240"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="239"/>
+        <location filename="../app/studio/StudioActions.cpp" line="241"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../app/studio/StudioActions.cpp" line="245"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guía del usuario</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="257"/>
         <source>&amp;Teaching Mode</source>
         <translation>&amp;Modo de enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="254"/>
+        <location filename="../app/studio/StudioActions.cpp" line="266"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="271"/>
+        <location filename="../app/studio/StudioActions.cpp" line="283"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -3555,104 +3646,104 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
-        <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
+        <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. Its vertical axis is the reward of a whole shift, summed over all patrols and all 50 steps (the mean over the shifts played since the last point, with the lowest and highest as a band): the higher it is, the more crime value the patrols reached together. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Su eje vertical es la recompensa de un turno completo, sumada sobre todas las patrullas y los 50 pasos (la media de los turnos jugados desde el punto anterior, con el mínimo y el máximo como banda): cuanto más alta, más valor delictivo alcanzaron juntas las patrullas. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="134"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="135"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="139"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="137"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="140"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="138"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="141"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="141"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="144"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="201"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="204"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="205"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="211"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="215"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="218"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="229"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="232"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="238"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="241"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="244"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="247"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="252"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="273"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="255"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="276"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="284"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="287"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="290"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="304"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="293"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="292"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="306"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="295"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="309"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="315"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="318"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

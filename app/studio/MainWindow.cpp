@@ -444,9 +444,12 @@ bool MainWindow::exportMap(const QString &path)
 bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
 {
     ReportRequest request;
+    // A project without a name is called after its file in the report.
+    ReportOptions withPath = options;
+    withPath.projectPath = m_session->projectPath();
     try {
         request = ReportRequestFactory::fromProject(m_session->project(), m_session->result(), m_training->settings(),
-                                                    m_evaluation->model()->table(), m_session->training()->currentRunDir(), options);
+                                                    m_evaluation->model()->table(), m_session->training()->currentRunDir(), withPath);
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;
