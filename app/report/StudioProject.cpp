@@ -7,7 +7,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 namespace patrol::studio {
 
@@ -222,11 +221,8 @@ StudioProject StudioProject::load(const QString &path)
 
 void StudioProject::save(const QString &path) const
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("project file %1: cannot be written (%2)").arg(path, file.errorString()));
-    file.write(QJsonDocument(toJson(QFileInfo(path).absoluteDir())).toJson(QJsonDocument::Indented));
-    commitSaveFile(file, QStringLiteral("project file %1: cannot be written").arg(path));
+    writeFileAtomically(path, QJsonDocument(toJson(QFileInfo(path).absoluteDir())).toJson(QJsonDocument::Indented),
+                        QStringLiteral("project file %1: cannot be written").arg(path));
 }
 
 bool operator==(const StudioProject &a, const StudioProject &b)

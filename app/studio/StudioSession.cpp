@@ -16,7 +16,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QUndoStack>
@@ -32,9 +31,6 @@ constexpr int kRecentProjects = 8;
 // The statistics as "key,value" rows: a spreadsheet opens them without a JSON reader.
 void writeStatisticsCsv(const GridBuildResult &result, const QString &path)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("statistics file %1: cannot be written (%2)").arg(path, file.errorString()));
     const QJsonObject stats = result.statistics.toJson();
     QByteArray csv("key,value\n");
     for (auto it = stats.begin(); it != stats.end(); ++it) {
@@ -49,8 +45,7 @@ void writeStatisticsCsv(const GridBuildResult &result, const QString &path)
                                                                               : shortestDouble(d);
         csv += it.key().toUtf8() + ',' + (value.contains(',') ? '"' + value + '"' : value) + '\n';
     }
-    file.write(csv);
-    commitSaveFile(file, QStringLiteral("statistics file %1: cannot be written").arg(path));
+    writeFileAtomically(path, csv, QStringLiteral("statistics file %1: cannot be written").arg(path));
 }
 
 void writeGrid(const GridBuildResult &result, const QString &path, const QString &suffix)
