@@ -23,6 +23,7 @@ function(patrol_ccache_pch target)
 endfunction()
 
 include(GNUInstallDirs)
+include(cmake/UnityBuild.cmake)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent PrintSupport Svg Test LinguistTools)
 find_package(Torch REQUIRED)

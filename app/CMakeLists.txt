@@ -18,6 +18,7 @@ include(cli/synth.cmake OPTIONAL)
 include(cli/study.cmake OPTIONAL)
 include(cli/report.cmake OPTIONAL)
 include(studio/studio.cmake OPTIONAL)
+patrol_unity_build(patrol_app BATCH_SIZE 8)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_app PUBLIC patrol_options patrol_core patrol_render patrol_report patrol_widgets Qt6::Widgets Qt6::Concurrent)
 # Every unit of the studio parses Qt Widgets, most of them QCustomPlot too: once, precompiled.

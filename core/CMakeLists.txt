@@ -5,6 +5,7 @@ add_library(patrol_core SHARED
   Feedback.cpp Feedback.h
   PartialFile.cpp PartialFile.h
   SafeWrite.cpp SafeWrite.h
+  JsonFields.cpp JsonFields.h
   MachineLimits.cpp MachineLimits.h
   GridCell.h
   PatrolError.h
@@ -16,6 +17,7 @@ include(learn/sources.cmake OPTIONAL)
 include(synth/sources.cmake OPTIONAL)
 include(eval/sources.cmake OPTIONAL)
 include(report/sources.cmake OPTIONAL)
+patrol_unity_build(patrol_core BATCH_SIZE 8)
 
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_core

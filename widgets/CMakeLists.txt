@@ -9,6 +9,7 @@ add_library(patrol_render SHARED
   ReplayOverlay.cpp ReplayOverlay.h
 )
 target_include_directories(patrol_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+patrol_unity_build(patrol_render)
 target_link_libraries(patrol_render PUBLIC patrol_options patrol_core Qt6::Gui)
 
 # patrol_widgets: the map view and its tools.
@@ -23,4 +24,5 @@ add_library(patrol_widgets SHARED
   ZoneSelectTool.cpp ZoneSelectTool.h
 )
 target_include_directories(patrol_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+patrol_unity_build(patrol_widgets)
 target_link_libraries(patrol_widgets PUBLIC patrol_options patrol_core patrol_render Qt6::Gui Qt6::Widgets Qt6::Concurrent Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)

@@ -80,7 +80,7 @@ double EvaluateCommand::toNumber(const QString &flag, const QString &text)
     bool ok = false;
     const double v = text.toDouble(&ok);
     if (!ok || !std::isfinite(v))
-        throw PatrolError(QStringLiteral("%1: expected a number, got \"%2\"").arg(flag, text));
+        throw PatrolError(QStringLiteral("%1: expected a finite number, got \"%2\"").arg(flag, text));
     return v;
 }
 

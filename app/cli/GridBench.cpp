@@ -144,7 +144,7 @@ void writeSyntheticCity(const QString &folder, GridRequest &request)
     request.zone.layer = QStringLiteral("zone");
 }
 
-int run(const QStringList &arguments)
+int runGridBench(const QStringList &arguments)
 {
     QTextStream out(stdout);
     QTextStream err(stderr);
@@ -243,7 +243,7 @@ int run(const QStringList &arguments)
 
 BenchmarkEntry gridBenchmark()
 {
-    return {QStringLiteral("grid"), QStringLiteral("Grid building: Mesa and a synthetic 150 km² city"), &run};
+    return {QStringLiteral("grid"), QStringLiteral("Grid building: Mesa and a synthetic 150 km² city"), &runGridBench};
 }
 
 } // namespace patrol::cli

@@ -78,7 +78,7 @@ double medianMs(int repeats, F &&f)
     return t[t.size() / 2];
 }
 
-int run(const QStringList &arguments)
+int runMapBench(const QStringList &arguments)
 {
     QTextStream out(stdout);
     if (arguments.contains(QLatin1String("--help"))) {
@@ -160,7 +160,7 @@ int run(const QStringList &arguments)
 
 cli::BenchmarkEntry mapBenchmark()
 {
-    return {QStringLiteral("map"), QStringLiteral("Map frame times on a synthetic 60,000-cell city"), run};
+    return {QStringLiteral("map"), QStringLiteral("Map frame times on a synthetic 60,000-cell city"), runMapBench};
 }
 
 } // namespace patrol::studio

@@ -1,6 +1,7 @@
 #include "SynthCommand.h"
 
 #include "Feedback.h"
+#include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
 #include "synth/SyntheticCity.h"
@@ -18,29 +19,12 @@ namespace patrol::cli {
 
 namespace {
 
-QString takeValue(const QStringList &args, int &k)
-{
-    const QString flag = args[k];
-    if (k + 1 >= args.size())
-        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
-    return args[++k];
-}
-
 long long toInteger(const QString &flag, const QString &text)
 {
     bool ok = false;
     const long long v = text.toLongLong(&ok);
     if (!ok)
         throw PatrolError(QStringLiteral("%1: expected an integer, got \"%2\"").arg(flag, text));
-    return v;
-}
-
-double toNumber(const QString &flag, const QString &text)
-{
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw PatrolError(QStringLiteral("%1: expected a number, got \"%2\"").arg(flag, text));
     return v;
 }
 
@@ -89,7 +73,7 @@ SyntheticCityConfig SynthCommand::parse(const QStringList &args, QString &outPat
     // The preset and --config come first, whatever their position, so single flags override them.
     for (int k = 0; k < args.size(); ++k) {
         if (args[k] == QLatin1String("--preset")) {
-            const QString p = takeValue(args, k);
+            const QString p = EvaluateCommand::takeValue(args, k);
             if (p == QLatin1String("classroom"))
                 c = SyntheticCityConfig::classroom();
             else if (p == QLatin1String("large"))
@@ -100,7 +84,7 @@ SyntheticCityConfig SynthCommand::parse(const QStringList &args, QString &outPat
     }
     for (int k = 0; k < args.size(); ++k) {
         if (args[k] == QLatin1String("--config")) {
-            const QString path = takeValue(args, k);
+            const QString path = EvaluateCommand::takeValue(args, k);
             QFile file(path);
             if (!file.open(QIODevice::ReadOnly))
                 throw PatrolError(QStringLiteral("--config %1: cannot read the file: %2").arg(path, file.errorString()));
@@ -121,67 +105,67 @@ SyntheticCityConfig SynthCommand::parse(const QStringList &args, QString &outPat
         if (a == QLatin1String("--preset") || a == QLatin1String("--config"))
             ++k;
         else if (a == QLatin1String("--out"))
-            outPath = takeValue(args, k);
+            outPath = EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--json"))
             json = true;
         else if (a == QLatin1String("--cells"))
             ++k; // read by run()
         else if (a == QLatin1String("--blocks-x"))
-            c.blocksX = clampedInt(a, takeValue(args, k));
+            c.blocksX = clampedInt(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--blocks-y"))
-            c.blocksY = clampedInt(a, takeValue(args, k));
+            c.blocksY = clampedInt(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--spacing"))
-            c.blockSpacing = toNumber(a, takeValue(args, k));
+            c.blockSpacing = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--removed"))
-            c.removedFraction = toNumber(a, takeValue(args, k));
+            c.removedFraction = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--removed-block")) {
-            const QString v = takeValue(args, k);
+            const QString v = EvaluateCommand::takeValue(args, k);
             const QStringList parts = v.split(QLatin1Char(','));
             if (parts.size() != 2)
                 throw PatrolError(QStringLiteral("--removed-block: expected I,J (block column and row), got \"%1\"").arg(v));
             removed.emplace_back(clampedInt(a, parts[0].trimmed()), clampedInt(a, parts[1].trimmed()));
         } else if (a == QLatin1String("--hotspots"))
-            c.hotspots = clampedInt(a, takeValue(args, k));
+            c.hotspots = clampedInt(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--spread"))
-            c.hotspotSpread = toNumber(a, takeValue(args, k));
+            c.hotspotSpread = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--crimes"))
-            c.crimes = clampedInt(a, takeValue(args, k));
+            c.crimes = clampedInt(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--background"))
-            c.backgroundShare = toNumber(a, takeValue(args, k));
+            c.backgroundShare = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--types")) {
-            const QString v = takeValue(args, k);
+            const QString v = EvaluateCommand::takeValue(args, k);
             c.crimeTypes.clear();
             for (const QString &item : v.split(QLatin1Char(','))) {
                 const QStringList parts = item.split(QLatin1Char(':'));
                 if (parts.size() > 2)
                     throw PatrolError(QStringLiteral("--types: expected TYPE[:WEIGHT],..., such as theft:3,burglary:1, got \"%1\"").arg(v));
-                c.crimeTypes.push_back({parts[0].trimmed(), parts.size() == 2 ? toNumber(a, parts[1].trimmed()) : 1.0});
+                c.crimeTypes.push_back({parts[0].trimmed(), parts.size() == 2 ? EvaluateCommand::toNumber(a, parts[1].trimmed()) : 1.0});
             }
         } else if (a == QLatin1String("--type-boost"))
-            c.hotspotTypeBoost = toNumber(a, takeValue(args, k));
+            c.hotspotTypeBoost = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--date-from"))
-            c.dateFrom = takeValue(args, k);
+            c.dateFrom = EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--date-to"))
-            c.dateTo = takeValue(args, k);
+            c.dateTo = EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--seed")) {
-            const QString v = takeValue(args, k);
+            const QString v = EvaluateCommand::takeValue(args, k);
             bool ok = false;
             c.seed = v.toULongLong(&ok);
             if (!ok)
                 throw PatrolError(QStringLiteral("--seed: expected a non-negative integer, got \"%1\"").arg(v));
         } else if (a == QLatin1String("--origin")) {
-            const QString v = takeValue(args, k);
+            const QString v = EvaluateCommand::takeValue(args, k);
             const QStringList parts = v.split(QLatin1Char(','));
             if (parts.size() != 2)
                 throw PatrolError(QStringLiteral("--origin: expected X,Y, got \"%1\"").arg(v));
-            c.originX = toNumber(a, parts[0].trimmed());
-            c.originY = toNumber(a, parts[1].trimmed());
+            c.originX = EvaluateCommand::toNumber(a, parts[0].trimmed());
+            c.originY = EvaluateCommand::toNumber(a, parts[1].trimmed());
         } else if (a == QLatin1String("--epsg"))
-            c.epsg = clampedInt(a, takeValue(args, k));
+            c.epsg = clampedInt(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--margin"))
-            c.zoneMargin = toNumber(a, takeValue(args, k));
+            c.zoneMargin = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--zone-name"))
-            c.zoneName = takeValue(args, k);
+            c.zoneName = EvaluateCommand::takeValue(args, k);
         else
             throw PatrolError(QStringLiteral("%1: unknown option (see patrol synth --help)").arg(a));
     }

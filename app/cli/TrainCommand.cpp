@@ -3,6 +3,7 @@
 #include "CliCommand.h"
 
 #include "Feedback.h"
+#include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "learn/RunFolder.h"
 
@@ -49,27 +50,10 @@ void catchStopSignals(bool on)
 // finished run (0) and resume it.
 constexpr int kInterruptedExitCode = 130;
 
-QString takeValue(const QStringList &args, int &k)
-{
-    const QString flag = args[k];
-    if (k + 1 >= args.size())
-        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
-    return args[++k];
-}
-
-double toNumber(const QString &flag, const QString &text)
-{
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw PatrolError(QStringLiteral("%1: expected a finite number, got \"%2\"").arg(flag, text));
-    return v;
-}
-
 // A budget is a whole number of env steps that the iteration count can hold: 9e18 would overflow.
 long long toEnvSteps(const QString &flag, const QString &text)
 {
-    const double v = toNumber(flag, text);
+    const double v = EvaluateCommand::toNumber(flag, text);
     if (v < 1 || v > static_cast<double>(LearnConfig::kMaxEnvSteps) || v != std::floor(v))
         throw PatrolError(QStringLiteral("%1: expected a whole number of env steps from 1 to %2, got \"%3\"")
                               .arg(flag)
@@ -132,7 +116,7 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
     QString preset = QStringLiteral("lean");
     for (int k = 0; k < args.size(); ++k)
         if (args[k] == QLatin1String("--preset"))
-            preset = takeValue(args, k);
+            preset = EvaluateCommand::takeValue(args, k);
     s.learn = LearnConfig::fromPreset(preset);
     QStringList overrides;
     for (int k = 0; k < args.size(); ++k) {
@@ -140,54 +124,54 @@ TrainerSettings TrainCommand::parseSettings(const QStringList &args, bool requir
         if (a == QLatin1String("--preset"))
             ++k;
         else if (a == QLatin1String("--cells"))
-            s.cellsPath = takeValue(args, k);
+            s.cellsPath = EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--out"))
-            s.runDir = takeValue(args, k);
+            s.runDir = EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--algo"))
-            s.learn.algorithm = learnAlgorithmFromString(takeValue(args, k), QStringLiteral("--algo"));
+            s.learn.algorithm = learnAlgorithmFromString(EvaluateCommand::takeValue(args, k), QStringLiteral("--algo"));
         else if (a == QLatin1String("--mixer"))
-            s.learn.mixer = valueMixerFromString(takeValue(args, k), QStringLiteral("--mixer"));
+            s.learn.mixer = valueMixerFromString(EvaluateCommand::takeValue(args, k), QStringLiteral("--mixer"));
         else if (a == QLatin1String("--agents"))
-            s.scenario.agents = toInt(a, takeValue(args, k), 1);
+            s.scenario.agents = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--los"))
-            s.scenario.lineOfSight = toInt(a, takeValue(args, k), -1);
+            s.scenario.lineOfSight = toInt(a, EvaluateCommand::takeValue(args, k), -1);
         else if (a == QLatin1String("--init"))
-            s.scenario.start = startModeFromName(takeValue(args, k), QStringLiteral("--init"));
+            s.scenario.start = startModeFromName(EvaluateCommand::takeValue(args, k), QStringLiteral("--init"));
         else if (a == QLatin1String("--nu"))
-            s.scenario.nu = toNumber(a, takeValue(args, k));
+            s.scenario.nu = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--alpha"))
-            s.scenario.alpha = toNumber(a, takeValue(args, k));
+            s.scenario.alpha = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--eta"))
-            s.scenario.eta = toNumber(a, takeValue(args, k));
+            s.scenario.eta = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
         else if (a == QLatin1String("--env-steps")) {
-            s.learn.totalEnvSteps = toEnvSteps(a, takeValue(args, k));
+            s.learn.totalEnvSteps = toEnvSteps(a, EvaluateCommand::takeValue(args, k));
             s.budgetGiven = true;
         } else if (a == QLatin1String("--episodes"))
-            s.learn.episodesPerIteration = toInt(a, takeValue(args, k), 1);
+            s.learn.episodesPerIteration = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--epochs"))
-            s.learn.epochs = toInt(a, takeValue(args, k), 1);
+            s.learn.epochs = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--lr")) {
-            const QString text = takeValue(args, k);
-            s.learn.learningRate = toNumber(a, text);
+            const QString text = EvaluateCommand::takeValue(args, k);
+            s.learn.learningRate = EvaluateCommand::toNumber(a, text);
             if (!(s.learn.learningRate > 0))
                 throw PatrolError(QStringLiteral("--lr: expected a learning rate > 0, got \"%1\"").arg(text));
         } else if (a == QLatin1String("--eval-every"))
-            s.learn.evaluationEvery = toInt(a, takeValue(args, k), 1);
+            s.learn.evaluationEvery = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--checkpoint-every"))
-            s.learn.checkpointEvery = toInt(a, takeValue(args, k), 1);
+            s.learn.checkpointEvery = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--seed"))
-            s.seed = static_cast<unsigned long long>(toInt(a, takeValue(args, k), 0));
+            s.seed = static_cast<unsigned long long>(toInt(a, EvaluateCommand::takeValue(args, k), 0));
         else if (a == QLatin1String("--threads"))
-            s.threads = toInt(a, takeValue(args, k), 1);
+            s.threads = toInt(a, EvaluateCommand::takeValue(args, k), 1);
         else if (a == QLatin1String("--thread-split"))
-            s.threadSplit = threadSplitFromString(takeValue(args, k), a);
+            s.threadSplit = threadSplitFromString(EvaluateCommand::takeValue(args, k), a);
         else if (a == QLatin1String("--resume")) {
             s.resume = true; // `--resume RUN_DIR` or `--out RUN_DIR --resume`
             if (k + 1 < args.size() && !args[k + 1].startsWith(QLatin1String("--")))
                 s.runDir = args[++k];
         }
         else if (a == QLatin1String("--set"))
-            overrides << takeValue(args, k);
+            overrides << EvaluateCommand::takeValue(args, k);
         else if (a == QLatin1String("--json") || a == QLatin1String("--iterations"))
             ++k; // bench options, handled by the caller
         else

@@ -7,5 +7,6 @@ add_library(patrol_report SHARED
   ${CMAKE_CURRENT_LIST_DIR}/StudioProject.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioProject.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingCurves.h
 )
+patrol_unity_build(patrol_report)
 target_include_directories(patrol_report PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(patrol_report PUBLIC patrol_options patrol_core patrol_render Qt6::Gui Qt6::Svg)

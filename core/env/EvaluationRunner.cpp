@@ -2,6 +2,7 @@
 
 #include "BatchedPatrolEnv.h"
 #include "Feedback.h"
+#include "JsonFields.h"
 #include "PatrolError.h"
 #include "PatrolGraph.h"
 #include "PatrolPolicy.h"
@@ -29,28 +30,16 @@ QJsonObject EvaluationRequest::toJson() const
     return o;
 }
 
-namespace {
-
-QJsonArray intArray(const std::vector<int> &values)
-{
-    QJsonArray a;
-    for (int v : values)
-        a.append(v);
-    return a;
-}
-
-} // namespace
-
 QJsonObject EpisodeRun::toJson() const
 {
     QJsonArray r;
     for (const auto &route : routes)
-        r.append(intArray(route));
+        r.append(toJsonArray(route));
     QJsonObject o;
     o.insert(QStringLiteral("episode"), static_cast<qint64>(episode));
-    o.insert(QStringLiteral("starts"), intArray(starts));
+    o.insert(QStringLiteral("starts"), toJsonArray(starts));
     o.insert(QStringLiteral("routes"), r);
-    o.insert(QStringLiteral("visited"), intArray(visited));
+    o.insert(QStringLiteral("visited"), toJsonArray(visited));
     return o;
 }
 

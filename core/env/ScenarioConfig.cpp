@@ -1,5 +1,6 @@
 #include "ScenarioConfig.h"
 
+#include "JsonFields.h"
 #include "PatrolError.h"
 #include "PatrolGraph.h"
 
@@ -79,43 +80,22 @@ QJsonObject ScenarioConfig::toJson() const
     return o;
 }
 
-namespace {
-
-double number(const QJsonObject &o, const char *key, double fallback)
-{
-    const QJsonValue v = o.value(QLatin1String(key));
-    if (v.isUndefined() || v.isNull())
-        return fallback;
-    if (!v.isDouble())
-        throw PatrolError(QStringLiteral("scenario: field \"%1\" must be a number").arg(QLatin1String(key)));
-    return v.toDouble();
-}
-
-int integer(const QJsonObject &o, const char *key, int fallback)
-{
-    const double d = number(o, key, fallback);
-    if (d != std::floor(d) || std::abs(d) > 1e9)
-        throw PatrolError(QStringLiteral("scenario: field \"%1\" must be an integer").arg(QLatin1String(key)));
-    return static_cast<int>(d);
-}
-
-} // namespace
-
 ScenarioConfig ScenarioConfig::fromJson(const QJsonObject &o)
 {
     ScenarioConfig c;
-    c.agents = integer(o, "agents", c.agents);
-    c.lineOfSight = integer(o, "los", c.lineOfSight);
-    c.steps = integer(o, "steps", c.steps);
+    const JsonFields f(o, QStringLiteral("scenario"));
+    c.agents = f.integer("agents", c.agents);
+    c.lineOfSight = f.integer("los", c.lineOfSight);
+    c.steps = f.integer("steps", c.steps);
     if (o.contains(QLatin1String("init")))
         c.start = startModeFromName(o.value(QLatin1String("init")).toString(), QStringLiteral("scenario: field \"init\""));
-    c.nu = number(o, "nu", c.nu);
-    c.eta = number(o, "eta", c.eta);
-    c.alpha = number(o, "alpha", c.alpha);
+    c.nu = f.number("nu", c.nu);
+    c.eta = f.number("eta", c.eta);
+    c.alpha = f.number("alpha", c.alpha);
     const bool plusDefault = o.value(QLatin1String("alpha_plus_default")).toBool(!o.contains(QLatin1String("alpha_plus")));
     if (!plusDefault)
-        c.alphaPlus = number(o, "alpha_plus", 10.0 * c.alpha);
-    c.phi = number(o, "phi", c.phi);
+        c.alphaPlus = f.number("alpha_plus", 10.0 * c.alpha);
+    c.phi = f.number("phi", c.phi);
     const QJsonValue skip = o.value(QLatin1String("skip_edges_toward_node_zero"));
     if (!skip.isUndefined()) {
         if (!skip.isBool())

@@ -1,5 +1,6 @@
 #include "LearnConfig.h"
 
+#include "JsonFields.h"
 #include "PatrolError.h"
 
 #include <QJsonArray>
@@ -136,14 +137,6 @@ double LearnConfig::firstStepEntropyCoeffAt(int iteration, int iterations) const
 
 namespace {
 
-QJsonArray intArray(const std::vector<int> &values)
-{
-    QJsonArray a;
-    for (int v : values)
-        a.append(v);
-    return a;
-}
-
 const char *const kContext = "learn config";
 
 [[noreturn]] void badKey(const QString &key, const QString &expected)
@@ -202,9 +195,9 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("preset")] = preset;
     o[QStringLiteral("algorithm")] = toString(algorithm);
     o[QStringLiteral("mixer")] = toString(mixer);
-    o[QStringLiteral("encoder_layers")] = intArray(encoderLayers);
+    o[QStringLiteral("encoder_layers")] = toJsonArray(encoderLayers);
     o[QStringLiteral("gru_size")] = gruSize;
-    o[QStringLiteral("critic_layers")] = intArray(criticLayers);
+    o[QStringLiteral("critic_layers")] = toJsonArray(criticLayers);
     o[QStringLiteral("mixer_embedding")] = mixerEmbedding;
     o[QStringLiteral("normalise_observations")] = normaliseObservations;
     o[QStringLiteral("critic_time_input")] = criticTimeInput;

@@ -22,6 +22,8 @@ target_include_directories(patrol_learn_torch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(patrol_learn_torch PRIVATE patrol_options Qt6::Core Eigen3::Eigen ${TORCH_LIBRARIES})
 target_precompile_headers(patrol_learn_torch PRIVATE <torch/torch.h>)
 patrol_ccache_pch(patrol_learn_torch)
+# The units share most of their template instantiations: a few combined units compile them once.
+patrol_unity_build(patrol_learn_torch BATCH_SIZE 5)
 target_sources(patrol_core PRIVATE $<TARGET_OBJECTS:patrol_learn_torch>)
 
 target_sources(patrol_core PRIVATE

@@ -59,7 +59,7 @@ private:
 // Streams of one seed; fixed numbers so adding a stream never moves another.
 enum StreamId : uint32_t { BlocksStream = 1, HotspotStream = 2, CrimeStream = 3 };
 
-struct Segment
+struct RoadSegment
 {
     QPointF a, b;
 };
@@ -173,7 +173,7 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
 
     // Streets: maximal runs of kept segments, east-west lines first (south to north), then
     // north-south lines (west to east).
-    std::vector<Segment> kept;
+    std::vector<RoadSegment> kept;
     const auto addRuns = [&](int segmentCount, const QString &name, auto keptSegment, auto point) {
         SyntheticStreet current;
         for (int k = 0; k < segmentCount; ++k) {
@@ -216,7 +216,7 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
         for (int k = 0; k < config.hotspots; ++k) {
             bool placed = false;
             for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
-                const Segment &seg = kept[random.below(kept.size())];
+                const RoadSegment &seg = kept[random.below(kept.size())];
                 const double t = random.uniform();
                 const QPointF p = seg.a + t * (seg.b - seg.a);
                 if (data.zoneRect.contains(p)) {
@@ -252,7 +252,7 @@ SyntheticCityData SyntheticCity::generateData(const SyntheticCityConfig &config,
             const bool isBackground = random.below(static_cast<uint64_t>(config.crimes - c)) < static_cast<uint64_t>(backgroundLeft);
             if (isBackground) {
                 --backgroundLeft;
-                const Segment &seg = kept[random.below(kept.size())];
+                const RoadSegment &seg = kept[random.below(kept.size())];
                 crime.position = seg.a + random.uniform() * (seg.b - seg.a);
             } else {
                 double u = random.uniform();

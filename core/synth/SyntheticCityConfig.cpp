@@ -1,5 +1,6 @@
 #include "SyntheticCityConfig.h"
 
+#include "JsonFields.h"
 #include "PatrolError.h"
 
 #include <QDate>
@@ -30,34 +31,6 @@ void checkNumber(double value, double lo, double hi, const char *field, const ch
 {
     if (!std::isfinite(value) || value < lo || value > hi)
         fail(field, flag, QStringLiteral("a number %1..%2").arg(lo).arg(hi), QString::number(value));
-}
-
-double number(const QJsonObject &o, const char *key, double fallback)
-{
-    const QJsonValue v = o.value(QLatin1String(key));
-    if (v.isUndefined() || v.isNull())
-        return fallback;
-    if (!v.isDouble())
-        throw PatrolError(QStringLiteral("synthetic city: field \"%1\" must be a number").arg(QLatin1String(key)));
-    return v.toDouble();
-}
-
-long long integer(const QJsonObject &o, const char *key, long long fallback)
-{
-    const double d = number(o, key, static_cast<double>(fallback));
-    if (d != std::floor(d) || std::abs(d) > 9.0e15)
-        throw PatrolError(QStringLiteral("synthetic city: field \"%1\" must be an integer").arg(QLatin1String(key)));
-    return static_cast<long long>(d);
-}
-
-QString text(const QJsonObject &o, const char *key, const QString &fallback)
-{
-    const QJsonValue v = o.value(QLatin1String(key));
-    if (v.isUndefined() || v.isNull())
-        return fallback;
-    if (!v.isString())
-        throw PatrolError(QStringLiteral("synthetic city: field \"%1\" must be a string").arg(QLatin1String(key)));
-    return v.toString();
 }
 
 } // namespace
@@ -152,10 +125,11 @@ QJsonObject SyntheticCityConfig::toJson() const
 SyntheticCityConfig SyntheticCityConfig::fromJson(const QJsonObject &o)
 {
     SyntheticCityConfig c;
-    c.blocksX = static_cast<int>(integer(o, "blocks_x", c.blocksX));
-    c.blocksY = static_cast<int>(integer(o, "blocks_y", c.blocksY));
-    c.blockSpacing = number(o, "spacing", c.blockSpacing);
-    c.removedFraction = number(o, "removed", c.removedFraction);
+    const JsonFields f(o, QStringLiteral("synthetic city"));
+    c.blocksX = static_cast<int>(f.largeInteger("blocks_x", c.blocksX));
+    c.blocksY = static_cast<int>(f.largeInteger("blocks_y", c.blocksY));
+    c.blockSpacing = f.number("spacing", c.blockSpacing);
+    c.removedFraction = f.number("removed", c.removedFraction);
     const QJsonValue removed = o.value(QLatin1String("removed_blocks"));
     if (!removed.isUndefined() && !removed.isNull()) {
         if (!removed.isArray())
@@ -167,10 +141,10 @@ SyntheticCityConfig SyntheticCityConfig::fromJson(const QJsonObject &o)
             c.removedBlocks.emplace_back(pair[0].toInt(), pair[1].toInt());
         }
     }
-    c.hotspots = static_cast<int>(integer(o, "hotspots", c.hotspots));
-    c.hotspotSpread = number(o, "spread", c.hotspotSpread);
-    c.crimes = static_cast<int>(integer(o, "crimes", c.crimes));
-    c.backgroundShare = number(o, "background", c.backgroundShare);
+    c.hotspots = static_cast<int>(f.largeInteger("hotspots", c.hotspots));
+    c.hotspotSpread = f.number("spread", c.hotspotSpread);
+    c.crimes = static_cast<int>(f.largeInteger("crimes", c.crimes));
+    c.backgroundShare = f.number("background", c.backgroundShare);
     const QJsonValue types = o.value(QLatin1String("crime_types"));
     if (!types.isUndefined() && !types.isNull()) {
         if (!types.isArray())
@@ -180,12 +154,13 @@ SyntheticCityConfig SyntheticCityConfig::fromJson(const QJsonObject &o)
             if (!v.isObject())
                 throw PatrolError(QStringLiteral("synthetic city: field \"crime_types\" must be a list of {\"type\", \"weight\"} objects"));
             const QJsonObject t = v.toObject();
-            c.crimeTypes.push_back({text(t, "type", QString()), number(t, "weight", 1.0)});
+            const JsonFields type(t, QStringLiteral("synthetic city"));
+            c.crimeTypes.push_back({type.text("type", QString()), type.number("weight", 1.0)});
         }
     }
-    c.hotspotTypeBoost = number(o, "hotspot_type_boost", c.hotspotTypeBoost);
-    c.dateFrom = text(o, "date_from", c.dateFrom);
-    c.dateTo = text(o, "date_to", c.dateTo);
+    c.hotspotTypeBoost = f.number("hotspot_type_boost", c.hotspotTypeBoost);
+    c.dateFrom = f.text("date_from", c.dateFrom);
+    c.dateTo = f.text("date_to", c.dateTo);
     const QJsonValue seed = o.value(QLatin1String("seed"));
     if (seed.isString()) {
         bool ok = false;
@@ -193,16 +168,16 @@ SyntheticCityConfig SyntheticCityConfig::fromJson(const QJsonObject &o)
         if (!ok)
             throw PatrolError(QStringLiteral("synthetic city: field \"seed\" must be a non-negative integer"));
     } else if (!seed.isUndefined() && !seed.isNull()) {
-        const long long s = integer(o, "seed", 1);
+        const long long s = f.largeInteger("seed", 1);
         if (s < 0)
             throw PatrolError(QStringLiteral("synthetic city: field \"seed\" must be a non-negative integer"));
         c.seed = static_cast<uint64_t>(s);
     }
-    c.originX = number(o, "origin_x", c.originX);
-    c.originY = number(o, "origin_y", c.originY);
-    c.epsg = static_cast<int>(integer(o, "epsg", c.epsg));
-    c.zoneMargin = number(o, "zone_margin", c.zoneMargin);
-    c.zoneName = text(o, "zone_name", c.zoneName);
+    c.originX = f.number("origin_x", c.originX);
+    c.originY = f.number("origin_y", c.originY);
+    c.epsg = static_cast<int>(f.largeInteger("epsg", c.epsg));
+    c.zoneMargin = f.number("zone_margin", c.zoneMargin);
+    c.zoneName = f.text("zone_name", c.zoneName);
     return c;
 }
 
