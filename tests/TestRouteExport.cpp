@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QTimeZone>
 #include <QTest>
 
 #include <gdal_priv.h>
@@ -29,6 +30,7 @@ class TestRouteExport : public QObject
     Q_OBJECT
 private Q_SLOTS:
     void initTestCase();
+    void geoJson_data();
     void geoJson();
     void gpx();
     void geoPackage();
@@ -66,7 +68,9 @@ void TestRouteExport::initTestCase()
     m_replay = std::make_unique<EpisodeReplay>(m_graph, r.scenario, r.runs[0], r.routes);
     m_settings.epsg = result.epsg;
     m_settings.cellSize = result.cellSize;
-    m_settings.shiftStart = QDateTime(QDate(2026, 12, 17), QTime(8, 0), Qt::UTC);
+    // 08:00 in Stockholm (UTC+1 in December): 07:00 UTC.
+    m_settings.shiftStart = QDateTime(QDate(2026, 12, 17), QTime(8, 0), QTimeZone("Europe/Stockholm"));
+    QCOMPARE(m_settings.shiftStart.toUTC(), QDateTime(QDate(2026, 12, 17), QTime(7, 0), Qt::UTC));
     QCOMPARE(m_settings.epsg, 32612); // Mesa: WGS 84 / UTM 12 N
     // The patrols must move, or first == last would prove little.
     QVERIFY(m_replay->node(0, 0) != m_replay->node(50, 0));
@@ -113,10 +117,32 @@ QDateTime fieldTime(OGRFeature &f, const char *name)
 
 } // namespace
 
+void TestRouteExport::geoJson_data()
+{
+    QTest::addColumn<QByteArray>("zone");
+    QTest::addColumn<QDate>("date");
+    QTest::addColumn<QStringList>("times"); // t = 0, 12 (+2 h), 50 (+8 h 20 min), as wall clock with offset
+    QTest::newRow("UTC") << QByteArray("UTC") << QDate(2026, 12, 17)
+                         << QStringList{"2026-12-17T08:00:00Z", "2026-12-17T10:00:00Z", "2026-12-17T16:20:00Z"};
+    // Stockholm is UTC+1 in winter, UTC+2 in summer; Phoenix (Mesa) keeps UTC-7 all year.
+    QTest::newRow("Stockholm, winter") << QByteArray("Europe/Stockholm") << QDate(2026, 12, 17)
+                                       << QStringList{"2026-12-17T08:00:00+01:00", "2026-12-17T10:00:00+01:00", "2026-12-17T16:20:00+01:00"};
+    QTest::newRow("Stockholm, summer") << QByteArray("Europe/Stockholm") << QDate(2026, 7, 1)
+                                       << QStringList{"2026-07-01T08:00:00+02:00", "2026-07-01T10:00:00+02:00", "2026-07-01T16:20:00+02:00"};
+    QTest::newRow("Phoenix") << QByteArray("America/Phoenix") << QDate(2026, 7, 1)
+                             << QStringList{"2026-07-01T08:00:00-07:00", "2026-07-01T10:00:00-07:00", "2026-07-01T16:20:00-07:00"};
+}
+
 void TestRouteExport::geoJson()
 {
+    QFETCH(QByteArray, zone);
+    QFETCH(QDate, date);
+    QFETCH(QStringList, times);
+    RouteExportSettings settings = m_settings;
+    settings.shiftStart = QDateTime(date, QTime(8, 0), QTimeZone(zone));
+    QVERIFY(settings.shiftStart.isValid());
     const QString path = m_dir.filePath(QStringLiteral("routes.geojson"));
-    RouteExport::write(*m_replay, m_settings, path);
+    RouteExport::write(*m_replay, settings, path);
     QVERIFY(QDir(m_dir.path()).entryList(QStringList() << QStringLiteral("*partial*"), QDir::Files | QDir::Hidden).isEmpty());
     GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_VECTOR));
     QVERIFY(ds);
@@ -125,15 +151,16 @@ void TestRouteExport::geoJson()
     QCOMPARE(layer->GetFeatureCount(), 3);
     int patrol = 0;
     for (auto &f : *layer) {
-        QCOMPARE(f->GetFieldAsInteger("patrol"), patrol);
-        QCOMPARE(QString::fromUtf8(f->GetFieldAsString("name")), QStringLiteral("patrol_%1").arg(patrol));
+        // Patrols are numbered from 1 for people.
+        QCOMPARE(f->GetFieldAsInteger("patrol"), patrol + 1);
+        QCOMPARE(QString::fromUtf8(f->GetFieldAsString("name")), QStringLiteral("Patrol %1").arg(patrol + 1));
         QVERIFY(wkbFlatten(f->GetGeometryRef()->getGeometryType()) == wkbLineString);
         checkLine(*f->GetGeometryRef()->toLineString(), patrol);
-        char **times = f->GetFieldAsStringList("coordTimes");
-        QCOMPARE(CSLCount(times), 51);
-        QCOMPARE(QString::fromUtf8(times[0]), QStringLiteral("2026-12-17T08:00:00Z"));
-        QCOMPARE(QString::fromUtf8(times[12]), QStringLiteral("2026-12-17T10:00:00Z"));
-        QCOMPARE(QString::fromUtf8(times[50]), QStringLiteral("2026-12-17T16:20:00Z"));
+        char **coordTimes = f->GetFieldAsStringList("coordTimes");
+        QCOMPARE(CSLCount(coordTimes), 51);
+        QCOMPARE(QString::fromUtf8(coordTimes[0]), times[0]);
+        QCOMPARE(QString::fromUtf8(coordTimes[12]), times[1]);
+        QCOMPARE(QString::fromUtf8(coordTimes[50]), times[2]);
         int count = 0;
         const int *nodes = f->GetFieldAsIntegerList("nodes", &count);
         QCOMPARE(count, 51);
@@ -142,6 +169,12 @@ void TestRouteExport::geoJson()
         ++patrol;
     }
     QCOMPARE(patrol, 3);
+    // As written (GDAL's reader would turn them into its own date-time format).
+    QFile raw(path);
+    QVERIFY(raw.open(QIODevice::ReadOnly));
+    const QByteArray text = raw.readAll();
+    QCOMPARE(text.count(QStringLiteral("\"start_time\": \"%1\"").arg(times[0]).toUtf8()), 3);
+    QCOMPARE(text.count(QStringLiteral("\"end_time\": \"%1\"").arg(times[2]).toUtf8()), 3);
 }
 
 void TestRouteExport::gpx()
@@ -153,7 +186,8 @@ void TestRouteExport::gpx()
     const QByteArray text = raw.readAll();
     QCOMPARE(text.count("<trk>"), 3);
     QCOMPARE(text.count("<trkpt "), 3 * 51);
-    QVERIFY(text.contains("<time>2026-12-17T08:00:00Z</time>"));
+    QVERIFY(text.contains("<time>2026-12-17T08:00:00+01:00</time>"));
+    QVERIFY(text.contains("<name>Patrol 1</name>"));
     GDALDatasetUniquePtr ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_VECTOR));
     QVERIFY(ds);
     OGRLayer *tracks = ds->GetLayerByName("tracks");
@@ -194,6 +228,9 @@ void TestRouteExport::geoPackage()
     int patrol = 0;
     for (auto &f : *routes) {
         checkLine(*f->GetGeometryRef()->toLineString(), patrol);
+        QCOMPARE(f->GetFieldAsInteger("patrol"), patrol + 1);
+        // Stored in UTC, as GeoPackage requires: 08:00 in Stockholm is 07:00Z.
+        QCOMPARE(QString::fromUtf8(f->GetFieldAsString("start_time")), QStringLiteral("2026/12/17 07:00:00+00"));
         QCOMPARE(fieldTime(*f, "start_time"), time(0));
         QCOMPARE(fieldTime(*f, "end_time"), time(50));
         ++patrol;
@@ -202,7 +239,7 @@ void TestRouteExport::geoPackage()
     QVERIFY(points);
     QCOMPARE(points->GetFeatureCount(), 3 * 51);
     for (auto &f : *points) {
-        const int i = f->GetFieldAsInteger("patrol"), t = f->GetFieldAsInteger("step");
+        const int i = f->GetFieldAsInteger("patrol") - 1, t = f->GetFieldAsInteger("step");
         QCOMPARE(f->GetFieldAsInteger("node"), m_replay->node(t, i));
         QCOMPARE(f->GetFieldAsInteger("minutes"), 10 * t);
         QCOMPARE(fieldTime(*f, "time"), time(t));

@@ -32,6 +32,8 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QDateEdit>
+#include <QTimeEdit>
 #include <QTest>
 #include <QToolButton>
 
@@ -448,11 +450,25 @@ void TestStudioReplay::exports()
     // Frame 25 of the sequence is the frame exported at t = 25 (same view, same overlay).
     QCOMPARE(QImage(QDir(folder).filePath(QStringLiteral("frame_025.png"))).convertToFormat(QImage::Format_ARGB32), image.convertToFormat(QImage::Format_ARGB32));
 
+    // The routes carry the wall-clock times of the shift's date and start, with the local UTC offset.
+    const QByteArray savedZone = qgetenv("TZ");
+    qputenv("TZ", "Europe/Stockholm");
+    auto *date = m_dock->findChild<QDateEdit *>(QStringLiteral("replayShiftDate"));
+    auto *start = m_dock->findChild<QTimeEdit *>(QStringLiteral("replayShiftStart"));
+    QVERIFY(date && start);
+    QCOMPARE(date->date(), QDate::currentDate());
+    date->setDate(QDate(2026, 12, 17));
+    start->setTime(QTime(8, 0));
     const QString gpx = dir.filePath(QStringLiteral("routes.gpx"));
-    QVERIFY2(m_dock->exportRoutes(gpx), qPrintable(m_dock->lastError()));
+    const bool exported = m_dock->exportRoutes(gpx);
+    savedZone.isNull() ? qunsetenv("TZ") : qputenv("TZ", savedZone);
+    QVERIFY2(exported, qPrintable(m_dock->lastError()));
     QFile gpxFile(gpx);
     QVERIFY(gpxFile.open(QIODevice::ReadOnly));
-    QCOMPARE(gpxFile.readAll().count("<trkpt "), 5 * 51);
+    const QByteArray gpxText = gpxFile.readAll();
+    QCOMPARE(gpxText.count("<trkpt "), 5 * 51);
+    QVERIFY(gpxText.contains("<time>2026-12-17T08:00:00+01:00</time>"));
+    QVERIFY(gpxText.contains("<time>2026-12-17T16:20:00+01:00</time>"));
 }
 
 void TestStudioReplay::mainWindowHasReplayDock()

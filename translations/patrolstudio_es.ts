@@ -1148,454 +1148,459 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="80"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="81"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="87"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="88"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="96"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="536"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="543"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="111"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="123"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="126"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="128"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="140"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="141"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="602"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="145"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="609"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="146"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="147"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="150"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="151"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="156"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="157"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="158"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="170"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="171"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="180"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="181"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="182"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="185"/>
+        <source>Date of the shift, for the times in the exported routes (local time of this computer)</source>
+        <translation>Fecha del turno, para las horas de las rutas exportadas (hora local de este ordenador)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="193"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="200"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="206"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="200"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="207"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="211"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="221"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="228"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="235"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="242"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="704"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="711"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="237"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="238"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="238"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="266"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="261"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="268"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="262"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="263"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="278"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="279"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="273"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="280"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="311"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="318"/>
         <source>frames export %1: canceled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="371"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="456"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="378"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="463"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="408"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="415"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="420"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="427"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="421"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="428"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="450"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="465"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="472"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="509"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="516"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="537"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="544"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="590"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="662"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="674"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="681"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="694"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="702"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="709"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="702"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="709"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="704"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="711"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="776"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="779"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="807"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="789"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="814"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="795"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="792"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="799"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="802"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="815"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="818"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="821"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="914"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="835"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="837"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="832"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="839"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="834"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="841"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="308"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="315"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="883"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="890"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="894"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="846"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="853"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -1603,50 +1608,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="666"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="687"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="694"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="904"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="911"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="920"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="923"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="935"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="937"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="938"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="941"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="948"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="946"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -3083,87 +3088,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="155"/>
+        <location filename="../app/studio/StudioSession.cpp" line="150"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="179"/>
+        <location filename="../app/studio/StudioSession.cpp" line="174"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="255"/>
+        <location filename="../app/studio/StudioSession.cpp" line="250"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="268"/>
+        <location filename="../app/studio/StudioSession.cpp" line="263"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="272"/>
+        <location filename="../app/studio/StudioSession.cpp" line="267"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="277"/>
+        <location filename="../app/studio/StudioSession.cpp" line="272"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="305"/>
+        <location filename="../app/studio/StudioSession.cpp" line="300"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="310"/>
+        <location filename="../app/studio/StudioSession.cpp" line="305"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="320"/>
+        <location filename="../app/studio/StudioSession.cpp" line="315"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="343"/>
+        <location filename="../app/studio/StudioSession.cpp" line="338"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="378"/>
+        <location filename="../app/studio/StudioSession.cpp" line="373"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="387"/>
+        <location filename="../app/studio/StudioSession.cpp" line="382"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="388"/>
+        <location filename="../app/studio/StudioSession.cpp" line="383"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="391"/>
+        <location filename="../app/studio/StudioSession.cpp" line="386"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="494"/>
+        <location filename="../app/studio/StudioSession.cpp" line="489"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="497"/>
+        <location filename="../app/studio/StudioSession.cpp" line="492"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="512"/>
+        <location filename="../app/studio/StudioSession.cpp" line="507"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>

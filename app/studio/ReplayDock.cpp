@@ -37,6 +37,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSvgGenerator>
+#include <QDateEdit>
 #include <QTimeEdit>
 #include <QTimer>
 #include <QToolButton>
@@ -178,8 +179,14 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_shiftStart = new QTimeEdit(QTime(8, 0), body);
     m_shiftStart->setDisplayFormat(QStringLiteral("HH:mm"));
     m_shiftStart->setToolTip(tr("Clock time at which the shift starts"));
+    m_shiftDate = new QDateEdit(QDate::currentDate(), body);
+    m_shiftDate->setObjectName(QStringLiteral("replayShiftDate"));
+    m_shiftDate->setCalendarPopup(true);
+    m_shiftDate->setToolTip(tr("Date of the shift, for the times in the exported routes (local time of this computer)"));
+    m_shiftStart->setObjectName(QStringLiteral("replayShiftStart"));
     clockRow->addWidget(m_clock, 1);
     clockRow->addWidget(new QLabel(tr("shift starts"), body));
+    clockRow->addWidget(m_shiftDate);
     clockRow->addWidget(m_shiftStart);
     layout->addLayout(clockRow);
 
@@ -905,7 +912,7 @@ bool ReplayDock::exportRoutes(const QString &path)
     RouteExportSettings settings;
     settings.epsg = m_result->epsg;
     settings.cellSize = m_result->cellSize;
-    settings.shiftStart = QDateTime(QDate::currentDate(), shiftStart());
+    settings.shiftStart = QDateTime(m_shiftDate->date(), shiftStart()); // local time, written with its UTC offset
     try {
         RouteExport::write(*m_replay, settings, path);
     } catch (const PatrolError &e) {

@@ -22,6 +22,7 @@ class QListWidget;
 class QPushButton;
 class QSlider;
 class QSpinBox;
+class QDateEdit;
 class QTimeEdit;
 class QTimer;
 class QToolButton;
@@ -200,6 +201,7 @@ private:
     QSlider *m_slider = nullptr;
     QLabel *m_clock = nullptr;
     QTimeEdit *m_shiftStart = nullptr;
+    QDateEdit *m_shiftDate = nullptr;
     QComboBox *m_psi = nullptr;
     QLabel *m_top = nullptr;
     QSpinBox *m_trail = nullptr;

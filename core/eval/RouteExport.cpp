@@ -17,17 +17,32 @@ namespace patrol {
 
 namespace {
 
-QString isoUtc(const QDateTime &time)
+// The wall-clock time where the shift happens, with its UTC offset: "2026-12-17T08:00:00+01:00" is
+// 08:00 in Stockholm whatever the reader's own time zone ("Z" when the shift is given in UTC).
+QString isoLocal(const QDateTime &time)
 {
-    return time.toUTC().toString(Qt::ISODate); // "2026-12-17T08:00:00Z"
+    return time.toOffsetFromUtc(time.offsetFromUtc()).toString(Qt::ISODate);
 }
 
-void setDateTime(OGRFeature &feature, const char *field, const QDateTime &time)
+// OGR's time-zone flag: 100 is UTC, each step of 1 is 15 minutes east of it.
+void setDateTime(OGRFeature &feature, const char *field, const QDateTime &time, bool utc)
 {
-    const QDateTime utc = time.toUTC();
-    const QDate d = utc.date();
-    const QTime t = utc.time();
-    feature.SetField(field, d.year(), d.month(), d.day(), t.hour(), t.minute(), static_cast<float>(t.second()), 100); // 100 = UTC
+    const int offset = utc ? 0 : time.offsetFromUtc();
+    const QDateTime shown = time.toOffsetFromUtc(offset);
+    const QDate d = shown.date();
+    const QTime t = shown.time();
+    feature.SetField(field, d.year(), d.month(), d.day(), t.hour(), t.minute(), static_cast<float>(t.second()), 100 + offset / 900);
+}
+
+// Patrols are numbered from 1 for people, as in the studio and the report.
+int patrolNumber(int index)
+{
+    return index + 1;
+}
+
+QByteArray patrolName(int index)
+{
+    return QStringLiteral("Patrol %1").arg(patrolNumber(index)).toUtf8();
 }
 
 const char *driverName(RouteExport::Format format)
@@ -114,15 +129,15 @@ struct Writer
         const int frames = replay.frameCount();
         for (int i = 0; i < replay.agents(); ++i) {
             OGRFeature feature(l->GetLayerDefn());
-            feature.SetField("patrol", i);
-            feature.SetField("name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
-            feature.SetField("start_time", isoUtc(RouteExport::stepTime(settings, 0)).toUtf8().constData());
-            feature.SetField("end_time", isoUtc(RouteExport::stepTime(settings, frames - 1)).toUtf8().constData());
+            feature.SetField("patrol", patrolNumber(i));
+            feature.SetField("name", patrolName(i).constData());
+            feature.SetField("start_time", isoLocal(RouteExport::stepTime(settings, 0)).toUtf8().constData());
+            feature.SetField("end_time", isoLocal(RouteExport::stepTime(settings, frames - 1)).toUtf8().constData());
             CPLStringList times;
             std::vector<int> steps, nodes;
             const std::vector<int> route = replay.route(i);
             for (int t = 0; t < frames; ++t) {
-                times.AddString(isoUtc(RouteExport::stepTime(settings, t)).toUtf8().constData());
+                times.AddString(isoLocal(RouteExport::stepTime(settings, t)).toUtf8().constData());
                 steps.push_back(t);
                 nodes.push_back(route[static_cast<size_t>(t)]);
             }
@@ -147,9 +162,9 @@ struct Writer
                 feature.SetField("track_fid", i);
                 feature.SetField("track_seg_id", 0);
                 if (t == 0 && feature.GetFieldIndex("track_name") >= 0)
-                    feature.SetField("track_name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
-                feature.SetField("name", QStringLiteral("patrol_%1 t=%2 node %3").arg(i).arg(t).arg(route[static_cast<size_t>(t)]).toUtf8().constData());
-                setDateTime(feature, "time", RouteExport::stepTime(settings, t));
+                    feature.SetField("track_name", patrolName(i).constData());
+                feature.SetField("name", QStringLiteral("Patrol %1 t=%2 node %3").arg(patrolNumber(i)).arg(t).arg(route[static_cast<size_t>(t)]).toUtf8().constData());
+                setDateTime(feature, "time", RouteExport::stepTime(settings, t), false);
                 const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
                 OGRPoint point(p.x(), p.y());
                 feature.SetGeometry(&point);
@@ -175,21 +190,22 @@ struct Writer
         dataset.StartTransaction();
         for (int i = 0; i < replay.agents(); ++i) {
             OGRFeature feature(lines->GetLayerDefn());
-            feature.SetField("patrol", i);
-            feature.SetField("name", QStringLiteral("patrol_%1").arg(i).toUtf8().constData());
-            setDateTime(feature, "start_time", RouteExport::stepTime(settings, 0));
-            setDateTime(feature, "end_time", RouteExport::stepTime(settings, frames - 1));
+            feature.SetField("patrol", patrolNumber(i));
+            feature.SetField("name", patrolName(i).constData());
+            // GeoPackage stores date-times in UTC (its specification, §1.1.1.1.1).
+            setDateTime(feature, "start_time", RouteExport::stepTime(settings, 0), true);
+            setDateTime(feature, "end_time", RouteExport::stepTime(settings, frames - 1), true);
             OGRLineString ls = line(i);
             feature.SetGeometry(&ls);
             create(lines, feature);
             const std::vector<int> route = replay.route(i);
             for (int t = 0; t < frames; ++t) {
                 OGRFeature pf(points->GetLayerDefn());
-                pf.SetField("patrol", i);
+                pf.SetField("patrol", patrolNumber(i));
                 pf.SetField("step", t);
                 pf.SetField("minutes", EpisodeReplay::minutesIntoShift(t));
                 pf.SetField("node", route[static_cast<size_t>(t)]);
-                setDateTime(pf, "time", RouteExport::stepTime(settings, t));
+                setDateTime(pf, "time", RouteExport::stepTime(settings, t), true);
                 const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
                 OGRPoint point(p.x(), p.y());
                 pf.SetGeometry(&point);

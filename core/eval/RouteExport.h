@@ -16,7 +16,9 @@ struct RouteExportSettings
 {
     int epsg = 0;           // working CRS of the grid (a WGS 84 / UTM zone)
     double cellSize = 50.0; // s, metres: cell (row, col) centre = ((col + 0.5)·s, (row + 0.5)·s)
-    QDateTime shiftStart;   // time of t = 0; step t is shiftStart + 10 min·t (UTC written)
+    // Time of t = 0 in the zone's own time zone (a QDateTime with that QTimeZone, or local time);
+    // step t is shiftStart + 10 min·t.
+    QDateTime shiftStart;
 };
 
 // Writes the routes of an EpisodeReplay for GIS tools, in EPSG:4326 (lon/lat), one feature per
@@ -25,13 +27,15 @@ struct RouteExportSettings
 // errors throw PatrolError naming the file.
 //
 // What each format holds (what GIS users expect of it):
-// * GeoJSON (RFC 7946): a FeatureCollection of LineStrings, properties patrol, name ("patrol_0"),
-//   start_time, end_time, and the per-vertex arrays coordTimes (ISO 8601 UTC, the convention of
-//   GPX-to-GeoJSON converters such as togeojson), steps (t) and nodes.
-// * GPX 1.1: one <trk> per patrol (name patrol_i) with one <trkseg> whose <trkpt>s carry <time>.
+// Patrols are numbered from 1 (field patrol, name "Patrol 1"), as everywhere people read them.
+// * GeoJSON (RFC 7946): a FeatureCollection of LineStrings, properties patrol, name, start_time,
+//   end_time, and the per-vertex arrays coordTimes (ISO 8601 with the shift's UTC offset,
+//   "2026-12-17T08:00:00+01:00"; the array is the convention of converters such as togeojson),
+//   steps (t) and nodes.
+// * GPX 1.1: one <trk> per patrol with one <trkseg> whose <trkpt>s carry <time>, with the offset.
 // * GeoPackage: layer "routes" (LineString per patrol: patrol, name, start_time, end_time) and layer
 //   "route_points" (one Point per patrol and step: patrol, step, minutes, node, time as a DateTime
-//   field, for QGIS's temporal controller).
+//   field, for QGIS's temporal controller); in UTC, as the GeoPackage specification requires.
 class RouteExport
 {
 public:
