@@ -24,7 +24,7 @@ public:
     bool isCanceled() const { return m_canceled.load(std::memory_order_relaxed) || (m_parent && m_parent->isCanceled()); }
     bool isPaused() const { return m_paused.load(std::memory_order_relaxed) || (m_parent && m_parent->isPaused()); }
 
-    // Blocks while paused; returns false when cancelled (while paused or before).
+    // Blocks while paused; returns false when canceled (while paused or before).
     bool waitWhilePaused() const;
 
     // Progress in percent, 0..100.

@@ -322,7 +322,7 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(PatrolError, GridBuilder::build(r));
     }
 
-    // A cancelled feedback stops the build with "cancelled"; so does a cancel from the progress
+    // A canceled feedback stops the build with "canceled"; so does a cancel from the progress
     // callback, the way a GUI cancel button arrives mid-build.
     void cancellation()
     {
@@ -338,9 +338,9 @@ private Q_SLOTS:
         });
         try {
             GridBuilder::build(r, &during);
-            QFAIL("not cancelled");
+            QFAIL("not canceled");
         } catch (const PatrolError &e) {
-            QCOMPARE(e.message(), QStringLiteral("cancelled"));
+            QCOMPARE(e.message(), QStringLiteral("canceled"));
         }
         Feedback fine;
         GridBuilder::build(r, &fine);

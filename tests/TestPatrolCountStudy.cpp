@@ -294,9 +294,9 @@ void TestPatrolCountStudy::cancel()
         PatrolCountStudy::run(graph, PatrolCountStudyConfig{}, {StudyMethod::greedy()}, &feedback);
         QFAIL("no error");
     } catch (const PatrolError &e) {
-        QCOMPARE(e.message(), QStringLiteral("cancelled"));
+        QCOMPARE(e.message(), QStringLiteral("canceled"));
     }
-    // Cancelled while the last point is set up: its evaluation stops (it does not run to the end).
+    // Canceled while the last point is set up: its evaluation stops (it does not run to the end).
     Feedback late;
     StudyMethod cancelling = StudyMethod::greedy();
     const auto inner = cancelling.make;
@@ -315,7 +315,7 @@ void TestPatrolCountStudy::cancel()
         PatrolCountStudy::run(graph, config, {cancelling}, &late);
         QFAIL("no error");
     } catch (const PatrolError &e) {
-        QCOMPARE(e.message(), QStringLiteral("cancelled"));
+        QCOMPARE(e.message(), QStringLiteral("canceled"));
     }
     // Progress went through the first two points (each ending at 100·k/3) and stopped in the third.
     QVERIFY(!progress.empty());

@@ -1,7 +1,7 @@
 // The Evaluation dock of the studio: the comparison table model on a hand-made table
 // (printed values, bold best cells, spread tooltips), and the dock on the snapped Mesa grid: the
 // greedy from the best start with N = 2, 5, 10 gives the rows of
-// tests/data/mesa-reference/expected.md, runs off the GUI thread, can be cancelled, evaluates a
+// tests/data/mesa-reference/expected.md, runs off the GUI thread, can be canceled, evaluates a
 // tiny trained run as TrainedPolicy + EvaluationRunner do, and exports exactly the
 // ComparisonTable's own CSV, Markdown and LaTeX.
 

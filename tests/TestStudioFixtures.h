@@ -66,10 +66,10 @@ inline GridBuildTask::Function fakeBuilder(BuildLog *log, QThread *guiThread)
         log->cellSize = request.parameters.cellSize;
         feedback->setProgress(50);
         if (log->waitForCancel) {
-            // Until cancelled (at most 10 s, so a broken cancel fails the test instead of hanging).
+            // Until canceled (at most 10 s, so a broken cancel fails the test instead of hanging).
             for (int i = 0; i < 1000 && !feedback->isCanceled(); ++i)
                 std::this_thread::sleep_for(std::chrono::milliseconds(10));
-            throw PatrolError(QStringLiteral("cancelled"));
+            throw PatrolError(QStringLiteral("canceled"));
         }
         return fakeResult(request.parameters.cellSize);
     };

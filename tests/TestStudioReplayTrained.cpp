@@ -30,6 +30,7 @@ private Q_SLOTS:
     void replaysTrainedEpisode_data();
     void replaysTrainedEpisode();
     void refusesNonRun();
+    void startModeFollowsTheRun();
     void replaysBestCheckpoint();
 
 private:
@@ -97,6 +98,28 @@ void TestStudioReplayTrained::replaysTrainedEpisode()
     dock.setStep(30);
     QCOMPARE(dock.observationBox()->rows(), 3);
     QCOMPARE(dock.observationBox()->crimes(), r.frame(30).patrols[2].crimes);
+}
+
+void TestStudioReplayTrained::startModeFollowsTheRun()
+{
+    // A run trained from the best start is replayed from the best start unless the user says otherwise.
+    const QString bestRun = m_dir.filePath(QStringLiteral("best-start"));
+    TrainerSettings settings = testing::tinySettings(m_dir.filePath(QStringLiteral("cells.jsonl")), bestRun, 1);
+    settings.scenario.start = StartMode::Best;
+    Trainer(settings).run(nullptr);
+    ReplayDock dock;
+    dock.setResult(m_result);
+    dock.setRuns({m_runDir, bestRun});
+    QCOMPARE(dock.startCombo()->currentData().toString(), QStringLiteral("random")); // the greedy's default
+    dock.sourceCombo()->setCurrentIndex(dock.sourceCombo()->findData(bestRun));
+    QCOMPARE(dock.startCombo()->currentData().toString(), QStringLiteral("best"));
+    QCOMPARE(dock.source().start, StartMode::Best);
+    dock.sourceCombo()->setCurrentIndex(dock.sourceCombo()->findData(m_runDir));
+    QCOMPARE(dock.source().start, StartMode::Random);
+    // The greedy keeps whatever the user chose last.
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("best")));
+    dock.sourceCombo()->setCurrentIndex(0);
+    QCOMPARE(dock.source().start, StartMode::Best);
 }
 
 void TestStudioReplayTrained::refusesNonRun()

@@ -39,7 +39,7 @@ private Q_SLOTS:
 
 namespace {
 
-// Blocks a job until the test lets it go or the job is cancelled; returns whether it was let go.
+// Blocks a job until the test lets it go or the job is canceled; returns whether it was let go.
 bool holdUntil(const std::atomic<bool> &release, const Feedback *feedback)
 {
     while (!release.load() && !feedback->isCanceled())
@@ -150,7 +150,7 @@ void TestStudioTask::supersededResultIsDropped()
     }, [&results](int value) { results << value; });
     task.startJob([](Feedback *) { return 2; }, [&results](int value) { results << value; });
     QTRY_COMPARE(results, QList<int>{2});
-    QTRY_VERIFY(firstSawCancel.load()); // the first job was cancelled when the second started
+    QTRY_VERIFY(firstSawCancel.load()); // the first job was canceled when the second started
     QTest::qWait(50);                   // its late finish is dropped, not reported
     QCOMPARE(results, QList<int>{2});
     QCOMPARE(canceled.count(), 0);

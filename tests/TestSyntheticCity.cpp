@@ -595,10 +595,10 @@ void TestSyntheticCity::cancelLeavesNothing()
         SyntheticCity::generate(SyntheticCityConfig::classroom(), dir.filePath(QStringLiteral("c.gpkg")), &feedback);
         QFAIL("no error");
     } catch (const PatrolError &e) {
-        QCOMPARE(e.message(), QStringLiteral("cancelled"));
+        QCOMPARE(e.message(), QStringLiteral("canceled"));
     }
     QVERIFY(entries(dir.path()).isEmpty());
-    // Cancelled while writing (after the data were generated).
+    // Canceled while writing (after the data were generated).
     const SyntheticCityData data = SyntheticCity::generateData(SyntheticCityConfig::classroom());
     QVERIFY_THROWS_EXCEPTION(PatrolError, SyntheticCity::write(data, dir.filePath(QStringLiteral("c.gpkg")), &feedback));
     QVERIFY(entries(dir.path()).isEmpty());

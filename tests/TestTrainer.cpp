@@ -206,7 +206,7 @@ void TestTrainer::resumeEqualsUninterrupted()
 
 void TestTrainer::pauseAndCancel()
 {
-    // Cancelled before the first iteration: nothing trained, a checkpoint of iteration 0 exists.
+    // Canceled before the first iteration: nothing trained, a checkpoint of iteration 0 exists.
     patrol::Feedback feedback;
     feedback.cancel();
     auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("cancel")), 3);

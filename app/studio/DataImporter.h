@@ -53,7 +53,7 @@ private:
     // The layers of `path`; empty optional (and errorReported, prefixed with `action`) when
     // GDAL cannot read it.
     std::optional<std::vector<VectorLayerInfo>> listLayers(const QString &path, const QString &action);
-    // The layer of `path` to read for `kind` (empty optional: cancelled or none fits).
+    // The layer of `path` to read for `kind` (empty optional: canceled or none fits).
     std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
     // Whether `layer` of `path` can be the streets (wanted Line) or the crimes (wanted Point);
     // false (and errorReported, with the menu command the file seems meant for) when it cannot.

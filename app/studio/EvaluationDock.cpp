@@ -259,7 +259,7 @@ std::vector<ComparisonRow> EvaluationDock::run(const PatrolGraph &graph, const E
     const double total = static_cast<double>(jobs.size());
     for (size_t j = 0; j < jobs.size(); ++j) {
         if (feedback->isCanceled())
-            throw PatrolError(QStringLiteral("cancelled"));
+            throw PatrolError(QStringLiteral("canceled"));
         ScenarioConfig scenario;
         scenario.agents = settings.agents;
         scenario.start = jobs[j].start;
@@ -274,7 +274,7 @@ std::vector<ComparisonRow> EvaluationDock::run(const PatrolGraph &graph, const E
         const auto stage = feedback->child(100.0 * static_cast<double>(j) / total, 100.0 * static_cast<double>(j + 1) / total);
         const EvaluationResult result = EvaluationRunner::run(graph, request, *choice.policy, stage.get());
         if (feedback->isCanceled())
-            throw PatrolError(QStringLiteral("cancelled"));
+            throw PatrolError(QStringLiteral("canceled"));
         rows.push_back(ComparisonRow::fromEvaluation(choice.method, choice.losLabel, result));
         feedback->setProgress(100.0 * static_cast<double>(j + 1) / total);
     }

@@ -82,7 +82,7 @@ public:
     int autosaveInterval() const; // ms
 
     // Replaces the project by an empty one, or by `project` (untitled and unsaved), after
-    // offering to save unsaved changes (with dialogs); false: cancelled.
+    // offering to save unsaved changes (with dialogs); false: canceled.
     bool newProject();
     bool newProjectFrom(StudioProject project);
     // File › New Synthetic City…: after offering to save changes and to replace an existing city of
@@ -124,7 +124,7 @@ private:
     void updateTitle();
     void reportError(const QString &message);
     void showWarning(const QString &message);
-    // With unsaved changes and dialogs: asks to save (Save As for a new project); false: cancelled.
+    // With unsaved changes and dialogs: asks to save (Save As for a new project); false: canceled.
     bool maybeSaveChanges();
     void askSyntheticCity();
     void showPreferences();

@@ -307,6 +307,7 @@ ReplayDock::ReplayDock(QWidget *parent)
     connect(m_trail, &QSpinBox::valueChanged, this, &ReplayDock::updateOverlay);
     connect(m_shiftStart, &QTimeEdit::timeChanged, this, &ReplayDock::refresh);
     connect(m_patrols, &QListWidget::currentRowChanged, this, &ReplayDock::selectPatrol);
+    connect(m_sourceCombo, &QComboBox::currentIndexChanged, this, &ReplayDock::followRunSettings);
     connect(m_sourceCombo, &QComboBox::currentIndexChanged, this, &ReplayDock::updateEnabled);
     m_computeTask = new StudioTask<std::shared_ptr<const EpisodeReplay>>(this);
     connect(m_computeTask, &StudioTaskBase::failed, this, [this](const QString &message) { onComputed(nullptr, message); });
@@ -437,6 +438,21 @@ QString ReplayDock::formatReward(double value)
     if (text == QLatin1String("-0"))
         text = QStringLiteral("0");
     return text.replace(QLatin1Char('-'), QChar(0x2212));
+}
+
+void ReplayDock::followRunSettings()
+{
+    const QString runDir = m_sourceCombo->currentData().toString();
+    if (runDir.isEmpty())
+        return;
+    try {
+        // A trained run is replayed as it was trained unless the user changes it.
+        const ScenarioConfig scenario = runScenario(runDir);
+        m_start->setCurrentIndex(m_start->findData(startModeName(scenario.start)));
+        m_agents->setValue(scenario.agents);
+    } catch (const PatrolError &) {
+        // An unreadable run says so when its episode is computed.
+    }
 }
 
 void ReplayDock::showEpisode()

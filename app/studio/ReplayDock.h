@@ -166,6 +166,8 @@ private:
     void updateOverlay();
     void activateTool();
     void updateEnabled();
+    // Start mode and N of the selected trained run.
+    void followRunSettings();
     void exportFrameDialog();
     void exportFramesDialog();
     void exportRoutesDialog();

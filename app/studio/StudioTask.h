@@ -71,7 +71,7 @@ public:
     using Done = std::function<void(T result)>;
 
     // Runs `work` on a worker thread; `done` gets its result on the GUI thread unless the job was
-    // cancelled (canceled()), failed (failed()) or superseded by a newer startJob().
+    // canceled (canceled()), failed (failed()) or superseded by a newer startJob().
     void startJob(Work work, Done done)
     {
         auto *watcher = new QFutureWatcher<Outcome>(this);

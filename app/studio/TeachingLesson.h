@@ -29,7 +29,7 @@ public:
 
     // What the lesson drives: the session's project and grid, and the three docks whose panels
     // the class watches. maySwitchProject offers to save unsaved changes before the lesson's
-    // project replaces them (false: the user cancelled); unset, the lesson just replaces them.
+    // project replaces them (false: the user canceled); unset, the lesson just replaces them.
     struct Studio
     {
         StudioSession *session = nullptr;

@@ -111,7 +111,7 @@ EvaluationResult EvaluationRunner::run(const PatrolGraph &graph, const Evaluatio
 
     for (int first = 0; first < total; first += batch) {
         if (canceled(feedback))
-            throw PatrolError(QStringLiteral("evaluation: cancelled"));
+            throw PatrolError(QStringLiteral("evaluation: canceled"));
         const int active = std::min(batch, total - first);
         if (!request.starts.empty()) {
             for (int e = 0; e < batch; ++e) {

@@ -66,7 +66,7 @@ struct EvaluationResult
 class EvaluationRunner
 {
 public:
-    // Throws PatrolError for a bad scenario or bad starts; "cancelled" when feedback is cancelled.
+    // Throws PatrolError for a bad scenario or bad starts; "canceled" when feedback is canceled.
     static EvaluationResult run(const PatrolGraph &graph, const EvaluationRequest &request, PatrolPolicy &policy,
                                 Feedback *feedback = nullptr);
 };

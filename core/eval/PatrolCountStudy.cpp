@@ -136,7 +136,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
         for (int n : agentCounts) {
             ++done;
             if (feedback && !feedback->waitWhilePaused())
-                throw PatrolError(QStringLiteral("cancelled"));
+                throw PatrolError(QStringLiteral("canceled"));
             ScenarioConfig scenario = config.scenario;
             scenario.agents = n;
             if (n > graph.zoneNodeCount())
@@ -166,7 +166,7 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
                 } catch (const PatrolError &) {
                     QObject::disconnect(forward);
                     if (canceled(feedback))
-                        throw PatrolError(QStringLiteral("cancelled"));
+                        throw PatrolError(QStringLiteral("canceled"));
                     throw;
                 }
                 QObject::disconnect(forward);

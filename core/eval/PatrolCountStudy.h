@@ -91,7 +91,7 @@ struct PatrolCountStudyResult
 class PatrolCountStudy
 {
 public:
-    // Throws PatrolError for a bad config or "cancelled". Progress: one step per (method, N).
+    // Throws PatrolError for a bad config or "canceled". Progress: one step per (method, N).
     static PatrolCountStudyResult run(const PatrolGraph &graph, const PatrolCountStudyConfig &config,
                                       const std::vector<StudyMethod> &methods, Feedback *feedback = nullptr);
 

@@ -54,7 +54,7 @@ public:
     void check() const
     {
         if (m_feedback && (!m_feedback->waitWhilePaused() || m_feedback->isCanceled()))
-            throw PatrolError(QStringLiteral("cancelled"));
+            throw PatrolError(QStringLiteral("canceled"));
     }
 
 private:

@@ -9,7 +9,7 @@ class Feedback;
 
 // Turns streets, crimes and a zone into the kept-cell table (grid-rules.md rules a–j).
 // Throws PatrolError for bad input; returns early with an empty result (and throws
-// PatrolError "cancelled") when the feedback is cancelled. feedback may be null.
+// PatrolError "canceled") when the feedback is canceled. feedback may be null.
 class GridBuilder
 {
 public:

@@ -175,7 +175,7 @@ GridBuildResult ReferenceCellImport::build(const ReferenceCellRequest &request, 
         ++line;
         if ((line & 511) == 0 && feedback) {
             if (feedback->isCanceled())
-                throw PatrolError(QStringLiteral("cancelled"));
+                throw PatrolError(QStringLiteral("canceled"));
             feedback->setProgress(80.0 * static_cast<double>(file.pos()) / static_cast<double>(size));
         }
         if (text.isEmpty())

@@ -21,7 +21,7 @@ struct RolloutBatch
     at::Tensor rewards;      // [E·N, T] float64, cooperative R_i
     at::Tensor chunkHidden;  // [E·N, C, H] GRU state at the start of every training chunk (undefined without GRU)
     at::Tensor episodeRewards; // [E] float64, Σ_t Σ_i R_i
-    bool complete = false;   // false when cancelled part-way
+    bool complete = false;   // false when canceled part-way
 };
 
 // Runs the BatchedPatrolEnv (E parallel episodes) with the actor. The env writes observations,

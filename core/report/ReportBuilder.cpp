@@ -23,7 +23,7 @@ namespace {
 void checkCanceled(const Feedback *feedback)
 {
     if (canceled(feedback))
-        throw PatrolError(QStringLiteral("cancelled"));
+        throw PatrolError(QStringLiteral("canceled"));
 }
 
 void progress(Feedback *feedback, double percent)

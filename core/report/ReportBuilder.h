@@ -47,7 +47,7 @@ class ReportBuilder
 {
 public:
     // Gathers the content; runs the greedy evaluation when the request has none, reads the street
-    // names and hashes the data files. Throws PatrolError ("cancelled" when feedback is cancelled).
+    // names and hashes the data files. Throws PatrolError ("canceled" when feedback is canceled).
     static ReportContent build(const ReportRequest &request, Feedback *feedback = nullptr);
 
     // The route sheets of one episode: for each patrol, step 0 (its start) to T, with the clock

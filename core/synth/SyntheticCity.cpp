@@ -67,7 +67,7 @@ struct RoadSegment
 void checkCancel(Feedback *feedback)
 {
     if (feedback && !feedback->waitWhilePaused())
-        throw PatrolError(QStringLiteral("cancelled"));
+        throw PatrolError(QStringLiteral("canceled"));
 }
 
 void progress(Feedback *feedback, double percent)

@@ -91,12 +91,12 @@ struct SyntheticCityResult
 class SyntheticCity
 {
 public:
-    // Throws PatrolError for a bad config (naming the field) or "cancelled".
+    // Throws PatrolError for a bad config (naming the field) or "canceled".
     static SyntheticCityData generateData(const SyntheticCityConfig &config, Feedback *feedback = nullptr);
 
     // Generates and writes one GeoPackage with layers streets (name), crimes (type, date) and zone
     // (name), atomically: a temporary file next to `path`, renamed over it once complete. On any
-    // failure nothing is left behind. Throws PatrolError naming the path, the field or "cancelled".
+    // failure nothing is left behind. Throws PatrolError naming the path, the field or "canceled".
     static SyntheticCityResult generate(const SyntheticCityConfig &config, const QString &path, Feedback *feedback = nullptr);
 
     // Writes already generated data (same file layout and atomicity as generate()).
