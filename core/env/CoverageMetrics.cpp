@@ -128,6 +128,47 @@ double CoverageMetrics::crimesSurveilled(const std::vector<double> &est, const s
     return total;
 }
 
+std::vector<int> CoverageMetrics::episodeHits(const std::vector<EpisodeRun> &runs, int nodeCount)
+{
+    std::vector<int> hits(static_cast<size_t>(nodeCount), 0);
+    for (const EpisodeRun &run : runs)
+        for (int v : run.visited)
+            ++hits[static_cast<size_t>(v)];
+    return hits;
+}
+
+std::vector<int64_t> CoverageMetrics::routeOccurrences(const std::vector<EpisodeRun> &runs, int nodeCount)
+{
+    std::vector<int64_t> occurrences(static_cast<size_t>(nodeCount), 0);
+    for (const EpisodeRun &run : runs)
+        for (const auto &route : run.routes)
+            for (int v : route)
+                ++occurrences[static_cast<size_t>(v)];
+    return occurrences;
+}
+
+std::vector<int64_t> CoverageMetrics::zoneCounts(const PatrolGraph &graph, const std::vector<int64_t> &perNode)
+{
+    std::vector<int64_t> counts;
+    counts.reserve(static_cast<size_t>(graph.zoneNodeCount()));
+    for (int v : graph.zoneNodes())
+        counts.push_back(perNode[static_cast<size_t>(v)]);
+    return counts;
+}
+
+std::vector<int> CoverageMetrics::visitedNodes(const std::vector<std::vector<int>> &routes, int nodeCount)
+{
+    std::vector<uint8_t> seen(static_cast<size_t>(nodeCount), 0);
+    for (const auto &route : routes)
+        for (int v : route)
+            seen[static_cast<size_t>(v)] = 1;
+    std::vector<int> visited;
+    for (int v = 0; v < nodeCount; ++v)
+        if (seen[static_cast<size_t>(v)])
+            visited.push_back(v);
+    return visited;
+}
+
 CoverageResult CoverageMetrics::compute(const PatrolGraph &graph, const std::vector<EpisodeRun> &runs, int agents, int steps,
                                         bool deterministicSingleRun, int entropyEpisodes)
 {
@@ -138,11 +179,7 @@ CoverageResult CoverageMetrics::compute(const PatrolGraph &graph, const std::vec
     const int zoneCount = graph.zoneNodeCount();
     const auto &ranked = graph.zoneNodesByEstDescending();
 
-    // hits(v): episodes whose visited set contains v.
-    std::vector<int> hits(static_cast<size_t>(m), 0);
-    for (const EpisodeRun &run : runs)
-        for (int v : run.visited)
-            ++hits[static_cast<size_t>(v)];
+    const std::vector<int> hits = episodeHits(runs, m);
 
     double zoneEst = 0.0;
     for (int v : graph.zoneNodes())
@@ -183,18 +220,10 @@ CoverageResult CoverageMetrics::compute(const PatrolGraph &graph, const std::vec
     }
 
     // Entropy over route occurrences, zone nodes in node order (§6.3).
-    std::vector<int64_t> occurrences(static_cast<size_t>(m), 0);
-    for (const EpisodeRun &run : runs)
-        for (const auto &route : run.routes)
-            for (int v : route)
-                ++occurrences[static_cast<size_t>(v)];
-    std::vector<int64_t> zoneCounts;
-    zoneCounts.reserve(static_cast<size_t>(zoneCount));
-    for (int v : graph.zoneNodes())
-        zoneCounts.push_back(occurrences[static_cast<size_t>(v)]);
-    r.entropyFormula = entropy(zoneCounts, static_cast<double>(entropyEpisodes) * steps * agents);
+    const std::vector<int64_t> counts = zoneCounts(graph, routeOccurrences(runs, m));
+    r.entropyFormula = entropy(counts, static_cast<double>(entropyEpisodes) * steps * agents);
     r.entropyPaper = deterministicSingleRun ? 0.0 : roundTo(r.entropyFormula, 2);
-    r.entropyNormalised = normalisedEntropy(zoneCounts);
+    r.entropyNormalised = normalisedEntropy(counts);
 
     double crimes = 0.0;
     for (const EpisodeRun &run : runs)

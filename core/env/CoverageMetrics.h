@@ -68,6 +68,19 @@ public:
     // Σ_v Σ_{k=1..n(v)} est(v)/k over nodes in id order (n = per-node counts, [M]).
     static double crimesSurveilled(const std::vector<double> &est, const std::vector<int32_t> &counts);
 
+    // hits(v) of §6.2: the number of episodes whose visited set (§6.1) contains v, [M].
+    static std::vector<int> episodeHits(const std::vector<EpisodeRun> &runs, int nodeCount);
+    // count(v) of §6.3: occurrences of v in every recorded route of every episode, [M]. What a
+    // route holds depends on the policy (§6.1): the greedy's start entry counts, a MARL start does not.
+    static std::vector<int64_t> routeOccurrences(const std::vector<EpisodeRun> &runs, int nodeCount);
+    // The entries of a per-node vector [M] for the zone nodes C, in node order.
+    static std::vector<int64_t> zoneCounts(const PatrolGraph &graph, const std::vector<int64_t> &perNode);
+    // The visited set of §6.1 of one recorded episode, ascending: the distinct nodes of its routes.
+    // For post-step routes that is the definition; for start-and-post-step routes it equals the
+    // nodes with vis > 0, since every entry is a start placement, a counted move, or a masked stay
+    // on a node already visited. For runs read back without their "visited" field.
+    static std::vector<int> visitedNodes(const std::vector<std::vector<int>> &routes, int nodeCount);
+
     // Everything from the recorded runs. entropyEpisodes is the reference's hard-coded 100;
     // deterministicSingleRun prints 0.00 as the paper entropy.
     static CoverageResult compute(const PatrolGraph &graph, const std::vector<EpisodeRun> &runs, int agents, int steps,

@@ -96,6 +96,7 @@ EpisodeReplay::RunsFile EpisodeReplay::readRunsJson(const QString &file)
         if (!ok)
             throw PatrolError(QStringLiteral("%1: field \"seed\": expected an unsigned integer").arg(file));
     }
+    r.deterministicSingleRun = o.value(QStringLiteral("deterministic_single_run")).toBool(false);
     const QJsonValue episodes = required(o, QStringLiteral("episodes"), file);
     if (!episodes.isArray())
         throw PatrolError(QStringLiteral("%1: field \"episodes\": expected an array").arg(file));
@@ -138,20 +139,15 @@ int EpisodeReplay::psiIndex(int psi)
     return -1;
 }
 
-EpisodeReplay::EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind,
-                             const QString &context, const QString &policy)
-    : m_graph(std::move(graph)), m_scenario(scenario), m_run(run), m_kind(kind)
+void EpisodeReplay::checkRun(const PatrolGraph &g, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind, const QString &context)
 {
-    if (!m_graph)
-        throw PatrolError(QStringLiteral("%1: no graph to replay on").arg(context));
-    const PatrolGraph &g = *m_graph;
     try {
-        m_scenario.validate(g.zoneNodeCount());
+        scenario.validate(g.zoneNodeCount());
     } catch (const PatrolError &e) {
         throw PatrolError(QStringLiteral("%1: scenario: %2").arg(context, e.message()));
     }
-    const int n = m_scenario.agents;
-    const int steps = m_scenario.steps;
+    const int n = scenario.agents;
+    const int steps = scenario.steps;
     const int m = g.nodeCount();
     const bool withStart = kind == RouteKind::StartAndPostStep;
     const int length = steps + (withStart ? 1 : 0);
@@ -177,7 +173,36 @@ EpisodeReplay::EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const Sce
                 throw PatrolError(QStringLiteral("%1.routes[%2][%3]: node %4 is out of range 0..%5").arg(context).arg(i).arg(k).arg(route[static_cast<size_t>(k)]).arg(m - 1));
         if (withStart && route.front() != s)
             throw PatrolError(QStringLiteral("%1.routes[%2][0]: node %3, expected the start node %4 (start_and_post_step route)").arg(context).arg(i).arg(route.front()).arg(s));
+        int from = s;
+        for (int k = withStart ? 1 : 0; k < length; ++k) {
+            const int to = route[static_cast<size_t>(k)];
+            if (directionBetween(g, from, to) < 0)
+                throw PatrolError(QStringLiteral("%1.routes[%2][%3]: node %4 cannot be reached from node %5 in one step (no action leads there)")
+                                      .arg(context)
+                                      .arg(i)
+                                      .arg(k)
+                                      .arg(to)
+                                      .arg(from));
+            from = to;
+        }
     }
+    for (int v : run.visited)
+        if (v < 0 || v >= m)
+            throw PatrolError(QStringLiteral("%1.visited: node %2 is out of range 0..%3").arg(context).arg(v).arg(m - 1));
+}
+
+EpisodeReplay::EpisodeReplay(std::shared_ptr<const PatrolGraph> graph, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind,
+                             const QString &context, const QString &policy)
+    : m_graph(std::move(graph)), m_scenario(scenario), m_run(run), m_kind(kind)
+{
+    if (!m_graph)
+        throw PatrolError(QStringLiteral("%1: no graph to replay on").arg(context));
+    const PatrolGraph &g = *m_graph;
+    checkRun(g, scenario, run, kind, context);
+    const int n = m_scenario.agents;
+    const int steps = m_scenario.steps;
+    const int m = g.nodeCount();
+    const bool withStart = kind == RouteKind::StartAndPostStep;
 
     // Window geometry.
     if (m_scenario.fullObservation()) {

@@ -76,6 +76,7 @@ public:
         ScenarioConfig scenario;
         RouteKind routes = RouteKind::PostStep;
         uint64_t seed = 1;
+        bool deterministicSingleRun = false; // "deterministic_single_run" (false when absent)
         std::vector<EpisodeRun> episodes;
     };
 
@@ -84,6 +85,12 @@ public:
     // The replay of one episode (index into the file's episodes) of a runs file, on `graph`
     // (the graph the runs were recorded on). Throws PatrolError naming the file and field.
     static EpisodeReplay fromRunsJson(const QString &file, std::shared_ptr<const PatrolGraph> graph, int episode = 0);
+
+    // The checks of the constructor without the replay: throws PatrolError (prefixed with
+    // `context`) for a scenario that does not fit the graph, a run with another number of starts or
+    // routes than N, a route of the wrong length for its kind, a node id outside 0..M−1, or a move
+    // between two nodes that no action joins.
+    static void checkRun(const PatrolGraph &graph, const ScenarioConfig &scenario, const EpisodeRun &run, RouteKind kind, const QString &context);
 
     // Throws PatrolError (prefixed with `context`, e.g. "runs.json: episodes[3]") for a run that
     // does not fit the graph and scenario: wrong counts, nodes out of range, or a move between two
