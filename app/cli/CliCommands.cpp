@@ -1,5 +1,6 @@
 #include "CliCommands.h"
 
+#include "AuditCommand.h"
 #include "BenchCommand.h"
 #include "EvaluateCommand.h"
 #include "GridCommand.h"
@@ -20,6 +21,7 @@ std::vector<CommandFactory> commandFactories()
         [] { return std::make_unique<EvaluateCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<StudyCommand>(); },
+        [] { return std::make_unique<AuditCommand>(); },
         [] { return std::make_unique<SynthCommand>(); },
         [] { return std::make_unique<ReportCommand>(); },
         [] { return std::make_unique<BenchCommand>(); },
