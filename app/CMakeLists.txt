@@ -7,6 +7,7 @@ add_library(patrol_app SHARED
   cli/CliCommands.cpp cli/CliCommands.h
   cli/CliMain.cpp
   cli/MapBench.cpp cli/MapBench.h
+  cli/ProgressBar.h
   studio/MainWindow.cpp studio/MainWindow.h
   studio/StudioMain.cpp studio/StudioMain.h
 )

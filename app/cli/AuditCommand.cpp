@@ -1,7 +1,9 @@
 #include "AuditCommand.h"
 
 #include "CellTable.h"
+#include "Feedback.h"
 #include "EvaluateCommand.h"
+#include "ProgressBar.h"
 #include "PatrolError.h"
 #include "audit/AreaLayer.h"
 #include "audit/AuditMetrics.h"
@@ -14,8 +16,10 @@
 #include <QJsonArray>
 #include <QTextStream>
 
+#include <cstdio>
 #include <functional>
 #include <optional>
+#include <unistd.h>
 
 namespace patrol::cli {
 
@@ -30,9 +34,9 @@ QString AuditCommand::usage()
         "  --areas-layer NAME      with --areas: this layer instead of the first polygon layer\n"
         "  --crs EPSG:N            with --areas: the grid's working CRS (default: the UTM zone of the areas' centre)\n"
         "  --cell S                with --areas: the grid's cell size in metres (50)\n"
-        "  --feedback-rounds R     simulate R rounds of the feedback loop (Ensign et al. 2018)\n"
+        "  --feedback-rounds R     simulate R rounds of the feedbackSettings loop (Ensign et al. 2018)\n"
         "  --feedback-policy greedy|planner   the policy that re-plans each round (greedy)\n"
-        "  --feedback-seed K       seed of the feedback loop's crimes and draws (1)\n"
+        "  --feedback-seed K       seed of the feedbackSettings loop's crimes and draws (1)\n"
         "  --json audit.json       {\"policies\": [...]}, one object per --runs file\n"
         "  --table md|csv|latex    layout of the printed table (md)\n");
 }
@@ -109,6 +113,26 @@ std::vector<TableRow> tableRows(const std::vector<PolicyAudit> &audits)
     return rows;
 }
 
+// The runs file's policy ("greedy", "random", "trained"); with its start mode when two files share
+// it, and with the file's name when that is not enough either.
+QString columnName(const std::vector<EpisodeReplay::RunsFile> &files, size_t index)
+{
+    const auto base = [](const EpisodeReplay::RunsFile &f) { return f.policy.isEmpty() ? QFileInfo(f.path).completeBaseName() : f.policy; };
+    const auto withStart = [&](const EpisodeReplay::RunsFile &f) { return QStringLiteral("%1, %2 start").arg(base(f), startModeName(f.scenario.start)); };
+    const auto count = [&](const std::function<QString(const EpisodeReplay::RunsFile &)> &label, const QString &value) {
+        int n = 0;
+        for (const auto &f : files)
+            n += label(f) == value ? 1 : 0;
+        return n;
+    };
+    const EpisodeReplay::RunsFile &file = files[index];
+    if (count(base, base(file)) == 1)
+        return base(file);
+    if (count(withStart, withStart(file)) == 1)
+        return withStart(file);
+    return QStringLiteral("%1 (%2)").arg(withStart(file), QFileInfo(file.path).completeBaseName());
+}
+
 } // namespace
 
 QString AuditCommand::formatTable(const std::vector<PolicyAudit> &audits, const QString &format)
@@ -148,8 +172,11 @@ QString AuditCommand::formatTable(const std::vector<PolicyAudit> &audits, const 
         for (qsizetype k = 0; k < header.size(); ++k)
             text += k == 0 ? QStringLiteral("---|") : QStringLiteral("---:|");
         text += QLatin1Char('\n');
-        for (const QStringList &cells : body)
+        for (QStringList cells : body) {
+            for (QString &c : cells)
+                c.replace(QLatin1Char('|'), QStringLiteral("\\|")); // "ln |C|" must not split the row
             text += QStringLiteral("| ") + cells.join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
+        }
     } else {
         throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(format));
     }
@@ -168,8 +195,8 @@ int AuditCommand::run(const QStringList &args)
         QString cellsPath, areasPath, areaField, weightField, areasLayer, crs, jsonPath, table = QStringLiteral("md");
         QStringList runsPaths;
         double cellSize = 50.0;
-        FeedbackSettings feedback;
-        feedback.rounds = 0;
+        FeedbackSettings feedbackSettings;
+        feedbackSettings.rounds = 0;
         for (int k = 0; k < args.size(); ++k) {
             const QString a = args[k];
             if (a == QLatin1String("--cells"))
@@ -189,11 +216,11 @@ int AuditCommand::run(const QStringList &args)
             else if (a == QLatin1String("--cell"))
                 cellSize = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
             else if (a == QLatin1String("--feedback-rounds"))
-                feedback.rounds = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+                feedbackSettings.rounds = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
             else if (a == QLatin1String("--feedback-policy"))
-                feedback.policy = EvaluateCommand::takeValue(args, k);
+                feedbackSettings.policy = EvaluateCommand::takeValue(args, k);
             else if (a == QLatin1String("--feedback-seed"))
-                feedback.seed = static_cast<uint64_t>(EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0));
+                feedbackSettings.seed = static_cast<uint64_t>(EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0));
             else if (a == QLatin1String("--json"))
                 jsonPath = EvaluateCommand::takeValue(args, k);
             else if (a == QLatin1String("--table"))
@@ -211,9 +238,11 @@ int AuditCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--areas %1: name the fields with --area-field NAME and --weight-field FIELD").arg(areasPath));
         if (areasPath.isEmpty() && (!areaField.isEmpty() || !weightField.isEmpty() || !areasLayer.isEmpty() || !crs.isEmpty()))
             throw PatrolError(QStringLiteral("--area-field, --weight-field, --areas-layer and --crs need --areas FILE"));
-        if (feedback.policy != QLatin1String("greedy") && feedback.policy != QLatin1String("planner"))
-            throw PatrolError(QStringLiteral("--feedback-policy: expected greedy or planner, got \"%1\"").arg(feedback.policy));
-        if (feedback.policy == QLatin1String("planner"))
+        if (feedbackSettings.policy != QLatin1String("greedy") && feedbackSettings.policy != QLatin1String("planner"))
+            throw PatrolError(QStringLiteral("--feedback-policy: expected greedy or planner, got \"%1\"").arg(feedbackSettings.policy));
+        if (feedbackSettings.rounds == 0 && (args.contains(QLatin1String("--feedback-policy")) || args.contains(QLatin1String("--feedback-seed"))))
+            throw PatrolError(QStringLiteral("--feedback-policy and --feedback-seed need --feedback-rounds R"));
+        if (feedbackSettings.policy == QLatin1String("planner"))
             throw PatrolError(QStringLiteral("--feedback-policy planner: the planner is not part of this build yet; use --feedback-policy greedy"));
         int epsg = 0;
         if (!crs.isEmpty()) {
@@ -251,18 +280,17 @@ int AuditCommand::run(const QStringList &args)
             }
             if (file.episodes.empty())
                 throw PatrolError(QStringLiteral("--runs %1: field \"episodes\": the file records no episode").arg(file.path));
-            QString name = file.policy.isEmpty() ? QFileInfo(file.path).completeBaseName() : file.policy;
-            int same = 0;
-            for (const auto &other : files)
-                same += other.policy == file.policy ? 1 : 0;
-            if (same > 1)
-                name = QStringLiteral("%1 (%2)").arg(name, QFileInfo(file.path).completeBaseName());
+            const QString name = columnName(files, f);
             PolicyAudit audit = AuditMetrics::compute(graph, file.episodes, file.scenario, file.routes, file.deterministicSingleRun, name);
             if (areas)
                 audit.areas = areas->shares(audit.patrolShare, audit.crimeShare, graph.zoneNodes());
-            if (feedback.rounds > 0) {
+            if (feedbackSettings.rounds > 0) {
                 const PlannedShift first{{file.episodes.front()}, file.routes};
-                audit.feedback = FeedbackLoop::run(cells, file.scenario.skipEdgesTowardNodeZero, FeedbackLoop::greedyPlanner(file.scenario), feedback, &first);
+                Feedback progress;
+                ProgressBar bar(isatty(fileno(stderr)) != 0, "feedback loop");
+                progress.setProgressCallback([&bar](double p) { bar.draw(p); });
+                audit.feedback = FeedbackLoop::run(cells, file.scenario.skipEdgesTowardNodeZero, FeedbackLoop::greedyPlanner(file.scenario), feedbackSettings, &first,
+                                                   &progress);
             }
             audits.push_back(std::move(audit));
         }

@@ -1,5 +1,7 @@
 #include "GridCommand.h"
 
+#include "ProgressBar.h"
+
 #include "CellTable.h"
 #include "Feedback.h"
 #include "PatrolError.h"
@@ -93,35 +95,6 @@ void printStatistics(QTextStream &out, const GridBuildResult &result)
     row(QStringLiteral("snap distance median (m)"), text(s.medianSnapDistance));
     row(QStringLiteral("snap distance max (m)"), text(s.maxSnapDistance));
 }
-
-// Draws a progress bar on a terminal.
-class ProgressBar
-{
-public:
-    explicit ProgressBar(bool enabled) : m_enabled(enabled) {}
-    ~ProgressBar() { finish(); }
-    void draw(double percent)
-    {
-        if (!m_enabled)
-            return;
-        const int width = 30;
-        const int filled = static_cast<int>(percent / 100.0 * width + 0.5);
-        std::fprintf(stderr, "\rbuilding grid [%s%s] %3d%%", QByteArray(filled, '#').constData(),
-                     QByteArray(width - filled, '.').constData(), static_cast<int>(percent + 0.5));
-        std::fflush(stderr);
-        m_drawn = true;
-    }
-    void finish()
-    {
-        if (m_drawn)
-            std::fprintf(stderr, "\r%60s\r", "");
-        m_drawn = false;
-    }
-
-private:
-    bool m_enabled;
-    bool m_drawn = false;
-};
 
 } // namespace
 
@@ -234,7 +207,7 @@ int GridCommand::run(const QStringList &arguments)
         if (outPath.isEmpty())
             throw PatrolError(QStringLiteral("--out: the output cells.jsonl is required"));
         Feedback feedback;
-        ProgressBar bar(isatty(fileno(stderr)) != 0);
+        ProgressBar bar(isatty(fileno(stderr)) != 0, "building grid");
         feedback.setProgressCallback([&bar](double p) { bar.draw(p); });
 
         GridBuildResult result;
