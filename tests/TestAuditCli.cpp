@@ -33,6 +33,7 @@ private Q_SLOTS:
     void tables();
     void areasSplitTheZone();
     void feedbackIsReproducible();
+    void columnsTellPoliciesApart();
     void rejectsBadInput_data();
     void rejectsBadInput();
 
@@ -325,6 +326,20 @@ void TestAuditCli::feedbackIsReproducible()
     QCOMPARE(drifts[0], drifts[1]);
 }
 
+void TestAuditCli::columnsTellPoliciesApart()
+{
+    // Two greedy files: the start mode tells them apart.
+    const QString randomStart = m_dir.filePath(QStringLiteral("greedy-random.json"));
+    Result r = patrol({QStringLiteral("evaluate"), QStringLiteral("--cells"), m_cellsPath, QStringLiteral("--policy"), QStringLiteral("greedy"),
+                       QStringLiteral("--init"), QStringLiteral("random"), QStringLiteral("--episodes"), QStringLiteral("5"), QStringLiteral("--runs"), randomStart});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    r = patrol({QStringLiteral("audit"), QStringLiteral("--cells"), m_cellsPath, QStringLiteral("--runs"), m_greedy, QStringLiteral("--runs"), randomStart});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.startsWith(QStringLiteral("| Metric | greedy, best start | greedy, random start |")), qPrintable(r.out));
+    // "ln |C|" keeps the Markdown row whole.
+    QVERIFY(r.out.contains(QStringLiteral("| Entropy / ln \\|C\\| | ")));
+}
+
 void TestAuditCli::rejectsBadInput_data()
 {
     QTest::addColumn<QString>("mutation");
@@ -335,6 +350,7 @@ void TestAuditCli::rejectsBadInput_data()
     QTest::newRow("unknown table") << "table" << "--table: expected md, csv or latex";
     QTest::newRow("planner not built") << "planner" << "--feedback-policy planner";
     QTest::newRow("no runs") << "no-runs" << "--runs: at least one runs file";
+    QTest::newRow("feedback seed without rounds") << "seed-no-rounds" << "need --feedback-rounds R";
 }
 
 void TestAuditCli::rejectsBadInput()
@@ -362,6 +378,8 @@ void TestAuditCli::rejectsBadInput()
               << QStringLiteral("--weight-field") << QStringLiteral("pop");
     } else if (mutation == QLatin1String("table")) {
         extra << QStringLiteral("--table") << QStringLiteral("html");
+    } else if (mutation == QLatin1String("seed-no-rounds")) {
+        extra << QStringLiteral("--feedback-seed") << QStringLiteral("3");
     } else if (mutation == QLatin1String("planner")) {
         extra << QStringLiteral("--feedback-rounds") << QStringLiteral("2") << QStringLiteral("--feedback-policy") << QStringLiteral("planner");
     }
