@@ -43,43 +43,43 @@ QString AuditCommand::usage()
 
 namespace {
 
-QString number(double v)
+QString auditNumber(double v)
 {
     return QString::number(v, 'f', 3);
 }
 
-QString number(const std::optional<double> &v)
+QString auditNumber(const std::optional<double> &v)
 {
-    return v ? number(*v) : QStringLiteral("n/a");
+    return v ? auditNumber(*v) : QStringLiteral("n/a");
 }
 
-struct TableRow
+struct AuditTableRow
 {
     QString label;
     std::function<QString(const PolicyAudit &)> value;
 };
 
-std::vector<TableRow> tableRows(const std::vector<PolicyAudit> &audits)
+std::vector<AuditTableRow> auditTableRows(const std::vector<PolicyAudit> &audits)
 {
-    std::vector<TableRow> rows{
+    std::vector<AuditTableRow> rows{
         {QStringLiteral("Episodes"), [](const PolicyAudit &a) { return QString::number(a.episodes); }},
-        {QStringLiteral("Gini"), [](const PolicyAudit &a) { return number(a.gini); }},
-        {QStringLiteral("Gini (generalised)"), [](const PolicyAudit &a) { return number(a.giniGeneralised); }},
-        {QStringLiteral("Dissimilarity"), [](const PolicyAudit &a) { return number(a.dissimilarity); }},
-        {QStringLiteral("Dosage max"), [](const PolicyAudit &a) { return number(a.dosageMax); }},
-        {QStringLiteral("Dosage median"), [](const PolicyAudit &a) { return number(a.dosageMedian); }},
-        {QStringLiteral("Top 3 % time share"), [](const PolicyAudit &a) { return number(a.topTimeShare); }},
-        {QStringLiteral("Top 3 % crime share"), [](const PolicyAudit &a) { return number(a.topCrimeShare); }},
-        {QStringLiteral("Unwatched crime"), [](const PolicyAudit &a) { return number(a.unwatchedCrime); }},
-        {QStringLiteral("Unwatched crime per episode"), [](const PolicyAudit &a) { return number(a.unwatchedCrimePerEpisode); }},
-        {QStringLiteral("Exposure max"), [](const PolicyAudit &a) { return number(a.exposureMax); }},
+        {QStringLiteral("Gini"), [](const PolicyAudit &a) { return auditNumber(a.gini); }},
+        {QStringLiteral("Gini (generalised)"), [](const PolicyAudit &a) { return auditNumber(a.giniGeneralised); }},
+        {QStringLiteral("Dissimilarity"), [](const PolicyAudit &a) { return auditNumber(a.dissimilarity); }},
+        {QStringLiteral("Dosage max"), [](const PolicyAudit &a) { return auditNumber(a.dosageMax); }},
+        {QStringLiteral("Dosage median"), [](const PolicyAudit &a) { return auditNumber(a.dosageMedian); }},
+        {QStringLiteral("Top 3 % time share"), [](const PolicyAudit &a) { return auditNumber(a.topTimeShare); }},
+        {QStringLiteral("Top 3 % crime share"), [](const PolicyAudit &a) { return auditNumber(a.topCrimeShare); }},
+        {QStringLiteral("Unwatched crime"), [](const PolicyAudit &a) { return auditNumber(a.unwatchedCrime); }},
+        {QStringLiteral("Unwatched crime per episode"), [](const PolicyAudit &a) { return auditNumber(a.unwatchedCrimePerEpisode); }},
+        {QStringLiteral("Exposure max"), [](const PolicyAudit &a) { return auditNumber(a.exposureMax); }},
         {QStringLiteral("Exposure cell"), [](const PolicyAudit &a) { return QString::number(a.exposureNode); }},
-        {QStringLiteral("Positional predictability"), [](const PolicyAudit &a) { return number(a.positionalPredictability); }},
-        {QStringLiteral("Route overlap"), [](const PolicyAudit &a) { return number(a.routeOverlap); }},
-        {QStringLiteral("Entropy rate"), [](const PolicyAudit &a) { return number(a.entropyRate); }},
-        {QStringLiteral("Return-time entropy"), [](const PolicyAudit &a) { return number(a.returnTimeEntropy); }},
-        {QStringLiteral("Entropy"), [](const PolicyAudit &a) { return number(a.entropy); }},
-        {QStringLiteral("Entropy / ln |C|"), [](const PolicyAudit &a) { return number(a.entropyNormalised); }},
+        {QStringLiteral("Positional predictability"), [](const PolicyAudit &a) { return auditNumber(a.positionalPredictability); }},
+        {QStringLiteral("Route overlap"), [](const PolicyAudit &a) { return auditNumber(a.routeOverlap); }},
+        {QStringLiteral("Entropy rate"), [](const PolicyAudit &a) { return auditNumber(a.entropyRate); }},
+        {QStringLiteral("Return-time entropy"), [](const PolicyAudit &a) { return auditNumber(a.returnTimeEntropy); }},
+        {QStringLiteral("Entropy"), [](const PolicyAudit &a) { return auditNumber(a.entropy); }},
+        {QStringLiteral("Entropy / ln |C|"), [](const PolicyAudit &a) { return auditNumber(a.entropyNormalised); }},
     };
     if (!audits.empty() && !audits.front().areas.empty()) {
         const auto areaValue = [](size_t k, const std::function<QString(const AreaShare &)> &f) {
@@ -87,10 +87,10 @@ std::vector<TableRow> tableRows(const std::vector<PolicyAudit> &audits)
         };
         for (size_t k = 0; k < audits.front().areas.size(); ++k) {
             const QString name = audits.front().areas[k].name;
-            rows.push_back({QStringLiteral("%1: patrol share").arg(name), areaValue(k, [](const AreaShare &s) { return number(s.patrolShare); })});
-            rows.push_back({QStringLiteral("%1: crime share").arg(name), areaValue(k, [](const AreaShare &s) { return number(s.crimeShare); })});
-            rows.push_back({QStringLiteral("%1: weight share").arg(name), areaValue(k, [](const AreaShare &s) { return number(s.weightShare); })});
-            rows.push_back({QStringLiteral("%1: exposure ratio").arg(name), areaValue(k, [](const AreaShare &s) { return number(s.exposureRatio); })});
+            rows.push_back({QStringLiteral("%1: patrol share").arg(name), areaValue(k, [](const AreaShare &s) { return auditNumber(s.patrolShare); })});
+            rows.push_back({QStringLiteral("%1: crime share").arg(name), areaValue(k, [](const AreaShare &s) { return auditNumber(s.crimeShare); })});
+            rows.push_back({QStringLiteral("%1: weight share").arg(name), areaValue(k, [](const AreaShare &s) { return auditNumber(s.weightShare); })});
+            rows.push_back({QStringLiteral("%1: exposure ratio").arg(name), areaValue(k, [](const AreaShare &s) { return auditNumber(s.exposureRatio); })});
         }
         const auto flagged = [](bool highest) {
             return [highest](const PolicyAudit &a) {
@@ -106,16 +106,16 @@ std::vector<TableRow> tableRows(const std::vector<PolicyAudit> &audits)
     if (!audits.empty() && audits.front().feedback) {
         const int r = audits.front().feedback->settings.rounds;
         rows.push_back({QStringLiteral("Feedback drift after %1 rounds").arg(r),
-                        [](const PolicyAudit &a) { return a.feedback ? number(a.feedback->finalDrift()) : QStringLiteral("n/a"); }});
+                        [](const PolicyAudit &a) { return a.feedback ? auditNumber(a.feedback->finalDrift()) : QStringLiteral("n/a"); }});
         rows.push_back({QStringLiteral("Feedback drift after %1 rounds, corrected").arg(r),
-                        [](const PolicyAudit &a) { return a.feedback ? number(a.feedback->finalDriftCorrected()) : QStringLiteral("n/a"); }});
+                        [](const PolicyAudit &a) { return a.feedback ? auditNumber(a.feedback->finalDriftCorrected()) : QStringLiteral("n/a"); }});
     }
     return rows;
 }
 
 // The runs file's policy ("greedy", "random", "trained"); with its start mode when two files share
 // it, and with the file's name when that is not enough either.
-QString columnName(const std::vector<EpisodeReplay::RunsFile> &files, size_t index)
+QString auditColumnName(const std::vector<EpisodeReplay::RunsFile> &files, size_t index)
 {
     const auto base = [](const EpisodeReplay::RunsFile &f) { return f.policy.isEmpty() ? QFileInfo(f.path).completeBaseName() : f.policy; };
     const auto withStart = [&](const EpisodeReplay::RunsFile &f) { return QStringLiteral("%1, %2 start").arg(base(f), startModeName(f.scenario.start)); };
@@ -141,7 +141,7 @@ QString AuditCommand::formatTable(const std::vector<PolicyAudit> &audits, const 
     for (const PolicyAudit &a : audits)
         header << a.name;
     std::vector<QStringList> body;
-    for (const TableRow &row : tableRows(audits)) {
+    for (const AuditTableRow &row : auditTableRows(audits)) {
         QStringList cells{row.label};
         for (const PolicyAudit &a : audits)
             cells << row.value(a);
@@ -280,7 +280,7 @@ int AuditCommand::run(const QStringList &args)
             }
             if (file.episodes.empty())
                 throw PatrolError(QStringLiteral("--runs %1: field \"episodes\": the file records no episode").arg(file.path));
-            const QString name = columnName(files, f);
+            const QString name = auditColumnName(files, f);
             PolicyAudit audit = AuditMetrics::compute(graph, file.episodes, file.scenario, file.routes, file.deterministicSingleRun, name);
             if (areas)
                 audit.areas = areas->shares(audit.patrolShare, audit.crimeShare, graph.zoneNodes());

@@ -35,13 +35,13 @@ AreaLayer::AreaLayer(std::vector<Area> areas, std::vector<int> nodeArea)
 
 namespace {
 
-bool isPolygon(OGRwkbGeometryType type)
+bool isAreaPolygon(OGRwkbGeometryType type)
 {
     const auto flat = wkbFlatten(type);
     return flat == wkbPolygon || flat == wkbMultiPolygon;
 }
 
-int fieldIndex(OGRFeatureDefn &defn, const QString &name, const QString &path, const QString &flag)
+int areaFieldIndex(OGRFeatureDefn &defn, const QString &name, const QString &path, const QString &flag)
 {
     QStringList fields;
     for (int i = 0; i < defn.GetFieldCount(); ++i) {
@@ -69,7 +69,7 @@ AreaLayer AreaLayer::read(const QString &path, const QString &nameField, const Q
             throw PatrolError(QStringLiteral("areas file %1: no layer \"%2\"").arg(path, layerName));
     } else {
         for (OGRLayer *l : dataset->GetLayers()) {
-            if (isPolygon(l->GetGeomType())) {
+            if (isAreaPolygon(l->GetGeomType())) {
                 layer = l;
                 break;
             }
@@ -88,8 +88,8 @@ AreaLayer AreaLayer::read(const QString &path, const QString &nameField, const Q
     if (!layerSrs || layerSrs->IsEmpty() || layerSrs->IsLocal() || undefined)
         throw PatrolError(QStringLiteral("areas file %1, layer \"%2\": the layer has no CRS (expected polygons with a coordinate reference system)").arg(path, layerLabel));
     OGRFeatureDefn &defn = *layer->GetLayerDefn();
-    const int nameIndex = fieldIndex(defn, nameField, path, QStringLiteral("--area-field"));
-    const int weightIndex = fieldIndex(defn, weightField, path, QStringLiteral("--weight-field"));
+    const int nameIndex = areaFieldIndex(defn, nameField, path, QStringLiteral("--area-field"));
+    const int weightIndex = areaFieldIndex(defn, weightField, path, QStringLiteral("--weight-field"));
     const OGRFieldType weightType = defn.GetFieldDefn(weightIndex)->GetType();
     if (weightType != OFTInteger && weightType != OFTInteger64 && weightType != OFTReal)
         throw PatrolError(QStringLiteral("areas file %1: field \"%2\" (--weight-field) is %3, expected a number (Integer or Real)")
@@ -119,7 +119,7 @@ AreaLayer AreaLayer::read(const QString &path, const QString &nameField, const Q
     gdal::ErrorCapture errors;
     for (auto &feature : *layer) {
         const OGRGeometry *g = feature->GetGeometryRef();
-        if (!g || !isPolygon(g->getGeometryType()))
+        if (!g || !isAreaPolygon(g->getGeometryType()))
             continue;
         Area area;
         area.name = feature->IsFieldSetAndNotNull(nameIndex) ? QString::fromUtf8(feature->GetFieldAsString(nameIndex)) : QString();

@@ -17,7 +17,7 @@ namespace patrol {
 
 namespace {
 
-QJsonArray doubles(const std::vector<double> &values)
+QJsonArray driftArray(const std::vector<double> &values)
 {
     QJsonArray a;
     for (double v : values)
@@ -26,16 +26,16 @@ QJsonArray doubles(const std::vector<double> &values)
 }
 
 // Independent, reproducible streams: one per (seed, round, purpose).
-enum Stream : uint32_t { CrimeStream = 1, AcceptanceStream = 2 };
+enum FeedbackStream : uint32_t { CrimeDraws = 1, AcceptanceDraws = 2 };
 
-std::mt19937_64 streamFor(uint64_t seed, int round, Stream stream)
+std::mt19937_64 feedbackStream(uint64_t seed, int round, FeedbackStream stream)
 {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(round), static_cast<uint32_t>(stream)};
     return std::mt19937_64(seq);
 }
 
 // Uniform in [0, 1) from the top 53 bits: the same on every standard library.
-double uniform(std::mt19937_64 &rng)
+double feedbackUniform(std::mt19937_64 &rng)
 {
     return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
@@ -59,8 +59,8 @@ QJsonObject FeedbackResult::toJson() const
     o.insert(QStringLiteral("policy"), settings.policy);
     o.insert(QStringLiteral("seed"), QString::number(settings.seed));
     o.insert(QStringLiteral("crimes_per_round"), crimesPerRound);
-    o.insert(QStringLiteral("drift"), doubles(drift));
-    o.insert(QStringLiteral("drift_corrected"), doubles(driftCorrected));
+    o.insert(QStringLiteral("drift"), driftArray(drift));
+    o.insert(QStringLiteral("drift_corrected"), driftArray(driftCorrected));
     o.insert(QStringLiteral("final_drift"), finalDrift());
     o.insert(QStringLiteral("final_drift_corrected"), finalDriftCorrected());
     return o;
@@ -165,9 +165,9 @@ FeedbackResult FeedbackLoop::run(const CellTable &cells, bool skipEdgesTowardNod
         if (canceled(feedback))
             throw PatrolError(QStringLiteral("feedback loop: cancelled"));
         std::fill(crimesOn.begin(), crimesOn.end(), 0);
-        std::mt19937_64 crimeRng = streamFor(settings.seed, round, CrimeStream);
+        std::mt19937_64 crimeRng = feedbackStream(settings.seed, round, CrimeDraws);
         for (int c = 0; c < crimes; ++c) {
-            const double u = uniform(crimeRng);
+            const double u = feedbackUniform(crimeRng);
             const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
             ++crimesOn[static_cast<size_t>(std::min<ptrdiff_t>(it - cumulative.begin(), static_cast<ptrdiff_t>(truth.size()) - 1))];
         }
@@ -196,12 +196,12 @@ FeedbackResult FeedbackLoop::run(const CellTable &cells, bool skipEdgesTowardNod
                     share[k] = total > 0 ? static_cast<double>(counts[static_cast<size_t>(zone[k])]) / static_cast<double>(total) : 0.0;
             }
             const std::vector<double> accept = acceptanceProbabilities(share);
-            std::mt19937_64 acceptRng = streamFor(settings.seed, round, AcceptanceStream);
+            std::mt19937_64 acceptRng = feedbackStream(settings.seed, round, AcceptanceDraws);
             for (size_t k = 0; k < zone.size(); ++k) {
                 if (hits[static_cast<size_t>(zone[k])] == 0)
                     continue; // nobody there: the crimes go unrecorded
                 for (int c = 0; c < crimesOn[k]; ++c)
-                    if (!arm.corrected || uniform(acceptRng) < accept[k])
+                    if (!arm.corrected || feedbackUniform(acceptRng) < accept[k])
                         arm.weight[k] += 1.0;
             }
             arm.drift->push_back(totalVariation(arm.weight, truth));
