@@ -17,6 +17,7 @@ include(learn/sources.cmake OPTIONAL)
 include(synth/sources.cmake OPTIONAL)
 include(eval/sources.cmake OPTIONAL)
 include(report/sources.cmake OPTIONAL)
+include(audit/sources.cmake OPTIONAL)
 patrol_unity_build(patrol_core BATCH_SIZE 8)
 
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
