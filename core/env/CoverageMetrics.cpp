@@ -118,6 +118,22 @@ double CoverageMetrics::normalisedEntropy(const std::vector<int64_t> &counts)
     return entropy(counts, static_cast<double>(total)) / std::log(static_cast<double>(counts.size()));
 }
 
+CoverageMetrics::TopCover CoverageMetrics::topCovered(const PatrolGraph &graph, const std::vector<int> &visited, int topSize)
+{
+    std::vector<uint8_t> inVisited(static_cast<size_t>(graph.nodeCount()), 0);
+    for (int v : visited)
+        inVisited[static_cast<size_t>(v)] = 1;
+    TopCover cover;
+    const auto &ranked = graph.zoneNodesByEstDescending();
+    for (int k = 0; k < topSize && k < static_cast<int>(ranked.size()); ++k) {
+        if (inVisited[static_cast<size_t>(ranked[k])]) {
+            ++cover.nodes;
+            cover.est += graph.est(ranked[k]);
+        }
+    }
+    return cover;
+}
+
 double CoverageMetrics::crimesSurveilled(const std::vector<double> &est, const std::vector<int32_t> &counts)
 {
     double total = 0.0;
@@ -148,7 +164,6 @@ CoverageResult CoverageMetrics::compute(const PatrolGraph &graph, const std::vec
     for (int v : graph.zoneNodes())
         zoneEst += graph.est(v);
 
-    std::vector<uint8_t> inVisited(static_cast<size_t>(m), 0);
     for (int psi : kPsi) {
         PsiCoverage p;
         p.psi = psi;
@@ -167,16 +182,8 @@ CoverageResult CoverageMetrics::compute(const PatrolGraph &graph, const std::vec
                 p.pai = (topEst / zoneEst) / (static_cast<double>(p.topSize) / zoneCount);
             std::vector<double> fractions;
             fractions.reserve(runs.size());
-            for (const EpisodeRun &run : runs) {
-                for (int v : run.visited)
-                    inVisited[static_cast<size_t>(v)] = 1;
-                int covered = 0;
-                for (int k = 0; k < p.topSize; ++k)
-                    covered += inVisited[static_cast<size_t>(ranked[k])];
-                for (int v : run.visited)
-                    inVisited[static_cast<size_t>(v)] = 0;
-                fractions.push_back(static_cast<double>(covered) / p.topSize);
-            }
+            for (const EpisodeRun &run : runs)
+                fractions.push_back(static_cast<double>(topCovered(graph, run.visited, p.topSize).nodes) / p.topSize);
             p.perEpisode = Spread::of(fractions);
         }
         r.psi.push_back(p);

@@ -65,6 +65,14 @@ public:
     static double entropy(const std::vector<int64_t> &counts, double denominator);
     // Entropy of counts / Σ counts divided by ln(n) (n = counts.size()); 0 when n < 2 or Σ = 0.
     static double normalisedEntropy(const std::vector<int64_t> &counts);
+    // The Top_ψ nodes (the first topSize of C by est descending) in one episode's visited set, and
+    // their Σ est: the one count behind W_ψ, the per-episode spread and the planner's value.
+    struct TopCover
+    {
+        int nodes = 0;
+        double est = 0.0;
+    };
+    static TopCover topCovered(const PatrolGraph &graph, const std::vector<int> &visited, int topSize);
     // Σ_v Σ_{k=1..n(v)} est(v)/k over nodes in id order (n = per-node counts, [M]).
     static double crimesSurveilled(const std::vector<double> &est, const std::vector<int32_t> &counts);
 
