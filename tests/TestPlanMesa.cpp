@@ -13,7 +13,7 @@
 
 using namespace patrol;
 
-// The planner on the Mesa reference table (308 zone nodes), N = 5, from the best start: every
+// The planner on the Mesa reference table (308 zone nodes), N = 5 and 2, from the best start: every
 // walk legal step by step, its coverage and B0 recounted here from scratch, the bound above the
 // value, and the plan at least as good as the greedy's own walks (which are one feasible plan).
 // Random starts are those `patrol evaluate` draws.
@@ -74,20 +74,27 @@ void TestPlanMesa::initTestCase()
 
 void TestPlanMesa::bestStart_data()
 {
+    QTest::addColumn<int>("agents");
     QTest::addColumn<int>("psi");
     QTest::addColumn<bool>("withStarts");
     for (int psi : {3, 5, 10, 20}) {
-        QTest::addRow("psi %d, post-step", psi) << psi << false;
-        QTest::addRow("psi %d, with starts", psi) << psi << true;
+        QTest::addRow("N = 5, psi %d, post-step", psi) << 5 << psi << false;
+        QTest::addRow("N = 5, psi %d, with starts", psi) << 5 << psi << true;
+    }
+    // Two patrols: at ψ = 10 the plan falls short of B0 and the Lagrangian bound B1 is computed.
+    for (int psi : {5, 10}) {
+        QTest::addRow("N = 2, psi %d, post-step", psi) << 2 << psi << false;
+        QTest::addRow("N = 2, psi %d, with starts", psi) << 2 << psi << true;
     }
 }
 
 void TestPlanMesa::bestStart()
 {
+    QFETCH(int, agents);
     QFETCH(int, psi);
     QFETCH(bool, withStarts);
     const PatrolGraph graph(m_cells);
-    const int n = 5, steps = 50;
+    const int n = agents, steps = 50;
     PlanRequest request;
     request.scenario.agents = n;
     request.scenario.start = StartMode::Best;

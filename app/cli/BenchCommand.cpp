@@ -2,6 +2,7 @@
 #include "EnvBench.h"
 #include "GemmBench.h"
 #include "GridBench.h"
+#include "PlanBench.h"
 #include "TrainBench.h"
 #include "MapBench.h"
 
@@ -18,6 +19,7 @@ std::vector<BenchmarkEntry> benchmarkEntries()
         studio::mapBenchmark(),
         {QStringLiteral("env"), QStringLiteral("Environment agent-steps/s and greedy evaluation time"), runEnvBench},
         {QStringLiteral("train"), QStringLiteral("Training env-steps/s of a preset (a few iterations after warm-up)"), runTrainBench},
+        {QStringLiteral("plan"), QStringLiteral("Planner time, bound and gap per psi (search, bound B0/B1, replay)"), runPlanBench},
         {QStringLiteral("gemm"), QStringLiteral("GFLOP/s of the matrix products of the paper preset's update"), runGemmBench},
     };
 }

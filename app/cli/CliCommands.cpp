@@ -3,6 +3,7 @@
 #include "BenchCommand.h"
 #include "EvaluateCommand.h"
 #include "GridCommand.h"
+#include "PlanCommand.h"
 #include "ReportCommand.h"
 #include "StudyCommand.h"
 #include "SynthCommand.h"
@@ -18,6 +19,7 @@ std::vector<CommandFactory> commandFactories()
         [] { return std::make_unique<GridCommand>(); },
         [] { return std::make_unique<TrainCommand>(); },
         [] { return std::make_unique<EvaluateCommand>(); },
+        [] { return std::make_unique<PlanCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<StudyCommand>(); },
         [] { return std::make_unique<SynthCommand>(); },

@@ -164,6 +164,7 @@ NgRouteBound::Outcome NgRouteBound::run(double lowerBound, int iterations, bool 
     std::vector<int> counts(static_cast<size_t>(m_nodes), 0);
     std::vector<double> g(static_cast<size_t>(m_nodes), 0.0);
     double theta = 1.0;
+    double bestIterate = std::numeric_limits<double>::infinity();
     int sinceImproved = 0;
     for (int it = 0; it < iterations; ++it) {
         if (rounded(out.bound) <= lowerBound + 1e-9)
@@ -179,10 +180,12 @@ NgRouteBound::Outcome NgRouteBound::run(double lowerBound, int iterations, bool 
         for (int v : m_prizeNodes)
             l += prizes[static_cast<size_t>(v)] - lambda[static_cast<size_t>(v)];
         out.iterations = it + 1;
-        if (l < out.bound - 1e-9) {
-            out.bound = l;
+        out.bound = std::min(out.bound, l);
+        // The step shrinks when the iterates stop improving on their own best (not on λ = 0's).
+        if (l < bestIterate - 1e-9) {
+            bestIterate = l;
             sinceImproved = 0;
-        } else if (++sinceImproved >= 6) {
+        } else if (++sinceImproved >= 10) {
             theta *= 0.5;
             sinceImproved = 0;
             if (theta < 1e-4)

@@ -1,0 +1,132 @@
+#include "PlanBench.h"
+
+#include "CellTable.h"
+#include "DataPaths.h"
+#include "EvaluateCommand.h"
+#include "PatrolError.h"
+#include "PlanCommand.h"
+#include "env/CoverageMetrics.h"
+#include "env/PatrolGraph.h"
+#include "plan/PatrolPlanner.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <chrono>
+
+namespace patrol::cli {
+
+namespace {
+
+QString loadAverage()
+{
+    QFile f(QStringLiteral("/proc/loadavg"));
+    if (!f.open(QIODevice::ReadOnly))
+        return QStringLiteral("unknown");
+    return QString::fromLatin1(f.readAll()).section(QLatin1Char(' '), 0, 2);
+}
+
+} // namespace
+
+int runPlanBench(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << "Usage: patrol bench plan [--cells cells.jsonl] [--agents 5] [--init best|random] [--episodes S]\n"
+               "                         [--psi 3,5,10,20] [--objective top|sigma] [--convention post-step|with-starts]\n"
+               "                         [--seconds 10] [--iterations 3000] [--bound-iterations 400] [--ng 8] [--json bench.json]\n"
+               "Plans every psi listed (one thread) and prints per psi the seconds, covered, bound, bound kind and gap,\n"
+               "then the total time and the load average it ran under.\n";
+        return 0;
+    }
+    try {
+        ScenarioConfig scenario;
+        scenario.start = StartMode::Best;
+        PlanConfig plan;
+        QString cellsPath = DataPaths::benchmarkCellsPath(), jsonPath;
+        std::vector<int> psiList(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end());
+        std::optional<int> episodes;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (EvaluateCommand::parseScenarioFlag(args, k, scenario))
+                continue;
+            if (a == QLatin1String("--cells"))
+                cellsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--episodes"))
+                episodes = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--psi"))
+                psiList = PlanCommand::parsePsiList(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--objective"))
+                plan.objective = planObjectiveFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--convention"))
+                plan.convention = planConventionFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--seconds"))
+                plan.seconds = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--iterations"))
+                plan.searchIterations = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+            else if (a == QLatin1String("--bound-iterations"))
+                plan.boundIterations = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+            else if (a == QLatin1String("--ng"))
+                plan.ngSize = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+            else if (a == QLatin1String("--json"))
+                jsonPath = EvaluateCommand::takeValue(args, k);
+            else
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol bench plan --help)").arg(a));
+        }
+        plan.validate();
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
+        scenario.validate(graph.zoneNodeCount());
+        PlanRequest request;
+        request.scenario = scenario;
+        request.episodes = episodes ? *episodes : (scenario.start == StartMode::Best ? 1 : 100);
+        out << "cells " << cellsPath << ": M = " << graph.nodeCount() << ", |C| = " << graph.zoneNodeCount() << ", N = " << scenario.agents
+            << ", init " << startModeName(scenario.start) << ", " << request.episodeCount() << " episode(s), " << planObjectiveName(plan.objective)
+            << ", " << planConventionName(plan.convention) << ", cap " << plan.seconds << " s per plan\n";
+        out << "psi  seconds  covered  bound  kind  gap %  optimal\n";
+        out.flush();
+        QJsonArray rows;
+        const auto begin = std::chrono::steady_clock::now();
+        for (int psi : psiList) {
+            request.plan = plan;
+            request.plan.psi = psi;
+            const auto t0 = std::chrono::steady_clock::now();
+            const PlanReport report = PatrolPlanner::plan(graph, request);
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            out << QString::number(psi).leftJustified(5) << QString::number(s, 'f', 2).leftJustified(9)
+                << QString::number(report.meanValue(), 'f', report.plans.size() == 1 ? 0 : 2).leftJustified(9)
+                << QString::number(report.meanBound(), 'f', report.plans.size() == 1 ? 0 : 2).leftJustified(7)
+                << planBoundKindName(report.boundKind()).leftJustified(6) << QString::number(100.0 * report.gap(), 'f', 2).leftJustified(7)
+                << (report.allOptimal() ? "yes" : "no") << "\n";
+            out.flush();
+            QJsonObject row = report.toJson();
+            row.insert(QStringLiteral("wall_seconds"), s);
+            rows.append(row);
+        }
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        const QString load = loadAverage();
+        out << "total " << QString::number(total, 'f', 2) << " s, load average " << load << "\n";
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o;
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("nodes"), graph.nodeCount());
+            o.insert(QStringLiteral("zone_nodes"), graph.zoneNodeCount());
+            o.insert(QStringLiteral("scenario"), scenario.toJson());
+            o.insert(QStringLiteral("plan"), plan.toJson());
+            o.insert(QStringLiteral("episodes"), request.episodeCount());
+            o.insert(QStringLiteral("total_seconds"), total);
+            o.insert(QStringLiteral("load_average"), load);
+            o.insert(QStringLiteral("plans"), rows);
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol bench plan: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli

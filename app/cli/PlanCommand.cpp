@@ -1,0 +1,225 @@
+#include "PlanCommand.h"
+
+#include "CellTable.h"
+#include "EvaluateCommand.h"
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "env/CoverageMetrics.h"
+#include "env/PatrolGraph.h"
+#include "eval/ComparisonTable.h"
+
+#include <QJsonArray>
+#include <QTextStream>
+
+#include <algorithm>
+#include <cstdio>
+#include <unistd.h>
+
+namespace patrol::cli {
+
+QString PlanCommand::usage()
+{
+    return QStringLiteral(
+        "Usage: patrol plan --cells cells.jsonl --agents N --init best|random [options]\n"
+        "  --starts starts.json  start nodes per episode: a JSON list of lists (instead of --init's)\n"
+        "  --episodes S          episodes (random: 100, best: 1); episode k starts as in `patrol evaluate --seed K`\n"
+        "  --seed K              episode k's starts come from mt19937_64(K + k); also seeds the search (1)\n"
+        "  --psi 3[,5,10,20]     the Top_psi percentages to plan for, one plan each (3,5,10,20)\n"
+        "  --objective top|sigma maximise the Top_psi nodes covered, or their estimated crimes (top)\n"
+        "  --convention post-step|with-starts   count the post-step nodes only (trained policies) or the\n"
+        "                        start nodes too (the greedy) (post-step)\n"
+        "  --seconds 10          time cap of each plan (one psi, one episode): search and bound together\n"
+        "  --iterations 3000     search rounds; --bound-iterations 400 subgradient steps; --ng 8 ng-route memory\n"
+        "  --no-skip-node-zero   keep edges towards node 0 (model-spec §1.6 quirk off)\n"
+        "  --json plan.json      per psi: top, covered, W, bound, bound_W, bound_kind, gap, optimal, seconds\n"
+        "  --runs runs.json      the walks in the format of `patrol evaluate --runs` (one psi only)\n"
+        "  --table md|csv|latex  layout of the printed rows (md)\n");
+}
+
+std::vector<int> PlanCommand::parsePsiList(const QString &text)
+{
+    std::vector<int> psi;
+    for (const QString &part : text.split(QLatin1Char(','))) {
+        const int v = EvaluateCommand::toInt(QStringLiteral("--psi"), part.trimmed(), 1);
+        if (v > 100)
+            throw PatrolError(QStringLiteral("--psi: expected percentages 1..100, got \"%1\"").arg(part));
+        if (std::find(psi.begin(), psi.end(), v) != psi.end())
+            throw PatrolError(QStringLiteral("--psi: %1 is listed twice").arg(v));
+        psi.push_back(v);
+    }
+    return psi;
+}
+
+QString PlanCommand::formatTable(const std::vector<PlanReport> &reports, const QString &format)
+{
+    ComparisonTable table;
+    for (int which = 0; which < 2; ++which) {
+        ComparisonRow row;
+        row.method = QStringLiteral("Planner");
+        row.losLabel = which == 0 ? QStringLiteral("Plan") : QStringLiteral("Bound");
+        const PlanRequest &request = reports.front().request;
+        row.init = request.starts.empty() ? startModeName(request.scenario.start) : QStringLiteral("given");
+        row.agents = request.scenario.agents;
+        row.episodes = request.episodeCount();
+        for (const PlanReport &r : reports) {
+            const auto k = std::find(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end(), r.request.plan.psi);
+            if (k == CoverageMetrics::kPsi.end() || r.plans.front().topSize == 0)
+                continue;
+            const size_t column = static_cast<size_t>(k - CoverageMetrics::kPsi.begin());
+            row.w[column] = CoverageMetrics::roundTo(which == 0 ? r.meanW() : r.meanBoundW(), 3);
+        }
+        // The plan's entropy is that of the first psi's walks; a bound has none.
+        row.entropy = which == 0 ? reports.front().evaluation.coverage.entropyPaper : 0.0;
+        table.addRow(row);
+    }
+    QString text = table.text(format == QLatin1String("csv")     ? ComparisonTable::Format::Csv
+                              : format == QLatin1String("latex") ? ComparisonTable::Format::Latex
+                                                                 : ComparisonTable::Format::Markdown);
+    for (const PlanReport &r : reports) {
+        const PlanResult &first = r.plans.front();
+        const bool top = r.request.plan.objective == PlanObjective::Top;
+        text += QStringLiteral("psi %1: covered %2 of %3 Top nodes%4, bound %5 (%6), gap %7 %, %8\n")
+                    .arg(r.request.plan.psi)
+                    .arg(r.plans.size() == 1 ? QString::number(first.covered) : QString::number(r.meanCovered(), 'f', 2))
+                    .arg(first.topSize)
+                    .arg(top ? QString() : QStringLiteral(" (sigma %1)").arg(r.meanValue(), 0, 'f', 1))
+                    .arg(top && r.plans.size() == 1 ? QString::number(r.meanBound()) : QString::number(r.meanBound(), 'f', 2))
+                    .arg(planBoundKindName(r.boundKind()))
+                    .arg(100.0 * r.gap(), 0, 'f', 1)
+                    .arg(r.allOptimal() ? QStringLiteral("optimal") : QStringLiteral("not proven optimal"));
+    }
+    return text;
+}
+
+int PlanCommand::run(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << usage();
+        return 0;
+    }
+    try {
+        ScenarioConfig scenario;
+        scenario.start = StartMode::Best;
+        PlanConfig plan;
+        QString cellsPath, startsPath, jsonPath, runsPath, table = QStringLiteral("md");
+        std::vector<int> psiList(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end());
+        std::optional<int> episodes;
+        bool initGiven = false, agentsGiven = false;
+        uint64_t seed = 1;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (a == QLatin1String("--init"))
+                initGiven = true;
+            if (a == QLatin1String("--agents"))
+                agentsGiven = true;
+            if (EvaluateCommand::parseScenarioFlag(args, k, scenario))
+                continue;
+            if (a == QLatin1String("--cells"))
+                cellsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--starts"))
+                startsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--episodes"))
+                episodes = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--seed"))
+                seed = static_cast<uint64_t>(EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0));
+            else if (a == QLatin1String("--psi"))
+                psiList = parsePsiList(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--objective"))
+                plan.objective = planObjectiveFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--convention"))
+                plan.convention = planConventionFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--seconds")) {
+                plan.seconds = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+                if (plan.seconds <= 0)
+                    throw PatrolError(QStringLiteral("--seconds: expected a positive number of seconds, got %1").arg(plan.seconds));
+            } else if (a == QLatin1String("--iterations"))
+                plan.searchIterations = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+            else if (a == QLatin1String("--bound-iterations"))
+                plan.boundIterations = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+            else if (a == QLatin1String("--ng")) {
+                plan.ngSize = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0);
+                if (plan.ngSize > 12)
+                    throw PatrolError(QStringLiteral("--ng: expected an integer 0..12, got %1").arg(plan.ngSize));
+            } else if (a == QLatin1String("--json"))
+                jsonPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--runs"))
+                runsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--table"))
+                table = EvaluateCommand::takeValue(args, k);
+            else
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol plan --help)").arg(a));
+        }
+        if (cellsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--cells: the cell table is required"));
+        if (!agentsGiven)
+            throw PatrolError(QStringLiteral("--agents: the number of patrols is required"));
+        if (!initGiven && startsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--init: expected best or random (or give --starts)"));
+        if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
+            throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
+        if (!runsPath.isEmpty() && psiList.size() != 1)
+            throw PatrolError(QStringLiteral("--runs: the walks differ per psi: plan one psi (--psi N) to write them"));
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
+        scenario.validate(graph.zoneNodeCount());
+
+        PlanRequest request;
+        request.scenario = scenario;
+        request.seed = seed;
+        request.episodes = episodes ? *episodes : (scenario.start == StartMode::Best ? 1 : 100);
+        if (!startsPath.isEmpty())
+            request.starts = EvaluateCommand::readStarts(startsPath, scenario.agents, graph.nodeCount());
+        plan.seed = seed;
+
+        Feedback feedback;
+        const bool tty = isatty(fileno(stderr)) != 0;
+        bool drawn = false;
+        feedback.setProgressCallback([&](double p) {
+            if (!tty)
+                return;
+            std::fprintf(stderr, "\rplanning %3d%%", static_cast<int>(p + 0.5));
+            std::fflush(stderr);
+            drawn = true;
+        });
+        std::vector<PlanReport> reports;
+        const int count = static_cast<int>(psiList.size());
+        for (int j = 0; j < count; ++j) {
+            request.plan = plan;
+            request.plan.psi = psiList[static_cast<size_t>(j)];
+            auto stage = feedback.child(100.0 * j / count, 100.0 * (j + 1) / count);
+            reports.push_back(PatrolPlanner::plan(graph, request, stage.get()));
+        }
+        if (drawn)
+            std::fprintf(stderr, "\r%20s\r", "");
+
+        out << formatTable(reports, table);
+        if (!jsonPath.isEmpty()) {
+            QJsonArray plans;
+            for (const PlanReport &r : reports)
+                plans.append(r.toJson());
+            QJsonObject o;
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("scenario"), scenario.toJson());
+            o.insert(QStringLiteral("seed"), QString::number(seed));
+            o.insert(QStringLiteral("episodes"), request.episodeCount());
+            o.insert(QStringLiteral("given_starts"), !request.starts.empty());
+            o.insert(QStringLiteral("plan"), plan.toJson());
+            o.insert(QStringLiteral("plans"), plans);
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+        }
+        if (!runsPath.isEmpty()) {
+            QJsonObject o = reports.front().evaluation.runsJson();
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("plan"), reports.front().request.plan.toJson());
+            writeJsonFile(QStringLiteral("--runs"), runsPath, o);
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol plan: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace patrol::cli

@@ -1,0 +1,235 @@
+#include "CellTable.h"
+#include "TestPaths.h"
+#include "cli/CliCommand.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cstdio>
+#include <fcntl.h>
+#include <memory>
+#include <set>
+#include <unistd.h>
+
+using namespace patrol;
+
+// `patrol plan` end to end through the registered commands (in process, stdout and stderr
+// captured): the printed rows, the --json keys, the --runs file read back by the replay's own
+// reader, the starts of `patrol evaluate --seed`, and bad input.
+class TestPlanCli : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void bestStartJsonAndRuns();
+    void randomStartsMatchEvaluate();
+    void tables_data();
+    void tables();
+    void rejectsBadInput_data();
+    void rejectsBadInput();
+
+private:
+    struct Result
+    {
+        int code = -1;
+        QString out;
+        QString err;
+    };
+    Result patrol(const QStringList &args) const;
+    QString write(const QString &name, const QByteArray &content) const;
+    QJsonObject readJson(const QString &path) const;
+
+    QTemporaryDir m_dir;
+    QString m_cells = TestPaths::testData(u"/mesa-reference/cells.jsonl");
+};
+
+void TestPlanCli::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+}
+
+TestPlanCli::Result TestPlanCli::patrol(const QStringList &args) const
+{
+    const QString outPath = m_dir.filePath(QStringLiteral("stdout.txt")), errPath = m_dir.filePath(QStringLiteral("stderr.txt"));
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const int savedOut = dup(1), savedErr = dup(2);
+    const int outFd = open(outPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int errFd = open(errPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(outFd, 1);
+    dup2(errFd, 2);
+    Result r;
+    for (auto &command : cli::allCommands()) {
+        if (command->name() == args.first())
+            r.code = command->run(args.mid(1));
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    dup2(savedOut, 1);
+    dup2(savedErr, 2);
+    for (int fd : {outFd, errFd, savedOut, savedErr})
+        close(fd);
+    QFile o(outPath), e(errPath);
+    if (o.open(QIODevice::ReadOnly))
+        r.out = QString::fromUtf8(o.readAll());
+    if (e.open(QIODevice::ReadOnly))
+        r.err = QString::fromUtf8(e.readAll());
+    return r;
+}
+
+QString TestPlanCli::write(const QString &name, const QByteArray &content) const
+{
+    const QString path = m_dir.filePath(name);
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(content);
+    return path;
+}
+
+QJsonObject TestPlanCli::readJson(const QString &path) const
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+void TestPlanCli::bestStartJsonAndRuns()
+{
+    const QString json = m_dir.filePath(QStringLiteral("plan.json")), runs = m_dir.filePath(QStringLiteral("plan-runs.json"));
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("5"),
+                             QStringLiteral("--init"), QStringLiteral("best"), QStringLiteral("--psi"), QStringLiteral("10"),
+                             QStringLiteral("--convention"), QStringLiteral("with-starts"), QStringLiteral("--seconds"), QStringLiteral("10"),
+                             QStringLiteral("--json"), json, QStringLiteral("--runs"), runs});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains(QStringLiteral("| Plan | best | 5 | n/a | n/a | ")));
+    QVERIFY(r.out.contains(QStringLiteral("| Bound | best | 5 | n/a | n/a | ")));
+    QVERIFY2(r.out.contains(QStringLiteral("psi 10: covered ")), qPrintable(r.out));
+
+    const QJsonArray plans = readJson(json).value(QStringLiteral("plans")).toArray();
+    QCOMPARE(plans.size(), 1);
+    const QJsonObject p = plans[0].toObject();
+    for (const char *key : {"psi", "convention", "objective", "top", "covered", "W", "bound", "bound_W", "bound_kind", "gap", "optimal", "seconds"})
+        QVERIFY2(p.contains(QLatin1String(key)), key);
+    QCOMPARE(p.value(QStringLiteral("psi")).toInt(), 10);
+    QCOMPARE(p.value(QStringLiteral("convention")).toString(), QStringLiteral("with-starts"));
+    QCOMPARE(p.value(QStringLiteral("objective")).toString(), QStringLiteral("top"));
+    QCOMPARE(p.value(QStringLiteral("top")).toInt(), 30); // floor(308 · 10 / 100)
+    const int covered = p.value(QStringLiteral("covered")).toInt();
+    QCOMPARE(p.value(QStringLiteral("W")).toDouble(), covered / 30.0);
+    const double bound = p.value(QStringLiteral("bound")).toDouble();
+    QVERIFY(bound >= covered);
+    QCOMPARE(p.value(QStringLiteral("bound_W")).toDouble(), bound / 30.0);
+    QCOMPARE(p.value(QStringLiteral("gap")).toDouble(), (bound - covered) / bound);
+    QCOMPARE(p.value(QStringLiteral("optimal")).toBool(), bound == covered);
+    QVERIFY(p.value(QStringLiteral("bound_kind")).toString() == QLatin1String("B0") || p.value(QStringLiteral("bound_kind")).toString() == QLatin1String("B1"));
+
+    // The runs file is read by the replay's own reader, and its routes cover what the plan says.
+    const EpisodeReplay::RunsFile file = EpisodeReplay::readRunsJson(runs);
+    QCOMPARE(file.policy, QStringLiteral("planner"));
+    QCOMPARE(file.routes, RouteKind::StartAndPostStep);
+    QCOMPARE(file.episodes.size(), size_t(1));
+    auto graph = std::make_shared<const PatrolGraph>(CellTable::readJsonl(m_cells));
+    const EpisodeReplay replay = EpisodeReplay::fromRunsJson(runs, graph, 0);
+    const std::vector<int> &top = replay.topCells(EpisodeReplay::psiIndex(10));
+    int seen = 0;
+    for (int v : top)
+        seen += replay.visitedBy(50, v) ? 1 : 0;
+    QCOMPARE(seen, covered);
+}
+
+void TestPlanCli::randomStartsMatchEvaluate()
+{
+    const QString planRuns = m_dir.filePath(QStringLiteral("random-plan.json")), evalRuns = m_dir.filePath(QStringLiteral("random-eval.json"));
+    const QString json = m_dir.filePath(QStringLiteral("random.json"));
+    const Result e = patrol({QStringLiteral("evaluate"), QStringLiteral("--cells"), m_cells, QStringLiteral("--policy"), QStringLiteral("random"),
+                             QStringLiteral("--agents"), QStringLiteral("3"), QStringLiteral("--init"), QStringLiteral("random"),
+                             QStringLiteral("--episodes"), QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("11"),
+                             QStringLiteral("--runs"), evalRuns});
+    QVERIFY2(e.code == 0, qPrintable(e.err));
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("3"),
+                             QStringLiteral("--init"), QStringLiteral("random"), QStringLiteral("--episodes"), QStringLiteral("3"),
+                             QStringLiteral("--seed"), QStringLiteral("11"), QStringLiteral("--psi"), QStringLiteral("5"),
+                             QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--runs"), planRuns, QStringLiteral("--json"), json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonArray a = readJson(planRuns).value(QStringLiteral("episodes")).toArray(), b = readJson(evalRuns).value(QStringLiteral("episodes")).toArray();
+    QCOMPARE(a.size(), 3);
+    for (int k = 0; k < 3; ++k) {
+        QCOMPARE(a[k].toObject().value(QStringLiteral("starts")), b[k].toObject().value(QStringLiteral("starts")));
+        QCOMPARE(a[k].toObject().value(QStringLiteral("routes")).toArray()[0].toArray().size(), 50); // post-step
+    }
+    const QJsonObject p = readJson(json).value(QStringLiteral("plans")).toArray()[0].toObject();
+    const QJsonObject per = p.value(QStringLiteral("per_episode")).toObject();
+    QCOMPARE(per.value(QStringLiteral("covered")).toArray().size(), 3);
+    double sum = 0.0;
+    for (const QJsonValue v : per.value(QStringLiteral("covered")).toArray())
+        sum += v.toDouble();
+    QCOMPARE(p.value(QStringLiteral("covered")).toDouble(), sum / 3.0);
+    QCOMPARE(p.value(QStringLiteral("episodes")).toInt(), 3);
+}
+
+void TestPlanCli::tables_data()
+{
+    QTest::addColumn<QString>("format");
+    QTest::addColumn<QString>("header");
+    QTest::addColumn<QString>("row");
+    // ComparisonTable's layouts: CSV with the method, episodes and spread; LaTeX in a tabular.
+    QTest::newRow("csv") << "csv" << "Method,LoS,Init,N,Episodes,W3,W5,W10,W20,Entropy," << "Planner,Plan,best,2,1,";
+    QTest::newRow("latex") << "latex" << "LoS & Init & N & $W_{3}$" << "Plan & best & 2 & ";
+    QTest::newRow("md") << "md" << "| LoS | Init | N | W3" << "| Plan | best | 2 | ";
+}
+
+void TestPlanCli::tables()
+{
+    QFETCH(QString, format);
+    QFETCH(QString, header);
+    QFETCH(QString, row);
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("2"),
+                             QStringLiteral("--init"), QStringLiteral("best"), QStringLiteral("--psi"), QStringLiteral("3"),
+                             QStringLiteral("--seconds"), QStringLiteral("2"), QStringLiteral("--table"), format});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(header), qPrintable(r.out));
+    QVERIFY2(r.out.contains(row), qPrintable(r.out));
+}
+
+void TestPlanCli::rejectsBadInput_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("no agents") << QStringList{"--init", "best"} << "--agents: the number of patrols is required";
+    QTest::newRow("no init") << QStringList{"--agents", "2"} << "--init";
+    QTest::newRow("N = 31 with best") << QStringList{"--agents", "31", "--init", "best"} << "--agents: at most 30";
+    QTest::newRow("psi 0") << QStringList{"--agents", "2", "--init", "best", "--psi", "0"} << "--psi";
+    QTest::newRow("psi 101") << QStringList{"--agents", "2", "--init", "best", "--psi", "3,101"} << "--psi: expected percentages 1..100";
+    QTest::newRow("psi twice") << QStringList{"--agents", "2", "--init", "best", "--psi", "3,3"} << "listed twice";
+    QTest::newRow("objective") << QStringList{"--agents", "2", "--init", "best", "--objective", "crimes"} << "--objective: expected top or sigma";
+    QTest::newRow("convention") << QStringList{"--agents", "2", "--init", "best", "--convention", "pre"} << "--convention: expected post-step or with-starts";
+    QTest::newRow("seconds") << QStringList{"--agents", "2", "--init", "best", "--seconds", "0"} << "--seconds";
+    QTest::newRow("table") << QStringList{"--agents", "2", "--init", "best", "--table", "html"} << "--table";
+    QTest::newRow("runs with several psi") << QStringList{"--agents", "2", "--init", "best", "--runs", "x.json"} << "--runs";
+    QTest::newRow("unknown flag") << QStringList{"--agents", "2", "--init", "best", "--fast"} << "--fast: unknown option";
+    QTest::newRow("missing cells file") << QStringList{"--agents", "2", "--init", "best", "--cells", "/nonexistent/cells.jsonl"} << "/nonexistent/cells.jsonl";
+}
+
+void TestPlanCli::rejectsBadInput()
+{
+    QFETCH(QStringList, extra);
+    QFETCH(QString, message);
+    const QString out = m_dir.filePath(QStringLiteral("never.json"));
+    QStringList args{QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--json"), out};
+    args << extra;
+    const Result r = patrol(args);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QVERIFY(r.err.startsWith(QStringLiteral("patrol plan: ")));
+    QVERIFY(!QFile::exists(out));
+}
+
+QTEST_GUILESS_MAIN(TestPlanCli)
+#include "TestPlanCli.moc"
