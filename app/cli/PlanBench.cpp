@@ -38,8 +38,9 @@ int runPlanBench(const QStringList &args)
         out << "Usage: patrol bench plan [--cells cells.jsonl] [--agents 5] [--init best|random] [--episodes S]\n"
                "                         [--psi 3,5,10,20] [--objective top|sigma] [--convention post-step|with-starts]\n"
                "                         [--seconds 10] [--iterations 3000] [--bound-iterations 400] [--ng 8] [--json bench.json]\n"
-               "Plans every psi listed (one thread) and prints per psi the seconds, covered, bound, bound kind and gap,\n"
-               "then the total time and the load average it ran under.\n";
+               "Plans every psi listed (one thread) and prints per psi the seconds, the value (Top cells covered, or\n"
+               "sigma), the bound, its kind and the gap (means over episodes), then the total time and the load\n"
+               "average it ran under.\n";
         return 0;
     }
     try {
@@ -86,7 +87,7 @@ int runPlanBench(const QStringList &args)
         out << "cells " << cellsPath << ": M = " << graph.nodeCount() << ", |C| = " << graph.zoneNodeCount() << ", N = " << scenario.agents
             << ", init " << startModeName(scenario.start) << ", " << request.episodeCount() << " episode(s), " << planObjectiveName(plan.objective)
             << ", " << planConventionName(plan.convention) << ", cap " << plan.seconds << " s per plan\n";
-        out << "psi  seconds  covered  bound  kind  gap %  optimal\n";
+        out << "psi  seconds  value    bound  kind  gap %  optimal\n";
         out.flush();
         QJsonArray rows;
         const auto begin = std::chrono::steady_clock::now();
