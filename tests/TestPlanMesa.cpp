@@ -1,4 +1,6 @@
 #include "CellTable.h"
+#include "Feedback.h"
+#include "PatrolError.h"
 #include "TestPaths.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
@@ -26,6 +28,7 @@ private Q_SLOTS:
     void bestStart();
     void randomStartsAreTheEvaluationsStarts();
     void sameSeedSamePlan();
+    void cancelStops();
 
 private:
     CellTable m_cells;
@@ -212,6 +215,23 @@ void TestPlanMesa::sameSeedSamePlan()
     QVERIFY(!a.timeLimited);
     QVERIFY(a.walks == b.walks);
     QCOMPARE(a.bound, b.bound);
+}
+
+void TestPlanMesa::cancelStops()
+{
+    const PatrolGraph graph(m_cells);
+    PlanRequest request;
+    request.scenario.agents = 2;
+    request.scenario.start = StartMode::Best;
+    request.plan.psi = 10; // two patrols fall short of B0 here, so the search runs its rounds
+    Feedback feedback;
+    feedback.cancel();
+    try {
+        PatrolPlanner::plan(graph, request, &feedback);
+        QFAIL("a cancelled plan returned");
+    } catch (const PatrolError &e) {
+        QCOMPARE(e.message(), QStringLiteral("plan: cancelled"));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestPlanMesa)

@@ -175,6 +175,8 @@ NgRouteBound::Outcome NgRouteBound::run(double lowerBound, int iterations, bool 
             out.timeLimited = true;
             break;
         }
+        if (feedback)
+            feedback->setProgress(100.0 * std::max(static_cast<double>(it) / iterations, clock.elapsed() / (secondsLimit * 1000.0)));
         std::fill(counts.begin(), counts.end(), 0);
         double l = price(lambda, counts);
         for (int v : m_prizeNodes)

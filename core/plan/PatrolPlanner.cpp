@@ -161,8 +161,10 @@ PlanResult PatrolPlanner::planStarts(const PatrolGraph &graph, const std::vector
     for (size_t j = 0; j < reachable.size() && j < capacity; ++j)
         r.b0 += reachable[j];
 
+    // Progress: the search is the first half, the bound the second.
+    const auto searchStage = feedback ? feedback->child(0.0, 50.0) : nullptr;
     TeamOrienteeringSearch search(instance, config.seed);
-    const TeamOrienteeringSearch::Outcome found = search.run(config.searchIterations, clock, config.seconds * 0.5, r.b0, feedback);
+    const TeamOrienteeringSearch::Outcome found = search.run(config.searchIterations, clock, config.seconds * 0.5, r.b0, searchStage.get());
     r.walks = found.walks;
     r.value = found.value;
     r.searchIterations = found.iterations;
@@ -172,8 +174,10 @@ PlanResult PatrolPlanner::planStarts(const PatrolGraph &graph, const std::vector
 
     const auto met = [&](double bound) { return r.value >= bound - (integral ? 0.5 : 1e-9 * std::max(1.0, bound)); };
     if (!met(r.b0)) {
+        const auto boundStage = feedback ? feedback->child(50.0, 100.0) : nullptr;
         NgRouteBound b1(instance, config.ngSize);
-        const NgRouteBound::Outcome o = b1.run(r.value - instance.startPrize(), config.boundIterations, integral, clock, config.seconds, feedback);
+        const NgRouteBound::Outcome o = b1.run(r.value - instance.startPrize(), config.boundIterations, integral, clock, config.seconds,
+                                               boundStage.get());
         r.b1 = std::min(r.b0, instance.startPrize() + o.bound);
         r.boundIterations = o.iterations;
         r.ngSize = o.ngSize;

@@ -1,5 +1,6 @@
 #include "PlanInstance.h"
 
+#include "MachineLimits.h"
 #include "PatrolError.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
@@ -38,6 +39,16 @@ PlanInstance::PlanInstance(const PatrolGraph &graph, const std::vector<int> &sta
         m_prize.push_back(objectivePrize(v));
     }
 
+    // Shortest paths from every start and target to every node, and between targets.
+    const double sources = static_cast<double>(starts.size() + m_targets.size());
+    const double bytes = sources * m * 2 * sizeof(int) + static_cast<double>(m_targets.size()) * m_targets.size() * sizeof(int);
+    const double memory = physicalMemoryBytes();
+    if (memory > 0 && bytes > memory / 4)
+        throw PatrolError(QStringLiteral("plan: %1 Top_psi nodes on %2 nodes need %3 of shortest paths, more than a quarter of this machine's %4; "
+                                         "plan a smaller psi or zone")
+                              .arg(m_targets.size())
+                              .arg(m)
+                              .arg(gigabytes(bytes), gigabytes(memory)));
     m_sourceOfNode.assign(static_cast<size_t>(m), -1);
     for (int s : starts)
         breadthFirst(s);

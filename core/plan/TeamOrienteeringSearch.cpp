@@ -259,6 +259,8 @@ TeamOrienteeringSearch::Outcome TeamOrienteeringSearch::run(int iterations, cons
             break;
         }
         best.iterations = it + 1;
+        if (feedback)
+            feedback->setProgress(100.0 * std::max(static_cast<double>(it) / iterations, clock.elapsed() / (secondsLimit * 1000.0)));
         Routes candidate = current;
         shake(candidate, length);
         localSearch(candidate);
