@@ -189,7 +189,21 @@ void TestPlanBruteForce::matchesEnumeration()
         QVERIFY(*r.b1 <= r.b0 + 1e-9);
     }
     QVERIFY(r.bound <= r.b0 + 1e-9);
-    QCOMPARE(r.optimal, r.bound <= optimum + 1e-9);
+    QCOMPARE(r.optimal, r.bound <= optimum + 1e-6 * optimum);
+    // On graphs this small the bound closes the gap: B0 where it is met, B1 (ng = 8 remembers
+    // every Top cell) elsewhere.
+    QVERIFY2(r.optimal, qPrintable(QStringLiteral("bound %1 above the optimum %2").arg(r.bound).arg(optimum)));
+    // Every subgradient iterate is a bound: stopped after 1, 2, 3, 5 or 10 steps, B1 stays above the optimum.
+    if (r.b1) {
+        for (int steps : {1, 2, 3, 5, 10}) {
+            PlanConfig early = config;
+            early.boundIterations = steps;
+            const PlanResult e = PatrolPlanner::planStarts(g, s, request.scenario.steps, early);
+            QVERIFY(e.b1);
+            QVERIFY2(*e.b1 >= optimum - 1e-9, qPrintable(QStringLiteral("B1 after %1 steps: %2 < %3").arg(steps).arg(*e.b1).arg(optimum)));
+            QVERIFY(*e.b1 <= e.b0 + 1e-9);
+        }
+    }
     // The walks are legal moves of T steps each, as the enumeration's walks are.
     for (size_t i = 0; i < s.size(); ++i) {
         QCOMPARE(static_cast<int>(r.walks[i].size()), steps);

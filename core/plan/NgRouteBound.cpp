@@ -167,7 +167,7 @@ NgRouteBound::Outcome NgRouteBound::run(double lowerBound, int iterations, bool 
     double bestIterate = std::numeric_limits<double>::infinity();
     int sinceImproved = 0;
     for (int it = 0; it < iterations; ++it) {
-        if (rounded(out.bound) <= lowerBound + 1e-9)
+        if (rounded(out.bound) <= lowerBound + (integral ? 1e-9 : kRelativeTolerance * std::max(1.0, lowerBound)))
             break;
         if (canceled(feedback))
             throw PatrolError(QStringLiteral("plan: cancelled"));

@@ -31,6 +31,9 @@ public:
         bool timeLimited = false;
     };
 
+    // A real-valued (σ) bound this close to the plan, relative, proves it optimal.
+    static constexpr double kRelativeTolerance = 1e-6;
+
     NgRouteBound(const PlanInstance &instance, int ngSize);
 
     // Bytes the dynamic programme holds for an instance of M nodes, T steps and memory size ng.

@@ -172,7 +172,8 @@ PlanResult PatrolPlanner::planStarts(const PatrolGraph &graph, const std::vector
     r.bound = r.b0;
     r.boundKind = PlanBoundKind::B0;
 
-    const auto met = [&](double bound) { return r.value >= bound - (integral ? 0.5 : 1e-9 * std::max(1.0, bound)); };
+    // A σ bound from the subgradient approaches the plan only asymptotically: within 1e-6 (relative) it is met.
+    const auto met = [&](double bound) { return r.value >= bound - (integral ? 0.5 : NgRouteBound::kRelativeTolerance * std::max(1.0, bound)); };
     if (!met(r.b0)) {
         const auto boundStage = feedback ? feedback->child(50.0, 100.0) : nullptr;
         NgRouteBound b1(instance, config.ngSize);
