@@ -3,6 +3,7 @@
 #include "cli/CliCommand.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
+#include "eval/RouteExport.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -13,6 +14,7 @@
 
 #include <cstdio>
 #include <fcntl.h>
+#include <gdal_priv.h>
 #include <memory>
 #include <set>
 #include <unistd.h>
@@ -21,7 +23,7 @@ using namespace patrol;
 
 // `patrol plan` end to end through the registered commands (in process, stdout and stderr
 // captured): the printed rows, the --json keys, the --runs file read back by the replay's own
-// reader, the starts of `patrol evaluate --seed`, and bad input.
+// reader and written by the route export, the starts of `patrol evaluate --seed`, and bad input.
 class TestPlanCli : public QObject
 {
     Q_OBJECT
@@ -51,6 +53,7 @@ private:
 
 void TestPlanCli::initTestCase()
 {
+    GDALAllRegister();
     QVERIFY(m_dir.isValid());
 }
 
@@ -142,6 +145,16 @@ void TestPlanCli::bestStartJsonAndRuns()
     for (int v : top)
         seen += replay.visitedBy(50, v) ? 1 : 0;
     QCOMPARE(seen, covered);
+
+    // The route export writes it: one line per patrol, its T + 1 positions.
+    RouteExportSettings settings;
+    settings.epsg = 32612; // Mesa: WGS 84 / UTM 12 N
+    settings.shiftStart = QDateTime(QDate(2026, 12, 17), QTime(8, 0), Qt::UTC);
+    const QString geojson = m_dir.filePath(QStringLiteral("plan.geojson"));
+    RouteExport::write(replay, settings, geojson);
+    const QJsonArray features = readJson(geojson).value(QStringLiteral("features")).toArray();
+    QCOMPARE(features.size(), 5);
+    QCOMPARE(features[0].toObject().value(QStringLiteral("geometry")).toObject().value(QStringLiteral("coordinates")).toArray().size(), 51);
 }
 
 void TestPlanCli::randomStartsMatchEvaluate()
