@@ -31,6 +31,7 @@ private Q_SLOTS:
     void initTestCase();
     void bestStartJsonAndRuns();
     void randomStartsMatchEvaluate();
+    void givenStarts();
     void tables_data();
     void tables();
     void rejectsBadInput_data();
@@ -187,6 +188,20 @@ void TestPlanCli::randomStartsMatchEvaluate()
     QCOMPARE(p.value(QStringLiteral("episodes")).toInt(), 3);
 }
 
+void TestPlanCli::givenStarts()
+{
+    const QString starts = write(QStringLiteral("starts.json"), "[[10, 20], [30, 30]]");
+    const QString runs = m_dir.filePath(QStringLiteral("given-runs.json"));
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("2"),
+                             QStringLiteral("--starts"), starts, QStringLiteral("--psi"), QStringLiteral("3"), QStringLiteral("--seconds"),
+                             QStringLiteral("2"), QStringLiteral("--runs"), runs});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains(QStringLiteral("| Plan | given | 2 | ")));
+    const QJsonArray episodes = readJson(runs).value(QStringLiteral("episodes")).toArray();
+    QCOMPARE(episodes.size(), 2);
+    QCOMPARE(episodes[1].toObject().value(QStringLiteral("starts")).toArray(), (QJsonArray{30, 30}));
+}
+
 void TestPlanCli::tables_data()
 {
     QTest::addColumn<QString>("format");
@@ -227,6 +242,7 @@ void TestPlanCli::rejectsBadInput_data()
     QTest::newRow("table") << QStringList{"--agents", "2", "--init", "best", "--table", "html"} << "--table";
     QTest::newRow("runs with several psi") << QStringList{"--agents", "2", "--init", "best", "--runs", "x.json"} << "--runs";
     QTest::newRow("unknown flag") << QStringList{"--agents", "2", "--init", "best", "--fast"} << "--fast: unknown option";
+    QTest::newRow("starts of the wrong size") << QStringList{"--agents", "3", "--starts", "STARTS"} << "--starts";
     QTest::newRow("missing cells file") << QStringList{"--agents", "2", "--init", "best", "--cells", "/nonexistent/cells.jsonl"} << "/nonexistent/cells.jsonl";
 }
 
@@ -236,6 +252,9 @@ void TestPlanCli::rejectsBadInput()
     QFETCH(QString, message);
     const QString out = m_dir.filePath(QStringLiteral("never.json"));
     QStringList args{QStringLiteral("plan"), QStringLiteral("--cells"), m_cells, QStringLiteral("--json"), out};
+    const QString starts = write(QStringLiteral("bad-starts.json"), "[[1, 2]]");
+    for (QString &a : extra)
+        a.replace(QStringLiteral("STARTS"), starts);
     args << extra;
     const Result r = patrol(args);
     QCOMPARE(r.code, 1);

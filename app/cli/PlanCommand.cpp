@@ -161,6 +161,8 @@ int PlanCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
         if (!runsPath.isEmpty() && psiList.size() != 1)
             throw PatrolError(QStringLiteral("--runs: the walks differ per psi: plan one psi (--psi N) to write them"));
+        if (!initGiven)
+            scenario.start = StartMode::Random; // given starts: no best-start limit of 30 patrols
         const CellTable cells = CellTable::readJsonl(cellsPath);
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         scenario.validate(graph.zoneNodeCount());
