@@ -16,6 +16,7 @@ include(learn/sources.cmake OPTIONAL)
 include(synth/sources.cmake OPTIONAL)
 include(eval/sources.cmake OPTIONAL)
 include(report/sources.cmake OPTIONAL)
+include(sweep/sources.cmake OPTIONAL)
 
 target_include_directories(patrol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(patrol_core

@@ -5,6 +5,7 @@
 #include "GridCommand.h"
 #include "ReportCommand.h"
 #include "StudyCommand.h"
+#include "SweepCommand.h"
 #include "SynthCommand.h"
 #include "TraceCommand.h"
 #include "TrainCommand.h"
@@ -17,6 +18,7 @@ std::vector<CommandFactory> commandFactories()
     return {
         [] { return std::make_unique<GridCommand>(); },
         [] { return std::make_unique<TrainCommand>(); },
+        [] { return std::make_unique<SweepCommand>(); },
         [] { return std::make_unique<EvaluateCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
         [] { return std::make_unique<StudyCommand>(); },

@@ -32,5 +32,6 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/TrainingRecords.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingRecords.h
   ${CMAKE_CURRENT_LIST_DIR}/RunSummary.cpp ${CMAKE_CURRENT_LIST_DIR}/RunSummary.h
   ${CMAKE_CURRENT_LIST_DIR}/RunFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/RunFolder.h
+  ${CMAKE_CURRENT_LIST_DIR}/TrainerArguments.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainerArguments.h
   ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.cpp ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.h
 )
