@@ -17,6 +17,7 @@
 #include <QThread>
 
 #include <csignal>
+#include <sys/prctl.h>
 #include <map>
 #include <memory>
 
@@ -253,6 +254,8 @@ int SweepCommand::runAll(const QStringList &args)
             const QString log = QDir(sweep.logsDir()).filePath(QStringLiteral("local_%1.out").arg(sweep.entry(index).runName()));
             process->setStandardOutputFile(log, QIODevice::Append);
             process->setProcessChannelMode(QProcess::MergedChannels);
+            // A run outlives no `sweep run` (even a killed one): it checkpoints and stops.
+            process->setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGTERM); });
             process->start(thisProgram(), {QStringLiteral("sweep"), QStringLiteral("run-one"), dir, QStringLiteral("--index"),
                                            QString::number(index), QStringLiteral("--threads"), QString::number(threads)});
             if (!process->waitForStarted(10000))

@@ -1,0 +1,10 @@
+# Sweeps (core/sweep, patrol sweep): the folder model in process, then a real Slurm cluster.
+patrol_add_test(TestSweepSpec LIBS patrol_core)
+patrol_add_test(TestSweepRun LIBS patrol_core)
+set_tests_properties(TestSweepRun PROPERTIES TIMEOUT 300)
+patrol_add_test(TestSlurmSweep LIBS Qt6::Core)
+add_dependencies(TestSlurmSweep patrol)
+# It starts slurmctld, slurmd and munged and trains on both cores; on a loaded machine one of its
+# functions can pass Qt Test's 5-minute default.
+set_tests_properties(TestSlurmSweep PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=600000")
