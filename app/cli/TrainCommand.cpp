@@ -4,6 +4,7 @@
 #include "StopSignals.h"
 
 #include "Feedback.h"
+#include "EvaluateCommand.h"
 #include "PatrolError.h"
 #include "learn/RunFolder.h"
 #include "learn/TrainerArguments.h"

@@ -12,7 +12,7 @@ namespace patrol {
 
 namespace {
 
-QString takeValue(const QStringList &args, int &k)
+QString takeFlagValue(const QStringList &args, int &k)
 {
     const QString flag = args[k];
     if (k + 1 >= args.size())
@@ -20,7 +20,7 @@ QString takeValue(const QStringList &args, int &k)
     return args[++k];
 }
 
-double toNumber(const QString &flag, const QString &text)
+double flagNumber(const QString &flag, const QString &text)
 {
     bool ok = false;
     const double v = text.toDouble(&ok);
@@ -30,9 +30,9 @@ double toNumber(const QString &flag, const QString &text)
 }
 
 // A budget is a whole number of env steps that the iteration count can hold: 9e18 would overflow.
-long long toEnvSteps(const QString &flag, const QString &text)
+long long flagEnvSteps(const QString &flag, const QString &text)
 {
-    const double v = toNumber(flag, text);
+    const double v = flagNumber(flag, text);
     if (v < 1 || v > static_cast<double>(LearnConfig::kMaxEnvSteps) || v != std::floor(v))
         throw PatrolError(QStringLiteral("%1: expected a whole number of env steps from 1 to %2, got \"%3\"")
                               .arg(flag)
@@ -41,7 +41,7 @@ long long toEnvSteps(const QString &flag, const QString &text)
     return static_cast<long long>(v);
 }
 
-int toInt(const QString &flag, const QString &text, int minimum)
+int flagInt(const QString &flag, const QString &text, int minimum)
 {
     bool ok = false;
     const long long v = text.toLongLong(&ok);
@@ -59,7 +59,7 @@ TrainerSettings trainerSettingsFromArguments(const QStringList &args, bool requi
     QString preset = QStringLiteral("lean");
     for (int k = 0; k < args.size(); ++k)
         if (args[k] == QLatin1String("--preset"))
-            preset = takeValue(args, k);
+            preset = takeFlagValue(args, k);
     s.learn = LearnConfig::fromPreset(preset);
     QStringList overrides;
     for (int k = 0; k < args.size(); ++k) {
@@ -67,54 +67,54 @@ TrainerSettings trainerSettingsFromArguments(const QStringList &args, bool requi
         if (a == QLatin1String("--preset"))
             ++k;
         else if (a == QLatin1String("--cells"))
-            s.cellsPath = takeValue(args, k);
+            s.cellsPath = takeFlagValue(args, k);
         else if (a == QLatin1String("--out"))
-            s.runDir = takeValue(args, k);
+            s.runDir = takeFlagValue(args, k);
         else if (a == QLatin1String("--algo"))
-            s.learn.algorithm = learnAlgorithmFromString(takeValue(args, k), QStringLiteral("--algo"));
+            s.learn.algorithm = learnAlgorithmFromString(takeFlagValue(args, k), QStringLiteral("--algo"));
         else if (a == QLatin1String("--mixer"))
-            s.learn.mixer = valueMixerFromString(takeValue(args, k), QStringLiteral("--mixer"));
+            s.learn.mixer = valueMixerFromString(takeFlagValue(args, k), QStringLiteral("--mixer"));
         else if (a == QLatin1String("--agents"))
-            s.scenario.agents = toInt(a, takeValue(args, k), 1);
+            s.scenario.agents = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--los"))
-            s.scenario.lineOfSight = toInt(a, takeValue(args, k), -1);
+            s.scenario.lineOfSight = flagInt(a, takeFlagValue(args, k), -1);
         else if (a == QLatin1String("--init"))
-            s.scenario.start = startModeFromName(takeValue(args, k), QStringLiteral("--init"));
+            s.scenario.start = startModeFromName(takeFlagValue(args, k), QStringLiteral("--init"));
         else if (a == QLatin1String("--nu"))
-            s.scenario.nu = toNumber(a, takeValue(args, k));
+            s.scenario.nu = flagNumber(a, takeFlagValue(args, k));
         else if (a == QLatin1String("--alpha"))
-            s.scenario.alpha = toNumber(a, takeValue(args, k));
+            s.scenario.alpha = flagNumber(a, takeFlagValue(args, k));
         else if (a == QLatin1String("--eta"))
-            s.scenario.eta = toNumber(a, takeValue(args, k));
+            s.scenario.eta = flagNumber(a, takeFlagValue(args, k));
         else if (a == QLatin1String("--env-steps")) {
-            s.learn.totalEnvSteps = toEnvSteps(a, takeValue(args, k));
+            s.learn.totalEnvSteps = flagEnvSteps(a, takeFlagValue(args, k));
             s.budgetGiven = true;
         } else if (a == QLatin1String("--episodes"))
-            s.learn.episodesPerIteration = toInt(a, takeValue(args, k), 1);
+            s.learn.episodesPerIteration = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--epochs"))
-            s.learn.epochs = toInt(a, takeValue(args, k), 1);
+            s.learn.epochs = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--lr")) {
-            const QString text = takeValue(args, k);
-            s.learn.learningRate = toNumber(a, text);
+            const QString text = takeFlagValue(args, k);
+            s.learn.learningRate = flagNumber(a, text);
             if (!(s.learn.learningRate > 0))
                 throw PatrolError(QStringLiteral("--lr: expected a learning rate > 0, got \"%1\"").arg(text));
         } else if (a == QLatin1String("--eval-every"))
-            s.learn.evaluationEvery = toInt(a, takeValue(args, k), 1);
+            s.learn.evaluationEvery = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--checkpoint-every"))
-            s.learn.checkpointEvery = toInt(a, takeValue(args, k), 1);
+            s.learn.checkpointEvery = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--seed"))
-            s.seed = static_cast<unsigned long long>(toInt(a, takeValue(args, k), 0));
+            s.seed = static_cast<unsigned long long>(flagInt(a, takeFlagValue(args, k), 0));
         else if (a == QLatin1String("--threads"))
-            s.threads = toInt(a, takeValue(args, k), 1);
+            s.threads = flagInt(a, takeFlagValue(args, k), 1);
         else if (a == QLatin1String("--thread-split"))
-            s.threadSplit = threadSplitFromString(takeValue(args, k), a);
+            s.threadSplit = threadSplitFromString(takeFlagValue(args, k), a);
         else if (a == QLatin1String("--resume")) {
             s.resume = true; // `--resume RUN_DIR` or `--out RUN_DIR --resume`
             if (k + 1 < args.size() && !args[k + 1].startsWith(QLatin1String("--")))
                 s.runDir = args[++k];
         }
         else if (a == QLatin1String("--set"))
-            overrides << takeValue(args, k);
+            overrides << takeFlagValue(args, k);
         else if (a == QLatin1String("--json") || a == QLatin1String("--iterations"))
             ++k; // bench options, handled by the caller
         else

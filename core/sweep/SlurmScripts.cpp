@@ -15,12 +15,12 @@ namespace patrol {
 namespace {
 
 // Single-quoted for bash.
-QString shellQuote(const QString &s)
+QString slurmShellQuote(const QString &s)
 {
     return QLatin1Char('\'') + QString(s).replace(QLatin1Char('\''), QStringLiteral("'\\''")) + QLatin1Char('\'');
 }
 
-void writeScript(const QString &path, const QString &text)
+void writeSlurmScript(const QString &path, const QString &text)
 {
     writeFileAtomically(path, text.toUtf8(), QStringLiteral("%1: cannot write").arg(path));
     if (!QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner | QFile::ReadGroup | QFile::ExeGroup
@@ -141,7 +141,7 @@ SlurmEmitResult SlurmScripts::write(const SweepFolder &sweep, const SlurmOptions
                  "    scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n"
                  "fi\n"
                  "exit \"$rc\"\n")
-                 .arg(shellQuote(o.patrolExecutable), shellQuote(dir), QString::number(o.cpusPerTask), QString::number(kSweepRequeueExitCode));
+                 .arg(slurmShellQuote(o.patrolExecutable), slurmShellQuote(dir), QString::number(o.cpusPerTask), QString::number(kSweepRequeueExitCode));
 
     QString merge = QStringLiteral("#!/bin/bash\n"
                                    "# The merge of the sweep %1, after its array tasks (afterany).\n"
@@ -149,13 +149,13 @@ SlurmEmitResult SlurmScripts::write(const SweepFolder &sweep, const SlurmOptions
                                    "#SBATCH --output=%1/logs/merge_%j.out\n")
                         .arg(dir);
     merge += common;
-    merge += QStringLiteral("\nexec %1 sweep merge %2\n").arg(shellQuote(o.patrolExecutable), shellQuote(dir));
+    merge += QStringLiteral("\nexec %1 sweep merge %2\n").arg(slurmShellQuote(o.patrolExecutable), slurmShellQuote(dir));
 
     QString submit = QStringLiteral("#!/bin/bash\n"
                                     "# Submits the sweep %1: the array (%2 task(s) in %3 part(s)), then the merge.\n"
                                     "set -euo pipefail\n"
                                     "cd %4\n")
-                         .arg(dir, QString::number(result.indices.size()), QString::number(result.parts.size()), shellQuote(dir));
+                         .arg(dir, QString::number(result.indices.size()), QString::number(result.parts.size()), slurmShellQuote(dir));
     if (result.indices.isEmpty()) {
         submit += QStringLiteral("echo \"nothing to submit: every run of the sweep is done or running\"\nexit 0\n");
     } else {
@@ -175,9 +175,9 @@ SlurmEmitResult SlurmScripts::write(const SweepFolder &sweep, const SlurmOptions
     const QString arrayPath = QDir(dir).filePath(QStringLiteral("array.sbatch"));
     const QString mergePath = QDir(dir).filePath(QStringLiteral("merge.sbatch"));
     const QString submitPath = QDir(dir).filePath(QStringLiteral("submit.sh"));
-    writeScript(arrayPath, array);
-    writeScript(mergePath, merge);
-    writeScript(submitPath, submit);
+    writeSlurmScript(arrayPath, array);
+    writeSlurmScript(mergePath, merge);
+    writeSlurmScript(submitPath, submit);
     result.files = QStringList{arrayPath, mergePath, submitPath};
     return result;
 }

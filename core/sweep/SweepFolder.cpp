@@ -21,7 +21,7 @@ namespace patrol {
 
 namespace {
 
-QJsonObject readJsonObject(const QString &path, const QString &what)
+QJsonObject readSweepJson(const QString &path, const QString &what)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
@@ -33,7 +33,7 @@ QJsonObject readJsonObject(const QString &path, const QString &what)
     return doc.object();
 }
 
-std::optional<QJsonObject> readOptionalObject(const QString &path)
+std::optional<QJsonObject> readOptionalSweepJson(const QString &path)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
@@ -46,7 +46,7 @@ std::optional<QJsonObject> readOptionalObject(const QString &path)
 
 // Whether another process holds the run folder's training lock, without taking it (a probe that
 // took the exclusive lock could make a starting training fail).
-bool lockIsHeld(const QString &dir)
+bool runLockIsHeld(const QString &dir)
 {
     const QByteArray native = QFile::encodeName(RunFolderLock::lockPath(dir));
     const int fd = ::open(native.constData(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
@@ -77,7 +77,7 @@ SweepFolder::SweepFolder(const QString &dir)
     const QString path = sweepJsonPath();
     if (!QFileInfo(path).isFile())
         throw PatrolError(QStringLiteral("%1: not a sweep folder (no sweep.json; create one with patrol sweep plan)").arg(dir));
-    const QJsonObject o = readJsonObject(path, QStringLiteral("the sweep file"));
+    const QJsonObject o = readSweepJson(path, QStringLiteral("the sweep file"));
     if (!o.value(QStringLiteral("spec")).isObject())
         throw PatrolError(QStringLiteral("%1: \"spec\": expected an object").arg(path));
     m_spec = SweepSpec::fromJson(o.value(QStringLiteral("spec")).toObject(), path, QFileInfo(path).absolutePath());
@@ -157,7 +157,7 @@ QString SweepFolder::entryPath(int index) const { return QDir(runDir(index)).fil
 
 bool SweepFolder::isDone(int index) const
 {
-    const auto done = readOptionalObject(doneMarkerPath(index));
+    const auto done = readOptionalSweepJson(doneMarkerPath(index));
     return done && done->value(QStringLiteral("config_hash")).toString() == entry(index).configHash;
 }
 
@@ -172,7 +172,7 @@ void SweepFolder::writeDone(int index, const QJsonObject &summary) const
 
 bool SweepFolder::runMatchesEntry(int index) const
 {
-    const auto written = readOptionalObject(entryPath(index));
+    const auto written = readOptionalSweepJson(entryPath(index));
     return written && written->value(QStringLiteral("config_hash")).toString() == entry(index).configHash;
 }
 
@@ -195,7 +195,7 @@ SweepRunStatus SweepFolder::status(int index) const
         s.state = SweepRunState::Done;
         return s;
     }
-    if (lockIsHeld(dir)) {
+    if (runLockIsHeld(dir)) {
         s.state = SweepRunState::Running;
         return s;
     }

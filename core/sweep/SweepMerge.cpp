@@ -22,34 +22,34 @@ namespace patrol {
 namespace {
 
 // The paper's columns come from the comparison row; these keys are shown there already.
-const QStringList kPaperKeys{QStringLiteral("algo"), QStringLiteral("los"), QStringLiteral("init"), QStringLiteral("agents"), QStringLiteral("seed")};
+const QStringList kMergePaperKeys{QStringLiteral("algo"), QStringLiteral("los"), QStringLiteral("init"), QStringLiteral("agents"), QStringLiteral("seed")};
 
-QString fixed(double v, int decimals)
+QString mergeFixed(double v, int decimals)
 {
     return QString::number(v, 'f', decimals);
 }
 
-int decimalsOf(int column)
+int mergeDecimalsOf(int column)
 {
     return column == ComparisonTable::kColumns - 1 ? 2 : 3;
 }
 
-QString cellText(const std::optional<Spread> &s, int column, const QString &plusMinus)
+QString mergeCellText(const std::optional<Spread> &s, int column, const QString &plusMinus)
 {
     if (!s)
         return QStringLiteral("n/a");
-    const int d = decimalsOf(column);
-    return QStringLiteral("%1 %2 %3 [%4, %5]").arg(fixed(s->mean, d), plusMinus, fixed(s->sd, d), fixed(s->min, d), fixed(s->max, d));
+    const int d = mergeDecimalsOf(column);
+    return QStringLiteral("%1 %2 %3 [%4, %5]").arg(mergeFixed(s->mean, d), plusMinus, mergeFixed(s->sd, d), mergeFixed(s->min, d), mergeFixed(s->max, d));
 }
 
-QString csvField(const QString &s)
+QString mergeCsvField(const QString &s)
 {
     if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) && !s.contains(QLatin1Char('\n')))
         return s;
     return QLatin1Char('"') + QString(s).replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
 }
 
-QString latexEscape(QString s)
+QString mergeLatexEscape(QString s)
 {
     s.replace(QLatin1Char('\\'), QStringLiteral("\\textbackslash{}"));
     for (const char *c : {"&", "%", "$", "#", "_", "{", "}"})
@@ -112,7 +112,7 @@ SweepMerge SweepMerge::evaluate(const SweepFolder &sweep, Feedback *feedback)
         throw PatrolError(QStringLiteral("%1: no run is done yet (patrol sweep status)").arg(sweep.path()));
     QStringList extra;
     for (const QString &key : spec.varyingKeys())
-        if (!kPaperKeys.contains(key))
+        if (!kMergePaperKeys.contains(key))
             extra << key;
     SweepMerge merge = fromRuns(std::move(runs), extra);
     merge.m_missing = missing;
@@ -177,14 +177,14 @@ QStringList SweepMerge::configHeader(bool latex) const
         header << QStringLiteral("Method");
     header << QStringLiteral("LoS") << QStringLiteral("Init") << QStringLiteral("N");
     for (const QString &key : m_extraKeys)
-        header << (latex ? latexEscape(key) : key);
+        header << (latex ? mergeLatexEscape(key) : key);
     header << QStringLiteral("Seeds");
     return header;
 }
 
 QStringList SweepMerge::configCells(const SweepAggregateRow &row, bool latex) const
 {
-    const auto text = [latex](const QString &s) { return latex ? latexEscape(s) : s; };
+    const auto text = [latex](const QString &s) { return latex ? mergeLatexEscape(s) : s; };
     QStringList cells;
     if (showsMethod())
         cells << text(row.method);
@@ -204,15 +204,15 @@ QString SweepMerge::toCsv() const
             header << ComparisonTable::columnName(c) + QLatin1Char('_') + QLatin1String(stat);
     QString text = header.join(QLatin1Char(',')) + QLatin1Char('\n');
     for (const SweepAggregateRow &row : m_rows) {
-        QStringList cells{csvField(row.method), csvField(row.losLabel), csvField(row.init), QString::number(row.agents)};
+        QStringList cells{mergeCsvField(row.method), mergeCsvField(row.losLabel), mergeCsvField(row.init), QString::number(row.agents)};
         for (const QString &key : m_extraKeys)
-            cells << csvField(SweepEntry::valueText(row.config.value(key)));
+            cells << mergeCsvField(SweepEntry::valueText(row.config.value(key)));
         cells << QString::number(row.seeds.size());
         for (int c = 0; c < ComparisonTable::kColumns; ++c) {
             const auto &s = row.columns[static_cast<size_t>(c)];
-            const int d = decimalsOf(c);
+            const int d = mergeDecimalsOf(c);
             if (s)
-                cells << fixed(s->mean, d + 1) << fixed(s->sd, d + 1) << fixed(s->min, d) << fixed(s->max, d);
+                cells << mergeFixed(s->mean, d + 1) << mergeFixed(s->sd, d + 1) << mergeFixed(s->min, d) << mergeFixed(s->max, d);
             else
                 cells << QString() << QString() << QString() << QString();
         }
@@ -233,7 +233,7 @@ QString SweepMerge::toMarkdown() const
     for (const SweepAggregateRow &row : m_rows) {
         QStringList cells = configCells(row, false);
         for (int c = 0; c < ComparisonTable::kColumns; ++c)
-            cells << cellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("±"));
+            cells << mergeCellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("±"));
         text += QStringLiteral("| ") + cells.join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
     }
     text += QStringLiteral("\nmean ± sd [min, max] over the seeds; each seed's best checkpoint on %1 episodes of seed %2.\n")
@@ -253,7 +253,7 @@ QString SweepMerge::toLatex() const
     for (const SweepAggregateRow &row : m_rows) {
         QStringList cells = configCells(row, true);
         for (int c = 0; c < ComparisonTable::kColumns; ++c)
-            cells << cellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("$\\pm$"));
+            cells << mergeCellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("$\\pm$"));
         text += cells.join(QStringLiteral(" & ")) + QStringLiteral(" \\\\\n");
     }
     text += QStringLiteral("\\hline\n\\end{tabular}\n");

@@ -16,15 +16,15 @@ namespace patrol {
 
 namespace {
 
-const QStringList kTopKeys{QStringLiteral("cells"), QStringLiteral("cross"), QStringLiteral("fixed"), QStringLiteral("set"),
+const QStringList kSweepSpecKeys{QStringLiteral("cells"), QStringLiteral("cross"), QStringLiteral("fixed"), QStringLiteral("set"),
                            QStringLiteral("evaluate")};
 
-QString keyList(const QStringList &keys)
+QString sweepKeyList(const QStringList &keys)
 {
     return keys.join(QStringLiteral(", "));
 }
 
-QJsonObject objectAt(const QJsonObject &o, const QString &key, const QString &source)
+QJsonObject sweepObjectAt(const QJsonObject &o, const QString &key, const QString &source)
 {
     const QJsonValue v = o.value(key);
     if (v.isUndefined() || v.isNull())
@@ -36,7 +36,7 @@ QJsonObject objectAt(const QJsonObject &o, const QString &key, const QString &so
 
 // The value goes through `patrol train`'s own flag reader, so a sweep refuses exactly what the
 // command refuses, with the spec's key in front of the flag's message.
-void checkParameter(const QString &source, const QString &where, const QString &key, const QJsonValue &value, const QString &cells)
+void checkSweepParameter(const QString &source, const QString &where, const QString &key, const QJsonValue &value, const QString &cells)
 {
     if (!value.isString() && !value.isDouble())
         throw PatrolError(QStringLiteral("%1: \"%2\".%3: expected a string or a number").arg(source, where, key));
@@ -78,8 +78,8 @@ SweepSpec SweepSpec::read(const QString &path)
 SweepSpec SweepSpec::fromJson(const QJsonObject &o, const QString &source, const QString &baseDir)
 {
     for (auto it = o.begin(); it != o.end(); ++it)
-        if (!kTopKeys.contains(it.key()))
-            throw PatrolError(QStringLiteral("%1: unknown key \"%2\" (expected %3)").arg(source, it.key(), keyList(kTopKeys)));
+        if (!kSweepSpecKeys.contains(it.key()))
+            throw PatrolError(QStringLiteral("%1: unknown key \"%2\" (expected %3)").arg(source, it.key(), sweepKeyList(kSweepSpecKeys)));
     SweepSpec spec;
     const QJsonValue cells = o.value(QStringLiteral("cells"));
     if (!cells.isString() || cells.toString().isEmpty())
@@ -88,20 +88,20 @@ SweepSpec SweepSpec::fromJson(const QJsonObject &o, const QString &source, const
     if (!QFileInfo(spec.cellsPath).isFile())
         throw PatrolError(QStringLiteral("%1: \"cells\": no such file %2").arg(source, spec.cellsPath));
 
-    spec.cross = objectAt(o, QStringLiteral("cross"), source);
-    spec.fixed = objectAt(o, QStringLiteral("fixed"), source);
-    spec.set = objectAt(o, QStringLiteral("set"), source);
+    spec.cross = sweepObjectAt(o, QStringLiteral("cross"), source);
+    spec.fixed = sweepObjectAt(o, QStringLiteral("fixed"), source);
+    spec.set = sweepObjectAt(o, QStringLiteral("set"), source);
     const QStringList &known = parameterKeys();
     for (auto it = spec.cross.begin(); it != spec.cross.end(); ++it) {
         if (!known.contains(it.key()))
-            throw PatrolError(QStringLiteral("%1: \"cross\": unknown key \"%2\" (expected one of %3)").arg(source, it.key(), keyList(known)));
+            throw PatrolError(QStringLiteral("%1: \"cross\": unknown key \"%2\" (expected one of %3)").arg(source, it.key(), sweepKeyList(known)));
         if (!it.value().isArray())
             throw PatrolError(QStringLiteral("%1: \"cross\".%2: expected a list of values").arg(source, it.key()));
         const QJsonArray values = it.value().toArray();
         if (values.isEmpty())
             throw PatrolError(QStringLiteral("%1: \"cross\".%2: the list is empty (a cross list needs at least one value)").arg(source, it.key()));
         for (const QJsonValue &v : values)
-            checkParameter(source, QStringLiteral("cross"), it.key(), v, spec.cellsPath);
+            checkSweepParameter(source, QStringLiteral("cross"), it.key(), v, spec.cellsPath);
         for (qsizetype a = 0; a < values.size(); ++a)
             for (qsizetype b = a + 1; b < values.size(); ++b)
                 if (values[a] == values[b])
@@ -109,10 +109,10 @@ SweepSpec SweepSpec::fromJson(const QJsonObject &o, const QString &source, const
     }
     for (auto it = spec.fixed.begin(); it != spec.fixed.end(); ++it) {
         if (!known.contains(it.key()))
-            throw PatrolError(QStringLiteral("%1: \"fixed\": unknown key \"%2\" (expected one of %3)").arg(source, it.key(), keyList(known)));
+            throw PatrolError(QStringLiteral("%1: \"fixed\": unknown key \"%2\" (expected one of %3)").arg(source, it.key(), sweepKeyList(known)));
         if (spec.cross.contains(it.key()))
             throw PatrolError(QStringLiteral("%1: \"fixed\".%2: the key is also in \"cross\"").arg(source, it.key()));
-        checkParameter(source, QStringLiteral("fixed"), it.key(), it.value(), spec.cellsPath);
+        checkSweepParameter(source, QStringLiteral("fixed"), it.key(), it.value(), spec.cellsPath);
     }
     for (auto it = spec.set.begin(); it != spec.set.end(); ++it) {
         if (it.key() == QLatin1String("total_env_steps"))
@@ -126,7 +126,7 @@ SweepSpec SweepSpec::fromJson(const QJsonObject &o, const QString &source, const
             throw PatrolError(QStringLiteral("%1: \"set\".%2: %3").arg(source, it.key(), e.message()));
         }
     }
-    const QJsonObject evaluate = objectAt(o, QStringLiteral("evaluate"), source);
+    const QJsonObject evaluate = sweepObjectAt(o, QStringLiteral("evaluate"), source);
     for (auto it = evaluate.begin(); it != evaluate.end(); ++it) {
         const double v = it.value().toDouble(-1.0);
         const bool whole = it.value().isDouble() && v == std::floor(v) && v <= 2e9;
