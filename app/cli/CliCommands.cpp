@@ -7,6 +7,7 @@
 #include "PlanCommand.h"
 #include "ReportCommand.h"
 #include "StudyCommand.h"
+#include "SweepCommand.h"
 #include "SynthCommand.h"
 #include "TraceCommand.h"
 #include "TrainCommand.h"
@@ -19,6 +20,7 @@ std::vector<CommandFactory> commandFactories()
     return {
         [] { return std::make_unique<GridCommand>(); },
         [] { return std::make_unique<TrainCommand>(); },
+        [] { return std::make_unique<SweepCommand>(); },
         [] { return std::make_unique<EvaluateCommand>(); },
         [] { return std::make_unique<PlanCommand>(); },
         [] { return std::make_unique<TraceCommand>(); },
