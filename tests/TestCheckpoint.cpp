@@ -19,6 +19,8 @@
 #include <chrono>
 #include <cstring>
 #include <future>
+#include <map>
+#include <string>
 #include <sstream>
 
 #include <fcntl.h>
@@ -76,8 +78,19 @@ QString TestCheckpoint::trainedRun(const QString &name)
 
 void TestCheckpoint::roundTrip()
 {
-    const QString run = trainedRun(QStringLiteral("roundtrip"));
+    auto settings = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("roundtrip")), 1);
+    const QString run = settings.runDir;
     const QString path = patrol::Trainer::checkpointPath(run);
+    // The trainer's own weights and buffers, copied before it goes (it holds the run folder's lock).
+    std::map<std::string, torch::Tensor> trainedParameters, trainedBuffers;
+    {
+        patrol::Trainer trainer(settings);
+        trainer.run(nullptr);
+        for (const auto &p : trainer.model()->named_parameters())
+            trainedParameters[p.key()] = p.value().detach().clone();
+        for (const auto &b : trainer.model()->named_buffers())
+            trainedBuffers[b.key()] = b.value().detach().clone();
+    }
     const auto state = patrol::Checkpoint::readState(path);
     QCOMPARE(state.iteration, 1);
     QCOMPARE(state.envSteps, 32LL * 50);
@@ -87,16 +100,31 @@ void TestCheckpoint::roundTrip()
     QVERIFY(!state.shuffleRngState.isEmpty());
     QVERIFY(!QFile::exists(path + QStringLiteral(".tmp")));
 
-    // Weights come back bit for bit.
-    patrol::PolicyModel a(state.learn, state.shape);
-    patrol::PolicyModel b(state.learn, state.shape);
-    patrol::Checkpoint::load(path, a, nullptr);
-    patrol::Checkpoint::load(path, b, nullptr);
-    const auto pa = a->named_parameters();
-    const auto pb = b->named_parameters();
-    QCOMPARE(pa.size(), pb.size());
-    for (const auto &p : pa)
-        QVERIFY(torch::equal(p.value(), pb[p.key()]));
+    // The trainer's own weights (and buffers) come back bit for bit, into a model built with other
+    // random weights; and a resumed trainer starts from them.
+    torch::manual_seed(12345);
+    patrol::PolicyModel loaded(state.learn, state.shape);
+    QVERIFY(!torch::equal(loaded->named_parameters()[trainedParameters.begin()->first], trainedParameters.begin()->second));
+    patrol::Checkpoint::load(path, loaded, nullptr);
+    const auto pl = loaded->named_parameters();
+    QCOMPARE(pl.size(), trainedParameters.size());
+    for (const auto &[key, value] : trainedParameters)
+        QVERIFY2(torch::equal(value, pl[key]), key.c_str());
+    const auto bl = loaded->named_buffers();
+    QCOMPARE(bl.size(), trainedBuffers.size());
+    for (const auto &[key, value] : trainedBuffers)
+        QVERIFY2(torch::equal(value, bl[key]), key.c_str());
+    {
+        auto more = settings;
+        more.resume = true;
+        more.learn.totalEnvSteps = 2LL * 32 * 50;
+        more.budgetGiven = true;
+        patrol::Trainer resumed(more);
+        QCOMPARE(resumed.iteration(), 1);
+        const auto pr = resumed.model()->named_parameters();
+        for (const auto &[key, value] : trainedParameters)
+            QVERIFY2(torch::equal(value, pr[key]), key.c_str());
+    }
 
     // evaluate --policy: the loader checks the scenario.
     patrol::ScenarioConfig scenario = state.scenario;

@@ -9,6 +9,7 @@
 #include "learn/ActorNetwork.h"
 #include "learn/LearnConfig.h"
 #include "learn/PolicyModel.h"
+#include "learn/RolloutCollector.h"
 #include "learn/TrainedPolicy.h"
 
 #include "PatrolError.h"
@@ -30,6 +31,8 @@ private Q_SLOTS:
     void maskedActionsAreNeverSampled();
     void normcInitialisation();
     void sequenceEqualsStepByStep();
+    void rolloutHiddenStatesEqualTheSequenceRerun_data();
+    void rolloutHiddenStatesEqualTheSequenceRerun();
     void trainedPolicyOnlyPlaysAvailableMoves();
     void paperPresetIsTheSpec();
     void configJsonRoundTrip();
@@ -106,6 +109,52 @@ void TestLearnPolicy::sequenceEqualsStepByStep()
         auto step = actor->forward(obs.slice(1, t, t + 1), h);
         h = step.hidden;
         QVERIFY(torch::allclose(step.logits.squeeze(1), whole.select(1, t), 1e-5, 1e-6));
+    }
+}
+
+void TestLearnPolicy::rolloutHiddenStatesEqualTheSequenceRerun_data()
+{
+    QTest::addColumn<int>("sequenceLength");
+    QTest::newRow("one sequence of 50 (VDPPO, IPPO)") << 50;
+    QTest::newRow("chunks of 20 (MAPPO)") << 20;
+}
+
+void TestLearnPolicy::rolloutHiddenStatesEqualTheSequenceRerun()
+{
+    // A real rollout (the collector carries the GRU state step by step) against the training-time
+    // rerun over whole sequences: the rerun from h0 = 0 gives the stored masked logits and log-probs
+    // at every step, and its hidden state after 20 and 40 steps is the stored chunk start state,
+    // from which each later chunk reruns to the same logits.
+    QFETCH(int, sequenceLength);
+    const patrol::PatrolGraph graph(patrol::testing::hotspotGrid());
+    patrol::ScenarioConfig scenario;
+    scenario.agents = 3;
+    scenario.lineOfSight = 1;
+    scenario.start = patrol::StartMode::Random;
+    auto c = patrol::testing::tinyLearnConfig(1);
+    c.gruSize = 12;
+    torch::manual_seed(8);
+    patrol::PolicyModel model(c, patrol::ModelShape{3, scenario.observationSize(), graph.nodeCount(), 120.0, 50});
+    patrol::RolloutCollector collector(graph, scenario, 4, 5);
+    const auto batch = collector.collect(model, 0, sequenceLength);
+    QVERIFY(batch.complete);
+    const int chunks = (50 + sequenceLength - 1) / sequenceLength;
+    QCOMPARE(batch.chunkHidden.sizes(), (std::vector<int64_t>{12, chunks, 12}));
+    torch::NoGradGuard noGrad;
+    const auto whole = model->actor(batch.observations);
+    const auto masked = patrol::maskLogits(whole.logits, batch.masks);
+    QVERIFY(torch::allclose(masked, batch.logits, 1e-5, 1e-5));
+    const auto logp = torch::log_softmax(masked, -1).gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1);
+    QVERIFY(torch::allclose(logp, batch.logProbs, 1e-5, 1e-5));
+    QCOMPARE(batch.chunkHidden.select(1, 0).abs().max().item<float>(), 0.0f); // h0 = 0
+    for (int k = 1; k < chunks; ++k) {
+        const int t0 = k * sequenceLength;
+        const auto prefix = model->actor(batch.observations.slice(1, 0, t0));
+        QVERIFY(torch::allclose(prefix.hidden[0], batch.chunkHidden.select(1, k), 1e-5, 1e-6));
+        const auto chunk = model->actor(batch.observations.slice(1, t0, std::min(50, t0 + sequenceLength)),
+                                        batch.chunkHidden.select(1, k).unsqueeze(0).contiguous());
+        QVERIFY(torch::allclose(patrol::maskLogits(chunk.logits, batch.masks.slice(1, t0, t0 + chunk.logits.size(1))),
+                                batch.logits.slice(1, t0, t0 + chunk.logits.size(1)), 1e-5, 1e-5));
     }
 }
 

@@ -10,12 +10,64 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The QMIX forward of model-spec §7.2 as a plain scalar loop over the parameters (the mixer's
+// named parameters, row-major): W1 = |A₁s + a₁| read as N × E (agent k, unit e at k·E + e),
+// b1 = B s + b, hid = ELU(v·W1 + b1), Wf = |F s + f|, V = v2·ReLU(V1 s + c1) + c2.
+using Parameters = std::map<std::string, std::vector<double>>;
+
+double scalarQmix(const Parameters &p, const std::vector<double> &v, const std::vector<double> &s, int n, int e)
+{
+    const int in = static_cast<int>(s.size());
+    auto linear = [&](const std::string &name, int outputs, int o) {
+        const auto &w = p.at(name + ".weight");
+        double x = p.at(name + ".bias")[o];
+        for (int k = 0; k < in; ++k)
+            x += w[o * in + k] * s[k];
+        (void)outputs;
+        return x;
+    };
+    double vtot = 0;
+    for (int u = 0; u < e; ++u) {
+        double pre = linear("hyper_b1", e, u);
+        for (int k = 0; k < n; ++k)
+            pre += v[k] * std::abs(linear("hyper_w1", n * e, k * e + u));
+        const double hid = pre > 0 ? pre : std::exp(pre) - 1.0; // ELU, α = 1
+        vtot += hid * std::abs(linear("hyper_wf", e, u));
+    }
+    const auto &v2 = p.at("v2.weight");
+    double value = p.at("v2.bias")[0];
+    for (int u = 0; u < e; ++u)
+        value += v2[u] * std::max(0.0, linear("v1", e, u));
+    return vtot + value;
+}
+
+Parameters parametersOf(torch::nn::Module &m)
+{
+    Parameters p;
+    for (const auto &item : m.named_parameters()) {
+        auto flat = item.value().detach().to(torch::kFloat64).contiguous().view({-1});
+        p[item.key()] = std::vector<double>(flat.data_ptr<double>(), flat.data_ptr<double>() + flat.numel());
+    }
+    return p;
+}
+
+} // namespace
+
 class TestMixer : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
     void qmixIsMonotonicInEveryAgentValue_data();
     void qmixIsMonotonicInEveryAgentValue();
+    void qmixForwardByHand();
+    void qmixMatchesAScalarLoopWithItsGradients();
     void vdnIsThePlainSum();
     void agentRelativeOrder();
     void centralOrder();
@@ -55,6 +107,84 @@ void TestMixer::qmixIsMonotonicInEveryAgentValue()
         QVERIFY2(diff.min().item<float>() >= -1e-4f, qPrintable(QStringLiteral("agent %1").arg(k)));
         QVERIFY(diff.max().item<float>() > 0.0f);
     }
+}
+
+void TestMixer::qmixForwardByHand()
+{
+    // N = 2, D = 1 (state s = (1, −1)), E = 2, values v = (2, −3), weights set by hand:
+    //   hyper_w1 rows (1,0) (0,1) (1,1) (−1,0), bias (0,0,0.5,0) → (1, −1, 0.5, −1) → |·|:
+    //            W1 = [[1, 1], [0.5, 1]]   (a missing |·| would flip two signs)
+    //   hyper_b1 = 0·s + (−1, 2)          → hid pre = 2·(1,1) − 3·(0.5,1) + (−1,2) = (−0.5, 1)
+    //   ELU → (e^−0.5 − 1, 1) = (−0.3934693, 1)   (ReLU would give (0, 1))
+    //   hyper_wf rows (1,0) (0,2)          → (1, −2) → |·| = (1, 2); hid·Wf = 1.6065307
+    //   v1 rows (1,1) (−2,0), bias (0.5,0) → (0.5, −2) → ReLU (0.5, 0); v2 (2, 5), bias 0.25 → V(s) = 1.25
+    //   Vtot = 1.6065307 + 1.25 = 2.8565307.
+    patrol::QMixer mixer(2, 2, 2);
+    const std::map<std::string, std::vector<float>> values{
+        {"hyper_w1.weight", {1, 0, 0, 1, 1, 1, -1, 0}}, {"hyper_w1.bias", {0, 0, 0.5, 0}},
+        {"hyper_b1.weight", {0, 0, 0, 0}},              {"hyper_b1.bias", {-1, 2}},
+        {"hyper_wf.weight", {1, 0, 0, 2}},              {"hyper_wf.bias", {0, 0}},
+        {"v1.weight", {1, 1, -2, 0}},                   {"v1.bias", {0.5, 0}},
+        {"v2.weight", {2, 5}},                          {"v2.bias", {0.25}},
+    };
+    {
+        torch::NoGradGuard noGrad;
+        for (auto &p : mixer->named_parameters()) {
+            const auto &x = values.at(p.key());
+            QCOMPARE(p.value().numel(), int64_t(x.size()));
+            p.value().copy_(torch::tensor(x).view_as(p.value()));
+        }
+    }
+    const auto vtot = mixer->forward(torch::tensor({2.0f, -3.0f}).view({1, 2}), torch::tensor({1.0f, -1.0f}).view({1, 2}));
+    QVERIFY(std::abs(vtot.item<double>() - (std::exp(-0.5) - 1.0 + 2.0 + 1.25)) < 1e-6);
+    QVERIFY(std::abs(vtot.item<double>() - 2.8565307) < 1e-6);
+}
+
+void TestMixer::qmixMatchesAScalarLoopWithItsGradients()
+{
+    // Random weights (N = 3, D = 2, E = 4) in double precision: the forward equals the scalar loop,
+    // and autograd's gradients on the values and on every parameter equal central differences of
+    // the scalar loop.
+    torch::manual_seed(9);
+    const int n = 3, d = 2, e = 4, b = 3;
+    patrol::QMixer mixer(n, n * d, e);
+    mixer->to(torch::kFloat64);
+    auto state = torch::randn({b, n * d}, torch::kFloat64) * 2;
+    auto v = (torch::randn({b, n}, torch::kFloat64) * 3).requires_grad_(true);
+    auto vtot = mixer->forward(v, state);
+    vtot.sum().backward();
+    const Parameters p = parametersOf(*mixer);
+    auto rowOf = [](const torch::Tensor &x, int r) {
+        auto c = x.detach()[r].contiguous();
+        return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
+    };
+    const double h = 1e-6;
+    for (int r = 0; r < b; ++r) {
+        const auto s = rowOf(state, r), values = rowOf(v, r);
+        QVERIFY(std::abs(vtot[r].item<double>() - scalarQmix(p, values, s, n, e)) < 1e-10);
+        for (int k = 0; k < n; ++k) {
+            auto up = values, down = values;
+            up[k] += h;
+            down[k] -= h;
+            const double fd = (scalarQmix(p, up, s, n, e) - scalarQmix(p, down, s, n, e)) / (2 * h);
+            QVERIFY2(std::abs(v.grad()[r][k].item<double>() - fd) < 1e-6, qPrintable(QStringLiteral("dv row %1 agent %2").arg(r).arg(k)));
+        }
+    }
+    int checked = 0;
+    for (const auto &item : mixer->named_parameters()) {
+        const auto grad = item.value().grad().contiguous().view({-1});
+        for (int64_t j = 0; j < grad.numel(); ++j) {
+            auto up = p, down = p;
+            up[item.key()][j] += h;
+            down[item.key()][j] -= h;
+            double fd = 0;
+            for (int r = 0; r < b; ++r)
+                fd += (scalarQmix(up, rowOf(v, r), rowOf(state, r), n, e) - scalarQmix(down, rowOf(v, r), rowOf(state, r), n, e)) / (2 * h);
+            QVERIFY2(std::abs(grad[j].item<double>() - fd) < 1e-6, qPrintable(QStringLiteral("%1[%2]").arg(QString::fromStdString(item.key())).arg(j)));
+            ++checked;
+        }
+    }
+    QCOMPARE(checked, (n * e + e + e + e) * (n * d + 1) + e + 1); // four hypernetworks + v2
 }
 
 void TestMixer::vdnIsThePlainSum()

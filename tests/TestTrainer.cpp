@@ -18,7 +18,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
+
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <vector>
 
 class TestTrainer : public QObject
@@ -32,6 +36,7 @@ private Q_SLOTS:
     void resumeEqualsUninterrupted_data();
     void resumeEqualsUninterrupted();
     void pauseAndCancel();
+    void paperShapedRun();
     void actorCriticSplitSameMetrics();
     void schedulesInTheRecords();
     void firstStepEntropy();
@@ -221,6 +226,82 @@ void TestTrainer::pauseAndCancel()
     patrol::Trainer t2(s2);
     t2.run(&progress);
     QCOMPARE(progress.progress(), 100.0);
+
+    // A real pause: paused from the records of iteration 1 (on the trainer's thread), the trainer
+    // starts no iteration while paused, and resumed it finishes the run. The pause is held for three
+    // times what iteration 1 took (at least 0.5 s): a trainer that ignored it would have recorded
+    // iteration 2 by then.
+    patrol::Feedback pausing;
+    auto s3 = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("pause")), 3);
+    patrol::Trainer t3(s3);
+    std::atomic<int> recorded{0};
+    std::promise<double> paused;
+    t3.setRecordCallback([&](const QJsonObject &r) {
+        const QString type = r.value(QStringLiteral("type")).toString();
+        if (type == QLatin1String("iteration"))
+            ++recorded;
+        else if (type == QLatin1String("timing") && r.value(QStringLiteral("iteration")).toInt() == 1) {
+            pausing.pause();
+            paused.set_value(r.value(QStringLiteral("rollout_s")).toDouble() + r.value(QStringLiteral("prepare_s")).toDouble()
+                             + r.value(QStringLiteral("update_s")).toDouble());
+        }
+    });
+    auto running = std::async(std::launch::async, [&] { return t3.run(&pausing); });
+    auto pausedAt = paused.get_future();
+    QVERIFY(pausedAt.wait_for(std::chrono::minutes(3)) == std::future_status::ready);
+    const auto hold = std::chrono::milliseconds(std::max<long long>(500, static_cast<long long>(3000 * pausedAt.get())));
+    QVERIFY(running.wait_for(hold) == std::future_status::timeout);
+    QCOMPARE(recorded.load(), 1);
+    QCOMPARE(t3.iteration(), 1);
+    QCOMPARE(iterationRecords(m_dir.filePath(QStringLiteral("pause/metrics.jsonl"))).size(), size_t{1});
+    pausing.resume();
+    const auto resumed = running.get();
+    QVERIFY(!resumed.canceled);
+    QCOMPARE(resumed.iterations, 3);
+    QCOMPARE(recorded.load(), 3);
+}
+
+void TestTrainer::paperShapedRun()
+{
+    // The paper preset end to end at widths 16: QMIX, GRU, raw observations, minibatch_steps 0
+    // (one minibatch = episodes_per_iteration · T rows), contiguous blocks. N = 5 and 10 episodes per
+    // iteration: every epoch has N blocks of 2 whole episodes (TestPpoUpdate checks the blocks), so
+    // each iteration takes epochs · N = 10 optimiser steps. κ follows §7.6 from 0.3, checked here
+    // from the recorded KLs with ×1.5 above 0.02 and ×0.5 below 0.005.
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("paper")), 1);
+    s.scenario.agents = 5;
+    s.learn = patrol::LearnConfig::paper();
+    s.learn.encoderLayers = {16, 16};
+    s.learn.gruSize = 16;
+    s.learn.criticLayers = {16, 16};
+    s.learn.mixerEmbedding = 16;
+    s.learn.episodesPerIteration = 10;
+    s.learn.epochs = 2;
+    s.learn.learningRate = 3e-3; // enough movement for κ to change
+    s.learn.totalEnvSteps = 4LL * 10 * 50;
+    s.learn.evaluationEvery = 2;
+    s.learn.evaluationEpisodes = 10;
+    s.learn.checkpointEvery = 4;
+    patrol::Trainer trainer(s);
+    const auto result = trainer.run(nullptr);
+    QCOMPARE(result.iterations, 4);
+    const auto records = iterationRecords(m_dir.filePath(QStringLiteral("paper/metrics.jsonl")));
+    QCOMPARE(records.size(), size_t{4});
+    double kappa = 0.3;
+    for (const auto &r : records) {
+        QCOMPARE(r.value(QStringLiteral("optimizer_steps")).toInt(), 10);
+        QVERIFY(std::isfinite(r.value(QStringLiteral("value_loss")).toDouble()));
+        QCOMPARE(r.value(QStringLiteral("kl_coeff")).toDouble(), kappa);
+        const double kl = r.value(QStringLiteral("kl")).toDouble();
+        QVERIFY(kl > 0);
+        if (kl > 0.02)
+            kappa *= 1.5;
+        else if (kl < 0.005)
+            kappa *= 0.5;
+    }
+    QCOMPARE(patrol::Checkpoint::readState(result.checkpointPath).klCoeff, kappa); // the κ the next iteration uses
+    const auto config = QJsonDocument::fromJson(readAll(m_dir.filePath(QStringLiteral("paper/config.json")))).object();
+    QCOMPARE(config.value(QStringLiteral("preset")).toString(), QStringLiteral("paper"));
 }
 
 void TestTrainer::actorCriticSplitSameMetrics()

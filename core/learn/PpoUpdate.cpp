@@ -3,6 +3,7 @@
 #include "Feedback.h"
 #include "Gae.h"
 #include "JointObservation.h"
+#include "PpoLoss.h"
 #include "RolloutCollector.h"
 
 #include <torch/torch.h>
@@ -116,6 +117,25 @@ TrainingBatch PpoUpdate::prepare(const RolloutBatch &batch) const
     return b;
 }
 
+std::vector<at::Tensor> PpoUpdate::epochMinibatches(int64_t sequences, int sequenceLength)
+{
+    const auto &learn = settings.learn;
+    const int64_t q = sequences;
+    const int64_t perBlock = std::clamp<int64_t>(learn.effectiveMinibatchSteps(settings.scenario.steps) / sequenceLength, 1, q);
+    const int64_t blocks = std::max<int64_t>(1, q / perBlock);
+    std::vector<torch::Tensor> blockIds;
+    if (learn.shuffleSequences) {
+        auto perm = permutation(q, shuffleRng);
+        auto permT = torch::from_blob(perm.data(), {q}, torch::kInt64).clone();
+        for (int64_t k = 0; k < blocks; ++k)
+            blockIds.push_back(permT.slice(0, k * perBlock, (k + 1) * perBlock));
+    } else {
+        for (int64_t k : permutation(blocks, shuffleRng))
+            blockIds.push_back(torch::arange(k * perBlock, (k + 1) * perBlock, torch::kInt64));
+    }
+    return blockIds;
+}
+
 UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIterations, double klCoeff, const Feedback *feedback)
 {
     const auto &learn = settings.learn;
@@ -124,8 +144,6 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
     const int l = static_cast<int>(b.obs.size(1));
     const int c = (settings.scenario.steps + l - 1) / l;
     const int64_t q = b.sequences;
-    const int64_t perBlock = std::clamp<int64_t>(learn.effectiveMinibatchSteps(settings.scenario.steps) / l, 1, q);
-    const int64_t blocks = std::max<int64_t>(1, q / perBlock);
     const auto relative = agentRelativeOrder(n);
     const auto central = centralOrder(n);
     const float clip = static_cast<float>(learn.clip);
@@ -140,17 +158,7 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
     UpdateStats stats;
     bool stopped = false;
     for (int epoch = 0; epoch < learn.epochs && !stopped; ++epoch) {
-        std::vector<torch::Tensor> blockIds;
-        if (learn.shuffleSequences) {
-            auto perm = permutation(q, shuffleRng);
-            auto permT = torch::from_blob(perm.data(), {q}, torch::kInt64).clone();
-            for (int64_t k = 0; k < blocks; ++k)
-                blockIds.push_back(permT.slice(0, k * perBlock, (k + 1) * perBlock));
-        } else {
-            for (int64_t k : permutation(blocks, shuffleRng))
-                blockIds.push_back(torch::arange(k * perBlock, (k + 1) * perBlock, torch::kInt64));
-        }
-        for (const auto &ids : blockIds) {
+        for (const auto &ids : epochMinibatches(q, l)) {
             if (canceled(feedback)) {
                 stats.canceled = true;
                 return stats;
@@ -179,12 +187,7 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
                     auto state = gatherJoint(b.obs, ids, central, n, c).view({bs, l, n * d});
                     predicted = model->valueNormalised(state, time);
                 }
-                auto ret = b.returns.index_select(0, ids);
-                auto centre = b.clipCentre.index_select(0, ids);
-                auto vf1 = (predicted - ret).pow(2);
-                auto clipped = centre + torch::clamp(predicted - centre, -vclip, vclip);
-                auto vf2 = (clipped - ret).pow(2);
-                auto valueLoss = mean(torch::max(vf1, vf2));
+                auto valueLoss = clippedValueLoss(predicted, b.returns.index_select(0, ids), b.clipCentre.index_select(0, ids), vclip, valid);
                 (learn.valueLossCoeff * valueLoss).backward();
                 return valueLoss.detach();
             };
@@ -205,29 +208,27 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
             if (b.hidden.defined())
                 h0 = b.hidden.index_select(0, ids).unsqueeze(0);
             auto out = model->actorNormalised(obs, h0);
-            auto logp = torch::log_softmax(maskLogits(out.logits, masks), -1);
-            auto logpA = logp.gather(-1, b.actions.index_select(0, ids).unsqueeze(-1)).squeeze(-1);
-            auto ratio = torch::exp(logpA - b.logpOld.index_select(0, ids));
-            auto adv = b.advantages.index_select(0, ids);
-            auto surrogate = torch::min(adv * ratio, adv * torch::clamp(ratio, 1.0f - clip, 1.0f + clip));
-            auto oldLogp = torch::log_softmax(b.logitsOld.index_select(0, ids), -1);
-            auto kl = (oldLogp.exp() * (oldLogp - logp)).sum(-1);
-            auto entropy = -(logp.exp() * logp).sum(-1);
-            auto policyLoss = mean(-surrogate);
-            auto meanKl = mean(kl);
-            auto meanEntropy = mean(entropy);
-            // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
+            const auto terms = policyLoss(maskLogits(out.logits, masks), b.actions.index_select(0, ids), b.logpOld.index_select(0, ids),
+                                          b.logitsOld.index_select(0, ids), b.advantages.index_select(0, ids), valid, learn.clip,
+                                          klCoeff, entropyCoeff);
+            const auto &ratio = terms.ratio;
+            const auto &meanKl = terms.kl;
+            const auto &meanEntropy = terms.entropy;
             torch::Tensor entropyTerm = entropyCoeff * meanEntropy;
+            torch::Tensor actorLoss = terms.loss;
             if (firstStepEntropyCoeff >= 0) {
+                // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
                 auto first = (ids.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
-                auto firstEntropy = (entropy.select(1, 0) * first).sum() / count;
-                entropyTerm = entropyTerm + (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+                auto firstEntropy = (terms.entropyPerStep.select(1, 0) * first).sum() / count;
+                const auto extra = (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+                entropyTerm = entropyTerm + extra;
+                actorLoss = actorLoss - extra;
             }
-            (policyLoss + klCoeff * meanKl - entropyTerm).backward();
+            actorLoss.backward();
             if (splitActorCritic)
                 valueLoss = criticFuture.get();
 
-            const double policyValue = policyLoss.item<double>(), klValue = meanKl.item<double>(), value = valueLoss.item<double>();
+            const double policyValue = terms.surrogateLoss.item<double>(), klValue = meanKl.item<double>(), value = valueLoss.item<double>();
             const double total = policyValue + klCoeff * klValue + learn.valueLossCoeff * value - entropyTerm.item<double>();
             if (!std::isfinite(total)) {
                 stats.nonFinite = true; // no optimiser step with a non-finite loss

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace torch::optim {
 class Adam;
@@ -55,6 +56,11 @@ public:
     TrainingBatch prepare(const RolloutBatch &batch) const;
     // klCoeff: κ of this iteration; a cancel through feedback stops between minibatches.
     UpdateStats update(const TrainingBatch &b, int iteration, int totalIterations, double klCoeff, const Feedback *feedback);
+    // One epoch's minibatches of sequence ids, in training order (§7.6): contiguous blocks of
+    // minibatchSteps / L sequences in collection order, the block order reshuffled (or, with
+    // shuffleSequences, a fresh permutation of all sequences cut into blocks); a remainder beyond
+    // whole blocks is never trained on. Draws from the shuffle generator, as update does per epoch.
+    std::vector<at::Tensor> epochMinibatches(int64_t sequences, int sequenceLength);
 
 private:
     const TrainerSettings &settings;

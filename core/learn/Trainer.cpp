@@ -8,6 +8,7 @@
 #include "PatrolError.h"
 #include "PolicyEvaluation.h"
 #include "PolicyModel.h"
+#include "PpoLoss.h"
 #include "PpoUpdate.h"
 #include "RolloutCollector.h"
 #include "RunFolder.h"
@@ -352,6 +353,7 @@ long long Trainer::envSteps() const { return d->envSteps; }
 int Trainer::totalIterations() const { return d->totalIterations; }
 int Trainer::observationSize() const { return d->observationSize; }
 const TrainerSettings &Trainer::settings() const { return d->settings; }
+const PolicyModel &Trainer::model() const { return d->model; }
 
 QString Trainer::checkpointPath(const QString &runDir)
 {
@@ -446,10 +448,7 @@ TrainResult Trainer::run(Feedback *feedback)
                                   .arg(QFile::exists(ckpt) ? ckpt : QStringLiteral("none written yet")));
         ++d->iteration;
         d->envSteps += perIteration;
-        if (stats.kl > 2.0 * learn.klTarget)
-            d->klCoeff *= 1.5;
-        else if (stats.kl < 0.5 * learn.klTarget)
-            d->klCoeff *= 0.5;
+        d->klCoeff = adaptKlCoefficient(d->klCoeff, stats.kl, learn.klTarget);
 
         IterationMetrics m;
         m.iteration = d->iteration;

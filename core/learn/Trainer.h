@@ -13,6 +13,7 @@
 namespace patrol {
 
 class Feedback;
+class PolicyModel;
 class RunFolderLock;
 
 // How --threads T >= 2 is used (docs/training.md, "Threads"):
@@ -81,6 +82,8 @@ public:
     int totalIterations() const;
     int observationSize() const; // D of the scenario on these cells
     const TrainerSettings &settings() const;
+    // The networks being trained (what the next checkpoint will hold).
+    const PolicyModel &model() const;
     // The run folder's lock, held from the constructor on: a caller that writes to the folder
     // after the trainer is gone (status.json) keeps it as long as it needs.
     std::shared_ptr<RunFolderLock> runLock() const;

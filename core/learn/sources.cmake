@@ -13,6 +13,7 @@ add_library(patrol_learn_torch OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/RolloutCollector.cpp ${CMAKE_CURRENT_LIST_DIR}/RolloutCollector.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/Trainer.cpp ${CMAKE_CURRENT_LIST_DIR}/Trainer.h
+  ${CMAKE_CURRENT_LIST_DIR}/PpoLoss.cpp ${CMAKE_CURRENT_LIST_DIR}/PpoLoss.h
   ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.cpp ${CMAKE_CURRENT_LIST_DIR}/PpoUpdate.h
   ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.cpp ${CMAKE_CURRENT_LIST_DIR}/GemmBenchmark.h
 )
