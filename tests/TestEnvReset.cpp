@@ -2,6 +2,7 @@
 #include "PatrolError.h"
 #include "TestEnvFixtures.h"
 #include "env/BatchedPatrolEnv.h"
+#include "env/EpisodeSeed.h"
 #include "env/EvaluationRunner.h"
 #include "env/RandomPolicy.h"
 #include "TestPaths.h"
@@ -26,6 +27,8 @@ private Q_SLOTS:
     void hybridStartsAreDistinctLowNodes();
     void givenStartsCountVisits();
     void reproduciblePerSeed();
+    void episodeSeedsAreSplitMix64();
+    void differentSeedsShareNoEpisodes();
     void batchSizeDoesNotChangeEpisodes_data();
     void batchSizeDoesNotChangeEpisodes();
     void envBatchesGiveIdenticalObservations();
@@ -54,8 +57,7 @@ void TestEnvReset::randomStartsAreUniform()
     config.start = StartMode::Random;
     std::vector<int> counts(static_cast<size_t>(graph.nodeCount()), 0);
     int shared = 0, draws = 0;
-    // 30 seeds × 100 episodes. Episode k of seed s uses mt19937_64(s + k), so the seeds are spaced
-    // by 1000 to keep the 3000 streams distinct.
+    // 30 seeds × 100 episodes (3000 distinct generators: EpisodeSeed.h).
     for (int s = 1; s <= 30; ++s) {
         BatchedPatrolEnv env(graph, config, 100, static_cast<uint64_t>(s) * 1000);
         env.reset(0, {});
@@ -188,6 +190,52 @@ void TestEnvReset::reproduciblePerSeed()
             QVERIFY(!sameRuns(a, c));
         }
     }
+}
+
+void TestEnvReset::episodeSeedsAreSplitMix64()
+{
+    // SplitMix64's published output for state 0 (Vigna's splitmix64.c): 0xe220a8397b1dcdaf,
+    // 0x6e789e6aa1b965f4, 0x06c45d188009454f, written here as the plain generator (state += γ).
+    uint64_t state = 0;
+    auto next = [&] {
+        state += 0x9e3779b97f4a7c15ULL;
+        return splitMix64(state);
+    };
+    QCOMPARE(next(), 0xe220a8397b1dcdafULL);
+    QCOMPARE(next(), 0x6e789e6aa1b965f4ULL);
+    QCOMPARE(next(), 0x06c45d188009454fULL);
+    // Episode k of seed s: output k of the generator started at state = the first output for s.
+    for (uint64_t seed : {0ULL, 1ULL, 2ULL, 321ULL}) {
+        state = seed;
+        state = next();
+        for (uint64_t k = 0; k < 5; ++k)
+            QCOMPARE(episodeSeed(seed, k), next());
+    }
+}
+
+void TestEnvReset::differentSeedsShareNoEpisodes()
+{
+    // With mt19937_64(seed + k), episode k + 1 of seed 1 was episode k of seed 2 (99 of 100 shared).
+    // Now no generator seed repeats over seeds 1..50 × 1000 episodes, and the random starts of
+    // seed 1's episodes 1..99 are not seed 2's episodes 0..98: five agents on 308 nodes repeat a
+    // whole start only by chance (probability about 308⁻⁵ per pair).
+    std::set<uint64_t> seeds;
+    for (uint64_t s = 1; s <= 50; ++s)
+        for (uint64_t k = 0; k < 1000; ++k)
+            seeds.insert(episodeSeed(s, k));
+    QCOMPARE(seeds.size(), size_t{50000});
+    const PatrolGraph graph(m_mesa);
+    ScenarioConfig config;
+    config.agents = 5;
+    config.lineOfSight = 1;
+    config.start = StartMode::Random;
+    BatchedPatrolEnv one(graph, config, 100, 1), two(graph, config, 100, 2);
+    one.reset(0, {});
+    two.reset(0, {});
+    int same = 0;
+    for (int k = 0; k + 1 < 100; ++k)
+        same += std::equal(one.positions() + (k + 1) * 5, one.positions() + (k + 2) * 5, two.positions() + k * 5) ? 1 : 0;
+    QCOMPARE(same, 0);
 }
 
 void TestEnvReset::batchSizeDoesNotChangeEpisodes_data()

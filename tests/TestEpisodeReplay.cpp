@@ -138,7 +138,7 @@ void TestEpisodeReplay::timelineMatchesRunsFile()
 
 void TestEpisodeReplay::framesMatchLiveEnvironment()
 {
-    // Episode 1 played live: E = 1, episode index 1 (generator seed + 1), greedy actions.
+    // Episode 1 played live: E = 1, episode index 1 (generator episodeSeed(seed, 1)), greedy actions.
     const EpisodeReplay replay = EpisodeReplay::fromRunsJson(m_runsPath, m_graph, 1);
     const ScenarioConfig &config = m_result.scenario;
     BatchedPatrolEnv env(*m_graph, config, 1, kSeed);

@@ -48,7 +48,7 @@ QString EvaluateCommand::usage()
         "  --los L               line of sight (3; the greedy always uses 6)\n"
         "  --init best|random|hybrid   start positions (random)\n"
         "  --episodes S          episodes (100; greedy from the best start: 1)\n"
-        "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
+        "  --seed K              episode k's generator is seeded from (K, k) by SplitMix64 (1)\n"
         "  --starts starts.json  start nodes per episode: a JSON list of lists\n"
         "  --nu -25 --alpha 5 --eta 10 [--alpha-plus 10*alpha] [--phi 10]   reward parameters\n"
         "  --no-skip-node-zero   keep edges towards node 0 (model-spec §1.6 quirk off)\n"

@@ -52,7 +52,7 @@ QString StudyCommand::usage()
         "  --agents MIN..MAX     patrol counts (1..10); also a list (2,5,10) or a single N\n"
         "  --init best|random|best,random   start positions (best); both: one study per start\n"
         "  --episodes S          episodes per point (100; the greedy from the best start runs 1)\n"
-        "  --seed K              episode k uses mt19937_64(K + k) (1)\n"
+        "  --seed K              episode k's generator is seeded from (K, k) by SplitMix64 (1)\n"
         "  --policy RUN_DIR      add a trained run (repeatable)\n"
         "  --no-greedy           leave the greedy baseline out\n"
         "  --nu -25 --alpha 5 --eta 10 [--alpha-plus 10*alpha] [--phi 10]   reward parameters\n"

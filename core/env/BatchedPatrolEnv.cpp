@@ -1,5 +1,7 @@
 #include "BatchedPatrolEnv.h"
 
+#include "EpisodeSeed.h"
+
 #include "PatrolError.h"
 #include "MachineLimits.h"
 
@@ -83,7 +85,7 @@ BatchedPatrolEnv::BatchedPatrolEnv(const PatrolGraph &graph, const ScenarioConfi
 void BatchedPatrolEnv::resetSlotState(int slot, int64_t episode)
 {
     m_episodeIndex[slot] = episode;
-    m_rngs[slot].seed(m_baseSeed + static_cast<uint64_t>(episode));
+    m_rngs[slot].seed(episodeSeed(m_baseSeed, static_cast<uint64_t>(episode)));
     std::fill_n(m_vis.data() + static_cast<size_t>(slot) * m_nodes, m_nodes, 0);
     std::memcpy(m_crimesGrid.data() + static_cast<size_t>(slot) * m_gridSize, m_crimesTemplate.data(), sizeof(float) * m_gridSize);
     std::memcpy(m_visitsGrid.data() + static_cast<size_t>(slot) * m_gridSize, m_visitsTemplate.data(), sizeof(float) * m_gridSize);

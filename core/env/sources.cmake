@@ -1,5 +1,6 @@
 target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/BatchedPatrolEnv.cpp ${CMAKE_CURRENT_LIST_DIR}/BatchedPatrolEnv.h
+  ${CMAKE_CURRENT_LIST_DIR}/EpisodeSeed.h
   ${CMAKE_CURRENT_LIST_DIR}/GreedyPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/GreedyPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/PatrolGraph.cpp ${CMAKE_CURRENT_LIST_DIR}/PatrolGraph.h
   ${CMAKE_CURRENT_LIST_DIR}/PatrolPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/PatrolPolicy.h
