@@ -68,6 +68,8 @@ private Q_SLOTS:
     void qmixIsMonotonicInEveryAgentValue();
     void qmixForwardByHand();
     void qmixMatchesAScalarLoopWithItsGradients();
+    void blockwiseEqualsTheDirectForm_data();
+    void blockwiseEqualsTheDirectForm();
     void vdnIsThePlainSum();
     void agentRelativeOrder();
     void centralOrder();
@@ -185,6 +187,69 @@ void TestMixer::qmixMatchesAScalarLoopWithItsGradients()
         }
     }
     QCOMPARE(checked, (n * e + e + e + e) * (n * d + 1) + e + 1); // four hypernetworks + v2
+}
+
+void TestMixer::blockwiseEqualsTheDirectForm_data()
+{
+    QTest::addColumn<int>("agents");
+    QTest::addColumn<int>("embedding");
+    QTest::newRow("N=1") << 1 << 8;
+    QTest::newRow("N=2") << 2 << 8;
+    QTest::newRow("N=5 (13 block products of 25)") << 5 << 32;
+    QTest::newRow("N=10") << 10 << 16;
+}
+
+void TestMixer::blockwiseEqualsTheDirectForm()
+{
+    // forwardAllAgents (3N − 2 block products) against forward() on the N agent-relative states
+    // built here by hand, on random inputs: Vtot and the gradients on the values and on every
+    // parameter agree within 1e-5 (relative to the largest magnitude).
+    QFETCH(int, agents);
+    QFETCH(int, embedding);
+    const int n = agents, d = 7, b = 24;
+    torch::manual_seed(21);
+    patrol::QMixer mixer(n, n * d, embedding);
+    const auto observations = torch::randn({b, n, d}) * 2;
+    const auto values = torch::randn({b, n, n}) * 5;
+    std::vector<torch::Tensor> states;
+    for (int i = 0; i < n; ++i) {
+        std::vector<torch::Tensor> slots{observations.select(1, i)};
+        for (int j = 0; j < n; ++j)
+            if (j != i)
+                slots.push_back(observations.select(1, j));
+        states.push_back(torch::cat(slots, 1)); // [B, N·D]
+    }
+    auto close = [](const torch::Tensor &x, const torch::Tensor &y) {
+        const double scale = std::max(1.0, y.abs().max().item<double>());
+        return (x - y).abs().max().item<double>() <= 1e-5 * scale;
+    };
+    auto run = [&](bool blockwise) {
+        mixer->zero_grad();
+        auto v = values.clone().requires_grad_(true);
+        torch::Tensor vtot;
+        if (blockwise) {
+            vtot = mixer->forwardAllAgents(v, observations);
+        } else {
+            std::vector<torch::Tensor> columns;
+            for (int i = 0; i < n; ++i)
+                columns.push_back(mixer->forward(v.select(1, i), states[i]));
+            vtot = torch::stack(columns, 1);
+        }
+        // A loss that weighs every output differently, so that a swapped agent would show.
+        auto weights = torch::arange(1, b * n + 1, torch::kFloat32).view({b, n}) / (b * n);
+        (vtot * weights).sum().backward();
+        std::vector<torch::Tensor> grads{v.grad().clone()};
+        for (const auto &p : mixer->parameters())
+            grads.push_back(p.grad().clone());
+        return std::make_pair(vtot.detach(), grads);
+    };
+    const auto direct = run(false);
+    const auto blockwise = run(true);
+    QCOMPARE(blockwise.first.sizes(), (std::vector<int64_t>{b, n}));
+    QVERIFY(close(blockwise.first, direct.first));
+    QCOMPARE(blockwise.second.size(), direct.second.size());
+    for (size_t k = 0; k < direct.second.size(); ++k)
+        QVERIFY2(close(blockwise.second[k], direct.second[k]), qPrintable(QStringLiteral("gradient %1").arg(k)));
 }
 
 void TestMixer::vdnIsThePlainSum()

@@ -81,6 +81,7 @@ private Q_SLOTS:
     void prepareCentresTheClipAndMixesTheBaseline_data();
     void prepareCentresTheClipAndMixesTheBaseline();
     void paperMinibatchesHoldWholeEpisodes();
+    void wholeEpisodeBlocksMixLikeTheDirectForm();
 };
 
 void TestPpoUpdate::clippedSurrogateWithKl_data()
@@ -347,7 +348,7 @@ void TestPpoUpdate::paperMinibatchesHoldWholeEpisodes()
 
     std::mt19937_64 copy = rng;
     for (int epoch = 0; epoch < 3; ++epoch) {
-        const auto blocks = ppo.epochMinibatches(b.sequences, 50);
+        const auto blocks = ppo.epochMinibatches(b.sequences);
         QCOMPARE(blocks.size(), size_t{5});
         std::set<int64_t> firsts;
         for (const auto &ids : blocks) {
@@ -367,6 +368,61 @@ void TestPpoUpdate::paperMinibatchesHoldWholeEpisodes()
     QCOMPARE(stats.steps, 15);
     QVERIFY(!stats.nonFinite && std::isfinite(stats.valueLoss) && std::isfinite(stats.kl));
     QVERIFY(stats.kl > 0);
+}
+
+void TestPpoUpdate::wholeEpisodeBlocksMixLikeTheDirectForm()
+{
+    // The update regroups a block of whole episodes by env step and mixes every agent at once.
+    // With lr = 0 (nothing moves) one epoch's mean value loss over its N blocks must be the value
+    // loss of the whole batch with Vtot^(i) built here agent by agent with the direct mixer:
+    // v_new = v_old, Vtot = mixer(v self first; obs_i ⊕ obs_j), the clip centred on v_i,old.
+    const patrol::PatrolGraph graph(patrol::testing::hotspotGrid());
+    patrol::TrainerSettings settings;
+    settings.scenario.agents = 5;
+    settings.scenario.lineOfSight = 1;
+    settings.learn = patrol::LearnConfig::paper();
+    settings.learn.encoderLayers = {16, 16};
+    settings.learn.gruSize = 0;
+    settings.learn.criticLayers = {16, 16};
+    settings.learn.mixerEmbedding = 16;
+    settings.learn.episodesPerIteration = 10;
+    settings.learn.epochs = 1;
+    settings.learn.valueClip = 0.05; // small, so that the clipped branch matters
+    const int n = 5, d = graph.observationSize(settings.scenario), t = 50;
+    torch::manual_seed(6);
+    const patrol::ModelShape shape{n, d, graph.nodeCount(), 120.0, t};
+    patrol::PolicyModel model(settings.learn, shape);
+    torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(0.0));
+    std::mt19937_64 rng(3);
+    patrol::PpoUpdate ppo(settings, shape, d, model, adam, rng);
+    patrol::RolloutCollector collector(graph, settings.scenario, 10, 99);
+    const auto b = ppo.prepare(collector.collect(model, 0, t));
+    const auto stats = ppo.update(b, 0, 1, 0.3, nullptr);
+    QCOMPARE(stats.minibatches, 5);
+
+    torch::NoGradGuard noGrad;
+    const auto v = model->value(b.obs); // [50, T]
+    double sum = 0;
+    for (int e = 0; e < 10; ++e) {
+        for (int i = 0; i < n; ++i) {
+            std::vector<int64_t> order{e * n + i};
+            for (int j = 0; j < n; ++j)
+                if (j != i)
+                    order.push_back(e * n + j);
+            const auto ids = torch::tensor(order);
+            const auto state = b.obs.index_select(0, ids).transpose(0, 1).reshape({t, n * d});
+            const auto values = v.index_select(0, ids).transpose(0, 1).contiguous(); // [T, N]
+            const auto vtot = model->mix(values, state);
+            const auto q = e * n + i;
+            const auto centre = b.individualOld[q];
+            const auto ret = b.returns[q];
+            const auto clipped = centre + torch::clamp(vtot - centre, -0.05, 0.05);
+            sum += torch::max((vtot - ret).pow(2), (clipped - ret).pow(2)).sum().item<double>();
+        }
+    }
+    const double expected = sum / (10.0 * n * t);
+    QVERIFY2(std::abs(stats.valueLoss - expected) < 1e-5 * std::max(1.0, expected),
+             qPrintable(QStringLiteral("update %1, direct %2").arg(stats.valueLoss).arg(expected)));
 }
 
 QTEST_GUILESS_MAIN(TestPpoUpdate)

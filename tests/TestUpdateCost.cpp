@@ -5,6 +5,8 @@
 
 #include <QTest>
 
+#include <cmath>
+
 class TestUpdateCost : public QObject
 {
     Q_OBJECT
@@ -37,9 +39,16 @@ void TestUpdateCost::handCounted_data()
     // backward 100 + 2·8 = 116. prepare 4 · (21 + 108) = 516; update 4 · 2 · 579 = 4,632.
     QTest::newRow("gru qmix") << "gru qmix" << 110.0 << 21.0 << 108.0 << 440.0 << 516.0 << 4632.0;
     // The paper preset on Mesa (N = 5, L = 3: D = 103, state 515): actor 26,368 + 65,536 +
-    // 393,216 + 2,304 = 487,424 (backward 948,480); critic 92,160 (157,952); mixer
-    // 515·256·8 + 1,792 = 1,056,512 (1,058,304). Update 10 · 15 · 3,800,832.
-    QTest::newRow("paper mesa") << "paper mesa" << 487424.0 << 92160.0 << 1056512.0 << 4874240.0 << 11486720.0 << 570124800.0;
+    // 393,216 + 2,304 = 487,424 (backward 948,480); critic 92,160 (157,952). Mixer: its minibatches
+    // are 500 sequences = 100 whole episodes, so it runs blockwise: 13 block products of
+    // 103 · 2,048 per env step = 548,454.4 per agent-step, + 1,792 = 550,246.4 (backward
+    // 548,454.4 + 3,584 = 552,038.4); prepare 10 · (92,160 + 550,246.4) = 6,424,064; update
+    // 10 · 15 · 2,788,300.8 = 418,245,120; 429.5 MFLOP per env step in all (586.5 before).
+    QTest::newRow("paper mesa") << "paper mesa" << 487424.0 << 92160.0 << 550246.4 << 4874240.0 << 6424064.0 << 418245120.0;
+    // Shuffled sequences: the update's minibatches mix agents of many episodes and the mixer runs
+    // on the 515-wide states, 515·256·8 + 1,792 = 1,056,512 (backward 1,058,304), update
+    // 10 · 15 · 3,800,832; prepare (whole episodes) stays blockwise.
+    QTest::newRow("paper mesa shuffled") << "paper mesa shuffled" << 487424.0 << 92160.0 << 1056512.0 << 4874240.0 << 6424064.0 << 570124800.0;
 }
 
 void TestUpdateCost::handCounted()
@@ -66,19 +75,20 @@ void TestUpdateCost::handCounted()
         c.mixer = patrol::ValueMixer::Qmix;
         c.mixerEmbedding = 2;
         c.epochs = 2;
-    } else if (kind == QLatin1String("paper mesa")) {
+    } else if (kind.startsWith(QLatin1String("paper mesa"))) {
         c = patrol::LearnConfig::paper();
+        c.shuffleSequences = kind.endsWith(QLatin1String("shuffled"));
         agents = 5;
         d = 103;
     }
     const auto cost = patrol::UpdateCost::count(c, agents, d);
     QCOMPARE(cost.actorForward, actorForward);
     QCOMPARE(cost.criticForward, criticForward);
-    QCOMPARE(cost.mixerForward, mixerForward);
+    QVERIFY(std::abs(cost.mixerForward - mixerForward) < 1e-6);
     QCOMPARE(cost.rolloutFlopsPerEnvStep, rollout);
-    QCOMPARE(cost.prepareFlopsPerEnvStep, prepare);
-    QCOMPARE(cost.updateFlopsPerEnvStep, update);
-    QCOMPARE(cost.flopsPerEnvStep(), rollout + prepare + update);
+    QVERIFY(std::abs(cost.prepareFlopsPerEnvStep - prepare) < 1e-3);
+    QVERIFY(std::abs(cost.updateFlopsPerEnvStep - update) < 1e-3);
+    QVERIFY(std::abs(cost.flopsPerEnvStep() - (rollout + prepare + update)) < 1e-3);
 }
 
 QTEST_GUILESS_MAIN(TestUpdateCost)

@@ -19,7 +19,8 @@ int runGemmBench(const QStringList &arguments)
     if (arguments.contains(QStringLiteral("--help"))) {
         out << "Usage: patrol bench gemm [--threads T] [--rows R] [--repeats K] [--json gemm.json]\n"
                "Float32 matrix products of the paper preset's update (R rows: 25,000 = one minibatch of\n"
-               "500 sequences of 50 steps), forward (x·Wᵀ) and weight gradient (gᵀ·x), in GFLOP/s.\n"
+               "500 sequences of 50 steps), forward (x·Wᵀ, and x·W with W stored transposed) and weight\n"
+               "gradient (gᵀ·x), in GFLOP/s.\n"
                "Defaults: T 1, R 25000, best of K = 5.\n";
         return 0;
     }
@@ -56,14 +57,16 @@ int runGemmBench(const QStringList &arguments)
         out.flush();
         QJsonArray results;
         for (const GemmMeasurement &m : GemmBenchmark::run(threads, rows, repeats)) {
-            out << "  " << m.shape.leftJustified(34) << " forward " << QString::number(m.forwardGflops, 'f', 1)
-                << " GFLOP/s, weight gradient " << QString::number(m.weightGradientGflops, 'f', 1) << " GFLOP/s\n";
+            out << "  " << m.shape.leftJustified(38) << " forward x·Wᵀ " << QString::number(m.forwardGflops, 'f', 1)
+                << ", x·W " << QString::number(m.forwardStoredTransposedGflops, 'f', 1) << " GFLOP/s, weight gradient "
+                << QString::number(m.weightGradientGflops, 'f', 1) << " GFLOP/s\n";
             QJsonObject o;
             o[QStringLiteral("shape")] = m.shape;
             o[QStringLiteral("rows")] = static_cast<double>(m.rows);
             o[QStringLiteral("inputs")] = static_cast<double>(m.inputs);
             o[QStringLiteral("outputs")] = static_cast<double>(m.outputs);
             o[QStringLiteral("forward_gflop_per_s")] = m.forwardGflops;
+            o[QStringLiteral("forward_stored_transposed_gflop_per_s")] = m.forwardStoredTransposedGflops;
             o[QStringLiteral("weight_gradient_gflop_per_s")] = m.weightGradientGflops;
             results.append(o);
         }

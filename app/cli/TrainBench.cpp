@@ -75,12 +75,18 @@ int runTrainBench(const QStringList &arguments)
             timedSeconds += perIteration / rates[k];
         }
         const double rate = timedSeconds > 0 ? timedSteps / timedSeconds : 0.0;
-        const UpdateCost cost = UpdateCost::count(settings.learn, settings.scenario.agents, trainer.observationSize());
+        const UpdateCost cost = UpdateCost::count(settings.learn, settings.scenario.agents, trainer.observationSize(), settings.scenario.steps);
+        // The ceiling measured now, on the same threads (the machine is shared: a rate alone says
+        // little without what the products themselves reach at the same moment).
+        const double ceiling = GemmBenchmark::ceilingGflops(GemmBenchmark::run(settings.intraOpThreads(), 25000, 3));
+        const double achieved = cost.flopsPerEnvStep() * rate / 1e9;
         out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents
             << " L=" << settings.scenario.lineOfSight << ", " << settings.learn.episodesPerIteration << " episodes/iteration, threads "
             << settings.threads << " (" << toString(settings.threadSplit) << ")" << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n"
             << "  matrix products: " << QString::number(cost.flopsPerEnvStep() / 1e6, 'f', 1) << " MFLOP per env step (UpdateCost), "
-            << QString::number(cost.flopsPerEnvStep() * rate / 1e9, 'f', 1) << " GFLOP/s at this rate\n";
+            << QString::number(achieved, 'f', 1) << " GFLOP/s at this rate\n"
+            << "  bench gemm ceiling now: " << QString::number(ceiling, 'f', 1) << " GFLOP/s; the training reaches "
+            << QString::number(100.0 * achieved / std::max(1e-9, ceiling), 'f', 1) << " % of it\n";
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
             o[QStringLiteral("env_steps_per_s")] = rate;
@@ -96,7 +102,9 @@ int runTrainBench(const QStringList &arguments)
             o[QStringLiteral("cells")] = settings.cellsPath;
             o[QStringLiteral("libtorch")] = GemmBenchmark::libtorchVersion();
             o[QStringLiteral("cost")] = cost.toJson();
-            o[QStringLiteral("gflop_per_s")] = cost.flopsPerEnvStep() * rate / 1e9;
+            o[QStringLiteral("gflop_per_s")] = achieved;
+            o[QStringLiteral("gemm_ceiling_gflop_per_s")] = ceiling;
+            o[QStringLiteral("fraction_of_gemm_ceiling")] = achieved / std::max(1e-9, ceiling);
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);
         }
         return 0;

@@ -14,8 +14,11 @@ struct GemmMeasurement
     int64_t rows = 0;
     int64_t inputs = 0;
     int64_t outputs = 0;
-    double forwardGflops = 0.0;       // x·Wᵀ
+    double forwardGflops = 0.0;       // x·Wᵀ, W stored [outputs, inputs] (torch::nn::Linear)
+    double forwardStoredTransposedGflops = 0.0; // x·W, W stored [inputs, outputs] (QMixer's layout)
     double weightGradientGflops = 0.0; // gᵀ·x
+
+    double best() const;
 };
 
 // What libtorch (and its BLAS) does on the matrix products that dominate the paper preset's
@@ -27,6 +30,9 @@ public:
     // `rows` rows (25,000 = one minibatch of 500 sequences of 50 steps), the best of `repeats`
     // calls after a warm-up, with `threads` intra-op threads.
     static std::vector<GemmMeasurement> run(int threads, int64_t rows, int repeats);
+    // The highest rate of any product and layout of `measurements`: the ceiling an update made of
+    // these products could reach.
+    static double ceilingGflops(const std::vector<GemmMeasurement> &measurements);
 };
 
 } // namespace patrol

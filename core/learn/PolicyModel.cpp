@@ -89,4 +89,11 @@ torch::Tensor PolicyModelImpl::mixNormalised(const torch::Tensor &values, const 
     return m_mixer->forward(values, stateInput);
 }
 
+torch::Tensor PolicyModelImpl::mixAllAgentsNormalised(const torch::Tensor &values, const torch::Tensor &observations)
+{
+    if (!m_mixer)
+        return values.sum(-1);
+    return m_mixer->forwardAllAgents(values, observations);
+}
+
 } // namespace patrol

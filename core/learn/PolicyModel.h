@@ -35,6 +35,9 @@ public:
     ActorOutput actorNormalised(const torch::Tensor &input, const torch::Tensor &hidden = {});
     torch::Tensor valueNormalised(const torch::Tensor &input, const torch::Tensor &timeFraction = {});
     torch::Tensor mixNormalised(const torch::Tensor &values, const torch::Tensor &stateInput);
+    // Every agent's Vtot of one env step (QMixer::forwardAllAgents): values [B, N, N] (row i self
+    // first for agent i), observations [B, N, D] already normalised, agents 0..N−1 → [B, N].
+    torch::Tensor mixAllAgentsNormalised(const torch::Tensor &values, const torch::Tensor &observations);
 
     // The two sides that share no parameters: the actor, and the critic with the mixer.
     std::vector<torch::Tensor> actorParameters() const { return m_actor->parameters(); }

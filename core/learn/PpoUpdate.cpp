@@ -3,6 +3,7 @@
 #include "Feedback.h"
 #include "Gae.h"
 #include "JointObservation.h"
+#include "MinibatchLayout.h"
 #include "PpoLoss.h"
 #include "RolloutCollector.h"
 
@@ -62,15 +63,18 @@ TrainingBatch PpoUpdate::prepare(const RolloutBatch &batch) const
         individual = model->valueNormalised(input, time);
         baseline = individual;
         if (learn.algorithm == LearnAlgorithm::Vdppo) {
-            const auto order = agentRelativeOrder(n);
-            const auto vPer = individual.unsqueeze(-1);
+            // Whole episodes: every agent's Vtot of an env step from its N observations at once.
+            const auto order = agentRelativeOrder(n).view({-1});
+            const int64_t episodes = rows / n;
+            const int64_t chunkEpisodes = std::max<int64_t>(1, chunkRows / n);
             std::vector<torch::Tensor> parts;
-            for (int64_t r0 = 0; r0 < rows; r0 += chunkRows) {
-                const auto ids = rowIds.slice(0, r0, std::min(rows, r0 + chunkRows));
-                const auto b = ids.size(0);
-                auto state = model->hasQmix() ? gatherJoint(input, ids, order, n, 1).view({b * t, n * d}) : torch::Tensor();
-                auto values = gatherJoint(vPer, ids, order, n, 1).view({b * t, n});
-                parts.push_back(model->mixNormalised(values, state).view({b, t}));
+            for (int64_t e0 = 0; e0 < episodes; e0 += chunkEpisodes) {
+                const int64_t eb = std::min(episodes, e0 + chunkEpisodes) - e0;
+                auto obs = input.slice(0, e0 * n, (e0 + eb) * n).view({eb, n, t, d}).transpose(1, 2).reshape({eb * t, n, d});
+                auto v = individual.slice(0, e0 * n, (e0 + eb) * n).view({eb, n, t}).transpose(1, 2).reshape({eb * t, n});
+                auto values = v.index_select(1, order).view({eb * t, n, n});
+                auto mixed = model->mixAllAgentsNormalised(values, obs); // [eb·t, n]
+                parts.push_back(mixed.view({eb, t, n}).transpose(1, 2).reshape({eb * n, t}));
             }
             baseline = torch::cat(parts, 0);
         }
@@ -117,11 +121,11 @@ TrainingBatch PpoUpdate::prepare(const RolloutBatch &batch) const
     return b;
 }
 
-std::vector<at::Tensor> PpoUpdate::epochMinibatches(int64_t sequences, int sequenceLength)
+std::vector<at::Tensor> PpoUpdate::epochMinibatches(int64_t sequences)
 {
     const auto &learn = settings.learn;
     const int64_t q = sequences;
-    const int64_t perBlock = std::clamp<int64_t>(learn.effectiveMinibatchSteps(settings.scenario.steps) / sequenceLength, 1, q);
+    const int64_t perBlock = std::min<int64_t>(sequencesPerMinibatch(learn, shape.agents, settings.scenario.steps), q);
     const int64_t blocks = std::max<int64_t>(1, q / perBlock);
     std::vector<torch::Tensor> blockIds;
     if (learn.shuffleSequences) {
@@ -145,6 +149,10 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
     const int c = (settings.scenario.steps + l - 1) / l;
     const int64_t q = b.sequences;
     const auto relative = agentRelativeOrder(n);
+    const auto relativeFlat = relative.view({-1});
+    // Contiguous blocks of whole episodes (the paper with N | episodes per block): the mixer's
+    // blockwise form applies; shuffled sequences or blocks that cut an episode take the direct one.
+    const bool wholeEpisodes = minibatchesHoldWholeEpisodes(learn, n, settings.scenario.steps);
     const auto central = centralOrder(n);
     const float clip = static_cast<float>(learn.clip);
     const double vclip = learn.valueClip;
@@ -158,7 +166,7 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
     UpdateStats stats;
     bool stopped = false;
     for (int epoch = 0; epoch < learn.epochs && !stopped; ++epoch) {
-        for (const auto &ids : epochMinibatches(q, l)) {
+        for (const auto &ids : epochMinibatches(q)) {
             if (canceled(feedback)) {
                 stats.canceled = true;
                 return stats;
@@ -175,7 +183,20 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
             auto criticSide = [&]() -> torch::Tensor {
                 const auto time = b.time.defined() ? b.time.index_select(0, ids) : torch::Tensor();
                 torch::Tensor predicted;
-                if (learn.algorithm == LearnAlgorithm::Vdppo) {
+                if (learn.algorithm == LearnAlgorithm::Vdppo && wholeEpisodes) {
+                    // The block is whole episodes in collection order (e, i, chunk): regroup it by
+                    // env step and mix every agent at once. Agent i's values: its new v_i first,
+                    // the others' old values in agent-relative order.
+                    const int64_t eb = bs / (n * c);
+                    auto byStep = [&](const torch::Tensor &x) { // [bs, l] → [eb·c·l, n]
+                        return x.view({eb, n, c, l}).permute({0, 2, 3, 1}).reshape({eb * c * l, n});
+                    };
+                    auto vNew = byStep(model->valueNormalised(obs, time));
+                    auto old = byStep(b.individualOld.index_select(0, ids)).index_select(1, relativeFlat).view({eb * c * l, n, n});
+                    auto values = torch::cat({vNew.unsqueeze(-1), old.slice(2, 1, n)}, -1);
+                    auto stepObs = obs.view({eb, n, c, l, d}).permute({0, 2, 3, 1, 4}).reshape({eb * c * l, n, d});
+                    predicted = model->mixAllAgentsNormalised(values, stepObs).view({eb, c, l, n}).permute({0, 3, 1, 2}).reshape({bs, l});
+                } else if (learn.algorithm == LearnAlgorithm::Vdppo) {
                     auto vNew = model->valueNormalised(obs, time);
                     auto others = gatherJoint(b.individualOld.unsqueeze(-1), ids, relative, n, c).view({bs, l, n});
                     auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);

@@ -60,7 +60,7 @@ public:
     // minibatchSteps / L sequences in collection order, the block order reshuffled (or, with
     // shuffleSequences, a fresh permutation of all sequences cut into blocks); a remainder beyond
     // whole blocks is never trained on. Draws from the shuffle generator, as update does per epoch.
-    std::vector<at::Tensor> epochMinibatches(int64_t sequences, int sequenceLength);
+    std::vector<at::Tensor> epochMinibatches(int64_t sequences);
 
 private:
     const TrainerSettings &settings;

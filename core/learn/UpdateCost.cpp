@@ -1,5 +1,7 @@
 #include "UpdateCost.h"
 
+#include "MinibatchLayout.h"
+
 #include <vector>
 
 namespace patrol {
@@ -34,7 +36,7 @@ StackCost linearStack(int inputs, const std::vector<int> &layers, int outputs, b
 
 } // namespace
 
-UpdateCost UpdateCost::count(const LearnConfig &config, int agents, int observationSize)
+UpdateCost UpdateCost::count(const LearnConfig &config, int agents, int observationSize, int steps)
 {
     const int n = agents, d = observationSize;
     UpdateCost cost;
@@ -64,19 +66,23 @@ UpdateCost UpdateCost::count(const LearnConfig &config, int agents, int observat
     const StackCost critic = linearStack(criticInput, config.criticLayers, 1);
     cost.criticForward = critic.forward;
 
-    // QMIX (VDPPO): four hypernetworks on the N·D state (data), V's second layer, two bmm.
-    double mixerBackward = 0;
+    // QMIX (VDPPO): four hypernetworks on the state (data), V's second layer, two bmm.
+    double mixerBackward = 0, prepareMixer = 0;
     if (config.algorithm == LearnAlgorithm::Vdppo && config.mixer == ValueMixer::Qmix) {
-        const double s = double(n) * d, e = config.mixerEmbedding;
-        const double hyper = s * e * (n + 3); // w1 (E·N), b1, wf, v1
-        const double small = e + n * e + e;   // v2, values·w1, hidden·wf
+        const double e = config.mixerEmbedding, outputs = e * (n + 3); // w1 (E·N), b1, wf, v1
+        const double direct = double(n) * d * outputs;
+        const double blockwise = double(3 * n - 2) * d * outputs / n;
+        const double small = e + n * e + e; // v2, values·w1, hidden·wf
+        cost.blockwiseMixerUpdate = minibatchesHoldWholeEpisodes(config, n, steps);
+        const double hyper = cost.blockwiseMixerUpdate ? blockwise : direct;
         cost.mixerForward = hyper + small;
         mixerBackward = hyper + 2 * small;
+        prepareMixer = blockwise + small;
     }
 
     const double perAgentStep = 2.0 * n; // FLOPs per multiply-add × agent-steps per env step
     cost.rolloutFlopsPerEnvStep = perAgentStep * cost.actorForward;
-    cost.prepareFlopsPerEnvStep = perAgentStep * (cost.criticForward + cost.mixerForward);
+    cost.prepareFlopsPerEnvStep = perAgentStep * (cost.criticForward + prepareMixer);
     cost.updateFlopsPerEnvStep = perAgentStep * config.epochs
                                  * (cost.actorForward + actorBackward + critic.forward + critic.backward + cost.mixerForward + mixerBackward);
     return cost;
@@ -88,6 +94,7 @@ QJsonObject UpdateCost::toJson() const
     o[QStringLiteral("actor_forward_mac_per_agent_step")] = actorForward;
     o[QStringLiteral("critic_forward_mac_per_agent_step")] = criticForward;
     o[QStringLiteral("mixer_forward_mac_per_agent_step")] = mixerForward;
+    o[QStringLiteral("blockwise_mixer_update")] = blockwiseMixerUpdate;
     o[QStringLiteral("rollout_flop_per_env_step")] = rolloutFlopsPerEnvStep;
     o[QStringLiteral("prepare_flop_per_env_step")] = prepareFlopsPerEnvStep;
     o[QStringLiteral("update_flop_per_env_step")] = updateFlopsPerEnvStep;

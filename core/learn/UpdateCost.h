@@ -17,7 +17,8 @@ struct UpdateCost
     // Multiply-adds per agent-step, forward.
     double actorForward = 0;
     double criticForward = 0;
-    double mixerForward = 0; // QMIX only (VDN sums)
+    double mixerForward = 0; // QMIX only (VDN sums), as the update runs it
+    bool blockwiseMixerUpdate = false;
     // FLOPs (2 per multiply-add) per env step: rollout (actor forward), prepare (critic and mixer
     // forward of the old values), update (epochs × forward and backward of all three).
     double rolloutFlopsPerEnvStep = 0;
@@ -27,7 +28,10 @@ struct UpdateCost
     double flopsPerEnvStep() const { return rolloutFlopsPerEnvStep + prepareFlopsPerEnvStep + updateFlopsPerEnvStep; }
     QJsonObject toJson() const;
 
-    static UpdateCost count(const LearnConfig &config, int agents, int observationSize);
+    // steps: T. The QMIX hypernetworks cost N·D·E(N+3) per agent-step in the direct form and
+    // (3N − 2)·D·E(N+3)/N in the blockwise one (QMixer::forwardAllAgents), which prepare always
+    // uses and the update uses when its minibatches hold whole episodes.
+    static UpdateCost count(const LearnConfig &config, int agents, int observationSize, int steps = 50);
 };
 
 } // namespace patrol

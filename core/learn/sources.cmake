@@ -34,4 +34,5 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RunSummary.cpp ${CMAKE_CURRENT_LIST_DIR}/RunSummary.h
   ${CMAKE_CURRENT_LIST_DIR}/RunFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/RunFolder.h
   ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.cpp ${CMAKE_CURRENT_LIST_DIR}/UpdateCost.h
+  ${CMAKE_CURRENT_LIST_DIR}/MinibatchLayout.cpp ${CMAKE_CURRENT_LIST_DIR}/MinibatchLayout.h
 )
