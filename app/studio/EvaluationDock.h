@@ -40,7 +40,7 @@ struct EvaluationSettings
     int lineOfSight = 3;                    // L of the trained policy (the greedy always sees 6)
     QString runDir;                         // trained run folder; empty = greedy only
     bool bestCheckpoint = false;            // the run's best.pt instead of checkpoint.pt (row "VDPPO (best)")
-    uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
+    uint64_t seed = 1;                      // episode k seeded from (seed, k), as patrol evaluate
 };
 
 // The Evaluation dock: evaluates the greedy baseline and a trained policy on the grid shown,

@@ -44,7 +44,7 @@ struct ReplaySource
 {
     QString runDir;       // a trained run folder of the project; empty = the greedy baseline
     int episode = 0;      // k: the episode that patrol evaluate --seed S would record as number k
-    uint64_t seed = 1;    // S (episode k uses mt19937_64(S + k))
+    uint64_t seed = 1;    // S (episode k's generator is seeded from (S, k), EpisodeSeed.h)
     StartMode start = StartMode::Random;
     int agents = 5;       // N of the greedy (a trained run has its own N and L)
     bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt

@@ -39,11 +39,11 @@ struct EnvBuffers
 //         }
 //     }                                                          // slots >= S - first: ignore
 //
-// Seeding: every slot owns a std::mt19937_64 re-seeded on reset with baseSeed + episode index
-// (the global index first + e), used for random/hybrid starts and handed to stochastic policies
-// (rng(slot)). Episode k is therefore the same whatever E is, as long as policies draw only from
-// their own episode's generator, in agent order. Consecutive base seeds share episodes (base 1,
-// episode 1 == base 2, episode 0): space the base seeds of independent runs by at least S.
+// Seeding: every slot owns a std::mt19937_64 re-seeded on reset with episodeSeed(baseSeed, k) for
+// its global episode index k = first + e (EpisodeSeed.h: SplitMix64), used for random/hybrid
+// starts and handed to stochastic policies (rng(slot)). Episode k is therefore the same whatever E
+// is, as long as policies draw only from their own episode's generator, in agent order; different
+// base seeds share no episodes.
 //
 // Arithmetic is IEEE double in the spec's order; observations are exact small integers written as
 // float. A masked action (no target) leaves the agent where it is: no move, no visit (§2.3).

@@ -26,7 +26,7 @@ struct EvaluationRequest
 {
     ScenarioConfig scenario;
     int episodes = 100;    // S (ignored when starts is given: S = starts.size())
-    uint64_t seed = 1;     // episode k uses std::mt19937_64(seed + k)
+    uint64_t seed = 1;     // episode k's generator is seeded with episodeSeed(seed, k) (EpisodeSeed.h)
     int batch = 100;       // episodes stepped together; results do not depend on it
     RouteKind routes = RouteKind::PostStep;
     std::vector<std::vector<int>> starts; // optional: start nodes per episode, N each

@@ -46,7 +46,7 @@ struct PatrolCountStudyConfig
     std::vector<int> agentCounts() const;   // agentList, or min..max
     ScenarioConfig scenario;                // start mode, ν, α, η, ...; agents is set per point
     int episodes = 100;                     // S; a deterministic policy from the best start runs 1
-    uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
+    uint64_t seed = 1;                      // episode k seeded from (seed, k), as patrol evaluate
 
     void validate() const;                  // throws PatrolError naming the flag
     QJsonObject toJson() const;

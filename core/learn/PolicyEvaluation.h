@@ -12,8 +12,8 @@ struct ScenarioConfig;
 
 // Runs `episodes` episodes of a policy in one batch and measures W3/W5/W10/W20 and the entropy
 // (model-spec §6): routes of a learned policy are its 50 post-step nodes, without the start node
-// (§6.1 [QUIRK]), greedy-style routes include it (includeStart). Episode k uses env seed
-// seed + k, so a periodic evaluation always plays the same start positions.
+// (§6.1 [QUIRK]), greedy-style routes include it (includeStart). Episode k's generator is seeded
+// from (seed, k), so a periodic evaluation always plays the same start positions.
 EvaluationMetrics evaluatePolicy(const PatrolGraph &graph, const ScenarioConfig &scenario, PatrolPolicy &policy,
                                  int episodes, uint64_t seed, bool includeStart = false);
 
