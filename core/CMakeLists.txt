@@ -3,6 +3,7 @@ add_library(patrol_core SHARED
   CellTable.cpp CellTable.h
   DataPaths.cpp DataPaths.h
   Feedback.cpp Feedback.h
+  OutputSet.cpp OutputSet.h
   PartialFile.cpp PartialFile.h
   SafeWrite.cpp SafeWrite.h
   MachineLimits.cpp MachineLimits.h

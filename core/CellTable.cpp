@@ -3,11 +3,12 @@
 #include "PatrolError.h"
 #include "SafeWrite.h"
 
+#include <QCryptographicHash>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <charconv>
@@ -84,16 +85,48 @@ QByteArray CellTable::toJsonLine(const GridCell &c)
     return line;
 }
 
+QByteArray CellTable::bodyJsonl() const
+{
+    QByteArray body;
+    body.reserve(static_cast<qsizetype>(m_cells.size()) * 120);
+    for (const GridCell &c : m_cells)
+        body += toJsonLine(c) + '\n';
+    return body;
+}
+
+QByteArray CellTable::toJsonl() const
+{
+    const QByteArray body = bodyJsonl();
+    const QByteArray sha = QCryptographicHash::hash(body, QCryptographicHash::Sha256).toHex();
+    return "{\"" + QByteArray(kHeaderKey) + "\":1,\"count\":" + QByteArray::number(size()) + ",\"sha256\":\"" + sha + "\"}\n" + body;
+}
+
 void CellTable::writeJsonl(const QString &path) const
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw PatrolError(QStringLiteral("%1: cannot write the cell table: %2").arg(path, file.errorString()));
-    for (const GridCell &c : m_cells) {
-        file.write(toJsonLine(c));
-        file.write("\n");
-    }
-    commitSaveFile(file, QStringLiteral("%1: cannot write the cell table").arg(path));
+    writeFileAtomically(path, toJsonl(), QStringLiteral("%1: cannot write the cell table").arg(path));
+}
+
+namespace {
+
+bool isHeaderLine(const QByteArray &line)
+{
+    return line.trimmed().startsWith("{\"" + QByteArray(CellTable::kHeaderKey) + "\"");
+}
+
+} // namespace
+
+QString CellTable::contentSha256(const QString &path)
+{
+    QFile file(path);
+    if (!QFileInfo(path).isFile() || !file.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("%1: cannot read the cell table: %2").arg(path, QFileInfo(path).isFile() ? file.errorString() : QStringLiteral("not a regular file")));
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    const QByteArray first = file.readLine();
+    if (!isHeaderLine(first))
+        hash.addData(first);
+    while (!file.atEnd())
+        hash.addData(file.read(1 << 20));
+    return QString::fromLatin1(hash.result().toHex());
 }
 
 namespace {
@@ -132,22 +165,45 @@ bool requireBool(const QJsonObject &o, const char *field, const QString &path, i
 
 } // namespace
 
-CellTable CellTable::readJsonl(const QString &path)
+CellTable CellTable::readJsonl(const QString &path, QStringList *notes)
 {
     QFile file(path);
     if (!file.exists())
         throw PatrolError(QStringLiteral("%1: the cell table does not exist").arg(path));
+    if (!QFileInfo(path).isFile())
+        throw PatrolError(QStringLiteral("%1: the cell table is not a regular file (a FIFO, device or folder)").arg(path));
     if (!file.open(QIODevice::ReadOnly))
         throw PatrolError(QStringLiteral("%1: cannot read the cell table: %2").arg(path, file.errorString()));
 
     std::vector<GridCell> cells;
     int lineNumber = 0;
+    // The header: {"patrol_cells":1,"count":N,"sha256":"..."} over the cell lines that follow.
+    std::optional<long long> headerCount;
+    QByteArray headerSha;
+    QCryptographicHash bodyHash(QCryptographicHash::Sha256);
     // The box the cells span sizes the environment's grids (one entry per box cell, per episode):
     // a stray cell far from the others would ask for gigabytes, a row near 2^31 overflows.
     int rowMin = 0, rowMax = 0, colMin = 0, colMax = 0;
     while (!file.atEnd()) {
         const QByteArray raw = file.readLine();
         ++lineNumber;
+        if (lineNumber == 1 && isHeaderLine(raw)) {
+            QJsonParseError error;
+            const QJsonObject header = QJsonDocument::fromJson(raw.trimmed(), &error).object();
+            const QJsonValue version = header.value(QLatin1String(kHeaderKey)), count = header.value(QLatin1String("count"));
+            const QJsonValue sha = header.value(QLatin1String("sha256"));
+            if (error.error != QJsonParseError::NoError || version.toDouble() != 1.0)
+                throw PatrolError(QStringLiteral("%1: the header must be {\"%2\":1,\"count\":N,\"sha256\":\"...\"}").arg(where(path, 1), QLatin1String(kHeaderKey)));
+            if (!count.isDouble() || count.toDouble() < 1 || count.toDouble() != std::floor(count.toDouble()) || count.toDouble() > 2147483647.0)
+                throw PatrolError(QStringLiteral("%1: field \"count\" must be a cell count >= 1").arg(where(path, 1)));
+            const QByteArray hex = sha.toString().toLatin1();
+            if (hex.size() != 64 || QByteArray::fromHex(hex).toHex() != hex)
+                throw PatrolError(QStringLiteral("%1: field \"sha256\" must be 64 lowercase hex digits").arg(where(path, 1)));
+            headerCount = static_cast<long long>(count.toDouble());
+            headerSha = hex;
+            continue;
+        }
+        bodyHash.addData(raw);
         const QByteArray text = raw.trimmed();
         if (text.isEmpty())
             continue;
@@ -192,6 +248,8 @@ CellTable CellTable::readJsonl(const QString &path)
         c.zone = requireBool(o, "zone", path, lineNumber);
         c.walkable = requireBool(o, "walkable", path, lineNumber);
         c.crimes = requireInt(o, "crimes", path, lineNumber);
+        if (c.crimes < 0)
+            throw PatrolError(QStringLiteral("%1: field \"crimes\" is %2, expected a count >= 0").arg(where(path, lineNumber)).arg(c.crimes));
         QJsonValue est;
         require(o, "est", est, path, lineNumber);
         if (!est.isDouble() || !std::isfinite(est.toDouble()) || est.toDouble() < 0)
@@ -222,11 +280,29 @@ CellTable CellTable::readJsonl(const QString &path)
                                   .arg(c.node));
         cells.push_back(std::move(c));
     }
+    if (file.error() != QFileDevice::NoError)
+        throw PatrolError(QStringLiteral("%1: cannot read the cell table: %2").arg(path, file.errorString()));
+    if (headerCount && *headerCount != static_cast<long long>(cells.size()))
+        throw PatrolError(QStringLiteral("%1: the header's field \"count\" says %2 cells but the file holds %3 (cut short or edited?)")
+                              .arg(path)
+                              .arg(*headerCount)
+                              .arg(cells.size()));
+    if (headerCount && bodyHash.result().toHex() != headerSha)
+        throw PatrolError(QStringLiteral("%1: the cell lines do not match the header's field \"sha256\" (damaged or edited?)").arg(path));
     if (cells.empty())
         throw PatrolError(QStringLiteral("%1: the cell table holds no cells").arg(path));
     CellTable table(std::move(cells));
     if (table.m_nodeByIndex.size() != table.m_cells.size())
         throw PatrolError(QStringLiteral("%1: two lines name the same [row, col] cell").arg(path));
+    if (notes) {
+        if (!headerCount)
+            *notes << QStringLiteral("%1: no header with the cell count and checksum (written by an older version); read without that check").arg(path);
+        const auto &all = table.m_cells;
+        if (std::none_of(all.begin(), all.end(), [](const GridCell &c) { return c.est > 0; }))
+            *notes << QStringLiteral("%1: warning: every cell's \"est\" (sigma) is 0, so every route earns the same reward").arg(path);
+        if (std::none_of(all.begin(), all.end(), [](const GridCell &c) { return c.walkable; }))
+            *notes << QStringLiteral("%1: warning: no cell is walkable").arg(path);
+    }
     return table;
 }
 

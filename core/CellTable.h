@@ -3,6 +3,7 @@
 #include "GridCell.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <unordered_map>
@@ -38,12 +39,23 @@ public:
     static constexpr int kMaxCoordinate = 100000000;
     static constexpr long long kMaxBoxCells = 100000000;
 
-    // Reads cells.jsonl; throws PatrolError naming the file, the line and the field.
-    static CellTable readJsonl(const QString &path);
+    // Reads cells.jsonl; throws PatrolError naming the file, the line and the field. The header's
+    // cell count and checksum are checked; a file written before the header reads with a notice.
+    // `notes` (if given) receives those notices and warnings ("every est is 0") as one-line texts.
+    static CellTable readJsonl(const QString &path, QStringList *notes = nullptr);
     // Writes cells.jsonl atomically (flushed, fsync'ed, renamed); throws PatrolError on failure.
     void writeJsonl(const QString &path) const;
+    // The whole file: the header line, then one line per cell.
+    QByteArray toJsonl() const;
+    // The cell lines alone (what the header's checksum covers).
+    QByteArray bodyJsonl() const;
     // One line of cells.jsonl, without the newline.
     static QByteArray toJsonLine(const GridCell &cell);
+    // SHA-256 (hex) of a cells file's cell lines, the header left out: the identity of the table a
+    // run was trained on, the same for a file with or without the header.
+    static QString contentSha256(const QString &path);
+    // The header line's key; its value is the format version.
+    static constexpr const char *kHeaderKey = "patrol_cells";
 
     friend bool operator==(const CellTable &a, const CellTable &b) { return a.m_cells == b.m_cells; }
 

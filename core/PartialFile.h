@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QDir>
 #include <QString>
 
 namespace patrol {
@@ -21,6 +22,9 @@ public:
     void commit(const QString &context);
 
 private:
+    static void removeWithJournals(const QString &path);
+    static void removeStalePartials(const QDir &folder, const QString &fileName);
+
     QString m_target;
     QString m_path;
     bool m_committed = false;

@@ -51,6 +51,32 @@ QString reasonOf(const QFileDevice &file, int error)
 
 } // namespace
 
+QString regularWriteTarget(const QString &path, const QString &context)
+{
+    QFileInfo info(path);
+    // Follow the chain of links by hand: a dangling link is written as the file it names.
+    for (int depth = 0; info.isSymLink(); ++depth) {
+        if (depth == 40)
+            throw PatrolError(QStringLiteral("%1: too many levels of symbolic links").arg(context));
+        QString next = info.symLinkTarget();
+        if (next.isEmpty())
+            break;
+        info = QFileInfo(next);
+    }
+    const QString target = info.absoluteFilePath();
+    struct stat st{};
+    // stat() of the path itself too: /dev/stdout and /proc links lead to pipes that have no name.
+    const QByteArray name = target.toLocal8Bit(), given = path.toLocal8Bit();
+    if ((::stat(given.constData(), &st) == 0 && !S_ISREG(st.st_mode)) || (::stat(name.constData(), &st) == 0 && !S_ISREG(st.st_mode))) {
+        const char *kind = S_ISDIR(st.st_mode) ? "a folder" : S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISSOCK(st.st_mode) ? "a socket" : "a device";
+        const QString what = target == QFileInfo(path).absoluteFilePath() || !info.exists() ? QStringLiteral("it is") : QStringLiteral("its link leads to %1,").arg(target);
+        throw PatrolError(QStringLiteral("%1: %2 %3, not a regular file; refusing to replace it%4")
+                              .arg(context, what, QLatin1String(kind),
+                                   S_ISDIR(st.st_mode) ? QString() : QStringLiteral(" (write to - for the standard output)")));
+    }
+    return target;
+}
+
 QString systemError(int error)
 {
     return QString::fromLocal8Bit(std::strerror(error));
@@ -67,6 +93,12 @@ QString writeFailureReason(const QString &path)
 
 void commitSaveFile(QSaveFile &file, const QString &context)
 {
+    try {
+        regularWriteTarget(file.fileName(), context);
+    } catch (const PatrolError &) {
+        file.cancelWriting();
+        throw;
+    }
     errno = 0;
     if (file.error() != QFileDevice::NoError || !file.flush()) {
         const int error = errno;
@@ -86,7 +118,7 @@ void commitSaveFile(QSaveFile &file, const QString &context)
 
 void writeFileAtomically(const QString &path, const QByteArray &bytes, const QString &context)
 {
-    QSaveFile file(path);
+    QSaveFile file(regularWriteTarget(path, context));
     if (!file.open(QIODevice::WriteOnly))
         throw PatrolError(QStringLiteral("%1: %2").arg(context, file.errorString()));
     errno = 0;
@@ -100,7 +132,7 @@ void writeFileAtomically(const QString &path, const QByteArray &bytes, const QSt
 
 void appendToFile(const QString &path, const QByteArray &bytes, const QString &context)
 {
-    const QByteArray name = path.toLocal8Bit();
+    const QByteArray name = regularWriteTarget(path, context).toLocal8Bit();
     const int fd = ::open(name.constData(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0)
         throw PatrolError(QStringLiteral("%1: %2").arg(context, systemError(errno)));

@@ -30,6 +30,12 @@ void appendToFile(const QString &path, const QByteArray &bytes, const QString &c
 // "<context>: <reason>" for an I/O error. File systems that cannot sync (EINVAL) are accepted.
 void syncFileAndFolder(const QString &path, const QString &context);
 
+// The file a writer must replace for `path`: a symbolic link is followed (the file it names is
+// written, the link stays), the same for every writer. Throws PatrolError "<context>: <reason>"
+// when that file exists and is not a regular file (a device, FIFO, socket or folder): renaming a
+// regular file over it would replace the device itself, and writing into it is no file output.
+QString regularWriteTarget(const QString &path, const QString &context);
+
 // The reason of the last failed system call (errno) in words, e.g. "No space left on device".
 QString systemError(int error);
 

@@ -2,6 +2,7 @@
 #include "PatrolError.h"
 #include "TestPaths.h"
 
+#include <QCryptographicHash>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -19,7 +20,31 @@ private Q_SLOTS:
     void edgesSkipNodeZeroQuirk();
     void rejectsBadLines_data();
     void rejectsBadLines();
+    void headerChecksCountAndChecksum_data();
+    void headerChecksCountAndChecksum();
+    void oldFileReadsWithNotice();
+    void warnsOfAllZeroSigma();
 };
+
+namespace {
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QString writeBytes(const QTemporaryDir &dir, const QByteArray &bytes)
+{
+    const QString path = dir.filePath(QStringLiteral("cells.jsonl"));
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return {};
+    f.write(bytes);
+    return path;
+}
+
+} // namespace
 
 void TestCellTable::readsReferenceTable()
 {
@@ -41,12 +66,17 @@ void TestCellTable::roundTripsBitForBit()
     QTemporaryDir dir;
     const QString copy = dir.filePath(QStringLiteral("cells.jsonl"));
     table.writeJsonl(copy);
-    QFile a(source), b(copy);
-    QVERIFY(a.open(QIODevice::ReadOnly));
-    QVERIFY(b.open(QIODevice::ReadOnly));
-    // The reference file was written by Python (repr of doubles): our writer must match it byte for byte.
-    QCOMPARE(b.readAll(), a.readAll());
+    const QByteArray reference = readAll(source), written = readAll(copy);
+    // The reference file was written by Python (repr of doubles): our cell lines must match it byte
+    // for byte, after a header with the count and the SHA-256 of those lines.
+    const qsizetype headerEnd = written.indexOf('\n') + 1;
+    QCOMPARE(written.mid(headerEnd), reference);
+    const QByteArray sha = QCryptographicHash::hash(reference, QCryptographicHash::Sha256).toHex();
+    QCOMPARE(written.left(headerEnd), "{\"patrol_cells\":1,\"count\":311,\"sha256\":\"" + sha + "\"}\n");
     QVERIFY(CellTable::readJsonl(copy) == table);
+    // The identity of the table is its cell lines: the same with and without the header.
+    QCOMPARE(CellTable::contentSha256(copy), QString::fromLatin1(sha));
+    QCOMPARE(CellTable::contentSha256(source), QString::fromLatin1(sha));
 }
 
 void TestCellTable::shortestDouble_data()
@@ -99,6 +129,8 @@ void TestCellTable::rejectsBadLines_data()
     QTest::newRow("non-adjacent neighbour") << QByteArray(good).replace("[[1,2]]", "[[1,3]]")
                                             << QStringLiteral("line 1: street neighbour [1, 3] is not one of the 8 cells adjacent to [1, 1]");
     QTest::newRow("empty") << QByteArray("\n") << QStringLiteral("the cell table holds no cells");
+    QTest::newRow("negative crimes") << QByteArray(good).replace("\"crimes\":0", "\"crimes\":-4")
+                                     << QStringLiteral("line 1: field \"crimes\" is -4, expected a count >= 0");
 
     // Mesa's 311 cells (rows 73939..73965, cols 8441..8466: a 27 x 26 box) and one stray cell.
     QFile mesaFile(TestPaths::testData(u"/mesa-reference/cells.jsonl"));
@@ -138,6 +170,78 @@ void TestCellTable::rejectsBadLines()
         QVERIFY2(e.message().startsWith(path), qPrintable(e.message()));
         QVERIFY2(e.message().contains(expected), qPrintable(e.message()));
     }
+}
+
+void TestCellTable::headerChecksCountAndChecksum_data()
+{
+    QTest::addColumn<int>("cut");       // whole lines dropped from the end
+    QTest::addColumn<QByteArray>("from"); // replaced in the body
+    QTest::addColumn<QByteArray>("to");
+    QTest::addColumn<QString>("expected");
+    // The last line of the Mesa table is node 310; cutting it leaves 310 whole lines.
+    QTest::newRow("cut at a line boundary") << 1 << QByteArray() << QByteArray()
+                                            << QStringLiteral("the header's field \"count\" says 311 cells but the file holds 310");
+    QTest::newRow("one digit changed") << 0 << QByteArray("\"est\":83.33333333333334") << QByteArray("\"est\":93.33333333333334")
+                                       << QStringLiteral("the cell lines do not match the header's field \"sha256\"");
+    QTest::newRow("bad header") << 0 << QByteArray("\"count\":311") << QByteArray("\"count\":-3")
+                                << QStringLiteral("line 1: field \"count\" must be a cell count >= 1");
+}
+
+void TestCellTable::headerChecksCountAndChecksum()
+{
+    QFETCH(int, cut);
+    QFETCH(QByteArray, from);
+    QFETCH(QByteArray, to);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("cells.jsonl"));
+    CellTable::readJsonl(TestPaths::testData(u"/mesa-reference/cells.jsonl")).writeJsonl(path);
+    QByteArray bytes = readAll(path);
+    for (int k = 0; k < cut; ++k)
+        bytes.truncate(bytes.lastIndexOf('\n', bytes.size() - 2) + 1);
+    if (!from.isEmpty()) {
+        QVERIFY(bytes.contains(from));
+        bytes.replace(from, to);
+    }
+    writeBytes(dir, bytes);
+    try {
+        CellTable::readJsonl(path);
+        QFAIL("expected a PatrolError");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().startsWith(path), qPrintable(e.message()));
+        QVERIFY2(e.message().contains(expected), qPrintable(e.message()));
+    }
+}
+
+void TestCellTable::oldFileReadsWithNotice()
+{
+    // The reference file has no header: it reads, with one notice saying it was not checked.
+    const QString source = TestPaths::testData(u"/mesa-reference/cells.jsonl");
+    QStringList notes;
+    QCOMPARE(CellTable::readJsonl(source, &notes).size(), 311);
+    QCOMPARE(notes.size(), 1);
+    QVERIFY2(notes[0].startsWith(source + QStringLiteral(": no header with the cell count and checksum")), qPrintable(notes[0]));
+    // A file with the header reads without a note.
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("cells.jsonl"));
+    CellTable::readJsonl(source).writeJsonl(copy);
+    notes.clear();
+    CellTable::readJsonl(copy, &notes);
+    QCOMPARE(notes, QStringList());
+}
+
+void TestCellTable::warnsOfAllZeroSigma()
+{
+    // Two cells, both with est 0: a table on which every route scores the same.
+    QTemporaryDir dir;
+    const QString path = writeBytes(dir, QByteArray(R"({"node":0,"row":1,"col":1,"zone":true,"walkable":true,"street_neighbours":[[1,2]],"crimes":0,"est":0.0})"
+                                                    "\n"
+                                                    R"({"node":1,"row":1,"col":2,"zone":true,"walkable":true,"street_neighbours":[[1,1]],"crimes":0,"est":0.0})"
+                                                    "\n"));
+    QStringList notes;
+    CellTable::readJsonl(path, &notes);
+    QCOMPARE(notes.size(), 2);
+    QVERIFY2(notes[1].contains(QStringLiteral("warning: every cell's \"est\" (sigma) is 0")), qPrintable(notes[1]));
 }
 
 QTEST_GUILESS_MAIN(TestCellTable)

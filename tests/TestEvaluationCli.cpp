@@ -4,12 +4,14 @@
 #include "TestPaths.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <cstdio>
 #include <fcntl.h>
 #include <unistd.h>
@@ -29,6 +31,8 @@ private Q_SLOTS:
     void evaluateTables_data();
     void evaluateTables();
     void smallZonePrintsNotAvailable();
+    void dashMeansStandardOutput();
+    void normalisedEntropyBesideThePapers();
     void traceMatchesReference();
     void rejectsBadInput_data();
     void rejectsBadInput();
@@ -188,6 +192,62 @@ void TestEvaluationCli::smallZonePrintsNotAvailable()
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY2(r.out.contains(QStringLiteral("| Greedy | best | 2 | n/a | 1.000 |")), qPrintable(r.out));
     QVERIFY(readJson(json).value(QStringLiteral("W")).toObject().value(QStringLiteral("3")).isNull());
+}
+
+void TestEvaluationCli::dashMeansStandardOutput()
+{
+    // --json - : the metrics are the whole standard output (the table row goes to stderr), equal to
+    // those written to a file by the same run; no file named "-" appears.
+    const QString cells = m_dir.filePath(QStringLiteral("dash.jsonl"));
+    makeLine(20).writeJsonl(cells);
+    const QString json = m_dir.filePath(QStringLiteral("dash.json"));
+    const QStringList common{QStringLiteral("evaluate"), QStringLiteral("--cells"), cells, QStringLiteral("--policy"), QStringLiteral("greedy"),
+                             QStringLiteral("--agents"), QStringLiteral("2"), QStringLiteral("--init"), QStringLiteral("best")};
+    const Result toStdout = patrol(common + QStringList{QStringLiteral("--json"), QStringLiteral("-")});
+    QVERIFY2(toStdout.code == 0, qPrintable(toStdout.err));
+    QJsonParseError error;
+    const QJsonObject printed = QJsonDocument::fromJson(toStdout.out.toUtf8(), &error).object();
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(toStdout.out));
+    QVERIFY2(toStdout.err.contains(QStringLiteral("| Greedy | best | 2 |")), qPrintable(toStdout.err));
+    QVERIFY(!QFileInfo::exists(QStringLiteral("-")) && !QFileInfo::exists(m_dir.filePath(QStringLiteral("-"))));
+    const Result toFile = patrol(common + QStringList{QStringLiteral("--json"), json});
+    QVERIFY2(toFile.code == 0, qPrintable(toFile.err));
+    QCOMPARE(printed, readJson(json));
+    // Both --json and --runs on the standard output cannot be told apart: refused.
+    const Result both = patrol(common + QStringList{QStringLiteral("--json"), QStringLiteral("-"), QStringLiteral("--runs"), QStringLiteral("-")});
+    QCOMPARE(both.code, 1);
+    QVERIFY2(both.err.contains(QStringLiteral("--runs -: - is named by two outputs of the same command")), qPrintable(both.err));
+}
+
+void TestEvaluationCli::normalisedEntropyBesideThePapers()
+{
+    // The paper's entropy divides by 100 episodes: with 300 random-start episodes it exceeds
+    // ln |C|, the most any entropy over |C| zone nodes can be. The normalised one stays in [0, 1]
+    // and a note says which to read; with 100 episodes there is no note.
+    const QString cells = m_dir.filePath(QStringLiteral("entropy.jsonl"));
+    makeLine(20).writeJsonl(cells);
+    const int zoneNodes = CellTable::readJsonl(cells).zoneNodeCount();
+    for (const int episodes : {300, 100}) {
+        const QString json = m_dir.filePath(QStringLiteral("entropy-%1.json").arg(episodes));
+        const Result r = patrol({QStringLiteral("evaluate"), QStringLiteral("--cells"), cells, QStringLiteral("--policy"), QStringLiteral("random"),
+                                 QStringLiteral("--agents"), QStringLiteral("2"), QStringLiteral("--init"), QStringLiteral("random"),
+                                 QStringLiteral("--episodes"), QString::number(episodes), QStringLiteral("--table"), QStringLiteral("csv"),
+                                 QStringLiteral("--json"), json});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.first(), QStringLiteral("LoS,Init,N,W3,W5,W10,W20,Entropy,Norm. entropy"));
+        const QStringList row = lines.last().split(QLatin1Char(','));
+        const double paper = row[7].toDouble(), normalised = row[8].toDouble();
+        QVERIFY(normalised > 0.0 && normalised <= 1.0);
+        QCOMPARE(row[8], QString::number(readJson(json).value(QStringLiteral("entropy_normalised")).toDouble(), 'f', 3));
+        if (episodes == 300) {
+            QVERIFY2(paper > std::log(double(zoneNodes)), qPrintable(lines.last()));
+            QVERIFY2(r.err.contains(QStringLiteral("note: Entropy is the paper's value, which divides by 100 episodes")), qPrintable(r.err));
+        } else {
+            QVERIFY2(paper <= std::log(double(zoneNodes)), qPrintable(lines.last()));
+            QVERIFY2(!r.err.contains(QStringLiteral("note:")), qPrintable(r.err));
+        }
+    }
 }
 
 void TestEvaluationCli::traceMatchesReference()

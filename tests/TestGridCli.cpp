@@ -11,6 +11,7 @@
 #include <QtTest>
 
 #include <gdal_priv.h>
+#include <sys/stat.h>
 #include <ogrsf_frmts.h>
 
 using namespace patrol;
@@ -74,6 +75,44 @@ private Q_SLOTS:
         QCOMPARE(first->GetGeometryRef()->toPolygon()->get_Area(), 2500.0);
         // No temporary file is left next to the outputs.
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot).size(), 3);
+    }
+
+    void outputsAreCommittedTogether()
+    {
+        // A grid whose --stats cannot be written (a FIFO) writes none of its outputs: the previous
+        // cells.jsonl and grid.gpkg stay as they were, the FIFO stays a FIFO, no temporary is left.
+        QTemporaryDir dir;
+        const QString cells = dir.filePath(QStringLiteral("cells.jsonl"));
+        const QString gpkg = dir.filePath(QStringLiteral("grid.gpkg"));
+        const QString stats = dir.filePath(QStringLiteral("stats.json"));
+        for (const QString &path : {cells, gpkg}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("previous run\n");
+        }
+        QCOMPARE(::mkfifo(stats.toLocal8Bit().constData(), 0644), 0);
+        const CliRun run = runPatrol({QStringLiteral("grid"), QStringLiteral("--streets"), TestPaths::sampleData(u"/mesa/streets.shp"),
+                                      QStringLiteral("--crimes"), TestPaths::sampleData(u"/mesa/crimes.shp"), QStringLiteral("--zone"),
+                                      TestPaths::resources(u"/samples/mesa/zone.geojson"), QStringLiteral("--out"), cells,
+                                      QStringLiteral("--gpkg"), gpkg, QStringLiteral("--stats"), stats, QStringLiteral("--quiet")});
+        QCOMPARE(run.exitCode, 1);
+        QVERIFY2(run.err.contains(stats + QStringLiteral(": cannot write the statistics: it is a FIFO, not a regular file")), qPrintable(run.err));
+        for (const QString &path : {cells, gpkg}) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), QByteArray("previous run\n"));
+        }
+        QVERIFY(QFileInfo(stats).isFile() == false && QFileInfo::exists(stats));
+        // The standard output here is a pipe: /dev/stdout names no file to replace, "-" does it.
+        const CliRun device = runPatrol({QStringLiteral("grid"), QStringLiteral("--streets"), TestPaths::sampleData(u"/mesa/streets.shp"),
+                                         QStringLiteral("--crimes"), TestPaths::sampleData(u"/mesa/crimes.shp"), QStringLiteral("--zone"),
+                                         TestPaths::resources(u"/samples/mesa/zone.geojson"), QStringLiteral("--out"), cells,
+                                         QStringLiteral("--stats"), QStringLiteral("/dev/stdout"), QStringLiteral("--quiet")});
+        QCOMPARE(device.exitCode, 1);
+        QVERIFY2(device.err.contains(QStringLiteral("/dev/stdout: cannot write the statistics: it is a FIFO, not a regular file; refusing to replace it "
+                                                    "(write to - for the standard output)")),
+                 qPrintable(device.err));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot).size(), 3);
     }
 
     void referenceForm()

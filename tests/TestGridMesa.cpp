@@ -173,6 +173,70 @@ private Q_SLOTS:
         // Column names recognised automatically: "Longitude" is a longitude name, "LAT_Y" is not.
         request.crimes.xColumn.clear();
         QVERIFY(GridBuilder::build(request).cells == fromShapefile.cells);
+        QCOMPARE(GridBuilder::build(request).warnings, QStringList());
+
+        // One unbalanced quote in data row 2: the CSV driver joins the lines after it into that
+        // row's field without an error. The 287 lines written above must be reported.
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QByteArray text = file.readAll();
+        file.close();
+        const qsizetype row2 = text.indexOf('\n', text.indexOf('\n') + 1) + 1; // after the header and row 1
+        const qsizetype burglary = text.indexOf("burglary", row2);
+        QVERIFY(burglary > row2 && burglary < text.indexOf('\n', row2));
+        text.insert(burglary, '"');
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(text);
+        file.close();
+        const GridBuildResult broken = GridBuilder::build(request);
+        QVERIFY(broken.crimes.size() < 287);
+        QCOMPARE(broken.warnings.size(), 1);
+        QVERIFY2(broken.warnings[0].startsWith(QStringLiteral("crimes file %1: 287 data lines but only %2 rows were read").arg(csv).arg(broken.crimes.size())),
+                 qPrintable(broken.warnings[0]));
+        QVERIFY2(broken.warnings[0].contains(QStringLiteral("starting at row 2")), qPrintable(broken.warnings[0]));
+    }
+
+    // Streets without a usable geometry are skipped, counted and warned about: the Mesa streets
+    // copied to a GeoPackage with one feature without geometry and one GeometryCollection added.
+    void skippedGeometriesAreCounted()
+    {
+        QTemporaryDir dir;
+        const QString gpkg = dir.filePath(QStringLiteral("streets.gpkg"));
+        {
+            GDALDatasetUniquePtr in(GDALDataset::Open(TestPaths::sampleData(u"/mesa/streets.shp").toUtf8().constData(), GDAL_OF_VECTOR));
+            QVERIFY(in);
+            OGRLayer *source = in->GetLayer(0);
+            GDALDatasetUniquePtr out(GetGDALDriverManager()->GetDriverByName("GPKG")->Create(gpkg.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+            QVERIFY(out);
+            OGRLayer *layer = out->CreateLayer("streets", source->GetSpatialRef(), wkbUnknown, nullptr);
+            QVERIFY(layer);
+            int copied = 0;
+            for (auto &feature : *source) {
+                OGRFeature row(layer->GetLayerDefn());
+                row.SetGeometry(feature->GetGeometryRef());
+                QCOMPARE(layer->CreateFeature(&row), OGRERR_NONE);
+                ++copied;
+            }
+            QCOMPARE(copied, 293);
+            OGRFeature empty(layer->GetLayerDefn());
+            QCOMPARE(layer->CreateFeature(&empty), OGRERR_NONE);
+            OGRGeometry *collection = nullptr;
+            QCOMPARE(OGRGeometryFactory::createFromWkt("GEOMETRYCOLLECTION(POINT(700000 3700000))", nullptr, &collection), OGRERR_NONE);
+            OGRFeature other(layer->GetLayerDefn());
+            other.SetGeometryDirectly(collection);
+            QCOMPARE(layer->CreateFeature(&other), OGRERR_NONE);
+        }
+        GridRequest request = mesaRequest();
+        request.streets.path = gpkg;
+        const GridBuildResult r = GridBuilder::build(request);
+        QVERIFY(r.cells == GridBuilder::build(mesaRequest()).cells);
+        QCOMPARE(r.statistics.streetFeatures, 293);
+        QCOMPARE(r.statistics.streetFeaturesSkipped, 2);
+        QCOMPARE(GridStatistics::fromJson(r.statistics.toJson()).streetFeaturesSkipped, 2);
+        QCOMPARE(r.warnings.size(), 1);
+        QVERIFY2(r.warnings[0].endsWith(QStringLiteral(": 2 of 295 features were skipped: 1 have no geometry (null or empty), 1 have another geometry "
+                                                       "type (first: Geometry Collection) (only LineString and MultiLineString are streets)")),
+                 qPrintable(r.warnings[0]));
     }
 
     // West Oakland through the OSM driver: the `lines` layer restricted to highway features. The

@@ -123,6 +123,11 @@ void TestStudioProject::rejectsBadFiles_data()
     QTest::newRow("no version") << QByteArray(R"({"format": "patrolstudio-project"})") << QStringLiteral("field \"version\" must be a whole number");
     QTest::newRow("cell size text") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"cell_size": "big"}})")
                                     << QStringLiteral("field \"scenario.cell_size\" must be a number");
+    // The studio's spin box starts at 5 m and `patrol grid` refuses less: so does the project.
+    QTest::newRow("cell size 1 m") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"cell_size": 1}})")
+                                   << QStringLiteral("field \"scenario.cell_size\" is 1: the cell size is absurdly small (expected 5 to 1000 m)");
+    QTest::newRow("no steps") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"steps": 0}})")
+                              << QStringLiteral("field \"scenario.steps\" is 0: the shift length must be a positive number of steps");
     QTest::newRow("zone without source") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "zones": [{"name": "A"}]})")
                                          << QStringLiteral("field \"zones[0].path\" must be a polygon file");
     QTest::newRow("no such filter day") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "filter": {"from": "2020-02-30"}})")

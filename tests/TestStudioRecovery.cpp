@@ -1,11 +1,14 @@
+#include "TestPaths.h"
 #include "TestStudioFixtures.h"
 
 #include "studio/MainWindow.h"
 #include "studio/ScenarioDock.h"
+#include "StudioProject.h"
 
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QMenu>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QSettings>
 #include <QStandardPaths>
@@ -24,6 +27,7 @@ private Q_SLOTS:
     void recoversAnAutosaveLeftByACrash();
     void ignoresARefusedAutosave();
     void recentProjectsAreRemembered();
+    void screenshotModeNeverAsks();
 
 private:
     std::unique_ptr<MainWindow> makeWindow(StudioOptions::Recovery recovery, int autosaveMs = 60000);
@@ -137,6 +141,50 @@ void TestStudioRecovery::recentProjectsAreRemembered()
     // A new window (the next session) lists them too.
     auto next = makeWindow(StudioOptions::Recovery::Never);
     QCOMPARE(next->findChild<QMenu *>(QStringLiteral("recentMenu"))->actions().size(), 2);
+}
+
+void TestStudioRecovery::screenshotModeNeverAsks()
+{
+    // `patrol-studio --screenshot` with an autosave newer than the project: no recovery dialog
+    // (nobody would answer it), the saved project is shot and the autosave stays for later.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("mesa.patrolproj"));
+    StudioProject mesa = StudioProject::load(TestPaths::resources(u"/samples/mesa/mesa.patrolproj"));
+    mesa.save(project);
+    mesa.name = QStringLiteral("Autosaved");
+    mesa.save(project + QStringLiteral(".autosave"));
+    const auto studio = [&](const QStringList &arguments) {
+        QProcess process;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+        process.setProcessEnvironment(env);
+        process.start(TestPaths::binaryDir(u"/patrol-studio"), arguments);
+        const bool finished = process.waitForFinished(120000);
+        if (!finished)
+            process.kill();
+        return std::tuple{finished, process.exitCode(), QString::fromLocal8Bit(process.readAllStandardError())};
+    };
+    const QString shot = dir.filePath(QStringLiteral("shot.png"));
+    {
+        const auto [finished, code, err] = studio({QStringLiteral("--screenshot"), shot, project});
+        QVERIFY2(finished, "patrol-studio --screenshot hung (a modal dialog?)");
+        QVERIFY2(code == 0, qPrintable(err));
+        QVERIFY(QFileInfo(shot).size() > 0);
+        QVERIFY(QFileInfo::exists(project + QStringLiteral(".autosave")));
+    }
+    {
+        // A project that cannot be read: exit 1 and the reason on stderr.
+        const QString bad = dir.filePath(QStringLiteral("bad.patrolproj"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": ");
+        f.close();
+        const auto [finished, code, err] = studio({QStringLiteral("--screenshot"), shot, bad});
+        QVERIFY(finished);
+        QCOMPARE(code, 1);
+        QVERIFY2(err.contains(QStringLiteral("patrol-studio: ")) && err.contains(bad) && err.contains(QStringLiteral("not valid JSON")), qPrintable(err));
+    }
 }
 
 QTEST_MAIN(TestStudioRecovery)

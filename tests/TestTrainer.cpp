@@ -4,10 +4,12 @@
 #include "TestLearnFixtures.h"
 
 #include "Feedback.h"
+#include "PatrolError.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "learn/Checkpoint.h"
 #include "learn/PolicyEvaluation.h"
+#include "learn/RunFolder.h"
 #include "learn/TrainedPolicy.h"
 #include "learn/Trainer.h"
 
@@ -38,6 +40,11 @@ private Q_SLOTS:
     void bestCheckpointHoldsTheBestEvaluation();
     void stabilisers_data();
     void stabilisers();
+    void firstCheckpointComesEarly();
+    void damagedCheckpointFallsBack_data();
+    void damagedCheckpointFallsBack();
+    void configMustMatchTheCheckpoint();
+    void errorsNameTheFolderAsTheCallerDoes();
 
 private:
     static QByteArray readAll(const QString &path);
@@ -365,6 +372,110 @@ void TestTrainer::bestCheckpointHoldsTheBestEvaluation()
     QVERIFY(patrol::Trainer::isBetterEvaluation(b, a));
     QVERIFY(!patrol::Trainer::isBetterEvaluation(a, b));
     QVERIFY(!patrol::Trainer::isBetterEvaluation(a, a));
+}
+
+void TestTrainer::firstCheckpointComesEarly()
+{
+    // checkpointEvery 100 in a 3-iteration run: a kill during iteration 2 must still find a
+    // checkpoint of iteration 1 to resume.
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("early")), 3);
+    s.learn.checkpointEvery = 100;
+    patrol::Trainer trainer(s);
+    int seenAtIteration2 = -1;
+    trainer.setRecordCallback([&](const QJsonObject &r) {
+        if (r.value(QStringLiteral("type")).toString() == QLatin1String("iteration") && r.value(QStringLiteral("iteration")).toInt() == 2)
+            seenAtIteration2 = QFile::exists(patrol::Trainer::checkpointPath(s.runDir))
+                                   ? patrol::Checkpoint::readState(patrol::Trainer::checkpointPath(s.runDir)).iteration
+                                   : 0;
+    });
+    QCOMPARE(trainer.run(nullptr).iterations, 3);
+    QCOMPARE(seenAtIteration2, 1);
+}
+
+void TestTrainer::damagedCheckpointFallsBack_data()
+{
+    QTest::addColumn<QStringList>("damaged"); // files of the run folder overwritten in the middle
+    QTest::addColumn<QString>("expectedFrom");
+    QTest::addColumn<int>("expectedIteration");
+    // checkpointEvery 1: checkpoint.pt holds iteration 4, checkpoint.previous.pt iteration 3,
+    // best.pt the best evaluation (evaluationEvery 1: some iteration 1..4).
+    QTest::newRow("latest damaged") << QStringList{QStringLiteral("checkpoint.pt")} << QStringLiteral("checkpoint.previous.pt") << 3;
+    QTest::newRow("both damaged") << QStringList{QStringLiteral("checkpoint.pt"), QStringLiteral("checkpoint.previous.pt")} << QStringLiteral("best.pt")
+                                  << -1;
+}
+
+void TestTrainer::damagedCheckpointFallsBack()
+{
+    QFETCH(QStringList, damaged);
+    QFETCH(QString, expectedFrom);
+    QFETCH(int, expectedIteration);
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("fallback-") + QString::number(damaged.size())), 4);
+    s.learn.checkpointEvery = 1;
+    s.learn.evaluationEvery = 1;
+    {
+        patrol::Trainer trainer(s);
+        QCOMPARE(trainer.run(nullptr).iterations, 4);
+    }
+    const QDir run(s.runDir);
+    QCOMPARE(patrol::Checkpoint::readState(run.filePath(QStringLiteral("checkpoint.previous.pt"))).iteration, 3);
+    const int bestIteration = patrol::Checkpoint::readState(run.filePath(QStringLiteral("best.pt"))).iteration;
+    const QByteArray metrics = readAll(run.filePath(QStringLiteral("metrics.jsonl")));
+    for (const QString &name : damaged) {
+        QFile f(run.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.seek(f.size() / 2));
+        f.write(QByteArray(20, '\xff'));
+    }
+    s.resume = true;
+    patrol::Trainer resumed(s);
+    QCOMPARE(resumed.resumedFrom(), run.filePath(expectedFrom));
+    QCOMPARE(resumed.iteration(), expectedIteration < 0 ? bestIteration : expectedIteration);
+    QVERIFY2(resumed.resumeNotice().contains(run.filePath(QStringLiteral("checkpoint.pt"))), qPrintable(resumed.resumeNotice()));
+    QVERIFY2(resumed.resumeNotice().endsWith(QStringLiteral("resuming from ") + run.filePath(expectedFrom)), qPrintable(resumed.resumeNotice()));
+    // The redone iterations give the same records as the first time (same seed and threads).
+    QCOMPARE(resumed.run(nullptr).iterations, 4);
+    QCOMPARE(readAll(run.filePath(QStringLiteral("metrics.jsonl"))), metrics);
+}
+
+void TestTrainer::configMustMatchTheCheckpoint()
+{
+    // config.json says seed 2, the checkpoint seed 7 (what two trainings on one folder left).
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("mixed")), 2);
+    {
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+    }
+    const QString configPath = QDir(s.runDir).filePath(QStringLiteral("config.json"));
+    QJsonObject config = QJsonDocument::fromJson(readAll(configPath)).object();
+    QCOMPARE(config.value(QStringLiteral("seed")).toString(), QStringLiteral("7"));
+    config[QStringLiteral("seed")] = QStringLiteral("2");
+    QFile f(configPath);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(QJsonDocument(config).toJson());
+    f.close();
+    s.resume = true;
+    try {
+        patrol::Trainer resumed(s);
+        QFAIL("expected a PatrolError");
+    } catch (const patrol::PatrolError &e) {
+        QCOMPARE(e.message(), QStringLiteral("%1: field \"seed\" is 2 but %2 has 7 (two runs wrote this folder?)")
+                                  .arg(configPath, patrol::Trainer::checkpointPath(s.runDir)));
+    }
+}
+
+void TestTrainer::errorsNameTheFolderAsTheCallerDoes()
+{
+    // The studio has no --out flag: its training names the folder "run folder" in the lock error.
+    auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(QStringLiteral("locked")), 1);
+    QVERIFY(QDir().mkpath(s.runDir));
+    const auto held = patrol::RunFolderLock::acquire(s.runDir);
+    s.folderLabel = QStringLiteral("run folder");
+    try {
+        patrol::Trainer trainer(s);
+        QFAIL("expected a PatrolError");
+    } catch (const patrol::PatrolError &e) {
+        QVERIFY2(e.message().startsWith(QStringLiteral("run folder %1: the run folder is in use by another training").arg(s.runDir)), qPrintable(e.message()));
+    }
 }
 
 void TestTrainer::stabilisers_data()

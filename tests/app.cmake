@@ -3,6 +3,7 @@ patrol_add_test(TestStudioProject LIBS patrol_app)
 patrol_add_test(TestStudioWindow LIBS patrol_app)
 patrol_add_test(TestStudioZones LIBS patrol_app)
 patrol_add_test(TestStudioRecovery LIBS patrol_app)
+add_dependencies(TestStudioRecovery patrol-studio) # screenshotModeNeverAsks runs it
 patrol_add_test(TestStudioLatency LIBS patrol_app)
 # It measures the GUI thread's response times: nothing else may load the machine meanwhile.
 set_tests_properties(TestStudioLatency PROPERTIES RUN_SERIAL TRUE)

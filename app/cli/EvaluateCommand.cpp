@@ -1,6 +1,7 @@
 #include "EvaluateCommand.h"
 
 #include "CellTable.h"
+#include "OutputSet.h"
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "env/PatrolGraph.h"
@@ -55,6 +56,8 @@ QString EvaluateCommand::usage()
         "  --batch E             episodes stepped together (100; results do not depend on it)\n"
         "  --json metrics.json   rounded W, W_raw, entropies, crimes surveilled, PAI*, Top sizes, spread\n"
         "  --runs runs.json      starts and routes of every episode\n"
+        "                        (--json - or --runs -: to the standard output; the table row then\n"
+        "                        goes to the standard error)\n"
         "  --table md|csv|latex  layout of the printed row (md)\n");
 }
 
@@ -151,9 +154,10 @@ QString EvaluateCommand::formatRow(const EvaluationResult &result, const QString
         const PsiCoverage *p = result.coverage.find(psi);
         cells << (p && p->w ? QString::number(*p->w, 'f', 3) : QStringLiteral("n/a"));
     }
-    cells << QString::number(result.coverage.entropyPaper, 'f', 2);
+    cells << QString::number(result.coverage.entropyPaper, 'f', 2) << QString::number(result.coverage.entropyNormalised, 'f', 3);
     const QStringList names{QStringLiteral("LoS"), QStringLiteral("Init"), QStringLiteral("N"), QStringLiteral("W3"),
-                            QStringLiteral("W5"), QStringLiteral("W10"), QStringLiteral("W20"), QStringLiteral("Entropy")};
+                            QStringLiteral("W5"), QStringLiteral("W10"), QStringLiteral("W20"), QStringLiteral("Entropy"),
+                            QStringLiteral("Norm. entropy")};
     QString text;
     if (format == QLatin1String("csv")) {
         if (header)
@@ -165,7 +169,7 @@ QString EvaluateCommand::formatRow(const EvaluationResult &result, const QString
         text += cells.join(QStringLiteral(" & ")) + QStringLiteral(" \\\\\n");
     } else if (format == QLatin1String("md")) {
         if (header)
-            text += QStringLiteral("| ") + names.join(QStringLiteral(" | ")) + QStringLiteral(" |\n|---|---|---|---|---|---|---|---|\n");
+            text += QStringLiteral("| ") + names.join(QStringLiteral(" | ")) + QStringLiteral(" |\n|---|---|---|---|---|---|---|---|---|\n");
         text += QStringLiteral("| ") + cells.join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
     } else {
         throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(format));
@@ -175,7 +179,9 @@ QString EvaluateCommand::formatRow(const EvaluationResult &result, const QString
 
 void writeJsonFile(const QString &flag, const QString &path, const QJsonObject &object)
 {
-    writeFileAtomically(path, QJsonDocument(object).toJson(QJsonDocument::Indented), QStringLiteral("%1 %2: cannot write").arg(flag, path));
+    OutputSet outputs;
+    outputs.add(path, QJsonDocument(object).toJson(QJsonDocument::Indented), QStringLiteral("%1 %2: cannot write").arg(flag, path));
+    outputs.commit();
 }
 
 int EvaluateCommand::run(const QStringList &args)
@@ -232,7 +238,11 @@ int EvaluateCommand::run(const QStringList &args)
         if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
             throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
         const PolicySpec spec = policySpec(policyName, checkpoint, best, argmax);
-        const CellTable cells = CellTable::readJsonl(cellsPath);
+        QStringList notes;
+        const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
+        for (const QString &note : notes)
+            err << "patrol evaluate: notice: " << note << "\n";
+        err.flush();
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::optional<PolicyChoice> choice;
         try {
@@ -268,18 +278,28 @@ int EvaluateCommand::run(const QStringList &args)
             request.starts = readStarts(startsPath, scenario.agents, graph.nodeCount());
         const EvaluationResult result = EvaluationRunner::run(graph, request, *choice->policy);
 
-        out << formatRow(result, choice->losLabel, table, true);
+        // --json and --runs are committed together; "-" puts one of them on the standard output,
+        // and the table row then goes to the standard error.
+        OutputSet outputs;
         if (!jsonPath.isEmpty()) {
             QJsonObject o = result.toJson();
             o.insert(QStringLiteral("los_label"), choice->losLabel);
             o.insert(QStringLiteral("cells"), cellsPath);
-            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+            outputs.add(jsonPath, QJsonDocument(o).toJson(QJsonDocument::Indented), QStringLiteral("--json %1: cannot write").arg(jsonPath));
         }
         if (!runsPath.isEmpty()) {
             QJsonObject o = result.runsJson();
             o.insert(QStringLiteral("cells"), cellsPath);
-            writeJsonFile(QStringLiteral("--runs"), runsPath, o);
+            outputs.add(runsPath, QJsonDocument(o).toJson(QJsonDocument::Indented), QStringLiteral("--runs %1: cannot write").arg(runsPath));
         }
+        (outputs.writesStandardOutput() ? err : out) << formatRow(result, choice->losLabel, table, true);
+        if (request.episodeCount() != request.entropyEpisodes && result.coverage.entropyPaper != 0.0)
+            err << "patrol evaluate: note: Entropy is the paper's value, which divides by " << request.entropyEpisodes
+                << " episodes (model-spec 6.3) and is an entropy only for " << request.entropyEpisodes << " of them; with "
+                << request.episodeCount() << " episodes read Norm. entropy (route occurrences over the zone, divided by ln |C|: 0..1)\n";
+        out.flush();
+        err.flush();
+        outputs.commit();
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol evaluate: " << e.message() << "\n";

@@ -2,6 +2,7 @@
 
 #include "CellTable.h"
 #include "Feedback.h"
+#include "OutputSet.h"
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
 #include "grid/GridExport.h"
@@ -177,7 +178,7 @@ QString GridCommand::helpText()
         "  --keep-node-zero-edges  with --reference-cells: count edges towards node 0 too (switches\n"
         "                          off the reference's [QUIRK] of model-spec.md 1.6)\n"
         "\n"
-        "Outputs (each written through a temporary file and a rename):\n"
+        "Outputs (written to temporary files and renamed together: all or none):\n"
         "  --out FILE              the kept-cell table, cells.jsonl (required)\n"
         "  --gpkg FILE             a GeoPackage with the layers cells (squares) and edges, in the\n"
         "                          working CRS\n"
@@ -228,7 +229,6 @@ int GridCommand::run(const QStringList &arguments)
         return 2;
     }
 
-    QStringList written; // outputs written by this run, removed again on failure
     try {
         const QString outPath = values.value(QStringLiteral("--out"));
         if (outPath.isEmpty())
@@ -303,42 +303,35 @@ int GridCommand::run(const QStringList &arguments)
         }
         bar.finish();
 
-        // Outputs: the GeoPackage first (the likeliest to fail), the table last.
+        // The outputs are committed together: a failure or a kill leaves all of them as they were.
+        OutputSet outputs;
         const QString gpkg = values.value(QStringLiteral("--gpkg"));
-        if (!gpkg.isEmpty()) {
-            const bool existed = QFileInfo::exists(gpkg);
-            GridExport::writeGeoPackage(result, gpkg);
-            if (!existed)
-                written << gpkg;
-        }
+        if (!gpkg.isEmpty())
+            GridExport::writeGeoPackage(result, gpkg, outputs);
         const QString stats = values.value(QStringLiteral("--stats"));
-        if (!stats.isEmpty()) {
-            const bool existed = QFileInfo::exists(stats);
-            GridExport::writeStatistics(result, stats);
-            if (!existed)
-                written << stats;
-        }
-        result.cells.writeJsonl(outPath);
+        if (!stats.isEmpty())
+            outputs.add(stats, GridExport::statisticsJson(result), QStringLiteral("%1: cannot write the statistics").arg(stats));
+        outputs.add(outPath, result.cells.toJsonl(), QStringLiteral("%1: cannot write the cell table").arg(outPath));
+        out.flush();
+        outputs.commit();
 
+        // --stats - puts the statistics on the standard output; the summary then goes to stderr.
+        QTextStream &report = OutputSet::isStandardOutput(stats) ? err : out;
         for (const QString &w : result.warnings)
             err << "patrol grid: warning: " << w << "\n";
         if (!switches.contains(QStringLiteral("--quiet")))
-            printStatistics(out, result);
-        out << "wrote " << outPath << " (" << result.cells.size() << " cells)";
+            printStatistics(report, result);
+        report << "wrote " << outPath << " (" << result.cells.size() << " cells)";
         if (!gpkg.isEmpty())
-            out << ", " << gpkg;
+            report << ", " << gpkg;
         if (!stats.isEmpty())
-            out << ", " << stats;
-        out << "\n";
+            report << ", " << stats;
+        report << "\n";
         return 0;
     } catch (const PatrolError &e) {
-        for (const QString &w : written)
-            QFile::remove(w);
         err << "patrol grid: " << e.message() << "\n";
         return 1;
     } catch (const std::exception &e) {
-        for (const QString &w : written)
-            QFile::remove(w);
         err << "patrol grid: " << errorLine(e) << "\n";
         return 1;
     }

@@ -1,6 +1,7 @@
 #include "StudyCommand.h"
 
 #include "CellTable.h"
+#include "OutputSet.h"
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "env/PatrolGraph.h"
@@ -17,11 +18,6 @@
 namespace patrol::cli {
 
 namespace {
-
-void writeText(const QString &flag, const QString &path, const QByteArray &bytes)
-{
-    writeFileAtomically(path, bytes, QStringLiteral("%1 %2: cannot write").arg(flag, path));
-}
 
 // A trained run: its scenario (config.json) fixes N and L; the study runs it at that N only.
 StudyMethod trainedMethod(const QString &runDir)
@@ -59,7 +55,9 @@ QString StudyCommand::usage()
         "  --json out.json       the curves, knees and settings\n"
         "  --csv out.csv         one line per method, start and N\n"
         "  --table FILE          every point as a comparison table in the paper's layout (best in bold):\n"
-        "                        .md, .tex or .csv (with the per-episode spread)\n");
+        "                        .md, .tex or .csv (with the per-episode spread)\n"
+        "  The outputs are committed together; - names the standard output (--table -: Markdown),\n"
+        "  and the summary printed otherwise then goes to the standard error.\n");
 }
 
 int StudyCommand::run(const QStringList &args)
@@ -98,7 +96,8 @@ int StudyCommand::run(const QStringList &args)
                     starts.push_back(startModeFromName(name.trimmed(), a));
             } else if (a == QLatin1String("--table")) {
                 tablePath = EvaluateCommand::takeValue(args, k);
-                ComparisonTable::formatForPath(tablePath); // fail before the work
+                if (!OutputSet::isStandardOutput(tablePath))
+                    ComparisonTable::formatForPath(tablePath); // fail before the work
             } else if (a == QLatin1String("--los")) {
                 throw PatrolError(QStringLiteral("--los: the greedy always sees L = 6 and a trained run uses its own L"));
             } else if (EvaluateCommand::parseScenarioFlag(args, k, config.scenario)) {
@@ -127,7 +126,10 @@ int StudyCommand::run(const QStringList &args)
             config.scenario.start = start;
             config.validate();
         }
-        const CellTable cells = CellTable::readJsonl(cellsPath);
+        QStringList notes;
+        const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
+        for (const QString &note : notes)
+            err << "patrol study: notice: " << note << "\n";
         const PatrolGraph graph(cells, config.scenario.skipEdgesTowardNodeZero);
         std::vector<PatrolCountStudyResult> results;
         for (StartMode start : starts) {
@@ -146,8 +148,11 @@ int StudyCommand::run(const QStringList &args)
             for (const StudyCurve &c : result.curves)
                 if (c.points.empty())
                     err << "patrol study: warning: " << c.method << " has no point: its N is not among --agents\n";
-        out << QStringLiteral("Coverage against the number of patrols (%1, seed %2)\n").arg(QFileInfo(cellsPath).fileName()).arg(config.seed);
-        out << "| Method | Init | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|---|\n";
+        // An output named "-" takes the standard output; the table printed here then goes to stderr.
+        const bool standardOutputTaken = OutputSet::isStandardOutput(jsonPath) || OutputSet::isStandardOutput(csvPath) || OutputSet::isStandardOutput(tablePath);
+        QTextStream &report = standardOutputTaken ? err : out;
+        report << QStringLiteral("Coverage against the number of patrols (%1, seed %2)\n").arg(QFileInfo(cellsPath).fileName()).arg(config.seed);
+        report << "| Method | Init | N | Episodes | W3 | W5 | W10 | W20 | Entropy |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const PatrolCountStudyResult &result : results) {
             for (const StudyCurve &c : result.curves) {
                 for (const StudyPoint &p : c.points) {
@@ -159,40 +164,45 @@ int StudyCommand::run(const QStringList &args)
                         cellsText << v;
                     }
                     cellsText << QString::number(p.entropy, 'f', 2);
-                    out << "| " << cellsText.join(QStringLiteral(" | ")) << " |\n";
+                    report << "| " << cellsText.join(QStringLiteral(" | ")) << " |\n";
                 }
             }
         }
-        out << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1]);\n"
+        report << "* knee: the point farthest above the chord from the first to the last N (axes scaled to [0, 1]);\n"
                "  in brackets its distance y' - x' (near 0: a weak knee, the curve is almost straight)\n";
         for (const PatrolCountStudyResult &result : results) {
             for (const StudyCurve &c : result.curves) {
                 QStringList knees;
                 for (int k = 0; k < 4; ++k)
                     knees << QStringLiteral("W%1 %2").arg(CoverageMetrics::kPsi[k]).arg(c.knee[k] ? QStringLiteral("N = %1 (%2)").arg(*c.knee[k]).arg(c.kneeDistance[k], 0, 'f', 2) : QStringLiteral("none"));
-                out << QStringLiteral("knee  %1, %2 start: %3\n").arg(c.method, startModeName(result.config.scenario.start), knees.join(QStringLiteral(", ")));
+                report << QStringLiteral("knee  %1, %2 start: %3\n").arg(c.method, startModeName(result.config.scenario.start), knees.join(QStringLiteral(", ")));
             }
         }
+        OutputSet outputs;
         if (!jsonPath.isEmpty()) {
             QJsonArray studies;
             for (const PatrolCountStudyResult &result : results)
                 studies.append(result.toJson());
             const QJsonObject o{{QStringLiteral("cells"), cellsPath}, {QStringLiteral("studies"), studies}};
-            writeText(QStringLiteral("--json"), jsonPath, QJsonDocument(o).toJson(QJsonDocument::Indented));
+            outputs.add(jsonPath, QJsonDocument(o).toJson(QJsonDocument::Indented), QStringLiteral("--json %1: cannot write").arg(jsonPath));
         }
         if (!csvPath.isEmpty()) {
             QString csv;
             for (size_t r = 0; r < results.size(); ++r)
                 csv += results[r].toCsv(r == 0);
-            writeText(QStringLiteral("--csv"), csvPath, csv.toUtf8());
+            outputs.add(csvPath, csv.toUtf8(), QStringLiteral("--csv %1: cannot write").arg(csvPath));
         }
         if (!tablePath.isEmpty()) {
             ComparisonTable table;
             for (const PatrolCountStudyResult &result : results)
                 result.appendTo(table);
             table.sortPaperOrder();
-            table.write(tablePath, ComparisonTable::formatForPath(tablePath));
+            const auto format = OutputSet::isStandardOutput(tablePath) ? ComparisonTable::Format::Markdown : ComparisonTable::formatForPath(tablePath);
+            outputs.add(tablePath, table.text(format).toUtf8(), QStringLiteral("--table %1: cannot write the comparison table").arg(tablePath));
         }
+        out.flush();
+        err.flush();
+        outputs.commit();
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol study: " << e.message() << "\n";

@@ -157,7 +157,10 @@ int TraceCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--actions: the action file is required"));
         if (outPath.isEmpty())
             throw PatrolError(QStringLiteral("--out: the output file is required"));
-        const CellTable cells = CellTable::readJsonl(cellsPath);
+        QStringList notes;
+        const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
+        for (const QString &note : notes)
+            err << "patrol trace: notice: " << note << "\n";
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::vector<int> starts;
         if (!startsText.isEmpty()) {
@@ -179,7 +182,7 @@ int TraceCommand::run(const QStringList &args)
         doc.insert(QStringLiteral("cells"), cellsPath);
         doc.insert(QStringLiteral("cases"), QJsonArray{c});
         writeJsonFile(QStringLiteral("--out"), outPath, doc);
-        out << "wrote " << actions.size() << " steps of " << scenario.agents << " agents to " << outPath << "\n";
+        (outPath == QLatin1String("-") ? err : out) << "wrote " << actions.size() << " steps of " << scenario.agents << " agents to " << outPath << "\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol trace: " << e.message() << "\n";

@@ -238,6 +238,10 @@ int TrainCommand::run(const QStringList &arguments)
         auto settings = parseSettings(arguments, true);
         tuneForTraining(settings.intraOpThreads());
         Trainer trainer(settings);
+        if (!trainer.resumeNotice().isEmpty()) {
+            err << "patrol train: notice: " << trainer.resumeNotice() << "\n";
+            err.flush();
+        }
         const auto &s = trainer.settings();
         const bool tty = isatty(fileno(stdout));
         out << "patrol train: " << toString(s.learn.algorithm) << " preset " << s.learn.preset << ", N=" << s.scenario.agents

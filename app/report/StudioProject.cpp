@@ -186,6 +186,9 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
     p.scenario.cellSize = rsc.number(sc, "cell_size", p.scenario.cellSize);
     p.scenario.steps = static_cast<int>(rsc.number(sc, "steps", p.scenario.steps));
     p.scenario.snapDistance = rsc.number(sc, "snap_distance", p.scenario.snapDistance);
+    // The studio's spin boxes would clamp a bad value silently; the project is refused instead.
+    const auto label = [&](const char *field) { return QStringLiteral("project file %1: field \"scenario.%2\" is").arg(file, QLatin1String(field)); };
+    p.scenario.validate(label("cell_size"), label("steps"), label("snap_distance"));
     const QJsonObject f = read.object(object, "filter");
     const Reader rf = read.in(QStringLiteral("filter"));
     for (const QJsonValue &t : rf.array(f, "types"))

@@ -45,6 +45,7 @@
 #include <QUndoView>
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 namespace patrol::studio {
@@ -115,7 +116,12 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
             // Let the layout settle and the map paint once, then save the window and quit.
             QTimer::singleShot(300, this, &MainWindow::saveScreenshotWhenRendered);
         });
-        connect(this, &MainWindow::errorReported, this, [] { QTimer::singleShot(0, [] { QCoreApplication::exit(1); }); });
+        // Nobody sees the window: the error goes to stderr, and the exit status says it failed.
+        connect(this, &MainWindow::errorReported, this, [](const QString &message) {
+            std::fprintf(stderr, "patrol-studio: %s\n", message.toLocal8Bit().constData());
+            std::fflush(stderr);
+            QTimer::singleShot(0, [] { QCoreApplication::exit(1); });
+        });
     }
     m_autosaveTimer = new QTimer(this);
     // Tests set their own interval; otherwise the one of the preferences.
@@ -220,15 +226,18 @@ void MainWindow::connectSession()
             return QFileDialog::getOpenFileName(this, tr("Locate the %1 file %2").arg(role, QFileInfo(path).fileName()),
                                                 QFileInfo(m_session->projectPath()).absolutePath());
         });
-    s->setRecoveryPrompt([this](const QString &path, const QString &side) {
-        if (m_options.recovery != StudioOptions::Recovery::Ask)
-            return m_options.recovery == StudioOptions::Recovery::Always;
-        return QMessageBox::question(this, tr("Recover Project"),
-                                     tr("PatrolStudio did not close normally while “%1” had unsaved changes.\n"
-                                        "Recover them from the autosave of %2?")
-                                         .arg(QFileInfo(path).fileName(), QLocale().toString(QFileInfo(side).lastModified(), QLocale::ShortFormat)))
-               == QMessageBox::Yes;
-    });
+    // Nobody to ask (--screenshot): no prompt, so the saved project opens and the autosave stays
+    // for the next start that can ask.
+    if (m_options.showDialogs || m_options.recovery != StudioOptions::Recovery::Ask)
+        s->setRecoveryPrompt([this](const QString &path, const QString &side) {
+            if (m_options.recovery != StudioOptions::Recovery::Ask)
+                return m_options.recovery == StudioOptions::Recovery::Always;
+            return QMessageBox::question(this, tr("Recover Project"),
+                                         tr("PatrolStudio did not close normally while “%1” had unsaved changes.\n"
+                                            "Recover them from the autosave of %2?")
+                                             .arg(QFileInfo(path).fileName(), QLocale().toString(QFileInfo(side).lastModified(), QLocale::ShortFormat)))
+                   == QMessageBox::Yes;
+        });
 }
 
 void MainWindow::connectDocks()
@@ -519,6 +528,8 @@ void MainWindow::saveScreenshotWhenRendered()
         return;
     }
     const bool saved = grab().save(m_options.screenshotPath);
+    if (!saved)
+        std::fprintf(stderr, "patrol-studio: --screenshot %s: the image cannot be written\n", m_options.screenshotPath.toLocal8Bit().constData());
     QCoreApplication::exit(saved ? 0 : 1);
 }
 

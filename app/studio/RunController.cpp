@@ -59,6 +59,7 @@ bool RunController::start(TrainerSettings settings)
     settings.runDir = dir;
     settings.cellsPath = QDir(dir).filePath(QStringLiteral("cells.jsonl"));
     settings.resume = false;
+    settings.folderLabel = QStringLiteral("run folder"); // the studio has no --out
     try {
         if (!QDir().mkpath(dir))
             throw PatrolError(QStringLiteral("run folder %1: cannot be created").arg(dir));
@@ -108,6 +109,7 @@ bool RunController::resume(const QString &runDir)
     s.runDir = run.runDir;
     s.cellsPath = QDir(run.runDir).filePath(QStringLiteral("cells.jsonl"));
     s.resume = true;
+    s.folderLabel = QStringLiteral("run folder");
     m_runDir = run.runDir;
     m_viewedRun.clear();
     Q_EMIT runResumed(run);

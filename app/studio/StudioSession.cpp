@@ -125,8 +125,8 @@ bool StudioSession::openProject(const QString &path)
     // An autosave newer than the file means the studio did not close normally: offer it.
     const QString side = path + QStringLiteral(".autosave");
     bool recovered = false;
-    if (QFileInfo::exists(side) && QFileInfo(side).lastModified() >= QFileInfo(path).lastModified()) {
-        if (m_recoveryPrompt && m_recoveryPrompt(path, side)) {
+    if (m_recoveryPrompt && QFileInfo::exists(side) && QFileInfo(side).lastModified() >= QFileInfo(path).lastModified()) {
+        if (m_recoveryPrompt(path, side)) {
             try {
                 project = StudioProject::load(side);
                 recovered = true;

@@ -32,12 +32,7 @@ const QCPScatterStyle::ScatterShape kShapes[]{QCPScatterStyle::ssTriangle, QCPSc
 // sha256 of the table as cells.jsonl holds it (config.json's cells.sha256 of a run trained on it).
 QString cellsSha256(const CellTable &cells)
 {
-    QCryptographicHash h(QCryptographicHash::Sha256);
-    for (const GridCell &c : cells.cells()) {
-        h.addData(CellTable::toJsonLine(c));
-        h.addData(QByteArrayView("\n"));
-    }
-    return QString::fromLatin1(h.result().toHex());
+    return QString::fromLatin1(QCryptographicHash::hash(cells.bodyJsonl(), QCryptographicHash::Sha256).toHex());
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "GdalSupport.h"
 #include "PatrolError.h"
 
+#include <QFile>
 #include <QFileInfo>
 
 #include <ogr_api.h>
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 
@@ -314,7 +316,27 @@ struct LoadedStreets
     std::vector<StreetFeature> features;
     std::vector<Segment> segments; // feature by feature, in layer order (rule h)
     OGREnvelope extent;
+    int skipped = 0;               // features without a line geometry
+    QString skippedWarning;        // says how many and why, empty when none
 };
+
+struct LoadedCrimes
+{
+    std::vector<CrimeRecord> records;
+    int skipped = 0;   // features without a point geometry
+    QStringList warnings;
+};
+
+// "3 features have no geometry, 2 are GeometryCollection" (counts by reason, first type named).
+QString skippedText(int noGeometry, int otherType, const QString &firstOtherType)
+{
+    QStringList parts;
+    if (noGeometry > 0)
+        parts << QStringLiteral("%1 have no geometry (null or empty)").arg(noGeometry);
+    if (otherType > 0)
+        parts << QStringLiteral("%1 have another geometry type (first: %2)").arg(otherType).arg(firstOtherType);
+    return parts.join(QStringLiteral(", "));
+}
 
 void appendLine(const OGRLineString &line, OGRCoordinateTransformation &ct, StreetFeature &feature, const QString &what)
 {
@@ -393,6 +415,7 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     LoadedStreets out;
     const GIntBig total = osm ? -1 : layer->GetFeatureCount(FALSE);
     QString otherType;
+    int noGeometry = 0, otherGeometry = 0;
     gdal::ErrorCapture errors;
     const auto nextFeature = [&]() -> OGRFeatureUniquePtr {
         if (!osm)
@@ -420,11 +443,14 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
         if ((read & 255) == 0)
             progress.report(total > 0 ? static_cast<double>(read) / static_cast<double>(total) : 0.5);
         const OGRGeometry *g = feature->GetGeometryRef();
-        if (!g || g->IsEmpty())
+        if (!g || g->IsEmpty()) {
+            ++noGeometry;
             continue;
+        }
         if (!isLine(g->getGeometryType())) {
             if (otherType.isEmpty())
                 otherType = QString::fromUtf8(OGRGeometryTypeToName(g->getGeometryType()));
+            ++otherGeometry;
             continue;
         }
         StreetFeature street;
@@ -453,6 +479,13 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     if (out.features.empty())
         throw PatrolError(QStringLiteral("%1: the layer has no line features (expected LineString or MultiLineString streets%2)")
                               .arg(what, otherType.isEmpty() ? QString() : QStringLiteral(", found %1").arg(otherType)));
+    out.skipped = noGeometry + otherGeometry;
+    if (out.skipped > 0)
+        out.skippedWarning = QStringLiteral("%1: %2 of %3 features were skipped: %4 (only LineString and MultiLineString are streets)")
+                                 .arg(what)
+                                 .arg(out.skipped)
+                                 .arg(read)
+                                 .arg(skippedText(noGeometry, otherGeometry, otherType));
     return out;
 }
 
@@ -493,8 +526,23 @@ QString fieldText(const OGRFeature &feature, int field)
     return QString::fromUtf8(feature.GetFieldAsString(field));
 }
 
-std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialReference &working, Progress &progress)
+// Physical non-empty lines of a text file after its header line: the rows a CSV should hold when
+// no quoted field spans lines.
+long long csvDataLines(const QString &path)
 {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return -1;
+    long long lines = 0;
+    while (!file.atEnd())
+        if (!file.readLine().trimmed().isEmpty())
+            ++lines;
+    return std::max(0LL, lines - 1);
+}
+
+LoadedCrimes loadCrimes(const CrimeSource &source, const OGRSpatialReference &working, Progress &progress)
+{
+    LoadedCrimes loaded;
     const bool csv = isCsv(source.path);
     QString xColumn = source.xColumn;
     QString yColumn = source.yColumn;
@@ -527,11 +575,15 @@ std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialR
         const int xField = findField(defn, {xColumn});
         const int yField = findField(defn, {yColumn});
         gdal::ErrorCapture errors;
-        long long row = 0;
+        long long row = 0, firstMultiLineRow = 0;
+        const int fieldCount = defn.GetFieldCount();
         for (auto &feature : *first) {
             ++row;
             if ((row & 1023) == 0)
                 progress.report(0.0);
+            for (int f = 0; f < fieldCount && firstMultiLineRow == 0; ++f)
+                if (std::strchr(feature->GetFieldAsString(f), '\n'))
+                    firstMultiLineRow = row;
             for (const auto &[field, column, flag] : {std::tuple{xField, xColumn, "--crimes-x"}, std::tuple{yField, yColumn, "--crimes-y"}}) {
                 const QString value = QString::fromUtf8(feature->GetFieldAsString(field)).trimmed();
                 bool ok = false;
@@ -543,6 +595,17 @@ std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialR
         }
         if (errors.hasFailure())
             throw PatrolError(QStringLiteral("crimes file %1: reading failed: %2").arg(source.path, errors.firstFailure()));
+        // A quote that is never closed swallows the lines after it into one field: the rows are
+        // gone without an error from the CSV driver.
+        const long long lines = csvDataLines(source.path);
+        if (lines > row)
+            loaded.warnings << QStringLiteral("crimes file %1: %2 data lines but only %3 rows were read; %4 lines were joined into quoted fields%5 "
+                                              "(an unbalanced quote?)")
+                                   .arg(source.path)
+                                   .arg(lines)
+                                   .arg(row)
+                                   .arg(lines - row)
+                                   .arg(firstMultiLineRow > 0 ? QStringLiteral(" starting at row %1").arg(firstMultiLineRow) : QString());
         options << QStringLiteral("X_POSSIBLE_NAMES=%1").arg(xColumn) << QStringLiteral("Y_POSSIBLE_NAMES=%1").arg(yColumn)
                 << QStringLiteral("KEEP_GEOM_COLUMNS=YES") << QStringLiteral("AUTODETECT_TYPE=NO");
     }
@@ -575,10 +638,11 @@ std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialR
         ? findField(defn, kDateNames)
         : requireField(defn, source.dateField, QStringLiteral("crimes"), source.path, QStringLiteral("date field"));
 
-    std::vector<CrimeRecord> crimes;
+    std::vector<CrimeRecord> &crimes = loaded.records;
     std::vector<double> xs, ys;
     std::vector<long long> rowOf; // data row (1-based) of each point, for messages
     QString otherType;
+    int noGeometry = 0, otherGeometry = 0;
     const GIntBig total = layer->GetFeatureCount(FALSE);
     gdal::ErrorCapture errors;
     layer->ResetReading();
@@ -594,11 +658,14 @@ std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialR
         if ((row & 255) == 0)
             progress.report(total > 0 ? static_cast<double>(row) / static_cast<double>(total) : 0.5);
         const OGRGeometry *g = feature->GetGeometryRef();
-        if (!g || g->IsEmpty())
+        if (!g || g->IsEmpty()) {
+            ++noGeometry;
             continue;
+        }
         if (!isPoint(g->getGeometryType())) {
             if (otherType.isEmpty())
                 otherType = QString::fromUtf8(OGRGeometryTypeToName(g->getGeometryType()));
+            ++otherGeometry;
             continue;
         }
         const QString type = fieldText(*feature, typeField);
@@ -637,7 +704,14 @@ std::vector<CrimeRecord> loadCrimes(const CrimeSource &source, const OGRSpatialR
                                   .arg(what).arg(rowOf[i]));
         crimes[i].position = QPointF(xs[i], ys[i]);
     }
-    return crimes;
+    loaded.skipped = noGeometry + otherGeometry;
+    if (loaded.skipped > 0)
+        loaded.warnings << QStringLiteral("%1: %2 of %3 features were skipped: %4 (only Point and MultiPoint are crimes)")
+                               .arg(what)
+                               .arg(loaded.skipped)
+                               .arg(row)
+                               .arg(skippedText(noGeometry, otherGeometry, otherType));
+    return loaded;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -829,19 +903,6 @@ double median(std::vector<double> values)
     return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2.0;
 }
 
-void checkParameters(const GridParameters &p)
-{
-    if (!(p.cellSize > 0.0))
-        throw PatrolError(QStringLiteral("--cell %1: the cell size must be positive (expected 5 to 1000 m)").arg(p.cellSize));
-    if (p.cellSize < 5.0)
-        throw PatrolError(QStringLiteral("--cell %1: the cell size is absurdly small (expected 5 to 1000 m)").arg(p.cellSize));
-    if (p.cellSize > 1000.0)
-        throw PatrolError(QStringLiteral("--cell %1: the cell size is absurdly large (expected 5 to 1000 m)").arg(p.cellSize));
-    if (p.steps <= 0)
-        throw PatrolError(QStringLiteral("--steps %1: the shift length must be a positive number of steps").arg(p.steps));
-    if (!(p.snapDistance >= 0.0) || !std::isfinite(p.snapDistance))
-        throw PatrolError(QStringLiteral("--snap %1: the snap distance must be 0 (no snapping) or a positive distance in metres").arg(p.snapDistance));
-}
 
 } // namespace
 
@@ -861,11 +922,17 @@ GridBuildResult GridBuilder::loadData(const GridRequest &request, Feedback *feed
     LoadedStreets streets = loadStreets(request.streets, *working, progress);
     result.statistics.streetFeatures = static_cast<int>(streets.features.size());
     result.statistics.streetSegments = static_cast<int>(streets.segments.size());
+    result.statistics.streetFeaturesSkipped = streets.skipped;
+    if (!streets.skippedWarning.isEmpty())
+        result.warnings << streets.skippedWarning;
     result.streets = std::move(streets.features);
     if (!request.crimes.path.isEmpty()) {
         progress.stage(60, 100);
-        result.crimes = loadCrimes(request.crimes, *working, progress);
+        LoadedCrimes loaded = loadCrimes(request.crimes, *working, progress);
+        result.crimes = std::move(loaded.records);
         result.statistics.crimePoints = static_cast<int>(result.crimes.size());
+        result.statistics.crimeFeaturesSkipped = loaded.skipped;
+        result.warnings << loaded.warnings;
     }
     if (feedback)
         feedback->setProgress(100.0);
@@ -877,7 +944,7 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     gdal::ensureRegistered();
     Progress progress(feedback);
     const GridParameters &params = request.parameters;
-    checkParameters(params);
+    params.validate();
     request.filter.validate(QStringLiteral("crimes"));
     const double s = params.cellSize;
 
@@ -914,6 +981,9 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     LoadedStreets streets = loadStreets(request.streets, *working, progress);
     stats.streetFeatures = static_cast<int>(streets.features.size());
     stats.streetSegments = static_cast<int>(streets.segments.size());
+    stats.streetFeaturesSkipped = streets.skipped;
+    if (!streets.skippedWarning.isEmpty())
+        result.warnings << streets.skippedWarning;
     OGREnvelope zoneEnvelope;
     polygon->getEnvelope(&zoneEnvelope);
     if (!zoneEnvelope.Intersects(streets.extent))
@@ -925,7 +995,10 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
                               .arg(stats.workingCrs));
 
     progress.stage(30, 45);
-    std::vector<CrimeRecord> crimes = loadCrimes(request.crimes, *working, progress);
+    LoadedCrimes loadedCrimes = loadCrimes(request.crimes, *working, progress);
+    std::vector<CrimeRecord> crimes = std::move(loadedCrimes.records);
+    stats.crimeFeaturesSkipped = loadedCrimes.skipped;
+    result.warnings << loadedCrimes.warnings;
 
     // Rules d, e.
     progress.stage(45, 65);

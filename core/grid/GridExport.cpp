@@ -13,7 +13,7 @@
 #include <cerrno>
 
 
-#include "PartialFile.h"
+#include "OutputSet.h"
 
 namespace patrol {
 
@@ -94,33 +94,42 @@ void writeLayers(GDALDataset &dataset, const GridBuildResult &result, const QStr
 
 void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &path)
 {
+    OutputSet outputs;
+    writeGeoPackage(result, path, outputs);
+    outputs.commit();
+}
+
+void GridExport::writeGeoPackage(const GridBuildResult &result, const QString &path, OutputSet &outputs)
+{
     gdal::ensureRegistered();
     const QFileInfo target(path);
     if (!target.absoluteDir().exists())
         throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: the folder %2 does not exist").arg(path, target.absolutePath()));
-    PartialFile temporary(target.absoluteFilePath(), QStringLiteral("gpkg"));
     GDALDriver *driver = GetGDALDriverManager()->GetDriverByName("GPKG");
     if (!driver)
         throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: GDAL has no GPKG driver").arg(path));
-    {
-        gdal::ErrorCapture errors;
-        GDALDatasetUniquePtr dataset(driver->Create(temporary.path().toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
-        if (!dataset)
-            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
-        writeLayers(*dataset, result, path);
-        dataset.reset(); // closes and flushes the file
-        if (errors.hasFailure())
-            throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
-    }
-    temporary.commit(QStringLiteral("%1: cannot write the GeoPackage").arg(path));
+    const QString temporary = outputs.addWrittenByName(path, QStringLiteral("gpkg"), QStringLiteral("%1: cannot write the GeoPackage").arg(path));
+    gdal::ErrorCapture errors;
+    GDALDatasetUniquePtr dataset(driver->Create(temporary.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+    if (!dataset)
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
+    writeLayers(*dataset, result, path);
+    dataset.reset(); // closes and flushes the file
+    if (errors.hasFailure())
+        throw PatrolError(QStringLiteral("%1: cannot write the GeoPackage: %2").arg(path, gdalReason(path, errors.firstFailure())));
 }
 
-void GridExport::writeStatistics(const GridBuildResult &result, const QString &path)
+QByteArray GridExport::statisticsJson(const GridBuildResult &result)
 {
     QJsonObject object = result.statistics.toJson();
     object.insert(QStringLiteral("cell_size_m"), result.cellSize);
     object.insert(QStringLiteral("warnings"), QJsonArray::fromStringList(result.warnings));
-    writeFileAtomically(path, QJsonDocument(object).toJson(QJsonDocument::Indented), QStringLiteral("%1: cannot write the statistics").arg(path));
+    return QJsonDocument(object).toJson(QJsonDocument::Indented);
+}
+
+void GridExport::writeStatistics(const GridBuildResult &result, const QString &path)
+{
+    writeFileAtomically(path, statisticsJson(result), QStringLiteral("%1: cannot write the statistics").arg(path));
 }
 
 } // namespace patrol

@@ -1,5 +1,9 @@
 #include "GridRequest.h"
 
+#include "PatrolError.h"
+
+#include <cmath>
+
 namespace patrol {
 
 namespace {
@@ -70,6 +74,20 @@ GridRequest GridRequest::fromJson(const QJsonObject &object)
     r.zone.crs = text(z, "crs");
     r.parameters = GridParameters::fromJson(object.value(QLatin1String("parameters")).toObject());
     return r;
+}
+
+void GridParameters::validate(const QString &cellLabel, const QString &stepsLabel, const QString &snapLabel) const
+{
+    if (!(cellSize > 0.0))
+        throw PatrolError(QStringLiteral("%1 %2: the cell size must be positive (expected 5 to 1000 m)").arg(cellLabel).arg(cellSize));
+    if (cellSize < 5.0)
+        throw PatrolError(QStringLiteral("%1 %2: the cell size is absurdly small (expected 5 to 1000 m)").arg(cellLabel).arg(cellSize));
+    if (cellSize > 1000.0)
+        throw PatrolError(QStringLiteral("%1 %2: the cell size is absurdly large (expected 5 to 1000 m)").arg(cellLabel).arg(cellSize));
+    if (steps <= 0)
+        throw PatrolError(QStringLiteral("%1 %2: the shift length must be a positive number of steps").arg(stepsLabel).arg(steps));
+    if (!(snapDistance >= 0.0) || !std::isfinite(snapDistance))
+        throw PatrolError(QStringLiteral("%1 %2: the snap distance must be 0 (no snapping) or a positive distance in metres").arg(snapLabel).arg(snapDistance));
 }
 
 } // namespace patrol

@@ -50,6 +50,11 @@ struct GridParameters
 
     QJsonObject toJson() const;
     static GridParameters fromJson(const QJsonObject &object);
+    // The one check of the three values, wherever they come from (the CLI, a project file, the
+    // studio): throws PatrolError "<label> <value>: <what is expected>", the label naming where
+    // each value came from ("--cell", or "project file p.json: field \"scenario.cell_size\"").
+    void validate(const QString &cellLabel = QStringLiteral("--cell"), const QString &stepsLabel = QStringLiteral("--steps"),
+                  const QString &snapLabel = QStringLiteral("--snap")) const;
 };
 
 struct GridRequest

@@ -30,6 +30,8 @@ QJsonObject GridStatistics::toJson() const
         {QStringLiteral("max_snap_distance_m"), maxSnapDistance},
         {QStringLiteral("street_features"), streetFeatures},
         {QStringLiteral("street_segments"), streetSegments},
+        {QStringLiteral("street_features_skipped"), streetFeaturesSkipped},
+        {QStringLiteral("crime_features_skipped"), crimeFeaturesSkipped},
     };
 }
 
@@ -65,6 +67,8 @@ GridStatistics GridStatistics::fromJson(const QJsonObject &o)
     s.maxSnapDistance = d("max_snap_distance_m", 0.0);
     s.streetFeatures = i("street_features", 0);
     s.streetSegments = i("street_segments", 0);
+    s.streetFeaturesSkipped = i("street_features_skipped", 0);
+    s.crimeFeaturesSkipped = i("crime_features_skipped", 0);
     return s;
 }
 

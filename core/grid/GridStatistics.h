@@ -30,6 +30,8 @@ struct GridStatistics
     double maxSnapDistance = 0.0;
     int streetFeatures = 0;       // line features read (after the OSM highway filter)
     int streetSegments = 0;
+    int streetFeaturesSkipped = 0; // no geometry, empty, or not a line (points, collections, ...)
+    int crimeFeaturesSkipped = 0;  // no geometry, empty, or not a point
 
     QJsonObject toJson() const;
     static GridStatistics fromJson(const QJsonObject &object);

@@ -103,6 +103,7 @@ QString RunFolder::timingPath() const { return file("timing.jsonl"); }
 QString RunFolder::statusPath() const { return file("status.json"); }
 QString RunFolder::checkpointPath() const { return file("checkpoint.pt"); }
 QString RunFolder::bestCheckpointPath() const { return file("best.pt"); }
+QString RunFolder::previousCheckpointPath() const { return file("checkpoint.previous.pt"); }
 
 void RunFolder::writeConfig(const QJsonObject &config, const QString &context) const
 {
@@ -219,24 +220,24 @@ QString RunFolderLock::lockPath(const QString &dir)
     return QDir(dir).filePath(QStringLiteral(".patrol-train.lock"));
 }
 
-std::shared_ptr<RunFolderLock> RunFolderLock::acquire(const QString &dir)
+std::shared_ptr<RunFolderLock> RunFolderLock::acquire(const QString &dir, const QString &label)
 {
     const QString path = lockPath(dir);
     const QByteArray native = QFile::encodeName(path);
     // O_NOFOLLOW: a symlink planted as the lock would make us truncate whatever it points at.
     const int fd = ::open(native.constData(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (fd < 0)
-        throw PatrolError(QStringLiteral("--out %1: cannot open the lock file %2 (%3)").arg(dir, path, QString::fromLocal8Bit(std::strerror(errno))));
+        throw PatrolError(QStringLiteral("%1 %2: cannot open the lock file %3 (%4)").arg(label, dir, path, QString::fromLocal8Bit(std::strerror(errno))));
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
         const int error = errno;
         char buffer[32] = {};
         const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
         ::close(fd);
         if (error != EWOULDBLOCK)
-            throw PatrolError(QStringLiteral("--out %1: cannot lock %2 (%3)").arg(dir, path, QString::fromLocal8Bit(std::strerror(error))));
+            throw PatrolError(QStringLiteral("%1 %2: cannot lock %3 (%4)").arg(label, dir, path, QString::fromLocal8Bit(std::strerror(error))));
         const QByteArray pid = QByteArray(buffer, n > 0 ? int(n) : 0).trimmed();
-        throw PatrolError(QStringLiteral("--out %1: the run folder is in use by another training (pid %2, lock %3): wait for it to end, or use another folder")
-                              .arg(dir, pid.isEmpty() ? QStringLiteral("unknown") : QString::fromLatin1(pid), path));
+        throw PatrolError(QStringLiteral("%1 %2: the run folder is in use by another training (pid %3, lock %4): wait for it to end, or use another folder")
+                              .arg(label, dir, pid.isEmpty() ? QStringLiteral("unknown") : QString::fromLatin1(pid), path));
     }
     const QByteArray pid = QByteArray::number(QCoreApplication::applicationPid()) + '\n';
     if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.constData(), size_t(pid.size()), 0) != pid.size()) {

@@ -32,6 +32,8 @@ public:
     QString statusPath() const;
     QString checkpointPath() const;
     QString bestCheckpointPath() const;
+    // checkpoint.pt as it was before the last checkpoint write: --resume's fallback.
+    QString previousCheckpointPath() const;
 
     // config.json through QSaveFile; throws PatrolError naming `context` (the flag) and the folder.
     void writeConfig(const QJsonObject &config, const QString &context) const;
@@ -84,7 +86,8 @@ class RunFolderLock
 public:
     // Creates the lock file if needed. Throws PatrolError naming the folder and the holder's pid
     // when another holder (another process, or another lock of this one) has it.
-    static std::shared_ptr<RunFolderLock> acquire(const QString &dir);
+    // `label` starts the errors: "--out" (patrol train) or "run folder" (the studio).
+    static std::shared_ptr<RunFolderLock> acquire(const QString &dir, const QString &label = QStringLiteral("--out"));
     ~RunFolderLock();
     RunFolderLock(const RunFolderLock &) = delete;
     RunFolderLock &operator=(const RunFolderLock &) = delete;

@@ -1,5 +1,6 @@
 #include "Trainer.h"
 
+#include "CellTable.h"
 #include "Checkpoint.h"
 #include "Feedback.h"
 #include "Gae.h"
@@ -14,7 +15,7 @@
 #include "TrainedPolicy.h"
 #include "env/PatrolGraph.h"
 
-#include <QCryptographicHash>
+#include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -27,6 +28,7 @@
 #include <torch/version.h>
 
 #include <malloc.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <future>
@@ -80,14 +82,58 @@ void rngFromString(std::mt19937_64 &rng, const QString &text)
 }
 
 
-QByteArray sha256OfFile(const QString &path)
+// The checkpoint to resume: checkpoint.pt, or when it is missing or damaged the one before it, then
+// best.pt (a full checkpoint too). `notice` says why the first was passed over.
+QString resumableCheckpoint(const RunFolder &folder, QString &notice)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw PatrolError(QStringLiteral("--cells %1: cannot read the file").arg(path));
-    QCryptographicHash h(QCryptographicHash::Sha256);
-    h.addData(&f);
-    return h.result().toHex();
+    QStringList refused;
+    for (const QString &path : {folder.checkpointPath(), folder.previousCheckpointPath(), folder.bestCheckpointPath()}) {
+        if (!QFileInfo::exists(path))
+            continue;
+        try {
+            Checkpoint::readState(path);
+            if (!refused.isEmpty() || path != folder.checkpointPath())
+                notice = QStringLiteral("%1; resuming from %2").arg(refused.isEmpty() ? QStringLiteral("%1: missing").arg(folder.checkpointPath()) : refused.join(QStringLiteral("; ")), path);
+            return path;
+        } catch (const PatrolError &e) {
+            refused << e.message();
+        }
+    }
+    if (refused.isEmpty())
+        throw PatrolError(QStringLiteral("--resume %1: no checkpoint.pt in the run folder").arg(folder.path()));
+    throw PatrolError(QStringLiteral("--resume %1: no usable checkpoint: %2").arg(folder.path(), refused.join(QStringLiteral("; "))));
+}
+
+// config.json and the checkpoint describe the same run: two trainings that once wrote one folder
+// (or a hand edit) would otherwise resume a mixture.
+void checkConfigMatches(const RunFolder &folder, const CheckpointState &state, const QString &checkpoint)
+{
+    if (!QFileInfo::exists(folder.configPath()))
+        throw PatrolError(QStringLiteral("--resume %1: config.json is missing").arg(folder.path()));
+    const QJsonObject config = folder.readConfig();
+    const auto mismatch = [&](const QString &field, const QString &inConfig, const QString &inCheckpoint) {
+        if (inConfig != inCheckpoint)
+            throw PatrolError(QStringLiteral("%1: field \"%2\" is %3 but %4 has %5 (two runs wrote this folder?)")
+                                  .arg(folder.configPath(), field, inConfig.isEmpty() ? QStringLiteral("missing") : inConfig, checkpoint, inCheckpoint));
+    };
+    mismatch(QStringLiteral("seed"), config.value(QLatin1String("seed")).toString(), QString::number(state.seed));
+    mismatch(QStringLiteral("preset"), config.value(QLatin1String("preset")).toString(), state.learn.preset);
+    mismatch(QStringLiteral("cells.sha256"), config.value(QLatin1String("cells")).toObject().value(QLatin1String("sha256")).toString(),
+             state.extra.value(QStringLiteral("cells_sha256")).toString());
+}
+
+// checkpoint.pt becomes checkpoint.previous.pt (a hard link renamed into place: atomic, no copy)
+// just before a new one replaces it.
+void keepPreviousCheckpoint(const RunFolder &folder)
+{
+    const QByteArray current = folder.checkpointPath().toLocal8Bit();
+    if (!QFileInfo(folder.checkpointPath()).isFile())
+        return;
+    const QByteArray previous = folder.previousCheckpointPath().toLocal8Bit();
+    const QByteArray temporary = previous + '.' + QByteArray::number(QCoreApplication::applicationPid()) + ".tmp";
+    ::unlink(temporary.constData());
+    if (::link(current.constData(), temporary.constData()) != 0 || ::rename(temporary.constData(), previous.constData()) != 0)
+        ::unlink(temporary.constData()); // no hard links here: the latest checkpoint alone is kept
 }
 
 bool allFinite(torch::nn::Module &m)
@@ -165,6 +211,8 @@ struct Trainer::Private
     bool baselineDone = false;
     std::function<void(const QJsonObject &)> callback;
     QString cellsSha;
+    QString resumedFrom;
+    QString resumeNotice;
     TrainResult result;
 
     RunFolder folder() const { return RunFolder(settings.runDir); }
@@ -214,7 +262,7 @@ struct Trainer::Private
         cellsInfo[QStringLiteral("zone_nodes")] = graph.zoneNodeCount();
         o[QStringLiteral("cells")] = cellsInfo;
         o[QStringLiteral("observation_size")] = observationSize;
-        folder().writeConfig(o, QStringLiteral("--out"));
+        folder().writeConfig(o, settings.folderLabel);
     }
 
     PpoUpdate ppo() { return PpoUpdate(settings, shape, observationSize, model, *optimizer, shuffleRng); }
@@ -243,16 +291,16 @@ Trainer::Trainer(TrainerSettings settings)
     d->settings = std::move(settings);
     auto &s = d->settings;
     if (s.runDir.isEmpty())
-        throw PatrolError(QStringLiteral("--out: a run folder is required"));
+        throw PatrolError(QStringLiteral("%1: a run folder is required").arg(s.folderLabel));
 
     // Resume: the checkpoint's learn config wins (except the step budget), then the checks.
     std::optional<CheckpointState> resumed;
     const QString requestedPreset = s.learn.preset;
     const QString ckpt = checkpointPath(s.runDir);
     if (s.resume) {
-        if (!QFile::exists(ckpt))
-            throw PatrolError(QStringLiteral("--resume %1: no checkpoint.pt in the run folder").arg(s.runDir));
-        resumed = Checkpoint::readState(ckpt);
+        d->resumedFrom = resumableCheckpoint(RunFolder(s.runDir), d->resumeNotice);
+        resumed = Checkpoint::readState(d->resumedFrom);
+        checkConfigMatches(RunFolder(s.runDir), *resumed, d->resumedFrom);
         const long long budget = s.budgetGiven ? s.learn.totalEnvSteps : resumed->learn.totalEnvSteps;
         s.learn = resumed->learn;
         s.learn.totalEnvSteps = std::max(budget, resumed->envSteps);
@@ -264,14 +312,14 @@ Trainer::Trainer(TrainerSettings settings)
     d->graph = PatrolGraph(d->cells, s.scenario.skipEdgesTowardNodeZero);
     s.scenario.validate(d->graph.zoneNodeCount());
     d->observationSize = d->graph.observationSize(s.scenario);
-    d->cellsSha = QString::fromLatin1(sha256OfFile(s.cellsPath));
+    d->cellsSha = CellTable::contentSha256(s.cellsPath);
     d->shape.agents = s.scenario.agents;
     d->shape.observationSize = d->observationSize;
     d->shape.nodeCount = d->graph.nodeCount();
     d->shape.maxEst = d->graph.zoneNodeCount() > 0 ? d->graph.est(d->graph.zoneNodesByEstDescending().front()) : 1.0;
     d->shape.steps = s.scenario.steps;
     if (resumed)
-        Checkpoint::validate(*resumed, s.scenario, d->observationSize, requestedPreset, ckpt);
+        Checkpoint::validate(*resumed, s.scenario, d->observationSize, requestedPreset, d->resumedFrom);
 
     requireTrainingMemory(s, d->shape);
 
@@ -293,13 +341,13 @@ Trainer::Trainer(TrainerSettings settings)
     d->totalIterations = static_cast<int>(iterations);
 
     if (!QDir().mkpath(s.runDir) || !QFileInfo(s.runDir).isWritable())
-        throw PatrolError(QStringLiteral("--out %1: run folder cannot be created or is not writable").arg(s.runDir));
+        throw PatrolError(QStringLiteral("%1 %2: run folder cannot be created or is not writable").arg(s.folderLabel, s.runDir));
     // Before anything in the folder changes: one training per run folder, then what a killed
     // writer of an earlier session left (nothing else can be writing it now).
-    d->lock = RunFolderLock::acquire(s.runDir);
+    d->lock = RunFolderLock::acquire(s.runDir, s.folderLabel);
     d->folder().removeStaleTemporaries();
     if (resumed) {
-        auto st = Checkpoint::load(ckpt, d->model, d->optimizer.get());
+        auto st = Checkpoint::load(d->resumedFrom, d->model, d->optimizer.get());
         d->iteration = st.iteration;
         d->envSteps = st.envSteps;
         d->klCoeff = st.klCoeff;
@@ -307,7 +355,7 @@ Trainer::Trainer(TrainerSettings settings)
         rngFromString(d->shuffleRng, st.shuffleRngState);
         if (st.extra.value(QStringLiteral("cells_sha256")).toString() != d->cellsSha)
             throw PatrolError(QStringLiteral("checkpoint %1: field \"cells_sha256\" differs from --cells %2 (checkpoint from another scenario)")
-                                  .arg(ckpt, s.cellsPath));
+                                  .arg(d->resumedFrom, s.cellsPath));
         d->folder().truncateRecords(d->iteration);
         // best.pt may come from after the checkpoint (an interrupted stretch that is now redone):
         // it is still a policy this run produced and evaluated, so it stays the one to beat.
@@ -318,14 +366,16 @@ Trainer::Trainer(TrainerSettings settings)
             d->result.bestCheckpointPath = best;
         }
     } else {
-        if (QFile::exists(ckpt))
-            throw PatrolError(QStringLiteral("--out %1: the folder already holds a run (use --resume, or another folder)").arg(s.runDir));
-        QFile::remove(bestCheckpointPath(s.runDir)); // a stale one from a run whose checkpoint was deleted
+        // best.pt alone (a run killed before its first checkpoint) is a run too: --resume takes it.
+        for (const QString &held : {ckpt, d->folder().previousCheckpointPath(), bestCheckpointPath(s.runDir)})
+            if (QFile::exists(held))
+                throw PatrolError(QStringLiteral("%1 %2: the folder already holds a run (%3; resume it, or use another folder)")
+                                      .arg(s.folderLabel, s.runDir, QFileInfo(held).fileName()));
         d->writeConfig();
         d->folder().clearRecords();
         QFile probe(d->folder().metricsPath());
         if (!probe.open(QIODevice::WriteOnly))
-            throw PatrolError(QStringLiteral("--out %1: run folder is not writable").arg(s.runDir));
+            throw PatrolError(QStringLiteral("%1 %2: run folder is not writable").arg(s.folderLabel, s.runDir));
     }
     d->collector = std::make_unique<RolloutCollector>(d->graph, s.scenario, s.learn.episodesPerIteration, s.seed * 1000003ULL);
 }
@@ -339,7 +389,7 @@ std::shared_ptr<RunFolderLock> Trainer::runLock() const
 
 QString Trainer::cellsSha256(const QString &cellsPath)
 {
-    return QString::fromLatin1(sha256OfFile(cellsPath));
+    return CellTable::contentSha256(cellsPath);
 }
 
 void Trainer::setRecordCallback(std::function<void(const QJsonObject &)> callback)
@@ -348,6 +398,8 @@ void Trainer::setRecordCallback(std::function<void(const QJsonObject &)> callbac
 }
 
 int Trainer::iteration() const { return d->iteration; }
+QString Trainer::resumedFrom() const { return d->resumedFrom; }
+QString Trainer::resumeNotice() const { return d->resumeNotice; }
 long long Trainer::envSteps() const { return d->envSteps; }
 int Trainer::totalIterations() const { return d->totalIterations; }
 int Trainer::observationSize() const { return d->observationSize; }
@@ -396,6 +448,7 @@ TrainResult Trainer::run(Feedback *feedback)
     wall.start();
 
     auto writeCheckpoint = [&] {
+        keepPreviousCheckpoint(d->folder());
         Checkpoint::save(ckpt, d->state(), d->model, *d->optimizer);
         result.checkpointPath = ckpt;
     };
@@ -432,6 +485,7 @@ TrainResult Trainer::run(Feedback *feedback)
         const auto stats = d->ppo().update(prepared, d->iteration, d->totalIterations, d->klCoeff, feedback);
         const double updateSeconds = timer.nsecsElapsed() / 1e9 - rolloutSeconds - prepareSeconds;
         if (stats.canceled) {
+            keepPreviousCheckpoint(d->folder());
             Checkpoint::writeAtomically(ckpt, snapshot); // the state of the last complete iteration
             result.checkpointPath = ckpt;
             result.canceled = true;
@@ -492,7 +546,9 @@ TrainResult Trainer::run(Feedback *feedback)
                 result.bestCheckpointPath = best;
             }
         }
-        if (d->iteration % learn.checkpointEvery == 0 || d->iteration == d->totalIterations)
+        // The first iteration is checkpointed at once: a run killed before checkpointEvery
+        // iterations still has something to resume.
+        if (d->iteration == 1 || d->iteration % learn.checkpointEvery == 0 || d->iteration == d->totalIterations)
             writeCheckpoint();
         if (feedback)
             feedback->setProgress(100.0 * d->envSteps / std::max(1LL, learn.totalEnvSteps));

@@ -38,6 +38,8 @@ struct TrainerSettings
     // learn.totalEnvSteps was asked for (patrol train --env-steps): a resume trains to it. Without
     // it a resume keeps the run's own budget (the checkpoint's), not a preset's default.
     bool budgetGiven = false;
+    // How errors name the run folder: "--out" for patrol train, "run folder" in the studio.
+    QString folderLabel = QStringLiteral("--out");
 
     // libtorch intra-op threads for `threads` and `threadSplit`.
     int intraOpThreads() const;
@@ -59,7 +61,9 @@ struct TrainResult
 //   config.json     scenario, preset, learn config, seed, threads, versions, sha256 of cells.jsonl
 //   metrics.jsonl   one line per iteration and per evaluation (deterministic for seed + threads)
 //   timing.jsonl    wall time and env-steps/s per iteration (not deterministic)
-//   checkpoint.pt   the latest checkpoint (every checkpointEvery iterations, at the end and on cancel)
+//   checkpoint.pt   the latest checkpoint (after the first iteration, every checkpointEvery
+//                   iterations, at the end and on cancel)
+//   checkpoint.previous.pt  the one before it, kept for --resume when the latest is damaged
 //   best.pt         a checkpoint of the best periodic evaluation (W3, then W5, W10, W20), written
 //                   when an evaluation beats it: PPO can leave a good policy late in a run
 // Feedback: cancel (a checkpoint of the last complete iteration is written), pause/resume between
@@ -81,6 +85,10 @@ public:
     int totalIterations() const;
     int observationSize() const; // D of the scenario on these cells
     const TrainerSettings &settings() const;
+    // With settings.resume: the checkpoint resumed from, and why it is not checkpoint.pt (empty
+    // when it is): a damaged checkpoint.pt falls back to checkpoint.previous.pt, then best.pt.
+    QString resumedFrom() const;
+    QString resumeNotice() const;
     // The run folder's lock, held from the constructor on: a caller that writes to the folder
     // after the trainer is gone (status.json) keeps it as long as it needs.
     std::shared_ptr<RunFolderLock> runLock() const;

@@ -346,10 +346,7 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
         result.cells.writeJsonl(request.cellsPath);
         r.dataHashes.push_back({QStringLiteral("cells.jsonl"), request.cellsPath, sha256OfFile(request.cellsPath, QStringLiteral("cells.jsonl"))});
     } else {
-        QByteArray bytes;
-        for (const GridCell &cell : result.cells.cells())
-            bytes += CellTable::toJsonLine(cell) + '\n';
-        r.dataHashes.push_back({QStringLiteral("cells.jsonl"), QString(), sha256Hex(bytes)});
+        r.dataHashes.push_back({QStringLiteral("cells.jsonl"), QString(), sha256Hex(result.cells.toJsonl())});
     }
     progress(feedback, 100.0);
     return c;
