@@ -46,6 +46,8 @@ function(patrol_fuzz_target name)
   target_include_directories(${name} PRIVATE ${SRC}/core ${SRC}/core/learn ${SRC}/app ${SRC}/app/cli ${SRC}/app/report ${SRC}/widgets ${SRC}/fuzz)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Core GDAL::GDAL Eigen3::Eigen)
   if(ARG_TORCH)
+    # libtorch 1.13's headers do not compile as C++20 with clang 14 (c10::IValue in std::vector).
+    set_target_properties(${name} PROPERTIES CXX_STANDARD 17)
     target_link_libraries(${name} PRIVATE ${TORCH_LIBRARIES})
   endif()
   set_target_properties(${name} PROPERTIES BUILD_RPATH "${PATROL_RELEASE_DIR}/lib")

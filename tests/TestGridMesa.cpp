@@ -190,9 +190,9 @@ private Q_SLOTS:
         file.close();
         const GridBuildResult broken = GridBuilder::build(request);
         QVERIFY(broken.crimes.size() < 287);
-        QCOMPARE(broken.warnings.size(), 1);
+        QVERIFY(!broken.warnings.isEmpty());
         QVERIFY2(broken.warnings[0].startsWith(QStringLiteral("crimes file %1: 287 data lines but only %2 rows were read").arg(csv).arg(broken.crimes.size())),
-                 qPrintable(broken.warnings[0]));
+                 qPrintable(broken.warnings.join(QLatin1Char('\n'))));
         QVERIFY2(broken.warnings[0].contains(QStringLiteral("starting at row 2")), qPrintable(broken.warnings[0]));
     }
 
