@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -114,7 +115,8 @@ void TestEvaluationCli::evaluateGreedyBest()
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.contains(QStringLiteral("| LoS | Init | N | W3 | W5 | W10 | W20 | Entropy |")));
     QVERIFY(r.out.contains(QStringLiteral("| Greedy | best | 2 |")));
-    QVERIFY(r.out.trimmed().endsWith(QStringLiteral("| 0.00 |"))); // deterministic single run
+    // Deterministic single run: the paper's entropy prints 0.00; the normalised one follows it.
+    QVERIFY2(r.out.trimmed().contains(QRegularExpression(QStringLiteral("\\| 0\\.00 \\| [01]\\.\\d{3} \\|$"))), qPrintable(r.out));
     const QJsonObject m = readJson(json);
     const QJsonObject w = m.value(QStringLiteral("W")).toObject(), raw = m.value(QStringLiteral("W_raw")).toObject();
     for (const char *key : {"3", "5", "10", "20"}) {
@@ -161,7 +163,7 @@ void TestEvaluationCli::evaluateTables_data()
     QTest::addColumn<QString>("header");
     QTest::addColumn<QString>("rowStart");
     QTest::newRow("csv") << "csv" << "LoS,Init,N,W3,W5,W10,W20,Entropy" << "Greedy,random,5,";
-    QTest::newRow("latex") << "latex" << "LoS & Init & N & W3 & W5 & W10 & W20 & Entropy \\\\" << "Greedy & random & 5 & ";
+    QTest::newRow("latex") << "latex" << "LoS & Init & N & W3 & W5 & W10 & W20 & Entropy & Norm. entropy \\\\" << "Greedy & random & 5 & ";
     QTest::newRow("md") << "md" << "| LoS | Init | N |" << "| Greedy | random | 5 | ";
 }
 
@@ -216,7 +218,7 @@ void TestEvaluationCli::dashMeansStandardOutput()
     // Both --json and --runs on the standard output cannot be told apart: refused.
     const Result both = patrol(common + QStringList{QStringLiteral("--json"), QStringLiteral("-"), QStringLiteral("--runs"), QStringLiteral("-")});
     QCOMPARE(both.code, 1);
-    QVERIFY2(both.err.contains(QStringLiteral("--runs -: - is named by two outputs of the same command")), qPrintable(both.err));
+    QVERIFY2(both.err.contains(QStringLiteral("--runs -: cannot write: - is named by two outputs of the same command")), qPrintable(both.err));
 }
 
 void TestEvaluationCli::normalisedEntropyBesideThePapers()
