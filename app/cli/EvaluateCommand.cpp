@@ -240,9 +240,6 @@ int EvaluateCommand::run(const QStringList &args)
         const PolicySpec spec = policySpec(policyName, checkpoint, best, argmax);
         QStringList notes;
         const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
-        for (const QString &note : notes)
-            err << "patrol evaluate: notice: " << note << "\n";
-        err.flush();
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::optional<PolicyChoice> choice;
         try {
@@ -300,6 +297,9 @@ int EvaluateCommand::run(const QStringList &args)
         out.flush();
         err.flush();
         outputs.commit();
+        // Notices only once the command succeeded: a failure stays one line.
+        for (const QString &note : notes)
+            err << "patrol evaluate: notice: " << note << "\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol evaluate: " << e.message() << "\n";

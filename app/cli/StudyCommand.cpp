@@ -128,8 +128,6 @@ int StudyCommand::run(const QStringList &args)
         }
         QStringList notes;
         const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
-        for (const QString &note : notes)
-            err << "patrol study: notice: " << note << "\n";
         const PatrolGraph graph(cells, config.scenario.skipEdgesTowardNodeZero);
         std::vector<PatrolCountStudyResult> results;
         for (StartMode start : starts) {
@@ -203,6 +201,9 @@ int StudyCommand::run(const QStringList &args)
         out.flush();
         err.flush();
         outputs.commit();
+        // Notices only once the command succeeded: a failure stays one line.
+        for (const QString &note : notes)
+            err << "patrol study: notice: " << note << "\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol study: " << e.message() << "\n";

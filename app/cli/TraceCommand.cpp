@@ -159,8 +159,6 @@ int TraceCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--out: the output file is required"));
         QStringList notes;
         const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
-        for (const QString &note : notes)
-            err << "patrol trace: notice: " << note << "\n";
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::vector<int> starts;
         if (!startsText.isEmpty()) {
@@ -183,6 +181,9 @@ int TraceCommand::run(const QStringList &args)
         doc.insert(QStringLiteral("cases"), QJsonArray{c});
         writeJsonFile(QStringLiteral("--out"), outPath, doc);
         (outPath == QLatin1String("-") ? err : out) << "wrote " << actions.size() << " steps of " << scenario.agents << " agents to " << outPath << "\n";
+        // Notices only once the command succeeded: a failure stays one line.
+        for (const QString &note : notes)
+            err << "patrol trace: notice: " << note << "\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol trace: " << e.message() << "\n";
