@@ -157,7 +157,8 @@ int TraceCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--actions: the action file is required"));
         if (outPath.isEmpty())
             throw PatrolError(QStringLiteral("--out: the output file is required"));
-        const CellTable cells = CellTable::readJsonl(cellsPath);
+        QStringList notes;
+        const CellTable cells = CellTable::readJsonl(cellsPath, &notes);
         const PatrolGraph graph(cells, scenario.skipEdgesTowardNodeZero);
         std::vector<int> starts;
         if (!startsText.isEmpty()) {
@@ -179,7 +180,10 @@ int TraceCommand::run(const QStringList &args)
         doc.insert(QStringLiteral("cells"), cellsPath);
         doc.insert(QStringLiteral("cases"), QJsonArray{c});
         writeJsonFile(QStringLiteral("--out"), outPath, doc);
-        out << "wrote " << actions.size() << " steps of " << scenario.agents << " agents to " << outPath << "\n";
+        (outPath == QLatin1String("-") ? err : out) << "wrote " << actions.size() << " steps of " << scenario.agents << " agents to " << outPath << "\n";
+        // Notices only once the command succeeded: a failure stays one line.
+        for (const QString &note : notes)
+            err << "patrol trace: notice: " << note << "\n";
         return 0;
     } catch (const PatrolError &e) {
         err << "patrol trace: " << e.message() << "\n";
