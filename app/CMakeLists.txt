@@ -7,6 +7,7 @@ add_library(patrol_app SHARED
   cli/CliCommands.cpp cli/CliCommands.h
   cli/CliMain.cpp
   cli/MapBench.cpp cli/MapBench.h
+  cli/ProgressBar.h
   studio/MainWindow.cpp studio/MainWindow.h
   studio/StudioMain.cpp studio/StudioMain.h
 )
@@ -18,6 +19,7 @@ include(cli/synth.cmake OPTIONAL)
 include(cli/study.cmake OPTIONAL)
 include(cli/report.cmake OPTIONAL)
 include(cli/plan.cmake OPTIONAL)
+include(cli/audit.cmake OPTIONAL)
 include(studio/studio.cmake OPTIONAL)
 patrol_unity_build(patrol_app BATCH_SIZE 8)
 target_include_directories(patrol_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
