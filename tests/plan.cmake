@@ -2,3 +2,5 @@
 patrol_add_test(TestPlanBruteForce LIBS patrol_core)
 patrol_add_test(TestPlanMesa LIBS patrol_core)
 patrol_add_test(TestPlanCli LIBS patrol_app GDAL::GDAL)
+patrol_add_test(TestPlanMixture LIBS patrol_core)
+patrol_add_test(TestRandomisedPlanner LIBS patrol_core)

@@ -136,6 +136,53 @@ std::vector<std::vector<int>> PatrolPlanner::episodeStarts(const PatrolGraph &gr
     return starts;
 }
 
+double PatrolPlanner::trivialBound(const PlanInstance &instance)
+{
+    // Every reachable prize, but no more nodes than the patrols have steps.
+    std::vector<double> reachable;
+    for (int k = 0; k < instance.targetCount(); ++k)
+        if (instance.reachable(k))
+            reachable.push_back(instance.prize(k));
+    std::sort(reachable.begin(), reachable.end(), std::greater<>());
+    const size_t capacity = static_cast<size_t>(instance.agents()) * static_cast<size_t>(instance.steps());
+    double b0 = instance.startPrize();
+    for (size_t j = 0; j < reachable.size() && j < capacity; ++j)
+        b0 += reachable[j];
+    return b0;
+}
+
+EvaluationResult PatrolPlanner::replayWalks(const PatrolGraph &graph, const ScenarioConfig &scenario, RouteKind routes,
+                                            const std::vector<std::vector<int>> &starts, const std::vector<std::vector<std::vector<int>>> &walks,
+                                            const QString &name, uint64_t seed)
+{
+    const int total = static_cast<int>(walks.size());
+    std::vector<std::vector<std::vector<int32_t>>> actions(walks.size());
+    for (int k = 0; k < total; ++k)
+        for (size_t i = 0; i < walks[static_cast<size_t>(k)].size(); ++i)
+            actions[static_cast<size_t>(k)].push_back(
+                PlanInstance::actionsFrom(graph, starts[static_cast<size_t>(k)][i], static_cast<int>(i), walks[static_cast<size_t>(k)][i]));
+    ScriptedPolicy policy(name, std::move(actions));
+    EvaluationRequest replay;
+    replay.scenario = scenario;
+    replay.episodes = total;
+    replay.seed = seed;
+    replay.batch = total;
+    replay.routes = routes;
+    replay.starts = starts;
+    EvaluationResult result = EvaluationRunner::run(graph, replay, policy);
+    const bool withStart = routes == RouteKind::StartAndPostStep;
+    for (int k = 0; k < total; ++k) {
+        const EpisodeRun &run = result.runs[static_cast<size_t>(k)];
+        const auto &w = walks[static_cast<size_t>(k)];
+        for (size_t i = 0; i < w.size(); ++i) {
+            const auto &route = run.routes[i];
+            if (!std::equal(w[i].begin(), w[i].end(), route.begin() + (withStart ? 1 : 0), route.end()))
+                throw PatrolError(QStringLiteral("%1: episode %2: the environment does not play patrol %3's planned walk").arg(name).arg(k).arg(i));
+        }
+    }
+    return result;
+}
+
 PlanResult PatrolPlanner::planStarts(const PatrolGraph &graph, const std::vector<int> &starts, int steps, const PlanConfig &config, Feedback *feedback)
 {
     config.validate();
@@ -150,16 +197,7 @@ PlanResult PatrolPlanner::planStarts(const PatrolGraph &graph, const std::vector
     r.starts = starts;
     const bool integral = config.objective == PlanObjective::Top;
 
-    // B0: every reachable prize, but no more nodes than the patrols have steps.
-    std::vector<double> reachable;
-    for (int k = 0; k < instance.targetCount(); ++k)
-        if (instance.reachable(k))
-            reachable.push_back(instance.prize(k));
-    std::sort(reachable.begin(), reachable.end(), std::greater<>());
-    const size_t capacity = static_cast<size_t>(n) * static_cast<size_t>(steps);
-    r.b0 = instance.startPrize();
-    for (size_t j = 0; j < reachable.size() && j < capacity; ++j)
-        r.b0 += reachable[j];
+    r.b0 = trivialBound(instance);
 
     // Progress: the search is the first half, the bound the second.
     const auto searchStage = feedback ? feedback->child(0.0, 50.0) : nullptr;
@@ -231,34 +269,21 @@ PlanReport PatrolPlanner::plan(const PatrolGraph &graph, const PlanRequest &requ
     const int top = CoverageMetrics::topSize(graph.zoneNodeCount(), request.plan.psi);
     for (int k = 0; k < top; ++k)
         report.topEst += graph.est(graph.zoneNodesByEstDescending()[static_cast<size_t>(k)]);
-    std::vector<std::vector<std::vector<int32_t>>> actions;
     for (int k = 0; k < total; ++k) {
         auto stage = feedback ? feedback->child(100.0 * k / total, 100.0 * (k + 1) / total) : nullptr;
         report.plans.push_back(planStarts(graph, starts[static_cast<size_t>(k)], scenario.steps, request.plan, stage.get()));
-        actions.push_back(report.plans.back().actions);
         if (feedback)
             feedback->setProgress(100.0 * (k + 1) / total);
     }
 
     // The environment plays the walks: its own transition, mask and recording.
-    ScriptedPolicy policy(QStringLiteral("planner"), std::move(actions));
-    EvaluationRequest replay;
-    replay.scenario = scenario;
-    replay.episodes = total;
-    replay.seed = request.seed;
-    replay.batch = total;
-    replay.routes = routeKind(request.plan.convention);
-    replay.starts = starts;
-    report.evaluation = EvaluationRunner::run(graph, replay, policy);
-    const bool withStart = replay.routes == RouteKind::StartAndPostStep;
+    std::vector<std::vector<std::vector<int>>> walks;
+    for (const PlanResult &p : report.plans)
+        walks.push_back(p.walks);
+    report.evaluation = replayWalks(graph, scenario, routeKind(request.plan.convention), starts, walks, QStringLiteral("planner"), request.seed);
     for (int k = 0; k < total; ++k) {
         PlanResult &p = report.plans[static_cast<size_t>(k)];
         const EpisodeRun &run = report.evaluation.runs[static_cast<size_t>(k)];
-        for (size_t i = 0; i < p.walks.size(); ++i) {
-            const auto &route = run.routes[i];
-            if (!std::equal(p.walks[i].begin(), p.walks[i].end(), route.begin() + (withStart ? 1 : 0), route.end()))
-                throw PatrolError(QStringLiteral("plan: episode %1: the environment does not play patrol %2's planned walk").arg(k).arg(i));
-        }
         const CoverageMetrics::TopCover cover = CoverageMetrics::topCovered(graph, run.visited, p.topSize);
         const double value = request.plan.objective == PlanObjective::Top ? cover.nodes : cover.est;
         if (cover.nodes != p.covered || std::abs(value - p.value) > 1e-9 * std::max(1.0, value))

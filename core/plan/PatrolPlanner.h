@@ -14,6 +14,7 @@ namespace patrol {
 
 class Feedback;
 class PatrolGraph;
+class PlanInstance;
 
 // One planning job: one ψ, objective and convention, for the episodes of a scenario.
 struct PlanRequest
@@ -76,6 +77,16 @@ public:
     static std::vector<std::vector<int>> episodeStarts(const PatrolGraph &graph, const ScenarioConfig &scenario, int episodes, uint64_t seed);
 
     static RouteKind routeKind(PlanConvention convention);
+
+    // B0 of an instance: the start prize plus the largest reachable prizes, no more of them than
+    // the patrols have steps.
+    static double trivialBound(const PlanInstance &instance);
+
+    // The environment plays walks[k][i] (positions t = 1..T of patrol i in episode k) from
+    // starts[k], under the policy name `name`; throws PatrolError when it plays any walk differently.
+    static EvaluationResult replayWalks(const PatrolGraph &graph, const ScenarioConfig &scenario, RouteKind routes,
+                                        const std::vector<std::vector<int>> &starts, const std::vector<std::vector<std::vector<int>>> &walks,
+                                        const QString &name, uint64_t seed);
 };
 
 } // namespace patrol

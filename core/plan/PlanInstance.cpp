@@ -161,13 +161,18 @@ std::vector<int> PlanInstance::expand(int agent, const std::vector<int> &route) 
 
 std::vector<int32_t> PlanInstance::actions(int agent, const std::vector<int> &positions) const
 {
+    return actionsFrom(*m_graph, m_starts[static_cast<size_t>(agent)], agent, positions);
+}
+
+std::vector<int32_t> PlanInstance::actionsFrom(const PatrolGraph &graph, int start, int agent, const std::vector<int> &positions)
+{
     std::vector<int32_t> codes;
     codes.reserve(positions.size());
-    int at = m_starts[static_cast<size_t>(agent)];
+    int at = start;
     for (size_t t = 0; t < positions.size(); ++t) {
         int code = -1;
         for (int d = 0; d < 9 && code < 0; ++d)
-            if (m_graph->actionTarget(at, d) == positions[t])
+            if (graph.actionTarget(at, d) == positions[t])
                 code = d;
         if (code < 0)
             throw PatrolError(QStringLiteral("plan: patrol %1 cannot move from node %2 to node %3 at step %4").arg(agent).arg(at).arg(positions[t]).arg(t + 1));

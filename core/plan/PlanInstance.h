@@ -58,6 +58,8 @@ public:
     std::vector<int> expand(int agent, const std::vector<int> &route) const;
     // The direction codes 0..8 of a walk of positions (t = 1..T) from patrol i's start.
     std::vector<int32_t> actions(int agent, const std::vector<int> &positions) const;
+    // The same from any start node (patrol `agent` names it in errors).
+    static std::vector<int32_t> actionsFrom(const PatrolGraph &graph, int start, int agent, const std::vector<int> &positions);
     // The objective value of walks [N][T] under the convention (starts included where it says so).
     double coverage(const std::vector<std::vector<int>> &walks) const;
 

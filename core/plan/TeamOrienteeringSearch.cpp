@@ -132,7 +132,9 @@ bool TeamOrienteeringSearch::insert(Routes &routes)
                     const int delta = insertionDelta(static_cast<int>(i), routes[i], q, t);
                     if (m_steps[i] + delta > steps)
                         continue;
-                    const double score = m_instance.prize(t) / (std::max(delta, 0) + 0.1);
+                    double score = m_instance.prize(t) / (std::max(delta, 0) + 0.1);
+                    if (m_insertNoise > 0.0)
+                        score *= 1.0 + m_insertNoise * std::uniform_real_distribution<double>(0.0, 1.0)(m_rng);
                     if (score > bestScore) {
                         bestScore = score;
                         bestTarget = t;

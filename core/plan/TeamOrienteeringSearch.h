@@ -34,6 +34,10 @@ public:
     // `target` (a bound). Throws PatrolError "plan: cancelled" when feedback is cancelled.
     Outcome run(int iterations, const QElapsedTimer &clock, double secondsLimit, double target, Feedback *feedback);
 
+    // Randomised tie-breaking: every insertion score is multiplied by 1 + noise·U[0, 1), so
+    // near-equal choices are taken in a seed-dependent order (0, the default: none).
+    void setInsertNoise(double noise) { m_insertNoise = noise; }
+
 private:
     using Routes = std::vector<std::vector<int>>;
 
@@ -53,6 +57,7 @@ private:
     std::mt19937_64 m_rng;
     std::vector<uint8_t> m_routed; // [K]
     std::vector<int> m_steps;      // [N] steps of each route
+    double m_insertNoise = 0.0;
 };
 
 } // namespace patrol

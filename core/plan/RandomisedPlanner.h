@@ -1,0 +1,85 @@
+#pragma once
+
+#include "PatrolPlanner.h"
+#include "PlanMixture.h"
+
+#include <QJsonObject>
+
+#include <cstdint>
+#include <vector>
+
+namespace patrol {
+
+class Feedback;
+class PatrolGraph;
+
+// Settings of the randomised planner: the pool, the constraint and the objective of the mix.
+struct RandomisedPlanConfig
+{
+    std::vector<int> psi{3, 5, 10, 20};  // the ψ whose expected W must reach target × bound
+    double target = 0.95;                // fraction of the deterministic planner's bound_W
+    int pool = 500;                      // distinct plans wanted
+    MixtureObjective objective = MixtureObjective::Predictability;
+    PlanConvention convention = PlanConvention::PostStep;
+    int candidates = 2;                  // restarts per pool slot; the one sharing least with the pool is kept
+    double diversity = 1.0;              // penalty per unit of the mean share of agent-steps already in the pool
+    double insertNoise = 0.5;            // TeamOrienteeringSearch::setInsertNoise of every restart
+    int searchIterations = 100;          // search rounds of one restart
+    int mixtureIterations = 3000;        // primal–dual steps of PlanMixture
+    double poolSeconds = 50.0;           // wall-clock cap of the pool (it stops smaller, and says so)
+
+    void validate() const;               // PatrolError naming the field
+    QJsonObject toJson() const;
+};
+
+struct RandomisedPlanRequest
+{
+    ScenarioConfig scenario;             // start best (or one given set of starts)
+    RandomisedPlanConfig config;
+    int episodes = 100;                  // draws
+    uint64_t seed = 1;                   // the pool's searches and the draws
+    std::vector<int> starts;             // optional: the one set of starts every episode uses
+};
+
+struct RandomisedPlanReport
+{
+    RandomisedPlanRequest request;
+    std::vector<int> starts;                              // [N]
+    std::vector<std::vector<std::vector<int>>> pool;      // [P][N][T] distinct plans, replayed by the environment
+    std::vector<std::vector<double>> poolW;               // [P][Ψ] W_ψ of each plan, recounted from its replay
+    std::vector<PlanReport> deterministic;                // the deterministic planner, one report per ψ
+    std::vector<double> boundW;                           // [Ψ] its bound_W
+    MixtureResult mixture;
+    std::vector<int> draws;                               // [S] pool index of each episode
+    EvaluationResult evaluation;                          // policy "randomised planner": the drawn episodes
+    double predictability = 0.0;                          // AuditMetrics on evaluation.runs
+    double entropyRate = 0.0;                             // AuditMetrics on evaluation.runs
+    int restarts = 0;                                     // searches run for the pool
+    bool poolTimeLimited = false;
+    double poolSeconds = 0.0, mixtureSeconds = 0.0, deterministicSeconds = 0.0;
+
+    QJsonObject toJson() const;
+};
+
+// A mixed patrol strategy: a pool of distinct near-optimal plans and the distribution over it
+// that is least predictable (PlanMixture) while its expected coverage stays ≥ target × bound.
+//
+// The pool comes from the Team Orienteering search for the largest ψ listed, restarted with
+// randomised insertion ties; of each slot's restarts the one that shares least with the pool so
+// far (agent i on node v at step t) is kept. Every plan, and every drawn episode, is played by the
+// environment (PatrolPlanner::replayWalks) and its coverage recounted from the replay.
+//
+// Episode k of seed S draws its plan with a generator derived from (S, k) by SplitMix64, so it is
+// the same draw whatever the episode count.
+class RandomisedPlanner
+{
+public:
+    static RandomisedPlanReport plan(const PatrolGraph &graph, const RandomisedPlanRequest &request, Feedback *feedback = nullptr);
+
+    // SplitMix64's output function (Steele, Lea & Flood 2014).
+    static uint64_t splitMix64(uint64_t x);
+    // The pool index of episode k: inverse CDF of weights at a uniform from splitMix64(splitMix64(S) + k).
+    static int draw(uint64_t seed, int episode, const std::vector<double> &weights);
+};
+
+} // namespace patrol

@@ -1,0 +1,210 @@
+#include "TestEnvFixtures.h"
+#include "env/PatrolGraph.h"
+#include "plan/RandomisedPlanner.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+using namespace patrol;
+using namespace patrol::testing;
+
+// The randomised planner on tiny graphs: every drawn episode a legal walk whose coverage is
+// recounted here, the expected coverage at the target, the optimum against an enumeration of
+// every optimal plan, and the draws fixed by the seed.
+class TestRandomisedPlanner : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void twoDisjointOptimalPlansAreMixedEvenly();
+    void drawnPlansAreLegalAndMeetTheTarget_data();
+    void drawnPlansAreLegalAndMeetTheTarget();
+    void reproducibleBySeed();
+};
+
+namespace {
+
+// Top_ψ computed here: zone nodes stable-sorted by est descending, the first floor(|C|·ψ/100).
+std::vector<int> topNodes(const PatrolGraph &graph, int psi)
+{
+    std::vector<int> zone;
+    for (int v = 0; v < graph.nodeCount(); ++v)
+        if (graph.isZone(v))
+            zone.push_back(v);
+    std::stable_sort(zone.begin(), zone.end(), [&](int a, int b) { return graph.est(a) > graph.est(b); });
+    zone.resize(static_cast<size_t>(zone.size() * psi / 100));
+    return zone;
+}
+
+void walksFrom(const PatrolGraph &graph, int at, int steps, std::vector<int> &prefix, std::set<std::vector<int>> &out)
+{
+    if (static_cast<int>(prefix.size()) == steps) {
+        out.insert(prefix);
+        return;
+    }
+    for (int d = 0; d < 9; ++d) {
+        if (graph.actionMask(at)[d] != 1.0f)
+            continue;
+        prefix.push_back(graph.actionTarget(at, d));
+        walksFrom(graph, prefix.back(), steps, prefix, out);
+        prefix.pop_back();
+    }
+}
+
+// A 3 × 4 block of streets (rook edges), crimes spread unevenly (as TestPlanBruteForce's "grid").
+CellTable gridTable()
+{
+    std::vector<FixtureCell> cells;
+    std::vector<FixtureEdge> edges;
+    const double est[3][4] = {{9, 1, 0, 7}, {2, 8, 3, 0}, {6, 0, 5, 4}};
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+            cells.push_back({r, c, true, est[r][c]});
+            if (c > 0)
+                edges.push_back({{r, c - 1}, {r, c}});
+            if (r > 0)
+                edges.push_back({{r - 1, c}, {r, c}});
+        }
+    }
+    return makeTable(cells, edges);
+}
+
+RandomisedPlanRequest request(int agents, int steps, std::vector<int> starts, std::vector<int> psi, double target, int pool, int episodes)
+{
+    RandomisedPlanRequest r;
+    r.scenario.agents = agents;
+    r.scenario.steps = steps;
+    r.scenario.lineOfSight = 1;
+    r.scenario.skipEdgesTowardNodeZero = false;
+    r.starts = std::move(starts);
+    r.config.psi = std::move(psi);
+    r.config.target = target;
+    r.config.pool = pool;
+    r.episodes = episodes;
+    r.seed = 7;
+    return r;
+}
+
+} // namespace
+
+void TestRandomisedPlanner::twoDisjointOptimalPlansAreMixedEvenly()
+{
+    // A line 0 - 1 - 2 - 3 - 4 with crimes at both ends (est 5, 1, 0, 1, 5); Top 40 % = {0, 4}. One
+    // patrol from the middle with T = 2 reaches one end at most, so the optimal plans, enumerated
+    // below, are 1 → 0 and 3 → 4: disjoint at every step. Mixed ½ / ½ each step is a coin toss:
+    // predictability ½, and every episode covers one of the two (W = ½, the bound).
+    const CellTable cells = makeTable({{0, 0, true, 5}, {0, 1, true, 1}, {0, 2, true, 0}, {0, 3, true, 1}, {0, 4, true, 5}},
+                                      {{{0, 0}, {0, 1}}, {{0, 1}, {0, 2}}, {{0, 2}, {0, 3}}, {{0, 3}, {0, 4}}});
+    const PatrolGraph graph(cells, false);
+    const std::vector<int> top = topNodes(graph, 40);
+    QCOMPARE(top.size(), size_t(2));
+    std::set<std::vector<int>> all, optimal;
+    std::vector<int> prefix;
+    walksFrom(graph, 2, 2, prefix, all);
+    size_t best = 0;
+    for (const auto &w : all)
+        best = std::max<size_t>(best, std::count_if(top.begin(), top.end(), [&](int v) { return std::count(w.begin(), w.end(), v) > 0; }));
+    for (const auto &w : all)
+        if (static_cast<size_t>(std::count_if(top.begin(), top.end(), [&](int v) { return std::count(w.begin(), w.end(), v) > 0; })) == best)
+            optimal.insert(w);
+    QCOMPARE(best, size_t(1));
+    QCOMPARE(optimal.size(), size_t(2));
+
+    const RandomisedPlanReport report = RandomisedPlanner::plan(graph, request(1, 2, {2}, {40}, 1.0, 2, 200));
+    QCOMPARE(report.pool.size(), size_t(2));
+    for (const auto &plan : report.pool)
+        QVERIFY(optimal.count(plan.front()));
+    QCOMPARE(report.boundW.front(), 0.5);
+    QVERIFY(report.mixture.constraintMet);
+    QVERIFY(std::abs(report.mixture.weights[0] - 0.5) < 0.01);
+    QVERIFY(std::abs(report.mixture.predictability - 0.5) < 0.005);
+    // Measured over 200 draws: the share of the more frequent plan, within 4 standard deviations of ½.
+    const auto first = std::count(report.draws.begin(), report.draws.end(), report.draws.front());
+    const double share = std::max<double>(first, 200 - first) / 200.0;
+    QVERIFY(std::abs(report.predictability - share) < 1e-12);
+    QVERIFY(share < 0.5 + 4 * std::sqrt(0.25 / 200));
+}
+
+void TestRandomisedPlanner::drawnPlansAreLegalAndMeetTheTarget_data()
+{
+    QTest::addColumn<int>("agents");
+    QTest::addColumn<int>("steps");
+    QTest::addColumn<QList<int>>("starts");
+    QTest::addColumn<double>("target");
+    QTest::newRow("grid, 1 patrol, T 5") << 1 << 5 << QList<int>{5} << 0.8;
+    QTest::newRow("grid, 2 patrols, T 4") << 2 << 4 << QList<int>{0, 11} << 0.9;
+    QTest::newRow("grid, 2 patrols, T 3, target 1") << 2 << 3 << QList<int>{5, 6} << 1.0;
+}
+
+void TestRandomisedPlanner::drawnPlansAreLegalAndMeetTheTarget()
+{
+    QFETCH(int, agents);
+    QFETCH(int, steps);
+    QFETCH(QList<int>, starts);
+    QFETCH(double, target);
+    const PatrolGraph graph(gridTable(), false);
+    const std::vector<int> psi{20, 40};
+    const RandomisedPlanReport report =
+        RandomisedPlanner::plan(graph, request(agents, steps, std::vector<int>(starts.begin(), starts.end()), psi, target, 30, 50));
+    QVERIFY(!report.pool.empty());
+    QCOMPARE(report.evaluation.runs.size(), size_t(50));
+    std::vector<double> expected(psi.size(), 0.0);
+    for (size_t p = 0; p < report.pool.size(); ++p)
+        for (size_t j = 0; j < psi.size(); ++j)
+            expected[j] += report.mixture.weights[p] * report.poolW[p][j];
+    for (size_t k = 0; k < report.evaluation.runs.size(); ++k) {
+        const EpisodeRun &run = report.evaluation.runs[k];
+        const auto &plan = report.pool[static_cast<size_t>(report.draws[k])];
+        std::set<int> visited;
+        for (int i = 0; i < agents; ++i) {
+            // Every step a move the action table allows, and the walk the plan drew.
+            int at = starts[i];
+            QCOMPARE(run.routes[static_cast<size_t>(i)], plan[static_cast<size_t>(i)]);
+            for (int v : run.routes[static_cast<size_t>(i)]) {
+                bool legal = false;
+                for (int d = 0; d < 9; ++d)
+                    legal = legal || (graph.actionMask(at)[d] == 1.0f && graph.actionTarget(at, d) == v);
+                QVERIFY2(legal, qPrintable(QStringLiteral("episode %1: %2 -> %3").arg(k).arg(at).arg(v)));
+                visited.insert(v);
+                at = v;
+            }
+        }
+        // Coverage recounted from the walks (post-step: the route nodes).
+        for (size_t j = 0; j < psi.size(); ++j) {
+            const std::vector<int> top = topNodes(graph, psi[j]);
+            const auto covered = std::count_if(top.begin(), top.end(), [&](int v) { return visited.count(v) > 0; });
+            QCOMPARE(report.poolW[static_cast<size_t>(report.draws[k])][j], static_cast<double>(covered) / top.size());
+        }
+    }
+    QVERIFY(report.mixture.constraintMet);
+    for (size_t j = 0; j < psi.size(); ++j) {
+        QVERIFY(expected[j] >= target * report.boundW[j] - 1e-9);
+        QVERIFY(report.boundW[j] <= 1.0);
+    }
+    // Predictability never exceeds 1 and the mix is never more predictable than one plan.
+    QVERIFY(report.mixture.predictability <= 1.0 + 1e-12);
+}
+
+void TestRandomisedPlanner::reproducibleBySeed()
+{
+    const PatrolGraph graph(gridTable(), false);
+    const RandomisedPlanRequest r = request(2, 4, {0, 11}, {20, 40}, 0.9, 20, 30);
+    const RandomisedPlanReport a = RandomisedPlanner::plan(graph, r);
+    const RandomisedPlanReport b = RandomisedPlanner::plan(graph, r);
+    QCOMPARE(a.pool, b.pool);
+    QCOMPARE(a.mixture.weights, b.mixture.weights);
+    QCOMPARE(a.draws, b.draws);
+    QCOMPARE(a.evaluation.runsJson(), b.evaluation.runsJson());
+    // Episode k of seed S is the same draw whatever the episode count.
+    RandomisedPlanRequest shorter = r;
+    shorter.episodes = 10;
+    const RandomisedPlanReport c = RandomisedPlanner::plan(graph, shorter);
+    QCOMPARE(c.draws, std::vector<int>(a.draws.begin(), a.draws.begin() + 10));
+    for (int k = 0; k < 30; ++k)
+        QCOMPARE(RandomisedPlanner::draw(r.seed, k, a.mixture.weights), a.draws[static_cast<size_t>(k)]);
+}
+
+QTEST_GUILESS_MAIN(TestRandomisedPlanner)
+#include "TestRandomisedPlanner.moc"
