@@ -8,6 +8,7 @@
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
 #include "plan/PatrolPlanner.h"
+#include "plan/RandomisedPlanner.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -30,10 +31,94 @@ QString loadAverage()
 
 } // namespace
 
+namespace {
+
+// The pool and the distribution of `patrol plan --randomised`, timed.
+int runRandomisedPlanBench(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << "Usage: patrol bench plan --randomised [--cells cells.jsonl] [--agents 5] [--episodes 100] [--pool 500]\n"
+               "                         [--target 0.95] [--psi 3,5,10,20] [--objective predictability|entropy-rate] [--json bench.json]\n"
+               "Builds the pool and the distribution from the best start (one thread) and prints the seconds of the\n"
+               "deterministic plans, the pool and the distribution, the pool size, the predictability and the load.\n";
+        return 0;
+    }
+    try {
+        RandomisedPlanRequest request;
+        request.scenario.start = StartMode::Best;
+        QString cellsPath = DataPaths::benchmarkCellsPath(), jsonPath;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (EvaluateCommand::parseScenarioFlag(args, k, request.scenario))
+                continue;
+            if (a == QLatin1String("--cells"))
+                cellsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--episodes"))
+                request.episodes = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--pool"))
+                request.config.pool = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--target"))
+                request.config.target = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--psi"))
+                request.config.psi = PlanCommand::parsePsiList(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--objective"))
+                request.config.objective = mixtureObjectiveFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--json"))
+                jsonPath = EvaluateCommand::takeValue(args, k);
+            else
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol bench plan --randomised --help)").arg(a));
+        }
+        request.config.validate();
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, request.scenario.skipEdgesTowardNodeZero);
+        request.scenario.validate(graph.zoneNodeCount());
+        const auto begin = std::chrono::steady_clock::now();
+        const RandomisedPlanReport report = RandomisedPlanner::plan(graph, request);
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        const QString load = loadAverage();
+        out << "cells " << cellsPath << ": M = " << graph.nodeCount() << ", |C| = " << graph.zoneNodeCount() << ", N = " << request.scenario.agents
+            << ", " << request.episodes << " episodes, target " << request.config.target << "\n";
+        out << "deterministic plans " << QString::number(report.deterministicSeconds, 'f', 2) << " s, pool " << QString::number(report.poolSeconds, 'f', 2)
+            << " s (" << report.pool.size() << " plans, " << report.restarts << " restarts), distribution "
+            << QString::number(report.mixtureSeconds, 'f', 2) << " s (" << report.mixture.support << " plans with weight, constraint "
+            << (report.mixture.constraintMet ? "met" : "NOT met") << ")\n";
+        out << "pool + distribution " << QString::number(report.poolSeconds + report.mixtureSeconds, 'f', 2) << " s, total "
+            << QString::number(total, 'f', 2) << " s, positional predictability " << QString::number(report.predictability, 'f', 3)
+            << ", load average " << load << "\n";
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o;
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("scenario"), request.scenario.toJson());
+            o.insert(QStringLiteral("config"), request.config.toJson());
+            o.insert(QStringLiteral("deterministic_seconds"), report.deterministicSeconds);
+            o.insert(QStringLiteral("pool_seconds"), report.poolSeconds);
+            o.insert(QStringLiteral("mixture_seconds"), report.mixtureSeconds);
+            o.insert(QStringLiteral("total_seconds"), total);
+            o.insert(QStringLiteral("pool_size"), static_cast<int>(report.pool.size()));
+            o.insert(QStringLiteral("positional_predictability"), report.predictability);
+            o.insert(QStringLiteral("load_average"), load);
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol bench plan: " << e.message() << "\n";
+        return 1;
+    }
+}
+
+} // namespace
+
 int runPlanBench(const QStringList &args)
 {
     QTextStream out(stdout);
     QTextStream err(stderr);
+    if (args.contains(QLatin1String("--randomised"))) {
+        QStringList rest = args;
+        rest.removeAll(QStringLiteral("--randomised"));
+        return runRandomisedPlanBench(rest);
+    }
     if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
         out << "Usage: patrol bench plan [--cells cells.jsonl] [--agents 5] [--init best|random] [--episodes S]\n"
                "                         [--psi 3,5,10,20] [--objective top|sigma] [--convention post-step|with-starts]\n"

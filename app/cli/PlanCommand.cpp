@@ -4,6 +4,7 @@
 #include "EvaluateCommand.h"
 #include "Feedback.h"
 #include "PatrolError.h"
+#include "audit/AuditMetrics.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
 #include "eval/ComparisonTable.h"
@@ -33,7 +34,192 @@ QString PlanCommand::usage()
         "  --no-skip-node-zero   keep edges towards node 0 (model-spec §1.6 quirk off)\n"
         "  --json plan.json      per psi: top, covered, W, bound, bound_W, bound_kind, gap, optimal, seconds\n"
         "  --runs runs.json      the walks in the format of `patrol evaluate --runs` (one psi only)\n"
+        "  --table md|csv|latex  layout of the printed rows (md)\n"
+        "  --randomised          a mixed strategy instead: see patrol plan --randomised --help\n");
+}
+
+QString PlanCommand::randomisedUsage()
+{
+    return QStringLiteral(
+        "Usage: patrol plan --randomised --cells cells.jsonl --agents N --init best --episodes 100 --seed S --target 0.95\n"
+        "                   [--psi 3,5,10,20] [--pool 500] [--objective predictability|entropy-rate] --runs runs.json --json plan.json\n"
+        "Each episode draws one plan from a distribution over a pool of distinct near-optimal plans; the\n"
+        "distribution minimises the positional predictability (or maximises the entropy rate) subject to an\n"
+        "expected W_psi >= target x the deterministic planner's bound for every psi listed.\n"
+        "  --starts starts.json  one set of start nodes (a JSON list holding one list of N nodes) instead of --init best\n"
+        "  --episodes S          episodes drawn (100); episode k of seed S is always the same draw\n"
+        "  --seed S              seeds the pool's searches and the draws (1)\n"
+        "  --target F            fraction 0..1 of the bound every psi's expected W must reach (0.95)\n"
+        "  --psi 3,5,10,20       the psi of the constraint; the pool is planned for the largest\n"
+        "  --pool 500            distinct plans wanted; --pool-seconds 50 caps the pool's time\n"
+        "  --candidates 2        restarts per pool slot, the one sharing fewest agent-steps with the pool kept\n"
+        "  --diversity 1         weight of that sharing penalty\n"
+        "  --convention post-step|with-starts   as for patrol plan (post-step)\n"
+        "  --runs runs.json      the drawn episodes in the format of `patrol evaluate --runs`\n"
+        "  --json plan.json      pool, weights, draws, W, positional predictability, entropy rate, timings\n"
         "  --table md|csv|latex  layout of the printed rows (md)\n");
+}
+
+QString PlanCommand::formatRandomisedTable(const RandomisedPlanReport &report, const QString &format)
+{
+    ComparisonTable table;
+    ComparisonRow mixed = ComparisonRow::fromEvaluation(QStringLiteral("Randomised"), QStringLiteral("Mix"), report.evaluation);
+    mixed.init = report.request.starts.empty() ? startModeName(report.request.scenario.start) : QStringLiteral("given");
+    table.addRow(mixed);
+    for (int which = 0; which < 2; ++which) {
+        ComparisonRow row;
+        row.method = QStringLiteral("Planner");
+        row.losLabel = which == 0 ? QStringLiteral("Plan") : QStringLiteral("Bound");
+        row.init = mixed.init;
+        row.agents = report.request.scenario.agents;
+        row.episodes = 1;
+        for (const PlanReport &r : report.deterministic) {
+            const auto k = std::find(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end(), r.request.plan.psi);
+            if (k == CoverageMetrics::kPsi.end() || r.plans.front().topSize == 0)
+                continue;
+            row.w[static_cast<size_t>(k - CoverageMetrics::kPsi.begin())] = CoverageMetrics::roundTo(which == 0 ? r.meanW() : r.meanBoundW(), 3);
+        }
+        row.entropy = which == 0 && !report.deterministic.empty() ? report.deterministic.front().evaluation.coverage.entropyPaper : 0.0;
+        table.addRow(row);
+    }
+    QString text = table.text(format == QLatin1String("csv")     ? ComparisonTable::Format::Csv
+                              : format == QLatin1String("latex") ? ComparisonTable::Format::Latex
+                                                                 : ComparisonTable::Format::Markdown);
+    const MixtureResult &m = report.mixture;
+    text += QStringLiteral("positional predictability: randomised %1 over %2 episodes (expected %3), deterministic plan 1.000\n")
+                .arg(report.predictability, 0, 'f', 3)
+                .arg(report.draws.size())
+                .arg(m.predictability, 0, 'f', 3);
+    text += QStringLiteral("entropy rate: randomised %1 nats per step (expected %2), deterministic plan 0.000\n")
+                .arg(report.entropyRate, 0, 'f', 3)
+                .arg(m.entropyRate, 0, 'f', 3);
+    QStringList constraint;
+    for (size_t j = 0; j < m.required.size(); ++j)
+        constraint << QStringLiteral("W%1 %2 >= %3").arg(report.request.config.psi[j]).arg(m.coverage[j], 0, 'f', 3).arg(m.required[j], 0, 'f', 3);
+    text += QStringLiteral("expected coverage: %1 (target %2 x bound): %3\n")
+                .arg(constraint.join(QStringLiteral(", ")))
+                .arg(report.request.config.target)
+                .arg(m.constraintMet ? QStringLiteral("met") : QStringLiteral("NOT met"));
+    text += QStringLiteral("pool: %1 distinct plans from %2 restarts%3, %4 with weight; %5 s pool, %6 s distribution, %7 s deterministic plans\n")
+                .arg(report.pool.size())
+                .arg(report.restarts)
+                .arg(report.poolTimeLimited ? QStringLiteral(" (time cap reached)") : QString())
+                .arg(m.support)
+                .arg(report.poolSeconds, 0, 'f', 2)
+                .arg(report.mixtureSeconds, 0, 'f', 2)
+                .arg(report.deterministicSeconds, 0, 'f', 2);
+    return text;
+}
+
+int PlanCommand::runRandomised(const QStringList &args)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
+        out << randomisedUsage();
+        return 0;
+    }
+    try {
+        RandomisedPlanRequest request;
+        request.scenario.start = StartMode::Best;
+        RandomisedPlanConfig &config = request.config;
+        QString cellsPath, startsPath, jsonPath, runsPath, table = QStringLiteral("md");
+        bool initGiven = false, agentsGiven = false;
+        for (int k = 0; k < args.size(); ++k) {
+            const QString a = args[k];
+            if (a == QLatin1String("--init"))
+                initGiven = true;
+            if (a == QLatin1String("--agents"))
+                agentsGiven = true;
+            if (EvaluateCommand::parseScenarioFlag(args, k, request.scenario))
+                continue;
+            if (a == QLatin1String("--cells"))
+                cellsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--starts"))
+                startsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--episodes"))
+                request.episodes = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--seed"))
+                request.seed = static_cast<uint64_t>(EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 0));
+            else if (a == QLatin1String("--target")) {
+                config.target = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+                if (!(config.target >= 0.0 && config.target <= 1.0))
+                    throw PatrolError(QStringLiteral("--target: expected a fraction 0..1, got %1").arg(config.target));
+            } else if (a == QLatin1String("--psi"))
+                config.psi = parsePsiList(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--pool"))
+                config.pool = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--pool-seconds"))
+                config.poolSeconds = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--candidates"))
+                config.candidates = EvaluateCommand::toInt(a, EvaluateCommand::takeValue(args, k), 1);
+            else if (a == QLatin1String("--diversity"))
+                config.diversity = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--objective"))
+                config.objective = mixtureObjectiveFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--convention"))
+                config.convention = planConventionFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--json"))
+                jsonPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--runs"))
+                runsPath = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--table"))
+                table = EvaluateCommand::takeValue(args, k);
+            else
+                throw PatrolError(QStringLiteral("%1: unknown option (see patrol plan --randomised --help)").arg(a));
+        }
+        if (cellsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--cells: the cell table is required"));
+        if (!agentsGiven)
+            throw PatrolError(QStringLiteral("--agents: the number of patrols is required"));
+        if (!initGiven && startsPath.isEmpty())
+            throw PatrolError(QStringLiteral("--init: expected best (or give --starts)"));
+        if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
+            throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
+        config.validate();
+        if (!initGiven)
+            request.scenario.start = StartMode::Random; // given starts: no best-start limit of 30 patrols
+        const CellTable cells = CellTable::readJsonl(cellsPath);
+        const PatrolGraph graph(cells, request.scenario.skipEdgesTowardNodeZero);
+        request.scenario.validate(graph.zoneNodeCount());
+        if (!startsPath.isEmpty()) {
+            const auto sets = EvaluateCommand::readStarts(startsPath, request.scenario.agents, graph.nodeCount());
+            if (sets.size() != 1)
+                throw PatrolError(QStringLiteral("--starts: %1: expected one set of starts (the pool shares them), got %2").arg(startsPath).arg(sets.size()));
+            request.starts = sets.front();
+        }
+
+        Feedback feedback;
+        const bool tty = isatty(fileno(stderr)) != 0;
+        bool drawn = false;
+        feedback.setProgressCallback([&](double p) {
+            if (!tty)
+                return;
+            std::fprintf(stderr, "\rplanning %3d%%", static_cast<int>(p + 0.5));
+            std::fflush(stderr);
+            drawn = true;
+        });
+        const RandomisedPlanReport report = RandomisedPlanner::plan(graph, request, &feedback);
+        if (drawn)
+            std::fprintf(stderr, "\r%20s\r", "");
+        out << formatRandomisedTable(report, table);
+        if (!jsonPath.isEmpty()) {
+            QJsonObject o = report.toJson();
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("scenario"), request.scenario.toJson());
+            writeJsonFile(QStringLiteral("--json"), jsonPath, o);
+        }
+        if (!runsPath.isEmpty()) {
+            QJsonObject o = report.evaluation.runsJson();
+            o.insert(QStringLiteral("cells"), cellsPath);
+            o.insert(QStringLiteral("randomised_plan"), config.toJson());
+            writeJsonFile(QStringLiteral("--runs"), runsPath, o);
+        }
+        return 0;
+    } catch (const PatrolError &e) {
+        err << "patrol plan: " << e.message() << "\n";
+        return 1;
+    }
 }
 
 std::vector<int> PlanCommand::parsePsiList(const QString &text)
@@ -98,6 +284,11 @@ int PlanCommand::run(const QStringList &args)
     if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
         out << usage();
         return 0;
+    }
+    if (args.contains(QLatin1String("--randomised"))) {
+        QStringList rest = args;
+        rest.removeAll(QStringLiteral("--randomised"));
+        return runRandomised(rest);
     }
     try {
         ScenarioConfig scenario;

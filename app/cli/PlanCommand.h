@@ -3,6 +3,7 @@
 #include "CliCommand.h"
 
 #include "plan/PatrolPlanner.h"
+#include "plan/RandomisedPlanner.h"
 
 #include <vector>
 
@@ -24,6 +25,13 @@ public:
     // `patrol evaluate` (ComparisonTable), then one line per ψ with the counts, bound, gap and
     // whether the plan is optimal.
     static QString formatTable(const std::vector<PlanReport> &reports, const QString &format);
+
+    static QString randomisedUsage();
+    // `patrol plan --randomised ...` (arguments without --randomised).
+    static int runRandomised(const QStringList &arguments);
+    // The rows "Randomised" (W over the drawn episodes, §6.3 entropy), "Plan" and "Bound", then
+    // the positional predictability of the mix beside the deterministic plan's, and the constraint.
+    static QString formatRandomisedTable(const RandomisedPlanReport &report, const QString &format);
 };
 
 } // namespace patrol::cli
