@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <cstdio>
 #include <fcntl.h>
 #include <gdal_priv.h>
@@ -32,6 +33,9 @@ private Q_SLOTS:
     void bestStartJsonAndRuns();
     void randomStartsMatchEvaluate();
     void givenStarts();
+    void randomisedRunsAreAudited();
+    void randomisedRejectsBadInput_data();
+    void randomisedRejectsBadInput();
     void tables_data();
     void tables();
     void rejectsBadInput_data();
@@ -224,6 +228,65 @@ void TestPlanCli::tables()
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY2(r.out.contains(header), qPrintable(r.out));
     QVERIFY2(r.out.contains(row), qPrintable(r.out));
+}
+
+void TestPlanCli::randomisedRunsAreAudited()
+{
+    const QString json = m_dir.filePath(QStringLiteral("mixed.json")), runs = m_dir.filePath(QStringLiteral("mixed-runs.json")),
+                  audit = m_dir.filePath(QStringLiteral("mixed-audit.json"));
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--randomised"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"),
+                             QStringLiteral("5"), QStringLiteral("--init"), QStringLiteral("best"), QStringLiteral("--episodes"), QStringLiteral("40"),
+                             QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--target"), QStringLiteral("0.9"), QStringLiteral("--pool"),
+                             QStringLiteral("40"), QStringLiteral("--runs"), runs, QStringLiteral("--json"), json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("| Randomised | Mix | best | 5 | ")), qPrintable(r.out));
+    QVERIFY(r.out.contains(QStringLiteral("| Planner | Bound | best | 5 | ")));
+    QVERIFY(r.out.contains(QStringLiteral("positional predictability: randomised ")));
+    QVERIFY(r.out.contains(QStringLiteral("): met")));
+
+    // The runs file is the usual one: the replay reads it and `patrol audit` measures it.
+    const EpisodeReplay::RunsFile file = EpisodeReplay::readRunsJson(runs);
+    QCOMPARE(file.policy, QStringLiteral("randomised planner"));
+    QCOMPARE(file.episodes.size(), size_t(40));
+    const Result a = patrol({QStringLiteral("audit"), QStringLiteral("--cells"), m_cells, QStringLiteral("--runs"), runs, QStringLiteral("--json"), audit});
+    QVERIFY2(a.code == 0, qPrintable(a.err));
+    const QJsonObject measured = readJson(audit).value(QStringLiteral("policies")).toArray().first().toObject();
+    const QJsonObject plan = readJson(json);
+    QCOMPARE(measured.value(QStringLiteral("positional_predictability")).toDouble(), plan.value(QStringLiteral("positional_predictability")).toDouble());
+    QVERIFY(plan.value(QStringLiteral("positional_predictability")).toDouble() < 1.0);
+    // Each episode is the pool plan it drew: its W_ψ per the pool, so the episodes' mean is the W printed.
+    const QJsonArray draws = plan.value(QStringLiteral("draws")).toArray(), poolW = plan.value(QStringLiteral("pool_W")).toArray();
+    QCOMPARE(draws.size(), 40);
+    double meanW20 = 0.0;
+    for (const QJsonValue &d : draws)
+        meanW20 += poolW[d.toInt()].toArray()[3].toDouble() / 40.0;
+    const double printed = plan.value(QStringLiteral("coverage")).toObject().value(QStringLiteral("W_raw")).toObject().value(QStringLiteral("20")).toDouble();
+    QVERIFY2(std::abs(meanW20 - printed) < 1e-12, qPrintable(QStringLiteral("%1 vs %2").arg(meanW20).arg(printed)));
+}
+
+void TestPlanCli::randomisedRejectsBadInput_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("random starts") << QStringList{"--agents", "2", "--init", "random"} << "--init: the randomised planner mixes plans from one set of starts";
+    QTest::newRow("target") << QStringList{"--agents", "2", "--init", "best", "--target", "1.5"} << "--target: expected a fraction 0..1";
+    QTest::newRow("objective") << QStringList{"--agents", "2", "--init", "best", "--objective", "top"} << "--objective: expected predictability or entropy-rate";
+    QTest::newRow("pool") << QStringList{"--agents", "2", "--init", "best", "--pool", "0"} << "--pool";
+    QTest::newRow("unknown flag") << QStringList{"--agents", "2", "--init", "best", "--fast"} << "--fast: unknown option";
+}
+
+void TestPlanCli::randomisedRejectsBadInput()
+{
+    QFETCH(QStringList, extra);
+    QFETCH(QString, message);
+    const QString out = m_dir.filePath(QStringLiteral("never-mixed.json"));
+    QStringList args{QStringLiteral("plan"), QStringLiteral("--randomised"), QStringLiteral("--cells"), m_cells, QStringLiteral("--json"), out};
+    args << extra;
+    const Result r = patrol(args);
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QVERIFY(r.err.startsWith(QStringLiteral("patrol plan: ")));
+    QVERIFY(!QFile::exists(out));
 }
 
 void TestPlanCli::rejectsBadInput_data()

@@ -4,7 +4,6 @@
 #include "EvaluateCommand.h"
 #include "Feedback.h"
 #include "PatrolError.h"
-#include "audit/AuditMetrics.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
 #include "eval/ComparisonTable.h"
@@ -86,13 +85,15 @@ QString PlanCommand::formatRandomisedTable(const RandomisedPlanReport &report, c
                               : format == QLatin1String("latex") ? ComparisonTable::Format::Latex
                                                                  : ComparisonTable::Format::Markdown);
     const MixtureResult &m = report.mixture;
-    text += QStringLiteral("positional predictability: randomised %1 over %2 episodes (expected %3), deterministic plan 1.000\n")
+    text += QStringLiteral("positional predictability: randomised %1 over %2 episodes (expected %3), deterministic plan %4\n")
                 .arg(report.predictability, 0, 'f', 3)
                 .arg(report.draws.size())
-                .arg(m.predictability, 0, 'f', 3);
-    text += QStringLiteral("entropy rate: randomised %1 nats per step (expected %2), deterministic plan 0.000\n")
+                .arg(m.predictability, 0, 'f', 3)
+                .arg(report.deterministicPredictability, 0, 'f', 3);
+    text += QStringLiteral("entropy rate: randomised %1 nats per step (expected %2), deterministic plan %3\n")
                 .arg(report.entropyRate, 0, 'f', 3)
-                .arg(m.entropyRate, 0, 'f', 3);
+                .arg(m.entropyRate, 0, 'f', 3)
+                .arg(report.deterministicEntropyRate, 0, 'f', 3);
     QStringList constraint;
     for (size_t j = 0; j < m.required.size(); ++j)
         constraint << QStringLiteral("W%1 %2 >= %3").arg(report.request.config.psi[j]).arg(m.coverage[j], 0, 'f', 3).arg(m.required[j], 0, 'f', 3);

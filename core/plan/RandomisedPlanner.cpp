@@ -100,6 +100,8 @@ QJsonObject RandomisedPlanReport::toJson() const
     o.insert(QStringLiteral("coverage"), evaluation.coverage.toJson());
     o.insert(QStringLiteral("positional_predictability"), predictability);
     o.insert(QStringLiteral("entropy_rate"), entropyRate);
+    o.insert(QStringLiteral("deterministic_positional_predictability"), deterministicPredictability);
+    o.insert(QStringLiteral("deterministic_entropy_rate"), deterministicEntropyRate);
     return o;
 }
 
@@ -185,6 +187,10 @@ RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const Ran
         report.boundW.push_back(report.deterministic.back().meanBoundW());
     }
     report.deterministicSeconds = clock.elapsed() / 1000.0;
+    const size_t largest = static_cast<size_t>(std::max_element(config.psi.begin(), config.psi.end()) - config.psi.begin());
+    const auto &deterministicRuns = report.deterministic[largest].evaluation.runs;
+    report.deterministicPredictability = AuditMetrics::positionalPredictability(deterministicRuns, routes, graph.nodeCount());
+    report.deterministicEntropyRate = AuditMetrics::entropyRate(deterministicRuns, routes, graph.nodeCount());
 
     // The pool: restarts of the search for the largest ψ, the least shared of each slot's kept.
     clock.restart();

@@ -54,6 +54,8 @@ struct RandomisedPlanReport
     EvaluationResult evaluation;                          // policy "randomised planner": the drawn episodes
     double predictability = 0.0;                          // AuditMetrics on evaluation.runs
     double entropyRate = 0.0;                             // AuditMetrics on evaluation.runs
+    // The same two on the deterministic plan of the largest ψ (its one episode: every shift alike).
+    double deterministicPredictability = 0.0, deterministicEntropyRate = 0.0;
     int restarts = 0;                                     // searches run for the pool
     bool poolTimeLimited = false;
     double poolSeconds = 0.0, mixtureSeconds = 0.0, deterministicSeconds = 0.0;
