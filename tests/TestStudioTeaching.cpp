@@ -10,6 +10,7 @@
 #include "eval/EpisodeReplay.h"
 #include "learn/TrainedPolicy.h"
 #include "grid/GridBuilder.h"
+#include "studio/BoundTableModel.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
 #include "studio/MainWindow.h"
@@ -99,7 +100,7 @@ void TestStudioTeaching::wholeLesson()
     lesson->setWorkFolder(dir.path());
     dock->sourceBox()->setCurrentIndex(dock->sourceBox()->findData(source));
     QCOMPARE(int(lesson->source()), source);
-    QCOMPARE(dock->stepList()->count(), 7);
+    QCOMPARE(dock->stepList()->count(), 8);
     QSignalSpy shown(&window, &MainWindow::gridShown);
     QSignalSpy done(lesson, &TeachingLesson::stepDone);
     QSignalSpy failures(lesson, &TeachingLesson::failed);
@@ -233,21 +234,40 @@ void TestStudioTeaching::wholeLesson()
 
     // 7. Comparison: the trained policy and the greedy side by side in the paper's table.
     QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
-    QVERIFY(!dock->nextButton()->isEnabled()); // the last step
     QTest::mouseClick(dock->performButton(), Qt::LeftButton);
     QVERIFY2(waitDone(6, 120000), qPrintable(lesson->lastError()));
-    {
-        // The last step is done: nothing to press Next for (Next is disabled).
-        const QString message = window.findChild<QLabel *>(QStringLiteral("teachingMessage"))->text();
-        QVERIFY2(!message.contains(QStringLiteral("Next")), qPrintable(message));
-        QVERIFY2(message.contains(QStringLiteral("last step")), qPrintable(message));
-    }
     QStringList methods;
     for (const ComparisonRow &row : window.evaluationDock()->model()->table().rows())
         methods << row.method;
     QVERIFY2(methods.contains(QStringLiteral("Greedy")) && methods.contains(QStringLiteral("VDPPO")), qPrintable(methods.join(u',')));
     window.evaluationDock()->plot()->replot(); // the dock queues its replot; the grab would miss it
     shoot(&window, QStringLiteral("teaching-%1-comparison.png").arg(tag));
+
+    // 8. The best possible: the plan and its upper bound from the same best start, each policy as a
+    // share of it (the greedy's with its starts, the trained one's post-step).
+    QTest::mouseClick(dock->nextButton(), Qt::LeftButton);
+    QVERIFY(!dock->nextButton()->isEnabled()); // the last step
+    QTest::mouseClick(dock->performButton(), Qt::LeftButton);
+    QVERIFY2(waitDone(7, 300000), qPrintable(lesson->lastError()));
+    {
+        // The last step is done: nothing to press Next for (Next is disabled).
+        const QString message = window.findChild<QLabel *>(QStringLiteral("teachingMessage"))->text();
+        QVERIFY2(!message.contains(QStringLiteral("Next")), qPrintable(message));
+        QVERIFY2(message.contains(QStringLiteral("last step")), qPrintable(message));
+    }
+    {
+        // Per convention: Planner, Upper bound, then the share of the policy counted so.
+        const auto &bounds = window.evaluationDock()->boundModel()->rows();
+        QCOMPARE(bounds.size(), size_t{6});
+        QCOMPARE(bounds[2].method, QStringLiteral("Greedy"));
+        QCOMPARE(bounds[2].convention, QStringLiteral("with-starts"));
+        QCOMPARE(bounds[5].method, QStringLiteral("VDPPO"));
+        QCOMPARE(bounds[5].convention, QStringLiteral("post-step"));
+        for (const BoundRow &row : bounds)
+            for (size_t k = 0; k < row.w.size(); ++k)
+                if (row.w[k]) // no policy beats the bound; the plan reaches at most the bound
+                    QVERIFY2(*row.w[k] <= 1.0 + 1e-12, qPrintable(row.method));
+    }
     for (const TeachingStep &s : lesson->steps())
         QVERIFY2(s.done, qPrintable(s.title));
     QVERIFY2(failures.isEmpty(), qPrintable(failures.isEmpty() ? QString() : failures.last().at(0).toString()));
@@ -262,13 +282,13 @@ void TestStudioTeaching::stepsNeedTheirPredecessors()
     QSignalSpy failures(lesson, &TeachingLesson::failed);
     // Each step done out of order says which step comes first, and changes nothing.
     const QStringList expected{QString(), QStringLiteral("step 1"), QStringLiteral("step 2"), QStringLiteral("step 3"),
-                               QStringLiteral("step 3"), QStringLiteral("step 5"), QStringLiteral("step 5")};
-    for (int step = 1; step < 7; ++step) {
+                               QStringLiteral("step 3"), QStringLiteral("step 5"), QStringLiteral("step 5"), QStringLiteral("step 3")};
+    for (int step = 1; step < 8; ++step) {
         lesson->setCurrent(step);
         QVERIFY(!lesson->performCurrent());
         QVERIFY2(lesson->lastError().contains(expected[step]), qPrintable(lesson->lastError()));
     }
-    QCOMPARE(failures.size(), 6);
+    QCOMPARE(failures.size(), 7);
     QVERIFY(window.session()->project() == StudioProject());
     QCOMPARE(window.trainingDock()->task()->isRunning(), false);
 }

@@ -20,6 +20,7 @@ add_dependencies(TestStudioEvaluation patrol) # the table equals `patrol evaluat
 patrol_add_test(TestStudioTeaching LIBS patrol_app)
 patrol_add_test(TestStudioRuns LIBS patrol_app)
 set_tests_properties(TestStudioRuns PROPERTIES TIMEOUT 300)
+patrol_add_test(TestStudioPlanner LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioReport LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestStudioReport patrol) # cliReportMatchesStudio runs `patrol report`
 patrol_add_test(TestStudioStudyRuns LIBS patrol_app)

@@ -331,6 +331,82 @@ QString tableCaption()
                             "S: episodes evaluated.");
 }
 
+QString boundRowText(const BoundRow &row)
+{
+    switch (row.kind) {
+    case BoundRow::Kind::Planner: return ReportWriter::tr("Planner");
+    case BoundRow::Kind::Bound: return ReportWriter::tr("Upper bound");
+    case BoundRow::Kind::Share: break;
+    }
+    const QString policy = row.losLabel == QLatin1String("Greedy") || row.losLabel.isEmpty() ? row.method
+                                                                                           : ReportWriter::tr("%1 L=%2").arg(row.method, row.losLabel);
+    return ReportWriter::tr("%1: share of the bound").arg(policy);
+}
+
+QString boundCaption()
+{
+    return ReportWriter::tr("The upper bound is proven: no patrol routes of this length from the same starts can cover more "
+                            "of the highest-σ cells, so a share of 1.000 means a policy does as well as is possible.");
+}
+
+// The columns of "How close to the best possible": Row, Counting, Start, N, W3, W5, W10, W20.
+std::vector<Column> boundColumns()
+{
+    std::vector<Column> columns{{ReportWriter::tr("Row"), 170}, {ReportWriter::tr("Counting"), 80}, {ReportWriter::tr("Start"), 120},
+                                {QStringLiteral("N"), 30, Qt::AlignRight}};
+    double used = 0.0;
+    for (const Column &c : columns)
+        used += c.width;
+    for (int k = 0; k < 4; ++k)
+        columns.push_back({ComparisonTable::columnName(k), (kPageWidth - used) / 4, Qt::AlignRight});
+    return columns;
+}
+
+// Its rows: the plan, the bound, the gap (1 − W_plan / W_bound) below the bound, and each
+// policy's share of the bound, per counting convention and start.
+std::vector<std::vector<Cell>> boundCells(const std::vector<BoundRow> &rows)
+{
+    std::vector<std::vector<Cell>> table;
+    const auto add = [&](const QString &label, const BoundRow &row, const std::array<std::optional<double>, 4> &w) {
+        std::vector<Cell> cells{{label},
+                                {row.convention == QLatin1String("post-step") ? ReportWriter::tr("post-step") : ReportWriter::tr("with starts")},
+                                {startText(startModeFromName(row.init))},
+                                {QString::number(row.agents)}};
+        for (const auto &v : w)
+            cells.push_back({v ? number(*v, 3) : QStringLiteral("n/a")});
+        table.push_back(std::move(cells));
+    };
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const BoundRow &row = rows[i];
+        add(boundRowText(row), row, row.w);
+        if (row.kind == BoundRow::Kind::Bound && i > 0 && rows[i - 1].kind == BoundRow::Kind::Planner) {
+            std::array<std::optional<double>, 4> gap;
+            for (size_t k = 0; k < gap.size(); ++k)
+                if (row.w[k] && rows[i - 1].w[k] && *row.w[k] > 0.0)
+                    gap[k] = 1.0 - *rows[i - 1].w[k] / *row.w[k];
+            add(ReportWriter::tr("Gap (1 − planner / bound)"), row, gap);
+        }
+    }
+    return table;
+}
+
+QString boundHtml(const std::vector<BoundRow> &rows)
+{
+    const std::vector<Column> columns = boundColumns();
+    QString h = QStringLiteral("<h2 id=\"best-possible\">%1</h2>\n<p>%2</p>\n<table id=\"bound-table\">\n<tr>")
+                    .arg(esc(ReportWriter::tr("How close to the best possible")), esc(boundCaption()));
+    for (const Column &col : columns)
+        h += QStringLiteral("<th%1>%2</th>").arg(col.align & Qt::AlignRight ? QStringLiteral(" class=\"num\"") : QString(), esc(col.title));
+    h += QStringLiteral("</tr>\n");
+    for (const std::vector<Cell> &cells : boundCells(rows)) {
+        h += QStringLiteral("<tr>");
+        for (size_t i = 0; i < cells.size(); ++i)
+            h += QStringLiteral("<td%1>%2</td>").arg(columns[i].align & Qt::AlignRight ? QStringLiteral(" class=\"num\"") : QString(), esc(cells[i].text));
+        h += QStringLiteral("</tr>\n");
+    }
+    return h + QStringLiteral("</table>\n");
+}
+
 int ceilDiv(int a, int b)
 {
     return (a + b - 1) / b;
@@ -649,6 +725,18 @@ void ReportWriter::writePdf(const QString &path) const
             drawTable(0, tableRows, false);
         }
 
+        // How close to the best possible, above the replay map (which takes the height left).
+        if (!c.bounds.empty()) {
+            cur.heading(tr("How close to the best possible"), 13.0);
+            cur.paragraph(boundCaption(), 8.5, QColor(0x40, 0x48, 0x52));
+            cur.y += 2;
+            const std::vector<Column> boundCols = boundColumns();
+            cur.tableHeader(boundCols, 16);
+            const auto boundRows = boundCells(c.bounds);
+            for (size_t i = 0; i < boundRows.size(); ++i)
+                cur.tableRow(boundCols, boundRows[i], 15, i % 2 == 1, 8.0);
+            cur.y += 8;
+        }
         // The replay map.
         cur.heading(tr("Replay map: %1 policy, episode %2").arg(c.episodePolicy).arg(c.episodeNumber + 1));
         cur.paragraph(tr("The %1 patrols' routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every "
@@ -824,6 +912,8 @@ QString ReportWriter::html(const QString &folder) const
         h += QStringLiteral("</tr>\n");
     }
     h += QStringLiteral("</table>\n");
+    if (!c.bounds.empty())
+        h += boundHtml(c.bounds);
     // The replay map and its legend.
     h += QStringLiteral("<h2 id=\"replay\">%1</h2>\n<p><img src=\"%2/replay-map.svg\" alt=\"%3\"/></p>\n<p>")
              .arg(esc(tr("Replay map: %1 policy, episode %2").arg(c.episodePolicy).arg(c.episodeNumber + 1)), esc(folder), esc(tr("The patrols' routes over the heat map")));

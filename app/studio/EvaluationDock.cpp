@@ -6,6 +6,7 @@
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
+#include "plan/PatrolPlanner.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -94,6 +95,11 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_best->setToolTip(tr("Evaluate the run's checkpoint of its best periodic evaluation during training "
                           "instead of its latest checkpoint"));
     form->addRow(QString(), m_best);
+    m_planner = new QCheckBox(tr("Planner and upper bound"), body);
+    m_planner->setObjectName(QStringLiteral("evaluationPlanner"));
+    m_planner->setToolTip(tr("Also plan the best routes from the same starts and prove an upper bound on W: "
+                             "each policy is then shown as a share of the achievable"));
+    form->addRow(QString(), m_planner);
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;
@@ -133,7 +139,16 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_plot->xAxis->setTicker(ticker);
     m_plot->xAxis->setRange(0.4, 4.6);
     m_plot->legend->setVisible(false);
+    m_boundModel = new BoundTableModel(this);
+    m_boundView = new QTableView(splitter);
+    m_boundView->setObjectName(QStringLiteral("boundTable"));
+    m_boundView->setModel(m_boundModel);
+    m_boundView->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_boundView->verticalHeader()->hide();
+    m_boundView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_boundView->setVisible(false);
     splitter->addWidget(m_view);
+    splitter->addWidget(m_boundView);
     splitter->addWidget(m_plot);
     layout->addWidget(splitter, 1);
 
@@ -158,7 +173,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     connect(m_cancel, &QPushButton::clicked, this, &EvaluationDock::cancel);
     connect(m_clear, &QPushButton::clicked, this, &EvaluationDock::clearResults);
     connect(m_browse, &QToolButton::clicked, this, &EvaluationDock::browseRunDir);
-    m_task = new StudioTask<std::vector<ComparisonRow>>(this);
+    m_task = new StudioTask<EvaluationOutcome>(this);
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
         m_progress->setValue(static_cast<int>(p));
         Q_EMIT progressChanged(p);
@@ -191,6 +206,8 @@ void EvaluationDock::setCells(std::shared_ptr<const CellTable> cells, std::share
     if (cells != m_cells) {
         cancel();
         m_model->clear();
+        m_boundModel->clear();
+        m_boundView->setVisible(false);
     }
     m_cells = std::move(cells);
     m_graph = m_cells ? std::move(graph) : nullptr;
@@ -210,6 +227,8 @@ EvaluationSettings EvaluationDock::settings() const
     s.lineOfSight = m_los->value();
     s.runDir = m_runDir->text().trimmed();
     s.bestCheckpoint = m_best->isChecked();
+    s.planner = m_planner->isChecked();
+    s.plan = m_planConfig;
     return s;
 }
 
@@ -223,10 +242,17 @@ void EvaluationDock::evaluate()
     m_task->startJob([cells, graph, s](Feedback *feedback) {
         return run(graph ? *graph : *std::make_shared<const PatrolGraph>(*cells), s, feedback);
     },
-                     [this](std::vector<ComparisonRow> rows) {
+                     [this](EvaluationOutcome outcome) {
+                         const std::vector<ComparisonRow> &rows = outcome.rows;
                          m_model->addRows(rows);
+                         m_boundModel->addRows(outcome.bounds);
+                         m_boundView->setVisible(m_boundModel->rowCount() > 0);
+                         if (!outcome.plans.empty()) {
+                             m_planReports = std::move(outcome.plans);
+                             Q_EMIT planReady(m_planReports.front().evaluation);
+                         }
                          m_progress->setValue(100);
-                         m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(rows.size())));
+                         m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(rows.size() + outcome.bounds.size())));
                          updateEnabled();
                          Q_EMIT evaluationFinished();
                      });
@@ -244,19 +270,39 @@ void EvaluationDock::cancel()
 void EvaluationDock::clearResults()
 {
     m_model->clear();
+    m_boundModel->clear();
+    m_boundView->setVisible(false);
     m_status->clear();
 }
 
-std::vector<ComparisonRow> EvaluationDock::run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback)
+EvaluationOutcome EvaluationDock::run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback)
 {
-    std::vector<ComparisonRow> rows;
+    EvaluationOutcome outcome;
+    std::vector<ComparisonRow> &rows = outcome.rows;
+    std::vector<std::array<std::optional<double>, 4>> unrounded; // each row's W, for its share of the bound
     std::vector<Job> jobs;
     for (StartMode start : settings.starts) {
         jobs.push_back({false, start});
         if (!settings.runDir.isEmpty())
             jobs.push_back({true, start});
     }
-    const double total = static_cast<double>(jobs.size());
+    // The planner counts as a policy counts: the greedy with its starts, a trained policy post-step.
+    std::vector<PlanConvention> conventions;
+    if (settings.planner) {
+        conventions.push_back(PlanConvention::WithStarts);
+        if (!settings.runDir.isEmpty())
+            conventions.push_back(PlanConvention::PostStep);
+    }
+    const size_t planStages = settings.starts.size() * conventions.size() * CoverageMetrics::kPsi.size();
+    const double total = static_cast<double>(jobs.size() + planStages);
+    size_t stageIndex = 0;
+    const auto nextStage = [&] {
+        if (feedback->isCanceled())
+            throw PatrolError(QStringLiteral("cancelled"));
+        const double from = 100.0 * static_cast<double>(stageIndex) / total;
+        ++stageIndex;
+        return feedback->child(from, 100.0 * static_cast<double>(stageIndex) / total);
+    };
     for (size_t j = 0; j < jobs.size(); ++j) {
         if (feedback->isCanceled())
             throw PatrolError(QStringLiteral("cancelled"));
@@ -271,14 +317,77 @@ std::vector<ComparisonRow> EvaluationDock::run(const PatrolGraph &graph, const E
         choice.scenario.validate(graph.zoneNodeCount());
         const EvaluationRequest request = choice.evaluationRequest(settings.seed, settings.episodes);
         // Each job is one stage of the press's progress.
-        const auto stage = feedback->child(100.0 * static_cast<double>(j) / total, 100.0 * static_cast<double>(j + 1) / total);
+        const auto stage = nextStage();
         const EvaluationResult result = EvaluationRunner::run(graph, request, *choice.policy, stage.get());
         if (feedback->isCanceled())
             throw PatrolError(QStringLiteral("cancelled"));
         rows.push_back(ComparisonRow::fromEvaluation(choice.method, choice.losLabel, result));
-        feedback->setProgress(100.0 * static_cast<double>(j + 1) / total);
+        auto &w = unrounded.emplace_back();
+        for (size_t k = 0; k < w.size(); ++k)
+            if (const PsiCoverage *p = result.coverage.find(CoverageMetrics::kPsi[k]))
+                w[k] = p->wRaw;
+        feedback->setProgress(100.0 * static_cast<double>(stageIndex) / total);
     }
-    return rows;
+    for (size_t s = 0; s < settings.starts.size(); ++s) {
+        const StartMode start = settings.starts[s];
+        for (PlanConvention convention : conventions) {
+            PlanRequest request;
+            request.scenario.agents = settings.agents;
+            request.scenario.start = start;
+            request.scenario.lineOfSight = settings.lineOfSight;
+            request.scenario.validate(graph.zoneNodeCount());
+            request.seed = settings.seed;
+            // From the best start every episode starts alike: one plan, as the greedy runs once.
+            request.episodes = start == StartMode::Best ? 1 : settings.episodes;
+            BoundRow planner, bound;
+            planner.kind = BoundRow::Kind::Planner;
+            bound.kind = BoundRow::Kind::Bound;
+            planner.convention = bound.convention = planConventionName(convention);
+            planner.init = bound.init = startModeName(start);
+            planner.agents = bound.agents = settings.agents;
+            planner.episodes = bound.episodes = request.episodeCount();
+            for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+                request.plan = settings.plan;
+                request.plan.psi = CoverageMetrics::kPsi[k];
+                request.plan.objective = PlanObjective::Top;
+                request.plan.convention = convention;
+                request.plan.seed = settings.seed;
+                const auto stage = nextStage();
+                PlanReport report = PatrolPlanner::plan(graph, request, stage.get());
+                if (feedback->isCanceled())
+                    throw PatrolError(QStringLiteral("cancelled"));
+                if (!report.plans.empty() && report.plans.front().topSize > 0) {
+                    planner.w[k] = report.meanW();
+                    bound.w[k] = report.meanBoundW();
+                }
+                outcome.plans.push_back(std::move(report));
+                feedback->setProgress(100.0 * static_cast<double>(stageIndex) / total);
+            }
+            outcome.bounds.push_back(planner);
+            outcome.bounds.push_back(bound);
+            // Each policy of this start that counts under this convention, as a share of the bound.
+            for (size_t r = 0; r < rows.size(); ++r) {
+                const ComparisonRow &row = rows[r];
+                const bool greedy = row.losLabel == QLatin1String("Greedy");
+                if (row.init != planner.init || greedy != (convention == PlanConvention::WithStarts))
+                    continue;
+                BoundRow share;
+                share.kind = BoundRow::Kind::Share;
+                share.method = row.method;
+                share.losLabel = row.losLabel;
+                share.convention = planner.convention;
+                share.init = row.init;
+                share.agents = row.agents;
+                share.episodes = row.episodes;
+                for (size_t k = 0; k < share.w.size(); ++k) {
+                    if (unrounded[r][k] && bound.w[k] && *bound.w[k] > 0.0)
+                        share.w[k] = *unrounded[r][k] / *bound.w[k];
+                }
+                outcome.bounds.push_back(share);
+            }
+        }
+    }
+    return outcome;
 }
 
 void EvaluationDock::browseRunDir()
@@ -376,7 +485,7 @@ void EvaluationDock::updateEnabled()
     m_cancel->setEnabled(m_task->isRunning());
     for (QWidget *w : {static_cast<QWidget *>(m_episodes), static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents),
                        static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse),
-                       static_cast<QWidget *>(m_best)})
+                       static_cast<QWidget *>(m_best), static_cast<QWidget *>(m_planner)})
         w->setEnabled(!m_task->isRunning());
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(!m_model->table().isEmpty());

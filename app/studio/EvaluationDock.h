@@ -1,6 +1,8 @@
 #pragma once
 
+#include "BoundTableModel.h"
 #include "CellTable.h"
+#include "plan/PatrolPlanner.h"
 #include "env/ScenarioConfig.h"
 #include "eval/ComparisonTable.h"
 
@@ -41,6 +43,16 @@ struct EvaluationSettings
     QString runDir;                         // trained run folder; empty = greedy only
     bool bestCheckpoint = false;            // the run's best.pt instead of checkpoint.pt (row "VDPPO (best)")
     uint64_t seed = 1;                      // episode k uses mt19937_64(seed + k), as patrol evaluate
+    bool planner = false;                   // also plan the same starts: rows Planner, Upper bound and each policy's share
+    PlanConfig plan;                        // the planner's settings (psi is set per column)
+};
+
+// The results of one press: the comparison rows and, with the planner, its rows and plans.
+struct EvaluationOutcome
+{
+    std::vector<ComparisonRow> rows;
+    std::vector<BoundRow> bounds;
+    std::vector<PlanReport> plans; // per start mode and convention, ψ = 3 first (its walks replay)
 };
 
 // The Evaluation dock: evaluates the greedy baseline and a trained policy on the grid shown,
@@ -65,6 +77,11 @@ public:
     EvaluationSettings settings() const; // from the controls
     bool isRunning() const { return m_task->isRunning(); }
     ComparisonTableModel *model() const { return m_model; }
+    BoundTableModel *boundModel() const { return m_boundModel; }
+    // The planner's reports of the last press (empty without the planner).
+    const std::vector<PlanReport> &planReports() const { return m_planReports; }
+    // The planner's settings used by Evaluate (the time cap, iterations, seed).
+    void setPlanConfig(const PlanConfig &config) { m_planConfig = config; }
 
     // Writes the comparison table atomically, in the format of the suffix (.csv, .md, .tex).
     // Returns false (lastError() says why) for an empty table, another suffix or a write error.
@@ -77,6 +94,8 @@ public:
     QSpinBox *losSpin() const { return m_los; }
     QLineEdit *runEdit() const { return m_runDir; }
     QCheckBox *bestCheckBox() const { return m_best; }
+    QCheckBox *plannerCheckBox() const { return m_planner; }
+    QTableView *boundView() const { return m_boundView; }
     QPushButton *evaluateButton() const { return m_evaluate; }
     QPushButton *cancelButton() const { return m_cancel; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -95,10 +114,12 @@ Q_SIGNALS:
     void evaluationFinished();
     void evaluationFailed(const QString &message);
     void evaluationCanceled();
+    // The planner's walks of a press are ready (replayable as policy "planner").
+    void planReady(const EvaluationResult &evaluation);
 
 private:
     // The rows of one press (on a worker thread); throws PatrolError.
-    static std::vector<ComparisonRow> run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback);
+    static EvaluationOutcome run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback);
     void browseRunDir();
     void exportAs(ComparisonTable::Format format);
     void updatePlot();
@@ -113,6 +134,11 @@ private:
     QSpinBox *m_los = nullptr;
     QLineEdit *m_runDir = nullptr;
     QCheckBox *m_best = nullptr;
+    QCheckBox *m_planner = nullptr;
+    BoundTableModel *m_boundModel = nullptr;
+    QTableView *m_boundView = nullptr;
+    PlanConfig m_planConfig;
+    std::vector<PlanReport> m_planReports;
     QToolButton *m_browse = nullptr;
     QPushButton *m_evaluate = nullptr;
     QPushButton *m_cancel = nullptr;
@@ -122,7 +148,7 @@ private:
     QTableView *m_view = nullptr;
     QCustomPlot *m_plot = nullptr;
     QList<QPushButton *> m_exportButtons;
-    StudioTask<std::vector<ComparisonRow>> *m_task = nullptr;
+    StudioTask<EvaluationOutcome> *m_task = nullptr;
     bool m_showDialogs = false;
     QString m_lastError;
 };

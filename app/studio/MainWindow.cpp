@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "BoundTableModel.h"
+
 #include "CrimeFilterPanel.h"
 #include "DataImporter.h"
 #include "EvaluationDock.h"
@@ -176,6 +178,7 @@ void MainWindow::createDocks()
     m_replayDock = new ReplayDock(this);
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
+    connect(m_evaluation, &EvaluationDock::planReady, m_replayDock, &ReplayDock::setPlan);
     m_runs = new RunsDock(m_session->training(), this);
     m_runs->setShowDialogs(m_options.showDialogs);
     for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_study, m_replayDock, m_runs})
@@ -450,6 +453,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
     try {
         request = ReportRequestFactory::fromProject(m_session->project(), m_session->result(), m_training->settings(),
                                                     m_evaluation->model()->table(), m_session->training()->currentRunDir(), withPath);
+        request.bounds = m_evaluation->boundModel()->rows();
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;

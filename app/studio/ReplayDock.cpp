@@ -368,12 +368,29 @@ void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result, std::s
     updateEnabled();
 }
 
+namespace {
+// The source combo's data of the planner's walks (a run folder is never called so).
+const QString kPlannerSource = QStringLiteral(":planner");
+} // namespace
+
+void ReplayDock::setPlan(const EvaluationResult &plan)
+{
+    m_plan = std::make_shared<const EvaluationResult>(plan);
+    if (m_sourceCombo->findData(kPlannerSource) < 0) {
+        const QSignalBlocker block(m_sourceCombo);
+        m_sourceCombo->insertItem(1, tr("Planner"), kPlannerSource);
+    }
+    updateEnabled();
+}
+
 void ReplayDock::setRuns(const QStringList &runDirs)
 {
     const QString current = m_sourceCombo->currentData().toString();
     const QSignalBlocker block(m_sourceCombo);
     while (m_sourceCombo->count() > 1)
         m_sourceCombo->removeItem(1);
+    if (m_plan)
+        m_sourceCombo->addItem(tr("Planner"), kPlannerSource);
     for (const QString &dir : runDirs)
         m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(dir).fileName()), dir);
     const int index = m_sourceCombo->findData(current);
@@ -385,6 +402,9 @@ ReplaySource ReplayDock::source() const
 {
     ReplaySource s;
     s.runDir = m_sourceCombo->currentData().toString();
+    s.planner = s.runDir == kPlannerSource;
+    if (s.planner)
+        s.runDir.clear();
     s.bestCheckpoint = !s.runDir.isEmpty() && m_best->isChecked();
     s.episode = m_episode->value();
     s.seed = static_cast<uint64_t>(m_seed->value());
@@ -458,10 +478,11 @@ void ReplayDock::showEpisode(const ReplaySource &source)
     // The controls follow the source (the walkthrough calls this directly).
     {
         const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents), b6(m_best);
-        const int index = m_sourceCombo->findData(source.runDir);
-        if (index < 0 && !source.runDir.isEmpty())
+        const QString key = source.planner ? kPlannerSource : source.runDir;
+        const int index = m_sourceCombo->findData(key);
+        if (index < 0 && !source.runDir.isEmpty() && !source.planner)
             m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(source.runDir).fileName()), source.runDir);
-        m_sourceCombo->setCurrentIndex(m_sourceCombo->findData(source.runDir));
+        m_sourceCombo->setCurrentIndex(std::max(0, m_sourceCombo->findData(key)));
         m_seed->setValue(static_cast<int>(source.seed));
         m_episode->setValue(source.episode);
         m_start->setCurrentIndex(m_start->findData(startModeName(source.start)));
@@ -469,6 +490,29 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         m_best->setChecked(source.bestCheckpoint);
     }
     pause();
+    if (source.planner) {
+        // The plan's walks are already recorded: no policy to run.
+        if (!m_plan) {
+            fail(tr("Replay: no plan yet: evaluate with the planner first"));
+            Q_EMIT episodeFailed(m_lastError);
+            return;
+        }
+        if (source.episode < 0 || source.episode >= static_cast<int>(m_plan->runs.size())) {
+            fail(tr("Replay: the plan has %n episode(s)", nullptr, static_cast<int>(m_plan->runs.size())));
+            Q_EMIT episodeFailed(m_lastError);
+            return;
+        }
+        try {
+            const std::shared_ptr<const PatrolGraph> graph = m_graph ? m_graph : std::make_shared<const PatrolGraph>(m_result->cells);
+            showReplay(std::make_shared<const EpisodeReplay>(graph, m_plan->scenario, m_plan->runs[static_cast<size_t>(source.episode)],
+                                                             m_plan->routes, QStringLiteral("plan"), m_plan->policy));
+        } catch (const PatrolError &e) {
+            fail(tr("Replay failed: %1").arg(e.message()));
+            updateEnabled();
+            Q_EMIT episodeFailed(e.message());
+        }
+        return;
+    }
     m_status->setText(tr("Computing the episode…"));
     const std::shared_ptr<const GridBuildResult> result = m_result;
     const std::shared_ptr<const PatrolGraph> graph = m_graph;
@@ -749,8 +793,9 @@ void ReplayDock::updateEnabled()
     const bool ready = m_result && !m_computeTask->isRunning();
     m_show->setEnabled(ready);
     const bool greedy = m_sourceCombo->currentIndex() <= 0;
+    const bool planner = m_sourceCombo->currentData().toString() == kPlannerSource;
     m_agents->setEnabled(greedy);
-    m_best->setEnabled(!greedy);
+    m_best->setEnabled(!greedy && !planner);
     const bool has = m_replay != nullptr && !m_computeTask->isRunning();
     for (QWidget *w : std::initializer_list<QWidget *>{m_back, m_play, m_forward, m_slider, m_patrols})
         w->setEnabled(has);

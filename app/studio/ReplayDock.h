@@ -28,6 +28,7 @@ class QTimer;
 class QToolButton;
 
 namespace patrol {
+struct EvaluationResult;
 class PatrolGraph;
 class EpisodeReplay;
 class Feedback;
@@ -49,6 +50,7 @@ struct ReplaySource
     StartMode start = StartMode::Random;
     int agents = 5;       // N of the greedy (a trained run has its own N and L)
     bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt
+    bool planner = false; // the planner's walks of the last evaluation (setPlan); runDir, seed, start and N are the plan's
 };
 
 // The route replay: one recorded episode of the greedy baseline or of a trained run,
@@ -74,6 +76,9 @@ public:
     void setResult(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph = nullptr);
     // The project's trained runs (folders), offered as sources besides the greedy.
     void setRuns(const QStringList &runDirs);
+    // The planner's walks (policy "planner", EvaluationDock::planReady), offered as "Planner".
+    void setPlan(const patrol::EvaluationResult &plan);
+    bool hasPlan() const { return m_plan != nullptr; }
     void setShowDialogs(bool show) { m_showDialogs = show; }
 
     ReplaySource source() const; // from the controls
@@ -175,6 +180,7 @@ private:
 
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
+    std::shared_ptr<const EvaluationResult> m_plan;
     std::shared_ptr<const EpisodeReplay> m_replay;
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;

@@ -1,5 +1,7 @@
 #include "TeachingLesson.h"
 
+#include "BoundTableModel.h"
+
 #include "DataPaths.h"
 
 #include "EvaluationDock.h"
@@ -67,6 +69,11 @@ TeachingLesson::TeachingLesson(Studio studio, QObject *parent)
             fail(message);
     });
     connect(m_studio.evaluation, &EvaluationDock::evaluationFinished, this, [this] {
+        if (m_studio.evaluation->settings().planner) {
+            if (m_studio.evaluation->boundModel()->rowCount() > 0)
+                markDone(TeachingStep::Id::Bound);
+            return;
+        }
         if (!m_runDir.isEmpty() && m_studio.evaluation->settings().runDir == m_runDir)
             markDone(TeachingStep::Id::Comparison);
     });
@@ -142,6 +149,11 @@ void TeachingLesson::buildSteps()
             "that the patrols visited in the shift; <b>entropy</b> measures how unpredictable the routes are. "
             "The table puts the learned policy beside the greedy baseline, as in the paper.</p>"),
          tr("Evaluate both"), &TeachingLesson::compare);
+    step(Id::Bound, tr("8. The best possible"),
+         tr("<p>Is a W of 0.89 good? The <b>planner</b> searches the best routes the patrols could drive from the same "
+            "starts and proves an <b>upper bound</b>: no routes, so no policy, can cover more of the top cells. "
+            "Each policy's <b>share of achievable</b> is its W divided by the bound's: 1.000 is the best possible.</p>"),
+         tr("Plan and bound"), &TeachingLesson::planBound);
 }
 
 void TeachingLesson::setSource(Source source)
@@ -312,6 +324,26 @@ bool TeachingLesson::compare()
     dock->agentsSpin()->setValue(kAgents);
     dock->losSpin()->setValue(kLineOfSight);
     dock->startCombo()->setCurrentIndex(dock->startCombo()->findData(QStringLiteral("best")));
+    dock->plannerCheckBox()->setChecked(false);
+    dock->raise();
+    dock->clearResults();
+    dock->evaluate();
+    return dock->isRunning() || fail(tr("The evaluation could not start"));
+}
+
+bool TeachingLesson::planBound()
+{
+    if (!m_studio.session->result() || m_studio.session->result()->cells.size() == 0)
+        return fail(tr("Build the grid first (step 3)"));
+    if (m_studio.session->training()->isTraining())
+        return fail(tr("Wait for the training to finish (step 5)"));
+    // The greedy, the lesson's trained policy when there is one, and the plan from the same best start.
+    EvaluationDock *dock = m_studio.evaluation;
+    dock->runEdit()->setText(m_runDir);
+    dock->agentsSpin()->setValue(kAgents);
+    dock->losSpin()->setValue(kLineOfSight);
+    dock->startCombo()->setCurrentIndex(dock->startCombo()->findData(QStringLiteral("best")));
+    dock->plannerCheckBox()->setChecked(true);
     dock->raise();
     dock->clearResults();
     dock->evaluate();

@@ -17,8 +17,8 @@ class StudioSession;
 class TrainingDock;
 struct ReplaySource;
 
-// The guided class demonstration of teaching mode: data, zone, grid, greedy, a short training, replay
-// and comparison, each step explained and done by the studio on request ("Do it") through the
+// The guided class demonstration of teaching mode: data, zone, grid, greedy, a short training, replay,
+// comparison and the best possible (the planner's upper bound), each step explained and done by the studio on request ("Do it") through the
 // session and the docks it drives, or by hand (a drawn zone, a started training: the lesson notices).
 // The data is the bundled Mesa sample or, without any data files, the classroom synthetic city.
 class TeachingLesson : public QObject
@@ -85,6 +85,7 @@ private:
     bool showTrainedReplay();
     void showReplay(const ReplaySource &source, TeachingStep::Id step);
     bool compare();
+    bool planBound();
     QString syntheticCityPath() const;
 
     Studio m_studio;

@@ -9,7 +9,7 @@ namespace patrol::studio {
 // One step of the teaching walkthrough: what the class sees explained, and what "Do it" does.
 struct TeachingStep
 {
-    enum class Id { Data, Zone, Grid, Greedy, Training, Replay, Comparison };
+    enum class Id { Data, Zone, Grid, Greedy, Training, Replay, Comparison, Bound };
 
     Id id = Id::Data;
     QString title;                 // "1. Data"

@@ -10,6 +10,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/RemoveZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/ReplaceZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.cpp ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/BoundTableModel.cpp ${CMAKE_CURRENT_LIST_DIR}/BoundTableModel.h
   ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.h
   ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.h
   ${CMAKE_CURRENT_LIST_DIR}/QCustomPlotSupport.h

@@ -30,6 +30,7 @@ struct ReportRequest
     ScenarioConfig scenario;   // N, L, ν, η, α, start (T is grid.steps)
     uint64_t seed = 1;         // of the evaluation behind the episode (and of the run, when there is one)
     ComparisonTable table;     // empty: the report shows the row of its own greedy episode
+    std::vector<BoundRow> bounds; // the planner's rows; empty: no "How close to the best possible" section
     QString runDir;            // chosen training run (its config.json goes into the config hash)
     QString runMethod;
     // The episode of the replay map and the route sheets; empty: the greedy baseline is evaluated

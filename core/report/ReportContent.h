@@ -5,6 +5,7 @@
 #include "eval/ComparisonTable.h"
 #include "grid/GridStatistics.h"
 #include "learn/RunSummary.h"
+#include "plan/BoundRow.h"
 
 #include <QDateTime>
 #include <QJsonObject>
@@ -95,6 +96,9 @@ struct ReportContent
     long long runBudget = 0;  // learn.total_env_steps
     // Coverage.
     ComparisonTable table;
+    // How close to the best possible: the planner's and the bound's rows and each policy's share
+    // (the Evaluation dock's planner table); empty: no such section.
+    std::vector<BoundRow> bounds;
     // The episode of the replay map and the route sheets.
     QString episodePolicy;    // "Greedy" or the run's method
     int episodeNumber = 0;    // which episode of the evaluation
