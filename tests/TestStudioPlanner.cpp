@@ -280,6 +280,8 @@ void TestStudioPlanner::windowOffersThePlanToTheReplay()
     QCOMPARE(dock->boundModel()->rowCount(), 3);
     const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
     if (!dir.isEmpty()) {
+        // Wide enough for every column of both tables, as a user drags the dock open.
+        window->resizeDocks({dock}, {760}, Qt::Horizontal);
         QTest::qWait(200); // the queued replot of the chart
         QVERIFY(window->grab().save(dir + QStringLiteral("/screenshot-bound.png")));
     }

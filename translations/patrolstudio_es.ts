@@ -147,6 +147,89 @@
     </message>
 </context>
 <context>
+    <name>patrol::studio::BoundTableModel</name>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="32"/>
+        <source>Planner</source>
+        <translation>Planificador</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="33"/>
+        <source>Upper bound</source>
+        <translation>Cota superior</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="36"/>
+        <source>Greedy</source>
+        <translation>Voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="38"/>
+        <source>%1 L=%2</source>
+        <translation>%1 L=%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="39"/>
+        <source>%1: share of achievable</source>
+        <translation>%1: fracción de lo alcanzable</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="45"/>
+        <source>post-step</source>
+        <translation>tras cada paso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="47"/>
+        <source>with starts</source>
+        <translation>con los inicios</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="76"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="86"/>
+        <source>The best routes the planner found from the same starts</source>
+        <translation>Las mejores rutas que encontró el planificador desde los mismos inicios</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="87"/>
+        <source>No policy can cover more than this from the same starts</source>
+        <translation>Ninguna política puede cubrir más que esto desde los mismos inicios</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="88"/>
+        <source>The policy&apos;s W divided by the upper bound&apos;s W (1.000: the best possible)</source>
+        <translation>La W de la política dividida por la W de la cota superior (1.000: lo mejor posible)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="100"/>
+        <source>Best possible</source>
+        <translation>Lo mejor posible</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="101"/>
+        <source>Counting</source>
+        <translation>Conteo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="102"/>
+        <source>Start</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="103"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/BoundTableModel.cpp" line="108"/>
+        <source>post-step: only the cells reached after a move count (trained policies); with starts: the start cells count too (the greedy)</source>
+        <translation>tras cada paso: solo cuentan las celdas alcanzadas tras un movimiento (políticas entrenadas); con los inicios: también cuentan las celdas de inicio (la voraz)</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::ComparisonTableModel</name>
     <message>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="56"/>
@@ -609,157 +692,167 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="47"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="48"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="59"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="61"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="63"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="83"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="92"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="94"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
         <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="98"/>
+        <source>Planner and upper bound</source>
+        <translation>Planificador y cota superior</translation>
+    </message>
+    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
+        <source>Also plan the best routes from the same starts and prove an upper bound on W: each policy is then shown as a share of the achievable</source>
+        <translation>Planificar también las mejores rutas desde los mismos inicios y demostrar una cota superior de W: cada política se muestra entonces como fracción de lo alcanzable</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="102"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="108"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="104"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="110"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="111"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="128"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="134"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="141"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="156"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="143"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="158"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="159"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="145"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="160"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="168"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="183"/>
         <source>Evaluation canceled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="234"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="260"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="189"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="229"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="255"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -767,48 +860,48 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="286"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="395"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="295"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="404"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="304"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="413"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="315"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="424"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="319"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="428"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="323"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="432"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="327"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="333"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="436"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="442"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="352"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="461"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="353"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="462"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -917,123 +1010,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="192"/>
+        <location filename="../app/studio/MainWindow.cpp" line="195"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="195"/>
+        <location filename="../app/studio/MainWindow.cpp" line="198"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="244"/>
+        <location filename="../app/studio/MainWindow.cpp" line="247"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265"/>
+        <location filename="../app/studio/MainWindow.cpp" line="268"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="268"/>
+        <location filename="../app/studio/MainWindow.cpp" line="271"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="406"/>
+        <location filename="../app/studio/MainWindow.cpp" line="409"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="406"/>
+        <location filename="../app/studio/MainWindow.cpp" line="409"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="510"/>
+        <location filename="../app/studio/MainWindow.cpp" line="514"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="530"/>
+        <location filename="../app/studio/MainWindow.cpp" line="534"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="226"/>
+        <location filename="../app/studio/MainWindow.cpp" line="229"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="227"/>
+        <location filename="../app/studio/MainWindow.cpp" line="230"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="401"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="419"/>
+        <location filename="../app/studio/MainWindow.cpp" line="422"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="422"/>
+        <location filename="../app/studio/MainWindow.cpp" line="425"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="436"/>
+        <location filename="../app/studio/MainWindow.cpp" line="439"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="440"/>
+        <location filename="../app/studio/MainWindow.cpp" line="443"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="460"/>
+        <location filename="../app/studio/MainWindow.cpp" line="464"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
-        <location filename="../app/studio/MainWindow.cpp" line="487"/>
-        <location filename="../app/studio/MainWindow.cpp" line="529"/>
+        <location filename="../app/studio/MainWindow.cpp" line="401"/>
+        <location filename="../app/studio/MainWindow.cpp" line="491"/>
+        <location filename="../app/studio/MainWindow.cpp" line="533"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="478"/>
+        <location filename="../app/studio/MainWindow.cpp" line="482"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="479"/>
+        <location filename="../app/studio/MainWindow.cpp" line="483"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="220"/>
+        <location filename="../app/studio/MainWindow.cpp" line="223"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1159,7 +1252,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="97"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="543"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="587"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
@@ -1245,7 +1338,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="145"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="609"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="653"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
@@ -1386,7 +1479,7 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/ReplayDock.cpp" line="244"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="711"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="755"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
@@ -1446,145 +1539,165 @@ Recover them from the autosave of %2?</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="378"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="463"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="381"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="393"/>
+        <source>Planner</source>
+        <translation>Planificador</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="395"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="484"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="415"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="435"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="427"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="447"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="428"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="448"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="450"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="470"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="472"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="496"/>
+        <source>Replay: no plan yet: evaluate with the planner first</source>
+        <translation>Reproducción: aún no hay plan; evalúe primero con el planificador</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/ReplayDock.cpp" line="501"/>
+        <source>Replay: the plan has %n episode(s)</source>
+        <translation>
+            <numerusform>Reproducción: el plan tiene %n episodio</numerusform>
+            <numerusform>Reproducción: el plan tiene %n episodios</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="516"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="516"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="510"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="560"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="544"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="588"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="597"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="641"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="669"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="713"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="681"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="725"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="701"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="745"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="709"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="753"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="709"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="753"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="711"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="755"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="783"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="831"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="789"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="814"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="834"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="859"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="795"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="840"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="799"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="844"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="854"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="867"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="870"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="828"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="921"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="873"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="966"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="835"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="880"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="837"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="882"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="839"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="884"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="841"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="886"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
@@ -1594,13 +1707,13 @@ Recover them from the autosave of %2?</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="890"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="894"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="935"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="853"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="898"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -1608,50 +1721,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="666"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="710"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="694"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="738"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="911"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="956"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="930"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="972"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="975"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="928"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="973"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="935"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="980"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="937"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="982"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="984"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="948"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="990"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="993"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="946"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="991"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -1776,6 +1889,7 @@ Recover them from the autosave of %2?</source>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="227"/>
         <location filename="../app/report/ReportWriter.cpp" line="266"/>
+        <location filename="../app/report/ReportWriter.cpp" line="355"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
@@ -1955,291 +2069,347 @@ Recover them from the autosave of %2?</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="492"/>
+        <location filename="../app/report/ReportWriter.cpp" line="337"/>
+        <source>Planner</source>
+        <translation>Planificador</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="338"/>
+        <source>Upper bound</source>
+        <translation>Cota superior</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="342"/>
+        <source>%1 L=%2</source>
+        <translation>%1 L=%2</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="343"/>
+        <source>%1: share of the bound</source>
+        <translation>%1: fracción de la cota</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="348"/>
+        <source>The upper bound is proven: no patrol routes of this length from the same starts can cover more of the highest-σ cells, so a share of 1.000 means a policy does as well as is possible.</source>
+        <translation>La cota superior está demostrada: ninguna ruta de patrulla de esta longitud desde los mismos inicios puede cubrir más celdas de mayor σ, así que una fracción de 1.000 significa que una política lo hace tan bien como es posible.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="355"/>
+        <source>Row</source>
+        <translation>Fila</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="355"/>
+        <source>Counting</source>
+        <translation>Conteo</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="372"/>
+        <source>post-step</source>
+        <translation>tras cada paso</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="372"/>
+        <source>with starts</source>
+        <translation>con los inicios</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="387"/>
+        <source>Gap (1 − planner / bound)</source>
+        <translation>Brecha (1 − planificador / cota)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="397"/>
+        <location filename="../app/report/ReportWriter.cpp" line="730"/>
+        <source>How close to the best possible</source>
+        <translation>Cuán cerca de lo mejor posible</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="568"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="492"/>
-        <location filename="../app/report/ReportWriter.cpp" line="591"/>
-        <location filename="../app/report/ReportWriter.cpp" line="800"/>
+        <location filename="../app/report/ReportWriter.cpp" line="568"/>
+        <location filename="../app/report/ReportWriter.cpp" line="667"/>
+        <location filename="../app/report/ReportWriter.cpp" line="888"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="542"/>
+        <location filename="../app/report/ReportWriter.cpp" line="618"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="547"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="623"/>
+        <location filename="../app/report/ReportWriter.cpp" line="872"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="549"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="625"/>
+        <location filename="../app/report/ReportWriter.cpp" line="873"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
-        <location filename="../app/report/ReportWriter.cpp" line="573"/>
-        <location filename="../app/report/ReportWriter.cpp" line="579"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
-        <location filename="../app/report/ReportWriter.cpp" line="861"/>
+        <location filename="../app/report/ReportWriter.cpp" line="627"/>
+        <location filename="../app/report/ReportWriter.cpp" line="649"/>
+        <location filename="../app/report/ReportWriter.cpp" line="655"/>
+        <location filename="../app/report/ReportWriter.cpp" line="876"/>
+        <location filename="../app/report/ReportWriter.cpp" line="951"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="627"/>
+        <location filename="../app/report/ReportWriter.cpp" line="876"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="554"/>
-        <location filename="../app/report/ReportWriter.cpp" line="791"/>
+        <location filename="../app/report/ReportWriter.cpp" line="630"/>
+        <location filename="../app/report/ReportWriter.cpp" line="879"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
-        <location filename="../app/report/ReportWriter.cpp" line="796"/>
+        <location filename="../app/report/ReportWriter.cpp" line="633"/>
+        <location filename="../app/report/ReportWriter.cpp" line="884"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="561"/>
-        <location filename="../app/report/ReportWriter.cpp" line="854"/>
+        <location filename="../app/report/ReportWriter.cpp" line="637"/>
+        <location filename="../app/report/ReportWriter.cpp" line="944"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="639"/>
+        <location filename="../app/report/ReportWriter.cpp" line="947"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="639"/>
+        <location filename="../app/report/ReportWriter.cpp" line="947"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="564"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="640"/>
+        <location filename="../app/report/ReportWriter.cpp" line="947"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="565"/>
-        <location filename="../app/report/ReportWriter.cpp" line="858"/>
+        <location filename="../app/report/ReportWriter.cpp" line="641"/>
+        <location filename="../app/report/ReportWriter.cpp" line="948"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="585"/>
+        <location filename="../app/report/ReportWriter.cpp" line="661"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="597"/>
+        <location filename="../app/report/ReportWriter.cpp" line="673"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="598"/>
+        <location filename="../app/report/ReportWriter.cpp" line="674"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="601"/>
-        <location filename="../app/report/ReportWriter.cpp" line="801"/>
+        <location filename="../app/report/ReportWriter.cpp" line="677"/>
+        <location filename="../app/report/ReportWriter.cpp" line="889"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
-        <location filename="../app/report/ReportWriter.cpp" line="804"/>
+        <location filename="../app/report/ReportWriter.cpp" line="693"/>
+        <location filename="../app/report/ReportWriter.cpp" line="892"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="713"/>
-        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="801"/>
+        <location filename="../app/report/ReportWriter.cpp" line="810"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="620"/>
-        <location filename="../app/report/ReportWriter.cpp" line="805"/>
+        <location filename="../app/report/ReportWriter.cpp" line="696"/>
+        <location filename="../app/report/ReportWriter.cpp" line="893"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="620"/>
-        <location filename="../app/report/ReportWriter.cpp" line="805"/>
+        <location filename="../app/report/ReportWriter.cpp" line="696"/>
+        <location filename="../app/report/ReportWriter.cpp" line="893"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="621"/>
-        <location filename="../app/report/ReportWriter.cpp" line="806"/>
+        <location filename="../app/report/ReportWriter.cpp" line="697"/>
+        <location filename="../app/report/ReportWriter.cpp" line="894"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="711"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
-        <location filename="../app/report/ReportWriter.cpp" line="812"/>
+        <location filename="../app/report/ReportWriter.cpp" line="711"/>
+        <location filename="../app/report/ReportWriter.cpp" line="900"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="653"/>
-        <location filename="../app/report/ReportWriter.cpp" line="829"/>
+        <location filename="../app/report/ReportWriter.cpp" line="741"/>
+        <location filename="../app/report/ReportWriter.cpp" line="919"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="654"/>
+        <location filename="../app/report/ReportWriter.cpp" line="742"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="671"/>
-        <location filename="../app/report/ReportWriter.cpp" line="832"/>
+        <location filename="../app/report/ReportWriter.cpp" line="759"/>
+        <location filename="../app/report/ReportWriter.cpp" line="922"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="682"/>
-        <location filename="../app/report/ReportWriter.cpp" line="839"/>
+        <location filename="../app/report/ReportWriter.cpp" line="770"/>
+        <location filename="../app/report/ReportWriter.cpp" line="929"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="682"/>
+        <location filename="../app/report/ReportWriter.cpp" line="770"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <location filename="../app/report/ReportWriter.cpp" line="804"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="717"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="718"/>
+        <location filename="../app/report/ReportWriter.cpp" line="806"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="807"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="750"/>
+        <location filename="../app/report/ReportWriter.cpp" line="838"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="752"/>
+        <location filename="../app/report/ReportWriter.cpp" line="840"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="754"/>
+        <location filename="../app/report/ReportWriter.cpp" line="842"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="777"/>
+        <location filename="../app/report/ReportWriter.cpp" line="865"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="800"/>
+        <location filename="../app/report/ReportWriter.cpp" line="888"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="829"/>
+        <location filename="../app/report/ReportWriter.cpp" line="919"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="863"/>
+        <location filename="../app/report/ReportWriter.cpp" line="953"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="903"/>
-        <location filename="../app/report/ReportWriter.cpp" line="910"/>
-        <location filename="../app/report/ReportWriter.cpp" line="920"/>
+        <location filename="../app/report/ReportWriter.cpp" line="993"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1000"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1010"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="904"/>
+        <location filename="../app/report/ReportWriter.cpp" line="994"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="906"/>
+        <location filename="../app/report/ReportWriter.cpp" line="996"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="911"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1001"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="913"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1003"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="912"/>
-        <location filename="../app/report/ReportWriter.cpp" line="914"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1004"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="905"/>
+        <location filename="../app/report/ReportWriter.cpp" line="995"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="915"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1005"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="916"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1006"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="921"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1011"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="928"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1018"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -3585,170 +3755,188 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TeachingLesson</name>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="103"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="110"/>
         <source>1. Data</source>
         <translation>1. Datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="104"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
         <source>&lt;p&gt;A patrol plan starts from two layers: the city&apos;s &lt;b&gt;streets&lt;/b&gt; and its &lt;b&gt;crime records&lt;/b&gt; (points with a date and a type).&lt;/p&gt;&lt;p&gt;Patrols can only walk where there are streets. Every crime is attached to the streets near it, so that busy corners weigh more than empty blocks.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Un plan de patrullaje parte de dos capas: las &lt;b&gt;calles&lt;/b&gt; de la ciudad y sus &lt;b&gt;registros de delitos&lt;/b&gt; (puntos con una fecha y un tipo).&lt;/p&gt;&lt;p&gt;Las patrullas solo pueden recorrer lugares donde hay calles. Cada delito se asocia a las calles cercanas, de modo que las esquinas concurridas pesan más que las manzanas vacías.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="107"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="114"/>
         <source>Open the data</source>
         <translation>Abrir los datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="108"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="115"/>
         <source>2. Patrol zone</source>
         <translation>2. Zona de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="109"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="116"/>
         <source>&lt;p&gt;A &lt;b&gt;zone&lt;/b&gt; is the area that one shift of N patrols covers. Here the lesson imports a zone; you can also draw your own with &lt;i&gt;Zone › Draw Zone&lt;/i&gt; (Ctrl+D): click the corners, press Enter.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Una &lt;b&gt;zona&lt;/b&gt; es el área que cubre un turno de N patrullas. Aquí la lección importa una zona; también puede dibujar la suya con &lt;i&gt;Zona › Dibujar zona&lt;/i&gt; (Ctrl+D): haga clic en las esquinas y pulse Intro.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="111"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
         <source>Add the zone</source>
         <translation>Añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="112"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
         <source>3. Grid and heat map</source>
         <translation>3. Cuadrícula y mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="113"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="120"/>
         <source>&lt;p&gt;The zone is cut into &lt;b&gt;50 m cells&lt;/b&gt;. Cells without a street are removed; the others become the nodes of a graph, each linked to its 8 neighbours.&lt;/p&gt;&lt;p&gt;The colour of a cell is its weight &lt;b&gt;σ&lt;/b&gt;, the crimes expected there: the heat map. The patrols&apos; task is to visit the hottest cells during one shift of 50 steps of 10 minutes (50 × 10 min = 8 h 20 min).&lt;/p&gt;</source>
         <translation>&lt;p&gt;La zona se divide en &lt;b&gt;celdas de 50 m&lt;/b&gt;. Las celdas sin calles se eliminan; las demás se convierten en los nodos de un grafo, cada uno unido a sus 8 vecinos.&lt;/p&gt;&lt;p&gt;El color de una celda es su peso &lt;b&gt;σ&lt;/b&gt;, los delitos esperados en ella: el mapa de calor. La tarea de las patrullas es visitar las celdas más calientes durante un turno de 50 pasos de 10 minutos (50 × 10 min = 8 h 20 min).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="117"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
         <source>Build the grid</source>
         <translation>Construir la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="118"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
         <source>4. Greedy patrols</source>
         <translation>4. Patrullas voraces</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="119"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
         <source>&lt;p&gt;The &lt;b&gt;greedy baseline&lt;/b&gt;: at every step each patrol moves to the neighbouring cell with the most remaining crime value σ / visits. It starts on the hottest cells.&lt;/p&gt;&lt;p&gt;Press &lt;b&gt;Step&lt;/b&gt; to move the shift on by 10 minutes. Select a patrol in the Replay panel: its &lt;b&gt;observation box&lt;/b&gt; is what it sees around itself (crimes and visits), its &lt;b&gt;action mask&lt;/b&gt; the moves the streets allow, and the &lt;b&gt;reward&lt;/b&gt; of its last move is split into its terms.&lt;/p&gt;</source>
         <translation>&lt;p&gt;La &lt;b&gt;referencia voraz&lt;/b&gt;: en cada paso, cada patrulla se mueve a la celda vecina con mayor valor de delito restante σ / visitas. Parte de las celdas más calientes.&lt;/p&gt;&lt;p&gt;Pulse &lt;b&gt;Paso&lt;/b&gt; para avanzar el turno 10 minutos. Seleccione una patrulla en el panel Reproducción: su &lt;b&gt;caja de observación&lt;/b&gt; es lo que ve a su alrededor (delitos y visitas); su &lt;b&gt;máscara de acciones&lt;/b&gt;, los movimientos que permiten las calles; y la &lt;b&gt;recompensa&lt;/b&gt; de su último movimiento se desglosa en sus términos.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="124"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="131"/>
         <source>Show a greedy shift</source>
         <translation>Mostrar un turno voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="125"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="132"/>
         <source>5. Learning to cooperate</source>
         <translation>5. Aprender a cooperar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="126"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="133"/>
         <source>&lt;p&gt;Now the patrols &lt;b&gt;learn&lt;/b&gt; a shared policy by trial and error (VDPPO, multi-agent PPO with value decomposition). Each patrol is rewarded for reaching cells with remaining value, with a bonus for first visits and a penalty for low-value cells, plus the sum of everyone&apos;s rewards: the team term that makes them spread out.&lt;/p&gt;&lt;p&gt;Watch the reward curve rise in the Training panel. Its vertical axis is the reward of a whole shift, summed over all patrols and all 50 steps (the mean over the shifts played since the last point, with the lowest and highest as a band): the higher it is, the more crime value the patrols reached together. This short run takes about a minute; real plans train for longer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ahora las patrullas &lt;b&gt;aprenden&lt;/b&gt; una política compartida por ensayo y error (VDPPO, PPO multiagente con descomposición del valor). Cada patrulla recibe una recompensa por llegar a celdas con valor restante, con una bonificación por las primeras visitas y una penalización por las celdas de poco valor, más la suma de las recompensas de todas: el término de equipo que hace que se repartan.&lt;/p&gt;&lt;p&gt;Observe cómo sube la curva de recompensa en el panel Entrenamiento. Su eje vertical es la recompensa de un turno completo, sumada sobre todas las patrullas y los 50 pasos (la media de los turnos jugados desde el punto anterior, con el mínimo y el máximo como banda): cuanto más alta, más valor delictivo alcanzaron juntas las patrullas. Este entrenamiento corto dura alrededor de un minuto; los planes reales se entrenan durante más tiempo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="134"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="141"/>
         <source>Start a short training</source>
         <translation>Iniciar un entrenamiento corto</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="135"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="142"/>
         <source>6. Replay the learned routes</source>
         <translation>6. Reproducir las rutas aprendidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="136"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="143"/>
         <source>&lt;p&gt;The learned patrols over the same shift. Their routes change from episode to episode (the policy is stochastic): that makes them harder to predict. Step through it and compare the reward terms with the greedy&apos;s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Las patrullas entrenadas en el mismo turno. Sus rutas cambian de un episodio a otro (la política es estocástica): eso las hace más difíciles de predecir. Avance paso a paso y compare los términos de la recompensa con los de la voraz.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="139"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="146"/>
         <source>Replay the trained patrols</source>
         <translation>Reproducir las patrullas entrenadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="140"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="147"/>
         <source>7. Compare</source>
         <translation>7. Comparar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="141"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="148"/>
         <source>&lt;p&gt;The &lt;b&gt;coverage index W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; is the share of the top ψ % crime cells (ψ = 3, 5, 10, 20) that the patrols visited in the shift; &lt;b&gt;entropy&lt;/b&gt; measures how unpredictable the routes are. The table puts the learned policy beside the greedy baseline, as in the paper.&lt;/p&gt;</source>
         <translation>&lt;p&gt;El &lt;b&gt;índice de cobertura W&lt;sub&gt;ψ&lt;/sub&gt;&lt;/b&gt; es la fracción del ψ % de celdas con más delitos (ψ = 3, 5, 10, 20) que las patrullas visitaron en el turno; la &lt;b&gt;entropía&lt;/b&gt; mide cuán impredecibles son las rutas. La tabla pone la política aprendida junto a la referencia voraz, como en el artículo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="144"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="151"/>
         <source>Evaluate both</source>
         <translation>Evaluar ambas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="204"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="152"/>
+        <source>8. The best possible</source>
+        <translation>8. Lo mejor posible</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="153"/>
+        <source>&lt;p&gt;Is a W of 0.89 good? The &lt;b&gt;planner&lt;/b&gt; searches the best routes the patrols could drive from the same starts and proves an &lt;b&gt;upper bound&lt;/b&gt;: no routes, so no policy, can cover more of the top cells. Each policy&apos;s &lt;b&gt;share of achievable&lt;/b&gt; is its W divided by the bound&apos;s: 1.000 is the best possible.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;¿Es buena una W de 0.89? El &lt;b&gt;planificador&lt;/b&gt; busca las mejores rutas que las patrullas podrían recorrer desde los mismos inicios y demuestra una &lt;b&gt;cota superior&lt;/b&gt;: ninguna ruta, y por tanto ninguna política, puede cubrir más de las celdas principales. La &lt;b&gt;fracción de lo alcanzable&lt;/b&gt; de cada política es su W dividida por la de la cota: 1.000 es lo mejor posible.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="156"/>
+        <source>Plan and bound</source>
+        <translation>Planificar y acotar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TeachingLesson.cpp" line="216"/>
         <source>The Mesa sample data is missing (%1): run scripts/setup.sh, or choose the synthetic city</source>
         <translation>Faltan los datos de la muestra de Mesa (%1): ejecute scripts/setup.sh o elija la ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="208"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="220"/>
         <source>Lesson: %1</source>
         <translation>Lección: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="211"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="223"/>
         <source>Cannot create the lesson folder %1</source>
         <translation>No se puede crear la carpeta de la lección %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="218"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="230"/>
         <source>Lesson: synthetic city</source>
         <translation>Lección: ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="232"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="244"/>
         <source>Open the data first (step 1)</source>
         <translation>Abra primero los datos (paso 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="241"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="253"/>
         <source>The zone could not be added</source>
         <translation>No se pudo añadir la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="247"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="259"/>
         <source>Add a zone first (step 2)</source>
         <translation>Añada primero una zona (paso 2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="255"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="276"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="267"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="288"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="337"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="287"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="299"/>
         <source>The training could not start</source>
         <translation>No se pudo iniciar el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="293"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="305"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="319"/>
         <source>Train a policy first (step 5)</source>
         <translation>Entrene primero una política (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="295"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="309"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="321"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="339"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="318"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="331"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="350"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

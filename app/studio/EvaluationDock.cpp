@@ -150,6 +150,10 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     splitter->addWidget(m_view);
     splitter->addWidget(m_boundView);
     splitter->addWidget(m_plot);
+    // The chart gets the height the few table rows leave over.
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 1);
+    splitter->setStretchFactor(2, 2);
     layout->addWidget(splitter, 1);
 
     auto *exports = new QHBoxLayout;
