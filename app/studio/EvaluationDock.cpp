@@ -150,10 +150,8 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     splitter->addWidget(m_view);
     splitter->addWidget(m_boundView);
     splitter->addWidget(m_plot);
-    // The chart gets the height the few table rows leave over.
-    splitter->setStretchFactor(0, 1);
-    splitter->setStretchFactor(1, 1);
-    splitter->setStretchFactor(2, 2);
+    // The tables hold a few rows: the chart gets half the height (the splitter keeps the proportions).
+    splitter->setSizes({120, 120, 240});
     layout->addWidget(splitter, 1);
 
     auto *exports = new QHBoxLayout;
