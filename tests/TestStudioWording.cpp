@@ -47,7 +47,7 @@ void TestStudioWording::lessonSpellsTheShiftOut()
     options.restoreWindowState = false;
     MainWindow window(options);
     const std::vector<TeachingStep> &steps = window.teachingDock()->lesson()->steps();
-    QCOMPARE(steps.size(), size_t(7));
+    QCOMPARE(steps.size(), size_t(8));
     // T = 50 steps of 10 minutes: 8 h 20 min, not "8 hours".
     QVERIFY2(steps[2].explanation.contains(QStringLiteral("50 × 10 min = 8 h 20 min")), qPrintable(steps[2].explanation));
     for (const TeachingStep &s : steps)
