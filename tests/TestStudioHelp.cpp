@@ -50,7 +50,7 @@ void TestStudioHelp::windowRendersTheGuide_data()
     QTest::addColumn<QString>("heading");
     QTest::newRow("the studio") << QStringLiteral("The studio");
     QTest::newRow("walkthrough") << QStringLiteral("Walkthrough: your own data, from an empty studio to a saved project");
-    QTest::newRow("teaching mode") << QStringLiteral("Teaching mode: a class demonstration in seven steps");
+    QTest::newRow("teaching mode") << QStringLiteral("Teaching mode: a class demonstration in eight steps");
 }
 
 void TestStudioHelp::windowRendersTheGuide()

@@ -35,7 +35,7 @@ TeachingDock::TeachingDock(TeachingLesson::Studio studio, QWidget *parent)
 
     m_steps = new QListWidget(body);
     m_steps->setObjectName(QStringLiteral("teachingSteps"));
-    // All seven steps at once, each row tall enough for its check mark: the lesson's outline.
+    // All the steps at once, each row tall enough for its check mark: the lesson's outline.
     const int iconSide = style()->pixelMetric(QStyle::PM_SmallIconSize);
     m_steps->setIconSize(QSize(iconSide, iconSide));
     const int rowHeight = std::max(fontMetrics().height(), iconSide) + 6;
