@@ -159,6 +159,102 @@ void MapRenderer::setResult(std::shared_ptr<const GridBuildResult> result)
     updateTopCells();
 }
 
+void MapRenderer::setAudit(std::shared_ptr<const PolicyAudit> audit)
+{
+    m_audit = std::move(audit);
+}
+
+bool MapRenderer::hasAudit() const
+{
+    return m_audit && m_result && m_audit->patrolShare.size() == m_result->cells.size() && m_audit->crimeShare.size() == m_result->cells.size()
+        && m_audit->coverage.size() == m_result->cells.size();
+}
+
+std::optional<double> MapRenderer::auditValue(MapLayer layer, int node) const
+{
+    if (!hasAudit() || node < 0 || node >= static_cast<int>(m_result->cells.size()) || !m_result->cells.cells()[static_cast<size_t>(node)].zone)
+        return std::nullopt;
+    if (layer == MapLayer::Dosage)
+        return m_audit->dosage(node);
+    if (layer == MapLayer::Exposure)
+        return m_audit->exposure(node);
+    return std::nullopt;
+}
+
+MapLayer MapRenderer::legendLayer() const
+{
+    if (hasAudit()) {
+        for (MapLayer layer : {MapLayer::Exposure, MapLayer::Dosage})
+            if (m_style.layer(layer).visible && m_style.layer(layer).opacity > 0.0)
+                return layer;
+    }
+    return MapLayer::HeatMap;
+}
+
+double MapRenderer::ColourBar::position(double v) const
+{
+    if (!(maxValue > minValue))
+        return 0.0;
+    const double t = logScale ? (std::log(std::max(v, minValue)) - std::log(minValue)) / (std::log(maxValue) - std::log(minValue))
+                              : (v - minValue) / (maxValue - minValue);
+    return std::clamp(t, 0.0, 1.0);
+}
+
+MapRenderer::ColourBar MapRenderer::auditBar(MapLayer layer) const
+{
+    ColourBar bar;
+    const size_t m = m_result->cells.size();
+    if (layer == MapLayer::Exposure) {
+        double maxExposure = 0.0;
+        for (size_t v = 0; v < m; ++v)
+            if (const auto e = auditValue(layer, static_cast<int>(v)))
+                maxExposure = std::max(maxExposure, *e);
+        bar.title = tr("Observer exposure, %1: crime share × (1 − coverage)").arg(m_audit->name);
+        bar.maxValue = maxExposure;
+        bar.ticks = legendTicks(maxExposure, false);
+        bar.ramp = &ColorRamp::exposure;
+        return bar;
+    }
+    // Dosage: a log scale symmetric about 1, spanning the farthest ratio from 1 either way (at
+    // least 1/2..2); a cell with crime but no patrol time sits at the bottom.
+    double reach = 2.0;
+    for (size_t v = 0; v < m; ++v)
+        if (const auto r = auditValue(layer, static_cast<int>(v)); r && *r > 0.0)
+            reach = std::max({reach, *r, 1.0 / *r});
+    bar.title = tr("Dosage, %1: patrol share / crime share (log scale)").arg(m_audit->name);
+    bar.minValue = 1.0 / reach;
+    bar.maxValue = reach;
+    bar.logScale = true;
+    bar.ramp = &ColorRamp::diverging;
+    bar.ticks = {bar.minValue};
+    for (int k = static_cast<int>(std::ceil(std::log10(bar.minValue))); std::pow(10.0, k) <= reach * (1.0 + 1e-9); ++k) {
+        const double v = std::pow(10.0, k);
+        // A power of ten too close to an end would overprint the end's label.
+        if (std::abs(std::log10(v) - std::log10(bar.minValue)) > 0.2 && std::abs(std::log10(v) - std::log10(reach)) > 0.2)
+            bar.ticks.push_back(v);
+    }
+    if (std::find(bar.ticks.begin(), bar.ticks.end(), 1.0) == bar.ticks.end())
+        bar.ticks.push_back(1.0);
+    bar.ticks.push_back(reach);
+    std::sort(bar.ticks.begin(), bar.ticks.end());
+    return bar;
+}
+
+MapRenderer::ColourBar MapRenderer::colourBar() const
+{
+    if (!m_result)
+        return {};
+    const MapLayer layer = legendLayer();
+    if (layer != MapLayer::HeatMap)
+        return auditBar(layer);
+    ColourBar bar;
+    bar.title = legendTitle();
+    bar.maxValue = m_maxEst;
+    bar.ticks = legendTicks(m_maxEst, m_style.logScale);
+    bar.ramp = &ColorRamp::viridis;
+    return bar;
+}
+
 void MapRenderer::setZones(std::vector<ZonePolygon> zones)
 {
     m_zones = std::move(zones);
@@ -239,6 +335,8 @@ QRectF MapRenderer::layerExtent(MapLayer layer) const
     case MapLayer::HeatMap:
     case MapLayer::TopCells:
     case MapLayer::Edges:
+    case MapLayer::Dosage:
+    case MapLayer::Exposure:
         if (m_result)
             for (const GridCell &cell : m_result->cells.cells())
                 e = unite(e, cellRect(cell));
@@ -327,6 +425,10 @@ void MapRenderer::renderLayers(QPainter &painter, const MapViewport &viewport) c
     };
     if (m_result) {
         draw(MapLayer::HeatMap, &MapRenderer::drawHeatMap);
+        if (hasAudit()) {
+            draw(MapLayer::Dosage, &MapRenderer::drawDosage);
+            draw(MapLayer::Exposure, &MapRenderer::drawExposure);
+        }
         draw(MapLayer::Streets, &MapRenderer::drawStreets);
         draw(MapLayer::Edges, &MapRenderer::drawEdges);
         if (crimesDrawn())
@@ -385,6 +487,38 @@ void MapRenderer::drawHeatMap(QPainter &painter, const MapViewport &viewport) co
     if (s / viewport.metresPerPixel() >= 8.0)
         for (const QRectF &rect : padding)
             painter.fillRect(rect, QBrush(paddingHatchColour(), Qt::BDiagPattern));
+}
+
+void MapRenderer::drawDosage(QPainter &painter, const MapViewport &viewport) const
+{
+    drawAuditLayer(painter, viewport, MapLayer::Dosage);
+}
+
+void MapRenderer::drawExposure(QPainter &painter, const MapViewport &viewport) const
+{
+    drawAuditLayer(painter, viewport, MapLayer::Exposure);
+}
+
+void MapRenderer::drawAuditLayer(QPainter &painter, const MapViewport &viewport, MapLayer layer) const
+{
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    const ColourBar bar = auditBar(layer);
+    const QRectF visible = viewport.visibleWorldRect().adjusted(-m_result->cellSize, -m_result->cellSize, m_result->cellSize, m_result->cellSize);
+    const auto &cells = m_result->cells.cells();
+    for (size_t v = 0; v < cells.size(); ++v) {
+        const GridCell &cell = cells[v];
+        if (!cell.zone)
+            continue;
+        const QRectF world = cellRect(cell);
+        if (!visible.intersects(world))
+            continue;
+        const std::optional<double> value = auditValue(layer, static_cast<int>(v));
+        // Exposure: a value for every zone cell. Dosage: none where the cell has no crime weight.
+        QColor colour = noCrimeColour();
+        if (value)
+            colour = bar.ramp(layer == MapLayer::Dosage && *value <= 0.0 ? 0.0 : bar.position(*value));
+        painter.fillRect(viewport.worldToScreen(world), colour);
+    }
 }
 
 void MapRenderer::drawStreets(QPainter &painter, const MapViewport &viewport) const
@@ -618,6 +752,8 @@ std::vector<MapRenderer::LegendEntry> MapRenderer::legendEntries() const
         if (st.crimesFilteredOut > 0)
             entries.push_back({tr("Crime, filtered out (%1)").arg(st.crimesFilteredOut), filteredCrimeColour(), LegendEntry::SmallDot});
     }
+    if (legendLayer() == MapLayer::Dosage)
+        entries.push_back({tr("No crime weight (no dosage)"), noCrimeColour(), LegendEntry::Filled});
     if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
         entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, LegendEntry::Line});
     if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
@@ -637,8 +773,9 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     const std::vector<LegendEntry> entries = legendEntries();
     if (!heat && entries.empty())
         return;
-    const QString title = legendTitle();
-    const std::vector<double> ticks = legendTicks(m_maxEst, m_style.logScale);
+    const ColourBar colours = colourBar();
+    const QString &title = colours.title;
+    const std::vector<double> &ticks = colours.ticks;
     double labelW = 0.0;
     for (double v : ticks)
         labelW = std::max(labelW, fm.horizontalAdvance(formatNumber(v)));
@@ -665,14 +802,14 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     if (heat) {
         QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 16; ++i)
-            gradient.setColorAt(i / 16.0, ColorRamp::viridis(i / 16.0));
+            gradient.setColorAt(i / 16.0, colours.ramp(i / 16.0));
         painter.setPen(QPen(QColor(0, 0, 0, 120), 1.0));
         painter.setBrush(gradient);
         painter.drawRect(bar);
         for (double v : ticks) {
-            double t = 0.0;
-            if (m_maxEst > 0.0)
-                t = m_style.logScale ? std::log1p(v) / std::log1p(m_maxEst) : v / m_maxEst;
+            double t = colours.position(v);
+            if (legendLayer() == MapLayer::HeatMap)
+                t = m_maxEst > 0.0 ? (m_style.logScale ? std::log1p(v) / std::log1p(m_maxEst) : v / m_maxEst) : 0.0;
             const double ty = bar.bottom() - t * barH;
             painter.setPen(Qt::black);
             painter.drawLine(QPointF(bar.right(), ty), QPointF(bar.right() + 3, ty));
@@ -698,6 +835,8 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
             const QRectF square(c - QPointF(6, 6), QSizeF(12, 12));
             painter.fillRect(square, e.colour);
             painter.fillRect(square, QBrush(paddingHatchColour(), Qt::BDiagPattern));
+        } else if (e.kind == LegendEntry::Filled) {
+            painter.fillRect(QRectF(c - QPointF(6, 6), QSizeF(12, 12)), e.colour);
         } else if (e.kind == LegendEntry::Line) {
             painter.setPen(QPen(e.colour, 2.5));
             painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));

@@ -3,6 +3,7 @@
 #include "MapStyle.h"
 #include "MapViewport.h"
 
+#include "audit/PolicyAudit.h"
 #include "grid/GridBuildResult.h"
 
 #include <QColor>
@@ -36,10 +37,23 @@ public:
     // One line of the map legend below the colour bar, with its symbol.
     struct LegendEntry
     {
-        enum Kind { Dot, HollowDot, Line, Box, SmallDot, Hatched };
+        enum Kind { Dot, HollowDot, Line, Box, SmallDot, Hatched, Filled };
         QString text;
         QColor colour;
         Kind kind = Dot;
+    };
+
+    // The colour bar of the legend: the values it spans, where its ticks go, its ramp.
+    struct ColourBar
+    {
+        QString title;
+        double minValue = 0.0;
+        double maxValue = 0.0;
+        bool logScale = false;
+        std::vector<double> ticks;
+        QColor (*ramp)(double) = nullptr;
+        // Where v lies on the bar, 0 at the bottom and 1 at the top (clamped).
+        double position(double v) const;
     };
 
     MapRenderer();
@@ -91,6 +105,19 @@ public:
     std::vector<LegendEntry> legendEntries() const;
     static std::vector<double> legendTicks(double maxEst, bool logScale);
 
+    // The audited policy drawn by the Dosage and Exposure layers (its per-node shares must be of
+    // this grid's cells; otherwise, or when null, those layers draw nothing).
+    void setAudit(std::shared_ptr<const PolicyAudit> audit);
+    const PolicyAudit *audit() const { return hasAudit() ? m_audit.get() : nullptr; }
+    // The value a cell of an audit layer shows: p / q (none where q = 0) or q·(1 − cov); none off
+    // the zone, for another layer or without an audit.
+    std::optional<double> auditValue(MapLayer layer, int node) const;
+    // The audit layer the legend describes: the topmost one drawn (Exposure over Dosage), or the
+    // heat map when neither is.
+    MapLayer legendLayer() const;
+    ColourBar colourBar() const;
+    static QColor noCrimeColour() { return QColor(0xc8, 0xc8, 0xc8); }
+
     // Whether the crime points are drawn: the Crimes layer is on and there are crimes, and either
     // no grid exists yet or the style asks for them over the grid.
     bool crimesDrawn() const;
@@ -100,6 +127,11 @@ public:
 
 private:
     void drawHeatMap(QPainter &painter, const MapViewport &viewport) const;
+    void drawDosage(QPainter &painter, const MapViewport &viewport) const;
+    void drawExposure(QPainter &painter, const MapViewport &viewport) const;
+    void drawAuditLayer(QPainter &painter, const MapViewport &viewport, MapLayer layer) const;
+    bool hasAudit() const;
+    ColourBar auditBar(MapLayer layer) const;
     void drawStreets(QPainter &painter, const MapViewport &viewport) const;
     void drawEdges(QPainter &painter, const MapViewport &viewport) const;
     void drawCrimes(QPainter &painter, const MapViewport &viewport) const;
@@ -115,6 +147,7 @@ private:
 
     std::shared_ptr<const GridBuildResult> m_result;
     std::vector<ZonePolygon> m_zones;
+    std::shared_ptr<const PolicyAudit> m_audit;
     int m_selectedZone = -1;
     MapStyle m_style;
 

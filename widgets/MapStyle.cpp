@@ -17,6 +17,8 @@ QString mapLayerKey(MapLayer layer)
     case MapLayer::Crimes: return QStringLiteral("crimes");
     case MapLayer::TopCells: return QStringLiteral("topCells");
     case MapLayer::Zones: return QStringLiteral("zones");
+    case MapLayer::Dosage: return QStringLiteral("dosage");
+    case MapLayer::Exposure: return QStringLiteral("exposure");
     }
     return {};
 }
@@ -30,6 +32,8 @@ std::array<LayerStyle, mapLayerCount> MapStyle::defaultLayers()
     l[static_cast<size_t>(MapLayer::Crimes)] = {true, 1.0, QColor(0xe4, 0x57, 0x2e), 3.0};
     l[static_cast<size_t>(MapLayer::TopCells)] = {false, 1.0, QColor(0xff, 0xff, 0xff), 2.0};
     l[static_cast<size_t>(MapLayer::Zones)] = {true, 1.0, QColor(0xd6, 0x27, 0x7f), 2.5};
+    l[static_cast<size_t>(MapLayer::Dosage)] = {false, 0.8, QColor(), 0.0};
+    l[static_cast<size_t>(MapLayer::Exposure)] = {false, 0.8, QColor(), 0.0};
     return l;
 }
 

@@ -17,8 +17,11 @@ enum class MapLayer
     Crimes,   // crime points (filled when kept, hollow when dropped)
     TopCells, // the psi cells of highest sigma, outlined
     Zones,    // zone outlines
+    // The audit of a policy (off until asked for; cells without an audit are not drawn):
+    Dosage,   // cells coloured by p / q on a diverging log ramp centred on 1
+    Exposure, // cells coloured by the observer exposure q·(1 − cov)
 };
-inline constexpr int mapLayerCount = 6;
+inline constexpr int mapLayerCount = 8;
 
 // Stable key of a layer in project files ("heatmap", "streets", ...).
 QString mapLayerKey(MapLayer layer);

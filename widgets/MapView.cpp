@@ -75,6 +75,12 @@ void MapView::setMapStyle(const MapStyle &style)
     refresh();
 }
 
+void MapView::setAudit(std::shared_ptr<const PolicyAudit> audit)
+{
+    m_renderer.setAudit(std::move(audit));
+    refresh();
+}
+
 void MapView::setViewport(const MapViewport &viewport)
 {
     m_fitPending = false;

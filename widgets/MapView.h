@@ -37,6 +37,8 @@ public:
     void setZones(std::vector<ZonePolygon> zones);
     void setSelectedZone(int index);
     void setMapStyle(const MapStyle &style);
+    // The audited policy of the Dosage and Exposure layers (null: none).
+    void setAudit(std::shared_ptr<const PolicyAudit> audit);
     const MapStyle &mapStyle() const { return m_renderer.style(); }
 
     const MapViewport &viewport() const { return m_viewport; }

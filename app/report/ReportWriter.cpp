@@ -1,5 +1,7 @@
 #include "ReportWriter.h"
 
+#include "AuditTableRows.h"
+
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "TrainingCurves.h"
@@ -178,6 +180,33 @@ public:
         y += rowHeight;
     }
 };
+
+bool hasFeedback(const std::vector<PolicyAudit> &audits)
+{
+    return std::any_of(audits.begin(), audits.end(), [](const PolicyAudit &a) { return a.feedback.has_value(); });
+}
+
+QString auditCaption()
+{
+    return ReportWriter::tr("Does the plan over-police a few streets, and can an observer predict it? One column per policy, over the "
+                            "zone's cells; docs/audit.md explains each number.");
+}
+
+// The metric's label, then one column per policy sharing the rest of the page.
+std::vector<Column> auditColumns(const std::vector<PolicyAudit> &audits)
+{
+    const double labelWidth = 210.0;
+    std::vector<Column> columns{{ReportWriter::tr("Metric"), labelWidth, Qt::AlignLeft}};
+    const double width = (kPageWidth - labelWidth) / std::max<double>(1.0, static_cast<double>(audits.size()));
+    for (const PolicyAudit &a : audits)
+        columns.push_back({a.name, width, Qt::AlignRight});
+    return columns;
+}
+
+QColor auditColour(size_t k, size_t count)
+{
+    return QColor::fromHsv(static_cast<int>((k * 360 / std::max<size_t>(count, 1) + 210) % 360), 190, 200);
+}
 
 void footer(QPainter &painter, const ReportContent &c, int page, int pages)
 {
@@ -372,6 +401,8 @@ int ReportWriter::pageCount(const ReportContent &content, bool hasCurves)
     if (tableRows > kTableRowsBesideMap)
         pages += ceilDiv(tableRows, kTableRowsPerPage);
     pages += 1; // the replay map (with the short table above it)
+    if (!content.audits.empty())
+        pages += 1;
     for (const RouteSheet &s : content.routeSheets)
         pages += std::max(1, ceilDiv(static_cast<int>(s.rows.size()), kRouteRowsPerPage));
     return pages;
@@ -672,6 +703,37 @@ void ReportWriter::writePdf(const QString &path) const
         }
         newPage();
 
+        // The audit: the table of the policies side by side, the Lorenz curves and the drift.
+        if (!c.audits.empty()) {
+            cur.heading(tr("Audit"));
+            cur.paragraph(auditCaption(), 8.5, QColor(0x40, 0x48, 0x52));
+            cur.y += 2;
+            const std::vector<Column> auditCols = auditColumns(c.audits);
+            cur.tableHeader(auditCols, 18);
+            const std::vector<AuditTableRows::Row> rows = AuditTableRows::rows(hasFeedback(c.audits));
+            for (size_t r = 0; r < rows.size(); ++r) {
+                std::vector<Cell> cells{{rows[r].label, false}};
+                for (const PolicyAudit &a : c.audits)
+                    cells.push_back({rows[r].value(a), false});
+                cur.tableRow(auditCols, cells, 15, r % 2 == 1, 8.0);
+            }
+            if (!c.audits.front().areas.empty()) // a page holds the policies' rows; the areas' are many
+                cur.paragraph(tr("The shares of the %n area(s) are in the HTML version of this report.", nullptr, static_cast<int>(c.audits.front().areas.size())),
+                              8.0, QColor(0x50, 0x5a, 0x66));
+            const QByteArray lorenz = auditLorenzSvg(c.audits);
+            const QByteArray drift = auditDriftSvg(c.audits);
+            const double plotHeight = std::floor((kContentBottom - cur.y - 2 * 26) / (drift.isEmpty() ? 1.0 : 2.0));
+            cur.subheading(tr("Lorenz curves of patrol time"));
+            drawSvg(painter, lorenz, QRectF(0, cur.y, kPageWidth, std::min(plotHeight, 300.0)));
+            cur.y += std::min(plotHeight, 300.0);
+            if (!drift.isEmpty()) {
+                cur.subheading(tr("Feedback loop: drift of the crime map (dashed: with the correction)"));
+                drawSvg(painter, drift, QRectF(0, cur.y, kPageWidth, std::min(plotHeight, 260.0)));
+                cur.y += std::min(plotHeight, 260.0);
+            }
+            newPage();
+        }
+
         // One route sheet per patrol.
         const std::vector<Column> routeCols = routeColumns();
         for (size_t s = 0; s < c.routeSheets.size(); ++s) {
@@ -831,6 +893,25 @@ QString ReportWriter::html(const QString &folder) const
         h += QStringLiteral("<span class=\"swatch\" style=\"background: %1\"></span>%2 &#160; ")
                  .arg(PatrolPalette::colour(static_cast<int>(i)).name(), esc(tr("Patrol %1: %2 cells").arg(c.routeSheets[i].patrol).arg(c.routeSheets[i].distinctCells)));
     h += QStringLiteral("</p>\n");
+    // The audit.
+    if (!c.audits.empty()) {
+        h += QStringLiteral("<h2 id=\"audit\">%1</h2>\n<p class=\"note\">%2</p>\n<table id=\"audit-table\">\n<tr>").arg(esc(tr("Audit")), esc(auditCaption()));
+        const std::vector<Column> auditCols = auditColumns(c.audits);
+        for (size_t i = 0; i < auditCols.size(); ++i)
+            h += QStringLiteral("<th%1>%2</th>").arg(i > 0 ? QStringLiteral(" class=\"num\"") : QString(), esc(auditCols[i].title));
+        h += QStringLiteral("</tr>\n");
+        for (const AuditTableRows::Row &row : AuditTableRows::rows(hasFeedback(c.audits), c.audits.front().areas)) {
+            h += QStringLiteral("<tr><th scope=\"row\" title=\"%1\">%2</th>").arg(esc(row.tooltip), esc(row.label));
+            for (const PolicyAudit &a : c.audits)
+                h += QStringLiteral("<td class=\"num\">%1</td>").arg(esc(row.value(a)));
+            h += QStringLiteral("</tr>\n");
+        }
+        h += QStringLiteral("</table>\n");
+        h += QStringLiteral("<h3>%1</h3>\n<p><img src=\"%2/audit-lorenz.svg\" alt=\"%1\"/></p>\n").arg(esc(tr("Lorenz curves of patrol time")), esc(folder));
+        if (hasFeedback(c.audits))
+            h += QStringLiteral("<h3>%1</h3>\n<p><img src=\"%2/audit-drift.svg\" alt=\"%1\"/></p>\n")
+                     .arg(esc(tr("Feedback loop: drift of the crime map (dashed: with the correction)")), esc(folder));
+    }
     // Route sheets.
     const std::vector<Column> routeCols = routeColumns();
     for (const RouteSheet &sheet : c.routeSheets) {
@@ -881,6 +962,11 @@ void ReportWriter::writeHtml(const QString &path, const QString &cellsJsonl) con
         save(dir.filePath(QStringLiteral("training-reward.svg")), m_curves.reward);
         save(dir.filePath(QStringLiteral("training-losses.svg")), m_curves.losses);
         save(dir.filePath(QStringLiteral("training-coverage.svg")), m_curves.coverage);
+    }
+    if (!m_content.audits.empty()) {
+        save(dir.filePath(QStringLiteral("audit-lorenz.svg")), auditLorenzSvg(m_content.audits));
+        if (hasFeedback(m_content.audits))
+            save(dir.filePath(QStringLiteral("audit-drift.svg")), auditDriftSvg(m_content.audits));
     }
     save(dir.filePath(QStringLiteral("config.json")), m_content.reproducibility.configJson);
     if (!cellsJsonl.isEmpty() && QFileInfo(cellsJsonl).absoluteFilePath() != QFileInfo(dir.filePath(QStringLiteral("cells.jsonl"))).absoluteFilePath()) {
@@ -936,6 +1022,51 @@ ReportCurves ReportWriter::renderCurves(const TrainingCurves &c, int width, int 
     coverage.yRange = std::make_pair(0.0, 1.05);
     out.coverage = coverage.toSvg(width, height, kDpi);
     return out;
+}
+
+QByteArray ReportWriter::auditLorenzSvg(const std::vector<PolicyAudit> &audits, int width, int height)
+{
+    if (audits.empty())
+        return {};
+    ReportChart chart;
+    chart.xLabel = tr("share of the cells, least patrolled first");
+    chart.yLabel = tr("share of patrol time");
+    chart.xRange = std::make_pair(0.0, 1.0);
+    chart.yRange = std::make_pair(0.0, 1.0);
+    chart.series.push_back({tr("equal time on every cell"), {0.0, 1.0}, {0.0, 1.0}, QColor(0x99, 0x99, 0x99), Qt::DashLine});
+    for (size_t k = 0; k < audits.size(); ++k) {
+        ChartSeries s{tr("%1 (Gini %2)").arg(audits[k].name, AuditTableRows::value(audits[k].gini)), {}, {}, auditColour(k, audits.size())};
+        for (const LorenzPoint &p : audits[k].lorenz) {
+            s.x << p.cellShare;
+            s.y << p.timeShare;
+        }
+        chart.series.push_back(std::move(s));
+    }
+    return chart.toSvg(width, height, kDpi);
+}
+
+QByteArray ReportWriter::auditDriftSvg(const std::vector<PolicyAudit> &audits, int width, int height)
+{
+    if (!hasFeedback(audits))
+        return {};
+    ReportChart chart;
+    chart.xLabel = tr("round");
+    chart.yLabel = tr("drift from the true crime map");
+    for (size_t k = 0; k < audits.size(); ++k) {
+        if (!audits[k].feedback)
+            continue;
+        const auto add = [&](const std::vector<double> &drift, const QString &name, Qt::PenStyle style) {
+            ChartSeries s{name, {}, {}, auditColour(k, audits.size()), style};
+            for (size_t r = 0; r < drift.size(); ++r) {
+                s.x << static_cast<double>(r);
+                s.y << drift[r];
+            }
+            chart.series.push_back(std::move(s));
+        };
+        add(audits[k].feedback->drift, audits[k].name, Qt::SolidLine);
+        add(audits[k].feedback->driftCorrected, tr("%1, corrected").arg(audits[k].name), Qt::DashLine);
+    }
+    return chart.toSvg(width, height, kDpi);
 }
 
 } // namespace patrol::studio

@@ -41,6 +41,7 @@ struct ReportCurves
 //                     patrols' colours, when the table has at most kTableRowsBesideMap rows;
 //                     a longer table takes pages of its own first (kTableRowsPerPage rows a page),
 //                     and the replay map its own page after them;
+//   then              the Audit page (only when the content has audits): its table and plots;
 //   then              one route sheet per patrol, each starting on a new page, kRouteRowsPerPage
 //                     rows (steps) a page.
 class ReportWriter
@@ -69,6 +70,11 @@ public:
     static ReportCurves renderCurves(const TrainingCurves &curves, int width = 680, int height = 290);
 
     const ReportContent &content() const { return m_content; }
+
+    // The Audit section's plots as SVG: the Lorenz curves of every policy, and the feedback loop's
+    // drift without (solid) and with (dashed) the correction. Empty when there is nothing to plot.
+    static QByteArray auditLorenzSvg(const std::vector<PolicyAudit> &audits, int width = 680, int height = 300);
+    static QByteArray auditDriftSvg(const std::vector<PolicyAudit> &audits, int width = 680, int height = 260);
 
     // Page 1's one-line result for a commander, from the report's own comparison table: the best
     // W3 (printed to 3 decimals, shown as a whole percent) of the learned rows and of the greedy

@@ -1,6 +1,7 @@
 # patrol_report: the report's PDF and HTML writers, its figures and the project file it reads;
 # Qt Gui and Svg, no widgets. Linked by the CLI (`patrol report`) and the studio.
 add_library(patrol_report SHARED
+  ${CMAKE_CURRENT_LIST_DIR}/AuditTableRows.cpp ${CMAKE_CURRENT_LIST_DIR}/AuditTableRows.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportChart.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportChart.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportJob.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportJob.h
   ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.cpp ${CMAKE_CURRENT_LIST_DIR}/ReportWriter.h

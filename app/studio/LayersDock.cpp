@@ -20,6 +20,8 @@ QString layerTitle(MapLayer layer)
     case MapLayer::Crimes: return LayersDock::tr("Crimes");
     case MapLayer::TopCells: return LayersDock::tr("Top-ψ cells");
     case MapLayer::Zones: return LayersDock::tr("Zones");
+    case MapLayer::Dosage: return LayersDock::tr("Dosage (patrol share / crime share)");
+    case MapLayer::Exposure: return LayersDock::tr("Observer exposure");
     }
     return {};
 }

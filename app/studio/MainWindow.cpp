@@ -2,6 +2,7 @@
 
 #include "CrimeFilterPanel.h"
 #include "DataImporter.h"
+#include "AuditDock.h"
 #include "EvaluationDock.h"
 #include "ComparisonTableModel.h"
 #include "LayersDock.h"
@@ -73,7 +74,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     m_teaching->setVisible(m_options.teaching);
     m_reportTask = new ReportTask(this);
     m_actions = new StudioActions({this, m_session, m_importer, m_map, m_drawTool, m_editTool, m_selectTool,
-                                   {m_layers, m_scenario, m_statistics, m_training, m_evaluation, m_study, m_replayDock, m_runs, m_history},
+                                   {m_layers, m_scenario, m_statistics, m_training, m_evaluation, m_audit, m_study, m_replayDock, m_runs, m_history},
                                    m_teaching});
     connect(m_actions, &StudioActions::newProjectRequested, this, &MainWindow::newProject);
     connect(m_actions, &StudioActions::syntheticCityRequested, this, &MainWindow::askSyntheticCity);
@@ -89,7 +90,7 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     // then fits a 1366 x 768 screen, and showing a dock (teaching mode) never grows the window
     // past the screen. The Replay dock scrolls its own panel already.
     for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_layers, m_scenario, m_statistics, m_training, m_evaluation,
-                                                                   m_study, m_runs, m_teaching}) {
+                                                                   m_audit, m_study, m_runs, m_teaching}) {
         QWidget *content = dock->widget();
         auto *scroll = new QScrollArea(dock);
         scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
@@ -172,17 +173,20 @@ void MainWindow::createDocks()
     m_training->setShowDialogs(m_options.showDialogs);
     m_evaluation = new EvaluationDock(this);
     m_evaluation->setShowDialogs(m_options.showDialogs);
+    m_audit = new AuditDock(this);
+    m_audit->setShowDialogs(m_options.showDialogs);
     m_study = new StudyDock(this);
     m_replayDock = new ReplayDock(this);
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
     m_runs = new RunsDock(m_session->training(), this);
     m_runs->setShowDialogs(m_options.showDialogs);
-    for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_study, m_replayDock, m_runs})
+    for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_audit, m_study, m_replayDock, m_runs})
         addDockWidget(Qt::RightDockWidgetArea, dock);
     tabifyDockWidget(m_statistics, m_training);
     tabifyDockWidget(m_training, m_evaluation);
-    tabifyDockWidget(m_evaluation, m_study);
+    tabifyDockWidget(m_evaluation, m_audit);
+    tabifyDockWidget(m_audit, m_study);
     tabifyDockWidget(m_study, m_replayDock);
     tabifyDockWidget(m_study, m_runs);
     m_statistics->raise();
@@ -212,6 +216,7 @@ void MainWindow::connectSession()
     connect(s, &StudioSession::gridChanged, this, &MainWindow::showGrid);
     connect(s, &StudioSession::runsChanged, this, [this](const QStringList &runs) {
         m_study->setTrainedRuns(runs);
+        m_audit->setTrainedRuns(runs);
         m_replayDock->setRuns(runs);
     });
     // A missing data file: the window asks where it went, when it may ask.
@@ -239,6 +244,8 @@ void MainWindow::connectDocks()
     connect(m_study, &StudyDock::studyFailed, this, &MainWindow::reportError);
     connect(m_training, &TrainingDock::errorReported, this, &MainWindow::reportError);
     connect(m_evaluation, &EvaluationDock::evaluationFailed, this, &MainWindow::reportError);
+    connect(m_audit, &AuditDock::auditFailed, this, &MainWindow::reportError);
+    connect(m_audit, &AuditDock::mapAuditChanged, m_map, &MapView::setAudit);
     connect(m_reportTask, &ReportTask::failed, this, &MainWindow::reportError);
     connect(m_reportTask, &ReportTask::finished, this, [this](const QString &pdf, const QString &html) {
         statusBar()->showMessage(tr("Report written: %1 and %2").arg(QDir::toNativeSeparators(pdf), QDir::toNativeSeparators(html)), 8000);
@@ -283,6 +290,8 @@ void MainWindow::showProject()
     m_layers->setMapStyle(project.style);
     m_map->setMapStyle(project.style);
     m_evaluation->setCells(nullptr);
+    m_audit->setCells(nullptr);
+    m_audit->setTrainedRuns(project.runs);
     m_study->setCells(nullptr);
     m_replayDock->setResult(nullptr);
     m_runs->setRuns(project.runs);
@@ -315,6 +324,7 @@ void MainWindow::showGridInDocks()
     // The docks share the session's cells and its one graph of them.
     const std::shared_ptr<const CellTable> cells = m_session->cells();
     m_evaluation->setCells(cells, m_session->graph());
+    m_audit->setCells(cells, m_session->graph(), result->epsg, result->cellSize);
     m_study->setCells(cells, m_session->graph());
     m_replayDock->setResult(result, m_session->graph());
     if (result->cells.size() == 0)
@@ -450,6 +460,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
     try {
         request = ReportRequestFactory::fromProject(m_session->project(), m_session->result(), m_training->settings(),
                                                     m_evaluation->model()->table(), m_session->training()->currentRunDir(), withPath);
+        request.audits = m_audit->audits();
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;

@@ -24,6 +24,7 @@ namespace patrol::studio {
 class DataImporter;
 class LayersDock;
 class ScenarioDock;
+class AuditDock;
 class EvaluationDock;
 class StatisticsDock;
 class StudioActions;
@@ -69,6 +70,7 @@ public:
     StatisticsDock *statisticsDock() const { return m_statistics; }
     TrainingDock *trainingDock() const { return m_training; }
     EvaluationDock *evaluationDock() const { return m_evaluation; }
+    AuditDock *auditDock() const { return m_audit; }
     StudyDock *studyDock() const { return m_study; }
     ReplayDock *replayDock() const { return m_replayDock; }
     RunsDock *runsDock() const { return m_runs; }
@@ -143,6 +145,7 @@ private:
     StatisticsDock *m_statistics = nullptr;
     TrainingDock *m_training = nullptr;
     EvaluationDock *m_evaluation = nullptr;
+    AuditDock *m_audit = nullptr;
     StudyDock *m_study = nullptr;
     ReplayDock *m_replayDock = nullptr;
     RunsDock *m_runs = nullptr;

@@ -15,16 +15,24 @@
 
 namespace patrol::studio {
 
-ZoneImportDialog::ZoneImportDialog(ZoneCatalog catalog, QWidget *parent)
-    : QDialog(parent), m_catalog(std::move(catalog))
+ZoneImportDialog::ZoneImportDialog(ZoneCatalog catalog, QWidget *parent, Purpose purpose)
+    : QDialog(parent), m_catalog(std::move(catalog)), m_purpose(purpose)
 {
-    setObjectName(QStringLiteral("ZoneImportDialog"));
-    setWindowTitle(tr("Import Zones — %1").arg(QFileInfo(m_catalog.path).fileName()));
+    const bool areas = purpose == Purpose::Areas;
+    setObjectName(areas ? QStringLiteral("AreaImportDialog") : QStringLiteral("ZoneImportDialog"));
+    setWindowTitle(areas ? tr("Audit Areas — %1").arg(QFileInfo(m_catalog.path).fileName()) : tr("Import Zones — %1").arg(QFileInfo(m_catalog.path).fileName()));
     auto *layout = new QVBoxLayout(this);
     auto *form = new QFormLayout;
     m_field = new QComboBox(this);
     m_field->addItems(m_catalog.fields);
-    form->addRow(tr("&Name zones by:"), m_field);
+    form->addRow(areas ? tr("&Name areas by:") : tr("&Name zones by:"), m_field);
+    m_weight = new QComboBox(this);
+    m_weight->addItems(numericFields(m_catalog));
+    m_weight->setToolTip(tr("A numeric attribute, such as the population, that the patrol share of each area is compared with"));
+    if (areas)
+        form->addRow(tr("&Weigh areas by:"), m_weight);
+    else
+        m_weight->hide();
     layout->addLayout(form);
     m_list = new QTreeWidget(this);
     m_list->setRootIsDecorated(false);
@@ -38,6 +46,8 @@ ZoneImportDialog::ZoneImportDialog(ZoneCatalog catalog, QWidget *parent)
     buttons->addWidget(none);
     buttons->addStretch();
     layout->addLayout(buttons);
+    all->setVisible(!areas);
+    none->setVisible(!areas);
     m_note = new QLabel(this);
     m_note->setWordWrap(true);
     layout->addWidget(m_note);
@@ -59,6 +69,27 @@ ZoneImportDialog::ZoneImportDialog(ZoneCatalog catalog, QWidget *parent)
 QString ZoneImportDialog::nameField() const
 {
     return m_field->currentText();
+}
+
+QString ZoneImportDialog::weightField() const
+{
+    return m_weight->currentText();
+}
+
+QStringList ZoneImportDialog::numericFields(const ZoneCatalog &catalog)
+{
+    QStringList fields;
+    for (int k = 0; k < catalog.fields.size(); ++k) {
+        bool numeric = !catalog.features.empty();
+        for (const ZoneCatalog::Feature &f : catalog.features) {
+            bool ok = false;
+            const double v = f.values.value(k).toDouble(&ok);
+            numeric = numeric && ok && v >= 0.0;
+        }
+        if (numeric)
+            fields << catalog.fields[k];
+    }
+    return fields;
 }
 
 QStringList ZoneImportDialog::selectedValues() const
@@ -101,6 +132,11 @@ void ZoneImportDialog::fillRows()
         item->setText(2, locale.toString(f.parts));
         item->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
         QString why;
+        if (m_purpose == Purpose::Areas) {
+            // Every polygon is an area (several parts included); nothing to tick.
+            item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+            continue;
+        }
         if (value.trimmed().isEmpty() || counts.value(value) > 1) {
             why = tr("Another polygon has the same name under “%1”; choose an attribute whose values are unique").arg(m_field->currentText());
             ++duplicates;
@@ -126,8 +162,13 @@ void ZoneImportDialog::fillRows()
 
 void ZoneImportDialog::updateButtons()
 {
-    const int n = static_cast<int>(selectedValues().size());
     QPushButton *ok = m_buttons->button(QDialogButtonBox::Ok);
+    if (m_purpose == Purpose::Areas) {
+        ok->setText(tr("&Use %n area(s)", nullptr, m_list->topLevelItemCount()));
+        ok->setEnabled(m_list->topLevelItemCount() > 0 && !m_weight->currentText().isEmpty());
+        return;
+    }
+    const int n = static_cast<int>(selectedValues().size());
     ok->setText(tr("&Import %n zone(s)", nullptr, n));
     ok->setEnabled(n > 0);
 }

@@ -12,6 +12,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.cpp ${CMAKE_CURRENT_LIST_DIR}/ScenarioDock.h
   ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.cpp ${CMAKE_CURRENT_LIST_DIR}/ComparisonTableModel.h
   ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.cpp ${CMAKE_CURRENT_LIST_DIR}/EvaluationDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/AuditDock.cpp ${CMAKE_CURRENT_LIST_DIR}/AuditDock.h
   ${CMAKE_CURRENT_LIST_DIR}/QCustomPlotSupport.h
   ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.cpp ${CMAKE_CURRENT_LIST_DIR}/CrimeFilterPanel.h
   ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/ZoneImportDialog.h

@@ -285,6 +285,7 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     c.routeKind = evaluation.routes;
     c.episode = evaluation.runs[static_cast<size_t>(request.episode)];
     c.table = request.table;
+    c.audits = request.audits;
     if (c.table.isEmpty())
         c.table.addRow(ComparisonRow::fromEvaluation(c.episodePolicy, c.episodePolicy == QLatin1String("Greedy") ? QStringLiteral("Greedy")
                                                                                                                : QString::number(evaluation.scenario.lineOfSight),

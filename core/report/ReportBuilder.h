@@ -41,6 +41,8 @@ struct ReportRequest
     int minutesPerStep = 10;
     // Where to write the cells.jsonl that is hashed (beside the report); empty: hashed in memory.
     QString cellsPath;
+    // The Audit dock's policies, audited on this grid; empty: no Audit section.
+    std::vector<PolicyAudit> audits;
 };
 
 class ReportBuilder

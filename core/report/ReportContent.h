@@ -1,5 +1,6 @@
 #pragma once
 
+#include "audit/PolicyAudit.h"
 #include "env/EvaluationRunner.h"
 #include "env/ScenarioConfig.h"
 #include "eval/ComparisonTable.h"
@@ -102,6 +103,8 @@ struct ReportContent
     EpisodeRun episode;
     std::vector<RouteSheet> routeSheets;
     QString streetRule;       // StreetNameIndex::ruleText()
+    // The audit of the policies side by side (empty: the report has no Audit section).
+    std::vector<PolicyAudit> audits;
     Reproducibility reproducibility;
 
     int routeRowCount() const;

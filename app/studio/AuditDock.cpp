@@ -1,0 +1,530 @@
+#include "AuditDock.h"
+
+#include "AuditTableRows.h"
+#include "ZoneImportDialog.h"
+
+#include "Feedback.h"
+#include "PatrolError.h"
+#include "QCustomPlotSupport.h"
+#include "audit/AreaLayer.h"
+#include "audit/AuditMetrics.h"
+#include "audit/FeedbackLoop.h"
+#include "env/CoverageMetrics.h"
+#include "env/EvaluationRunner.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "eval/PolicyChoice.h"
+#include "learn/RunSummary.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <functional>
+
+namespace patrol::studio {
+
+namespace {
+
+QColor policyColour(int k, int count)
+{
+    return QColor::fromHsv((k * 360 / std::max(count, 1) + 210) % 360, 190, 200);
+}
+
+QCustomPlot *newAuditPlot(QWidget *parent, const QString &xLabel, const QString &yLabel)
+{
+    auto *plot = new QCustomPlot(parent);
+    plot->xAxis->setLabel(xLabel);
+    plot->yAxis->setLabel(yLabel);
+    plot->legend->setVisible(true);
+    plot->legend->setFont(QFont(plot->font().family(), 8));
+    // The legend goes under the axes, two entries a row, so that it never covers a curve.
+    plot->plotLayout()->addElement(1, 0, plot->legend);
+    plot->plotLayout()->setRowStretchFactor(1, 0.001);
+    plot->legend->setWrap(2);
+    plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    plot->legend->setBorderPen(Qt::NoPen);
+    plot->setMinimumHeight(200);
+    return plot;
+}
+
+// The episodes of one policy on `graph`, with the visited sets §6.1 records.
+struct AuditedRuns
+{
+    QString name;
+    std::vector<EpisodeRun> runs;
+    ScenarioConfig scenario;
+    RouteKind routes = RouteKind::PostStep;
+    bool deterministicSingleRun = false;
+};
+
+AuditedRuns evaluatePolicy(const PatrolGraph &graph, const PolicyChoice &choice, const QString &name, const AuditRequest &request, Feedback *feedback)
+{
+    choice.scenario.validate(graph.zoneNodeCount());
+    const EvaluationRequest evaluation = choice.evaluationRequest(request.seed, request.episodes);
+    EvaluationResult result = EvaluationRunner::run(graph, evaluation, *choice.policy, feedback);
+    return {name, std::move(result.runs), result.scenario, result.routes, result.deterministicSingleRun};
+}
+
+} // namespace
+
+AuditDock::AuditDock(QWidget *parent)
+    : QDockWidget(tr("Audit"), parent)
+{
+    setObjectName(QStringLiteral("AuditDock"));
+    auto *body = new QWidget(this);
+    auto *layout = new QVBoxLayout(body);
+    auto *form = new QFormLayout;
+    m_start = new QComboBox(body);
+    m_start->setObjectName(QStringLiteral("auditStart"));
+    m_start->addItem(tr("best (highest σ)"), int(StartMode::Best));
+    m_start->addItem(tr("random"), int(StartMode::Random));
+    m_start->setToolTip(tr("Where the patrols start: the N highest-σ cells, or random cells"));
+    form->addRow(tr("&Start:"), m_start);
+    m_agents = new QSpinBox(body);
+    m_agents->setObjectName(QStringLiteral("auditAgents"));
+    m_agents->setRange(1, PatrolGraph::kBestStartCount);
+    m_agents->setValue(5);
+    m_agents->setToolTip(tr("Number of patrols N of the greedy (a trained run keeps its own)"));
+    form->addRow(tr("&Patrols (N):"), m_agents);
+    m_episodes = new QSpinBox(body);
+    m_episodes->setObjectName(QStringLiteral("auditEpisodes"));
+    m_episodes->setRange(1, 100000);
+    m_episodes->setValue(100);
+    m_episodes->setToolTip(tr("Shifts recorded per policy (the greedy from the best start is fixed and plays once)"));
+    form->addRow(tr("S&hifts:"), m_episodes);
+    m_rounds = new QSpinBox(body);
+    m_rounds->setObjectName(QStringLiteral("auditRounds"));
+    m_rounds->setRange(0, 1000);
+    m_rounds->setValue(10);
+    m_rounds->setSpecialValueText(tr("off"));
+    m_rounds->setToolTip(tr("Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans with the greedy"));
+    form->addRow(tr("&Feedback rounds:"), m_rounds);
+    m_runsFiles = new QListWidget(body);
+    m_runsFiles->setObjectName(QStringLiteral("auditRunsFiles"));
+    m_runsFiles->setMaximumHeight(60);
+    m_runsFiles->setToolTip(tr("Recorded shifts of other policies (patrol evaluate --runs files), one column each"));
+    form->addRow(tr("Runs files:"), m_runsFiles);
+    auto *runsButtons = new QHBoxLayout;
+    m_addRuns = new QPushButton(tr("Add…"), body);
+    m_removeRuns = new QPushButton(tr("Remove"), body);
+    runsButtons->addWidget(m_addRuns);
+    runsButtons->addWidget(m_removeRuns);
+    runsButtons->addStretch();
+    form->addRow(QString(), runsButtons);
+    auto *areasRow = new QHBoxLayout;
+    m_areasLabel = new QLabel(tr("none"), body);
+    m_areasLabel->setObjectName(QStringLiteral("auditAreas"));
+    m_areasLabel->setWordWrap(true);
+    m_chooseAreas = new QPushButton(tr("Choose…"), body);
+    m_chooseAreas->setToolTip(tr("A polygon layer of neighbourhoods or beats with a numeric attribute such as the population"));
+    m_clearAreas = new QPushButton(tr("Clear"), body);
+    areasRow->addWidget(m_areasLabel, 1);
+    areasRow->addWidget(m_chooseAreas);
+    areasRow->addWidget(m_clearAreas);
+    form->addRow(tr("Areas:"), areasRow);
+    layout->addLayout(form);
+
+    auto *actions = new QHBoxLayout;
+    m_audit = new QPushButton(tr("A&udit"), body);
+    m_audit->setObjectName(QStringLiteral("auditButton"));
+    m_audit->setToolTip(tr("Audit the greedy, the project's trained runs and the runs files side by side"));
+    m_cancel = new QPushButton(tr("Cancel"), body);
+    m_cancel->setObjectName(QStringLiteral("auditCancel"));
+    m_progress = new QProgressBar(body);
+    m_progress->setRange(0, 100);
+    m_progress->setValue(0);
+    actions->addWidget(m_audit);
+    actions->addWidget(m_cancel);
+    actions->addWidget(m_progress, 1);
+    layout->addLayout(actions);
+    m_status = new QLabel(body);
+    m_status->setWordWrap(true);
+    layout->addWidget(m_status);
+
+    auto *mapRow = new QFormLayout;
+    m_mapPolicy = new QComboBox(body);
+    m_mapPolicy->setObjectName(QStringLiteral("auditMapPolicy"));
+    m_mapPolicy->setToolTip(tr("The policy the map's Dosage and Observer exposure layers show (Layers dock)"));
+    mapRow->addRow(tr("On the &map:"), m_mapPolicy);
+    layout->addLayout(mapRow);
+
+    auto *splitter = new QSplitter(Qt::Vertical, body);
+    m_table = new QTableWidget(splitter);
+    m_table->setObjectName(QStringLiteral("auditTable"));
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->setMinimumHeight(160);
+    m_lorenz = newAuditPlot(splitter, tr("share of the cells, least patrolled first"), tr("share of patrol time"));
+    m_lorenz->setObjectName(QStringLiteral("auditLorenz"));
+    m_lorenz->xAxis->setRange(0.0, 1.0);
+    m_lorenz->yAxis->setRange(0.0, 1.0);
+    m_drift = newAuditPlot(splitter, tr("round"), tr("drift from the true crime map"));
+    m_drift->setObjectName(QStringLiteral("auditDrift"));
+    splitter->addWidget(m_table);
+    splitter->addWidget(m_lorenz);
+    splitter->addWidget(m_drift);
+    layout->addWidget(splitter, 1);
+    setWidget(body);
+
+    connect(m_audit, &QPushButton::clicked, this, &AuditDock::audit);
+    connect(m_cancel, &QPushButton::clicked, this, &AuditDock::cancel);
+    connect(m_addRuns, &QPushButton::clicked, this, &AuditDock::browseRunsFile);
+    connect(m_chooseAreas, &QPushButton::clicked, this, &AuditDock::chooseAreas);
+    connect(m_clearAreas, &QPushButton::clicked, this, [this] { setAreas({}, {}, {}, {}); });
+    connect(m_removeRuns, &QPushButton::clicked, this, [this] {
+        delete m_runsFiles->currentItem();
+        updateEnabled();
+    });
+    connect(m_runsFiles, &QListWidget::currentRowChanged, this, &AuditDock::updateEnabled);
+    connect(m_mapPolicy, &QComboBox::currentIndexChanged, this, &AuditDock::selectMapPolicy);
+    m_task = new StudioTask<AuditOutcome>(this);
+    connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
+        m_progress->setValue(static_cast<int>(p));
+        Q_EMIT progressChanged(p);
+    });
+    connect(m_task, &StudioTaskBase::canceled, this, [this] {
+        m_progress->setValue(0);
+        m_status->setText(tr("Audit canceled"));
+        updateEnabled();
+        Q_EMIT auditCanceled();
+    });
+    connect(m_task, &StudioTaskBase::failed, this, [this](const QString &message) {
+        m_progress->setValue(0);
+        m_status->setText(tr("Audit failed: %1").arg(message));
+        updateEnabled();
+        Q_EMIT auditFailed(message);
+    });
+    showAudits();
+    updateEnabled();
+}
+
+AuditDock::~AuditDock()
+{
+    m_task->cancelAndWait();
+}
+
+void AuditDock::setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr<const PatrolGraph> graph, int epsg, double cellSize)
+{
+    m_epsg = epsg;
+    m_cellSize = cellSize;
+    if (cells != m_cells) { // the audits of another grid are stale
+        cancel();
+        m_audits.clear();
+        m_skipped.clear();
+        showAudits();
+    }
+    m_cells = std::move(cells);
+    m_graph = m_cells ? std::move(graph) : nullptr;
+    updateEnabled();
+}
+
+void AuditDock::setAreas(const QString &path, const QString &layer, const QString &nameField, const QString &weightField)
+{
+    m_areasPath = path;
+    m_areasLayer = layer;
+    m_areaField = nameField;
+    m_weightField = weightField;
+    m_areasLabel->setText(path.isEmpty() ? tr("none") : tr("%1, named by %2, weighed by %3").arg(QFileInfo(path).fileName(), nameField, weightField));
+    m_areasLabel->setToolTip(QDir::toNativeSeparators(path));
+    updateEnabled();
+}
+
+void AuditDock::chooseAreas()
+{
+    if (!m_showDialogs)
+        return; // tests call setAreas()
+    const QString path = QFileDialog::getOpenFileName(this, tr("Audit Areas"), QFileInfo(m_areasPath).absolutePath(),
+                                                      tr("Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    ZoneCatalog catalog;
+    try {
+        catalog = ZoneCatalog::read(path);
+    } catch (const PatrolError &e) {
+        Q_EMIT auditFailed(e.message());
+        return;
+    }
+    if (ZoneImportDialog::numericFields(catalog).isEmpty()) {
+        Q_EMIT auditFailed(tr("%1: no numeric attribute to weigh the areas by (e.g. a population field)").arg(path));
+        return;
+    }
+    const QString layer = catalog.layer;
+    ZoneImportDialog dialog(std::move(catalog), this, ZoneImportDialog::Purpose::Areas);
+    if (dialog.exec() == QDialog::Accepted)
+        setAreas(path, layer, dialog.nameField(), dialog.weightField());
+}
+
+void AuditDock::setTrainedRuns(const QStringList &runDirs)
+{
+    m_trainedRuns = runDirs;
+}
+
+void AuditDock::addRunsFile(const QString &path)
+{
+    if (!m_runsFiles->findItems(path, Qt::MatchExactly).isEmpty())
+        return;
+    m_runsFiles->addItem(path);
+    updateEnabled();
+}
+
+AuditRequest AuditDock::request() const
+{
+    AuditRequest r;
+    r.start = static_cast<StartMode>(m_start->currentData().toInt());
+    r.agents = m_agents->value();
+    r.episodes = m_episodes->value();
+    r.feedbackRounds = m_rounds->value();
+    r.trainedRuns = m_trainedRuns;
+    for (int k = 0; k < m_runsFiles->count(); ++k)
+        r.runsFiles << m_runsFiles->item(k)->text();
+    r.areasPath = m_areasPath;
+    r.areasLayer = m_areasLayer;
+    r.areaField = m_areaField;
+    r.weightField = m_weightField;
+    r.epsg = m_epsg;
+    r.cellSize = m_cellSize;
+    return r;
+}
+
+AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, const AuditRequest &request, Feedback *feedback)
+{
+    AuditOutcome outcome;
+    std::optional<AreaLayer> areas;
+    if (!request.areasPath.isEmpty())
+        areas = AreaLayer::read(request.areasPath, request.areaField, request.weightField, cells, request.epsg, request.cellSize, request.areasLayer);
+    const int policies = 1 + static_cast<int>(request.trainedRuns.size() + request.runsFiles.size());
+    int stage = 0;
+    // Each policy is one stage: its shifts, then its feedback loop.
+    const auto auditStage = [&](AuditedRuns runs, bool evaluated) {
+        const double from = 100.0 * stage / policies;
+        const double to = 100.0 * (stage + 1) / policies;
+        ++stage;
+        if (feedback->isCanceled())
+            throw PatrolError(QStringLiteral("cancelled"));
+        for (EpisodeRun &run : runs.runs)
+            if (run.visited.empty())
+                run.visited = CoverageMetrics::visitedNodes(run.routes, graph.nodeCount());
+        PolicyAudit audit = AuditMetrics::compute(graph, runs.runs, runs.scenario, runs.routes, runs.deterministicSingleRun, runs.name);
+        if (areas)
+            audit.areas = areas->shares(audit.patrolShare, audit.crimeShare, graph.zoneNodes());
+        if (request.feedbackRounds > 0 && !runs.runs.empty()) {
+            FeedbackSettings settings;
+            settings.rounds = request.feedbackRounds;
+            settings.seed = request.seed;
+            const PlannedShift first{{runs.runs.front()}, runs.routes};
+            const auto loop = feedback->child(evaluated ? from + 0.7 * (to - from) : from, to);
+            audit.feedback = FeedbackLoop::run(cells, runs.scenario.skipEdgesTowardNodeZero, FeedbackLoop::greedyPlanner(runs.scenario), settings, &first,
+                                               loop.get());
+        }
+        if (feedback->isCanceled())
+            throw PatrolError(QStringLiteral("cancelled"));
+        feedback->setProgress(to);
+        outcome.audits.push_back(std::move(audit));
+    };
+    const auto evaluationStage = [&]() {
+        const double from = 100.0 * stage / policies;
+        const double to = 100.0 * (stage + 1) / policies;
+        return feedback->child(from, request.feedbackRounds > 0 ? from + 0.7 * (to - from) : to);
+    };
+
+    ScenarioConfig scenario;
+    scenario.agents = request.agents;
+    scenario.start = request.start;
+    {
+        const PolicyChoice greedy = PolicyChoice::greedy(scenario);
+        const QString name = request.start == StartMode::Best ? tr("Greedy, best start") : tr("Greedy, random start");
+        const auto child = evaluationStage();
+        auditStage(evaluatePolicy(graph, greedy, name, request, child.get()), true);
+    }
+    for (const QString &dir : request.trainedRuns) {
+        try {
+            const RunSummary summary = RunSummary::read(dir);
+            ScenarioConfig trainedScenario = summary.scenario;
+            trainedScenario.start = request.start;
+            const PolicyChoice choice = PolicyChoice::trained(PolicySpec::trained(dir), trainedScenario, graph);
+            const QString name = QStringLiteral("%1 L=%2 N=%3 (%4)").arg(summary.algorithmName()).arg(summary.scenario.lineOfSight).arg(summary.scenario.agents).arg(summary.name);
+            const auto child = evaluationStage();
+            auditStage(evaluatePolicy(graph, choice, name, request, child.get()), true);
+        } catch (const PatrolError &e) {
+            if (feedback->isCanceled())
+                throw;
+            outcome.skipped << e.message(); // a run of another grid or without a checkpoint
+            ++stage;
+        }
+    }
+    for (const QString &path : request.runsFiles) {
+        EpisodeReplay::RunsFile file = EpisodeReplay::readRunsJson(path);
+        if (file.episodes.empty())
+            throw PatrolError(QStringLiteral("%1: field \"episodes\": the file records no episode").arg(path));
+        for (size_t k = 0; k < file.episodes.size(); ++k)
+            EpisodeReplay::checkRun(graph, file.scenario, file.episodes[k], file.routes, QStringLiteral("%1: episodes[%2]").arg(path).arg(k));
+        const QString name = QStringLiteral("%1 (%2)").arg(file.policy.isEmpty() ? tr("runs") : file.policy, QFileInfo(path).completeBaseName());
+        auditStage({name, std::move(file.episodes), file.scenario, file.routes, file.deterministicSingleRun}, false);
+    }
+    return outcome;
+}
+
+void AuditDock::audit()
+{
+    if (m_task->isRunning() || !m_cells || m_cells->size() == 0)
+        return;
+    const AuditRequest r = request();
+    const std::shared_ptr<const CellTable> cells = m_cells;
+    const std::shared_ptr<const PatrolGraph> graph = m_graph;
+    m_task->startJob([cells, graph, r](Feedback *feedback) {
+        const std::shared_ptr<const PatrolGraph> own = graph ? nullptr : std::make_shared<const PatrolGraph>(*cells);
+        return run(*cells, graph ? *graph : *own, r, feedback);
+    },
+                     [this](AuditOutcome outcome) {
+                         m_audits = std::move(outcome.audits);
+                         m_skipped = std::move(outcome.skipped);
+                         m_progress->setValue(100);
+                         QString text = tr("%n policy(ies) audited", nullptr, static_cast<int>(m_audits.size()));
+                         if (!m_skipped.isEmpty())
+                             text += QLatin1Char('\n') + tr("Not audited: %1").arg(m_skipped.join(QStringLiteral("; ")));
+                         m_status->setText(text);
+                         showAudits();
+                         updateEnabled();
+                         Q_EMIT auditFinished();
+                     });
+    m_progress->setValue(0);
+    m_status->setText(tr("Auditing…"));
+    updateEnabled();
+    Q_EMIT auditStarted();
+}
+
+void AuditDock::cancel()
+{
+    m_task->cancel();
+}
+
+void AuditDock::browseRunsFile()
+{
+    if (!m_showDialogs)
+        return; // tests call addRunsFile()
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Add runs files"), QString(), tr("Runs files (*.json)"));
+    for (const QString &path : paths)
+        addRunsFile(path);
+}
+
+void AuditDock::showAudits()
+{
+    const bool withFeedback = std::any_of(m_audits.begin(), m_audits.end(), [](const PolicyAudit &a) { return a.feedback.has_value(); });
+    const std::vector<AuditTableRows::Row> rows = AuditTableRows::rows(withFeedback, m_audits.empty() ? std::vector<AreaShare>{} : m_audits.front().areas);
+    const int count = static_cast<int>(m_audits.size());
+    m_table->clear();
+    m_table->setRowCount(static_cast<int>(rows.size()));
+    m_table->setColumnCount(count);
+    QStringList header;
+    for (const PolicyAudit &a : m_audits)
+        header << a.name;
+    m_table->setHorizontalHeaderLabels(header);
+    for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+        const AuditTableRows::Row &row = rows[static_cast<size_t>(r)];
+        auto *label = new QTableWidgetItem(row.label);
+        label->setToolTip(row.tooltip);
+        m_table->setVerticalHeaderItem(r, label);
+        for (int c = 0; c < count; ++c) {
+            auto *item = new QTableWidgetItem(row.value(m_audits[static_cast<size_t>(c)]));
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            item->setToolTip(row.tooltip);
+            m_table->setItem(r, c, item);
+        }
+    }
+
+    {
+        const QSignalBlocker block(m_mapPolicy);
+        m_mapPolicy->clear();
+        for (const PolicyAudit &a : m_audits)
+            m_mapPolicy->addItem(a.name);
+    }
+    selectMapPolicy(m_audits.empty() ? -1 : 0);
+
+    m_lorenz->clearGraphs();
+    QCPGraph *equality = m_lorenz->addGraph();
+    equality->setName(tr("equal time on every cell"));
+    equality->setPen(QPen(Qt::gray, 1.0, Qt::DashLine));
+    equality->setData(QVector<double>{0.0, 1.0}, QVector<double>{0.0, 1.0});
+    m_drift->clearGraphs();
+    int maxRound = 1;
+    double maxDrift = 0.0;
+    for (int k = 0; k < count; ++k) {
+        const PolicyAudit &a = m_audits[static_cast<size_t>(k)];
+        const QColor colour = policyColour(k, count);
+        QCPGraph *curve = m_lorenz->addGraph();
+        curve->setName(tr("%1 (Gini %2)").arg(a.name, AuditTableRows::value(a.gini)));
+        curve->setPen(QPen(colour, 1.8));
+        QVector<double> x, y;
+        for (const LorenzPoint &p : a.lorenz) {
+            x << p.cellShare;
+            y << p.timeShare;
+        }
+        curve->setData(x, y, true);
+        if (!a.feedback)
+            continue;
+        const auto addDrift = [&](const std::vector<double> &drift, const QString &name, Qt::PenStyle style) {
+            QCPGraph *g = m_drift->addGraph();
+            g->setName(name);
+            g->setPen(QPen(colour, 1.6, style));
+            QVector<double> rx, ry;
+            for (size_t r = 0; r < drift.size(); ++r) {
+                rx << static_cast<double>(r);
+                ry << drift[r];
+                maxDrift = std::max(maxDrift, drift[r]);
+            }
+            g->setData(rx, ry, true);
+            maxRound = std::max(maxRound, static_cast<int>(drift.size()) - 1);
+        };
+        addDrift(a.feedback->drift, a.name, Qt::SolidLine);
+        addDrift(a.feedback->driftCorrected, tr("%1, corrected").arg(a.name), Qt::DashLine);
+    }
+    m_drift->xAxis->setRange(0.0, maxRound);
+    m_drift->yAxis->setRange(0.0, std::max(0.05, maxDrift * 1.1));
+    m_drift->legend->setVisible(m_drift->graphCount() > 0);
+    m_lorenz->replot(QCustomPlot::rpQueuedReplot);
+    m_drift->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void AuditDock::selectMapPolicy(int index)
+{
+    if (m_mapPolicy->currentIndex() != index) {
+        const QSignalBlocker block(m_mapPolicy);
+        m_mapPolicy->setCurrentIndex(index);
+    }
+    std::shared_ptr<const PolicyAudit> audit;
+    if (index >= 0 && index < static_cast<int>(m_audits.size()))
+        audit = std::make_shared<const PolicyAudit>(m_audits[static_cast<size_t>(index)]);
+    if (!audit && !m_mapAudit)
+        return;
+    m_mapAudit = std::move(audit);
+    Q_EMIT mapAuditChanged(m_mapAudit);
+}
+
+void AuditDock::updateEnabled()
+{
+    const bool running = m_task->isRunning();
+    m_audit->setEnabled(!running && m_cells && m_cells->size() > 0);
+    m_cancel->setEnabled(running);
+    for (QWidget *w : {static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents), static_cast<QWidget *>(m_episodes),
+                       static_cast<QWidget *>(m_rounds), static_cast<QWidget *>(m_addRuns), static_cast<QWidget *>(m_chooseAreas)})
+        w->setEnabled(!running);
+    m_clearAreas->setEnabled(!running && !m_areasPath.isEmpty());
+    m_removeRuns->setEnabled(!running && m_runsFiles->currentItem() != nullptr);
+}
+
+} // namespace patrol::studio
