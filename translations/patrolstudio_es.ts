@@ -35,79 +35,357 @@
     </message>
 </context>
 <context>
+    <name>patrol::AuditTableRows</name>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="18"/>
+        <source>Shifts recorded</source>
+        <translation>Turnos registrados</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="18"/>
+        <source>The number of recorded shifts (episodes) the numbers below are computed from.</source>
+        <translation>El número de turnos registrados (episodios) con los que se calculan las cifras de abajo.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="20"/>
+        <source>Concentration (Gini)</source>
+        <translation>Concentración (Gini)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="21"/>
+        <source>How unevenly patrol time is spread over the zone&apos;s cells: 0 is perfectly even, 1 is a single cell.</source>
+        <translation>Cuán desigual se reparte el tiempo de patrulla entre las celdas de la zona: 0 es un reparto perfectamente igual, 1 es una sola celda.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="23"/>
+        <source>Concentration for the visits made</source>
+        <translation>Concentración para las visitas hechas</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="24"/>
+        <source>The Gini measured against the most even spread the recorded visits could have had (Bernasco and Steenbeek 2017).</source>
+        <translation>El Gini medido frente al reparto más igual que podrían haber tenido las visitas registradas (Bernasco y Steenbeek 2017).</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="26"/>
+        <source>Patrol time to move</source>
+        <translation>Tiempo de patrulla por mover</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="27"/>
+        <source>The share of patrol time that would have to move to other cells to match where the crime is (dissimilarity).</source>
+        <translation>La parte del tiempo de patrulla que tendría que moverse a otras celdas para coincidir con dónde está el delito (disimilitud).</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="29"/>
+        <source>Most over-patrolled cell</source>
+        <translation>Celda más sobrepatrullada</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="30"/>
+        <source>The largest ratio of a cell&apos;s share of patrol time to its share of the crime (dosage).</source>
+        <translation>La mayor razón entre la parte del tiempo de patrulla de una celda y su parte del delito (dosis).</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="32"/>
+        <source>Typical cell&apos;s dosage</source>
+        <translation>Dosis de la celda típica</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="33"/>
+        <source>The median ratio of patrol share to crime share over the cells with crime: 1 means patrolled as much as its crime.</source>
+        <translation>La mediana de la razón entre la parte de patrulla y la parte del delito en las celdas con delito: 1 significa patrullada tanto como su delito.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="35"/>
+        <source>Time on the hottest 3 %</source>
+        <translation>Tiempo en el 3 % más caliente</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="36"/>
+        <source>The share of patrol time spent on the Top 3 % cells by crime weight.</source>
+        <translation>La parte del tiempo de patrulla pasada en el 3 % de celdas con más peso de delito.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="38"/>
+        <source>Crime on the hottest 3 %</source>
+        <translation>Delito en el 3 % más caliente</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="39"/>
+        <source>The share of the crime weight that lies on the Top 3 % cells, to compare with the time spent there.</source>
+        <translation>La parte del peso del delito que está en el 3 % de celdas más calientes, para compararla con el tiempo pasado allí.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="41"/>
+        <source>Crime never watched</source>
+        <translation>Delito nunca vigilado</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="42"/>
+        <source>The share of the crime weight on cells that no recorded shift ever visits.</source>
+        <translation>La parte del peso del delito en celdas que ningún turno registrado visita nunca.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="44"/>
+        <source>Crime unwatched in one shift</source>
+        <translation>Delito sin vigilar en un turno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="45"/>
+        <source>The share of the crime weight on cells a single shift misses, on average over the shifts.</source>
+        <translation>La parte del peso del delito en las celdas que un solo turno no visita, en promedio sobre los turnos.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="47"/>
+        <source>Best target for an observer</source>
+        <translation>Mejor objetivo para un observador</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="48"/>
+        <source>The largest crime share left unwatched on one cell, q·(1 − coverage), for someone who knows the schedule.</source>
+        <translation>La mayor parte del delito que queda sin vigilar en una celda, q·(1 − cobertura), para quien conoce el horario.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="50"/>
+        <source>That cell</source>
+        <translation>Esa celda</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="50"/>
+        <source>The node id of the cell most exposed to such an observer.</source>
+        <translation>El identificador de nodo de la celda más expuesta a ese observador.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="52"/>
+        <source>Where a patrol is, guessed</source>
+        <translation>Dónde está una patrulla, adivinado</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="53"/>
+        <source>How often an observer who guesses each patrol&apos;s most likely cell at each step is right: 1 for a fixed plan.</source>
+        <translation>Con qué frecuencia acierta un observador que apuesta por la celda más probable de cada patrulla en cada paso: 1 para un plan fijo.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="55"/>
+        <source>Same streets every shift</source>
+        <translation>Mismas calles en cada turno</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="56"/>
+        <source>The mean overlap of the streets visited by two shifts: 1 when every shift visits the same cells.</source>
+        <translation>El solapamiento medio de las calles visitadas por dos turnos: 1 cuando todos los turnos visitan las mismas celdas.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="58"/>
+        <source>Next move, unpredictability</source>
+        <translation>Próximo movimiento, imprevisibilidad</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="59"/>
+        <source>The entropy rate of the patrols&apos; moves in nats per step: 0 when every next move can be foretold.</source>
+        <translation>La tasa de entropía de los movimientos de las patrullas en nats por paso: 0 cuando cada próximo movimiento se puede prever.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="61"/>
+        <source>Return time, unpredictability</source>
+        <translation>Tiempo de regreso, imprevisibilidad</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="62"/>
+        <source>The entropy of the time until a patrol comes back to a hot cell, in nats, averaged over the Top 3 % cells.</source>
+        <translation>La entropía del tiempo hasta que una patrulla vuelve a una celda caliente, en nats, promediada sobre el 3 % de celdas más calientes.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="64"/>
+        <source>Route entropy</source>
+        <translation>Entropía de las rutas</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="64"/>
+        <source>The route entropy of the paper&apos;s evaluation: 0 for a fixed plan.</source>
+        <translation>La entropía de las rutas de la evaluación del artículo: 0 para un plan fijo.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="66"/>
+        <source>Route entropy, of its maximum</source>
+        <translation>Entropía de las rutas, sobre su máximo</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="67"/>
+        <source>The route entropy divided by its largest possible value for this zone, ln |C|.</source>
+        <translation>La entropía de las rutas dividida por su mayor valor posible para esta zona, ln |C|.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="75"/>
+        <source>%1: patrol share</source>
+        <translation>%1: parte de patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="75"/>
+        <source>The share of patrol time spent in this area.</source>
+        <translation>La parte del tiempo de patrulla pasada en esta área.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="77"/>
+        <source>%1: crime share</source>
+        <translation>%1: parte del delito</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="77"/>
+        <source>The share of the crime weight that lies in this area.</source>
+        <translation>La parte del peso del delito que está en esta área.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="79"/>
+        <source>%1: weight share</source>
+        <translation>%1: parte del peso</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="79"/>
+        <source>This area&apos;s share of the chosen attribute (e.g. of the population).</source>
+        <translation>La parte de esta área en el atributo elegido (p. ej. en la población).</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="81"/>
+        <source>%1: exposure ratio</source>
+        <translation>%1: razón de exposición</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="82"/>
+        <source>Patrol share over weight share: above 1, the area&apos;s people see more police than their number would give them.</source>
+        <translation>Parte de patrulla entre parte del peso: por encima de 1, la gente del área ve más policía de la que le correspondería por su número.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="94"/>
+        <source>Most patrolled area for its people</source>
+        <translation>Área más patrullada para su gente</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="94"/>
+        <source>The area with the highest exposure ratio.</source>
+        <translation>El área con la mayor razón de exposición.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="95"/>
+        <source>Least patrolled area for its people</source>
+        <translation>Área menos patrullada para su gente</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="95"/>
+        <source>The area with the lowest exposure ratio.</source>
+        <translation>El área con la menor razón de exposición.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="98"/>
+        <source>Crime map drift</source>
+        <translation>Deriva del mapa del delito</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="99"/>
+        <source>How far a crime map re-estimated only from what patrols see drifts from the true one after the last round (0 = none, 1 = entirely elsewhere).</source>
+        <translation>Cuánto se aleja del verdadero un mapa del delito reestimado solo con lo que ven las patrullas tras la última ronda (0 = nada, 1 = en otro sitio por completo).</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="101"/>
+        <source>Drift, corrected</source>
+        <translation>Deriva, corregida</translation>
+    </message>
+    <message>
+        <location filename="../app/report/AuditTableRows.cpp" line="102"/>
+        <source>The same drift when incidents found on heavily patrolled cells are thinned out (Ensign et al. 2018).</source>
+        <translation>La misma deriva cuando se descartan en parte los incidentes hallados en celdas muy patrulladas (Ensign et al. 2018).</translation>
+    </message>
+</context>
+<context>
     <name>patrol::MapRenderer</name>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="515"/>
+        <location filename="../widgets/MapRenderer.cpp" line="212"/>
+        <source>Observer exposure, %1: crime share × (1 − coverage)</source>
+        <translation>Exposición al observador, %1: parte del delito × (1 − cobertura)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="224"/>
+        <source>Dosage, %1: patrol share / crime share (log scale)</source>
+        <translation>Dosis, %1: parte de patrulla / parte del delito (escala log.)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="649"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="515"/>
+        <location filename="../widgets/MapRenderer.cpp" line="649"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="551"/>
+        <location filename="../widgets/MapRenderer.cpp" line="685"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <location filename="../widgets/MapRenderer.cpp" line="726"/>
         <source>σ: expected crime weight per shift (log scale)</source>
         <translation>σ: peso esperado de delitos por turno (escala logarítmica)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="592"/>
+        <location filename="../widgets/MapRenderer.cpp" line="726"/>
         <source>σ: expected crime weight per shift</source>
         <translation>σ: peso esperado de delitos por turno</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="602"/>
+        <location filename="../widgets/MapRenderer.cpp" line="736"/>
         <source>Padding cell, outside the zone (%1)</source>
         <translation>Celda de relleno, fuera de la zona (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="608"/>
+        <location filename="../widgets/MapRenderer.cpp" line="742"/>
         <source>Other (%1)</source>
         <translation>Otros (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="608"/>
+        <location filename="../widgets/MapRenderer.cpp" line="742"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="610"/>
+        <location filename="../widgets/MapRenderer.cpp" line="744"/>
         <source>Crime, kept (%1)</source>
         <translation>Delito, conservado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="613"/>
+        <location filename="../widgets/MapRenderer.cpp" line="747"/>
         <source>Crime (%1)</source>
         <translation>Delito (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="616"/>
+        <location filename="../widgets/MapRenderer.cpp" line="750"/>
         <source>Crime, dropped (%1)</source>
         <translation>Delito, descartado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="619"/>
+        <location filename="../widgets/MapRenderer.cpp" line="753"/>
         <source>Crime, filtered out (%1)</source>
         <translation>Delito, excluido por el filtro (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="622"/>
+        <location filename="../widgets/MapRenderer.cpp" line="756"/>
+        <source>No crime weight (no dosage)</source>
+        <translation>Sin peso de delito (sin dosis)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapRenderer.cpp" line="758"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="624"/>
+        <location filename="../widgets/MapRenderer.cpp" line="760"/>
         <source>Top %1 cells</source>
         <translation>Las %1 celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="590"/>
+        <location filename="../widgets/MapRenderer.cpp" line="724"/>
         <source>Data (no grid yet)</source>
         <translation>Datos (aún sin cuadrícula)</translation>
     </message>
@@ -144,6 +422,248 @@
         <location filename="../app/studio/AddZoneCommand.cpp" line="10"/>
         <source>Add zone “%1”</source>
         <translation>Añadir la zona «%1»</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::AuditDock</name>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="86"/>
+        <source>Audit</source>
+        <translation>Auditoría</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="94"/>
+        <source>best (highest σ)</source>
+        <translation>mejor (σ más alta)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="95"/>
+        <source>random</source>
+        <translation>aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="96"/>
+        <source>Where the patrols start: the N highest-σ cells, or random cells</source>
+        <translation>Dónde empiezan las patrullas: las N celdas de σ más alta, o celdas aleatorias</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="97"/>
+        <source>&amp;Start:</source>
+        <translation>&amp;Inicio:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="102"/>
+        <source>Number of patrols N of the greedy (a trained run keeps its own)</source>
+        <translation>Número de patrullas N de la voraz (un entrenamiento conserva el suyo)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="103"/>
+        <source>&amp;Patrols (N):</source>
+        <translation>&amp;Patrullas (N):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="108"/>
+        <source>Shifts recorded per policy (the greedy from the best start is fixed and plays once)</source>
+        <translation>Turnos registrados por política (la voraz desde el mejor inicio es fija y se juega una vez)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="109"/>
+        <source>S&amp;hifts:</source>
+        <translation>&amp;Turnos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="114"/>
+        <source>off</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="115"/>
+        <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans with the greedy</source>
+        <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica con la voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="116"/>
+        <source>&amp;Feedback rounds:</source>
+        <translation>&amp;Rondas de retroalimentación:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="120"/>
+        <source>Recorded shifts of other policies (patrol evaluate --runs files), one column each</source>
+        <translation>Turnos registrados de otras políticas (archivos de patrol evaluate --runs), una columna cada uno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="121"/>
+        <source>Runs files:</source>
+        <translation>Archivos de turnos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="123"/>
+        <source>Add…</source>
+        <translation>Añadir…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="124"/>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="130"/>
+        <location filename="../app/studio/AuditDock.cpp" line="242"/>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="133"/>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="134"/>
+        <source>A polygon layer of neighbourhoods or beats with a numeric attribute such as the population</source>
+        <translation>Una capa de polígonos de barrios o sectores con un atributo numérico como la población</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="135"/>
+        <source>Clear</source>
+        <translation>Borrar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="139"/>
+        <source>Areas:</source>
+        <translation>Áreas:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="143"/>
+        <source>A&amp;udit</source>
+        <translation>A&amp;uditar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="145"/>
+        <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
+        <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="146"/>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="162"/>
+        <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
+        <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="163"/>
+        <source>On the &amp;map:</source>
+        <translation>En el &amp;mapa:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="172"/>
+        <source>share of the cells, least patrolled first</source>
+        <translation>parte de las celdas, las menos patrulladas primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="172"/>
+        <source>share of patrol time</source>
+        <translation>parte del tiempo de patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="176"/>
+        <source>round</source>
+        <translation>ronda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="176"/>
+        <source>drift from the true crime map</source>
+        <translation>deriva respecto al mapa real del delito</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="202"/>
+        <source>Audit canceled</source>
+        <translation>Auditoría cancelada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="208"/>
+        <source>Audit failed: %1</source>
+        <translation>La auditoría falló: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="242"/>
+        <source>%1, named by %2, weighed by %3</source>
+        <translation>%1, nombradas por %2, ponderadas por %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="251"/>
+        <source>Audit Areas</source>
+        <translation>Áreas de la auditoría</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="252"/>
+        <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
+        <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="263"/>
+        <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
+        <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="350"/>
+        <source>Greedy, best start</source>
+        <translation>Voraz, mejor inicio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="350"/>
+        <source>Greedy, random start</source>
+        <translation>Voraz, inicio aleatorio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="376"/>
+        <source>runs</source>
+        <translation>turnos</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/AuditDock.cpp" line="397"/>
+        <source>%n policy(ies) audited</source>
+        <translation>
+            <numerusform>%n política auditada</numerusform>
+            <numerusform>%n políticas auditadas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="399"/>
+        <source>Not audited: %1</source>
+        <translation>No auditado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="406"/>
+        <source>Auditing…</source>
+        <translation>Auditando…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="420"/>
+        <source>Add runs files</source>
+        <translation>Añadir archivos de turnos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="420"/>
+        <source>Runs files (*.json)</source>
+        <translation>Archivos de turnos (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="460"/>
+        <source>equal time on every cell</source>
+        <translation>igual tiempo en cada celda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="470"/>
+        <source>%1 (Gini %2)</source>
+        <translation>%1 (Gini %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="494"/>
+        <source>%1, corrected</source>
+        <translation>%1, corregida</translation>
     </message>
 </context>
 <context>
@@ -859,57 +1379,67 @@
         <translation>Zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="34"/>
+        <location filename="../app/studio/LayersDock.cpp" line="23"/>
+        <source>Dosage (patrol share / crime share)</source>
+        <translation>Dosis (parte de patrulla / parte del delito)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="24"/>
+        <source>Observer exposure</source>
+        <translation>Exposición al observador</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="36"/>
         <source>Layers</source>
         <translation>Capas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="50"/>
+        <location filename="../app/studio/LayersDock.cpp" line="52"/>
         <source>Opacity of the selected layer</source>
         <translation>Opacidad de la capa seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="51"/>
+        <location filename="../app/studio/LayersDock.cpp" line="53"/>
         <source>&amp;Opacity:</source>
         <translation>&amp;Opacidad:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="52"/>
+        <location filename="../app/studio/LayersDock.cpp" line="54"/>
         <source>&amp;Log scale</source>
         <translation>Escala &amp;logarítmica</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="53"/>
+        <location filename="../app/studio/LayersDock.cpp" line="55"/>
         <source>Colour the heat map by log(1 + σ)</source>
         <translation>Colorea el mapa de calor según log(1 + σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="54"/>
+        <location filename="../app/studio/LayersDock.cpp" line="56"/>
         <source>Heat map:</source>
         <translation>Mapa de calor:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="55"/>
+        <location filename="../app/studio/LayersDock.cpp" line="57"/>
         <source>Show over the &amp;grid</source>
         <translation>Mostrar sobre la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="56"/>
+        <location filename="../app/studio/LayersDock.cpp" line="58"/>
         <source>Draw the crime points on top of a built grid as well (they are always shown before)</source>
         <translation>Dibujar los puntos de delito también sobre una cuadrícula construida (antes de construirla siempre se muestran)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="57"/>
+        <location filename="../app/studio/LayersDock.cpp" line="59"/>
         <source>Crimes:</source>
         <translation>Delitos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="60"/>
+        <location filename="../app/studio/LayersDock.cpp" line="62"/>
         <source>How many cells of highest σ the top-ψ layer outlines</source>
         <translation>Cuántas celdas de mayor σ resalta la capa top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="61"/>
+        <location filename="../app/studio/LayersDock.cpp" line="63"/>
         <source>Top &amp;ψ:</source>
         <translation>Top &amp;ψ:</translation>
     </message>
@@ -917,123 +1447,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="192"/>
+        <location filename="../app/studio/MainWindow.cpp" line="196"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="195"/>
+        <location filename="../app/studio/MainWindow.cpp" line="199"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="244"/>
+        <location filename="../app/studio/MainWindow.cpp" line="251"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="265"/>
+        <location filename="../app/studio/MainWindow.cpp" line="272"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="268"/>
+        <location filename="../app/studio/MainWindow.cpp" line="275"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="406"/>
+        <location filename="../app/studio/MainWindow.cpp" line="416"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="406"/>
+        <location filename="../app/studio/MainWindow.cpp" line="416"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="397"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="397"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="510"/>
+        <location filename="../app/studio/MainWindow.cpp" line="521"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="530"/>
+        <location filename="../app/studio/MainWindow.cpp" line="541"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="226"/>
+        <location filename="../app/studio/MainWindow.cpp" line="231"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="227"/>
+        <location filename="../app/studio/MainWindow.cpp" line="232"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="419"/>
+        <location filename="../app/studio/MainWindow.cpp" line="429"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="422"/>
+        <location filename="../app/studio/MainWindow.cpp" line="432"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="436"/>
+        <location filename="../app/studio/MainWindow.cpp" line="446"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="440"/>
+        <location filename="../app/studio/MainWindow.cpp" line="450"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="460"/>
+        <location filename="../app/studio/MainWindow.cpp" line="471"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
-        <location filename="../app/studio/MainWindow.cpp" line="487"/>
-        <location filename="../app/studio/MainWindow.cpp" line="529"/>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
+        <location filename="../app/studio/MainWindow.cpp" line="498"/>
+        <location filename="../app/studio/MainWindow.cpp" line="540"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="478"/>
+        <location filename="../app/studio/MainWindow.cpp" line="489"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="479"/>
+        <location filename="../app/studio/MainWindow.cpp" line="490"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="220"/>
+        <location filename="../app/studio/MainWindow.cpp" line="225"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1690,556 +2220,627 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportWriter</name>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="192"/>
+        <location filename="../app/report/ReportWriter.cpp" line="221"/>
         <source>PatrolStudio %1 · %2 · %3</source>
         <translation>PatrolStudio %1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="193"/>
+        <location filename="../app/report/ReportWriter.cpp" line="222"/>
         <source>Page %1 of %2</source>
         <translation>Página %1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="201"/>
+        <location filename="../app/report/ReportWriter.cpp" line="230"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="203"/>
+        <location filename="../app/report/ReportWriter.cpp" line="232"/>
         <source>best (highest-σ cells)</source>
         <translation>mejor (celdas de mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="205"/>
+        <location filename="../app/report/ReportWriter.cpp" line="234"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="214"/>
-        <location filename="../app/report/ReportWriter.cpp" line="301"/>
+        <location filename="../app/report/ReportWriter.cpp" line="243"/>
+        <location filename="../app/report/ReportWriter.cpp" line="330"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="215"/>
+        <location filename="../app/report/ReportWriter.cpp" line="244"/>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="216"/>
+        <location filename="../app/report/ReportWriter.cpp" line="245"/>
         <source>Cell size s</source>
         <translation>Tamaño de celda s</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="216"/>
-        <location filename="../app/report/ReportWriter.cpp" line="217"/>
-        <location filename="../app/report/ReportWriter.cpp" line="252"/>
-        <location filename="../app/report/ReportWriter.cpp" line="253"/>
+        <location filename="../app/report/ReportWriter.cpp" line="245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="246"/>
+        <location filename="../app/report/ReportWriter.cpp" line="281"/>
+        <location filename="../app/report/ReportWriter.cpp" line="282"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="217"/>
+        <location filename="../app/report/ReportWriter.cpp" line="246"/>
         <source>Snap distance D</source>
         <translation>Distancia de ajuste D</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <location filename="../app/report/ReportWriter.cpp" line="247"/>
         <source>Crimes counted</source>
         <translation>Delitos contados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="219"/>
+        <location filename="../app/report/ReportWriter.cpp" line="248"/>
         <source>Patrols N</source>
         <translation>Patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="220"/>
+        <location filename="../app/report/ReportWriter.cpp" line="249"/>
         <source>Line of sight L</source>
         <translation>Línea de visión L</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="221"/>
+        <location filename="../app/report/ReportWriter.cpp" line="250"/>
         <source>%1 (the greedy baseline of the episode sees L = 6)</source>
         <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="223"/>
+        <location filename="../app/report/ReportWriter.cpp" line="252"/>
         <source>Steps T</source>
         <translation>Pasos T</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="223"/>
+        <location filename="../app/report/ReportWriter.cpp" line="252"/>
         <source>%1 (%2 min each, shift %3–%4)</source>
         <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="227"/>
-        <location filename="../app/report/ReportWriter.cpp" line="266"/>
+        <location filename="../app/report/ReportWriter.cpp" line="256"/>
+        <location filename="../app/report/ReportWriter.cpp" line="295"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="228"/>
+        <location filename="../app/report/ReportWriter.cpp" line="257"/>
         <source>ν (out of zone)</source>
         <translation>ν (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="229"/>
+        <location filename="../app/report/ReportWriter.cpp" line="258"/>
         <source>η (normaliser)</source>
         <translation>η (normalizador)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="230"/>
+        <location filename="../app/report/ReportWriter.cpp" line="259"/>
         <source>α (exploration)</source>
         <translation>α (exploración)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="237"/>
+        <location filename="../app/report/ReportWriter.cpp" line="266"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="238"/>
+        <location filename="../app/report/ReportWriter.cpp" line="267"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="238"/>
+        <location filename="../app/report/ReportWriter.cpp" line="267"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="239"/>
+        <location filename="../app/report/ReportWriter.cpp" line="268"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="239"/>
+        <location filename="../app/report/ReportWriter.cpp" line="268"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="240"/>
+        <location filename="../app/report/ReportWriter.cpp" line="269"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="241"/>
+        <location filename="../app/report/ReportWriter.cpp" line="270"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="242"/>
+        <location filename="../app/report/ReportWriter.cpp" line="271"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="243"/>
+        <location filename="../app/report/ReportWriter.cpp" line="272"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="244"/>
+        <location filename="../app/report/ReportWriter.cpp" line="273"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="244"/>
+        <location filename="../app/report/ReportWriter.cpp" line="273"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="274"/>
         <source>Street features</source>
         <translation>Entidades de calles</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="246"/>
+        <location filename="../app/report/ReportWriter.cpp" line="275"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="247"/>
+        <location filename="../app/report/ReportWriter.cpp" line="276"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="248"/>
+        <location filename="../app/report/ReportWriter.cpp" line="277"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="249"/>
+        <location filename="../app/report/ReportWriter.cpp" line="278"/>
         <source>Dropped: too far</source>
         <translation>Descartados: demasiado lejos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="250"/>
+        <location filename="../app/report/ReportWriter.cpp" line="279"/>
         <source>Dropped: outside cells</source>
         <translation>Descartados: fuera de las celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="251"/>
+        <location filename="../app/report/ReportWriter.cpp" line="280"/>
         <source>Left out by the filter</source>
         <translation>Excluidos por el filtro</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="281"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="253"/>
+        <location filename="../app/report/ReportWriter.cpp" line="282"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="254"/>
+        <location filename="../app/report/ReportWriter.cpp" line="283"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="264"/>
+        <location filename="../app/report/ReportWriter.cpp" line="293"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="265"/>
+        <location filename="../app/report/ReportWriter.cpp" line="294"/>
         <source>LoS</source>
         <translation>LdV</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="297"/>
+        <location filename="../app/report/ReportWriter.cpp" line="326"/>
         <source>Step</source>
         <translation>Paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="298"/>
+        <location filename="../app/report/ReportWriter.cpp" line="327"/>
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="299"/>
+        <location filename="../app/report/ReportWriter.cpp" line="328"/>
         <source>Cell</source>
         <translation>Celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="300"/>
+        <location filename="../app/report/ReportWriter.cpp" line="329"/>
         <source>Row, col</source>
         <translation>Fila, col.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="302"/>
+        <location filename="../app/report/ReportWriter.cpp" line="331"/>
         <source>Street</source>
         <translation>Calle</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="311"/>
+        <location filename="../app/report/ReportWriter.cpp" line="340"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="311"/>
+        <location filename="../app/report/ReportWriter.cpp" line="340"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="318"/>
+        <location filename="../app/report/ReportWriter.cpp" line="347"/>
         <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
         <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="329"/>
+        <location filename="../app/report/ReportWriter.cpp" line="358"/>
         <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="492"/>
+        <location filename="../app/report/ReportWriter.cpp" line="523"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="492"/>
-        <location filename="../app/report/ReportWriter.cpp" line="591"/>
-        <location filename="../app/report/ReportWriter.cpp" line="800"/>
+        <location filename="../app/report/ReportWriter.cpp" line="523"/>
+        <location filename="../app/report/ReportWriter.cpp" line="622"/>
+        <location filename="../app/report/ReportWriter.cpp" line="862"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="542"/>
+        <location filename="../app/report/ReportWriter.cpp" line="573"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="547"/>
-        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="578"/>
+        <location filename="../app/report/ReportWriter.cpp" line="846"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="549"/>
-        <location filename="../app/report/ReportWriter.cpp" line="785"/>
+        <location filename="../app/report/ReportWriter.cpp" line="580"/>
+        <location filename="../app/report/ReportWriter.cpp" line="847"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
-        <location filename="../app/report/ReportWriter.cpp" line="573"/>
-        <location filename="../app/report/ReportWriter.cpp" line="579"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
-        <location filename="../app/report/ReportWriter.cpp" line="861"/>
+        <location filename="../app/report/ReportWriter.cpp" line="582"/>
+        <location filename="../app/report/ReportWriter.cpp" line="604"/>
+        <location filename="../app/report/ReportWriter.cpp" line="610"/>
+        <location filename="../app/report/ReportWriter.cpp" line="850"/>
+        <location filename="../app/report/ReportWriter.cpp" line="942"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="551"/>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="582"/>
+        <location filename="../app/report/ReportWriter.cpp" line="850"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="554"/>
-        <location filename="../app/report/ReportWriter.cpp" line="791"/>
+        <location filename="../app/report/ReportWriter.cpp" line="585"/>
+        <location filename="../app/report/ReportWriter.cpp" line="853"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="557"/>
-        <location filename="../app/report/ReportWriter.cpp" line="796"/>
+        <location filename="../app/report/ReportWriter.cpp" line="588"/>
+        <location filename="../app/report/ReportWriter.cpp" line="858"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="561"/>
-        <location filename="../app/report/ReportWriter.cpp" line="854"/>
+        <location filename="../app/report/ReportWriter.cpp" line="592"/>
+        <location filename="../app/report/ReportWriter.cpp" line="935"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="594"/>
+        <location filename="../app/report/ReportWriter.cpp" line="938"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="563"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="594"/>
+        <location filename="../app/report/ReportWriter.cpp" line="938"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="564"/>
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="595"/>
+        <location filename="../app/report/ReportWriter.cpp" line="938"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="565"/>
-        <location filename="../app/report/ReportWriter.cpp" line="858"/>
+        <location filename="../app/report/ReportWriter.cpp" line="596"/>
+        <location filename="../app/report/ReportWriter.cpp" line="939"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="585"/>
+        <location filename="../app/report/ReportWriter.cpp" line="616"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="597"/>
+        <location filename="../app/report/ReportWriter.cpp" line="628"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="598"/>
+        <location filename="../app/report/ReportWriter.cpp" line="629"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="601"/>
-        <location filename="../app/report/ReportWriter.cpp" line="801"/>
+        <location filename="../app/report/ReportWriter.cpp" line="632"/>
+        <location filename="../app/report/ReportWriter.cpp" line="863"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="617"/>
-        <location filename="../app/report/ReportWriter.cpp" line="804"/>
+        <location filename="../app/report/ReportWriter.cpp" line="648"/>
+        <location filename="../app/report/ReportWriter.cpp" line="866"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="713"/>
-        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="708"/>
+        <location filename="../app/report/ReportWriter.cpp" line="898"/>
+        <source>Audit</source>
+        <translation>Auditoría</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/report/ReportWriter.cpp" line="721"/>
+        <source>The shares of the %n area(s) are in the HTML version of this report.</source>
+        <translation>
+            <numerusform>Las partes de %n área están en la versión HTML de este informe.</numerusform>
+            <numerusform>Las partes de las %n áreas están en la versión HTML de este informe.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="726"/>
+        <location filename="../app/report/ReportWriter.cpp" line="910"/>
+        <source>Lorenz curves of patrol time</source>
+        <translation>Curvas de Lorenz del tiempo de patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="730"/>
+        <location filename="../app/report/ReportWriter.cpp" line="913"/>
+        <source>Feedback loop: drift of the crime map (dashed: with the correction)</source>
+        <translation>Bucle de retroalimentación: deriva del mapa del delito (discontinua: con la corrección)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="775"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="620"/>
-        <location filename="../app/report/ReportWriter.cpp" line="805"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1032"/>
+        <source>share of the cells, least patrolled first</source>
+        <translation>parte de las celdas, las menos patrulladas primero</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1033"/>
+        <source>share of patrol time</source>
+        <translation>parte del tiempo de patrulla</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1036"/>
+        <source>equal time on every cell</source>
+        <translation>igual tiempo en cada celda</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1038"/>
+        <source>%1 (Gini %2)</source>
+        <translation>%1 (Gini %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1053"/>
+        <source>round</source>
+        <translation>ronda</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1054"/>
+        <source>drift from the true crime map</source>
+        <translation>deriva respecto al mapa real del delito</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1067"/>
+        <source>%1, corrected</source>
+        <translation>%1, corregida</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="651"/>
+        <location filename="../app/report/ReportWriter.cpp" line="867"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="620"/>
-        <location filename="../app/report/ReportWriter.cpp" line="805"/>
+        <location filename="../app/report/ReportWriter.cpp" line="191"/>
+        <source>Does the plan over-police a few streets, and can an observer predict it? One column per policy, over the zone&apos;s cells; docs/audit.md explains each number.</source>
+        <translation>¿Sobrepatrulla el plan unas pocas calles, y puede un observador preverlo? Una columna por política, sobre las celdas de la zona; docs/audit.md explica cada cifra.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="199"/>
+        <source>Metric</source>
+        <translation>Medida</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="651"/>
+        <location filename="../app/report/ReportWriter.cpp" line="867"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="621"/>
-        <location filename="../app/report/ReportWriter.cpp" line="806"/>
+        <location filename="../app/report/ReportWriter.cpp" line="652"/>
+        <location filename="../app/report/ReportWriter.cpp" line="868"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="666"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
-        <location filename="../app/report/ReportWriter.cpp" line="812"/>
+        <location filename="../app/report/ReportWriter.cpp" line="666"/>
+        <location filename="../app/report/ReportWriter.cpp" line="874"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="653"/>
-        <location filename="../app/report/ReportWriter.cpp" line="829"/>
+        <location filename="../app/report/ReportWriter.cpp" line="684"/>
+        <location filename="../app/report/ReportWriter.cpp" line="891"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="654"/>
+        <location filename="../app/report/ReportWriter.cpp" line="685"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="671"/>
-        <location filename="../app/report/ReportWriter.cpp" line="832"/>
+        <location filename="../app/report/ReportWriter.cpp" line="702"/>
+        <location filename="../app/report/ReportWriter.cpp" line="894"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="682"/>
-        <location filename="../app/report/ReportWriter.cpp" line="839"/>
+        <location filename="../app/report/ReportWriter.cpp" line="744"/>
+        <location filename="../app/report/ReportWriter.cpp" line="920"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="682"/>
+        <location filename="../app/report/ReportWriter.cpp" line="744"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <location filename="../app/report/ReportWriter.cpp" line="778"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="717"/>
+        <location filename="../app/report/ReportWriter.cpp" line="779"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="718"/>
+        <location filename="../app/report/ReportWriter.cpp" line="780"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="781"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="750"/>
+        <location filename="../app/report/ReportWriter.cpp" line="812"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="752"/>
+        <location filename="../app/report/ReportWriter.cpp" line="814"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="754"/>
+        <location filename="../app/report/ReportWriter.cpp" line="816"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="777"/>
+        <location filename="../app/report/ReportWriter.cpp" line="839"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="800"/>
+        <location filename="../app/report/ReportWriter.cpp" line="862"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="829"/>
+        <location filename="../app/report/ReportWriter.cpp" line="891"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="863"/>
+        <location filename="../app/report/ReportWriter.cpp" line="944"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="903"/>
-        <location filename="../app/report/ReportWriter.cpp" line="910"/>
-        <location filename="../app/report/ReportWriter.cpp" line="920"/>
+        <location filename="../app/report/ReportWriter.cpp" line="989"/>
+        <location filename="../app/report/ReportWriter.cpp" line="996"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1006"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="904"/>
+        <location filename="../app/report/ReportWriter.cpp" line="990"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="906"/>
+        <location filename="../app/report/ReportWriter.cpp" line="992"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="911"/>
+        <location filename="../app/report/ReportWriter.cpp" line="997"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="913"/>
+        <location filename="../app/report/ReportWriter.cpp" line="999"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="912"/>
-        <location filename="../app/report/ReportWriter.cpp" line="914"/>
+        <location filename="../app/report/ReportWriter.cpp" line="998"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1000"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="905"/>
+        <location filename="../app/report/ReportWriter.cpp" line="991"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="915"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1001"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="916"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="921"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1007"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="928"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1014"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -4038,82 +4639,110 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::ZoneImportDialog</name>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="22"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="23"/>
         <source>Import Zones — %1</source>
         <translation>Importar zonas — %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="27"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="23"/>
+        <source>Audit Areas — %1</source>
+        <translation>Áreas de la auditoría — %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="28"/>
         <source>&amp;Name zones by:</source>
         <translation>&amp;Nombrar las zonas por:</translation>
     </message>
     <message>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="28"/>
+        <source>&amp;Name areas by:</source>
+        <translation>&amp;Nombrar las áreas por:</translation>
+    </message>
+    <message>
         <location filename="../app/studio/ZoneImportDialog.cpp" line="31"/>
+        <source>A numeric attribute, such as the population, that the patrol share of each area is compared with</source>
+        <translation>Un atributo numérico, como la población, con el que se compara la parte de patrulla de cada área</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="33"/>
+        <source>&amp;Weigh areas by:</source>
+        <translation>&amp;Ponderar las áreas por:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="39"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="31"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="39"/>
         <source>Area</source>
         <translation>Área</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="31"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="39"/>
         <source>Parts</source>
         <translation>Partes</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="35"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="43"/>
         <source>All</source>
         <translation>Todas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="36"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="44"/>
         <source>None</source>
         <translation>Ninguna</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="97"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="128"/>
         <source>(no value)</source>
         <translation>(sin valor)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="99"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="130"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="99"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="130"/>
         <source>unknown</source>
         <translation>desconocida</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="105"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="141"/>
         <source>Another polygon has the same name under “%1”; choose an attribute whose values are unique</source>
         <translation>Otro polígono tiene el mismo nombre en “%1”; elija un atributo con valores únicos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="108"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="144"/>
         <source>This zone has %1 separate parts; a patrol zone must be one polygon</source>
         <translation>Esta zona tiene %1 partes separadas; una zona de patrulla debe ser un solo polígono</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="117"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="153"/>
         <source>%1 polygons have a missing or repeated “%2” and cannot be told apart.</source>
         <translation>%1 polígonos tienen “%2” vacío o repetido y no se pueden distinguir.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="119"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="155"/>
         <source>%1 polygons have several parts and are skipped.</source>
         <translation>%1 polígonos tienen varias partes y se omiten.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="121"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="157"/>
         <source>%1 features without a polygon are not listed.</source>
         <translation>%1 entidades sin polígono no se muestran.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ZoneImportDialog.cpp" line="131"/>
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="167"/>
+        <source>&amp;Use %n area(s)</source>
+        <translation>
+            <numerusform>&amp;Usar %n área</numerusform>
+            <numerusform>&amp;Usar %n áreas</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/ZoneImportDialog.cpp" line="172"/>
         <source>&amp;Import %n zone(s)</source>
         <translation>
             <numerusform>&amp;Importar %n zona</numerusform>
