@@ -130,12 +130,12 @@ void TestStudioAudit::greedyMatchesCore()
 
     // The table shows them, to three decimals, with a one-sentence tooltip per row.
     QTableWidget *table = dock.table();
-    QCOMPARE(table->columnCount(), 1);
+    QCOMPARE(table->columnCount(), 2); // the labels, then the policy
     QCOMPARE(table->rowCount(), rounds > 0 ? 20 : 18);
-    QCOMPARE(table->item(1, 0)->text(), QString::number(core.gini, 'f', 3));
-    QCOMPARE(table->item(3, 0)->text(), QString::number(core.dissimilarity, 'f', 3));
+    QCOMPARE(table->item(1, 1)->text(), QString::number(core.gini, 'f', 3));
+    QCOMPARE(table->item(3, 1)->text(), QString::number(core.dissimilarity, 'f', 3));
     for (int r = 0; r < table->rowCount(); ++r)
-        QVERIFY(!table->verticalHeaderItem(r)->toolTip().isEmpty());
+        QVERIFY(!table->item(r, 0)->toolTip().isEmpty());
 
     // One Lorenz curve from (0, 0) to (1, 1) beside the line of equality.
     QCOMPARE(dock.lorenzPlot()->graphCount(), 2);
@@ -145,7 +145,7 @@ void TestStudioAudit::greedyMatchesCore()
         QCOMPARE(dock.driftPlot()->graphCount(), 2);
         QCOMPARE(dock.driftPlot()->graph(0)->dataCount(), rounds + 1);
         QCOMPARE(dock.driftPlot()->graph(1)->dataCount(), rounds + 1);
-        QCOMPARE(table->item(18, 0)->text(), QString::number(a.feedback->finalDrift(), 'f', 3));
+        QCOMPARE(table->item(18, 1)->text(), QString::number(a.feedback->finalDrift(), 'f', 3));
     } else {
         QCOMPARE(dock.driftPlot()->graphCount(), 0);
     }
@@ -191,9 +191,9 @@ void TestStudioAudit::runsFileGivesSameColumn()
     QCOMPARE(file.gini, greedy.gini);
     QCOMPARE(file.exposureNode, greedy.exposureNode);
     QCOMPARE(file.entropyRate, greedy.entropyRate);
-    QCOMPARE(dock.table()->columnCount(), 2);
+    QCOMPARE(dock.table()->columnCount(), 3);
     for (int r = 0; r < dock.table()->rowCount(); ++r)
-        QCOMPARE(dock.table()->item(r, 1)->text(), dock.table()->item(r, 0)->text());
+        QCOMPARE(dock.table()->item(r, 2)->text(), dock.table()->item(r, 1)->text());
     QCOMPARE(dock.lorenzPlot()->graphCount(), 3);
 }
 

@@ -29,7 +29,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSignalBlocker>
-#include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -89,6 +89,7 @@ AuditDock::AuditDock(QWidget *parent)
     auto *body = new QWidget(this);
     auto *layout = new QVBoxLayout(body);
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // long labels (Spanish) must not widen the dock
     m_start = new QComboBox(body);
     m_start->setObjectName(QStringLiteral("auditStart"));
     m_start->addItem(tr("best (highest σ)"), int(StartMode::Best));
@@ -163,22 +164,32 @@ AuditDock::AuditDock(QWidget *parent)
     mapRow->addRow(tr("On the &map:"), m_mapPolicy);
     layout->addLayout(mapRow);
 
-    auto *splitter = new QSplitter(Qt::Vertical, body);
-    m_table = new QTableWidget(splitter);
+    // Table and plots on tabs of their own: each gets the dock's full height on a 1366 x 768 screen.
+    m_tabs = new QTabWidget(body);
+    m_tabs->setObjectName(QStringLiteral("auditTabs"));
+    m_tabs->setUsesScrollButtons(true);
+    m_tabs->setElideMode(Qt::ElideRight);
+    m_table = new QTableWidget(m_tabs);
     m_table->setObjectName(QStringLiteral("auditTable"));
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setMinimumSectionSize(48);
+    m_table->verticalHeader()->hide();
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->setWordWrap(true);
     m_table->setMinimumHeight(160);
-    m_lorenz = newAuditPlot(splitter, tr("share of the cells, least patrolled first"), tr("share of patrol time"));
+    m_lorenz = newAuditPlot(m_tabs, tr("share of the cells, least patrolled first"), tr("share of patrol time"));
     m_lorenz->setObjectName(QStringLiteral("auditLorenz"));
     m_lorenz->xAxis->setRange(0.0, 1.0);
     m_lorenz->yAxis->setRange(0.0, 1.0);
-    m_drift = newAuditPlot(splitter, tr("round"), tr("drift from the true crime map"));
+    m_drift = newAuditPlot(m_tabs, tr("round"), tr("drift from the true crime map"));
     m_drift->setObjectName(QStringLiteral("auditDrift"));
-    splitter->addWidget(m_table);
-    splitter->addWidget(m_lorenz);
-    splitter->addWidget(m_drift);
-    layout->addWidget(splitter, 1);
+    m_tabs->addTab(m_table, tr("Numbers"));
+    m_tabs->addTab(m_lorenz, tr("Lorenz curves"));
+    m_tabs->addTab(m_drift, tr("Feedback loop"));
+    m_tabs->setTabToolTip(1, tr("The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated"));
+    m_tabs->setTabToolTip(2, tr("The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction"));
+    layout->addWidget(m_tabs, 1);
     setWidget(body);
 
     connect(m_audit, &QPushButton::clicked, this, &AuditDock::audit);
@@ -394,7 +405,7 @@ void AuditDock::audit()
                          m_audits = std::move(outcome.audits);
                          m_skipped = std::move(outcome.skipped);
                          m_progress->setValue(100);
-                         QString text = tr("%n policy(ies) audited", nullptr, static_cast<int>(m_audits.size()));
+                         QString text = tr("Policies audited: %1").arg(m_audits.size());
                          if (!m_skipped.isEmpty())
                              text += QLatin1Char('\n') + tr("Not audited: %1").arg(m_skipped.join(QStringLiteral("; ")));
                          m_status->setText(text);
@@ -429,21 +440,23 @@ void AuditDock::showAudits()
     const int count = static_cast<int>(m_audits.size());
     m_table->clear();
     m_table->setRowCount(static_cast<int>(rows.size()));
-    m_table->setColumnCount(count);
-    QStringList header;
-    for (const PolicyAudit &a : m_audits)
-        header << a.name;
+    // Column 0: the label, which wraps; then one column per policy, as wide as its numbers.
+    m_table->setColumnCount(count + 1);
+    QStringList header{QString()};
+    for (const PolicyAudit &a : m_audits) // narrow columns: the name wraps, a word a line
+        header << QString(a.name).replace(QLatin1Char(' '), QLatin1Char('\n'));
     m_table->setHorizontalHeaderLabels(header);
+    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
         const AuditTableRows::Row &row = rows[static_cast<size_t>(r)];
         auto *label = new QTableWidgetItem(row.label);
         label->setToolTip(row.tooltip);
-        m_table->setVerticalHeaderItem(r, label);
+        m_table->setItem(r, 0, label);
         for (int c = 0; c < count; ++c) {
             auto *item = new QTableWidgetItem(row.value(m_audits[static_cast<size_t>(c)]));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             item->setToolTip(row.tooltip);
-            m_table->setItem(r, c, item);
+            m_table->setItem(r, c + 1, item);
         }
     }
 

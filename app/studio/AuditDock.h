@@ -19,6 +19,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QTabWidget;
 
 namespace patrol {
 class Feedback;
@@ -93,6 +94,7 @@ public:
     QTableWidget *table() const { return m_table; }
     QCustomPlot *lorenzPlot() const { return m_lorenz; }
     QCustomPlot *driftPlot() const { return m_drift; }
+    QTabWidget *tabs() const { return m_tabs; }
     QLabel *statusLabel() const { return m_status; }
     QComboBox *mapPolicyCombo() const { return m_mapPolicy; }
     // The policy the map's Dosage and Exposure layers show (null before an audit).
@@ -140,6 +142,7 @@ private:
     QPushButton *m_cancel = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_status = nullptr;
+    QTabWidget *m_tabs = nullptr;
     QTableWidget *m_table = nullptr;
     QComboBox *m_mapPolicy = nullptr;
     std::shared_ptr<const PolicyAudit> m_mapAudit;
