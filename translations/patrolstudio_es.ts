@@ -508,7 +508,7 @@
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="130"/>
-        <location filename="../app/studio/AuditDock.cpp" line="242"/>
+        <location filename="../app/studio/AuditDock.cpp" line="246"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
@@ -558,110 +558,132 @@
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="172"/>
+        <location filename="../app/studio/AuditDock.cpp" line="174"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="172"/>
+        <location filename="../app/studio/AuditDock.cpp" line="174"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="176"/>
+        <location filename="../app/studio/AuditDock.cpp" line="178"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="176"/>
+        <location filename="../app/studio/AuditDock.cpp" line="178"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="202"/>
+        <location filename="../app/studio/AuditDock.cpp" line="180"/>
+        <source>Numbers</source>
+        <translation>Cifras</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="181"/>
+        <source>Lorenz curves</source>
+        <translation>Curvas de Lorenz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="182"/>
+        <source>Feedback loop</source>
+        <translation>Bucle de retroalimentación</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="183"/>
+        <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
+        <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="184"/>
+        <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
+        <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="206"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="208"/>
+        <location filename="../app/studio/AuditDock.cpp" line="212"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="242"/>
+        <location filename="../app/studio/AuditDock.cpp" line="246"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="251"/>
+        <location filename="../app/studio/AuditDock.cpp" line="255"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="252"/>
+        <location filename="../app/studio/AuditDock.cpp" line="256"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="263"/>
+        <location filename="../app/studio/AuditDock.cpp" line="267"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="350"/>
+        <location filename="../app/studio/AuditDock.cpp" line="354"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="350"/>
+        <location filename="../app/studio/AuditDock.cpp" line="354"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="376"/>
+        <location filename="../app/studio/AuditDock.cpp" line="380"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
-    <message numerus="yes">
-        <location filename="../app/studio/AuditDock.cpp" line="397"/>
-        <source>%n policy(ies) audited</source>
-        <translation>
-            <numerusform>%n política auditada</numerusform>
-            <numerusform>%n políticas auditadas</numerusform>
-        </translation>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="401"/>
+        <source>Policies audited: %1</source>
+        <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="399"/>
+        <location filename="../app/studio/AuditDock.cpp" line="403"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="406"/>
+        <location filename="../app/studio/AuditDock.cpp" line="410"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="420"/>
+        <location filename="../app/studio/AuditDock.cpp" line="424"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="420"/>
+        <location filename="../app/studio/AuditDock.cpp" line="424"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="460"/>
+        <location filename="../app/studio/AuditDock.cpp" line="464"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="470"/>
+        <location filename="../app/studio/AuditDock.cpp" line="474"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="494"/>
+        <location filename="../app/studio/AuditDock.cpp" line="498"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>

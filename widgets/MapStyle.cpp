@@ -32,8 +32,9 @@ std::array<LayerStyle, mapLayerCount> MapStyle::defaultLayers()
     l[static_cast<size_t>(MapLayer::Crimes)] = {true, 1.0, QColor(0xe4, 0x57, 0x2e), 3.0};
     l[static_cast<size_t>(MapLayer::TopCells)] = {false, 1.0, QColor(0xff, 0xff, 0xff), 2.0};
     l[static_cast<size_t>(MapLayer::Zones)] = {true, 1.0, QColor(0xd6, 0x27, 0x7f), 2.5};
-    l[static_cast<size_t>(MapLayer::Dosage)] = {false, 0.8, QColor(), 0.0};
-    l[static_cast<size_t>(MapLayer::Exposure)] = {false, 0.8, QColor(), 0.0};
+    // Opaque: the σ heat map under them would tint their colours.
+    l[static_cast<size_t>(MapLayer::Dosage)] = {false, 1.0, QColor(), 0.0};
+    l[static_cast<size_t>(MapLayer::Exposure)] = {false, 1.0, QColor(), 0.0};
     return l;
 }
 
