@@ -7,6 +7,7 @@
 #include "learn/Checkpoint.h"
 #include "learn/PolicyModel.h"
 #include "learn/TrainedPolicy.h"
+#include "learn/RunFolder.h"
 #include "learn/Trainer.h"
 
 #include <QFile>
@@ -191,6 +192,9 @@ void TestCheckpoint::corruptCheckpoint()
     QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
     f.write(bytes);
     f.close();
+    // Nothing to fall back to (the fallback itself is TestTrainer::damagedCheckpointFallsBack).
+    QFile::remove(patrol::RunFolder(run).previousCheckpointPath());
+    QFile::remove(patrol::Trainer::bestCheckpointPath(run));
     auto s = patrol::testing::tinySettings(m_cells, run, 2);
     s.resume = true;
     const QString message = errorOf([&] { patrol::Trainer trainer(s); });
@@ -289,6 +293,9 @@ void TestCheckpoint::damagedCheckpointIsRefused()
     const QString evaluateError = evaluating.get();
     QVERIFY2(evaluateError.contains(path) && evaluateError.contains(message), qPrintable(evaluateError));
 
+    // Nothing to fall back to (the fallback itself is TestTrainer::damagedCheckpointFallsBack).
+    QFile::remove(patrol::RunFolder(run).previousCheckpointPath());
+    QFile::remove(patrol::Trainer::bestCheckpointPath(run));
     auto s = patrol::testing::tinySettings(m_cells, run, 2);
     s.resume = true;
     const QString resumeError = errorOf([&] { patrol::Trainer trainer(s); });
@@ -350,7 +357,7 @@ void TestCheckpoint::existingRunNeedsResume()
     const QString run = trainedRun(QStringLiteral("existing"));
     auto s = patrol::testing::tinySettings(m_cells, run, 1);
     const QString message = errorOf([&] { patrol::Trainer trainer(s); });
-    QVERIFY2(message.contains(QStringLiteral("--resume")), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral("resume it")), qPrintable(message)); // the CLI and the studio word it alike
     auto r = s;
     r.resume = true;
     r.runDir = m_dir.filePath(QStringLiteral("nothing-here"));

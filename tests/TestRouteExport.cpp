@@ -61,7 +61,7 @@ void TestRouteExport::initTestCase()
     eval.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
     eval.scenario.start = StartMode::Random;
     eval.episodes = 1;
-    eval.seed = 5;
+    eval.seed = 6;
     eval.routes = RouteKind::StartAndPostStep;
     GreedyPolicy greedy;
     const EvaluationResult r = EvaluationRunner::run(*m_graph, eval, greedy);

@@ -33,7 +33,7 @@ SweepRunReport SweepRunner::runOne(const SweepFolder &sweep, int index, const Op
     if (QFileInfo::exists(dir) && !sweep.runMatchesEntry(index)) {
         // A run of another configuration (the sweep was planned again): it cannot be resumed.
         const auto lock = RunFolderLock::acquire(dir);
-        for (const QString &file : {folder.checkpointPath(), folder.bestCheckpointPath(), folder.configPath(), folder.metricsPath(),
+        for (const QString &file : {folder.checkpointPath(), folder.previousCheckpointPath(), folder.bestCheckpointPath(), folder.configPath(), folder.metricsPath(),
                                     folder.timingPath(), folder.statusPath(), sweep.doneMarkerPath(index)})
             if (QFileInfo::exists(file) && !QFile::remove(file))
                 throw PatrolError(QStringLiteral("%1: cannot remove the file of an earlier configuration").arg(file));
