@@ -1,5 +1,6 @@
 #include "CellTable.h"
 #include "cli/CliCommand.h"
+#include "InProcessCli.h"
 #include "TestPaths.h"
 
 #include <QFile>
@@ -14,10 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fcntl.h>
 #include <set>
-#include <unistd.h>
 
 using namespace patrol;
 
@@ -38,12 +36,7 @@ private Q_SLOTS:
     void rejectsBadInput();
 
 private:
-    struct Result
-    {
-        int code = -1;
-        QString out;
-        QString err;
-    };
+    using Result = patrol::test::InProcessRun;
     Result patrol(const QStringList &args) const;
     QJsonObject readJson(const QString &path) const;
     void writeJson(const QString &path, const QJsonObject &o) const;
@@ -60,38 +53,12 @@ private:
 
 TestAuditCli::Result TestAuditCli::patrol(const QStringList &args) const
 {
-    const QString outPath = m_dir.filePath(QStringLiteral("stdout.txt")), errPath = m_dir.filePath(QStringLiteral("stderr.txt"));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const int savedOut = dup(1), savedErr = dup(2);
-    const int outFd = open(outPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int errFd = open(errPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(outFd, 1);
-    dup2(errFd, 2);
-    Result r;
-    for (auto &command : cli::allCommands())
-        if (command->name() == args.first())
-            r.code = command->run(args.mid(1));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    dup2(savedOut, 1);
-    dup2(savedErr, 2);
-    for (int fd : {outFd, errFd, savedOut, savedErr})
-        close(fd);
-    QFile o(outPath), e(errPath);
-    if (o.open(QIODevice::ReadOnly))
-        r.out = QString::fromUtf8(o.readAll());
-    if (e.open(QIODevice::ReadOnly))
-        r.err = QString::fromUtf8(e.readAll());
-    return r;
+    return patrol::test::runInProcess(m_dir.path(), args);
 }
 
 QJsonObject TestAuditCli::readJson(const QString &path) const
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
+    return patrol::test::readJsonObject(path);
 }
 
 void TestAuditCli::writeJson(const QString &path, const QJsonObject &o) const

@@ -1,6 +1,7 @@
 #include "CellTable.h"
 #include "cli/CliCommand.h"
 #include "TestEnvFixtures.h"
+#include "InProcessCli.h"
 #include "TestPaths.h"
 
 #include <QFile>
@@ -13,9 +14,6 @@
 #include <QTest>
 
 #include <cmath>
-#include <cstdio>
-#include <fcntl.h>
-#include <unistd.h>
 
 using namespace patrol;
 using namespace patrol::testing;
@@ -39,12 +37,7 @@ private Q_SLOTS:
     void rejectsBadInput();
 
 private:
-    struct Result
-    {
-        int code = -1;
-        QString out;
-        QString err;
-    };
+    using Result = patrol::test::InProcessRun;
     Result patrol(const QStringList &args) const;
     QString write(const QString &name, const QByteArray &content) const;
     QJsonObject readJson(const QString &path) const;
@@ -60,32 +53,7 @@ void TestEvaluationCli::initTestCase()
 
 TestEvaluationCli::Result TestEvaluationCli::patrol(const QStringList &args) const
 {
-    // Redirect file descriptors 1 and 2 into files while the command runs.
-    const QString outPath = m_dir.filePath(QStringLiteral("stdout.txt")), errPath = m_dir.filePath(QStringLiteral("stderr.txt"));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const int savedOut = dup(1), savedErr = dup(2);
-    const int outFd = open(outPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int errFd = open(errPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(outFd, 1);
-    dup2(errFd, 2);
-    Result r;
-    for (auto &command : cli::allCommands()) {
-        if (command->name() == args.first())
-            r.code = command->run(args.mid(1));
-    }
-    std::fflush(stdout);
-    std::fflush(stderr);
-    dup2(savedOut, 1);
-    dup2(savedErr, 2);
-    for (int fd : {outFd, errFd, savedOut, savedErr})
-        close(fd);
-    QFile o(outPath), e(errPath);
-    if (o.open(QIODevice::ReadOnly))
-        r.out = QString::fromUtf8(o.readAll());
-    if (e.open(QIODevice::ReadOnly))
-        r.err = QString::fromUtf8(e.readAll());
-    return r;
+    return patrol::test::runInProcess(m_dir.path(), args);
 }
 
 QString TestEvaluationCli::write(const QString &name, const QByteArray &content) const
@@ -99,10 +67,7 @@ QString TestEvaluationCli::write(const QString &name, const QByteArray &content)
 
 QJsonObject TestEvaluationCli::readJson(const QString &path) const
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
+    return patrol::test::readJsonObject(path);
 }
 
 void TestEvaluationCli::evaluateGreedyBest()

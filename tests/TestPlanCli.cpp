@@ -1,4 +1,5 @@
 #include "CellTable.h"
+#include "InProcessCli.h"
 #include "TestPaths.h"
 #include "cli/CliCommand.h"
 #include "env/PatrolGraph.h"
@@ -13,12 +14,9 @@
 #include <QTest>
 
 #include <cmath>
-#include <cstdio>
-#include <fcntl.h>
 #include <gdal_priv.h>
 #include <memory>
 #include <set>
-#include <unistd.h>
 
 using namespace patrol;
 
@@ -42,12 +40,7 @@ private Q_SLOTS:
     void rejectsBadInput();
 
 private:
-    struct Result
-    {
-        int code = -1;
-        QString out;
-        QString err;
-    };
+    using Result = patrol::test::InProcessRun;
     Result patrol(const QStringList &args) const;
     QString write(const QString &name, const QByteArray &content) const;
     QJsonObject readJson(const QString &path) const;
@@ -64,31 +57,7 @@ void TestPlanCli::initTestCase()
 
 TestPlanCli::Result TestPlanCli::patrol(const QStringList &args) const
 {
-    const QString outPath = m_dir.filePath(QStringLiteral("stdout.txt")), errPath = m_dir.filePath(QStringLiteral("stderr.txt"));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const int savedOut = dup(1), savedErr = dup(2);
-    const int outFd = open(outPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int errFd = open(errPath.toLocal8Bit().constData(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(outFd, 1);
-    dup2(errFd, 2);
-    Result r;
-    for (auto &command : cli::allCommands()) {
-        if (command->name() == args.first())
-            r.code = command->run(args.mid(1));
-    }
-    std::fflush(stdout);
-    std::fflush(stderr);
-    dup2(savedOut, 1);
-    dup2(savedErr, 2);
-    for (int fd : {outFd, errFd, savedOut, savedErr})
-        close(fd);
-    QFile o(outPath), e(errPath);
-    if (o.open(QIODevice::ReadOnly))
-        r.out = QString::fromUtf8(o.readAll());
-    if (e.open(QIODevice::ReadOnly))
-        r.err = QString::fromUtf8(e.readAll());
-    return r;
+    return patrol::test::runInProcess(m_dir.path(), args);
 }
 
 QString TestPlanCli::write(const QString &name, const QByteArray &content) const
@@ -102,10 +71,7 @@ QString TestPlanCli::write(const QString &name, const QByteArray &content) const
 
 QJsonObject TestPlanCli::readJson(const QString &path) const
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
+    return patrol::test::readJsonObject(path);
 }
 
 void TestPlanCli::bestStartJsonAndRuns()
