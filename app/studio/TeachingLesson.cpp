@@ -319,16 +319,7 @@ bool TeachingLesson::compare()
         return fail(tr("Train a policy first (step 5)"));
     if (m_studio.session->training()->isTraining())
         return fail(tr("Wait for the training to finish (step 5)"));
-    EvaluationDock *dock = m_studio.evaluation;
-    dock->runEdit()->setText(m_runDir);
-    dock->agentsSpin()->setValue(kAgents);
-    dock->losSpin()->setValue(kLineOfSight);
-    dock->startCombo()->setCurrentIndex(dock->startCombo()->findData(QStringLiteral("best")));
-    dock->plannerCheckBox()->setChecked(false);
-    dock->raise();
-    dock->clearResults();
-    dock->evaluate();
-    return dock->isRunning() || fail(tr("The evaluation could not start"));
+    return evaluateFromBestStart(false);
 }
 
 bool TeachingLesson::planBound()
@@ -338,12 +329,17 @@ bool TeachingLesson::planBound()
     if (m_studio.session->training()->isTraining())
         return fail(tr("Wait for the training to finish (step 5)"));
     // The greedy, the lesson's trained policy when there is one, and the plan from the same best start.
+    return evaluateFromBestStart(true);
+}
+
+bool TeachingLesson::evaluateFromBestStart(bool withPlanner)
+{
     EvaluationDock *dock = m_studio.evaluation;
     dock->runEdit()->setText(m_runDir);
     dock->agentsSpin()->setValue(kAgents);
     dock->losSpin()->setValue(kLineOfSight);
     dock->startCombo()->setCurrentIndex(dock->startCombo()->findData(QStringLiteral("best")));
-    dock->plannerCheckBox()->setChecked(true);
+    dock->plannerCheckBox()->setChecked(withPlanner);
     dock->raise();
     dock->clearResults();
     dock->evaluate();

@@ -86,6 +86,8 @@ private:
     void showReplay(const ReplaySource &source, TeachingStep::Id step);
     bool compare();
     bool planBound();
+    // The Evaluation dock on the lesson's N, L and best start, with or without the planner's rows.
+    bool evaluateFromBestStart(bool withPlanner);
     QString syntheticCityPath() const;
 
     Studio m_studio;
