@@ -554,11 +554,11 @@ std::shared_ptr<const EpisodeReplay> ReplayDock::compute(std::shared_ptr<const G
         scenario.start = source.start;
         const PolicyChoice choice = PolicyChoice::resolve(spec, scenario, *graph);
         choice.scenario.validate(graph->zoneNodeCount());
-        // Episode k of seed S is seeded from (S, k): play episodes 0..k of S (one batch) and keep
-        // the last, the episode patrol evaluate --seed S records as number k.
-        EvaluationRequest request = choice.evaluationRequest(source.seed, source.episode + 1);
+        // Episode k of seed S alone: the episode patrol evaluate --seed S records as number k.
+        EvaluationRequest request = choice.evaluationRequest(source.seed, 1);
+        request.firstEpisode = source.episode;
         EvaluationResult evaluation = EvaluationRunner::run(*graph, request, *choice.policy);
-        EpisodeRun run = evaluation.runs.back();
+        EpisodeRun run = evaluation.runs.front();
         return std::make_shared<const EpisodeReplay>(graph, evaluation.scenario, run, evaluation.routes, QStringLiteral("episode"), evaluation.policy);
     }
 }

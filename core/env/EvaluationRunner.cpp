@@ -24,6 +24,8 @@ QJsonObject EvaluationRequest::toJson() const
     o.insert(QStringLiteral("scenario"), scenario.toJson());
     o.insert(QStringLiteral("episodes"), episodeCount());
     o.insert(QStringLiteral("seed"), QString::number(seed));
+    if (firstEpisode != 0)
+        o.insert(QStringLiteral("first_episode"), QString::number(firstEpisode));
     o.insert(QStringLiteral("routes"), routeKindName(routes));
     o.insert(QStringLiteral("given_starts"), !starts.empty());
     o.insert(QStringLiteral("entropy_episodes"), entropyEpisodes);
@@ -118,14 +120,14 @@ EvaluationResult EvaluationRunner::run(const PatrolGraph &graph, const Evaluatio
                 const auto &s = request.starts[static_cast<size_t>(std::min(first + e, total - 1))];
                 std::copy(s.begin(), s.end(), starts.begin() + static_cast<ptrdiff_t>(e) * n);
             }
-            env.resetWithStarts(first, starts.data(), out);
+            env.resetWithStarts(request.firstEpisode + first, starts.data(), out);
         } else {
-            env.reset(first, out);
+            env.reset(request.firstEpisode + first, out);
         }
         policy.beginEpisodes(batch * n);
         for (int e = 0; e < active; ++e) {
             EpisodeRun &run = result.runs[static_cast<size_t>(first + e)];
-            run.episode = first + e;
+            run.episode = request.firstEpisode + first + e;
             run.starts.assign(env.positions() + static_cast<size_t>(e) * n, env.positions() + static_cast<size_t>(e + 1) * n);
             run.routes.assign(static_cast<size_t>(n), {});
             for (int i = 0; i < n; ++i) {

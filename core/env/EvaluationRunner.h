@@ -27,6 +27,7 @@ struct EvaluationRequest
     ScenarioConfig scenario;
     int episodes = 100;    // S (ignored when starts is given: S = starts.size())
     uint64_t seed = 1;     // episode k's generator is seeded with episodeSeed(seed, k) (EpisodeSeed.h)
+    int64_t firstEpisode = 0; // the recorded episodes are k = firstEpisode .. firstEpisode + S − 1 of the seed
     int batch = 100;       // episodes stepped together; results do not depend on it
     RouteKind routes = RouteKind::PostStep;
     std::vector<std::vector<int>> starts; // optional: start nodes per episode, N each
