@@ -7,6 +7,7 @@ add_library(patrol_core SHARED
   PartialFile.cpp PartialFile.h
   SafeWrite.cpp SafeWrite.h
   JsonFields.cpp JsonFields.h
+  FlagValues.cpp FlagValues.h
   MachineLimits.cpp MachineLimits.h
   GridCell.h
   PatrolError.h

@@ -2,6 +2,7 @@
 
 #include "CellTable.h"
 #include "OutputSet.h"
+#include "FlagValues.h"
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "env/PatrolGraph.h"
@@ -63,28 +64,17 @@ QString EvaluateCommand::usage()
 
 QString EvaluateCommand::takeValue(const QStringList &args, int &k)
 {
-    const QString flag = args[k];
-    if (k + 1 >= args.size())
-        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
-    return args[++k];
+    return takeFlagValue(args, k);
 }
 
 int EvaluateCommand::toInt(const QString &flag, const QString &text, int minimum)
 {
-    bool ok = false;
-    const long long v = text.toLongLong(&ok);
-    if (!ok || v < minimum || v > 2000000000LL)
-        throw PatrolError(QStringLiteral("%1: expected an integer >= %2, got \"%3\"").arg(flag).arg(minimum).arg(text));
-    return static_cast<int>(v);
+    return flagInt(flag, text, minimum);
 }
 
 double EvaluateCommand::toNumber(const QString &flag, const QString &text)
 {
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw PatrolError(QStringLiteral("%1: expected a finite number, got \"%2\"").arg(flag, text));
-    return v;
+    return flagNumber(flag, text);
 }
 
 bool EvaluateCommand::parseScenarioFlag(const QStringList &args, int &k, ScenarioConfig &s)

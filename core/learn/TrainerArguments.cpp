@@ -1,5 +1,6 @@
 #include "TrainerArguments.h"
 
+#include "FlagValues.h"
 #include "PatrolError.h"
 
 #include <QJsonArray>
@@ -12,23 +13,6 @@ namespace patrol {
 
 namespace {
 
-QString takeFlagValue(const QStringList &args, int &k)
-{
-    const QString flag = args[k];
-    if (k + 1 >= args.size())
-        throw PatrolError(QStringLiteral("%1: a value is required").arg(flag));
-    return args[++k];
-}
-
-double flagNumber(const QString &flag, const QString &text)
-{
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw PatrolError(QStringLiteral("%1: expected a finite number, got \"%2\"").arg(flag, text));
-    return v;
-}
-
 // A budget is a whole number of env steps that the iteration count can hold: 9e18 would overflow.
 long long flagEnvSteps(const QString &flag, const QString &text)
 {
@@ -39,15 +23,6 @@ long long flagEnvSteps(const QString &flag, const QString &text)
                               .arg(LearnConfig::kMaxEnvSteps)
                               .arg(text));
     return static_cast<long long>(v);
-}
-
-int flagInt(const QString &flag, const QString &text, int minimum)
-{
-    bool ok = false;
-    const long long v = text.toLongLong(&ok);
-    if (!ok || v < minimum || v > 2000000000LL)
-        throw PatrolError(QStringLiteral("%1: expected an integer >= %2, got \"%3\"").arg(flag).arg(minimum).arg(text));
-    return static_cast<int>(v);
 }
 
 } // namespace
