@@ -18,6 +18,7 @@
 #include "studio/ComparisonTableModel.h"
 #include "studio/EvaluationDock.h"
 #include "studio/ReplayDock.h"
+#include "PdfReadBack.h"
 #include "TestPaths.h"
 #include "TestStudioFixtures.h"
 
@@ -29,6 +30,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <gdal_priv.h>
@@ -54,6 +56,9 @@ PlanConfig testPlanConfig()
     config.boundIterations = 50;
     return config;
 }
+
+using patrol::test::pdfLayoutText;
+using patrol::test::pdfPages;
 
 } // namespace
 
@@ -96,12 +101,14 @@ void TestStudioPlanner::initTestCase()
     m_dock->plannerCheckBox()->setChecked(true);
     QAbstractItemModelTester tester(m_dock->boundModel(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     QSignalSpy finished(m_dock.get(), &EvaluationDock::evaluationFinished);
-    QSignalSpy planReady(m_dock.get(), &EvaluationDock::planReady);
+    QSignalSpy plansReady(m_dock.get(), &EvaluationDock::plansReady);
     QSignalSpy progress(m_dock.get(), &EvaluationDock::progressChanged);
     m_dock->evaluateButton()->click();
     QVERIFY(m_dock->isRunning());
     QVERIFY(finished.wait(300000));
-    QCOMPARE(planReady.count(), 1);
+    QCOMPARE(plansReady.count(), 1);
+    // One plan per ψ: the greedy counts with its starts, from the best start only.
+    QCOMPARE(plansReady.front().front().value<std::vector<PlanReport>>().size(), size_t{4});
     QVERIFY(!progress.isEmpty());
     QVERIFY(m_dock->boundView()->isVisibleTo(m_dock.get()));
 }
@@ -207,29 +214,41 @@ void TestStudioPlanner::replayShowsPlanWalks()
     dock.setMapView(&view);
     dock.setResult(m_result, m_graph);
     QVERIFY(!dock.hasPlan());
-    connect(m_dock.get(), &EvaluationDock::planReady, &dock, &ReplayDock::setPlan);
-    const PlanReport &report = m_dock->planReports().front(); // ψ = 3
-    dock.setPlan(report.evaluation);
-    QVERIFY(dock.hasPlan());
-    ReplaySource source;
-    source.planner = true;
-    QSignalSpy shown(&dock, &ReplayDock::episodeShown);
-    dock.showEpisode(source);
-    QVERIFY(shown.count() == 1 || shown.wait(10000));
-    QVERIFY(dock.replay());
-    const EpisodeReplay &r = *dock.replay();
-    const PlanResult &plan = report.plans.front();
-    QCOMPARE(r.agents(), 5);
-    const std::vector<std::vector<int>> starts = PatrolPlanner::episodeStarts(*m_graph, report.request.scenario, 1, 1);
-    for (int i = 0; i < 5; ++i) {
-        QCOMPARE(r.node(0, i), starts[0][static_cast<size_t>(i)]);
-        const std::vector<int> &walk = plan.walks[static_cast<size_t>(i)];
-        QCOMPARE(static_cast<int>(walk.size()), report.request.scenario.steps);
-        for (int t = 1; t <= report.request.scenario.steps; ++t)
-            QCOMPARE(r.node(t, i), walk[static_cast<size_t>(t - 1)]);
+    connect(m_dock.get(), &EvaluationDock::plansReady, &dock, &ReplayDock::setPlans);
+    const std::vector<PlanReport> &reports = m_dock->planReports();
+    QCOMPARE(reports.size(), size_t{4}); // ψ = 3, 5, 10, 20
+    dock.setPlans(reports);
+    QCOMPARE(dock.planCount(), 4);
+    // Greedy first, then one source per plan, labelled with its ψ.
+    QCOMPARE(dock.sourceCombo()->count(), 5);
+    QCOMPARE(dock.sourceCombo()->itemText(4), QStringLiteral("Planner: ψ 20 %, with starts, best start"));
+    for (int k = 0; k < 4; ++k) {
+        const PlanReport &report = reports[static_cast<size_t>(k)];
+        QCOMPARE(report.request.plan.psi, CoverageMetrics::kPsi[static_cast<size_t>(k)]);
+        dock.sourceCombo()->setCurrentIndex(k + 1);
+        const ReplaySource source = dock.source();
+        QCOMPARE(source.plan, k);
+        QSignalSpy shown(&dock, &ReplayDock::episodeShown);
+        dock.showEpisode(source);
+        QVERIFY(shown.count() == 1 || shown.wait(10000));
+        QVERIFY(dock.replay());
+        const EpisodeReplay &r = *dock.replay();
+        const PlanResult &plan = report.plans.front();
+        QCOMPARE(r.agents(), 5);
+        const std::vector<std::vector<int>> starts = PatrolPlanner::episodeStarts(*m_graph, report.request.scenario, 1, 1);
+        for (int i = 0; i < 5; ++i) {
+            QCOMPARE(r.node(0, i), starts[0][static_cast<size_t>(i)]);
+            const std::vector<int> &walk = plan.walks[static_cast<size_t>(i)];
+            QCOMPARE(static_cast<int>(walk.size()), report.request.scenario.steps);
+            for (int t = 1; t <= report.request.scenario.steps; ++t)
+                QCOMPARE(r.node(t, i), walk[static_cast<size_t>(t - 1)]);
+        }
+        // The replay's Top_ψ counter at the end is the plan's own covered count: all of Mesa's
+        // Top_ψ cells, floor(308 ψ / 100) = 9 / 15 / 30 / 61 (the bound 1 above).
+        QCOMPARE(r.frame(report.request.scenario.steps).topVisited[static_cast<size_t>(k)], plan.covered);
+        const std::array<int, 4> topSizes{9, 15, 30, 61};
+        QCOMPARE(plan.covered, topSizes[static_cast<size_t>(k)]);
     }
-    // The plan covers every Top_3 cell (bound 1 above): all 9 visited by the end.
-    QCOMPARE(r.frame(report.request.scenario.steps).topVisited[0], 9);
 }
 
 void TestStudioPlanner::reportHasBestPossibleSection()
@@ -251,6 +270,25 @@ void TestStudioPlanner::reportHasBestPossibleSection()
                                             "<td class=\"num\">0.000</td><td class=\"num\">0.000</td><td class=\"num\">0.000</td><td class=\"num\">0.000</td>")));
     QVERIFY(section.contains(QStringLiteral("<td>Greedy: share of the bound</td><td>with starts</td><td>best (highest-σ cells)</td><td class=\"num\">5</td>"
                                             "<td class=\"num\">0.667</td><td class=\"num\">0.400</td><td class=\"num\">0.200</td><td class=\"num\">0.115</td>")));
+    // The PDF paints the same section (its own painter code): read back with pdftotext -layout.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString pdf = dir.filePath(QStringLiteral("bound.pdf"));
+    ReportWriter(content, MapRenderer()).writePdf(pdf);
+    const QString text = pdfLayoutText(pdf);
+    QVERIFY(text.contains(QStringLiteral("How close to the best possible")));
+    QVERIFY2(text.contains(QStringLiteral("Greedy: share of the bound with starts best (highest-σ cells) 5 0.667 0.400 0.200 0.115")), qPrintable(text.mid(text.indexOf(QStringLiteral("How close")), 900)));
+    QVERIFY(text.contains(QStringLiteral("Upper bound with starts best (highest-σ cells) 5 1.000 1.000 1.000 1.000")));
+    // Title and zone pages, then the short table, the section and the replay map on one page.
+    QCOMPARE(pdfPages(pdf), 3);
+    // Both starts and both conventions give many more lines (here 9 groups of 4 = 36): the
+    // section takes a page of its own before the replay map, and still reads back whole.
+    const std::vector<BoundRow> group = content.bounds;
+    for (int k = 1; k < 9; ++k)
+        content.bounds.insert(content.bounds.end(), group.begin(), group.end());
+    ReportWriter(content, MapRenderer()).writePdf(pdf);
+    QCOMPARE(pdfPages(pdf), 4);
+    QCOMPARE(pdfLayoutText(pdf).count(QStringLiteral("Greedy: share of the bound with starts best (highest-σ cells) 5 0.667 0.400 0.200 0.115")), 9);
     // Without planner rows: no such section.
     content.bounds.clear();
     QVERIFY(!ReportWriter(content, MapRenderer()).html(QStringLiteral("files")).contains(QStringLiteral("best-possible")));

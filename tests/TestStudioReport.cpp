@@ -22,6 +22,7 @@
 #include "ReportWriter.h"
 #include "TestLearnFixtures.h"
 #include "TestStudioFixtures.h"
+#include "PdfReadBack.h"
 #include "TestPaths.h"
 
 #include <QAction>
@@ -53,20 +54,11 @@ using namespace patrol::studio;
 
 namespace {
 
+using patrol::test::pdfPages;
+
 QString run(const QString &program, const QStringList &arguments)
 {
-    QProcess p;
-    p.start(program, arguments);
-    if (!p.waitForFinished(60000) || p.exitCode() != 0)
-        return QString();
-    return QString::fromUtf8(p.readAllStandardOutput());
-}
-
-int pdfPages(const QString &pdf)
-{
-    const QString info = run(QStringLiteral("pdfinfo"), {pdf});
-    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("^Pages:\\s+(\\d+)"), QRegularExpression::MultilineOption).match(info);
-    return m.hasMatch() ? m.captured(1).toInt() : -1;
+    return patrol::test::toolOutput(program, arguments);
 }
 
 QString sha256(const QString &path)

@@ -30,8 +30,8 @@
     </message>
     <message>
         <location filename="../app/studio/StudioMain.cpp" line="45"/>
-        <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison).</source>
-        <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación).</translation>
+        <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison, upper bound).</source>
+        <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación, cota superior).</translation>
     </message>
 </context>
 <context>
@@ -726,47 +726,47 @@
         <translation>con los inicios</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="76"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="77"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="86"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="87"/>
         <source>The best routes the planner found from the same starts</source>
         <translation>Las mejores rutas que encontró el planificador desde los mismos inicios</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="87"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="88"/>
         <source>No policy can cover more than this from the same starts</source>
         <translation>Ninguna política puede cubrir más que esto desde los mismos inicios</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="88"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="89"/>
         <source>The policy&apos;s W divided by the upper bound&apos;s W (1.000: the best possible)</source>
         <translation>La W de la política dividida por la W de la cota superior (1.000: lo mejor posible)</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="100"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="101"/>
         <source>Best possible</source>
         <translation>Lo mejor posible</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="101"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="102"/>
         <source>Counting</source>
         <translation>Conteo</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="102"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="103"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="103"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="104"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/BoundTableModel.cpp" line="108"/>
+        <location filename="../app/studio/BoundTableModel.cpp" line="109"/>
         <source>post-step: only the cells reached after a move count (trained policies); with starts: the start cells count too (the greedy)</source>
         <translation>tras cada paso: solo cuentan las celdas alcanzadas tras un movimiento (políticas entrenadas); con los inicios: también cuentan las celdas de inicio (la voraz)</translation>
     </message>
@@ -1793,342 +1793,336 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="81"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="84"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="88"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="91"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="97"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="602"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="620"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="98"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="99"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="106"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="111"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="127"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="126"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="141"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="145"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="668"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="147"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="150"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="151"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="156"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="159"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="158"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="161"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="171"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="174"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="181"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="184"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="185"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
         <source>Date of the shift, for the times in the exported routes (local time of this computer)</source>
         <translation>Fecha del turno, para las horas de las rutas exportadas (hora local de este ordenador)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="201"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="200"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="206"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="207"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="213"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="221"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="228"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="242"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="770"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="248"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="248"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="266"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="268"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="270"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="273"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="278"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="281"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="279"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="280"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="319"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="322"/>
         <source>frames export %1: canceled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="382"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="394"/>
-        <source>Planner</source>
-        <translation>Planificador</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="396"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="500"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="412"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="517"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="436"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="453"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="448"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="465"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="449"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="466"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="486"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="503"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="512"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="529"/>
         <source>Replay: no plan yet: evaluate with the planner first</source>
         <translation>Reproducción: aún no hay plan; evalúe primero con el planificador</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="517"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="535"/>
         <source>Replay: the plan has %n episode(s)</source>
         <translation>
             <numerusform>Reproducción: el plan tiene %n episodio</numerusform>
@@ -2136,136 +2130,141 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="532"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="550"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="526"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="575"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="544"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="593"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="603"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="388"/>
+        <source>Planner: ψ %1 %, %2, %3 start</source>
+        <translation>Planificador: ψ %1 %, %2, inicio: %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="621"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="656"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="674"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="728"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="746"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="740"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="758"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="760"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="778"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="768"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="768"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="770"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="843"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="861"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="846"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="864"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="849"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="874"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="867"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="892"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="855"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="873"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="859"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="877"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="869"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="882"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="885"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="888"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="981"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="906"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="999"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="895"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="913"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="897"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="915"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="899"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="901"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="316"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="319"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="950"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="954"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="968"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="972"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="913"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="931"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2273,50 +2272,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="725"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="743"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="753"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="771"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="971"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="989"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="987"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="990"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1005"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1008"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="988"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1006"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="995"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1013"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="997"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="999"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1015"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1017"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1005"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1008"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1023"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1026"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1006"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1024"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -2441,7 +2440,7 @@ Recover them from the autosave of %2?</source>
     <message>
         <location filename="../app/report/ReportWriter.cpp" line="256"/>
         <location filename="../app/report/ReportWriter.cpp" line="295"/>
-        <location filename="../app/report/ReportWriter.cpp" line="384"/>
+        <location filename="../app/report/ReportWriter.cpp" line="385"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
@@ -2646,157 +2645,162 @@ Recover them from the autosave of %2?</source>
         <translation>La cota superior está demostrada: ninguna ruta de patrulla de esta longitud desde los mismos inicios puede cubrir más celdas de mayor σ, así que una fracción de 1.000 significa que una política lo hace tan bien como es posible.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="384"/>
+        <location filename="../app/report/ReportWriter.cpp" line="385"/>
         <source>Row</source>
         <translation>Fila</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="384"/>
+        <location filename="../app/report/ReportWriter.cpp" line="385"/>
         <source>Counting</source>
         <translation>Conteo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="401"/>
+        <location filename="../app/report/ReportWriter.cpp" line="402"/>
         <source>post-step</source>
         <translation>tras cada paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="401"/>
+        <location filename="../app/report/ReportWriter.cpp" line="402"/>
         <source>with starts</source>
         <translation>con los inicios</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="416"/>
+        <location filename="../app/report/ReportWriter.cpp" line="417"/>
         <source>Gap (1 − planner / bound)</source>
         <translation>Brecha (1 − planificador / cota)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="426"/>
-        <location filename="../app/report/ReportWriter.cpp" line="761"/>
+        <location filename="../app/report/ReportWriter.cpp" line="427"/>
+        <location filename="../app/report/ReportWriter.cpp" line="771"/>
         <source>How close to the best possible</source>
         <translation>Cuán cerca de lo mejor posible</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="599"/>
+        <location filename="../app/report/ReportWriter.cpp" line="603"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="599"/>
-        <location filename="../app/report/ReportWriter.cpp" line="698"/>
-        <location filename="../app/report/ReportWriter.cpp" line="950"/>
+        <location filename="../app/report/ReportWriter.cpp" line="603"/>
+        <location filename="../app/report/ReportWriter.cpp" line="702"/>
+        <location filename="../app/report/ReportWriter.cpp" line="967"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="649"/>
+        <location filename="../app/report/ReportWriter.cpp" line="653"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="654"/>
-        <location filename="../app/report/ReportWriter.cpp" line="934"/>
+        <location filename="../app/report/ReportWriter.cpp" line="658"/>
+        <location filename="../app/report/ReportWriter.cpp" line="951"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="656"/>
-        <location filename="../app/report/ReportWriter.cpp" line="935"/>
+        <location filename="../app/report/ReportWriter.cpp" line="660"/>
+        <location filename="../app/report/ReportWriter.cpp" line="952"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="658"/>
-        <location filename="../app/report/ReportWriter.cpp" line="680"/>
-        <location filename="../app/report/ReportWriter.cpp" line="686"/>
-        <location filename="../app/report/ReportWriter.cpp" line="938"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1032"/>
+        <location filename="../app/report/ReportWriter.cpp" line="662"/>
+        <location filename="../app/report/ReportWriter.cpp" line="684"/>
+        <location filename="../app/report/ReportWriter.cpp" line="690"/>
+        <location filename="../app/report/ReportWriter.cpp" line="955"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1049"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="658"/>
-        <location filename="../app/report/ReportWriter.cpp" line="938"/>
+        <location filename="../app/report/ReportWriter.cpp" line="662"/>
+        <location filename="../app/report/ReportWriter.cpp" line="955"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="661"/>
-        <location filename="../app/report/ReportWriter.cpp" line="941"/>
+        <location filename="../app/report/ReportWriter.cpp" line="665"/>
+        <location filename="../app/report/ReportWriter.cpp" line="958"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="664"/>
-        <location filename="../app/report/ReportWriter.cpp" line="946"/>
+        <location filename="../app/report/ReportWriter.cpp" line="668"/>
+        <location filename="../app/report/ReportWriter.cpp" line="963"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="668"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1025"/>
+        <location filename="../app/report/ReportWriter.cpp" line="672"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1042"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="670"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1028"/>
+        <location filename="../app/report/ReportWriter.cpp" line="674"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="670"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1028"/>
+        <location filename="../app/report/ReportWriter.cpp" line="674"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="671"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1028"/>
+        <location filename="../app/report/ReportWriter.cpp" line="675"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="672"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1029"/>
+        <location filename="../app/report/ReportWriter.cpp" line="676"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1046"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="692"/>
+        <location filename="../app/report/ReportWriter.cpp" line="696"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="704"/>
+        <location filename="../app/report/ReportWriter.cpp" line="708"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="705"/>
+        <location filename="../app/report/ReportWriter.cpp" line="709"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="708"/>
-        <location filename="../app/report/ReportWriter.cpp" line="951"/>
+        <location filename="../app/report/ReportWriter.cpp" line="712"/>
+        <location filename="../app/report/ReportWriter.cpp" line="968"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="724"/>
-        <location filename="../app/report/ReportWriter.cpp" line="954"/>
+        <location filename="../app/report/ReportWriter.cpp" line="728"/>
+        <location filename="../app/report/ReportWriter.cpp" line="971"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="796"/>
-        <location filename="../app/report/ReportWriter.cpp" line="988"/>
+        <location filename="../app/report/ReportWriter.cpp" line="771"/>
+        <source>How close to the best possible (continued)</source>
+        <translation>Cuán cerca de lo mejor posible (continuación)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="812"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1005"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/report/ReportWriter.cpp" line="809"/>
+        <location filename="../app/report/ReportWriter.cpp" line="825"/>
         <source>The shares of the %n area(s) are in the HTML version of this report.</source>
         <translation>
             <numerusform>Las partes de %n área están en la versión HTML de este informe.</numerusform>
@@ -2804,61 +2808,61 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="814"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1000"/>
+        <location filename="../app/report/ReportWriter.cpp" line="830"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1017"/>
         <source>Lorenz curves of patrol time</source>
         <translation>Curvas de Lorenz del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="818"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1003"/>
+        <location filename="../app/report/ReportWriter.cpp" line="834"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1020"/>
         <source>Feedback loop: drift of the crime map (dashed: with the correction)</source>
         <translation>Bucle de retroalimentación: deriva del mapa del delito (discontinua: con la corrección)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="863"/>
-        <location filename="../app/report/ReportWriter.cpp" line="872"/>
+        <location filename="../app/report/ReportWriter.cpp" line="880"/>
+        <location filename="../app/report/ReportWriter.cpp" line="889"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1122"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1139"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1123"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1140"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1126"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1143"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1128"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1145"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1143"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1160"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1144"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1161"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1157"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1174"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="727"/>
-        <location filename="../app/report/ReportWriter.cpp" line="955"/>
+        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="972"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
@@ -2873,166 +2877,166 @@ Recover them from the autosave of %2?</source>
         <translation>Medida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="727"/>
-        <location filename="../app/report/ReportWriter.cpp" line="955"/>
+        <location filename="../app/report/ReportWriter.cpp" line="731"/>
+        <location filename="../app/report/ReportWriter.cpp" line="972"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="728"/>
-        <location filename="../app/report/ReportWriter.cpp" line="956"/>
+        <location filename="../app/report/ReportWriter.cpp" line="732"/>
+        <location filename="../app/report/ReportWriter.cpp" line="973"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="742"/>
+        <location filename="../app/report/ReportWriter.cpp" line="746"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="742"/>
-        <location filename="../app/report/ReportWriter.cpp" line="962"/>
+        <location filename="../app/report/ReportWriter.cpp" line="746"/>
+        <location filename="../app/report/ReportWriter.cpp" line="979"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="772"/>
-        <location filename="../app/report/ReportWriter.cpp" line="981"/>
+        <location filename="../app/report/ReportWriter.cpp" line="787"/>
+        <location filename="../app/report/ReportWriter.cpp" line="998"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="773"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="790"/>
-        <location filename="../app/report/ReportWriter.cpp" line="984"/>
+        <location filename="../app/report/ReportWriter.cpp" line="805"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1001"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="832"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1010"/>
+        <location filename="../app/report/ReportWriter.cpp" line="849"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1027"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="832"/>
+        <location filename="../app/report/ReportWriter.cpp" line="849"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="866"/>
+        <location filename="../app/report/ReportWriter.cpp" line="883"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="867"/>
+        <location filename="../app/report/ReportWriter.cpp" line="884"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="868"/>
+        <location filename="../app/report/ReportWriter.cpp" line="885"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="869"/>
+        <location filename="../app/report/ReportWriter.cpp" line="886"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="900"/>
+        <location filename="../app/report/ReportWriter.cpp" line="917"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="902"/>
+        <location filename="../app/report/ReportWriter.cpp" line="919"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="904"/>
+        <location filename="../app/report/ReportWriter.cpp" line="921"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="927"/>
+        <location filename="../app/report/ReportWriter.cpp" line="944"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="950"/>
+        <location filename="../app/report/ReportWriter.cpp" line="967"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="981"/>
+        <location filename="../app/report/ReportWriter.cpp" line="998"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1034"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1051"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1079"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1086"/>
         <location filename="../app/report/ReportWriter.cpp" line="1096"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1103"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1113"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1080"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1097"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1082"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1099"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1087"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1104"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1089"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1106"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1088"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1090"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1105"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1107"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1081"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1098"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1091"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1092"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1109"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1097"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1114"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1104"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1121"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -4535,7 +4539,7 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="267"/>
         <location filename="../app/studio/TeachingLesson.cpp" line="288"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="337"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="328"/>
         <source>Build the grid first (step 3)</source>
         <translation>Construya primero la cuadrícula (paso 3)</translation>
     </message>
@@ -4553,13 +4557,12 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     <message>
         <location filename="../app/studio/TeachingLesson.cpp" line="307"/>
         <location filename="../app/studio/TeachingLesson.cpp" line="321"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="339"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="330"/>
         <source>Wait for the training to finish (step 5)</source>
         <translation>Espere a que termine el entrenamiento (paso 5)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingLesson.cpp" line="331"/>
-        <location filename="../app/studio/TeachingLesson.cpp" line="350"/>
+        <location filename="../app/studio/TeachingLesson.cpp" line="346"/>
         <source>The evaluation could not start</source>
         <translation>No se pudo iniciar la evaluación</translation>
     </message>

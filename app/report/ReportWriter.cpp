@@ -381,8 +381,9 @@ QString boundCaption()
 // The columns of "How close to the best possible": Row, Counting, Start, N, W3, W5, W10, W20.
 std::vector<Column> boundColumns()
 {
-    std::vector<Column> columns{{ReportWriter::tr("Row"), 170}, {ReportWriter::tr("Counting"), 80}, {ReportWriter::tr("Start"), 120},
-                                {QStringLiteral("N"), 30, Qt::AlignRight}};
+    // The W columns need about 35 of their 60 points; the labels need the rest.
+    std::vector<Column> columns{{ReportWriter::tr("Row"), 200}, {ReportWriter::tr("Counting"), 68}, {ReportWriter::tr("Start"), 148},
+                                {QStringLiteral("N"), 24, Qt::AlignRight}};
     double used = 0.0;
     for (const Column &c : columns)
         used += c.width;
@@ -476,7 +477,10 @@ int ReportWriter::pageCount(const ReportContent &content, bool hasCurves)
     const int tableRows = static_cast<int>(content.table.rows().size());
     if (tableRows > kTableRowsBesideMap)
         pages += ceilDiv(tableRows, kTableRowsPerPage);
-    pages += 1; // the replay map (with the short table above it)
+    const int boundRows = static_cast<int>(boundCells(content.bounds).size());
+    if (boundRows > kBoundRowsBesideMap)
+        pages += ceilDiv(boundRows, kBoundRowsPerPage);
+    pages += 1; // the replay map (with the short tables above it)
     if (!content.audits.empty())
         pages += 1;
     for (const RouteSheet &s : content.routeSheets)
@@ -756,17 +760,28 @@ void ReportWriter::writePdf(const QString &path) const
             drawTable(0, tableRows, false);
         }
 
-        // How close to the best possible, above the replay map (which takes the height left).
+        // How close to the best possible: above the replay map (which takes the height left) when
+        // short, else on pages of its own.
         if (!c.bounds.empty()) {
-            cur.heading(tr("How close to the best possible"), 13.0);
-            cur.paragraph(boundCaption(), 8.5, QColor(0x40, 0x48, 0x52));
-            cur.y += 2;
             const std::vector<Column> boundCols = boundColumns();
-            cur.tableHeader(boundCols, 16);
             const auto boundRows = boundCells(c.bounds);
-            for (size_t i = 0; i < boundRows.size(); ++i)
-                cur.tableRow(boundCols, boundRows[i], 15, i % 2 == 1, 8.0);
-            cur.y += 8;
+            const int count = static_cast<int>(boundRows.size());
+            const bool ownPages = count > kBoundRowsBesideMap;
+            for (int p = 0; p * kBoundRowsPerPage < count; ++p) {
+                cur.heading(p == 0 ? tr("How close to the best possible") : tr("How close to the best possible (continued)"), 13.0);
+                if (p == 0)
+                    cur.paragraph(boundCaption(), 8.5, QColor(0x40, 0x48, 0x52));
+                cur.y += 2;
+                cur.tableHeader(boundCols, 16);
+                for (int i = p * kBoundRowsPerPage; i < std::min(count, (p + 1) * kBoundRowsPerPage); ++i)
+                    cur.tableRow(boundCols, boundRows[static_cast<size_t>(i)], 15, i % 2 == 1, 8.0);
+                cur.y += 8;
+                if (ownPages) {
+                    if (cur.y > kContentBottom + 0.5)
+                        throw PatrolError(QStringLiteral("report %1: the bound table overflows its page (layout error)").arg(path));
+                    newPage();
+                }
+            }
         }
         // The replay map.
         cur.heading(tr("Replay map: %1 policy, episode %2").arg(c.episodePolicy).arg(c.episodeNumber + 1));
@@ -789,7 +804,8 @@ void ReportWriter::writePdf(const QString &path) const
             painter.drawText(QRectF(x + 24, y, kPageWidth / 4 - 26, 16), Qt::AlignLeft | Qt::AlignVCenter,
                              tr("Patrol %1: %2 cells").arg(c.routeSheets[i].patrol).arg(c.routeSheets[i].distinctCells));
         }
-        newPage();
+        if (!c.audits.empty() || !c.routeSheets.empty())
+            newPage();
 
         // The audit: the table of the policies side by side, the Lorenz curves and the drift.
         if (!c.audits.empty()) {
@@ -819,7 +835,8 @@ void ReportWriter::writePdf(const QString &path) const
                 drawSvg(painter, drift, QRectF(0, cur.y, kPageWidth, std::min(plotHeight, 260.0)));
                 cur.y += std::min(plotHeight, 260.0);
             }
-            newPage();
+            if (!c.routeSheets.empty())
+                newPage();
         }
 
         // One route sheet per patrol.

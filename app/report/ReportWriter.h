@@ -40,7 +40,9 @@ struct ReportCurves
 //   next page         the coverage table and, below it, the replay map of the episode with the
 //                     patrols' colours, when the table has at most kTableRowsBesideMap rows;
 //                     a longer table takes pages of its own first (kTableRowsPerPage rows a page),
-//                     and the replay map its own page after them;
+//                     and the replay map its own page after them; "How close to the best
+//                     possible" (the planner's rows) sits between them when it has at most
+//                     kBoundRowsBesideMap lines, else on pages of its own before the map;
 //   then              the Audit page (only when the content has audits): its table and plots;
 //   then              one route sheet per patrol, each starting on a new page, kRouteRowsPerPage
 //                     rows (steps) a page.
@@ -51,6 +53,10 @@ public:
     static constexpr int kRouteRowsPerPage = 54;
     static constexpr int kTableRowsPerPage = 36;
     static constexpr int kTableRowsBesideMap = 8;
+    // "How close to the best possible" sits above the replay map up to this many lines (both
+    // starts and both conventions give about 20: then it takes pages of its own).
+    static constexpr int kBoundRowsBesideMap = 8;
+    static constexpr int kBoundRowsPerPage = 56;
 
     // `renderer` carries the grid result, the zones and the map style of the studio.
     ReportWriter(ReportContent content, MapRenderer renderer, ReportCurves curves = {});

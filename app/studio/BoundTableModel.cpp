@@ -63,6 +63,7 @@ QVariant BoundTableModel::data(const QModelIndex &index, int role) const
     if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return {};
     const BoundRow &row = m_rows[static_cast<size_t>(index.row())];
+    const bool isW = index.column() >= W3Column && index.column() <= W20Column;
     const int c = index.column() - W3Column;
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
@@ -75,11 +76,11 @@ QVariant BoundTableModel::data(const QModelIndex &index, int role) const
         const auto &value = row.w[static_cast<size_t>(c)];
         return value ? QString::number(*value, 'f', 3) : tr("n/a");
     }
-    if (role == ValueRole && c >= 0) {
+    if (role == ValueRole && isW) {
         const auto &value = row.w[static_cast<size_t>(c)];
         return value ? QVariant(*value) : QVariant();
     }
-    if (role == Qt::TextAlignmentRole && index.column() >= AgentsColumn)
+    if (role == Qt::TextAlignmentRole && (isW || index.column() == AgentsColumn))
         return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     if (role == Qt::ToolTipRole && index.column() == RowColumn) {
         switch (row.kind) {

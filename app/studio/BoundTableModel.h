@@ -13,12 +13,13 @@ namespace patrol::studio {
 
 // The Evaluation dock's planner table: the plan's W, the upper bound's W and each policy's share
 // of the bound (W_policy / W_bound, the same starts and the convention the policy counts under),
-// columns Row, Counting, Start, N, W3, W5, W10, W20, to 3 decimals.
+// columns Row, W3, W5, W10, W20, Counting, Start, N, to 3 decimals: the numbers next to their
+// label, so that a narrow dock shows them first.
 class BoundTableModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { RowColumn, ConventionColumn, StartColumn, AgentsColumn, W3Column, W5Column, W10Column, W20Column, ColumnCount };
+    enum Column { RowColumn, W3Column, W5Column, W10Column, W20Column, ConventionColumn, StartColumn, AgentsColumn, ColumnCount };
     static constexpr int ValueRole = Qt::UserRole + 1; // the unrounded number of a W cell
 
     explicit BoundTableModel(QObject *parent = nullptr);

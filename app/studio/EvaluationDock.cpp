@@ -251,7 +251,7 @@ void EvaluationDock::evaluate()
                          m_boundView->setVisible(m_boundModel->rowCount() > 0);
                          if (!outcome.plans.empty()) {
                              m_planReports = std::move(outcome.plans);
-                             Q_EMIT planReady(m_planReports.front().evaluation);
+                             Q_EMIT plansReady(m_planReports);
                          }
                          m_progress->setValue(100);
                          m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(rows.size() + outcome.bounds.size())));

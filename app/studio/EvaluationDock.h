@@ -114,8 +114,9 @@ Q_SIGNALS:
     void evaluationFinished();
     void evaluationFailed(const QString &message);
     void evaluationCanceled();
-    // The planner's walks of a press are ready (replayable as policy "planner").
-    void planReady(const EvaluationResult &evaluation);
+    // The planner's plans of a press are ready, one per start, convention and ψ (replayable
+    // as policy "planner").
+    void plansReady(const std::vector<patrol::PlanReport> &plans);
 
 private:
     // The rows of one press (on a worker thread); throws PatrolError.

@@ -14,6 +14,9 @@
 #include "eval/EpisodeReplay.h"
 #include "eval/RouteExport.h"
 #include "eval/PolicyChoice.h"
+#include "plan/PatrolPlanner.h"
+#include "BoundTableModel.h"
+#include "ComparisonTableModel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -370,18 +373,31 @@ void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result, std::s
 }
 
 namespace {
-// The source combo's data of the planner's walks (a run folder is never called so).
-const QString kPlannerSource = QStringLiteral(":planner");
+// The source combo's data of the planner's plan k: ":planner:k" (a run folder is never called so).
+const QString kPlannerPrefix = QStringLiteral(":planner:");
+QString plannerSource(int plan)
+{
+    return kPlannerPrefix + QString::number(plan);
+}
 } // namespace
 
-void ReplayDock::setPlan(const EvaluationResult &plan)
+void ReplayDock::setPlans(const std::vector<PlanReport> &plans)
 {
-    m_plan = std::make_shared<const EvaluationResult>(plan);
-    if (m_sourceCombo->findData(kPlannerSource) < 0) {
-        const QSignalBlocker block(m_sourceCombo);
-        m_sourceCombo->insertItem(1, tr("Planner"), kPlannerSource);
+    m_plans.clear();
+    for (const PlanReport &report : plans) {
+        const QString label = tr("Planner: ψ %1 %, %2, %3 start")
+                                  .arg(report.request.plan.psi)
+                                  .arg(BoundTableModel::conventionText(planConventionName(report.request.plan.convention)),
+                                       ComparisonTableModel::startText(startModeName(report.request.scenario.start)));
+        m_plans.emplace_back(label, std::make_shared<const EvaluationResult>(report.evaluation));
     }
-    updateEnabled();
+    QStringList runs;
+    for (int i = 0; i < m_sourceCombo->count(); ++i) {
+        const QString data = m_sourceCombo->itemData(i).toString();
+        if (!data.isEmpty() && !data.startsWith(kPlannerPrefix))
+            runs.append(data);
+    }
+    setRuns(runs);
 }
 
 void ReplayDock::setRuns(const QStringList &runDirs)
@@ -390,8 +406,8 @@ void ReplayDock::setRuns(const QStringList &runDirs)
     const QSignalBlocker block(m_sourceCombo);
     while (m_sourceCombo->count() > 1)
         m_sourceCombo->removeItem(1);
-    if (m_plan)
-        m_sourceCombo->addItem(tr("Planner"), kPlannerSource);
+    for (size_t k = 0; k < m_plans.size(); ++k)
+        m_sourceCombo->addItem(m_plans[k].first, plannerSource(static_cast<int>(k)));
     for (const QString &dir : runDirs)
         m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(dir).fileName()), dir);
     const int index = m_sourceCombo->findData(current);
@@ -403,9 +419,10 @@ ReplaySource ReplayDock::source() const
 {
     ReplaySource s;
     s.runDir = m_sourceCombo->currentData().toString();
-    s.planner = s.runDir == kPlannerSource;
-    if (s.planner)
+    if (s.runDir.startsWith(kPlannerPrefix)) {
+        s.plan = QStringView(s.runDir).mid(kPlannerPrefix.size()).toInt();
         s.runDir.clear();
+    }
     s.bestCheckpoint = !s.runDir.isEmpty() && m_best->isChecked();
     s.episode = m_episode->value();
     s.seed = static_cast<uint64_t>(m_seed->value());
@@ -494,9 +511,9 @@ void ReplayDock::showEpisode(const ReplaySource &source)
     // The controls follow the source (the walkthrough calls this directly).
     {
         const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents), b6(m_best);
-        const QString key = source.planner ? kPlannerSource : source.runDir;
+        const QString key = source.isPlan() ? plannerSource(source.plan) : source.runDir;
         const int index = m_sourceCombo->findData(key);
-        if (index < 0 && !source.runDir.isEmpty() && !source.planner)
+        if (index < 0 && !source.runDir.isEmpty() && !source.isPlan())
             m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(source.runDir).fileName()), source.runDir);
         m_sourceCombo->setCurrentIndex(std::max(0, m_sourceCombo->findData(key)));
         m_seed->setValue(static_cast<int>(source.seed));
@@ -506,22 +523,23 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         m_best->setChecked(source.bestCheckpoint);
     }
     pause();
-    if (source.planner) {
+    if (source.isPlan()) {
         // The plan's walks are already recorded: no policy to run.
-        if (!m_plan) {
+        if (source.plan >= planCount()) {
             fail(tr("Replay: no plan yet: evaluate with the planner first"));
             Q_EMIT episodeFailed(m_lastError);
             return;
         }
-        if (source.episode < 0 || source.episode >= static_cast<int>(m_plan->runs.size())) {
-            fail(tr("Replay: the plan has %n episode(s)", nullptr, static_cast<int>(m_plan->runs.size())));
+        const EvaluationResult &plan = *m_plans[static_cast<size_t>(source.plan)].second;
+        if (source.episode < 0 || source.episode >= static_cast<int>(plan.runs.size())) {
+            fail(tr("Replay: the plan has %n episode(s)", nullptr, static_cast<int>(plan.runs.size())));
             Q_EMIT episodeFailed(m_lastError);
             return;
         }
         try {
             const std::shared_ptr<const PatrolGraph> graph = m_graph ? m_graph : std::make_shared<const PatrolGraph>(m_result->cells);
-            showReplay(std::make_shared<const EpisodeReplay>(graph, m_plan->scenario, m_plan->runs[static_cast<size_t>(source.episode)],
-                                                             m_plan->routes, QStringLiteral("plan"), m_plan->policy));
+            showReplay(std::make_shared<const EpisodeReplay>(graph, plan.scenario, plan.runs[static_cast<size_t>(source.episode)],
+                                                             plan.routes, QStringLiteral("plan"), plan.policy));
         } catch (const PatrolError &e) {
             fail(tr("Replay failed: %1").arg(e.message()));
             updateEnabled();
@@ -808,7 +826,7 @@ void ReplayDock::updateEnabled()
     const bool ready = m_result && !m_computeTask->isRunning();
     m_show->setEnabled(ready);
     const bool greedy = m_sourceCombo->currentIndex() <= 0;
-    const bool planner = m_sourceCombo->currentData().toString() == kPlannerSource;
+    const bool planner = m_sourceCombo->currentData().toString().startsWith(kPlannerPrefix);
     m_agents->setEnabled(greedy);
     m_best->setEnabled(!greedy && !planner);
     const bool has = m_replay != nullptr && !m_computeTask->isRunning();

@@ -13,6 +13,8 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -29,6 +31,7 @@ class QToolButton;
 
 namespace patrol {
 struct EvaluationResult;
+struct PlanReport;
 class PatrolGraph;
 class EpisodeReplay;
 class Feedback;
@@ -50,7 +53,8 @@ struct ReplaySource
     StartMode start = StartMode::Random;
     int agents = 5;       // N of the greedy (a trained run has its own N and L)
     bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt
-    bool planner = false; // the planner's walks of the last evaluation (setPlan); runDir, seed, start and N are the plan's
+    int plan = -1;        // ≥ 0: that plan of the last evaluation's planner (setPlans); runDir, seed, start and N are the plan's
+    bool isPlan() const { return plan >= 0; }
 };
 
 // The route replay: one recorded episode of the greedy baseline or of a trained run,
@@ -76,9 +80,11 @@ public:
     void setResult(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph = nullptr);
     // The project's trained runs (folders), offered as sources besides the greedy.
     void setRuns(const QStringList &runDirs);
-    // The planner's walks (policy "planner", EvaluationDock::planReady), offered as "Planner".
-    void setPlan(const patrol::EvaluationResult &plan);
-    bool hasPlan() const { return m_plan != nullptr; }
+    // The planner's walks of the last evaluation (EvaluationDock::plansReady), one source per
+    // plan: "Planner: ψ 10 %, post-step, best start".
+    void setPlans(const std::vector<patrol::PlanReport> &plans);
+    bool hasPlan() const { return !m_plans.empty(); }
+    int planCount() const { return static_cast<int>(m_plans.size()); }
     void setShowDialogs(bool show) { m_showDialogs = show; }
 
     ReplaySource source() const; // from the controls
@@ -182,7 +188,7 @@ private:
 
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
-    std::shared_ptr<const EvaluationResult> m_plan;
+    std::vector<std::pair<QString, std::shared_ptr<const EvaluationResult>>> m_plans; // label, walks
     std::shared_ptr<const EpisodeReplay> m_replay;
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;

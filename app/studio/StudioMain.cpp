@@ -42,7 +42,7 @@ int runStudio(int argc, char **argv)
     const QCommandLineOption empty(QStringLiteral("new"), QApplication::translate("main", "Start with a new, empty project instead of the sample."));
     parser.addOption(empty);
     const QCommandLineOption teach(QStringLiteral("teach"),
-                                   QApplication::translate("main", "Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison)."));
+                                   QApplication::translate("main", "Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison, upper bound)."));
     parser.addOption(teach);
     parser.process(app);
 
