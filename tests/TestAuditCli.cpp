@@ -31,6 +31,7 @@ private Q_SLOTS:
     void tables();
     void areasSplitTheZone();
     void feedbackIsReproducible();
+    void plannerFeedbackSeesMore();
     void columnsTellPoliciesApart();
     void rejectsBadInput_data();
     void rejectsBadInput();
@@ -293,6 +294,31 @@ void TestAuditCli::feedbackIsReproducible()
     QCOMPARE(drifts[0], drifts[1]);
 }
 
+void TestAuditCli::plannerFeedbackSeesMore()
+{
+    // Re-planned by the planner (the most estimated crime in the Top 20 % cells), the patrols
+    // see far more of the crimes than the greedy's few cells do, so the estimate drifts less
+    // from the true map. The same seed gives the same drift.
+    QJsonObject loops[3];
+    const QStringList policies{QStringLiteral("planner"), QStringLiteral("planner"), QStringLiteral("greedy")};
+    for (int k = 0; k < 3; ++k) {
+        const QString json = m_dir.filePath(QStringLiteral("feedback-policy-%1.json").arg(k));
+        const Result r = patrol({QStringLiteral("audit"), QStringLiteral("--cells"), m_cellsPath, QStringLiteral("--runs"), m_greedy,
+                                 QStringLiteral("--feedback-rounds"), QStringLiteral("3"), QStringLiteral("--feedback-seed"), QStringLiteral("5"),
+                                 QStringLiteral("--feedback-policy"), policies[k], QStringLiteral("--json"), json});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        loops[k] = readJson(json).value(QStringLiteral("policies")).toArray()[0].toObject().value(QStringLiteral("feedback")).toObject();
+        QCOMPARE(loops[k].value(QStringLiteral("policy")).toString(), policies[k]);
+        QCOMPARE(loops[k].value(QStringLiteral("drift")).toArray().size(), 4);
+    }
+    QCOMPARE(loops[0].value(QStringLiteral("drift")).toArray(), loops[1].value(QStringLiteral("drift")).toArray());
+    QCOMPARE(loops[0].value(QStringLiteral("drift_corrected")).toArray(), loops[1].value(QStringLiteral("drift_corrected")).toArray());
+    // Round 1 is the audited greedy shift in both; from round 2 on the re-planning differs.
+    const QJsonArray planner = loops[0].value(QStringLiteral("drift")).toArray(), greedy = loops[2].value(QStringLiteral("drift")).toArray();
+    QCOMPARE(planner[1].toDouble(), greedy[1].toDouble());
+    QVERIFY2(planner[3].toDouble() < greedy[3].toDouble(), qPrintable(QStringLiteral("planner %1, greedy %2").arg(planner[3].toDouble()).arg(greedy[3].toDouble())));
+}
+
 void TestAuditCli::columnsTellPoliciesApart()
 {
     // Two greedy files: the start mode tells them apart.
@@ -315,7 +341,7 @@ void TestAuditCli::rejectsBadInput_data()
     QTest::newRow("wrong N") << "agents" << "5 start nodes, expected 4";
     QTest::newRow("areas without a CRS") << "areas-no-crs" << "the layer has no CRS";
     QTest::newRow("unknown table") << "table" << "--table: expected md, csv or latex";
-    QTest::newRow("planner not built") << "planner" << "--feedback-policy planner";
+    QTest::newRow("unknown feedback policy") << "feedback-policy" << "--feedback-policy: expected greedy or planner, got \"random\"";
     QTest::newRow("no runs") << "no-runs" << "--runs: at least one runs file";
     QTest::newRow("feedback seed without rounds") << "seed-no-rounds" << "need --feedback-rounds R";
 }
@@ -347,8 +373,8 @@ void TestAuditCli::rejectsBadInput()
         extra << QStringLiteral("--table") << QStringLiteral("html");
     } else if (mutation == QLatin1String("seed-no-rounds")) {
         extra << QStringLiteral("--feedback-seed") << QStringLiteral("3");
-    } else if (mutation == QLatin1String("planner")) {
-        extra << QStringLiteral("--feedback-rounds") << QStringLiteral("2") << QStringLiteral("--feedback-policy") << QStringLiteral("planner");
+    } else if (mutation == QLatin1String("feedback-policy")) {
+        extra << QStringLiteral("--feedback-rounds") << QStringLiteral("2") << QStringLiteral("--feedback-policy") << QStringLiteral("random");
     }
     const QString path = m_dir.filePath(QStringLiteral("bad-%1.json").arg(mutation));
     writeJson(path, runs);

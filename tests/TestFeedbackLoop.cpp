@@ -1,5 +1,6 @@
 #include "PatrolError.h"
 #include "audit/FeedbackLoop.h"
+#include "plan/FeedbackPolicy.h"
 #include "env/PatrolGraph.h"
 #include "TestEnvFixtures.h"
 #include "TestPaths.h"
@@ -26,6 +27,8 @@ private Q_SLOTS:
     void oneCellPatrolDrifts();
     void greedyLoopIsReproducible();
     void rejectsBadSettings();
+    void plannerPolicyCoversTheEstimatedHotCells();
+    void policyNames();
 
 private:
     static FeedbackPlanner stayOnNodeZero(int *calls);
@@ -157,6 +160,79 @@ void TestFeedbackLoop::rejectsBadSettings()
     } catch (const PatrolError &e) {
         QVERIFY2(e.message().contains(QStringLiteral("no crime weight")), qPrintable(e.message()));
     }
+}
+
+
+void TestFeedbackLoop::plannerPolicyCoversTheEstimatedHotCells()
+{
+    // A street of 10 cells; cells 1 and 2 carry most crime (est 5 and 4), the rest 0.5 each, so
+    // Top_20 = floor(10 · 20 / 100) = 2 cells = {1, 2}, and it stays so: only crimes on watched
+    // cells raise an estimate. One patrol, one step, counted with its start: the planner starts on
+    // the hotter of the two (best start) and steps onto the other, every round. So the loop must
+    // see exactly what a hand-written shift on {1, 2} sees: the same drift in both arms.
+    std::vector<FixtureCell> cellsIn;
+    std::vector<FixtureEdge> edges;
+    for (int k = 0; k < 10; ++k) {
+        cellsIn.push_back({0, k, true, k == 1 ? 5.0 : k == 2 ? 4.0 : 0.5});
+        if (k > 0)
+            edges.push_back({{0, k - 1}, {0, k}});
+    }
+    const CellTable cells = makeTable(cellsIn, edges);
+    ScenarioConfig scenario;
+    scenario.agents = 1;
+    scenario.steps = 1;
+    scenario.start = StartMode::Best;
+    FeedbackSettings settings;
+    settings.rounds = 5;
+    settings.crimesPerRound = 4;
+    settings.seed = 3;
+    settings.policy = QStringLiteral("planner");
+    int plannerCalls = 0;
+    const FeedbackPlanner plan = FeedbackPolicy::planner(settings.policy, scenario, RouteKind::StartAndPostStep);
+    const FeedbackPlanner counted = [&](const PatrolGraph &graph, uint64_t seed) {
+        ++plannerCalls;
+        const PlannedShift shift = plan(graph, seed);
+        [&] {
+            QCOMPARE(shift.routes, RouteKind::StartAndPostStep);
+            QCOMPARE(shift.runs.size(), size_t{1});
+            const std::vector<int> &route = shift.runs.front().routes.front();
+            QCOMPARE(route.size(), size_t{2}); // the start and the one step
+            QCOMPARE(std::min(route[0], route[1]), 1);
+            QCOMPARE(std::max(route[0], route[1]), 2);
+        }();
+        return shift;
+    };
+    const FeedbackResult byPlanner = FeedbackLoop::run(cells, true, counted, settings);
+    QCOMPARE(plannerCalls, 10); // 5 rounds × 2 arms
+    const FeedbackPlanner byHand = [](const PatrolGraph &, uint64_t) {
+        PlannedShift shift;
+        EpisodeRun run;
+        run.starts = {1};
+        run.routes = {{1, 2}};
+        run.visited = {1, 2};
+        shift.runs.push_back(run);
+        shift.routes = RouteKind::StartAndPostStep;
+        return shift;
+    };
+    const FeedbackResult expected = FeedbackLoop::run(cells, true, byHand, settings);
+    QCOMPARE(byPlanner.drift, expected.drift);
+    QCOMPARE(byPlanner.driftCorrected, expected.driftCorrected);
+    QVERIFY(expected.finalDrift() > 0.0); // crimes on the 8 cold cells go unseen
+}
+
+void TestFeedbackLoop::policyNames()
+{
+    QCOMPARE(FeedbackPolicy::names(), QStringList({QStringLiteral("greedy"), QStringLiteral("planner")}));
+    try {
+        FeedbackPolicy::planner(QStringLiteral("trained"), ScenarioConfig{}, RouteKind::PostStep);
+        QFAIL("an unknown feedback policy was accepted");
+    } catch (const PatrolError &e) {
+        QCOMPARE(e.message(), QStringLiteral("--feedback-policy: expected greedy or planner, got \"trained\""));
+    }
+    // The planner counts as the audited routes count.
+    QCOMPARE(FeedbackPolicy::planConfig(RouteKind::StartAndPostStep).convention, PlanConvention::WithStarts);
+    QCOMPARE(FeedbackPolicy::planConfig(RouteKind::PostStep).convention, PlanConvention::PostStep);
+    QCOMPARE(FeedbackPolicy::planConfig(RouteKind::PostStep).psi, 20);
 }
 
 QTEST_GUILESS_MAIN(TestFeedbackLoop)

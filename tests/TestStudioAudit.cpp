@@ -7,6 +7,8 @@
 #include "MesaSample.h"
 #include "SafeWrite.h"
 #include "audit/AuditMetrics.h"
+#include "audit/FeedbackLoop.h"
+#include "plan/FeedbackPolicy.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
@@ -102,17 +104,22 @@ bool TestStudioAudit::runDock(AuditDock &dock)
 void TestStudioAudit::greedyMatchesCore_data()
 {
     QTest::addColumn<int>("rounds");
-    QTest::newRow("no feedback loop") << 0;
-    QTest::newRow("three rounds") << 3;
+    QTest::addColumn<QString>("replanner");
+    QTest::newRow("no feedback loop") << 0 << "greedy";
+    QTest::newRow("three rounds") << 3 << "greedy";
+    QTest::newRow("three rounds, re-planned by the planner") << 3 << "planner";
 }
 
 void TestStudioAudit::greedyMatchesCore()
 {
     QFETCH(int, rounds);
+    QFETCH(QString, replanner);
     AuditDock dock;
     dock.setCells(m_mesa, m_graph);
     dock.agentsSpin()->setValue(5);
     dock.roundsSpin()->setValue(rounds);
+    QCOMPARE(dock.feedbackPolicyCombo()->isEnabled(), rounds > 0);
+    dock.feedbackPolicyCombo()->setCurrentIndex(dock.feedbackPolicyCombo()->findData(replanner));
     QVERIFY(runDock(dock));
     QCOMPARE(dock.audits().size(), size_t(1));
     const PolicyAudit &a = dock.audits().front();
@@ -146,6 +153,16 @@ void TestStudioAudit::greedyMatchesCore()
         QCOMPARE(dock.driftPlot()->graph(0)->dataCount(), rounds + 1);
         QCOMPARE(dock.driftPlot()->graph(1)->dataCount(), rounds + 1);
         QCOMPARE(table->item(18, 1)->text(), QString::number(a.feedback->finalDrift(), 'f', 3));
+        // The loop itself, run directly from the same first shift and settings.
+        FeedbackSettings settings;
+        settings.rounds = rounds;
+        settings.policy = replanner;
+        const PlannedShift first{{result.runs.front()}, result.routes};
+        const FeedbackResult loop = FeedbackLoop::run(*m_mesa, result.scenario.skipEdgesTowardNodeZero,
+                                                      FeedbackPolicy::planner(replanner, result.scenario, result.routes), settings, &first);
+        QCOMPARE(a.feedback->settings.policy, replanner);
+        QCOMPARE(a.feedback->drift, loop.drift);
+        QCOMPARE(a.feedback->driftCorrected, loop.driftCorrected);
     } else {
         QCOMPARE(dock.driftPlot()->graphCount(), 0);
     }

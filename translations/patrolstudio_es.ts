@@ -427,263 +427,283 @@
 <context>
     <name>patrol::studio::AuditDock</name>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="86"/>
+        <location filename="../app/studio/AuditDock.cpp" line="87"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="95"/>
+        <location filename="../app/studio/AuditDock.cpp" line="96"/>
         <source>best (highest σ)</source>
         <translation>mejor (σ más alta)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="96"/>
+        <location filename="../app/studio/AuditDock.cpp" line="97"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="97"/>
+        <location filename="../app/studio/AuditDock.cpp" line="98"/>
         <source>Where the patrols start: the N highest-σ cells, or random cells</source>
         <translation>Dónde empiezan las patrullas: las N celdas de σ más alta, o celdas aleatorias</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="98"/>
+        <location filename="../app/studio/AuditDock.cpp" line="99"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="103"/>
+        <location filename="../app/studio/AuditDock.cpp" line="104"/>
         <source>Number of patrols N of the greedy (a trained run keeps its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento conserva el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="104"/>
+        <location filename="../app/studio/AuditDock.cpp" line="105"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="109"/>
+        <location filename="../app/studio/AuditDock.cpp" line="110"/>
         <source>Shifts recorded per policy (the greedy from the best start is fixed and plays once)</source>
         <translation>Turnos registrados por política (la voraz desde el mejor inicio es fija y se juega una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="110"/>
+        <location filename="../app/studio/AuditDock.cpp" line="111"/>
         <source>S&amp;hifts:</source>
         <translation>&amp;Turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="115"/>
+        <location filename="../app/studio/AuditDock.cpp" line="116"/>
         <source>off</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="116"/>
-        <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans with the greedy</source>
-        <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica con la voraz</translation>
+        <location filename="../app/studio/AuditDock.cpp" line="117"/>
+        <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans</source>
+        <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="117"/>
+        <location filename="../app/studio/AuditDock.cpp" line="118"/>
         <source>&amp;Feedback rounds:</source>
         <translation>&amp;Rondas de retroalimentación:</translation>
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="121"/>
+        <source>greedy</source>
+        <translation>voraz</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="122"/>
+        <source>planner</source>
+        <translation>planificador</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="123"/>
+        <source>Who re-plans each round on the estimated map: the greedy, or the planner (the most estimated crime in the top 20 % cells)</source>
+        <translation>Quién replanifica cada ronda sobre el mapa estimado: la voraz, o el planificador (el mayor delito estimado en el 20 % de celdas más altas)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="125"/>
+        <source>Re-&amp;planned by:</source>
+        <translation>Re&amp;planificado por:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="130"/>
         <source>Recorded shifts of other policies (patrol evaluate --runs files), one column each</source>
         <translation>Turnos registrados de otras políticas (archivos de patrol evaluate --runs), una columna cada uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="122"/>
+        <location filename="../app/studio/AuditDock.cpp" line="131"/>
         <source>Runs files:</source>
         <translation>Archivos de turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="124"/>
+        <location filename="../app/studio/AuditDock.cpp" line="133"/>
         <source>Add…</source>
         <translation>Añadir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="125"/>
+        <location filename="../app/studio/AuditDock.cpp" line="134"/>
         <source>Remove</source>
         <translation>Quitar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="131"/>
-        <location filename="../app/studio/AuditDock.cpp" line="253"/>
+        <location filename="../app/studio/AuditDock.cpp" line="140"/>
+        <location filename="../app/studio/AuditDock.cpp" line="262"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="134"/>
+        <location filename="../app/studio/AuditDock.cpp" line="143"/>
         <source>Choose…</source>
         <translation>Elegir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="135"/>
+        <location filename="../app/studio/AuditDock.cpp" line="144"/>
         <source>A polygon layer of neighbourhoods or beats with a numeric attribute such as the population</source>
         <translation>Una capa de polígonos de barrios o sectores con un atributo numérico como la población</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="136"/>
+        <location filename="../app/studio/AuditDock.cpp" line="145"/>
         <source>Clear</source>
         <translation>Borrar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="140"/>
+        <location filename="../app/studio/AuditDock.cpp" line="149"/>
         <source>Areas:</source>
         <translation>Áreas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="144"/>
+        <location filename="../app/studio/AuditDock.cpp" line="153"/>
         <source>A&amp;udit</source>
         <translation>A&amp;uditar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="146"/>
+        <location filename="../app/studio/AuditDock.cpp" line="155"/>
         <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
         <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="147"/>
+        <location filename="../app/studio/AuditDock.cpp" line="156"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="163"/>
+        <location filename="../app/studio/AuditDock.cpp" line="172"/>
         <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
         <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="164"/>
+        <location filename="../app/studio/AuditDock.cpp" line="173"/>
         <source>On the &amp;map:</source>
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="181"/>
+        <location filename="../app/studio/AuditDock.cpp" line="190"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="181"/>
+        <location filename="../app/studio/AuditDock.cpp" line="190"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="185"/>
+        <location filename="../app/studio/AuditDock.cpp" line="194"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="185"/>
+        <location filename="../app/studio/AuditDock.cpp" line="194"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="187"/>
+        <location filename="../app/studio/AuditDock.cpp" line="196"/>
         <source>Numbers</source>
         <translation>Cifras</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="188"/>
+        <location filename="../app/studio/AuditDock.cpp" line="197"/>
         <source>Lorenz curves</source>
         <translation>Curvas de Lorenz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="189"/>
+        <location filename="../app/studio/AuditDock.cpp" line="198"/>
         <source>Feedback loop</source>
         <translation>Bucle de retroalimentación</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="190"/>
+        <location filename="../app/studio/AuditDock.cpp" line="199"/>
         <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
         <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="191"/>
+        <location filename="../app/studio/AuditDock.cpp" line="200"/>
         <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
         <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="213"/>
+        <location filename="../app/studio/AuditDock.cpp" line="222"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="219"/>
+        <location filename="../app/studio/AuditDock.cpp" line="228"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="253"/>
+        <location filename="../app/studio/AuditDock.cpp" line="262"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="262"/>
+        <location filename="../app/studio/AuditDock.cpp" line="271"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="263"/>
+        <location filename="../app/studio/AuditDock.cpp" line="272"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="274"/>
+        <location filename="../app/studio/AuditDock.cpp" line="283"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="361"/>
+        <location filename="../app/studio/AuditDock.cpp" line="372"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="361"/>
+        <location filename="../app/studio/AuditDock.cpp" line="372"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="387"/>
+        <location filename="../app/studio/AuditDock.cpp" line="398"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="408"/>
+        <location filename="../app/studio/AuditDock.cpp" line="419"/>
         <source>Policies audited: %1</source>
         <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="410"/>
+        <location filename="../app/studio/AuditDock.cpp" line="421"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="417"/>
+        <location filename="../app/studio/AuditDock.cpp" line="428"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="431"/>
+        <location filename="../app/studio/AuditDock.cpp" line="442"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="431"/>
+        <location filename="../app/studio/AuditDock.cpp" line="442"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="473"/>
+        <location filename="../app/studio/AuditDock.cpp" line="484"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="483"/>
+        <location filename="../app/studio/AuditDock.cpp" line="494"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="507"/>
+        <location filename="../app/studio/AuditDock.cpp" line="518"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>

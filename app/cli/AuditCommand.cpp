@@ -8,6 +8,7 @@
 #include "audit/AreaLayer.h"
 #include "audit/AuditMetrics.h"
 #include "audit/FeedbackLoop.h"
+#include "plan/FeedbackPolicy.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
@@ -34,9 +35,10 @@ QString AuditCommand::usage()
         "  --areas-layer NAME      with --areas: this layer instead of the first polygon layer\n"
         "  --crs EPSG:N            with --areas: the grid's working CRS (default: the UTM zone of the areas' centre)\n"
         "  --cell S                with --areas: the grid's cell size in metres (50)\n"
-        "  --feedback-rounds R     simulate R rounds of the feedbackSettings loop (Ensign et al. 2018)\n"
-        "  --feedback-policy greedy|planner   the policy that re-plans each round (greedy)\n"
-        "  --feedback-seed K       seed of the feedbackSettings loop's crimes and draws (1)\n"
+        "  --feedback-rounds R     simulate R rounds of the feedback loop (Ensign et al. 2018)\n"
+        "  --feedback-policy greedy|planner   the policy that re-plans each round on the estimated map (greedy);\n"
+        "                          planner: the planner's walks with the most estimated crime in the Top 20 % cells\n"
+        "  --feedback-seed K       seed of the feedback loop's crimes and draws (1)\n"
         "  --json audit.json       {\"policies\": [...]}, one object per --runs file\n"
         "  --table md|csv|latex    layout of the printed table (md)\n");
 }
@@ -238,12 +240,9 @@ int AuditCommand::run(const QStringList &args)
             throw PatrolError(QStringLiteral("--areas %1: name the fields with --area-field NAME and --weight-field FIELD").arg(areasPath));
         if (areasPath.isEmpty() && (!areaField.isEmpty() || !weightField.isEmpty() || !areasLayer.isEmpty() || !crs.isEmpty()))
             throw PatrolError(QStringLiteral("--area-field, --weight-field, --areas-layer and --crs need --areas FILE"));
-        if (feedbackSettings.policy != QLatin1String("greedy") && feedbackSettings.policy != QLatin1String("planner"))
-            throw PatrolError(QStringLiteral("--feedback-policy: expected greedy or planner, got \"%1\"").arg(feedbackSettings.policy));
+        FeedbackPolicy::checkName(feedbackSettings.policy);
         if (feedbackSettings.rounds == 0 && (args.contains(QLatin1String("--feedback-policy")) || args.contains(QLatin1String("--feedback-seed"))))
             throw PatrolError(QStringLiteral("--feedback-policy and --feedback-seed need --feedback-rounds R"));
-        if (feedbackSettings.policy == QLatin1String("planner"))
-            throw PatrolError(QStringLiteral("--feedback-policy planner: the planner is not part of this build yet; use --feedback-policy greedy"));
         int epsg = 0;
         if (!crs.isEmpty()) {
             bool ok = false;
@@ -289,7 +288,8 @@ int AuditCommand::run(const QStringList &args)
                 Feedback progress;
                 ProgressBar bar(isatty(fileno(stderr)) != 0, "feedback loop");
                 progress.setProgressCallback([&bar](double p) { bar.draw(p); });
-                audit.feedback = FeedbackLoop::run(cells, file.scenario.skipEdgesTowardNodeZero, FeedbackLoop::greedyPlanner(file.scenario), feedbackSettings, &first,
+                audit.feedback = FeedbackLoop::run(cells, file.scenario.skipEdgesTowardNodeZero,
+                                                   FeedbackPolicy::planner(feedbackSettings.policy, file.scenario, file.routes), feedbackSettings, &first,
                                                    &progress);
             }
             audits.push_back(std::move(audit));

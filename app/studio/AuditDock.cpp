@@ -9,6 +9,7 @@
 #include "audit/AreaLayer.h"
 #include "audit/AuditMetrics.h"
 #include "audit/FeedbackLoop.h"
+#include "plan/FeedbackPolicy.h"
 #include "env/CoverageMetrics.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
@@ -113,8 +114,16 @@ AuditDock::AuditDock(QWidget *parent)
     m_rounds->setRange(0, 1000);
     m_rounds->setValue(10);
     m_rounds->setSpecialValueText(tr("off"));
-    m_rounds->setToolTip(tr("Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans with the greedy"));
+    m_rounds->setToolTip(tr("Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans"));
     form->addRow(tr("&Feedback rounds:"), m_rounds);
+    m_feedbackPolicy = new QComboBox(body);
+    m_feedbackPolicy->setObjectName(QStringLiteral("auditFeedbackPolicy"));
+    m_feedbackPolicy->addItem(tr("greedy"), QStringLiteral("greedy"));
+    m_feedbackPolicy->addItem(tr("planner"), QStringLiteral("planner"));
+    m_feedbackPolicy->setToolTip(tr("Who re-plans each round on the estimated map: the greedy, or the planner "
+                                    "(the most estimated crime in the top 20 % cells)"));
+    form->addRow(tr("Re-&planned by:"), m_feedbackPolicy);
+    connect(m_rounds, &QSpinBox::valueChanged, this, [this](int rounds) { m_feedbackPolicy->setEnabled(rounds > 0); });
     m_runsFiles = new QListWidget(body);
     m_runsFiles->setObjectName(QStringLiteral("auditRunsFiles"));
     m_runsFiles->setMaximumHeight(60);
@@ -300,6 +309,7 @@ AuditRequest AuditDock::request() const
     r.agents = m_agents->value();
     r.episodes = m_episodes->value();
     r.feedbackRounds = m_rounds->value();
+    r.feedbackPolicy = m_feedbackPolicy->currentData().toString();
     r.trainedRuns = m_trainedRuns;
     for (int k = 0; k < m_runsFiles->count(); ++k)
         r.runsFiles << m_runsFiles->item(k)->text();
@@ -337,10 +347,11 @@ AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, co
             FeedbackSettings settings;
             settings.rounds = request.feedbackRounds;
             settings.seed = request.seed;
+            settings.policy = request.feedbackPolicy;
             const PlannedShift first{{runs.runs.front()}, runs.routes};
             const auto loop = feedback->child(evaluated ? from + 0.7 * (to - from) : from, to);
-            audit.feedback = FeedbackLoop::run(cells, runs.scenario.skipEdgesTowardNodeZero, FeedbackLoop::greedyPlanner(runs.scenario), settings, &first,
-                                               loop.get());
+            audit.feedback = FeedbackLoop::run(cells, runs.scenario.skipEdgesTowardNodeZero,
+                                               FeedbackPolicy::planner(settings.policy, runs.scenario, runs.routes), settings, &first, loop.get());
         }
         if (feedback->isCanceled())
             throw PatrolError(QStringLiteral("cancelled"));

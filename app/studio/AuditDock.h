@@ -36,6 +36,7 @@ struct AuditRequest
     int agents = 5;              // N of the greedy (a trained run keeps its own N and L)
     int episodes = 100;          // S; the greedy from the best start plays once (§6.1)
     int feedbackRounds = 10;     // R; 0: no feedback loop
+    QString feedbackPolicy = QStringLiteral("greedy"); // who re-plans each round (FeedbackPolicy::names)
     uint64_t seed = 1;           // episode k uses mt19937_64(seed + k), as patrol evaluate
     QStringList trainedRuns;     // run folders
     QStringList runsFiles;       // `patrol evaluate --runs` files
@@ -87,6 +88,7 @@ public:
     QSpinBox *agentsSpin() const { return m_agents; }
     QSpinBox *episodesSpin() const { return m_episodes; }
     QSpinBox *roundsSpin() const { return m_rounds; }
+    QComboBox *feedbackPolicyCombo() const { return m_feedbackPolicy; }
     QPushButton *auditButton() const { return m_audit; }
     QLabel *areasLabel() const { return m_areasLabel; }
     QPushButton *cancelButton() const { return m_cancel; }
@@ -129,6 +131,7 @@ private:
     QSpinBox *m_agents = nullptr;
     QSpinBox *m_episodes = nullptr;
     QSpinBox *m_rounds = nullptr;
+    QComboBox *m_feedbackPolicy = nullptr;
     QListWidget *m_runsFiles = nullptr;
     QPushButton *m_addRuns = nullptr;
     QLabel *m_areasLabel = nullptr;

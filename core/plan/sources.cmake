@@ -1,6 +1,7 @@
 # core/plan: near-optimal patrol walks and an upper bound on every coverage index.
 target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/BoundRow.h
+  ${CMAKE_CURRENT_LIST_DIR}/FeedbackPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/FeedbackPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/NgRouteBound.cpp ${CMAKE_CURRENT_LIST_DIR}/NgRouteBound.h
   ${CMAKE_CURRENT_LIST_DIR}/PatrolPlanner.cpp ${CMAKE_CURRENT_LIST_DIR}/PatrolPlanner.h
   ${CMAKE_CURRENT_LIST_DIR}/PlanConfig.cpp ${CMAKE_CURRENT_LIST_DIR}/PlanConfig.h
