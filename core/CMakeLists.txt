@@ -5,6 +5,7 @@ add_library(patrol_core SHARED
   Feedback.cpp Feedback.h
   OutputSet.cpp OutputSet.h
   PartialFile.cpp PartialFile.h
+  PartialFolder.cpp PartialFolder.h
   SafeWrite.cpp SafeWrite.h
   JsonFields.cpp JsonFields.h
   FlagValues.cpp FlagValues.h

@@ -55,6 +55,7 @@ endfunction()
 patrol_add_test(TestCellTable LIBS patrol_core)
 patrol_add_test(TestFullDiskCli LIBS patrol_core)
 patrol_add_test(TestOutputSet LIBS patrol_core)
+patrol_add_test(TestPartialFolder LIBS patrol_core)
 
 # Each area registers its own tests.
 include(grid.cmake OPTIONAL)

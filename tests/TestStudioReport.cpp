@@ -6,6 +6,7 @@
 // EvaluationRunner (cells and times in the shift), and the street of each row equals a brute-force
 // nearest-street search over the shapefile read here with OGR; the hashes equal sha256 of the files.
 
+#include "PatrolError.h"
 #include "env/EvaluationRunner.h"
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
@@ -59,6 +60,12 @@ using patrol::test::pdfPages;
 QString run(const QString &program, const QStringList &arguments)
 {
     return patrol::test::toolOutput(program, arguments);
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 QString sha256(const QString &path)
@@ -221,6 +228,7 @@ private Q_SLOTS:
     void greedyReport();
     void reportWithTrainingRun();
     void longShiftSpansPages();
+    void failedHtmlKeepsThePreviousReport();
     void cliReportMatchesStudio();
     void noGridIsRefused();
     void projectNameIsFilledIn_data();
@@ -594,6 +602,49 @@ void TestStudioReport::longShiftSpansPages()
     const QString text = run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}).simplified();
     QVERIFY(text.contains(QStringLiteral("Route sheet: Patrol 2 (continued)")));
     QVERIFY(text.contains(QStringLiteral("20:00"))); // 08:00 + 72 · 10 min
+}
+
+void TestStudioReport::failedHtmlKeepsThePreviousReport()
+{
+    // The HTML's folder is swapped in whole: a write that fails half-way (here the cells file to
+    // copy is missing, after the maps are written) leaves the previous report and its folder as
+    // they were, and no staging folder behind.
+    ReportRequest request;
+    request.projectName = QStringLiteral("Mesa");
+    request.zoneName = QStringLiteral("Zone 1");
+    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+    request.result = m_window->session()->result();
+    request.scenario.agents = 2;
+    request.scenario.start = StartMode::Best;
+    const ReportWriter writer(ReportBuilder::build(request), m_window->mapView()->renderer());
+    request.scenario.agents = 3; // another report: another config.json
+    const ReportWriter other(ReportBuilder::build(request), m_window->mapView()->renderer());
+    QVERIFY(other.content().reproducibility.configJson != writer.content().reproducibility.configJson);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString html = dir.filePath(QStringLiteral("kept.html"));
+    writer.writeHtml(html);
+    const QString folder = ReportWriter::filesFolder(html);
+    const QStringList files = QDir(folder).entryList(QDir::Files);
+    QVERIFY(files.contains(QStringLiteral("zone-map.svg")) && files.contains(QStringLiteral("config.json")));
+    const QByteArray page = readAll(html);
+    const QByteArray config = readAll(folder + QStringLiteral("/config.json"));
+    const QString missing = dir.filePath(QStringLiteral("no-such-cells.jsonl"));
+    for (const QString &target : {html, dir.filePath(QStringLiteral("fresh.html"))}) {
+        try {
+            other.writeHtml(target, missing);
+            QFAIL("a missing cells file was accepted");
+        } catch (const PatrolError &e) {
+            QVERIFY2(e.message().contains(QStringLiteral("no-such-cells.jsonl cannot be read")), qPrintable(e.message()));
+        }
+    }
+    QCOMPARE(QDir(folder).entryList(QDir::Files), files);
+    QCOMPARE(readAll(folder + QStringLiteral("/config.json")), config); // not the other report's
+    QCOMPARE(readAll(html), page);
+    // Nothing of the failed fresh report, and no staging folder.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             (QStringList{QStringLiteral("kept.html"), QStringLiteral("kept_files")}));
 }
 
 void TestStudioReport::cliReportMatchesStudio()

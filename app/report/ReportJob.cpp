@@ -1,5 +1,6 @@
 #include "ReportJob.h"
 
+#include "PartialFolder.h"
 #include "PatrolError.h"
 #include "TrainingCurves.h"
 #include "env/EvaluationRunner.h"
@@ -81,10 +82,9 @@ ReportCurves ReportJob::runCurves(const QString &runDir)
 int ReportJob::write(ReportRequest request, const MapRenderer &renderer, const ReportCurves &curves, const QString &pdf, const QString &html,
                      Feedback *feedback)
 {
-    const QString folder = ReportWriter::filesFolder(html);
-    if (!QDir().mkpath(folder))
-        throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(html, folder));
-    request.cellsPath = QDir(folder).filePath(QStringLiteral("cells.jsonl"));
+    // The HTML's folder is staged: a failed or cancelled report leaves the previous one whole.
+    PartialFolder files(ReportWriter::filesFolder(html), QStringLiteral("report %1").arg(html));
+    request.cellsPath = QDir(files.path()).filePath(QStringLiteral("cells.jsonl"));
     if (!request.evaluation && !request.runDir.isEmpty() && QFile::exists(RunFolder(request.runDir).checkpointPath())) {
         // The chosen run's episode: its policy (sampling) from its start, one episode.
         const PatrolGraph graph(request.result->cells);
@@ -99,7 +99,7 @@ int ReportJob::write(ReportRequest request, const MapRenderer &renderer, const R
     ReportContent content = ReportBuilder::build(request, feedback);
     const ReportWriter writer(std::move(content), renderer, curves);
     writer.writePdf(pdf);
-    writer.writeHtml(html, request.cellsPath);
+    writer.writeHtml(html, files, request.cellsPath);
     return writer.pageCount();
 }
 

@@ -2,6 +2,7 @@
 
 #include "AuditTableRows.h"
 
+#include "PartialFolder.h"
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "TrainingCurves.h"
@@ -1056,13 +1057,17 @@ QString ReportWriter::html(const QString &folder) const
 
 void ReportWriter::writeHtml(const QString &path, const QString &cellsJsonl) const
 {
-    const QString folder = filesFolder(path);
-    if (!QDir().mkpath(folder))
-        throw PatrolError(QStringLiteral("report %1: the folder %2 cannot be created").arg(path, folder));
+    PartialFolder files(filesFolder(path), QStringLiteral("report %1").arg(path));
+    writeHtml(path, files, cellsJsonl);
+}
+
+void ReportWriter::writeHtml(const QString &path, PartialFolder &files, const QString &cellsJsonl) const
+{
+    const QString folder = files.target();
     const auto save = [&](const QString &file, const QByteArray &bytes) {
         writeFileAtomically(file, bytes, QStringLiteral("report %1: %2 cannot be written").arg(path, file));
     };
-    const QDir dir(folder);
+    const QDir dir(files.path());
     save(dir.filePath(QStringLiteral("zone-map.svg")), mapSvg(false, QSize(680, 600)));
     save(dir.filePath(QStringLiteral("replay-map.svg")), mapSvg(true, QSize(680, 600)));
     if (!m_curves.isEmpty()) {
@@ -1082,7 +1087,9 @@ void ReportWriter::writeHtml(const QString &path, const QString &cellsJsonl) con
             throw PatrolError(QStringLiteral("report %1: %2 cannot be read").arg(path, cellsJsonl));
         save(dir.filePath(QStringLiteral("cells.jsonl")), in.readAll());
     }
-    save(path, html(QFileInfo(folder).fileName()).toUtf8());
+    const QByteArray page = html(QFileInfo(folder).fileName()).toUtf8();
+    files.commit();
+    save(path, page);
 }
 
 ReportCurves ReportWriter::renderCurves(const TrainingCurves &c, int width, int height)

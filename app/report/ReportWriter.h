@@ -14,6 +14,10 @@
 
 class QPainter;
 
+namespace patrol {
+class PartialFolder;
+}
+
 namespace patrol::studio {
 
 class TrainingCurves;
@@ -66,8 +70,11 @@ public:
 
     // Throw PatrolError naming the path when a file cannot be written.
     void writePdf(const QString &path) const;
-    // Also writes filesFolder(path) with the images, config.json and cells.jsonl (when given).
+    // Also writes filesFolder(path) with the images, config.json and cells.jsonl (when given),
+    // whole or not at all: staged in a PartialFolder and swapped in before the HTML is written.
     void writeHtml(const QString &path, const QString &cellsJsonl = {}) const;
+    // The same into a folder the caller staged (and may already have written cells.jsonl into).
+    void writeHtml(const QString &path, PartialFolder &files, const QString &cellsJsonl) const;
     QString html(const QString &filesFolderName) const;
     static QString filesFolder(const QString &htmlPath); // "<dir>/<base>_files"
 
