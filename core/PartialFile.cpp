@@ -42,14 +42,18 @@ void PartialFile::removeStalePartials(const QDir &folder, const QString &fileNam
     // ".<name>.<pid>.partial.*" of a process that no longer runs: a killed write of this target.
     const QString prefix = QStringLiteral(".%1.").arg(fileName);
     const QStringList names = folder.entryList({prefix + QStringLiteral("*.partial.*")}, QDir::Files | QDir::Hidden | QDir::System);
-    for (const QString &name : names) {
-        bool ok = false;
-        const qint64 pid = name.mid(prefix.size()).section(QLatin1Char('.'), 0, 0).toLongLong(&ok);
-        if (!ok || pid <= 0 || pid == QCoreApplication::applicationPid())
-            continue;
-        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    for (const QString &name : names)
+        if (isLeftByEndedProcess(name, prefix))
             QFile::remove(folder.filePath(name));
-    }
+}
+
+bool PartialFile::isLeftByEndedProcess(const QString &entry, const QString &prefix)
+{
+    bool ok = false;
+    const qint64 pid = entry.mid(prefix.size()).section(QLatin1Char('.'), 0, 0).toLongLong(&ok);
+    if (!ok || pid <= 0 || pid == QCoreApplication::applicationPid())
+        return false;
+    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 void PartialFile::commit(const QString &context)

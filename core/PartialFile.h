@@ -18,6 +18,9 @@ public:
     PartialFile &operator=(const PartialFile &) = delete;
 
     const QString &path() const { return m_path; }
+    // For a folder entry "<prefix><pid>.…" (a temporary of a write by process pid): true when
+    // that process no longer runs, so that the entry is a killed write's leftover.
+    static bool isLeftByEndedProcess(const QString &entry, const QString &prefix);
     // Renames the temporary file onto the target; throws PatrolError "<context>: <reason>".
     void commit(const QString &context);
 

@@ -1,13 +1,12 @@
 #include "PartialFolder.h"
 
+#include "PartialFile.h"
 #include "PatrolError.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
 
-#include <cerrno>
 #include <filesystem>
-#include <signal.h>
 
 namespace patrol {
 
@@ -57,14 +56,9 @@ void PartialFolder::removeStale(const QDir &parent, const QString &name) const
     const QString prefix = QStringLiteral(".%1.").arg(name);
     const QStringList entries = parent.entryList({prefix + QStringLiteral("*.partial"), prefix + QStringLiteral("*.old")},
                                                  QDir::Dirs | QDir::Hidden | QDir::NoDotAndDotDot);
-    for (const QString &entry : entries) {
-        bool ok = false;
-        const qint64 pid = entry.mid(prefix.size()).section(QLatin1Char('.'), 0, 0).toLongLong(&ok);
-        if (!ok || pid <= 0 || pid == QCoreApplication::applicationPid())
-            continue;
-        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    for (const QString &entry : entries)
+        if (PartialFile::isLeftByEndedProcess(entry, prefix))
             QDir(parent.filePath(entry)).removeRecursively();
-    }
 }
 
 void PartialFolder::commit()

@@ -236,6 +236,8 @@ private Q_SLOTS:
 
 private:
     bool writeReport(const QString &base, const ReportOptions &options);
+    // A report of the window's Mesa grid without the window: the greedy from the best start.
+    ReportRequest greedyRequest(const QString &zoneName, int agents) const;
 
     MainWindow *m_window = nullptr;
     QTemporaryDir m_dir;
@@ -293,6 +295,19 @@ bool TestStudioReport::writeReport(const QString &base, const ReportOptions &opt
         return false;
     }
     return written.first().at(0).toString() == base + QStringLiteral(".pdf") && written.first().at(1).toString() == base + QStringLiteral(".html");
+}
+
+ReportRequest TestStudioReport::greedyRequest(const QString &zoneName, int agents) const
+{
+    ReportRequest request;
+    request.projectName = QStringLiteral("Mesa");
+    request.zoneName = zoneName;
+    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+    request.result = m_window->session()->result();
+    request.scenario.agents = agents;
+    request.scenario.start = StartMode::Best;
+    return request;
 }
 
 void TestStudioReport::greedyReport()
@@ -559,15 +574,8 @@ void TestStudioReport::longShiftSpansPages()
 {
     // ReportBuilder + ReportWriter without the window: a 12-hour shift (T = 72) has 73 rows per
     // patrol, more than a page holds, so each route sheet takes two pages.
-    ReportRequest request;
-    request.projectName = QStringLiteral("Mesa");
-    request.zoneName = QStringLiteral("Long shift");
-    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
-    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+    ReportRequest request = greedyRequest(QStringLiteral("Long shift"), 2);
     request.grid.steps = 72;
-    request.result = m_window->session()->result();
-    request.scenario.agents = 2;
-    request.scenario.start = StartMode::Best;
     {
         // No table given: the episode's own greedy row.
         const ReportContent alone = ReportBuilder::build(request);
@@ -609,14 +617,7 @@ void TestStudioReport::failedHtmlKeepsThePreviousReport()
     // The HTML's folder is swapped in whole: a write that fails half-way (here the cells file to
     // copy is missing, after the maps are written) leaves the previous report and its folder as
     // they were, and no staging folder behind.
-    ReportRequest request;
-    request.projectName = QStringLiteral("Mesa");
-    request.zoneName = QStringLiteral("Zone 1");
-    request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
-    request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
-    request.result = m_window->session()->result();
-    request.scenario.agents = 2;
-    request.scenario.start = StartMode::Best;
+    ReportRequest request = greedyRequest(QStringLiteral("Zone 1"), 2);
     const ReportWriter writer(ReportBuilder::build(request), m_window->mapView()->renderer());
     request.scenario.agents = 3; // another report: another config.json
     const ReportWriter other(ReportBuilder::build(request), m_window->mapView()->renderer());
