@@ -203,7 +203,8 @@ void TestPlanCli::randomisedRunsAreAudited()
     const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--randomised"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"),
                              QStringLiteral("5"), QStringLiteral("--init"), QStringLiteral("best"), QStringLiteral("--episodes"), QStringLiteral("40"),
                              QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--target"), QStringLiteral("0.9"), QStringLiteral("--pool"),
-                             QStringLiteral("40"), QStringLiteral("--runs"), runs, QStringLiteral("--json"), json});
+                             QStringLiteral("40"), QStringLiteral("--runs"), runs, QStringLiteral("--json"), json, QStringLiteral("--trade-off"),
+                             QStringLiteral("0.9,1")});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY2(r.out.contains(QStringLiteral("| Randomised | Mix | best | 5 | ")), qPrintable(r.out));
     QVERIFY(r.out.contains(QStringLiteral("| Planner | Bound | best | 5 | ")));
@@ -228,6 +229,21 @@ void TestPlanCli::randomisedRunsAreAudited()
         meanW20 += poolW[d.toInt()].toArray()[3].toDouble() / 40.0;
     const double printed = plan.value(QStringLiteral("coverage")).toObject().value(QStringLiteral("W_raw")).toObject().value(QStringLiteral("20")).toDouble();
     QVERIFY2(std::abs(meanW20 - printed) < 1e-12, qPrintable(QStringLiteral("%1 vs %2").arg(meanW20).arg(printed)));
+
+    // The trade-off: the deterministic plan, then the mix at 0.9 (the run itself, re-mixed on the
+    // same pool: the same W and predictability) and at 1.0.
+    QVERIFY(r.out.contains(QStringLiteral("| Policy | Target | W3 | W5 | W10 | W20 | Positional predictability |")));
+    const QJsonArray tradeOff = plan.value(QStringLiteral("trade_off")).toArray();
+    QCOMPARE(tradeOff.size(), 3);
+    const QJsonObject fixed = tradeOff[0].toObject(), again = tradeOff[1].toObject(), full = tradeOff[2].toObject();
+    QCOMPARE(fixed.value(QStringLiteral("policy")).toString(), QStringLiteral("planner"));
+    QVERIFY(fixed.value(QStringLiteral("target")).isNull());
+    QCOMPARE(fixed.value(QStringLiteral("positional_predictability")).toDouble(), 1.0);
+    QCOMPARE(again.value(QStringLiteral("target")).toDouble(), 0.9);
+    QCOMPARE(again.value(QStringLiteral("positional_predictability")).toDouble(), plan.value(QStringLiteral("positional_predictability")).toDouble());
+    QCOMPARE(again.value(QStringLiteral("w")).toObject().value(QStringLiteral("20")).toDouble(), printed);
+    QCOMPARE(full.value(QStringLiteral("target")).toDouble(), 1.0);
+    QVERIFY(full.value(QStringLiteral("positional_predictability")).toDouble() <= 1.0);
 }
 
 void TestPlanCli::randomisedRejectsBadInput_data()
@@ -239,6 +255,7 @@ void TestPlanCli::randomisedRejectsBadInput_data()
     QTest::newRow("objective") << QStringList{"--agents", "2", "--init", "best", "--objective", "top"} << "--objective: expected predictability or entropy-rate";
     QTest::newRow("pool") << QStringList{"--agents", "2", "--init", "best", "--pool", "0"} << "--pool";
     QTest::newRow("unknown flag") << QStringList{"--agents", "2", "--init", "best", "--fast"} << "--fast: unknown option";
+    QTest::newRow("trade-off target") << QStringList{"--agents", "2", "--init", "best", "--trade-off", "0.9,2"} << "--trade-off: expected fractions 0..1, got \"2\"";
 }
 
 void TestPlanCli::randomisedRejectsBadInput()

@@ -22,6 +22,7 @@ private Q_SLOTS:
     void drawnPlansAreLegalAndMeetTheTarget_data();
     void drawnPlansAreLegalAndMeetTheTarget();
     void reproducibleBySeed();
+    void tradeOffOnTheSamePool();
 };
 
 namespace {
@@ -204,6 +205,37 @@ void TestRandomisedPlanner::reproducibleBySeed()
     QCOMPARE(c.draws, std::vector<int>(a.draws.begin(), a.draws.begin() + 10));
     for (int k = 0; k < 30; ++k)
         QCOMPARE(RandomisedPlanner::draw(r.seed, k, a.mixture.weights), a.draws[static_cast<size_t>(k)]);
+}
+
+void TestRandomisedPlanner::tradeOffOnTheSamePool()
+{
+    // The line of twoDisjointOptimalPlansAreMixedEvenly: the two optimal plans go to node 0 or to
+    // node 4. Top_20 = floor(5 · 20 / 100) = 1 node, node 0 (est 5, first in node order on the tie),
+    // so an episode's W20 is 1 when it went to node 0.
+    const CellTable cells = makeTable({{0, 0, true, 5}, {0, 1, true, 1}, {0, 2, true, 0}, {0, 3, true, 1}, {0, 4, true, 5}},
+                                      {{{0, 0}, {0, 1}}, {{0, 1}, {0, 2}}, {{0, 2}, {0, 3}}, {{0, 3}, {0, 4}}});
+    const PatrolGraph graph(cells, false);
+    QCOMPARE(topNodes(graph, 20), std::vector<int>{0});
+    const RandomisedPlanReport report = RandomisedPlanner::plan(graph, request(1, 2, {2}, {40}, 1.0, 2, 200));
+    const std::vector<TradeOffPoint> points = RandomisedPlanner::tradeOff(graph, report, {1.0});
+    QCOMPARE(points.size(), size_t(2));
+    // The deterministic plan: the same walk every shift.
+    QCOMPARE(points[0].policy, QStringLiteral("planner"));
+    QVERIFY(!points[0].target);
+    QCOMPARE(points[0].predictability, 1.0);
+    const std::vector<int> &plan = report.deterministic.front().plans.front().walks.front();
+    QCOMPARE(*points[0].w[3], plan.back() == 0 ? 1.0 : 0.0);
+    QVERIFY(!points[0].w[0]); // |Top_3| = 0: no W3
+    // Target 1.0 again on the same pool: the report's own draws. Counted here from the draws:
+    // W20 = the share of episodes whose plan ends on node 0, the predictability the share of the
+    // more frequent plan.
+    int toZero = 0;
+    for (int d : report.draws)
+        toZero += report.pool[static_cast<size_t>(d)].front().back() == 0 ? 1 : 0;
+    QCOMPARE(*points[1].target, 1.0);
+    QVERIFY(std::abs(*points[1].w[3] - toZero / 200.0) < 1e-12);
+    QVERIFY(std::abs(points[1].predictability - std::max(toZero, 200 - toZero) / 200.0) < 1e-12);
+    QVERIFY(std::abs(points[1].predictability - report.predictability) < 1e-12);
 }
 
 QTEST_GUILESS_MAIN(TestRandomisedPlanner)

@@ -56,7 +56,21 @@ QString PlanCommand::randomisedUsage()
         "  --convention post-step|with-starts   as for patrol plan (post-step)\n"
         "  --runs runs.json      the drawn episodes in the format of `patrol evaluate --runs`\n"
         "  --json plan.json      pool, weights, draws, W, positional predictability, entropy rate, timings\n"
-        "  --table md|csv|latex  layout of the printed rows (md)\n");
+        "  --table md|csv|latex  layout of the printed rows (md)\n"
+        "  --trade-off 0.8,0.9,0.95,1   also the coverage-predictability trade-off: the deterministic plan and the\n"
+        "                        mixed strategy at each target, on the same pool (a table, and \"trade_off\" in --json)\n");
+}
+
+QString PlanCommand::formatTradeOff(const std::vector<TradeOffPoint> &points)
+{
+    QString text = QStringLiteral("\n| Policy | Target | W3 | W5 | W10 | W20 | Positional predictability |\n|---|---:|---:|---:|---:|---:|---:|\n");
+    for (const TradeOffPoint &p : points) {
+        text += QStringLiteral("| %1 | %2 |").arg(p.policy, p.target ? QString::number(*p.target, 'f', 2) : QStringLiteral("n/a"));
+        for (const auto &w : p.w)
+            text += QStringLiteral(" %1 |").arg(w ? QString::number(*w, 'f', 3) : QStringLiteral("n/a"));
+        text += QStringLiteral(" %1 |\n").arg(p.predictability, 0, 'f', 3);
+    }
+    return text;
 }
 
 QString PlanCommand::formatRandomisedTable(const RandomisedPlanReport &report, const QString &format)
@@ -126,6 +140,7 @@ int PlanCommand::runRandomised(const QStringList &args)
         RandomisedPlanConfig &config = request.config;
         QString cellsPath, startsPath, jsonPath, runsPath, table = QStringLiteral("md");
         bool initGiven = false, agentsGiven = false;
+        std::vector<double> tradeOffTargets;
         for (int k = 0; k < args.size(); ++k) {
             const QString a = args[k];
             if (a == QLatin1String("--init"))
@@ -166,6 +181,8 @@ int PlanCommand::runRandomised(const QStringList &args)
                 runsPath = EvaluateCommand::takeValue(args, k);
             else if (a == QLatin1String("--table"))
                 table = EvaluateCommand::takeValue(args, k);
+            else if (a == QLatin1String("--trade-off"))
+                tradeOffTargets = parseFractionList(a, EvaluateCommand::takeValue(args, k));
             else
                 throw PatrolError(QStringLiteral("%1: unknown option (see patrol plan --randomised --help)").arg(a));
         }
@@ -204,8 +221,19 @@ int PlanCommand::runRandomised(const QStringList &args)
         if (drawn)
             std::fprintf(stderr, "\r%20s\r", "");
         out << formatRandomisedTable(report, table);
+        std::vector<TradeOffPoint> tradeOff;
+        if (!tradeOffTargets.empty()) {
+            tradeOff = RandomisedPlanner::tradeOff(graph, report, tradeOffTargets);
+            out << formatTradeOff(tradeOff);
+        }
         if (!jsonPath.isEmpty()) {
             QJsonObject o = report.toJson();
+            if (!tradeOff.empty()) {
+                QJsonArray points;
+                for (const TradeOffPoint &p : tradeOff)
+                    points.append(p.toJson());
+                o.insert(QStringLiteral("trade_off"), points);
+            }
             o.insert(QStringLiteral("cells"), cellsPath);
             o.insert(QStringLiteral("scenario"), request.scenario.toJson());
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);
@@ -221,6 +249,18 @@ int PlanCommand::runRandomised(const QStringList &args)
         err << "patrol plan: " << e.message() << "\n";
         return 1;
     }
+}
+
+std::vector<double> PlanCommand::parseFractionList(const QString &flag, const QString &text)
+{
+    std::vector<double> values;
+    for (const QString &part : text.split(QLatin1Char(','))) {
+        const double v = EvaluateCommand::toNumber(flag, part.trimmed());
+        if (!(v >= 0.0 && v <= 1.0))
+            throw PatrolError(QStringLiteral("%1: expected fractions 0..1, got \"%2\"").arg(flag, part));
+        values.push_back(v);
+    }
+    return values;
 }
 
 std::vector<int> PlanCommand::parsePsiList(const QString &text)

@@ -21,6 +21,8 @@ public:
     static QString usage();
     // "3" or "3,5,10,20": percentages 1..100, each once. Throws PatrolError naming --psi.
     static std::vector<int> parsePsiList(const QString &text);
+    // "0.8,0.9,1": fractions 0..1; PatrolError naming `flag` otherwise.
+    static std::vector<double> parseFractionList(const QString &flag, const QString &text);
     // The rows "Plan" (W of each ψ's plan) and "Bound" (its bound as a fraction) in the layout of
     // `patrol evaluate` (ComparisonTable), then one line per ψ with the counts, bound, gap and
     // whether the plan is optimal.
@@ -32,6 +34,7 @@ public:
     // The rows "Randomised" (W over the drawn episodes, §6.3 entropy), "Plan" and "Bound", then
     // the positional predictability of the mix beside the deterministic plan's, and the constraint.
     static QString formatRandomisedTable(const RandomisedPlanReport &report, const QString &format);
+    static QString formatTradeOff(const std::vector<TradeOffPoint> &points);
 };
 
 } // namespace patrol::cli

@@ -269,27 +269,58 @@ RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const Ran
     }
     report.poolSeconds = clock.elapsed() / 1000.0;
 
+    remix(graph, report, config.target);
+    if (feedback)
+        feedback->setProgress(100.0);
+    return report;
+}
+
+void RandomisedPlanner::remix(const PatrolGraph &graph, RandomisedPlanReport &report, double target)
+{
+    RandomisedPlanRequest &request = report.request;
+    request.config.target = target;
+    request.config.validate();
+    const RandomisedPlanConfig &config = request.config;
+    const RouteKind routes = PatrolPlanner::routeKind(config.convention);
+
     // The distribution.
-    clock.restart();
+    QElapsedTimer clock;
+    clock.start();
     std::vector<double> required;
     for (size_t j = 0; j < config.psi.size(); ++j)
-        required.push_back(topSizes[j] > 0 ? config.target * report.boundW[j] : 0.0);
+        required.push_back(CoverageMetrics::topSize(graph.zoneNodeCount(), config.psi[j]) > 0 ? config.target * report.boundW[j] : 0.0);
     report.mixture = PlanMixture::solve(report.pool, report.poolW, required, config.objective, report.starts, config.mixtureIterations);
     report.mixtureSeconds = clock.elapsed() / 1000.0;
 
     // The episodes: draw, then play.
+    report.draws.clear();
     std::vector<std::vector<std::vector<int>>> drawn;
     for (int k = 0; k < request.episodes; ++k) {
         report.draws.push_back(draw(request.seed, k, report.mixture.weights));
         drawn.push_back(report.pool[static_cast<size_t>(report.draws.back())]);
     }
     const std::vector<std::vector<int>> episodeStarts(drawn.size(), report.starts);
-    report.evaluation = PatrolPlanner::replayWalks(graph, scenario, routes, episodeStarts, drawn, QStringLiteral("randomised planner"), request.seed);
+    report.evaluation = PatrolPlanner::replayWalks(graph, request.scenario, routes, episodeStarts, drawn, QStringLiteral("randomised planner"), request.seed);
     report.predictability = AuditMetrics::positionalPredictability(report.evaluation.runs, routes, graph.nodeCount());
     report.entropyRate = AuditMetrics::entropyRate(report.evaluation.runs, routes, graph.nodeCount());
-    if (feedback)
-        feedback->setProgress(100.0);
-    return report;
+}
+
+std::vector<TradeOffPoint> RandomisedPlanner::tradeOff(const PatrolGraph &graph, const RandomisedPlanReport &report, const std::vector<double> &targets)
+{
+    const RandomisedPlanConfig &config = report.request.config;
+    const RouteKind routes = PatrolPlanner::routeKind(config.convention);
+    std::vector<TradeOffPoint> points;
+    const size_t largest = static_cast<size_t>(std::max_element(config.psi.begin(), config.psi.end()) - config.psi.begin());
+    points.push_back(TradeOffPoint::of(graph, report.deterministic[largest].evaluation.runs, report.request.scenario, routes, true,
+                                       QStringLiteral("planner")));
+    for (double target : targets) {
+        RandomisedPlanReport mixed = report;
+        remix(graph, mixed, target);
+        TradeOffPoint point = TradeOffPoint::of(graph, mixed.evaluation.runs, report.request.scenario, routes, false, QStringLiteral("randomised planner"));
+        point.target = target;
+        points.push_back(std::move(point));
+    }
+    return points;
 }
 
 } // namespace patrol

@@ -2,6 +2,7 @@
 
 #include "PatrolPlanner.h"
 #include "PlanMixture.h"
+#include "audit/TradeOffPoint.h"
 
 #include <QJsonObject>
 
@@ -77,6 +78,12 @@ class RandomisedPlanner
 {
 public:
     static RandomisedPlanReport plan(const PatrolGraph &graph, const RandomisedPlanRequest &request, Feedback *feedback = nullptr);
+    // The distribution and the episodes of `report` again for another coverage target, on the same
+    // pool: the points of a coverage–predictability trade-off cost one pool.
+    static void remix(const PatrolGraph &graph, RandomisedPlanReport &report, double target);
+    // The trade-off of coverage against positional predictability: the deterministic plan (of the
+    // largest ψ, every shift alike), then the mixed strategy at each target on `report`'s pool.
+    static std::vector<TradeOffPoint> tradeOff(const PatrolGraph &graph, const RandomisedPlanReport &report, const std::vector<double> &targets);
 
     // SplitMix64's output function (Steele, Lea & Flood 2014).
     static uint64_t splitMix64(uint64_t x);
