@@ -18,6 +18,7 @@
 #include "studio/AuditDock.h"
 #include "studio/LayersDock.h"
 #include "studio/MainWindow.h"
+#include "studio/StudioMain.h"
 #include "studio/StudioSession.h"
 #include "TestStudioFixtures.h"
 #include "TestPaths.h"
@@ -351,10 +352,8 @@ void TestStudioAudit::screenshots()
     QFETCH(QString, language);
     QFETCH(QSize, size);
     QTranslator translator;
-    if (language != QLatin1String("en")) {
-        QVERIFY(translator.load(QLocale(language), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")));
-        QCoreApplication::installTranslator(&translator);
-    }
+    if (language != QLatin1String("en"))
+        QVERIFY(installStudioTranslation(translator, language));
     QTemporaryDir dir;
     const QString path = patrol::studio::testing::writeProject(dir);
     const std::shared_ptr<const GridBuildResult> mesa = m_result;

@@ -8,13 +8,17 @@
 
 #include "MapView.h"
 #include "studio/MainWindow.h"
+#include "studio/StudioMain.h"
 
 #include <QApplication>
 #include <QDockWidget>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStandardPaths>
 #include <QTemporaryFile>
 #include <QTest>
+#include <QTranslator>
 
 #include <cstdlib>
 
@@ -40,6 +44,8 @@ private Q_SLOTS:
     void opensAtNinetyPercentOfTheScreen();
     void docksFitTheScreen_data();
     void docksFitTheScreen();
+    void dockContentsFitTheirDocks_data();
+    void dockContentsFitTheirDocks();
 };
 
 void TestStudioFirstStart::initTestCase()
@@ -105,6 +111,60 @@ void TestStudioFirstStart::docksFitTheScreen()
                             .arg(window.frameGeometry().x()).arg(window.frameGeometry().y())));
     QVERIFY2(window.mapView()->width() * 2 >= window.width(),
              qPrintable(QStringLiteral("map %1 of %2 px").arg(window.mapView()->width()).arg(window.width())));
+}
+
+void TestStudioFirstStart::dockContentsFitTheirDocks_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("English") << QStringLiteral("en");
+    QTest::newRow("Spanish") << QStringLiteral("es"); // the longer labels
+}
+
+void TestStudioFirstStart::dockContentsFitTheirDocks()
+{
+    // At the first start every dock's controls fit the dock's width: nothing is cut off at the
+    // right or needs a horizontal scroll bar (the vertical one is fine). With
+    // PATROL_SCREENSHOT_DIR set it saves screenshot-laptop-<dock>[-es].png there for the
+    // Training, Evaluation and Replay docks.
+    QFETCH(QString, language);
+    QTranslator translator;
+    if (language != QLatin1String("en"))
+        QVERIFY(installStudioTranslation(translator, language));
+    StudioOptions options;
+    options.builder = [](const GridRequest &request, Feedback *) { return fakeResult(request.parameters.cellSize); };
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    MainWindow window(options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QStringList tooWide;
+    for (QDockWidget *dock : window.findChildren<QDockWidget *>()) {
+        auto *scroll = qobject_cast<QScrollArea *>(dock->widget());
+        if (!scroll || !scroll->widget())
+            continue;
+        const bool hidden = dock->isHidden();
+        dock->show();
+        dock->raise();
+        QTest::qWait(20); // the layout's deferred relayout
+        const int needed = scroll->widget()->minimumSizeHint().width();
+        const int room = scroll->viewport()->width() - (scroll->verticalScrollBar()->isVisible() ? 0 : scroll->verticalScrollBar()->sizeHint().width());
+        if (needed > room)
+            tooWide << QStringLiteral("%1 needs %2 px, has %3").arg(dock->objectName()).arg(needed).arg(room);
+        dock->setHidden(hidden); // the teaching dock: measured, then closed again as at the start
+    }
+    QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide.join(QStringLiteral("; "))));
+    const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) {
+        const QString suffix = language == QLatin1String("en") ? QString() : QLatin1Char('-') + language;
+        for (const char *name : {"training", "evaluation", "replay"}) {
+            const QString objectName = QString::fromLatin1(name);
+            auto *dock = window.findChild<QDockWidget *>(objectName.at(0).toUpper() + objectName.mid(1) + QStringLiteral("Dock"));
+            QVERIFY(dock);
+            dock->raise();
+            QTest::qWait(200); // the queued replot of the plots
+            QVERIFY(window.grab().save(QStringLiteral("%1/screenshot-laptop-%2%3.png").arg(dir, objectName, suffix)));
+        }
+    }
 }
 
 // The screen must be configured before the application connects to the platform.

@@ -2,6 +2,7 @@
 #include "studio/MainWindow.h"
 #include "TestPaths.h"
 #include "studio/RunController.h"
+#include "studio/StudioMain.h"
 #include "studio/TrainingDock.h"
 
 #include <QAction>
@@ -104,8 +105,7 @@ void TestStudioLanguage::spanishIsEmbeddedAndUsed()
 {
     QStandardPaths::setTestModeEnabled(true);
     QTranslator translator;
-    QVERIFY(translator.load(QLocale(QStringLiteral("es")), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")));
-    QVERIFY(QCoreApplication::installTranslator(&translator));
+    QVERIFY(installStudioTranslation(translator, QStringLiteral("es"))); // the studio's own loading
     StudioOptions options;
     options.showDialogs = false;
     options.restoreWindowState = false;
@@ -133,8 +133,7 @@ void TestStudioLanguage::spanishPluralsAndAbbreviations()
     QFETCH(int, threads);
     QFETCH(QString, shown);
     QTranslator translator;
-    QVERIFY(translator.load(QLocale(QStringLiteral("es")), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")));
-    QVERIFY(QCoreApplication::installTranslator(&translator));
+    QVERIFY(installStudioTranslation(translator, QStringLiteral("es"))); // the studio's own loading
     {
         RunController runs;
         TrainingDock dock(&runs);

@@ -9,3 +9,5 @@ add_test(NAME TestMapViewHiDpi COMMAND TestMapView)
 set_tests_properties(TestMapViewHiDpi PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")
 # The route replay overlay, on a plain image and an SVG generator.
 patrol_add_test(TestReplayOverlay LIBS patrol_widgets Qt6::Svg)
+# The flow layout of the docks' rows of buttons.
+patrol_add_test(TestFlowLayout LIBS patrol_widgets)

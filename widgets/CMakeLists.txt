@@ -14,6 +14,7 @@ target_link_libraries(patrol_render PUBLIC patrol_options patrol_core Qt6::Gui)
 
 # patrol_widgets: the map view and its tools.
 add_library(patrol_widgets SHARED
+  FlowLayout.cpp FlowLayout.h
   MapTool.cpp MapTool.h
   MapView.cpp MapView.h
   PanZoomTool.cpp PanZoomTool.h

@@ -2,6 +2,7 @@
 
 #include "ComparisonTableModel.h"
 #include "Feedback.h"
+#include "FlowLayout.h"
 #include "PatrolError.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
@@ -53,6 +54,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     auto *body = new QWidget(this);
     auto *layout = new QVBoxLayout(body);
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // long labels (Spanish) must not widen the dock
     m_episodes = new QSpinBox(body);
     m_episodes->setObjectName(QStringLiteral("evaluationEpisodes"));
     m_episodes->setRange(1, 100000);
@@ -114,9 +116,11 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_progress->setValue(0);
     actions->addWidget(m_evaluate);
     actions->addWidget(m_cancel);
-    actions->addWidget(m_progress, 1);
+    actions->addStretch();
     actions->addWidget(m_clear);
     layout->addLayout(actions);
+    layout->addWidget(m_progress); // a row of its own: a progress bar's minimum is its full width
+
     m_status = new QLabel(body);
     m_status->setWordWrap(true);
     layout->addWidget(m_status);
@@ -154,7 +158,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     splitter->setSizes({120, 120, 240});
     layout->addWidget(splitter, 1);
 
-    auto *exports = new QHBoxLayout;
+    auto *exports = new FlowLayout;
     exports->addWidget(new QLabel(tr("Export:"), body));
     const std::pair<ComparisonTable::Format, QString> formats[] = {
         {ComparisonTable::Format::Csv, tr("CSV…")},
@@ -167,7 +171,6 @@ EvaluationDock::EvaluationDock(QWidget *parent)
         m_exportButtons << button;
         exports->addWidget(button);
     }
-    exports->addStretch();
     layout->addLayout(exports);
     setWidget(body);
 

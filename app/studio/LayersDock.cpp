@@ -47,6 +47,7 @@ LayersDock::LayersDock(QWidget *parent)
     }
     layout->addWidget(m_list);
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // long labels (Spanish) must not widen the dock
     m_opacity = new QSlider(Qt::Horizontal, content);
     m_opacity->setRange(0, 100);
     m_opacity->setToolTip(tr("Opacity of the selected layer"));

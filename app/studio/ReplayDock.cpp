@@ -3,6 +3,7 @@
 #include "PatrolPalette.h"
 
 #include "Feedback.h"
+#include "FlowLayout.h"
 #include "MapView.h"
 #include "ObservationBoxWidget.h"
 #include "PatrolError.h"
@@ -117,21 +118,23 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_seed->setRange(0, 1000000000);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("Seed S of the evaluation (as patrol evaluate --seed)"));
+    // Seed and episode on rows of their own: beside each other and the start they made the box
+    // wider than a laptop's dock.
     grid->addWidget(label(tr("S&eed:"), m_seed), 2, 0);
-    grid->addWidget(m_seed, 2, 1);
+    grid->addWidget(m_seed, 2, 1, 1, 3);
     m_episode = new QSpinBox(sourceBox);
     m_episode->setRange(0, 99999);
     m_episode->setToolTip(tr("Episode k of that evaluation (episode k draws from seed S + k)"));
-    grid->addWidget(label(tr("E&pisode:"), m_episode), 2, 2);
-    grid->addWidget(m_episode, 2, 3);
+    grid->addWidget(label(tr("E&pisode:"), m_episode), 3, 0);
+    grid->addWidget(m_episode, 3, 1, 1, 3);
     m_best = new QCheckBox(tr("Best evaluation (best.pt)"), sourceBox);
     m_best->setObjectName(QStringLiteral("replayBestCheckpoint"));
     m_best->setToolTip(tr("Replay the run's checkpoint of its best periodic evaluation during training "
                           "instead of its latest checkpoint"));
-    grid->addWidget(m_best, 3, 1, 1, 3);
+    grid->addWidget(m_best, 4, 1, 1, 3);
     m_show = new QPushButton(tr("Sho&w episode"), sourceBox);
     m_show->setObjectName(QStringLiteral("replayShow"));
-    grid->addWidget(m_show, 4, 0, 1, 4);
+    grid->addWidget(m_show, 5, 0, 1, 4);
     grid->setColumnStretch(1, 1);
     grid->setColumnStretch(3, 1);
     layout->addWidget(sourceBox);
@@ -187,14 +190,18 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_shiftDate->setCalendarPopup(true);
     m_shiftDate->setToolTip(tr("Date of the shift, for the times in the exported routes (local time of this computer)"));
     m_shiftStart->setObjectName(QStringLiteral("replayShiftStart"));
-    clockRow->addWidget(m_clock, 1);
+    // The clock on a line of its own, the shift's start under it: side by side they were wider
+    // than the dock.
+    m_clock->setWordWrap(true);
+    layout->addWidget(m_clock);
     clockRow->addWidget(new QLabel(tr("shift starts"), body));
     clockRow->addWidget(m_shiftDate);
     clockRow->addWidget(m_shiftStart);
+    clockRow->addStretch();
     layout->addLayout(clockRow);
 
     // Map options and the Top_ψ counter.
-    auto *options = new QHBoxLayout;
+    auto *options = new FlowLayout;
     m_psi = new QComboBox(body);
     m_psi->setObjectName(QStringLiteral("replayPsi"));
     for (int psi : {3, 5, 10, 20})
@@ -209,9 +216,11 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_trail->setSuffix(tr(" steps"));
     m_trail->setToolTip(tr("Length of the fading trails"));
     options->addWidget(m_psi);
-    options->addWidget(m_top, 1);
-    options->addWidget(new QLabel(tr("Trail:"), body));
-    options->addWidget(m_trail);
+    options->addWidget(m_top);
+    auto *trailRow = new QHBoxLayout;
+    trailRow->addWidget(new QLabel(tr("Trail:"), body));
+    trailRow->addWidget(m_trail);
+    options->addLayout(trailRow);
     layout->addLayout(options);
 
     // Patrols and the selected patrol's panel.
@@ -227,7 +236,7 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_box->setMinimumHeight(200);
     m_box->setMaximumHeight(250);
     layout->addWidget(m_box, 1);
-    auto *side = new QHBoxLayout;
+    auto *side = new FlowLayout; // the reward box goes under the mask where the dock is narrow
     auto *maskBox = new QGroupBox(tr("Action mask"), body);
     auto *maskGrid = new QGridLayout(maskBox);
     maskGrid->setSpacing(2);
@@ -261,11 +270,11 @@ ReplayDock::ReplayDock(QWidget *parent)
         rewardForm->addRow(name, value);
         m_rewards[static_cast<size_t>(k)] = value;
     }
-    side->addWidget(rewardBox, 1);
+    side->addWidget(rewardBox);
     layout->addLayout(side);
 
     // Exports.
-    auto *exports = new QHBoxLayout;
+    auto *exports = new FlowLayout;
     exports->addWidget(new QLabel(tr("Export:"), body));
     const std::pair<QString, void (ReplayDock::*)()> buttons[] = {
         {tr("Frame…"), &ReplayDock::exportFrameDialog},
@@ -281,7 +290,6 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_exportButtons[0]->setToolTip(tr("The current frame as PNG or SVG"));
     m_exportButtons[1]->setToolTip(tr("The whole episode as PNG frames (frame_000.png …) in a folder"));
     m_exportButtons[2]->setToolTip(tr("The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times"));
-    exports->addStretch();
     layout->addLayout(exports);
     m_status = new QLabel(body);
     m_status->setWordWrap(true);

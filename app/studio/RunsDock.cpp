@@ -1,5 +1,5 @@
 #include "RunsDock.h"
-
+#include "FlowLayout.h"
 #include "RunController.h"
 #include "RunListModel.h"
 #include "TrainingTask.h"
@@ -35,7 +35,7 @@ RunsDock::RunsDock(RunController *training, QWidget *parent)
     m_view->horizontalHeader()->setStretchLastSection(true);
     m_view->setAlternatingRowColors(true);
     layout->addWidget(m_view, 1);
-    auto *buttons = new QHBoxLayout;
+    auto *buttons = new FlowLayout; // four buttons are wider than a laptop's dock: they wrap
     m_reopen = new QPushButton(tr("Re&open"), content);
     m_reopen->setToolTip(tr("Show the run's curves and settings in the Training panel"));
     m_resume = new QPushButton(tr("Res&ume"), content);
@@ -46,7 +46,6 @@ RunsDock::RunsDock(RunController *training, QWidget *parent)
     m_delete->setToolTip(tr("Delete the run's folder and remove it from the project"));
     for (QPushButton *b : {m_reopen, m_resume, m_duplicate, m_delete})
         buttons->addWidget(b);
-    buttons->addStretch();
     layout->addLayout(buttons);
     m_hint = new QLabel(content);
     m_hint->setWordWrap(true);

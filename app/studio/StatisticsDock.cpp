@@ -19,7 +19,12 @@ StatisticsDock::StatisticsDock(QWidget *parent)
     m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     m_table->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    m_table->setMinimumWidth(m_table->fontMetrics().horizontalAdvance(QStringLiteral("Dropped: outside the kept cells  EPSG:32612  ")) + 40);
+    // Narrower than its longest quantity: in a narrow dock the names wrap onto a second line
+    // (the rows follow their contents) rather than the dock scrolling sideways. The values keep
+    // their width.
+    m_table->setMinimumWidth(2 * m_table->fontMetrics().horizontalAdvance(QStringLiteral("EPSG:32612  ")) + 40);
+    m_table->setWordWrap(true);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);

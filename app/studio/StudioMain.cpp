@@ -18,6 +18,13 @@ QString defaultProjectPath()
     return DataPaths::sampleProjectPath();
 }
 
+bool installStudioTranslation(QTranslator &translator, const QString &languageCode)
+{
+    return translator.load(languageCode.isEmpty() ? QLocale() : QLocale(languageCode), QStringLiteral("patrolstudio"), QStringLiteral("_"),
+                           QStringLiteral(":/i18n"))
+        && QCoreApplication::installTranslator(&translator);
+}
+
 int runStudio(int argc, char **argv)
 {
     QApplication app(argc, argv);
@@ -51,8 +58,7 @@ int runStudio(int argc, char **argv)
     if (code.isEmpty())
         code = QSettings().value(QStringLiteral("language")).toString();
     QTranslator translator;
-    if (translator.load(code.isEmpty() ? QLocale() : QLocale(code), QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&translator);
+    installStudioTranslation(translator, code);
 
     StudioOptions options;
     options.projectPath = parser.isSet(empty) ? QString() : parser.positionalArguments().value(0, defaultProjectPath());

@@ -23,8 +23,13 @@ TeachingDock::TeachingDock(TeachingLesson::Studio studio, QWidget *parent)
     auto *body = new QWidget(this);
     auto *layout = new QVBoxLayout(body);
     auto *form = new QFormLayout;
+    // The choice under its label, the whole width of the narrow left dock, and sized to a short
+    // name rather than the longest item (its list shows them whole).
+    form->setRowWrapPolicy(QFormLayout::WrapAllRows);
     m_source = new QComboBox(body);
     m_source->setObjectName(QStringLiteral("teachingSource"));
+    m_source->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_source->setMinimumContentsLength(14);
     m_source->addItem(tr("Mesa sample (Arizona, USA)"), int(TeachingLesson::Source::MesaSample));
     m_source->addItem(tr("Synthetic city (no data files)"), int(TeachingLesson::Source::SyntheticCity));
     if (!TeachingLesson::mesaAvailable())

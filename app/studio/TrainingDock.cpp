@@ -1,5 +1,6 @@
 #include "TrainingDock.h"
 
+#include "FlowLayout.h"
 #include "QCustomPlotSupport.h"
 #include "RunController.h"
 #include "TrainingCurves.h"
@@ -30,6 +31,25 @@ namespace patrol::studio {
 
 namespace {
 
+// Up to four legend entries a row, as many as the plot's width holds.
+void fitLegendColumns(QCustomPlot *plot)
+{
+    QCPLegend *legend = plot->legend;
+    int widest = 0;
+    for (int i = 0; i < legend->elementCount(); ++i) // the grid's cells, empty ones too
+        if (QCPLayoutElement *entry = legend->elementAt(i))
+            widest = std::max(widest, entry->minimumOuterSizeHint().width());
+    if (widest == 0)
+        return;
+    const QMargins margins = legend->margins();
+    const int room = plot->width() - margins.left() - margins.right();
+    const int columns = std::clamp((room + legend->columnSpacing()) / (widest + legend->columnSpacing()), 1, 4);
+    if (columns == legend->wrap())
+        return;
+    legend->setWrap(columns);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+}
+
 QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
 {
     auto *plot = new QCustomPlot(parent);
@@ -45,6 +65,10 @@ QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
     plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     plot->legend->setBorderPen(Qt::NoPen);
     plot->setMinimumHeight(180);
+    // In a narrow dock the legend wraps to fewer entries a row instead of setting the plot's
+    // (and so the dock's) minimum width: the plot's own minimum is then that of its axes.
+    plot->setMinimumWidth(160);
+    QObject::connect(plot, &QCustomPlot::beforeReplot, plot, [plot] { fitLegendColumns(plot); });
     return plot;
 }
 
@@ -69,6 +93,7 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     auto *content = new QWidget(this);
     auto *layout = new QVBoxLayout(content);
     auto *form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // long labels (Spanish) must not widen the dock
     m_algorithm = new QComboBox(content);
     m_algorithm->addItem(QStringLiteral("VDPPO"), int(LearnAlgorithm::Vdppo));
     m_algorithm->addItem(QStringLiteral("IPPO"), int(LearnAlgorithm::Ippo));
@@ -78,7 +103,8 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     m_preset->addItem(tr("lean (for this CPU)"), QStringLiteral("lean"));
     m_preset->addItem(tr("paper (§7, slow on a CPU)"), QStringLiteral("paper"));
     form->addRow(tr("&Preset:"), m_preset);
-    auto *nl = new QHBoxLayout;
+    // The rows of several values flow onto more lines where the dock is narrow.
+    auto *nl = new FlowLayout;
     m_agents = new QSpinBox(content);
     m_agents->setRange(1, 30);
     m_agents->setValue(5);
@@ -95,7 +121,7 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     m_start->addItem(tr("random"), int(StartMode::Random));
     form->addRow(tr("S&tart:"), m_start);
     const ScenarioConfig defaults;
-    auto *rewards = new QHBoxLayout;
+    auto *rewards = new FlowLayout;
     m_nu = new QDoubleSpinBox(content);
     m_nu->setRange(-1000, 0);
     m_nu->setValue(defaults.nu);
@@ -111,7 +137,7 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     for (QDoubleSpinBox *b : {m_nu, m_eta, m_alpha})
         rewards->addWidget(b);
     form->addRow(tr("Reward:"), rewards);
-    auto *run = new QHBoxLayout;
+    auto *run = new FlowLayout;
     m_seed = new QSpinBox(content);
     m_seed->setRange(0, 1000000000);
     m_seed->setValue(1);
@@ -133,12 +159,11 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     form->addRow(tr("Seed, budget, threads:"), run);
     layout->addLayout(form);
 
-    auto *buttons = new QHBoxLayout;
+    auto *buttons = new FlowLayout;
     m_startButton = new QPushButton(tr("&Start"), content);
     m_pauseButton = new QPushButton(tr("&Pause"), content);
     m_cancelButton = new QPushButton(tr("&Cancel"), content);
-    auto *exportButton = new QPushButton(tr("Save &Plot…"), content);
-    for (QPushButton *b : {m_startButton, m_pauseButton, m_cancelButton, exportButton})
+    for (QPushButton *b : {m_startButton, m_pauseButton, m_cancelButton})
         buttons->addWidget(b);
     layout->addLayout(buttons);
     m_progress = new QProgressBar(content);
@@ -156,6 +181,12 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     m_tabs->addTab(m_lossPlot, tr("Losses"));
     m_tabs->addTab(m_coveragePlot, tr("Coverage"));
     layout->addWidget(m_tabs, 1);
+    // Saving belongs to the plot: under it, as the export row of the Evaluation dock.
+    auto *plotButtons = new QHBoxLayout;
+    auto *exportButton = new QPushButton(tr("Save &Plot…"), content);
+    plotButtons->addStretch();
+    plotButtons->addWidget(exportButton);
+    layout->addLayout(plotButtons);
     setWidget(content);
 
     // Reward: the min-max band (graph 1 filled down to graph 2), then the mean.
