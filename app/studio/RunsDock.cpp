@@ -1,4 +1,5 @@
 #include "RunsDock.h"
+
 #include "FlowLayout.h"
 #include "RunController.h"
 #include "RunListModel.h"
