@@ -31,6 +31,9 @@ namespace patrol::studio {
 
 namespace {
 
+constexpr int kPlotMinimumHeight = 180;
+constexpr int kAxesMinimumHeight = 190; // the axes, their labels and a readable plot area
+
 // Up to four legend entries a row, as many as the plot's width holds.
 void fitLegendColumns(QCustomPlot *plot)
 {
@@ -48,6 +51,8 @@ void fitLegendColumns(QCustomPlot *plot)
         return;
     legend->setWrap(columns);
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    // More legend rows take from the axes: the plot grows by them instead.
+    plot->setMinimumHeight(std::max(kPlotMinimumHeight, kAxesMinimumHeight + legend->minimumOuterSizeHint().height()));
 }
 
 QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
@@ -64,7 +69,7 @@ QCustomPlot *newPlot(QWidget *parent, const QString &yLabel)
     plot->legend->setWrap(4);
     plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     plot->legend->setBorderPen(Qt::NoPen);
-    plot->setMinimumHeight(180);
+    plot->setMinimumHeight(kPlotMinimumHeight);
     // In a narrow dock the legend wraps to fewer entries a row instead of setting the plot's
     // (and so the dock's) minimum width: the plot's own minimum is then that of its axes.
     plot->setMinimumWidth(160);
