@@ -6,6 +6,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     const QString path = patrol::fuzz::writeInput(data, size, "project.patrolproj");
-    patrol::fuzz::expectOnlyPatrolErrors([&] { patrol::StudioProject::load(path); });
+    patrol::fuzz::expectOnlyPatrolErrors([&] { patrol::studio::StudioProject::load(path); });
     return 0;
 }

@@ -15,6 +15,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QTabBar>
 #include <QStandardPaths>
 #include <QTemporaryFile>
 #include <QTest>
@@ -153,6 +154,19 @@ void TestStudioFirstStart::dockContentsFitTheirDocks()
         dock->setHidden(hidden); // the teaching dock: measured, then closed again as at the start
     }
     QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide.join(QStringLiteral("; "))));
+    // The docks' tab titles are whole (the tab bar scrolls): "Entrenamiento" and "Evaluación"
+    // elided to "E…" could not be told apart.
+    QStringList elided;
+    int tabs = 0;
+    for (QTabBar *bar : window.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        for (int i = 0; i < bar->count(); ++i, ++tabs) {
+            const QString text = bar->tabText(i);
+            if (bar->tabRect(i).width() < bar->fontMetrics().horizontalAdvance(text))
+                elided << QStringLiteral("%1 (%2 px for %3)").arg(text).arg(bar->tabRect(i).width()).arg(bar->fontMetrics().horizontalAdvance(text));
+        }
+    }
+    QVERIFY(tabs >= 7); // Statistics, Training, Evaluation, Audit, Patrol count, Replay, Runs at least
+    QVERIFY2(elided.isEmpty(), qPrintable(elided.join(QStringLiteral("; "))));
     const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
     if (!dir.isEmpty()) {
         const QString suffix = language == QLatin1String("en") ? QString() : QLatin1Char('-') + language;

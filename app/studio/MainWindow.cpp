@@ -44,6 +44,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+#include <QTabBar>
 #include <QTimer>
 #include <QUndoView>
 
@@ -158,9 +159,18 @@ void MainWindow::fitToScreen(bool restored)
         resize(std::min(width(), available.width()), std::min(height(), available.height()));
 }
 
+void MainWindow::keepDockTabTitlesWhole()
+{
+    for (QTabBar *bar : findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
+        bar->setElideMode(Qt::ElideNone);
+        bar->setUsesScrollButtons(true);
+    }
+}
+
 void MainWindow::showEvent(QShowEvent *event)
 {
     QMainWindow::showEvent(event);
+    keepDockTabTitlesWhole();
     if (!std::exchange(m_firstStart, false))
         return;
     // The docks' preferred widths (the Training dock's 505 px) would leave the map a strip: at
@@ -198,6 +208,8 @@ void MainWindow::createDocks()
     tabifyDockWidget(m_audit, m_study);
     tabifyDockWidget(m_study, m_replayDock);
     tabifyDockWidget(m_study, m_runs);
+    for (QDockWidget *dock : findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
+        connect(dock, &QDockWidget::dockLocationChanged, this, [this] { QTimer::singleShot(0, this, &MainWindow::keepDockTabTitlesWhole); });
     m_statistics->raise();
     m_layers->setMapStyle(m_map->mapStyle());
     m_scenario->zoneBox()->setModel(m_session->zoneModel());

@@ -115,6 +115,9 @@ protected:
 private:
     // No saved geometry: 90 % of the available screen, centred; a saved one is kept on the screen.
     void fitToScreen(bool restored);
+    // The docks' tab bars scroll instead of eliding: seven titles elided on a laptop ("E…",
+    // "E…") cannot be told apart. A tab bar the layout creates later (a dock moved) gets the same.
+    void keepDockTabTitlesWhole();
     void createDocks();
     void connectSession();
     void connectDocks();
