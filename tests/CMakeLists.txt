@@ -29,6 +29,18 @@ target_compile_options(patrol_test_core_pch PRIVATE ${PATROL_TEST_OPTIONS})
 target_precompile_headers(patrol_test_core_pch PRIVATE <QtTest/QtTest>)
 patrol_ccache_pch(patrol_test_core_pch)
 
+# A sanitiser build runs the suite several times slower: the tests' own time limits scale with it.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(PATROL_TEST_TIMEOUT_SCALE 4)
+else()
+  set(PATROL_TEST_TIMEOUT_SCALE 1)
+endif()
+# patrol_test_timeout(SECONDS TEST...): the time limit of a release build, scaled as above.
+function(patrol_test_timeout seconds)
+  math(EXPR scaled "${seconds} * ${PATROL_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(${ARGN} PROPERTIES TIMEOUT ${scaled})
+endfunction()
+
 function(patrol_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)

@@ -355,6 +355,10 @@ void TestLearnPolicy::configRejectsBadValues()
     expectError(QJsonObject{{QStringLiteral("algorithm"), QStringLiteral("dqn")}}, QStringLiteral("algorithm"));
     expectError(QJsonObject{{QStringLiteral("encoder_layers"), QJsonArray{64, -1}}}, QStringLiteral("encoder_layers"));
     expectError(QJsonObject{{QStringLiteral("value_clip_centre"), QStringLiteral("middle")}}, QStringLiteral("value_clip_centre"));
+    // Found by FuzzConfigJson: a budget beyond long long's range was converted before its check
+    // (undefined behaviour); it is refused with the range, as 10¹⁵ + 1 is.
+    expectError(QJsonObject{{QStringLiteral("total_env_steps"), 6.6666666666666666e26}}, QStringLiteral("total_env_steps"));
+    expectError(QJsonObject{{QStringLiteral("total_env_steps"), 1e15 + 1}}, QStringLiteral("an integer from 1 to 1000000000000000"));
     try {
         patrol::LearnConfig::fromPreset(QStringLiteral("huge"));
         QFAIL("no error");

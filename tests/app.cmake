@@ -21,7 +21,7 @@ patrol_add_test(TestStudioAudit LIBS patrol_app)
 add_dependencies(TestStudioEvaluation patrol) # the table equals `patrol evaluate --json`
 patrol_add_test(TestStudioTeaching LIBS patrol_app)
 patrol_add_test(TestStudioRuns LIBS patrol_app)
-set_tests_properties(TestStudioRuns PROPERTIES TIMEOUT 300)
+patrol_test_timeout(300 TestStudioRuns)
 patrol_add_test(TestStudioPlanner LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioReport LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestStudioReport patrol) # cliReportMatchesStudio runs `patrol report`
@@ -38,7 +38,8 @@ add_dependencies(TestStudioHelp patrol_stage_guide) # reads the README staged in
 patrol_add_test(TestInstall LIBS Qt6::Gui)
 target_compile_definitions(TestInstall PRIVATE PATROL_CMAKE_COMMAND="${CMAKE_COMMAND}" PATROL_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}")
 add_dependencies(TestInstall patrol patrol-studio patrol_stage_sample patrol_stage_guide)
-set_tests_properties(TestInstall PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+set_tests_properties(TestInstall PROPERTIES RUN_SERIAL TRUE)
+patrol_test_timeout(300 TestInstall)
 # One policy choice, the same episodes in the CLI, in process and in every dock.
 patrol_add_test(TestPolicyChoice LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestPolicyChoice patrol)

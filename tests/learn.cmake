@@ -6,6 +6,6 @@ patrol_add_test(TestUpdateCost LIBS patrol_core)
 patrol_add_test(TestLearnPolicy LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestCheckpoint LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestTrainer LIBS patrol_core)
-set_tests_properties(TestTrainer TestCheckpoint PROPERTIES TIMEOUT 300)
+patrol_test_timeout(300 TestTrainer TestCheckpoint)
 patrol_add_test(TestTrainCli LIBS patrol_core)
 add_dependencies(TestTrainCli patrol) # runs `patrol train` and `patrol evaluate --best`

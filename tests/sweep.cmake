@@ -1,7 +1,7 @@
 # Sweeps (core/sweep, patrol sweep): the folder model in process, then a real Slurm cluster.
 patrol_add_test(TestSweepSpec LIBS patrol_core)
 patrol_add_test(TestSweepRun LIBS patrol_core)
-set_tests_properties(TestSweepRun PROPERTIES TIMEOUT 300)
+patrol_test_timeout(300 TestSweepRun)
 patrol_add_test(TestSlurmSweep LIBS Qt6::Core)
 add_dependencies(TestSlurmSweep patrol)
 # It starts slurmctld, slurmd and munged and trains on both cores; on a loaded machine one of its

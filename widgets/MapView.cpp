@@ -40,6 +40,9 @@ MapView::MapView(QWidget *parent)
 MapView::~MapView()
 {
     m_tool = nullptr;
+    // The tools are children, and their destructors ask the view whether they are its tool: they
+    // go now, while this is still a MapView, not from ~QWidget, when it no longer is.
+    qDeleteAll(findChildren<MapTool *>(Qt::FindDirectChildrenOnly));
     m_job.waitForFinished(); // the job only holds its own snapshot, but must not outlive the view's thread pool use
 }
 

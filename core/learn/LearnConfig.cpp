@@ -283,8 +283,9 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readDouble(o, QStringLiteral("kl_early_stop"), c.klEarlyStop);
     if (o.contains(QStringLiteral("total_env_steps"))) {
         const double v = o.value(QStringLiteral("total_env_steps")).toDouble(-1);
-        if (v < 1 || v != std::floor(v))
-            badKey(QStringLiteral("total_env_steps"), QStringLiteral("a positive integer"));
+        // Checked before the conversion: a double beyond long long's range has no integer value.
+        if (!(v >= 1 && v <= static_cast<double>(kMaxEnvSteps)) || v != std::floor(v))
+            badKey(QStringLiteral("total_env_steps"), QStringLiteral("an integer from 1 to %1").arg(kMaxEnvSteps));
         c.totalEnvSteps = static_cast<long long>(v);
     }
     readInt(o, QStringLiteral("checkpoint_every"), c.checkpointEvery, 1);
