@@ -27,6 +27,7 @@
 #include "TrainingTask.h"
 #include "VertexEditTool.h"
 #include "ZoneDrawTool.h"
+#include "WindowPlacement.h"
 #include "ZoneEditor.h"
 #include "ZoneListModel.h"
 #include "ZoneSelectTool.h"
@@ -39,12 +40,8 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QPainter>
-#include <QScreen>
-#include <QScrollArea>
-#include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
-#include <QTabBar>
 #include <QTimer>
 #include <QUndoView>
 
@@ -90,27 +87,10 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
     setStatusBar(m_status);
     connectDocks();
 
-    // Dock contents scroll rather than set the window's minimum size: the tallest column of docks
-    // then fits a 1366 x 768 screen, and showing a dock (teaching mode) never grows the window
-    // past the screen. The Replay dock scrolls its own panel already.
-    for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_layers, m_scenario, m_statistics, m_training, m_evaluation,
-                                                                   m_audit, m_study, m_runs, m_teaching}) {
-        QWidget *content = dock->widget();
-        auto *scroll = new QScrollArea(dock);
-        scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
-        scroll->setFrameShape(QFrame::NoFrame);
-        scroll->setWidgetResizable(true);
-        dock->setWidget(scroll);
-        scroll->setWidget(content);
-    }
-
-    bool restored = false;
-    if (m_options.restoreWindowState) {
-        QSettings settings;
-        restored = restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
-        restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
-    }
-    fitToScreen(restored);
+    // The Replay dock scrolls its own panel already.
+    m_placement = new WindowPlacement(this);
+    m_placement->scrollContents({m_layers, m_scenario, m_statistics, m_training, m_evaluation, m_audit, m_study, m_runs, m_teaching});
+    m_placement->restoreOrFit(m_options.restoreWindowState);
     if (m_options.teaching) { // asked for on the command line: shown whatever the saved state says
         m_teaching->show();
         m_teaching->raise();
@@ -140,42 +120,10 @@ MainWindow::MainWindow(StudioOptions options, QWidget *parent)
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::fitToScreen(bool restored)
-{
-    // The minimum size the window is held to is the layout's, from before the docks scrolled.
-    layout()->invalidate();
-    layout()->activate();
-    const QRect available = screen()->availableGeometry();
-    if (!restored) {
-        // A laptop's 1366 x 768 or a projector's 1280 x 720 leave little room around the map:
-        // most of the screen, not the docks' preferred sizes (910 x 637 with a 120 px map).
-        m_firstStart = true;
-        resize(qRound(available.width() * 0.9), qRound(available.height() * 0.9));
-        move(available.center() - QPoint(width() / 2, height() / 2));
-        return;
-    }
-    // Saved on a larger screen: shrunk to this one.
-    if (width() > available.width() || height() > available.height())
-        resize(std::min(width(), available.width()), std::min(height(), available.height()));
-}
-
-void MainWindow::keepDockTabTitlesWhole()
-{
-    for (QTabBar *bar : findChildren<QTabBar *>(Qt::FindDirectChildrenOnly)) {
-        bar->setElideMode(Qt::ElideNone);
-        bar->setUsesScrollButtons(true);
-    }
-}
-
 void MainWindow::showEvent(QShowEvent *event)
 {
     QMainWindow::showEvent(event);
-    keepDockTabTitlesWhole();
-    if (!std::exchange(m_firstStart, false))
-        return;
-    // The docks' preferred widths (the Training dock's 505 px) would leave the map a strip: at
-    // the first start the map gets over half the width, the docks a fifth and a quarter of it.
-    resizeDocks({m_layers, m_statistics}, {width() / 5, width() * 7 / 25}, Qt::Horizontal);
+    m_placement->shown(m_layers, m_statistics);
 }
 
 void MainWindow::createDocks()
@@ -208,8 +156,6 @@ void MainWindow::createDocks()
     tabifyDockWidget(m_audit, m_study);
     tabifyDockWidget(m_study, m_replayDock);
     tabifyDockWidget(m_study, m_runs);
-    for (QDockWidget *dock : findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
-        connect(dock, &QDockWidget::dockLocationChanged, this, [this] { QTimer::singleShot(0, this, &MainWindow::keepDockTabTitlesWhole); });
     m_statistics->raise();
     m_layers->setMapStyle(m_map->mapStyle());
     m_scenario->zoneBox()->setModel(m_session->zoneModel());
@@ -576,11 +522,8 @@ void MainWindow::closeEvent(QCloseEvent *event)
         return;
     }
     m_session->removeAutosave();
-    if (m_options.restoreWindowState) {
-        QSettings settings;
-        settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
-        settings.setValue(QStringLiteral("mainWindow/state"), saveState());
-    }
+    if (m_options.restoreWindowState)
+        m_placement->save();
     m_session->cancelBuild();
     QMainWindow::closeEvent(event);
 }

@@ -35,6 +35,7 @@ class ReplayDock;
 class RunsDock;
 class TeachingDock;
 class TrainingDock;
+class WindowPlacement;
 
 struct StudioOptions
 {
@@ -113,11 +114,6 @@ protected:
     void showEvent(QShowEvent *event) override;
 
 private:
-    // No saved geometry: 90 % of the available screen, centred; a saved one is kept on the screen.
-    void fitToScreen(bool restored);
-    // The docks' tab bars scroll instead of eliding: seven titles elided on a laptop ("E…",
-    // "E…") cannot be told apart. A tab bar the layout creates later (a dock moved) gets the same.
-    void keepDockTabTitlesWhole();
     void createDocks();
     void connectSession();
     void connectDocks();
@@ -159,7 +155,7 @@ private:
     QTimer *m_autosaveTimer = nullptr;
     bool m_zoomed = false; // the map zoomed to the project's first grid
     bool m_docksPending = false; // showGridInDocks queued
-    bool m_firstStart = false;   // no saved window state: the docks get their first widths on show
+    WindowPlacement *m_placement = nullptr;
 };
 
 } // namespace patrol::studio

@@ -28,6 +28,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingLesson.h
+  ${CMAKE_CURRENT_LIST_DIR}/WindowPlacement.cpp ${CMAKE_CURRENT_LIST_DIR}/WindowPlacement.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingStep.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingDock.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainingTask.h
