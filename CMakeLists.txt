@@ -10,10 +10,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # ccache, when installed, caches every compile; BASEDIR makes its hits independent of the clone's
-# folder, and the sloppiness lets it cache the units that use a precompiled header.
+# folder, NOHASHDIR does the same for units with debug information (the asan and tsan presets:
+# their debug information then names the folder of the clone that compiled them first), and the
+# sloppiness lets it cache the units that use a precompiled header.
 find_program(PATROL_CCACHE ccache)
 if(PATROL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${PATROL_CCACHE})
 endif()
 function(patrol_ccache_pch target)

@@ -18,7 +18,8 @@ set(SRC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 
 find_program(PATROL_CCACHE ccache)
 if(PATROL_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${SRC} CCACHE_SLOPPINESS=time_macros ${PATROL_CCACHE})
+  # NOHASHDIR: the targets carry debug information, which would make every clone's folder a miss.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${SRC} CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=time_macros ${PATROL_CCACHE})
 endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg)
