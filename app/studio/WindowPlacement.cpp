@@ -18,6 +18,8 @@ namespace patrol::studio {
 WindowPlacement::WindowPlacement(QMainWindow *window)
     : QObject(window), m_window(window)
 {
+    for (QDockWidget *dock : m_window->findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
+        connect(dock, &QDockWidget::dockLocationChanged, this, [this] { QTimer::singleShot(0, this, &WindowPlacement::keepTabTitlesWhole); });
 }
 
 void WindowPlacement::scrollContents(std::initializer_list<QDockWidget *> docks)
@@ -34,8 +36,6 @@ void WindowPlacement::scrollContents(std::initializer_list<QDockWidget *> docks)
         dock->setWidget(scroll);
         scroll->setWidget(content);
     }
-    for (QDockWidget *dock : m_window->findChildren<QDockWidget *>(Qt::FindDirectChildrenOnly))
-        connect(dock, &QDockWidget::dockLocationChanged, this, [this] { QTimer::singleShot(0, this, &WindowPlacement::keepTabTitlesWhole); });
 }
 
 void WindowPlacement::restoreOrFit(bool restoreSaved)

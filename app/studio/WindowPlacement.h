@@ -17,6 +17,7 @@ class WindowPlacement : public QObject
 {
     Q_OBJECT
 public:
+    // After the window's docks exist: a dock moved later keeps its tab bar's titles whole.
     explicit WindowPlacement(QMainWindow *window);
 
     // Each dock's content in a scroll area, so that it never sets the window's minimum size.
