@@ -32,6 +32,7 @@ private Q_SLOTS:
     void randomStartsMatchEvaluate();
     void givenStarts();
     void randomisedRunsAreAudited();
+    void randomisedFromRandomStarts();
     void randomisedRejectsBadInput_data();
     void randomisedRejectsBadInput();
     void tables_data();
@@ -222,7 +223,8 @@ void TestPlanCli::randomisedRunsAreAudited()
     QCOMPARE(measured.value(QStringLiteral("positional_predictability")).toDouble(), plan.value(QStringLiteral("positional_predictability")).toDouble());
     QVERIFY(plan.value(QStringLiteral("positional_predictability")).toDouble() < 1.0);
     // Each episode is the pool plan it drew: its W_ψ per the pool, so the episodes' mean is the W printed.
-    const QJsonArray draws = plan.value(QStringLiteral("draws")).toArray(), poolW = plan.value(QStringLiteral("pool_W")).toArray();
+    const QJsonArray draws = plan.value(QStringLiteral("draws")).toArray(),
+                     poolW = plan.value(QStringLiteral("start_sets")).toArray().first().toObject().value(QStringLiteral("pool_W")).toArray();
     QCOMPARE(draws.size(), 40);
     double meanW20 = 0.0;
     for (const QJsonValue &d : draws)
@@ -246,11 +248,44 @@ void TestPlanCli::randomisedRunsAreAudited()
     QVERIFY(full.value(QStringLiteral("positional_predictability")).toDouble() <= 1.0);
 }
 
+void TestPlanCli::randomisedFromRandomStarts()
+{
+    // With random starts every episode starts where `patrol evaluate --init random` starts it, and
+    // draws from a pool of its own; the runs file is audited as any other.
+    const QString json = m_dir.filePath(QStringLiteral("mixed-random.json")), runs = m_dir.filePath(QStringLiteral("mixed-random-runs.json")),
+                  greedyRuns = m_dir.filePath(QStringLiteral("greedy-random-runs.json")), audit = m_dir.filePath(QStringLiteral("mixed-random-audit.json"));
+    const Result r = patrol({QStringLiteral("plan"), QStringLiteral("--randomised"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"),
+                             QStringLiteral("3"), QStringLiteral("--init"), QStringLiteral("random"), QStringLiteral("--episodes"), QStringLiteral("8"),
+                             QStringLiteral("--seed"), QStringLiteral("11"), QStringLiteral("--pool"), QStringLiteral("24"), QStringLiteral("--runs"), runs,
+                             QStringLiteral("--json"), json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("| Randomised | Mix | random | 3 | ")), qPrintable(r.out));
+    QVERIFY(r.out.contains(QStringLiteral("mean over 8 start sets")));
+    const Result g = patrol({QStringLiteral("evaluate"), QStringLiteral("--cells"), m_cells, QStringLiteral("--agents"), QStringLiteral("3"),
+                             QStringLiteral("--init"), QStringLiteral("random"), QStringLiteral("--episodes"), QStringLiteral("8"), QStringLiteral("--seed"),
+                             QStringLiteral("11"), QStringLiteral("--runs"), greedyRuns});
+    QVERIFY2(g.code == 0, qPrintable(g.err));
+    const QJsonArray mixed = readJson(runs).value(QStringLiteral("episodes")).toArray(), greedy = readJson(greedyRuns).value(QStringLiteral("episodes")).toArray();
+    QCOMPARE(mixed.size(), 8);
+    const QJsonObject plan = readJson(json);
+    const QJsonArray sets = plan.value(QStringLiteral("start_sets")).toArray();
+    QCOMPARE(sets.size(), 8);
+    for (int k = 0; k < 8; ++k) {
+        QCOMPARE(mixed[k].toObject().value(QStringLiteral("starts")), greedy[k].toObject().value(QStringLiteral("starts")));
+        QCOMPARE(sets[k].toObject().value(QStringLiteral("starts")), mixed[k].toObject().value(QStringLiteral("starts")));
+        QCOMPARE(sets[k].toObject().value(QStringLiteral("pool_size")).toInt(), 3); // 24 plans shared out among 8 sets (fewer would mean duplicates)
+    }
+    const Result a = patrol({QStringLiteral("audit"), QStringLiteral("--cells"), m_cells, QStringLiteral("--runs"), runs, QStringLiteral("--json"), audit});
+    QVERIFY2(a.code == 0, qPrintable(a.err));
+    QCOMPARE(readJson(audit).value(QStringLiteral("policies")).toArray().first().toObject().value(QStringLiteral("positional_predictability")).toDouble(),
+             plan.value(QStringLiteral("positional_predictability")).toDouble());
+}
+
 void TestPlanCli::randomisedRejectsBadInput_data()
 {
     QTest::addColumn<QStringList>("extra");
     QTest::addColumn<QString>("message");
-    QTest::newRow("random starts") << QStringList{"--agents", "2", "--init", "random"} << "--init: the randomised planner mixes plans from one set of starts";
+    QTest::newRow("start mode") << QStringList{"--agents", "2", "--init", "centre"} << "--init: unknown start mode \"centre\": expected random, best or hybrid";
     QTest::newRow("target") << QStringList{"--agents", "2", "--init", "best", "--target", "1.5"} << "--target: expected a fraction 0..1";
     QTest::newRow("objective") << QStringList{"--agents", "2", "--init", "best", "--objective", "top"} << "--objective: expected predictability or entropy-rate";
     QTest::newRow("pool") << QStringList{"--agents", "2", "--init", "best", "--pool", "0"} << "--pool";

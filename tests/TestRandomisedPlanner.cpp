@@ -1,4 +1,6 @@
 #include "TestEnvFixtures.h"
+#include "env/EvaluationRunner.h"
+#include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "plan/RandomisedPlanner.h"
 
@@ -6,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 using namespace patrol;
@@ -23,6 +26,7 @@ private Q_SLOTS:
     void drawnPlansAreLegalAndMeetTheTarget();
     void reproducibleBySeed();
     void tradeOffOnTheSamePool();
+    void randomStartsGiveEachEpisodeItsOwnPool();
 };
 
 namespace {
@@ -114,13 +118,13 @@ void TestRandomisedPlanner::twoDisjointOptimalPlansAreMixedEvenly()
     QCOMPARE(optimal.size(), size_t(2));
 
     const RandomisedPlanReport report = RandomisedPlanner::plan(graph, request(1, 2, {2}, {40}, 1.0, 2, 200));
-    QCOMPARE(report.pool.size(), size_t(2));
-    for (const auto &plan : report.pool)
+    QCOMPARE(report.sets.front().pool.size(), size_t(2));
+    for (const auto &plan : report.sets.front().pool)
         QVERIFY(optimal.count(plan.front()));
     QCOMPARE(report.boundW.front(), 0.5);
-    QVERIFY(report.mixture.constraintMet);
-    QVERIFY(std::abs(report.mixture.weights[0] - 0.5) < 0.01);
-    QVERIFY(std::abs(report.mixture.predictability - 0.5) < 0.005);
+    QVERIFY(report.sets.front().mixture.constraintMet);
+    QVERIFY(std::abs(report.sets.front().mixture.weights[0] - 0.5) < 0.01);
+    QVERIFY(std::abs(report.sets.front().mixture.predictability - 0.5) < 0.005);
     // Measured over 200 draws: the share of the more frequent plan, within 4 standard deviations of ½.
     const auto first = std::count(report.draws.begin(), report.draws.end(), report.draws.front());
     const double share = std::max<double>(first, 200 - first) / 200.0;
@@ -149,15 +153,15 @@ void TestRandomisedPlanner::drawnPlansAreLegalAndMeetTheTarget()
     const std::vector<int> psi{20, 40};
     const RandomisedPlanReport report =
         RandomisedPlanner::plan(graph, request(agents, steps, std::vector<int>(starts.begin(), starts.end()), psi, target, 30, 50));
-    QVERIFY(!report.pool.empty());
+    QVERIFY(!report.sets.front().pool.empty());
     QCOMPARE(report.evaluation.runs.size(), size_t(50));
     std::vector<double> expected(psi.size(), 0.0);
-    for (size_t p = 0; p < report.pool.size(); ++p)
+    for (size_t p = 0; p < report.sets.front().pool.size(); ++p)
         for (size_t j = 0; j < psi.size(); ++j)
-            expected[j] += report.mixture.weights[p] * report.poolW[p][j];
+            expected[j] += report.sets.front().mixture.weights[p] * report.sets.front().poolW[p][j];
     for (size_t k = 0; k < report.evaluation.runs.size(); ++k) {
         const EpisodeRun &run = report.evaluation.runs[k];
-        const auto &plan = report.pool[static_cast<size_t>(report.draws[k])];
+        const auto &plan = report.sets.front().pool[static_cast<size_t>(report.draws[k])];
         std::set<int> visited;
         for (int i = 0; i < agents; ++i) {
             // Every step a move the action table allows, and the walk the plan drew.
@@ -176,16 +180,16 @@ void TestRandomisedPlanner::drawnPlansAreLegalAndMeetTheTarget()
         for (size_t j = 0; j < psi.size(); ++j) {
             const std::vector<int> top = topNodes(graph, psi[j]);
             const auto covered = std::count_if(top.begin(), top.end(), [&](int v) { return visited.count(v) > 0; });
-            QCOMPARE(report.poolW[static_cast<size_t>(report.draws[k])][j], static_cast<double>(covered) / top.size());
+            QCOMPARE(report.sets.front().poolW[static_cast<size_t>(report.draws[k])][j], static_cast<double>(covered) / top.size());
         }
     }
-    QVERIFY(report.mixture.constraintMet);
+    QVERIFY(report.sets.front().mixture.constraintMet);
     for (size_t j = 0; j < psi.size(); ++j) {
         QVERIFY(expected[j] >= target * report.boundW[j] - 1e-9);
         QVERIFY(report.boundW[j] <= 1.0);
     }
     // Predictability never exceeds 1 and the mix is never more predictable than one plan.
-    QVERIFY(report.mixture.predictability <= 1.0 + 1e-12);
+    QVERIFY(report.sets.front().mixture.predictability <= 1.0 + 1e-12);
 }
 
 void TestRandomisedPlanner::reproducibleBySeed()
@@ -194,8 +198,8 @@ void TestRandomisedPlanner::reproducibleBySeed()
     const RandomisedPlanRequest r = request(2, 4, {0, 11}, {20, 40}, 0.9, 20, 30);
     const RandomisedPlanReport a = RandomisedPlanner::plan(graph, r);
     const RandomisedPlanReport b = RandomisedPlanner::plan(graph, r);
-    QCOMPARE(a.pool, b.pool);
-    QCOMPARE(a.mixture.weights, b.mixture.weights);
+    QCOMPARE(a.sets.front().pool, b.sets.front().pool);
+    QCOMPARE(a.sets.front().mixture.weights, b.sets.front().mixture.weights);
     QCOMPARE(a.draws, b.draws);
     QCOMPARE(a.evaluation.runsJson(), b.evaluation.runsJson());
     // Episode k of seed S is the same draw whatever the episode count.
@@ -204,7 +208,7 @@ void TestRandomisedPlanner::reproducibleBySeed()
     const RandomisedPlanReport c = RandomisedPlanner::plan(graph, shorter);
     QCOMPARE(c.draws, std::vector<int>(a.draws.begin(), a.draws.begin() + 10));
     for (int k = 0; k < 30; ++k)
-        QCOMPARE(RandomisedPlanner::draw(r.seed, k, a.mixture.weights), a.draws[static_cast<size_t>(k)]);
+        QCOMPARE(RandomisedPlanner::draw(r.seed, k, a.sets.front().mixture.weights), a.draws[static_cast<size_t>(k)]);
 }
 
 void TestRandomisedPlanner::tradeOffOnTheSamePool()
@@ -231,11 +235,86 @@ void TestRandomisedPlanner::tradeOffOnTheSamePool()
     // more frequent plan.
     int toZero = 0;
     for (int d : report.draws)
-        toZero += report.pool[static_cast<size_t>(d)].front().back() == 0 ? 1 : 0;
+        toZero += report.sets.front().pool[static_cast<size_t>(d)].front().back() == 0 ? 1 : 0;
     QCOMPARE(*points[1].target, 1.0);
     QVERIFY(std::abs(*points[1].w[3] - toZero / 200.0) < 1e-12);
     QVERIFY(std::abs(points[1].predictability - std::max(toZero, 200 - toZero) / 200.0) < 1e-12);
     QVERIFY(std::abs(points[1].predictability - report.predictability) < 1e-12);
+}
+
+
+void TestRandomisedPlanner::randomStartsGiveEachEpisodeItsOwnPool()
+{
+    // One patrol, T = 4, on the 3 × 4 block, random starts: episode k starts where the
+    // environment's reset puts it (read here from a greedy evaluation of the same seed), and draws
+    // from a pool of its own starts. Each pool's best plan can be no better than the best of all
+    // walks from those starts (enumerated here), and no walk beats the set's bound.
+    const PatrolGraph graph(gridTable(), false);
+    RandomisedPlanRequest r = request(1, 4, {}, {20, 40}, 0.9, 18, 6);
+    r.scenario.start = StartMode::Random;
+    const RandomisedPlanReport report = RandomisedPlanner::plan(graph, r);
+    QCOMPARE(report.sets.size(), size_t(6));
+    QCOMPARE(report.evaluation.runs.size(), size_t(6));
+
+    EvaluationRequest greedyRequest;
+    greedyRequest.scenario = r.scenario;
+    greedyRequest.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
+    greedyRequest.episodes = 6;
+    greedyRequest.seed = r.seed;
+    GreedyPolicy greedy;
+    const EvaluationResult greedyRuns = EvaluationRunner::run(graph, greedyRequest, greedy);
+
+    const std::vector<std::vector<int>> tops{topNodes(graph, 20), topNodes(graph, 40)};
+    std::vector<std::vector<int>> positions; // [k][t]
+    for (int k = 0; k < 6; ++k) {
+        const RandomisedStartSet &set = report.sets[static_cast<size_t>(k)];
+        const EpisodeRun &run = report.evaluation.runs[static_cast<size_t>(k)];
+        QCOMPARE(run.starts, greedyRuns.runs[static_cast<size_t>(k)].starts);
+        QCOMPARE(set.starts, run.starts);
+        QVERIFY(set.pool.size() >= 1 && set.pool.size() <= 3); // 18 plans shared out among 6 sets
+        QCOMPARE(run.routes.front(), set.pool[static_cast<size_t>(report.draws[static_cast<size_t>(k)])].front());
+        positions.push_back(run.routes.front());
+
+        std::set<std::vector<int>> walks;
+        std::vector<int> prefix;
+        walksFrom(graph, run.starts.front(), 4, prefix, walks);
+        QVERIFY(walks.count(run.routes.front())); // a legal walk
+        double expected[2] = {0.0, 0.0};
+        for (size_t j = 0; j < 2; ++j) {
+            size_t best = 0;
+            for (const auto &w : walks)
+                best = std::max<size_t>(best, std::count_if(tops[j].begin(), tops[j].end(), [&](int v) { return std::count(w.begin(), w.end(), v) > 0; }));
+            const double optimum = static_cast<double>(best) / tops[j].size();
+            QVERIFY(set.boundW[j] >= optimum - 1e-12);
+            for (size_t p = 0; p < set.pool.size(); ++p) {
+                const auto &w = set.pool[p].front();
+                const auto covered = std::count_if(tops[j].begin(), tops[j].end(), [&](int v) { return std::count(w.begin(), w.end(), v) > 0; });
+                QCOMPARE(set.poolW[p][j], static_cast<double>(covered) / tops[j].size());
+                QVERIFY(set.poolW[p][j] <= optimum + 1e-12);
+                expected[j] += set.mixture.weights[p] * set.poolW[p][j];
+            }
+            if (set.mixture.constraintMet)
+                QVERIFY(expected[j] >= 0.9 * set.boundW[j] - 1e-9);
+        }
+    }
+    // The positional predictability over the six episodes, counted here: at each step the share of
+    // episodes on the most common node, averaged over the steps.
+    double predictability = 0.0;
+    for (int t = 0; t < 4; ++t) {
+        std::map<int, int> at;
+        int most = 0;
+        for (const auto &p : positions)
+            most = std::max(most, ++at[p[static_cast<size_t>(t)]]);
+        predictability += most / 6.0 / 4.0;
+    }
+    QVERIFY(std::abs(report.predictability - predictability) < 1e-12);
+
+    // Reproducible by seed, and episode k's starts do not depend on the episode count.
+    const RandomisedPlanReport again = RandomisedPlanner::plan(graph, r);
+    QCOMPARE(again.evaluation.runsJson(), report.evaluation.runsJson());
+    RandomisedPlanRequest fewer = r;
+    fewer.episodes = 3;
+    QCOMPARE(RandomisedPlanner::plan(graph, fewer).sets[2].starts, report.sets[2].starts);
 }
 
 QTEST_GUILESS_MAIN(TestRandomisedPlanner)

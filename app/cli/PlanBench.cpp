@@ -41,8 +41,8 @@ int runRandomisedPlanBench(const QStringList &args)
     if (args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"))) {
         out << "Usage: patrol bench plan --randomised [--cells cells.jsonl] [--agents 5] [--episodes 100] [--pool 500]\n"
                "                         [--target 0.95] [--psi 3,5,10,20] [--objective predictability|entropy-rate] [--json bench.json]\n"
-               "Builds the pool and the distribution from the best start (one thread) and prints the seconds of the\n"
-               "deterministic plans, the pool and the distribution, the pool size, the predictability and the load.\n";
+               "Builds the pool and the distribution from the best start (one thread; --init random: a pool per episode)\n"
+               "and prints the seconds of the deterministic plans, the pool and the distribution, the pool size, the predictability and the load.\n";
         return 0;
     }
     try {
@@ -81,9 +81,8 @@ int runRandomisedPlanBench(const QStringList &args)
         out << "cells " << cellsPath << ": M = " << graph.nodeCount() << ", |C| = " << graph.zoneNodeCount() << ", N = " << request.scenario.agents
             << ", " << request.episodes << " episodes, target " << request.config.target << "\n";
         out << "deterministic plans " << QString::number(report.deterministicSeconds, 'f', 2) << " s, pool " << QString::number(report.poolSeconds, 'f', 2)
-            << " s (" << report.pool.size() << " plans, " << report.restarts << " restarts), distribution "
-            << QString::number(report.mixtureSeconds, 'f', 2) << " s (" << report.mixture.support << " plans with weight, constraint "
-            << (report.mixture.constraintMet ? "met" : "NOT met") << ")\n";
+            << " s (" << report.poolSize() << " plans in " << report.sets.size() << " start sets, " << report.restarts << " restarts), distribution "
+            << QString::number(report.mixtureSeconds, 'f', 2) << " s (constraint " << (report.constraintMet() ? "met" : "NOT met") << ")\n";
         out << "pool + distribution " << QString::number(report.poolSeconds + report.mixtureSeconds, 'f', 2) << " s, total "
             << QString::number(total, 'f', 2) << " s, positional predictability " << QString::number(report.predictability, 'f', 3)
             << ", load average " << load << "\n";
@@ -96,7 +95,7 @@ int runRandomisedPlanBench(const QStringList &args)
             o.insert(QStringLiteral("pool_seconds"), report.poolSeconds);
             o.insert(QStringLiteral("mixture_seconds"), report.mixtureSeconds);
             o.insert(QStringLiteral("total_seconds"), total);
-            o.insert(QStringLiteral("pool_size"), static_cast<int>(report.pool.size()));
+            o.insert(QStringLiteral("pool_size"), report.poolSize());
             o.insert(QStringLiteral("positional_predictability"), report.predictability);
             o.insert(QStringLiteral("load_average"), load);
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);

@@ -40,12 +40,15 @@ QString PlanCommand::usage()
 QString PlanCommand::randomisedUsage()
 {
     return QStringLiteral(
-        "Usage: patrol plan --randomised --cells cells.jsonl --agents N --init best --episodes 100 --seed S --target 0.95\n"
+        "Usage: patrol plan --randomised --cells cells.jsonl --agents N --init best|random|hybrid --episodes 100 --seed S --target 0.95\n"
         "                   [--psi 3,5,10,20] [--pool 500] [--objective predictability|entropy-rate] --runs runs.json --json plan.json\n"
         "Each episode draws one plan from a distribution over a pool of distinct near-optimal plans; the\n"
         "distribution minimises the positional predictability (or maximises the entropy rate) subject to an\n"
         "expected W_psi >= target x the deterministic planner's bound for every psi listed.\n"
-        "  --starts starts.json  one set of start nodes (a JSON list holding one list of N nodes) instead of --init best\n"
+        "  --init best           every episode from the best start, drawing from one pool; random or hybrid: each\n"
+        "                        episode from its own starts (those of patrol evaluate --seed S), with a pool and a\n"
+        "                        distribution of its own (the --pool plans and the time cap shared out)\n"
+        "  --starts starts.json  one set of start nodes (a JSON list holding one list of N nodes) instead of --init\n"
         "  --episodes S          episodes drawn (100); episode k of seed S is always the same draw\n"
         "  --seed S              seeds the pool's searches and the draws (1)\n"
         "  --target F            fraction 0..1 of the bound every psi's expected W must reach (0.95)\n"
@@ -85,7 +88,7 @@ QString PlanCommand::formatRandomisedTable(const RandomisedPlanReport &report, c
         row.losLabel = which == 0 ? QStringLiteral("Plan") : QStringLiteral("Bound");
         row.init = mixed.init;
         row.agents = report.request.scenario.agents;
-        row.episodes = 1;
+        row.episodes = report.deterministic.empty() ? 1 : static_cast<int>(report.deterministic.front().plans.size());
         for (const PlanReport &r : report.deterministic) {
             const auto k = std::find(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end(), r.request.plan.psi);
             if (k == CoverageMetrics::kPsi.end() || r.plans.front().topSize == 0)
@@ -98,28 +101,43 @@ QString PlanCommand::formatRandomisedTable(const RandomisedPlanReport &report, c
     QString text = table.text(format == QLatin1String("csv")     ? ComparisonTable::Format::Csv
                               : format == QLatin1String("latex") ? ComparisonTable::Format::Latex
                                                                  : ComparisonTable::Format::Markdown);
-    const MixtureResult &m = report.mixture;
-    text += QStringLiteral("positional predictability: randomised %1 over %2 episodes (expected %3), deterministic plan %4\n")
-                .arg(report.predictability, 0, 'f', 3)
-                .arg(report.draws.size())
-                .arg(m.predictability, 0, 'f', 3)
-                .arg(report.deterministicPredictability, 0, 'f', 3);
-    text += QStringLiteral("entropy rate: randomised %1 nats per step (expected %2), deterministic plan %3\n")
+    const std::vector<double> expected = report.expectedCoverage(), required = report.requiredCoverage();
+    const bool oneSet = report.sets.size() == 1;
+    if (oneSet)
+        text += QStringLiteral("positional predictability: randomised %1 over %2 episodes (expected %3), deterministic plan %4\n")
+                    .arg(report.predictability, 0, 'f', 3)
+                    .arg(report.draws.size())
+                    .arg(report.sets.front().mixture.predictability, 0, 'f', 3)
+                    .arg(report.deterministicPredictability, 0, 'f', 3);
+    else
+        text += QStringLiteral("positional predictability: randomised %1 over %2 episodes, deterministic plans %3\n")
+                    .arg(report.predictability, 0, 'f', 3)
+                    .arg(report.draws.size())
+                    .arg(report.deterministicPredictability, 0, 'f', 3);
+    text += QStringLiteral("entropy rate: randomised %1 nats per step%2, deterministic plan %3\n")
                 .arg(report.entropyRate, 0, 'f', 3)
-                .arg(m.entropyRate, 0, 'f', 3)
+                .arg(oneSet ? QStringLiteral(" (expected %1)").arg(report.sets.front().mixture.entropyRate, 0, 'f', 3) : QString())
                 .arg(report.deterministicEntropyRate, 0, 'f', 3);
     QStringList constraint;
-    for (size_t j = 0; j < m.required.size(); ++j)
-        constraint << QStringLiteral("W%1 %2 >= %3").arg(report.request.config.psi[j]).arg(m.coverage[j], 0, 'f', 3).arg(m.required[j], 0, 'f', 3);
-    text += QStringLiteral("expected coverage: %1 (target %2 x bound): %3\n")
+    for (size_t j = 0; j < required.size(); ++j)
+        constraint << QStringLiteral("W%1 %2 >= %3").arg(report.request.config.psi[j]).arg(expected[j], 0, 'f', 3).arg(required[j], 0, 'f', 3);
+    const auto met = std::count_if(report.sets.begin(), report.sets.end(), [](const RandomisedStartSet &set) { return set.mixture.constraintMet; });
+    text += QStringLiteral("expected coverage%1: %2 (target %3 x bound): %4\n")
+                .arg(oneSet ? QString() : QStringLiteral(", mean over %1 start sets").arg(report.sets.size()))
                 .arg(constraint.join(QStringLiteral(", ")))
                 .arg(report.request.config.target)
-                .arg(m.constraintMet ? QStringLiteral("met") : QStringLiteral("NOT met"));
-    text += QStringLiteral("pool: %1 distinct plans from %2 restarts%3, %4 with weight; %5 s pool, %6 s distribution, %7 s deterministic plans\n")
-                .arg(report.pool.size())
+                .arg(report.constraintMet() ? QStringLiteral("met")
+                     : oneSet              ? QStringLiteral("NOT met")
+                                           : QStringLiteral("NOT met in %1 of %2 start sets").arg(static_cast<qsizetype>(report.sets.size()) - met).arg(report.sets.size()));
+    int support = 0;
+    for (const RandomisedStartSet &set : report.sets)
+        support += set.mixture.support;
+    text += QStringLiteral("pool: %1 distinct plans%2 from %3 restarts%4, %5 with weight; %6 s pool, %7 s distribution, %8 s deterministic plans\n")
+                .arg(report.poolSize())
+                .arg(oneSet ? QString() : QStringLiteral(" in %1 start sets").arg(report.sets.size()))
                 .arg(report.restarts)
                 .arg(report.poolTimeLimited ? QStringLiteral(" (time cap reached)") : QString())
-                .arg(m.support)
+                .arg(support)
                 .arg(report.poolSeconds, 0, 'f', 2)
                 .arg(report.mixtureSeconds, 0, 'f', 2)
                 .arg(report.deterministicSeconds, 0, 'f', 2);
@@ -191,7 +209,7 @@ int PlanCommand::runRandomised(const QStringList &args)
         if (!agentsGiven)
             throw PatrolError(QStringLiteral("--agents: the number of patrols is required"));
         if (!initGiven && startsPath.isEmpty())
-            throw PatrolError(QStringLiteral("--init: expected best (or give --starts)"));
+            throw PatrolError(QStringLiteral("--init: expected best, random or hybrid (or give --starts)"));
         if (table != QLatin1String("md") && table != QLatin1String("csv") && table != QLatin1String("latex"))
             throw PatrolError(QStringLiteral("--table: expected md, csv or latex, got \"%1\"").arg(table));
         config.validate();

@@ -62,41 +62,99 @@ QJsonObject RandomisedPlanConfig::toJson() const
     return o;
 }
 
+namespace {
+
+QJsonArray toArray(const std::vector<double> &values)
+{
+    QJsonArray a;
+    for (double v : values)
+        a.append(v);
+    return a;
+}
+
+QJsonArray toArray(const std::vector<int> &values)
+{
+    QJsonArray a;
+    for (int v : values)
+        a.append(v);
+    return a;
+}
+
+} // namespace
+
+QJsonObject RandomisedStartSet::toJson() const
+{
+    QJsonObject o;
+    o.insert(QStringLiteral("starts"), toArray(starts));
+    o.insert(QStringLiteral("pool_size"), static_cast<int>(pool.size()));
+    o.insert(QStringLiteral("restarts"), restarts);
+    o.insert(QStringLiteral("time_limited"), timeLimited);
+    o.insert(QStringLiteral("bound_W"), toArray(boundW));
+    QJsonArray w;
+    for (const auto &row : poolW)
+        w.append(toArray(row));
+    o.insert(QStringLiteral("pool_W"), w);
+    o.insert(QStringLiteral("mixture"), mixture.toJson());
+    return o;
+}
+
+int RandomisedPlanReport::poolSize() const
+{
+    int total = 0;
+    for (const RandomisedStartSet &set : sets)
+        total += static_cast<int>(set.pool.size());
+    return total;
+}
+
+bool RandomisedPlanReport::constraintMet() const
+{
+    return std::all_of(sets.begin(), sets.end(), [](const RandomisedStartSet &set) { return set.mixture.constraintMet; });
+}
+
+std::vector<double> RandomisedPlanReport::expectedCoverage() const
+{
+    std::vector<double> mean(request.config.psi.size(), 0.0);
+    for (const RandomisedStartSet &set : sets)
+        for (size_t j = 0; j < mean.size() && j < set.mixture.coverage.size(); ++j)
+            mean[j] += set.mixture.coverage[j] / static_cast<double>(sets.size());
+    return mean;
+}
+
+std::vector<double> RandomisedPlanReport::requiredCoverage() const
+{
+    std::vector<double> mean(request.config.psi.size(), 0.0);
+    for (const RandomisedStartSet &set : sets)
+        for (size_t j = 0; j < mean.size() && j < set.mixture.required.size(); ++j)
+            mean[j] += set.mixture.required[j] / static_cast<double>(sets.size());
+    return mean;
+}
+
 QJsonObject RandomisedPlanReport::toJson() const
 {
     QJsonObject o;
     o.insert(QStringLiteral("config"), request.config.toJson());
+    o.insert(QStringLiteral("init"), request.starts.empty() ? startModeName(request.scenario.start) : QStringLiteral("given"));
     o.insert(QStringLiteral("seed"), QString::number(request.seed));
     o.insert(QStringLiteral("episodes"), static_cast<int>(draws.size()));
-    QJsonArray s;
-    for (int v : starts)
-        s.append(v);
-    o.insert(QStringLiteral("starts"), s);
-    o.insert(QStringLiteral("pool_size"), static_cast<int>(pool.size()));
+    o.insert(QStringLiteral("pool_size"), poolSize());
     o.insert(QStringLiteral("restarts"), restarts);
     o.insert(QStringLiteral("pool_time_limited"), poolTimeLimited);
     o.insert(QStringLiteral("pool_seconds"), poolSeconds);
     o.insert(QStringLiteral("mixture_seconds"), mixtureSeconds);
     o.insert(QStringLiteral("deterministic_seconds"), deterministicSeconds);
-    QJsonArray bound, detW, poolW;
-    for (double v : boundW)
-        bound.append(v);
+    QJsonArray detW;
     for (const PlanReport &r : deterministic)
         detW.append(r.meanW());
-    for (const auto &row : this->poolW) {
-        QJsonArray a;
-        for (double v : row)
-            a.append(v);
-        poolW.append(a);
-    }
-    o.insert(QStringLiteral("bound_W"), bound);
+    o.insert(QStringLiteral("bound_W"), toArray(boundW));
     o.insert(QStringLiteral("deterministic_W"), detW);
-    o.insert(QStringLiteral("pool_W"), poolW);
-    o.insert(QStringLiteral("mixture"), mixture.toJson());
-    QJsonArray d;
-    for (int v : draws)
-        d.append(v);
-    o.insert(QStringLiteral("draws"), d);
+    o.insert(QStringLiteral("constraint_met"), constraintMet());
+    o.insert(QStringLiteral("expected_W"), toArray(expectedCoverage()));
+    o.insert(QStringLiteral("required_W"), toArray(requiredCoverage()));
+    QJsonArray setsJson;
+    for (const RandomisedStartSet &set : sets)
+        setsJson.append(set.toJson());
+    o.insert(QStringLiteral("start_sets"), setsJson);
+    o.insert(QStringLiteral("draws"), toArray(draws));
     o.insert(QStringLiteral("coverage"), evaluation.coverage.toJson());
     o.insert(QStringLiteral("positional_predictability"), predictability);
     o.insert(QStringLiteral("entropy_rate"), entropyRate);
@@ -146,91 +204,57 @@ std::vector<int> visitedOf(const std::vector<int> &starts, const std::vector<std
 
 } // namespace
 
-RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const RandomisedPlanRequest &request, Feedback *feedback)
+namespace {
+
+// The pool of one set of starts: restarts of the search for the largest ψ, of each slot's
+// candidates the one sharing least with the pool so far. Set 0's searches are seeded as they were
+// before there were several sets, so a best-start pool does not depend on the start mode code.
+void buildPool(const PatrolGraph &graph, const RandomisedPlanRequest &request, size_t setIndex, int poolSize, double seconds,
+               RandomisedStartSet &set, Feedback *feedback, double progressFrom, double progressTo)
 {
     const RandomisedPlanConfig &config = request.config;
-    config.validate();
-    const ScenarioConfig &scenario = request.scenario;
-    scenario.validate(graph.zoneNodeCount());
-    if (request.episodes < 1)
-        throw PatrolError(QStringLiteral("--episodes: at least one episode is needed, got %1").arg(request.episodes));
-    if (request.starts.empty() && scenario.start != StartMode::Best)
-        throw PatrolError(QStringLiteral("--init: the randomised planner mixes plans from one set of starts: use --init best or --starts with one set"));
-    if (!request.starts.empty() && static_cast<int>(request.starts.size()) != scenario.agents)
-        throw PatrolError(QStringLiteral("--starts: %1 start nodes, expected %2 (one per agent)").arg(request.starts.size()).arg(scenario.agents));
-    for (int s : request.starts)
-        if (s < 0 || s >= graph.nodeCount())
-            throw PatrolError(QStringLiteral("--starts: node %1 is not a node id 0..%2").arg(s).arg(graph.nodeCount() - 1));
-
-    RandomisedPlanReport report;
-    report.request = request;
-    report.starts = request.starts.empty() ? PatrolPlanner::episodeStarts(graph, scenario, 1, request.seed).front() : request.starts;
-    const int n = scenario.agents, steps = scenario.steps;
-    const RouteKind routes = PatrolPlanner::routeKind(config.convention);
-    const bool withStarts = config.convention == PlanConvention::WithStarts;
-    std::vector<int> topSizes;
-    for (int psi : config.psi)
-        topSizes.push_back(CoverageMetrics::topSize(graph.zoneNodeCount(), psi));
-
-    // The deterministic plan and bound of every ψ: the bound sets the constraint, the plan is the baseline.
-    QElapsedTimer clock;
-    clock.start();
-    for (size_t j = 0; j < config.psi.size(); ++j) {
-        PlanRequest deterministic;
-        deterministic.scenario = scenario;
-        deterministic.plan.psi = config.psi[j];
-        deterministic.plan.convention = config.convention;
-        deterministic.plan.seed = request.seed;
-        deterministic.starts = {report.starts};
-        auto stage = feedback ? feedback->child(10.0 * j / config.psi.size(), 10.0 * (j + 1) / config.psi.size()) : nullptr;
-        report.deterministic.push_back(PatrolPlanner::plan(graph, deterministic, stage.get()));
-        report.boundW.push_back(report.deterministic.back().meanBoundW());
-    }
-    report.deterministicSeconds = clock.elapsed() / 1000.0;
-    const size_t largest = static_cast<size_t>(std::max_element(config.psi.begin(), config.psi.end()) - config.psi.begin());
-    const auto &deterministicRuns = report.deterministic[largest].evaluation.runs;
-    report.deterministicPredictability = AuditMetrics::positionalPredictability(deterministicRuns, routes, graph.nodeCount());
-    report.deterministicEntropyRate = AuditMetrics::entropyRate(deterministicRuns, routes, graph.nodeCount());
-
-    // The pool: restarts of the search for the largest ψ, the least shared of each slot's kept.
-    clock.restart();
+    const int n = request.scenario.agents, steps = request.scenario.steps;
     PlanConfig poolPlan;
     poolPlan.psi = *std::max_element(config.psi.begin(), config.psi.end());
     poolPlan.convention = config.convention;
-    const PlanInstance instance(graph, report.starts, steps, poolPlan);
+    const PlanInstance instance(graph, set.starts, steps, poolPlan);
     const double b0 = PatrolPlanner::trivialBound(instance);
     // occupancy[(i·T + t)·M + v]: pool plans with patrol i on node v at step t + 1.
     std::vector<int> occupancy(static_cast<size_t>(n) * static_cast<size_t>(steps) * static_cast<size_t>(graph.nodeCount()), 0);
     const auto cell = [&](int i, int t, int v) {
         return (static_cast<size_t>(i) * static_cast<size_t>(steps) + static_cast<size_t>(t)) * static_cast<size_t>(graph.nodeCount()) + static_cast<size_t>(v);
     };
+    const uint64_t setSeed = RandomisedPlanner::splitMix64(request.seed ^ 0x52414e44ULL) + static_cast<uint64_t>(setIndex) * 0x9e3779b97f4a7c15ULL;
+    QElapsedTimer clock;
+    clock.start();
     std::set<std::vector<std::vector<int>>> seen;
-    const int attempts = config.pool * 20; // slots that may come back as duplicates before the pool is declared exhausted
-    for (int slot = 0; slot < attempts && static_cast<int>(report.pool.size()) < config.pool; ++slot) {
+    const int attempts = poolSize * 20; // slots that may come back as duplicates before the pool is declared exhausted
+    for (int slot = 0; slot < attempts && static_cast<int>(set.pool.size()) < poolSize; ++slot) {
         if (canceled(feedback))
             throw PatrolError(QStringLiteral("plan: cancelled"));
-        if (clock.elapsed() > config.poolSeconds * 1000.0) {
-            report.poolTimeLimited = true;
+        // The first plan of a set is always searched, so no set is left without one.
+        if (!set.pool.empty() && clock.elapsed() > seconds * 1000.0) {
+            set.timeLimited = true;
             break;
         }
         std::vector<std::vector<int>> chosen;
         double chosenScore = -1e300;
         for (int c = 0; c < config.candidates; ++c) {
-            const uint64_t searchSeed = splitMix64(splitMix64(request.seed ^ 0x52414e44ULL) + static_cast<uint64_t>(slot) * 1000003ULL + static_cast<uint64_t>(c));
+            const uint64_t searchSeed = RandomisedPlanner::splitMix64(setSeed + static_cast<uint64_t>(slot) * 1000003ULL + static_cast<uint64_t>(c));
             TeamOrienteeringSearch search(instance, searchSeed);
             search.setInsertNoise(config.insertNoise);
             QElapsedTimer searchClock;
             searchClock.start();
             const auto found = search.run(config.searchIterations, searchClock, config.poolSeconds, b0, nullptr);
-            ++report.restarts;
+            ++set.restarts;
             if (seen.count(found.walks))
                 continue;
             double shared = 0.0;
-            if (!report.pool.empty()) {
+            if (!set.pool.empty()) {
                 for (int i = 0; i < n; ++i)
                     for (int t = 0; t < steps; ++t)
                         shared += occupancy[cell(i, t, found.walks[static_cast<size_t>(i)][static_cast<size_t>(t)])];
-                shared /= static_cast<double>(report.pool.size()) * n * steps;
+                shared /= static_cast<double>(set.pool.size()) * n * steps;
             }
             const double score = found.value - config.diversity * shared;
             if (score > chosenScore) {
@@ -244,28 +268,99 @@ RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const Ran
             for (int t = 0; t < steps; ++t)
                 ++occupancy[cell(i, t, chosen[static_cast<size_t>(i)][static_cast<size_t>(t)])];
         seen.insert(chosen);
-        report.pool.push_back(std::move(chosen));
+        set.pool.push_back(std::move(chosen));
         if (feedback)
-            feedback->setProgress(10.0 + 80.0 * static_cast<double>(report.pool.size()) / config.pool);
+            feedback->setProgress(progressFrom + (progressTo - progressFrom) * static_cast<double>(set.pool.size()) / poolSize);
     }
+}
 
-    // Every plan of the pool played by the environment, its W recounted from the replay.
-    const std::vector<std::vector<int>> poolStarts(report.pool.size(), report.starts);
-    const EvaluationResult poolReplay =
-        PatrolPlanner::replayWalks(graph, scenario, routes, poolStarts, report.pool, QStringLiteral("randomised planner"), request.seed);
-    for (size_t p = 0; p < report.pool.size(); ++p) {
-        std::vector<double> w;
-        const std::vector<int> recount = visitedOf(report.starts, report.pool[p], withStarts);
-        for (size_t j = 0; j < topSizes.size(); ++j) {
-            const int covered = CoverageMetrics::topCovered(graph, poolReplay.runs[p].visited, topSizes[j]).nodes;
-            if (covered != CoverageMetrics::topCovered(graph, recount, topSizes[j]).nodes)
-                throw PatrolError(QStringLiteral("randomised plan: pool plan %1: the replay covers %2 Top %3 nodes, the walks another number")
-                                      .arg(p)
-                                      .arg(covered)
-                                      .arg(config.psi[j]));
-            w.push_back(topSizes[j] > 0 ? static_cast<double>(covered) / topSizes[j] : 0.0);
+} // namespace
+
+RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const RandomisedPlanRequest &request, Feedback *feedback)
+{
+    const RandomisedPlanConfig &config = request.config;
+    config.validate();
+    const ScenarioConfig &scenario = request.scenario;
+    scenario.validate(graph.zoneNodeCount());
+    if (request.episodes < 1)
+        throw PatrolError(QStringLiteral("--episodes: at least one episode is needed, got %1").arg(request.episodes));
+    if (!request.starts.empty() && static_cast<int>(request.starts.size()) != scenario.agents)
+        throw PatrolError(QStringLiteral("--starts: %1 start nodes, expected %2 (one per agent)").arg(request.starts.size()).arg(scenario.agents));
+    for (int s : request.starts)
+        if (s < 0 || s >= graph.nodeCount())
+            throw PatrolError(QStringLiteral("--starts: node %1 is not a node id 0..%2").arg(s).arg(graph.nodeCount() - 1));
+
+    RandomisedPlanReport report;
+    report.request = request;
+    // The sets of starts: the given one, the best start's one, or each episode's own.
+    std::vector<std::vector<int>> setStarts;
+    if (!request.starts.empty())
+        setStarts = {request.starts};
+    else if (scenario.start == StartMode::Best)
+        setStarts = PatrolPlanner::episodeStarts(graph, scenario, 1, request.seed);
+    else
+        setStarts = PatrolPlanner::episodeStarts(graph, scenario, request.episodes, request.seed);
+    report.sets.resize(setStarts.size());
+    for (size_t s = 0; s < setStarts.size(); ++s)
+        report.sets[s].starts = setStarts[s];
+    const RouteKind routes = PatrolPlanner::routeKind(config.convention);
+    const bool withStarts = config.convention == PlanConvention::WithStarts;
+    std::vector<int> topSizes;
+    for (int psi : config.psi)
+        topSizes.push_back(CoverageMetrics::topSize(graph.zoneNodeCount(), psi));
+
+    // The deterministic plan and bound of every ψ and set: the bound sets the constraint, the plan is the baseline.
+    QElapsedTimer clock;
+    clock.start();
+    for (size_t j = 0; j < config.psi.size(); ++j) {
+        PlanRequest deterministic;
+        deterministic.scenario = scenario;
+        deterministic.plan.psi = config.psi[j];
+        deterministic.plan.convention = config.convention;
+        deterministic.plan.seed = request.seed;
+        deterministic.starts = setStarts;
+        auto stage = feedback ? feedback->child(10.0 * j / config.psi.size(), 10.0 * (j + 1) / config.psi.size()) : nullptr;
+        report.deterministic.push_back(PatrolPlanner::plan(graph, deterministic, stage.get()));
+        const PlanReport &planned = report.deterministic.back();
+        report.boundW.push_back(planned.meanBoundW());
+        for (size_t s = 0; s < report.sets.size(); ++s)
+            report.sets[s].boundW.push_back(planned.plans[s].boundW(planned.topEst));
+    }
+    report.deterministicSeconds = clock.elapsed() / 1000.0;
+    const size_t largest = static_cast<size_t>(std::max_element(config.psi.begin(), config.psi.end()) - config.psi.begin());
+    const auto &deterministicRuns = report.deterministic[largest].evaluation.runs;
+    report.deterministicPredictability = AuditMetrics::positionalPredictability(deterministicRuns, routes, graph.nodeCount());
+    report.deterministicEntropyRate = AuditMetrics::entropyRate(deterministicRuns, routes, graph.nodeCount());
+
+    // The pools: `pool` plans and the time cap shared out among the sets.
+    clock.restart();
+    const int sets = static_cast<int>(report.sets.size());
+    const int perSet = std::max(1, (config.pool + sets - 1) / sets);
+    for (int s = 0; s < sets; ++s) {
+        RandomisedStartSet &set = report.sets[static_cast<size_t>(s)];
+        buildPool(graph, request, static_cast<size_t>(s), perSet, config.poolSeconds / sets, set, feedback, 10.0 + 80.0 * s / sets,
+                  10.0 + 80.0 * (s + 1) / sets);
+        report.restarts += set.restarts;
+        report.poolTimeLimited = report.poolTimeLimited || set.timeLimited;
+
+        // Every plan played by the environment, its W recounted from the replay.
+        const std::vector<std::vector<int>> poolStarts(set.pool.size(), set.starts);
+        const EvaluationResult poolReplay =
+            PatrolPlanner::replayWalks(graph, scenario, routes, poolStarts, set.pool, QStringLiteral("randomised planner"), request.seed);
+        for (size_t p = 0; p < set.pool.size(); ++p) {
+            std::vector<double> w;
+            const std::vector<int> recount = visitedOf(set.starts, set.pool[p], withStarts);
+            for (size_t j = 0; j < topSizes.size(); ++j) {
+                const int covered = CoverageMetrics::topCovered(graph, poolReplay.runs[p].visited, topSizes[j]).nodes;
+                if (covered != CoverageMetrics::topCovered(graph, recount, topSizes[j]).nodes)
+                    throw PatrolError(QStringLiteral("randomised plan: pool plan %1: the replay covers %2 Top %3 nodes, the walks another number")
+                                          .arg(p)
+                                          .arg(covered)
+                                          .arg(config.psi[j]));
+                w.push_back(topSizes[j] > 0 ? static_cast<double>(covered) / topSizes[j] : 0.0);
+            }
+            set.poolW.push_back(std::move(w));
         }
-        report.poolW.push_back(std::move(w));
     }
     report.poolSeconds = clock.elapsed() / 1000.0;
 
@@ -283,23 +378,27 @@ void RandomisedPlanner::remix(const PatrolGraph &graph, RandomisedPlanReport &re
     const RandomisedPlanConfig &config = request.config;
     const RouteKind routes = PatrolPlanner::routeKind(config.convention);
 
-    // The distribution.
+    // The distribution of every set.
     QElapsedTimer clock;
     clock.start();
-    std::vector<double> required;
-    for (size_t j = 0; j < config.psi.size(); ++j)
-        required.push_back(CoverageMetrics::topSize(graph.zoneNodeCount(), config.psi[j]) > 0 ? config.target * report.boundW[j] : 0.0);
-    report.mixture = PlanMixture::solve(report.pool, report.poolW, required, config.objective, report.starts, config.mixtureIterations);
+    for (RandomisedStartSet &set : report.sets) {
+        std::vector<double> required;
+        for (size_t j = 0; j < config.psi.size(); ++j)
+            required.push_back(CoverageMetrics::topSize(graph.zoneNodeCount(), config.psi[j]) > 0 ? config.target * set.boundW[j] : 0.0);
+        set.mixture = PlanMixture::solve(set.pool, set.poolW, required, config.objective, set.starts, config.mixtureIterations);
+    }
     report.mixtureSeconds = clock.elapsed() / 1000.0;
 
-    // The episodes: draw, then play.
+    // The episodes: draw from the episode's set, then play.
     report.draws.clear();
     std::vector<std::vector<std::vector<int>>> drawn;
+    std::vector<std::vector<int>> episodeStarts;
     for (int k = 0; k < request.episodes; ++k) {
-        report.draws.push_back(draw(request.seed, k, report.mixture.weights));
-        drawn.push_back(report.pool[static_cast<size_t>(report.draws.back())]);
+        const RandomisedStartSet &set = report.setOf(k);
+        report.draws.push_back(draw(request.seed, k, set.mixture.weights));
+        drawn.push_back(set.pool[static_cast<size_t>(report.draws.back())]);
+        episodeStarts.push_back(set.starts);
     }
-    const std::vector<std::vector<int>> episodeStarts(drawn.size(), report.starts);
     report.evaluation = PatrolPlanner::replayWalks(graph, request.scenario, routes, episodeStarts, drawn, QStringLiteral("randomised planner"), request.seed);
     report.predictability = AuditMetrics::positionalPredictability(report.evaluation.runs, routes, graph.nodeCount());
     report.entropyRate = AuditMetrics::entropyRate(report.evaluation.runs, routes, graph.nodeCount());
@@ -311,8 +410,8 @@ std::vector<TradeOffPoint> RandomisedPlanner::tradeOff(const PatrolGraph &graph,
     const RouteKind routes = PatrolPlanner::routeKind(config.convention);
     std::vector<TradeOffPoint> points;
     const size_t largest = static_cast<size_t>(std::max_element(config.psi.begin(), config.psi.end()) - config.psi.begin());
-    points.push_back(TradeOffPoint::of(graph, report.deterministic[largest].evaluation.runs, report.request.scenario, routes, true,
-                                       QStringLiteral("planner")));
+    points.push_back(TradeOffPoint::of(graph, report.deterministic[largest].evaluation.runs, report.request.scenario, routes,
+                                       report.sets.size() == 1, QStringLiteral("planner")));
     for (double target : targets) {
         RandomisedPlanReport mixed = report;
         remix(graph, mixed, target);

@@ -35,32 +35,52 @@ struct RandomisedPlanConfig
 
 struct RandomisedPlanRequest
 {
-    ScenarioConfig scenario;             // start best (or one given set of starts)
+    ScenarioConfig scenario;             // the start mode: best (one set of starts) or random/hybrid (a set per episode)
     RandomisedPlanConfig config;
     int episodes = 100;                  // draws
-    uint64_t seed = 1;                   // the pool's searches and the draws
+    uint64_t seed = 1;                   // the pool's searches, the draws and (random starts) the starts
     std::vector<int> starts;             // optional: the one set of starts every episode uses
+};
+
+// The mixed strategy from one set of starts: its pool of distinct plans and the distribution.
+struct RandomisedStartSet
+{
+    std::vector<int> starts;                              // [N]
+    std::vector<std::vector<std::vector<int>>> pool;      // [P][N][T] distinct plans, replayed by the environment
+    std::vector<std::vector<double>> poolW;               // [P][Ψ] W_ψ of each plan, recounted from its replay
+    std::vector<double> boundW;                           // [Ψ] the deterministic planner's bound_W from these starts
+    MixtureResult mixture;
+    int restarts = 0;                                     // searches run for the pool
+    bool timeLimited = false;                             // the set's share of the time cap ended its pool
+
+    QJsonObject toJson() const;
 };
 
 struct RandomisedPlanReport
 {
     RandomisedPlanRequest request;
-    std::vector<int> starts;                              // [N]
-    std::vector<std::vector<std::vector<int>>> pool;      // [P][N][T] distinct plans, replayed by the environment
-    std::vector<std::vector<double>> poolW;               // [P][Ψ] W_ψ of each plan, recounted from its replay
-    std::vector<PlanReport> deterministic;                // the deterministic planner, one report per ψ
-    std::vector<double> boundW;                           // [Ψ] its bound_W
-    MixtureResult mixture;
-    std::vector<int> draws;                               // [S] pool index of each episode
+    // One set of starts for the best start or given starts: every episode draws from it. For
+    // random (or hybrid) starts, episode k starts where `patrol evaluate` would start it and draws
+    // from set k, a pool of its own.
+    std::vector<RandomisedStartSet> sets;
+    std::vector<PlanReport> deterministic;                // the deterministic planner, one report per ψ (an episode per set)
+    std::vector<double> boundW;                           // [Ψ] its bound_W, the mean over the sets
+    std::vector<int> draws;                               // [S] pool index, in the episode's set, of each episode
     EvaluationResult evaluation;                          // policy "randomised planner": the drawn episodes
     double predictability = 0.0;                          // AuditMetrics on evaluation.runs
     double entropyRate = 0.0;                             // AuditMetrics on evaluation.runs
-    // The same two on the deterministic plan of the largest ψ (its one episode: every shift alike).
+    // The same two on the deterministic plans of the largest ψ (from the best start: its one
+    // episode, every shift alike).
     double deterministicPredictability = 0.0, deterministicEntropyRate = 0.0;
-    int restarts = 0;                                     // searches run for the pool
-    bool poolTimeLimited = false;
+    int restarts = 0;                                     // searches run for all pools
+    bool poolTimeLimited = false;                         // some set's pool was cut by the time cap
     double poolSeconds = 0.0, mixtureSeconds = 0.0, deterministicSeconds = 0.0;
 
+    const RandomisedStartSet &setOf(int episode) const { return sets[sets.size() == 1 ? 0 : static_cast<size_t>(episode)]; }
+    int poolSize() const;                                 // plans in all pools
+    bool constraintMet() const;                           // in every set
+    std::vector<double> expectedCoverage() const;         // [Ψ] mean over the sets of Σ_p w_p c_p,ψ
+    std::vector<double> requiredCoverage() const;         // [Ψ] mean over the sets of target × bound
     QJsonObject toJson() const;
 };
 
@@ -69,7 +89,8 @@ struct RandomisedPlanReport
 //
 // The pool comes from the Team Orienteering search for the largest ψ listed, restarted with
 // randomised insertion ties; of each slot's restarts the one that shares least with the pool so
-// far (agent i on node v at step t) is kept. Every plan, and every drawn episode, is played by the
+// far (agent i on node v at step t) is kept. With random starts every episode's starts get a pool
+// of their own, the `pool` plans and the time cap shared out among them. Every plan, and every drawn episode, is played by the
 // environment (PatrolPlanner::replayWalks) and its coverage recounted from the replay.
 //
 // Episode k of seed S draws its plan with a generator derived from (S, k) by SplitMix64, so it is
