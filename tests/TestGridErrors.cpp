@@ -80,7 +80,8 @@ private Q_SLOTS:
         QTest::newRow("truncated shapefile") << (mesa(path(QStringLiteral("cut.shp"))) + mesaZone())
                                              << QStringList{QStringLiteral("cut.shp"), QStringLiteral("truncated or damaged")};
         QTest::newRow("no line features") << (mesa(TestPaths::sampleData(u"/mesa/crimes.shp")) + mesaZone())
-                                          << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("no line features")};
+                                          << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("no line features"), QStringLiteral("found Point"),
+                                                        QStringLiteral("if these are crime points, give them as the crimes")};
         QTest::newRow("no point features") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), TestPaths::sampleData(u"/mesa/streets.shp")) + mesaZone())
                                            << QStringList{QStringLiteral("streets.shp"), QStringLiteral("no point features")};
         QTest::newRow("no CRS") << (mesa(path(QStringLiteral("noprj.shp"))) + mesaZone())

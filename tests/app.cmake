@@ -28,6 +28,7 @@ add_dependencies(TestStudioReport patrol) # cliReportMatchesStudio runs `patrol 
 patrol_add_test(TestStudioStudyRuns LIBS patrol_app)
 patrol_add_test(TestStudioReplay LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioReplayTrained LIBS patrol_app)
+patrol_add_test(TestObservationBoxWidget LIBS patrol_app)
 patrol_add_test(TestStudioSyntheticCity LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioSession LIBS patrol_app)
 patrol_add_test(TestStudioRefusedSource LIBS patrol_app)

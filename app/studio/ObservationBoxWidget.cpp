@@ -55,17 +55,80 @@ QString ObservationBoxWidget::cellText(int row, int col) const
     return QStringLiteral("%1\n%2").arg(static_cast<int>(c)).arg(static_cast<int>(m_visits[index]));
 }
 
+QString ObservationBoxWidget::captionText() const
+{
+    return tr("Top: crimes left, round(σ / visits) · bottom: visits so far");
+}
+
+int ObservationBoxWidget::captionHeight() const
+{
+    return fontMetrics().lineSpacing() * 2 + 4; // room for the caption wrapped on two lines
+}
+
+ObservationBoxWidget::Layout ObservationBoxWidget::layout() const
+{
+    Layout l;
+    if (m_rows <= 0 || m_cols <= 0)
+        return l;
+    const double gridHeight = height() - captionHeight() - 2.0;
+    l.cell = std::floor(std::min((width() - 2.0) / m_cols, gridHeight / m_rows));
+    l.origin = QPointF((width() - l.cell * m_cols) / 2.0, 1.0 + (gridHeight - l.cell * m_rows) / 2.0);
+    return l;
+}
+
+QRectF ObservationBoxWidget::cellRect(int row, int col) const
+{
+    const Layout l = layout();
+    return {l.origin.x() + col * l.cell, l.origin.y() + row * l.cell, l.cell, l.cell};
+}
+
+QRectF ObservationBoxWidget::captionRect() const
+{
+    return {2.0, static_cast<double>(height() - captionHeight()), width() - 4.0, static_cast<double>(captionHeight())};
+}
+
+QFont ObservationBoxWidget::cellFont() const
+{
+    // Two lines of digits must fit inside the entry, clear of the own cell's outline.
+    QFont f = font();
+    const double room = layout().cell - 2.0 * kTextInset;
+    f.setPixelSize(std::clamp(static_cast<int>(room / 2.4), 6, 14));
+    return f;
+}
+
+QColor ObservationBoxWidget::fillColour(int row, int col) const
+{
+    const float c = m_crimes[static_cast<size_t>(valueIndex(row, col))];
+    if (c == -2.0f)
+        return {0xfa, 0xfa, 0xfa};
+    if (c == -1.0f)
+        return {0xc8, 0xc8, 0xc8};
+    float maxCrimes = 1.0f;
+    for (float v : m_crimes)
+        maxCrimes = std::max(maxCrimes, v);
+    return MapRenderer::heatColour(c, maxCrimes, false);
+}
+
+QColor ObservationBoxWidget::textColour(int row, int col) const
+{
+    // WCAG relative luminance; the contrast with black is (L + 0.05) / 0.05, with white 1.05 / (L + 0.05).
+    const QColor fill = fillColour(row, col);
+    const auto channel = [](double c) { return c <= 0.03928 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+    const double l = 0.2126 * channel(fill.redF()) + 0.7152 * channel(fill.greenF()) + 0.0722 * channel(fill.blueF());
+    return (l + 0.05) / 0.05 >= 1.05 / (l + 0.05) ? QColor(Qt::black) : QColor(Qt::white);
+}
+
 QSize ObservationBoxWidget::sizeHint() const
 {
     const int side = std::clamp(28 * std::max(m_cols, 1), 160, 320);
-    return {side, side};
+    return {side, side + captionHeight()};
 }
 
 int ObservationBoxWidget::heightForWidth(int width) const
 {
     if (m_cols <= 0)
         return width;
-    return width * std::max(m_rows, 1) / m_cols;
+    return width * std::max(m_rows, 1) / m_cols + captionHeight();
 }
 
 void ObservationBoxWidget::paintEvent(QPaintEvent *)
@@ -77,49 +140,42 @@ void ObservationBoxWidget::paintEvent(QPaintEvent *)
         painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, tr("Select a patrol to see its observation window"));
         return;
     }
-    const double cell = std::floor(std::min((width() - 2.0) / m_cols, (height() - 2.0) / m_rows));
-    const QPointF origin((width() - cell * m_cols) / 2.0, (height() - cell * m_rows) / 2.0);
-    float maxCrimes = 1.0f;
-    for (float c : m_crimes)
-        maxCrimes = std::max(maxCrimes, c);
-    QFont font = painter.font();
-    font.setPixelSize(std::clamp(static_cast<int>(cell * 0.30), 7, 14));
-    painter.setFont(font);
-    const bool withText = cell >= 18.0;
+    const double cell = layout().cell;
+    const bool ownOutlined = !m_southFirst && m_rows % 2 == 1 && m_cols % 2 == 1;
+    const bool withText = cell >= 16.0;
     for (int row = 0; row < m_rows; ++row) {
         for (int col = 0; col < m_cols; ++col) {
-            const QRectF r(origin.x() + col * cell, origin.y() + row * cell, cell, cell);
-            const size_t index = static_cast<size_t>(valueIndex(row, col));
-            const float c = m_crimes[index];
-            QColor fill;
-            if (c == -2.0f) {
-                fill = QColor(0xfa, 0xfa, 0xfa);
-                painter.fillRect(r, fill);
+            const QRectF r = cellRect(row, col);
+            const float c = m_crimes[static_cast<size_t>(valueIndex(row, col))];
+            painter.fillRect(r, fillColour(row, col));
+            if (c == -2.0f)
                 painter.fillRect(r, QBrush(QColor(0xbb, 0xbb, 0xbb), Qt::BDiagPattern));
-            } else if (c == -1.0f) {
-                fill = QColor(0xc8, 0xc8, 0xc8);
-                painter.fillRect(r, fill);
-            } else {
-                fill = MapRenderer::heatColour(c, maxCrimes, false);
-                painter.fillRect(r, fill);
-            }
             painter.setPen(QPen(QColor(0x70, 0x70, 0x70), 0.6));
             painter.drawRect(r);
-            if (withText && c != -2.0f) {
-                const bool dark = 0.299 * fill.redF() + 0.587 * fill.greenF() + 0.114 * fill.blueF() < 0.55;
-                painter.setPen(dark ? Qt::white : Qt::black);
-                painter.drawText(r, Qt::AlignCenter, cellText(row, col));
-            }
         }
     }
-    // The own cell: the centre of a local box (for the full observation the centre is not the patrol).
-    if (!m_southFirst && m_rows % 2 == 1 && m_cols % 2 == 1) {
-        const QRectF own(origin.x() + (m_cols / 2) * cell, origin.y() + (m_rows / 2) * cell, cell, cell);
-        painter.setPen(QPen(Qt::white, 4.0));
-        painter.drawRect(own.adjusted(1, 1, -1, -1));
+    // The own cell: the centre of a local box (for the full observation the centre is not the
+    // patrol). Outlined inside its border, before the text, so the outline never covers a digit.
+    if (ownOutlined) {
+        const QRectF own = cellRect(m_rows / 2, m_cols / 2);
         painter.setPen(QPen(Qt::black, 2.0));
         painter.drawRect(own.adjusted(1, 1, -1, -1));
+        painter.setPen(QPen(Qt::white, 1.0));
+        painter.drawRect(own.adjusted(2.5, 2.5, -2.5, -2.5));
     }
+    if (withText) {
+        painter.setFont(cellFont());
+        for (int row = 0; row < m_rows; ++row)
+            for (int col = 0; col < m_cols; ++col) {
+                if (m_crimes[static_cast<size_t>(valueIndex(row, col))] == -2.0f)
+                    continue;
+                painter.setPen(textColour(row, col));
+                painter.drawText(cellRect(row, col).adjusted(kTextInset, kTextInset, -kTextInset, -kTextInset), Qt::AlignCenter, cellText(row, col));
+            }
+    }
+    painter.setFont(font());
+    painter.setPen(palette().color(QPalette::WindowText));
+    painter.drawText(captionRect(), Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap, captionText());
 }
 
 } // namespace patrol::studio

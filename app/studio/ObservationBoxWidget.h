@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QColor>
+#include <QFont>
 #include <QWidget>
 
 #include <vector>
@@ -9,7 +11,8 @@ namespace patrol::studio {
 // A patrol's observation window (model-spec §3.2–3.3) drawn as a small north-up grid: each entry
 // shows its CRIMES value (round(σ/vis), top) and its VISITS value (bottom), coloured by the crimes
 // value; "no cell" (−2) is hatched, auxiliary cells (−1) are grey, and the patrol's own cell (the
-// centre) is outlined.
+// centre) is outlined. A caption under the grid says which number is which, since a class sees
+// the box without its tooltip.
 class ObservationBoxWidget : public QWidget
 {
     Q_OBJECT
@@ -31,6 +34,17 @@ public:
     // Index into crimes()/visits() of that screen entry.
     int valueIndex(int row, int col) const;
 
+    // What the two numbers are, drawn under the grid.
+    QString captionText() const;
+    // The screen rectangle of an entry, the font of its numbers and their colour (black or white,
+    // whichever contrasts more with the entry's fill).
+    QRectF cellRect(int row, int col) const;
+    QRectF captionRect() const;
+    QFont cellFont() const;
+    QColor textColour(int row, int col) const;
+    // The inset inside an entry's border that its text keeps clear of (the own cell's outline).
+    static constexpr double kTextInset = 3.0;
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override { return {120, 120}; }
     bool hasHeightForWidth() const override { return true; }
@@ -40,6 +54,15 @@ protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
+    struct Layout
+    {
+        double cell = 0.0;
+        QPointF origin;
+    };
+    Layout layout() const;
+    int captionHeight() const;
+    QColor fillColour(int row, int col) const;
+
     int m_rows = 0, m_cols = 0;
     bool m_southFirst = false;
     std::vector<float> m_crimes, m_visits;

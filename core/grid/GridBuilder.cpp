@@ -477,8 +477,10 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     if (errors.hasFailure())
         throw PatrolError(QStringLiteral("%1: reading failed (is the file truncated or damaged?): %2").arg(what, errors.firstFailure()));
     if (out.features.empty())
-        throw PatrolError(QStringLiteral("%1: the layer has no line features (expected LineString or MultiLineString streets%2)")
-                              .arg(what, otherType.isEmpty() ? QString() : QStringLiteral(", found %1").arg(otherType)));
+        throw PatrolError(QStringLiteral("%1: the layer has no line features (expected LineString or MultiLineString streets%2)%3")
+                              .arg(what, otherType.isEmpty() ? QString() : QStringLiteral(", found %1").arg(otherType),
+                                   otherType.contains(QLatin1String("Point")) ? QStringLiteral("; if these are crime points, give them as the crimes")
+                                                                             : QString()));
     out.skipped = noGeometry + otherGeometry;
     if (out.skipped > 0)
         out.skippedWarning = QStringLiteral("%1: %2 of %3 features were skipped: %4 (only LineString and MultiLineString are streets)")
