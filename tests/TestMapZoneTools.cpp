@@ -3,6 +3,8 @@
 #include "VertexEditTool.h"
 #include "ZoneDrawTool.h"
 
+#include <QImage>
+#include <QSignalSpy>
 #include <QTest>
 
 using namespace patrol;
@@ -24,6 +26,7 @@ private Q_SLOTS:
     void refusesACrossingVertex();
     void refusesACrossingClose();
     void backspaceAndEscape();
+    void hintAndRefusalMark();
     void dragMovesAVertex();
     void refusesAMoveThatCrosses();
     void doubleClickOnAnEdgeInsertsAVertex();
@@ -175,6 +178,58 @@ void TestMapZoneTools::backspaceAndEscape()
     // Keys the tool does not use still reach the view: + zooms in.
     QTest::keyClick(m_view, Qt::Key_Plus);
     QCOMPARE(m_view->viewport().metresPerPixel(), 2.0 / 1.5);
+}
+
+void TestMapZoneTools::hintAndRefusalMark()
+{
+    QSignalSpy hints(m_draw, &ZoneDrawTool::hintChanged);
+    QVERIFY(m_draw->hintText().contains(QStringLiteral("first corner")));
+    // The hint is drawn on the map: a light box at the top, inside the view.
+    const QRectF box = m_draw->hintRect(m_view->size());
+    QVERIFY(!box.isEmpty() && QRectF(m_view->rect()).contains(box));
+    QImage image = m_view->grab().toImage();
+    const QColor inside = image.pixelColor(box.toAlignedRect().adjusted(3, 3, -3, -3).topLeft());
+    QVERIFY2(inside.lightness() > 200, qPrintable(inside.name()));
+
+    for (QPoint p : {QPoint(100, 100), QPoint(300, 100), QPoint(300, 200)})
+        QTest::mouseClick(m_view, Qt::LeftButton, {}, p);
+    QCOMPARE(hints.count(), 3);
+    QVERIFY(hints.last().first().toString().contains(QStringLiteral("corner 4")));
+    QVERIFY(m_draw->hintText().contains(QStringLiteral("Enter finishes")));
+    QVERIFY(!m_draw->rejectedVertex());
+
+    // A crossing vertex (as in refusesACrossingVertex) is marked red where it was clicked:
+    // (200, 50) is the world point (1000, 2200).
+    QTest::mouseClick(m_view, Qt::LeftButton, {}, QPoint(200, 50));
+    QCOMPARE(m_rejected.size(), 1);
+    QVERIFY(m_draw->rejectedVertex());
+    QCOMPARE(*m_draw->rejectedVertex(), QPointF(1000, 2200));
+    image = m_view->grab().toImage();
+    int red = 0;
+    for (int y = 40; y <= 60; ++y)
+        for (int x = 190; x <= 210; ++x) {
+            const QColor c = image.pixelColor(x, y);
+            red += c.red() > 150 && c.green() < 90 && c.blue() < 90 ? 1 : 0;
+        }
+    QVERIFY2(red >= 10, qPrintable(QString::number(red)));
+
+    // The first Esc dismisses the refusal (the mark goes, the hint comes back, the outline stays);
+    // the second drops the outline.
+    const int before = hints.count();
+    QTest::keyClick(m_view, Qt::Key_Escape);
+    QVERIFY(!m_draw->rejectedVertex());
+    QCOMPARE(m_draw->vertices().size(), size_t(3));
+    QCOMPARE(hints.count(), before + 1);
+    QCOMPARE(hints.last().first().toString(), m_draw->hintText());
+    QTest::keyClick(m_view, Qt::Key_Escape);
+    QVERIFY(m_draw->vertices().empty());
+
+    // Another tool: no hint, and an empty one for the status bar.
+    MapTool other(m_view);
+    m_view->setTool(&other);
+    QVERIFY(hints.last().first().toString().isEmpty());
+    QVERIFY(m_draw->hintRect(m_view->size()).isEmpty());
+    m_view->setTool(m_draw);
 }
 
 static ZonePolygon squareZone()

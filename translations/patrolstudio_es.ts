@@ -401,17 +401,32 @@
 <context>
     <name>patrol::ZoneDrawTool</name>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="21"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="25"/>
+        <source>Draw a zone: click on the map to place its first corner (Esc cancels)</source>
+        <translation>Dibuje una zona: haga clic en el mapa para colocar su primera esquina (Esc cancela)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="27"/>
+        <source>Click to place corner %1 (a zone needs 3 or more) · Backspace removes the last · Esc cancels</source>
+        <translation>Haga clic para colocar la esquina %1 (una zona necesita 3 o más) · Retroceso quita la última · Esc cancela</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="28"/>
+        <source>Click to add corner %1 · double-click or Enter finishes the zone · Backspace removes the last · Esc cancels</source>
+        <translation>Haga clic para añadir la esquina %1 · doble clic o Intro termina la zona · Retroceso quita la última · Esc cancela</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="58"/>
         <source>Vertex %1 refused: its edge would cross edge %2–%3 and make the zone self-intersecting</source>
         <translation>Vértice %1 rechazado: su lado cortaría el lado %2–%3 y la zona se autointersecaría</translation>
     </message>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="86"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="132"/>
         <source>A zone needs at least 3 vertices (%1 so far)</source>
         <translation>Una zona necesita al menos 3 vértices (%1 hasta ahora)</translation>
     </message>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="90"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="136"/>
         <source>Cannot close the zone: the edge from vertex %1 back to vertex 1 would cross edge %2–%3</source>
         <translation>No se puede cerrar la zona: el lado del vértice %1 al vértice 1 cortaría el lado %2–%3</translation>
     </message>
@@ -1597,42 +1612,42 @@
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="242"/>
+        <location filename="../app/studio/MainWindow.cpp" line="248"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="245"/>
+        <location filename="../app/studio/MainWindow.cpp" line="251"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="392"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="392"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="367"/>
+        <location filename="../app/studio/MainWindow.cpp" line="373"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="367"/>
+        <location filename="../app/studio/MainWindow.cpp" line="373"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="492"/>
+        <location filename="../app/studio/MainWindow.cpp" line="498"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="514"/>
+        <location filename="../app/studio/MainWindow.cpp" line="520"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
@@ -1651,49 +1666,49 @@ Recover them from the autosave of %2?</source>
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
+        <location filename="../app/studio/MainWindow.cpp" line="384"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="399"/>
+        <location filename="../app/studio/MainWindow.cpp" line="405"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="402"/>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="416"/>
+        <location filename="../app/studio/MainWindow.cpp" line="422"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="420"/>
+        <location filename="../app/studio/MainWindow.cpp" line="426"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="442"/>
+        <location filename="../app/studio/MainWindow.cpp" line="448"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="378"/>
-        <location filename="../app/studio/MainWindow.cpp" line="469"/>
-        <location filename="../app/studio/MainWindow.cpp" line="513"/>
+        <location filename="../app/studio/MainWindow.cpp" line="384"/>
+        <location filename="../app/studio/MainWindow.cpp" line="475"/>
+        <location filename="../app/studio/MainWindow.cpp" line="519"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="460"/>
+        <location filename="../app/studio/MainWindow.cpp" line="466"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="461"/>
+        <location filename="../app/studio/MainWindow.cpp" line="467"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>

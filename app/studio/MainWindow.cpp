@@ -235,6 +235,12 @@ void MainWindow::connectDocks()
     ZoneEditor *zones = m_session->zoneEditor();
     connect(m_drawTool, &ZoneDrawTool::polygonFinished, zones, &ZoneEditor::addDrawnZone);
     connect(m_drawTool, &ZoneDrawTool::vertexRejected, this, &MainWindow::showWarning);
+    connect(m_drawTool, &ZoneDrawTool::hintChanged, this, [this](const QString &hint) {
+        if (hint.isEmpty())
+            statusBar()->clearMessage();
+        else
+            statusBar()->showMessage(hint);
+    });
     connect(m_editTool, &VertexEditTool::editRejected, this, &MainWindow::showWarning);
     connect(m_selectTool, &ZoneSelectTool::zoneClicked, m_session, &StudioSession::selectZone);
     connect(m_selectTool, &ZoneSelectTool::deleteRequested, zones, &ZoneEditor::deleteZone);
