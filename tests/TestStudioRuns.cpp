@@ -98,7 +98,7 @@ private:
     static void configure(TrainingDock &dock, const QString &runs, int iterations)
     {
         dock.setShowDialogs(false);
-        dock.runs()->setCells(std::make_shared<CellTable>(patrol::testing::hotspotGrid()));
+        dock.runs()->setCells(std::make_shared<CellTable>(patrol::testing::hotspotGrid()), QStringLiteral("Hotspot block"));
         dock.runs()->setRunsFolder(runs);
         dock.agentsBox()->setValue(3);
         dock.losBox()->setValue(1);
@@ -159,6 +159,9 @@ void TestStudioRuns::listShowsTheRun()
     QCOMPARE(timing.size(), kIterations);
     QVERIFY(bestW3 >= 0.0);
     QCOMPARE(value(m, 0, RunListModel::Name).toString(), QFileInfo(m_reference).fileName());
+    // The zone the studio trained it on, as config.json records it.
+    QCOMPARE(config.value(QStringLiteral("zone")).toString(), QStringLiteral("Hotspot block"));
+    QCOMPARE(value(m, 0, RunListModel::Zone).toString(), QStringLiteral("Hotspot block"));
     QCOMPARE(value(m, 0, RunListModel::Algorithm).toString(), QStringLiteral("VDPPO"));
     QCOMPARE(config.value(QStringLiteral("learn")).toObject().value(QStringLiteral("algorithm")).toString(), QStringLiteral("vdppo"));
     QCOMPARE(value(m, 0, RunListModel::Preset).toString(), config.value(QStringLiteral("preset")).toString());
@@ -172,6 +175,32 @@ void TestStudioRuns::listShowsTheRun()
     QCOMPARE(envSteps, double(kIterations * 1600));
     QCOMPARE(value(m, 0, RunListModel::BestW3).toDouble(), bestW3);
     QCOMPARE(m.data(m.index(0, RunListModel::BestW3)).toString(), QString::number(bestW3, 'f', 3));
+    // A run of `patrol train` records no zone: the column names its cells file; a zone that is
+    // not a name makes the folder unreadable, saying so.
+    for (const QJsonValue &zone : {QJsonValue(QJsonValue::Undefined), QJsonValue(5)}) {
+        const QString copy = copyRun(m_reference, m_dir.filePath(zone.isUndefined() ? QStringLiteral("no-zone") : QStringLiteral("bad-zone")));
+        QJsonObject edited = config;
+        if (zone.isUndefined())
+            edited.remove(QStringLiteral("zone"));
+        else
+            edited.insert(QStringLiteral("zone"), zone);
+        QFile f(copy + QStringLiteral("/config.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        QVERIFY(f.write(QJsonDocument(edited).toJson()) > 0);
+        f.close();
+        RunListModel other;
+        other.setRuns({copy});
+        if (zone.isUndefined()) {
+            QVERIFY(other.summary(0));
+            QVERIFY(value(other, 0, RunListModel::Zone).isNull());
+            const QString cells = config.value(QStringLiteral("cells")).toObject().value(QStringLiteral("path")).toString();
+            QVERIFY(cells.endsWith(QStringLiteral("/cells.jsonl")));
+            QCOMPARE(other.data(other.index(0, RunListModel::Zone)).toString(), QStringLiteral("cells.jsonl"));
+        } else {
+            QVERIFY(!other.summary(0));
+            QVERIFY2(other.error(0).contains(QStringLiteral("field \"zone\": expected the zone's name")), qPrintable(other.error(0)));
+        }
+    }
     // One training session: the duration is its last wall time.
     QCOMPARE(value(m, 0, RunListModel::Duration).toDouble(), timing.last().value(QStringLiteral("wall_s")).toDouble());
     QVERIFY(value(m, 0, RunListModel::Duration).toDouble() > 0.0);

@@ -3084,27 +3084,27 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::RunController</name>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="49"/>
+        <location filename="../app/studio/RunController.cpp" line="50"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="81"/>
+        <location filename="../app/studio/RunController.cpp" line="83"/>
         <source>%1: a run is training; cancel it or wait for it to finish</source>
         <translation>%1: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="94"/>
+        <location filename="../app/studio/RunController.cpp" line="96"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="99"/>
+        <location filename="../app/studio/RunController.cpp" line="101"/>
         <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
         <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="123"/>
+        <location filename="../app/studio/RunController.cpp" line="126"/>
         <source>Reopen</source>
         <translation>Reabrir</translation>
     </message>
@@ -3158,76 +3158,81 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/RunListModel.cpp" line="61"/>
+        <source>Zone</source>
+        <translation>Zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="63"/>
         <source>Algorithm</source>
         <translation>Algoritmo</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="63"/>
+        <location filename="../app/studio/RunListModel.cpp" line="65"/>
         <source>Preset</source>
         <translation>Preajuste</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="65"/>
+        <location filename="../app/studio/RunListModel.cpp" line="67"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="67"/>
+        <location filename="../app/studio/RunListModel.cpp" line="69"/>
         <source>L</source>
         <translation>L</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="69"/>
+        <location filename="../app/studio/RunListModel.cpp" line="71"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="71"/>
+        <location filename="../app/studio/RunListModel.cpp" line="73"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="73"/>
+        <location filename="../app/studio/RunListModel.cpp" line="75"/>
         <source>Status</source>
         <translation>Estado</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="75"/>
+        <location filename="../app/studio/RunListModel.cpp" line="77"/>
         <source>Env steps</source>
         <translation>Pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="77"/>
+        <location filename="../app/studio/RunListModel.cpp" line="79"/>
         <source>Best W3</source>
         <translation>Mejor W3</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="79"/>
+        <location filename="../app/studio/RunListModel.cpp" line="81"/>
         <source>Duration</source>
         <translation>Duración</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="98"/>
+        <location filename="../app/studio/RunListModel.cpp" line="100"/>
         <source>starting</source>
         <translation>iniciando</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="100"/>
+        <location filename="../app/studio/RunListModel.cpp" line="102"/>
         <source>unreadable</source>
         <translation>ilegible</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="110"/>
+        <location filename="../app/studio/RunListModel.cpp" line="112"/>
         <source>greedy W3 %1</source>
         <translation>W3 voraz %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="137"/>
+        <location filename="../app/studio/RunListModel.cpp" line="144"/>
         <source>%1 of %2</source>
         <translation>%1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="140"/>
+        <location filename="../app/studio/RunListModel.cpp" line="147"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>

@@ -22,9 +22,10 @@ RunController::RunController(QObject *parent)
 
 RunController::~RunController() = default;
 
-void RunController::setCells(std::shared_ptr<const CellTable> cells)
+void RunController::setCells(std::shared_ptr<const CellTable> cells, const QString &zoneName)
 {
     m_cells = std::move(cells);
+    m_zoneName = zoneName;
     Q_EMIT cellsChanged();
 }
 
@@ -60,6 +61,7 @@ bool RunController::start(TrainerSettings settings)
     settings.cellsPath = QDir(dir).filePath(QStringLiteral("cells.jsonl"));
     settings.resume = false;
     settings.folderLabel = QStringLiteral("run folder"); // the studio has no --out
+    settings.zoneName = m_zoneName;
     try {
         if (!QDir().mkpath(dir))
             throw PatrolError(QStringLiteral("run folder %1: cannot be created").arg(dir));
@@ -110,6 +112,7 @@ bool RunController::resume(const QString &runDir)
     s.cellsPath = QDir(run.runDir).filePath(QStringLiteral("cells.jsonl"));
     s.resume = true;
     s.folderLabel = QStringLiteral("run folder");
+    s.zoneName = run.zoneName;
     m_runDir = run.runDir;
     m_viewedRun.clear();
     Q_EMIT runResumed(run);

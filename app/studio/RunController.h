@@ -28,8 +28,9 @@ public:
     explicit RunController(QObject *parent = nullptr);
     ~RunController() override;
 
-    // The cell table to train on (the built grid); null: nothing can start.
-    void setCells(std::shared_ptr<const CellTable> cells);
+    // The cell table to train on (the built grid) and the name of the zone it was built for,
+    // recorded in each new run's config.json; null: nothing can start.
+    void setCells(std::shared_ptr<const CellTable> cells, const QString &zoneName = {});
     bool hasCells() const;
     // Where new runs go: a folder per run, named by its start time, under `folder` (the current
     // folder when empty).
@@ -76,6 +77,7 @@ private:
     std::optional<RunSummary> readIdleRun(const QString &runDir, const QString &action);
 
     std::shared_ptr<const CellTable> m_cells;
+    QString m_zoneName;
     QString m_runsFolder;
     QString m_runDir;
     QString m_viewedRun;

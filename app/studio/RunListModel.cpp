@@ -57,6 +57,8 @@ QVariant RunListModel::headerData(int section, Qt::Orientation orientation, int 
     switch (section) {
     case Name:
         return tr("Run");
+    case Zone:
+        return tr("Zone");
     case Algorithm:
         return tr("Algorithm");
     case Preset:
@@ -118,6 +120,11 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
     switch (index.column()) {
     case Name:
         return r.name;
+    case Zone:
+        // A run of `patrol train` records no zone name: its cells file says where it patrols.
+        if (!r.zoneName.isEmpty())
+            return r.zoneName;
+        return value ? QVariant() : QVariant(QFileInfo(r.cellsPath).fileName());
     case Algorithm:
         return r.algorithmName();
     case Preset:

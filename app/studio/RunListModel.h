@@ -17,7 +17,7 @@ class RunListModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Name, Algorithm, Preset, Agents, LineOfSight, Start, Seed, Status, EnvSteps, BestW3, Duration, ColumnCount };
+    enum Column { Name, Zone, Algorithm, Preset, Agents, LineOfSight, Start, Seed, Status, EnvSteps, BestW3, Duration, ColumnCount };
     // The raw value of a cell (numbers as numbers, the status as its name), for sorting and tests.
     static constexpr int ValueRole = Qt::UserRole + 1;
 

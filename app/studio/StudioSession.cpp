@@ -527,7 +527,7 @@ void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result, std::
     m_zoneEditor->setToLonLat(m_toLonLat.get());
     // One graph per grid (built by the task's worker) for every dock that runs episodes on it.
     m_graph = std::move(graph);
-    m_training->setCells(cells());
+    m_training->setCells(cells(), m_result->zone.name);
     // A zone read from a file gets its outline (in the working CRS) from the build; that is no edit.
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);

@@ -139,6 +139,11 @@ RunSummary RunSummary::read(const QString &runDir, bool live)
     r.threads = config.value(QLatin1String("threads")).toInt(1);
     r.observationSize = config.value(QLatin1String("observation_size")).toInt();
     r.cellsSha256 = config.value(QLatin1String("cells")).toObject().value(QLatin1String("sha256")).toString();
+    r.cellsPath = config.value(QLatin1String("cells")).toObject().value(QLatin1String("path")).toString();
+    const QJsonValue zone = config.value(QLatin1String("zone"));
+    if (!zone.isUndefined() && !zone.isString())
+        throw PatrolError(QStringLiteral("%1: field \"zone\": expected the zone's name as a string").arg(configPath));
+    r.zoneName = zone.toString();
 
     const QString metricsPath = folder.metricsPath();
     folder.forEachMetrics([&](const QJsonObject &o, int line) {

@@ -56,6 +56,8 @@ struct RunSummary
     int threads = 1;
     int observationSize = 0;
     QString cellsSha256;
+    QString cellsPath;               // where the cells file was when training started
+    QString zoneName;                // "zone" when the studio trained it; empty for a patrol train run
     // metrics.jsonl
     int iterations = 0;              // last iteration record
     long long envSteps = 0;          // its env steps

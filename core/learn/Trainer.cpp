@@ -263,6 +263,8 @@ struct Trainer::Private
         cellsInfo[QStringLiteral("zone_nodes")] = graph.zoneNodeCount();
         o[QStringLiteral("cells")] = cellsInfo;
         o[QStringLiteral("observation_size")] = observationSize;
+        if (!settings.zoneName.isEmpty())
+            o[QStringLiteral("zone")] = settings.zoneName;
         folder().writeConfig(o, settings.folderLabel);
     }
 

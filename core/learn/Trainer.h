@@ -39,6 +39,9 @@ struct TrainerSettings
     // learn.totalEnvSteps was asked for (patrol train --env-steps): a resume trains to it. Without
     // it a resume keeps the run's own budget (the checkpoint's), not a preset's default.
     bool budgetGiven = false;
+    // The patrol zone the cells were built for, recorded in config.json as "zone" (the studio's
+    // zone name, so that its Runs dock can say which zone a run patrols); empty: not recorded.
+    QString zoneName;
     // How errors name the run folder: "--out" for patrol train, "run folder" in the studio.
     QString folderLabel = QStringLiteral("--out");
 
