@@ -56,6 +56,8 @@ QString PlanCommand::randomisedUsage()
         "  --pool 500            distinct plans wanted; --pool-seconds 50 caps the pool's time\n"
         "  --candidates 2        restarts per pool slot, the one sharing fewest agent-steps with the pool kept\n"
         "  --diversity 1         weight of that sharing penalty\n"
+        "  --no-wander           keep each plan's walks as the search builds them (shortest paths, then parked at the\n"
+        "                        last prize) instead of spending the spare steps at random\n"
         "  --convention post-step|with-starts   as for patrol plan (post-step)\n"
         "  --runs runs.json      the drawn episodes in the format of `patrol evaluate --runs`\n"
         "  --json plan.json      pool, weights, draws, W, positional predictability, entropy rate, timings\n"
@@ -191,6 +193,8 @@ int PlanCommand::runRandomised(const QStringList &args)
                 config.diversity = EvaluateCommand::toNumber(a, EvaluateCommand::takeValue(args, k));
             else if (a == QLatin1String("--objective"))
                 config.objective = mixtureObjectiveFromName(EvaluateCommand::takeValue(args, k));
+            else if (a == QLatin1String("--no-wander"))
+                config.wander = false;
             else if (a == QLatin1String("--convention"))
                 config.convention = planConventionFromName(EvaluateCommand::takeValue(args, k));
             else if (a == QLatin1String("--json"))

@@ -4,6 +4,7 @@
 #include "PatrolError.h"
 #include "PlanInstance.h"
 #include "TeamOrienteeringSearch.h"
+#include "WalkDiversifier.h"
 #include "audit/AuditMetrics.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
@@ -56,6 +57,7 @@ QJsonObject RandomisedPlanConfig::toJson() const
     o.insert(QStringLiteral("candidates"), candidates);
     o.insert(QStringLiteral("diversity"), diversity);
     o.insert(QStringLiteral("insert_noise"), insertNoise);
+    o.insert(QStringLiteral("wander"), wander);
     o.insert(QStringLiteral("search_iterations"), searchIterations);
     o.insert(QStringLiteral("mixture_iterations"), mixtureIterations);
     o.insert(QStringLiteral("pool_seconds"), poolSeconds);
@@ -209,8 +211,8 @@ namespace {
 // The pool of one set of starts: restarts of the search for the largest ψ, of each slot's
 // candidates the one sharing least with the pool so far. Set 0's searches are seeded as they were
 // before there were several sets, so a best-start pool does not depend on the start mode code.
-void buildPool(const PatrolGraph &graph, const RandomisedPlanRequest &request, size_t setIndex, int poolSize, double seconds,
-               RandomisedStartSet &set, Feedback *feedback, double progressFrom, double progressTo)
+void buildPool(const PatrolGraph &graph, const RandomisedPlanRequest &request, const WalkDiversifier &diversifier, size_t setIndex, int poolSize,
+               double seconds, RandomisedStartSet &set, Feedback *feedback, double progressFrom, double progressTo)
 {
     const RandomisedPlanConfig &config = request.config;
     const int n = request.scenario.agents, steps = request.scenario.steps;
@@ -245,8 +247,13 @@ void buildPool(const PatrolGraph &graph, const RandomisedPlanRequest &request, s
             search.setInsertNoise(config.insertNoise);
             QElapsedTimer searchClock;
             searchClock.start();
-            const auto found = search.run(config.searchIterations, searchClock, config.poolSeconds, b0, nullptr);
+            auto found = search.run(config.searchIterations, searchClock, config.poolSeconds, b0, nullptr);
             ++set.restarts;
+            if (config.wander) {
+                std::mt19937_64 rng(searchSeed ^ 0x57414e444552ULL);
+                found.walks = diversifier.diversify(set.starts, found.walks, rng);
+                found.value = instance.coverage(found.walks);
+            }
             if (seen.count(found.walks))
                 continue;
             double shared = 0.0;
@@ -334,11 +341,15 @@ RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const Ran
 
     // The pools: `pool` plans and the time cap shared out among the sets.
     clock.restart();
+    const int largestPsi = *std::max_element(config.psi.begin(), config.psi.end());
+    const auto &ranked = graph.zoneNodesByEstDescending();
+    const std::vector<int> prizeNodes(ranked.begin(), ranked.begin() + CoverageMetrics::topSize(graph.zoneNodeCount(), largestPsi));
+    const WalkDiversifier diversifier(graph, prizeNodes, scenario.steps);
     const int sets = static_cast<int>(report.sets.size());
     const int perSet = std::max(1, (config.pool + sets - 1) / sets);
     for (int s = 0; s < sets; ++s) {
         RandomisedStartSet &set = report.sets[static_cast<size_t>(s)];
-        buildPool(graph, request, static_cast<size_t>(s), perSet, config.poolSeconds / sets, set, feedback, 10.0 + 80.0 * s / sets,
+        buildPool(graph, request, diversifier, static_cast<size_t>(s), perSet, config.poolSeconds / sets, set, feedback, 10.0 + 80.0 * s / sets,
                   10.0 + 80.0 * (s + 1) / sets);
         report.restarts += set.restarts;
         report.poolTimeLimited = report.poolTimeLimited || set.timeLimited;

@@ -25,6 +25,7 @@ struct RandomisedPlanConfig
     int candidates = 2;                  // restarts per pool slot; the one sharing least with the pool is kept
     double diversity = 1.0;              // penalty per unit of the mean share of agent-steps already in the pool
     double insertNoise = 0.5;            // TeamOrienteeringSearch::setInsertNoise of every restart
+    bool wander = true;                  // spend each plan's spare steps at random (WalkDiversifier), not parked at its last prize
     int searchIterations = 100;          // search rounds of one restart
     int mixtureIterations = 3000;        // primal–dual steps of PlanMixture
     double poolSeconds = 50.0;           // wall-clock cap of the pool (it stops smaller, and says so)

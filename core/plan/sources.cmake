@@ -11,4 +11,5 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlanner.cpp ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlanner.h
   ${CMAKE_CURRENT_LIST_DIR}/ScriptedPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/ScriptedPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/TeamOrienteeringSearch.cpp ${CMAKE_CURRENT_LIST_DIR}/TeamOrienteeringSearch.h
+  ${CMAKE_CURRENT_LIST_DIR}/WalkDiversifier.cpp ${CMAKE_CURRENT_LIST_DIR}/WalkDiversifier.h
 )
