@@ -74,6 +74,8 @@ private Q_SLOTS:
         const QString missing = path(QStringLiteral("missing.shp"));
 
         QTest::newRow("missing file") << (mesa(missing) + mesaZone()) << QStringList{missing, QStringLiteral("does not exist")};
+        QTest::newRow("unknown road type") << (mesa() + mesaZone() + QStringList{QStringLiteral("--exclude-roads"), QStringLiteral("footway,tram")})
+                                           << QStringList{QStringLiteral("--exclude-roads: unknown road type \"tram\""), QStringLiteral("footway, platform, steps, cycleway or service")};
         QTest::newRow("missing zone file") << (mesa() + QStringList{QStringLiteral("--zone"), missing}) << QStringList{missing, QStringLiteral("does not exist")};
         QTest::newRow("not a GDAL file") << (mesa(path(QStringLiteral("garbage.gpkg"))) + mesaZone())
                                          << QStringList{QStringLiteral("garbage.gpkg"), QStringLiteral("is not a map file that PatrolStudio can read (GDAL: ")};

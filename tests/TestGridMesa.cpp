@@ -4,7 +4,9 @@
 #include "grid/GridBuilder.h"
 #include "TestPaths.h"
 
+#include <QJsonArray>
 #include <QTemporaryDir>
+#include <QXmlStreamReader>
 #include <QJsonDocument>
 #include <QtTest>
 
@@ -273,6 +275,91 @@ private Q_SLOTS:
         QCOMPARE(r.statistics.crimesKept, 0);
         QCOMPARE(r.statistics.crimesDroppedTooFar, 287);
         QCOMPARE(r.warnings.size(), 1);
+    }
+
+    // The road-type filter on the same extract: the ways' highway values counted here with a plain
+    // XML parse, and each excluded kind's ways gone from the streets, counted in the statistics.
+    void osmRoadTypeFilter_data()
+    {
+        QTest::addColumn<QStringList>("excluded");
+        QTest::addColumn<QStringList>("highwayValues"); // the values of those kinds, per the README
+        QTest::newRow("none") << QStringList{} << QStringList{};
+        QTest::newRow("footways") << QStringList{QStringLiteral("footway")} << QStringList{"footway", "path", "pedestrian"};
+        QTest::newRow("service and footways") << QStringList{QStringLiteral("service"), QStringLiteral("footway")}
+                                              << QStringList{"service", "footway", "path", "pedestrian"};
+        QTest::newRow("cycleways, steps, platforms") << QStringList{QStringLiteral("cycleway"), QStringLiteral("steps"), QStringLiteral("platform")}
+                                                     << QStringList{"cycleway", "steps", "platform"};
+    }
+
+    void osmRoadTypeFilter()
+    {
+        QFETCH(QStringList, excluded);
+        QFETCH(QStringList, highwayValues);
+        const QString osm = TestPaths::sampleData(u"/oakland/West-Oakland.osm.bz2");
+        QTemporaryDir dir;
+        const QString plain = dir.filePath(QStringLiteral("West-Oakland.osm"));
+        gdal::decompressBzip2(osm, plain, QStringLiteral("test"));
+        QFile file(plain);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&file);
+        int ways = 0, dropped = 0;
+        bool inWay = false;
+        while (!xml.atEnd()) {
+            xml.readNext();
+            if (xml.isStartElement() && xml.name() == QLatin1String("way"))
+                inWay = true;
+            else if (xml.isEndElement() && xml.name() == QLatin1String("way"))
+                inWay = false;
+            else if (inWay && xml.isStartElement() && xml.name() == QLatin1String("tag") && xml.attributes().value(QLatin1String("k")) == QLatin1String("highway")) {
+                ++ways;
+                dropped += highwayValues.contains(xml.attributes().value(QLatin1String("v")).toString()) ? 1 : 0;
+            }
+        }
+        QVERIFY(!xml.hasError());
+        QCOMPARE(ways, 31);
+        GridRequest request;
+        request.streets.path = osm;
+        request.streets.excludedRoadTypes = excluded;
+        request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+        request.zone.wkt = QStringLiteral("POLYGON((-122.31 37.80, -122.27 37.80, -122.27 37.83, -122.31 37.83, -122.31 37.80))");
+        const GridBuildResult r = GridBuilder::build(request);
+        QCOMPARE(r.statistics.streetFeatures, ways - dropped);
+        QCOMPARE(r.statistics.streetFeaturesExcludedByRoadType, dropped);
+        excluded.sort();
+        QStringList recorded = r.statistics.excludedRoadTypes;
+        recorded.sort();
+        QCOMPARE(recorded, excluded);
+        // The statistics JSON carries the choice, and the request's JSON keeps it.
+        const QJsonObject stats = r.statistics.toJson();
+        QCOMPARE(stats.value(QStringLiteral("street_features_excluded_by_road_type")).toInt(), dropped);
+        QCOMPARE(GridRequest::fromJson(request.toJson()).streets.excludedRoadTypes.size(), excluded.size());
+    }
+
+    // A layer without a highway field keeps every line and says why.
+    void roadTypeFilterWithoutHighwayField()
+    {
+        GridRequest request;
+        request.streets.path = TestPaths::sampleData(u"/mesa/streets.shp");
+        request.streets.excludedRoadTypes = {QStringLiteral("footway")};
+        request.crimes.path = TestPaths::sampleData(u"/mesa/crimes.shp");
+        request.zone.path = TestPaths::resources(u"/samples/mesa/zone.geojson");
+        const GridBuildResult r = GridBuilder::build(request);
+        QCOMPARE(r.statistics.streetFeatures, 293);
+        QCOMPARE(r.statistics.streetFeaturesExcludedByRoadType, 0);
+        QVERIFY(std::any_of(r.warnings.begin(), r.warnings.end(),
+                            [](const QString &w) { return w.contains(QStringLiteral("no \"highway\" field")) && w.contains(QStringLiteral("footway")); }));
+        // A name that is no road type is refused, naming the field.
+        QJsonObject json = request.toJson();
+        QJsonObject streets = json.value(QStringLiteral("streets")).toObject();
+        streets.insert(QStringLiteral("exclude_road_types"), QJsonArray{QStringLiteral("tram")});
+        json.insert(QStringLiteral("streets"), streets);
+        QVERIFY_THROWS_EXCEPTION(PatrolError, GridRequest::fromJson(json));
+        try {
+            GridRequest::fromJson(json);
+        } catch (const PatrolError &e) {
+            QVERIFY2(e.message().contains(QStringLiteral("streets.exclude_road_types")) && e.message().contains(QStringLiteral("unknown road type \"tram\"")),
+                     qPrintable(e.message()));
+        }
     }
 };
 

@@ -1115,153 +1115,160 @@
 <context>
     <name>patrol::studio::DataImporter</name>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="56"/>
+        <location filename="../app/studio/DataImporter.cpp" line="58"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="69"/>
+        <location filename="../app/studio/DataImporter.cpp" line="71"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="137"/>
+        <location filename="../app/studio/DataImporter.cpp" line="139"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="142"/>
+        <location filename="../app/studio/DataImporter.cpp" line="144"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="160"/>
+        <location filename="../app/studio/DataImporter.cpp" line="209"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="167"/>
+        <location filename="../app/studio/DataImporter.cpp" line="216"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="40"/>
+        <location filename="../app/studio/DataImporter.cpp" line="42"/>
         <source>no driver recognises it</source>
         <translation>ningún controlador lo reconoce</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="41"/>
+        <location filename="../app/studio/DataImporter.cpp" line="43"/>
         <source>%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)</source>
         <translation>%1: %2 no es un archivo de mapa que PatrolStudio pueda leer (GDAL: %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="43"/>
-        <location filename="../app/studio/DataImporter.cpp" line="125"/>
+        <location filename="../app/studio/DataImporter.cpp" line="45"/>
+        <location filename="../app/studio/DataImporter.cpp" line="127"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="50"/>
+        <location filename="../app/studio/DataImporter.cpp" line="52"/>
         <source>Open %1</source>
         <translation>Abrir %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <location filename="../app/studio/DataImporter.cpp" line="82"/>
+        <location filename="../app/studio/DataImporter.cpp" line="160"/>
         <source>Open streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <location filename="../app/studio/DataImporter.cpp" line="82"/>
         <source>Open crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="86"/>
+        <location filename="../app/studio/DataImporter.cpp" line="88"/>
         <source>%1: the file %2 has no layer “%3”</source>
         <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="92"/>
+        <location filename="../app/studio/DataImporter.cpp" line="94"/>
         <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="100"/>
+        <location filename="../app/studio/DataImporter.cpp" line="102"/>
         <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="107"/>
+        <location filename="../app/studio/DataImporter.cpp" line="109"/>
         <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="109"/>
+        <location filename="../app/studio/DataImporter.cpp" line="111"/>
         <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="114"/>
+        <location filename="../app/studio/DataImporter.cpp" line="116"/>
         <source>%1: the layer “%2” of %3 has no geometry</source>
         <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="128"/>
+        <location filename="../app/studio/DataImporter.cpp" line="130"/>
         <source>Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).</source>
         <translation>Abrir calles: la capa «%1» de %2 no contiene líneas de calles (LineString o MultiLineString).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="129"/>
+        <location filename="../app/studio/DataImporter.cpp" line="131"/>
         <source>Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).</source>
         <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <location filename="../app/studio/DataImporter.cpp" line="179"/>
+        <location filename="../app/studio/DataImporter.cpp" line="197"/>
+        <source>Road types: open the streets first</source>
+        <translation>Tipos de vía: abra primero las calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="248"/>
         <source>Dropped file</source>
         <translation>Archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="215"/>
+        <location filename="../app/studio/DataImporter.cpp" line="264"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="235"/>
+        <location filename="../app/studio/DataImporter.cpp" line="284"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="243"/>
+        <location filename="../app/studio/DataImporter.cpp" line="292"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="266"/>
+        <location filename="../app/studio/DataImporter.cpp" line="315"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="267"/>
+        <location filename="../app/studio/DataImporter.cpp" line="316"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="274"/>
+        <location filename="../app/studio/DataImporter.cpp" line="323"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="275"/>
+        <location filename="../app/studio/DataImporter.cpp" line="324"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="286"/>
+        <location filename="../app/studio/DataImporter.cpp" line="335"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="287"/>
+        <location filename="../app/studio/DataImporter.cpp" line="336"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -3082,6 +3089,44 @@ Recover them from the autosave of %2?</source>
     </message>
 </context>
 <context>
+    <name>patrol::studio::RoadTypesDialog</name>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="15"/>
+        <source>Road Types</source>
+        <translation>Tipos de vía</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="17"/>
+        <source>OpenStreetMap maps footways, steps and tram platforms as lines like any street. Uncheck the kinds your patrols cannot use; the grid is built again without them.</source>
+        <translation>OpenStreetMap dibuja las aceras, las escaleras y los andenes de tranvía como líneas, igual que cualquier calle. Desmarque los tipos que sus patrullas no pueden usar; la malla se vuelve a construir sin ellos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="38"/>
+        <source>Footways (footway, path, pedestrian)</source>
+        <translation>Aceras y sendas (footway, path, pedestrian)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="39"/>
+        <source>Platforms (platform)</source>
+        <translation>Andenes (platform)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="40"/>
+        <source>Steps (steps)</source>
+        <translation>Escaleras (steps)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="41"/>
+        <source>Cycleways (cycleway)</source>
+        <translation>Carriles bici (cycleway)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="42"/>
+        <source>Service roads (service)</source>
+        <translation>Vías de servicio (service)</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::RunController</name>
     <message>
         <location filename="../app/studio/RunController.cpp" line="50"/>
@@ -3516,6 +3561,16 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
+    <message>
+        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <source>Road types left out</source>
+        <translation>Tipos de vía excluidos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <source>%1 (%2 streets)</source>
+        <translation>%1 (%2 calles)</translation>
+    </message>
 </context>
 <context>
     <name>patrol::studio::StudioActions</name>
@@ -3658,271 +3713,281 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/StudioActions.cpp" line="112"/>
+        <source>Road &amp;Types…</source>
+        <translation>&amp;Tipos de vía…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="113"/>
+        <source>Which kinds of OpenStreetMap way count as streets (footways, steps, platforms, cycleways, service roads)</source>
+        <translation>Qué tipos de vía de OpenStreetMap cuentan como calles (aceras, escaleras, andenes, carriles bici, vías de servicio)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="115"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="128"/>
+        <location filename="../app/studio/StudioActions.cpp" line="131"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="129"/>
+        <location filename="../app/studio/StudioActions.cpp" line="132"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="133"/>
+        <location filename="../app/studio/StudioActions.cpp" line="136"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="135"/>
+        <location filename="../app/studio/StudioActions.cpp" line="138"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="139"/>
+        <location filename="../app/studio/StudioActions.cpp" line="142"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="147"/>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="148"/>
+        <location filename="../app/studio/StudioActions.cpp" line="151"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="153"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="152"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="152"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="158"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="158"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="157"/>
+        <location filename="../app/studio/StudioActions.cpp" line="160"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="157"/>
+        <location filename="../app/studio/StudioActions.cpp" line="160"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="161"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="161"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="167"/>
+        <location filename="../app/studio/StudioActions.cpp" line="170"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="176"/>
+        <location filename="../app/studio/StudioActions.cpp" line="179"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="177"/>
+        <location filename="../app/studio/StudioActions.cpp" line="180"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="177"/>
+        <location filename="../app/studio/StudioActions.cpp" line="180"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="178"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="181"/>
+        <location filename="../app/studio/StudioActions.cpp" line="184"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="181"/>
+        <location filename="../app/studio/StudioActions.cpp" line="184"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="182"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="185"/>
+        <location filename="../app/studio/StudioActions.cpp" line="188"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="185"/>
+        <location filename="../app/studio/StudioActions.cpp" line="188"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="186"/>
+        <location filename="../app/studio/StudioActions.cpp" line="189"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="192"/>
+        <location filename="../app/studio/StudioActions.cpp" line="195"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="192"/>
+        <location filename="../app/studio/StudioActions.cpp" line="195"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="198"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="198"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="205"/>
+        <location filename="../app/studio/StudioActions.cpp" line="208"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="205"/>
+        <location filename="../app/studio/StudioActions.cpp" line="208"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="206"/>
+        <location filename="../app/studio/StudioActions.cpp" line="209"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="216"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="219"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="219"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="224"/>
+        <location filename="../app/studio/StudioActions.cpp" line="227"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="225"/>
+        <location filename="../app/studio/StudioActions.cpp" line="228"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="237"/>
+        <location filename="../app/studio/StudioActions.cpp" line="240"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="238"/>
+        <location filename="../app/studio/StudioActions.cpp" line="241"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="240"/>
+        <location filename="../app/studio/StudioActions.cpp" line="243"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="241"/>
+        <location filename="../app/studio/StudioActions.cpp" line="244"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="245"/>
+        <location filename="../app/studio/StudioActions.cpp" line="248"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Guía del usuario</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="257"/>
+        <location filename="../app/studio/StudioActions.cpp" line="260"/>
         <source>&amp;Teaching Mode</source>
         <translation>&amp;Modo de enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="266"/>
+        <location filename="../app/studio/StudioActions.cpp" line="269"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="283"/>
+        <location filename="../app/studio/StudioActions.cpp" line="286"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>

@@ -9,6 +9,7 @@
 #include "grid/GridBuilder.h"
 #include "grid/GridExport.h"
 #include "grid/ReferenceCellImport.h"
+#include "grid/RoadTypes.h"
 
 #include <QDate>
 #include <QFile>
@@ -33,7 +34,7 @@ const QStringList kValueFlags{
     QStringLiteral("--cell"),        QStringLiteral("--steps"),          QStringLiteral("--snap"),
     QStringLiteral("--out"),         QStringLiteral("--gpkg"),           QStringLiteral("--stats"),
     QStringLiteral("--reference-cells"), QStringLiteral("--zone-id"), QStringLiteral("--filter-types"),
-    QStringLiteral("--filter-from"), QStringLiteral("--filter-to")};
+    QStringLiteral("--filter-from"), QStringLiteral("--filter-to"), QStringLiteral("--exclude-roads")};
 const QStringList kSwitches{QStringLiteral("--help"), QStringLiteral("-h"), QStringLiteral("--keep-node-zero-edges"),
                             QStringLiteral("--quiet")};
 
@@ -81,6 +82,8 @@ void printStatistics(QTextStream &out, const GridBuildResult &result)
     row(QStringLiteral("walkable cells (whole map)"), QString::number(s.walkableCells));
     if (s.streetFeatures > 0)
         row(QStringLiteral("street features / segments"), QStringLiteral("%1 / %2").arg(s.streetFeatures).arg(s.streetSegments));
+    if (!s.excludedRoadTypes.isEmpty())
+        row(QStringLiteral("road types left out"), QStringLiteral("%1 (%2 line features)").arg(s.excludedRoadTypes.join(QStringLiteral(", "))).arg(s.streetFeaturesExcludedByRoadType));
     if (s.zoneAreaKm2 > 0.0) {
         row(QStringLiteral("zone area (km²)"), text(s.zoneAreaKm2));
         row(QStringLiteral("crime density (per km² of zone)"), text(s.crimeDensityPerKm2));
@@ -117,6 +120,9 @@ QString GridCommand::helpText()
         "                          MultiLineString features count.\n"
         "  --streets-layer L       the layer to read (default: the first line layer; OSM: lines)\n"
         "  --streets-crs CRS       the CRS of the streets when the layer has none (e.g. EPSG:2223)\n"
+        "  --exclude-roads LIST    road kinds to leave out where the streets have a `highway` field (OSM):\n"
+        "                          footway (also path, pedestrian), platform, steps, cycleway, service,\n"
+        "                          comma-separated (default: none)\n"
         "  --crimes FILE           crime points: any OGR point layer, or a CSV of coordinates\n"
         "  --crimes-layer L        the layer to read (default: the first point layer)\n"
         "  --crimes-x COL          CSV column of x / longitude (default: recognised from x, lon,\n"
@@ -229,6 +235,9 @@ int GridCommand::run(const QStringList &arguments)
             request.streets.path = values.value(QStringLiteral("--streets"));
             request.streets.layer = values.value(QStringLiteral("--streets-layer"));
             request.streets.crs = values.value(QStringLiteral("--streets-crs"));
+            if (values.contains(QStringLiteral("--exclude-roads")))
+                request.streets.excludedRoadTypes =
+                    RoadTypes::normalised(values.value(QStringLiteral("--exclude-roads")).split(QLatin1Char(','), Qt::SkipEmptyParts), QStringLiteral("--exclude-roads"));
             request.crimes.path = values.value(QStringLiteral("--crimes"));
             request.crimes.layer = values.value(QStringLiteral("--crimes-layer"));
             request.crimes.xColumn = values.value(QStringLiteral("--crimes-x"));

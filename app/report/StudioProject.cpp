@@ -2,6 +2,7 @@
 
 #include "PatrolError.h"
 #include "SafeWrite.h"
+#include "grid/RoadTypes.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -97,7 +98,10 @@ QJsonObject StudioProject::toJson(const QDir &base) const
     o[QStringLiteral("format")] = QLatin1String(formatName);
     o[QStringLiteral("version")] = currentVersion;
     o[QStringLiteral("name")] = name;
-    o[QStringLiteral("streets")] = QJsonObject{{QStringLiteral("path"), relative(base, streets.path)}, {QStringLiteral("layer"), streets.layer}};
+    QJsonObject streetsObject{{QStringLiteral("path"), relative(base, streets.path)}, {QStringLiteral("layer"), streets.layer}};
+    if (!streets.excludedRoadTypes.isEmpty())
+        streetsObject[QStringLiteral("exclude_road_types")] = QJsonArray::fromStringList(streets.excludedRoadTypes);
+    o[QStringLiteral("streets")] = streetsObject;
     o[QStringLiteral("crimes")] = QJsonObject{{QStringLiteral("path"), relative(base, crimes.path)},
                                               {QStringLiteral("layer"), crimes.layer},
                                               {QStringLiteral("x_column"), crimes.xColumn},
@@ -152,6 +156,8 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
     const Reader rs = read.in(QStringLiteral("streets"));
     p.streets.path = absolute(base, rs.text(s, "path"));
     p.streets.layer = rs.text(s, "layer");
+    p.streets.excludedRoadTypes = RoadTypes::fromJson(s.value(QLatin1String("exclude_road_types")),
+                                                      QStringLiteral("project file %1: field \"streets.exclude_road_types\"").arg(file));
     const QJsonObject c = read.object(object, "crimes");
     const Reader rc = read.in(QStringLiteral("crimes"));
     p.crimes.path = absolute(base, rc.text(c, "path"));
@@ -233,7 +239,8 @@ bool operator==(const StudioProject &a, const StudioProject &b)
     const auto sameParameters = [](const GridParameters &x, const GridParameters &y) {
         return x.cellSize == y.cellSize && x.steps == y.steps && x.snapDistance == y.snapDistance;
     };
-    return a.name == b.name && a.streets.path == b.streets.path && a.streets.layer == b.streets.layer && a.crimes.path == b.crimes.path
+    return a.name == b.name && a.streets.path == b.streets.path && a.streets.layer == b.streets.layer
+           && a.streets.excludedRoadTypes == b.streets.excludedRoadTypes && a.crimes.path == b.crimes.path
            && a.crimes.layer == b.crimes.layer && a.crimes.xColumn == b.crimes.xColumn && a.crimes.yColumn == b.crimes.yColumn
            && a.crimes.crs == b.crimes.crs && a.crimes.typeField == b.crimes.typeField && a.crimes.dateField == b.crimes.dateField
            && a.zones == b.zones && a.selectedZone == b.selectedZone && sameParameters(a.scenario, b.scenario) && a.filter == b.filter

@@ -3,9 +3,11 @@
 #include "CsvImportDialog.h"
 #include "OpenLayerDialog.h"
 #include "PatrolError.h"
+#include "RoadTypesDialog.h"
 #include "StudioSession.h"
 #include "ZoneEditor.h"
 #include "ZoneImportDialog.h"
+#include "grid/RoadTypes.h"
 #include "grid/UnreadableFileError.h"
 #include "grid/ZoneCatalog.h"
 
@@ -147,11 +149,58 @@ bool DataImporter::openStreets(const QString &path, const QString &layer)
     if (!checkLayerKind(path, chosen, VectorLayerInfo::Kind::Line))
         return false;
     StreetSource streets = m_session->project().streets;
+    const bool sameFile = streets.path == QFileInfo(path).absoluteFilePath() && streets.layer == chosen;
     streets.path = QFileInfo(path).absoluteFilePath();
     streets.layer = chosen;
     streets.crs.clear(); // another file: its own CRS
+    if (!sameFile)
+        streets.excludedRoadTypes.clear();
+    // Streets that say their road kind (OpenStreetMap's highway tag): ask which kinds count.
+    if (m_showDialogs) {
+        const std::optional<std::vector<VectorLayerInfo>> layers = listLayers(path, tr("Open streets"));
+        const bool withHighway = layers && std::any_of(layers->begin(), layers->end(), [&](const VectorLayerInfo &l) {
+                                     return l.name == chosen && l.fields.contains(QStringLiteral("highway"));
+                                 });
+        if (withHighway) {
+            RoadTypesDialog dialog(m_dialogParent);
+            dialog.setExcluded(streets.excludedRoadTypes);
+            if (dialog.exec() == QDialog::Accepted)
+                streets.excludedRoadTypes = dialog.excluded();
+        }
+    }
     m_session->setStreets(streets);
     return true;
+}
+
+bool DataImporter::setExcludedRoadTypes(const QStringList &excluded)
+{
+    StreetSource streets = m_session->project().streets;
+    if (streets.path.isEmpty()) {
+        m_session->reportError(tr("Road types: open the streets first"));
+        return false;
+    }
+    try {
+        streets.excludedRoadTypes = RoadTypes::normalised(excluded, QStringLiteral("road types"));
+    } catch (const PatrolError &e) {
+        m_session->reportError(e.message());
+        return false;
+    }
+    if (streets.excludedRoadTypes == m_session->project().streets.excludedRoadTypes)
+        return true;
+    m_session->setStreets(streets);
+    return true;
+}
+
+void DataImporter::askRoadTypes()
+{
+    if (m_session->project().streets.path.isEmpty()) {
+        m_session->reportError(tr("Road types: open the streets first"));
+        return;
+    }
+    RoadTypesDialog dialog(m_dialogParent);
+    dialog.setExcluded(m_session->project().streets.excludedRoadTypes);
+    if (dialog.exec() == QDialog::Accepted)
+        setExcludedRoadTypes(dialog.excluded());
 }
 
 bool DataImporter::openCrimes(const CrimeSource &source)

@@ -42,6 +42,12 @@ public:
     // The zones of a polygon file: one feature is added directly, several through the chooser.
     void importZonesFrom(const QString &path);
 
+    // The road kinds left out of the streets (RoadTypes names): the project's streets keep the
+    // choice and the grid is built again. False (and errorReported) without streets.
+    bool setExcludedRoadTypes(const QStringList &excluded);
+    // File > Road Types…: the road-type dialog for the current streets.
+    void askRoadTypes();
+
     // The File and Zone menus: a file dialog, then the import above.
     void askStreets();
     void askCrimes();

@@ -67,10 +67,13 @@ void StatisticsDock::setStatistics(const GridStatistics &s, const QStringList &w
         {tr("Median snap distance"), tr("%1 m").arg(real(s.medianSnapDistance, 1))},
         {tr("Maximum snap distance"), tr("%1 m").arg(real(s.maxSnapDistance, 1))},
     };
-    m_table->setRowCount(static_cast<int>(rows.size()));
-    for (int i = 0; i < rows.size(); ++i) {
-        m_table->setItem(i, 0, new QTableWidgetItem(rows[i].first));
-        auto *value = new QTableWidgetItem(rows[i].second);
+    QList<QPair<QString, QString>> shown = rows;
+    if (!s.excludedRoadTypes.isEmpty())
+        shown.insert(8, {tr("Road types left out"), tr("%1 (%2 streets)").arg(s.excludedRoadTypes.join(QStringLiteral(", ")), integer(s.streetFeaturesExcludedByRoadType))});
+    m_table->setRowCount(static_cast<int>(shown.size()));
+    for (int i = 0; i < shown.size(); ++i) {
+        m_table->setItem(i, 0, new QTableWidgetItem(shown[i].first));
+        auto *value = new QTableWidgetItem(shown[i].second);
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_table->setItem(i, 1, value);
     }

@@ -109,13 +109,16 @@ void StudioActions::createFileMenu()
     connect(openStreets, &QAction::triggered, m_targets.importer, &DataImporter::askStreets);
     QAction *openCrimes = action(QStringLiteral("actionOpenCrimes"), tr("Open &Crimes…"), QKeySequence(tr("Ctrl+Alt+C")));
     connect(openCrimes, &QAction::triggered, m_targets.importer, &DataImporter::askCrimes);
+    QAction *roadTypes = action(QStringLiteral("actionRoadTypes"), tr("Road &Types…"), QKeySequence());
+    roadTypes->setStatusTip(tr("Which kinds of OpenStreetMap way count as streets (footways, steps, platforms, cycleways, service roads)"));
+    connect(roadTypes, &QAction::triggered, m_targets.importer, &DataImporter::askRoadTypes);
     m_recentMenu = new QMenu(tr("Open &Recent"), window);
     m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
     file->addActions({m_new, newSynthetic, m_open});
     file->addMenu(m_recentMenu);
     file->addActions({m_save, saveAs});
     file->addSeparator();
-    file->addActions({openStreets, openCrimes});
+    file->addActions({openStreets, openCrimes, roadTypes});
     file->addSeparator();
     file->addActions({exportMap, report});
     file->addSeparator();

@@ -36,9 +36,9 @@ void writeStatisticsCsv(const GridBuildResult &result, const QString &path)
     for (auto it = stats.begin(); it != stats.end(); ++it) {
         const QJsonValue v = it.value();
         const double d = v.toDouble();
-        QStringList parts; // arrays (the box rows and cols) as "min max"
+        QStringList parts; // arrays (the box rows and cols, the road types left out) space-separated
         for (const QJsonValue &x : v.toArray())
-            parts << QString::number(x.toInteger());
+            parts << (x.isString() ? x.toString() : QString::number(x.toInteger()));
         const QByteArray value = v.isArray() ? parts.join(QLatin1Char(' ')).toUtf8()
                                  : !v.isDouble() ? v.toVariant().toString().toUtf8()
                                  : (d == std::floor(d) && std::abs(d) < 1e15) ? QByteArray::number(static_cast<qint64>(d))

@@ -4,6 +4,7 @@
 #include "Feedback.h"
 #include "GdalSupport.h"
 #include "PatrolError.h"
+#include "RoadTypes.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 namespace patrol {
@@ -318,6 +320,8 @@ struct LoadedStreets
     OGREnvelope extent;
     int skipped = 0;               // features without a line geometry
     QString skippedWarning;        // says how many and why, empty when none
+    std::map<QString, int> excludedByRoadType; // highway value -> line features left out by the road-type filter
+    bool hasHighwayField = false;
 };
 
 struct LoadedCrimes
@@ -397,6 +401,9 @@ int streetsUtmEpsg(const StreetSource &source)
     return gdal::utmEpsg(x[0], y[0]);
 }
 
+// The road-type filter in the statistics, and a warning when it could not apply.
+void recordRoadTypeFilter(const StreetSource &source, const LoadedStreets &streets, GridStatistics &stats, QStringList &warnings);
+
 LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference &working, Progress &progress)
 {
     auto dataset = gdal::openVector(source.path, QStringLiteral("streets"));
@@ -406,13 +413,15 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     const QString what = QStringLiteral("streets file %1, layer \"%2\"").arg(source.path, layerName);
     // OSM: only highway features; the driver is read through the data set's interleaved
     // GetNextFeature() so that large files do not pile up the other layers' features.
-    const int highway = osm ? layer->GetLayerDefn()->GetFieldIndex("highway") : -1;
+    const int highway = layer->GetLayerDefn()->GetFieldIndex("highway");
+    const QStringList excluded = RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types"));
     auto srs = layerCrs(*layer, source.crs, QStringLiteral("streets"), source.path, QStringLiteral("--streets-crs"));
     auto ct = gdal::transformation(*srs, working, what);
     const int nameField = findField(*layer->GetLayerDefn(), {QStringLiteral("name"), QStringLiteral("street"), QStringLiteral("street_name"),
                                                              QStringLiteral("fullname"), QStringLiteral("nombre")});
 
     LoadedStreets out;
+    out.hasHighwayField = highway >= 0;
     const GIntBig total = osm ? -1 : layer->GetFeatureCount(FALSE);
     QString otherType;
     int noGeometry = 0, otherGeometry = 0;
@@ -453,6 +462,13 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
             ++otherGeometry;
             continue;
         }
+        if (!excluded.isEmpty() && highway >= 0 && feature->IsFieldSetAndNotNull(highway)) {
+            const QString kind = QString::fromUtf8(feature->GetFieldAsString(highway));
+            if (RoadTypes::isOfExcludedType(kind, excluded)) {
+                ++out.excludedByRoadType[kind];
+                continue;
+            }
+        }
         StreetFeature street;
         if (nameField >= 0)
             street.name = QString::fromUtf8(feature->GetFieldAsString(nameField));
@@ -489,6 +505,20 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
                                  .arg(read)
                                  .arg(skippedText(noGeometry, otherGeometry, otherType));
     return out;
+}
+
+void recordRoadTypeFilter(const StreetSource &source, const LoadedStreets &streets, GridStatistics &stats, QStringList &warnings)
+{
+    stats.excludedRoadTypes = RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types"));
+    stats.streetFeaturesExcludedByRoadType = 0;
+    QStringList counts;
+    for (const auto &[kind, count] : streets.excludedByRoadType) {
+        stats.streetFeaturesExcludedByRoadType += count;
+        counts << QStringLiteral("%1 %2").arg(count).arg(kind);
+    }
+    if (!stats.excludedRoadTypes.isEmpty() && !streets.hasHighwayField)
+        warnings << QStringLiteral("streets file %1: no \"highway\" field, so the road types left out (%2) cannot be told apart: every line was kept")
+                        .arg(source.path, stats.excludedRoadTypes.join(QStringLiteral(", ")));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -925,6 +955,7 @@ GridBuildResult GridBuilder::loadData(const GridRequest &request, Feedback *feed
     result.statistics.streetFeatures = static_cast<int>(streets.features.size());
     result.statistics.streetSegments = static_cast<int>(streets.segments.size());
     result.statistics.streetFeaturesSkipped = streets.skipped;
+    recordRoadTypeFilter(request.streets, streets, result.statistics, result.warnings);
     if (!streets.skippedWarning.isEmpty())
         result.warnings << streets.skippedWarning;
     result.streets = std::move(streets.features);
@@ -984,6 +1015,7 @@ GridBuildResult GridBuilder::build(const GridRequest &request, Feedback *feedbac
     stats.streetFeatures = static_cast<int>(streets.features.size());
     stats.streetSegments = static_cast<int>(streets.segments.size());
     stats.streetFeaturesSkipped = streets.skipped;
+    recordRoadTypeFilter(request.streets, streets, stats, result.warnings);
     if (!streets.skippedWarning.isEmpty())
         result.warnings << streets.skippedWarning;
     OGREnvelope zoneEnvelope;

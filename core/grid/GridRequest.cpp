@@ -1,6 +1,9 @@
 #include "GridRequest.h"
 
 #include "PatrolError.h"
+#include "RoadTypes.h"
+
+#include <QJsonArray>
 
 #include <cmath>
 
@@ -35,6 +38,8 @@ QJsonObject GridRequest::toJson() const
 {
     QJsonObject s{{QStringLiteral("path"), streets.path}, {QStringLiteral("layer"), streets.layer},
                   {QStringLiteral("crs"), streets.crs}};
+    if (!streets.excludedRoadTypes.isEmpty())
+        s.insert(QStringLiteral("exclude_road_types"), QJsonArray::fromStringList(streets.excludedRoadTypes));
     QJsonObject c{{QStringLiteral("path"), crimes.path},           {QStringLiteral("layer"), crimes.layer},
                   {QStringLiteral("x_column"), crimes.xColumn},    {QStringLiteral("y_column"), crimes.yColumn},
                   {QStringLiteral("crs"), crimes.crs},             {QStringLiteral("type_field"), crimes.typeField},
@@ -56,6 +61,7 @@ GridRequest GridRequest::fromJson(const QJsonObject &object)
     r.streets.path = text(s, "path");
     r.streets.layer = text(s, "layer");
     r.streets.crs = text(s, "crs");
+    r.streets.excludedRoadTypes = RoadTypes::fromJson(s.value(QLatin1String("exclude_road_types")), QStringLiteral("grid request: field \"streets.exclude_road_types\""));
     const QJsonObject c = object.value(QLatin1String("crimes")).toObject();
     r.crimes.path = text(c, "path");
     r.crimes.layer = text(c, "layer");

@@ -4,6 +4,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 namespace patrol {
 
@@ -14,6 +15,9 @@ struct StreetSource
     QString path;
     QString layer; // empty: the first layer with line features (OSM: "lines")
     QString crs;   // overrides the layer's CRS; required when the layer has none
+    // Road kinds left out (RoadTypes names, in RoadTypes::all() order) wherever the layer has a
+    // `highway` field, as OpenStreetMap data has; empty: every street.
+    QStringList excludedRoadTypes;
 };
 
 // Crime points: any OGR point layer, or a CSV read through GDAL's CSV driver with x/y (or lon/lat)

@@ -31,6 +31,8 @@ QJsonObject GridStatistics::toJson() const
         {QStringLiteral("street_features"), streetFeatures},
         {QStringLiteral("street_segments"), streetSegments},
         {QStringLiteral("street_features_skipped"), streetFeaturesSkipped},
+        {QStringLiteral("excluded_road_types"), QJsonArray::fromStringList(excludedRoadTypes)},
+        {QStringLiteral("street_features_excluded_by_road_type"), streetFeaturesExcludedByRoadType},
         {QStringLiteral("crime_features_skipped"), crimeFeaturesSkipped},
     };
 }
@@ -68,6 +70,9 @@ GridStatistics GridStatistics::fromJson(const QJsonObject &o)
     s.streetFeatures = i("street_features", 0);
     s.streetSegments = i("street_segments", 0);
     s.streetFeaturesSkipped = i("street_features_skipped", 0);
+    for (const QJsonValue &v : o.value(QLatin1String("excluded_road_types")).toArray())
+        s.excludedRoadTypes << v.toString();
+    s.streetFeaturesExcludedByRoadType = i("street_features_excluded_by_road_type", 0);
     s.crimeFeaturesSkipped = i("crime_features_skipped", 0);
     return s;
 }

@@ -2,6 +2,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 namespace patrol {
 
@@ -28,7 +29,9 @@ struct GridStatistics
     int crimesUndated = 0;        // no readable date while a date range was set
     double medianSnapDistance = 0.0;
     double maxSnapDistance = 0.0;
-    int streetFeatures = 0;       // line features read (after the OSM highway filter)
+    int streetFeatures = 0;       // line features read (after the OSM highway filter and the road types left out)
+    QStringList excludedRoadTypes; // road kinds left out (RoadTypes), empty: none
+    int streetFeaturesExcludedByRoadType = 0;
     int streetSegments = 0;
     int streetFeaturesSkipped = 0; // no geometry, empty, or not a line (points, collections, ...)
     int crimeFeaturesSkipped = 0;  // no geometry, empty, or not a point

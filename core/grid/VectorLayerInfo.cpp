@@ -39,6 +39,9 @@ std::vector<VectorLayerInfo> VectorLayerInfo::list(const QString &path)
         info.geometryType = QString::fromUtf8(OGRGeometryTypeToName(type));
         info.kind = kindOf(type);
         info.featureCount = layer->GetFeatureCount(FALSE);
+        const OGRFeatureDefn *definition = layer->GetLayerDefn();
+        for (int f = 0; f < definition->GetFieldCount(); ++f)
+            info.fields << QString::fromUtf8(definition->GetFieldDefn(f)->GetNameRef());
         if (const OGRSpatialReference *srs = layer->GetSpatialRef()) {
             const char *authority = srs->GetAuthorityName(nullptr);
             const char *code = srs->GetAuthorityCode(nullptr);

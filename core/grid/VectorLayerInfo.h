@@ -17,6 +17,7 @@ struct VectorLayerInfo
     Kind kind = Kind::None;
     long long featureCount = -1; // -1 when the driver cannot tell cheaply
     QString crs;                 // "EPSG:n" when known, else the CRS name; empty when none
+    QStringList fields;          // attribute field names, in layer order
 
     // Lists the layers of any GDAL vector file; throws PatrolError naming the file when GDAL
     // cannot open it.

@@ -7,6 +7,7 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/GridBuilder.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuilder.h
   ${CMAKE_CURRENT_LIST_DIR}/GridBuildResult.h
   ${CMAKE_CURRENT_LIST_DIR}/GridRequest.cpp ${CMAKE_CURRENT_LIST_DIR}/GridRequest.h
+  ${CMAKE_CURRENT_LIST_DIR}/RoadTypes.cpp ${CMAKE_CURRENT_LIST_DIR}/RoadTypes.h
   ${CMAKE_CURRENT_LIST_DIR}/PointTransformer.cpp ${CMAKE_CURRENT_LIST_DIR}/PointTransformer.h
   ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.cpp ${CMAKE_CURRENT_LIST_DIR}/ReferenceCellImport.h
   ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.cpp ${CMAKE_CURRENT_LIST_DIR}/GridStatistics.h
