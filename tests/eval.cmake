@@ -6,3 +6,4 @@ add_dependencies(TestPatrolCountStudy patrol) # cli() runs `patrol study`
 patrol_add_test(TestEpisodeReplay LIBS patrol_core GDAL::GDAL)
 patrol_add_test(TestReplayWorkedExamples LIBS patrol_core)
 patrol_add_test(TestRouteExport LIBS patrol_core GDAL::GDAL)
+patrol_add_test(TestStreetNameIndex LIBS patrol_core)

@@ -2,6 +2,7 @@
 
 #include "PatrolError.h"
 #include "grid/GdalSupport.h"
+#include "grid/RoadTypes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -110,7 +111,11 @@ StreetNameIndex StreetNameIndex::read(const StreetSource &source, int epsg)
     auto working = gdal::epsg(epsg);
     auto ct = gdal::transformation(*srs, *working, QStringLiteral("streets file %1").arg(source.path));
 
-    const int highway = osm ? defn.GetFieldIndex("highway") : -1;
+    const int highway = defn.GetFieldIndex("highway");
+    const QStringList excluded = RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types"));
+    QStringList paths;
+    for (RoadType type : {RoadType::Footway, RoadType::Steps, RoadType::Cycleway})
+        paths << RoadTypes::highwayValues(type);
     const auto next = [&]() -> OGRFeatureUniquePtr {
         if (!osm)
             return OGRFeatureUniquePtr(layer.GetNextFeature());
@@ -130,6 +135,14 @@ StreetNameIndex StreetNameIndex::read(const StreetSource &source, int epsg)
         if (!g || g->IsEmpty() || !isLineType(g->getGeometryType()))
             continue;
         Street street;
+        if (highway >= 0 && feature->IsFieldSetAndNotNull(highway)) {
+            const QString kind = QString::fromUtf8(feature->GetFieldAsString(highway));
+            if (RoadTypes::isOfExcludedType(kind, excluded))
+                continue;
+            street.kind = RoadTypes::highwayValues(RoadType::Platform).contains(kind) ? Kind::Platform
+                          : paths.contains(kind)                                     ? Kind::Path
+                                                                                     : Kind::Road;
+        }
         if (index.m_hasNames) {
             if (feature->IsFieldSetAndNotNull(labelField))
                 street.label = QString::fromUtf8(feature->GetFieldAsString(labelField)).trimmed();
@@ -153,7 +166,10 @@ StreetNameIndex StreetNameIndex::read(const StreetSource &source, int epsg)
 QString StreetNameIndex::ruleText() const
 {
     if (m_hasNames)
-        return QStringLiteral("Street: the \"%1\" field of the street nearest to the cell centre.").arg(m_labelField);
+        return QStringLiteral("Street: the \"%1\" field of the nearest named street to the cell centre (a road within %2 m before a footway, "
+                              "a tram platform only when nothing else is named).")
+            .arg(m_labelField)
+            .arg(kNearMetres);
     if (!m_labelField.isEmpty())
         return QStringLiteral("Street: the streets layer has no name field; \"#n\" is the \"%1\" of the street nearest to the cell centre.").arg(m_labelField);
     return QStringLiteral("Street: the streets layer has no name field; \"#n\" is the feature id of the street nearest to the cell centre.");
@@ -171,19 +187,38 @@ double StreetNameIndex::distanceToSegment(QPointF p, QPointF a, QPointF b)
 
 StreetNameIndex::Match StreetNameIndex::nearest(QPointF point) const
 {
-    Match best;
-    best.distance = std::numeric_limits<double>::infinity();
+    // The nearest labelled street of each kind, and the nearest street of all.
+    Match road, path, platform, any;
+    for (Match *m : {&road, &path, &platform, &any})
+        m->distance = std::numeric_limits<double>::infinity();
     for (size_t s = 0; s < m_streets.size(); ++s) {
-        for (const auto &part : m_streets[s].parts) {
-            for (size_t i = 0; i + 1 < part.size(); ++i) {
-                const double d = distanceToSegment(point, part[i], part[i + 1]);
-                if (d < best.distance) {
-                    best.distance = d;
-                    best.street = static_cast<int>(s);
-                }
+        const Street &street = m_streets[s];
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto &part : street.parts)
+            for (size_t i = 0; i + 1 < part.size(); ++i)
+                d = std::min(d, distanceToSegment(point, part[i], part[i + 1]));
+        const auto take = [&](Match &m) {
+            if (d < m.distance) {
+                m.distance = d;
+                m.street = static_cast<int>(s);
             }
-        }
+        };
+        take(any);
+        if (street.label.isEmpty())
+            continue;
+        take(street.kind == Kind::Road ? road : street.kind == Kind::Path ? path : platform);
     }
+    Match best;
+    if (road.street >= 0 && road.distance <= kNearMetres)
+        best = road;
+    else if (path.street >= 0 && path.distance <= kNearMetres)
+        best = path;
+    else if (road.street >= 0 || path.street >= 0)
+        best = path.street < 0 || (road.street >= 0 && road.distance <= path.distance) ? road : path;
+    else if (platform.street >= 0)
+        best = platform;
+    else
+        best = any;
     if (best.street >= 0)
         best.label = m_streets[static_cast<size_t>(best.street)].label;
     else

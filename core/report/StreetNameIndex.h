@@ -15,15 +15,23 @@ namespace patrol {
 //  2. a layer with no text field at all (Mesa's GeoDaNet streets: ID and Length) is labelled by its
 //     integer field "id" as "#17", else by the feature id, so that the street can still be found in
 //     a GIS;
-//  3. a cell's street is the label of the street feature nearest to the cell centre (distance to
-//     its segments, in the working CRS; a tie goes to the feature read first). A nearest feature
-//     with an empty label gives an empty name. OSM files: only `highway` features, as the grid.
+//  3. a cell's street is the nearest street feature with a label (distance to its segments, in
+//     the working CRS; a tie goes to the feature read first), by kind where the layer has a
+//     `highway` field: a road within kNearMetres first; else a footway, steps or cycleway within
+//     it; else the nearer of the nearest road and path; a platform (a tram stop's "B", "21") only
+//     when nothing else has a label. Only when no street has a label is the name empty. OSM
+//     files: only `highway` features, less the road types the grid leaves out.
 class StreetNameIndex
 {
 public:
+    // The kinds of rule 3.
+    enum class Kind { Road, Path, Platform };
+    static constexpr double kNearMetres = 100.0; // the grid's default snap distance D
+
     struct Street
     {
         QString label;
+        Kind kind = Kind::Road;
         std::vector<std::vector<QPointF>> parts; // working CRS
     };
     struct Match
