@@ -33,6 +33,7 @@ patrol_add_test(TestStudioSyntheticCity LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioSession LIBS patrol_app)
 patrol_add_test(TestStudioRefusedSource LIBS patrol_app)
 patrol_add_test(TestStudioRoadTypes LIBS patrol_app)
+patrol_add_test(TestFileDialogFolder LIBS patrol_app)
 patrol_add_test(TestStudioWording LIBS patrol_app)
 patrol_add_test(TestStudioHelp LIBS patrol_app)
 add_dependencies(TestStudioHelp patrol_stage_guide) # reads the README staged in share/patrolstudio

@@ -1115,160 +1115,160 @@
 <context>
     <name>patrol::studio::DataImporter</name>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="58"/>
+        <location filename="../app/studio/DataImporter.cpp" line="55"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="71"/>
+        <location filename="../app/studio/DataImporter.cpp" line="68"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="139"/>
+        <location filename="../app/studio/DataImporter.cpp" line="136"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="144"/>
+        <location filename="../app/studio/DataImporter.cpp" line="141"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="209"/>
+        <location filename="../app/studio/DataImporter.cpp" line="206"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="216"/>
+        <location filename="../app/studio/DataImporter.cpp" line="213"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="42"/>
+        <location filename="../app/studio/DataImporter.cpp" line="39"/>
         <source>no driver recognises it</source>
         <translation>ningún controlador lo reconoce</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="43"/>
+        <location filename="../app/studio/DataImporter.cpp" line="40"/>
         <source>%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)</source>
         <translation>%1: %2 no es un archivo de mapa que PatrolStudio pueda leer (GDAL: %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="45"/>
-        <location filename="../app/studio/DataImporter.cpp" line="127"/>
+        <location filename="../app/studio/DataImporter.cpp" line="42"/>
+        <location filename="../app/studio/DataImporter.cpp" line="124"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="52"/>
+        <location filename="../app/studio/DataImporter.cpp" line="49"/>
         <source>Open %1</source>
         <translation>Abrir %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="82"/>
-        <location filename="../app/studio/DataImporter.cpp" line="160"/>
+        <location filename="../app/studio/DataImporter.cpp" line="79"/>
+        <location filename="../app/studio/DataImporter.cpp" line="157"/>
         <source>Open streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="82"/>
+        <location filename="../app/studio/DataImporter.cpp" line="79"/>
         <source>Open crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="88"/>
+        <location filename="../app/studio/DataImporter.cpp" line="85"/>
         <source>%1: the file %2 has no layer “%3”</source>
         <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="94"/>
+        <location filename="../app/studio/DataImporter.cpp" line="91"/>
         <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="102"/>
+        <location filename="../app/studio/DataImporter.cpp" line="99"/>
         <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="109"/>
+        <location filename="../app/studio/DataImporter.cpp" line="106"/>
         <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="111"/>
+        <location filename="../app/studio/DataImporter.cpp" line="108"/>
         <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="116"/>
+        <location filename="../app/studio/DataImporter.cpp" line="113"/>
         <source>%1: the layer “%2” of %3 has no geometry</source>
         <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="130"/>
+        <location filename="../app/studio/DataImporter.cpp" line="127"/>
         <source>Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).</source>
         <translation>Abrir calles: la capa «%1» de %2 no contiene líneas de calles (LineString o MultiLineString).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="131"/>
+        <location filename="../app/studio/DataImporter.cpp" line="128"/>
         <source>Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).</source>
         <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="179"/>
-        <location filename="../app/studio/DataImporter.cpp" line="197"/>
+        <location filename="../app/studio/DataImporter.cpp" line="176"/>
+        <location filename="../app/studio/DataImporter.cpp" line="194"/>
         <source>Road types: open the streets first</source>
         <translation>Tipos de vía: abra primero las calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="248"/>
+        <location filename="../app/studio/DataImporter.cpp" line="245"/>
         <source>Dropped file</source>
         <translation>Archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="264"/>
+        <location filename="../app/studio/DataImporter.cpp" line="261"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="284"/>
+        <location filename="../app/studio/DataImporter.cpp" line="281"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="292"/>
+        <location filename="../app/studio/DataImporter.cpp" line="289"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="315"/>
+        <location filename="../app/studio/DataImporter.cpp" line="312"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="316"/>
+        <location filename="../app/studio/DataImporter.cpp" line="313"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="323"/>
+        <location filename="../app/studio/DataImporter.cpp" line="321"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="324"/>
+        <location filename="../app/studio/DataImporter.cpp" line="322"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="335"/>
+        <location filename="../app/studio/DataImporter.cpp" line="334"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="336"/>
+        <location filename="../app/studio/DataImporter.cpp" line="335"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -1604,123 +1604,128 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="163"/>
+        <location filename="../app/studio/MainWindow.cpp" line="164"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="166"/>
+        <location filename="../app/studio/MainWindow.cpp" line="167"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="221"/>
+        <location filename="../app/studio/MainWindow.cpp" line="222"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="248"/>
+        <location filename="../app/studio/MainWindow.cpp" line="249"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251"/>
+        <location filename="../app/studio/MainWindow.cpp" line="252"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="392"/>
+        <location filename="../app/studio/MainWindow.cpp" line="394"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="392"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="374"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="373"/>
+        <location filename="../app/studio/MainWindow.cpp" line="374"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="498"/>
+        <location filename="../app/studio/MainWindow.cpp" line="501"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="520"/>
+        <location filename="../app/studio/MainWindow.cpp" line="523"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="201"/>
+        <location filename="../app/studio/MainWindow.cpp" line="202"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="202"/>
+        <location filename="../app/studio/MainWindow.cpp" line="203"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="384"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="405"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
+        <source>project.patrolproj</source>
+        <translation>proyecto.patrolproj</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/MainWindow.cpp" line="408"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="408"/>
+        <location filename="../app/studio/MainWindow.cpp" line="411"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="422"/>
+        <location filename="../app/studio/MainWindow.cpp" line="425"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="426"/>
+        <location filename="../app/studio/MainWindow.cpp" line="429"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="448"/>
+        <location filename="../app/studio/MainWindow.cpp" line="451"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="384"/>
-        <location filename="../app/studio/MainWindow.cpp" line="475"/>
-        <location filename="../app/studio/MainWindow.cpp" line="519"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
+        <location filename="../app/studio/MainWindow.cpp" line="478"/>
+        <location filename="../app/studio/MainWindow.cpp" line="522"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="466"/>
+        <location filename="../app/studio/MainWindow.cpp" line="469"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="467"/>
+        <location filename="../app/studio/MainWindow.cpp" line="470"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="192"/>
+        <location filename="../app/studio/MainWindow.cpp" line="193"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -3575,56 +3580,62 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioActions</name>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="64"/>
+        <location filename="../app/studio/StudioActions.cpp" line="60"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="65"/>
+        <location filename="../app/studio/StudioActions.cpp" line="61"/>
         <source>&amp;New Project</source>
         <translation>&amp;Nuevo proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="66"/>
+        <location filename="../app/studio/StudioActions.cpp" line="62"/>
         <source>Start an empty project: then open streets and crimes, draw a zone and build the grid</source>
         <translation>Empezar un proyecto vacío: después abra calles y delitos, dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="68"/>
+        <location filename="../app/studio/StudioActions.cpp" line="64"/>
         <source>New S&amp;ynthetic City…</source>
         <translation>Nueva ciudad sin&amp;tética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="69"/>
+        <location filename="../app/studio/StudioActions.cpp" line="65"/>
         <source>Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid</source>
         <translation>Generar una red de calles con semilla y delitos concentrados en focos (para una clase, sin archivos de datos) y construir su cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="71"/>
+        <location filename="../app/studio/StudioActions.cpp" line="67"/>
         <source>&amp;Open Project…</source>
         <translation>&amp;Abrir proyecto…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="73"/>
+        <location filename="../app/studio/StudioActions.cpp" line="69"/>
         <source>Open Project</source>
         <translation>Abrir proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="73"/>
-        <location filename="../app/studio/StudioActions.cpp" line="81"/>
-        <location filename="../app/studio/StudioActions.cpp" line="88"/>
+        <location filename="../app/studio/StudioActions.cpp" line="70"/>
+        <location filename="../app/studio/StudioActions.cpp" line="80"/>
+        <location filename="../app/studio/StudioActions.cpp" line="90"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="77"/>
+        <location filename="../app/studio/StudioActions.cpp" line="75"/>
         <source>&amp;Save Project</source>
         <translation>&amp;Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="81"/>
+        <location filename="../app/studio/StudioActions.cpp" line="79"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="79"/>
+        <location filename="../app/studio/StudioActions.cpp" line="89"/>
+        <source>project.patrolproj</source>
+        <translation>proyecto.patrolproj</translation>
     </message>
     <message>
         <location filename="../app/studio/StudioActions.cpp" line="85"/>
@@ -3632,362 +3643,372 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Guardar proyecto &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="87"/>
+        <location filename="../app/studio/StudioActions.cpp" line="88"/>
         <source>Save Project As</source>
         <translation>Guardar proyecto como</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="95"/>
         <source>&amp;Export Map…</source>
         <translation>&amp;Exportar mapa…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="92"/>
+        <location filename="../app/studio/StudioActions.cpp" line="95"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="94"/>
+        <location filename="../app/studio/StudioActions.cpp" line="97"/>
         <source>Export Map</source>
         <translation>Exportar mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="94"/>
+        <location filename="../app/studio/StudioActions.cpp" line="97"/>
+        <source>map.png</source>
+        <translation>mapa.png</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="98"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="98"/>
+        <location filename="../app/studio/StudioActions.cpp" line="103"/>
         <source>&amp;Report…</source>
         <translation>&amp;Informe…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="98"/>
+        <location filename="../app/studio/StudioActions.cpp" line="103"/>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="99"/>
+        <location filename="../app/studio/StudioActions.cpp" line="104"/>
         <source>Write the report for a commander or a class: a PDF and an HTML version beside it</source>
         <translation>Escribir el informe para un mando o una clase: un PDF y, junto a él, una versión HTML</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="101"/>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
         <source>Report</source>
         <translation>Informe</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="101"/>
+        <location filename="../app/studio/StudioActions.cpp" line="106"/>
         <source>report.pdf</source>
         <translation>informe.pdf</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="102"/>
+        <location filename="../app/studio/StudioActions.cpp" line="107"/>
         <source>PDF and HTML report (*.pdf)</source>
         <translation>Informe PDF y HTML (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="106"/>
+        <location filename="../app/studio/StudioActions.cpp" line="112"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="114"/>
         <source>Open S&amp;treets…</source>
         <translation>Abrir &amp;calles…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="108"/>
+        <location filename="../app/studio/StudioActions.cpp" line="114"/>
         <source>Ctrl+Alt+S</source>
         <translation>Ctrl+Alt+S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="110"/>
+        <location filename="../app/studio/StudioActions.cpp" line="116"/>
         <source>Open &amp;Crimes…</source>
         <translation>Abrir &amp;delitos…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="110"/>
+        <location filename="../app/studio/StudioActions.cpp" line="116"/>
         <source>Ctrl+Alt+C</source>
         <translation>Ctrl+Alt+C</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="112"/>
+        <location filename="../app/studio/StudioActions.cpp" line="118"/>
         <source>Road &amp;Types…</source>
         <translation>&amp;Tipos de vía…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="113"/>
+        <location filename="../app/studio/StudioActions.cpp" line="119"/>
         <source>Which kinds of OpenStreetMap way count as streets (footways, steps, platforms, cycleways, service roads)</source>
         <translation>Qué tipos de vía de OpenStreetMap cuentan como calles (aceras, escaleras, andenes, carriles bici, vías de servicio)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="115"/>
+        <location filename="../app/studio/StudioActions.cpp" line="121"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="131"/>
+        <location filename="../app/studio/StudioActions.cpp" line="137"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="132"/>
+        <location filename="../app/studio/StudioActions.cpp" line="138"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="136"/>
+        <location filename="../app/studio/StudioActions.cpp" line="142"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="138"/>
+        <location filename="../app/studio/StudioActions.cpp" line="144"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="142"/>
+        <location filename="../app/studio/StudioActions.cpp" line="148"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="156"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="151"/>
+        <location filename="../app/studio/StudioActions.cpp" line="157"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="153"/>
+        <location filename="../app/studio/StudioActions.cpp" line="159"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="161"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="158"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="158"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="160"/>
+        <location filename="../app/studio/StudioActions.cpp" line="166"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="160"/>
+        <location filename="../app/studio/StudioActions.cpp" line="166"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="164"/>
+        <location filename="../app/studio/StudioActions.cpp" line="170"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="164"/>
+        <location filename="../app/studio/StudioActions.cpp" line="170"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="170"/>
+        <location filename="../app/studio/StudioActions.cpp" line="176"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="179"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="180"/>
+        <location filename="../app/studio/StudioActions.cpp" line="186"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="180"/>
+        <location filename="../app/studio/StudioActions.cpp" line="186"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="181"/>
+        <location filename="../app/studio/StudioActions.cpp" line="187"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="184"/>
+        <location filename="../app/studio/StudioActions.cpp" line="190"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="184"/>
+        <location filename="../app/studio/StudioActions.cpp" line="190"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="185"/>
+        <location filename="../app/studio/StudioActions.cpp" line="191"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="188"/>
+        <location filename="../app/studio/StudioActions.cpp" line="194"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="188"/>
+        <location filename="../app/studio/StudioActions.cpp" line="194"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="189"/>
+        <location filename="../app/studio/StudioActions.cpp" line="195"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="195"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="195"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="207"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="201"/>
+        <location filename="../app/studio/StudioActions.cpp" line="207"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="206"/>
+        <location filename="../app/studio/StudioActions.cpp" line="212"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="206"/>
+        <location filename="../app/studio/StudioActions.cpp" line="212"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="208"/>
+        <location filename="../app/studio/StudioActions.cpp" line="214"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="208"/>
+        <location filename="../app/studio/StudioActions.cpp" line="214"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="209"/>
+        <location filename="../app/studio/StudioActions.cpp" line="215"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="219"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="226"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="220"/>
+        <location filename="../app/studio/StudioActions.cpp" line="226"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="228"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="228"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="225"/>
+        <location filename="../app/studio/StudioActions.cpp" line="231"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="225"/>
+        <location filename="../app/studio/StudioActions.cpp" line="231"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="227"/>
+        <location filename="../app/studio/StudioActions.cpp" line="233"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="228"/>
+        <location filename="../app/studio/StudioActions.cpp" line="233"/>
+        <source>grid.gpkg</source>
+        <translation>malla.gpkg</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="234"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="240"/>
+        <location filename="../app/studio/StudioActions.cpp" line="247"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="241"/>
+        <location filename="../app/studio/StudioActions.cpp" line="248"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="243"/>
+        <location filename="../app/studio/StudioActions.cpp" line="250"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="244"/>
+        <location filename="../app/studio/StudioActions.cpp" line="251"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="248"/>
+        <location filename="../app/studio/StudioActions.cpp" line="255"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Guía del usuario</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="260"/>
+        <location filename="../app/studio/StudioActions.cpp" line="267"/>
         <source>&amp;Teaching Mode</source>
         <translation>&amp;Modo de enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="269"/>
+        <location filename="../app/studio/StudioActions.cpp" line="276"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="286"/>
+        <location filename="../app/studio/StudioActions.cpp" line="293"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -3995,87 +4016,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="150"/>
+        <location filename="../app/studio/StudioSession.cpp" line="152"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="174"/>
+        <location filename="../app/studio/StudioSession.cpp" line="176"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="250"/>
+        <location filename="../app/studio/StudioSession.cpp" line="253"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="263"/>
+        <location filename="../app/studio/StudioSession.cpp" line="266"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="267"/>
+        <location filename="../app/studio/StudioSession.cpp" line="270"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="272"/>
+        <location filename="../app/studio/StudioSession.cpp" line="275"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="300"/>
+        <location filename="../app/studio/StudioSession.cpp" line="303"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="305"/>
+        <location filename="../app/studio/StudioSession.cpp" line="308"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="315"/>
+        <location filename="../app/studio/StudioSession.cpp" line="318"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="338"/>
+        <location filename="../app/studio/StudioSession.cpp" line="341"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="373"/>
+        <location filename="../app/studio/StudioSession.cpp" line="376"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="382"/>
+        <location filename="../app/studio/StudioSession.cpp" line="385"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="383"/>
+        <location filename="../app/studio/StudioSession.cpp" line="386"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="386"/>
+        <location filename="../app/studio/StudioSession.cpp" line="389"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="489"/>
+        <location filename="../app/studio/StudioSession.cpp" line="492"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="492"/>
+        <location filename="../app/studio/StudioSession.cpp" line="495"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="507"/>
+        <location filename="../app/studio/StudioSession.cpp" line="510"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
@@ -4680,102 +4701,102 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TrainingDock</name>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="62"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="63"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="95"/>
         <source>Training</source>
         <translation>Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="107"/>
         <source>&amp;Algorithm:</source>
         <translation>&amp;Algoritmo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="108"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
         <source>lean (for this CPU)</source>
         <translation>ligero (para esta CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
         <source>paper (§7, slow on a CPU)</source>
         <translation>artículo (§7, lento en una CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="111"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="116"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="117"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="120"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="121"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="125"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="134"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="141"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="142"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="144"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
         <source> thread(s)</source>
         <comment>threads spin box suffix</comment>
         <translation>
@@ -4784,145 +4805,150 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="232"/>
         <source>Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="378"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="381"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="171"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="191"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="192"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="182"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="183"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="183"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="184"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="184"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="185"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="185"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="187"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="187"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="198"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="199"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="199"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="200"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="202"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="203"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="203"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="204"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="204"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="209"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="205"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="210"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="205"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="206"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="206"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="207"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="215"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="216"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="233"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="270"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="270"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
+        <source>training.png</source>
+        <translation>entrenamiento.png</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="272"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="367"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="370"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="369"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="370"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="372"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="373"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="378"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="381"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="391"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="394"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="465"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="468"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>

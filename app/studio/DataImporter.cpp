@@ -1,6 +1,7 @@
 #include "DataImporter.h"
 
 #include "CsvImportDialog.h"
+#include "FileDialogFolder.h"
 #include "OpenLayerDialog.h"
 #include "PatrolError.h"
 #include "RoadTypesDialog.h"
@@ -29,10 +30,6 @@ bool DataImporter::isCsvFile(const QString &path)
     return suffix == QLatin1String("csv") || suffix == QLatin1String("tsv");
 }
 
-QString DataImporter::startFolder() const
-{
-    return QFileInfo(m_session->projectPath()).absolutePath();
-}
 
 std::optional<std::vector<VectorLayerInfo>> DataImporter::listLayers(const QString &path, const QString &action)
 {
@@ -312,16 +309,18 @@ void DataImporter::importZonesFrom(const QString &path)
 
 void DataImporter::askStreets()
 {
-    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Streets"), startFolder(),
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Streets"), FileDialogFolder::start(QStringLiteral("streets")),
                                                       tr("Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)"));
+    FileDialogFolder::remember(QStringLiteral("streets"), path);
     if (!path.isEmpty())
         openStreets(path);
 }
 
 void DataImporter::askCrimes()
 {
-    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Crimes"), startFolder(),
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Open Crimes"), FileDialogFolder::start(QStringLiteral("crimes")),
                                                       tr("Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)"));
+    FileDialogFolder::remember(QStringLiteral("crimes"), path);
     if (path.isEmpty())
         return;
     if (isCsvFile(path))
@@ -332,8 +331,9 @@ void DataImporter::askCrimes()
 
 void DataImporter::askZones()
 {
-    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Import Zone"), startFolder(),
+    const QString path = QFileDialog::getOpenFileName(m_dialogParent, tr("Import Zone"), FileDialogFolder::start(QStringLiteral("zones")),
                                                       tr("Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)"));
+    FileDialogFolder::remember(QStringLiteral("zones"), path);
     if (!path.isEmpty())
         importZonesFrom(path);
 }

@@ -64,7 +64,6 @@ private:
     // Whether `layer` of `path` can be the streets (wanted Line) or the crimes (wanted Point);
     // false (and errorReported, with the menu command the file seems meant for) when it cannot.
     bool checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted);
-    QString startFolder() const;
 
     StudioSession *m_session;
     QWidget *m_dialogParent;

@@ -4,6 +4,7 @@
 
 #include "CrimeFilterPanel.h"
 #include "DataImporter.h"
+#include "FileDialogFolder.h"
 #include "AuditDock.h"
 #include "EvaluationDock.h"
 #include "ComparisonTableModel.h"
@@ -389,7 +390,9 @@ bool MainWindow::maybeSaveChanges()
         return true;
     QString path = m_session->projectPath();
     if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), tr("PatrolStudio projects (*.patrolproj)"));
+        path = QFileDialog::getSaveFileName(this, tr("Save Project"), FileDialogFolder::startFile(QStringLiteral("project"), tr("project.patrolproj")),
+                                            tr("PatrolStudio projects (*.patrolproj)"));
+    FileDialogFolder::remember(QStringLiteral("project"), path);
     return !path.isEmpty() && m_session->saveProject(path);
 }
 

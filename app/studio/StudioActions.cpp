@@ -3,6 +3,7 @@
 #include "HelpWindow.h"
 
 #include "DataImporter.h"
+#include "FileDialogFolder.h"
 #include "MapView.h"
 #include "PanZoomTool.h"
 #include "StudioSession.h"
@@ -52,11 +53,6 @@ QAction *StudioActions::action(const QString &name, const QString &text, const Q
     return a;
 }
 
-QString StudioActions::projectFolder() const
-{
-    return QFileInfo(m_targets.session->projectPath()).absolutePath();
-}
-
 void StudioActions::createFileMenu()
 {
     QMainWindow *window = m_targets.window;
@@ -69,8 +65,10 @@ void StudioActions::createFileMenu()
     newSynthetic->setToolTip(tr("Generate a seeded street grid with hotspot crimes (for a class, no data files needed) and build its grid"));
     connect(newSynthetic, &QAction::triggered, this, &StudioActions::syntheticCityRequested);
     m_open = action(QStringLiteral("actionOpenProject"), tr("&Open Project…"), QKeySequence::Open, "document-open");
-    connect(m_open, &QAction::triggered, this, [this, window, session] {
-        const QString path = QFileDialog::getOpenFileName(window, tr("Open Project"), projectFolder(), tr("PatrolStudio projects (*.patrolproj)"));
+    connect(m_open, &QAction::triggered, this, [window, session] {
+        const QString path = QFileDialog::getOpenFileName(window, tr("Open Project"), FileDialogFolder::start(QStringLiteral("project")),
+                                                          tr("PatrolStudio projects (*.patrolproj)"));
+        FileDialogFolder::remember(QStringLiteral("project"), path);
         if (!path.isEmpty())
             session->openProject(path);
     });
@@ -78,28 +76,36 @@ void StudioActions::createFileMenu()
     connect(m_save, &QAction::triggered, this, [window, session] {
         QString path = session->projectPath();
         if (path.isEmpty())
-            path = QFileDialog::getSaveFileName(window, tr("Save Project"), QString(), tr("PatrolStudio projects (*.patrolproj)"));
+            path = QFileDialog::getSaveFileName(window, tr("Save Project"), FileDialogFolder::startFile(QStringLiteral("project"), tr("project.patrolproj")),
+                                                tr("PatrolStudio projects (*.patrolproj)"));
+        FileDialogFolder::remember(QStringLiteral("project"), path);
         if (!path.isEmpty())
             session->saveProject(path);
     });
     QAction *saveAs = action(QStringLiteral("actionSaveProjectAs"), tr("Save Project &As…"), QKeySequence::SaveAs, "document-save-as");
     connect(saveAs, &QAction::triggered, this, [window, session] {
-        const QString path = QFileDialog::getSaveFileName(window, tr("Save Project As"), session->projectPath(),
-                                                          tr("PatrolStudio projects (*.patrolproj)"));
+        const QString path = QFileDialog::getSaveFileName(
+            window, tr("Save Project As"),
+            session->projectPath().isEmpty() ? FileDialogFolder::startFile(QStringLiteral("project"), tr("project.patrolproj")) : session->projectPath(),
+            tr("PatrolStudio projects (*.patrolproj)"));
+        FileDialogFolder::remember(QStringLiteral("project"), path);
         if (!path.isEmpty())
             session->saveProject(path);
     });
     QAction *exportMap = action(QStringLiteral("actionExportMap"), tr("&Export Map…"), QKeySequence(tr("Ctrl+E")), "document-export");
     connect(exportMap, &QAction::triggered, this, [this, window] {
-        const QString path = QFileDialog::getSaveFileName(window, tr("Export Map"), QString(), tr("PNG image (*.png);;SVG drawing (*.svg)"));
+        const QString path = QFileDialog::getSaveFileName(window, tr("Export Map"), FileDialogFolder::startFile(QStringLiteral("exportMap"), tr("map.png")),
+                                                          tr("PNG image (*.png);;SVG drawing (*.svg)"));
+        FileDialogFolder::remember(QStringLiteral("exportMap"), path);
         if (!path.isEmpty())
             Q_EMIT exportMapRequested(path);
     });
     QAction *report = action(QStringLiteral("actionReport"), tr("&Report…"), QKeySequence(tr("Ctrl+Shift+P")), "document-print");
     report->setToolTip(tr("Write the report for a commander or a class: a PDF and an HTML version beside it"));
-    connect(report, &QAction::triggered, this, [this, window, session] {
-        const QString path = QFileDialog::getSaveFileName(window, tr("Report"), QFileInfo(session->projectPath()).absoluteDir().filePath(tr("report.pdf")),
+    connect(report, &QAction::triggered, this, [this, window] {
+        const QString path = QFileDialog::getSaveFileName(window, tr("Report"), FileDialogFolder::startFile(QStringLiteral("report"), tr("report.pdf")),
                                                           tr("PDF and HTML report (*.pdf)"));
+        FileDialogFolder::remember(QStringLiteral("report"), path);
         if (!path.isEmpty())
             Q_EMIT reportRequested(path);
     });
@@ -224,8 +230,9 @@ void StudioActions::createGridMenu()
     connect(m_cancel, &QAction::triggered, m_targets.session, &StudioSession::cancelBuild);
     QAction *exportGrid = action(QStringLiteral("actionExportGrid"), tr("E&xport Grid…"), QKeySequence(tr("Ctrl+Shift+X")));
     connect(exportGrid, &QAction::triggered, this, [this, window] {
-        const QString path = QFileDialog::getSaveFileName(window, tr("Export Grid"), QString(),
+        const QString path = QFileDialog::getSaveFileName(window, tr("Export Grid"), FileDialogFolder::startFile(QStringLiteral("exportGrid"), tr("grid.gpkg")),
                                                           tr("GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)"));
+        FileDialogFolder::remember(QStringLiteral("exportGrid"), path);
         if (!path.isEmpty())
             m_targets.session->exportGrid(path);
     });

@@ -68,7 +68,6 @@ private:
     void createHelpMenu();
     void createToolBar();
     void updateRecentMenu();
-    QString projectFolder() const;
 
     Targets m_targets;
     QMenu *m_editMenu = nullptr;

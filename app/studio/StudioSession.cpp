@@ -1,5 +1,7 @@
 #include "StudioSession.h"
 
+#include "FileDialogFolder.h"
+
 #include "RunController.h"
 
 #include "PatrolError.h"
@@ -194,6 +196,7 @@ void StudioSession::setProjectPath(const QString &path)
 {
     m_projectPath = path;
     m_training->setRunsFolder(runsFolder());
+    FileDialogFolder::setProjectFolder(path.isEmpty() ? QString() : QFileInfo(path).absolutePath());
     Q_EMIT projectPathChanged(path);
 }
 

@@ -1,5 +1,6 @@
 #include "TrainingDock.h"
 
+#include "FileDialogFolder.h"
 #include "FlowLayout.h"
 #include "QCustomPlotSupport.h"
 #include "RunController.h"
@@ -267,7 +268,9 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     connect(exportButton, &QPushButton::clicked, this, [this] {
         if (!m_showDialogs)
             return;
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save Plot"), m_runs->currentRunDir(), tr("PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Plot"), FileDialogFolder::startFile(QStringLiteral("plot"), tr("training.png")),
+                                                          tr("PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)"));
+        FileDialogFolder::remember(QStringLiteral("plot"), path);
         if (!path.isEmpty())
             exportPlot(path);
     });
