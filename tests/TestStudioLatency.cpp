@@ -10,6 +10,7 @@
 #include "studio/TrainingTask.h"
 #include "synth/SyntheticCity.h"
 #include "TestPaths.h"
+#include "TestTiming.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -95,6 +96,10 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds_data()
 
 void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
 {
+    // The GUI thread's response times are a property of the release build: a sanitiser slows
+    // every event several times over.
+    if (patrol::testing::timeScale() > 1)
+        QSKIP("GUI latency is measured in the release build, not under a sanitiser");
     QFETCH(QString, city);
     QFETCH(int, builds);
     QFETCH(int, nodes);
@@ -163,6 +168,10 @@ void TestStudioLatency::guiStaysResponsiveDuringGridBuilds()
 // 6 iterations) on the Mesa grid on its worker thread, with the curves redrawn on their timer.
 void TestStudioLatency::guiStaysResponsiveDuringTraining()
 {
+    // The GUI thread's response times are a property of the release build: a sanitiser slows
+    // every event several times over.
+    if (patrol::testing::timeScale() > 1)
+        QSKIP("GUI latency is measured in the release build, not under a sanitiser");
     QStandardPaths::setTestModeEnabled(true);
     if (!QFileInfo::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
         QSKIP("Mesa sample data not fetched (scripts/setup.sh)");

@@ -4,6 +4,7 @@
 // the tiny lean configuration (32 episodes of 50 steps = 1,600 env steps per iteration).
 
 #include "TestLearnFixtures.h"
+#include "TestTiming.h"
 #include "learn/Checkpoint.h"
 #include "TrainingCurves.h"
 #include "studio/RunController.h"
@@ -66,7 +67,7 @@ void TestStudioTraining::runFeedsTheCurves()
     QVERIFY(!dock.startButton()->isEnabled());
     QVERIFY(dock.cancelButton()->isEnabled());
     QVERIFY(QFile::exists(dock.runs()->currentRunDir() + QStringLiteral("/cells.jsonl")));
-    QVERIFY2(finished.wait(120000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
+    QVERIFY2(finished.wait(patrol::testing::scaledMs(120000)), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
     const qint64 elapsed = clock.elapsed();
     const TrainResult result = finished.at(0).at(0).value<TrainResult>();
     QVERIFY(!result.canceled);
@@ -109,8 +110,8 @@ void TestStudioTraining::cancelStopsWithinASecond()
     QElapsedTimer clock;
     clock.start();
     dock.cancelButton()->click();
-    QVERIFY(finished.wait(5000));
-    QVERIFY2(clock.elapsed() < 1000, qPrintable(QStringLiteral("cancel took %1 ms").arg(clock.elapsed())));
+    QVERIFY(finished.wait(patrol::testing::scaledMs(5000)));
+    QVERIFY2(clock.elapsed() < patrol::testing::scaledMs(1000), qPrintable(QStringLiteral("cancel took %1 ms").arg(clock.elapsed())));
     const TrainResult result = finished.at(0).at(0).value<TrainResult>();
     QVERIFY(result.canceled);
     QVERIFY(result.iterations < 400);

@@ -7,6 +7,7 @@
 
 #include "MapView.h"
 #include "TestStudioFixtures.h"
+#include "TestTiming.h"
 #include "ZoneDrawTool.h"
 #include "grid/GridBuilder.h"
 #include "StudioProject.h"
@@ -154,7 +155,7 @@ void TestStudioWalkthrough::emptyStudioToSavedProject()
     QSignalSpy finished(training->task(), &TrainingTask::finished);
     QVERIFY(training->startTraining());
     QVERIFY(training->runs()->currentRunDir().startsWith(dir.filePath(QStringLiteral("my-city-runs/"))));
-    QVERIFY(finished.wait(120000));
+    QVERIFY(finished.wait(patrol::testing::scaledMs(120000)));
     QCOMPARE(training->curves()->steps.size(), 8);
     QCOMPARE(window.session()->project().runs.size(), 1);
     QVERIFY(window.session()->isModified()); // the project now refers to the run
