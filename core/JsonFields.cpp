@@ -55,4 +55,12 @@ QJsonArray toJsonArray(const std::vector<int> &values)
     return a;
 }
 
+QJsonArray toJsonArray(const std::vector<double> &values)
+{
+    QJsonArray a;
+    for (double v : values)
+        a.append(v);
+    return a;
+}
+
 } // namespace patrol

@@ -28,5 +28,6 @@ private:
 };
 
 QJsonArray toJsonArray(const std::vector<int> &values);
+QJsonArray toJsonArray(const std::vector<double> &values);
 
 } // namespace patrol

@@ -2,6 +2,7 @@
 
 #include "CellTable.h"
 #include "Feedback.h"
+#include "JsonFields.h"
 #include "PatrolError.h"
 #include "env/CoverageMetrics.h"
 #include "env/PatrolGraph.h"
@@ -16,14 +17,6 @@
 namespace patrol {
 
 namespace {
-
-QJsonArray driftArray(const std::vector<double> &values)
-{
-    QJsonArray a;
-    for (double v : values)
-        a.append(v);
-    return a;
-}
 
 // Independent, reproducible streams: one per (seed, round, purpose).
 enum FeedbackStream : uint32_t { CrimeDraws = 1, AcceptanceDraws = 2 };
@@ -59,8 +52,8 @@ QJsonObject FeedbackResult::toJson() const
     o.insert(QStringLiteral("policy"), settings.policy);
     o.insert(QStringLiteral("seed"), QString::number(settings.seed));
     o.insert(QStringLiteral("crimes_per_round"), crimesPerRound);
-    o.insert(QStringLiteral("drift"), driftArray(drift));
-    o.insert(QStringLiteral("drift_corrected"), driftArray(driftCorrected));
+    o.insert(QStringLiteral("drift"), toJsonArray(drift));
+    o.insert(QStringLiteral("drift_corrected"), toJsonArray(driftCorrected));
     o.insert(QStringLiteral("final_drift"), finalDrift());
     o.insert(QStringLiteral("final_drift_corrected"), finalDriftCorrected());
     return o;

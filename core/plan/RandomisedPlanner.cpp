@@ -1,6 +1,7 @@
 #include "RandomisedPlanner.h"
 
 #include "Feedback.h"
+#include "JsonFields.h"
 #include "PatrolError.h"
 #include "PlanInstance.h"
 #include "TeamOrienteeringSearch.h"
@@ -64,37 +65,17 @@ QJsonObject RandomisedPlanConfig::toJson() const
     return o;
 }
 
-namespace {
-
-QJsonArray toArray(const std::vector<double> &values)
-{
-    QJsonArray a;
-    for (double v : values)
-        a.append(v);
-    return a;
-}
-
-QJsonArray toArray(const std::vector<int> &values)
-{
-    QJsonArray a;
-    for (int v : values)
-        a.append(v);
-    return a;
-}
-
-} // namespace
-
 QJsonObject RandomisedStartSet::toJson() const
 {
     QJsonObject o;
-    o.insert(QStringLiteral("starts"), toArray(starts));
+    o.insert(QStringLiteral("starts"), toJsonArray(starts));
     o.insert(QStringLiteral("pool_size"), static_cast<int>(pool.size()));
     o.insert(QStringLiteral("restarts"), restarts);
     o.insert(QStringLiteral("time_limited"), timeLimited);
-    o.insert(QStringLiteral("bound_W"), toArray(boundW));
+    o.insert(QStringLiteral("bound_W"), toJsonArray(boundW));
     QJsonArray w;
     for (const auto &row : poolW)
-        w.append(toArray(row));
+        w.append(toJsonArray(row));
     o.insert(QStringLiteral("pool_W"), w);
     o.insert(QStringLiteral("mixture"), mixture.toJson());
     return o;
@@ -147,16 +128,16 @@ QJsonObject RandomisedPlanReport::toJson() const
     QJsonArray detW;
     for (const PlanReport &r : deterministic)
         detW.append(r.meanW());
-    o.insert(QStringLiteral("bound_W"), toArray(boundW));
+    o.insert(QStringLiteral("bound_W"), toJsonArray(boundW));
     o.insert(QStringLiteral("deterministic_W"), detW);
     o.insert(QStringLiteral("constraint_met"), constraintMet());
-    o.insert(QStringLiteral("expected_W"), toArray(expectedCoverage()));
-    o.insert(QStringLiteral("required_W"), toArray(requiredCoverage()));
+    o.insert(QStringLiteral("expected_W"), toJsonArray(expectedCoverage()));
+    o.insert(QStringLiteral("required_W"), toJsonArray(requiredCoverage()));
     QJsonArray setsJson;
     for (const RandomisedStartSet &set : sets)
         setsJson.append(set.toJson());
     o.insert(QStringLiteral("start_sets"), setsJson);
-    o.insert(QStringLiteral("draws"), toArray(draws));
+    o.insert(QStringLiteral("draws"), toJsonArray(draws));
     o.insert(QStringLiteral("coverage"), evaluation.coverage.toJson());
     o.insert(QStringLiteral("positional_predictability"), predictability);
     o.insert(QStringLiteral("entropy_rate"), entropyRate);
