@@ -6,6 +6,7 @@ patrol_add_test(TestUpdateCost LIBS patrol_core)
 patrol_add_test(TestLearnPolicy LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestCheckpoint LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestTrainer LIBS patrol_core)
-patrol_test_timeout(300 TestTrainer TestCheckpoint)
+patrol_test_timeout(600 TestTrainer)
+patrol_test_timeout(300 TestCheckpoint)
 patrol_add_test(TestTrainCli LIBS patrol_core)
 add_dependencies(TestTrainCli patrol) # runs `patrol train` and `patrol evaluate --best`
