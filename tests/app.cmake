@@ -18,6 +18,7 @@ patrol_add_test(TestStudioTraining LIBS patrol_app)
 patrol_add_test(TestStudioStudy LIBS patrol_app)
 patrol_add_test(TestStudioEvaluation LIBS patrol_app)
 patrol_add_test(TestStudioAudit LIBS patrol_app)
+patrol_add_test(TestStudioRandomised LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestStudioEvaluation patrol) # the table equals `patrol evaluate --json`
 patrol_add_test(TestStudioTeaching LIBS patrol_app)
 patrol_add_test(TestStudioRuns LIBS patrol_app)

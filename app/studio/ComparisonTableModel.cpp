@@ -1,6 +1,7 @@
 #include "ComparisonTableModel.h"
 
 #include <QFont>
+#include <QRegularExpression>
 
 namespace patrol::studio {
 
@@ -75,11 +76,26 @@ QString ComparisonTableModel::spreadToolTip(int row, int column) const
              QString::number(spread->max, 'f', 3));
 }
 
+QString ComparisonTableModel::methodText(const QString &method)
+{
+    if (method == QLatin1String("Greedy"))
+        return tr("Greedy");
+    // "Randomised planner (95 %)", the method of EvaluationDock::randomisedMethod.
+    static const QRegularExpression randomised(QStringLiteral("^Randomised planner \\((\\d+) %\\)$"));
+    const QRegularExpressionMatch match = randomised.match(method);
+    if (match.hasMatch())
+        return tr("Randomised planner (%1 %)").arg(match.captured(1));
+    return method;
+}
+
 QString ComparisonTableModel::displayText(const ComparisonRow &row, int column) const
 {
     switch (column) {
-    case MethodColumn: return row.method == QLatin1String("Greedy") ? tr("Greedy") : row.method;
-    case LosColumn: return row.losLabel == QLatin1String("Greedy") ? tr("Greedy") : row.losLabel;
+    case MethodColumn: return methodText(row.method);
+    case LosColumn:
+        if (row.losLabel == QLatin1String("Greedy"))
+            return tr("Greedy");
+        return row.losLabel == QLatin1String("Mix") ? tr("Mix") : row.losLabel;
     case StartColumn: return startText(row.init);
     case AgentsColumn: return QString::number(row.agents);
     default: break;

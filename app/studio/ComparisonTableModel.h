@@ -37,6 +37,9 @@ public:
     QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
+    // The name of a method as shown ("Greedy", "Randomised planner (95 %)" translated; a trained
+    // method as it is).
+    static QString methodText(const QString &method);
     // The text of a start mode as shown ("best" → tr("best")).
     static QString startText(const QString &init);
     // The tooltip of a W cell: mean, sd, min and max of the per-episode coverage.

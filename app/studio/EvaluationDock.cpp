@@ -12,6 +12,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -29,6 +30,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include <cmath>
 
 #include "QCustomPlotSupport.h"
 
@@ -102,6 +105,28 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_planner->setToolTip(tr("Also plan the best routes from the same starts and prove an upper bound on W: "
                              "each policy is then shown as a share of the achievable"));
     form->addRow(QString(), m_planner);
+    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
+    auto *randomisedRow = new FlowLayout;
+    m_randomised = new QCheckBox(tr("Randomised planner"), body);
+    m_randomised->setObjectName(QStringLiteral("evaluationRandomised"));
+    m_randomised->setToolTip(tr("Also draw each episode's routes from a mix of near-optimal plans, as unpredictable as "
+                                "the target coverage allows (a row \"Randomised planner\")"));
+    m_target = new QDoubleSpinBox(body);
+    m_target->setObjectName(QStringLiteral("evaluationTarget"));
+    m_target->setRange(0.5, 1.0);
+    m_target->setSingleStep(0.05);
+    m_target->setDecimals(2);
+    m_target->setValue(0.95);
+    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
+                            "that the mix must keep on average"));
+    auto *targetLabel = new QLabel(tr("Target co&verage:"), body);
+    targetLabel->setBuddy(m_target);
+    randomisedRow->addWidget(m_randomised);
+    randomisedRow->addWidget(targetLabel);
+    randomisedRow->addWidget(m_target);
+    form->addRow(QString(), randomisedRow);
+    // A modest pool in the studio: the mix is ready in seconds, not the CLI's minute.
+    m_randomisedConfig.poolSeconds = 20.0;
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;
@@ -178,6 +203,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     connect(m_cancel, &QPushButton::clicked, this, &EvaluationDock::cancel);
     connect(m_clear, &QPushButton::clicked, this, &EvaluationDock::clearResults);
     connect(m_browse, &QToolButton::clicked, this, &EvaluationDock::browseRunDir);
+    connect(m_randomised, &QCheckBox::toggled, this, &EvaluationDock::updateEnabled);
     m_task = new StudioTask<EvaluationOutcome>(this);
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
         m_progress->setValue(static_cast<int>(p));
@@ -234,6 +260,9 @@ EvaluationSettings EvaluationDock::settings() const
     s.bestCheckpoint = m_best->isChecked();
     s.planner = m_planner->isChecked();
     s.plan = m_planConfig;
+    s.randomised = m_randomised->isChecked();
+    s.randomisedPlan = m_randomisedConfig;
+    s.randomisedPlan.target = m_target->value();
     return s;
 }
 
@@ -256,8 +285,15 @@ void EvaluationDock::evaluate()
                              m_planReports = std::move(outcome.plans);
                              Q_EMIT plansReady(m_planReports);
                          }
+                         if (outcome.randomised) {
+                             m_randomisedReport = outcome.randomised;
+                             Q_EMIT randomisedReady(m_randomisedReport);
+                         }
                          m_progress->setValue(100);
-                         m_status->setText(tr("%n row(s) added", nullptr, static_cast<int>(rows.size() + outcome.bounds.size())));
+                         QString status = tr("%n row(s) added", nullptr, static_cast<int>(rows.size() + outcome.bounds.size()));
+                         for (const QString &error : outcome.randomisedErrors)
+                             status += QLatin1Char('\n') + tr("Randomised planner: %1").arg(error);
+                         m_status->setText(status);
                          updateEnabled();
                          Q_EMIT evaluationFinished();
                      });
@@ -299,7 +335,8 @@ EvaluationOutcome EvaluationDock::run(const PatrolGraph &graph, const Evaluation
             conventions.push_back(PlanConvention::PostStep);
     }
     const size_t planStages = settings.starts.size() * conventions.size() * CoverageMetrics::kPsi.size();
-    const double total = static_cast<double>(jobs.size() + planStages);
+    const size_t randomisedStages = settings.randomised ? settings.starts.size() : 0;
+    const double total = static_cast<double>(jobs.size() + planStages + randomisedStages);
     size_t stageIndex = 0;
     const auto nextStage = [&] {
         if (feedback->isCanceled())
@@ -392,7 +429,41 @@ EvaluationOutcome EvaluationDock::run(const PatrolGraph &graph, const Evaluation
             }
         }
     }
+    for (size_t s = 0; s < randomisedStages; ++s) {
+        RandomisedPlanRequest request;
+        request.scenario.agents = settings.agents;
+        request.scenario.start = settings.starts[s];
+        request.scenario.lineOfSight = settings.lineOfSight;
+        request.scenario.validate(graph.zoneNodeCount());
+        request.config = settings.randomisedPlan;
+        request.episodes = settings.episodes;
+        request.seed = settings.seed;
+        const auto stage = nextStage();
+        try {
+            auto report = std::make_shared<const RandomisedPlanReport>(RandomisedPlanner::plan(graph, request, stage.get()));
+            if (feedback->isCanceled())
+                throw PatrolError(QStringLiteral("cancelled"));
+            rows.push_back(randomisedRow(*report));
+            outcome.randomised = std::move(report);
+        } catch (const PatrolError &e) {
+            if (feedback->isCanceled())
+                throw;
+            // A start the planner cannot mix (random starts): the other rows still count.
+            outcome.randomisedErrors << e.message();
+        }
+        feedback->setProgress(100.0 * static_cast<double>(stageIndex) / total);
+    }
     return outcome;
+}
+
+QString EvaluationDock::randomisedMethod(double target)
+{
+    return QStringLiteral("Randomised planner (%1 %)").arg(std::lround(100.0 * target));
+}
+
+ComparisonRow EvaluationDock::randomisedRow(const RandomisedPlanReport &report)
+{
+    return ComparisonRow::fromEvaluation(randomisedMethod(report.request.config.target), QStringLiteral("Mix"), report.evaluation);
 }
 
 void EvaluationDock::browseRunDir()
@@ -463,7 +534,8 @@ void EvaluationDock::updatePlot()
             auto *bars = new QCPBars(m_plot->xAxis, m_plot->yAxis);
             const QString method = m_model->data(m_model->index(r, ComparisonTableModel::MethodColumn)).toString();
             const QString start = ComparisonTableModel::startText(row.init);
-            bars->setName(row.losLabel == QLatin1String("Greedy") ? tr("%1, %2, N=%3").arg(method, start).arg(row.agents)
+            const bool noLos = row.losLabel == QLatin1String("Greedy") || row.losLabel == QLatin1String("Mix");
+            bars->setName(noLos ? tr("%1, %2, N=%3").arg(method, start).arg(row.agents)
                                                                   : tr("%1 L=%2, %3, N=%4").arg(method, row.losLabel, start).arg(row.agents));
             const QColor colour = QColor::fromHsv((r * 360 / std::max(count, 1) + 210) % 360, 170, 210);
             bars->setBrush(colour);
@@ -490,8 +562,10 @@ void EvaluationDock::updateEnabled()
     m_cancel->setEnabled(m_task->isRunning());
     for (QWidget *w : {static_cast<QWidget *>(m_episodes), static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents),
                        static_cast<QWidget *>(m_los), static_cast<QWidget *>(m_runDir), static_cast<QWidget *>(m_browse),
-                       static_cast<QWidget *>(m_best), static_cast<QWidget *>(m_planner)})
+                       static_cast<QWidget *>(m_best), static_cast<QWidget *>(m_planner),
+                       static_cast<QWidget *>(m_randomised)})
         w->setEnabled(!m_task->isRunning());
+    m_target->setEnabled(!m_task->isRunning() && m_randomised->isChecked());
     for (QPushButton *b : m_exportButtons)
         b->setEnabled(!m_model->table().isEmpty());
     m_clear->setEnabled(!m_task->isRunning() && !m_model->table().isEmpty());

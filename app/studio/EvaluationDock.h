@@ -3,10 +3,12 @@
 #include "BoundTableModel.h"
 #include "CellTable.h"
 #include "plan/PatrolPlanner.h"
+#include "plan/RandomisedPlanner.h"
 #include "env/ScenarioConfig.h"
 #include "eval/ComparisonTable.h"
 
 #include <QDockWidget>
+#include <QStringList>
 #include "StudioTask.h"
 
 #include <memory>
@@ -15,6 +17,7 @@
 class QCheckBox;
 class QComboBox;
 class QCustomPlot;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -45,6 +48,8 @@ struct EvaluationSettings
     uint64_t seed = 1;                      // episode k seeded from (seed, k), as patrol evaluate
     bool planner = false;                   // also plan the same starts: rows Planner, Upper bound and each policy's share
     PlanConfig plan;                        // the planner's settings (psi is set per column)
+    bool randomised = false;                // also the randomised planner (a mix of near-optimal plans) per start
+    RandomisedPlanConfig randomisedPlan;    // its settings; target from the dock's spin box
 };
 
 // The results of one press: the comparison rows and, with the planner, its rows and plans.
@@ -53,6 +58,8 @@ struct EvaluationOutcome
     std::vector<ComparisonRow> rows;
     std::vector<BoundRow> bounds;
     std::vector<PlanReport> plans; // per start mode and convention, ψ = 3 first (its walks replay)
+    std::shared_ptr<const RandomisedPlanReport> randomised; // the last start's mix (null: none or failed)
+    QStringList randomisedErrors;  // why the randomised planner failed for a start (e.g. random starts)
 };
 
 // The Evaluation dock: evaluates the greedy baseline and a trained policy on the grid shown,
@@ -82,6 +89,15 @@ public:
     const std::vector<PlanReport> &planReports() const { return m_planReports; }
     // The planner's settings used by Evaluate (the time cap, iterations, seed).
     void setPlanConfig(const PlanConfig &config) { m_planConfig = config; }
+    // The randomised planner's settings used by Evaluate (pool size and time cap; the target
+    // comes from the spin box).
+    void setRandomisedConfig(const RandomisedPlanConfig &config) { m_randomisedConfig = config; }
+    // The randomised planner's report of the last press (null without it).
+    std::shared_ptr<const RandomisedPlanReport> randomisedReport() const { return m_randomisedReport; }
+    // The comparison row of a randomised plan: its drawn episodes counted as any policy's.
+    static ComparisonRow randomisedRow(const RandomisedPlanReport &report);
+    // "Randomised planner (95 %)": the method name of its row at a coverage target (data, untranslated).
+    static QString randomisedMethod(double target);
 
     // Writes the comparison table atomically, in the format of the suffix (.csv, .md, .tex).
     // Returns false (lastError() says why) for an empty table, another suffix or a write error.
@@ -95,6 +111,8 @@ public:
     QLineEdit *runEdit() const { return m_runDir; }
     QCheckBox *bestCheckBox() const { return m_best; }
     QCheckBox *plannerCheckBox() const { return m_planner; }
+    QCheckBox *randomisedCheckBox() const { return m_randomised; }
+    QDoubleSpinBox *targetSpin() const { return m_target; }
     QTableView *boundView() const { return m_boundView; }
     QPushButton *evaluateButton() const { return m_evaluate; }
     QPushButton *cancelButton() const { return m_cancel; }
@@ -117,6 +135,8 @@ Q_SIGNALS:
     // The planner's plans of a press are ready, one per start, convention and ψ (replayable
     // as policy "planner").
     void plansReady(const std::vector<patrol::PlanReport> &plans);
+    // The randomised planner's report of a press is ready (its drawn episodes replay).
+    void randomisedReady(std::shared_ptr<const patrol::RandomisedPlanReport> report);
 
 private:
     // The rows of one press (on a worker thread); throws PatrolError.
@@ -136,6 +156,10 @@ private:
     QLineEdit *m_runDir = nullptr;
     QCheckBox *m_best = nullptr;
     QCheckBox *m_planner = nullptr;
+    QCheckBox *m_randomised = nullptr;
+    QDoubleSpinBox *m_target = nullptr;
+    RandomisedPlanConfig m_randomisedConfig;
+    std::shared_ptr<const RandomisedPlanReport> m_randomisedReport;
     BoundTableModel *m_boundModel = nullptr;
     QTableView *m_boundView = nullptr;
     PlanConfig m_planConfig;

@@ -146,6 +146,7 @@ void MainWindow::createDocks()
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
     connect(m_evaluation, &EvaluationDock::plansReady, m_replayDock, &ReplayDock::setPlans);
+    connect(m_evaluation, &EvaluationDock::randomisedReady, m_replayDock, &ReplayDock::setRandomised);
     m_runs = new RunsDock(m_session->training(), this);
     m_runs->setShowDialogs(m_options.showDialogs);
     for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_audit, m_study, m_replayDock, m_runs})

@@ -16,6 +16,7 @@
 #include "eval/RouteExport.h"
 #include "eval/PolicyChoice.h"
 #include "plan/PatrolPlanner.h"
+#include "plan/RandomisedPlanner.h"
 #include "BoundTableModel.h"
 #include "ComparisonTableModel.h"
 
@@ -387,7 +388,33 @@ QString plannerSource(int plan)
 {
     return kPlannerPrefix + QString::number(plan);
 }
+// The source combo's data of the randomised planner's drawn episodes.
+const QString kRandomisedSource = QStringLiteral(":randomised");
 } // namespace
+
+void ReplayDock::setRandomised(std::shared_ptr<const RandomisedPlanReport> report)
+{
+    m_randomised = std::move(report);
+    setRuns(runDirs());
+}
+
+void ReplayDock::updateEpisodeRange()
+{
+    // The randomised planner drew S episodes: 0..S−1.
+    const bool randomised = m_sourceCombo->currentData().toString() == kRandomisedSource && m_randomised;
+    m_episode->setMaximum(randomised ? std::max(0, static_cast<int>(m_randomised->evaluation.runs.size()) - 1) : 99999);
+}
+
+QStringList ReplayDock::runDirs() const
+{
+    QStringList runs;
+    for (int i = 0; i < m_sourceCombo->count(); ++i) {
+        const QString data = m_sourceCombo->itemData(i).toString();
+        if (!data.isEmpty() && !data.startsWith(kPlannerPrefix) && data != kRandomisedSource)
+            runs.append(data);
+    }
+    return runs;
+}
 
 void ReplayDock::setPlans(const std::vector<PlanReport> &plans)
 {
@@ -399,13 +426,7 @@ void ReplayDock::setPlans(const std::vector<PlanReport> &plans)
                                        ComparisonTableModel::startText(startModeName(report.request.scenario.start)));
         m_plans.emplace_back(label, std::make_shared<const EvaluationResult>(report.evaluation));
     }
-    QStringList runs;
-    for (int i = 0; i < m_sourceCombo->count(); ++i) {
-        const QString data = m_sourceCombo->itemData(i).toString();
-        if (!data.isEmpty() && !data.startsWith(kPlannerPrefix))
-            runs.append(data);
-    }
-    setRuns(runs);
+    setRuns(runDirs());
 }
 
 void ReplayDock::setRuns(const QStringList &runDirs)
@@ -416,10 +437,13 @@ void ReplayDock::setRuns(const QStringList &runDirs)
         m_sourceCombo->removeItem(1);
     for (size_t k = 0; k < m_plans.size(); ++k)
         m_sourceCombo->addItem(m_plans[k].first, plannerSource(static_cast<int>(k)));
+    if (m_randomised)
+        m_sourceCombo->addItem(tr("Randomised planner (%1 %)").arg(std::lround(100.0 * m_randomised->request.config.target)), kRandomisedSource);
     for (const QString &dir : runDirs)
         m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(dir).fileName()), dir);
     const int index = m_sourceCombo->findData(current);
     m_sourceCombo->setCurrentIndex(index >= 0 ? index : 0);
+    updateEpisodeRange();
     updateEnabled();
 }
 
@@ -429,6 +453,9 @@ ReplaySource ReplayDock::source() const
     s.runDir = m_sourceCombo->currentData().toString();
     if (s.runDir.startsWith(kPlannerPrefix)) {
         s.plan = QStringView(s.runDir).mid(kPlannerPrefix.size()).toInt();
+        s.runDir.clear();
+    } else if (s.runDir == kRandomisedSource) {
+        s.randomised = true;
         s.runDir.clear();
     }
     s.bestCheckpoint = !s.runDir.isEmpty() && m_best->isChecked();
@@ -488,7 +515,8 @@ QString ReplayDock::formatReward(double value)
 void ReplayDock::followRunSettings()
 {
     const QString runDir = m_sourceCombo->currentData().toString();
-    if (runDir.isEmpty())
+    updateEpisodeRange();
+    if (runDir.isEmpty() || runDir.startsWith(kPlannerPrefix) || runDir == kRandomisedSource)
         return;
     try {
         // A trained run is replayed as it was trained unless the user changes it.
@@ -519,11 +547,12 @@ void ReplayDock::showEpisode(const ReplaySource &source)
     // The controls follow the source (the walkthrough calls this directly).
     {
         const QSignalBlocker b1(m_sourceCombo), b2(m_seed), b3(m_episode), b4(m_start), b5(m_agents), b6(m_best);
-        const QString key = source.isPlan() ? plannerSource(source.plan) : source.runDir;
+        const QString key = source.randomised ? kRandomisedSource : source.isPlan() ? plannerSource(source.plan) : source.runDir;
         const int index = m_sourceCombo->findData(key);
-        if (index < 0 && !source.runDir.isEmpty() && !source.isPlan())
+        if (index < 0 && !source.runDir.isEmpty() && !source.isPlan() && !source.randomised)
             m_sourceCombo->addItem(tr("Trained: %1").arg(QFileInfo(source.runDir).fileName()), source.runDir);
         m_sourceCombo->setCurrentIndex(std::max(0, m_sourceCombo->findData(key)));
+        updateEpisodeRange();
         m_seed->setValue(static_cast<int>(source.seed));
         m_episode->setValue(source.episode);
         m_start->setCurrentIndex(m_start->findData(startModeName(source.start)));
@@ -531,14 +560,15 @@ void ReplayDock::showEpisode(const ReplaySource &source)
         m_best->setChecked(source.bestCheckpoint);
     }
     pause();
-    if (source.isPlan()) {
-        // The plan's walks are already recorded: no policy to run.
-        if (source.plan >= planCount()) {
-            fail(tr("Replay: no plan yet: evaluate with the planner first"));
+    if (source.isPlan() || source.randomised) {
+        // The plan's walks (or the mix's drawn episodes) are already recorded: no policy to run.
+        if (source.randomised ? !m_randomised : source.plan >= planCount()) {
+            fail(source.randomised ? tr("Replay: no randomised plan yet: evaluate with the randomised planner first")
+                                   : tr("Replay: no plan yet: evaluate with the planner first"));
             Q_EMIT episodeFailed(m_lastError);
             return;
         }
-        const EvaluationResult &plan = *m_plans[static_cast<size_t>(source.plan)].second;
+        const EvaluationResult &plan = source.randomised ? m_randomised->evaluation : *m_plans[static_cast<size_t>(source.plan)].second;
         if (source.episode < 0 || source.episode >= static_cast<int>(plan.runs.size())) {
             fail(tr("Replay: the plan has %n episode(s)", nullptr, static_cast<int>(plan.runs.size())));
             Q_EMIT episodeFailed(m_lastError);
@@ -834,7 +864,8 @@ void ReplayDock::updateEnabled()
     const bool ready = m_result && !m_computeTask->isRunning();
     m_show->setEnabled(ready);
     const bool greedy = m_sourceCombo->currentIndex() <= 0;
-    const bool planner = m_sourceCombo->currentData().toString().startsWith(kPlannerPrefix);
+    const QString data = m_sourceCombo->currentData().toString();
+    const bool planner = data.startsWith(kPlannerPrefix) || data == kRandomisedSource;
     m_agents->setEnabled(greedy);
     m_best->setEnabled(!greedy && !planner);
     const bool has = m_replay != nullptr && !m_computeTask->isRunning();

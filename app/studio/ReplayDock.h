@@ -32,6 +32,7 @@ class QToolButton;
 namespace patrol {
 struct EvaluationResult;
 struct PlanReport;
+struct RandomisedPlanReport;
 class PatrolGraph;
 class EpisodeReplay;
 class Feedback;
@@ -54,6 +55,7 @@ struct ReplaySource
     int agents = 5;       // N of the greedy (a trained run has its own N and L)
     bool bestCheckpoint = false; // a trained run's best.pt (best periodic evaluation) instead of checkpoint.pt
     int plan = -1;        // ≥ 0: that plan of the last evaluation's planner (setPlans); runDir, seed, start and N are the plan's
+    bool randomised = false; // the randomised planner's drawn episode `episode` (setRandomised)
     bool isPlan() const { return plan >= 0; }
 };
 
@@ -83,6 +85,10 @@ public:
     // The planner's walks of the last evaluation (EvaluationDock::plansReady), one source per
     // plan: "Planner: ψ 10 %, post-step, best start".
     void setPlans(const std::vector<patrol::PlanReport> &plans);
+    // The randomised planner's drawn episodes of the last evaluation (EvaluationDock::randomisedReady),
+    // one source "Randomised planner (95 %)" whose episodes are 0..S−1; null removes it.
+    void setRandomised(std::shared_ptr<const patrol::RandomisedPlanReport> report);
+    bool hasRandomised() const { return m_randomised != nullptr; }
     bool hasPlan() const { return !m_plans.empty(); }
     int planCount() const { return static_cast<int>(m_plans.size()); }
     void setShowDialogs(bool show) { m_showDialogs = show; }
@@ -168,6 +174,8 @@ private:
     static int writeFrames(std::shared_ptr<const MapRenderer> renderer, ReplayOverlay overlay, MapViewport viewport, QString folder,
                            QStringList captions, Feedback *feedback);
     void onFramesFailed(const QString &message);
+    QStringList runDirs() const; // the trained runs among the sources
+    void updateEpisodeRange();
     // The episode of `source` (on a worker thread); throws PatrolError.
     static std::shared_ptr<const EpisodeReplay> compute(std::shared_ptr<const GridBuildResult> result, std::shared_ptr<const PatrolGraph> graph,
                                                         const ReplaySource &source);
@@ -189,6 +197,7 @@ private:
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
     std::vector<std::pair<QString, std::shared_ptr<const EvaluationResult>>> m_plans; // label, walks
+    std::shared_ptr<const RandomisedPlanReport> m_randomised;
     std::shared_ptr<const EpisodeReplay> m_replay;
     QPointer<MapView> m_view;
     ReplayTool *m_tool = nullptr;

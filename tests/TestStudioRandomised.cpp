@@ -1,0 +1,266 @@
+// The randomised planner in the studio, on the snapped Mesa grid with N = 5 from the best start:
+// the Evaluation dock's row "Randomised planner (95 %)" equals the comparison row of an
+// independent RandomisedPlanner::plan on the same request and keeps W ≥ target × bound; a start
+// the planner cannot mix says why in the status without losing the other rows; the Replay dock
+// replays the drawn episodes as recorded.
+
+#include "MesaSample.h"
+#include "env/PatrolGraph.h"
+#include "eval/EpisodeReplay.h"
+#include "grid/GridBuilder.h"
+#include "MapView.h"
+#include "PatrolError.h"
+#include "plan/RandomisedPlanner.h"
+#include "studio/ComparisonTableModel.h"
+#include "studio/EvaluationDock.h"
+#include "studio/ReplayDock.h"
+#include "TestPaths.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTest>
+
+#include <gdal_priv.h>
+
+#include <cmath>
+
+using namespace patrol;
+using namespace patrol::studio;
+
+namespace {
+
+// A small pool, stopped by its counts and never by the clock: the same pool on every call.
+RandomisedPlanConfig testRandomisedConfig()
+{
+    RandomisedPlanConfig config;
+    config.pool = 24;
+    config.searchIterations = 60;
+    config.poolSeconds = 600.0;
+    return config;
+}
+
+constexpr int kEpisodes = 20;
+
+// What the dock runs for N = 5, the best start, S = 20, seed 1 at the spin box's target.
+RandomisedPlanRequest testRequest(double target)
+{
+    RandomisedPlanRequest request;
+    request.scenario.agents = 5;
+    request.scenario.start = StartMode::Best;
+    request.scenario.lineOfSight = 3; // the dock's L (the planner does not look)
+    request.config = testRandomisedConfig();
+    request.config.target = target;
+    request.episodes = kEpisodes;
+    request.seed = 1;
+    return request;
+}
+
+} // namespace
+
+class TestStudioRandomised : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void dockRowMatchesPlanner_data();
+    void dockRowMatchesPlanner();
+    void rowKeepsTheTarget();
+    void randomStartSaysWhy();
+    void replayShowsDrawnEpisodes();
+
+private:
+    std::shared_ptr<const GridBuildResult> m_result;
+    std::shared_ptr<const PatrolGraph> m_graph;
+    std::unique_ptr<EvaluationDock> m_dock; // after one press: greedy and randomised planner
+    std::shared_ptr<const RandomisedPlanReport> m_ready; // what randomisedReady carried
+    RandomisedPlanReport m_direct;          // RandomisedPlanner::plan on the same request
+};
+
+void TestStudioRandomised::initTestCase()
+{
+    GDALAllRegister();
+    if (!QFile::exists(TestPaths::sampleData(u"/mesa/streets.shp")))
+        QFAIL("sample data missing: run scripts/setup.sh");
+    m_result = std::make_shared<const GridBuildResult>(GridBuilder::build(patrol::test::mesaSampleRequest()));
+    QCOMPARE(m_result->cells.zoneNodeCount(), 308);
+    m_graph = std::make_shared<const PatrolGraph>(m_result->cells);
+
+    m_dock = std::make_unique<EvaluationDock>();
+    m_dock->setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
+    m_dock->setRandomisedConfig(testRandomisedConfig());
+    m_dock->startCombo()->setCurrentIndex(m_dock->startCombo()->findData(QStringLiteral("best")));
+    m_dock->agentsSpin()->setValue(5);
+    m_dock->episodesSpin()->setValue(kEpisodes);
+    m_dock->runEdit()->clear();
+    QCOMPARE(m_dock->targetSpin()->value(), 0.95);
+    QVERIFY(!m_dock->targetSpin()->isEnabled()); // until the planner is chosen
+    m_dock->randomisedCheckBox()->setChecked(true);
+    QVERIFY(m_dock->targetSpin()->isEnabled());
+    QSignalSpy finished(m_dock.get(), &EvaluationDock::evaluationFinished);
+    QSignalSpy ready(m_dock.get(), &EvaluationDock::randomisedReady);
+    QSignalSpy progress(m_dock.get(), &EvaluationDock::progressChanged);
+    m_dock->evaluateButton()->click();
+    QVERIFY(m_dock->isRunning());
+    QVERIFY(!m_dock->randomisedCheckBox()->isEnabled());
+    QVERIFY(finished.wait(300000));
+    QCOMPARE(ready.count(), 1);
+    m_ready = ready.front().front().value<std::shared_ptr<const RandomisedPlanReport>>();
+    QVERIFY(m_ready);
+    QCOMPARE(m_ready, m_dock->randomisedReport());
+    QVERIFY(!progress.isEmpty());
+    QCOMPARE(progress.last().first().toDouble(), 100.0);
+
+    m_direct = RandomisedPlanner::plan(*m_graph, testRequest(0.95));
+    QVERIFY(!m_direct.poolTimeLimited);
+}
+
+void TestStudioRandomised::dockRowMatchesPlanner_data()
+{
+    QTest::addColumn<int>("column"); // the table's 0..4: W3, W5, W10, W20, Entropy
+    for (int c = 0; c < ComparisonTable::kColumns; ++c)
+        QTest::newRow(qPrintable(ComparisonTable::columnName(c))) << c;
+}
+
+void TestStudioRandomised::dockRowMatchesPlanner()
+{
+    QFETCH(int, column);
+    // The greedy (its one run from the best start) and the mix.
+    const ComparisonTableModel *model = m_dock->model();
+    QCOMPARE(model->rowCount(), 2);
+    int row = -1;
+    for (int r = 0; r < model->rowCount(); ++r)
+        if (model->data(model->index(r, ComparisonTableModel::MethodColumn)).toString() == QLatin1String("Randomised planner (95 %)"))
+            row = r;
+    QVERIFY(row >= 0);
+    const ComparisonRow &shown = model->table().rows()[static_cast<size_t>(row)];
+    QCOMPARE(shown.episodes, kEpisodes);
+    QCOMPARE(shown.agents, 5);
+    QCOMPARE(shown.init, QStringLiteral("best"));
+    // The independent plan's drawn episodes, counted as the comparison table counts any policy.
+    const ComparisonRow expected = ComparisonRow::fromEvaluation(QStringLiteral("any"), QStringLiteral("Mix"), m_direct.evaluation);
+    QCOMPARE(ComparisonTable::printedValue(shown, column), ComparisonTable::printedValue(expected, column));
+    if (column < 4)
+        QCOMPARE(shown.w[static_cast<size_t>(column)], expected.w[static_cast<size_t>(column)]);
+    else
+        QCOMPARE(shown.entropy, expected.entropy);
+    const auto printed = ComparisonTable::printedValue(expected, column);
+    QVERIFY(printed);
+    QCOMPARE(model->data(model->index(row, ComparisonTableModel::W3Column + column)).toString(),
+             QString::number(*printed, 'f', column == 4 ? 2 : 3));
+    // The same episodes: every drawn route alike.
+    QCOMPARE(m_ready->evaluation.runs.size(), m_direct.evaluation.runs.size());
+    for (size_t k = 0; k < m_direct.evaluation.runs.size(); ++k)
+        QCOMPARE(m_ready->evaluation.runs[k].routes, m_direct.evaluation.runs[k].routes);
+}
+
+void TestStudioRandomised::rowKeepsTheTarget()
+{
+    // Every ψ's W of the row (over its 20 drawn episodes) is at least 0.95 × the deterministic
+    // planner's bound, as the mix promises in expectation.
+    const auto &rows = m_dock->model()->table().rows();
+    const auto it = std::find_if(rows.begin(), rows.end(), [](const ComparisonRow &r) { return r.losLabel == QLatin1String("Mix"); });
+    QVERIFY(it != rows.end());
+    const std::vector<int> &psi = m_direct.request.config.psi;
+    QCOMPARE(m_direct.boundW.size(), psi.size());
+    for (size_t j = 0; j < psi.size(); ++j) {
+        const auto k = std::find(CoverageMetrics::kPsi.begin(), CoverageMetrics::kPsi.end(), psi[j]) - CoverageMetrics::kPsi.begin();
+        QVERIFY(it->w[static_cast<size_t>(k)]);
+        const PsiCoverage *raw = m_ready->evaluation.coverage.find(psi[j]);
+        QVERIFY(raw && raw->wRaw);
+        QVERIFY2(*raw->wRaw >= 0.95 * m_direct.boundW[j] - 1e-12,
+                 qPrintable(QStringLiteral("psi %1: W %2, bound %3").arg(psi[j]).arg(*raw->wRaw).arg(m_direct.boundW[j])));
+        QVERIFY(*it->w[static_cast<size_t>(k)] >= CoverageMetrics::roundTo(0.95 * m_direct.boundW[j], 3) - 1e-12);
+    }
+}
+
+void TestStudioRandomised::randomStartSaysWhy()
+{
+    EvaluationDock dock;
+    dock.setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
+    dock.setRandomisedConfig(testRandomisedConfig());
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("random")));
+    dock.agentsSpin()->setValue(5);
+    dock.episodesSpin()->setValue(3);
+    dock.randomisedCheckBox()->setChecked(true);
+    QSignalSpy finished(&dock, &EvaluationDock::evaluationFinished);
+    QSignalSpy ready(&dock, &EvaluationDock::randomisedReady);
+    dock.evaluate();
+    QVERIFY(finished.wait(300000));
+    RandomisedPlanRequest request = testRequest(0.95);
+    request.scenario.start = StartMode::Random;
+    request.episodes = 3;
+    QString why;
+    try {
+        RandomisedPlanner::plan(*m_graph, request);
+    } catch (const PatrolError &e) {
+        why = e.message();
+    }
+    if (why.isEmpty()) { // the planner mixes random starts: a row like any other
+        QCOMPARE(ready.count(), 1);
+        QCOMPARE(dock.model()->rowCount(), 2);
+        return;
+    }
+    // The greedy's row still counts; the status says why the mix is missing.
+    QCOMPARE(ready.count(), 0);
+    QCOMPARE(dock.model()->rowCount(), 1);
+    QCOMPARE(dock.model()->table().rows().front().method, QStringLiteral("Greedy"));
+    QVERIFY2(dock.statusLabel()->text().contains(why), qPrintable(dock.statusLabel()->text()));
+}
+
+void TestStudioRandomised::replayShowsDrawnEpisodes()
+{
+    MapView view;
+    view.resize(700, 560);
+    view.setResult(m_result);
+    ReplayDock dock;
+    dock.setMapView(&view);
+    dock.setResult(m_result, m_graph);
+    QVERIFY(!dock.hasRandomised());
+    connect(m_dock.get(), &EvaluationDock::randomisedReady, &dock, &ReplayDock::setRandomised);
+    dock.setRandomised(m_ready);
+    QVERIFY(dock.hasRandomised());
+    const int index = dock.sourceCombo()->findText(QStringLiteral("Randomised planner (95 %)"));
+    QVERIFY(index > 0);
+    dock.sourceCombo()->setCurrentIndex(index);
+    QVERIFY(dock.source().randomised);
+    QCOMPARE(dock.episodeSpin()->maximum(), kEpisodes - 1);
+
+    // Two episodes that drew different plans: the first whose routes differ from episode 0's.
+    const std::vector<EpisodeRun> &runs = m_direct.evaluation.runs;
+    size_t other = 1;
+    while (other < runs.size() && runs[other].routes == runs[0].routes)
+        ++other;
+    QVERIFY2(other < runs.size(), "every episode drew the same plan");
+    for (const size_t k : {size_t{0}, other}) {
+        dock.episodeSpin()->setValue(static_cast<int>(k));
+        QSignalSpy shown(&dock, &ReplayDock::episodeShown);
+        dock.showButton()->click();
+        QVERIFY(shown.count() == 1 || shown.wait(10000));
+        QVERIFY(dock.replay());
+        const EpisodeReplay &r = *dock.replay();
+        const EpisodeRun &run = runs[k];
+        QCOMPARE(r.agents(), 5);
+        const int steps = m_direct.request.scenario.steps;
+        const bool startFirst = static_cast<int>(run.routes.front().size()) == steps + 1;
+        for (int i = 0; i < 5; ++i) {
+            const std::vector<int> &route = run.routes[static_cast<size_t>(i)];
+            QCOMPARE(r.node(0, i), run.starts[static_cast<size_t>(i)]);
+            for (int t = 1; t <= steps; ++t)
+                QCOMPARE(r.node(t, i), route[static_cast<size_t>(startFirst ? t : t - 1)]);
+        }
+    }
+    // Past the drawn episodes: the spin box stops at S − 1.
+    dock.episodeSpin()->setValue(kEpisodes + 5);
+    QCOMPARE(dock.episodeSpin()->value(), kEpisodes - 1);
+}
+
+QTEST_MAIN(TestStudioRandomised)
+#include "TestStudioRandomised.moc"
