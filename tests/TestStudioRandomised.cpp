@@ -2,16 +2,25 @@
 // the Evaluation dock's row "Randomised planner (95 %)" equals the comparison row of an
 // independent RandomisedPlanner::plan on the same request and keeps W ≥ target × bound; a start
 // the planner cannot mix says why in the status without losing the other rows; the Replay dock
-// replays the drawn episodes as recorded.
+// replays the drawn episodes as recorded; the Audit dock audits the drawn shifts beside the greedy
+// and its Trade-off tab plots each policy's (predictability, W_ψ) and the mix's curve at targets
+// 0.8 to 1 as TradeOffPoint and RandomisedPlanner::tradeOff give them. With PATROL_SCREENSHOT_DIR
+// set, the window at 1366×768 saves the Evaluation dock's row and the Trade-off tab there.
 
 #include "MesaSample.h"
+#include "TestStudioFixtures.h"
+#include "audit/AuditMetrics.h"
+#include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
+#include "eval/PolicyChoice.h"
 #include "eval/EpisodeReplay.h"
 #include "grid/GridBuilder.h"
 #include "MapView.h"
 #include "PatrolError.h"
 #include "plan/RandomisedPlanner.h"
+#include "studio/AuditDock.h"
 #include "studio/ComparisonTableModel.h"
+#include "studio/StudioMain.h"
 #include "studio/EvaluationDock.h"
 #include "studio/ReplayDock.h"
 #include "TestPaths.h"
@@ -25,7 +34,11 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTest>
+#include <QTranslator>
+
+#include "studio/QCustomPlotSupport.h"
 
 #include <gdal_priv.h>
 
@@ -75,8 +88,15 @@ private Q_SLOTS:
     void rowKeepsTheTarget();
     void randomStartSaysWhy();
     void replayShowsDrawnEpisodes();
+    void auditTradeOffPoints_data();
+    void auditTradeOffPoints();
+    void screenshots_data();
+    void screenshots();
 
 private:
+    // The Audit dock after one press with the randomised planner (N = 5, best start, S = 20, no feedback).
+    static void setUpAudit(AuditDock &dock);
+    std::unique_ptr<AuditDock> m_audit;
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
     std::unique_ptr<EvaluationDock> m_dock; // after one press: greedy and randomised planner
@@ -260,6 +280,155 @@ void TestStudioRandomised::replayShowsDrawnEpisodes()
     // Past the drawn episodes: the spin box stops at S − 1.
     dock.episodeSpin()->setValue(kEpisodes + 5);
     QCOMPARE(dock.episodeSpin()->value(), kEpisodes - 1);
+}
+
+void TestStudioRandomised::setUpAudit(AuditDock &dock)
+{
+    dock.setRandomisedConfig(testRandomisedConfig());
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(int(StartMode::Best)));
+    dock.agentsSpin()->setValue(5);
+    dock.episodesSpin()->setValue(kEpisodes);
+    dock.roundsSpin()->setValue(0);
+    QVERIFY(!dock.targetSpin()->isEnabled());
+    dock.randomisedCheckBox()->setChecked(true);
+    QVERIFY(dock.targetSpin()->isEnabled());
+    QCOMPARE(dock.targetSpin()->value(), 0.95);
+    QSignalSpy finished(&dock, &AuditDock::auditFinished);
+    QSignalSpy failed(&dock, &AuditDock::auditFailed);
+    dock.auditButton()->click();
+    QVERIFY(dock.isRunning());
+    QVERIFY(finished.wait(300000));
+    QVERIFY(failed.isEmpty());
+}
+
+void TestStudioRandomised::auditTradeOffPoints_data()
+{
+    QTest::addColumn<int>("psiIndex");
+    for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k)
+        QTest::newRow(qPrintable(QStringLiteral("W%1").arg(CoverageMetrics::kPsi[k]))) << static_cast<int>(k);
+}
+
+void TestStudioRandomised::auditTradeOffPoints()
+{
+    QFETCH(int, psiIndex);
+    if (!m_audit) {
+        m_audit = std::make_unique<AuditDock>();
+        m_audit->setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
+        setUpAudit(*m_audit);
+        if (QTest::currentTestFailed())
+            return;
+    }
+    AuditDock &dock = *m_audit;
+    // The greedy and the mix, one column each.
+    QCOMPARE(dock.audits().size(), size_t{2});
+    QCOMPARE(dock.audits()[1].name, QStringLiteral("Randomised planner (95 %)"));
+    QVERIFY(dock.skipped().isEmpty());
+
+    // Independently: the greedy's one run, and the drawn shifts of the same request (m_direct).
+    ScenarioConfig scenario;
+    scenario.agents = 5;
+    scenario.start = StartMode::Best;
+    const PolicyChoice greedy = PolicyChoice::greedy(scenario);
+    const EvaluationResult greedyRuns = EvaluationRunner::run(*m_graph, greedy.evaluationRequest(1, kEpisodes), *greedy.policy);
+    const EvaluationResult &drawn = m_direct.evaluation;
+    const PolicyAudit mixAudit = AuditMetrics::compute(*m_graph, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun, QStringLiteral("mix"));
+    QCOMPARE(dock.audits()[1].positionalPredictability, mixAudit.positionalPredictability);
+    QCOMPARE(dock.audits()[1].episodes, kEpisodes);
+    QCOMPARE(dock.audits()[1].gini, mixAudit.gini);
+    const std::vector<TradeOffPoint> policies{
+        TradeOffPoint::of(*m_graph, greedyRuns.runs, greedyRuns.scenario, greedyRuns.routes, greedyRuns.deterministicSingleRun, QStringLiteral("greedy")),
+        TradeOffPoint::of(*m_graph, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun, QStringLiteral("mix")),
+    };
+    const std::vector<double> targets{0.8, 0.9, 0.95, 1.0};
+    const std::vector<TradeOffPoint> curve = RandomisedPlanner::tradeOff(*m_graph, m_direct, targets);
+    QCOMPARE(curve.size(), size_t{5}); // the deterministic plan, then one mix per target
+    QCOMPARE(policies[0].predictability, 1.0); // the greedy from the best start: one fixed plan
+
+    dock.tradeOffPsiCombo()->setCurrentIndex(psiIndex);
+    QCustomPlot *plot = dock.tradeOffPlot();
+    QCOMPARE(plot->yAxis->label(), QStringLiteral("Coverage W%1").arg(CoverageMetrics::kPsi[static_cast<size_t>(psiIndex)]));
+    QCOMPARE(plot->xAxis->label(), QStringLiteral("Positional predictability (1 = fully predictable)"));
+    // Graphs: the greedy, the mix audited, the deterministic plan, the curve of the targets.
+    QCOMPARE(plot->graphCount(), 4);
+    const auto point = [plot](int graph, int index) {
+        const auto it = plot->graph(graph)->data()->at(index);
+        return std::pair{it->key, it->value};
+    };
+    const size_t k = static_cast<size_t>(psiIndex);
+    for (int g = 0; g < 2; ++g) {
+        const TradeOffPoint &p = policies[static_cast<size_t>(g)];
+        QVERIFY(p.w[k]);
+        QCOMPARE(plot->graph(g)->dataCount(), 1);
+        QCOMPARE(point(g, 0), std::pair(p.predictability, *p.w[k]));
+        QCOMPARE(plot->graph(g)->lineStyle(), QCPGraph::lsNone);
+    }
+    QCOMPARE(plot->graph(0)->name(), QStringLiteral("Greedy, best start"));
+    QCOMPARE(plot->graph(2)->dataCount(), 1);
+    QCOMPARE(point(2, 0), std::pair(curve[0].predictability, *curve[0].w[k]));
+    QCOMPARE(plot->graph(3)->dataCount(), 4);
+    QCOMPARE(plot->graph(3)->lineStyle(), QCPGraph::lsLine);
+    for (int t = 0; t < 4; ++t) {
+        const TradeOffPoint &p = curve[static_cast<size_t>(t + 1)];
+        QCOMPARE(p.target, std::optional<double>(targets[static_cast<size_t>(t)]));
+        QCOMPARE(point(3, t), std::pair(p.predictability, *p.w[k]));
+    }
+    // The legend sits below the axes, never over a point.
+    QVERIFY(plot->legend->visible());
+    QVERIFY(plot->legend->layout() == plot->plotLayout());
+}
+
+void TestStudioRandomised::screenshots_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("es") << QStringLiteral("es");
+}
+
+void TestStudioRandomised::screenshots()
+{
+    // docs/screenshot-randomised.png and docs/screenshot-tradeoff.png: PATROL_SCREENSHOT_DIR=<folder>.
+    const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
+    if (dir.isEmpty())
+        QSKIP("PATROL_SCREENSHOT_DIR not set");
+    QFETCH(QString, language);
+    QTranslator translator;
+    if (language != QLatin1String("en"))
+        QVERIFY(installStudioTranslation(translator, language));
+    QTemporaryDir project;
+    const QString path = patrol::studio::testing::writeProject(project);
+    const std::shared_ptr<const GridBuildResult> mesa = m_result;
+    std::unique_ptr<MainWindow> window(patrol::studio::testing::newTestWindow([mesa](const GridRequest &, Feedback *) { return *mesa; }));
+    window->resize(1366, 768);
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QSignalSpy shown(window.get(), &MainWindow::gridShown);
+    QVERIFY(window->session()->openProject(path));
+    QVERIFY(shown.wait(60000));
+    const QString suffix = language == QLatin1String("en") ? QString() : QStringLiteral("-") + language;
+
+    EvaluationDock *evaluation = window->evaluationDock();
+    evaluation->raise();
+    evaluation->setRandomisedConfig(testRandomisedConfig());
+    evaluation->startCombo()->setCurrentIndex(evaluation->startCombo()->findData(QStringLiteral("best")));
+    evaluation->agentsSpin()->setValue(5);
+    evaluation->episodesSpin()->setValue(kEpisodes);
+    evaluation->randomisedCheckBox()->setChecked(true);
+    QSignalSpy finished(evaluation, &EvaluationDock::evaluationFinished);
+    evaluation->evaluate();
+    QVERIFY(finished.wait(300000));
+    QVERIFY(window->replayDock()->hasRandomised());
+    QTest::qWait(300); // the queued replot of the chart
+    QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-randomised%2.png").arg(dir, suffix)));
+
+    AuditDock *audit = window->auditDock();
+    audit->raise();
+    setUpAudit(*audit);
+    if (QTest::currentTestFailed())
+        return;
+    audit->tabs()->setCurrentIndex(3);
+    QTest::qWait(300);
+    QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-tradeoff%2.png").arg(dir, suffix)));
+    QVERIFY(audit->grab().save(QStringLiteral("%1/screenshot-tradeoff-dock%2.png").arg(dir, suffix)));
+    QCoreApplication::removeTranslator(&translator);
 }
 
 QTEST_MAIN(TestStudioRandomised)

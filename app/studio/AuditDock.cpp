@@ -3,6 +3,8 @@
 #include "AuditTableRows.h"
 #include "ZoneImportDialog.h"
 
+#include "FlowLayout.h"
+
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "QCustomPlotSupport.h"
@@ -17,8 +19,10 @@
 #include "eval/PolicyChoice.h"
 #include "learn/RunSummary.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -35,6 +39,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace patrol::studio {
@@ -147,6 +152,27 @@ AuditDock::AuditDock(QWidget *parent)
     areasRow->addWidget(m_chooseAreas);
     areasRow->addWidget(m_clearAreas);
     form->addRow(tr("Areas:"), areasRow);
+    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
+    auto *randomisedRow = new FlowLayout;
+    m_randomised = new QCheckBox(tr("Randomised planner"), body);
+    m_randomised->setObjectName(QStringLiteral("auditRandomised"));
+    m_randomised->setToolTip(tr("Also audit the shifts drawn from a mix of near-optimal plans, and plot what each "
+                                "coverage target costs in predictability (Trade-off tab)"));
+    m_target = new QDoubleSpinBox(body);
+    m_target->setObjectName(QStringLiteral("auditTarget"));
+    m_target->setRange(0.5, 1.0);
+    m_target->setSingleStep(0.05);
+    m_target->setDecimals(2);
+    m_target->setValue(0.95);
+    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
+                            "that the mix must keep on average"));
+    auto *targetLabel = new QLabel(tr("Target co&verage:"), body);
+    targetLabel->setBuddy(m_target);
+    randomisedRow->addWidget(m_randomised);
+    randomisedRow->addWidget(targetLabel);
+    randomisedRow->addWidget(m_target);
+    form->addRow(QString(), randomisedRow);
+    m_randomisedConfig.poolSeconds = 20.0; // a modest pool in the studio
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;
@@ -196,6 +222,30 @@ AuditDock::AuditDock(QWidget *parent)
     m_tabs->addTab(m_table, tr("Numbers"));
     m_tabs->addTab(m_lorenz, tr("Lorenz curves"));
     m_tabs->addTab(m_drift, tr("Feedback loop"));
+    auto *tradeOffPage = new QWidget(m_tabs);
+    auto *tradeOffLayout = new QVBoxLayout(tradeOffPage);
+    tradeOffLayout->setContentsMargins(0, 0, 0, 0);
+    auto *psiRow = new FlowLayout;
+    m_tradeOffPsi = new QComboBox(tradeOffPage);
+    m_tradeOffPsi->setObjectName(QStringLiteral("auditTradeOffPsi"));
+    for (const int psi : CoverageMetrics::kPsi)
+        m_tradeOffPsi->addItem(tr("Top %1 %").arg(psi), psi);
+    m_tradeOffPsi->setCurrentIndex(2); // ψ = 10
+    m_tradeOffPsi->setToolTip(tr("The hot spots whose coverage W is plotted: the ψ % highest-σ cells"));
+    auto *psiLabel = new QLabel(tr("Co&verage of:"), tradeOffPage);
+    psiLabel->setBuddy(m_tradeOffPsi);
+    psiRow->addWidget(psiLabel);
+    psiRow->addWidget(m_tradeOffPsi);
+    tradeOffLayout->addLayout(psiRow);
+    m_tradeOffPlot = newAuditPlot(tradeOffPage, tr("Positional predictability (1 = fully predictable)"), QString());
+    m_tradeOffPlot->setObjectName(QStringLiteral("auditTradeOff"));
+    m_tradeOffPlot->xAxis->setRange(0.0, 1.05);
+    m_tradeOffPlot->yAxis->setRange(0.0, 1.05);
+    tradeOffLayout->addWidget(m_tradeOffPlot, 1);
+    m_tabs->addTab(tradeOffPage, tr("Trade-off"));
+    m_tabs->setTabToolTip(3, tr("Coverage against predictability: each policy, the deterministic plan and the randomised "
+                                "planner at coverage targets 80 % to 100 %"));
+    connect(m_tradeOffPsi, &QComboBox::currentIndexChanged, this, &AuditDock::showTradeOff);
     m_tabs->setTabToolTip(1, tr("The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated"));
     m_tabs->setTabToolTip(2, tr("The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction"));
     layout->addWidget(m_tabs, 1);
@@ -212,6 +262,7 @@ AuditDock::AuditDock(QWidget *parent)
     });
     connect(m_runsFiles, &QListWidget::currentRowChanged, this, &AuditDock::updateEnabled);
     connect(m_mapPolicy, &QComboBox::currentIndexChanged, this, &AuditDock::selectMapPolicy);
+    connect(m_randomised, &QCheckBox::toggled, this, &AuditDock::updateEnabled);
     m_task = new StudioTask<AuditOutcome>(this);
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
         m_progress->setValue(static_cast<int>(p));
@@ -246,6 +297,8 @@ void AuditDock::setCells(std::shared_ptr<const CellTable> cells, std::shared_ptr
         cancel();
         m_audits.clear();
         m_skipped.clear();
+        m_points.clear();
+        m_tradeOff.clear();
         showAudits();
     }
     m_cells = std::move(cells);
@@ -311,6 +364,9 @@ AuditRequest AuditDock::request() const
     r.feedbackRounds = m_rounds->value();
     r.feedbackPolicy = m_feedbackPolicy->currentData().toString();
     r.trainedRuns = m_trainedRuns;
+    r.randomised = m_randomised->isChecked();
+    r.randomisedPlan = m_randomisedConfig;
+    r.randomisedPlan.target = m_target->value();
     for (int k = 0; k < m_runsFiles->count(); ++k)
         r.runsFiles << m_runsFiles->item(k)->text();
     r.areasPath = m_areasPath;
@@ -328,7 +384,7 @@ AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, co
     std::optional<AreaLayer> areas;
     if (!request.areasPath.isEmpty())
         areas = AreaLayer::read(request.areasPath, request.areaField, request.weightField, cells, request.epsg, request.cellSize, request.areasLayer);
-    const int policies = 1 + static_cast<int>(request.trainedRuns.size() + request.runsFiles.size());
+    const int policies = 1 + (request.randomised ? 1 : 0) + static_cast<int>(request.trainedRuns.size() + request.runsFiles.size());
     int stage = 0;
     // Each policy is one stage: its shifts, then its feedback loop.
     const auto auditStage = [&](AuditedRuns runs, bool evaluated) {
@@ -340,6 +396,7 @@ AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, co
         for (EpisodeRun &run : runs.runs)
             if (run.visited.empty())
                 run.visited = CoverageMetrics::visitedNodes(run.routes, graph.nodeCount());
+        outcome.points.push_back(TradeOffPoint::of(graph, runs.runs, runs.scenario, runs.routes, runs.deterministicSingleRun, runs.name));
         PolicyAudit audit = AuditMetrics::compute(graph, runs.runs, runs.scenario, runs.routes, runs.deterministicSingleRun, runs.name);
         if (areas)
             audit.areas = areas->shares(audit.patrolShare, audit.crimeShare, graph.zoneNodes());
@@ -372,6 +429,27 @@ AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, co
         const QString name = request.start == StartMode::Best ? tr("Greedy, best start") : tr("Greedy, random start");
         const auto child = evaluationStage();
         auditStage(evaluatePolicy(graph, greedy, name, request, child.get()), true);
+    }
+    if (request.randomised) {
+        RandomisedPlanRequest plan;
+        plan.scenario = scenario;
+        plan.config = request.randomisedPlan;
+        plan.episodes = request.episodes;
+        plan.seed = request.seed;
+        try {
+            const auto child = evaluationStage();
+            const RandomisedPlanReport report = RandomisedPlanner::plan(graph, plan, child.get());
+            const EvaluationResult &drawn = report.evaluation;
+            const QString name = tr("Randomised planner (%1 %)").arg(std::lround(100.0 * plan.config.target));
+            // The curve first: the audit stage takes the drawn episodes.
+            outcome.tradeOff = RandomisedPlanner::tradeOff(graph, report, {kTradeOffTargets.begin(), kTradeOffTargets.end()});
+            auditStage({name, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun}, true);
+        } catch (const PatrolError &e) {
+            if (feedback->isCanceled())
+                throw;
+            outcome.skipped << tr("Randomised planner: %1").arg(e.message()); // e.g. a start it cannot mix
+            ++stage;
+        }
     }
     for (const QString &dir : request.trainedRuns) {
         try {
@@ -415,6 +493,8 @@ void AuditDock::audit()
                      [this](AuditOutcome outcome) {
                          m_audits = std::move(outcome.audits);
                          m_skipped = std::move(outcome.skipped);
+                         m_points = std::move(outcome.points);
+                         m_tradeOff = std::move(outcome.tradeOff);
                          m_progress->setValue(100);
                          QString text = tr("Policies audited: %1").arg(m_audits.size());
                          if (!m_skipped.isEmpty())
@@ -522,6 +602,66 @@ void AuditDock::showAudits()
     m_drift->legend->setVisible(m_drift->graphCount() > 0);
     m_lorenz->replot(QCustomPlot::rpQueuedReplot);
     m_drift->replot(QCustomPlot::rpQueuedReplot);
+    showTradeOff();
+}
+
+void AuditDock::showTradeOff()
+{
+    const int psi = m_tradeOffPsi->currentData().toInt();
+    const auto k = static_cast<size_t>(std::max(0, m_tradeOffPsi->currentIndex()));
+    m_tradeOffPlot->clearGraphs();
+    m_tradeOffPlot->clearItems();
+    m_tradeOffPlot->yAxis->setLabel(tr("Coverage W%1").arg(psi));
+    const auto label = [this](double x, double y, const QString &text, const QColor &colour) {
+        auto *item = new QCPItemText(m_tradeOffPlot);
+        item->position->setType(QCPItemPosition::ptPlotCoords);
+        item->position->setCoords(x, y);
+        item->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+        item->setPadding(QMargins(4, 0, 0, 2));
+        item->setText(text);
+        item->setColor(colour.darker(130));
+        item->setFont(QFont(m_tradeOffPlot->font().family(), 8));
+        item->setClipToAxisRect(false);
+    };
+    const auto addPoints = [&](const std::vector<TradeOffPoint> &points, const QString &name, const QColor &colour, bool joined,
+                               QCPScatterStyle::ScatterShape shape) {
+        QVector<double> x, y;
+        for (const TradeOffPoint &p : points) {
+            if (!p.w[k])
+                continue; // |Top_ψ| = 0: nothing to plot
+            x << p.predictability;
+            y << *p.w[k];
+        }
+        QCPGraph *g = m_tradeOffPlot->addGraph();
+        g->setName(name);
+        g->setPen(QPen(colour, 1.6));
+        g->setLineStyle(joined ? QCPGraph::lsLine : QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(shape, colour, colour, 8));
+        g->setData(x, y, true); // the curve in the order of its targets, not sorted by x
+        return g;
+    };
+    const int count = static_cast<int>(m_points.size());
+    for (int p = 0; p < count; ++p) {
+        const TradeOffPoint &point = m_points[static_cast<size_t>(p)];
+        const QColor colour = policyColour(p, count);
+        addPoints({point}, point.policy, colour, false, QCPScatterStyle::ssDisc);
+        if (point.w[k])
+            label(point.predictability, *point.w[k], point.policy, colour);
+    }
+    if (!m_tradeOff.empty()) {
+        const TradeOffPoint &fixed = m_tradeOff.front();
+        addPoints({fixed}, tr("Deterministic plan"), Qt::black, false, QCPScatterStyle::ssSquare);
+        if (fixed.w[k])
+            label(fixed.predictability, *fixed.w[k], tr("Deterministic plan"), Qt::black);
+        const std::vector<TradeOffPoint> mixes(m_tradeOff.begin() + 1, m_tradeOff.end());
+        const QColor mixColour(200, 80, 30);
+        addPoints(mixes, tr("Randomised planner, targets 80–100 %"), mixColour, true, QCPScatterStyle::ssDiamond);
+        for (const TradeOffPoint &p : mixes)
+            if (p.w[k] && p.target)
+                label(p.predictability, *p.w[k], tr("%1 %").arg(std::lround(100.0 * *p.target)), mixColour);
+    }
+    m_tradeOffPlot->legend->setVisible(m_tradeOffPlot->graphCount() > 0);
+    m_tradeOffPlot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void AuditDock::selectMapPolicy(int index)
@@ -545,8 +685,10 @@ void AuditDock::updateEnabled()
     m_audit->setEnabled(!running && m_cells && m_cells->size() > 0);
     m_cancel->setEnabled(running);
     for (QWidget *w : {static_cast<QWidget *>(m_start), static_cast<QWidget *>(m_agents), static_cast<QWidget *>(m_episodes),
-                       static_cast<QWidget *>(m_rounds), static_cast<QWidget *>(m_addRuns), static_cast<QWidget *>(m_chooseAreas)})
+                       static_cast<QWidget *>(m_rounds), static_cast<QWidget *>(m_addRuns), static_cast<QWidget *>(m_chooseAreas),
+                       static_cast<QWidget *>(m_randomised)})
         w->setEnabled(!running);
+    m_target->setEnabled(!running && m_randomised->isChecked());
     m_clearAreas->setEnabled(!running && !m_areasPath.isEmpty());
     m_removeRuns->setEnabled(!running && m_runsFiles->currentItem() != nullptr);
 }

@@ -3,16 +3,21 @@
 #include "CellTable.h"
 #include "StudioTask.h"
 #include "audit/PolicyAudit.h"
+#include "audit/TradeOffPoint.h"
 #include "env/ScenarioConfig.h"
+#include "plan/RandomisedPlanner.h"
 
 #include <QDockWidget>
 #include <QStringList>
 
+#include <array>
 #include <memory>
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QCustomPlot;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -40,6 +45,8 @@ struct AuditRequest
     uint64_t seed = 1;           // episode k uses mt19937_64(seed + k), as patrol evaluate
     QStringList trainedRuns;     // run folders
     QStringList runsFiles;       // `patrol evaluate --runs` files
+    bool randomised = false;     // also the randomised planner's drawn shifts, and the trade-off on its pool
+    RandomisedPlanConfig randomisedPlan; // its settings (target: the dock's spin box)
     // Optional areas (AreaLayer::read): a polygon layer, its name and weight fields, and the
     // grid's working CRS and cell size.
     QString areasPath, areasLayer, areaField, weightField;
@@ -52,6 +59,8 @@ struct AuditOutcome
 {
     std::vector<PolicyAudit> audits;
     QStringList skipped;
+    std::vector<TradeOffPoint> points;   // one per audit, in the same order
+    std::vector<TradeOffPoint> tradeOff; // the deterministic plan, then the mix at each kTradeOffTargets (with the randomised planner)
 };
 
 // The Audit dock: does a plan over-police a few streets, and can it be predicted? It audits the
@@ -62,6 +71,9 @@ class AuditDock : public QDockWidget
 {
     Q_OBJECT
 public:
+    // The coverage targets of the Trade-off tab's randomised curve, on one pool.
+    static constexpr std::array<double, 4> kTradeOffTargets{0.8, 0.9, 0.95, 1.0};
+
     explicit AuditDock(QWidget *parent = nullptr);
     ~AuditDock() override;
 
@@ -80,6 +92,11 @@ public:
     bool isRunning() const { return m_task->isRunning(); }
     const std::vector<PolicyAudit> &audits() const { return m_audits; }
     const QStringList &skipped() const { return m_skipped; }
+    // The trade-off points of the last audit: each audited policy's, and the randomised planner's curve.
+    const std::vector<TradeOffPoint> &tradeOffPoints() const { return m_points; }
+    const std::vector<TradeOffPoint> &tradeOffCurve() const { return m_tradeOff; }
+    // The randomised planner's settings (pool and time cap; the target comes from the spin box).
+    void setRandomisedConfig(const RandomisedPlanConfig &config) { m_randomisedConfig = config; }
 
     // The audit of one press, as the worker computes it; throws PatrolError.
     static AuditOutcome run(const CellTable &cells, const PatrolGraph &graph, const AuditRequest &request, Feedback *feedback);
@@ -96,6 +113,10 @@ public:
     QTableWidget *table() const { return m_table; }
     QCustomPlot *lorenzPlot() const { return m_lorenz; }
     QCustomPlot *driftPlot() const { return m_drift; }
+    QCustomPlot *tradeOffPlot() const { return m_tradeOffPlot; }
+    QComboBox *tradeOffPsiCombo() const { return m_tradeOffPsi; }
+    QCheckBox *randomisedCheckBox() const { return m_randomised; }
+    QDoubleSpinBox *targetSpin() const { return m_target; }
     QTabWidget *tabs() const { return m_tabs; }
     QLabel *statusLabel() const { return m_status; }
     QComboBox *mapPolicyCombo() const { return m_mapPolicy; }
@@ -119,6 +140,7 @@ private:
     void browseRunsFile();
     void chooseAreas();
     void showAudits();
+    void showTradeOff();
     void updateEnabled();
     void selectMapPolicy(int index);
 
@@ -151,6 +173,12 @@ private:
     std::shared_ptr<const PolicyAudit> m_mapAudit;
     QCustomPlot *m_lorenz = nullptr;
     QCustomPlot *m_drift = nullptr;
+    QCustomPlot *m_tradeOffPlot = nullptr;
+    QComboBox *m_tradeOffPsi = nullptr;
+    QCheckBox *m_randomised = nullptr;
+    QDoubleSpinBox *m_target = nullptr;
+    RandomisedPlanConfig m_randomisedConfig;
+    std::vector<TradeOffPoint> m_points, m_tradeOff;
     StudioTask<AuditOutcome> *m_task = nullptr;
     bool m_showDialogs = false;
 };
