@@ -4,8 +4,8 @@
 // the planner cannot mix says why in the status without losing the other rows; the Replay dock
 // replays the drawn episodes as recorded; the Audit dock audits the drawn shifts beside the greedy
 // and its Trade-off tab plots each policy's (predictability, W_ψ) and the mix's curve at targets
-// 0.8 to 1 as TradeOffPoint and RandomisedPlanner::tradeOff give them. With PATROL_SCREENSHOT_DIR
-// set, the window at 1366×768 saves the Evaluation dock's row and the Trade-off tab there.
+// 0.8 to 1 as TradeOffPoint and RandomisedPlanner::tradeOff give them; at 1366×768 the docks
+// still fit after both.
 
 #include "MesaSample.h"
 #include "TestStudioFixtures.h"
@@ -32,8 +32,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTest>
 #include <QTranslator>
@@ -90,12 +92,13 @@ private Q_SLOTS:
     void replayShowsDrawnEpisodes();
     void auditTradeOffPoints_data();
     void auditTradeOffPoints();
-    void screenshots_data();
-    void screenshots();
+    void windowAtLaptopSize_data();
+    void windowAtLaptopSize();
 
 private:
     // The Audit dock after one press with the randomised planner (N = 5, best start, S = 20, no feedback).
-    static void setUpAudit(AuditDock &dock);
+    // studioPool: the dock's own pool (500 plans, 20 s) instead of the small test pool.
+    static void setUpAudit(AuditDock &dock, int agents = 5, bool studioPool = false);
     std::unique_ptr<AuditDock> m_audit;
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
@@ -282,11 +285,12 @@ void TestStudioRandomised::replayShowsDrawnEpisodes()
     QCOMPARE(dock.episodeSpin()->value(), kEpisodes - 1);
 }
 
-void TestStudioRandomised::setUpAudit(AuditDock &dock)
+void TestStudioRandomised::setUpAudit(AuditDock &dock, int agents, bool studioPool)
 {
-    dock.setRandomisedConfig(testRandomisedConfig());
+    if (!studioPool)
+        dock.setRandomisedConfig(testRandomisedConfig());
     dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(int(StartMode::Best)));
-    dock.agentsSpin()->setValue(5);
+    dock.agentsSpin()->setValue(agents);
     dock.episodesSpin()->setValue(kEpisodes);
     dock.roundsSpin()->setValue(0);
     QVERIFY(!dock.targetSpin()->isEnabled());
@@ -377,19 +381,19 @@ void TestStudioRandomised::auditTradeOffPoints()
     QVERIFY(plot->legend->layout() == plot->plotLayout());
 }
 
-void TestStudioRandomised::screenshots_data()
+void TestStudioRandomised::windowAtLaptopSize_data()
 {
     QTest::addColumn<QString>("language");
     QTest::newRow("en") << QStringLiteral("en");
-    QTest::newRow("es") << QStringLiteral("es");
+    QTest::newRow("es") << QStringLiteral("es"); // the longer labels
 }
 
-void TestStudioRandomised::screenshots()
+void TestStudioRandomised::windowAtLaptopSize()
 {
-    // docs/screenshot-randomised.png and docs/screenshot-tradeoff.png: PATROL_SCREENSHOT_DIR=<folder>.
-    const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-        QSKIP("PATROL_SCREENSHOT_DIR not set");
+    // The window at 1366×768: after an evaluation and an audit with the randomised planner the
+    // Evaluation and Audit docks' contents still fit their width (no horizontal scroll bar), and
+    // the mix reaches the Replay dock. With PATROL_SCREENSHOT_DIR set it saves there
+    // screenshot-randomised[-es].png (the Evaluation dock's row) and screenshot-tradeoff[-es].png.
     QFETCH(QString, language);
     QTranslator translator;
     if (language != QLatin1String("en"))
@@ -403,7 +407,17 @@ void TestStudioRandomised::screenshots()
     QSignalSpy shown(window.get(), &MainWindow::gridShown);
     QVERIFY(window->session()->openProject(path));
     QVERIFY(shown.wait(60000));
+    const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
     const QString suffix = language == QLatin1String("en") ? QString() : QStringLiteral("-") + language;
+    const auto fits = [](QDockWidget *dock) {
+        QTest::qWait(50); // the layout's deferred relayout
+        auto *scroll = qobject_cast<QScrollArea *>(dock->widget());
+        if (!scroll || !scroll->widget())
+            return QStringLiteral("%1: no scroll area").arg(dock->objectName());
+        const int needed = scroll->widget()->minimumSizeHint().width();
+        const int room = scroll->viewport()->width() - (scroll->verticalScrollBar()->isVisible() ? 0 : scroll->verticalScrollBar()->sizeHint().width());
+        return needed > room ? QStringLiteral("%1 needs %2 px, has %3").arg(dock->objectName()).arg(needed).arg(room) : QString();
+    };
 
     EvaluationDock *evaluation = window->evaluationDock();
     evaluation->raise();
@@ -416,18 +430,32 @@ void TestStudioRandomised::screenshots()
     evaluation->evaluate();
     QVERIFY(finished.wait(300000));
     QVERIFY(window->replayDock()->hasRandomised());
-    QTest::qWait(300); // the queued replot of the chart
-    QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-randomised%2.png").arg(dir, suffix)));
+    QCOMPARE(evaluation->model()->rowCount(), 2);
+    QString tooWide = fits(evaluation);
+    QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide));
+    if (!dir.isEmpty()) {
+        // Wide enough for every column of the table, as a user drags the dock open.
+        window->resizeDocks({evaluation}, {700}, Qt::Horizontal);
+        QTest::qWait(300); // the queued replot of the chart
+        QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-randomised%2.png").arg(dir, suffix)));
+    }
 
     AuditDock *audit = window->auditDock();
     audit->raise();
-    setUpAudit(*audit);
+    // The screenshot with the studio's own pool: slower, but the curve of docs/randomised-planner.md.
+    setUpAudit(*audit, 2, !dir.isEmpty()); // two patrols cannot cover every hot spot: the mix trades coverage for unpredictability
     if (QTest::currentTestFailed())
         return;
     audit->tabs()->setCurrentIndex(3);
-    QTest::qWait(300);
-    QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-tradeoff%2.png").arg(dir, suffix)));
-    QVERIFY(audit->grab().save(QStringLiteral("%1/screenshot-tradeoff-dock%2.png").arg(dir, suffix)));
+    QCOMPARE(audit->tabs()->tabText(3), language == QLatin1String("en") ? QStringLiteral("Trade-off") : audit->tabs()->tabText(3));
+    tooWide = fits(audit);
+    QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide));
+    if (!dir.isEmpty()) {
+        QScrollBar *bar = qobject_cast<QScrollArea *>(audit->widget())->verticalScrollBar();
+        bar->setValue(bar->maximum()); // the plot and its legend in view
+        QTest::qWait(300);
+        QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-tradeoff%2.png").arg(dir, suffix)));
+    }
     QCoreApplication::removeTranslator(&translator);
 }
 

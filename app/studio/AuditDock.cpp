@@ -58,10 +58,11 @@ QCustomPlot *newAuditPlot(QWidget *parent, const QString &xLabel, const QString 
     plot->yAxis->setLabel(yLabel);
     plot->legend->setVisible(true);
     plot->legend->setFont(QFont(plot->font().family(), 8));
-    // The legend goes under the axes, two entries a row, so that it never covers a curve.
+    // The legend goes under the axes, one entry a row, so that it never covers a curve, nor
+    // widens the dock with two long policy names side by side.
     plot->plotLayout()->addElement(1, 0, plot->legend);
     plot->plotLayout()->setRowStretchFactor(1, 0.001);
-    plot->legend->setWrap(2);
+    plot->legend->setWrap(1);
     plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     plot->legend->setBorderPen(Qt::NoPen);
     plot->setMinimumHeight(200);
@@ -241,6 +242,7 @@ AuditDock::AuditDock(QWidget *parent)
     m_tradeOffPlot->setObjectName(QStringLiteral("auditTradeOff"));
     m_tradeOffPlot->xAxis->setRange(0.0, 1.05);
     m_tradeOffPlot->yAxis->setRange(0.0, 1.05);
+    m_tradeOffPlot->setMinimumHeight(320); // the axes as well as the four-line legend (the dock scrolls)
     tradeOffLayout->addWidget(m_tradeOffPlot, 1);
     m_tabs->addTab(tradeOffPage, tr("Trade-off"));
     m_tabs->setTabToolTip(3, tr("Coverage against predictability: each policy, the deterministic plan and the randomised "
@@ -612,12 +614,21 @@ void AuditDock::showTradeOff()
     m_tradeOffPlot->clearGraphs();
     m_tradeOffPlot->clearItems();
     m_tradeOffPlot->yAxis->setLabel(tr("Coverage W%1").arg(psi));
-    const auto label = [this](double x, double y, const QString &text, const QColor &colour) {
+    // Labels of points at about the same place are stacked downwards, a line each, not drawn over each other.
+    std::vector<std::pair<double, double>> placed;
+    const auto label = [this, &placed](double x, double y, const QString &text, const QColor &colour) {
+        const auto near = std::count_if(placed.begin(), placed.end(), [x, y](const std::pair<double, double> &p) {
+            return std::abs(p.first - x) < 0.3 && std::abs(p.second - y) < 0.1; // a label is wide and a line high
+        });
+        placed.emplace_back(x, y);
         auto *item = new QCPItemText(m_tradeOffPlot);
         item->position->setType(QCPItemPosition::ptPlotCoords);
         item->position->setCoords(x, y);
-        item->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
-        item->setPadding(QMargins(4, 0, 0, 2));
+        // Right of the point, or left of it near the right edge, so that the text stays on the plot.
+        const bool left = x > 0.6;
+        item->setPositionAlignment((left ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
+        item->setTextAlignment(left ? Qt::AlignRight : Qt::AlignLeft);
+        item->setPadding(QMargins(left ? 0 : 6, 3 + 12 * static_cast<int>(near), left ? 6 : 0, 0));
         item->setText(text);
         item->setColor(colour.darker(130));
         item->setFont(QFont(m_tradeOffPlot->font().family(), 8));
@@ -656,9 +667,22 @@ void AuditDock::showTradeOff()
         const std::vector<TradeOffPoint> mixes(m_tradeOff.begin() + 1, m_tradeOff.end());
         const QColor mixColour(200, 80, 30);
         addPoints(mixes, tr("Randomised planner, targets 80–100 %"), mixColour, true, QCPScatterStyle::ssDiamond);
-        for (const TradeOffPoint &p : mixes)
-            if (p.w[k] && p.target)
-                label(p.predictability, *p.w[k], tr("%1 %").arg(std::lround(100.0 * *p.target)), mixColour);
+        // One label for the targets that land on the same point ("80, 90 %").
+        for (size_t m = 0; m < mixes.size();) {
+            size_t end = m + 1;
+            const auto same = [&](const TradeOffPoint &a, const TradeOffPoint &b) {
+                return a.w[k] && b.w[k] && std::abs(a.predictability - b.predictability) < 1e-3 && std::abs(*a.w[k] - *b.w[k]) < 1e-3;
+            };
+            while (end < mixes.size() && same(mixes[m], mixes[end]))
+                ++end;
+            QStringList targets;
+            for (size_t j = m; j < end; ++j)
+                if (mixes[j].target)
+                    targets << QString::number(std::lround(100.0 * *mixes[j].target));
+            if (mixes[m].w[k] && !targets.isEmpty())
+                label(mixes[m].predictability, *mixes[m].w[k], tr("target %1 %").arg(targets.join(QStringLiteral(", "))), mixColour);
+            m = end;
+        }
     }
     m_tradeOffPlot->legend->setVisible(m_tradeOffPlot->graphCount() > 0);
     m_tradeOffPlot->replot(QCustomPlot::rpQueuedReplot);

@@ -168,6 +168,11 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_plot->xAxis->setTicker(ticker);
     m_plot->xAxis->setRange(0.4, 4.6);
     m_plot->legend->setVisible(false);
+    // The legend under the axes, a row per series: inside the axes it hid the W3 bars.
+    m_plot->plotLayout()->addElement(1, 0, m_plot->legend);
+    m_plot->plotLayout()->setRowStretchFactor(1, 0.001);
+    m_plot->legend->setFont(QFont(m_plot->font().family(), 8));
+    m_plot->legend->setBorderPen(Qt::NoPen);
     m_boundModel = new BoundTableModel(this);
     m_boundView = new QTableView(splitter);
     m_boundView->setObjectName(QStringLiteral("boundTable"));
