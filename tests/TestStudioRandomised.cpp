@@ -17,6 +17,8 @@
 #include "grid/GridBuilder.h"
 #include "MapView.h"
 #include "PatrolError.h"
+#include "PdfReadBack.h"
+#include "ReportWriter.h"
 #include "plan/RandomisedPlanner.h"
 #include "studio/AuditDock.h"
 #include "studio/ComparisonTableModel.h"
@@ -48,6 +50,8 @@
 
 using namespace patrol;
 using namespace patrol::studio;
+using patrol::test::pdfLayoutText;
+using patrol::test::pdfPages;
 
 namespace {
 
@@ -92,6 +96,7 @@ private Q_SLOTS:
     void replayShowsDrawnEpisodes();
     void auditTradeOffPoints_data();
     void auditTradeOffPoints();
+    void reportHasTradeOff();
     void windowAtLaptopSize_data();
     void windowAtLaptopSize();
 
@@ -100,6 +105,8 @@ private:
     // studioPool: the dock's own pool (500 plans, 20 s) instead of the small test pool.
     static void setUpAudit(AuditDock &dock, int agents = 5, bool studioPool = false);
     std::unique_ptr<AuditDock> m_audit;
+    // Greedy, mix (TradeOffPoint::of), deterministic plan and the mix at 0.8, 0.9, 0.95, 1.
+    std::vector<TradeOffPoint> independentTradeOff() const;
     std::shared_ptr<const GridBuildResult> m_result;
     std::shared_ptr<const PatrolGraph> m_graph;
     std::unique_ptr<EvaluationDock> m_dock; // after one press: greedy and randomised planner
@@ -305,6 +312,27 @@ void TestStudioRandomised::setUpAudit(AuditDock &dock, int agents, bool studioPo
     QVERIFY(failed.isEmpty());
 }
 
+std::vector<TradeOffPoint> TestStudioRandomised::independentTradeOff() const
+{
+    // The greedy's one run from the best start and the drawn shifts of the dock's request (m_direct),
+    // then RandomisedPlanner::tradeOff on m_direct's pool.
+    ScenarioConfig scenario;
+    scenario.agents = 5;
+    scenario.start = StartMode::Best;
+    const PolicyChoice greedy = PolicyChoice::greedy(scenario);
+    const EvaluationResult greedyRuns = EvaluationRunner::run(*m_graph, greedy.evaluationRequest(1, kEpisodes), *greedy.policy);
+    const EvaluationResult &drawn = m_direct.evaluation;
+    std::vector<TradeOffPoint> points{
+        TradeOffPoint::of(*m_graph, greedyRuns.runs, greedyRuns.scenario, greedyRuns.routes, greedyRuns.deterministicSingleRun, QStringLiteral("greedy")),
+        TradeOffPoint::of(*m_graph, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun, QStringLiteral("mix")),
+    };
+    const std::vector<TradeOffPoint> curve = RandomisedPlanner::tradeOff(*m_graph, m_direct, {0.8, 0.9, 0.95, 1.0});
+    if (curve.size() != 5) // the deterministic plan, then one mix per target
+        return {};
+    points.insert(points.end(), curve.begin(), curve.end());
+    return points;
+}
+
 void TestStudioRandomised::auditTradeOffPoints_data()
 {
     QTest::addColumn<int>("psiIndex");
@@ -328,24 +356,15 @@ void TestStudioRandomised::auditTradeOffPoints()
     QCOMPARE(dock.audits()[1].name, QStringLiteral("Randomised planner (95 %)"));
     QVERIFY(dock.skipped().isEmpty());
 
-    // Independently: the greedy's one run, and the drawn shifts of the same request (m_direct).
-    ScenarioConfig scenario;
-    scenario.agents = 5;
-    scenario.start = StartMode::Best;
-    const PolicyChoice greedy = PolicyChoice::greedy(scenario);
-    const EvaluationResult greedyRuns = EvaluationRunner::run(*m_graph, greedy.evaluationRequest(1, kEpisodes), *greedy.policy);
     const EvaluationResult &drawn = m_direct.evaluation;
     const PolicyAudit mixAudit = AuditMetrics::compute(*m_graph, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun, QStringLiteral("mix"));
     QCOMPARE(dock.audits()[1].positionalPredictability, mixAudit.positionalPredictability);
     QCOMPARE(dock.audits()[1].episodes, kEpisodes);
     QCOMPARE(dock.audits()[1].gini, mixAudit.gini);
-    const std::vector<TradeOffPoint> policies{
-        TradeOffPoint::of(*m_graph, greedyRuns.runs, greedyRuns.scenario, greedyRuns.routes, greedyRuns.deterministicSingleRun, QStringLiteral("greedy")),
-        TradeOffPoint::of(*m_graph, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun, QStringLiteral("mix")),
-    };
+    const std::vector<TradeOffPoint> all = independentTradeOff();
+    const std::vector<TradeOffPoint> policies(all.begin(), all.begin() + 2);
+    const std::vector<TradeOffPoint> curve(all.begin() + 2, all.end());
     const std::vector<double> targets{0.8, 0.9, 0.95, 1.0};
-    const std::vector<TradeOffPoint> curve = RandomisedPlanner::tradeOff(*m_graph, m_direct, targets);
-    QCOMPARE(curve.size(), size_t{5}); // the deterministic plan, then one mix per target
     QCOMPARE(policies[0].predictability, 1.0); // the greedy from the best start: one fixed plan
 
     dock.tradeOffPsiCombo()->setCurrentIndex(psiIndex);
@@ -379,6 +398,65 @@ void TestStudioRandomised::auditTradeOffPoints()
     // The legend sits below the axes, never over a point.
     QVERIFY(plot->legend->visible());
     QVERIFY(plot->legend->layout() == plot->plotLayout());
+}
+
+void TestStudioRandomised::reportHasTradeOff()
+{
+    QVERIFY(m_audit); // auditTradeOffPoints ran
+    const std::vector<TradeOffPoint> expected = independentTradeOff();
+    QCOMPARE(expected.size(), size_t{7});
+    const std::vector<TradeOffPoint> points = m_audit->reportTradeOff();
+    QCOMPARE(points.size(), expected.size());
+    ReportContent content;
+    content.title = QStringLiteral("Trade-off report");
+    content.table.addRow(ComparisonRow{});
+    content.audits = m_audit->audits();
+    content.tradeOff = points;
+    const QString html = ReportWriter(content, MapRenderer()).html(QStringLiteral("files"));
+    QVERIFY(html.contains(QStringLiteral("<h2 id=\"trade-off\">Trade-off: coverage against predictability</h2>")));
+    const qsizetype table = html.indexOf(QStringLiteral("<table id=\"trade-off-table\">"));
+    QVERIFY(table > 0);
+    const QString section = html.mid(table, html.indexOf(QStringLiteral("</table>"), table) - table);
+    QVERIFY(html.contains(QStringLiteral("files/trade-off.svg")));
+    // Each row's numbers, printed from the independent points: W to 3 decimals, the target to 2.
+    const QStringList names{QStringLiteral("Greedy, best start"), QStringLiteral("Randomised planner (95 %)"), QStringLiteral("Deterministic plan"),
+                            QStringLiteral("Randomised planner"), QStringLiteral("Randomised planner"), QStringLiteral("Randomised planner"),
+                            QStringLiteral("Randomised planner")};
+    QStringList pdfLines;
+    for (size_t r = 0; r < expected.size(); ++r) {
+        const TradeOffPoint &p = expected[r];
+        const QString target = p.target ? QString::number(*p.target, 'f', 2) : QStringLiteral("–");
+        QString row = QStringLiteral("<tr><td>%1</td><td class=\"num\">%2</td>").arg(names[static_cast<int>(r)], target);
+        QString line = names[static_cast<int>(r)] + QLatin1Char(' ') + target;
+        for (const auto &w : p.w) {
+            QVERIFY(w);
+            row += QStringLiteral("<td class=\"num\">%1</td>").arg(QString::number(*w, 'f', 3));
+            line += QLatin1Char(' ') + QString::number(*w, 'f', 3);
+        }
+        row += QStringLiteral("<td class=\"num\">%1</td></tr>").arg(QString::number(p.predictability, 'f', 3));
+        line += QLatin1Char(' ') + QString::number(p.predictability, 'f', 3);
+        QVERIFY2(section.contains(row), qPrintable(row + QStringLiteral("\nin\n") + section));
+        pdfLines << line;
+    }
+    QVERIFY(!ReportWriter::tradeOffSvg(points).isEmpty());
+    // The PDF paints the same table (its own painter code): read back with pdftotext -layout.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString pdf = dir.filePath(QStringLiteral("trade-off.pdf"));
+    const ReportWriter writer(content, MapRenderer());
+    writer.writePdf(pdf);
+    const QString text = pdfLayoutText(pdf);
+    QVERIFY(text.contains(QStringLiteral("Trade-off: coverage against predictability")));
+    for (const QString &line : pdfLines)
+        QVERIFY2(text.contains(line), qPrintable(line + QStringLiteral("\nin\n") + text.mid(text.indexOf(QStringLiteral("Trade-off")), 1500)));
+    // One page more than the audit alone, and none of it without the randomised planner.
+    QCOMPARE(pdfPages(pdf), writer.pageCount());
+    ReportContent without = content;
+    without.tradeOff.clear();
+    QCOMPARE(ReportWriter::pageCount(content, false), ReportWriter::pageCount(without, false) + 1);
+    QVERIFY(!ReportWriter(without, MapRenderer()).html(QStringLiteral("files")).contains(QStringLiteral("trade-off")));
+    writer.writeHtml(dir.filePath(QStringLiteral("report.html")));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("report_files/trade-off.svg"))));
 }
 
 void TestStudioRandomised::windowAtLaptopSize_data()

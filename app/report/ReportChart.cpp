@@ -120,11 +120,17 @@ void ReportChart::paint(QPainter &painter, const QRectF &rect) const
     }
 
     // Legend rows under the plot, four entries a row.
-    std::vector<std::pair<QString, QPen>> entries;
+    struct LegendEntry
+    {
+        QString name;
+        QPen pen;
+        bool marker = false;
+    };
+    std::vector<LegendEntry> entries;
     for (const ChartBand &b : bands)
-        entries.emplace_back(b.name, QPen(b.colour, 6.0));
+        entries.push_back({b.name, QPen(b.colour, 6.0)});
     for (const ChartSeries &s : series)
-        entries.emplace_back(s.name, QPen(s.colour, 1.6, s.style));
+        entries.push_back({s.name, QPen(s.colour, 1.6, s.style), s.markers});
     const int perRow = 4;
     const int legendRows = static_cast<int>((entries.size() + perRow - 1) / perRow);
 
@@ -233,7 +239,17 @@ void ReportChart::paint(QPainter &painter, const QRectF &rect) const
         }
         painter.setPen(QPen(s.colour, 1.6, s.style, Qt::RoundCap, Qt::RoundJoin));
         painter.setBrush(Qt::NoBrush);
-        painter.drawPath(path);
+        if (s.style != Qt::NoPen)
+            painter.drawPath(path);
+        if (s.markers) {
+            painter.setPen(QPen(s.colour.darker(130), 0.8));
+            painter.setBrush(s.colour);
+            for (qsizetype i = 0; i < s.x.size(); ++i) {
+                const double y = s.y.value(i, std::numeric_limits<double>::quiet_NaN());
+                if (std::isfinite(s.x[i]) && std::isfinite(y))
+                    painter.drawEllipse(QPointF(px(s.x[i]), s.secondaryAxis ? py2(y) : py(y)), 3.2, 3.2);
+            }
+        }
     }
     painter.restore();
 
@@ -243,11 +259,17 @@ void ReportChart::paint(QPainter &painter, const QRectF &rect) const
         const int row = static_cast<int>(k) / perRow, column = static_cast<int>(k) % perRow;
         const double x = plot.left() + column * entryWidth;
         const double y = plot.bottom() + line * (2.4 + row * 1.2);
-        painter.setPen(entries[k].second);
-        painter.drawLine(QPointF(x, y + line / 2), QPointF(x + line * 1.6, y + line / 2));
+        painter.setPen(entries[k].pen);
+        if (entries[k].pen.style() != Qt::NoPen) // a dot-only series: the dot alone
+            painter.drawLine(QPointF(x, y + line / 2), QPointF(x + line * 1.6, y + line / 2));
+        if (entries[k].marker) {
+            painter.setBrush(entries[k].pen.color());
+            painter.drawEllipse(QPointF(x + line * 0.8, y + line / 2), 3.2, 3.2);
+            painter.setBrush(Qt::NoBrush);
+        }
         painter.setPen(axis);
         painter.drawText(QRectF(x + line * 2.0, y, entryWidth - line * 2.0, line), Qt::AlignLeft | Qt::AlignVCenter,
-                         metrics.elidedText(entries[k].first, Qt::ElideRight, entryWidth - line * 2.0));
+                         metrics.elidedText(entries[k].name, Qt::ElideRight, entryWidth - line * 2.0));
     }
     painter.restore();
 }

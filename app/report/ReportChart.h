@@ -22,6 +22,7 @@ struct ChartSeries
     QColor colour;
     Qt::PenStyle style = Qt::SolidLine;
     bool secondaryAxis = false; // against the right-hand axis (a quantity of another scale)
+    bool markers = false;       // a dot at each point (a lone point has no line to show it)
 };
 
 // A filled band between two lines (the min–max spread of the episode reward).

@@ -204,6 +204,37 @@ std::vector<Column> auditColumns(const std::vector<PolicyAudit> &audits)
     return columns;
 }
 
+QString tradeOffCaption()
+{
+    return ReportWriter::tr("Coverage W (model-spec §6.2, over each policy's recorded shifts) against the audit's positional "
+                            "predictability: the mean over patrols and steps of the largest chance of finding the patrol on one cell "
+                            "(1: every shift alike, as a fixed plan). The randomised planner draws each shift from a mix of near-optimal "
+                            "plans; a lower coverage target buys a less predictable mix. Target: the share of the best possible coverage.");
+}
+
+std::vector<Column> tradeOffColumns()
+{
+    // The last header is the longest (Spanish "Previsibilidad posicional"): it gets the room left.
+    std::vector<Column> columns{{ReportWriter::tr("Policy"), 210}, {ReportWriter::tr("Target"), 56, Qt::AlignRight}};
+    for (int k = 0; k < 4; ++k)
+        columns.push_back({ComparisonTable::columnName(k), 56, Qt::AlignRight});
+    columns.push_back({ReportWriter::tr("Positional predictability"), kPageWidth - 490, Qt::AlignRight});
+    return columns;
+}
+
+std::vector<std::vector<Cell>> tradeOffCells(const std::vector<TradeOffPoint> &points)
+{
+    std::vector<std::vector<Cell>> rows;
+    for (const TradeOffPoint &p : points) {
+        std::vector<Cell> cells{{p.policy}, {p.target ? QString::number(*p.target, 'f', 2) : QStringLiteral("–")}};
+        for (const auto &w : p.w)
+            cells.push_back({w ? QString::number(*w, 'f', 3) : ReportWriter::tr("n/a")});
+        cells.push_back({QString::number(p.predictability, 'f', 3)});
+        rows.push_back(std::move(cells));
+    }
+    return rows;
+}
+
 QColor auditColour(size_t k, size_t count)
 {
     return QColor::fromHsv(static_cast<int>((k * 360 / std::max<size_t>(count, 1) + 210) % 360), 190, 200);
@@ -483,7 +514,7 @@ int ReportWriter::pageCount(const ReportContent &content, bool hasCurves)
         pages += ceilDiv(boundRows, kBoundRowsPerPage);
     pages += 1; // the replay map (with the short tables above it)
     if (!content.audits.empty())
-        pages += 1;
+        pages += content.tradeOff.empty() ? 1 : 2; // the trade-off on a page of its own
     for (const RouteSheet &s : content.routeSheets)
         pages += std::max(1, ceilDiv(static_cast<int>(s.rows.size()), kRouteRowsPerPage));
     return pages;
@@ -836,6 +867,21 @@ void ReportWriter::writePdf(const QString &path) const
                 drawSvg(painter, drift, QRectF(0, cur.y, kPageWidth, std::min(plotHeight, 260.0)));
                 cur.y += std::min(plotHeight, 260.0);
             }
+            if (!c.tradeOff.empty()) {
+                newPage();
+                cur.heading(tr("Trade-off: coverage against predictability"));
+                cur.paragraph(tradeOffCaption(), 8.5, QColor(0x40, 0x48, 0x52));
+                cur.y += 2;
+                const std::vector<Column> cols = tradeOffColumns();
+                cur.tableHeader(cols, 18);
+                const std::vector<std::vector<Cell>> rows = tradeOffCells(c.tradeOff);
+                for (size_t r = 0; r < rows.size(); ++r)
+                    cur.tableRow(cols, rows[r], 15, r % 2 == 1, 8.0);
+                cur.subheading(tr("Coverage W10 against positional predictability"));
+                const double plotHeight = std::min(360.0, kContentBottom - cur.y);
+                drawSvg(painter, tradeOffSvg(c.tradeOff), QRectF(0, cur.y, kPageWidth, plotHeight));
+                cur.y += plotHeight;
+            }
             if (!c.routeSheets.empty())
                 newPage();
         }
@@ -1019,6 +1065,22 @@ QString ReportWriter::html(const QString &folder) const
         if (hasFeedback(c.audits))
             h += QStringLiteral("<h3>%1</h3>\n<p><img src=\"%2/audit-drift.svg\" alt=\"%1\"/></p>\n")
                      .arg(esc(tr("Feedback loop: drift of the crime map (dashed: with the correction)")), esc(folder));
+        if (!c.tradeOff.empty()) {
+            h += QStringLiteral("<h2 id=\"trade-off\">%1</h2>\n<p class=\"note\">%2</p>\n<table id=\"trade-off-table\">\n<tr>")
+                     .arg(esc(tr("Trade-off: coverage against predictability")), esc(tradeOffCaption()));
+            const std::vector<Column> cols = tradeOffColumns();
+            for (const Column &col : cols)
+                h += QStringLiteral("<th%1>%2</th>").arg(col.align & Qt::AlignRight ? QStringLiteral(" class=\"num\"") : QString(), esc(col.title));
+            h += QStringLiteral("</tr>\n");
+            for (const std::vector<Cell> &cells : tradeOffCells(c.tradeOff)) {
+                h += QStringLiteral("<tr>");
+                for (size_t i = 0; i < cells.size(); ++i)
+                    h += QStringLiteral("<td%1>%2</td>").arg(cols[i].align & Qt::AlignRight ? QStringLiteral(" class=\"num\"") : QString(), esc(cells[i].text));
+                h += QStringLiteral("</tr>\n");
+            }
+            h += QStringLiteral("</table>\n<h3>%1</h3>\n<p><img src=\"%2/trade-off.svg\" alt=\"%1\"/></p>\n")
+                     .arg(esc(tr("Coverage W10 against positional predictability")), esc(folder));
+        }
     }
     // Route sheets.
     const std::vector<Column> routeCols = routeColumns();
@@ -1079,6 +1141,8 @@ void ReportWriter::writeHtml(const QString &path, PartialFolder &files, const QS
         save(dir.filePath(QStringLiteral("audit-lorenz.svg")), auditLorenzSvg(m_content.audits));
         if (hasFeedback(m_content.audits))
             save(dir.filePath(QStringLiteral("audit-drift.svg")), auditDriftSvg(m_content.audits));
+        if (!m_content.tradeOff.empty())
+            save(dir.filePath(QStringLiteral("trade-off.svg")), tradeOffSvg(m_content.tradeOff));
     }
     save(dir.filePath(QStringLiteral("config.json")), m_content.reproducibility.configJson);
     if (!cellsJsonl.isEmpty() && QFileInfo(cellsJsonl).absoluteFilePath() != QFileInfo(dir.filePath(QStringLiteral("cells.jsonl"))).absoluteFilePath()) {
@@ -1179,6 +1243,47 @@ QByteArray ReportWriter::auditDriftSvg(const std::vector<PolicyAudit> &audits, i
         };
         add(audits[k].feedback->drift, audits[k].name, Qt::SolidLine);
         add(audits[k].feedback->driftCorrected, tr("%1, corrected").arg(audits[k].name), Qt::DashLine);
+    }
+    return chart.toSvg(width, height, kDpi);
+}
+
+QByteArray ReportWriter::tradeOffSvg(const std::vector<TradeOffPoint> &points, int psiIndex, int width, int height)
+{
+    if (points.empty())
+        return {};
+    const size_t k = static_cast<size_t>(psiIndex);
+    ReportChart chart;
+    chart.xLabel = tr("Positional predictability (1 = fully predictable)");
+    chart.yLabel = tr("Coverage W%1").arg(CoverageMetrics::kPsi[k]);
+    chart.xRange = std::make_pair(0.0, 1.05);
+    chart.yRange = std::make_pair(0.0, 1.05);
+    // A dot per policy (no line); the randomised planner's targets joined, in their order.
+    const size_t singles = static_cast<size_t>(std::count_if(points.begin(), points.end(), [](const TradeOffPoint &p) { return !p.target; }));
+    ChartSeries curve{QString(), {}, {}, QColor(200, 80, 30)};
+    curve.markers = true;
+    QStringList targets;
+    size_t single = 0;
+    for (const TradeOffPoint &p : points) {
+        if (p.target) {
+            targets << QString::number(std::lround(100.0 * *p.target));
+            if (p.w[k]) {
+                curve.x << p.predictability;
+                curve.y << *p.w[k];
+            }
+            continue;
+        }
+        ChartSeries dot{p.policy, {}, {}, auditColour(single++, singles), Qt::NoPen};
+        dot.markers = true;
+        if (p.w[k]) {
+            dot.x << p.predictability;
+            dot.y << *p.w[k];
+        }
+        chart.series.push_back(std::move(dot));
+    }
+    if (!targets.isEmpty()) {
+        curve.name = targets.size() == 1 ? tr("Randomised planner, target %1 %").arg(targets.front())
+                                         : tr("Randomised planner, targets %1–%2 %").arg(targets.front(), targets.back());
+        chart.series.push_back(std::move(curve));
     }
     return chart.toSvg(width, height, kDpi);
 }

@@ -48,6 +48,7 @@ struct ReportCurves
 //                     possible" (the planner's rows) sits between them when it has at most
 //                     kBoundRowsBesideMap lines, else on pages of its own before the map;
 //   then              the Audit page (only when the content has audits): its table and plots;
+//   then              the Trade-off page (only with audits and trade-off points): its table and plot;
 //   then              one route sheet per patrol, each starting on a new page, kRouteRowsPerPage
 //                     rows (steps) a page.
 class ReportWriter
@@ -88,6 +89,9 @@ public:
     // drift without (solid) and with (dashed) the correction. Empty when there is nothing to plot.
     static QByteArray auditLorenzSvg(const std::vector<PolicyAudit> &audits, int width = 680, int height = 300);
     static QByteArray auditDriftSvg(const std::vector<PolicyAudit> &audits, int width = 680, int height = 260);
+    // The trade-off plot as SVG: W_ψ (psiIndex into CoverageMetrics::kPsi; 2: W10) against the
+    // positional predictability, a dot per point without a target, the targets' points joined.
+    static QByteArray tradeOffSvg(const std::vector<TradeOffPoint> &points, int psiIndex = 2, int width = 680, int height = 340);
 
     // Page 1's one-line result for a commander, from the report's own comparison table: the best
     // W3 (printed to 3 decimals, shown as a whole percent) of the learned rows and of the greedy

@@ -445,6 +445,8 @@ AuditOutcome AuditDock::run(const CellTable &cells, const PatrolGraph &graph, co
             const QString name = tr("Randomised planner (%1 %)").arg(std::lround(100.0 * plan.config.target));
             // The curve first: the audit stage takes the drawn episodes.
             outcome.tradeOff = RandomisedPlanner::tradeOff(graph, report, {kTradeOffTargets.begin(), kTradeOffTargets.end()});
+            for (TradeOffPoint &point : outcome.tradeOff) // named as the plot and the report show them
+                point.policy = point.target ? tr("Randomised planner") : tr("Deterministic plan");
             auditStage({name, drawn.runs, drawn.scenario, drawn.routes, drawn.deterministicSingleRun}, true);
         } catch (const PatrolError &e) {
             if (feedback->isCanceled())
@@ -686,6 +688,15 @@ void AuditDock::showTradeOff()
     }
     m_tradeOffPlot->legend->setVisible(m_tradeOffPlot->graphCount() > 0);
     m_tradeOffPlot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+std::vector<TradeOffPoint> AuditDock::reportTradeOff() const
+{
+    if (m_tradeOff.empty())
+        return {};
+    std::vector<TradeOffPoint> points = m_points;
+    points.insert(points.end(), m_tradeOff.begin(), m_tradeOff.end());
+    return points;
 }
 
 void AuditDock::selectMapPolicy(int index)

@@ -95,6 +95,9 @@ public:
     // The trade-off points of the last audit: each audited policy's, and the randomised planner's curve.
     const std::vector<TradeOffPoint> &tradeOffPoints() const { return m_points; }
     const std::vector<TradeOffPoint> &tradeOffCurve() const { return m_tradeOff; }
+    // The report's trade-off section: each audited policy's point, the deterministic plan and the
+    // curve; empty when the audit ran without the randomised planner.
+    std::vector<TradeOffPoint> reportTradeOff() const;
     // The randomised planner's settings (pool and time cap; the target comes from the spin box).
     void setRandomisedConfig(const RandomisedPlanConfig &config) { m_randomisedConfig = config; }
 

@@ -433,6 +433,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
                                                     m_evaluation->model()->table(), m_session->training()->currentRunDir(), withPath);
         request.bounds = m_evaluation->boundModel()->rows();
         request.audits = m_audit->audits();
+        request.tradeOff = m_audit->reportTradeOff();
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;

@@ -287,6 +287,7 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     c.table = request.table;
     c.bounds = request.bounds;
     c.audits = request.audits;
+    c.tradeOff = request.tradeOff;
     if (c.table.isEmpty())
         c.table.addRow(ComparisonRow::fromEvaluation(c.episodePolicy, c.episodePolicy == QLatin1String("Greedy") ? QStringLiteral("Greedy")
                                                                                                                : QString::number(evaluation.scenario.lineOfSight),

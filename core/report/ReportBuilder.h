@@ -44,6 +44,8 @@ struct ReportRequest
     QString cellsPath;
     // The Audit dock's policies, audited on this grid; empty: no Audit section.
     std::vector<PolicyAudit> audits;
+    // Its trade-off points (ReportContent::tradeOff); empty: no trade-off section.
+    std::vector<TradeOffPoint> tradeOff;
 };
 
 class ReportBuilder

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "audit/PolicyAudit.h"
+#include "audit/TradeOffPoint.h"
 #include "env/EvaluationRunner.h"
 #include "env/ScenarioConfig.h"
 #include "eval/ComparisonTable.h"
@@ -109,6 +110,10 @@ struct ReportContent
     QString streetRule;       // StreetNameIndex::ruleText()
     // The audit of the policies side by side (empty: the report has no Audit section).
     std::vector<PolicyAudit> audits;
+    // Coverage against positional predictability (the Audit dock's Trade-off tab): each audited
+    // policy and the deterministic plan (no target), then the randomised planner at each target;
+    // empty (no randomised planner in the audit): no such section.
+    std::vector<TradeOffPoint> tradeOff;
     Reproducibility reproducibility;
 
     int routeRowCount() const;
