@@ -4,32 +4,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="29"/>
+        <location filename="../app/studio/StudioMain.cpp" line="36"/>
         <source>PatrolStudio: plan police patrol routes with cooperative multi-agent RL.</source>
         <translation>PatrolStudio: planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="33"/>
+        <location filename="../app/studio/StudioMain.cpp" line="40"/>
         <source>Project file (.patrolproj) to open; default: the bundled Mesa sample.</source>
         <translation>Archivo de proyecto (.patrolproj) que abrir; por defecto, la muestra de Mesa incluida.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="35"/>
+        <location filename="../app/studio/StudioMain.cpp" line="42"/>
         <source>Save the window to FILE once the grid is shown, then quit.</source>
         <translation>Guarda la ventana en FILE cuando se muestre la cuadrícula y sale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="39"/>
+        <location filename="../app/studio/StudioMain.cpp" line="46"/>
         <source>User interface language (en, es); default: the system&apos;s, or the one saved in the settings.</source>
         <translation>Idioma de la interfaz (en, es); por defecto, el del sistema o el guardado en la configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="42"/>
+        <location filename="../app/studio/StudioMain.cpp" line="49"/>
         <source>Start with a new, empty project instead of the sample.</source>
         <translation>Empezar con un proyecto nuevo y vacío en lugar del ejemplo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="45"/>
+        <location filename="../app/studio/StudioMain.cpp" line="52"/>
         <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison, upper bound).</source>
         <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación, cota superior).</translation>
     </message>
@@ -427,285 +427,368 @@
 <context>
     <name>patrol::studio::AuditDock</name>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="87"/>
+        <location filename="../app/studio/AuditDock.cpp" line="93"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="96"/>
+        <location filename="../app/studio/AuditDock.cpp" line="102"/>
         <source>best (highest σ)</source>
         <translation>mejor (σ más alta)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="97"/>
+        <location filename="../app/studio/AuditDock.cpp" line="103"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="98"/>
+        <location filename="../app/studio/AuditDock.cpp" line="104"/>
         <source>Where the patrols start: the N highest-σ cells, or random cells</source>
         <translation>Dónde empiezan las patrullas: las N celdas de σ más alta, o celdas aleatorias</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="99"/>
+        <location filename="../app/studio/AuditDock.cpp" line="105"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="104"/>
+        <location filename="../app/studio/AuditDock.cpp" line="110"/>
         <source>Number of patrols N of the greedy (a trained run keeps its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento conserva el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="105"/>
+        <location filename="../app/studio/AuditDock.cpp" line="111"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="110"/>
+        <location filename="../app/studio/AuditDock.cpp" line="116"/>
         <source>Shifts recorded per policy (the greedy from the best start is fixed and plays once)</source>
         <translation>Turnos registrados por política (la voraz desde el mejor inicio es fija y se juega una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="111"/>
+        <location filename="../app/studio/AuditDock.cpp" line="117"/>
         <source>S&amp;hifts:</source>
         <translation>&amp;Turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="116"/>
+        <location filename="../app/studio/AuditDock.cpp" line="122"/>
         <source>off</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="117"/>
+        <location filename="../app/studio/AuditDock.cpp" line="123"/>
         <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans</source>
         <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="118"/>
+        <location filename="../app/studio/AuditDock.cpp" line="124"/>
         <source>&amp;Feedback rounds:</source>
         <translation>&amp;Rondas de retroalimentación:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="121"/>
+        <location filename="../app/studio/AuditDock.cpp" line="127"/>
         <source>greedy</source>
         <translation>voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="122"/>
+        <location filename="../app/studio/AuditDock.cpp" line="128"/>
         <source>planner</source>
         <translation>planificador</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="123"/>
+        <location filename="../app/studio/AuditDock.cpp" line="129"/>
         <source>Who re-plans each round on the estimated map: the greedy, or the planner (the most estimated crime in the top 20 % cells)</source>
         <translation>Quién replanifica cada ronda sobre el mapa estimado: la voraz, o el planificador (el mayor delito estimado en el 20 % de celdas más altas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="125"/>
+        <location filename="../app/studio/AuditDock.cpp" line="131"/>
         <source>Re-&amp;planned by:</source>
         <translation>Re&amp;planificado por:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="130"/>
+        <location filename="../app/studio/AuditDock.cpp" line="136"/>
         <source>Recorded shifts of other policies (patrol evaluate --runs files), one column each</source>
         <translation>Turnos registrados de otras políticas (archivos de patrol evaluate --runs), una columna cada uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="131"/>
+        <location filename="../app/studio/AuditDock.cpp" line="137"/>
         <source>Runs files:</source>
         <translation>Archivos de turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="133"/>
+        <location filename="../app/studio/AuditDock.cpp" line="139"/>
         <source>Add…</source>
         <translation>Añadir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="134"/>
+        <location filename="../app/studio/AuditDock.cpp" line="140"/>
         <source>Remove</source>
         <translation>Quitar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="140"/>
-        <location filename="../app/studio/AuditDock.cpp" line="262"/>
+        <location filename="../app/studio/AuditDock.cpp" line="146"/>
+        <location filename="../app/studio/AuditDock.cpp" line="317"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="143"/>
+        <location filename="../app/studio/AuditDock.cpp" line="149"/>
         <source>Choose…</source>
         <translation>Elegir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="144"/>
+        <location filename="../app/studio/AuditDock.cpp" line="150"/>
         <source>A polygon layer of neighbourhoods or beats with a numeric attribute such as the population</source>
         <translation>Una capa de polígonos de barrios o sectores con un atributo numérico como la población</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="145"/>
+        <location filename="../app/studio/AuditDock.cpp" line="151"/>
         <source>Clear</source>
         <translation>Borrar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="149"/>
+        <location filename="../app/studio/AuditDock.cpp" line="155"/>
         <source>Areas:</source>
         <translation>Áreas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="153"/>
+        <location filename="../app/studio/AuditDock.cpp" line="158"/>
+        <location filename="../app/studio/AuditDock.cpp" line="449"/>
+        <source>Randomised planner</source>
+        <translation>Planificador aleatorizado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="160"/>
+        <source>Also audit the shifts drawn from a mix of near-optimal plans, and plot what each coverage target costs in predictability (Trade-off tab)</source>
+        <translation>Auditar también los turnos sorteados de una mezcla de planes casi óptimos, y trazar lo que cada objetivo de cobertura cuesta en previsibilidad (pestaña Compromiso)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="168"/>
+        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
+        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="170"/>
+        <source>Target co&amp;verage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="180"/>
         <source>A&amp;udit</source>
         <translation>A&amp;uditar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="155"/>
+        <location filename="../app/studio/AuditDock.cpp" line="182"/>
         <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
         <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="156"/>
+        <location filename="../app/studio/AuditDock.cpp" line="183"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="172"/>
+        <location filename="../app/studio/AuditDock.cpp" line="199"/>
         <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
         <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="173"/>
+        <location filename="../app/studio/AuditDock.cpp" line="200"/>
         <source>On the &amp;map:</source>
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="190"/>
+        <location filename="../app/studio/AuditDock.cpp" line="217"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="190"/>
+        <location filename="../app/studio/AuditDock.cpp" line="217"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="194"/>
+        <location filename="../app/studio/AuditDock.cpp" line="221"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="194"/>
+        <location filename="../app/studio/AuditDock.cpp" line="221"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="196"/>
+        <location filename="../app/studio/AuditDock.cpp" line="223"/>
         <source>Numbers</source>
         <translation>Cifras</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="197"/>
+        <location filename="../app/studio/AuditDock.cpp" line="224"/>
         <source>Lorenz curves</source>
         <translation>Curvas de Lorenz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="198"/>
+        <location filename="../app/studio/AuditDock.cpp" line="225"/>
         <source>Feedback loop</source>
         <translation>Bucle de retroalimentación</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="199"/>
+        <location filename="../app/studio/AuditDock.cpp" line="233"/>
+        <source>Top %1 %</source>
+        <translation>Top %1 %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="235"/>
+        <source>The hot spots whose coverage W is plotted: the ψ % highest-σ cells</source>
+        <translation>Los puntos calientes cuya cobertura W se traza: el ψ % de celdas con mayor σ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="236"/>
+        <source>Co&amp;verage of:</source>
+        <translation>Co&amp;bertura de:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="241"/>
+        <source>Positional predictability (1 = fully predictable)</source>
+        <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="247"/>
+        <source>Trade-off</source>
+        <translation>Compromiso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="248"/>
+        <source>Coverage against predictability: each policy, the deterministic plan and the randomised planner at coverage targets 80 % to 100 %</source>
+        <translation>Cobertura frente a previsibilidad: cada política, el plan determinista y el planificador aleatorizado con objetivos de cobertura del 80 % al 100 %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="251"/>
         <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
         <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="200"/>
+        <location filename="../app/studio/AuditDock.cpp" line="252"/>
         <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
         <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="222"/>
+        <location filename="../app/studio/AuditDock.cpp" line="275"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="228"/>
+        <location filename="../app/studio/AuditDock.cpp" line="281"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="262"/>
+        <location filename="../app/studio/AuditDock.cpp" line="317"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="271"/>
+        <location filename="../app/studio/AuditDock.cpp" line="326"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="272"/>
+        <location filename="../app/studio/AuditDock.cpp" line="327"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="283"/>
+        <location filename="../app/studio/AuditDock.cpp" line="338"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="372"/>
+        <location filename="../app/studio/AuditDock.cpp" line="431"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="372"/>
+        <location filename="../app/studio/AuditDock.cpp" line="431"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="398"/>
+        <location filename="../app/studio/AuditDock.cpp" line="445"/>
+        <source>Randomised planner (%1 %)</source>
+        <translation>Planificador aleatorizado (%1 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="449"/>
+        <location filename="../app/studio/AuditDock.cpp" line="666"/>
+        <location filename="../app/studio/AuditDock.cpp" line="668"/>
+        <source>Deterministic plan</source>
+        <translation>Plan determinista</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="454"/>
+        <source>Randomised planner: %1</source>
+        <translation>Planificador aleatorizado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="480"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="419"/>
+        <location filename="../app/studio/AuditDock.cpp" line="503"/>
         <source>Policies audited: %1</source>
         <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="421"/>
+        <location filename="../app/studio/AuditDock.cpp" line="505"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="428"/>
+        <location filename="../app/studio/AuditDock.cpp" line="512"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="442"/>
+        <location filename="../app/studio/AuditDock.cpp" line="526"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="442"/>
+        <location filename="../app/studio/AuditDock.cpp" line="526"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="484"/>
+        <location filename="../app/studio/AuditDock.cpp" line="568"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="494"/>
+        <location filename="../app/studio/AuditDock.cpp" line="578"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="518"/>
+        <location filename="../app/studio/AuditDock.cpp" line="602"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="618"/>
+        <source>Coverage W%1</source>
+        <translation>Cobertura W%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="671"/>
+        <source>Randomised planner, targets 80–100 %</source>
+        <translation>Planificador aleatorizado, objetivos 80–100 %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/AuditDock.cpp" line="685"/>
+        <source>target %1 %</source>
+        <translation>objetivo %1 %</translation>
     </message>
 </context>
 <context>
@@ -794,27 +877,27 @@
 <context>
     <name>patrol::studio::ComparisonTableModel</name>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="56"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="57"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="58"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="59"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="60"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="61"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="71"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="72"/>
         <source>n/a: Top_%1 is empty</source>
         <translation>n/d: Top_%1 está vacío</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="73"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="74"/>
         <source>mean %1, sd %2, min %3, max %4 over %n episode(s)</source>
         <translation>
             <numerusform>media %1, desv. %2, mín. %3, máx. %4 en %n episodio</numerusform>
@@ -822,73 +905,83 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="81"/>
         <location filename="../app/studio/ComparisonTableModel.cpp" line="82"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="97"/>
         <source>Greedy</source>
         <translation>Voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="90"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="87"/>
+        <source>Randomised planner (%1 %)</source>
+        <translation>Planificador aleatorizado (%1 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="98"/>
+        <source>Mix</source>
+        <translation>Mezcla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="106"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="123"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="139"/>
         <source>Entropy of the visits over the zone cells (higher: less predictable routes)</source>
         <translation>Entropía de las visitas sobre las celdas de la zona (mayor: rutas menos predecibles)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="145"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="161"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="146"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="162"/>
         <source>LoS</source>
         <translation>LdV</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="147"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="163"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="148"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="164"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="149"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="165"/>
         <source>Entropy</source>
         <translation>Entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="155"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="171"/>
         <source>Greedy baseline or trained policy</source>
         <translation>Referencia voraz o política entrenada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="156"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="172"/>
         <source>Line of sight L of the policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="157"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="173"/>
         <source>Start positions of the patrols</source>
         <translation>Posiciones iniciales de las patrullas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="158"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="174"/>
         <source>Number of patrols</source>
         <translation>Número de patrullas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="159"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="175"/>
         <source>Entropy of the routes, to 2 decimals</source>
         <translation>Entropía de las rutas, con 2 decimales</translation>
     </message>
     <message>
-        <location filename="../app/studio/ComparisonTableModel.cpp" line="161"/>
+        <location filename="../app/studio/ComparisonTableModel.cpp" line="177"/>
         <source>Coverage index: share of the top %1 % crime cells visited, to 3 decimals</source>
         <translation>Índice de cobertura: fracción visitada del %1 % de celdas con más delitos, con 3 decimales</translation>
     </message>
@@ -1254,167 +1347,192 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="48"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="52"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="60"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="61"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="64"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="69"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="70"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="71"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="92"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="98"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
         <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="98"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
         <source>Planner and upper bound</source>
         <translation>Planificador y cota superior</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
         <source>Also plan the best routes from the same starts and prove an upper bound on W: each policy is then shown as a share of the achievable</source>
         <translation>Planificar también las mejores rutas desde los mismos inicios y demostrar una cota superior de W: cada política se muestra entonces como fracción de lo alcanzable</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="110"/>
+        <source>Randomised planner</source>
+        <translation>Planificador aleatorizado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="112"/>
+        <source>Also draw each episode&apos;s routes from a mix of near-optimal plans, as unpredictable as the target coverage allows (a row &quot;Randomised planner&quot;)</source>
+        <translation>Sortear también las rutas de cada episodio de una mezcla de planes casi óptimos, tan imprevisible como permita la cobertura objetivo (una fila «Planificador aleatorizado»)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="120"/>
+        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
+        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
+        <source>Target co&amp;verage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="108"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="135"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="110"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="137"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="111"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="138"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="134"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="163"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="158"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="192"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="160"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="194"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="161"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="195"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="162"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="196"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="185"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="219"/>
         <source>Evaluation canceled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="262"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="300"/>
+        <source>Randomised planner: %1</source>
+        <translation>Planificador aleatorizado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="306"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="191"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="257"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="298"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -1422,48 +1540,48 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="397"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="476"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="406"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="485"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="415"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="494"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="426"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="505"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="430"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="509"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="434"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="513"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="438"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="444"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="517"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="523"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="463"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="543"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="464"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="544"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -1529,52 +1647,52 @@
         <translation>Capas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="52"/>
+        <location filename="../app/studio/LayersDock.cpp" line="53"/>
         <source>Opacity of the selected layer</source>
         <translation>Opacidad de la capa seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="53"/>
+        <location filename="../app/studio/LayersDock.cpp" line="54"/>
         <source>&amp;Opacity:</source>
         <translation>&amp;Opacidad:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="54"/>
+        <location filename="../app/studio/LayersDock.cpp" line="55"/>
         <source>&amp;Log scale</source>
         <translation>Escala &amp;logarítmica</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="55"/>
+        <location filename="../app/studio/LayersDock.cpp" line="56"/>
         <source>Colour the heat map by log(1 + σ)</source>
         <translation>Colorea el mapa de calor según log(1 + σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="56"/>
+        <location filename="../app/studio/LayersDock.cpp" line="57"/>
         <source>Heat map:</source>
         <translation>Mapa de calor:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="57"/>
+        <location filename="../app/studio/LayersDock.cpp" line="58"/>
         <source>Show over the &amp;grid</source>
         <translation>Mostrar sobre la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="58"/>
+        <location filename="../app/studio/LayersDock.cpp" line="59"/>
         <source>Draw the crime points on top of a built grid as well (they are always shown before)</source>
         <translation>Dibujar los puntos de delito también sobre una cuadrícula construida (antes de construirla siempre se muestran)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="59"/>
+        <location filename="../app/studio/LayersDock.cpp" line="60"/>
         <source>Crimes:</source>
         <translation>Delitos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="62"/>
+        <location filename="../app/studio/LayersDock.cpp" line="63"/>
         <source>How many cells of highest σ the top-ψ layer outlines</source>
         <translation>Cuántas celdas de mayor σ resalta la capa top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="63"/>
+        <location filename="../app/studio/LayersDock.cpp" line="64"/>
         <source>Top &amp;ψ:</source>
         <translation>Top &amp;ψ:</translation>
     </message>
@@ -1582,123 +1700,123 @@
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="205"/>
+        <location filename="../app/studio/MainWindow.cpp" line="164"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="208"/>
+        <location filename="../app/studio/MainWindow.cpp" line="167"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="263"/>
+        <location filename="../app/studio/MainWindow.cpp" line="222"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="284"/>
+        <location filename="../app/studio/MainWindow.cpp" line="243"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="287"/>
+        <location filename="../app/studio/MainWindow.cpp" line="246"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="428"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="428"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="409"/>
+        <location filename="../app/studio/MainWindow.cpp" line="368"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="409"/>
+        <location filename="../app/studio/MainWindow.cpp" line="368"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="534"/>
+        <location filename="../app/studio/MainWindow.cpp" line="494"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="556"/>
+        <location filename="../app/studio/MainWindow.cpp" line="516"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="243"/>
+        <location filename="../app/studio/MainWindow.cpp" line="202"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="244"/>
+        <location filename="../app/studio/MainWindow.cpp" line="203"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="420"/>
+        <location filename="../app/studio/MainWindow.cpp" line="379"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="441"/>
+        <location filename="../app/studio/MainWindow.cpp" line="400"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="444"/>
+        <location filename="../app/studio/MainWindow.cpp" line="403"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="458"/>
+        <location filename="../app/studio/MainWindow.cpp" line="417"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="462"/>
+        <location filename="../app/studio/MainWindow.cpp" line="421"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="484"/>
+        <location filename="../app/studio/MainWindow.cpp" line="444"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="420"/>
-        <location filename="../app/studio/MainWindow.cpp" line="511"/>
-        <location filename="../app/studio/MainWindow.cpp" line="555"/>
+        <location filename="../app/studio/MainWindow.cpp" line="379"/>
+        <location filename="../app/studio/MainWindow.cpp" line="471"/>
+        <location filename="../app/studio/MainWindow.cpp" line="515"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="502"/>
+        <location filename="../app/studio/MainWindow.cpp" line="462"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="503"/>
+        <location filename="../app/studio/MainWindow.cpp" line="463"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="234"/>
+        <location filename="../app/studio/MainWindow.cpp" line="193"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1813,336 +1931,346 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="84"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="86"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="91"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="93"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="100"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="620"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="101"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="106"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="113"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="114"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="119"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="120"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="128"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="127"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="131"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="133"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="136"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="144"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="686"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="152"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="724"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="150"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="158"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="159"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="163"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="161"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="165"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="174"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="178"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="184"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
         <source>Date of the shift, for the times in the exported routes (local time of this computer)</source>
         <translation>Fecha del turno, para las horas de las rutas exportadas (hora local de este ordenador)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="191"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="201"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="203"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="211"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="217"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="213"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="221"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="241"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="234"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="255"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="247"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="248"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="248"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="269"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="279"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="271"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="281"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="272"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="273"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="281"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="291"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="292"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="293"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="322"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="331"/>
         <source>frames export %1: canceled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="412"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="517"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="441"/>
+        <source>Randomised planner (%1 %)</source>
+        <translation>Planificador aleatorizado (%1 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="553"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="453"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="488"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="465"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="500"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="466"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="501"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="503"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="539"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="529"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="566"/>
+        <source>Replay: no randomised plan yet: evaluate with the randomised planner first</source>
+        <translation>Reproducción: aún no hay plan aleatorizado: evalúe primero con el planificador aleatorizado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="567"/>
         <source>Replay: no plan yet: evaluate with the planner first</source>
         <translation>Reproducción: aún no hay plan; evalúe primero con el planificador</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="535"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="573"/>
         <source>Replay: the plan has %n episode(s)</source>
         <translation>
             <numerusform>Reproducción: el plan tiene %n episodio</numerusform>
@@ -2150,141 +2278,141 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="550"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="588"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="544"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="593"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="582"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="631"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="388"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="423"/>
         <source>Planner: ψ %1 %, %2, %3 start</source>
         <translation>Planificador: ψ %1 %, %2, inicio: %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="621"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="674"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="712"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="746"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="784"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="758"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="778"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="816"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="786"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="788"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="861"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="864"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="867"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="892"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="906"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="931"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="873"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="912"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="877"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="916"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="887"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="942"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="906"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="999"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1038"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="913"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="952"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="915"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="954"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="956"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="919"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="958"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="319"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="328"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="968"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="972"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1007"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1011"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="931"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="970"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2292,50 +2420,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="743"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="781"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="771"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="989"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1028"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1005"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1008"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1044"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1047"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1006"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1045"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1013"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1052"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1015"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1017"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1054"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1056"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1023"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1026"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1062"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1065"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1024"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1063"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>
@@ -2374,453 +2502,453 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportWriter</name>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="221"/>
+        <location filename="../app/report/ReportWriter.cpp" line="253"/>
         <source>PatrolStudio %1 · %2 · %3</source>
         <translation>PatrolStudio %1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="222"/>
+        <location filename="../app/report/ReportWriter.cpp" line="254"/>
         <source>Page %1 of %2</source>
         <translation>Página %1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="230"/>
+        <location filename="../app/report/ReportWriter.cpp" line="262"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="232"/>
+        <location filename="../app/report/ReportWriter.cpp" line="264"/>
         <source>best (highest-σ cells)</source>
         <translation>mejor (celdas de mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="234"/>
+        <location filename="../app/report/ReportWriter.cpp" line="266"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="243"/>
-        <location filename="../app/report/ReportWriter.cpp" line="330"/>
+        <location filename="../app/report/ReportWriter.cpp" line="275"/>
+        <location filename="../app/report/ReportWriter.cpp" line="362"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="244"/>
+        <location filename="../app/report/ReportWriter.cpp" line="276"/>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="277"/>
         <source>Cell size s</source>
         <translation>Tamaño de celda s</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="245"/>
-        <location filename="../app/report/ReportWriter.cpp" line="246"/>
-        <location filename="../app/report/ReportWriter.cpp" line="281"/>
-        <location filename="../app/report/ReportWriter.cpp" line="282"/>
+        <location filename="../app/report/ReportWriter.cpp" line="277"/>
+        <location filename="../app/report/ReportWriter.cpp" line="278"/>
+        <location filename="../app/report/ReportWriter.cpp" line="313"/>
+        <location filename="../app/report/ReportWriter.cpp" line="314"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="246"/>
+        <location filename="../app/report/ReportWriter.cpp" line="278"/>
         <source>Snap distance D</source>
         <translation>Distancia de ajuste D</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="247"/>
+        <location filename="../app/report/ReportWriter.cpp" line="279"/>
         <source>Crimes counted</source>
         <translation>Delitos contados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="248"/>
+        <location filename="../app/report/ReportWriter.cpp" line="280"/>
         <source>Patrols N</source>
         <translation>Patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="249"/>
+        <location filename="../app/report/ReportWriter.cpp" line="281"/>
         <source>Line of sight L</source>
         <translation>Línea de visión L</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="250"/>
+        <location filename="../app/report/ReportWriter.cpp" line="282"/>
         <source>%1 (the greedy baseline of the episode sees L = 6)</source>
         <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="284"/>
         <source>Steps T</source>
         <translation>Pasos T</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="252"/>
+        <location filename="../app/report/ReportWriter.cpp" line="284"/>
         <source>%1 (%2 min each, shift %3–%4)</source>
         <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="256"/>
-        <location filename="../app/report/ReportWriter.cpp" line="295"/>
-        <location filename="../app/report/ReportWriter.cpp" line="385"/>
+        <location filename="../app/report/ReportWriter.cpp" line="288"/>
+        <location filename="../app/report/ReportWriter.cpp" line="327"/>
+        <location filename="../app/report/ReportWriter.cpp" line="417"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="257"/>
+        <location filename="../app/report/ReportWriter.cpp" line="289"/>
         <source>ν (out of zone)</source>
         <translation>ν (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="258"/>
+        <location filename="../app/report/ReportWriter.cpp" line="290"/>
         <source>η (normaliser)</source>
         <translation>η (normalizador)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="259"/>
+        <location filename="../app/report/ReportWriter.cpp" line="291"/>
         <source>α (exploration)</source>
         <translation>α (exploración)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="266"/>
+        <location filename="../app/report/ReportWriter.cpp" line="298"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="267"/>
+        <location filename="../app/report/ReportWriter.cpp" line="299"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="267"/>
+        <location filename="../app/report/ReportWriter.cpp" line="299"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="268"/>
+        <location filename="../app/report/ReportWriter.cpp" line="300"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="268"/>
+        <location filename="../app/report/ReportWriter.cpp" line="300"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="269"/>
+        <location filename="../app/report/ReportWriter.cpp" line="301"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="270"/>
+        <location filename="../app/report/ReportWriter.cpp" line="302"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="271"/>
+        <location filename="../app/report/ReportWriter.cpp" line="303"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="272"/>
+        <location filename="../app/report/ReportWriter.cpp" line="304"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="273"/>
+        <location filename="../app/report/ReportWriter.cpp" line="305"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="273"/>
+        <location filename="../app/report/ReportWriter.cpp" line="305"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="274"/>
+        <location filename="../app/report/ReportWriter.cpp" line="306"/>
         <source>Street features</source>
         <translation>Entidades de calles</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="275"/>
+        <location filename="../app/report/ReportWriter.cpp" line="307"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="276"/>
+        <location filename="../app/report/ReportWriter.cpp" line="308"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="277"/>
+        <location filename="../app/report/ReportWriter.cpp" line="309"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="278"/>
+        <location filename="../app/report/ReportWriter.cpp" line="310"/>
         <source>Dropped: too far</source>
         <translation>Descartados: demasiado lejos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="279"/>
+        <location filename="../app/report/ReportWriter.cpp" line="311"/>
         <source>Dropped: outside cells</source>
         <translation>Descartados: fuera de las celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="280"/>
+        <location filename="../app/report/ReportWriter.cpp" line="312"/>
         <source>Left out by the filter</source>
         <translation>Excluidos por el filtro</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="281"/>
+        <location filename="../app/report/ReportWriter.cpp" line="313"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="282"/>
+        <location filename="../app/report/ReportWriter.cpp" line="314"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="283"/>
+        <location filename="../app/report/ReportWriter.cpp" line="315"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="293"/>
+        <location filename="../app/report/ReportWriter.cpp" line="325"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="294"/>
+        <location filename="../app/report/ReportWriter.cpp" line="326"/>
         <source>LoS</source>
         <translation>LdV</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="326"/>
+        <location filename="../app/report/ReportWriter.cpp" line="358"/>
         <source>Step</source>
         <translation>Paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="327"/>
+        <location filename="../app/report/ReportWriter.cpp" line="359"/>
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="328"/>
+        <location filename="../app/report/ReportWriter.cpp" line="360"/>
         <source>Cell</source>
         <translation>Celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="329"/>
+        <location filename="../app/report/ReportWriter.cpp" line="361"/>
         <source>Row, col</source>
         <translation>Fila, col.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="331"/>
+        <location filename="../app/report/ReportWriter.cpp" line="363"/>
         <source>Street</source>
         <translation>Calle</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="340"/>
+        <location filename="../app/report/ReportWriter.cpp" line="372"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="340"/>
+        <location filename="../app/report/ReportWriter.cpp" line="372"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="347"/>
+        <location filename="../app/report/ReportWriter.cpp" line="379"/>
         <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
         <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="358"/>
+        <location filename="../app/report/ReportWriter.cpp" line="390"/>
         <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="366"/>
+        <location filename="../app/report/ReportWriter.cpp" line="398"/>
         <source>Planner</source>
         <translation>Planificador</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="367"/>
+        <location filename="../app/report/ReportWriter.cpp" line="399"/>
         <source>Upper bound</source>
         <translation>Cota superior</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="371"/>
+        <location filename="../app/report/ReportWriter.cpp" line="403"/>
         <source>%1 L=%2</source>
         <translation>%1 L=%2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="372"/>
+        <location filename="../app/report/ReportWriter.cpp" line="404"/>
         <source>%1: share of the bound</source>
         <translation>%1: fracción de la cota</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="377"/>
+        <location filename="../app/report/ReportWriter.cpp" line="409"/>
         <source>The upper bound is proven: no patrol routes of this length from the same starts can cover more of the highest-σ cells, so a share of 1.000 means a policy does as well as is possible.</source>
         <translation>La cota superior está demostrada: ninguna ruta de patrulla de esta longitud desde los mismos inicios puede cubrir más celdas de mayor σ, así que una fracción de 1.000 significa que una política lo hace tan bien como es posible.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="385"/>
+        <location filename="../app/report/ReportWriter.cpp" line="417"/>
         <source>Row</source>
         <translation>Fila</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="385"/>
+        <location filename="../app/report/ReportWriter.cpp" line="417"/>
         <source>Counting</source>
         <translation>Conteo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="402"/>
+        <location filename="../app/report/ReportWriter.cpp" line="434"/>
         <source>post-step</source>
         <translation>tras cada paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="402"/>
+        <location filename="../app/report/ReportWriter.cpp" line="434"/>
         <source>with starts</source>
         <translation>con los inicios</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="417"/>
+        <location filename="../app/report/ReportWriter.cpp" line="449"/>
         <source>Gap (1 − planner / bound)</source>
         <translation>Brecha (1 − planificador / cota)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="427"/>
-        <location filename="../app/report/ReportWriter.cpp" line="771"/>
+        <location filename="../app/report/ReportWriter.cpp" line="459"/>
+        <location filename="../app/report/ReportWriter.cpp" line="803"/>
         <source>How close to the best possible</source>
         <translation>Cuán cerca de lo mejor posible</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
+        <location filename="../app/report/ReportWriter.cpp" line="635"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="603"/>
-        <location filename="../app/report/ReportWriter.cpp" line="702"/>
-        <location filename="../app/report/ReportWriter.cpp" line="967"/>
+        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="734"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1014"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="653"/>
+        <location filename="../app/report/ReportWriter.cpp" line="685"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="658"/>
-        <location filename="../app/report/ReportWriter.cpp" line="951"/>
+        <location filename="../app/report/ReportWriter.cpp" line="690"/>
+        <location filename="../app/report/ReportWriter.cpp" line="998"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="660"/>
-        <location filename="../app/report/ReportWriter.cpp" line="952"/>
+        <location filename="../app/report/ReportWriter.cpp" line="692"/>
+        <location filename="../app/report/ReportWriter.cpp" line="999"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="662"/>
-        <location filename="../app/report/ReportWriter.cpp" line="684"/>
-        <location filename="../app/report/ReportWriter.cpp" line="690"/>
-        <location filename="../app/report/ReportWriter.cpp" line="955"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1049"/>
+        <location filename="../app/report/ReportWriter.cpp" line="694"/>
+        <location filename="../app/report/ReportWriter.cpp" line="716"/>
+        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1112"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="662"/>
-        <location filename="../app/report/ReportWriter.cpp" line="955"/>
+        <location filename="../app/report/ReportWriter.cpp" line="694"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="665"/>
-        <location filename="../app/report/ReportWriter.cpp" line="958"/>
+        <location filename="../app/report/ReportWriter.cpp" line="697"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1005"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="668"/>
-        <location filename="../app/report/ReportWriter.cpp" line="963"/>
+        <location filename="../app/report/ReportWriter.cpp" line="700"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1010"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="672"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1042"/>
+        <location filename="../app/report/ReportWriter.cpp" line="704"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1105"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="674"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
+        <location filename="../app/report/ReportWriter.cpp" line="706"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="674"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
+        <location filename="../app/report/ReportWriter.cpp" line="706"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="675"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
+        <location filename="../app/report/ReportWriter.cpp" line="707"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="676"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1046"/>
+        <location filename="../app/report/ReportWriter.cpp" line="708"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1109"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="696"/>
+        <location filename="../app/report/ReportWriter.cpp" line="728"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="708"/>
+        <location filename="../app/report/ReportWriter.cpp" line="740"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="709"/>
+        <location filename="../app/report/ReportWriter.cpp" line="741"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="712"/>
-        <location filename="../app/report/ReportWriter.cpp" line="968"/>
+        <location filename="../app/report/ReportWriter.cpp" line="744"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1015"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="728"/>
-        <location filename="../app/report/ReportWriter.cpp" line="971"/>
+        <location filename="../app/report/ReportWriter.cpp" line="760"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1018"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="771"/>
+        <location filename="../app/report/ReportWriter.cpp" line="803"/>
         <source>How close to the best possible (continued)</source>
         <translation>Cuán cerca de lo mejor posible (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="812"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1005"/>
+        <location filename="../app/report/ReportWriter.cpp" line="844"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1052"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/report/ReportWriter.cpp" line="825"/>
+        <location filename="../app/report/ReportWriter.cpp" line="857"/>
         <source>The shares of the %n area(s) are in the HTML version of this report.</source>
         <translation>
             <numerusform>Las partes de %n área están en la versión HTML de este informe.</numerusform>
@@ -2828,235 +2956,292 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="830"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1017"/>
+        <location filename="../app/report/ReportWriter.cpp" line="862"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1064"/>
         <source>Lorenz curves of patrol time</source>
         <translation>Curvas de Lorenz del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="834"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1020"/>
+        <location filename="../app/report/ReportWriter.cpp" line="866"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1067"/>
         <source>Feedback loop: drift of the crime map (dashed: with the correction)</source>
         <translation>Bucle de retroalimentación: deriva del mapa del delito (discontinua: con la corrección)</translation>
     </message>
     <message>
+        <location filename="../app/report/ReportWriter.cpp" line="872"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1070"/>
+        <source>Trade-off: coverage against predictability</source>
+        <translation>Compromiso: cobertura frente a previsibilidad</translation>
+    </message>
+    <message>
         <location filename="../app/report/ReportWriter.cpp" line="880"/>
-        <location filename="../app/report/ReportWriter.cpp" line="889"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1082"/>
+        <source>Coverage W10 against positional predictability</source>
+        <translation>Cobertura W10 frente a previsibilidad posicional</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="927"/>
+        <location filename="../app/report/ReportWriter.cpp" line="936"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1139"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1210"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1140"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1211"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1143"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1214"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1145"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1216"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1160"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1231"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1161"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1232"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1174"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1245"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
-        <location filename="../app/report/ReportWriter.cpp" line="972"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1256"/>
+        <source>Positional predictability (1 = fully predictable)</source>
+        <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1257"/>
+        <source>Coverage W%1</source>
+        <translation>Cobertura W%1</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1284"/>
+        <source>Randomised planner, target %1 %</source>
+        <translation>Planificador aleatorizado, objetivo %1 %</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="1285"/>
+        <source>Randomised planner, targets %1–%2 %</source>
+        <translation>Planificador aleatorizado, objetivos %1–%2 %</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="763"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1019"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="191"/>
+        <location filename="../app/report/ReportWriter.cpp" line="192"/>
         <source>Does the plan over-police a few streets, and can an observer predict it? One column per policy, over the zone&apos;s cells; docs/audit.md explains each number.</source>
         <translation>¿Sobrepatrulla el plan unas pocas calles, y puede un observador preverlo? Una columna por política, sobre las celdas de la zona; docs/audit.md explica cada cifra.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="199"/>
+        <location filename="../app/report/ReportWriter.cpp" line="200"/>
         <source>Metric</source>
         <translation>Medida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="731"/>
-        <location filename="../app/report/ReportWriter.cpp" line="972"/>
+        <location filename="../app/report/ReportWriter.cpp" line="209"/>
+        <source>Coverage W (model-spec §6.2, over each policy&apos;s recorded shifts) against the audit&apos;s positional predictability: the mean over patrols and steps of the largest chance of finding the patrol on one cell (1: every shift alike, as a fixed plan). The randomised planner draws each shift from a mix of near-optimal plans; a lower coverage target buys a less predictable mix. Target: the share of the best possible coverage.</source>
+        <translation>Cobertura W (model-spec §6.2, sobre los turnos registrados de cada política) frente a la previsibilidad posicional de la auditoría: la media, sobre patrullas y pasos, de la mayor probabilidad de encontrar la patrulla en una celda (1: todos los turnos iguales, como un plan fijo). El planificador aleatorizado sortea cada turno de una mezcla de planes casi óptimos; un objetivo de cobertura menor compra una mezcla menos previsible. Objetivo: la fracción de la mejor cobertura posible.</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <source>Policy</source>
+        <translation>Política</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <source>Target</source>
+        <translation>Objetivo</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="221"/>
+        <source>Positional predictability</source>
+        <translation>Previsibilidad posicional</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="231"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="763"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1019"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="732"/>
-        <location filename="../app/report/ReportWriter.cpp" line="973"/>
+        <location filename="../app/report/ReportWriter.cpp" line="764"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1020"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="746"/>
+        <location filename="../app/report/ReportWriter.cpp" line="778"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="746"/>
-        <location filename="../app/report/ReportWriter.cpp" line="979"/>
+        <location filename="../app/report/ReportWriter.cpp" line="778"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1026"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="787"/>
-        <location filename="../app/report/ReportWriter.cpp" line="998"/>
+        <location filename="../app/report/ReportWriter.cpp" line="819"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="820"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="805"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1001"/>
+        <location filename="../app/report/ReportWriter.cpp" line="837"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1048"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="849"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1027"/>
+        <location filename="../app/report/ReportWriter.cpp" line="896"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1090"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="849"/>
+        <location filename="../app/report/ReportWriter.cpp" line="896"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="883"/>
+        <location filename="../app/report/ReportWriter.cpp" line="930"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="884"/>
+        <location filename="../app/report/ReportWriter.cpp" line="931"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="885"/>
+        <location filename="../app/report/ReportWriter.cpp" line="932"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="886"/>
+        <location filename="../app/report/ReportWriter.cpp" line="933"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="917"/>
+        <location filename="../app/report/ReportWriter.cpp" line="964"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="919"/>
+        <location filename="../app/report/ReportWriter.cpp" line="966"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="921"/>
+        <location filename="../app/report/ReportWriter.cpp" line="968"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="944"/>
+        <location filename="../app/report/ReportWriter.cpp" line="991"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="967"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1014"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="998"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1051"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1114"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1096"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1103"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1113"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1167"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1174"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1184"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1097"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1168"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1099"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1170"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1104"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1175"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1106"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1177"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1105"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1107"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1176"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1178"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1098"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1169"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1179"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1109"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1180"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1114"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1185"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1121"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1192"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -3215,47 +3400,47 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::RunsDock</name>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="22"/>
+        <location filename="../app/studio/RunsDock.cpp" line="23"/>
         <source>Runs</source>
         <translation>Entrenamientos</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="39"/>
+        <location filename="../app/studio/RunsDock.cpp" line="40"/>
         <source>Re&amp;open</source>
         <translation>Re&amp;abrir</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="40"/>
+        <location filename="../app/studio/RunsDock.cpp" line="41"/>
         <source>Show the run&apos;s curves and settings in the Training panel</source>
         <translation>Mostrar las curvas y la configuración del entrenamiento en el panel Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="41"/>
+        <location filename="../app/studio/RunsDock.cpp" line="42"/>
         <source>Res&amp;ume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="42"/>
+        <location filename="../app/studio/RunsDock.cpp" line="43"/>
         <source>Continue a canceled or interrupted run from its checkpoint, in its folder</source>
         <translation>Continuar un entrenamiento cancelado o interrumpido desde su punto de control, en su carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="43"/>
+        <location filename="../app/studio/RunsDock.cpp" line="44"/>
         <source>D&amp;uplicate…</source>
         <translation>&amp;Duplicar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="44"/>
+        <location filename="../app/studio/RunsDock.cpp" line="45"/>
         <source>Copy the run&apos;s settings into the Training panel; change them and Start a new run</source>
         <translation>Copiar la configuración del entrenamiento en el panel Entrenamiento; modifíquela y pulse Iniciar para un entrenamiento nuevo</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="45"/>
+        <location filename="../app/studio/RunsDock.cpp" line="46"/>
         <source>&amp;Delete…</source>
         <translation>&amp;Borrar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="46"/>
+        <location filename="../app/studio/RunsDock.cpp" line="47"/>
         <source>Delete the run&apos;s folder and remove it from the project</source>
         <translation>Borrar la carpeta del entrenamiento y quitarlo del proyecto</translation>
     </message>
@@ -3386,108 +3571,108 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="47"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="52"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="53"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="48"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="53"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="49"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="54"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="49"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="54"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="50"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="55"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="51"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="56"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="52"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="57"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="53"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="58"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="54"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="59"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="55"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="60"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="55"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="60"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="56"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="61"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="57"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="62"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="58"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="63"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="59"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="64"/>
         <source>Dropped: too far from a street</source>
         <translation>Descartados: demasiado lejos de una calle</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="60"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="65"/>
         <source>Dropped: outside the kept cells</source>
         <translation>Descartados: fuera de las celdas conservadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="61"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="66"/>
         <source>Left out by the crime filter</source>
         <translation>Excluidos por el filtro de delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="62"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="67"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="62"/>
-        <location filename="../app/studio/StatisticsDock.cpp" line="63"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="67"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="68"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="63"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="68"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
@@ -4334,67 +4519,67 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="28"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="33"/>
         <source>Mesa sample (Arizona, USA)</source>
         <translation>Muestra de Mesa (Arizona, EE. UU.)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="29"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="34"/>
         <source>Synthetic city (no data files)</source>
         <translation>Ciudad sintética (sin archivos de datos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="32"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="37"/>
         <source>The data of the lesson: the bundled Mesa sample, or a seeded synthetic city for a class without data</source>
         <translation>Los datos de la lección: la muestra de Mesa incluida, o una ciudad sintética con semilla para una clase sin datos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="33"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="38"/>
         <source>&amp;Data:</source>
         <translation>&amp;Datos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="67"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="72"/>
         <source>◀ Step back</source>
         <translation>◀ Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="69"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="74"/>
         <source>Move the shift back by one step (10 minutes)</source>
         <translation>Retroceder el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="70"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="75"/>
         <source>Step ▶</source>
         <translation>Paso ▶</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="72"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="77"/>
         <source>Move the shift on by one step (10 minutes)</source>
         <translation>Avanzar el turno un paso (10 minutos)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="78"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="83"/>
         <source>Back</source>
         <translation>Atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="80"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="85"/>
         <source>Next</source>
         <translation>Siguiente</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="131"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="136"/>
         <source>Done</source>
         <translation>Hecho</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="133"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="138"/>
         <source>Done. Press Next for the next step.</source>
         <translation>Hecho. Pulse Siguiente para pasar al paso siguiente.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TeachingDock.cpp" line="134"/>
+        <location filename="../app/studio/TeachingDock.cpp" line="139"/>
         <source>Done. This was the last step of the lesson.</source>
         <translation>Hecho. Este era el último paso de la lección.</translation>
     </message>
@@ -4590,102 +4775,102 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TrainingDock</name>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="37"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="62"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="65"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
         <source>Training</source>
         <translation>Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="76"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
         <source>&amp;Algorithm:</source>
         <translation>&amp;Algoritmo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="78"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="108"/>
         <source>lean (for this CPU)</source>
         <translation>ligero (para esta CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="79"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
         <source>paper (§7, slow on a CPU)</source>
         <translation>artículo (§7, lento en una CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="80"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="85"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="116"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="89"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="120"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="92"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="94"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="125"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="95"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="102"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="106"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="141"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="113"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="144"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="118"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="149"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="122"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="123"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="159"/>
         <source> thread(s)</source>
         <comment>threads spin box suffix</comment>
         <translation>
@@ -4694,145 +4879,145 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="195"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="231"/>
         <source>Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="133"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="164"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="137"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="342"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="378"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="140"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="191"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="152"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="182"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="153"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="183"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="184"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="185"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="157"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="187"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="162"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="198"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="163"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="199"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="202"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="167"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="203"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="168"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="173"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="204"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="209"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="205"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="206"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="179"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="215"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="197"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="233"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="270"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="270"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="331"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="367"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="333"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="334"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="369"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="370"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="342"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="378"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="355"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="391"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="429"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="465"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>
