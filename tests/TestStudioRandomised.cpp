@@ -93,6 +93,7 @@ private Q_SLOTS:
     void dockRowMatchesPlanner();
     void rowKeepsTheTarget();
     void randomStartSaysWhy();
+    void cancelStopsThePlanner();
     void replayShowsDrawnEpisodes();
     void auditTradeOffPoints_data();
     void auditTradeOffPoints();
@@ -243,6 +244,33 @@ void TestStudioRandomised::randomStartSaysWhy()
     QCOMPARE(dock.model()->rowCount(), 1);
     QCOMPARE(dock.model()->table().rows().front().method, QStringLiteral("Greedy"));
     QVERIFY2(dock.statusLabel()->text().contains(why), qPrintable(dock.statusLabel()->text()));
+}
+
+void TestStudioRandomised::cancelStopsThePlanner()
+{
+    // A pool that would take minutes: Cancel reaches the planner through its Feedback.
+    EvaluationDock dock;
+    dock.setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
+    RandomisedPlanConfig config = testRandomisedConfig();
+    config.pool = 100000;
+    dock.setRandomisedConfig(config);
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("best")));
+    dock.agentsSpin()->setValue(5);
+    dock.episodesSpin()->setValue(kEpisodes);
+    dock.randomisedCheckBox()->setChecked(true);
+    QSignalSpy canceled(&dock, &EvaluationDock::evaluationCanceled);
+    QSignalSpy finished(&dock, &EvaluationDock::evaluationFinished);
+    QSignalSpy progress(&dock, &EvaluationDock::progressChanged);
+    dock.evaluate();
+    QVERIFY(dock.isRunning());
+    // Past the greedy's half of the progress: into the pool.
+    while (progress.isEmpty() || progress.last().first().toDouble() <= 50.0)
+        QVERIFY(progress.wait(120000));
+    dock.cancelButton()->click();
+    QVERIFY(canceled.wait(30000));
+    QVERIFY(finished.isEmpty());
+    QCOMPARE(dock.model()->rowCount(), 0);
+    QVERIFY(!dock.randomisedReport());
 }
 
 void TestStudioRandomised::replayShowsDrawnEpisodes()
