@@ -23,6 +23,7 @@
 #include "studio/AuditDock.h"
 #include "studio/ComparisonTableModel.h"
 #include "studio/StudioMain.h"
+#include "studio/StudyDock.h"
 #include "studio/EvaluationDock.h"
 #include "studio/ReplayDock.h"
 #include "TestPaths.h"
@@ -98,6 +99,8 @@ private Q_SLOTS:
     void auditTradeOffPoints_data();
     void auditTradeOffPoints();
     void reportHasTradeOff();
+    void studyHasRandomisedCurve_data();
+    void studyHasRandomisedCurve();
     void windowAtLaptopSize_data();
     void windowAtLaptopSize();
 
@@ -485,6 +488,78 @@ void TestStudioRandomised::reportHasTradeOff()
     QVERIFY(!ReportWriter(without, MapRenderer()).html(QStringLiteral("files")).contains(QStringLiteral("trade-off")));
     writer.writeHtml(dir.filePath(QStringLiteral("report.html")));
     QVERIFY(QFile::exists(dir.filePath(QStringLiteral("report_files/trade-off.svg"))));
+}
+
+void TestStudioRandomised::studyHasRandomisedCurve_data()
+{
+    QTest::addColumn<int>("start");
+    QTest::newRow("best start") << int(StartMode::Best);
+    QTest::newRow("random start") << int(StartMode::Random);
+}
+
+void TestStudioRandomised::studyHasRandomisedCurve()
+{
+    QFETCH(int, start);
+    // N = 4..6, 5 episodes: the Patrol Count dock's curve of the randomised planner is, at each N,
+    // the W of RandomisedPlanner::plan on the same request.
+    StudyDock dock;
+    dock.setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
+    dock.setRandomisedConfig(testRandomisedConfig());
+    dock.minBox()->setValue(4);
+    dock.maxBox()->setValue(6);
+    dock.startBox()->setCurrentIndex(dock.startBox()->findData(start));
+    dock.episodesBox()->setValue(5);
+    QVERIFY(!dock.targetSpin()->isEnabled());
+    dock.randomisedCheckBox()->setChecked(true);
+    QVERIFY(dock.targetSpin()->isEnabled());
+    dock.targetSpin()->setValue(0.9);
+    QSignalSpy finished(&dock, &StudyDock::studyFinished);
+    QVERIFY(dock.runStudy());
+    QVERIFY(finished.wait(300000));
+    const PatrolCountStudyResult &result = dock.result();
+    QCOMPARE(result.curves.size(), size_t{2}); // the greedy, then the mix
+    const StudyCurve &curve = result.curves[1];
+    QCOMPARE(curve.method, QStringLiteral("Randomised planner (90 %)"));
+
+    RandomisedPlanRequest request = testRequest(0.9);
+    request.scenario.start = static_cast<StartMode>(start);
+    request.scenario.lineOfSight = ScenarioConfig().lineOfSight; // the study's scenario keeps the default L
+    request.episodes = 5;
+    QString why;
+    std::vector<RandomisedPlanReport> direct;
+    for (int n = 4; n <= 6; ++n) {
+        request.scenario.agents = n;
+        try {
+            direct.push_back(RandomisedPlanner::plan(*m_graph, request));
+        } catch (const PatrolError &e) {
+            why = e.message();
+        }
+    }
+    if (!why.isEmpty()) {
+        // A start the planner cannot mix: no curve points, and the dock says why.
+        QVERIFY(curve.points.empty());
+        QVERIFY2(dock.kneeLabel()->text().contains(why), qPrintable(dock.kneeLabel()->text()));
+        return;
+    }
+    QCOMPARE(curve.points.size(), size_t{3});
+    for (size_t i = 0; i < 3; ++i) {
+        const StudyPoint &p = curve.points[i];
+        QCOMPARE(p.agents, static_cast<int>(i) + 4);
+        QCOMPARE(p.episodes, 5);
+        for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
+            const PsiCoverage *c = direct[i].evaluation.coverage.find(CoverageMetrics::kPsi[k]);
+            QVERIFY(c);
+            QCOMPARE(p.wRaw[k], c->wRaw);
+            // The plotted curve: the rounded W at x = N.
+            QCPGraph *graph = dock.curveGraph(1, static_cast<int>(k));
+            QVERIFY(graph);
+            QCOMPARE(graph->dataCount(), 3);
+            QCOMPARE(graph->data()->at(static_cast<int>(i))->key, double(p.agents));
+            QCOMPARE(graph->data()->at(static_cast<int>(i))->value, *c->w);
+        }
+        QCOMPARE(p.entropy, direct[i].evaluation.coverage.entropyPaper);
+    }
+    QVERIFY(dock.kneeLabel()->text().contains(QStringLiteral("Randomised planner (90 %): N = 4: W3 ")));
 }
 
 void TestStudioRandomised::windowAtLaptopSize_data()

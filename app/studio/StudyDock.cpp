@@ -1,7 +1,10 @@
 #include "StudyDock.h"
 
 #include "CellTable.h"
+#include "ComparisonTableModel.h"
+#include "EvaluationDock.h"
 #include "Feedback.h"
+#include "FlowLayout.h"
 #include "PatrolError.h"
 #include "QCustomPlotSupport.h"
 #include "env/PatrolGraph.h"
@@ -9,7 +12,9 @@
 
 #include <QCryptographicHash>
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -65,6 +70,26 @@ StudyDock::StudyDock(QWidget *parent)
     m_episodes->setValue(100);
     m_episodes->setToolTip(tr("Episodes per N from a random start (the greedy from the best start is deterministic: 1)"));
     form->addRow(tr("&Episodes:"), m_episodes);
+    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
+    auto *randomisedRow = new FlowLayout;
+    m_randomised = new QCheckBox(tr("Randomised planner"), content);
+    m_randomised->setObjectName(QStringLiteral("studyRandomised"));
+    m_randomised->setToolTip(tr("Also a curve of the randomised planner: at each N, shifts drawn from a mix of near-optimal plans"));
+    m_target = new QDoubleSpinBox(content);
+    m_target->setObjectName(QStringLiteral("studyTarget"));
+    m_target->setRange(0.5, 1.0);
+    m_target->setSingleStep(0.05);
+    m_target->setDecimals(2);
+    m_target->setValue(0.95);
+    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
+                            "that the mix must keep on average"));
+    auto *targetLabel = new QLabel(tr("Target co&verage:"), content);
+    targetLabel->setBuddy(m_target);
+    randomisedRow->addWidget(m_randomised);
+    randomisedRow->addWidget(targetLabel);
+    randomisedRow->addWidget(m_target);
+    form->addRow(QString(), randomisedRow);
+    m_randomisedConfig.poolSeconds = 20.0; // a modest pool per N in the studio
     layout->addLayout(form);
     auto *buttons = new QHBoxLayout;
     m_run = new QPushButton(tr("&Run Study"), content);
@@ -109,6 +134,7 @@ StudyDock::StudyDock(QWidget *parent)
 
     connect(m_run, &QPushButton::clicked, this, &StudyDock::runStudy);
     connect(m_cancel, &QPushButton::clicked, this, &StudyDock::cancel);
+    connect(m_randomised, &QCheckBox::toggled, this, &StudyDock::updateEnabled);
     m_task = new StudioTask<Outcome>(this);
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) { m_progress->setValue(qRound(p * 10.0)); });
     connect(m_task, &StudioTaskBase::canceled, this, [this] {
@@ -164,7 +190,12 @@ bool StudyDock::runStudy()
     const std::shared_ptr<const CellTable> cells = m_cells;
     const std::shared_ptr<const PatrolGraph> sharedGraph = m_graph;
     const QStringList runs = m_trainedRuns;
-    m_task->startJob([cells, sharedGraph, c, runs](Feedback *feedback) {
+    std::optional<RandomisedPlanConfig> randomised;
+    if (m_randomised->isChecked()) {
+        randomised = m_randomisedConfig;
+        randomised->target = m_target->value();
+    }
+    m_task->startJob([cells, sharedGraph, c, runs, randomised](Feedback *feedback) {
         Outcome outcome;
         {
             const std::shared_ptr<const PatrolGraph> ownGraph = sharedGraph ? nullptr : std::make_shared<const PatrolGraph>(*cells);
@@ -187,6 +218,8 @@ bool StudyDock::runStudy()
                     outcome.skipped << e.message();
                 }
             }
+            if (randomised)
+                methods.push_back(randomisedMethod(*randomised, &outcome.skipped));
             outcome.result = PatrolCountStudy::run(graph, c, methods, feedback);
         }
         return outcome;
@@ -201,6 +234,33 @@ bool StudyDock::runStudy()
     return true;
 }
 
+StudyMethod StudyDock::randomisedMethod(const RandomisedPlanConfig &config, QStringList *skipped)
+{
+    StudyMethod method;
+    method.name = EvaluationDock::randomisedMethod(config.target);
+    method.losLabel = QStringLiteral("Mix");
+    method.evaluate = [config, skipped](const ScenarioConfig &scenario, const PatrolGraph &graph, uint64_t seed, int episodes,
+                                        Feedback *feedback) -> std::optional<EvaluationResult> {
+        RandomisedPlanRequest request;
+        request.scenario = scenario;
+        request.config = config;
+        request.episodes = episodes;
+        request.seed = seed;
+        try {
+            return RandomisedPlanner::plan(graph, request, feedback).evaluation;
+        } catch (const PatrolError &e) {
+            if (feedback && feedback->isCanceled())
+                throw;
+            // Said once, not once per N.
+            const QString why = tr("Randomised planner: %1").arg(e.message());
+            if (skipped && !skipped->contains(why))
+                skipped->append(why);
+            return std::nullopt;
+        }
+    };
+    return method;
+}
+
 void StudyDock::cancel()
 {
     m_task->cancel();
@@ -210,6 +270,8 @@ void StudyDock::updateEnabled()
 {
     m_run->setEnabled(!m_task->isRunning() && m_cells && m_cells->size() > 0);
     m_cancel->setEnabled(m_task->isRunning());
+    m_randomised->setEnabled(!m_task->isRunning());
+    m_target->setEnabled(!m_task->isRunning() && m_randomised->isChecked());
 }
 
 QCPGraph *StudyDock::curveGraph(int curve, int psi) const
@@ -243,7 +305,7 @@ void StudyDock::showResult()
             QCPGraph *g = m_plot->addGraph();
             g->setPen(QPen(kColours[i], 1.4, Qt::DashLine));
             g->setScatterStyle(QCPScatterStyle(shape, kColours[i], kColours[i], 9));
-            g->setName(i == 0 ? tr("%1 (W3…W20)").arg(m_result.curves[k].method) : QString());
+            g->setName(i == 0 ? tr("%1 (W3…W20)").arg(ComparisonTableModel::methodText(m_result.curves[k].method)) : QString());
             if (i > 0)
                 g->removeFromLegend();
             curve[static_cast<size_t>(i)] = g;
@@ -257,7 +319,7 @@ void StudyDock::showResult()
         m_curveGraphs.push_back(curve);
         m_kneeGraphs.push_back(knee);
     }
-    QStringList knees, trained;
+    QStringList knees, trained, mixed;
     for (size_t k = 0; k < m_result.curves.size(); ++k) {
         const StudyCurve &curve = m_result.curves[k];
         QStringList values;
@@ -285,13 +347,15 @@ void StudyDock::showResult()
         if (k == 0)
             continue;
         if (curve.points.empty()) {
+            if (curve.losLabel == QLatin1String("Mix"))
+                continue; // the randomised planner's reason is among those left out
             trained << tr("%1: not in N = %2…%3").arg(curve.method).arg(m_result.config.agentCounts().front()).arg(m_result.config.agentCounts().back());
             continue;
         }
         QStringList points;
         for (const StudyPoint &p : curve.points)
             points << tr("N = %1: W3 %2").arg(p.agents).arg(p.w[0] ? QString::number(*p.w[0], 'f', 3) : tr("n/a"));
-        trained << curve.method + QStringLiteral(": ") + (points + values).join(QStringLiteral(", "));
+        (curve.losLabel == QLatin1String("Mix") ? mixed : trained) << ComparisonTableModel::methodText(curve.method) + QStringLiteral(": ") + (points + values).join(QStringLiteral(", "));
     }
     m_plot->xAxis->setRange(m_result.config.agentCounts().empty() ? 0.5 : m_result.config.agentCounts().front() - 0.5,
                             m_result.config.agentCounts().empty() ? 10.5 : m_result.config.agentCounts().back() + 0.5);
@@ -299,6 +363,8 @@ void StudyDock::showResult()
     QString text = tr("Knee (circled): %1.").arg(knees.join(QStringLiteral("; ")));
     if (!trained.isEmpty())
         text += QLatin1Char('\n') + tr("Trained runs (each at the N it was trained for): %1.").arg(trained.join(QStringLiteral("; ")));
+    if (!mixed.isEmpty())
+        text += QLatin1Char('\n') + mixed.join(QStringLiteral("; ")) + QLatin1Char('.');
     if (!m_skipped.isEmpty())
         text += QLatin1Char('\n') + tr("Left out: %1.").arg(m_skipped.join(QStringLiteral("; ")));
     m_knee->setText(text);

@@ -2,13 +2,16 @@
 
 #include "StudioTask.h"
 #include "eval/PatrolCountStudy.h"
+#include "plan/RandomisedPlanner.h"
 
 #include <QDockWidget>
 #include <QStringList>
 
 #include <memory>
 
+class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QCPGraph;
 class QCustomPlot;
 class QLabel;
@@ -28,7 +31,8 @@ namespace patrol::studio {
 // grid shown (PatrolCountStudy, on a worker thread), plotted as coverage W3…W20 against N with the
 // knee of each curve marked (the point farthest above the chord, Kneedle). The project's trained
 // runs on this grid (same cells.jsonl, with a checkpoint) are studied beside it, each at the N it
-// was trained for (StudyMethod::trained): one curve per run, markers at its evaluable N.
+// was trained for (StudyMethod::trained): one curve per run, markers at its evaluable N. With
+// "Randomised planner" checked, the randomised planner's drawn shifts at each N are one more curve.
 class StudyDock : public QDockWidget
 {
     Q_OBJECT
@@ -42,6 +46,11 @@ public:
     // The project's run folders; those trained on the current grid join the next study.
     void setTrainedRuns(const QStringList &runDirs) { m_trainedRuns = runDirs; }
     const QStringList &trainedRuns() const { return m_trainedRuns; }
+    // The randomised planner's settings (pool and time cap; the target comes from the spin box).
+    void setRandomisedConfig(const RandomisedPlanConfig &config) { m_randomisedConfig = config; }
+    // The study's method of the randomised planner at `config` (its target): at each N it plans
+    // and draws the study's episodes. A start it cannot mix leaves the curve out and says why in `skipped`.
+    static StudyMethod randomisedMethod(const RandomisedPlanConfig &config, QStringList *skipped);
     PatrolCountStudyConfig config() const; // from the controls
     bool isRunning() const { return m_task->isRunning(); }
     bool runStudy();
@@ -53,6 +62,8 @@ public:
     QSpinBox *maxBox() const { return m_max; }
     QComboBox *startBox() const { return m_start; }
     QSpinBox *episodesBox() const { return m_episodes; }
+    QCheckBox *randomisedCheckBox() const { return m_randomised; }
+    QDoubleSpinBox *targetSpin() const { return m_target; }
     QCustomPlot *plot() const { return m_plot; }
     QLabel *kneeLabel() const { return m_knee; }
     // The plotted W_ψ (psi 0..3 for W3..W20) of the result's curve `curve` (0: greedy), and the
@@ -85,6 +96,9 @@ private:
     QSpinBox *m_max = nullptr;
     QComboBox *m_start = nullptr;
     QSpinBox *m_episodes = nullptr;
+    QCheckBox *m_randomised = nullptr;
+    QDoubleSpinBox *m_target = nullptr;
+    RandomisedPlanConfig m_randomisedConfig;
     QPushButton *m_run = nullptr;
     QPushButton *m_cancel = nullptr;
     QProgressBar *m_progress = nullptr;

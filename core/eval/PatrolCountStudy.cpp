@@ -141,15 +141,20 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
             scenario.agents = n;
             if (n > graph.zoneNodeCount())
                 continue; // more patrols than zone nodes: nothing to learn
-            std::optional<PolicyChoice> policy = method.make(scenario, graph);
-            if (!policy)
-                continue;
-            policy->scenario.validate(graph.zoneNodeCount());
-            EvaluationRequest request = policy->evaluationRequest(config.seed, config.episodes);
-            // Batches of 10 episodes (the values do not depend on it), so that a cancel stops a
-            // point within a tenth of its episodes.
-            request.batch = 10;
+            std::optional<PolicyChoice> policy;
+            EvaluationRequest request;
+            if (!method.evaluate) {
+                policy = method.make(scenario, graph);
+                if (!policy)
+                    continue;
+                policy->scenario.validate(graph.zoneNodeCount());
+                request = policy->evaluationRequest(config.seed, config.episodes);
+                // Batches of 10 episodes (the values do not depend on it), so that a cancel stops a
+                // point within a tenth of its episodes.
+                request.batch = 10;
+            }
             EvaluationResult r;
+            bool skipped = false;
             {
                 // The runner reports 0..100 per point: a child feedback maps it into the study's
                 // progress and receives the study's cancel.
@@ -162,7 +167,14 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
                     inner.setProgressCallback([feedback, done, total](double p) { feedback->setProgress(100.0 * (done - 1 + p / 100.0) / total); });
                 }
                 try {
-                    r = EvaluationRunner::run(graph, request, *policy->policy, feedback ? &inner : nullptr);
+                    if (method.evaluate) {
+                        std::optional<EvaluationResult> recorded = method.evaluate(scenario, graph, config.seed, config.episodes, feedback ? &inner : nullptr);
+                        skipped = !recorded;
+                        if (recorded)
+                            r = std::move(*recorded);
+                    } else {
+                        r = EvaluationRunner::run(graph, request, *policy->policy, feedback ? &inner : nullptr);
+                    }
                 } catch (const PatrolError &) {
                     QObject::disconnect(forward);
                     if (canceled(feedback))
@@ -171,6 +183,8 @@ PatrolCountStudyResult PatrolCountStudy::run(const PatrolGraph &graph, const Pat
                 }
                 QObject::disconnect(forward);
             }
+            if (skipped)
+                continue;
             StudyPoint point;
             point.agents = n;
             point.episodes = r.coverage.episodes;

@@ -28,6 +28,12 @@ struct StudyMethod
     QString name;
     QString losLabel;     // the comparison table's first column: "Greedy", or the trained L
     std::function<std::optional<PolicyChoice>(const ScenarioConfig &scenario, const PatrolGraph &graph)> make;
+    // Instead of make: a method that records its episodes itself (a planner drawing its shifts),
+    // for the scenario (agents set to N), the study's seed and episode count, reporting 0..100 and
+    // stopping on `feedback`'s cancel (a PatrolError). std::nullopt: not with this N.
+    std::function<std::optional<EvaluationResult>(const ScenarioConfig &scenario, const PatrolGraph &graph, uint64_t seed, int episodes,
+                                                  Feedback *feedback)>
+        evaluate;
 
     // The greedy baseline (PolicyChoice::greedy).
     static StudyMethod greedy();
