@@ -4209,137 +4209,162 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudyDock</name>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="41"/>
+        <location filename="../app/studio/StudyDock.cpp" line="46"/>
         <source>Patrol Count</source>
         <translation>Número de patrullas</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="54"/>
+        <location filename="../app/studio/StudyDock.cpp" line="59"/>
         <source>from N = </source>
         <translation>desde N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="55"/>
+        <location filename="../app/studio/StudyDock.cpp" line="60"/>
         <source>to </source>
         <translation>hasta </translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="58"/>
+        <location filename="../app/studio/StudyDock.cpp" line="63"/>
         <source>Patrols:</source>
         <translation>Patrullas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="60"/>
+        <location filename="../app/studio/StudyDock.cpp" line="65"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="61"/>
+        <location filename="../app/studio/StudyDock.cpp" line="66"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="62"/>
+        <location filename="../app/studio/StudyDock.cpp" line="67"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="66"/>
+        <location filename="../app/studio/StudyDock.cpp" line="71"/>
         <source>Episodes per N from a random start (the greedy from the best start is deterministic: 1)</source>
         <translation>Episodios por N desde un inicio aleatorio (el voraz desde el mejor inicio es determinista: 1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="67"/>
+        <location filename="../app/studio/StudyDock.cpp" line="72"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="70"/>
+        <location filename="../app/studio/StudyDock.cpp" line="75"/>
+        <source>Randomised planner</source>
+        <translation>Planificador aleatorizado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="77"/>
+        <source>Also a curve of the randomised planner: at each N, shifts drawn from a mix of near-optimal plans</source>
+        <translation>También una curva del planificador aleatorizado: en cada N, turnos sorteados de una mezcla de planes casi óptimos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="84"/>
+        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
+        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="86"/>
+        <source>Target co&amp;verage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="95"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="71"/>
+        <location filename="../app/studio/StudyDock.cpp" line="96"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="82"/>
+        <location filename="../app/studio/StudyDock.cpp" line="107"/>
         <source>patrols N</source>
         <translation>patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="83"/>
+        <location filename="../app/studio/StudyDock.cpp" line="108"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="116"/>
+        <location filename="../app/studio/StudyDock.cpp" line="142"/>
         <source>Study canceled.</source>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="301"/>
+        <location filename="../app/studio/StudyDock.cpp" line="255"/>
+        <source>Randomised planner: %1</source>
+        <translation>Planificador aleatorizado: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="365"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="303"/>
+        <location filename="../app/studio/StudyDock.cpp" line="369"/>
         <source>Left out: %1.</source>
         <translation>Excluidos: %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="96"/>
+        <location filename="../app/studio/StudyDock.cpp" line="121"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="179"/>
+        <location filename="../app/studio/StudyDock.cpp" line="210"/>
         <source>%1: no checkpoint</source>
         <translation>%1: sin punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="181"/>
+        <location filename="../app/studio/StudyDock.cpp" line="212"/>
         <source>%1: trained on another grid</source>
         <translation>%1: entrenado en otra cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="246"/>
+        <location filename="../app/studio/StudyDock.cpp" line="308"/>
         <source>%1 (W3…W20)</source>
         <translation>%1 (W3…W20)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="278"/>
+        <location filename="../app/studio/StudyDock.cpp" line="340"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="280"/>
+        <location filename="../app/studio/StudyDock.cpp" line="342"/>
         <source>knee of %1 at N = %2</source>
         <translation>codo de %1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="282"/>
+        <location filename="../app/studio/StudyDock.cpp" line="344"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="288"/>
+        <location filename="../app/studio/StudyDock.cpp" line="352"/>
         <source>%1: not in N = %2…%3</source>
         <translation>%1: fuera de N = %2…%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="293"/>
+        <location filename="../app/studio/StudyDock.cpp" line="357"/>
         <source>N = %1: W3 %2</source>
         <translation>N = %1: W3 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="293"/>
+        <location filename="../app/studio/StudyDock.cpp" line="357"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="299"/>
+        <location filename="../app/studio/StudyDock.cpp" line="363"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>
