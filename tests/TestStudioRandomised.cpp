@@ -632,8 +632,8 @@ void TestStudioRandomised::windowAtLaptopSize()
     tooWide = fits(audit);
     QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide));
     if (!dir.isEmpty()) {
-        QScrollBar *bar = qobject_cast<QScrollArea *>(audit->widget())->verticalScrollBar();
-        bar->setValue(bar->maximum()); // the plot and its legend in view
+        // The picture on a larger screen: at 768 px the tab gets only its minimum height.
+        window->resize(1920, 1080);
         QTest::qWait(300);
         QVERIFY(window->grab().save(QStringLiteral("%1/screenshot-tradeoff%2.png").arg(dir, suffix)));
     }

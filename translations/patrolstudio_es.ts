@@ -528,7 +528,7 @@
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="146"/>
-        <location filename="../app/studio/AuditDock.cpp" line="317"/>
+        <location filename="../app/studio/AuditDock.cpp" line="320"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
@@ -554,7 +554,7 @@
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="158"/>
-        <location filename="../app/studio/AuditDock.cpp" line="449"/>
+        <location filename="../app/studio/AuditDock.cpp" line="452"/>
         <source>Randomised planner</source>
         <translation>Planificador aleatorizado</translation>
     </message>
@@ -570,223 +570,223 @@
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="170"/>
-        <source>Target co&amp;verage:</source>
-        <translation>Co&amp;bertura objetivo:</translation>
+        <source>Tar&amp;get:</source>
+        <translation>Ob&amp;jetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="180"/>
+        <location filename="../app/studio/AuditDock.cpp" line="181"/>
         <source>A&amp;udit</source>
         <translation>A&amp;uditar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="182"/>
+        <location filename="../app/studio/AuditDock.cpp" line="183"/>
         <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
         <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="183"/>
+        <location filename="../app/studio/AuditDock.cpp" line="184"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="199"/>
+        <location filename="../app/studio/AuditDock.cpp" line="200"/>
         <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
         <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="200"/>
+        <location filename="../app/studio/AuditDock.cpp" line="201"/>
         <source>On the &amp;map:</source>
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="217"/>
+        <location filename="../app/studio/AuditDock.cpp" line="218"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="217"/>
+        <location filename="../app/studio/AuditDock.cpp" line="218"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="221"/>
+        <location filename="../app/studio/AuditDock.cpp" line="222"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="221"/>
+        <location filename="../app/studio/AuditDock.cpp" line="222"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="223"/>
+        <location filename="../app/studio/AuditDock.cpp" line="224"/>
         <source>Numbers</source>
         <translation>Cifras</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="224"/>
+        <location filename="../app/studio/AuditDock.cpp" line="225"/>
         <source>Lorenz curves</source>
         <translation>Curvas de Lorenz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="225"/>
+        <location filename="../app/studio/AuditDock.cpp" line="226"/>
         <source>Feedback loop</source>
         <translation>Bucle de retroalimentación</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="233"/>
+        <location filename="../app/studio/AuditDock.cpp" line="234"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="235"/>
+        <location filename="../app/studio/AuditDock.cpp" line="236"/>
         <source>The hot spots whose coverage W is plotted: the ψ % highest-σ cells</source>
         <translation>Los puntos calientes cuya cobertura W se traza: el ψ % de celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="236"/>
+        <location filename="../app/studio/AuditDock.cpp" line="237"/>
         <source>Co&amp;verage of:</source>
         <translation>Co&amp;bertura de:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="241"/>
+        <location filename="../app/studio/AuditDock.cpp" line="242"/>
         <source>Positional predictability (1 = fully predictable)</source>
         <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="247"/>
+        <location filename="../app/studio/AuditDock.cpp" line="250"/>
         <source>Trade-off</source>
         <translation>Compromiso</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="248"/>
+        <location filename="../app/studio/AuditDock.cpp" line="251"/>
         <source>Coverage against predictability: each policy, the deterministic plan and the randomised planner at coverage targets 80 % to 100 %</source>
         <translation>Cobertura frente a previsibilidad: cada política, el plan determinista y el planificador aleatorizado con objetivos de cobertura del 80 % al 100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="251"/>
+        <location filename="../app/studio/AuditDock.cpp" line="254"/>
         <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
         <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="252"/>
+        <location filename="../app/studio/AuditDock.cpp" line="255"/>
         <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
         <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="275"/>
+        <location filename="../app/studio/AuditDock.cpp" line="278"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="281"/>
+        <location filename="../app/studio/AuditDock.cpp" line="284"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="317"/>
+        <location filename="../app/studio/AuditDock.cpp" line="320"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="326"/>
+        <location filename="../app/studio/AuditDock.cpp" line="329"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="327"/>
+        <location filename="../app/studio/AuditDock.cpp" line="330"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="338"/>
+        <location filename="../app/studio/AuditDock.cpp" line="341"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="431"/>
+        <location filename="../app/studio/AuditDock.cpp" line="434"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="431"/>
+        <location filename="../app/studio/AuditDock.cpp" line="434"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="445"/>
+        <location filename="../app/studio/AuditDock.cpp" line="448"/>
         <source>Randomised planner (%1 %)</source>
         <translation>Planificador aleatorizado (%1 %)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="449"/>
-        <location filename="../app/studio/AuditDock.cpp" line="666"/>
-        <location filename="../app/studio/AuditDock.cpp" line="668"/>
+        <location filename="../app/studio/AuditDock.cpp" line="452"/>
+        <location filename="../app/studio/AuditDock.cpp" line="669"/>
+        <location filename="../app/studio/AuditDock.cpp" line="671"/>
         <source>Deterministic plan</source>
         <translation>Plan determinista</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="454"/>
+        <location filename="../app/studio/AuditDock.cpp" line="457"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="480"/>
+        <location filename="../app/studio/AuditDock.cpp" line="483"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="503"/>
+        <location filename="../app/studio/AuditDock.cpp" line="506"/>
         <source>Policies audited: %1</source>
         <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="505"/>
+        <location filename="../app/studio/AuditDock.cpp" line="508"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="512"/>
+        <location filename="../app/studio/AuditDock.cpp" line="515"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="526"/>
+        <location filename="../app/studio/AuditDock.cpp" line="529"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="526"/>
+        <location filename="../app/studio/AuditDock.cpp" line="529"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="568"/>
+        <location filename="../app/studio/AuditDock.cpp" line="571"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="578"/>
+        <location filename="../app/studio/AuditDock.cpp" line="581"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="602"/>
+        <location filename="../app/studio/AuditDock.cpp" line="605"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="618"/>
+        <location filename="../app/studio/AuditDock.cpp" line="621"/>
         <source>Coverage W%1</source>
         <translation>Cobertura W%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="671"/>
+        <location filename="../app/studio/AuditDock.cpp" line="674"/>
         <source>Randomised planner, targets 80–100 %</source>
         <translation>Planificador aleatorizado, objetivos 80–100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="685"/>
+        <location filename="../app/studio/AuditDock.cpp" line="688"/>
         <source>target %1 %</source>
         <translation>objetivo %1 %</translation>
     </message>
@@ -1462,11 +1462,6 @@
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
-        <source>Target co&amp;verage:</source>
-        <translation>Co&amp;bertura objetivo:</translation>
-    </message>
-    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
@@ -1530,6 +1525,11 @@
         <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
+        <source>Tar&amp;get coverage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message numerus="yes">
         <location filename="../app/studio/EvaluationDock.cpp" line="298"/>
@@ -4269,11 +4269,6 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="86"/>
-        <source>Target co&amp;verage:</source>
-        <translation>Co&amp;bertura objetivo:</translation>
-    </message>
-    <message>
         <location filename="../app/studio/StudyDock.cpp" line="95"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
@@ -4317,6 +4312,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/StudyDock.cpp" line="121"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudyDock.cpp" line="86"/>
+        <source>Tar&amp;get coverage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message>
         <location filename="../app/studio/StudyDock.cpp" line="210"/>

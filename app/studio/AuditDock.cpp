@@ -167,12 +167,13 @@ AuditDock::AuditDock(QWidget *parent)
     m_target->setValue(0.95);
     m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
                             "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Target co&verage:"), body);
+    auto *targetLabel = new QLabel(tr("Tar&get:"), body); // short: the row fits a laptop's dock (the tooltip says more)
     targetLabel->setBuddy(m_target);
     randomisedRow->addWidget(m_randomised);
     randomisedRow->addWidget(targetLabel);
     randomisedRow->addWidget(m_target);
-    form->addRow(QString(), randomisedRow);
+    form->addRow(randomisedRow); // the full width: on one line in a laptop's dock
+
     m_randomisedConfig.poolSeconds = 20.0; // a modest pool in the studio
     layout->addLayout(form);
 
@@ -242,7 +243,9 @@ AuditDock::AuditDock(QWidget *parent)
     m_tradeOffPlot->setObjectName(QStringLiteral("auditTradeOff"));
     m_tradeOffPlot->xAxis->setRange(0.0, 1.05);
     m_tradeOffPlot->yAxis->setRange(0.0, 1.05);
-    m_tradeOffPlot->setMinimumHeight(320); // the axes as well as the four-line legend (the dock scrolls)
+    // With the ψ row as tall as the other tabs' plots: the tabs share one height, and a taller one
+    // made the dock scroll at 768 px.
+    m_tradeOffPlot->setMinimumHeight(170);
     tradeOffLayout->addWidget(m_tradeOffPlot, 1);
     m_tabs->addTab(tradeOffPage, tr("Trade-off"));
     m_tabs->setTabToolTip(3, tr("Coverage against predictability: each policy, the deterministic plan and the randomised "
@@ -657,7 +660,8 @@ void AuditDock::showTradeOff()
     for (int p = 0; p < count; ++p) {
         const TradeOffPoint &point = m_points[static_cast<size_t>(p)];
         const QColor colour = policyColour(p, count);
-        addPoints({point}, point.policy, colour, false, QCPScatterStyle::ssDisc);
+        // Named beside its dot: the legend keeps the plan and the curve only, and the axes their height.
+        addPoints({point}, point.policy, colour, false, QCPScatterStyle::ssDisc)->removeFromLegend();
         if (point.w[k])
             label(point.predictability, *point.w[k], point.policy, colour);
     }

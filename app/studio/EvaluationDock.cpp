@@ -119,7 +119,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_target->setValue(0.95);
     m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
                             "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Target co&verage:"), body);
+    auto *targetLabel = new QLabel(tr("Tar&get coverage:"), body);
     targetLabel->setBuddy(m_target);
     randomisedRow->addWidget(m_randomised);
     randomisedRow->addWidget(targetLabel);

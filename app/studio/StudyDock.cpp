@@ -83,7 +83,7 @@ StudyDock::StudyDock(QWidget *parent)
     m_target->setValue(0.95);
     m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
                             "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Target co&verage:"), content);
+    auto *targetLabel = new QLabel(tr("Tar&get coverage:"), content);
     targetLabel->setBuddy(m_target);
     randomisedRow->addWidget(m_randomised);
     randomisedRow->addWidget(targetLabel);
