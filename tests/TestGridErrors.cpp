@@ -74,13 +74,16 @@ private Q_SLOTS:
         const QString missing = path(QStringLiteral("missing.shp"));
 
         QTest::newRow("missing file") << (mesa(missing) + mesaZone()) << QStringList{missing, QStringLiteral("does not exist")};
+        QTest::newRow("unknown road type") << (mesa() + mesaZone() + QStringList{QStringLiteral("--exclude-roads"), QStringLiteral("footway,tram")})
+                                           << QStringList{QStringLiteral("--exclude-roads: unknown road type \"tram\""), QStringLiteral("footway, platform, steps, cycleway or service")};
         QTest::newRow("missing zone file") << (mesa() + QStringList{QStringLiteral("--zone"), missing}) << QStringList{missing, QStringLiteral("does not exist")};
         QTest::newRow("not a GDAL file") << (mesa(path(QStringLiteral("garbage.gpkg"))) + mesaZone())
                                          << QStringList{QStringLiteral("garbage.gpkg"), QStringLiteral("is not a map file that PatrolStudio can read (GDAL: ")};
         QTest::newRow("truncated shapefile") << (mesa(path(QStringLiteral("cut.shp"))) + mesaZone())
                                              << QStringList{QStringLiteral("cut.shp"), QStringLiteral("truncated or damaged")};
         QTest::newRow("no line features") << (mesa(TestPaths::sampleData(u"/mesa/crimes.shp")) + mesaZone())
-                                          << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("no line features")};
+                                          << QStringList{QStringLiteral("crimes.shp"), QStringLiteral("no line features"), QStringLiteral("found Point"),
+                                                        QStringLiteral("if these are crime points, give them as the crimes")};
         QTest::newRow("no point features") << (mesa(TestPaths::sampleData(u"/mesa/streets.shp"), TestPaths::sampleData(u"/mesa/streets.shp")) + mesaZone())
                                            << QStringList{QStringLiteral("streets.shp"), QStringLiteral("no point features")};
         QTest::newRow("no CRS") << (mesa(path(QStringLiteral("noprj.shp"))) + mesaZone())

@@ -401,17 +401,32 @@
 <context>
     <name>patrol::ZoneDrawTool</name>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="21"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="25"/>
+        <source>Draw a zone: click on the map to place its first corner (Esc cancels)</source>
+        <translation>Dibuje una zona: haga clic en el mapa para colocar su primera esquina (Esc cancela)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="27"/>
+        <source>Click to place corner %1 (a zone needs 3 or more) · Backspace removes the last · Esc cancels</source>
+        <translation>Haga clic para colocar la esquina %1 (una zona necesita 3 o más) · Retroceso quita la última · Esc cancela</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="28"/>
+        <source>Click to add corner %1 · double-click or Enter finishes the zone · Backspace removes the last · Esc cancels</source>
+        <translation>Haga clic para añadir la esquina %1 · doble clic o Intro termina la zona · Retroceso quita la última · Esc cancela</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="58"/>
         <source>Vertex %1 refused: its edge would cross edge %2–%3 and make the zone self-intersecting</source>
         <translation>Vértice %1 rechazado: su lado cortaría el lado %2–%3 y la zona se autointersecaría</translation>
     </message>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="86"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="132"/>
         <source>A zone needs at least 3 vertices (%1 so far)</source>
         <translation>Una zona necesita al menos 3 vértices (%1 hasta ahora)</translation>
     </message>
     <message>
-        <location filename="../widgets/ZoneDrawTool.cpp" line="90"/>
+        <location filename="../widgets/ZoneDrawTool.cpp" line="136"/>
         <source>Cannot close the zone: the edge from vertex %1 back to vertex 1 would cross edge %2–%3</source>
         <translation>No se puede cerrar la zona: el lado del vértice %1 al vértice 1 cortaría el lado %2–%3</translation>
     </message>
@@ -720,8 +735,8 @@
     </message>
     <message>
         <location filename="../app/studio/AuditDock.cpp" line="452"/>
-        <location filename="../app/studio/AuditDock.cpp" line="669"/>
-        <location filename="../app/studio/AuditDock.cpp" line="671"/>
+        <location filename="../app/studio/AuditDock.cpp" line="670"/>
+        <location filename="../app/studio/AuditDock.cpp" line="672"/>
         <source>Deterministic plan</source>
         <translation>Plan determinista</translation>
     </message>
@@ -781,12 +796,12 @@
         <translation>Cobertura W%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="674"/>
+        <location filename="../app/studio/AuditDock.cpp" line="675"/>
         <source>Randomised planner, targets 80–100 %</source>
         <translation>Planificador aleatorizado, objetivos 80–100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="688"/>
+        <location filename="../app/studio/AuditDock.cpp" line="689"/>
         <source>target %1 %</source>
         <translation>objetivo %1 %</translation>
     </message>
@@ -1193,153 +1208,160 @@
 <context>
     <name>patrol::studio::DataImporter</name>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="56"/>
+        <location filename="../app/studio/DataImporter.cpp" line="58"/>
         <source>Open %1: the file %2 has no layer</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="69"/>
+        <location filename="../app/studio/DataImporter.cpp" line="71"/>
         <source>Open %1: the file %2 has no layer of that geometry</source>
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="137"/>
+        <location filename="../app/studio/DataImporter.cpp" line="139"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="142"/>
+        <location filename="../app/studio/DataImporter.cpp" line="144"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="160"/>
+        <location filename="../app/studio/DataImporter.cpp" line="209"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="167"/>
+        <location filename="../app/studio/DataImporter.cpp" line="216"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="40"/>
+        <location filename="../app/studio/DataImporter.cpp" line="42"/>
         <source>no driver recognises it</source>
         <translation>ningún controlador lo reconoce</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="41"/>
+        <location filename="../app/studio/DataImporter.cpp" line="43"/>
         <source>%1: %2 is not a map file that PatrolStudio can read (GDAL: %3)</source>
         <translation>%1: %2 no es un archivo de mapa que PatrolStudio pueda leer (GDAL: %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="43"/>
-        <location filename="../app/studio/DataImporter.cpp" line="125"/>
+        <location filename="../app/studio/DataImporter.cpp" line="45"/>
+        <location filename="../app/studio/DataImporter.cpp" line="127"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="50"/>
+        <location filename="../app/studio/DataImporter.cpp" line="52"/>
         <source>Open %1</source>
         <translation>Abrir %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <location filename="../app/studio/DataImporter.cpp" line="82"/>
+        <location filename="../app/studio/DataImporter.cpp" line="160"/>
         <source>Open streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="80"/>
+        <location filename="../app/studio/DataImporter.cpp" line="82"/>
         <source>Open crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="86"/>
+        <location filename="../app/studio/DataImporter.cpp" line="88"/>
         <source>%1: the file %2 has no layer “%3”</source>
         <translation>%1: el archivo %2 no tiene ninguna capa «%3»</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="92"/>
+        <location filename="../app/studio/DataImporter.cpp" line="94"/>
         <source>Open streets: the layer “%1” of %2 holds points, not street lines. If these are crimes, open them with File &gt; Open Crimes.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene puntos, no líneas de calles. Si son delitos, ábralos con Archivo &gt; Abrir delitos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="100"/>
+        <location filename="../app/studio/DataImporter.cpp" line="102"/>
         <source>Open crimes: the layer “%1” of %2 holds lines, not crime points. If these are streets, open them with File &gt; Open Streets.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene líneas, no puntos de delitos. Si son calles, ábralas con Archivo &gt; Abrir calles.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="107"/>
+        <location filename="../app/studio/DataImporter.cpp" line="109"/>
         <source>Open streets: the layer “%1” of %2 holds polygons, not street lines. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir calles: la capa «%1» de %2 contiene polígonos, no líneas de calles. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="109"/>
+        <location filename="../app/studio/DataImporter.cpp" line="111"/>
         <source>Open crimes: the layer “%1” of %2 holds polygons, not crime points. If it is a zone outline, import it with Zone &gt; Import Zones.</source>
         <translation>Abrir delitos: la capa «%1» de %2 contiene polígonos, no puntos de delitos. Si es el contorno de una zona, impórtelo con Zona &gt; Importar zonas.</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="114"/>
+        <location filename="../app/studio/DataImporter.cpp" line="116"/>
         <source>%1: the layer “%2” of %3 has no geometry</source>
         <translation>%1: la capa «%2» de %3 no tiene geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="128"/>
+        <location filename="../app/studio/DataImporter.cpp" line="130"/>
         <source>Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).</source>
         <translation>Abrir calles: la capa «%1» de %2 no contiene líneas de calles (LineString o MultiLineString).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="129"/>
+        <location filename="../app/studio/DataImporter.cpp" line="131"/>
         <source>Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).</source>
         <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="199"/>
+        <location filename="../app/studio/DataImporter.cpp" line="179"/>
+        <location filename="../app/studio/DataImporter.cpp" line="197"/>
+        <source>Road types: open the streets first</source>
+        <translation>Tipos de vía: abra primero las calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/DataImporter.cpp" line="248"/>
         <source>Dropped file</source>
         <translation>Archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="215"/>
+        <location filename="../app/studio/DataImporter.cpp" line="264"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="235"/>
+        <location filename="../app/studio/DataImporter.cpp" line="284"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="243"/>
+        <location filename="../app/studio/DataImporter.cpp" line="292"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="266"/>
+        <location filename="../app/studio/DataImporter.cpp" line="315"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="267"/>
+        <location filename="../app/studio/DataImporter.cpp" line="316"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="274"/>
+        <location filename="../app/studio/DataImporter.cpp" line="323"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="275"/>
+        <location filename="../app/studio/DataImporter.cpp" line="324"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="286"/>
+        <location filename="../app/studio/DataImporter.cpp" line="335"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="287"/>
+        <location filename="../app/studio/DataImporter.cpp" line="336"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -1462,6 +1484,11 @@
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
+        <source>Tar&amp;get coverage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
+    </message>
+    <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
@@ -1525,11 +1552,6 @@
         <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
-        <source>Tar&amp;get coverage:</source>
-        <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message numerus="yes">
         <location filename="../app/studio/EvaluationDock.cpp" line="298"/>
@@ -1715,42 +1737,42 @@
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="243"/>
+        <location filename="../app/studio/MainWindow.cpp" line="249"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="246"/>
+        <location filename="../app/studio/MainWindow.cpp" line="252"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="393"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
+        <location filename="../app/studio/MainWindow.cpp" line="374"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="368"/>
+        <location filename="../app/studio/MainWindow.cpp" line="374"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="494"/>
+        <location filename="../app/studio/MainWindow.cpp" line="500"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="516"/>
+        <location filename="../app/studio/MainWindow.cpp" line="522"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
@@ -1769,49 +1791,49 @@ Recover them from the autosave of %2?</source>
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="379"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="400"/>
+        <location filename="../app/studio/MainWindow.cpp" line="406"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="403"/>
+        <location filename="../app/studio/MainWindow.cpp" line="409"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="417"/>
+        <location filename="../app/studio/MainWindow.cpp" line="423"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="421"/>
+        <location filename="../app/studio/MainWindow.cpp" line="427"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="444"/>
+        <location filename="../app/studio/MainWindow.cpp" line="450"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="379"/>
-        <location filename="../app/studio/MainWindow.cpp" line="471"/>
-        <location filename="../app/studio/MainWindow.cpp" line="515"/>
+        <location filename="../app/studio/MainWindow.cpp" line="385"/>
+        <location filename="../app/studio/MainWindow.cpp" line="477"/>
+        <location filename="../app/studio/MainWindow.cpp" line="521"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="462"/>
+        <location filename="../app/studio/MainWindow.cpp" line="468"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="463"/>
+        <location filename="../app/studio/MainWindow.cpp" line="469"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
@@ -1834,7 +1856,12 @@ Recover them from the autosave of %2?</source>
         <translation>aux</translation>
     </message>
     <message>
-        <location filename="../app/studio/ObservationBoxWidget.cpp" line="77"/>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="60"/>
+        <source>Top: crimes left, round(σ / visits) · bottom: visits so far</source>
+        <translation>Arriba: delitos restantes, round(σ / visitas) · abajo: visitas hasta ahora</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="140"/>
         <source>Select a patrol to see its observation window</source>
         <translation>Seleccione una patrulla para ver su ventana de observación</translation>
     </message>
@@ -3247,29 +3274,67 @@ Recover them from the autosave of %2?</source>
     </message>
 </context>
 <context>
+    <name>patrol::studio::RoadTypesDialog</name>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="15"/>
+        <source>Road Types</source>
+        <translation>Tipos de vía</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="17"/>
+        <source>OpenStreetMap maps footways, steps and tram platforms as lines like any street. Uncheck the kinds your patrols cannot use; the grid is built again without them.</source>
+        <translation>OpenStreetMap dibuja las aceras, las escaleras y los andenes de tranvía como líneas, igual que cualquier calle. Desmarque los tipos que sus patrullas no pueden usar; la malla se vuelve a construir sin ellos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="38"/>
+        <source>Footways (footway, path, pedestrian)</source>
+        <translation>Aceras y sendas (footway, path, pedestrian)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="39"/>
+        <source>Platforms (platform)</source>
+        <translation>Andenes (platform)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="40"/>
+        <source>Steps (steps)</source>
+        <translation>Escaleras (steps)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="41"/>
+        <source>Cycleways (cycleway)</source>
+        <translation>Carriles bici (cycleway)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RoadTypesDialog.cpp" line="42"/>
+        <source>Service roads (service)</source>
+        <translation>Vías de servicio (service)</translation>
+    </message>
+</context>
+<context>
     <name>patrol::studio::RunController</name>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="49"/>
+        <location filename="../app/studio/RunController.cpp" line="50"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="81"/>
+        <location filename="../app/studio/RunController.cpp" line="83"/>
         <source>%1: a run is training; cancel it or wait for it to finish</source>
         <translation>%1: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="94"/>
+        <location filename="../app/studio/RunController.cpp" line="96"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="99"/>
+        <location filename="../app/studio/RunController.cpp" line="101"/>
         <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
         <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="123"/>
+        <location filename="../app/studio/RunController.cpp" line="126"/>
         <source>Reopen</source>
         <translation>Reabrir</translation>
     </message>
@@ -3323,76 +3388,81 @@ Recover them from the autosave of %2?</source>
     </message>
     <message>
         <location filename="../app/studio/RunListModel.cpp" line="61"/>
+        <source>Zone</source>
+        <translation>Zona</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunListModel.cpp" line="63"/>
         <source>Algorithm</source>
         <translation>Algoritmo</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="63"/>
+        <location filename="../app/studio/RunListModel.cpp" line="65"/>
         <source>Preset</source>
         <translation>Preajuste</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="65"/>
+        <location filename="../app/studio/RunListModel.cpp" line="67"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="67"/>
+        <location filename="../app/studio/RunListModel.cpp" line="69"/>
         <source>L</source>
         <translation>L</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="69"/>
+        <location filename="../app/studio/RunListModel.cpp" line="71"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="71"/>
+        <location filename="../app/studio/RunListModel.cpp" line="73"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="73"/>
+        <location filename="../app/studio/RunListModel.cpp" line="75"/>
         <source>Status</source>
         <translation>Estado</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="75"/>
+        <location filename="../app/studio/RunListModel.cpp" line="77"/>
         <source>Env steps</source>
         <translation>Pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="77"/>
+        <location filename="../app/studio/RunListModel.cpp" line="79"/>
         <source>Best W3</source>
         <translation>Mejor W3</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="79"/>
+        <location filename="../app/studio/RunListModel.cpp" line="81"/>
         <source>Duration</source>
         <translation>Duración</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="98"/>
+        <location filename="../app/studio/RunListModel.cpp" line="100"/>
         <source>starting</source>
         <translation>iniciando</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="100"/>
+        <location filename="../app/studio/RunListModel.cpp" line="102"/>
         <source>unreadable</source>
         <translation>ilegible</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="110"/>
+        <location filename="../app/studio/RunListModel.cpp" line="112"/>
         <source>greedy W3 %1</source>
         <translation>W3 voraz %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="137"/>
+        <location filename="../app/studio/RunListModel.cpp" line="144"/>
         <source>%1 of %2</source>
         <translation>%1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunListModel.cpp" line="140"/>
+        <location filename="../app/studio/RunListModel.cpp" line="147"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
@@ -3676,6 +3746,16 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
+    <message>
+        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <source>Road types left out</source>
+        <translation>Tipos de vía excluidos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <source>%1 (%2 streets)</source>
+        <translation>%1 (%2 calles)</translation>
+    </message>
 </context>
 <context>
     <name>patrol::studio::StudioActions</name>
@@ -3818,271 +3898,281 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
         <location filename="../app/studio/StudioActions.cpp" line="112"/>
+        <source>Road &amp;Types…</source>
+        <translation>&amp;Tipos de vía…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="113"/>
+        <source>Which kinds of OpenStreetMap way count as streets (footways, steps, platforms, cycleways, service roads)</source>
+        <translation>Qué tipos de vía de OpenStreetMap cuentan como calles (aceras, escaleras, andenes, carriles bici, vías de servicio)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/StudioActions.cpp" line="115"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="128"/>
+        <location filename="../app/studio/StudioActions.cpp" line="131"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="129"/>
+        <location filename="../app/studio/StudioActions.cpp" line="132"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="133"/>
+        <location filename="../app/studio/StudioActions.cpp" line="136"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="135"/>
+        <location filename="../app/studio/StudioActions.cpp" line="138"/>
         <source>Ctrl+Shift+Z</source>
         <translation>Ctrl+Shift+Z</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="139"/>
+        <location filename="../app/studio/StudioActions.cpp" line="142"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Preferencias…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="147"/>
+        <location filename="../app/studio/StudioActions.cpp" line="150"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="148"/>
+        <location filename="../app/studio/StudioActions.cpp" line="151"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="150"/>
+        <location filename="../app/studio/StudioActions.cpp" line="153"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="152"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Zoom to &amp;Extent</source>
         <translation>Ver &amp;todo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="152"/>
+        <location filename="../app/studio/StudioActions.cpp" line="155"/>
         <source>Ctrl+Shift+F</source>
         <translation>Ctrl+Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="158"/>
         <source>Zoom to &amp;Zone</source>
         <translation>Ver la &amp;zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="155"/>
+        <location filename="../app/studio/StudioActions.cpp" line="158"/>
         <source>Ctrl+Shift+J</source>
         <translation>Ctrl+Shift+J</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="157"/>
+        <location filename="../app/studio/StudioActions.cpp" line="160"/>
         <source>Zoom to &amp;Grid</source>
         <translation>Ver la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="157"/>
+        <location filename="../app/studio/StudioActions.cpp" line="160"/>
         <source>Ctrl+Shift+G</source>
         <translation>Ctrl+Shift+G</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="161"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>&amp;Pan</source>
         <translation>&amp;Desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="161"/>
+        <location filename="../app/studio/StudioActions.cpp" line="164"/>
         <source>P</source>
         <translation>P</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="167"/>
+        <location filename="../app/studio/StudioActions.cpp" line="170"/>
         <source>&amp;Panels</source>
         <translation>&amp;Paneles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="176"/>
+        <location filename="../app/studio/StudioActions.cpp" line="179"/>
         <source>&amp;Zone</source>
         <translation>&amp;Zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="177"/>
+        <location filename="../app/studio/StudioActions.cpp" line="180"/>
         <source>&amp;Draw Zone</source>
         <translation>&amp;Dibujar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="177"/>
+        <location filename="../app/studio/StudioActions.cpp" line="180"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="178"/>
+        <location filename="../app/studio/StudioActions.cpp" line="181"/>
         <source>Click the vertices; double-click or Enter to finish, Esc to cancel, Backspace to remove the last vertex</source>
         <translation>Haga clic en los vértices; doble clic o Intro para terminar, Esc para cancelar, Retroceso para quitar el último vértice</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="181"/>
+        <location filename="../app/studio/StudioActions.cpp" line="184"/>
         <source>&amp;Edit Vertices</source>
         <translation>&amp;Editar vértices</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="181"/>
+        <location filename="../app/studio/StudioActions.cpp" line="184"/>
         <source>Ctrl+Shift+E</source>
         <translation>Ctrl+Shift+E</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="182"/>
+        <location filename="../app/studio/StudioActions.cpp" line="185"/>
         <source>Drag a vertex of the selected zone to move it; double-click an edge to insert one</source>
         <translation>Arrastre un vértice de la zona seleccionada para moverlo; doble clic en un lado para insertar uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="185"/>
+        <location filename="../app/studio/StudioActions.cpp" line="188"/>
         <source>&amp;Select Zone</source>
         <translation>&amp;Seleccionar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="185"/>
+        <location filename="../app/studio/StudioActions.cpp" line="188"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="186"/>
+        <location filename="../app/studio/StudioActions.cpp" line="189"/>
         <source>Click a zone to select it (the zone the grid is built for); Delete removes it; drag to pan</source>
         <translation>Haga clic en una zona para seleccionarla (la zona para la que se construye la cuadrícula); Supr la elimina; arrastre para desplazar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="192"/>
+        <location filename="../app/studio/StudioActions.cpp" line="195"/>
         <source>&amp;Rename Zone…</source>
         <translation>&amp;Renombrar zona…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="192"/>
+        <location filename="../app/studio/StudioActions.cpp" line="195"/>
         <source>F2</source>
         <translation>F2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="198"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>Rename Zone</source>
         <translation>Renombrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="198"/>
+        <location filename="../app/studio/StudioActions.cpp" line="201"/>
         <source>Name:</source>
         <translation>Nombre:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>De&amp;lete Zone</source>
         <translation>&amp;Borrar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="203"/>
+        <location filename="../app/studio/StudioActions.cpp" line="206"/>
         <source>Ctrl+Del</source>
         <translation>Ctrl+Del</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="205"/>
+        <location filename="../app/studio/StudioActions.cpp" line="208"/>
         <source>&amp;Import Zones…</source>
         <translation>&amp;Importar zonas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="205"/>
+        <location filename="../app/studio/StudioActions.cpp" line="208"/>
         <source>Ctrl+Shift+I</source>
         <translation>Ctrl+Shift+I</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="206"/>
+        <location filename="../app/studio/StudioActions.cpp" line="209"/>
         <source>Add zones from a polygon layer (police beats, districts), named by an attribute</source>
         <translation>Añadir zonas desde una capa de polígonos (sectores policiales, distritos), con el nombre de un atributo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="216"/>
+        <location filename="../app/studio/StudioActions.cpp" line="219"/>
         <source>&amp;Grid</source>
         <translation>&amp;Cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
         <source>&amp;Build Grid</source>
         <translation>&amp;Construir cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="217"/>
+        <location filename="../app/studio/StudioActions.cpp" line="220"/>
         <source>Ctrl+B</source>
         <translation>Ctrl+B</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="219"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>&amp;Cancel Build</source>
         <translation>Ca&amp;ncelar construcción</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="219"/>
+        <location filename="../app/studio/StudioActions.cpp" line="222"/>
         <source>Ctrl+.</source>
         <translation>Ctrl+.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>E&amp;xport Grid…</source>
         <translation>E&amp;xportar cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="222"/>
+        <location filename="../app/studio/StudioActions.cpp" line="225"/>
         <source>Ctrl+Shift+X</source>
         <translation>Ctrl+Shift+X</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="224"/>
+        <location filename="../app/studio/StudioActions.cpp" line="227"/>
         <source>Export Grid</source>
         <translation>Exportar cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="225"/>
+        <location filename="../app/studio/StudioActions.cpp" line="228"/>
         <source>GeoPackage (*.gpkg);;Cell table (*.jsonl);;Statistics CSV (*.csv);;Statistics JSON (*.json)</source>
         <translation>GeoPackage (*.gpkg);;Tabla de celdas (*.jsonl);;Estadísticas CSV (*.csv);;Estadísticas JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="237"/>
+        <location filename="../app/studio/StudioActions.cpp" line="240"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="238"/>
+        <location filename="../app/studio/StudioActions.cpp" line="241"/>
         <source>&amp;About PatrolStudio</source>
         <translation>&amp;Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="240"/>
+        <location filename="../app/studio/StudioActions.cpp" line="243"/>
         <source>About PatrolStudio</source>
         <translation>Acerca de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="241"/>
+        <location filename="../app/studio/StudioActions.cpp" line="244"/>
         <source>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Plans police patrol routes with cooperative multi-agent reinforcement learning (after Palma-Borda et al., “Cooperative Patrol Routing”).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PatrolStudio %1&lt;/b&gt;&lt;p&gt;Planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo (según Palma-Borda et al., «Cooperative Patrol Routing»).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="245"/>
+        <location filename="../app/studio/StudioActions.cpp" line="248"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Guía del usuario</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="257"/>
+        <location filename="../app/studio/StudioActions.cpp" line="260"/>
         <source>&amp;Teaching Mode</source>
         <translation>&amp;Modo de enseñanza</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="266"/>
+        <location filename="../app/studio/StudioActions.cpp" line="269"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioActions.cpp" line="283"/>
+        <location filename="../app/studio/StudioActions.cpp" line="286"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -4269,6 +4359,11 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
+        <location filename="../app/studio/StudyDock.cpp" line="86"/>
+        <source>Tar&amp;get coverage:</source>
+        <translation>Co&amp;bertura objetivo:</translation>
+    </message>
+    <message>
         <location filename="../app/studio/StudyDock.cpp" line="95"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
@@ -4312,11 +4407,6 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/StudyDock.cpp" line="121"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/StudyDock.cpp" line="86"/>
-        <source>Tar&amp;get coverage:</source>
-        <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message>
         <location filename="../app/studio/StudyDock.cpp" line="210"/>

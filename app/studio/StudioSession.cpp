@@ -36,9 +36,9 @@ void writeStatisticsCsv(const GridBuildResult &result, const QString &path)
     for (auto it = stats.begin(); it != stats.end(); ++it) {
         const QJsonValue v = it.value();
         const double d = v.toDouble();
-        QStringList parts; // arrays (the box rows and cols) as "min max"
+        QStringList parts; // arrays (the box rows and cols, the road types left out) space-separated
         for (const QJsonValue &x : v.toArray())
-            parts << QString::number(x.toInteger());
+            parts << (x.isString() ? x.toString() : QString::number(x.toInteger()));
         const QByteArray value = v.isArray() ? parts.join(QLatin1Char(' ')).toUtf8()
                                  : !v.isDouble() ? v.toVariant().toString().toUtf8()
                                  : (d == std::floor(d) && std::abs(d) < 1e15) ? QByteArray::number(static_cast<qint64>(d))
@@ -527,7 +527,7 @@ void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result, std::
     m_zoneEditor->setToLonLat(m_toLonLat.get());
     // One graph per grid (built by the task's worker) for every dock that runs episodes on it.
     m_graph = std::move(graph);
-    m_training->setCells(cells());
+    m_training->setCells(cells(), m_result->zone.name);
     // A zone read from a file gets its outline (in the working CRS) from the build; that is no edit.
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);
