@@ -93,7 +93,7 @@ private Q_SLOTS:
     void dockRowMatchesPlanner_data();
     void dockRowMatchesPlanner();
     void rowKeepsTheTarget();
-    void randomStartSaysWhy();
+    void randomStartGivesARowOrSaysWhy();
     void cancelStopsThePlanner();
     void replayShowsDrawnEpisodes();
     void auditTradeOffPoints_data();
@@ -215,7 +215,7 @@ void TestStudioRandomised::rowKeepsTheTarget()
     }
 }
 
-void TestStudioRandomised::randomStartSaysWhy()
+void TestStudioRandomised::randomStartGivesARowOrSaysWhy()
 {
     EvaluationDock dock;
     dock.setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
@@ -493,22 +493,27 @@ void TestStudioRandomised::reportHasTradeOff()
 void TestStudioRandomised::studyHasRandomisedCurve_data()
 {
     QTest::addColumn<int>("start");
-    QTest::newRow("best start") << int(StartMode::Best);
-    QTest::newRow("random start") << int(StartMode::Random);
+    QTest::addColumn<int>("maxAgents");
+    QTest::addColumn<int>("episodes");
+    // From random starts every episode has a pool of its own: fewer points and episodes.
+    QTest::newRow("best start") << int(StartMode::Best) << 6 << 5;
+    QTest::newRow("random start") << int(StartMode::Random) << 5 << 2;
 }
 
 void TestStudioRandomised::studyHasRandomisedCurve()
 {
     QFETCH(int, start);
-    // N = 4..6, 5 episodes: the Patrol Count dock's curve of the randomised planner is, at each N,
+    QFETCH(int, maxAgents);
+    QFETCH(int, episodes);
+    // N = 4..maxAgents: the Patrol Count dock's curve of the randomised planner is, at each N,
     // the W of RandomisedPlanner::plan on the same request.
     StudyDock dock;
     dock.setCells(std::make_shared<const CellTable>(m_result->cells), m_graph);
     dock.setRandomisedConfig(testRandomisedConfig());
     dock.minBox()->setValue(4);
-    dock.maxBox()->setValue(6);
+    dock.maxBox()->setValue(maxAgents);
     dock.startBox()->setCurrentIndex(dock.startBox()->findData(start));
-    dock.episodesBox()->setValue(5);
+    dock.episodesBox()->setValue(episodes);
     QVERIFY(!dock.targetSpin()->isEnabled());
     dock.randomisedCheckBox()->setChecked(true);
     QVERIFY(dock.targetSpin()->isEnabled());
@@ -524,10 +529,10 @@ void TestStudioRandomised::studyHasRandomisedCurve()
     RandomisedPlanRequest request = testRequest(0.9);
     request.scenario.start = static_cast<StartMode>(start);
     request.scenario.lineOfSight = ScenarioConfig().lineOfSight; // the study's scenario keeps the default L
-    request.episodes = 5;
+    request.episodes = episodes;
     QString why;
     std::vector<RandomisedPlanReport> direct;
-    for (int n = 4; n <= 6; ++n) {
+    for (int n = 4; n <= maxAgents; ++n) {
         request.scenario.agents = n;
         try {
             direct.push_back(RandomisedPlanner::plan(*m_graph, request));
@@ -541,11 +546,12 @@ void TestStudioRandomised::studyHasRandomisedCurve()
         QVERIFY2(dock.kneeLabel()->text().contains(why), qPrintable(dock.kneeLabel()->text()));
         return;
     }
-    QCOMPARE(curve.points.size(), size_t{3});
-    for (size_t i = 0; i < 3; ++i) {
+    const size_t points = static_cast<size_t>(maxAgents - 3);
+    QCOMPARE(curve.points.size(), points);
+    for (size_t i = 0; i < points; ++i) {
         const StudyPoint &p = curve.points[i];
         QCOMPARE(p.agents, static_cast<int>(i) + 4);
-        QCOMPARE(p.episodes, 5);
+        QCOMPARE(p.episodes, episodes);
         for (size_t k = 0; k < CoverageMetrics::kPsi.size(); ++k) {
             const PsiCoverage *c = direct[i].evaluation.coverage.find(CoverageMetrics::kPsi[k]);
             QVERIFY(c);
@@ -553,7 +559,7 @@ void TestStudioRandomised::studyHasRandomisedCurve()
             // The plotted curve: the rounded W at x = N.
             QCPGraph *graph = dock.curveGraph(1, static_cast<int>(k));
             QVERIFY(graph);
-            QCOMPARE(graph->dataCount(), 3);
+            QCOMPARE(graph->dataCount(), static_cast<int>(points));
             QCOMPARE(graph->data()->at(static_cast<int>(i))->key, double(p.agents));
             QCOMPARE(graph->data()->at(static_cast<int>(i))->value, *c->w);
         }
