@@ -147,6 +147,7 @@ void MainWindow::createDocks()
     m_replayDock->setShowDialogs(m_options.showDialogs);
     m_replayDock->setMapView(m_map);
     connect(m_evaluation, &EvaluationDock::plansReady, m_replayDock, &ReplayDock::setPlans);
+    connect(m_evaluation, &EvaluationDock::randomisedReady, m_replayDock, &ReplayDock::setRandomised);
     m_runs = new RunsDock(m_session->training(), this);
     m_runs->setShowDialogs(m_options.showDialogs);
     for (QDockWidget *dock : std::initializer_list<QDockWidget *>{m_training, m_evaluation, m_audit, m_study, m_replayDock, m_runs})
@@ -441,6 +442,7 @@ bool MainWindow::writeReport(const QString &path, const ReportOptions &options)
                                                     m_evaluation->model()->table(), m_session->training()->currentRunDir(), withPath);
         request.bounds = m_evaluation->boundModel()->rows();
         request.audits = m_audit->audits();
+        request.tradeOff = m_audit->reportTradeOff();
     } catch (const PatrolError &e) {
         reportError(e.message());
         return false;
