@@ -105,6 +105,7 @@ private Q_SLOTS:
     void dockCancel();
     void dockBadRunFails();
     void dockTrainedRun();
+    void dockProjectRuns();
     void dockBestCheckpoint();
     void dockExport_data();
     void dockExport();
@@ -346,6 +347,43 @@ void TestStudioEvaluation::dockBadRunFails()
     QVERIFY(failed.wait(30000));
     QVERIFY2(failed.first().first().toString().contains(dir.path()), qPrintable(failed.first().first().toString()));
     QCOMPARE(dock.model()->rowCount(), 0);
+}
+
+void TestStudioEvaluation::dockProjectRuns()
+{
+    // The project's runs are listed; choosing one fills the run folder and takes the run's own
+    // start mode, N and L (the tiny run: random start, N = 3, L = 1, as its config.json says).
+    QTemporaryDir dir;
+    const CellTable cells = testing::hotspotGrid();
+    const QString cellsPath = dir.filePath(QStringLiteral("cells.jsonl"));
+    cells.writeJsonl(cellsPath);
+    const QString runDir = dir.filePath(QStringLiteral("run"));
+    Trainer(testing::tinySettings(cellsPath, runDir, 1)).run(nullptr);
+    const QString missing = dir.filePath(QStringLiteral("gone"));
+
+    EvaluationDock dock;
+    dock.setCells(std::make_shared<const CellTable>(cells));
+    dock.agentsSpin()->setValue(5);
+    dock.losSpin()->setValue(3);
+    dock.startCombo()->setCurrentIndex(dock.startCombo()->findData(QStringLiteral("best")));
+    dock.setRuns({runDir, missing});
+    QComboBox *runs = dock.projectRunsCombo();
+    QCOMPARE(runs->count(), 3);
+    QCOMPARE(runs->itemText(1), QStringLiteral("run · VDPPO N 3 L 1"));
+    QCOMPARE(runs->itemText(2), QStringLiteral("gone")); // unreadable: listed by its name
+    QCOMPARE(runs->currentIndex(), 0);
+    Q_EMIT runs->activated(1);
+    QCOMPARE(dock.runEdit()->text(), runDir);
+    QCOMPARE(dock.agentsSpin()->value(), 3);
+    QCOMPARE(dock.losSpin()->value(), 1);
+    QCOMPARE(dock.startCombo()->currentData().toString(), QStringLiteral("random"));
+    QCOMPARE(dock.settings().runDir, runDir);
+    // Back to none: the greedy only. The list set again keeps the choice.
+    runs->setCurrentIndex(1);
+    dock.setRuns({runDir});
+    QCOMPARE(runs->currentIndex(), 1);
+    Q_EMIT runs->activated(0);
+    QVERIFY(dock.runEdit()->text().isEmpty());
 }
 
 void TestStudioEvaluation::dockTrainedRun()

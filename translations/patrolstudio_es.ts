@@ -442,366 +442,366 @@
 <context>
     <name>patrol::studio::AuditDock</name>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="93"/>
+        <location filename="../app/studio/AuditDock.cpp" line="94"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="102"/>
+        <location filename="../app/studio/AuditDock.cpp" line="103"/>
         <source>best (highest σ)</source>
         <translation>mejor (σ más alta)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="103"/>
+        <location filename="../app/studio/AuditDock.cpp" line="104"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="104"/>
+        <location filename="../app/studio/AuditDock.cpp" line="105"/>
         <source>Where the patrols start: the N highest-σ cells, or random cells</source>
         <translation>Dónde empiezan las patrullas: las N celdas de σ más alta, o celdas aleatorias</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="105"/>
+        <location filename="../app/studio/AuditDock.cpp" line="106"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="110"/>
+        <location filename="../app/studio/AuditDock.cpp" line="111"/>
         <source>Number of patrols N of the greedy (a trained run keeps its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento conserva el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="111"/>
+        <location filename="../app/studio/AuditDock.cpp" line="112"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="116"/>
+        <location filename="../app/studio/AuditDock.cpp" line="117"/>
         <source>Shifts recorded per policy (the greedy from the best start is fixed and plays once)</source>
         <translation>Turnos registrados por política (la voraz desde el mejor inicio es fija y se juega una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="117"/>
+        <location filename="../app/studio/AuditDock.cpp" line="118"/>
         <source>S&amp;hifts:</source>
         <translation>&amp;Turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="122"/>
+        <location filename="../app/studio/AuditDock.cpp" line="123"/>
         <source>off</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="123"/>
+        <location filename="../app/studio/AuditDock.cpp" line="124"/>
         <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans</source>
         <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="124"/>
+        <location filename="../app/studio/AuditDock.cpp" line="125"/>
         <source>&amp;Feedback rounds:</source>
         <translation>&amp;Rondas de retroalimentación:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="127"/>
+        <location filename="../app/studio/AuditDock.cpp" line="128"/>
         <source>greedy</source>
         <translation>voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="128"/>
+        <location filename="../app/studio/AuditDock.cpp" line="129"/>
         <source>planner</source>
         <translation>planificador</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="129"/>
+        <location filename="../app/studio/AuditDock.cpp" line="130"/>
         <source>Who re-plans each round on the estimated map: the greedy, or the planner (the most estimated crime in the top 20 % cells)</source>
         <translation>Quién replanifica cada ronda sobre el mapa estimado: la voraz, o el planificador (el mayor delito estimado en el 20 % de celdas más altas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="131"/>
+        <location filename="../app/studio/AuditDock.cpp" line="132"/>
         <source>Re-&amp;planned by:</source>
         <translation>Re&amp;planificado por:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="136"/>
+        <location filename="../app/studio/AuditDock.cpp" line="137"/>
         <source>Recorded shifts of other policies (patrol evaluate --runs files), one column each</source>
         <translation>Turnos registrados de otras políticas (archivos de patrol evaluate --runs), una columna cada uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="137"/>
+        <location filename="../app/studio/AuditDock.cpp" line="138"/>
         <source>Runs files:</source>
         <translation>Archivos de turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="139"/>
+        <location filename="../app/studio/AuditDock.cpp" line="140"/>
         <source>Add…</source>
         <translation>Añadir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="140"/>
+        <location filename="../app/studio/AuditDock.cpp" line="141"/>
         <source>Remove</source>
         <translation>Quitar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="146"/>
-        <location filename="../app/studio/AuditDock.cpp" line="320"/>
+        <location filename="../app/studio/AuditDock.cpp" line="147"/>
+        <location filename="../app/studio/AuditDock.cpp" line="321"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="149"/>
+        <location filename="../app/studio/AuditDock.cpp" line="150"/>
         <source>Choose…</source>
         <translation>Elegir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="150"/>
+        <location filename="../app/studio/AuditDock.cpp" line="151"/>
         <source>A polygon layer of neighbourhoods or beats with a numeric attribute such as the population</source>
         <translation>Una capa de polígonos de barrios o sectores con un atributo numérico como la población</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="151"/>
+        <location filename="../app/studio/AuditDock.cpp" line="152"/>
         <source>Clear</source>
         <translation>Borrar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="155"/>
+        <location filename="../app/studio/AuditDock.cpp" line="156"/>
         <source>Areas:</source>
         <translation>Áreas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="158"/>
-        <location filename="../app/studio/AuditDock.cpp" line="452"/>
+        <location filename="../app/studio/AuditDock.cpp" line="159"/>
+        <location filename="../app/studio/AuditDock.cpp" line="454"/>
         <source>Randomised planner</source>
         <translation>Planificador aleatorizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="160"/>
+        <location filename="../app/studio/AuditDock.cpp" line="161"/>
         <source>Also audit the shifts drawn from a mix of near-optimal plans, and plot what each coverage target costs in predictability (Trade-off tab)</source>
         <translation>Auditar también los turnos sorteados de una mezcla de planes casi óptimos, y trazar lo que cada objetivo de cobertura cuesta en previsibilidad (pestaña Compromiso)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="168"/>
+        <location filename="../app/studio/AuditDock.cpp" line="169"/>
         <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="170"/>
+        <location filename="../app/studio/AuditDock.cpp" line="171"/>
         <source>Tar&amp;get:</source>
         <translation>Ob&amp;jetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="181"/>
+        <location filename="../app/studio/AuditDock.cpp" line="182"/>
         <source>A&amp;udit</source>
         <translation>A&amp;uditar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="183"/>
+        <location filename="../app/studio/AuditDock.cpp" line="184"/>
         <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
         <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="184"/>
+        <location filename="../app/studio/AuditDock.cpp" line="185"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="200"/>
+        <location filename="../app/studio/AuditDock.cpp" line="201"/>
         <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
         <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="201"/>
+        <location filename="../app/studio/AuditDock.cpp" line="202"/>
         <source>On the &amp;map:</source>
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="218"/>
+        <location filename="../app/studio/AuditDock.cpp" line="219"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="218"/>
+        <location filename="../app/studio/AuditDock.cpp" line="219"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="222"/>
+        <location filename="../app/studio/AuditDock.cpp" line="223"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="222"/>
+        <location filename="../app/studio/AuditDock.cpp" line="223"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="224"/>
+        <location filename="../app/studio/AuditDock.cpp" line="225"/>
         <source>Numbers</source>
         <translation>Cifras</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="225"/>
+        <location filename="../app/studio/AuditDock.cpp" line="226"/>
         <source>Lorenz curves</source>
         <translation>Curvas de Lorenz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="226"/>
+        <location filename="../app/studio/AuditDock.cpp" line="227"/>
         <source>Feedback loop</source>
         <translation>Bucle de retroalimentación</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="234"/>
+        <location filename="../app/studio/AuditDock.cpp" line="235"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="236"/>
+        <location filename="../app/studio/AuditDock.cpp" line="237"/>
         <source>The hot spots whose coverage W is plotted: the ψ % highest-σ cells</source>
         <translation>Los puntos calientes cuya cobertura W se traza: el ψ % de celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="237"/>
+        <location filename="../app/studio/AuditDock.cpp" line="238"/>
         <source>Co&amp;verage of:</source>
         <translation>Co&amp;bertura de:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="242"/>
+        <location filename="../app/studio/AuditDock.cpp" line="243"/>
         <source>Positional predictability (1 = fully predictable)</source>
         <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="250"/>
+        <location filename="../app/studio/AuditDock.cpp" line="251"/>
         <source>Trade-off</source>
         <translation>Compromiso</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="251"/>
+        <location filename="../app/studio/AuditDock.cpp" line="252"/>
         <source>Coverage against predictability: each policy, the deterministic plan and the randomised planner at coverage targets 80 % to 100 %</source>
         <translation>Cobertura frente a previsibilidad: cada política, el plan determinista y el planificador aleatorizado con objetivos de cobertura del 80 % al 100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="254"/>
+        <location filename="../app/studio/AuditDock.cpp" line="255"/>
         <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
         <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="255"/>
+        <location filename="../app/studio/AuditDock.cpp" line="256"/>
         <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
         <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="278"/>
+        <location filename="../app/studio/AuditDock.cpp" line="279"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="284"/>
+        <location filename="../app/studio/AuditDock.cpp" line="285"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="320"/>
+        <location filename="../app/studio/AuditDock.cpp" line="321"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="329"/>
+        <location filename="../app/studio/AuditDock.cpp" line="330"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="330"/>
+        <location filename="../app/studio/AuditDock.cpp" line="331"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="341"/>
+        <location filename="../app/studio/AuditDock.cpp" line="343"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="434"/>
+        <location filename="../app/studio/AuditDock.cpp" line="436"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="434"/>
+        <location filename="../app/studio/AuditDock.cpp" line="436"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="448"/>
+        <location filename="../app/studio/AuditDock.cpp" line="450"/>
         <source>Randomised planner (%1 %)</source>
         <translation>Planificador aleatorizado (%1 %)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="452"/>
-        <location filename="../app/studio/AuditDock.cpp" line="670"/>
-        <location filename="../app/studio/AuditDock.cpp" line="672"/>
+        <location filename="../app/studio/AuditDock.cpp" line="454"/>
+        <location filename="../app/studio/AuditDock.cpp" line="674"/>
+        <location filename="../app/studio/AuditDock.cpp" line="676"/>
         <source>Deterministic plan</source>
         <translation>Plan determinista</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="457"/>
+        <location filename="../app/studio/AuditDock.cpp" line="459"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="483"/>
+        <location filename="../app/studio/AuditDock.cpp" line="485"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="506"/>
+        <location filename="../app/studio/AuditDock.cpp" line="508"/>
         <source>Policies audited: %1</source>
         <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="508"/>
+        <location filename="../app/studio/AuditDock.cpp" line="510"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="515"/>
+        <location filename="../app/studio/AuditDock.cpp" line="517"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="529"/>
+        <location filename="../app/studio/AuditDock.cpp" line="531"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="529"/>
+        <location filename="../app/studio/AuditDock.cpp" line="531"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="571"/>
+        <location filename="../app/studio/AuditDock.cpp" line="575"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="581"/>
+        <location filename="../app/studio/AuditDock.cpp" line="585"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="605"/>
+        <location filename="../app/studio/AuditDock.cpp" line="609"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="621"/>
+        <location filename="../app/studio/AuditDock.cpp" line="625"/>
         <source>Coverage W%1</source>
         <translation>Cobertura W%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="675"/>
+        <location filename="../app/studio/AuditDock.cpp" line="679"/>
         <source>Randomised planner, targets 80–100 %</source>
         <translation>Planificador aleatorizado, objetivos 80–100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="689"/>
+        <location filename="../app/studio/AuditDock.cpp" line="693"/>
         <source>target %1 %</source>
         <translation>objetivo %1 %</translation>
     </message>
@@ -1369,192 +1369,208 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="52"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="54"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="65"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="66"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="69"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="71"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="70"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="71"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="75"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="78"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="79"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="81"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="84"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="85"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="89"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
+        <source>The project&apos;s training runs: choosing one evaluates it with its own start mode, N and L</source>
+        <translation>Los entrenamientos del proyecto: al elegir uno se evalúa con su propio modo de inicio, N y L</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="490"/>
+        <source>None (greedy only)</source>
+        <translation>Ninguno (solo voraz)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="94"/>
+        <source>&amp;Project run:</source>
+        <translation>Entrenamiento del &amp;proyecto:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="101"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="92"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="98"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="109"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="111"/>
         <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="114"/>
         <source>Planner and upper bound</source>
         <translation>Planificador y cota superior</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="105"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="116"/>
         <source>Also plan the best routes from the same starts and prove an upper bound on W: each policy is then shown as a share of the achievable</source>
         <translation>Planificar también las mejores rutas desde los mismos inicios y demostrar una cota superior de W: cada política se muestra entonces como fracción de lo alcanzable</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="110"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="121"/>
         <source>Randomised planner</source>
         <translation>Planificador aleatorizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="112"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="123"/>
         <source>Also draw each episode&apos;s routes from a mix of near-optimal plans, as unpredictable as the target coverage allows (a row &quot;Randomised planner&quot;)</source>
         <translation>Sortear también las rutas de cada episodio de una mezcla de planes casi óptimos, tan imprevisible como permita la cobertura objetivo (una fila «Planificador aleatorizado»)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="120"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="131"/>
         <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
         <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="122"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
         <source>Tar&amp;get coverage:</source>
         <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="135"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="146"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="137"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="148"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="138"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="149"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="163"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="192"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="203"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="194"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="205"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="195"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="206"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="196"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="207"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="219"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="231"/>
         <source>Evaluation canceled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="300"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="312"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="306"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="318"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="225"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="237"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="298"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="310"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -1562,48 +1578,53 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="476"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="495"/>
+        <source>%1 · %2 N %3 L %4</source>
+        <translation>%1 · %2 N %3 L %4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/EvaluationDock.cpp" line="526"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="485"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="538"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="494"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="547"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="505"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="558"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="509"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="562"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="513"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="566"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="517"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="523"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="570"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="577"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="543"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="597"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="544"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="598"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -1732,118 +1753,118 @@
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="223"/>
+        <location filename="../app/studio/MainWindow.cpp" line="224"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="250"/>
+        <location filename="../app/studio/MainWindow.cpp" line="251"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="253"/>
+        <location filename="../app/studio/MainWindow.cpp" line="254"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="395"/>
+        <location filename="../app/studio/MainWindow.cpp" line="396"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="394"/>
+        <location filename="../app/studio/MainWindow.cpp" line="395"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="376"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="375"/>
+        <location filename="../app/studio/MainWindow.cpp" line="376"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="503"/>
+        <location filename="../app/studio/MainWindow.cpp" line="504"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="525"/>
+        <location filename="../app/studio/MainWindow.cpp" line="526"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="203"/>
+        <location filename="../app/studio/MainWindow.cpp" line="204"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="204"/>
+        <location filename="../app/studio/MainWindow.cpp" line="205"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="394"/>
+        <location filename="../app/studio/MainWindow.cpp" line="395"/>
         <source>project.patrolproj</source>
         <translation>proyecto.patrolproj</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="409"/>
+        <location filename="../app/studio/MainWindow.cpp" line="410"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="412"/>
+        <location filename="../app/studio/MainWindow.cpp" line="413"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="426"/>
+        <location filename="../app/studio/MainWindow.cpp" line="427"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="430"/>
+        <location filename="../app/studio/MainWindow.cpp" line="431"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="453"/>
+        <location filename="../app/studio/MainWindow.cpp" line="454"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="386"/>
-        <location filename="../app/studio/MainWindow.cpp" line="480"/>
-        <location filename="../app/studio/MainWindow.cpp" line="524"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="481"/>
+        <location filename="../app/studio/MainWindow.cpp" line="525"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="471"/>
+        <location filename="../app/studio/MainWindow.cpp" line="472"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="472"/>
+        <location filename="../app/studio/MainWindow.cpp" line="473"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="194"/>
+        <location filename="../app/studio/MainWindow.cpp" line="195"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -1963,346 +1984,346 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="86"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="87"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="93"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="102"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="658"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="107"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="111"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="115"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="121"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="124"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="128"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="130"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="131"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="133"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="134"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="136"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="137"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="148"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="152"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="724"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="153"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="725"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="158"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="159"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="163"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="164"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="165"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="166"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="178"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="179"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="188"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="189"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="192"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="193"/>
         <source>Date of the shift, for the times in the exported routes (local time of this computer)</source>
         <translation>Fecha del turno, para las horas de las rutas exportadas (hora local de este ordenador)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="198"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="209"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="211"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="212"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="217"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="219"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="222"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="231"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="232"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="241"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="242"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="244"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="255"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="256"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="827"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="279"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="280"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="281"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="284"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="291"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="292"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="292"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="293"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="293"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="294"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="331"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="332"/>
         <source>frames export %1: canceled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="441"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="442"/>
         <source>Randomised planner (%1 %)</source>
         <translation>Planificador aleatorizado (%1 %)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="443"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="553"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="444"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="554"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="488"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="489"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="500"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="501"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="501"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="502"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="539"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="540"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="566"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="567"/>
         <source>Replay: no randomised plan yet: evaluate with the randomised planner first</source>
         <translation>Reproducción: aún no hay plan aleatorizado: evalúe primero con el planificador aleatorizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="567"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="568"/>
         <source>Replay: no plan yet: evaluate with the planner first</source>
         <translation>Reproducción: aún no hay plan; evalúe primero con el planificador</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="573"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="574"/>
         <source>Replay: the plan has %n episode(s)</source>
         <translation>
             <numerusform>Reproducción: el plan tiene %n episodio</numerusform>
@@ -2310,141 +2331,141 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="588"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="589"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="582"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="631"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="583"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="632"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="423"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="424"/>
         <source>Planner: ψ %1 %, %2, %3 start</source>
         <translation>Planificador: ψ %1 %, %2, inicio: %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="660"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="712"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="713"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="784"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="785"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="796"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="797"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="816"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="817"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="824"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="826"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="827"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="900"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="901"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="903"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="904"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="906"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="931"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="907"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="912"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="913"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="916"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="926"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="939"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="940"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="942"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="943"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1038"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="946"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1039"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="952"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="953"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="954"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="955"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="956"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="957"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="958"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="959"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="328"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="329"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1007"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1011"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1008"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1012"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="970"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="971"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2452,50 +2473,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="781"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="809"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="810"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1028"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1029"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1044"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1047"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1045"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1050"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1045"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1047"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1052"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1055"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1054"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1056"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1058"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1060"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1062"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1065"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1066"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1070"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1063"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1067"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>

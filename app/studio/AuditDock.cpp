@@ -1,5 +1,6 @@
 #include "AuditDock.h"
 
+#include "FileDialogFolder.h"
 #include "AuditTableRows.h"
 #include "ZoneImportDialog.h"
 
@@ -326,8 +327,9 @@ void AuditDock::chooseAreas()
 {
     if (!m_showDialogs)
         return; // tests call setAreas()
-    const QString path = QFileDialog::getOpenFileName(this, tr("Audit Areas"), QFileInfo(m_areasPath).absolutePath(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Audit Areas"), FileDialogFolder::start(QStringLiteral("areas")),
                                                       tr("Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)"));
+    FileDialogFolder::remember(QStringLiteral("areas"), path);
     if (path.isEmpty())
         return;
     ZoneCatalog catalog;
@@ -526,7 +528,9 @@ void AuditDock::browseRunsFile()
 {
     if (!m_showDialogs)
         return; // tests call addRunsFile()
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Add runs files"), QString(), tr("Runs files (*.json)"));
+    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Add runs files"), FileDialogFolder::start(QStringLiteral("runsFiles")), tr("Runs files (*.json)"));
+    if (!paths.isEmpty())
+        FileDialogFolder::remember(QStringLiteral("runsFiles"), paths.first());
     for (const QString &path : paths)
         addRunsFile(path);
 }

@@ -2,11 +2,13 @@
 
 #include "ComparisonTableModel.h"
 #include "Feedback.h"
+#include "FileDialogFolder.h"
 #include "FlowLayout.h"
 #include "PatrolError.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
+#include "learn/RunSummary.h"
 #include "plan/PatrolPlanner.h"
 
 #include <QCheckBox>
@@ -83,6 +85,15 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_los->setValue(3);
     m_los->setToolTip(tr("Line of sight L of the trained policy (the greedy always sees L = 6)"));
     form->addRow(tr("&Line of sight (L):"), m_los);
+    m_projectRuns = new QComboBox(body);
+    m_projectRuns->setObjectName(QStringLiteral("evaluationProjectRuns"));
+    m_projectRuns->setToolTip(tr("The project's training runs: choosing one evaluates it with its own start mode, N and L"));
+    m_projectRuns->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_projectRuns->setMinimumContentsLength(12);
+    m_projectRuns->addItem(tr("None (greedy only)"));
+    auto *projectRunLabel = new QLabel(tr("&Project run:"), body);
+    projectRunLabel->setBuddy(m_projectRuns);
+    form->addRow(projectRunLabel, m_projectRuns);
     auto *runRow = new QHBoxLayout;
     m_runDir = new QLineEdit(body);
     m_runDir->setObjectName(QStringLiteral("evaluationRunDir"));
@@ -208,6 +219,7 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     connect(m_cancel, &QPushButton::clicked, this, &EvaluationDock::cancel);
     connect(m_clear, &QPushButton::clicked, this, &EvaluationDock::clearResults);
     connect(m_browse, &QToolButton::clicked, this, &EvaluationDock::browseRunDir);
+    connect(m_projectRuns, &QComboBox::activated, this, &EvaluationDock::chooseProjectRun);
     connect(m_randomised, &QCheckBox::toggled, this, &EvaluationDock::updateEnabled);
     m_task = new StudioTask<EvaluationOutcome>(this);
     connect(m_task, &StudioTaskBase::progressChanged, this, [this](double p) {
@@ -471,9 +483,50 @@ ComparisonRow EvaluationDock::randomisedRow(const RandomisedPlanReport &report)
     return ComparisonRow::fromEvaluation(randomisedMethod(report.request.config.target), QStringLiteral("Mix"), report.evaluation);
 }
 
+void EvaluationDock::setRuns(const QStringList &runDirs)
+{
+    const QString current = m_projectRuns->currentData().toString();
+    m_projectRuns->clear();
+    m_projectRuns->addItem(tr("None (greedy only)"));
+    for (const QString &dir : runDirs) {
+        QString text = QFileInfo(dir).fileName();
+        try {
+            const RunSummary run = RunSummary::read(dir);
+            text = tr("%1 · %2 N %3 L %4").arg(text, run.algorithmName()).arg(run.scenario.agents).arg(run.scenario.lineOfSight);
+        } catch (const PatrolError &) {
+            // An unreadable folder is still listed; Evaluate says what is wrong with it.
+        }
+        m_projectRuns->addItem(text, dir);
+        m_projectRuns->setItemData(m_projectRuns->count() - 1, QDir::toNativeSeparators(dir), Qt::ToolTipRole);
+    }
+    const int again = m_projectRuns->findData(current);
+    m_projectRuns->setCurrentIndex(again > 0 ? again : 0);
+}
+
+void EvaluationDock::chooseProjectRun(int index)
+{
+    const QString dir = m_projectRuns->itemData(index).toString();
+    m_runDir->setText(dir);
+    if (dir.isEmpty())
+        return;
+    try {
+        const RunSummary run = RunSummary::read(dir);
+        m_agents->setValue(run.scenario.agents);
+        m_los->setValue(run.scenario.lineOfSight);
+        const int start = m_start->findData(startModeName(run.scenario.start));
+        if (start >= 0)
+            m_start->setCurrentIndex(start);
+    } catch (const PatrolError &) {
+        // The folder stays chosen: Evaluate reports why it cannot be read.
+    }
+}
+
 void EvaluationDock::browseRunDir()
 {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Trained run folder"), m_runDir->text());
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Trained run folder"),
+                                                          m_runDir->text().isEmpty() ? FileDialogFolder::start(QStringLiteral("runFolder")) : m_runDir->text());
+    if (!dir.isEmpty())
+        FileDialogFolder::remember(QStringLiteral("runFolder"), QFileInfo(dir).absolutePath());
     if (!dir.isEmpty())
         m_runDir->setText(dir);
 }
@@ -514,7 +567,8 @@ void EvaluationDock::exportAs(ComparisonTable::Format format)
         suffix = QStringLiteral(".tex");
         break;
     }
-    QString path = QFileDialog::getSaveFileName(this, tr("Export comparison table"), QStringLiteral("comparison") + suffix, filter);
+    QString path = QFileDialog::getSaveFileName(this, tr("Export comparison table"), FileDialogFolder::startFile(QStringLiteral("table"), QStringLiteral("comparison") + suffix), filter);
+    FileDialogFolder::remember(QStringLiteral("table"), path);
     if (path.isEmpty())
         return;
     if (!path.endsWith(suffix, Qt::CaseInsensitive))

@@ -109,6 +109,10 @@ public:
     QSpinBox *agentsSpin() const { return m_agents; }
     QSpinBox *losSpin() const { return m_los; }
     QLineEdit *runEdit() const { return m_runDir; }
+    // The project's runs, as the Replay dock lists them: choosing one fills the run folder and
+    // takes the run's own start mode, N and L (item 0: none, the greedy only).
+    void setRuns(const QStringList &runDirs);
+    QComboBox *projectRunsCombo() const { return m_projectRuns; }
     QCheckBox *bestCheckBox() const { return m_best; }
     QCheckBox *plannerCheckBox() const { return m_planner; }
     QCheckBox *randomisedCheckBox() const { return m_randomised; }
@@ -142,6 +146,7 @@ private:
     // The rows of one press (on a worker thread); throws PatrolError.
     static EvaluationOutcome run(const PatrolGraph &graph, const EvaluationSettings &settings, Feedback *feedback);
     void browseRunDir();
+    void chooseProjectRun(int index);
     void exportAs(ComparisonTable::Format format);
     void updatePlot();
     void updateEnabled();
@@ -154,6 +159,7 @@ private:
     QSpinBox *m_agents = nullptr;
     QSpinBox *m_los = nullptr;
     QLineEdit *m_runDir = nullptr;
+    QComboBox *m_projectRuns = nullptr;
     QCheckBox *m_best = nullptr;
     QCheckBox *m_planner = nullptr;
     QCheckBox *m_randomised = nullptr;

@@ -187,6 +187,7 @@ void MainWindow::connectSession()
         m_study->setTrainedRuns(runs);
         m_audit->setTrainedRuns(runs);
         m_replayDock->setRuns(runs);
+        m_evaluation->setRuns(runs);
     });
     // A missing data file: the window asks where it went, when it may ask.
     if (m_options.showDialogs)

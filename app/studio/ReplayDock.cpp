@@ -1,5 +1,6 @@
 #include "ReplayDock.h"
 
+#include "FileDialogFolder.h"
 #include "PatrolPalette.h"
 
 #include "Feedback.h"
@@ -1041,15 +1042,18 @@ bool ReplayDock::exportRoutes(const QString &path)
 
 void ReplayDock::exportFrameDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export frame"), QStringLiteral("replay-t%1.png").arg(m_step, 2, 10, QLatin1Char('0')),
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export frame"),
+                                                      FileDialogFolder::startFile(QStringLiteral("frames"), QStringLiteral("replay-t%1.png").arg(m_step, 2, 10, QLatin1Char('0'))),
                                                       tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    FileDialogFolder::remember(QStringLiteral("frames"), path);
     if (!path.isEmpty() && !exportFrame(path) && m_showDialogs)
         QMessageBox::warning(this, tr("Export frame"), m_lastError);
 }
 
 void ReplayDock::exportFramesDialog()
 {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("Export frames into"));
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Export frames into"), FileDialogFolder::start(QStringLiteral("frames")));
+    FileDialogFolder::remember(QStringLiteral("frames"), folder);
     if (!folder.isEmpty() && !exportFrames(folder) && m_showDialogs)
         QMessageBox::warning(this, tr("Export frames"), m_lastError);
     else if (!folder.isEmpty() && m_showDialogs)
@@ -1059,8 +1063,9 @@ void ReplayDock::exportFramesDialog()
 
 void ReplayDock::exportRoutesDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export routes"), QStringLiteral("routes.geojson"),
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export routes"), FileDialogFolder::startFile(QStringLiteral("routes"), QStringLiteral("routes.geojson")),
                                                       tr("GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)"));
+    FileDialogFolder::remember(QStringLiteral("routes"), path);
     if (!path.isEmpty() && !exportRoutes(path) && m_showDialogs)
         QMessageBox::warning(this, tr("Export routes"), m_lastError);
 }
