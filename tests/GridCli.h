@@ -6,6 +6,7 @@
 #include <QString>
 #include <QStringList>
 #include "TestPaths.h"
+#include "TestTiming.h"
 
 namespace patrol::test {
 
@@ -21,7 +22,7 @@ inline CliRun runPatrol(const QStringList &arguments)
     QProcess process;
     process.start(TestPaths::binaryDir(u"/patrol"), arguments);
     CliRun run;
-    if (!process.waitForFinished(120000))
+    if (!process.waitForFinished(patrol::testing::scaledMs(120000)))
         return run;
     run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
     run.out = QString::fromUtf8(process.readAllStandardOutput());

@@ -9,4 +9,5 @@ patrol_add_test(TestTrainer LIBS patrol_core)
 patrol_test_timeout(600 TestTrainer)
 patrol_test_timeout(300 TestCheckpoint)
 patrol_add_test(TestTrainCli LIBS patrol_core)
+patrol_test_timeout(600 TestTrainCli) # under a sanitiser its stray-cell refusals alone take minutes
 add_dependencies(TestTrainCli patrol) # runs `patrol train` and `patrol evaluate --best`
