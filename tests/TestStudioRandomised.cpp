@@ -153,7 +153,7 @@ void TestStudioRandomised::initTestCase()
     QCOMPARE(progress.last().first().toDouble(), 100.0);
 
     m_direct = RandomisedPlanner::plan(*m_graph, testRequest(0.95));
-    QVERIFY(!m_direct.poolTimeLimited);
+    QVERIFY(!m_direct.poolTimeLimited());
 }
 
 void TestStudioRandomised::dockRowMatchesPlanner_data()

@@ -442,366 +442,360 @@
 <context>
     <name>patrol::studio::AuditDock</name>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="94"/>
+        <location filename="../app/studio/AuditDock.cpp" line="95"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="103"/>
+        <location filename="../app/studio/AuditDock.cpp" line="104"/>
         <source>best (highest σ)</source>
         <translation>mejor (σ más alta)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="104"/>
+        <location filename="../app/studio/AuditDock.cpp" line="105"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="105"/>
+        <location filename="../app/studio/AuditDock.cpp" line="106"/>
         <source>Where the patrols start: the N highest-σ cells, or random cells</source>
         <translation>Dónde empiezan las patrullas: las N celdas de σ más alta, o celdas aleatorias</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="106"/>
+        <location filename="../app/studio/AuditDock.cpp" line="107"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="111"/>
+        <location filename="../app/studio/AuditDock.cpp" line="112"/>
         <source>Number of patrols N of the greedy (a trained run keeps its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento conserva el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="112"/>
+        <location filename="../app/studio/AuditDock.cpp" line="113"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="117"/>
+        <location filename="../app/studio/AuditDock.cpp" line="118"/>
         <source>Shifts recorded per policy (the greedy from the best start is fixed and plays once)</source>
         <translation>Turnos registrados por política (la voraz desde el mejor inicio es fija y se juega una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="118"/>
+        <location filename="../app/studio/AuditDock.cpp" line="119"/>
         <source>S&amp;hifts:</source>
         <translation>&amp;Turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="123"/>
+        <location filename="../app/studio/AuditDock.cpp" line="124"/>
         <source>off</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="124"/>
+        <location filename="../app/studio/AuditDock.cpp" line="125"/>
         <source>Rounds of the feedback loop: each re-estimates the crime map from what the patrols saw and re-plans</source>
         <translation>Rondas del bucle de retroalimentación: cada una reestima el mapa del delito con lo que vieron las patrullas y replanifica</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="125"/>
+        <location filename="../app/studio/AuditDock.cpp" line="126"/>
         <source>&amp;Feedback rounds:</source>
         <translation>&amp;Rondas de retroalimentación:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="128"/>
+        <location filename="../app/studio/AuditDock.cpp" line="129"/>
         <source>greedy</source>
         <translation>voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="129"/>
+        <location filename="../app/studio/AuditDock.cpp" line="130"/>
         <source>planner</source>
         <translation>planificador</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="130"/>
+        <location filename="../app/studio/AuditDock.cpp" line="131"/>
         <source>Who re-plans each round on the estimated map: the greedy, or the planner (the most estimated crime in the top 20 % cells)</source>
         <translation>Quién replanifica cada ronda sobre el mapa estimado: la voraz, o el planificador (el mayor delito estimado en el 20 % de celdas más altas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="132"/>
+        <location filename="../app/studio/AuditDock.cpp" line="133"/>
         <source>Re-&amp;planned by:</source>
         <translation>Re&amp;planificado por:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="137"/>
+        <location filename="../app/studio/AuditDock.cpp" line="138"/>
         <source>Recorded shifts of other policies (patrol evaluate --runs files), one column each</source>
         <translation>Turnos registrados de otras políticas (archivos de patrol evaluate --runs), una columna cada uno</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="138"/>
+        <location filename="../app/studio/AuditDock.cpp" line="139"/>
         <source>Runs files:</source>
         <translation>Archivos de turnos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="140"/>
+        <location filename="../app/studio/AuditDock.cpp" line="141"/>
         <source>Add…</source>
         <translation>Añadir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="141"/>
+        <location filename="../app/studio/AuditDock.cpp" line="142"/>
         <source>Remove</source>
         <translation>Quitar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="147"/>
-        <location filename="../app/studio/AuditDock.cpp" line="321"/>
+        <location filename="../app/studio/AuditDock.cpp" line="148"/>
+        <location filename="../app/studio/AuditDock.cpp" line="309"/>
         <source>none</source>
         <translation>ninguna</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="150"/>
+        <location filename="../app/studio/AuditDock.cpp" line="151"/>
         <source>Choose…</source>
         <translation>Elegir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="151"/>
+        <location filename="../app/studio/AuditDock.cpp" line="152"/>
         <source>A polygon layer of neighbourhoods or beats with a numeric attribute such as the population</source>
         <translation>Una capa de polígonos de barrios o sectores con un atributo numérico como la población</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="152"/>
+        <location filename="../app/studio/AuditDock.cpp" line="153"/>
         <source>Clear</source>
         <translation>Borrar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="156"/>
+        <location filename="../app/studio/AuditDock.cpp" line="157"/>
         <source>Areas:</source>
         <translation>Áreas:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="159"/>
-        <location filename="../app/studio/AuditDock.cpp" line="454"/>
+        <location filename="../app/studio/AuditDock.cpp" line="442"/>
         <source>Randomised planner</source>
         <translation>Planificador aleatorizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="161"/>
+        <location filename="../app/studio/AuditDock.cpp" line="160"/>
         <source>Also audit the shifts drawn from a mix of near-optimal plans, and plot what each coverage target costs in predictability (Trade-off tab)</source>
         <translation>Auditar también los turnos sorteados de una mezcla de planes casi óptimos, y trazar lo que cada objetivo de cobertura cuesta en previsibilidad (pestaña Compromiso)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="169"/>
-        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
-        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/AuditDock.cpp" line="171"/>
+        <location filename="../app/studio/AuditDock.cpp" line="162"/>
         <source>Tar&amp;get:</source>
         <translation>Ob&amp;jetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="182"/>
+        <location filename="../app/studio/AuditDock.cpp" line="170"/>
         <source>A&amp;udit</source>
         <translation>A&amp;uditar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="184"/>
+        <location filename="../app/studio/AuditDock.cpp" line="172"/>
         <source>Audit the greedy, the project&apos;s trained runs and the runs files side by side</source>
         <translation>Audita la voraz, los entrenamientos del proyecto y los archivos de turnos uno al lado del otro</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="185"/>
+        <location filename="../app/studio/AuditDock.cpp" line="173"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="201"/>
+        <location filename="../app/studio/AuditDock.cpp" line="189"/>
         <source>The policy the map&apos;s Dosage and Observer exposure layers show (Layers dock)</source>
         <translation>La política que muestran las capas Dosis y Exposición al observador del mapa (panel Capas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="202"/>
+        <location filename="../app/studio/AuditDock.cpp" line="190"/>
         <source>On the &amp;map:</source>
         <translation>En el &amp;mapa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="219"/>
+        <location filename="../app/studio/AuditDock.cpp" line="207"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="219"/>
+        <location filename="../app/studio/AuditDock.cpp" line="207"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="223"/>
+        <location filename="../app/studio/AuditDock.cpp" line="211"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="223"/>
+        <location filename="../app/studio/AuditDock.cpp" line="211"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="225"/>
+        <location filename="../app/studio/AuditDock.cpp" line="213"/>
         <source>Numbers</source>
         <translation>Cifras</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="226"/>
+        <location filename="../app/studio/AuditDock.cpp" line="214"/>
         <source>Lorenz curves</source>
         <translation>Curvas de Lorenz</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="227"/>
+        <location filename="../app/studio/AuditDock.cpp" line="215"/>
         <source>Feedback loop</source>
         <translation>Bucle de retroalimentación</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="235"/>
+        <location filename="../app/studio/AuditDock.cpp" line="223"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="237"/>
+        <location filename="../app/studio/AuditDock.cpp" line="225"/>
         <source>The hot spots whose coverage W is plotted: the ψ % highest-σ cells</source>
         <translation>Los puntos calientes cuya cobertura W se traza: el ψ % de celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="238"/>
+        <location filename="../app/studio/AuditDock.cpp" line="226"/>
         <source>Co&amp;verage of:</source>
         <translation>Co&amp;bertura de:</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="243"/>
+        <location filename="../app/studio/AuditDock.cpp" line="231"/>
         <source>Positional predictability (1 = fully predictable)</source>
         <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="251"/>
+        <location filename="../app/studio/AuditDock.cpp" line="239"/>
         <source>Trade-off</source>
         <translation>Compromiso</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="252"/>
+        <location filename="../app/studio/AuditDock.cpp" line="240"/>
         <source>Coverage against predictability: each policy, the deterministic plan and the randomised planner at coverage targets 80 % to 100 %</source>
         <translation>Cobertura frente a previsibilidad: cada política, el plan determinista y el planificador aleatorizado con objetivos de cobertura del 80 % al 100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="255"/>
+        <location filename="../app/studio/AuditDock.cpp" line="243"/>
         <source>The share of patrol time the least patrolled cells get: the further below the diagonal, the more concentrated</source>
         <translation>La parte del tiempo de patrulla que reciben las celdas menos patrulladas: cuanto más por debajo de la diagonal, más concentrado</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="256"/>
+        <location filename="../app/studio/AuditDock.cpp" line="244"/>
         <source>The drift of a crime map re-estimated only from what the patrols saw, per round; dashed: with the correction</source>
         <translation>La deriva de un mapa del delito reestimado solo con lo que vieron las patrullas, por ronda; discontinua: con la corrección</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="279"/>
+        <location filename="../app/studio/AuditDock.cpp" line="267"/>
         <source>Audit canceled</source>
         <translation>Auditoría cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="285"/>
+        <location filename="../app/studio/AuditDock.cpp" line="273"/>
         <source>Audit failed: %1</source>
         <translation>La auditoría falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="321"/>
+        <location filename="../app/studio/AuditDock.cpp" line="309"/>
         <source>%1, named by %2, weighed by %3</source>
         <translation>%1, nombradas por %2, ponderadas por %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="330"/>
+        <location filename="../app/studio/AuditDock.cpp" line="318"/>
         <source>Audit Areas</source>
         <translation>Áreas de la auditoría</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="331"/>
+        <location filename="../app/studio/AuditDock.cpp" line="319"/>
         <source>Polygon layers (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de polígonos (*.shp *.gpkg *.geojson *.json *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="343"/>
+        <location filename="../app/studio/AuditDock.cpp" line="331"/>
         <source>%1: no numeric attribute to weigh the areas by (e.g. a population field)</source>
         <translation>%1: ningún atributo numérico con el que ponderar las áreas (p. ej. un campo de población)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="436"/>
+        <location filename="../app/studio/AuditDock.cpp" line="424"/>
         <source>Greedy, best start</source>
         <translation>Voraz, mejor inicio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="436"/>
+        <location filename="../app/studio/AuditDock.cpp" line="424"/>
         <source>Greedy, random start</source>
         <translation>Voraz, inicio aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="450"/>
+        <location filename="../app/studio/AuditDock.cpp" line="438"/>
         <source>Randomised planner (%1 %)</source>
         <translation>Planificador aleatorizado (%1 %)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="454"/>
-        <location filename="../app/studio/AuditDock.cpp" line="674"/>
-        <location filename="../app/studio/AuditDock.cpp" line="676"/>
+        <location filename="../app/studio/AuditDock.cpp" line="442"/>
+        <location filename="../app/studio/AuditDock.cpp" line="662"/>
+        <location filename="../app/studio/AuditDock.cpp" line="664"/>
         <source>Deterministic plan</source>
         <translation>Plan determinista</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="459"/>
+        <location filename="../app/studio/AuditDock.cpp" line="447"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="485"/>
+        <location filename="../app/studio/AuditDock.cpp" line="473"/>
         <source>runs</source>
         <translation>turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="508"/>
+        <location filename="../app/studio/AuditDock.cpp" line="496"/>
         <source>Policies audited: %1</source>
         <translation>Políticas auditadas: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="510"/>
+        <location filename="../app/studio/AuditDock.cpp" line="498"/>
         <source>Not audited: %1</source>
         <translation>No auditado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="517"/>
+        <location filename="../app/studio/AuditDock.cpp" line="505"/>
         <source>Auditing…</source>
         <translation>Auditando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="531"/>
+        <location filename="../app/studio/AuditDock.cpp" line="519"/>
         <source>Add runs files</source>
         <translation>Añadir archivos de turnos</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="531"/>
+        <location filename="../app/studio/AuditDock.cpp" line="519"/>
         <source>Runs files (*.json)</source>
         <translation>Archivos de turnos (*.json)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="575"/>
+        <location filename="../app/studio/AuditDock.cpp" line="563"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="585"/>
+        <location filename="../app/studio/AuditDock.cpp" line="573"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="609"/>
+        <location filename="../app/studio/AuditDock.cpp" line="597"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="625"/>
+        <location filename="../app/studio/AuditDock.cpp" line="613"/>
         <source>Coverage W%1</source>
         <translation>Cobertura W%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="679"/>
+        <location filename="../app/studio/AuditDock.cpp" line="667"/>
         <source>Randomised planner, targets 80–100 %</source>
         <translation>Planificador aleatorizado, objetivos 80–100 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/AuditDock.cpp" line="693"/>
+        <location filename="../app/studio/AuditDock.cpp" line="681"/>
         <source>target %1 %</source>
         <translation>objetivo %1 %</translation>
     </message>
@@ -1218,22 +1212,22 @@
         <translation>Abrir %1: el archivo %2 no tiene ninguna capa de esa geometría</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="136"/>
+        <location filename="../app/studio/DataImporter.cpp" line="135"/>
         <source>Open streets: the file %1 does not exist</source>
         <translation>Abrir calles: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="141"/>
+        <location filename="../app/studio/DataImporter.cpp" line="140"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="206"/>
+        <location filename="../app/studio/DataImporter.cpp" line="200"/>
         <source>Open crimes: the file %1 does not exist</source>
         <translation>Abrir delitos: el archivo %1 no existe</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="213"/>
+        <location filename="../app/studio/DataImporter.cpp" line="207"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
@@ -1260,7 +1254,6 @@
     </message>
     <message>
         <location filename="../app/studio/DataImporter.cpp" line="79"/>
-        <location filename="../app/studio/DataImporter.cpp" line="157"/>
         <source>Open streets</source>
         <translation>Abrir calles</translation>
     </message>
@@ -1310,58 +1303,58 @@
         <translation>Abrir delitos: la capa «%1» de %2 no contiene puntos de delitos (Point o MultiPoint).</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="176"/>
-        <location filename="../app/studio/DataImporter.cpp" line="194"/>
+        <location filename="../app/studio/DataImporter.cpp" line="170"/>
+        <location filename="../app/studio/DataImporter.cpp" line="188"/>
         <source>Road types: open the streets first</source>
         <translation>Tipos de vía: abra primero las calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="245"/>
+        <location filename="../app/studio/DataImporter.cpp" line="239"/>
         <source>Dropped file</source>
         <translation>Archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="261"/>
+        <location filename="../app/studio/DataImporter.cpp" line="255"/>
         <source>dropped file</source>
         <translation>archivo soltado</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="281"/>
+        <location filename="../app/studio/DataImporter.cpp" line="275"/>
         <source>Dropped file %1: no line, point or polygon layer</source>
         <translation>Archivo soltado %1: no tiene capa de líneas, puntos ni polígonos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="289"/>
+        <location filename="../app/studio/DataImporter.cpp" line="283"/>
         <source>zones</source>
         <translation>zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="312"/>
+        <location filename="../app/studio/DataImporter.cpp" line="306"/>
         <source>Open Streets</source>
         <translation>Abrir calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="313"/>
+        <location filename="../app/studio/DataImporter.cpp" line="307"/>
         <source>Vector files (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Archivos vectoriales (*.shp *.gpkg *.geojson *.json *.osm *.osm.bz2 *.pbf *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="321"/>
+        <location filename="../app/studio/DataImporter.cpp" line="315"/>
         <source>Open Crimes</source>
         <translation>Abrir delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="322"/>
+        <location filename="../app/studio/DataImporter.cpp" line="316"/>
         <source>Point layers and tables (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;All files (*)</source>
         <translation>Capas de puntos y tablas (*.shp *.gpkg *.geojson *.json *.csv *.tsv *.fgb *.kml *.gml);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="334"/>
+        <location filename="../app/studio/DataImporter.cpp" line="328"/>
         <source>Import Zone</source>
         <translation>Importar zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/DataImporter.cpp" line="335"/>
+        <location filename="../app/studio/DataImporter.cpp" line="329"/>
         <source>Polygon layers (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;All files (*)</source>
         <translation>Capas de polígonos (*.geojson *.json *.gpkg *.shp *.fgb *.kml);;Todos los archivos (*)</translation>
     </message>
@@ -1369,208 +1362,198 @@
 <context>
     <name>patrol::studio::EvaluationDock</name>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="54"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="55"/>
         <source>Evaluation</source>
         <translation>Evaluación</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="67"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
         <source>Episodes S per evaluation (the greedy from the best start is deterministic and runs once)</source>
         <translation>Episodios S por evaluación (la voraz desde el mejor inicio es determinista y se ejecuta una vez)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="68"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="69"/>
         <source>&amp;Episodes:</source>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="71"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="72"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="73"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
         <source>both</source>
         <translation>ambos</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="74"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="75"/>
         <source>Start positions: the N highest-σ cells, random cells, or one row of each</source>
         <translation>Posiciones iniciales: las N celdas de mayor σ, celdas aleatorias, o una fila de cada una</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="75"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="76"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="80"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="81"/>
         <source>Number of patrols N</source>
         <translation>Número de patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="81"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="82"/>
         <source>&amp;Patrols (N):</source>
         <translation>&amp;Patrullas (N):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="86"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
         <source>Line of sight L of the trained policy (the greedy always sees L = 6)</source>
         <translation>Línea de visión L de la política entrenada (la voraz siempre ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="87"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="88"/>
         <source>&amp;Line of sight (L):</source>
         <translation>&amp;Línea de visión (L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="90"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="91"/>
         <source>The project&apos;s training runs: choosing one evaluates it with its own start mode, N and L</source>
         <translation>Los entrenamientos del proyecto: al elegir uno se evalúa con su propio modo de inicio, N y L</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="93"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="490"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="94"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="477"/>
         <source>None (greedy only)</source>
         <translation>Ninguno (solo voraz)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="94"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="95"/>
         <source>&amp;Project run:</source>
         <translation>Entrenamiento del &amp;proyecto:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="100"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="101"/>
         <source>greedy only</source>
         <translation>solo voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="101"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="102"/>
         <source>Folder of a trained run (patrol train --out); empty: the greedy baseline only</source>
         <translation>Carpeta de un entrenamiento (patrol train --out); vacía: solo la referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="103"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="104"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="106"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="107"/>
         <source>&amp;Trained run:</source>
         <translation>En&amp;trenamiento:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="109"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="110"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="111"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="112"/>
         <source>Evaluate the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Evalúa el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="114"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="115"/>
         <source>Planner and upper bound</source>
         <translation>Planificador y cota superior</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="116"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="117"/>
         <source>Also plan the best routes from the same starts and prove an upper bound on W: each policy is then shown as a share of the achievable</source>
         <translation>Planificar también las mejores rutas desde los mismos inicios y demostrar una cota superior de W: cada política se muestra entonces como fracción de lo alcanzable</translation>
     </message>
     <message>
         <location filename="../app/studio/EvaluationDock.cpp" line="121"/>
-        <source>Randomised planner</source>
-        <translation>Planificador aleatorizado</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="123"/>
         <source>Also draw each episode&apos;s routes from a mix of near-optimal plans, as unpredictable as the target coverage allows (a row &quot;Randomised planner&quot;)</source>
         <translation>Sortear también las rutas de cada episodio de una mezcla de planes casi óptimos, tan imprevisible como permita la cobertura objetivo (una fila «Planificador aleatorizado»)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="131"/>
-        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
-        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="123"/>
         <source>Tar&amp;get coverage:</source>
         <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="144"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="131"/>
         <source>E&amp;valuate</source>
         <translation>E&amp;valuar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="146"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="133"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="148"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="135"/>
         <source>Clear</source>
         <translation>Vaciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="149"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="136"/>
         <source>Remove every row of the comparison table</source>
         <translation>Quitar todas las filas de la tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="174"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="161"/>
         <source>Coverage index W</source>
         <translation>Índice de cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="203"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="190"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="205"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="192"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="206"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="193"/>
         <source>Markdown…</source>
         <translation>Markdown…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="207"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="194"/>
         <source>LaTeX…</source>
         <translation>LaTeX…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="231"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="218"/>
         <source>Evaluation canceled</source>
         <translation>Evaluación cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="312"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="299"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="318"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="305"/>
         <source>Evaluating…</source>
         <translation>Evaluando…</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="237"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="224"/>
         <source>Evaluation failed: %1</source>
         <translation>La evaluación falló: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/EvaluationDock.cpp" line="310"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="297"/>
         <source>%n row(s) added</source>
         <translation>
             <numerusform>%n fila añadida</numerusform>
@@ -1578,53 +1561,53 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="495"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="482"/>
         <source>%1 · %2 N %3 L %4</source>
         <translation>%1 · %2 N %3 L %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="526"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="513"/>
         <source>Trained run folder</source>
         <translation>Carpeta del entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="538"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="525"/>
         <source>The comparison table is empty: evaluate first</source>
         <translation>La tabla comparativa está vacía: evalúe primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="547"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="534"/>
         <source>Exported to %1</source>
         <translation>Exportado a %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="558"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="545"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="562"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="549"/>
         <source>Markdown (*.md)</source>
         <translation>Markdown (*.md)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="566"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="553"/>
         <source>LaTeX (*.tex)</source>
         <translation>LaTeX (*.tex)</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="570"/>
-        <location filename="../app/studio/EvaluationDock.cpp" line="577"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="557"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="564"/>
         <source>Export comparison table</source>
         <translation>Exportar tabla comparativa</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="597"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="584"/>
         <source>%1, %2, N=%3</source>
         <translation>%1, %2, N=%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/EvaluationDock.cpp" line="598"/>
+        <location filename="../app/studio/EvaluationDock.cpp" line="585"/>
         <source>%1 L=%2, %3, N=%4</source>
         <translation>%1 L=%2, %3, N=%4</translation>
     </message>
@@ -1877,12 +1860,12 @@ Recover them from the autosave of %2?</source>
         <translation>La ventana de observación de la patrulla: en cada celda, arriba los delitos restantes round(σ / visitas) y abajo las visitas; rayado: sin celda; gris: fuera de la zona; el centro es la celda de la propia patrulla</translation>
     </message>
     <message>
-        <location filename="../app/studio/ObservationBoxWidget.cpp" line="54"/>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="57"/>
         <source>aux</source>
         <translation>aux</translation>
     </message>
     <message>
-        <location filename="../app/studio/ObservationBoxWidget.cpp" line="60"/>
+        <location filename="../app/studio/ObservationBoxWidget.cpp" line="63"/>
         <source>Top: crimes left, round(σ / visits) · bottom: visits so far</source>
         <translation>Arriba: delitos restantes, round(σ / visitas) · abajo: visitas hasta ahora</translation>
     </message>
@@ -1971,6 +1954,19 @@ Recover them from the autosave of %2?</source>
         <location filename="../app/studio/PreferencesDialog.cpp" line="33"/>
         <source>A new language applies the next time PatrolStudio starts.</source>
         <translation>Un idioma nuevo se aplica la próxima vez que se inicie PatrolStudio.</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::RandomisedPlannerControls</name>
+    <message>
+        <location filename="../app/studio/RandomisedPlannerControls.cpp" line="17"/>
+        <source>Randomised planner</source>
+        <translation>Planificador aleatorizado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RandomisedPlannerControls.cpp" line="26"/>
+        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
+        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
     </message>
 </context>
 <context>
@@ -3773,12 +3769,12 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="71"/>
         <source>Road types left out</source>
         <translation>Tipos de vía excluidos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StatisticsDock.cpp" line="72"/>
+        <location filename="../app/studio/StatisticsDock.cpp" line="71"/>
         <source>%1 (%2 streets)</source>
         <translation>%1 (%2 calles)</translation>
     </message>
@@ -4386,117 +4382,107 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>&amp;Episodios:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="75"/>
-        <source>Randomised planner</source>
-        <translation>Planificador aleatorizado</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/StudyDock.cpp" line="77"/>
+        <location filename="../app/studio/StudyDock.cpp" line="74"/>
         <source>Also a curve of the randomised planner: at each N, shifts drawn from a mix of near-optimal plans</source>
         <translation>También una curva del planificador aleatorizado: en cada N, turnos sorteados de una mezcla de planes casi óptimos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="84"/>
-        <source>Target coverage: the share of the best possible coverage (the planner&apos;s bound) that the mix must keep on average</source>
-        <translation>Cobertura objetivo: la fracción de la mejor cobertura posible (la cota del planificador) que la mezcla debe mantener en promedio</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/StudyDock.cpp" line="86"/>
+        <location filename="../app/studio/StudyDock.cpp" line="75"/>
         <source>Tar&amp;get coverage:</source>
         <translation>Co&amp;bertura objetivo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="95"/>
+        <location filename="../app/studio/StudyDock.cpp" line="82"/>
         <source>&amp;Run Study</source>
         <translation>&amp;Ejecutar estudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="96"/>
+        <location filename="../app/studio/StudyDock.cpp" line="83"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="107"/>
+        <location filename="../app/studio/StudyDock.cpp" line="94"/>
         <source>patrols N</source>
         <translation>patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="108"/>
+        <location filename="../app/studio/StudyDock.cpp" line="95"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="142"/>
+        <location filename="../app/studio/StudyDock.cpp" line="129"/>
         <source>Study canceled.</source>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="255"/>
+        <location filename="../app/studio/StudyDock.cpp" line="242"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="365"/>
+        <location filename="../app/studio/StudyDock.cpp" line="352"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="369"/>
+        <location filename="../app/studio/StudyDock.cpp" line="356"/>
         <source>Left out: %1.</source>
         <translation>Excluidos: %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="121"/>
+        <location filename="../app/studio/StudyDock.cpp" line="108"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="210"/>
+        <location filename="../app/studio/StudyDock.cpp" line="197"/>
         <source>%1: no checkpoint</source>
         <translation>%1: sin punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="212"/>
+        <location filename="../app/studio/StudyDock.cpp" line="199"/>
         <source>%1: trained on another grid</source>
         <translation>%1: entrenado en otra cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="308"/>
+        <location filename="../app/studio/StudyDock.cpp" line="295"/>
         <source>%1 (W3…W20)</source>
         <translation>%1 (W3…W20)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="340"/>
+        <location filename="../app/studio/StudyDock.cpp" line="327"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="342"/>
+        <location filename="../app/studio/StudyDock.cpp" line="329"/>
         <source>knee of %1 at N = %2</source>
         <translation>codo de %1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="344"/>
+        <location filename="../app/studio/StudyDock.cpp" line="331"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="352"/>
+        <location filename="../app/studio/StudyDock.cpp" line="339"/>
         <source>%1: not in N = %2…%3</source>
         <translation>%1: fuera de N = %2…%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="357"/>
+        <location filename="../app/studio/StudyDock.cpp" line="344"/>
         <source>N = %1: W3 %2</source>
         <translation>N = %1: W3 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="357"/>
+        <location filename="../app/studio/StudyDock.cpp" line="344"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="363"/>
+        <location filename="../app/studio/StudyDock.cpp" line="350"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>

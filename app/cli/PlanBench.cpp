@@ -81,7 +81,7 @@ int runRandomisedPlanBench(const QStringList &args)
         out << "cells " << cellsPath << ": M = " << graph.nodeCount() << ", |C| = " << graph.zoneNodeCount() << ", N = " << request.scenario.agents
             << ", " << request.episodes << " episodes, target " << request.config.target << "\n";
         out << "deterministic plans " << QString::number(report.deterministicSeconds, 'f', 2) << " s, pool " << QString::number(report.poolSeconds, 'f', 2)
-            << " s (" << report.poolSize() << " plans in " << report.sets.size() << " start sets, " << report.restarts << " restarts), distribution "
+            << " s (" << report.poolSize() << " plans in " << report.sets.size() << " start sets, " << report.restarts() << " restarts), distribution "
             << QString::number(report.mixtureSeconds, 'f', 2) << " s (constraint " << (report.constraintMet() ? "met" : "NOT met") << ")\n";
         out << "pool + distribution " << QString::number(report.poolSeconds + report.mixtureSeconds, 'f', 2) << " s, total "
             << QString::number(total, 'f', 2) << " s, positional predictability " << QString::number(report.predictability, 'f', 3)

@@ -2,6 +2,7 @@
 
 #include "FileDialogFolder.h"
 #include "AuditTableRows.h"
+#include "RandomisedPlannerControls.h"
 #include "ZoneImportDialog.h"
 
 #include "FlowLayout.h"
@@ -154,28 +155,15 @@ AuditDock::AuditDock(QWidget *parent)
     areasRow->addWidget(m_chooseAreas);
     areasRow->addWidget(m_clearAreas);
     form->addRow(tr("Areas:"), areasRow);
-    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
-    auto *randomisedRow = new FlowLayout;
-    m_randomised = new QCheckBox(tr("Randomised planner"), body);
-    m_randomised->setObjectName(QStringLiteral("auditRandomised"));
-    m_randomised->setToolTip(tr("Also audit the shifts drawn from a mix of near-optimal plans, and plot what each "
-                                "coverage target costs in predictability (Trade-off tab)"));
-    m_target = new QDoubleSpinBox(body);
-    m_target->setObjectName(QStringLiteral("auditTarget"));
-    m_target->setRange(0.5, 1.0);
-    m_target->setSingleStep(0.05);
-    m_target->setDecimals(2);
-    m_target->setValue(0.95);
-    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
-                            "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Tar&get:"), body); // short: the row fits a laptop's dock (the tooltip says more)
-    targetLabel->setBuddy(m_target);
-    randomisedRow->addWidget(m_randomised);
-    randomisedRow->addWidget(targetLabel);
-    randomisedRow->addWidget(m_target);
-    form->addRow(randomisedRow); // the full width: on one line in a laptop's dock
-
-    m_randomisedConfig.poolSeconds = 20.0; // a modest pool in the studio
+    // The target's label is short: the row fits a laptop's dock (the tooltip says more).
+    auto *randomised = new RandomisedPlannerControls(QStringLiteral("audit"),
+                                                     tr("Also audit the shifts drawn from a mix of near-optimal plans, and plot what each "
+                                                        "coverage target costs in predictability (Trade-off tab)"),
+                                                     tr("Tar&get:"), body);
+    m_randomised = randomised->checkBox();
+    m_target = randomised->targetSpin();
+    form->addRow(randomised); // the full width: on one line in a laptop's dock
+    m_randomisedConfig = RandomisedPlannerControls::studioConfig();
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;

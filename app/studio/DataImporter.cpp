@@ -71,7 +71,7 @@ std::optional<QString> DataImporter::chooseLayer(const QString &path, VectorLaye
     return layers[index].name;
 }
 
-bool DataImporter::checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted)
+std::optional<VectorLayerInfo> DataImporter::checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted)
 {
     // The project's source changes only once the file is known to hold the right geometry: a
     // refused file must leave the streets or crimes (and the map built from them) as they were.
@@ -79,11 +79,11 @@ bool DataImporter::checkLayerKind(const QString &path, const QString &layer, Vec
     const QString action = streets ? tr("Open streets") : tr("Open crimes");
     const std::optional<std::vector<VectorLayerInfo>> layers = listLayers(path, action);
     if (!layers)
-        return false;
+        return std::nullopt;
     const auto it = std::find_if(layers->begin(), layers->end(), [&](const VectorLayerInfo &l) { return l.name == layer; });
     if (it == layers->end()) {
         m_session->reportError(tr("%1: the file %2 has no layer “%3”").arg(action, path, layer));
-        return false;
+        return std::nullopt;
     }
     switch (it->kind) {
     case VectorLayerInfo::Kind::Point:
@@ -91,27 +91,27 @@ bool DataImporter::checkLayerKind(const QString &path, const QString &layer, Vec
             m_session->reportError(tr("Open streets: the layer “%1” of %2 holds points, not street lines. "
                                       "If these are crimes, open them with File > Open Crimes.")
                                        .arg(layer, path));
-            return false;
+            return std::nullopt;
         }
-        return true;
+        return *it;
     case VectorLayerInfo::Kind::Line:
         if (!streets) {
             m_session->reportError(tr("Open crimes: the layer “%1” of %2 holds lines, not crime points. "
                                       "If these are streets, open them with File > Open Streets.")
                                        .arg(layer, path));
-            return false;
+            return std::nullopt;
         }
-        return true;
+        return *it;
     case VectorLayerInfo::Kind::Polygon:
         m_session->reportError((streets ? tr("Open streets: the layer “%1” of %2 holds polygons, not street lines. "
                                              "If it is a zone outline, import it with Zone > Import Zones.")
                                         : tr("Open crimes: the layer “%1” of %2 holds polygons, not crime points. "
                                              "If it is a zone outline, import it with Zone > Import Zones."))
                                    .arg(layer, path));
-        return false;
+        return std::nullopt;
     case VectorLayerInfo::Kind::None:
         m_session->reportError(tr("%1: the layer “%2” of %3 has no geometry").arg(action, layer, path));
-        return false;
+        return std::nullopt;
     case VectorLayerInfo::Kind::Other:
         break;
     }
@@ -119,15 +119,14 @@ bool DataImporter::checkLayerKind(const QString &path, const QString &layer, Vec
     // only the points, of such a layer).
     try {
         if (VectorLayerInfo::holdsKind(path, layer, wanted))
-            return true;
+            return *it;
     } catch (const PatrolError &e) {
         m_session->reportError(tr("%1: %2").arg(action, e.message()));
-        return false;
+        return std::nullopt;
     }
     m_session->reportError(streets ? tr("Open streets: the layer “%1” of %2 holds no street lines (LineString or MultiLineString).").arg(layer, path)
                                    : tr("Open crimes: the layer “%1” of %2 holds no crime points (Point or MultiPoint).").arg(layer, path));
-    return false;
-    return true;
+    return std::nullopt;
 }
 
 bool DataImporter::openStreets(const QString &path, const QString &layer)
@@ -143,7 +142,8 @@ bool DataImporter::openStreets(const QString &path, const QString &layer)
             return false;
         chosen = *picked;
     }
-    if (!checkLayerKind(path, chosen, VectorLayerInfo::Kind::Line))
+    const std::optional<VectorLayerInfo> checked = checkLayerKind(path, chosen, VectorLayerInfo::Kind::Line);
+    if (!checked)
         return false;
     StreetSource streets = m_session->project().streets;
     const bool sameFile = streets.path == QFileInfo(path).absoluteFilePath() && streets.layer == chosen;
@@ -153,17 +153,11 @@ bool DataImporter::openStreets(const QString &path, const QString &layer)
     if (!sameFile)
         streets.excludedRoadTypes.clear();
     // Streets that say their road kind (OpenStreetMap's highway tag): ask which kinds count.
-    if (m_showDialogs) {
-        const std::optional<std::vector<VectorLayerInfo>> layers = listLayers(path, tr("Open streets"));
-        const bool withHighway = layers && std::any_of(layers->begin(), layers->end(), [&](const VectorLayerInfo &l) {
-                                     return l.name == chosen && l.fields.contains(QStringLiteral("highway"));
-                                 });
-        if (withHighway) {
-            RoadTypesDialog dialog(m_dialogParent);
-            dialog.setExcluded(streets.excludedRoadTypes);
-            if (dialog.exec() == QDialog::Accepted)
-                streets.excludedRoadTypes = dialog.excluded();
-        }
+    if (m_showDialogs && checked->fields.contains(QStringLiteral("highway"))) {
+        RoadTypesDialog dialog(m_dialogParent);
+        dialog.setExcluded(streets.excludedRoadTypes);
+        if (dialog.exec() == QDialog::Accepted)
+            streets.excludedRoadTypes = dialog.excluded();
     }
     m_session->setStreets(streets);
     return true;

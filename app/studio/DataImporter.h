@@ -61,9 +61,9 @@ private:
     std::optional<std::vector<VectorLayerInfo>> listLayers(const QString &path, const QString &action);
     // The layer of `path` to read for `kind` (empty optional: canceled or none fits).
     std::optional<QString> chooseLayer(const QString &path, VectorLayerInfo::Kind kind, const QString &role);
-    // Whether `layer` of `path` can be the streets (wanted Line) or the crimes (wanted Point);
-    // false (and errorReported, with the menu command the file seems meant for) when it cannot.
-    bool checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted);
+    // The layer, when `layer` of `path` can be the streets (wanted Line) or the crimes (wanted
+    // Point); none (and errorReported, with the menu command the file seems meant for) when it cannot.
+    std::optional<VectorLayerInfo> checkLayerKind(const QString &path, const QString &layer, VectorLayerInfo::Kind wanted);
 
     StudioSession *m_session;
     QWidget *m_dialogParent;

@@ -5,6 +5,7 @@
 #include "FileDialogFolder.h"
 #include "FlowLayout.h"
 #include "PatrolError.h"
+#include "RandomisedPlannerControls.h"
 #include "env/EvaluationRunner.h"
 #include "env/PatrolGraph.h"
 #include "eval/PolicyChoice.h"
@@ -116,28 +117,14 @@ EvaluationDock::EvaluationDock(QWidget *parent)
     m_planner->setToolTip(tr("Also plan the best routes from the same starts and prove an upper bound on W: "
                              "each policy is then shown as a share of the achievable"));
     form->addRow(QString(), m_planner);
-    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
-    auto *randomisedRow = new FlowLayout;
-    m_randomised = new QCheckBox(tr("Randomised planner"), body);
-    m_randomised->setObjectName(QStringLiteral("evaluationRandomised"));
-    m_randomised->setToolTip(tr("Also draw each episode's routes from a mix of near-optimal plans, as unpredictable as "
-                                "the target coverage allows (a row \"Randomised planner\")"));
-    m_target = new QDoubleSpinBox(body);
-    m_target->setObjectName(QStringLiteral("evaluationTarget"));
-    m_target->setRange(0.5, 1.0);
-    m_target->setSingleStep(0.05);
-    m_target->setDecimals(2);
-    m_target->setValue(0.95);
-    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
-                            "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Tar&get coverage:"), body);
-    targetLabel->setBuddy(m_target);
-    randomisedRow->addWidget(m_randomised);
-    randomisedRow->addWidget(targetLabel);
-    randomisedRow->addWidget(m_target);
-    form->addRow(QString(), randomisedRow);
-    // A modest pool in the studio: the mix is ready in seconds, not the CLI's minute.
-    m_randomisedConfig.poolSeconds = 20.0;
+    auto *randomised = new RandomisedPlannerControls(QStringLiteral("evaluation"),
+                                                     tr("Also draw each episode's routes from a mix of near-optimal plans, as unpredictable as "
+                                                        "the target coverage allows (a row \"Randomised planner\")"),
+                                                     tr("Tar&get coverage:"), body);
+    m_randomised = randomised->checkBox();
+    m_target = randomised->targetSpin();
+    form->addRow(QString(), randomised);
+    m_randomisedConfig = RandomisedPlannerControls::studioConfig();
     layout->addLayout(form);
 
     auto *actions = new QHBoxLayout;

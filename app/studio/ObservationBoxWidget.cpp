@@ -27,6 +27,9 @@ void ObservationBoxWidget::setWindow(int rows, int cols, std::vector<float> crim
     m_crimes = std::move(crimes);
     m_visits = std::move(visits);
     m_southFirst = southFirst;
+    m_maxCrimes = 1.0f;
+    for (float c : m_crimes)
+        m_maxCrimes = std::max(m_maxCrimes, c);
     updateGeometry();
     update();
 }
@@ -103,10 +106,7 @@ QColor ObservationBoxWidget::fillColour(int row, int col) const
         return {0xfa, 0xfa, 0xfa};
     if (c == -1.0f)
         return {0xc8, 0xc8, 0xc8};
-    float maxCrimes = 1.0f;
-    for (float v : m_crimes)
-        maxCrimes = std::max(maxCrimes, v);
-    return MapRenderer::heatColour(c, maxCrimes, false);
+    return MapRenderer::heatColour(c, m_maxCrimes, false);
 }
 
 QColor ObservationBoxWidget::textColour(int row, int col) const

@@ -66,6 +66,7 @@ private:
     int m_rows = 0, m_cols = 0;
     bool m_southFirst = false;
     std::vector<float> m_crimes, m_visits;
+    float m_maxCrimes = 1.0f; // the colour ramp's top: the largest crimes value of the window, at least 1
 };
 
 } // namespace patrol::studio

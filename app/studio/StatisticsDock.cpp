@@ -48,7 +48,7 @@ void StatisticsDock::setStatistics(const GridStatistics &s, const QStringList &w
     const QLocale locale;
     const auto integer = [&](int v) { return locale.toString(v); };
     const auto real = [&](double v, int decimals) { return locale.toString(v, 'f', decimals); };
-    const QList<QPair<QString, QString>> rows{
+    QList<QPair<QString, QString>> rows{
         {tr("Working CRS"), s.workingCrs},
         {tr("Zone area"), tr("%1 km²").arg(real(s.zoneAreaKm2, 3))},
         {tr("Crime density"), tr("%1 per km²").arg(real(s.crimeDensityPerKm2, 1))},
@@ -67,13 +67,12 @@ void StatisticsDock::setStatistics(const GridStatistics &s, const QStringList &w
         {tr("Median snap distance"), tr("%1 m").arg(real(s.medianSnapDistance, 1))},
         {tr("Maximum snap distance"), tr("%1 m").arg(real(s.maxSnapDistance, 1))},
     };
-    QList<QPair<QString, QString>> shown = rows;
     if (!s.excludedRoadTypes.isEmpty())
-        shown.insert(8, {tr("Road types left out"), tr("%1 (%2 streets)").arg(s.excludedRoadTypes.join(QStringLiteral(", ")), integer(s.streetFeaturesExcludedByRoadType))});
-    m_table->setRowCount(static_cast<int>(shown.size()));
-    for (int i = 0; i < shown.size(); ++i) {
-        m_table->setItem(i, 0, new QTableWidgetItem(shown[i].first));
-        auto *value = new QTableWidgetItem(shown[i].second);
+        rows.insert(8, {tr("Road types left out"), tr("%1 (%2 streets)").arg(s.excludedRoadTypes.join(QStringLiteral(", ")), integer(s.streetFeaturesExcludedByRoadType))});
+    m_table->setRowCount(static_cast<int>(rows.size()));
+    for (int i = 0; i < rows.size(); ++i) {
+        m_table->setItem(i, 0, new QTableWidgetItem(rows[i].first));
+        auto *value = new QTableWidgetItem(rows[i].second);
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         m_table->setItem(i, 1, value);
     }

@@ -1,10 +1,10 @@
 #include "StudyDock.h"
 
+#include "RandomisedPlannerControls.h"
 #include "CellTable.h"
 #include "ComparisonTableModel.h"
 #include "EvaluationDock.h"
 #include "Feedback.h"
-#include "FlowLayout.h"
 #include "PatrolError.h"
 #include "QCustomPlotSupport.h"
 #include "env/PatrolGraph.h"
@@ -70,26 +70,13 @@ StudyDock::StudyDock(QWidget *parent)
     m_episodes->setValue(100);
     m_episodes->setToolTip(tr("Episodes per N from a random start (the greedy from the best start is deterministic: 1)"));
     form->addRow(tr("&Episodes:"), m_episodes);
-    // Check box and target on one flowing row: they wrap rather than widen a narrow dock.
-    auto *randomisedRow = new FlowLayout;
-    m_randomised = new QCheckBox(tr("Randomised planner"), content);
-    m_randomised->setObjectName(QStringLiteral("studyRandomised"));
-    m_randomised->setToolTip(tr("Also a curve of the randomised planner: at each N, shifts drawn from a mix of near-optimal plans"));
-    m_target = new QDoubleSpinBox(content);
-    m_target->setObjectName(QStringLiteral("studyTarget"));
-    m_target->setRange(0.5, 1.0);
-    m_target->setSingleStep(0.05);
-    m_target->setDecimals(2);
-    m_target->setValue(0.95);
-    m_target->setToolTip(tr("Target coverage: the share of the best possible coverage (the planner's bound) "
-                            "that the mix must keep on average"));
-    auto *targetLabel = new QLabel(tr("Tar&get coverage:"), content);
-    targetLabel->setBuddy(m_target);
-    randomisedRow->addWidget(m_randomised);
-    randomisedRow->addWidget(targetLabel);
-    randomisedRow->addWidget(m_target);
-    form->addRow(QString(), randomisedRow);
-    m_randomisedConfig.poolSeconds = 20.0; // a modest pool per N in the studio
+    auto *randomised = new RandomisedPlannerControls(
+        QStringLiteral("study"), tr("Also a curve of the randomised planner: at each N, shifts drawn from a mix of near-optimal plans"),
+        tr("Tar&get coverage:"), content);
+    m_randomised = randomised->checkBox();
+    m_target = randomised->targetSpin();
+    form->addRow(QString(), randomised);
+    m_randomisedConfig = RandomisedPlannerControls::studioConfig();
     layout->addLayout(form);
     auto *buttons = new QHBoxLayout;
     m_run = new QPushButton(tr("&Run Study"), content);

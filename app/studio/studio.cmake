@@ -4,6 +4,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.h
   ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.h
+  ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlannerControls.cpp ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlannerControls.h
   ${CMAKE_CURRENT_LIST_DIR}/RoadTypesDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/RoadTypesDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.cpp ${CMAKE_CURRENT_LIST_DIR}/GridBuildTask.h
   ${CMAKE_CURRENT_LIST_DIR}/StudioTask.cpp ${CMAKE_CURRENT_LIST_DIR}/StudioTask.h

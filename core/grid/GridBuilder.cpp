@@ -414,7 +414,8 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
     // OSM: only highway features; the driver is read through the data set's interleaved
     // GetNextFeature() so that large files do not pile up the other layers' features.
     const int highway = layer->GetLayerDefn()->GetFieldIndex("highway");
-    const QStringList excluded = RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types"));
+    const QSet<QString> excludedHighways =
+        RoadTypes::highwayValues(RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types")));
     auto srs = layerCrs(*layer, source.crs, QStringLiteral("streets"), source.path, QStringLiteral("--streets-crs"));
     auto ct = gdal::transformation(*srs, working, what);
     const int nameField = findField(*layer->GetLayerDefn(), {QStringLiteral("name"), QStringLiteral("street"), QStringLiteral("street_name"),
@@ -462,9 +463,9 @@ LoadedStreets loadStreets(const StreetSource &source, const OGRSpatialReference 
             ++otherGeometry;
             continue;
         }
-        if (!excluded.isEmpty() && highway >= 0 && feature->IsFieldSetAndNotNull(highway)) {
+        if (!excludedHighways.isEmpty() && highway >= 0 && feature->IsFieldSetAndNotNull(highway)) {
             const QString kind = QString::fromUtf8(feature->GetFieldAsString(highway));
-            if (RoadTypes::isOfExcludedType(kind, excluded)) {
+            if (excludedHighways.contains(kind)) {
                 ++out.excludedByRoadType[kind];
                 continue;
             }

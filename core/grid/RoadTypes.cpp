@@ -44,12 +44,13 @@ QStringList RoadTypes::highwayValues(RoadType type)
     return {};
 }
 
-bool RoadTypes::isOfExcludedType(const QString &highway, const QStringList &excludedNames)
+QSet<QString> RoadTypes::highwayValues(const QStringList &names)
 {
-    for (const QString &excluded : excludedNames)
-        if (highwayValues(fromName(excluded, QStringLiteral("streets: field \"exclude_road_types\""))).contains(highway))
-            return true;
-    return false;
+    QSet<QString> values;
+    for (const QString &n : names)
+        for (const QString &v : highwayValues(fromName(n, QStringLiteral("road types"))))
+            values.insert(v);
+    return values;
 }
 
 QStringList RoadTypes::normalised(const QStringList &names, const QString &flag)

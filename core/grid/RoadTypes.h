@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QJsonValue>
+#include <QSet>
 #include <QString>
 #include <QStringList>
 
@@ -23,8 +24,8 @@ public:
     static RoadType fromName(const QString &name, const QString &flag);
     // The `highway` values of a kind: footway also takes path and pedestrian ways.
     static QStringList highwayValues(RoadType type);
-    // Whether a `highway` value belongs to one of the excluded kinds (names as name() gives them).
-    static bool isOfExcludedType(const QString &highway, const QStringList &excludedNames);
+    // The `highway` values of the kinds named (as name() gives them), for a test per feature.
+    static QSet<QString> highwayValues(const QStringList &names);
     // Checks names (fromName on each) and returns them in the order of all(), once each.
     static QStringList normalised(const QStringList &names, const QString &flag);
     // A streets object's "exclude_road_types" (absent or null: none); throws PatrolError

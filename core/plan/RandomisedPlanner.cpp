@@ -89,6 +89,19 @@ int RandomisedPlanReport::poolSize() const
     return total;
 }
 
+int RandomisedPlanReport::restarts() const
+{
+    int total = 0;
+    for (const RandomisedStartSet &set : sets)
+        total += set.restarts;
+    return total;
+}
+
+bool RandomisedPlanReport::poolTimeLimited() const
+{
+    return std::any_of(sets.begin(), sets.end(), [](const RandomisedStartSet &set) { return set.timeLimited; });
+}
+
 bool RandomisedPlanReport::constraintMet() const
 {
     return std::all_of(sets.begin(), sets.end(), [](const RandomisedStartSet &set) { return set.mixture.constraintMet; });
@@ -120,8 +133,8 @@ QJsonObject RandomisedPlanReport::toJson() const
     o.insert(QStringLiteral("seed"), QString::number(request.seed));
     o.insert(QStringLiteral("episodes"), static_cast<int>(draws.size()));
     o.insert(QStringLiteral("pool_size"), poolSize());
-    o.insert(QStringLiteral("restarts"), restarts);
-    o.insert(QStringLiteral("pool_time_limited"), poolTimeLimited);
+    o.insert(QStringLiteral("restarts"), restarts());
+    o.insert(QStringLiteral("pool_time_limited"), poolTimeLimited());
     o.insert(QStringLiteral("pool_seconds"), poolSeconds);
     o.insert(QStringLiteral("mixture_seconds"), mixtureSeconds);
     o.insert(QStringLiteral("deterministic_seconds"), deterministicSeconds);
@@ -332,8 +345,6 @@ RandomisedPlanReport RandomisedPlanner::plan(const PatrolGraph &graph, const Ran
         RandomisedStartSet &set = report.sets[static_cast<size_t>(s)];
         buildPool(graph, request, diversifier, static_cast<size_t>(s), perSet, config.poolSeconds / sets, set, feedback, 10.0 + 80.0 * s / sets,
                   10.0 + 80.0 * (s + 1) / sets);
-        report.restarts += set.restarts;
-        report.poolTimeLimited = report.poolTimeLimited || set.timeLimited;
 
         // Every plan played by the environment, its W recounted from the replay.
         const std::vector<std::vector<int>> poolStarts(set.pool.size(), set.starts);

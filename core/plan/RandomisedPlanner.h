@@ -73,12 +73,12 @@ struct RandomisedPlanReport
     // The same two on the deterministic plans of the largest ψ (from the best start: its one
     // episode, every shift alike).
     double deterministicPredictability = 0.0, deterministicEntropyRate = 0.0;
-    int restarts = 0;                                     // searches run for all pools
-    bool poolTimeLimited = false;                         // some set's pool was cut by the time cap
     double poolSeconds = 0.0, mixtureSeconds = 0.0, deterministicSeconds = 0.0;
 
     const RandomisedStartSet &setOf(int episode) const { return sets[sets.size() == 1 ? 0 : static_cast<size_t>(episode)]; }
     int poolSize() const;                                 // plans in all pools
+    int restarts() const;                                 // searches run for all pools
+    bool poolTimeLimited() const;                         // some set's pool was cut by the time cap
     bool constraintMet() const;                           // in every set
     std::vector<double> expectedCoverage() const;         // [Ψ] mean over the sets of Σ_p w_p c_p,ψ
     std::vector<double> requiredCoverage() const;         // [Ψ] mean over the sets of target × bound

@@ -112,10 +112,11 @@ StreetNameIndex StreetNameIndex::read(const StreetSource &source, int epsg)
     auto ct = gdal::transformation(*srs, *working, QStringLiteral("streets file %1").arg(source.path));
 
     const int highway = defn.GetFieldIndex("highway");
-    const QStringList excluded = RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types"));
-    QStringList paths;
-    for (RoadType type : {RoadType::Footway, RoadType::Steps, RoadType::Cycleway})
-        paths << RoadTypes::highwayValues(type);
+    const QSet<QString> excluded =
+        RoadTypes::highwayValues(RoadTypes::normalised(source.excludedRoadTypes, QStringLiteral("streets: exclude_road_types")));
+    const QSet<QString> paths = RoadTypes::highwayValues(
+        QStringList{RoadTypes::name(RoadType::Footway), RoadTypes::name(RoadType::Steps), RoadTypes::name(RoadType::Cycleway)});
+    const QSet<QString> platforms = RoadTypes::highwayValues(QStringList{RoadTypes::name(RoadType::Platform)});
     const auto next = [&]() -> OGRFeatureUniquePtr {
         if (!osm)
             return OGRFeatureUniquePtr(layer.GetNextFeature());
@@ -137,11 +138,9 @@ StreetNameIndex StreetNameIndex::read(const StreetSource &source, int epsg)
         Street street;
         if (highway >= 0 && feature->IsFieldSetAndNotNull(highway)) {
             const QString kind = QString::fromUtf8(feature->GetFieldAsString(highway));
-            if (RoadTypes::isOfExcludedType(kind, excluded))
+            if (excluded.contains(kind))
                 continue;
-            street.kind = RoadTypes::highwayValues(RoadType::Platform).contains(kind) ? Kind::Platform
-                          : paths.contains(kind)                                     ? Kind::Path
-                                                                                     : Kind::Road;
+            street.kind = platforms.contains(kind) ? Kind::Platform : paths.contains(kind) ? Kind::Path : Kind::Road;
         }
         if (index.m_hasNames) {
             if (feature->IsFieldSetAndNotNull(labelField))
