@@ -1,6 +1,8 @@
 # Learning core tests; those of the networks and checkpoints use libtorch themselves.
 patrol_add_test(TestGae LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestMixer LIBS patrol_core ${TORCH_LIBRARIES})
+patrol_add_test(TestGruSequence LIBS patrol_core ${TORCH_LIBRARIES})
+patrol_add_test(TestCachingCpuAllocator LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestPpoUpdate LIBS patrol_core ${TORCH_LIBRARIES})
 patrol_add_test(TestUpdateCost LIBS patrol_core)
 patrol_add_test(TestLearnPolicy LIBS patrol_core ${TORCH_LIBRARIES})

@@ -1,5 +1,6 @@
 #include "ActorNetwork.h"
 
+#include "GruSequence.h"
 #include "NetworkInit.h"
 
 #include <torch/torch.h>
@@ -34,9 +35,9 @@ ActorOutput ActorNetworkImpl::forward(const torch::Tensor &obs, const torch::Ten
     ActorOutput out;
     if (m_gru) {
         auto h = hidden.defined() ? hidden : torch::zeros({1, obs.size(0), m_gruSize}, obs.options());
-        auto [y, hN] = m_gru->forward(x, h);
-        x = y;
-        out.hidden = hN;
+        auto sequence = runGruSequence(m_gru, x, h);
+        x = sequence.outputs;
+        out.hidden = sequence.last;
     }
     out.logits = m_logits->forward(x);
     return out;

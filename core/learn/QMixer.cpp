@@ -32,12 +32,15 @@ torch::Tensor QMixerImpl::mixHyper(const torch::Tensor &hyper, const torch::Tens
 {
     const auto b = values.size(0);
     const int64_t n = m_agents, e = m_embedding;
-    auto w1 = torch::abs(hyper.narrow(1, 0, n * e)).view({b, n, e});
-    auto b1 = hyper.narrow(1, n * e, e).view({b, 1, e});
-    auto hid = torch::elu(torch::bmm(values.view({b, 1, n}), w1) + b1);
-    auto wf = torch::abs(hyper.narrow(1, n * e + e, e)).reshape({b, e, 1});
-    auto v = m_v2->forward(torch::relu(hyper.narrow(1, n * e + 2 * e, e))).view({b, 1, 1});
-    return (torch::bmm(hid, wf) + v).view({b});
+    // One split, not four narrows: each narrow's backward writes a zero tensor of the whole
+    // [B, E·(N+3)] output. And an elementwise product summed over the N values, not a bmm of B
+    // [1, N]×[N, E] products, which libtorch runs as B separate calls.
+    const auto parts = hyper.split_with_sizes({n * e, e, e, e}, 1);
+    auto w1 = torch::abs(parts[0]).view({b, n, e});
+    auto hid = torch::elu((values.unsqueeze(2) * w1).sum(1) + parts[1]);
+    auto wf = torch::abs(parts[2]);
+    auto v = m_v2->forward(torch::relu(parts[3])).squeeze(1);
+    return (hid * wf).sum(1) + v;
 }
 
 torch::Tensor QMixerImpl::forward(const torch::Tensor &values, const torch::Tensor &state)
@@ -51,26 +54,20 @@ torch::Tensor QMixerImpl::forwardAllAgents(const torch::Tensor &values, const to
     const int64_t n = m_agents, d = observations.size(2);
     TORCH_CHECK(n * d == m_stateSize && observations.size(1) == n, "QMixer::forwardAllAgents: observations must be [B, N, D]");
     const auto weights = stackedWeightsTransposed(); // [N·D, F]
-    const auto f = weights.size(1);
-    auto block = [&](int64_t slot) { return weights.narrow(0, slot * d, d); };
-    // Slot 0: obs_i for agent i.
-    auto hyper = torch::mm(observations.reshape({b * n, d}), block(0)).view({b, n, f});
-    if (n > 1) {
-        // Slot k ≥ 1: obs_{k−1}·block_k (agents i ≥ k) and obs_k·block_k (agents i < k).
-        std::vector<torch::Tensor> lower, upper;
-        for (int64_t k = 1; k < n; ++k) {
-            auto pair = torch::mm(observations.narrow(1, k - 1, 2).reshape({b * 2, d}), block(k)).view({b, 2, f});
-            lower.push_back(pair.select(1, 0));
-            upper.push_back(pair.select(1, 1));
-        }
-        // Agent i adds Σ_{k ≤ i} lower_k (a prefix sum) and Σ_{k > i} upper_k (a suffix sum).
-        auto zero = torch::zeros({b, 1, f}, hyper.options());
-        auto prefix = torch::cat({zero, torch::stack(lower, 1).cumsum(1)}, 1);
-        auto suffix = torch::cat({torch::stack(upper, 1).flip({1}).cumsum(1).flip({1}), zero}, 1);
-        hyper = hyper + prefix + suffix;
+    auto block = [&](int64_t slot, int64_t slots = 1) { return weights.narrow(0, slot * d, slots * d); };
+    // Agent i's hypernetwork input is obs_i·W_0 + Σ_{k ≤ i} obs_{k−1}·W_k + Σ_{k > i} obs_k·W_k.
+    // Written as R_i + obs_i·W_0 with R_0 = Σ_{k ≥ 1} obs_k·W_k (one product over N − 1 blocks)
+    // and R_i = R_{i−1} + (obs_{i−1} − obs_i)·W_i, each agent's input costs one block product more
+    // than the last, and is mixed as soon as it is made: no [B, N, F] tensor is ever stacked.
+    auto running = torch::addmm(stackedBias(), observations.narrow(1, 1, n - 1).reshape({b, (n - 1) * d}), block(1, n - 1));
+    std::vector<torch::Tensor> totals;
+    totals.reserve(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i) {
+        if (i > 0)
+            running = torch::addmm(running, observations.select(1, i - 1) - observations.select(1, i), block(i));
+        totals.push_back(mixHyper(torch::addmm(running, observations.select(1, i), block(0)), values.select(1, i)));
     }
-    hyper = hyper + stackedBias();
-    return mixHyper(hyper.view({b * n, f}), values.reshape({b * n, n})).view({b, n});
+    return torch::stack(totals, 1);
 }
 
 } // namespace patrol

@@ -1,5 +1,6 @@
 #include "Trainer.h"
 
+#include "CachingCpuAllocator.h"
 #include "CellTable.h"
 #include "Checkpoint.h"
 #include "Feedback.h"
@@ -62,7 +63,10 @@ ThreadSplit threadSplitFromString(const QString &text, const QString &field)
 
 void tuneForTraining(int threads)
 {
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    // Large tensors: reused by the allocator's cache (glibc caps its mmap threshold at 32 MB, so
+    // raising it cannot help). Small ones: glibc keeps up to 1 GB of freed heap instead of
+    // trimming it back to the system after every minibatch.
+    CachingCpuAllocator::installForProcess();
     mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
     at::set_num_threads(std::max(1, threads));
 }
@@ -450,6 +454,11 @@ TrainResult Trainer::run(Feedback *feedback)
     TrainResult &result = d->result;
     QElapsedTimer wall;
     wall.start();
+    // The cached tensor blocks serve this run's minibatches; afterwards the memory goes back.
+    struct ReleaseTensorCache
+    {
+        ~ReleaseTensorCache() { CachingCpuAllocator::releaseProcessCache(); }
+    } releaseTensorCache;
 
     auto writeCheckpoint = [&] {
         keepPreviousCheckpoint(d->folder());

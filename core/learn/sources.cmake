@@ -3,9 +3,11 @@
 # header that leaves core/learn includes libtorch (TrainedPolicy keeps its network behind a pointer).
 add_library(patrol_learn_torch OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/ActorNetwork.cpp ${CMAKE_CURRENT_LIST_DIR}/ActorNetwork.h
+  ${CMAKE_CURRENT_LIST_DIR}/CachingCpuAllocator.cpp ${CMAKE_CURRENT_LIST_DIR}/CachingCpuAllocator.h
   ${CMAKE_CURRENT_LIST_DIR}/Checkpoint.cpp ${CMAKE_CURRENT_LIST_DIR}/Checkpoint.h
   ${CMAKE_CURRENT_LIST_DIR}/CriticNetwork.cpp ${CMAKE_CURRENT_LIST_DIR}/CriticNetwork.h
   ${CMAKE_CURRENT_LIST_DIR}/Gae.cpp ${CMAKE_CURRENT_LIST_DIR}/Gae.h
+  ${CMAKE_CURRENT_LIST_DIR}/GruSequence.cpp ${CMAKE_CURRENT_LIST_DIR}/GruSequence.h
   ${CMAKE_CURRENT_LIST_DIR}/JointObservation.cpp ${CMAKE_CURRENT_LIST_DIR}/JointObservation.h
   ${CMAKE_CURRENT_LIST_DIR}/NetworkInit.cpp ${CMAKE_CURRENT_LIST_DIR}/NetworkInit.h
   ${CMAKE_CURRENT_LIST_DIR}/PolicyModel.cpp ${CMAKE_CURRENT_LIST_DIR}/PolicyModel.h
