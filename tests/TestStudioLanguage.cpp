@@ -6,6 +6,7 @@
 #include "studio/TrainingDock.h"
 
 #include <QAction>
+#include <QDateEdit>
 #include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
@@ -29,6 +30,8 @@ private Q_SLOTS:
     void spanishIsEmbeddedAndUsed();
     void spanishPluralsAndAbbreviations_data();
     void spanishPluralsAndAbbreviations();
+    void datesAndNumbersFollowTheLanguage_data();
+    void datesAndNumbersFollowTheLanguage();
 };
 
 void TestStudioLanguage::spanishIsComplete()
@@ -144,6 +147,39 @@ void TestStudioLanguage::spanishPluralsAndAbbreviations()
         QCOMPARE(model.headerData(ComparisonTableModel::LosColumn, Qt::Horizontal).toString(), QStringLiteral("LdV"));
     }
     QCoreApplication::removeTranslator(&translator);
+}
+
+void TestStudioLanguage::datesAndNumbersFollowTheLanguage_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QString>("thousands");
+    QTest::addColumn<QString>("dateFormat");
+    // Expected values written out, not asked of QLocale: CLDR's short dates for en_US and es_ES.
+    QTest::newRow("Spanish") << QStringLiteral("es") << QStringLiteral("12.345") << QStringLiteral("d/M/yy");
+    QTest::newRow("English") << QStringLiteral("en") << QStringLiteral("12,345") << QStringLiteral("M/d/yy");
+}
+
+void TestStudioLanguage::datesAndNumbersFollowTheLanguage()
+{
+    QFETCH(QString, language);
+    QFETCH(QString, thousands);
+    QFETCH(QString, dateFormat);
+    QStandardPaths::setTestModeEnabled(true);
+    QTranslator translator;
+    // English is the source language: there is no file to load, and the locale is set all the same.
+    QCOMPARE(installStudioTranslation(translator, language), language == QLatin1String("es"));
+    QCOMPARE(QLocale().toString(12345), thousands);
+    StudioOptions options;
+    options.showDialogs = false;
+    options.restoreWindowState = false;
+    MainWindow window(options);
+    auto *shiftDate = window.findChild<QDateEdit *>(QStringLiteral("replayShiftDate"));
+    QVERIFY(shiftDate);
+    QCOMPARE(shiftDate->displayFormat(), dateFormat);
+    shiftDate->setDate(QDate(2026, 3, 9));
+    QCOMPARE(shiftDate->text(), language == QLatin1String("es") ? QStringLiteral("9/3/26") : QStringLiteral("3/9/26"));
+    QCoreApplication::removeTranslator(&translator);
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
 }
 
 QTEST_MAIN(TestStudioLanguage)

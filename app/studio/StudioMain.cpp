@@ -20,8 +20,11 @@ QString defaultProjectPath()
 
 bool installStudioTranslation(QTranslator &translator, const QString &languageCode)
 {
-    return translator.load(languageCode.isEmpty() ? QLocale() : QLocale(languageCode), QStringLiteral("patrolstudio"), QStringLiteral("_"),
-                           QStringLiteral(":/i18n"))
+    const QLocale locale = languageCode.isEmpty() ? QLocale::system() : QLocale(languageCode);
+    // Dates and numbers follow the interface's language too: a Spanish interface with an English
+    // date in the Replay dock read as a mistake. Widgets made from now on take this locale.
+    QLocale::setDefault(locale);
+    return translator.load(locale, QStringLiteral("patrolstudio"), QStringLiteral("_"), QStringLiteral(":/i18n"))
         && QCoreApplication::installTranslator(&translator);
 }
 
