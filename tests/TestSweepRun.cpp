@@ -1,22 +1,29 @@
 // Runs of a sweep in process (core/sweep/SweepRunner, SweepMerge) on Mesa with tiny budgets: a done
 // run is skipped, a canceled one resumes from its checkpoint to the metrics of an uninterrupted
 // run, a re-planned configuration starts afresh, and the merge's mean, sd, min and max over seeds
-// are those computed here by hand.
+// are those computed here by hand; merged.json reads back to the same table, and the sweep's curves
+// are the seeds' own metrics averaged here.
 
 #include "Feedback.h"
 #include "PatrolError.h"
 #include "TestPaths.h"
 #include "learn/RunFolder.h"
+#include "sweep/SweepCurves.h"
 #include "sweep/SweepFolder.h"
 #include "sweep/SweepMerge.h"
 #include "sweep/SweepRunner.h"
 
 #include <QCryptographicHash>
+#include <QJsonArray>
+#include <QMap>
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
+#include <tuple>
 
 using namespace patrol;
 
@@ -30,6 +37,10 @@ private Q_SLOTS:
     void replannedConfigurationStartsAfresh();
     void mergeAggregatesOverSeeds();
     void mergeEvaluatesDoneRunsOnly();
+    void mergedJsonReadsBack_data();
+    void mergedJsonReadsBack();
+    void curveSeriesAggregate();
+    void curvesAverageTheSeedsMetrics();
 
 private:
     SweepFolder plan(const QString &name, const QByteArray &fixedExtra = {});
@@ -184,6 +195,107 @@ void TestSweepRun::mergeEvaluatesDoneRunsOnly()
     const double w3 = *merge.runs()[0].row.w[0];
     QCOMPARE(json.value(QStringLiteral("rows")).toArray()[0].toObject().value(QStringLiteral("W3")).toObject().value(QStringLiteral("mean")).toDouble(),
              std::round(w3 * 1000) / 1000);
+}
+
+void TestSweepRun::mergedJsonReadsBack_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QString>("error");
+    QTest::newRow("merge's own") << QByteArray() << QString();
+    QTest::newRow("not JSON") << QByteArray("{rows") << QStringLiteral("not a JSON object");
+    QTest::newRow("no runs") << QByteArray(R"({"rows": [], "missing": [], "extra_keys": []})") << QStringLiteral("\"runs\": expected a list");
+    QTest::newRow("run without parameters")
+        << QByteArray(R"({"runs": [{"index": 0}], "missing": [], "extra_keys": []})") << QStringLiteral("\"runs\"[0]: expected an \"index\" and the run's \"parameters\"");
+    QTest::newRow("row without method") << QByteArray(R"({"runs": [{"index": 0, "parameters": {"seed": 3}}], "missing": [], "extra_keys": []})")
+                                        << QStringLiteral("\"runs\"[0]: comparison table: row key \"method\"");
+}
+
+void TestSweepRun::mergedJsonReadsBack()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(QString, error);
+    const SweepFolder sweep = plan(QStringLiteral("skip"));
+    const QString merged = QDir(sweep.path()).filePath(QStringLiteral("merged.json"));
+    if (error.isEmpty()) {
+        const SweepMerge written = SweepMerge::evaluate(sweep);
+        written.write(sweep.path());
+        const SweepMerge back = SweepMerge::read(merged);
+        QCOMPARE(back.toMarkdown(), written.toMarkdown());
+        QCOMPARE(back.toCsv(), written.toCsv());
+        QCOMPARE(back.missing(), written.missing());
+        QCOMPARE(back.tableCells(back.rows()[0]), written.tableCells(written.rows()[0]));
+        return;
+    }
+    const QString path = m_dir.filePath(QStringLiteral("bad-merged.json"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    QCOMPARE(f.write(text), text.size());
+    f.close();
+    try {
+        SweepMerge::read(path);
+        QFAIL("a malformed merged.json was read");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().startsWith(path + QStringLiteral(": ")) && e.message().contains(error), qPrintable(e.message()));
+    }
+}
+
+void TestSweepRun::curveSeriesAggregate()
+{
+    // Seed A: 1 at 0, 2 then 3 at 10 (the later record counts); seed B: 5 at 10, 7 at 20.
+    const SweepCurveSeries s = SweepCurveSeries::aggregate({{{0, 1}, {10, 2}, {10, 3}}, {{20, 7}, {10, 5}}});
+    QCOMPARE(s.steps, (QVector<double>{0, 10, 20}));
+    QCOMPARE(s.mean, (QVector<double>{1, 4, 7}));
+    QCOMPARE(s.sd, (QVector<double>{0, 1, 0}));
+    QCOMPARE(s.min, (QVector<double>{1, 3, 7}));
+    QCOMPARE(s.max, (QVector<double>{1, 5, 7}));
+    QCOMPARE(s.seeds, (QVector<int>{1, 2, 1}));
+    QVERIFY(SweepCurveSeries::aggregate({}).isEmpty());
+}
+
+void TestSweepRun::curvesAverageTheSeedsMetrics()
+{
+    const SweepFolder sweep = plan(QStringLiteral("curves"));
+    // Each run's points, read here from its metrics.jsonl without the code under test.
+    const auto points = [&](int index, const char *type, const char *key) {
+        QMap<double, double> out;
+        for (const QByteArray &line : fileBytes(RunFolder(sweep.runDir(index)).metricsPath()).split('\n')) {
+            const QJsonObject r = QJsonDocument::fromJson(line).object();
+            if (r.value(QStringLiteral("type")).toString() == QLatin1String(type))
+                out.insert(r.value(QStringLiteral("env_steps")).toDouble(), r.value(QLatin1String(key)).toDouble());
+        }
+        return out;
+    };
+    QCOMPARE(SweepCurves::read(sweep)[0].reward.steps.size(), 0);
+    QCOMPARE(toString(SweepRunner::runOne(sweep, 0, {}).outcome), toString(SweepRunOutcome::Finished));
+    std::vector<SweepCurveGroup> one = SweepCurves::read(sweep);
+    QCOMPARE(one.size(), size_t(1));
+    QCOMPARE(one[0].label, QString());
+    QCOMPARE(one[0].runs, (QList<int>{0, 1}));
+    QCOMPARE(one[0].seeds, (QList<double>{3, 4}));
+    const QMap<double, double> reward0 = points(0, "iteration", "reward_mean");
+    QCOMPARE(one[0].reward.steps, QVector<double>(reward0.keys()));
+    QCOMPARE(one[0].reward.steps, (QVector<double>{2500, 5000, 7500, 10000}));
+    QCOMPARE(one[0].reward.mean, QVector<double>(reward0.values()));
+    QCOMPARE(one[0].reward.seeds, (QVector<int>{1, 1, 1, 1}));
+    QCOMPARE(one[0].greedyW3, points(0, "baseline", "w3").first());
+
+    QCOMPARE(toString(SweepRunner::runOne(sweep, 1, {}).outcome), toString(SweepRunOutcome::Finished));
+    const SweepCurveGroup both = SweepCurves::read(sweep)[0];
+    for (const auto &[type, key, series] : {std::tuple{"iteration", "reward_mean", &both.reward}, std::tuple{"evaluation", "w3", &both.w3}}) {
+        const QMap<double, double> a = points(0, type, key), b = points(1, type, key);
+        QVERIFY(!a.isEmpty());
+        QCOMPARE(series->steps, QVector<double>(a.keys()));
+        for (qsizetype k = 0; k < series->steps.size(); ++k) {
+            const double x = series->steps[k], va = a.value(x), vb = b.value(x);
+            QVERIFY(b.contains(x));
+            QCOMPARE(series->seeds[k], 2);
+            QVERIFY(qFuzzyCompare(series->mean[k], (va + vb) / 2));
+            QVERIFY(qFuzzyCompare(1.0 + series->sd[k], 1.0 + std::abs(va - vb) / 2));
+            QCOMPARE(series->min[k], std::min(va, vb));
+            QCOMPARE(series->max[k], std::max(va, vb));
+        }
+    }
+    QVERIFY(both.w3.steps.contains(10000));
 }
 
 QTEST_GUILESS_MAIN(TestSweepRun)

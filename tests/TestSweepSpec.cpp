@@ -1,10 +1,12 @@
 // The sweep spec (core/sweep/SweepSpec): every bad spec is one error naming the file and the key;
 // the manifest crosses the lists with the seeds fastest and each run's hash is the SHA-256 of its
-// configuration (computed here by hand); the Slurm scripts' array lists and MaxArraySize parts.
+// configuration (computed here by hand); the Slurm scripts' array lists and MaxArraySize parts; a
+// sweep planned from a Training panel's settings trains those settings with each seed.
 
 #include "PatrolError.h"
 #include "TestPaths.h"
 #include "learn/Trainer.h"
+#include "learn/TrainerArguments.h"
 #include "sweep/SlurmScripts.h"
 #include "sweep/SweepFolder.h"
 #include "sweep/SweepSpec.h"
@@ -30,6 +32,8 @@ private Q_SLOTS:
     void arrayListsAndParts_data();
     void arrayListsAndParts();
     void emittedScriptsSplitByMaxArraySize();
+    void specFromTrainerSettings_data();
+    void specFromTrainerSettings();
 
 private:
     QString writeSpec(const QString &name, const QByteArray &text);
@@ -223,6 +227,69 @@ void TestSweepSpec::emittedScriptsSplitByMaxArraySize()
         QVERIFY2(script.contains(QLatin1String(line)), line);
     o.time = QStringLiteral("90 minutes");
     QVERIFY_THROWS_EXCEPTION(PatrolError, SlurmScripts::write(sweep, o));
+}
+
+void TestSweepSpec::specFromTrainerSettings_data()
+{
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<QString>("algo");
+    QTest::addColumn<double>("learningRate"); // 0: the preset's
+    QTest::addColumn<int>("gruSize");         // -1: the preset's
+    QTest::addColumn<QStringList>("setKeys");  // the learn-config keys the flags cannot give
+    QTest::newRow("lean as the preset has it") << QStringLiteral("lean") << QStringLiteral("ippo") << 0.0 << -1 << QStringList();
+    QTest::newRow("lean, another learning rate")
+        << QStringLiteral("lean") << QStringLiteral("vdppo") << 5e-4 << -1 << QStringList{QStringLiteral("learning_rate")};
+    QTest::newRow("paper, small GRU") << QStringLiteral("paper") << QStringLiteral("mappo") << 0.0 << 16 << QStringList{QStringLiteral("gru_size")};
+}
+
+void TestSweepSpec::specFromTrainerSettings()
+{
+    QFETCH(QString, preset);
+    QFETCH(QString, algo);
+    QFETCH(double, learningRate);
+    QFETCH(int, gruSize);
+    QFETCH(QStringList, setKeys);
+    TrainerSettings s;
+    s.learn = LearnConfig::fromPreset(preset);
+    s.learn.algorithm = learnAlgorithmFromString(algo);
+    s.learn.totalEnvSteps = 7000;
+    if (learningRate > 0)
+        s.learn.learningRate = learningRate;
+    if (gruSize >= 0)
+        s.learn.gruSize = gruSize;
+    s.scenario.agents = 3;
+    s.scenario.lineOfSight = 2;
+    s.scenario.start = StartMode::Random;
+    s.scenario.nu = -30;
+    s.scenario.alpha = 40;
+    s.scenario.eta = 0.25;
+    const SweepSpec spec = SweepSpec::fromTrainerSettings(s, {101, 102, 103}, m_cells, 20, 9);
+    QCOMPARE(spec.cross.keys(), QStringList{QStringLiteral("seed")});
+    QCOMPARE(spec.set.keys(), setKeys);
+    QCOMPARE(spec.evaluateEpisodes, 20);
+    QCOMPARE(spec.evaluateSeed, uint64_t(9));
+    const std::vector<SweepEntry> entries = spec.entries(Trainer::cellsSha256(m_cells));
+    QCOMPARE(entries.size(), size_t(3));
+    for (const SweepEntry &e : entries) {
+        QStringList args = e.trainArguments(spec.set);
+        args << QStringLiteral("--cells") << m_cells;
+        const TrainerSettings back = trainerSettingsFromArguments(args, false);
+        QCOMPARE(back.seed, static_cast<unsigned long long>(101 + e.index));
+        QCOMPARE(back.learn.toJson(), s.learn.toJson());
+        QCOMPARE(back.scenario.agents, 3);
+        QCOMPARE(back.scenario.lineOfSight, 2);
+        QCOMPARE(startModeName(back.scenario.start), QStringLiteral("random"));
+        QCOMPARE(back.scenario.nu, -30.0);
+        QCOMPARE(back.scenario.alpha, 40.0);
+        QCOMPARE(back.scenario.eta, 0.25);
+    }
+    try {
+        SweepSpec::fromTrainerSettings(s, {101, 101}, m_cells);
+        QFAIL("a repeated seed was accepted");
+    } catch (const PatrolError &e) {
+        QVERIFY2(e.message().contains(QStringLiteral("\"cross\".seed: the value 101 is listed twice")), qPrintable(e.message()));
+    }
+    QVERIFY_THROWS_EXCEPTION(PatrolError, SweepSpec::fromTrainerSettings(s, {}, m_cells));
 }
 
 QTEST_GUILESS_MAIN(TestSweepSpec)

@@ -12,6 +12,13 @@ QJsonObject SweepEntry::configWithoutSeed() const
     return o;
 }
 
+QByteArray SweepEntry::configKey(const QJsonObject &parameters)
+{
+    QJsonObject o = parameters;
+    o.remove(QStringLiteral("seed"));
+    return QJsonDocument(o).toJson(QJsonDocument::Compact);
+}
+
 QString SweepEntry::valueText(const QJsonValue &value)
 {
     if (value.isString())

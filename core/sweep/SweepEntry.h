@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QByteArray>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
@@ -17,6 +18,8 @@ struct SweepEntry
 
     // The parameters without "seed": the configuration the seeds of the aggregate are grouped by.
     QJsonObject configWithoutSeed() const;
+    // configWithoutSeed() as compact JSON: runs with equal keys are seeds of one configuration.
+    static QByteArray configKey(const QJsonObject &parameters);
     // `--algo vdppo --seed 101 ... --set entropy_coeff=0.01`: what `patrol train` would be given
     // (without --cells and --out).
     QStringList trainArguments(const QJsonObject &set) const;

@@ -12,6 +12,7 @@
 #include "learn/TrainerArguments.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -129,9 +130,7 @@ SweepMerge SweepMerge::fromRuns(std::vector<SweepRunRow> runs, const QStringList
     QHash<QByteArray, std::vector<const SweepRunRow *>> groups;
     merge.m_runs = std::move(runs);
     for (const SweepRunRow &run : merge.m_runs) {
-        QJsonObject config = run.parameters;
-        config.remove(QStringLiteral("seed"));
-        const QByteArray key = QJsonDocument(config).toJson(QJsonDocument::Compact);
+        const QByteArray key = SweepEntry::configKey(run.parameters);
         if (!groups.contains(key))
             order << key;
         groups[key].push_back(&run);
@@ -221,21 +220,31 @@ QString SweepMerge::toCsv() const
     return text;
 }
 
-QString SweepMerge::toMarkdown() const
+QStringList SweepMerge::tableHeader() const
 {
     QStringList header = configHeader(false);
     for (int c = 0; c < ComparisonTable::kColumns; ++c)
         header << ComparisonTable::columnName(c);
+    return header;
+}
+
+QStringList SweepMerge::tableCells(const SweepAggregateRow &row) const
+{
+    QStringList cells = configCells(row, false);
+    for (int c = 0; c < ComparisonTable::kColumns; ++c)
+        cells << mergeCellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("±"));
+    return cells;
+}
+
+QString SweepMerge::toMarkdown() const
+{
+    const QStringList header = tableHeader();
     QString text = QStringLiteral("| ") + header.join(QStringLiteral(" | ")) + QStringLiteral(" |\n|");
     for (qsizetype c = 0; c < header.size(); ++c)
         text += QStringLiteral("---|");
     text += QLatin1Char('\n');
-    for (const SweepAggregateRow &row : m_rows) {
-        QStringList cells = configCells(row, false);
-        for (int c = 0; c < ComparisonTable::kColumns; ++c)
-            cells << mergeCellText(row.columns[static_cast<size_t>(c)], c, QStringLiteral("±"));
-        text += QStringLiteral("| ") + cells.join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
-    }
+    for (const SweepAggregateRow &row : m_rows)
+        text += QStringLiteral("| ") + tableCells(row).join(QStringLiteral(" | ")) + QStringLiteral(" |\n");
     text += QStringLiteral("\nmean ± sd [min, max] over the seeds; each seed's best checkpoint on %1 episodes of seed %2.\n")
                 .arg(m_episodes)
                 .arg(static_cast<qint64>(m_seed));
@@ -275,9 +284,59 @@ QJsonObject SweepMerge::toJson() const
     for (int i : m_missing)
         missing.append(i);
     return QJsonObject{{QStringLiteral("rows"), rows},
+                       {QStringLiteral("extra_keys"), QJsonArray::fromStringList(m_extraKeys)},
                        {QStringLiteral("runs"), runs},
                        {QStringLiteral("missing"), missing},
                        {QStringLiteral("evaluate"), QJsonObject{{QStringLiteral("episodes"), m_episodes}, {QStringLiteral("seed"), m_seed}}}};
+}
+
+SweepMerge SweepMerge::fromJson(const QJsonObject &object, const QString &source)
+{
+    const auto array = [&](const char *key) {
+        const QJsonValue v = object.value(QLatin1String(key));
+        if (!v.isArray())
+            throw PatrolError(QStringLiteral("%1: \"%2\": expected a list").arg(source, QLatin1String(key)));
+        return v.toArray();
+    };
+    std::vector<SweepRunRow> runs;
+    const QJsonArray runList = array("runs");
+    for (qsizetype k = 0; k < runList.size(); ++k) {
+        const QJsonObject o = runList[k].toObject();
+        if (!o.value(QStringLiteral("index")).isDouble() || !o.value(QStringLiteral("parameters")).isObject())
+            throw PatrolError(QStringLiteral("%1: \"runs\"[%2]: expected an \"index\" and the run's \"parameters\"").arg(source).arg(k));
+        SweepRunRow run;
+        run.index = o.value(QStringLiteral("index")).toInt();
+        run.parameters = o.value(QStringLiteral("parameters")).toObject();
+        run.checkpoint = o.value(QStringLiteral("checkpoint")).toString();
+        try {
+            run.row = ComparisonRow::fromJson(o);
+        } catch (const PatrolError &e) {
+            throw PatrolError(QStringLiteral("%1: \"runs\"[%2]: %3").arg(source).arg(k).arg(e.message()));
+        }
+        runs.push_back(std::move(run));
+    }
+    QStringList extra;
+    for (const QJsonValue &v : array("extra_keys"))
+        extra << v.toString();
+    SweepMerge merge = fromRuns(std::move(runs), extra);
+    for (const QJsonValue &v : array("missing"))
+        merge.m_missing << v.toInt();
+    const QJsonObject evaluate = object.value(QStringLiteral("evaluate")).toObject();
+    merge.m_episodes = evaluate.value(QStringLiteral("episodes")).toInt();
+    merge.m_seed = evaluate.value(QStringLiteral("seed")).toDouble();
+    return merge;
+}
+
+SweepMerge SweepMerge::read(const QString &mergedJsonPath)
+{
+    QFile file(mergedJsonPath);
+    if (!file.open(QIODevice::ReadOnly))
+        throw PatrolError(QStringLiteral("%1: cannot read the merged table: %2").arg(mergedJsonPath, file.errorString()));
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject())
+        throw PatrolError(QStringLiteral("%1: not a JSON object (expected patrol sweep merge's merged.json)").arg(mergedJsonPath));
+    return fromJson(doc.object(), mergedJsonPath);
 }
 
 void SweepMerge::write(const QString &dir) const

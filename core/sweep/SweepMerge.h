@@ -50,6 +50,11 @@ public:
     // From per-run rows (tests, or merged.json's "runs"); `extraKeys` are the crossed keys shown
     // as columns besides the paper's.
     static SweepMerge fromRuns(std::vector<SweepRunRow> runs, const QStringList &extraKeys);
+    // Reads toJson()'s layout back (merged.json): the runs are grouped again. Throws PatrolError
+    // naming `source` and the key for a malformed file.
+    static SweepMerge fromJson(const QJsonObject &object, const QString &source);
+    // merged.json in a sweep folder; throws PatrolError naming the file.
+    static SweepMerge read(const QString &mergedJsonPath);
 
     const std::vector<SweepRunRow> &runs() const { return m_runs; }
     const std::vector<SweepAggregateRow> &rows() const { return m_rows; }
@@ -61,6 +66,13 @@ public:
     QString toMarkdown() const;
     QString toLatex() const;
     QJsonObject toJson() const;
+    // The table as the Markdown and the studio show it: the configuration columns, then W3..Entropy
+    // as "mean ± sd [min, max]" (n/a where no seed has a value).
+    QStringList tableHeader() const;
+    QStringList tableCells(const SweepAggregateRow &row) const;
+    const QStringList &extraKeys() const { return m_extraKeys; }
+    int evaluateEpisodes() const { return m_episodes; }
+    double evaluateSeed() const { return m_seed; }
     // merged.csv, merged.md, merged.tex and merged.json in `dir`, atomically.
     void write(const QString &dir) const;
 

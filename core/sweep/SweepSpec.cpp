@@ -145,6 +145,41 @@ SweepSpec SweepSpec::fromJson(const QJsonObject &o, const QString &source, const
     return spec;
 }
 
+SweepSpec SweepSpec::fromTrainerSettings(const TrainerSettings &settings, const QList<qint64> &seeds, const QString &cellsPath,
+                                          int evaluateEpisodes, uint64_t evaluateSeed)
+{
+    QJsonObject fixed{{QStringLiteral("algo"), toString(settings.learn.algorithm)},
+                      {QStringLiteral("preset"), settings.learn.preset},
+                      {QStringLiteral("agents"), settings.scenario.agents},
+                      {QStringLiteral("los"), settings.scenario.lineOfSight},
+                      {QStringLiteral("init"), startModeName(settings.scenario.start)},
+                      {QStringLiteral("nu"), settings.scenario.nu},
+                      {QStringLiteral("alpha"), settings.scenario.alpha},
+                      {QStringLiteral("eta"), settings.scenario.eta},
+                      {QStringLiteral("env_steps"), static_cast<double>(settings.learn.totalEnvSteps)}};
+    // What those flags alone give, read by the one flag reader; the rest goes as "set" keys.
+    SweepEntry probe;
+    probe.parameters = fixed;
+    QStringList args = probe.trainArguments({});
+    args << QStringLiteral("--cells") << cellsPath;
+    const QJsonObject base = trainerSettingsFromArguments(args, false).learn.toJson();
+    const QJsonObject wanted = settings.learn.toJson();
+    QJsonObject set;
+    for (auto it = wanted.begin(); it != wanted.end(); ++it)
+        if (base.value(it.key()) != it.value())
+            set.insert(it.key(), it.value());
+    QJsonArray seedList;
+    for (qint64 seed : seeds)
+        seedList.append(static_cast<double>(seed));
+    const QJsonObject o{{QStringLiteral("cells"), cellsPath},
+                        {QStringLiteral("cross"), QJsonObject{{QStringLiteral("seed"), seedList}}},
+                        {QStringLiteral("fixed"), fixed},
+                        {QStringLiteral("set"), set},
+                        {QStringLiteral("evaluate"), QJsonObject{{QStringLiteral("episodes"), evaluateEpisodes},
+                                                                {QStringLiteral("seed"), static_cast<double>(evaluateSeed)}}}};
+    return fromJson(o, QStringLiteral("the Training panel's sweep"), QFileInfo(cellsPath).absolutePath());
+}
+
 QJsonObject SweepSpec::toJson() const
 {
     return QJsonObject{{QStringLiteral("cells"), cellsPath},
@@ -162,6 +197,15 @@ QStringList SweepSpec::varyingKeys() const
         if (cross.value(key).toArray().size() > 1)
             keys << key;
     return keys;
+}
+
+QString SweepSpec::configLabel(const QJsonObject &parameters) const
+{
+    QStringList parts;
+    for (const QString &key : varyingKeys())
+        if (key != QLatin1String("seed"))
+            parts << key + QLatin1Char(' ') + SweepEntry::valueText(parameters.value(key));
+    return parts.join(QStringLiteral(", "));
 }
 
 std::vector<SweepEntry> SweepSpec::entries(const QString &cellsSha256) const

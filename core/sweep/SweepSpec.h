@@ -3,6 +3,7 @@
 #include "SweepEntry.h"
 
 #include <QJsonObject>
+#include <QList>
 #include <QString>
 #include <QStringList>
 
@@ -10,6 +11,8 @@
 #include <vector>
 
 namespace patrol {
+
+struct TrainerSettings;
 
 // A sweep specification (README "Running a sweep on a cluster"):
 //   {"cells": "mesa-cells.jsonl",
@@ -35,6 +38,13 @@ struct SweepSpec
     static SweepSpec read(const QString &path);
     // The same checks on a parsed object; `source` names it in errors, `baseDir` resolves "cells".
     static SweepSpec fromJson(const QJsonObject &object, const QString &source, const QString &baseDir);
+    // The sweep that trains `settings` (the studio's Training panel) once per seed on `cellsPath`:
+    // algo, preset, N, L, init, ν, α, η and the budget as "fixed" flags, every other learn-config
+    // value that differs from what those flags give as a "set" key, the seeds as the one "cross"
+    // list. Each entry then trains what `settings` would with its seed. Throws PatrolError (through
+    // fromJson's checks) for an empty or repeated seed list.
+    static SweepSpec fromTrainerSettings(const TrainerSettings &settings, const QList<qint64> &seeds, const QString &cellsPath,
+                                         int evaluateEpisodes = 100, uint64_t evaluateSeed = 5000);
     // As sweep.json holds it (cells absolute); fromJson reads it back.
     QJsonObject toJson() const;
 
@@ -44,6 +54,9 @@ struct SweepSpec
     std::vector<SweepEntry> entries(const QString &cellsSha256) const;
     // The cross keys whose lists hold more than one value, in parameterKeys() order.
     QStringList varyingKeys() const;
+    // A configuration's name in tables and legends: its varying keys other than the seed,
+    // "algo vdppo, agents 5"; empty when only the seed varies.
+    QString configLabel(const QJsonObject &parameters) const;
 
     // The keys "cross" and "fixed" take: the names of `patrol train`'s flags.
     static const QStringList &parameterKeys();

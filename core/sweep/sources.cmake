@@ -6,5 +6,6 @@ target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/SweepFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepFolder.h
   ${CMAKE_CURRENT_LIST_DIR}/SweepRunner.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepRunner.h
   ${CMAKE_CURRENT_LIST_DIR}/SweepMerge.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepMerge.h
+  ${CMAKE_CURRENT_LIST_DIR}/SweepCurves.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepCurves.h
   ${CMAKE_CURRENT_LIST_DIR}/SlurmScripts.cpp ${CMAKE_CURRENT_LIST_DIR}/SlurmScripts.h
 )
