@@ -56,6 +56,7 @@ static StudioProject sampleProject(const QString &root)
     p.style.layer(MapLayer::HeatMap).opacity = 0.5;
     p.style.layer(MapLayer::Zones).colour = QColor(10, 200, 30);
     p.runs = QStringList{root + QStringLiteral("/runs/first")};
+    p.sweeps = QStringList{root + QStringLiteral("/sweeps/seeds")};
     return p;
 }
 
@@ -74,6 +75,7 @@ void TestStudioProject::roundTrip()
     QCOMPARE(back.scenario.cellSize, 25.0);
     QCOMPARE(back.gridRequest().zone.wkt, p.zones[1].source.wkt); // the selected zone
     QCOMPARE(back.gridRequest(0).zone.value, QStringLiteral("7"));
+    QCOMPARE(back.sweeps, p.sweeps);
 }
 
 void TestStudioProject::pathsAreRelativeToTheProjectFile()
@@ -90,6 +92,7 @@ void TestStudioProject::pathsAreRelativeToTheProjectFile()
     QCOMPARE(o.value(QStringLiteral("version")).toInt(), 1);
     QCOMPARE(o.value(QStringLiteral("streets")).toObject().value(QStringLiteral("path")).toString(), QStringLiteral("../data/streets.gpkg"));
     QCOMPARE(o.value(QStringLiteral("runs")).toArray().at(0).toString(), QStringLiteral("../runs/first"));
+    QCOMPARE(o.value(QStringLiteral("sweeps")).toArray().at(0).toString(), QStringLiteral("../sweeps/seeds"));
     // Moving the whole folder keeps the project working: the paths follow the file.
     QTemporaryDir other;
     QVERIFY(QFile::copy(file, other.filePath(QStringLiteral("moved.patrolproj"))));

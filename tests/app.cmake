@@ -23,6 +23,8 @@ add_dependencies(TestStudioEvaluation patrol) # the table equals `patrol evaluat
 patrol_add_test(TestStudioTeaching LIBS patrol_app)
 patrol_add_test(TestStudioRuns LIBS patrol_app)
 patrol_test_timeout(300 TestStudioRuns)
+patrol_add_test(TestStudioSweep LIBS patrol_app)
+patrol_test_timeout(600 TestStudioSweep)
 patrol_add_test(TestStudioPlanner LIBS patrol_app GDAL::GDAL)
 patrol_add_test(TestStudioReport LIBS patrol_app GDAL::GDAL)
 add_dependencies(TestStudioReport patrol) # cliReportMatchesStudio runs `patrol report`

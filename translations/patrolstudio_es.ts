@@ -4,32 +4,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="36"/>
+        <location filename="../app/studio/StudioMain.cpp" line="39"/>
         <source>PatrolStudio: plan police patrol routes with cooperative multi-agent RL.</source>
         <translation>PatrolStudio: planifica rutas de patrulla policial con aprendizaje por refuerzo multiagente cooperativo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="40"/>
+        <location filename="../app/studio/StudioMain.cpp" line="43"/>
         <source>Project file (.patrolproj) to open; default: the bundled Mesa sample.</source>
         <translation>Archivo de proyecto (.patrolproj) que abrir; por defecto, la muestra de Mesa incluida.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="42"/>
+        <location filename="../app/studio/StudioMain.cpp" line="45"/>
         <source>Save the window to FILE once the grid is shown, then quit.</source>
         <translation>Guarda la ventana en FILE cuando se muestre la cuadrícula y sale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="46"/>
+        <location filename="../app/studio/StudioMain.cpp" line="49"/>
         <source>User interface language (en, es); default: the system&apos;s, or the one saved in the settings.</source>
         <translation>Idioma de la interfaz (en, es); por defecto, el del sistema o el guardado en la configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="49"/>
+        <location filename="../app/studio/StudioMain.cpp" line="52"/>
         <source>Start with a new, empty project instead of the sample.</source>
         <translation>Empezar con un proyecto nuevo y vacío en lugar del ejemplo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioMain.cpp" line="52"/>
+        <location filename="../app/studio/StudioMain.cpp" line="55"/>
         <source>Start in teaching mode: the guided class walkthrough (data, zone, grid, greedy, training, replay, comparison, upper bound).</source>
         <translation>Empezar en modo de enseñanza: el recorrido guiado para la clase (datos, zona, cuadrícula, voraz, entrenamiento, reproducción, comparación, cota superior).</translation>
     </message>
@@ -1741,42 +1741,42 @@
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="251"/>
+        <location filename="../app/studio/MainWindow.cpp" line="253"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="254"/>
+        <location filename="../app/studio/MainWindow.cpp" line="256"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="396"/>
+        <location filename="../app/studio/MainWindow.cpp" line="399"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="395"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="376"/>
+        <location filename="../app/studio/MainWindow.cpp" line="379"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="376"/>
+        <location filename="../app/studio/MainWindow.cpp" line="379"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="504"/>
+        <location filename="../app/studio/MainWindow.cpp" line="507"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="526"/>
+        <location filename="../app/studio/MainWindow.cpp" line="529"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
@@ -1795,54 +1795,54 @@ Recover them from the autosave of %2?</source>
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="395"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>project.patrolproj</source>
         <translation>proyecto.patrolproj</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="410"/>
+        <location filename="../app/studio/MainWindow.cpp" line="413"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="413"/>
+        <location filename="../app/studio/MainWindow.cpp" line="416"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="427"/>
+        <location filename="../app/studio/MainWindow.cpp" line="430"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="431"/>
+        <location filename="../app/studio/MainWindow.cpp" line="434"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="454"/>
+        <location filename="../app/studio/MainWindow.cpp" line="457"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="387"/>
-        <location filename="../app/studio/MainWindow.cpp" line="481"/>
-        <location filename="../app/studio/MainWindow.cpp" line="525"/>
+        <location filename="../app/studio/MainWindow.cpp" line="390"/>
+        <location filename="../app/studio/MainWindow.cpp" line="484"/>
+        <location filename="../app/studio/MainWindow.cpp" line="528"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="472"/>
+        <location filename="../app/studio/MainWindow.cpp" line="475"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="473"/>
+        <location filename="../app/studio/MainWindow.cpp" line="476"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
@@ -3336,27 +3336,42 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::RunController</name>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="50"/>
+        <location filename="../app/studio/RunController.cpp" line="52"/>
         <source>Train: build a grid first</source>
         <translation>Entrenar: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="83"/>
+        <location filename="../app/studio/RunController.cpp" line="96"/>
+        <source>Plan Sweep: build a grid first</source>
+        <translation>Planificar barrido: construya primero una cuadrícula</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="102"/>
+        <source>Plan Sweep: %1 holds other files and no sweep.json; choose an empty or new folder</source>
+        <translation>Planificar barrido: %1 contiene otros archivos y ningún sweep.json; elija una carpeta vacía o nueva</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="112"/>
+        <source>Plan Sweep: %1</source>
+        <translation>Planificar barrido: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunController.cpp" line="122"/>
         <source>%1: a run is training; cancel it or wait for it to finish</source>
         <translation>%1: hay un entrenamiento en curso; cancélelo o espere a que termine</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="96"/>
+        <location filename="../app/studio/RunController.cpp" line="135"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="101"/>
+        <location filename="../app/studio/RunController.cpp" line="140"/>
         <source>Resume %1: only a canceled or interrupted run with a checkpoint can be resumed (this one is %2)</source>
         <translation>Reanudar %1: solo se puede reanudar un entrenamiento cancelado o interrumpido con punto de control (estado de este: %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunController.cpp" line="126"/>
+        <location filename="../app/studio/RunController.cpp" line="165"/>
         <source>Reopen</source>
         <translation>Reabrir</translation>
     </message>
@@ -3492,87 +3507,158 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::RunsDock</name>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="23"/>
+        <location filename="../app/studio/RunsDock.cpp" line="31"/>
+        <location filename="../app/studio/RunsDock.cpp" line="64"/>
         <source>Runs</source>
         <translation>Entrenamientos</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="40"/>
+        <location filename="../app/studio/RunsDock.cpp" line="50"/>
         <source>Re&amp;open</source>
         <translation>Re&amp;abrir</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="41"/>
+        <location filename="../app/studio/RunsDock.cpp" line="51"/>
         <source>Show the run&apos;s curves and settings in the Training panel</source>
         <translation>Mostrar las curvas y la configuración del entrenamiento en el panel Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="42"/>
+        <location filename="../app/studio/RunsDock.cpp" line="52"/>
         <source>Res&amp;ume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="43"/>
+        <location filename="../app/studio/RunsDock.cpp" line="53"/>
         <source>Continue a canceled or interrupted run from its checkpoint, in its folder</source>
         <translation>Continuar un entrenamiento cancelado o interrumpido desde su punto de control, en su carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="44"/>
+        <location filename="../app/studio/RunsDock.cpp" line="54"/>
         <source>D&amp;uplicate…</source>
         <translation>&amp;Duplicar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="45"/>
+        <location filename="../app/studio/RunsDock.cpp" line="55"/>
         <source>Copy the run&apos;s settings into the Training panel; change them and Start a new run</source>
         <translation>Copiar la configuración del entrenamiento en el panel Entrenamiento; modifíquela y pulse Iniciar para un entrenamiento nuevo</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="46"/>
+        <location filename="../app/studio/RunsDock.cpp" line="56"/>
         <source>&amp;Delete…</source>
         <translation>&amp;Borrar…</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="47"/>
+        <location filename="../app/studio/RunsDock.cpp" line="57"/>
         <source>Delete the run&apos;s folder and remove it from the project</source>
         <translation>Borrar la carpeta del entrenamiento y quitarlo del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="141"/>
+        <location filename="../app/studio/RunsDock.cpp" line="65"/>
+        <source>Sweeps</source>
+        <translation>Barridos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="123"/>
+        <source>&amp;Open Sweep…</source>
+        <translation>&amp;Abrir barrido…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="124"/>
+        <source>Add a sweep folder (patrol sweep plan, or Plan Sweep in the Training panel) to the project</source>
+        <translation>Añadir al proyecto una carpeta de barrido (patrol sweep plan, o Planificar barrido en el panel Entrenamiento)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="125"/>
+        <source>&amp;Show…</source>
+        <translation>&amp;Mostrar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="126"/>
+        <source>The sweep&apos;s table over the seeds, its curves, Run Here and Merge</source>
+        <translation>La tabla del barrido sobre las semillas, sus curvas, Ejecutar aquí y Combinar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="127"/>
+        <source>Re&amp;open Run</source>
+        <translation>Re&amp;abrir entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="128"/>
+        <source>Show the selected run&apos;s curves and settings in the Training panel</source>
+        <translation>Mostrar las curvas y la configuración del entrenamiento seleccionado en el panel Entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="129"/>
+        <source>&amp;Remove</source>
+        <translation>&amp;Quitar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="130"/>
+        <source>Remove the sweep from the project; its folder and runs stay</source>
+        <translation>Quitar el barrido del proyecto; su carpeta y sus entrenamientos se conservan</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="153"/>
+        <source>Open Sweep</source>
+        <translation>Abrir barrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="219"/>
+        <source>Open Sweep: %1</source>
+        <translation>Abrir barrido: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="265"/>
+        <source>Remove %1: the sweep is training or merging in its window; cancel it first</source>
+        <translation>Quitar %1: el barrido está entrenando o combinando en su ventana; cancélelo primero</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="289"/>
+        <source>No sweeps yet: Plan Sweep in the Training panel, or Open Sweep for a folder of patrol sweep plan.</source>
+        <translation>Aún no hay barridos: Planificar barrido en el panel Entrenamiento, o Abrir barrido para una carpeta de patrol sweep plan.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="291"/>
+        <source>Select a sweep or one of its runs.</source>
+        <translation>Seleccione un barrido o uno de sus entrenamientos.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/RunsDock.cpp" line="344"/>
         <source>No runs yet: train one in the Training panel.</source>
         <translation>Aún no hay entrenamientos: entrene uno en el panel Entrenamiento.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="141"/>
+        <location filename="../app/studio/RunsDock.cpp" line="344"/>
         <source>Select a run.</source>
         <translation>Seleccione un entrenamiento.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="167"/>
+        <location filename="../app/studio/RunsDock.cpp" line="370"/>
         <source>Duplicate: the run cannot be read</source>
         <translation>Duplicar: no se puede leer el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="171"/>
+        <location filename="../app/studio/RunsDock.cpp" line="374"/>
         <source>The settings of %1 are in the Training panel: change them, then Start a new run.</source>
         <translation>La configuración de %1 está en el panel Entrenamiento: modifíquela y pulse Iniciar para un entrenamiento nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="182"/>
+        <location filename="../app/studio/RunsDock.cpp" line="385"/>
         <source>Delete %1: the run is training; cancel it first</source>
         <translation>Borrar %1: el entrenamiento está en curso; cancélelo primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="189"/>
+        <location filename="../app/studio/RunsDock.cpp" line="392"/>
         <source>Delete %1: not a run folder (no config.json or cells.jsonl); left as it is</source>
         <translation>Borrar %1: no es una carpeta de entrenamiento (no hay config.json ni cells.jsonl); se deja como está</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="193"/>
+        <location filename="../app/studio/RunsDock.cpp" line="396"/>
         <source>Delete Run</source>
         <translation>Borrar entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="194"/>
+        <location filename="../app/studio/RunsDock.cpp" line="397"/>
         <source>Delete the run %1 and its folder?
 %2
 Its checkpoint and metrics cannot be recovered.</source>
@@ -3581,7 +3667,7 @@ Its checkpoint and metrics cannot be recovered.</source>
 Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="200"/>
+        <location filename="../app/studio/RunsDock.cpp" line="403"/>
         <source>Delete %1: the folder could not be removed entirely</source>
         <translation>Borrar %1: no se pudo eliminar la carpeta por completo</translation>
     </message>
@@ -4218,87 +4304,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="152"/>
+        <location filename="../app/studio/StudioSession.cpp" line="153"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="176"/>
+        <location filename="../app/studio/StudioSession.cpp" line="177"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="253"/>
+        <location filename="../app/studio/StudioSession.cpp" line="255"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="266"/>
+        <location filename="../app/studio/StudioSession.cpp" line="268"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="270"/>
+        <location filename="../app/studio/StudioSession.cpp" line="272"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="275"/>
+        <location filename="../app/studio/StudioSession.cpp" line="277"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="303"/>
+        <location filename="../app/studio/StudioSession.cpp" line="305"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="308"/>
+        <location filename="../app/studio/StudioSession.cpp" line="310"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="318"/>
+        <location filename="../app/studio/StudioSession.cpp" line="320"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="341"/>
+        <location filename="../app/studio/StudioSession.cpp" line="343"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="376"/>
+        <location filename="../app/studio/StudioSession.cpp" line="378"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="385"/>
+        <location filename="../app/studio/StudioSession.cpp" line="387"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="386"/>
+        <location filename="../app/studio/StudioSession.cpp" line="388"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="389"/>
+        <location filename="../app/studio/StudioSession.cpp" line="391"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="492"/>
+        <location filename="../app/studio/StudioSession.cpp" line="513"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="495"/>
+        <location filename="../app/studio/StudioSession.cpp" line="516"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="510"/>
+        <location filename="../app/studio/StudioSession.cpp" line="531"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
@@ -4485,6 +4571,403 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <location filename="../app/studio/StudyDock.cpp" line="350"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::SweepListModel</name>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="18"/>
+        <source>done</source>
+        <translation>hecho</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="20"/>
+        <source>running</source>
+        <translation>en curso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="22"/>
+        <source>partial</source>
+        <translation>parcial</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="24"/>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="26"/>
+        <source>missing</source>
+        <translation>pendiente</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="77"/>
+        <source>Sweep / run</source>
+        <translation>Barrido / entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="79"/>
+        <source>Configuration</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="81"/>
+        <source>Seed</source>
+        <translation>Semilla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="83"/>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="85"/>
+        <source>Env steps</source>
+        <translation>Pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="87"/>
+        <source>Best W3</source>
+        <translation>Mejor W3</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepListModel.cpp" line="117"/>
+        <source>%n run(s)</source>
+        <translation>
+            <numerusform>%n entrenamiento</numerusform>
+            <numerusform>%n entrenamientos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="120"/>
+        <source>unreadable</source>
+        <translation>ilegible</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="124"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="158"/>
+        <source>%1 of %2</source>
+        <translation>%1 de %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepListModel.cpp" line="161"/>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::SweepPlanDialog</name>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="30"/>
+        <source>Plan Sweep</source>
+        <translation>Planificar barrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="32"/>
+        <source>Train the Training panel&apos;s settings once per seed. The sweep runs here (Run Here in its window), with patrol sweep run, or as a Slurm job array (patrol sweep emit-slurm).</source>
+        <translation>Entrenar la configuración del panel Entrenamiento una vez por semilla. El barrido se ejecuta aquí (Ejecutar aquí en su ventana), con patrol sweep run, o como un array de trabajos de Slurm (patrol sweep emit-slurm).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="39"/>
+        <source>Seeds separated by commas or spaces; a-b is every seed from a to b</source>
+        <translation>Semillas separadas por comas o espacios; a-b son todas las semillas de a a b</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="40"/>
+        <source>&amp;Seeds:</source>
+        <translation>&amp;Semillas:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="43"/>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Examinar…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="46"/>
+        <source>&amp;Folder:</source>
+        <translation>&amp;Carpeta:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="50"/>
+        <source>Fresh episodes each run&apos;s best checkpoint plays when the sweep is merged</source>
+        <translation>Episodios nuevos que juega el mejor punto de control de cada entrenamiento al combinar el barrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="51"/>
+        <source>Merge &amp;episodes:</source>
+        <translation>&amp;Episodios de la combinación:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="55"/>
+        <source>The seed of those episodes: choose one that no run trains with</source>
+        <translation>La semilla de esos episodios: elija una con la que no entrene ningún entrenamiento</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="56"/>
+        <source>Merge see&amp;d:</source>
+        <translation>Semi&amp;lla de la combinación:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="66"/>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planificar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="72"/>
+        <source>Sweep Folder</source>
+        <translation>Carpeta del barrido</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="94"/>
+        <source>Seeds: &quot;%1&quot; is not a seed (expected whole numbers from 0 to %2, or a range a-b)</source>
+        <translation>Semillas: «%1» no es una semilla (se esperan números enteros de 0 a %2, o un intervalo a-b)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="98"/>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="103"/>
+        <source>Seeds: %1 is past the largest seed, %2</source>
+        <translation>Semillas: %1 supera la mayor semilla, %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="105"/>
+        <source>Seeds: the range %1 runs backwards</source>
+        <translation>Semillas: el intervalo %1 va hacia atrás</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="108"/>
+        <source>Seeds: more than %1 seeds</source>
+        <translation>Semillas: más de %1 semillas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="111"/>
+        <source>Seeds: %1 is listed twice</source>
+        <translation>Semillas: %1 aparece dos veces</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="116"/>
+        <source>Seeds: give at least one seed</source>
+        <translation>Semillas: indique al menos una semilla</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="144"/>
+        <source>%n run(s) of %1.</source>
+        <translation>
+            <numerusform>%n entrenamiento de %1.</numerusform>
+            <numerusform>%n entrenamientos de %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepPlanDialog.cpp" line="156"/>
+        <source>Folder: choose where the sweep goes</source>
+        <translation>Carpeta: elija dónde va el barrido</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::SweepWindow</name>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="34"/>
+        <source>Sweep %1</source>
+        <translation>Barrido %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="50"/>
+        <source>&amp;Run Here</source>
+        <translation>&amp;Ejecutar aquí</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="51"/>
+        <source>Train the sweep&apos;s missing and partial runs on this computer, one after another</source>
+        <translation>Entrenar en este ordenador los entrenamientos pendientes y parciales del barrido, uno tras otro</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="52"/>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="53"/>
+        <source>Stop the run training now at its next iteration; it resumes from its checkpoint</source>
+        <translation>Detener el entrenamiento en curso en su próxima iteración; se reanuda desde su punto de control</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="54"/>
+        <source>&amp;Merge</source>
+        <translation>C&amp;ombinar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="55"/>
+        <source>Evaluate every done run&apos;s best checkpoint on fresh episodes and write the table (merged.csv, .md, .tex, .json)</source>
+        <translation>Evaluar el mejor punto de control de cada entrenamiento hecho en episodios nuevos y escribir la tabla (merged.csv, .md, .tex, .json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="56"/>
+        <source>Re&amp;fresh</source>
+        <translation>Act&amp;ualizar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="57"/>
+        <source>Read the sweep folder again (runs trained elsewhere, a cluster&apos;s results)</source>
+        <translation>Leer de nuevo la carpeta del barrido (entrenamientos hechos en otro lugar, resultados de un clúster)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="78"/>
+        <source>Table</source>
+        <translation>Tabla</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="83"/>
+        <source>Curve:</source>
+        <translation>Curva:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="85"/>
+        <source>Mean episode reward</source>
+        <translation>Recompensa media del episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="86"/>
+        <source>W3 of the periodic evaluations</source>
+        <translation>W3 de las evaluaciones periódicas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="88"/>
+        <source>Save &amp;Plot…</source>
+        <translation>Guardar &amp;gráfico…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="93"/>
+        <source>env steps</source>
+        <translation>pasos de entorno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="102"/>
+        <source>Lines: the mean over the configuration&apos;s seeds. Bands: the lowest to the highest seed. Dashed: the greedy baseline.</source>
+        <translation>Líneas: la media sobre las semillas de la configuración. Bandas: de la semilla más baja a la más alta. Discontinua: la referencia voraz.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="105"/>
+        <source>Curves</source>
+        <translation>Curvas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="115"/>
+        <source>Save Plot</source>
+        <translation>Guardar gráfico</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="116"/>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
+        <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="175"/>
+        <source>%n run(s)</source>
+        <translation>
+            <numerusform>%n entrenamiento</numerusform>
+            <numerusform>%n entrenamientos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="175"/>
+        <source>%1 done</source>
+        <translation>%1 hechos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="177"/>
+        <source>%1 running</source>
+        <translation>%1 en curso</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="179"/>
+        <source>%1 partial</source>
+        <translation>%1 parciales</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="181"/>
+        <source>%1 failed</source>
+        <translation>%1 fallidos</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="183"/>
+        <source>%1 missing</source>
+        <translation>%1 pendientes</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="209"/>
+        <source>Not merged yet: Merge evaluates the %n done run(s) on fresh episodes.</source>
+        <translation>
+            <numerusform>Aún sin combinar: Combinar evalúa el entrenamiento hecho en episodios nuevos.</numerusform>
+            <numerusform>Aún sin combinar: Combinar evalúa los %n entrenamientos hechos en episodios nuevos.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="210"/>
+        <source>No run is done yet: Run Here, or run the sweep with patrol sweep run or on a cluster.</source>
+        <translation>Aún no hay ningún entrenamiento hecho: Ejecutar aquí, o ejecute el barrido con patrol sweep run o en un clúster.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="226"/>
+        <source>Mean ± sd [min, max] over the seeds; each seed&apos;s best checkpoint on %n fresh episode(s)</source>
+        <translation>
+            <numerusform>Media ± de [mín., máx.] sobre las semillas; el mejor punto de control de cada semilla en %n episodio nuevo</numerusform>
+            <numerusform>Media ± de [mín., máx.] sobre las semillas; el mejor punto de control de cada semilla en %n episodios nuevos</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="227"/>
+        <source> of seed %1.</source>
+        <translation> de la semilla %1.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="230"/>
+        <source>%n run(s) finished since this merge: Merge again to include them.</source>
+        <translation>
+            <numerusform>%n entrenamiento terminó después de esta combinación: combine de nuevo para incluirlo.</numerusform>
+            <numerusform>%n entrenamientos terminaron después de esta combinación: combine de nuevo para incluirlos.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="232"/>
+        <source>%n run(s) were not done when merged.</source>
+        <translation>
+            <numerusform>%n entrenamiento no estaba hecho al combinar.</numerusform>
+            <numerusform>%n entrenamientos no estaban hechos al combinar.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="240"/>
+        <source>mean episode reward</source>
+        <translation>recompensa media del episodio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="240"/>
+        <source>W3 (periodic evaluation)</source>
+        <translation>W3 (evaluación periódica)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="245"/>
+        <source>mean of %n seed(s)</source>
+        <translation>
+            <numerusform>media de %n semilla</numerusform>
+            <numerusform>media de %n semillas</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/SweepWindow.cpp" line="246"/>
+        <source>%1 (%n seed(s))</source>
+        <translation>
+            <numerusform>%1 (%n semilla)</numerusform>
+            <numerusform>%1 (%n semillas)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/SweepWindow.cpp" line="265"/>
+        <source>greedy</source>
+        <translation>voraz</translation>
     </message>
 </context>
 <context>
@@ -4918,102 +5401,102 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::TrainingDock</name>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="63"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="64"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="95"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="96"/>
         <source>Training</source>
         <translation>Entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="107"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="108"/>
         <source>&amp;Algorithm:</source>
         <translation>&amp;Algoritmo:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="109"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
         <source>lean (for this CPU)</source>
         <translation>ligero (para esta CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="110"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="111"/>
         <source>paper (§7, slow on a CPU)</source>
         <translation>artículo (§7, lento en una CPU)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="111"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="112"/>
         <source>&amp;Preset:</source>
         <translation>&amp;Preajuste:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="117"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="118"/>
         <source>N = </source>
         <translation>N = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="121"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="122"/>
         <source>L = </source>
         <translation>L = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="124"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="125"/>
         <source>Patrols, line of sight:</source>
         <translation>Patrullas, línea de visión:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="126"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
         <source>best (highest σ)</source>
         <translation>mejor (mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="127"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="128"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="129"/>
         <source>S&amp;tart:</source>
         <translation>I&amp;nicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="134"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="135"/>
         <source>ν = </source>
         <translation>ν = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="138"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="139"/>
         <source>η = </source>
         <translation>η = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="142"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="143"/>
         <source>α = </source>
         <translation>α = </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="145"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="146"/>
         <source>Reward:</source>
         <translation>Recompensa:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="150"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="151"/>
         <source>seed </source>
         <translation>semilla </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="154"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
         <source> k steps</source>
         <translation> k pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="155"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="156"/>
         <source>Training budget in thousands of env steps (one env step moves all N patrols once)</source>
         <translation>Presupuesto de entrenamiento en miles de pasos de entorno (un paso de entorno mueve una vez las N patrullas)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/TrainingDock.cpp" line="160"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="161"/>
         <source> thread(s)</source>
         <comment>threads spin box suffix</comment>
         <translation>
@@ -5022,150 +5505,165 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="232"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="235"/>
         <source>Canceled after %1 env steps; the checkpoint of the last complete iteration is in %2</source>
         <translation>Cancelado tras %1 pasos de entorno; el punto de control de la última iteración completa está en %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="165"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="166"/>
         <source>Seed, budget, threads:</source>
         <translation>Semilla, presupuesto, hilos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="169"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
         <source>&amp;Start</source>
         <translation>&amp;Iniciar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="170"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="381"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="171"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="407"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="171"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="172"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="192"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="195"/>
         <source>Save &amp;Plot…</source>
         <translation>Guardar &amp;gráfico…</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="183"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="184"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="173"/>
+        <source>Plan S&amp;weep…</source>
+        <translation>Planificar &amp;barrido…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="174"/>
+        <source>Plan these settings with a list of seeds, to run here, with patrol sweep run or on a cluster</source>
+        <translation>Planificar esta configuración con una lista de semillas, para ejecutarla aquí, con patrol sweep run o en un clúster</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="187"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="185"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="186"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="189"/>
         <source>Reward</source>
         <translation>Recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="187"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="190"/>
         <source>Losses</source>
         <translation>Pérdidas</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="188"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="191"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="199"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="202"/>
         <source>max</source>
         <translation>máx.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="200"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="203"/>
         <source>min</source>
         <translation>mín.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="203"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="206"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="204"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="207"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="205"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="210"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="208"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="213"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="206"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="209"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="207"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="210"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="216"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="219"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="234"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="237"/>
         <source>Finished: %1 env steps, W3 %2 (greedy %3)</source>
         <translation>Terminado: %1 pasos de entorno, W3 %2 (voraz %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="281"/>
         <source>Save Plot</source>
         <translation>Guardar gráfico</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="271"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="281"/>
         <source>training.png</source>
         <translation>entrenamiento.png</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="272"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="282"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF (*.pdf)</source>
         <translation>Imagen PNG (*.png);;Imagen SVG (*.svg);;PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="370"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="324"/>
+        <source>%1 %2, N %3, L %4, %5 start, %6 env steps each</source>
+        <translation>%1 %2, N %3, L %4, inicio %5, %6 pasos de entorno cada uno</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/TrainingDock.cpp" line="396"/>
         <source>Run %1 (read-only): %2 of %3 env steps, best W3 %4 (greedy %5). Start trains a new run with these settings.</source>
         <translation>Entrenamiento %1 (solo lectura): %2 de %3 pasos de entorno, mejor W3 %4 (voraz %5). Iniciar entrena uno nuevo con esta configuración.</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="372"/>
-        <location filename="../app/studio/TrainingDock.cpp" line="373"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="398"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="399"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="381"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="407"/>
         <source>&amp;Resume</source>
         <translation>&amp;Reanudar</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="394"/>
+        <location filename="../app/studio/TrainingDock.cpp" line="421"/>
         <source>%1 of %2 env steps · %3 env-steps/s · ETA %4:%5</source>
         <translation>%1 de %2 pasos de entorno · %3 pasos/s · tiempo restante %4:%5</translation>
     </message>
     <message>
-        <location filename="../app/studio/TrainingDock.cpp" line="468"/>
+        <location filename="../app/studio/PlotFile.cpp" line="49"/>
         <source>Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)</source>
         <translation>Guardar gráfico: no se puede escribir %1 (se esperaba un archivo .png, .svg o .pdf en una carpeta con permiso de escritura)</translation>
     </message>

@@ -133,6 +133,10 @@ QJsonObject StudioProject::toJson(const QDir &base) const
     for (const QString &run : runs)
         runArray.append(relative(base, run));
     o[QStringLiteral("runs")] = runArray;
+    QJsonArray sweepArray;
+    for (const QString &sweep : sweeps)
+        sweepArray.append(relative(base, sweep));
+    o[QStringLiteral("sweeps")] = sweepArray;
     return o;
 }
 
@@ -209,6 +213,8 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
     }
     for (const QJsonValue &run : read.array(object, "runs"))
         p.runs << absolute(base, run.toString());
+    for (const QJsonValue &sweep : read.array(object, "sweeps"))
+        p.sweeps << absolute(base, sweep.toString());
     return p;
 }
 
@@ -244,7 +250,7 @@ bool operator==(const StudioProject &a, const StudioProject &b)
            && a.crimes.layer == b.crimes.layer && a.crimes.xColumn == b.crimes.xColumn && a.crimes.yColumn == b.crimes.yColumn
            && a.crimes.crs == b.crimes.crs && a.crimes.typeField == b.crimes.typeField && a.crimes.dateField == b.crimes.dateField
            && a.zones == b.zones && a.selectedZone == b.selectedZone && sameParameters(a.scenario, b.scenario) && a.filter == b.filter
-           && a.style == b.style && a.runs == b.runs;
+           && a.style == b.style && a.runs == b.runs && a.sweeps == b.sweeps;
 }
 
 } // namespace patrol::studio

@@ -30,7 +30,8 @@ struct ProjectZone
 //    "streets": {"path", "layer"}, "crimes": {"path", "layer", "x_column", "y_column", "crs",
 //    "type_field", "date_field"}, "zones": [{"name", "path", "layer", "attribute", "value", "wkt"}],
 //    "selected_zone": 0, "scenario": {"cell_size", "steps", "snap_distance"},
-//    "filter": {"types": [], "from", "to"}, "style": MapStyle::toJson(), "runs": [paths]}
+//    "filter": {"types": [], "from", "to"}, "style": MapStyle::toJson(), "runs": [paths],
+//    "sweeps": [sweep folders]}
 // In memory the paths are absolute.
 struct StudioProject
 {
@@ -46,6 +47,7 @@ struct StudioProject
     CrimeFilter filter;
     MapStyle style;
     QStringList runs;
+    QStringList sweeps; // folders of `patrol sweep plan` (or the Training panel's Plan Sweep)
 
     // The request that builds the grid of one zone (the selected one by default).
     GridRequest gridRequest(int zone = -1) const;

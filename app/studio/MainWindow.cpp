@@ -225,6 +225,8 @@ void MainWindow::connectDocks()
         Q_EMIT reportWritten(pdf, html);
     });
     connect(m_runs, &RunsDock::runDeleted, m_session, &StudioSession::removeRun);
+    connect(m_runs, &RunsDock::sweepAdded, m_session, &StudioSession::addSweep);
+    connect(m_runs, &RunsDock::sweepRemoved, m_session, &StudioSession::removeSweep);
     connect(m_layers, &LayersDock::mapStyleChanged, this, [this](const MapStyle &style) {
         m_map->setMapStyle(style);
         m_session->setStyle(style);
@@ -274,6 +276,7 @@ void MainWindow::showProject()
     m_study->setCells(nullptr);
     m_replayDock->setResult(nullptr);
     m_runs->setRuns(project.runs);
+    m_runs->setSweeps(project.sweeps);
     updateTitle();
 }
 

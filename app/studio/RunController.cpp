@@ -4,6 +4,8 @@
 #include "PatrolError.h"
 #include "TrainingTask.h"
 #include "learn/RunSummary.h"
+#include "sweep/SweepFolder.h"
+#include "sweep/SweepSpec.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -74,6 +76,43 @@ bool RunController::start(TrainerSettings settings)
     m_viewedRun.clear();
     m_task->start(settings);
     Q_EMIT runStarted(dir, 0, settings.learn.totalEnvSteps);
+    return true;
+}
+
+QString RunController::newSweepFolder() const
+{
+    const QString base = m_runsFolder.isEmpty() ? QDir::currentPath() : m_runsFolder;
+    const QString stamp = QStringLiteral("sweep-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+    QString dir = QDir(base).filePath(stamp);
+    for (int k = 2; QFileInfo::exists(dir); ++k)
+        dir = QDir(base).filePath(stamp + QStringLiteral("-%1").arg(k));
+    return dir;
+}
+
+bool RunController::planSweep(const TrainerSettings &settings, const QList<qint64> &seeds, const QString &sweepDir, int evaluateEpisodes,
+                              quint64 evaluateSeed)
+{
+    if (!hasCells()) {
+        Q_EMIT errorReported(tr("Plan Sweep: build a grid first"));
+        return false;
+    }
+    const QDir dir(sweepDir);
+    const bool isSweep = dir.exists(QStringLiteral("sweep.json"));
+    if (!isSweep && dir.exists() && !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden)) {
+        Q_EMIT errorReported(tr("Plan Sweep: %1 holds other files and no sweep.json; choose an empty or new folder").arg(QDir::toNativeSeparators(sweepDir)));
+        return false;
+    }
+    try {
+        if (!QDir().mkpath(sweepDir))
+            throw PatrolError(QStringLiteral("sweep folder %1: cannot be created").arg(sweepDir));
+        const QString cells = dir.absoluteFilePath(QStringLiteral("cells.jsonl"));
+        m_cells->writeJsonl(cells);
+        SweepFolder::plan(SweepSpec::fromTrainerSettings(settings, seeds, cells, evaluateEpisodes, evaluateSeed), dir.absolutePath());
+    } catch (const PatrolError &e) {
+        Q_EMIT errorReported(tr("Plan Sweep: %1").arg(e.message()));
+        return false;
+    }
+    Q_EMIT sweepPlanned(dir.absolutePath());
     return true;
 }
 

@@ -57,6 +57,15 @@ public:
     bool reopen(const QString &runDir);
     // Offers a run's settings for a new run (settingsOffered).
     void duplicate(const RunSummary &run);
+    // Plans a sweep that trains `settings` once per seed (SweepSpec::fromTrainerSettings) into
+    // `sweepDir`, with the grid's cells written there as cells.jsonl, and announces it
+    // (sweepPlanned). Planning over an existing sweep keeps its done runs whose configuration is
+    // unchanged. False (and errorReported) without a grid, for a folder holding other files, bad
+    // seeds or a folder that cannot be written.
+    bool planSweep(const TrainerSettings &settings, const QList<qint64> &seeds, const QString &sweepDir, int evaluateEpisodes,
+                   quint64 evaluateSeed);
+    // A fresh folder for a sweep under the runs folder: "sweep-<start time>".
+    QString newSweepFolder() const;
     // A run folder was deleted: it is no longer shown (viewedRunCleared when it was).
     void forget(const QString &runDir);
 
@@ -70,6 +79,7 @@ Q_SIGNALS:
     void runReopened(const patrol::RunSummary &run);
     void settingsOffered(const patrol::RunSummary &run);
     void viewedRunCleared();
+    void sweepPlanned(const QString &sweepDir);
 
 private:
     // The run's summary, or nothing (and errorReported) when its files cannot be read or a run is

@@ -22,6 +22,7 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 
 namespace patrol::studio {
@@ -188,6 +189,7 @@ void StudioSession::installProject(StudioProject project, const QString &path, b
     Q_EMIT projectChanged();
     Q_EMIT modifiedChanged(m_modified);
     Q_EMIT runsChanged(m_project.runs);
+    Q_EMIT sweepsChanged(m_project.sweeps);
     m_loading = false;
     refreshGrid();
 }
@@ -472,6 +474,25 @@ void StudioSession::removeRun(const QString &runDir)
         return;
     markModified();
     Q_EMIT runsChanged(m_project.runs);
+}
+
+void StudioSession::addSweep(const QString &sweepDir)
+{
+    const QString added = QFileInfo(sweepDir).absoluteFilePath();
+    if (std::any_of(m_project.sweeps.begin(), m_project.sweeps.end(), [&](const QString &s) { return QFileInfo(s).absoluteFilePath() == added; }))
+        return;
+    m_project.sweeps << added;
+    markModified();
+    Q_EMIT sweepsChanged(m_project.sweeps);
+}
+
+void StudioSession::removeSweep(const QString &sweepDir)
+{
+    const QString removed = QFileInfo(sweepDir).absoluteFilePath();
+    if (m_project.sweeps.removeIf([&](const QString &s) { return QFileInfo(s).absoluteFilePath() == removed; }) == 0)
+        return;
+    markModified();
+    Q_EMIT sweepsChanged(m_project.sweeps);
 }
 
 void StudioSession::onZonesChanged()

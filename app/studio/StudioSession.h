@@ -105,6 +105,9 @@ public:
     // The project refers to its runs; a run already there (a resumed one) is not added twice.
     void addRun(const QString &runDir);
     void removeRun(const QString &runDir);
+    // The same for the sweeps the project shows (folders of a planned sweep; never deleted here).
+    void addSweep(const QString &sweepDir);
+    void removeSweep(const QString &sweepDir);
 
     // The session's one error channel: the importer and the zone editor report through it too.
     void reportError(const QString &message);
@@ -125,6 +128,7 @@ Q_SIGNALS:
     void selectedZoneChanged(int row);
     void gridChanged(std::shared_ptr<const patrol::GridBuildResult> result);
     void runsChanged(const QStringList &runs);
+    void sweepsChanged(const QStringList &sweeps);
     void recentProjectsChanged();
     void errorReported(const QString &message);
     // Refused edits (a drawn vertex outside the projection): worth a status line, not a dialog.

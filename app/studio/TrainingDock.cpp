@@ -2,8 +2,10 @@
 
 #include "FileDialogFolder.h"
 #include "FlowLayout.h"
+#include "PlotFile.h"
 #include "QCustomPlotSupport.h"
 #include "RunController.h"
+#include "SweepPlanDialog.h"
 #include "TrainingCurves.h"
 #include "TrainingTask.h"
 #include "learn/RunSummary.h"
@@ -21,7 +23,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QSvgGenerator>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -169,7 +170,9 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
     m_startButton = new QPushButton(tr("&Start"), content);
     m_pauseButton = new QPushButton(tr("&Pause"), content);
     m_cancelButton = new QPushButton(tr("&Cancel"), content);
-    for (QPushButton *b : {m_startButton, m_pauseButton, m_cancelButton})
+    m_sweepButton = new QPushButton(tr("Plan S&weep…"), content);
+    m_sweepButton->setToolTip(tr("Plan these settings with a list of seeds, to run here, with patrol sweep run or on a cluster"));
+    for (QPushButton *b : {m_startButton, m_pauseButton, m_cancelButton, m_sweepButton})
         buttons->addWidget(b);
     layout->addLayout(buttons);
     m_progress = new QProgressBar(content);
@@ -265,6 +268,13 @@ TrainingDock::TrainingDock(RunController *runs, QWidget *parent)
         updateButtons();
     });
     connect(m_cancelButton, &QPushButton::clicked, m_task, &TrainingTask::cancel);
+    connect(m_sweepButton, &QPushButton::clicked, this, [this] {
+        if (!m_showDialogs)
+            return;
+        SweepPlanDialog dialog(settingsSummary(), m_runs->newSweepFolder(), this);
+        if (dialog.exec() == QDialog::Accepted)
+            planSweep(dialog.seeds(), dialog.folder(), dialog.evaluateEpisodes(), dialog.evaluateSeed());
+    });
     connect(exportButton, &QPushButton::clicked, this, [this] {
         if (!m_showDialogs)
             return;
@@ -301,6 +311,22 @@ TrainerSettings TrainingDock::settings() const
     s.seed = static_cast<unsigned long long>(m_seed->value());
     s.threads = m_threads->value();
     return s;
+}
+
+bool TrainingDock::planSweep(const QList<qint64> &seeds, const QString &folder, int evaluateEpisodes, quint64 evaluateSeed)
+{
+    return m_runs->planSweep(settings(), seeds, folder, evaluateEpisodes, evaluateSeed);
+}
+
+QString TrainingDock::settingsSummary() const
+{
+    const TrainerSettings s = settings();
+    return tr("%1 %2, N %3, L %4, %5 start, %6 env steps each")
+        .arg(s.learn.preset, toString(s.learn.algorithm).toUpper())
+        .arg(s.scenario.agents)
+        .arg(s.scenario.lineOfSight)
+        .arg(m_start->currentText())
+        .arg(QLocale().toString(s.learn.totalEnvSteps));
 }
 
 bool TrainingDock::startTraining()
@@ -380,6 +406,7 @@ void TrainingDock::updateButtons()
     m_pauseButton->setEnabled(running);
     m_pauseButton->setText(m_task->isPaused() ? tr("&Resume") : tr("&Pause"));
     m_cancelButton->setEnabled(running);
+    m_sweepButton->setEnabled(m_runs->hasCells());
 }
 
 void TrainingDock::updateProgress()
@@ -435,37 +462,9 @@ bool TrainingDock::exportPlot(const QString &path)
 {
     m_dirty = true;
     redraw();
-    QCustomPlot *p = plot(m_tabs->currentIndex());
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    const int w = std::max(p->width(), 800), h = std::max(p->height(), 500);
-    // Written to a temporary file and renamed, so a failed export leaves nothing behind.
-    const QString temp = path + QStringLiteral(".part");
-    bool ok = false;
-    if (suffix == QLatin1String("png")) {
-        ok = p->savePng(temp, w, h);
-    } else if (suffix == QLatin1String("pdf")) {
-        ok = p->savePdf(temp, w, h);
-    } else if (suffix == QLatin1String("svg")) {
-        // QCustomPlot has no SVG writer of its own: paint it through QSvgGenerator.
-        QSvgGenerator svg;
-        svg.setFileName(temp);
-        svg.setSize(QSize(w, h));
-        svg.setViewBox(QRect(0, 0, w, h));
-        QCPPainter painter(&svg);
-        ok = painter.isActive();
-        if (ok) {
-            p->toPainter(&painter, w, h);
-            ok = painter.end();
-        }
-    }
-    if (ok) {
-        QFile::remove(path);
-        ok = QFile::rename(temp, path);
-    }
+    const bool ok = PlotFile::save(plot(m_tabs->currentIndex()), path);
     if (!ok)
-        QFile::remove(temp);
-    if (!ok)
-        Q_EMIT errorReported(tr("Save plot: cannot write %1 (expected a .png, .svg or .pdf file in a writable folder)").arg(path));
+        Q_EMIT errorReported(PlotFile::errorText(path));
     return ok;
 }
 

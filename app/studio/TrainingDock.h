@@ -60,6 +60,11 @@ public:
     bool resumeRun(const QString &runDir);
     // Copies a run's settings into the panel (Duplicate: edit them, Start makes a new run).
     void applyRunSettings(const RunSummary &run);
+    // Plan Sweep…: a sweep that trains the panel's settings once per seed, planned into `folder`
+    // (RunController::planSweep, which announces it). False (and errorReported) on failure.
+    bool planSweep(const QList<qint64> &seeds, const QString &folder, int evaluateEpisodes = 100, quint64 evaluateSeed = 5000);
+    // What each run of such a sweep trains, in words: "lean VDPPO, N 5, L 3, best start, …".
+    QString settingsSummary() const;
     // Exports the current tab's plot by suffix: .png, .svg or .pdf.
     bool exportPlot(const QString &path);
 
@@ -77,6 +82,7 @@ public:
     QPushButton *startButton() const { return m_startButton; }
     QPushButton *pauseButton() const { return m_pauseButton; }
     QPushButton *cancelButton() const { return m_cancelButton; }
+    QPushButton *sweepButton() const { return m_sweepButton; }
     QLabel *progressLabel() const { return m_progressLabel; }
     QCustomPlot *plot(int tab) const;
     QTabWidget *tabs() const { return m_tabs; }
@@ -116,6 +122,7 @@ private:
     QPushButton *m_startButton = nullptr;
     QPushButton *m_pauseButton = nullptr;
     QPushButton *m_cancelButton = nullptr;
+    QPushButton *m_sweepButton = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_progressLabel = nullptr;
     QTabWidget *m_tabs = nullptr;

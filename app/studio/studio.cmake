@@ -27,6 +27,10 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/RunController.cpp ${CMAKE_CURRENT_LIST_DIR}/RunController.h
   ${CMAKE_CURRENT_LIST_DIR}/RunListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/RunListModel.h
   ${CMAKE_CURRENT_LIST_DIR}/RunsDock.cpp ${CMAKE_CURRENT_LIST_DIR}/RunsDock.h
+  ${CMAKE_CURRENT_LIST_DIR}/PlotFile.cpp ${CMAKE_CURRENT_LIST_DIR}/PlotFile.h
+  ${CMAKE_CURRENT_LIST_DIR}/SweepListModel.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepListModel.h
+  ${CMAKE_CURRENT_LIST_DIR}/SweepWindow.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepWindow.h
+  ${CMAKE_CURRENT_LIST_DIR}/SweepPlanDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/SweepPlanDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.cpp ${CMAKE_CURRENT_LIST_DIR}/SyntheticCityPreview.h
   ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.cpp ${CMAKE_CURRENT_LIST_DIR}/TeachingDock.h
