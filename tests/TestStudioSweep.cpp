@@ -66,8 +66,8 @@ private Q_SLOTS:
 
 private:
     void configure(TrainingDock &dock, int iterations);
-    // Waits for Run Here to end (its window reloads every 2 s meanwhile).
-    static bool waitForRunEnd(SweepWindow *window, int timeoutMs);
+    // Waits until Run Here has ended `count` times in all (its window reloads every 2 s meanwhile).
+    static bool waitForRunEnd(QSignalSpy &ended, int count, int timeoutMs);
 
     QTemporaryDir m_dir;
     RunController m_controller;
@@ -87,10 +87,12 @@ void TestStudioSweep::configure(TrainingDock &dock, int iterations)
     dock.setLearnOverride([iterations](LearnConfig &c) { c = patrol::testing::tinyLearnConfig(iterations); });
 }
 
-bool TestStudioSweep::waitForRunEnd(SweepWindow *window, int timeoutMs)
+bool TestStudioSweep::waitForRunEnd(QSignalSpy &ended, int count, int timeoutMs)
 {
-    QSignalSpy ended(window, &SweepWindow::runEnded);
-    return ended.wait(timeoutMs);
+    while (ended.size() < count)
+        if (!ended.wait(timeoutMs))
+            return false;
+    return true;
 }
 
 void TestStudioSweep::initTestCase()
@@ -174,6 +176,7 @@ void TestStudioSweep::planFromTheTrainingPanel()
     // The Sweeps tab: the sweep with its two runs under it, both missing; its window is open.
     const SweepListModel &m = *m_runs->sweepModel();
     QCOMPARE(m_runs->pages()->currentIndex(), 1);
+    m_runs->pages()->setCurrentIndex(0);
     QCOMPARE(m.rowCount(), 1);
     const QModelIndex top = m.index(0, 0);
     QVERIFY(m.isSweep(top));
@@ -196,9 +199,10 @@ void TestStudioSweep::planFromTheTrainingPanel()
     QVERIFY(window->runButton()->isEnabled());
     QVERIFY(!window->cancelButton()->isEnabled());
 
-    // Planning the same again changes nothing and lists it once.
+    // Planning the same again changes nothing, lists it once and shows the Sweeps tab again.
     QVERIFY(m_training->planSweep({7, 8}, m_sweep, 10, 99));
     QCOMPARE(m.rowCount(), 1);
+    QCOMPARE(m_runs->pages()->currentIndex(), 1);
     QCOMPARE(added.size(), 1);
 }
 
@@ -230,10 +234,11 @@ void TestStudioSweep::runHereThenMerge()
     SweepWindow *window = m_runs->sweepWindow(m_sweep);
     QVERIFY(window);
     QSignalSpy errors(window, &SweepWindow::errorReported);
+    QSignalSpy ended(window, &SweepWindow::runEnded);
     window->runHere();
     QVERIFY(window->cancelButton()->isEnabled());
     QVERIFY(!window->mergeButton()->isEnabled());
-    QVERIFY2(waitForRunEnd(window, 240000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
+    QVERIFY2(waitForRunEnd(ended, 1, 240000), qPrintable(errors.isEmpty() ? QString() : errors.last().at(0).toString()));
     QVERIFY(errors.isEmpty());
     const SweepFolder sweep(m_sweep);
     for (int r = 0; r < 2; ++r)
@@ -318,32 +323,37 @@ void TestStudioSweep::runHereThenMerge()
 
 void TestStudioSweep::cancelledRunResumes()
 {
+    // Long enough (about 10 s here) that the cancel lands mid-run.
+    constexpr int kIterationsLong = 200;
     TrainingDock longer(&m_controller);
-    configure(longer, 30);
+    configure(longer, kIterationsLong);
     const QString dir = m_dir.filePath(QStringLiteral("cancel-sweep"));
     QVERIFY(longer.planSweep({11}, dir, 5, 3));
     SweepWindow *window = m_runs->sweepWindow(dir);
     QVERIFY(window);
+    QSignalSpy ended(window, &SweepWindow::runEnded);
+    QSignalSpy reloads(window, &SweepWindow::reloaded);
     window->runHere();
     // Cancel once the run has written its first checkpoint (the window reloads every 2 s).
-    QSignalSpy reloads(window, &SweepWindow::reloaded);
     const RunFolder run(SweepFolder(dir).runDir(0));
-    while (!QFile::exists(run.checkpointPath()))
+    while (!QFile::exists(run.checkpointPath())) {
         QVERIFY(reloads.wait(60000));
+        QVERIFY2(ended.isEmpty(), "the run ended before it could be canceled");
+    }
     window->cancelRun();
-    QVERIFY(waitForRunEnd(window, 120000));
+    QVERIFY(waitForRunEnd(ended, 1, 120000));
     QCOMPARE(toString(SweepFolder(dir).status(0).state), QStringLiteral("partial"));
     QVERIFY(window->statusLabel()->text().contains(QStringLiteral("1 partial")));
     const long long stopped = RunSummary::read(run.path()).envSteps;
-    QVERIFY(stopped > 0 && stopped < 30 * 1600LL);
+    QVERIFY(stopped > 0 && stopped < kIterationsLong * 1600LL);
     // Run Here again goes on from the checkpoint to the whole budget.
     window->runHere();
-    QVERIFY(waitForRunEnd(window, 600000));
+    QVERIFY(waitForRunEnd(ended, 2, 600000));
     QCOMPARE(toString(SweepFolder(dir).status(0).state), QStringLiteral("done"));
     const std::optional<RunStatusMarker> status = run.readStatus();
     QVERIFY(status.has_value());
     QCOMPARE(status->segments.size(), 2); // two sessions: the second resumed
-    QCOMPARE(RunSummary::read(run.path()).envSteps, 30 * 1600LL);
+    QCOMPARE(RunSummary::read(run.path()).envSteps, kIterationsLong * 1600LL);
 }
 
 void TestStudioSweep::unreadableSweep()
@@ -426,17 +436,20 @@ void TestStudioSweep::screenshot()
     window->resize(1100, 700);
     QVERIFY(QTest::qWaitForWindowExposed(window));
     window->tabs()->setCurrentIndex(1);
+    window->metricBox()->setCurrentIndex(window->metricBox()->findData(int(SweepWindow::CoverageW3)));
     QTest::qWait(300);
     QVERIFY(window->grab().save(shots + QStringLiteral("/screenshot-sweep-curves.png")));
     window->tabs()->setCurrentIndex(0);
     QTest::qWait(300);
     QVERIFY(window->grab().save(shots + QStringLiteral("/screenshot-sweep-table.png")));
-    m_runs->openSweep(sweepDir);
-    m_runs->resize(420, 600);
-    m_runs->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_runs.get()));
+    RunsDock dock(&m_controller); // the one sweep, without this test's own
+    dock.setShowDialogs(false);
+    QVERIFY(dock.openSweep(sweepDir));
+    dock.resize(620, 420);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
     QTest::qWait(300);
-    QVERIFY(m_runs->grab().save(shots + QStringLiteral("/screenshot-sweep-runs.png")));
+    QVERIFY(dock.grab().save(shots + QStringLiteral("/screenshot-sweep-runs.png")));
 }
 
 QTEST_MAIN(TestStudioSweep)

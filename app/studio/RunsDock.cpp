@@ -159,10 +159,7 @@ QWidget *RunsDock::makeSweepsPage()
     connect(m_showSweep, &QPushButton::clicked, this, [this, selected] { showSweep(m_sweepModel->sweepDir(selected())); });
     connect(m_reopenSweepRun, &QPushButton::clicked, this, [this, selected] { m_training->reopen(m_sweepModel->runDir(selected())); });
     connect(m_removeSweep, &QPushButton::clicked, this, [this, selected] { removeSweep(m_sweepModel->sweepDir(selected())); });
-    connect(m_training, &RunController::sweepPlanned, this, [this](const QString &dir) {
-        openSweep(dir);
-        m_pages->setCurrentIndex(1);
-    });
+    connect(m_training, &RunController::sweepPlanned, this, &RunsDock::openSweep);
     updateSweepButtons();
     return page;
 }
@@ -225,6 +222,7 @@ bool RunsDock::openSweep(const QString &sweepDir)
         Q_EMIT sweepAdded(dir);
     }
     m_sweepView->setCurrentIndex(m_sweepModel->index(m_sweepModel->rowOf(dir), 0));
+    m_pages->setCurrentIndex(1);
     showSweep(dir);
     return true;
 }

@@ -260,11 +260,22 @@ void SweepWindow::drawCurves()
         mean->setName(name);
         mean->setPen(QPen(colour, 2));
         mean->setData(s.steps, s.mean, true);
-        if (metric == CoverageW3 && std::isfinite(group.greedyW3) && !s.isEmpty()) {
+    }
+    // The greedy's W3 dashed: one grey line when every configuration shares its scenario (and so
+    // its greedy), else one line per configuration in its colour.
+    if (metric == CoverageW3) {
+        bool shared = true;
+        for (const SweepCurveGroup &group : m_curves)
+            shared = shared && group.greedyW3 == m_curves.front().greedyW3;
+        for (size_t g = 0; g < m_curves.size(); ++g) {
+            const SweepCurveGroup &group = m_curves[g];
+            if (!std::isfinite(group.greedyW3) || group.w3.isEmpty() || (shared && g > 0))
+                continue;
             QCPGraph *greedy = m_plot->addGraph();
-            greedy->setName(tr("greedy") + (group.label.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(group.label)));
-            greedy->setPen(QPen(colour, 1, Qt::DashLine));
-            greedy->setData(QVector<double>{s.steps.front(), s.steps.back()}, QVector<double>{group.greedyW3, group.greedyW3}, true);
+            const bool own = !shared && !group.label.isEmpty();
+            greedy->setName(own ? tr("greedy") + QStringLiteral(" (%1)").arg(group.label) : tr("greedy"));
+            greedy->setPen(QPen(shared ? QColor(Qt::darkGray) : PatrolPalette::colour(static_cast<int>(g)), 1, Qt::DashLine));
+            greedy->setData(QVector<double>{group.w3.steps.front(), group.w3.steps.back()}, QVector<double>{group.greedyW3, group.greedyW3}, true);
         }
     }
     m_plot->rescaleAxes();
