@@ -193,6 +193,15 @@ public:
     }
 
     QString path(const QString &rest) const { return QDir(m_dir.path()).filePath(rest); }
+    // The last `lines` lines of a daemon's log ("slurmctld", "slurmd", "munged"), for failure messages.
+    QString logTail(const QString &daemon, int lines) const
+    {
+        QFile f(path(QStringLiteral("log/%1.log").arg(daemon)));
+        if (!f.open(QIODevice::ReadOnly))
+            return QStringLiteral("(no %1 log)").arg(daemon);
+        const QStringList all = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'));
+        return all.mid(std::max<qsizetype>(0, all.size() - lines)).join(QLatin1Char('\n'));
+    }
     QString confPath() const { return path(QStringLiteral("slurm.conf")); }
 
 private:

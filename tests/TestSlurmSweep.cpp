@@ -250,13 +250,18 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
     QVERIFY2(now.exitCode == 0, qPrintable(now.err));
     QVERIFY2(waitForQueueEmpty(240000).first >= 0, "the requeued task and the merge did not finish within 4 minutes");
 
-    QVERIFY(QFile::exists(runDir + QStringLiteral("/DONE")));
-    const QJsonObject status = readJson(runDir + QStringLiteral("/status.json"));
-    QCOMPARE(status.value(QStringLiteral("status")).toString(), QStringLiteral("finished"));
-    QCOMPARE(status.value(QStringLiteral("segments")).toArray().size(), 2); // the first session and the resumed one
+    // What the task and Slurm said, for any failure below.
     QFile log(QStringLiteral("%1/logs/%2_0.out").arg(onSlurm, arrayJob));
     QVERIFY2(log.open(QIODevice::ReadOnly), qPrintable(log.fileName()));
     const QString text = QString::fromUtf8(log.readAll());
+    QFile statusFile(runDir + QStringLiteral("/status.json"));
+    const QString statusText = statusFile.open(QIODevice::ReadOnly) ? QString::fromUtf8(statusFile.readAll()) : QStringLiteral("(no status.json)");
+    const QString seen = QStringLiteral("task log:\n%1\nstatus.json: %2\nslurmctld log:\n%3")
+                             .arg(text, statusText, m_cluster->logTail(QStringLiteral("slurmctld"), 40));
+    QVERIFY2(QFile::exists(runDir + QStringLiteral("/DONE")), qPrintable(seen));
+    const QJsonObject status = readJson(runDir + QStringLiteral("/status.json"));
+    QCOMPARE(status.value(QStringLiteral("status")).toString(), QStringLiteral("finished"));
+    QCOMPARE(status.value(QStringLiteral("segments")).toArray().size(), 2); // the first session and the resumed one
     QVERIFY2(text.contains(QLatin1String("checkpointed, requeueing")), qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("resumed at iteration")), qPrintable(text));
     QVERIFY2(text.contains(QLatin1String("restart 1")), qPrintable(text));
