@@ -3,6 +3,7 @@
 # sample (N = 5, L = 3), from the best start and from random starts (docs/training.md, "Every
 # seed"). Run from the repository root after a build:
 #   docs/runs/seeds/run.sh WORK_DIR [best|random ...]
+# The files go to docs/runs/seeds/12m/INIT/ (the preset's budget; 8m/ holds the earlier 8 M runs).
 # Each training runs with --threads 1, two at a time: the same seed gives the same metrics file
 # with --threads 1 and --threads 2 (the actor-critic split changes the wall time only), so the
 # result is the README's 10-minute command's as long as that one finishes its budget inside
@@ -39,7 +40,7 @@ for init in "${inits[@]}"; do
     if [ "${#pids[@]}" -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
   done
   for pid in "${pids[@]}"; do wait "$pid"; done
-  out="$here/$init"
+  out="$here/12m/$init"
   mkdir -p "$out"
   # Fresh episodes: evaluate's own seed (1), not the training evaluations' (derived from the run's seed).
   "$patrol" evaluate --cells "$cells" --policy greedy --agents 5 --los 3 --init "$init" --episodes 100 --json "$out/greedy.json" > /dev/null

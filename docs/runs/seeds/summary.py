@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""The five-seed table of docs/training.md ("Every seed"), from the JSON files next to this script."""
+"""The five-seed tables of docs/training.md ("Every seed"), from the JSON files next to this script.
+
+   summary.py BUDGET [INIT ...]    BUDGET: 12m or 8m (the folders here); INIT: best, random
+"""
 import json
 import statistics
 import sys
@@ -9,8 +12,8 @@ here = Path(__file__).resolve().parent
 psis = ["3", "5", "10", "20"]
 
 
-def table(init):
-    folder = here / init
+def table(budget, init):
+    folder = here / budget / init
     if not (folder / "greedy.json").exists():
         return
     greedy = json.loads((folder / "greedy.json").read_text())["W"]
@@ -36,5 +39,6 @@ def table(init):
           f"W3 ≥ 0.9 and beating the greedy on every ψ: {sum(1 for r in rows if r[2] and r[3])} of {len(rows)}\n")
 
 
-for init in (sys.argv[1:] or ["best", "random"]):
-    table(init)
+budget = sys.argv[1] if len(sys.argv) > 1 else "12m"
+for init in (sys.argv[2:] or ["best", "random"]):
+    table(budget, init)
