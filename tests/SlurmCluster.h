@@ -2,7 +2,7 @@
 
 // A single-node Slurm cluster for the tests, in a temporary folder: a munge key and slurm.conf
 // (node localhost, 2 CPUs, proctrack/linuxproc, task/none, select/cons_tres, MpiDefault=none,
-// spool, state and logs inside the folder, free TCP ports), munged, `slurmctld -D` and `slurmd -D`
+// spool, state and logs inside the folder, free TCP ports, a 10 s requeue delay), munged, `slurmctld -D` and `slurmd -D`
 // as child processes. The destructor cancels every job, waits for them to end and stops the
 // daemons, so a failing test leaves nothing running.
 
@@ -88,13 +88,17 @@ public:
                                  "SlurmdUser=%3\n"
                                  "AuthType=auth/munge\n"
                                  "CredType=cred/munge\n"
-                                 "AuthInfo=socket=%4\n"
+                                 // A requeued job waits cred_expire + 1 s, until its last launch's
+                                 // credential has expired (120 s by default; 5 is the least).
+                                 "AuthInfo=socket=%4,cred_expire=10\n"
                                  "MpiDefault=none\n"
                                  "ProctrackType=proctrack/linuxproc\n"
                                  "TaskPlugin=task/none\n"
                                  "SelectType=select/cons_tres\n"
                                  "SelectTypeParameters=CR_Core\n"
                                  "SchedulerType=sched/backfill\n"
+                                 // Every 2 s, not 60 and 30: an eligible requeued job starts at the next pass.
+                                 "SchedulerParameters=sched_interval=2,bf_interval=2\n"
                                  "JobAcctGatherType=jobacct_gather/none\n"
                                  "AccountingStorageType=accounting_storage/none\n"
                                  "StateSaveLocation=%5/state\n"

@@ -200,12 +200,6 @@ void TestSlurmSweep::onlyMissingSubmitsNothingWhenDone()
 
 void TestSlurmSweep::signalledTaskRequeuesAndResumes()
 {
-    // Intermittent (2026-12-18: failed twice in one clone, passed three times elsewhere): when it
-    // fails, the signalled task's log shows the run going on to its end instead of checkpointing and
-    // requeueing, and runs/0000/DONE is missing when the queue empties.
-    if (!qEnvironmentVariableIsSet("PATROL_SLURM_REQUEUE_TEST"))
-        QSKIP("signalled requeue is intermittent (a task may run to its end instead of requeueing); "
-              "set PATROL_SLURM_REQUEUE_TEST=1 to run it");
     // One run of 24 iterations (2,500 env steps each), signalled after its third.
     const QString spec = writeSpec(QStringLiteral("one"), QStringLiteral(R"({"algo": ["vdppo"], "seed": [7]})"), 60000, 6);
     const QString onSlurm = m_dir.filePath(QStringLiteral("signal-sweep"));
@@ -233,8 +227,9 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
     QVERIFY2(QTest::qWaitFor([&] { return iterations() >= 3; }, 120000), "the task did not reach its third iteration");
     const auto signal = m_cluster->run(QStringLiteral("scancel"), {QStringLiteral("--signal=USR1"), QStringLiteral("--batch"), task});
     QVERIFY2(signal.exitCode == 0, qPrintable(signal.err));
-    // The task checkpoints, exits 75 and requeues itself; Slurm keeps a requeued batch job pending
-    // for a fixed delay (about two minutes, EligibleTime), which the test shortens.
+    // The task checkpoints, exits 75 and requeues itself. Slurm keeps it pending until the
+    // credential of its first launch has expired (cred_expire + 1 s): starting it sooner (the
+    // test once did, with StartTime=now) let slurmd refuse or kill the new launch as the old one's.
     QString state;
     QVERIFY2(QTest::qWaitFor(
                  [&] {
@@ -246,8 +241,6 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
              qPrintable(QStringLiteral("not requeued: squeue says \"%1\"").arg(state)));
     const int checkpointed = iterations();
     QVERIFY2(checkpointed >= 3 && checkpointed < 24, qPrintable(QString::number(checkpointed)));
-    const auto now = m_cluster->run(QStringLiteral("scontrol"), {QStringLiteral("update"), QStringLiteral("JobId=") + task, QStringLiteral("StartTime=now")});
-    QVERIFY2(now.exitCode == 0, qPrintable(now.err));
     QVERIFY2(waitForQueueEmpty(240000).first >= 0, "the requeued task and the merge did not finish within 4 minutes");
 
     // What the task and Slurm said, for any failure below.
@@ -256,8 +249,8 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
     const QString text = QString::fromUtf8(log.readAll());
     QFile statusFile(runDir + QStringLiteral("/status.json"));
     const QString statusText = statusFile.open(QIODevice::ReadOnly) ? QString::fromUtf8(statusFile.readAll()) : QStringLiteral("(no status.json)");
-    const QString seen = QStringLiteral("task log:\n%1\nstatus.json: %2\nslurmctld log:\n%3")
-                             .arg(text, statusText, m_cluster->logTail(QStringLiteral("slurmctld"), 40));
+    const QString seen = QStringLiteral("task log:\n%1\nstatus.json: %2\nslurmctld log:\n%3\nslurmd log:\n%4")
+                             .arg(text, statusText, m_cluster->logTail(QStringLiteral("slurmctld"), 40), m_cluster->logTail(QStringLiteral("slurmd"), 40));
     QVERIFY2(QFile::exists(runDir + QStringLiteral("/DONE")), qPrintable(seen));
     const QJsonObject status = readJson(runDir + QStringLiteral("/status.json"));
     QCOMPARE(status.value(QStringLiteral("status")).toString(), QStringLiteral("finished"));
