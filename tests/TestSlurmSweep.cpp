@@ -7,6 +7,7 @@
 #include "GridCli.h"
 #include "SlurmCluster.h"
 #include "TestPaths.h"
+#include "TestTiming.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -23,6 +24,7 @@
 
 using patrol::test::runPatrol;
 using patrol::test::SlurmCluster;
+using patrol::testing::scaledMs;
 
 class TestSlurmSweep : public QObject
 {
@@ -157,7 +159,7 @@ void TestSlurmSweep::arraySweepEqualsLocalRunWithThrottle()
     const QStringList submitted = submit(onSlurm);
     QVERIFY2(submitted.size() == 2 && submitted[0].startsWith(QLatin1String("array job ")) && submitted[1].startsWith(QLatin1String("merge job ")),
              qPrintable(submitted.join(QLatin1Char('\n'))));
-    const auto [maxRunning, throttled] = waitForQueueEmpty(300000);
+    const auto [maxRunning, throttled] = waitForQueueEmpty(scaledMs(300000));
     QVERIFY2(maxRunning >= 0, "the sweep did not finish within 5 minutes");
     QCOMPARE(maxRunning, 1);
     QVERIFY2(throttled, "no task ever waited for the array's task limit (JobArrayTaskLimit)");
@@ -167,7 +169,7 @@ void TestSlurmSweep::arraySweepEqualsLocalRunWithThrottle()
     QCOMPARE(merged.value(QStringLiteral("missing")).toArray().size(), 0);
     QCOMPARE(merged.value(QStringLiteral("rows")).toArray().size(), 2); // vdppo and ippo, two seeds each
 
-    QVERIFY(local.state() == QProcess::NotRunning || local.waitForFinished(300000));
+    QVERIFY(local.state() == QProcess::NotRunning || local.waitForFinished(scaledMs(300000)));
     QVERIFY2(local.exitStatus() == QProcess::NormalExit && local.exitCode() == 0, local.readAll().constData());
     const auto mergeHere = runPatrol({QStringLiteral("sweep"), QStringLiteral("merge"), here});
     QVERIFY2(mergeHere.exitCode == 0, qPrintable(mergeHere.err));
@@ -224,12 +226,12 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
             n += line.contains(QLatin1String("\"type\":\"iteration\"")) ? 1 : 0;
         return n;
     };
-    QVERIFY2(QTest::qWaitFor([&] { return iterations() >= 3; }, 120000), "the task did not reach its third iteration");
+    QVERIFY2(QTest::qWaitFor([&] { return iterations() >= 3; }, scaledMs(120000)), "the task did not reach its third iteration");
     const auto signal = m_cluster->run(QStringLiteral("scancel"), {QStringLiteral("--signal=USR1"), QStringLiteral("--batch"), task});
     QVERIFY2(signal.exitCode == 0, qPrintable(signal.err));
     // The task checkpoints, exits 75 and requeues itself. Slurm keeps it pending until the
     // credential of its first launch has expired (cred_expire + 1 s): starting it sooner (the
-    // test once did, with StartTime=now) let slurmd refuse or kill the new launch as the old one's.
+    // test once did, with StartTime=now) can have slurmd take the new launch for the old one.
     QString state;
     QVERIFY2(QTest::qWaitFor(
                  [&] {
@@ -237,11 +239,11 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
                                  .out.trimmed();
                      return state.startsWith(QLatin1String("PENDING"));
                  },
-                 60000),
+                 scaledMs(60000)),
              qPrintable(QStringLiteral("not requeued: squeue says \"%1\"").arg(state)));
     const int checkpointed = iterations();
     QVERIFY2(checkpointed >= 3 && checkpointed < 24, qPrintable(QString::number(checkpointed)));
-    QVERIFY2(waitForQueueEmpty(240000).first >= 0, "the requeued task and the merge did not finish within 4 minutes");
+    QVERIFY2(waitForQueueEmpty(scaledMs(240000)).first >= 0, "the requeued task and the merge did not finish within 4 minutes");
 
     // What the task and Slurm said, for any failure below.
     QFile log(QStringLiteral("%1/logs/%2_0.out").arg(onSlurm, arrayJob));
@@ -259,7 +261,7 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
     QVERIFY2(text.contains(QStringLiteral("resumed at iteration")), qPrintable(text));
     QVERIFY2(text.contains(QLatin1String("restart 1")), qPrintable(text));
 
-    QVERIFY(local.state() == QProcess::NotRunning || local.waitForFinished(300000));
+    QVERIFY(local.state() == QProcess::NotRunning || local.waitForFinished(scaledMs(300000)));
     QVERIFY2(local.exitStatus() == QProcess::NormalExit && local.exitCode() == 0, local.readAll().constData());
     const QStringList resumed = metricsLines(runDir), uninterrupted = metricsLines(here + QStringLiteral("/runs/0000"));
     QVERIFY(resumed.size() > 24);

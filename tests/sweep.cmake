@@ -6,5 +6,7 @@ patrol_add_test(TestSlurmSweep LIBS Qt6::Core)
 add_dependencies(TestSlurmSweep patrol)
 # It starts slurmctld, slurmd and munged and trains on both cores; on a loaded machine one of its
 # functions can pass Qt Test's 5-minute default.
-set_tests_properties(TestSlurmSweep PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
-                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=600000")
+patrol_test_timeout(900 TestSlurmSweep)
+math(EXPR slurm_function_ms "600000 * ${PATROL_TEST_TIMEOUT_SCALE}")
+set_tests_properties(TestSlurmSweep PROPERTIES RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${slurm_function_ms}")
