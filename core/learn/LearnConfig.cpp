@@ -75,7 +75,7 @@ LearnConfig LearnConfig::lean()
     c.firstStepEntropyCoeffFinal = 0.0;
     c.gradClipNorm = 0.5;         // without these two, runs that had reached W3 0.99 fell apart late
     c.klEarlyStop = 2.0;
-    c.totalEnvSteps = 12'000'000; // about 8.5 minutes on the 2 cores with --threads 2: the most that fits the README's 10
+    c.totalEnvSteps = 8'000'000;  // 5.5–7 minutes on the 2 cores with --threads 2 (12 M did no better: docs/training.md)
     c.checkpointEvery = 50;
     return c;
 }

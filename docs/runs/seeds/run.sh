@@ -3,7 +3,8 @@
 # sample (N = 5, L = 3), from the best start and from random starts (docs/training.md, "Every
 # seed"). Run from the repository root after a build:
 #   docs/runs/seeds/run.sh WORK_DIR [best|random ...]
-# The files go to docs/runs/seeds/12m/INIT/ (the preset's budget; 8m/ holds the earlier 8 M runs).
+# ENV_STEPS sets the budget (default 8000000, the lean preset's); the files go to
+# docs/runs/seeds/<budget in M>m/INIT/ (8m/, and 12m/ for ENV_STEPS=12000000).
 # Each training runs with --threads 1, two at a time: the same seed gives the same metrics file
 # with --threads 1 and --threads 2 (the actor-critic split changes the wall time only), so the
 # result is the README's 10-minute command's as long as that one finishes its budget inside
@@ -18,6 +19,8 @@ shift
 inits=("$@")
 [ "${#inits[@]}" -gt 0 ] || inits=(best random)
 seeds=(101 102 103 104 105)
+steps="${ENV_STEPS:-8000000}"
+label="$((steps / 1000000))m"
 export OPENBLAS_NUM_THREADS=1
 mkdir -p "$work"
 cells="$work/mesa-cells.jsonl"
@@ -28,7 +31,7 @@ train() { # init seed
   local run="$work/$1-$2"
   [ -f "$run/DONE" ] && return 0
   "$patrol" train --cells "$cells" --preset lean --agents 5 --los 3 --init "$1" --threads 1 --eval-every 10 \
-    --seed "$2" --out "$run" $( [ -f "$run/checkpoint.pt" ] && echo --resume ) > "$run.log" 2>&1
+    --env-steps "$steps" --seed "$2" --out "$run" $( [ -f "$run/checkpoint.pt" ] && echo --resume ) > "$run.log" 2>&1
   touch "$run/DONE"
 }
 
@@ -40,7 +43,7 @@ for init in "${inits[@]}"; do
     if [ "${#pids[@]}" -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
   done
   for pid in "${pids[@]}"; do wait "$pid"; done
-  out="$here/12m/$init"
+  out="$here/$label/$init"
   mkdir -p "$out"
   # Fresh episodes: evaluate's own seed (1), not the training evaluations' (derived from the run's seed).
   "$patrol" evaluate --cells "$cells" --policy greedy --agents 5 --los 3 --init "$init" --episodes 100 --json "$out/greedy.json" > /dev/null
