@@ -125,8 +125,8 @@ void TestStudioFirstStart::dockContentsFitTheirDocks()
 {
     // At the first start every dock's controls fit the dock's width: nothing is cut off at the
     // right or needs a horizontal scroll bar (the vertical one is fine). With
-    // PATROL_SCREENSHOT_DIR set it saves screenshot-laptop-<dock>[-es].png there for the
-    // Training, Evaluation and Replay docks.
+    // PATROL_SCREENSHOT_DIR set it saves screenshot-<laptop|desktop>-<dock>[-es].png there for the
+    // Training, Evaluation and Replay docks (laptop up to 1366 px wide, desktop above).
     QFETCH(QString, language);
     QTranslator translator;
     if (language != QLatin1String("en"))
@@ -170,13 +170,14 @@ void TestStudioFirstStart::dockContentsFitTheirDocks()
     const QString dir = qEnvironmentVariable("PATROL_SCREENSHOT_DIR");
     if (!dir.isEmpty()) {
         const QString suffix = language == QLatin1String("en") ? QString() : QLatin1Char('-') + language;
+        const QString screen = testScreenSize().width() <= 1366 ? QStringLiteral("laptop") : QStringLiteral("desktop");
         for (const char *name : {"training", "evaluation", "replay"}) {
             const QString objectName = QString::fromLatin1(name);
             auto *dock = window.findChild<QDockWidget *>(objectName.at(0).toUpper() + objectName.mid(1) + QStringLiteral("Dock"));
             QVERIFY(dock);
             dock->raise();
             QTest::qWait(200); // the queued replot of the plots
-            QVERIFY(window.grab().save(QStringLiteral("%1/screenshot-laptop-%2%3.png").arg(dir, objectName, suffix)));
+            QVERIFY(window.grab().save(QStringLiteral("%1/screenshot-%2-%3%4.png").arg(dir, screen, objectName, suffix)));
         }
     }
 }
