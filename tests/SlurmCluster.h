@@ -128,7 +128,7 @@ public:
             !why.isEmpty())
             return why;
         if (!QTest::qWaitFor([&] { return QFile::exists(sock); }, 10000))
-            return QStringLiteral("munged did not create its socket %1; log: %2").arg(sock, tail(path(QStringLiteral("log/munged.log"))));
+            return QStringLiteral("munged did not create its socket %1; log: %2").arg(sock, logTail(QStringLiteral("munged")));
         if (const QString why = startDaemon(QStringLiteral("slurmctld"), {QStringLiteral("-D"), QStringLiteral("-f"), confPath()},
                                             path(QStringLiteral("log/slurmctld.log")));
             !why.isEmpty())
@@ -147,7 +147,7 @@ public:
             60000);
         if (!idle)
             return QStringLiteral("the node is not idle after 60 s (sinfo: \"%1\"); slurmctld log: %2; slurmd log: %3")
-                .arg(state, tail(path(QStringLiteral("log/slurmctld.log"))), tail(path(QStringLiteral("log/slurmd.log"))));
+                .arg(state, logTail(QStringLiteral("slurmctld")), logTail(QStringLiteral("slurmd")));
         return QString();
     }
 
@@ -197,15 +197,8 @@ public:
     }
 
     QString path(const QString &rest) const { return QDir(m_dir.path()).filePath(rest); }
-    // The last `lines` lines of a daemon's log ("slurmctld", "slurmd", "munged"), for failure messages.
-    QString logTail(const QString &daemon, int lines) const
-    {
-        QFile f(path(QStringLiteral("log/%1.log").arg(daemon)));
-        if (!f.open(QIODevice::ReadOnly))
-            return QStringLiteral("(no %1 log)").arg(daemon);
-        const QStringList all = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'));
-        return all.mid(std::max<qsizetype>(0, all.size() - lines)).join(QLatin1Char('\n'));
-    }
+    // The end of a daemon's log ("slurmctld", "slurmd", "munged"), for failure messages.
+    QString logTail(const QString &daemon) const { return tail(path(QStringLiteral("log/%1.log").arg(daemon))); }
     QString confPath() const { return path(QStringLiteral("slurm.conf")); }
 
 private:

@@ -252,7 +252,7 @@ void TestSlurmSweep::signalledTaskRequeuesAndResumes()
     QFile statusFile(runDir + QStringLiteral("/status.json"));
     const QString statusText = statusFile.open(QIODevice::ReadOnly) ? QString::fromUtf8(statusFile.readAll()) : QStringLiteral("(no status.json)");
     const QString seen = QStringLiteral("task log:\n%1\nstatus.json: %2\nslurmctld log:\n%3\nslurmd log:\n%4")
-                             .arg(text, statusText, m_cluster->logTail(QStringLiteral("slurmctld"), 40), m_cluster->logTail(QStringLiteral("slurmd"), 40));
+                             .arg(text, statusText, m_cluster->logTail(QStringLiteral("slurmctld")), m_cluster->logTail(QStringLiteral("slurmd")));
     QVERIFY2(QFile::exists(runDir + QStringLiteral("/DONE")), qPrintable(seen));
     const QJsonObject status = readJson(runDir + QStringLiteral("/status.json"));
     QCOMPARE(status.value(QStringLiteral("status")).toString(), QStringLiteral("finished"));
