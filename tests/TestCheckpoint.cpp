@@ -224,6 +224,7 @@ void TestCheckpoint::damagedCheckpointIsRefused_data()
     QTest::newRow("Inf weights") << QStringLiteral("inf") << QStringLiteral("holds NaN or Inf: expected finite weights");
     QTest::newRow("1e38-sized weights") << QStringLiteral("huge") << QStringLiteral("holds a weight of magnitude 1e+38: expected at most 1e+06");
     QTest::newRow("iteration 99 of 1") << QStringLiteral("iteration") << QStringLiteral("field \"iteration\" is 99, expected 0 to 1");
+    QTest::newRow("env steps -5") << QStringLiteral("negative") << QStringLiteral("field \"env_steps\": expected a whole number >= 0");
     QTest::newRow("a FIFO") << QStringLiteral("fifo") << QStringLiteral("not a regular file");
 }
 
@@ -264,6 +265,8 @@ void TestCheckpoint::damagedCheckpointIsRefused()
             state.iteration = 99;
             state.envSteps = 99LL * state.learn.episodesPerIteration * state.scenario.steps;
         });
+    } else if (kind == QLatin1String("negative")) {
+        rewrite(path, [](patrol::CheckpointState &state, patrol::PolicyModel &) { state.envSteps = -5; });
     } else {
         QVERIFY(QFile::remove(path));
         QCOMPARE(::mkfifo(QFile::encodeName(path).constData(), 0600), 0);

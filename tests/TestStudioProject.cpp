@@ -131,6 +131,14 @@ void TestStudioProject::rejectsBadFiles_data()
                                    << QStringLiteral("field \"scenario.cell_size\" is 1: the cell size is absurdly small (expected 5 to 1000 m)");
     QTest::newRow("no steps") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"steps": 0}})")
                               << QStringLiteral("field \"scenario.steps\" is 0: the shift length must be a positive number of steps");
+    QTest::newRow("steps beyond int") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"steps": 1e111}})")
+                                      << QStringLiteral("field \"scenario.steps\" must be a whole number");
+    QTest::newRow("half a step") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "scenario": {"steps": 2.5}})")
+                                 << QStringLiteral("field \"scenario.steps\" must be a whole number");
+    QTest::newRow("selected zone beyond int") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "selected_zone": 1e111})")
+                                              << QStringLiteral("field \"selected_zone\" must be a whole number");
+    QTest::newRow("version beyond int") << QByteArray(R"({"format": "patrolstudio-project", "version": 1e111})")
+                                        << QStringLiteral("written by a newer PatrolStudio");
     QTest::newRow("zone without source") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "zones": [{"name": "A"}]})")
                                          << QStringLiteral("field \"zones[0].path\" must be a polygon file");
     QTest::newRow("no such filter day") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "filter": {"from": "2020-02-30"}})")

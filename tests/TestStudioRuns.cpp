@@ -414,6 +414,10 @@ void TestStudioRuns::unreadableRun_data()
                                   << QStringList{"config.json", "\"init\""};
     QTest::newRow("metrics w3") << "metrics.jsonl" << QByteArray("{\"type\": \"baseline\", \"w3\": 0.5}\n{\"type\": \"evaluation\", \"w3\": \"high\", \"env_steps\": 1600}\n")
                                 << QStringList{"metrics.jsonl line 2", "\"w3\""};
+    QTest::newRow("iteration beyond int") << "metrics.jsonl" << QByteArray("{\"type\": \"iteration\", \"iteration\": 1e111, \"env_steps\": 1600}\n")
+                                          << QStringList{"metrics.jsonl line 1", "\"iteration\"", "whole number"};
+    QTest::newRow("env steps 2.5") << "metrics.jsonl" << QByteArray("{\"type\": \"iteration\", \"iteration\": 1, \"env_steps\": 2.5}\n")
+                                   << QStringList{"metrics.jsonl line 1", "\"env_steps\"", "whole number"};
     QTest::newRow("metrics not json") << "metrics.jsonl" << QByteArray("{\"type\": \"iteration\"\n") << QStringList{"metrics.jsonl line 1", "JSON object"};
     QTest::newRow("timing wall") << "timing.jsonl" << QByteArray("{\"iteration\": 1}\n") << QStringList{"timing.jsonl line 1", "\"wall_s\""};
     QTest::newRow("status") << "status.json" << QByteArray("{\"status\": \"done\"}") << QStringList{"status.json", "\"status\""};

@@ -126,7 +126,7 @@ int TrainCommand::run(const QStringList &arguments)
         trainer.setRecordCallback([&](const QJsonObject &r) {
             const QString type = r.value(QStringLiteral("type")).toString();
             if (type == QLatin1String("iteration")) {
-                steps = static_cast<long long>(r.value(QStringLiteral("env_steps")).toDouble());
+                steps = r.value(QStringLiteral("env_steps")).toInteger();
                 reward = r.value(QStringLiteral("reward_mean")).toDouble();
             } else if (type == QLatin1String("timing")) {
                 const double now = r.value(QStringLiteral("env_steps_per_s")).toDouble();

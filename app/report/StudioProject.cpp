@@ -9,6 +9,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <cmath>
+
 namespace patrol::studio {
 
 namespace {
@@ -46,6 +48,14 @@ public:
         if (!v.isDouble())
             fail(key, QStringLiteral("a number"));
         return v.toDouble();
+    }
+    // A whole number that fits an int; a cast of a larger double would be undefined.
+    int integer(const QJsonObject &o, const char *key, int fallback) const
+    {
+        const double d = number(o, key, fallback);
+        if (d != std::floor(d) || std::abs(d) > 1e9)
+            fail(key, QStringLiteral("a whole number"));
+        return static_cast<int>(d);
     }
     QJsonObject object(const QJsonObject &o, const char *key) const
     {
@@ -149,10 +159,10 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
     const QJsonValue version = object.value(QStringLiteral("version"));
     if (!version.isDouble() || version.toDouble() < 1 || version.toDouble() != std::floor(version.toDouble()))
         read.fail("version", QStringLiteral("a whole number ≥ 1"));
-    if (version.toInt() > currentVersion)
+    if (version.toDouble() > currentVersion)
         throw PatrolError(QStringLiteral("project file %1: written by a newer PatrolStudio (format version %2; this one reads up to %3)")
                               .arg(file)
-                              .arg(version.toInt())
+                              .arg(version.toDouble())
                               .arg(currentVersion));
     StudioProject p;
     p.name = read.text(object, "name");
@@ -188,13 +198,13 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
             rz.fail("path", QStringLiteral("a polygon file (or \"wkt\" a polygon in EPSG:4326)"));
         p.zones.push_back(z);
     }
-    p.selectedZone = static_cast<int>(read.number(object, "selected_zone", 0));
+    p.selectedZone = read.integer(object, "selected_zone", 0);
     if (p.selectedZone < 0 || p.selectedZone >= std::max<int>(1, static_cast<int>(p.zones.size())))
         read.fail("selected_zone", QStringLiteral("the index of one of the zones"));
     const QJsonObject sc = read.object(object, "scenario");
     const Reader rsc = read.in(QStringLiteral("scenario"));
     p.scenario.cellSize = rsc.number(sc, "cell_size", p.scenario.cellSize);
-    p.scenario.steps = static_cast<int>(rsc.number(sc, "steps", p.scenario.steps));
+    p.scenario.steps = rsc.integer(sc, "steps", p.scenario.steps);
     p.scenario.snapDistance = rsc.number(sc, "snap_distance", p.scenario.snapDistance);
     // The studio's spin boxes would clamp a bad value silently; the project is refused instead.
     const auto label = [&](const char *field) { return QStringLiteral("project file %1: field \"scenario.%2\" is").arg(file, QLatin1String(field)); };

@@ -161,7 +161,9 @@ CheckpointState CheckpointState::fromJson(const QJsonObject &o, const QString &p
         throw PatrolError(QStringLiteral("checkpoint %1: field \"format_version\": expected %2 or %3").arg(path).arg(kUncheckedFormatVersion).arg(kFormatVersion));
     CheckpointState s;
     s.iteration = o.value(QStringLiteral("iteration")).toInt();
-    s.envSteps = static_cast<long long>(o.value(QStringLiteral("env_steps")).toDouble());
+    s.envSteps = o.value(QStringLiteral("env_steps")).toInteger(-1);
+    if (s.envSteps < 0)
+        throw PatrolError(QStringLiteral("checkpoint %1: field \"env_steps\": expected a whole number >= 0").arg(path));
     s.klCoeff = o.value(QStringLiteral("kl_coeff")).toDouble();
     s.scenario = ScenarioConfig::fromJson(o.value(QStringLiteral("scenario")).toObject());
     s.learn = LearnConfig::fromJson(o.value(QStringLiteral("learn")).toObject());

@@ -13,6 +13,7 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace patrol {
@@ -27,6 +28,29 @@ double number(const QJsonObject &o, const char *key, const QString &path, int li
     if (!v.isDouble())
         throw PatrolError(QStringLiteral("%1 line %2: field \"%3\": expected a number").arg(path).arg(line).arg(QLatin1String(key)));
     return v.toDouble();
+}
+
+// A cast of a double outside the target's range is undefined, so the range is checked first.
+long long wholeNumber(const QJsonObject &o, const char *key, const QString &path, int line, double maximum)
+{
+    const double d = number(o, key, path, line);
+    if (d != std::floor(d) || d < 0 || d > maximum)
+        throw PatrolError(QStringLiteral("%1 line %2: field \"%3\": expected a whole number from 0 to %4")
+                              .arg(path)
+                              .arg(line)
+                              .arg(QLatin1String(key))
+                              .arg(maximum));
+    return static_cast<long long>(d);
+}
+
+int iterationNumber(const QJsonObject &o, const QString &path, int line)
+{
+    return static_cast<int>(wholeNumber(o, "iteration", path, line, 1e9));
+}
+
+long long envStepCount(const QJsonObject &o, const QString &path, int line)
+{
+    return wholeNumber(o, "env_steps", path, line, 9e15);
 }
 
 } // namespace
@@ -90,7 +114,7 @@ double RunSummary::duration(const RunFolder &folder, const QVector<int> &segment
     double total = 0.0, sessionLast = 0.0, previous = -1.0;
     int session = -1;
     folder.forEachTiming([&](const QJsonObject &o, int line) {
-        const int iteration = static_cast<int>(number(o, "iteration", timingPath, line));
+        const int iteration = iterationNumber(o, timingPath, line);
         const double wall = number(o, "wall_s", timingPath, line);
         // The session of this line: the last segment start before it, or a drop in wall_s.
         int s = session;
@@ -149,15 +173,15 @@ RunSummary RunSummary::read(const QString &runDir, bool live)
     folder.forEachMetrics([&](const QJsonObject &o, int line) {
         const QString type = o.value(QLatin1String("type")).toString();
         if (type == QLatin1String("iteration")) {
-            r.iterations = static_cast<int>(number(o, "iteration", metricsPath, line));
-            r.envSteps = static_cast<long long>(number(o, "env_steps", metricsPath, line));
+            r.iterations = iterationNumber(o, metricsPath, line);
+            r.envSteps = envStepCount(o, metricsPath, line);
         } else if (type == QLatin1String("evaluation")) {
             const double w3 = number(o, "w3", metricsPath, line);
             ++r.evaluations;
             r.lastW3 = w3;
             if (!r.bestW3 || w3 > *r.bestW3) {
                 r.bestW3 = w3;
-                r.bestW3EnvSteps = static_cast<long long>(number(o, "env_steps", metricsPath, line));
+                r.bestW3EnvSteps = envStepCount(o, metricsPath, line);
             }
         } else if (type == QLatin1String("baseline")) {
             r.greedyW3 = number(o, "w3", metricsPath, line);

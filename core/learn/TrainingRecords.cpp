@@ -58,7 +58,7 @@ EvaluationMetrics EvaluationMetrics::fromJson(const QJsonObject &json)
     m.baseline = json.value(QStringLiteral("type")).toString() == QLatin1String("baseline");
     m.argmax = json.value(QStringLiteral("policy")).toString() == QLatin1String("argmax");
     m.iteration = json.value(QStringLiteral("iteration")).toInt();
-    m.envSteps = static_cast<long long>(json.value(QStringLiteral("env_steps")).toDouble());
+    m.envSteps = json.value(QStringLiteral("env_steps")).toInteger();
     m.episodes = json.value(QStringLiteral("episodes")).toInt();
     m.w3 = json.value(QStringLiteral("w3")).toDouble();
     m.w5 = json.value(QStringLiteral("w5")).toDouble();
