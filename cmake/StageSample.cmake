@@ -1,5 +1,5 @@
 # Stages the bundled Mesa sample under DEST (build/<preset>/share/patrolstudio/samples/mesa), the
-# layout an installed studio has: the project with its zone, the streets and crimes fetched by
+# layout an installed studio has: the project with its zone, the streets, crimes and schools fetched by
 # scripts/setup.sh, and the reference cells the benchmarks run on. The project's data paths, which
 # point from resources/ into data/samples/ in the source tree, become paths beside it.
 # Usage: cmake -DSOURCE_DIR=... -DDEST=... -P StageSample.cmake
@@ -16,7 +16,8 @@ if(NOT old STREQUAL project)
 endif()
 file(COPY_FILE "${SOURCE_DIR}/resources/samples/mesa/zone.geojson" "${DEST}/zone.geojson" ONLY_IF_DIFFERENT)
 file(COPY_FILE "${SOURCE_DIR}/tests/data/mesa-reference/cells.jsonl" "${DEST}/mesa-cells.jsonl" ONLY_IF_DIFFERENT)
-foreach(name streets.shp streets.shx streets.dbf streets.prj crimes.shp crimes.shx crimes.dbf crimes.prj copyright)
+foreach(name streets.shp streets.shx streets.dbf streets.prj crimes.shp crimes.shx crimes.dbf crimes.prj
+             schools.shp schools.shx schools.dbf schools.prj copyright)
   if(EXISTS "${SOURCE_DIR}/data/samples/mesa/${name}")
     file(COPY_FILE "${SOURCE_DIR}/data/samples/mesa/${name}" "${DEST}/${name}" ONLY_IF_DIFFERENT)
   endif()

@@ -35,6 +35,10 @@ af3c81a215a814b8ddc46052d6c2de9f50d87503f4510a5224d50b7be94c9235  mesa/streets.d
 cc519ce4952dffc8e540d41d1b0d132d8a9b80201a95115b3d285c2f67cd70b7  mesa/crimes.shx
 026d48de7b39f93c401320cd4e93f2e38aee99e087c34bca9531985bd3914b1a  mesa/crimes.dbf
 2d396c6bec051a38c870b072f54f97bac7e760f68cb2160260ad3bf0d3545ca8  mesa/crimes.prj
+50b56966fce27730e4f7997ea27d6b852faa1c3ea3ce586555da06a2786e8ba2  mesa/schools.shp
+65492726ce68894f41fab48d0df7ac08f49328c16961be078a866a53d205b91e  mesa/schools.shx
+16b2fa85a590738f8011692cd31af6a9b03378034c5d52c4a83ffac1e636aba5  mesa/schools.dbf
+2d396c6bec051a38c870b072f54f97bac7e760f68cb2160260ad3bf0d3545ca8  mesa/schools.prj
 b319e1b2a76bb7ff8e0fa9d5ebfb51b0d5e5a3d3182654d7366641b648bf50eb  mesa/copyright
 92efe9ed4f803961e1b552d0e769fc10703814efa827e9a6fb013004e00bbeae  oakland/West-Oakland.osm.bz2
 "
@@ -57,8 +61,9 @@ fetch_samples() {
   local staging="$ROOT/data/samples.tmp"
   rm -rf "$staging"; mkdir -p "$staging/mesa" "$staging/oakland"
   local geo="$scratch/x/usr/lib/python3/dist-packages/libpysal/examples/geodanet"
-  for f in streets crimes; do
-    for e in shp shx dbf prj; do cp "$geo/$f.$e" "$staging/mesa/"; done
+  for f in streets crimes schools; do
+    # schools.prj is a link to crimes.prj in the package: -L copies the file.
+    for e in shp shx dbf prj; do cp -L "$geo/$f.$e" "$staging/mesa/"; done
   done
   cp "$scratch/x/usr/share/doc/python3-libpysal/copyright" "$staging/mesa/copyright"
   cp "$scratch/x/usr/share/doc/python-osmnx-doc/examples/tests/input_data/West-Oakland.osm.bz2" "$staging/oakland/"

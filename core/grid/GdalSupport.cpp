@@ -64,6 +64,14 @@ CoordinateTransformationPtr transformation(const OGRSpatialReference &from, cons
     return ct;
 }
 
+QString layerNames(GDALDataset &dataset)
+{
+    QStringList names;
+    for (OGRLayer *layer : dataset.GetLayers())
+        names << QString::fromUtf8(layer->GetName());
+    return names.isEmpty() ? QStringLiteral("(none)") : names.join(QStringLiteral(", "));
+}
+
 ErrorCapture::ErrorCapture()
 {
     CPLPushErrorHandlerEx(&ErrorCapture::handler, this);

@@ -44,6 +44,9 @@ SpatialReferencePtr epsg(int code);
 int utmEpsg(double lon, double lat);
 CoordinateTransformationPtr transformation(const OGRSpatialReference &from, const OGRSpatialReference &to, const QString &what);
 
+// The names of a data set's vector layers, joined with ", " ("(none)" when it has none).
+QString layerNames(GDALDataset &dataset);
+
 // Collects GDAL's errors (instead of printing them) for the lifetime of the object, on this thread.
 class ErrorCapture
 {

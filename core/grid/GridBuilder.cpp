@@ -124,19 +124,11 @@ bool isPoint(OGRwkbGeometryType type)
     return flat == wkbPoint || flat == wkbMultiPoint;
 }
 
-QString layerNames(GDALDataset &dataset)
-{
-    QStringList names;
-    for (OGRLayer *layer : dataset.GetLayers())
-        names << QString::fromUtf8(layer->GetName());
-    return names.isEmpty() ? QStringLiteral("(none)") : names.join(QStringLiteral(", "));
-}
-
 OGRLayer *namedLayer(GDALDataset &dataset, const QString &name, const QString &role, const QString &path)
 {
     OGRLayer *layer = dataset.GetLayerByName(name.toUtf8().constData());
     if (!layer)
-        throw PatrolError(QStringLiteral("%1 file %2: there is no layer \"%3\" (layers: %4)").arg(role, path, name, layerNames(dataset)));
+        throw PatrolError(QStringLiteral("%1 file %2: there is no layer \"%3\" (layers: %4)").arg(role, path, name, gdal::layerNames(dataset)));
     return layer;
 }
 

@@ -1,5 +1,7 @@
 # core/grid: city -> cell graph (grid-rules.md).
 target_sources(patrol_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/BackgroundLayer.cpp ${CMAKE_CURRENT_LIST_DIR}/BackgroundLayer.h
+  ${CMAKE_CURRENT_LIST_DIR}/BackgroundSource.cpp ${CMAKE_CURRENT_LIST_DIR}/BackgroundSource.h
   ${CMAKE_CURRENT_LIST_DIR}/ExactGeometry.cpp ${CMAKE_CURRENT_LIST_DIR}/ExactGeometry.h
   ${CMAKE_CURRENT_LIST_DIR}/GdalSupport.cpp ${CMAKE_CURRENT_LIST_DIR}/GdalSupport.h
   ${CMAKE_CURRENT_LIST_DIR}/GeoData.h
