@@ -93,6 +93,11 @@ private Q_SLOTS:
     void legendTicksOfMesaAreRound();
     void legendTexts_data();
     void legendTexts();
+    void rasterBackgroundUnderTheHeatMap();
+    void vectorBackgroundOverTheHeatMap();
+    void hiddenBackgroundsAreNotDrawn();
+    void legendCornersAndCollapse_data();
+    void legendCornersAndCollapse();
 
 private:
     std::shared_ptr<const GridBuildResult> mesa();
@@ -578,6 +583,139 @@ void TestMapRenderer::legendTexts()
     if (!grid) // every loaded crime (the build counts the same file's points), none "kept" yet
         expected << QStringLiteral("Crime (%1)").arg(st.crimePoints);
     QCOMPARE(texts, expected);
+}
+
+namespace {
+
+// A raster over the fixture's block, x [0, 100) and y [450, 550): its west half red, east half blue.
+std::shared_ptr<BackgroundLayer> halfAndHalfRaster()
+{
+    auto layer = std::make_shared<BackgroundLayer>();
+    layer->kind = BackgroundLayer::Kind::Raster;
+    layer->width = 2;
+    layer->height = 1;
+    layer->argb = {0xffff0000u, 0xff0000ffu};
+    layer->world = QRectF(QPointF(0, 450), QPointF(100, 550));
+    return layer;
+}
+
+MapBackground background(std::shared_ptr<const BackgroundLayer> layer, double opacity, const QString &colour = QStringLiteral("#00ff00"))
+{
+    MapBackground b;
+    b.source.path = QStringLiteral("test");
+    b.source.opacity = opacity;
+    b.source.colour = colour;
+    b.layer = std::move(layer);
+    return b;
+}
+
+} // namespace
+
+void TestMapRenderer::rasterBackgroundUnderTheHeatMap()
+{
+    MapRenderer renderer;
+    renderer.setResult(fixtureResult());
+    renderer.setStyle(layersOnly({}));
+    renderer.setBackgrounds({background(halfAndHalfRaster(), 1.0)});
+    const QImage image = renderFixture(renderer);
+    // Screen x 0..100 is the west half, 100..200 the east half (well inside each, no smoothing).
+    QCOMPARE(image.pixelColor(30, 100), QColor(255, 0, 0));
+    QCOMPARE(image.pixelColor(170, 100), QColor(0, 0, 255));
+    // At half opacity over the background colour (242, 241, 237): (255 + 242) / 2, 241 / 2, 237 / 2.
+    renderer.setBackgrounds({background(halfAndHalfRaster(), 0.5)});
+    const QColor half = renderFixture(renderer).pixelColor(30, 100);
+    QVERIFY2(std::abs(half.red() - 248) <= 1 && std::abs(half.green() - 120) <= 1 && std::abs(half.blue() - 118) <= 1, qPrintable(half.name()));
+    // The heat map covers it: node 2 (est 50, the maximum) is viridis(1) = (253, 231, 37).
+    renderer.setStyle(layersOnly({MapLayer::HeatMap}));
+    renderer.setBackgrounds({background(halfAndHalfRaster(), 1.0)});
+    QCOMPARE(renderFixture(renderer).pixelColor(30, 150), QColor(253, 231, 37));
+}
+
+void TestMapRenderer::vectorBackgroundOverTheHeatMap()
+{
+    auto layer = std::make_shared<BackgroundLayer>();
+    layer->kind = BackgroundLayer::Kind::Vector;
+    layer->points = {QPointF(25, 475)}; // node 2's centre: screen (50, 150)
+    layer->lines = {{QPointF(0, 525), QPointF(100, 525)}}; // screen y 50
+    MapRenderer renderer;
+    renderer.setResult(fixtureResult());
+    renderer.setStyle(layersOnly({MapLayer::HeatMap}));
+    renderer.setBackgrounds({background(layer, 1.0, QStringLiteral("#00ff00"))});
+    const QImage image = renderFixture(renderer);
+    QCOMPARE(image.pixelColor(50, 150), QColor(0, 255, 0)); // the landmark's square, over the cell
+    QCOMPARE(image.pixelColor(50, 140), QColor(253, 231, 37)); // 10 px up: past its 10 px square and rim, the cell
+    // The line, 1.5 px wide on y = 50, covers 3/4 of pixel row 50 over node 1's heat colour.
+    const QColor heat = MapRenderer::heatColour(12.5, 50.0, false), line = image.pixelColor(150, 50);
+    QVERIFY2(std::abs(line.red() - 0.25 * heat.red()) <= 1.5 && std::abs(line.green() - (0.75 * 255 + 0.25 * heat.green())) <= 1.5
+                 && std::abs(line.blue() - 0.25 * heat.blue()) <= 1.5,
+             qPrintable(line.name()));
+    // The legend names the layer with its colour.
+    const auto entries = renderer.legendEntries();
+    QVERIFY(std::any_of(entries.begin(), entries.end(), [](const MapRenderer::LegendEntry &e) {
+        return e.text == QLatin1String("test") && e.colour == QColor(0, 255, 0) && e.kind == MapRenderer::LegendEntry::Square;
+    }));
+}
+
+void TestMapRenderer::hiddenBackgroundsAreNotDrawn()
+{
+    MapRenderer renderer;
+    renderer.setResult(fixtureResult());
+    renderer.setStyle(layersOnly({}));
+    MapBackground hidden = background(halfAndHalfRaster(), 1.0);
+    hidden.source.visible = false;
+    MapBackground unread = background(nullptr, 1.0);
+    unread.error = QStringLiteral("background layer test: the file does not exist");
+    renderer.setBackgrounds({hidden, unread});
+    const QImage image = renderFixture(renderer);
+    QCOMPARE(image.pixelColor(30, 100), MapRenderer::backgroundColour());
+    QVERIFY(renderer.legendEntries().empty());
+}
+
+void TestMapRenderer::legendCornersAndCollapse_data()
+{
+    QTest::addColumn<int>("corner");
+    QTest::addColumn<bool>("left");
+    QTest::addColumn<bool>("top");
+    QTest::newRow("bottom right") << int(Qt::BottomRightCorner) << false << false;
+    QTest::newRow("top left") << int(Qt::TopLeftCorner) << true << true;
+    QTest::newRow("top right") << int(Qt::TopRightCorner) << false << true;
+    QTest::newRow("bottom left") << int(Qt::BottomLeftCorner) << true << false;
+}
+
+void TestMapRenderer::legendCornersAndCollapse()
+{
+    QFETCH(int, corner);
+    QFETCH(bool, left);
+    QFETCH(bool, top);
+    MapRenderer renderer;
+    renderer.setResult(fixtureResult());
+    MapStyle style = layersOnly({MapLayer::HeatMap});
+    style.showLegend = true;
+    renderer.setStyle(style);
+    renderer.setLegendCorner(static_cast<Qt::Corner>(corner));
+    const QSizeF view(800, 600);
+    const QFont font;
+    const QRectF open = renderer.legendBox(font, view);
+    QVERIFY(!open.isEmpty());
+    // 12 px from the edges; 76 px from the top on the right (the north arrow), 44 px from the
+    // bottom on the left (the scale bar).
+    QCOMPARE(open.left(), left ? 12.0 : view.width() - 12.0 - open.width());
+    QCOMPARE(open.top(), top ? (left ? 12.0 : 76.0) : view.height() - (left ? 44.0 : 12.0) - open.height());
+    renderer.setLegendCollapsed(true);
+    const QRectF folded = renderer.legendBox(font, view);
+    // One title line (the font's height + 3) and the padding: far less than the colour bar's 130 px.
+    QCOMPARE(folded.height(), QFontMetricsF(QFont(font.family(), 9)).height() + 3.0 + 20.0);
+    QVERIFY(folded.height() < open.height() - 130.0);
+    // The image shows the box where legendBox says: its white fill inside, the map outside.
+    QImage image(view.toSize(), QImage::Format_ARGB32);
+    {
+        QPainter painter(&image);
+        renderer.render(painter, MapViewport(QPointF(1e7, 1e7), 1.0, view.toSize()));
+    }
+    // (3 px inside its right edge: the padding beside the title.)
+    QVERIFY(image.pixelColor(QPointF(folded.right() - 3, folded.center().y()).toPoint()).lightness() > 240);
+    const QPoint outside = (top ? folded.bottomLeft() + QPointF(folded.width() / 2, 10) : folded.topLeft() + QPointF(folded.width() / 2, -10)).toPoint();
+    QCOMPARE(image.pixelColor(outside), MapRenderer::backgroundColour());
 }
 
 QTEST_MAIN(TestMapRenderer)

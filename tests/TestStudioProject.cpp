@@ -57,6 +57,17 @@ static StudioProject sampleProject(const QString &root)
     p.style.layer(MapLayer::Zones).colour = QColor(10, 200, 30);
     p.runs = QStringList{root + QStringLiteral("/runs/first")};
     p.sweeps = QStringList{root + QStringLiteral("/sweeps/seeds")};
+    BackgroundSource photo;
+    photo.path = root + QStringLiteral("/data/orthophoto.tif");
+    photo.opacity = 0.4;
+    BackgroundSource pumps;
+    pumps.path = root + QStringLiteral("/data/pumps.gpkg");
+    pumps.layer = QStringLiteral("pumps");
+    pumps.visible = false;
+    pumps.colour = QStringLiteral("#ff8800");
+    BackgroundSource tiles;
+    tiles.path = QStringLiteral("WMS:https://example.org/wms");
+    p.backgrounds = {photo, pumps, tiles};
     return p;
 }
 
@@ -76,6 +87,11 @@ void TestStudioProject::roundTrip()
     QCOMPARE(back.gridRequest().zone.wkt, p.zones[1].source.wkt); // the selected zone
     QCOMPARE(back.gridRequest(0).zone.value, QStringLiteral("7"));
     QCOMPARE(back.sweeps, p.sweeps);
+    QCOMPARE(back.backgrounds.size(), size_t(3));
+    QCOMPARE(back.backgrounds[1].layer, QStringLiteral("pumps"));
+    QCOMPARE(back.backgrounds[1].colour, QStringLiteral("#ff8800"));
+    QVERIFY(!back.backgrounds[1].visible);
+    QCOMPARE(back.backgrounds[0].opacity, 0.4);
 }
 
 void TestStudioProject::pathsAreRelativeToTheProjectFile()
@@ -93,6 +109,10 @@ void TestStudioProject::pathsAreRelativeToTheProjectFile()
     QCOMPARE(o.value(QStringLiteral("streets")).toObject().value(QStringLiteral("path")).toString(), QStringLiteral("../data/streets.gpkg"));
     QCOMPARE(o.value(QStringLiteral("runs")).toArray().at(0).toString(), QStringLiteral("../runs/first"));
     QCOMPARE(o.value(QStringLiteral("sweeps")).toArray().at(0).toString(), QStringLiteral("../sweeps/seeds"));
+    const QJsonArray backgrounds = o.value(QStringLiteral("backgrounds")).toArray();
+    QCOMPARE(backgrounds.at(0).toObject().value(QStringLiteral("path")).toString(), QStringLiteral("../data/orthophoto.tif"));
+    // A connection string is not a path: it is kept as written.
+    QCOMPARE(backgrounds.at(2).toObject().value(QStringLiteral("path")).toString(), QStringLiteral("WMS:https://example.org/wms"));
     // Moving the whole folder keeps the project working: the paths follow the file.
     QTemporaryDir other;
     QVERIFY(QFile::copy(file, other.filePath(QStringLiteral("moved.patrolproj"))));
@@ -139,6 +159,10 @@ void TestStudioProject::rejectsBadFiles_data()
                                               << QStringLiteral("field \"selected_zone\" must be a whole number");
     QTest::newRow("version beyond int") << QByteArray(R"({"format": "patrolstudio-project", "version": 1e111})")
                                         << QStringLiteral("written by a newer PatrolStudio");
+    QTest::newRow("background not an object") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "backgrounds": [3]})")
+                                              << QStringLiteral("field \"backgrounds[0]\" must be an object");
+    QTest::newRow("background opacity 2") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "backgrounds": [{"path": "a.tif", "opacity": 2}]})")
+                                          << QStringLiteral("backgrounds[0]: field \"opacity\" must be a number from 0 to 1");
     QTest::newRow("zone without source") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "zones": [{"name": "A"}]})")
                                          << QStringLiteral("field \"zones[0].path\" must be a polygon file");
     QTest::newRow("no such filter day") << QByteArray(R"({"format": "patrolstudio-project", "version": 1, "filter": {"from": "2020-02-30"}})")

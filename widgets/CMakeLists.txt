@@ -2,6 +2,7 @@
 # Qt Gui only, so the report and the CLI use it without widgets.
 add_library(patrol_render SHARED
   ColorRamp.cpp ColorRamp.h
+  MapBackground.cpp MapBackground.h
   MapRenderer.cpp MapRenderer.h
   MapStyle.cpp MapStyle.h
   MapViewport.cpp MapViewport.h

@@ -262,6 +262,24 @@ void MapRenderer::setZones(std::vector<ZonePolygon> zones)
         m_selectedZone = -1;
 }
 
+void MapRenderer::setBackgrounds(std::vector<MapBackground> backgrounds)
+{
+    std::vector<QImage> images;
+    images.reserve(backgrounds.size());
+    for (const MapBackground &b : backgrounds) {
+        // An unchanged layer keeps its image (QImage shares it), so a new opacity costs nothing.
+        QImage image;
+        for (size_t i = 0; i < m_backgrounds.size() && image.isNull(); ++i)
+            if (m_backgrounds[i].layer == b.layer)
+                image = m_backgroundImages[i];
+        if (image.isNull() && b.layer)
+            image = MapBackground::image(*b.layer);
+        images.push_back(image);
+    }
+    m_backgrounds = std::move(backgrounds);
+    m_backgroundImages = std::move(images);
+}
+
 void MapRenderer::setStyle(const MapStyle &style)
 {
     const bool psiChanged = style.topPsi != m_style.topPsi;
@@ -416,6 +434,7 @@ void MapRenderer::renderLayers(QPainter &painter, const MapViewport &viewport) c
     if (!viewport.isValid())
         return;
     painter.save();
+    drawBackgrounds(painter, viewport, BackgroundLayer::Kind::Raster);
     const auto draw = [&](MapLayer layer, void (MapRenderer::*fn)(QPainter &, const MapViewport &) const) {
         const LayerStyle &style = m_style.layer(layer);
         if (!style.visible || style.opacity <= 0.0)
@@ -430,6 +449,7 @@ void MapRenderer::renderLayers(QPainter &painter, const MapViewport &viewport) c
             draw(MapLayer::Exposure, &MapRenderer::drawExposure);
         }
         draw(MapLayer::Streets, &MapRenderer::drawStreets);
+        drawBackgrounds(painter, viewport, BackgroundLayer::Kind::Vector);
         draw(MapLayer::Edges, &MapRenderer::drawEdges);
         if (crimesDrawn())
             draw(MapLayer::Crimes, &MapRenderer::drawCrimes);
@@ -518,6 +538,54 @@ void MapRenderer::drawAuditLayer(QPainter &painter, const MapViewport &viewport,
         if (value)
             colour = bar.ramp(layer == MapLayer::Dosage && *value <= 0.0 ? 0.0 : bar.position(*value));
         painter.fillRect(viewport.worldToScreen(world), colour);
+    }
+}
+
+void MapRenderer::drawBackgrounds(QPainter &painter, const MapViewport &viewport, BackgroundLayer::Kind kind) const
+{
+    const QRectF visible = viewport.visibleWorldRect();
+    for (size_t i = 0; i < m_backgrounds.size(); ++i) {
+        const MapBackground &b = m_backgrounds[i];
+        if (!b.layer || b.layer->kind != kind || !b.source.visible || b.source.opacity <= 0.0)
+            continue;
+        painter.setOpacity(b.source.opacity);
+        const BackgroundLayer &layer = *b.layer;
+        if (!m_backgroundImages[i].isNull()) {
+            if (!layer.world.intersects(visible))
+                continue;
+            painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
+            painter.drawImage(viewport.worldToScreen(layer.world), m_backgroundImages[i]);
+            continue;
+        }
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        const QColor colour(b.source.colour);
+        QColor fill = colour;
+        fill.setAlphaF(0.25);
+        painter.setPen(QPen(colour, 1.2));
+        painter.setBrush(fill);
+        for (const auto &rings : layer.polygons) {
+            QPainterPath path;
+            path.setFillRule(Qt::OddEvenFill);
+            for (const auto &ring : rings)
+                if (ring.size() >= 3)
+                    path.addPolygon(toScreen(ring, viewport));
+            painter.drawPath(path);
+        }
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(colour, 1.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        for (const auto &line : layer.lines)
+            if (line.size() >= 2)
+                painter.drawPolyline(toScreen(line, viewport));
+        // Points as filled squares with a white rim: they read as landmarks, apart from the crimes' dots.
+        painter.setPen(QPen(Qt::white, 1.5));
+        painter.setBrush(colour);
+        const double r = 5.0;
+        for (const QPointF &p : layer.points) {
+            if (!visible.contains(p))
+                continue;
+            const QPointF s = viewport.worldToScreen(p);
+            painter.drawRect(QRectF(s.x() - r, s.y() - r, 2 * r, 2 * r));
+        }
     }
 }
 
@@ -756,36 +824,75 @@ std::vector<MapRenderer::LegendEntry> MapRenderer::legendEntries() const
         entries.push_back({tr("No crime weight (no dosage)"), noCrimeColour(), LegendEntry::Filled});
     if (m_style.layer(MapLayer::Zones).visible && !m_zones.empty())
         entries.push_back({tr("Zone"), m_style.layer(MapLayer::Zones).colour, LegendEntry::Line});
+    for (const MapBackground &b : m_backgrounds) {
+        if (!b.layer || !b.source.visible || b.layer->kind != BackgroundLayer::Kind::Vector || b.layer->isEmpty())
+            continue;
+        const LegendEntry::Kind kind = !b.layer->points.empty() ? LegendEntry::Square : !b.layer->polygons.empty() ? LegendEntry::Filled : LegendEntry::Line;
+        entries.push_back({b.source.displayName(), QColor(b.source.colour), kind});
+    }
     if (m_style.layer(MapLayer::TopCells).visible && !m_topCells.empty())
         entries.push_back({tr("Top %1 cells").arg(m_topCells.size()), m_style.layer(MapLayer::TopCells).colour, LegendEntry::Box});
     return entries;
 }
 
+MapRenderer::LegendLayout MapRenderer::legendLayout(const QFont &baseFont, QSizeF viewSize) const
+{
+    LegendLayout l;
+    if (!m_result || !m_style.showLegend)
+        return l;
+    // Before a grid is built (a data preview) there is no heat map: only the crime and zone entries.
+    l.heat = m_result->cells.size() > 0;
+    l.font = baseFont;
+    l.font.setPointSizeF(9.0);
+    const QFontMetricsF fm(l.font);
+    l.line = fm.height() + 3.0;
+    l.entries = legendEntries();
+    if (!l.heat && l.entries.empty())
+        return l;
+    l.colours = colourBar();
+    if (m_legendCollapsed) {
+        l.heat = false;
+        l.entries.clear();
+    }
+    for (double v : l.colours.ticks)
+        l.labelWidth = std::max(l.labelWidth, fm.horizontalAdvance(formatNumber(v)));
+    l.barHeight = l.heat ? LegendLayout::barH : 0.0;
+    QFont bold = l.font;
+    bold.setBold(true);
+    l.width = std::max(QFontMetricsF(bold).horizontalAdvance(l.colours.title), l.heat ? LegendLayout::barW + 6 + l.labelWidth : 0.0);
+    for (const LegendEntry &e : l.entries)
+        l.width = std::max(l.width, 18.0 + fm.horizontalAdvance(e.text));
+    const double pad = LegendLayout::pad;
+    const double height = (m_legendCollapsed ? l.line : l.line + 6 + l.barHeight) + (l.entries.empty() ? 0.0 : 8.0 + l.entries.size() * l.line);
+    // Clear of the north arrow (top right) and the scale bar (bottom left).
+    const bool left = m_legendCorner == Qt::TopLeftCorner || m_legendCorner == Qt::BottomLeftCorner;
+    const bool top = m_legendCorner == Qt::TopLeftCorner || m_legendCorner == Qt::TopRightCorner;
+    const double boxW = l.width + 2 * pad, boxH = height + 2 * pad;
+    const double x = left ? 12.0 : viewSize.width() - boxW - 12;
+    const double y = top ? (left ? 12.0 : 76.0) : viewSize.height() - boxH - (left ? 44.0 : 12.0);
+    l.box = QRectF(x, y, boxW, boxH);
+    return l;
+}
+
+QRectF MapRenderer::legendBox(const QFont &font, QSizeF viewSize) const
+{
+    return legendLayout(font, viewSize).box;
+}
+
 void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) const
 {
-    if (!m_result)
+    const LegendLayout layout = legendLayout(painter.font(), viewport.size());
+    if (layout.box.isEmpty())
         return;
-    // Before a grid is built (a data preview) there is no heat map: only the crime and zone entries.
-    const bool heat = m_result->cells.size() > 0;
-    painter.setFont(overlayFont(painter));
-    const QFontMetricsF fm(painter.font());
-    const double pad = 10.0, barW = 14.0, barH = 130.0, line = fm.height() + 3.0;
-    const std::vector<LegendEntry> entries = legendEntries();
-    if (!heat && entries.empty())
-        return;
-    const ColourBar colours = colourBar();
-    const QString &title = colours.title;
-    const std::vector<double> &ticks = colours.ticks;
-    double labelW = 0.0;
-    for (double v : ticks)
-        labelW = std::max(labelW, fm.horizontalAdvance(formatNumber(v)));
-    const double barHeight = heat ? barH : 0.0;
-    double width = std::max(fm.horizontalAdvance(title), heat ? barW + 6 + labelW : 0.0);
-    for (const LegendEntry &e : entries)
-        width = std::max(width, 18.0 + fm.horizontalAdvance(e.text));
-    const double height = line + 6 + barHeight + (entries.empty() ? 0.0 : 8.0 + entries.size() * line);
-    const QRectF box(viewport.size().width() - width - 2 * pad - 12, viewport.size().height() - height - 2 * pad - 12,
-                     width + 2 * pad, height + 2 * pad);
+    painter.setFont(layout.font);
+    const double pad = LegendLayout::pad, barW = LegendLayout::barW, barH = LegendLayout::barH, line = layout.line;
+    const bool heat = layout.heat;
+    const std::vector<LegendEntry> &entries = layout.entries;
+    const QString &title = layout.colours.title;
+    const std::vector<double> &ticks = layout.colours.ticks;
+    const ColourBar &colours = layout.colours;
+    const double labelW = layout.labelWidth, barHeight = layout.barHeight, width = layout.width;
+    const QRectF &box = layout.box;
     painter.setPen(QPen(QColor(0, 0, 0, 60), 1.0));
     painter.setBrush(QColor(255, 255, 255, 225));
     painter.drawRoundedRect(box, 4, 4);
@@ -796,7 +903,7 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
     bold.setBold(true);
     painter.setFont(bold);
     painter.drawText(QRectF(box.left() + pad, y, width, line), Qt::AlignLeft | Qt::AlignVCenter, title);
-    painter.setFont(overlayFont(painter));
+    painter.setFont(layout.font);
     y += line + 6;
     const QRectF bar(box.left() + pad, y, barW, barH);
     if (heat) {
@@ -837,6 +944,10 @@ void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) con
             painter.fillRect(square, QBrush(paddingHatchColour(), Qt::BDiagPattern));
         } else if (e.kind == LegendEntry::Filled) {
             painter.fillRect(QRectF(c - QPointF(6, 6), QSizeF(12, 12)), e.colour);
+        } else if (e.kind == LegendEntry::Square) {
+            painter.setPen(QPen(Qt::white, 1.5));
+            painter.setBrush(e.colour);
+            painter.drawRect(QRectF(c - QPointF(5, 5), QSizeF(10, 10)));
         } else if (e.kind == LegendEntry::Line) {
             painter.setPen(QPen(e.colour, 2.5));
             painter.drawLine(c - QPointF(6, 0), c + QPointF(6, 0));

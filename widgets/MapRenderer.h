@@ -1,5 +1,6 @@
 #pragma once
 
+#include "MapBackground.h"
 #include "MapStyle.h"
 #include "MapViewport.h"
 
@@ -8,6 +9,7 @@
 
 #include <QColor>
 #include <QCoreApplication>
+#include <QFont>
 #include <QImage>
 #include <QRectF>
 
@@ -37,7 +39,7 @@ public:
     // One line of the map legend below the colour bar, with its symbol.
     struct LegendEntry
     {
-        enum Kind { Dot, HollowDot, Line, Box, SmallDot, Hatched, Filled };
+        enum Kind { Dot, HollowDot, Line, Box, SmallDot, Hatched, Filled, Square };
         QString text;
         QColor colour;
         Kind kind = Dot;
@@ -72,6 +74,10 @@ public:
     void setStyle(const MapStyle &style);
     const MapStyle &style() const { return m_style; }
 
+    // The background layers, drawn in this order (the first at the bottom) under the heat map.
+    void setBackgrounds(std::vector<MapBackground> backgrounds);
+    const std::vector<MapBackground> &backgrounds() const { return m_backgrounds; }
+
     // World extent of everything there is to draw, or of one layer; empty when there is nothing.
     QRectF extent() const;
     QRectF layerExtent(MapLayer layer) const;
@@ -103,6 +109,15 @@ public:
     // 1, 2 or 5 times a power of ten, or multiples of one such step on a linear scale).
     QString legendTitle() const;
     std::vector<LegendEntry> legendEntries() const;
+    // A collapsed legend is its title alone (a click on the legend toggles it in the map view), for
+    // when it covers data the analyst wants to see.
+    void setLegendCollapsed(bool collapsed) { m_legendCollapsed = collapsed; }
+    bool legendCollapsed() const { return m_legendCollapsed; }
+    // The corner the legend sits in (bottom right by default); the map view moves it by dragging.
+    void setLegendCorner(Qt::Corner corner) { m_legendCorner = corner; }
+    Qt::Corner legendCorner() const { return m_legendCorner; }
+    // Where the legend is drawn on a view of `viewSize` whose painter has `font`; empty without one.
+    QRectF legendBox(const QFont &font, QSizeF viewSize) const;
     static std::vector<double> legendTicks(double maxEst, bool logScale);
 
     // The audited policy drawn by the Dosage and Exposure layers (its per-node shares must be of
@@ -132,6 +147,20 @@ private:
     void drawAuditLayer(QPainter &painter, const MapViewport &viewport, MapLayer layer) const;
     bool hasAudit() const;
     ColourBar auditBar(MapLayer layer) const;
+    // Rasters go under the heat map; vector layers (landmarks such as schools or pumps) over the
+    // heat map and the streets, so that the cells do not hide them.
+    void drawBackgrounds(QPainter &painter, const MapViewport &viewport, BackgroundLayer::Kind kind) const;
+    struct LegendLayout
+    {
+        static constexpr double pad = 10.0, barW = 14.0, barH = 130.0;
+        QRectF box; // empty: no legend
+        QFont font;
+        bool heat = false;
+        double line = 0.0, labelWidth = 0.0, barHeight = 0.0, width = 0.0;
+        std::vector<LegendEntry> entries;
+        ColourBar colours;
+    };
+    LegendLayout legendLayout(const QFont &baseFont, QSizeF viewSize) const;
     void drawStreets(QPainter &painter, const MapViewport &viewport) const;
     void drawEdges(QPainter &painter, const MapViewport &viewport) const;
     void drawCrimes(QPainter &painter, const MapViewport &viewport) const;
@@ -150,6 +179,11 @@ private:
     std::shared_ptr<const PolicyAudit> m_audit;
     int m_selectedZone = -1;
     MapStyle m_style;
+
+    bool m_legendCollapsed = false;
+    Qt::Corner m_legendCorner = Qt::BottomRightCorner;
+    std::vector<MapBackground> m_backgrounds;
+    std::vector<QImage> m_backgroundImages; // per background: its raster as an image, or null
 
     std::vector<QRectF> m_streetBounds;
     std::vector<std::pair<int, int>> m_edges;

@@ -78,6 +78,12 @@ void MapView::setMapStyle(const MapStyle &style)
     refresh();
 }
 
+void MapView::setBackgrounds(std::vector<MapBackground> backgrounds)
+{
+    m_renderer.setBackgrounds(std::move(backgrounds));
+    refresh();
+}
+
 void MapView::setAudit(std::shared_ptr<const PolicyAudit> audit)
 {
     m_renderer.setAudit(std::move(audit));
@@ -170,7 +176,26 @@ void MapView::zoomToWorldRect(const QRectF &world)
         return;
     }
     m_fitPending = false;
-    changeViewport(MapViewport::fitting(world, size()));
+    MapViewport fitted = MapViewport::fitting(world, size());
+    // The legend covers the bottom-right corner: beside it or above it, when the data still show
+    // at least 80 % as large there, so that it covers none of them.
+    const QRectF legend = m_renderer.legendBox(font(), size());
+    if (!legend.isEmpty()) {
+        const QSize left(int(legend.left()) - 8, size().height());
+        const QSize above(size().width(), int(legend.top()) - 8);
+        for (const QSize &part : {left, above}) {
+            if (part.width() < 100 || part.height() < 100)
+                continue;
+            const MapViewport inPart = MapViewport::fitting(world, part);
+            if (inPart.metresPerPixel() > fitted.metresPerPixel() / 0.8)
+                continue;
+            // The same scale, centred on that part of the view.
+            const QPointF shift((size().width() - part.width()) / 2.0 * inPart.metresPerPixel(), -(size().height() - part.height()) / 2.0 * inPart.metresPerPixel());
+            fitted = MapViewport(inPart.centre() + shift, inPart.metresPerPixel(), size());
+            break;
+        }
+    }
+    changeViewport(fitted);
 }
 
 void MapView::refresh()
@@ -281,8 +306,21 @@ void MapView::resizeEvent(QResizeEvent *)
     Q_EMIT viewportChanged();
 }
 
+void MapView::setLegendCollapsed(bool collapsed)
+{
+    if (collapsed == m_renderer.legendCollapsed())
+        return;
+    m_renderer.setLegendCollapsed(collapsed);
+    update(); // the legend is an overlay: the cached layers stay
+}
+
 void MapView::mousePressEvent(QMouseEvent *event)
 {
+    if (event->button() == Qt::LeftButton && m_renderer.legendBox(font(), size()).contains(event->position())) {
+        m_legendPress = event->position();
+        event->accept();
+        return;
+    }
     event->ignore();
     if (m_tool)
         m_tool->mousePressEvent(event);
@@ -290,6 +328,14 @@ void MapView::mousePressEvent(QMouseEvent *event)
 
 void MapView::mouseMoveEvent(QMouseEvent *event)
 {
+    if (m_legendPress) {
+        event->accept();
+        return;
+    }
+    const bool overLegend = m_renderer.legendBox(font(), size()).contains(event->position());
+    setToolTip(overLegend ? (m_renderer.legendCollapsed() ? tr("Click to show the legend; drag it to another corner")
+                                                          : tr("Click to fold the legend away; drag it to another corner"))
+                          : QString());
     Q_EMIT cursorMoved(m_viewport.screenToWorld(event->position()));
     event->ignore();
     if (m_tool)
@@ -298,6 +344,18 @@ void MapView::mouseMoveEvent(QMouseEvent *event)
 
 void MapView::mouseReleaseEvent(QMouseEvent *event)
 {
+    if (const std::optional<QPointF> press = std::exchange(m_legendPress, std::nullopt)) {
+        const QPointF at = event->position();
+        if ((at - *press).manhattanLength() < 6.0) {
+            setLegendCollapsed(!m_renderer.legendCollapsed());
+        } else {
+            const bool left = at.x() < width() / 2.0, top = at.y() < height() / 2.0;
+            m_renderer.setLegendCorner(top ? (left ? Qt::TopLeftCorner : Qt::TopRightCorner) : (left ? Qt::BottomLeftCorner : Qt::BottomRightCorner));
+            update();
+        }
+        event->accept();
+        return;
+    }
     event->ignore();
     if (m_tool)
         m_tool->mouseReleaseEvent(event);

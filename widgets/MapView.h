@@ -9,6 +9,8 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <optional>
+
 #include <memory>
 
 namespace patrol {
@@ -37,6 +39,11 @@ public:
     void setZones(std::vector<ZonePolygon> zones);
     void setSelectedZone(int index);
     void setMapStyle(const MapStyle &style);
+    void setBackgrounds(std::vector<MapBackground> backgrounds);
+    // A click on the legend collapses it to its title, and another opens it again; dragging it
+    // moves it to the corner nearest to where it is dropped.
+    void setLegendCollapsed(bool collapsed);
+    bool legendCollapsed() const { return m_renderer.legendCollapsed(); }
     // The audited policy of the Dosage and Exposure layers (null: none).
     void setAudit(std::shared_ptr<const PolicyAudit> audit);
     const MapStyle &mapStyle() const { return m_renderer.style(); }
@@ -116,6 +123,7 @@ private:
     MapRenderer m_renderer;
     MapViewport m_viewport;
     bool m_fitPending = true; // fit the data once the widget has a size
+    std::optional<QPointF> m_legendPress; // where a press on the legend began (a click or a drag)
     PanZoomTool *m_panTool = nullptr;
     QPointer<MapTool> m_tool;
 

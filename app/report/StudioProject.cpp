@@ -147,6 +147,13 @@ QJsonObject StudioProject::toJson(const QDir &base) const
     for (const QString &sweep : sweeps)
         sweepArray.append(relative(base, sweep));
     o[QStringLiteral("sweeps")] = sweepArray;
+    QJsonArray backgroundArray;
+    for (BackgroundSource b : backgrounds) {
+        if (!b.isConnectionString())
+            b.path = relative(base, b.path);
+        backgroundArray.append(b.toJson());
+    }
+    o[QStringLiteral("backgrounds")] = backgroundArray;
     return o;
 }
 
@@ -225,6 +232,16 @@ StudioProject StudioProject::fromJson(const QJsonObject &object, const QDir &bas
         p.runs << absolute(base, run.toString());
     for (const QJsonValue &sweep : read.array(object, "sweeps"))
         p.sweeps << absolute(base, sweep.toString());
+    const QJsonArray backgroundArray = read.array(object, "backgrounds");
+    for (int i = 0; i < backgroundArray.size(); ++i) {
+        const QString field = QStringLiteral("backgrounds[%1]").arg(i);
+        if (!backgroundArray[i].isObject())
+            read.fail(qPrintable(field), QStringLiteral("an object"));
+        BackgroundSource b = BackgroundSource::fromJson(backgroundArray[i].toObject(), QStringLiteral("project file %1: %2").arg(file, field));
+        if (!b.isConnectionString())
+            b.path = absolute(base, b.path);
+        p.backgrounds.push_back(b);
+    }
     return p;
 }
 
@@ -260,7 +277,7 @@ bool operator==(const StudioProject &a, const StudioProject &b)
            && a.crimes.layer == b.crimes.layer && a.crimes.xColumn == b.crimes.xColumn && a.crimes.yColumn == b.crimes.yColumn
            && a.crimes.crs == b.crimes.crs && a.crimes.typeField == b.crimes.typeField && a.crimes.dateField == b.crimes.dateField
            && a.zones == b.zones && a.selectedZone == b.selectedZone && sameParameters(a.scenario, b.scenario) && a.filter == b.filter
-           && a.style == b.style && a.runs == b.runs && a.sweeps == b.sweeps;
+           && a.style == b.style && a.runs == b.runs && a.sweeps == b.sweeps && a.backgrounds == b.backgrounds;
 }
 
 } // namespace patrol::studio

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "MapStyle.h"
+#include "grid/BackgroundSource.h"
 #include "grid/GridRequest.h"
 
 #include <QDir>
@@ -31,7 +32,7 @@ struct ProjectZone
 //    "type_field", "date_field"}, "zones": [{"name", "path", "layer", "attribute", "value", "wkt"}],
 //    "selected_zone": 0, "scenario": {"cell_size", "steps", "snap_distance"},
 //    "filter": {"types": [], "from", "to"}, "style": MapStyle::toJson(), "runs": [paths],
-//    "sweeps": [sweep folders]}
+//    "sweeps": [sweep folders], "backgrounds": [BackgroundSource::toJson(), first at the bottom]}
 // In memory the paths are absolute.
 struct StudioProject
 {
@@ -48,6 +49,7 @@ struct StudioProject
     MapStyle style;
     QStringList runs;
     QStringList sweeps; // folders of `patrol sweep plan` (or the Training panel's Plan Sweep)
+    std::vector<BackgroundSource> backgrounds; // under the heat map, the first at the bottom
 
     // The request that builds the grid of one zone (the selected one by default).
     GridRequest gridRequest(int zone = -1) const;

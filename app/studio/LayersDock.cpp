@@ -1,12 +1,23 @@
 #include "LayersDock.h"
 
+#include "FileDialogFolder.h"
+#include "FlowLayout.h"
+
 #include <QCheckBox>
+#include <QColorDialog>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
 #include <QVBoxLayout>
+
+#include <utility>
 
 namespace patrol::studio {
 
@@ -63,7 +74,90 @@ LayersDock::LayersDock(QWidget *parent)
     m_topPsi->setToolTip(tr("How many cells of highest σ the top-ψ layer outlines"));
     form->addRow(tr("Top &ψ:"), m_topPsi);
     layout->addLayout(form);
+
+    auto *backgroundTitle = new QLabel(tr("<b>Background layers</b>"), content);
+    backgroundTitle->setToolTip(tr("Rasters are drawn under the heat map, vector layers over it"));
+    backgroundTitle->setWordWrap(true);
+    layout->addWidget(backgroundTitle);
+    m_backgroundList = new QListWidget(content);
+    m_backgroundList->setMaximumHeight(84);
+    m_backgroundList->setToolTip(tr("Rasters (GeoTIFF, MBTiles, GeoPackage tiles) and tile services, drawn under the heat map, and extra vector layers (schools, pumps), drawn over it; the top row is drawn on top"));
+    layout->addWidget(m_backgroundList);
+    auto *buttons = new FlowLayout; // wraps in a narrow dock (1366 × 768, Spanish labels)
+    auto *add = new QPushButton(tr("&Add…"), content);
+    add->setToolTip(tr("Add a raster or vector file as a background layer"));
+    auto *addTiles = new QPushButton(tr("&Tiles…"), content);
+    addTiles->setToolTip(tr("Add an XYZ tile service ({z}/{x}/{y} URL) or a GDAL WMS connection (needs a network connection)"));
+    m_removeBackground = new QPushButton(tr("Remove"), content);
+    m_raiseBackground = new QPushButton(content);
+    m_raiseBackground->setIcon(style()->standardIcon(QStyle::SP_ArrowUp));
+    m_raiseBackground->setToolTip(tr("Draw the selected background layer higher"));
+    m_raiseBackground->setAccessibleName(tr("Move up"));
+    m_lowerBackground = new QPushButton(content);
+    m_lowerBackground->setIcon(style()->standardIcon(QStyle::SP_ArrowDown));
+    m_lowerBackground->setToolTip(tr("Draw the selected background layer lower"));
+    m_lowerBackground->setAccessibleName(tr("Move down"));
+    for (QPushButton *b : {add, addTiles, m_removeBackground, m_raiseBackground, m_lowerBackground})
+        buttons->addWidget(b);
+    layout->addLayout(buttons);
+    auto *backgroundForm = new QFormLayout;
+    backgroundForm->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    m_backgroundOpacity = new QSlider(Qt::Horizontal, content);
+    m_backgroundOpacity->setRange(0, 100);
+    m_backgroundOpacity->setToolTip(tr("Opacity of the selected background layer"));
+    m_backgroundColour = new QPushButton(tr("Colour…"), content);
+    m_backgroundColour->setToolTip(tr("Colour of the selected vector layer's features"));
+    backgroundForm->addRow(tr("Op&acity:"), m_backgroundOpacity);
+    backgroundForm->addRow(tr("Features:"), m_backgroundColour);
+    layout->addLayout(backgroundForm);
+    layout->addStretch();
     setWidget(content);
+
+    connect(add, &QPushButton::clicked, this, &LayersDock::askBackground);
+    connect(addTiles, &QPushButton::clicked, this, &LayersDock::askTileService);
+    connect(m_backgroundColour, &QPushButton::clicked, this, &LayersDock::askBackgroundColour);
+    connect(m_backgroundList, &QListWidget::currentRowChanged, this, [this] { syncBackgroundControls(); });
+    connect(m_backgroundList, &QListWidget::itemChanged, this, [this](QListWidgetItem *item) {
+        if (m_syncing)
+            return;
+        const int index = item->data(Qt::UserRole).toInt();
+        std::vector<BackgroundSource> sources = m_backgroundSources;
+        sources[size_t(index)].visible = item->checkState() == Qt::Checked;
+        editBackgrounds(std::move(sources), index);
+    });
+    connect(m_backgroundOpacity, &QSlider::valueChanged, this, [this](int value) {
+        const int index = selectedBackground();
+        if (m_syncing || index < 0)
+            return;
+        std::vector<BackgroundSource> sources = m_backgroundSources;
+        sources[size_t(index)].opacity = value / 100.0;
+        editBackgrounds(std::move(sources), index);
+    });
+    connect(m_removeBackground, &QPushButton::clicked, this, [this] {
+        const int index = selectedBackground();
+        if (index < 0)
+            return;
+        std::vector<BackgroundSource> sources = m_backgroundSources;
+        sources.erase(sources.begin() + index);
+        editBackgrounds(std::move(sources), std::min(index, int(sources.size()) - 1));
+    });
+    // The list shows the top layer first, so "up" is a later place in the drawing order.
+    connect(m_raiseBackground, &QPushButton::clicked, this, [this] {
+        const int index = selectedBackground();
+        if (index < 0 || index + 1 >= int(m_backgroundSources.size()))
+            return;
+        std::vector<BackgroundSource> sources = m_backgroundSources;
+        std::swap(sources[size_t(index)], sources[size_t(index) + 1]);
+        editBackgrounds(std::move(sources), index + 1);
+    });
+    connect(m_lowerBackground, &QPushButton::clicked, this, [this] {
+        const int index = selectedBackground();
+        if (index <= 0)
+            return;
+        std::vector<BackgroundSource> sources = m_backgroundSources;
+        std::swap(sources[size_t(index)], sources[size_t(index) - 1]);
+        editBackgrounds(std::move(sources), index - 1);
+    });
     m_list->setCurrentRow(rowOf(MapLayer::HeatMap));
 
     connect(m_list, &QListWidget::itemChanged, this, [this](QListWidgetItem *item) {
@@ -129,6 +223,127 @@ void LayersDock::syncControls()
 void LayersDock::emitChange()
 {
     Q_EMIT mapStyleChanged(m_style);
+}
+
+void LayersDock::setBackgrounds(const std::vector<MapBackground> &backgrounds)
+{
+    const int selected = selectedBackground();
+    ++m_backgroundsShown;
+    m_syncing = true;
+    m_backgroundSources.clear();
+    m_backgroundList->clear();
+    for (const MapBackground &b : backgrounds)
+        m_backgroundSources.push_back(b.source);
+    for (int index = int(backgrounds.size()) - 1; index >= 0; --index) {
+        const MapBackground &b = backgrounds[size_t(index)];
+        auto *item = new QListWidgetItem(b.source.displayName(), m_backgroundList);
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+        item->setCheckState(b.source.visible ? Qt::Checked : Qt::Unchecked);
+        item->setData(Qt::UserRole, index);
+        QString tip = b.source.path;
+        if (!b.error.isEmpty()) {
+            item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxWarning));
+            tip += QLatin1Char('\n') + b.error;
+        } else if (b.layer) {
+            tip += QLatin1Char('\n') + b.layer->description;
+        } else {
+            tip += QLatin1Char('\n') + tr("Reading…");
+        }
+        item->setToolTip(tip);
+    }
+    m_syncing = false;
+    const int keep = std::min(selected, int(m_backgroundSources.size()) - 1);
+    if (keep >= 0)
+        m_backgroundList->setCurrentRow(int(m_backgroundSources.size()) - 1 - keep);
+    syncBackgroundControls();
+}
+
+int LayersDock::selectedBackground() const
+{
+    const QListWidgetItem *item = m_backgroundList->currentItem();
+    return item ? item->data(Qt::UserRole).toInt() : -1;
+}
+
+void LayersDock::syncBackgroundControls()
+{
+    const int index = selectedBackground();
+    // Also called while setBackgrounds fills the list (the current row moves): it keeps the guard.
+    const bool wasSyncing = std::exchange(m_syncing, true);
+    m_removeBackground->setEnabled(index >= 0);
+    m_raiseBackground->setEnabled(index >= 0 && index + 1 < int(m_backgroundSources.size()));
+    m_lowerBackground->setEnabled(index > 0);
+    m_backgroundOpacity->setEnabled(index >= 0);
+    m_backgroundColour->setEnabled(index >= 0);
+    if (index >= 0)
+        m_backgroundOpacity->setValue(qRound(m_backgroundSources[size_t(index)].opacity * 100.0));
+    m_syncing = wasSyncing;
+}
+
+void LayersDock::editBackgrounds(std::vector<BackgroundSource> sources, int selected)
+{
+    m_backgroundSources = sources;
+    const int shownBefore = m_backgroundsShown;
+    Q_EMIT backgroundsEdited(sources);
+    // The session answers with setBackgrounds at once; a dock on its own shows the sources as they are.
+    if (m_backgroundsShown == shownBefore) {
+        std::vector<MapBackground> shown;
+        for (const BackgroundSource &s : sources)
+            shown.push_back({s, nullptr, {}});
+        setBackgrounds(shown);
+    }
+    if (selected >= 0 && selected < int(m_backgroundSources.size()))
+        m_backgroundList->setCurrentRow(int(m_backgroundSources.size()) - 1 - selected);
+    syncBackgroundControls();
+}
+
+void LayersDock::addBackground(const QString &path, const QString &layer)
+{
+    BackgroundSource source;
+    source.path = path;
+    source.layer = layer;
+    std::vector<BackgroundSource> sources = m_backgroundSources;
+    sources.push_back(source);
+    editBackgrounds(std::move(sources), int(m_backgroundSources.size()));
+}
+
+void LayersDock::addTileService(const QString &url)
+{
+    addBackground(BackgroundSource::tileServicePath(url));
+}
+
+void LayersDock::askBackground()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Add Background Layer"), FileDialogFolder::start(QStringLiteral("background")),
+                                                      tr("Map files (*.tif *.tiff *.mbtiles *.gpkg *.jp2 *.vrt *.xml *.shp *.geojson *.json *.kml *.gml *.osm *.bz2);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    FileDialogFolder::remember(QStringLiteral("background"), path);
+    addBackground(path);
+}
+
+void LayersDock::askTileService()
+{
+    bool ok = false;
+    const QString url = QInputDialog::getText(this, tr("Add Tile Service"),
+                                              tr("An XYZ tile URL with {z}, {x} and {y}, for example\nhttps://tile.openstreetmap.org/{z}/{x}/{y}.png,\n"
+                                                 "or a GDAL connection (\"WMS:https://…\"). Tiles are fetched over the network."),
+                                              QLineEdit::Normal, QString(), &ok);
+    if (!ok || url.trimmed().isEmpty())
+        return;
+    addTileService(url);
+}
+
+void LayersDock::askBackgroundColour()
+{
+    const int index = selectedBackground();
+    if (index < 0)
+        return;
+    const QColor colour = QColorDialog::getColor(QColor(m_backgroundSources[size_t(index)].colour), this, tr("Feature Colour"));
+    if (!colour.isValid())
+        return;
+    std::vector<BackgroundSource> sources = m_backgroundSources;
+    sources[size_t(index)].colour = colour.name();
+    editBackgrounds(std::move(sources), index);
 }
 
 } // namespace patrol::studio

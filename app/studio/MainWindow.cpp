@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "BackgroundLoader.h"
+
 #include "BoundTableModel.h"
 
 #include "CrimeFilterPanel.h"
@@ -230,6 +232,12 @@ void MainWindow::connectDocks()
     connect(m_layers, &LayersDock::mapStyleChanged, this, [this](const MapStyle &style) {
         m_map->setMapStyle(style);
         m_session->setStyle(style);
+    });
+    connect(m_layers, &LayersDock::backgroundsEdited, m_session, &StudioSession::setBackgrounds);
+    connect(m_session->backgrounds(), &BackgroundLoader::backgroundsChanged, this, [this] {
+        const std::vector<MapBackground> &backgrounds = m_session->backgrounds()->backgrounds();
+        m_map->setBackgrounds(backgrounds);
+        m_layers->setBackgrounds(backgrounds);
     });
     connect(m_scenario, &ScenarioDock::parametersChanged, this, [this] { m_session->setScenario(m_scenario->parameters()); });
     connect(m_scenario->filterPanel(), &CrimeFilterPanel::filterChanged, this,

@@ -2,6 +2,7 @@
 
 #include "FileDialogFolder.h"
 
+#include "BackgroundLoader.h"
 #include "RunController.h"
 
 #include "PatrolError.h"
@@ -75,6 +76,14 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     m_exportTask = new StudioTask<QString>(this);
     m_cityTask = new StudioTask<SyntheticCityResult>(this);
     m_training = new RunController(this);
+    m_backgrounds = new BackgroundLoader(this);
+    connect(m_backgrounds, &BackgroundLoader::loadFailed, this, [this](const QString &message) {
+        const bool added = std::any_of(m_addedBackgrounds.cbegin(), m_addedBackgrounds.cend(), [&](const QString &p) { return message.contains(p); });
+        if (added)
+            reportError(message);
+        else
+            Q_EMIT warningReported(message);
+    });
 
     connect(m_zones, &ZoneListModel::zonesChanged, this, &StudioSession::onZonesChanged);
     connect(m_zoneEditor, &ZoneEditor::zonesAdded, this, &StudioSession::selectAddedZone);
@@ -170,6 +179,9 @@ void StudioSession::installProject(StudioProject project, const QString &path, b
     m_toLonLat.reset();
     m_zoneEditor->setToLonLat(nullptr);
     m_zoneEditor->undoStack()->clear();
+    m_addedBackgrounds.clear();
+    m_backgrounds->setPlace(0, QRectF());
+    m_backgrounds->setSources(m_project.backgrounds);
     {
         std::vector<ZoneEntry> entries;
         for (ProjectZone z : m_project.zones) {
@@ -438,6 +450,19 @@ void StudioSession::setStyle(const MapStyle &style)
     markModified();
 }
 
+void StudioSession::setBackgrounds(const std::vector<BackgroundSource> &backgrounds)
+{
+    if (backgrounds == m_project.backgrounds)
+        return;
+    m_addedBackgrounds.clear();
+    for (const BackgroundSource &b : backgrounds)
+        if (std::none_of(m_project.backgrounds.begin(), m_project.backgrounds.end(), [&](const BackgroundSource &old) { return old.path == b.path; }))
+            m_addedBackgrounds << b.path;
+    m_project.backgrounds = backgrounds;
+    markModified();
+    m_backgrounds->setSources(backgrounds);
+}
+
 void StudioSession::selectZone(int row)
 {
     if (row < 0 || row >= m_zones->rowCount())
@@ -552,6 +577,7 @@ void StudioSession::onBuilt(std::shared_ptr<const GridBuildResult> result, std::
     // One graph per grid (built by the task's worker) for every dock that runs episodes on it.
     m_graph = std::move(graph);
     m_training->setCells(cells(), m_result->zone.name);
+    m_backgrounds->setPlace(m_result->epsg, BackgroundLoader::areaAround(*m_result));
     // A zone read from a file gets its outline (in the working CRS) from the build; that is no edit.
     if (m_buildZone >= 0 && m_buildZone < m_zones->rowCount() && m_zones->entry(m_buildZone).ring.empty() && !m_result->zone.rings.empty()) {
         ZoneEntry entry = m_zones->entry(m_buildZone);

@@ -24,6 +24,7 @@ class PointTransformer;
 
 namespace patrol::studio {
 
+class BackgroundLoader;
 class RunController;
 class ZoneEditor;
 class ZoneListModel;
@@ -69,6 +70,8 @@ public:
     // The project's training: it trains on the current grid's cells and puts new runs in
     // runsFolder(); the runs it starts are added to the project.
     RunController *training() const { return m_training; }
+    // The project's background layers as read for the current grid's map.
+    BackgroundLoader *backgrounds() const { return m_backgrounds; }
     // The last grid shown (a preview of the data has no cells), its cell table (aliasing the
     // result), and the graph on its cells, built once per grid; null before the first grid.
     std::shared_ptr<const GridBuildResult> result() const { return m_result; }
@@ -101,6 +104,9 @@ public:
     void setScenario(const GridParameters &scenario);
     void setFilter(const CrimeFilter &filter);
     void setStyle(const MapStyle &style);
+    // The background layers, in drawing order; a layer not shown before is read (errorReported
+    // when it cannot be; one that fails on opening a project is only a warning).
+    void setBackgrounds(const std::vector<BackgroundSource> &backgrounds);
     void selectZone(int row);
     // The project refers to its runs; a run already there (a resumed one) is not added twice.
     void addRun(const QString &runDir);
@@ -177,6 +183,8 @@ private:
     StudioTask<QString> *m_exportTask = nullptr;   // result: the written path
     StudioTask<SyntheticCityResult> *m_cityTask = nullptr; // result: the generated GeoPackage
     RunController *m_training = nullptr;
+    BackgroundLoader *m_backgrounds = nullptr;
+    QStringList m_addedBackgrounds; // paths just added by the user: a failure is an error, not a warning
 };
 
 } // namespace patrol::studio

@@ -1,6 +1,7 @@
 # The studio's main window and its parts (app/studio).
 target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.h
+  ${CMAKE_CURRENT_LIST_DIR}/BackgroundLoader.cpp ${CMAKE_CURRENT_LIST_DIR}/BackgroundLoader.h
   ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.h
   ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.h

@@ -20,6 +20,25 @@ bool BackgroundSource::isConnectionString() const
     return path.startsWith(QLatin1Char('<')) || path.contains(QLatin1String("://")) || driverPrefix.match(path).hasMatch();
 }
 
+QString BackgroundSource::tileServicePath(const QString &url, int maxZoom)
+{
+    const QString trimmed = url.trimmed();
+    if (!(trimmed.contains(QLatin1String("{z}")) && trimmed.contains(QLatin1String("{x}")) && trimmed.contains(QLatin1String("{y}"))))
+        return trimmed;
+    QString server = trimmed;
+    server.replace(QLatin1String("{z}"), QLatin1String("${z}")).replace(QLatin1String("{x}"), QLatin1String("${x}")).replace(QLatin1String("{y}"), QLatin1String("${y}"));
+    server = server.toHtmlEscaped();
+    // The web-mercator square of side 2 × 20 037 508.34 m, tiled from its top-left corner.
+    return QStringLiteral("<GDAL_WMS><Service name=\"TMS\"><ServerUrl>%1</ServerUrl></Service>"
+                          "<DataWindow><UpperLeftX>-20037508.34</UpperLeftX><UpperLeftY>20037508.34</UpperLeftY>"
+                          "<LowerRightX>20037508.34</LowerRightX><LowerRightY>-20037508.34</LowerRightY>"
+                          "<TileLevel>%2</TileLevel><TileCountX>1</TileCountX><TileCountY>1</TileCountY><YOrigin>top</YOrigin></DataWindow>"
+                          "<Projection>EPSG:3857</Projection><BlockSizeX>256</BlockSizeX><BlockSizeY>256</BlockSizeY><BandsCount>4</BandsCount>"
+                          "<ZeroBlockHttpCodes>204,404</ZeroBlockHttpCodes></GDAL_WMS>")
+        .arg(server)
+        .arg(maxZoom);
+}
+
 QJsonObject BackgroundSource::toJson() const
 {
     return QJsonObject{{QStringLiteral("path"), path},
