@@ -70,6 +70,10 @@ private Q_SLOTS:
     void backgroundRenderReplacesTheCacheWhenReady();
     void activeToolGetsTheEvents();
     void reportsTheCursorPosition();
+    void legendFoldsOnAClick();
+    void legendMovesToTheCornerItIsDroppedIn_data();
+    void legendMovesToTheCornerItIsDroppedIn();
+    void zoomLeavesTheLegendRoom();
 
 private:
     MapView *m_view = nullptr;
@@ -297,6 +301,72 @@ void TestMapView::reportsTheCursorPosition()
     QVERIFY(moved.count() >= 1);
     // (300, 50) px: x = 1000 + 100*2, y = 2000 + 100*2.
     QCOMPARE(moved.last().at(0).toPointF(), QPointF(1200, 2200));
+}
+
+void TestMapView::legendFoldsOnAClick()
+{
+    const QRectF open = m_view->renderer().legendBox(m_view->font(), m_view->size());
+    QVERIFY(!open.isEmpty());
+    RecordingTool tool(m_view);
+    m_view->setTool(&tool);
+    QTest::mouseClick(m_view, Qt::LeftButton, {}, open.center().toPoint());
+    QVERIFY(m_view->legendCollapsed());
+    QVERIFY(tool.clicks.empty()); // the click was the legend's, not the tool's
+    const QRectF folded = m_view->renderer().legendBox(m_view->font(), m_view->size());
+    QVERIFY(folded.height() < open.height());
+    QCOMPARE(folded.bottom(), open.bottom()); // still in the bottom-right corner
+    QTest::mouseClick(m_view, Qt::LeftButton, {}, folded.center().toPoint());
+    QVERIFY(!m_view->legendCollapsed());
+    // A click elsewhere is the tool's.
+    QTest::mouseClick(m_view, Qt::LeftButton, {}, QPoint(20, 20));
+    QCOMPARE(tool.clicks.size(), size_t(1));
+    m_view->setTool(nullptr);
+}
+
+void TestMapView::legendMovesToTheCornerItIsDroppedIn_data()
+{
+    QTest::addColumn<QPoint>("drop");
+    QTest::addColumn<int>("corner");
+    // The view is 400 x 300: the quadrant of the drop point picks the corner.
+    QTest::newRow("top left") << QPoint(50, 40) << int(Qt::TopLeftCorner);
+    QTest::newRow("top right") << QPoint(350, 40) << int(Qt::TopRightCorner);
+    QTest::newRow("bottom left") << QPoint(50, 260) << int(Qt::BottomLeftCorner);
+}
+
+void TestMapView::legendMovesToTheCornerItIsDroppedIn()
+{
+    QFETCH(QPoint, drop);
+    QFETCH(int, corner);
+    const QRectF box = m_view->renderer().legendBox(m_view->font(), m_view->size());
+    const MapViewport before = m_view->viewport();
+    QTest::mousePress(m_view, Qt::LeftButton, {}, box.center().toPoint());
+    QTest::mouseMove(m_view, drop);
+    QTest::mouseRelease(m_view, Qt::LeftButton, {}, drop);
+    QCOMPARE(int(m_view->renderer().legendCorner()), corner);
+    QVERIFY(!m_view->legendCollapsed()); // a drag is no click
+    QCOMPARE(m_view->viewport(), before); // nor a pan
+    const QRectF moved = m_view->renderer().legendBox(m_view->font(), m_view->size());
+    QVERIFY(moved.contains(QPointF(corner == Qt::TopLeftCorner || corner == Qt::BottomLeftCorner ? 20 : 380,
+                                   corner == Qt::TopLeftCorner ? 20 : corner == Qt::TopRightCorner ? 80 : 300 - 50)));
+}
+
+void TestMapView::zoomLeavesTheLegendRoom()
+{
+    // A wide view: the data (50 x 100 m) fit beside the legend at the same scale, so they are
+    // centred in the part left of it and the legend covers none of them.
+    MapView view;
+    view.resize(900, 300);
+    view.setResult(twoCells());
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.zoomToExtent();
+    const QRectF legend = view.renderer().legendBox(view.font(), view.size());
+    QVERIFY(!legend.isEmpty());
+    const QRectF data = view.viewport().worldToScreen(QRectF(QPointF(1000, 1950), QPointF(1050, 2050)));
+    QCOMPARE(view.viewport().metresPerPixel(), 100.0 / 260.0); // the height still limits the scale
+    QVERIFY2(data.right() < legend.left(), qPrintable(QStringLiteral("%1 vs %2").arg(data.right()).arg(legend.left())));
+    const double partWidth = int(legend.left()) - 8;
+    QVERIFY(std::abs(data.center().x() - partWidth / 2.0) < 1e-6);
 }
 
 QTEST_MAIN(TestMapView)

@@ -310,84 +310,97 @@
         <translation>Dosis, %1: parte de patrulla / parte del delito (escala log.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="649"/>
+        <location filename="../widgets/MapRenderer.cpp" line="717"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="649"/>
+        <location filename="../widgets/MapRenderer.cpp" line="717"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="685"/>
+        <location filename="../widgets/MapRenderer.cpp" line="753"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="726"/>
+        <location filename="../widgets/MapRenderer.cpp" line="794"/>
         <source>σ: expected crime weight per shift (log scale)</source>
         <translation>σ: peso esperado de delitos por turno (escala logarítmica)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="726"/>
+        <location filename="../widgets/MapRenderer.cpp" line="794"/>
         <source>σ: expected crime weight per shift</source>
         <translation>σ: peso esperado de delitos por turno</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="736"/>
+        <location filename="../widgets/MapRenderer.cpp" line="804"/>
         <source>Padding cell, outside the zone (%1)</source>
         <translation>Celda de relleno, fuera de la zona (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="742"/>
+        <location filename="../widgets/MapRenderer.cpp" line="810"/>
         <source>Other (%1)</source>
         <translation>Otros (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="742"/>
+        <location filename="../widgets/MapRenderer.cpp" line="810"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="744"/>
+        <location filename="../widgets/MapRenderer.cpp" line="812"/>
         <source>Crime, kept (%1)</source>
         <translation>Delito, conservado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="747"/>
+        <location filename="../widgets/MapRenderer.cpp" line="815"/>
         <source>Crime (%1)</source>
         <translation>Delito (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="750"/>
+        <location filename="../widgets/MapRenderer.cpp" line="818"/>
         <source>Crime, dropped (%1)</source>
         <translation>Delito, descartado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="753"/>
+        <location filename="../widgets/MapRenderer.cpp" line="821"/>
         <source>Crime, filtered out (%1)</source>
         <translation>Delito, excluido por el filtro (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="756"/>
+        <location filename="../widgets/MapRenderer.cpp" line="824"/>
         <source>No crime weight (no dosage)</source>
         <translation>Sin peso de delito (sin dosis)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="758"/>
+        <location filename="../widgets/MapRenderer.cpp" line="826"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="760"/>
+        <location filename="../widgets/MapRenderer.cpp" line="834"/>
         <source>Top %1 cells</source>
         <translation>Las %1 celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="724"/>
+        <location filename="../widgets/MapRenderer.cpp" line="792"/>
         <source>Data (no grid yet)</source>
         <translation>Datos (aún sin cuadrícula)</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::MapView</name>
+    <message>
+        <location filename="../widgets/MapView.cpp" line="336"/>
+        <source>Click to show the legend; drag it to another corner</source>
+        <translation>Haga clic para mostrar la leyenda; arrástrela a otra esquina</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MapView.cpp" line="337"/>
+        <source>Click to fold the legend away; drag it to another corner</source>
+        <translation>Haga clic para plegar la leyenda; arrástrela a otra esquina</translation>
     </message>
 </context>
 <context>
@@ -798,6 +811,14 @@
         <location filename="../app/studio/AuditDock.cpp" line="681"/>
         <source>target %1 %</source>
         <translation>objetivo %1 %</translation>
+    </message>
+</context>
+<context>
+    <name>patrol::studio::BackgroundLoader</name>
+    <message>
+        <location filename="../app/studio/BackgroundLoader.cpp" line="81"/>
+        <source>Shown once the streets are loaded: they set the map&apos;s coordinate system</source>
+        <translation>Se muestra cuando se cargan las calles: ellas fijan el sistema de coordenadas del mapa</translation>
     </message>
 </context>
 <context>
@@ -1628,226 +1649,345 @@
 <context>
     <name>patrol::studio::LayersDock</name>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="17"/>
+        <location filename="../app/studio/LayersDock.cpp" line="28"/>
         <source>Heat map (σ)</source>
         <translation>Mapa de calor (σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="18"/>
+        <location filename="../app/studio/LayersDock.cpp" line="29"/>
         <source>Streets</source>
         <translation>Calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="19"/>
+        <location filename="../app/studio/LayersDock.cpp" line="30"/>
         <source>Graph edges</source>
         <translation>Aristas del grafo</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="20"/>
+        <location filename="../app/studio/LayersDock.cpp" line="31"/>
         <source>Crimes</source>
         <translation>Delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="21"/>
+        <location filename="../app/studio/LayersDock.cpp" line="32"/>
         <source>Top-ψ cells</source>
         <translation>Celdas top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="22"/>
+        <location filename="../app/studio/LayersDock.cpp" line="33"/>
         <source>Zones</source>
         <translation>Zonas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="23"/>
+        <location filename="../app/studio/LayersDock.cpp" line="34"/>
         <source>Dosage (patrol share / crime share)</source>
         <translation>Dosis (parte de patrulla / parte del delito)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="24"/>
+        <location filename="../app/studio/LayersDock.cpp" line="35"/>
         <source>Observer exposure</source>
         <translation>Exposición al observador</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="36"/>
+        <location filename="../app/studio/LayersDock.cpp" line="47"/>
         <source>Layers</source>
         <translation>Capas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="53"/>
+        <location filename="../app/studio/LayersDock.cpp" line="64"/>
         <source>Opacity of the selected layer</source>
         <translation>Opacidad de la capa seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="54"/>
+        <location filename="../app/studio/LayersDock.cpp" line="65"/>
         <source>&amp;Opacity:</source>
         <translation>&amp;Opacidad:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="55"/>
+        <location filename="../app/studio/LayersDock.cpp" line="66"/>
         <source>&amp;Log scale</source>
         <translation>Escala &amp;logarítmica</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="56"/>
+        <location filename="../app/studio/LayersDock.cpp" line="67"/>
         <source>Colour the heat map by log(1 + σ)</source>
         <translation>Colorea el mapa de calor según log(1 + σ)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="57"/>
+        <location filename="../app/studio/LayersDock.cpp" line="68"/>
         <source>Heat map:</source>
         <translation>Mapa de calor:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="58"/>
+        <location filename="../app/studio/LayersDock.cpp" line="69"/>
         <source>Show over the &amp;grid</source>
         <translation>Mostrar sobre la &amp;cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="59"/>
+        <location filename="../app/studio/LayersDock.cpp" line="70"/>
         <source>Draw the crime points on top of a built grid as well (they are always shown before)</source>
         <translation>Dibujar los puntos de delito también sobre una cuadrícula construida (antes de construirla siempre se muestran)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="60"/>
+        <location filename="../app/studio/LayersDock.cpp" line="71"/>
         <source>Crimes:</source>
         <translation>Delitos:</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="63"/>
+        <location filename="../app/studio/LayersDock.cpp" line="74"/>
         <source>How many cells of highest σ the top-ψ layer outlines</source>
         <translation>Cuántas celdas de mayor σ resalta la capa top-ψ</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="64"/>
+        <location filename="../app/studio/LayersDock.cpp" line="75"/>
         <source>Top &amp;ψ:</source>
         <translation>Top &amp;ψ:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="78"/>
+        <source>&lt;b&gt;Background layers&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Capas de fondo&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="79"/>
+        <source>Rasters are drawn under the heat map, vector layers over it</source>
+        <translation>Los ráster se dibujan bajo el mapa de calor y las capas vectoriales sobre él</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="84"/>
+        <source>Rasters (GeoTIFF, MBTiles, GeoPackage tiles) and tile services, drawn under the heat map, and extra vector layers (schools, pumps), drawn over it; the top row is drawn on top</source>
+        <translation>Ráster (GeoTIFF, MBTiles, teselas de GeoPackage) y servicios de teselas, dibujados bajo el mapa de calor, y capas vectoriales adicionales (escuelas, bombas de agua), dibujadas sobre él; la fila de arriba se dibuja encima</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="87"/>
+        <source>A&amp;dd…</source>
+        <translation>&amp;Añadir…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="88"/>
+        <source>Add a raster or vector file as a background layer</source>
+        <translation>Añadir un archivo ráster o vectorial como capa de fondo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="89"/>
+        <source>&amp;Tiles…</source>
+        <translation>&amp;Teselas…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="90"/>
+        <source>Add an XYZ tile service ({z}/{x}/{y} URL) or a GDAL WMS connection (needs a network connection)</source>
+        <translation>Añadir un servicio de teselas XYZ (URL con {z}/{x}/{y}) o una conexión WMS de GDAL (necesita conexión a la red)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="91"/>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="94"/>
+        <source>Draw the selected background layer higher</source>
+        <translation>Dibujar más arriba la capa de fondo seleccionada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="95"/>
+        <source>Move up</source>
+        <translation>Subir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="98"/>
+        <source>Draw the selected background layer lower</source>
+        <translation>Dibujar más abajo la capa de fondo seleccionada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="99"/>
+        <source>Move down</source>
+        <translation>Bajar</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="107"/>
+        <source>Opacity of the selected background layer</source>
+        <translation>Opacidad de la capa de fondo seleccionada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="108"/>
+        <source>Colour…</source>
+        <translation>Color…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="109"/>
+        <source>Colour of the selected vector layer&apos;s features</source>
+        <translation>Color de los elementos de la capa vectorial seleccionada</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="110"/>
+        <source>Op&amp;acity:</source>
+        <translation>Opacida&amp;d:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="111"/>
+        <source>Features:</source>
+        <translation>Elementos:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="250"/>
+        <source>Reading…</source>
+        <translation>Leyendo…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="316"/>
+        <source>Add Background Layer</source>
+        <translation>Añadir capa de fondo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="317"/>
+        <source>Map files (*.tif *.tiff *.mbtiles *.gpkg *.jp2 *.vrt *.xml *.shp *.geojson *.json *.kml *.gml *.osm *.bz2);;All files (*)</source>
+        <translation>Archivos de mapa (*.tif *.tiff *.mbtiles *.gpkg *.jp2 *.vrt *.xml *.shp *.geojson *.json *.kml *.gml *.osm *.bz2);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="327"/>
+        <source>Add Tile Service</source>
+        <translation>Añadir servicio de teselas</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="328"/>
+        <source>An XYZ tile URL with {z}, {x} and {y}, for example
+https://tile.openstreetmap.org/{z}/{x}/{y}.png,
+or a GDAL connection (&quot;WMS:https://…&quot;). Tiles are fetched over the network.</source>
+        <translation>Una URL de teselas XYZ con {z}, {x} y {y}, por ejemplo
+https://tile.openstreetmap.org/{z}/{x}/{y}.png,
+o una conexión de GDAL (&quot;WMS:https://…&quot;). Las teselas se descargan por la red.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/LayersDock.cpp" line="341"/>
+        <source>Feature Colour</source>
+        <translation>Color de los elementos</translation>
     </message>
 </context>
 <context>
     <name>patrol::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="165"/>
+        <location filename="../app/studio/MainWindow.cpp" line="167"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="168"/>
+        <location filename="../app/studio/MainWindow.cpp" line="170"/>
         <source>&lt;opened project&gt;</source>
         <translation>&lt;proyecto abierto&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="224"/>
+        <location filename="../app/studio/MainWindow.cpp" line="226"/>
         <source>Report written: %1 and %2</source>
         <translation>Informe escrito: %1 y %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="253"/>
+        <location filename="../app/studio/MainWindow.cpp" line="261"/>
         <source>Move vertex %1</source>
         <translation>Mover el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="256"/>
+        <location filename="../app/studio/MainWindow.cpp" line="264"/>
         <source>Insert vertex %1</source>
         <translation>Insertar el vértice %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="399"/>
+        <location filename="../app/studio/MainWindow.cpp" line="407"/>
         <source>PatrolStudio projects (*.patrolproj)</source>
         <translation>Proyectos de PatrolStudio (*.patrolproj)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="406"/>
         <source>Save Project</source>
         <translation>Guardar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="379"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>New Synthetic City</source>
         <translation>Nueva ciudad sintética</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="379"/>
+        <location filename="../app/studio/MainWindow.cpp" line="387"/>
         <source>%1 already holds “%2”. Replace it?</source>
         <translation>%1 ya contiene «%2». ¿Reemplazarlo?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="507"/>
+        <location filename="../app/studio/MainWindow.cpp" line="515"/>
         <source>The language changes the next time PatrolStudio starts</source>
         <translation>El idioma cambiará la próxima vez que se inicie PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="529"/>
+        <location filename="../app/studio/MainWindow.cpp" line="537"/>
         <source>A run is training. Close anyway?
 It stops at its last checkpoint, and Resume in the Runs panel continues it.</source>
         <translation>Hay un entrenamiento en curso. ¿Cerrar de todos modos?
 Se detendrá en su último punto de control, y Reanudar en el panel Entrenamientos lo continuará.</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="204"/>
+        <location filename="../app/studio/MainWindow.cpp" line="206"/>
         <source>Recover Project</source>
         <translation>Recuperar proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="205"/>
+        <location filename="../app/studio/MainWindow.cpp" line="207"/>
         <source>PatrolStudio did not close normally while “%1” had unsaved changes.
 Recover them from the autosave of %2?</source>
         <translation>PatrolStudio no se cerró con normalidad cuando «%1» tenía cambios sin guardar.
 ¿Recuperarlos del autoguardado de %2?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="390"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
         <source>Save the changes to the project first?</source>
         <translation>¿Guardar antes los cambios del proyecto?</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="406"/>
         <source>project.patrolproj</source>
         <translation>proyecto.patrolproj</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="413"/>
+        <location filename="../app/studio/MainWindow.cpp" line="421"/>
         <source>PatrolStudio map</source>
         <translation>Mapa de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="416"/>
+        <location filename="../app/studio/MainWindow.cpp" line="424"/>
         <source>map export %1: the file cannot be written</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="430"/>
+        <location filename="../app/studio/MainWindow.cpp" line="438"/>
         <source>map export %1: the file cannot be written (use .png or .svg)</source>
         <translation>exportación del mapa %1: no se puede escribir el archivo (use .png o .svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="434"/>
+        <location filename="../app/studio/MainWindow.cpp" line="442"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="457"/>
+        <location filename="../app/studio/MainWindow.cpp" line="465"/>
         <source>Writing the report %1…</source>
         <translation>Escribiendo el informe %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="390"/>
-        <location filename="../app/studio/MainWindow.cpp" line="484"/>
-        <location filename="../app/studio/MainWindow.cpp" line="528"/>
+        <location filename="../app/studio/MainWindow.cpp" line="398"/>
+        <location filename="../app/studio/MainWindow.cpp" line="492"/>
+        <location filename="../app/studio/MainWindow.cpp" line="536"/>
         <source>PatrolStudio</source>
         <translation>PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="475"/>
+        <location filename="../app/studio/MainWindow.cpp" line="483"/>
         <source>Untitled</source>
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="476"/>
+        <location filename="../app/studio/MainWindow.cpp" line="484"/>
         <source>%1%2 — PatrolStudio</source>
         <translation>%1%2 — PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/MainWindow.cpp" line="195"/>
+        <location filename="../app/studio/MainWindow.cpp" line="197"/>
         <source>Locate the %1 file %2</source>
         <translation>Localice el archivo de %1 %2</translation>
     </message>
@@ -3603,62 +3743,62 @@ Recover them from the autosave of %2?</source>
         <translation>Abrir barrido</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="219"/>
+        <location filename="../app/studio/RunsDock.cpp" line="216"/>
         <source>Open Sweep: %1</source>
         <translation>Abrir barrido: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="265"/>
+        <location filename="../app/studio/RunsDock.cpp" line="263"/>
         <source>Remove %1: the sweep is training or merging in its window; cancel it first</source>
         <translation>Quitar %1: el barrido está entrenando o combinando en su ventana; cancélelo primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="289"/>
+        <location filename="../app/studio/RunsDock.cpp" line="287"/>
         <source>No sweeps yet: Plan Sweep in the Training panel, or Open Sweep for a folder of patrol sweep plan.</source>
         <translation>Aún no hay barridos: Planificar barrido en el panel Entrenamiento, o Abrir barrido para una carpeta de patrol sweep plan.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="291"/>
+        <location filename="../app/studio/RunsDock.cpp" line="289"/>
         <source>Select a sweep or one of its runs.</source>
         <translation>Seleccione un barrido o uno de sus entrenamientos.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="344"/>
+        <location filename="../app/studio/RunsDock.cpp" line="342"/>
         <source>No runs yet: train one in the Training panel.</source>
         <translation>Aún no hay entrenamientos: entrene uno en el panel Entrenamiento.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="344"/>
+        <location filename="../app/studio/RunsDock.cpp" line="342"/>
         <source>Select a run.</source>
         <translation>Seleccione un entrenamiento.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="370"/>
+        <location filename="../app/studio/RunsDock.cpp" line="368"/>
         <source>Duplicate: the run cannot be read</source>
         <translation>Duplicar: no se puede leer el entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="374"/>
+        <location filename="../app/studio/RunsDock.cpp" line="372"/>
         <source>The settings of %1 are in the Training panel: change them, then Start a new run.</source>
         <translation>La configuración de %1 está en el panel Entrenamiento: modifíquela y pulse Iniciar para un entrenamiento nuevo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="385"/>
+        <location filename="../app/studio/RunsDock.cpp" line="383"/>
         <source>Delete %1: the run is training; cancel it first</source>
         <translation>Borrar %1: el entrenamiento está en curso; cancélelo primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="392"/>
+        <location filename="../app/studio/RunsDock.cpp" line="390"/>
         <source>Delete %1: not a run folder (no config.json or cells.jsonl); left as it is</source>
         <translation>Borrar %1: no es una carpeta de entrenamiento (no hay config.json ni cells.jsonl); se deja como está</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="396"/>
+        <location filename="../app/studio/RunsDock.cpp" line="394"/>
         <source>Delete Run</source>
         <translation>Borrar entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="397"/>
+        <location filename="../app/studio/RunsDock.cpp" line="395"/>
         <source>Delete the run %1 and its folder?
 %2
 Its checkpoint and metrics cannot be recovered.</source>
@@ -3667,7 +3807,7 @@ Its checkpoint and metrics cannot be recovered.</source>
 Su punto de control y sus métricas no se podrán recuperar.</translation>
     </message>
     <message>
-        <location filename="../app/studio/RunsDock.cpp" line="403"/>
+        <location filename="../app/studio/RunsDock.cpp" line="401"/>
         <source>Delete %1: the folder could not be removed entirely</source>
         <translation>Borrar %1: no se pudo eliminar la carpeta por completo</translation>
     </message>
@@ -4304,87 +4444,87 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
 <context>
     <name>patrol::studio::StudioSession</name>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="153"/>
+        <location filename="../app/studio/StudioSession.cpp" line="162"/>
         <source>New project: open streets and crimes (File menu), draw a zone, then build the grid</source>
         <translation>Proyecto nuevo: abra calles y delitos (menú Archivo), dibuje una zona y construya la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="177"/>
+        <location filename="../app/studio/StudioSession.cpp" line="189"/>
         <source>Zone %1</source>
         <translation>Zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="255"/>
+        <location filename="../app/studio/StudioSession.cpp" line="267"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="268"/>
+        <location filename="../app/studio/StudioSession.cpp" line="280"/>
         <source>New synthetic city: the name “%1” cannot be a file name</source>
         <translation>Nueva ciudad sintética: el nombre «%1» no puede ser un nombre de archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="272"/>
+        <location filename="../app/studio/StudioSession.cpp" line="284"/>
         <source>New synthetic city: the folder %1 cannot be created</source>
         <translation>Nueva ciudad sintética: no se puede crear la carpeta %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="277"/>
+        <location filename="../app/studio/StudioSession.cpp" line="289"/>
         <source>Generating the synthetic city…</source>
         <translation>Generando la ciudad sintética…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="305"/>
+        <location filename="../app/studio/StudioSession.cpp" line="317"/>
         <source>Export grid: there is no grid yet; build one first</source>
         <translation>Exportar cuadrícula: aún no hay cuadrícula; construya una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="310"/>
+        <location filename="../app/studio/StudioSession.cpp" line="322"/>
         <source>Export grid %1: the file name must end in .gpkg, .jsonl, .csv or .json</source>
         <translation>Exportar cuadrícula %1: el nombre del archivo debe terminar en .gpkg, .jsonl, .csv o .json</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="320"/>
+        <location filename="../app/studio/StudioSession.cpp" line="332"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="343"/>
+        <location filename="../app/studio/StudioSession.cpp" line="355"/>
         <source>Autosave failed: %1</source>
         <translation>Falló el autoguardado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="378"/>
+        <location filename="../app/studio/StudioSession.cpp" line="390"/>
         <source>The %1 file %2 is missing</source>
         <translation>Falta el archivo de %1 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="387"/>
+        <location filename="../app/studio/StudioSession.cpp" line="399"/>
         <source>streets</source>
         <translation>calles</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="388"/>
+        <location filename="../app/studio/StudioSession.cpp" line="400"/>
         <source>crimes</source>
         <translation>delitos</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="391"/>
+        <location filename="../app/studio/StudioSession.cpp" line="403"/>
         <source>zone %1</source>
         <translation>zona %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="513"/>
+        <location filename="../app/studio/StudioSession.cpp" line="538"/>
         <source>Build grid: the project has no zone; draw or import one first</source>
         <translation>Construir cuadrícula: el proyecto no tiene ninguna zona; dibuje o importe una primero</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="516"/>
+        <location filename="../app/studio/StudioSession.cpp" line="541"/>
         <source>Building the grid…</source>
         <translation>Construyendo la cuadrícula…</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudioSession.cpp" line="531"/>
+        <location filename="../app/studio/StudioSession.cpp" line="556"/>
         <source>Reading the streets and crimes…</source>
         <translation>Leyendo las calles y los delitos…</translation>
     </message>
@@ -4965,7 +5105,7 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/SweepWindow.cpp" line="265"/>
+        <location filename="../app/studio/SweepWindow.cpp" line="276"/>
         <source>greedy</source>
         <translation>voraz</translation>
     </message>

@@ -4,6 +4,8 @@
 #include "PatrolError.h"
 #include "grid/GridBuilder.h"
 #include "ReportJob.h"
+#include "MapRenderer.h"
+#include "studio/BackgroundLoader.h"
 #include "StudioProject.h"
 
 #include <QTextStream>
@@ -116,6 +118,18 @@ int ReportCommand::run(const QStringList &args)
         renderer.setStyle(project.style);
         renderer.setZones({result->zone});
         renderer.setSelectedZone(0);
+        if (!project.backgrounds.empty()) {
+            // The map shows the project's background layers as the studio does; one that cannot be
+            // read is left out with a note, as the studio leaves it blank.
+            studio::BackgroundLoader backgrounds;
+            backgrounds.setPlace(result->epsg, studio::BackgroundLoader::areaAround(*result));
+            backgrounds.setSources(project.backgrounds);
+            backgrounds.waitForFinished();
+            for (const MapBackground &b : backgrounds.backgrounds())
+                if (!b.error.isEmpty())
+                    err << "patrol report: note: " << b.error << "\n";
+            renderer.setBackgrounds(backgrounds.backgrounds());
+        }
         const studio::ReportCurves curves = studio::ReportJob::runCurves(request.runDir);
 
         const QString pdf = studio::ReportJob::pdfPath(outPath), html = studio::ReportJob::htmlPath(outPath);

@@ -115,10 +115,12 @@ void BackgroundLoader::update()
 
 void BackgroundLoader::onFinished()
 {
-    if (!m_reading || !m_watcher.isFinished())
+    // The future's state, not the watcher's: the watcher learns of the end through an event, and
+    // the CLI waits without an event loop.
+    if (!m_reading || !m_watcher.future().isFinished())
         return;
     m_reading = false;
-    for (Entry &e : m_watcher.result()) {
+    for (Entry &e : m_watcher.future().result()) {
         std::erase_if(m_cache, [&](const Entry &c) { return c.path == e.path && c.layer == e.layer; });
         if (!e.error.isEmpty())
             Q_EMIT loadFailed(e.error);

@@ -84,7 +84,7 @@ LayersDock::LayersDock(QWidget *parent)
     m_backgroundList->setToolTip(tr("Rasters (GeoTIFF, MBTiles, GeoPackage tiles) and tile services, drawn under the heat map, and extra vector layers (schools, pumps), drawn over it; the top row is drawn on top"));
     layout->addWidget(m_backgroundList);
     auto *buttons = new FlowLayout; // wraps in a narrow dock (1366 × 768, Spanish labels)
-    auto *add = new QPushButton(tr("&Add…"), content);
+    auto *add = new QPushButton(tr("A&dd…"), content);
     add->setToolTip(tr("Add a raster or vector file as a background layer"));
     auto *addTiles = new QPushButton(tr("&Tiles…"), content);
     addTiles->setToolTip(tr("Add an XYZ tile service ({z}/{x}/{y} URL) or a GDAL WMS connection (needs a network connection)"));

@@ -1,5 +1,7 @@
 #include "RouteExport.h"
 
+#include "StreetPath.h"
+
 #include "PatrolError.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
@@ -9,6 +11,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLineF>
+
+#include <cmath>
 
 
 #include "PartialFile.h"
@@ -76,7 +81,7 @@ struct Writer
     const EpisodeReplay &replay;
     const RouteExportSettings &settings;
     const QString &path;
-    std::vector<std::vector<QPointF>> routes;
+    std::vector<RouteLine> routes;
 
     [[noreturn]] void fail(const QString &what) const
     {
@@ -107,7 +112,7 @@ struct Writer
     OGRLineString line(int patrol) const
     {
         OGRLineString ls;
-        for (const QPointF &p : routes[static_cast<size_t>(patrol)])
+        for (const QPointF &p : routes[static_cast<size_t>(patrol)].lonLat)
             ls.addPoint(p.x(), p.y());
         return ls;
     }
@@ -134,16 +139,15 @@ struct Writer
             feature.SetField("start_time", isoLocal(RouteExport::stepTime(settings, 0)).toUtf8().constData());
             feature.SetField("end_time", isoLocal(RouteExport::stepTime(settings, frames - 1)).toUtf8().constData());
             CPLStringList times;
-            std::vector<int> steps, nodes;
-            const std::vector<int> route = replay.route(i);
-            for (int t = 0; t < frames; ++t) {
-                times.AddString(isoLocal(RouteExport::stepTime(settings, t)).toUtf8().constData());
-                steps.push_back(t);
-                nodes.push_back(route[static_cast<size_t>(t)]);
+            std::vector<int> steps;
+            const RouteLine &route = routes[static_cast<size_t>(i)];
+            for (size_t v = 0; v < route.lonLat.size(); ++v) {
+                times.AddString(isoLocal(RouteExport::stepTime(settings, route.steps[v])).toUtf8().constData());
+                steps.push_back(static_cast<int>(std::ceil(route.steps[v])));
             }
             feature.SetField("coordTimes", times.List());
-            feature.SetField(feature.GetFieldIndex("steps"), frames, steps.data());
-            feature.SetField(feature.GetFieldIndex("nodes"), frames, nodes.data());
+            feature.SetField(feature.GetFieldIndex("steps"), int(steps.size()), steps.data());
+            feature.SetField(feature.GetFieldIndex("nodes"), int(route.nodes.size()), route.nodes.data());
             OGRLineString ls = line(i);
             feature.SetGeometry(&ls);
             create(l, feature);
@@ -154,19 +158,21 @@ struct Writer
     {
         // Track points with track_fid / track_seg_id become <trk><trkseg><trkpt><time>.
         OGRLayer *l = layer(dataset, "track_points", wkbPoint, wgs84);
-        const int frames = replay.frameCount();
         for (int i = 0; i < replay.agents(); ++i) {
-            const std::vector<int> route = replay.route(i);
-            for (int t = 0; t < frames; ++t) {
+            const RouteLine &line = routes[static_cast<size_t>(i)];
+            std::vector<int> stepAt(line.lonLat.size(), -1); // the step whose position a vertex is
+            for (size_t t = 0; t < line.stepVertex.size(); ++t)
+                stepAt[size_t(line.stepVertex[t])] = int(t);
+            for (size_t v = 0; v < line.lonLat.size(); ++v) {
                 OGRFeature feature(l->GetLayerDefn());
                 feature.SetField("track_fid", i);
                 feature.SetField("track_seg_id", 0);
-                if (t == 0 && feature.GetFieldIndex("track_name") >= 0)
+                if (v == 0 && feature.GetFieldIndex("track_name") >= 0)
                     feature.SetField("track_name", patrolName(i).constData());
-                feature.SetField("name", QStringLiteral("Patrol %1 t=%2 node %3").arg(patrolNumber(i)).arg(t).arg(route[static_cast<size_t>(t)]).toUtf8().constData());
-                setDateTime(feature, "time", RouteExport::stepTime(settings, t), false);
-                const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
-                OGRPoint point(p.x(), p.y());
+                if (stepAt[v] >= 0)
+                    feature.SetField("name", QStringLiteral("Patrol %1 t=%2 node %3").arg(patrolNumber(i)).arg(stepAt[v]).arg(line.nodes[v]).toUtf8().constData());
+                setDateTime(feature, "time", RouteExport::stepTime(settings, line.steps[v]), false);
+                OGRPoint point(line.lonLat[v].x(), line.lonLat[v].y());
                 feature.SetGeometry(&point);
                 create(l, feature);
             }
@@ -206,7 +212,8 @@ struct Writer
                 pf.SetField("minutes", EpisodeReplay::minutesIntoShift(t));
                 pf.SetField("node", route[static_cast<size_t>(t)]);
                 setDateTime(pf, "time", RouteExport::stepTime(settings, t), true);
-                const QPointF &p = routes[static_cast<size_t>(i)][static_cast<size_t>(t)];
+                const RouteLine &line = routes[static_cast<size_t>(i)];
+                const QPointF &p = line.lonLat[size_t(line.stepVertex[size_t(t)])];
                 OGRPoint point(p.x(), p.y());
                 pf.SetGeometry(&point);
                 create(points, pf);
@@ -236,7 +243,12 @@ QDateTime RouteExport::stepTime(const RouteExportSettings &settings, int t)
     return settings.shiftStart.addSecs(60LL * EpisodeReplay::minutesIntoShift(t));
 }
 
-std::vector<std::vector<QPointF>> RouteExport::lonLatRoutes(const EpisodeReplay &replay, const RouteExportSettings &settings)
+QDateTime RouteExport::stepTime(const RouteExportSettings &settings, double step)
+{
+    return settings.shiftStart.addSecs(std::llround(60.0 * EpisodeReplay::minutesIntoShift(1) * step));
+}
+
+std::vector<RouteLine> RouteExport::routeLines(const EpisodeReplay &replay, const RouteExportSettings &settings)
 {
     gdal::ensureRegistered();
     auto from = gdal::epsg(settings.epsg);
@@ -244,13 +256,56 @@ std::vector<std::vector<QPointF>> RouteExport::lonLatRoutes(const EpisodeReplay 
     auto ct = gdal::transformation(*from, *to, QStringLiteral("routes: EPSG:%1 to EPSG:4326").arg(settings.epsg));
     const PatrolGraph &g = replay.graph();
     const double s = settings.cellSize;
-    std::vector<std::vector<QPointF>> out(static_cast<size_t>(replay.agents()));
+    const auto cell = [&](int node) { return CellIndex{g.row(node), g.col(node)}; };
+    const auto centre = [&](int node) { return QPointF((g.col(node) + 0.5) * s, (g.row(node) + 0.5) * s); };
+    std::vector<RouteLine> out(static_cast<size_t>(replay.agents()));
     for (int i = 0; i < replay.agents(); ++i) {
-        for (int node : replay.route(i)) {
-            double x = (g.col(node) + 0.5) * s, y = (g.row(node) + 0.5) * s;
+        const std::vector<int> route = replay.route(i);
+        RouteLine &line = out[static_cast<size_t>(i)];
+        std::vector<QPointF> working;
+        const auto add = [&](QPointF p, double step, int node) {
+            working.push_back(p);
+            line.steps.push_back(step);
+            line.nodes.push_back(node);
+        };
+        const auto way = [&](size_t t) -> const std::vector<QPointF> * { // the street way of the move into t
+            if (!settings.streets || t == 0 || t >= route.size() || route[t] == route[t - 1])
+                return nullptr;
+            const std::vector<QPointF> &w = settings.streets->between(cell(route[t - 1]), cell(route[t]));
+            return w.size() >= 2 ? &w : nullptr;
+        };
+        const std::vector<QPointF> *first = way(1);
+        add(first ? first->front() : centre(route[0]), 0.0, route[0]);
+        line.stepVertex.push_back(0);
+        for (size_t t = 1; t < route.size(); ++t) {
+            if (route[t] == route[t - 1]) {
+                add(working.back(), double(t), route[t]);
+            } else if (const std::vector<QPointF> *w = way(t)) {
+                // From the last position (joined straight inside its cell when the way starts
+                // elsewhere in it) along the way; the inner vertices are timed by distance.
+                std::vector<QPointF> path{working.back()};
+                for (const QPointF &p : *w)
+                    if (p != path.back())
+                        path.push_back(p);
+                double total = 0.0;
+                for (size_t k = 1; k < path.size(); ++k)
+                    total += QLineF(path[k - 1], path[k]).length();
+                double done = 0.0;
+                for (size_t k = 1; k + 1 < path.size(); ++k) {
+                    done += QLineF(path[k - 1], path[k]).length();
+                    add(path[k], double(t) - 1.0 + (total > 0.0 ? done / total : 0.5), route[t]);
+                }
+                add(path.back(), double(t), route[t]);
+            } else {
+                add(centre(route[t]), double(t), route[t]);
+            }
+            line.stepVertex.push_back(int(working.size()) - 1);
+        }
+        for (QPointF p : working) {
+            double x = p.x(), y = p.y();
             if (!ct->Transform(1, &x, &y))
-                throw PatrolError(QStringLiteral("routes: node %1 cannot be transformed from EPSG:%2 to lon/lat").arg(node).arg(settings.epsg));
-            out[static_cast<size_t>(i)].emplace_back(x, y);
+                throw PatrolError(QStringLiteral("routes: patrol %1's route cannot be transformed from EPSG:%2 to lon/lat").arg(i + 1).arg(settings.epsg));
+            line.lonLat.emplace_back(x, y);
         }
     }
     return out;
@@ -274,7 +329,7 @@ void RouteExport::write(const EpisodeReplay &replay, const RouteExportSettings &
         throw PatrolError(QStringLiteral("%1: cannot write the routes: the folder %2 does not exist").arg(path, target.absolutePath()));
     Writer writer{replay, settings, path, {}};
     try {
-        writer.routes = lonLatRoutes(replay, settings);
+        writer.routes = routeLines(replay, settings);
     } catch (const PatrolError &e) {
         throw PatrolError(QStringLiteral("%1: cannot write the routes: %2").arg(path, e.message()));
     }

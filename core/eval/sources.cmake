@@ -7,6 +7,7 @@ target_sources(patrol_core PRIVATE
 target_sources(patrol_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/EpisodeReplay.cpp ${CMAKE_CURRENT_LIST_DIR}/EpisodeReplay.h
   ${CMAKE_CURRENT_LIST_DIR}/RouteExport.cpp ${CMAKE_CURRENT_LIST_DIR}/RouteExport.h
+  ${CMAKE_CURRENT_LIST_DIR}/StreetPath.cpp ${CMAKE_CURRENT_LIST_DIR}/StreetPath.h
 )
 # The policy rules of model-spec §5 and §6.1, for every place that runs a policy.
 target_sources(patrol_core PRIVATE
