@@ -10,6 +10,7 @@
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
 #include "eval/RouteExport.h"
+#include "eval/StreetPath.h"
 #include "grid/GridBuilder.h"
 #include "TestPaths.h"
 
@@ -35,6 +36,7 @@ private Q_SLOTS:
     void gpx();
     void geoPackage();
     void errors();
+    void followsTheStreets();
 
 private:
     // Lon/lat of a node's cell centre, by GDAL here.
@@ -45,6 +47,7 @@ private:
     std::shared_ptr<const PatrolGraph> m_graph;
     std::unique_ptr<EpisodeReplay> m_replay;
     RouteExportSettings m_settings;
+    std::vector<StreetFeature> m_streets; // Mesa's, in the working CRS
     QTemporaryDir m_dir;
 };
 
@@ -56,6 +59,7 @@ void TestRouteExport::initTestCase()
     GridRequest request = patrol::test::mesaSampleRequest();
     const GridBuildResult result = GridBuilder::build(request);
     m_graph = std::make_shared<const PatrolGraph>(result.cells);
+    m_streets = result.streets;
     EvaluationRequest eval;
     eval.scenario.agents = 3;
     eval.scenario.lineOfSight = GreedyPolicy::kGreedyLineOfSight;
@@ -259,6 +263,95 @@ void TestRouteExport::errors()
         QVERIFY2(e.message().contains(QStringLiteral("does not exist")), qPrintable(e.message()));
     }
     QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("routes.kml"))));
+}
+
+namespace {
+
+// Distance from p to the nearest street segment, metres.
+double distanceToStreets(QPointF p, const std::vector<StreetFeature> &streets)
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (const StreetFeature &street : streets)
+        for (const auto &part : street.parts)
+            for (size_t i = 1; i < part.size(); ++i) {
+                const QPointF a = part[i - 1], b = part[i], ab = b - a;
+                const double len2 = QPointF::dotProduct(ab, ab);
+                const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+                const QPointF q = a + t * ab;
+                best = std::min(best, std::hypot(p.x() - q.x(), p.y() - q.y()));
+            }
+    return best;
+}
+
+} // namespace
+
+void TestRouteExport::followsTheStreets()
+{
+    const StreetPath streets(m_streets, m_settings.cellSize);
+    RouteExportSettings settings = m_settings;
+    settings.streets = &streets;
+    const std::vector<RouteLine> lines = RouteExport::routeLines(*m_replay, settings);
+    QCOMPARE(lines.size(), size_t(3));
+    // Back to UTM 12 N here, to check against the cells and the streets in metres.
+    OGRSpatialReference utm, wgs84;
+    utm.importFromEPSG(m_settings.epsg);
+    wgs84.importFromEPSG(4326);
+    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    std::unique_ptr<OGRCoordinateTransformation> back(OGRCreateCoordinateTransformation(&wgs84, &utm));
+    int extra = 0, onStreets = 0, vertices = 0;
+    for (int patrol = 0; patrol < 3; ++patrol) {
+        const RouteLine &line = lines[size_t(patrol)];
+        QCOMPARE(line.stepVertex.size(), size_t(51));
+        QCOMPARE(line.steps.size(), line.lonLat.size());
+        extra += int(line.lonLat.size()) - 51;
+        for (size_t v = 1; v < line.steps.size(); ++v)
+            QVERIFY(line.steps[v] >= line.steps[v - 1]);
+        for (size_t v = 0; v < line.lonLat.size(); ++v) {
+            double x = line.lonLat[v].x(), y = line.lonLat[v].y();
+            QVERIFY(back->Transform(1, &x, &y));
+            ++vertices;
+            onStreets += distanceToStreets(QPointF(x, y), m_streets) < 0.01;
+        }
+        // Each step's position lies in (or on the edge of) its own cell.
+        for (int t = 0; t <= 50; ++t) {
+            const int v = line.stepVertex[size_t(t)];
+            QCOMPARE(line.steps[size_t(v)], double(t));
+            double x = line.lonLat[size_t(v)].x(), y = line.lonLat[size_t(v)].y();
+            QVERIFY(back->Transform(1, &x, &y));
+            const int node = m_replay->node(t, patrol);
+            const double x0 = m_graph->col(node) * 50.0, y0 = m_graph->row(node) * 50.0;
+            QVERIFY2(x >= x0 - 0.01 && x <= x0 + 50.01 && y >= y0 - 0.01 && y <= y0 + 50.01,
+                     qPrintable(QStringLiteral("patrol %1 t=%2: (%3, %4) outside cell x0 %5 y0 %6").arg(patrol).arg(t).arg(x).arg(y).arg(x0).arg(y0)));
+        }
+    }
+    // Every vertex is on a street, where the straight lines' cell centres mostly are not.
+    QVERIFY2(onStreets == vertices, qPrintable(QStringLiteral("%1 of %2 on streets").arg(onStreets).arg(vertices)));
+    int centresOnStreets = 0;
+    for (const RouteLine &line : RouteExport::routeLines(*m_replay, m_settings))
+        for (QPointF p : line.lonLat) {
+            double x = p.x(), y = p.y();
+            QVERIFY(back->Transform(1, &x, &y));
+            centresOnStreets += distanceToStreets(QPointF(x, y), m_streets) < 0.01;
+        }
+    QVERIFY2(centresOnStreets < 3 * 51 / 2, qPrintable(QString::number(centresOnStreets)));
+    // Written: one time per vertex, and GPX points for every vertex.
+    const QString geojson = m_dir.filePath(QStringLiteral("streets.geojson"));
+    RouteExport::write(*m_replay, settings, geojson);
+    GDALDatasetUniquePtr ds(GDALDataset::Open(geojson.toUtf8().constData(), GDAL_OF_VECTOR));
+    QVERIFY(ds);
+    int patrol = 0;
+    for (auto &f : *ds->GetLayer(0)) {
+        const int points = f->GetGeometryRef()->toLineString()->getNumPoints();
+        QCOMPARE(points, int(lines[size_t(patrol)].lonLat.size()));
+        QCOMPARE(CSLCount(f->GetFieldAsStringList("coordTimes")), points);
+        ++patrol;
+    }
+    const QString gpx = m_dir.filePath(QStringLiteral("streets.gpx"));
+    RouteExport::write(*m_replay, settings, gpx);
+    QFile raw(gpx);
+    QVERIFY(raw.open(QIODevice::ReadOnly));
+    QCOMPARE(raw.readAll().count("<trkpt "), qsizetype(3 * 51 + extra));
 }
 
 QTEST_GUILESS_MAIN(TestRouteExport)

@@ -18,6 +18,8 @@
 #include "env/GreedyPolicy.h"
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
+#include "eval/RouteExport.h"
+#include "eval/StreetPath.h"
 #include "grid/GridBuilder.h"
 #include "studio/ObservationBoxWidget.h"
 #include "studio/ReplayDock.h"
@@ -38,6 +40,7 @@
 #include <QToolButton>
 
 #include <gdal_priv.h>
+#include <ogrsf_frmts.h>
 
 #include <cmath>
 
@@ -469,6 +472,33 @@ void TestStudioReplay::exports()
     QCOMPARE(gpxText.count("<trkpt "), 5 * 51);
     QVERIFY(gpxText.contains("<time>2026-12-17T08:00:00+01:00</time>"));
     QVERIFY(gpxText.contains("<time>2026-12-17T16:20:00+01:00</time>"));
+
+    // Along the streets (off by default): the same steps, their positions the points StreetPath
+    // gives, so the first vertex of each line is on a street rather than at a cell centre.
+    QVERIFY(!m_dock->followStreetsBox()->isChecked());
+    m_dock->followStreetsBox()->setChecked(true);
+    const QString along = dir.filePath(QStringLiteral("along.geojson"));
+    QVERIFY2(m_dock->exportRoutes(along), qPrintable(m_dock->lastError()));
+    RouteExportSettings settings;
+    settings.epsg = m_result->epsg;
+    settings.cellSize = m_result->cellSize;
+    settings.shiftStart = QDateTime(QDate(2026, 12, 17), QTime(8, 0));
+    const StreetPath streets(m_result->streets, m_result->cellSize);
+    settings.streets = &streets;
+    const std::vector<RouteLine> expected = RouteExport::routeLines(*m_dock->replay(), settings);
+    GDALAllRegister();
+    GDALDatasetUniquePtr ds(GDALDataset::Open(along.toUtf8().constData(), GDAL_OF_VECTOR));
+    QVERIFY(ds);
+    int patrol = 0;
+    for (auto &f : *ds->GetLayer(0)) {
+        const OGRLineString *line = f->GetGeometryRef()->toLineString();
+        QCOMPARE(line->getNumPoints(), int(expected[size_t(patrol)].lonLat.size()));
+        QVERIFY(std::abs(line->getX(0) - expected[size_t(patrol)].lonLat[0].x()) < 1e-7);
+        QVERIFY(std::abs(line->getY(0) - expected[size_t(patrol)].lonLat[0].y()) < 1e-7);
+        ++patrol;
+    }
+    QCOMPARE(patrol, 5);
+    m_dock->followStreetsBox()->setChecked(false);
 }
 
 void TestStudioReplay::mainWindowHasReplayDock()

@@ -6,4 +6,5 @@ add_dependencies(TestPatrolCountStudy patrol) # cli() runs `patrol study`
 patrol_add_test(TestEpisodeReplay LIBS patrol_core GDAL::GDAL)
 patrol_add_test(TestReplayWorkedExamples LIBS patrol_core)
 patrol_add_test(TestRouteExport LIBS patrol_core GDAL::GDAL)
+patrol_add_test(TestStreetPath LIBS patrol_core)
 patrol_add_test(TestStreetNameIndex LIBS patrol_core)

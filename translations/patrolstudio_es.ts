@@ -2120,346 +2120,356 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReplayDock</name>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="87"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="88"/>
         <source>Replay</source>
         <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="94"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="95"/>
         <source>Episode</source>
         <translation>Episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="103"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="659"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="664"/>
         <source>Greedy baseline</source>
         <translation>Referencia voraz</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="104"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
         <source>Replay the greedy baseline or a trained run of the project</source>
         <translation>Reproducir la referencia voraz o un entrenamiento del proyecto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="105"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="106"/>
         <source>&amp;Policy:</source>
         <translation>&amp;Política:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="108"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="109"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
         <source>best</source>
         <translation>mejor</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="110"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="111"/>
         <source>Start positions: random zone cells, or the N highest-σ cells</source>
         <translation>Posiciones iniciales: celdas aleatorias de la zona, o las N celdas de mayor σ</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="111"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="112"/>
         <source>&amp;Start:</source>
         <translation>&amp;Inicio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="116"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
         <source>Number of patrols N of the greedy (a trained run has its own)</source>
         <translation>Número de patrullas N de la voraz (un entrenamiento tiene el suyo)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="117"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="118"/>
         <source>&amp;N:</source>
         <translation>&amp;N:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="122"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="123"/>
         <source>Seed S of the evaluation (as patrol evaluate --seed)</source>
         <translation>Semilla S de la evaluación (como patrol evaluate --seed)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="125"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="126"/>
         <source>S&amp;eed:</source>
         <translation>S&amp;emilla:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="129"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="130"/>
         <source>Episode k of that evaluation (episode k draws from seed S + k)</source>
         <translation>Episodio k de esa evaluación (el episodio k se sortea con la semilla S + k)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="130"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="131"/>
         <source>E&amp;pisode:</source>
         <translation>Epi&amp;sodio:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="132"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="133"/>
         <source>Best evaluation (best.pt)</source>
         <translation>Mejor evaluación (best.pt)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="134"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="135"/>
         <source>Replay the run&apos;s checkpoint of its best periodic evaluation during training instead of its latest checkpoint</source>
         <translation>Reproduce el punto de control de la mejor evaluación periódica del entrenamiento en lugar del último punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="137"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="138"/>
         <source>Sho&amp;w episode</source>
         <translation>&amp;Mostrar episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="149"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="150"/>
         <source>Step back</source>
         <translation>Paso atrás</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="153"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="725"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="154"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="730"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="155"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="156"/>
         <source>Play or pause the episode</source>
         <translation>Reproducir o pausar el episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="159"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="160"/>
         <source>Step forward</source>
         <translation>Paso adelante</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="164"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="165"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="166"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="167"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="179"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="180"/>
         <source>Timeline: one step is 10 minutes of the shift</source>
         <translation>Línea de tiempo: un paso son 10 minutos del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="189"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="190"/>
         <source>Clock time at which the shift starts</source>
         <translation>Hora a la que empieza el turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="193"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="194"/>
         <source>Date of the shift, for the times in the exported routes (local time of this computer)</source>
         <translation>Fecha del turno, para las horas de las rutas exportadas (hora local de este ordenador)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="199"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="200"/>
         <source>shift starts</source>
         <translation>inicio del turno</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="210"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="211"/>
         <source>Top %1 %</source>
         <translation>Top %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="212"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="213"/>
         <source>The ψ % cells of highest σ, outlined on the map (solid once visited)</source>
         <translation>El ψ % de celdas de mayor σ, resaltadas en el mapa (con trazo continuo una vez visitadas)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="218"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="219"/>
         <source> steps</source>
         <translation> pasos</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="219"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="220"/>
         <source>Length of the fading trails</source>
         <translation>Longitud de las estelas que se desvanecen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="223"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="224"/>
         <source>Trail:</source>
         <translation>Estela:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="232"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="233"/>
         <source>Select a patrol (or click its marker on the map) to see what it observes</source>
         <translation>Seleccione una patrulla (o haga clic en su marcador en el mapa) para ver lo que observa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="242"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="243"/>
         <source>Action mask</source>
         <translation>Máscara de acciones</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>NW</source>
         <translation>NO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>NE</source>
         <translation>NE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>W</source>
         <translation>O</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>stay</source>
         <translation>quieto</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>E</source>
         <translation>E</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>SW</source>
         <translation>SO</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>S</source>
         <translation>S</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="245"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="246"/>
         <source>SE</source>
         <translation>SE</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="256"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="257"/>
         <source>Last reward</source>
         <translation>Última recompensa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Ratio (σ/vis)/η:</source>
         <translation>Razón (σ/vis)/η:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Exploration bonus:</source>
         <translation>Bonificación por exploración:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="827"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="832"/>
         <source>Low-interest penalty:</source>
         <translation>Penalización por bajo interés:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="258"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
         <source>Own reward R′:</source>
         <translation>Recompensa propia R′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
         <source>Cooperative sum ΣR′:</source>
         <translation>Suma cooperativa ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="259"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="260"/>
         <source>Reward R = R′ + ΣR′:</source>
         <translation>Recompensa R = R′ + ΣR′:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="280"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="281"/>
         <source>Export:</source>
         <translation>Exportar:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="282"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
         <source>Frame…</source>
         <translation>Fotograma…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="283"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="284"/>
         <source>Frames…</source>
         <translation>Fotogramas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="284"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="285"/>
         <source>Routes…</source>
         <translation>Rutas…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="292"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="293"/>
         <source>The current frame as PNG or SVG</source>
         <translation>El fotograma actual como PNG o SVG</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="293"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="294"/>
         <source>The whole episode as PNG frames (frame_000.png …) in a folder</source>
         <translation>El episodio completo como fotogramas PNG (frame_000.png …) en una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="294"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="295"/>
         <source>The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times</source>
         <translation>Las rutas como líneas GeoJSON, GPX o GeoPackage en lon/lat, con la hora de cada paso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="332"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="296"/>
+        <source>along the streets</source>
+        <translation>por las calles</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="298"/>
+        <source>Exported route lines run along the street that joins each pair of cells, not straight from cell centre to cell centre</source>
+        <translation>Las líneas de ruta exportadas siguen la calle que une cada par de celdas, no van en línea recta de centro a centro de celda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/ReplayDock.cpp" line="337"/>
         <source>frames export %1: canceled</source>
         <translation>exportación de fotogramas %1: cancelada</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="442"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="447"/>
         <source>Randomised planner (%1 %)</source>
         <translation>Planificador aleatorizado (%1 %)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="444"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="554"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="449"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="559"/>
         <source>Trained: %1</source>
         <translation>Entrenado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="489"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="494"/>
         <source>t = %1 · %2 h %3 min into the shift (%4)</source>
         <translation>t = %1 · %2 h %3 min de turno (%4)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="501"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="506"/>
         <source>Top %1 %: no episode</source>
         <translation>Top %1 %: sin episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="502"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="507"/>
         <source>Top %1 %: %2 / %3 visited</source>
         <translation>Top %1 %: %2 / %3 visitadas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="540"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="545"/>
         <source>Replay: build a grid first</source>
         <translation>Reproducción: construya primero una cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="567"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="572"/>
         <source>Replay: no randomised plan yet: evaluate with the randomised planner first</source>
         <translation>Reproducción: aún no hay plan aleatorizado: evalúe primero con el planificador aleatorizado</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="568"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="573"/>
         <source>Replay: no plan yet: evaluate with the planner first</source>
         <translation>Reproducción: aún no hay plan; evalúe primero con el planificador</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="574"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="579"/>
         <source>Replay: the plan has %n episode(s)</source>
         <translation>
             <numerusform>Reproducción: el plan tiene %n episodio</numerusform>
@@ -2467,141 +2477,141 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="589"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="594"/>
         <source>Computing the episode…</source>
         <translation>Calculando el episodio…</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="583"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="632"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="588"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="637"/>
         <source>Replay failed: %1</source>
         <translation>La reproducción falló: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="424"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="429"/>
         <source>Planner: ψ %1 %, %2, %3 start</source>
         <translation>Planificador: ψ %1 %, %2, inicio: %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="660"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="665"/>
         <source>%1, %2 start, N = %3, L = %4, episode %5</source>
         <translation>%1, inicio %2, N = %3, L = %4, episodio %5</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="713"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="718"/>
         <source>Pause</source>
         <translation>Pausar</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="785"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="790"/>
         <source> (outside the zone)</source>
         <translation> (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="797"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="802"/>
         <source>Select a patrol to see its observation window, action mask and reward.</source>
         <translation>Seleccione una patrulla para ver su ventana de observación, su máscara de acciones y su recompensa.</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="817"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="822"/>
         <source> — outside the zone</source>
         <translation> — fuera de la zona</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
         <source>available</source>
         <translation>disponible</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="825"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="830"/>
         <source>masked: no street that way</source>
         <translation>enmascarada: no hay calle en esa dirección</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="827"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="832"/>
         <source>Outside the zone ν:</source>
         <translation>Fuera de la zona ν:</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="901"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="906"/>
         <source>frame export %1: no map</source>
         <translation>exportación del fotograma %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="904"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="909"/>
         <source>frame export %1: the map has no size yet</source>
         <translation>exportación del fotograma %1: el mapa aún no tiene tamaño</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="907"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="912"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="937"/>
         <source>frame export %1: the file cannot be written (%2)</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="913"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="918"/>
         <source>PatrolStudio replay</source>
         <translation>Reproducción de PatrolStudio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="917"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="922"/>
         <source>frame export %1: the file cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir el archivo</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="927"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="932"/>
         <source>frame export %1: the image cannot be written</source>
         <translation>exportación del fotograma %1: no se puede escribir la imagen</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="940"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="945"/>
         <source>frame export %1: no episode shown</source>
         <translation>exportación del fotograma %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="943"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="948"/>
         <source>frame export %1: use .png or .svg</source>
         <translation>exportación del fotograma %1: use .png o .svg</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="946"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1039"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="951"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1052"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="953"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="958"/>
         <source>frames export %1: no episode shown</source>
         <translation>exportación de fotogramas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="955"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="960"/>
         <source>frames export %1: an export is running</source>
         <translation>exportación de fotogramas %1: ya hay una exportación en curso</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="957"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="962"/>
         <source>frames export %1: no map</source>
         <translation>exportación de fotogramas %1: no hay mapa</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="959"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="964"/>
         <source>frames export %1: the folder cannot be created</source>
         <translation>exportación de fotogramas %1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="329"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="334"/>
         <source>Writing frames… %1 %</source>
         <translation>Escribiendo fotogramas… %1 %</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1008"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1012"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1013"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1017"/>
         <source>frames export %1: the file cannot be written (%2)</source>
         <translation>exportación de fotogramas %1: no se puede escribir el archivo (%2)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/ReplayDock.cpp" line="971"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="976"/>
         <source>Exported %n frame(s) to %1</source>
         <translation>
             <numerusform>Exportado %n fotograma a %1</numerusform>
@@ -2609,50 +2619,50 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="782"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="787"/>
         <source>Patrol %1 — node %2%3, reward %4</source>
         <translation>Patrulla %1 — nodo %2%3, recompensa %4</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="810"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="815"/>
         <source>&lt;b&gt;Patrol %1&lt;/b&gt; on node %2 (row %3, col %4), σ = %5, %6 visit(s)%7</source>
         <translation>&lt;b&gt;Patrulla %1&lt;/b&gt; en el nodo %2 (fila %3, col. %4), σ = %5, %6 visita(s)%7</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1029"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1034"/>
         <source>route export %1: no episode shown</source>
         <translation>exportación de rutas %1: no se muestra ningún episodio</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1045"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1050"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1058"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1063"/>
         <source>Export frame</source>
         <translation>Exportar fotograma</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1047"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1060"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1055"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1068"/>
         <source>Export frames into</source>
         <translation>Exportar fotogramas en</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1058"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1060"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1071"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1073"/>
         <source>Export frames</source>
         <translation>Exportar fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1066"/>
-        <location filename="../app/studio/ReplayDock.cpp" line="1070"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1079"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1083"/>
         <source>Export routes</source>
         <translation>Exportar rutas</translation>
     </message>
     <message>
-        <location filename="../app/studio/ReplayDock.cpp" line="1067"/>
+        <location filename="../app/studio/ReplayDock.cpp" line="1080"/>
         <source>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</source>
         <translation>GeoJSON (*.geojson);;GPX (*.gpx);;GeoPackage (*.gpkg)</translation>
     </message>

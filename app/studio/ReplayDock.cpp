@@ -15,6 +15,7 @@
 #include "env/PatrolGraph.h"
 #include "eval/EpisodeReplay.h"
 #include "eval/RouteExport.h"
+#include "eval/StreetPath.h"
 #include "eval/PolicyChoice.h"
 #include "plan/PatrolPlanner.h"
 #include "plan/RandomisedPlanner.h"
@@ -292,6 +293,10 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_exportButtons[0]->setToolTip(tr("The current frame as PNG or SVG"));
     m_exportButtons[1]->setToolTip(tr("The whole episode as PNG frames (frame_000.png …) in a folder"));
     m_exportButtons[2]->setToolTip(tr("The routes as GeoJSON, GPX or GeoPackage lines in lon/lat, with per-step times"));
+    m_followStreets = new QCheckBox(tr("along the streets"), body);
+    m_followStreets->setObjectName(QStringLiteral("replayFollowStreets"));
+    m_followStreets->setToolTip(tr("Exported route lines run along the street that joins each pair of cells, not straight from cell centre to cell centre"));
+    exports->addWidget(m_followStreets);
     layout->addLayout(exports);
     m_status = new QLabel(body);
     m_status->setWordWrap(true);
@@ -1031,6 +1036,14 @@ bool ReplayDock::exportRoutes(const QString &path)
     settings.epsg = m_result->epsg;
     settings.cellSize = m_result->cellSize;
     settings.shiftStart = QDateTime(m_shiftDate->date(), shiftStart()); // local time, written with its UTC offset
+    if (m_followStreets->isChecked()) {
+        // One per grid: its ways are found on first use and kept.
+        if (!m_streetPath || m_streetPathResult != m_result) {
+            m_streetPath = std::make_unique<StreetPath>(m_result->streets, m_result->cellSize);
+            m_streetPathResult = m_result;
+        }
+        settings.streets = m_streetPath.get();
+    }
     try {
         RouteExport::write(*m_replay, settings, path);
     } catch (const PatrolError &e) {

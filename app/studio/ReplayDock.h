@@ -39,6 +39,7 @@ class Feedback;
 class MapRenderer;
 class MapView;
 class ReplayTool;
+class StreetPath;
 }
 
 namespace patrol::studio {
@@ -122,6 +123,8 @@ public:
     // Widgets, for tests and the teaching walkthrough.
     QComboBox *sourceCombo() const { return m_sourceCombo; }
     QCheckBox *bestCheckBox() const { return m_best; }
+    // Route exports along the streets (StreetPath) instead of straight between cell centres.
+    QCheckBox *followStreetsBox() const { return m_followStreets; }
     QSpinBox *seedSpin() const { return m_seed; }
     QSpinBox *episodeSpin() const { return m_episode; }
     QComboBox *startCombo() const { return m_start; }
@@ -212,6 +215,9 @@ private:
 
     QComboBox *m_sourceCombo = nullptr;
     QCheckBox *m_best = nullptr;
+    QCheckBox *m_followStreets = nullptr;
+    std::unique_ptr<StreetPath> m_streetPath;
+    std::shared_ptr<const GridBuildResult> m_streetPathResult; // the grid m_streetPath was made for
     QSpinBox *m_seed = nullptr;
     QSpinBox *m_episode = nullptr;
     QComboBox *m_start = nullptr;

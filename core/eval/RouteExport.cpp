@@ -274,8 +274,19 @@ std::vector<RouteLine> RouteExport::routeLines(const EpisodeReplay &replay, cons
             const std::vector<QPointF> &w = settings.streets->between(cell(route[t - 1]), cell(route[t]));
             return w.size() >= 2 ? &w : nullptr;
         };
-        const std::vector<QPointF> *first = way(1);
-        add(first ? first->front() : centre(route[0]), 0.0, route[0]);
+        // Before its first move a patrol stands where that move's way starts, and one that never
+        // moves at its cell's street point.
+        QPointF start = centre(route[0]);
+        if (settings.streets) {
+            start = settings.streets->pointIn(cell(route[0]));
+            for (size_t t = 1; t < route.size(); ++t)
+                if (route[t] != route[t - 1]) {
+                    if (const std::vector<QPointF> *w = way(t))
+                        start = w->front();
+                    break;
+                }
+        }
+        add(start, 0.0, route[0]);
         line.stepVertex.push_back(0);
         for (size_t t = 1; t < route.size(); ++t) {
             if (route[t] == route[t - 1]) {
@@ -297,7 +308,7 @@ std::vector<RouteLine> RouteExport::routeLines(const EpisodeReplay &replay, cons
                 }
                 add(path.back(), double(t), route[t]);
             } else {
-                add(centre(route[t]), double(t), route[t]);
+                add(settings.streets ? settings.streets->pointIn(cell(route[t])) : centre(route[t]), double(t), route[t]);
             }
             line.stepVertex.push_back(int(working.size()) - 1);
         }

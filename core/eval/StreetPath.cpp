@@ -59,6 +59,23 @@ bool StreetPath::inSquare(QPointF p, CellIndex c) const
     return p.x() >= x0 && p.x() <= x0 + m_cellSize && p.y() >= y0 && p.y() <= y0 + m_cellSize;
 }
 
+QPointF StreetPath::pointIn(CellIndex c) const
+{
+    const QPointF centreOfCell = centre(c);
+    QPointF best = centreOfCell;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    const auto in = m_linesInCell.find(key(c));
+    if (in == m_linesInCell.end())
+        return best;
+    for (int index : in->second)
+        for (const QPointF &p : m_lines[size_t(index)].points)
+            if (inSquare(p, c) && QLineF(p, centreOfCell).length() < bestDistance) {
+                bestDistance = QLineF(p, centreOfCell).length();
+                best = p;
+            }
+    return best;
+}
+
 const std::vector<QPointF> &StreetPath::between(CellIndex a, CellIndex b) const
 {
     const std::pair<quint64, quint64> pair(key(a), key(b));

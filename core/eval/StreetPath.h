@@ -27,6 +27,10 @@ public:
     // then drawn straight). Computed on first use and kept.
     const std::vector<QPointF> &between(CellIndex a, CellIndex b) const;
 
+    // The street point of a cell nearest its centre, where a patrol that never moves stands; the
+    // centre when no street line has a point in the cell.
+    QPointF pointIn(CellIndex c) const;
+
     double cellSize() const { return m_cellSize; }
     QPointF centre(CellIndex c) const { return {(c.col + 0.5) * m_cellSize, (c.row + 0.5) * m_cellSize}; }
 
