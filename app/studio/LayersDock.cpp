@@ -252,7 +252,9 @@ void LayersDock::setBackgrounds(const std::vector<MapBackground> &backgrounds)
         item->setToolTip(tip);
     }
     m_syncing = false;
-    const int keep = std::min(selected, int(m_backgroundSources.size()) - 1);
+    // The selection stays on its layer; with none yet, the top layer is selected, so the opacity
+    // slider shows a layer's value rather than an idle 0.
+    const int keep = selected >= 0 ? std::min(selected, int(m_backgroundSources.size()) - 1) : int(m_backgroundSources.size()) - 1;
     if (keep >= 0)
         m_backgroundList->setCurrentRow(int(m_backgroundSources.size()) - 1 - keep);
     syncBackgroundControls();
