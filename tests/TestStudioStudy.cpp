@@ -84,6 +84,17 @@ void TestStudioStudy::greedyCurvesAndKnees()
         }
     }
 
+    // The legend sits under the axes, clear of the curves (W3 reaches 1 at N = 10, top right).
+    dock.resize(520, 420);
+    dock.plot()->replot();
+    const QRect axes = dock.plot()->axisRect()->outerRect();
+    const QRect legend = dock.plot()->legend->outerRect();
+    QVERIFY(!legend.isEmpty());
+    QVERIFY2(!axes.intersects(legend) && legend.top() >= axes.bottom(),
+             qPrintable(QStringLiteral("axes %1,%2 %3x%4; legend %5,%6 %7x%8")
+                            .arg(axes.x()).arg(axes.y()).arg(axes.width()).arg(axes.height())
+                            .arg(legend.x()).arg(legend.y()).arg(legend.width()).arg(legend.height())));
+
     // Cancel: a long random-start study stops and reports no new result.
     dock.startBox()->setCurrentIndex(1);
     dock.episodesBox()->setValue(100000);

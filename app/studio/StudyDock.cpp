@@ -94,8 +94,15 @@ StudyDock::StudyDock(QWidget *parent)
     m_plot->xAxis->setLabel(tr("patrols N"));
     m_plot->yAxis->setLabel(tr("coverage W"));
     m_plot->yAxis->setRange(0, 1.05);
+    // The legend under the axes, in one row: inside them it covered the curves' tops, where
+    // the coverage of many patrols nears 1.
     m_plot->legend->setVisible(true);
     m_plot->legend->setFont(QFont(m_plot->font().family(), 8));
+    m_plot->legend->setBorderPen(Qt::NoPen);
+    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    m_plot->legend->setWrap(4);
+    m_plot->plotLayout()->addElement(1, 0, m_plot->legend);
+    m_plot->plotLayout()->setRowStretchFactor(1, 0.001);
     // Graphs 0..3: the curves; 4..7: their knees (one marker each).
     for (int i = 0; i < 4; ++i) {
         QCPGraph *g = m_plot->addGraph();
