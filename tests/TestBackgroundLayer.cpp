@@ -46,6 +46,8 @@ private:
         std::optional<double> noData;
     };
     QString writeRaster(const QString &name, const Raster &r) const;
+    // 4 × 2 pixels of 100 m in UTM 12N from (400 000, 3 700 000), coloured by pattern().
+    static Raster utmPattern();
     QString writeText(const QString &name, const QByteArray &content) const;
 
     QTemporaryDir m_dir;
@@ -125,6 +127,18 @@ QString TestBackgroundLayer::writeRaster(const QString &name, const Raster &r) c
     return path;
 }
 
+TestBackgroundLayer::Raster TestBackgroundLayer::utmPattern()
+{
+    Raster r;
+    r.width = 4;
+    r.height = 2;
+    r.epsg = 32612;
+    const double geo[6] = {400000, 100, 0, 3700200, 0, -100};
+    std::copy(std::begin(geo), std::end(geo), r.geo);
+    r.value = pattern;
+    return r;
+}
+
 QString TestBackgroundLayer::writeText(const QString &name, const QByteArray &content) const
 {
     const QString path = m_dir.filePath(name);
@@ -137,13 +151,7 @@ QString TestBackgroundLayer::writeText(const QString &name, const QByteArray &co
 void TestBackgroundLayer::rasterInItsOwnCrs()
 {
     // 4 × 2 pixels of 100 m in UTM 12N, read into the same CRS: every pixel as written.
-    Raster r;
-    r.width = 4;
-    r.height = 2;
-    r.epsg = 32612;
-    const double geo[6] = {400000, 100, 0, 3700200, 0, -100};
-    std::copy(std::begin(geo), std::end(geo), r.geo);
-    r.value = pattern;
+    const Raster r = utmPattern();
     BackgroundSource source;
     source.path = writeRaster(QStringLiteral("rgb.tif"), r);
     const BackgroundLayer layer = BackgroundLayer::read(source, 32612, QRectF());
@@ -163,13 +171,7 @@ void TestBackgroundLayer::rasterInItsOwnCrs()
 
 void TestBackgroundLayer::rasterClippedToTheArea()
 {
-    Raster r;
-    r.width = 4;
-    r.height = 2;
-    r.epsg = 32612;
-    const double geo[6] = {400000, 100, 0, 3700200, 0, -100};
-    std::copy(std::begin(geo), std::end(geo), r.geo);
-    r.value = pattern;
+    const Raster r = utmPattern();
     BackgroundSource source;
     source.path = writeRaster(QStringLiteral("clip.tif"), r);
     // The western half, and a little beyond the raster to the west and south.

@@ -81,14 +81,24 @@ void TestRouteExport::initTestCase()
     QVERIFY(m_dir.isValid());
 }
 
+namespace {
+
+// EPSG to EPSG in the traditional GIS axis order, by GDAL here.
+std::unique_ptr<OGRCoordinateTransformation> transformation(int from, int to)
+{
+    OGRSpatialReference a, b;
+    a.importFromEPSG(from);
+    b.importFromEPSG(to);
+    a.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    b.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    return std::unique_ptr<OGRCoordinateTransformation>(OGRCreateCoordinateTransformation(&a, &b));
+}
+
+} // namespace
+
 QPointF TestRouteExport::lonLat(int node) const
 {
-    OGRSpatialReference utm, wgs84;
-    utm.importFromEPSG(m_settings.epsg);
-    wgs84.importFromEPSG(4326);
-    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&utm, &wgs84));
+    const auto ct = transformation(m_settings.epsg, 4326);
     double x = (m_graph->col(node) + 0.5) * 50.0, y = (m_graph->row(node) + 0.5) * 50.0;
     ct->Transform(1, &x, &y);
     return {x, y};
@@ -293,12 +303,7 @@ void TestRouteExport::followsTheStreets()
     const std::vector<RouteLine> lines = RouteExport::routeLines(*m_replay, settings);
     QCOMPARE(lines.size(), size_t(3));
     // Back to UTM 12 N here, to check against the cells and the streets in metres.
-    OGRSpatialReference utm, wgs84;
-    utm.importFromEPSG(m_settings.epsg);
-    wgs84.importFromEPSG(4326);
-    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    std::unique_ptr<OGRCoordinateTransformation> back(OGRCreateCoordinateTransformation(&wgs84, &utm));
+    const auto back = transformation(4326, m_settings.epsg);
     int extra = 0, onStreets = 0, vertices = 0;
     for (int patrol = 0; patrol < 3; ++patrol) {
         const RouteLine &line = lines[size_t(patrol)];
