@@ -357,6 +357,8 @@ void TestStudioReport::greedyReport()
     QCOMPARE(configHash.size(), 64);
     QStringList texts{QStringLiteral("W3 W5 W10 W20 Entropy"), QStringLiteral("Zone 1"), QStringLiteral("Patrol report: Zone 1"),
                       QStringLiteral("Seed 11"), configHash, QStringLiteral("BSD-3-clause")};
+    // The sample's background layer is on the map, so it is a listed and hashed source too.
+    texts << QStringLiteral("background: schools.shp") << sha256(TestPaths::sampleData(u"/mesa/schools.shp"));
     for (int i = 1; i <= agents; ++i)
         texts << QStringLiteral("Route sheet: Patrol %1").arg(i);
     const QString pdfText = run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}).simplified();

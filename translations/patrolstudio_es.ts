@@ -300,92 +300,92 @@
 <context>
     <name>patrol::MapRenderer</name>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="212"/>
+        <location filename="../widgets/MapRenderer.cpp" line="214"/>
         <source>Observer exposure, %1: crime share × (1 − coverage)</source>
         <translation>Exposición al observador, %1: parte del delito × (1 − cobertura)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="224"/>
+        <location filename="../widgets/MapRenderer.cpp" line="226"/>
         <source>Dosage, %1: patrol share / crime share (log scale)</source>
         <translation>Dosis, %1: parte de patrulla / parte del delito (escala log.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="717"/>
+        <location filename="../widgets/MapRenderer.cpp" line="719"/>
         <source>%1 km</source>
         <translation>%1 km</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="717"/>
+        <location filename="../widgets/MapRenderer.cpp" line="719"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="753"/>
+        <location filename="../widgets/MapRenderer.cpp" line="755"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="794"/>
+        <location filename="../widgets/MapRenderer.cpp" line="796"/>
         <source>σ: expected crime weight per shift (log scale)</source>
         <translation>σ: peso esperado de delitos por turno (escala logarítmica)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="794"/>
+        <location filename="../widgets/MapRenderer.cpp" line="796"/>
         <source>σ: expected crime weight per shift</source>
         <translation>σ: peso esperado de delitos por turno</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="804"/>
+        <location filename="../widgets/MapRenderer.cpp" line="806"/>
         <source>Padding cell, outside the zone (%1)</source>
         <translation>Celda de relleno, fuera de la zona (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="810"/>
+        <location filename="../widgets/MapRenderer.cpp" line="812"/>
         <source>Other (%1)</source>
         <translation>Otros (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="810"/>
+        <location filename="../widgets/MapRenderer.cpp" line="812"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="812"/>
+        <location filename="../widgets/MapRenderer.cpp" line="814"/>
         <source>Crime, kept (%1)</source>
         <translation>Delito, conservado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="815"/>
+        <location filename="../widgets/MapRenderer.cpp" line="817"/>
         <source>Crime (%1)</source>
         <translation>Delito (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="818"/>
+        <location filename="../widgets/MapRenderer.cpp" line="820"/>
         <source>Crime, dropped (%1)</source>
         <translation>Delito, descartado (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="821"/>
+        <location filename="../widgets/MapRenderer.cpp" line="823"/>
         <source>Crime, filtered out (%1)</source>
         <translation>Delito, excluido por el filtro (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="824"/>
+        <location filename="../widgets/MapRenderer.cpp" line="826"/>
         <source>No crime weight (no dosage)</source>
         <translation>Sin peso de delito (sin dosis)</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="826"/>
+        <location filename="../widgets/MapRenderer.cpp" line="828"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="834"/>
+        <location filename="../widgets/MapRenderer.cpp" line="836"/>
         <source>Top %1 cells</source>
         <translation>Las %1 celdas con mayor σ</translation>
     </message>
     <message>
-        <location filename="../widgets/MapRenderer.cpp" line="792"/>
+        <location filename="../widgets/MapRenderer.cpp" line="794"/>
         <source>Data (no grid yet)</source>
         <translation>Datos (aún sin cuadrícula)</translation>
     </message>
@@ -393,12 +393,12 @@
 <context>
     <name>patrol::MapView</name>
     <message>
-        <location filename="../widgets/MapView.cpp" line="336"/>
+        <location filename="../widgets/MapView.cpp" line="320"/>
         <source>Click to show the legend; drag it to another corner</source>
         <translation>Haga clic para mostrar la leyenda; arrástrela a otra esquina</translation>
     </message>
     <message>
-        <location filename="../widgets/MapView.cpp" line="337"/>
+        <location filename="../widgets/MapView.cpp" line="321"/>
         <source>Click to fold the legend away; drag it to another corner</source>
         <translation>Haga clic para plegar la leyenda; arrástrela a otra esquina</translation>
     </message>
@@ -1834,22 +1834,22 @@
         <translation>Leyendo…</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="316"/>
+        <location filename="../app/studio/LayersDock.cpp" line="318"/>
         <source>Add Background Layer</source>
         <translation>Añadir capa de fondo</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="317"/>
+        <location filename="../app/studio/LayersDock.cpp" line="319"/>
         <source>Map files (*.tif *.tiff *.mbtiles *.gpkg *.jp2 *.vrt *.xml *.shp *.geojson *.json *.kml *.gml *.osm *.bz2);;All files (*)</source>
         <translation>Archivos de mapa (*.tif *.tiff *.mbtiles *.gpkg *.jp2 *.vrt *.xml *.shp *.geojson *.json *.kml *.gml *.osm *.bz2);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="327"/>
+        <location filename="../app/studio/LayersDock.cpp" line="329"/>
         <source>Add Tile Service</source>
         <translation>Añadir servicio de teselas</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="328"/>
+        <location filename="../app/studio/LayersDock.cpp" line="330"/>
         <source>An XYZ tile URL with {z}, {x} and {y}, for example
 https://tile.openstreetmap.org/{z}/{x}/{y}.png,
 or a GDAL connection (&quot;WMS:https://…&quot;). Tiles are fetched over the network.</source>
@@ -1858,7 +1858,7 @@ https://tile.openstreetmap.org/{z}/{x}/{y}.png,
 o una conexión de GDAL (&quot;WMS:https://…&quot;). Las teselas se descargan por la red.</translation>
     </message>
     <message>
-        <location filename="../app/studio/LayersDock.cpp" line="341"/>
+        <location filename="../app/studio/LayersDock.cpp" line="343"/>
         <source>Feature Colour</source>
         <translation>Color de los elementos</translation>
     </message>
@@ -2701,453 +2701,456 @@ Recover them from the autosave of %2?</source>
 <context>
     <name>patrol::studio::ReportWriter</name>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="253"/>
+        <location filename="../app/report/ReportWriter.cpp" line="257"/>
         <source>PatrolStudio %1 · %2 · %3</source>
         <translation>PatrolStudio %1 · %2 · %3</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="254"/>
+        <location filename="../app/report/ReportWriter.cpp" line="258"/>
         <source>Page %1 of %2</source>
         <translation>Página %1 de %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="262"/>
+        <location filename="../app/report/ReportWriter.cpp" line="266"/>
         <source>random</source>
         <translation>aleatorio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="264"/>
+        <location filename="../app/report/ReportWriter.cpp" line="268"/>
         <source>best (highest-σ cells)</source>
         <translation>mejor (celdas de mayor σ)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="266"/>
+        <location filename="../app/report/ReportWriter.cpp" line="270"/>
         <source>hybrid</source>
         <translation>híbrido</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="275"/>
-        <location filename="../app/report/ReportWriter.cpp" line="362"/>
+        <location filename="../app/report/ReportWriter.cpp" line="279"/>
+        <location filename="../app/report/ReportWriter.cpp" line="366"/>
         <source>Zone</source>
         <translation>Zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="276"/>
+        <location filename="../app/report/ReportWriter.cpp" line="280"/>
         <source>Project</source>
         <translation>Proyecto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="277"/>
+        <location filename="../app/report/ReportWriter.cpp" line="281"/>
         <source>Cell size s</source>
         <translation>Tamaño de celda s</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="277"/>
-        <location filename="../app/report/ReportWriter.cpp" line="278"/>
-        <location filename="../app/report/ReportWriter.cpp" line="313"/>
-        <location filename="../app/report/ReportWriter.cpp" line="314"/>
+        <location filename="../app/report/ReportWriter.cpp" line="281"/>
+        <location filename="../app/report/ReportWriter.cpp" line="282"/>
+        <location filename="../app/report/ReportWriter.cpp" line="317"/>
+        <location filename="../app/report/ReportWriter.cpp" line="318"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="278"/>
+        <location filename="../app/report/ReportWriter.cpp" line="282"/>
         <source>Snap distance D</source>
         <translation>Distancia de ajuste D</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="279"/>
+        <location filename="../app/report/ReportWriter.cpp" line="283"/>
         <source>Crimes counted</source>
         <translation>Delitos contados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="280"/>
+        <location filename="../app/report/ReportWriter.cpp" line="284"/>
         <source>Patrols N</source>
         <translation>Patrullas N</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="281"/>
+        <location filename="../app/report/ReportWriter.cpp" line="285"/>
         <source>Line of sight L</source>
         <translation>Línea de visión L</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="282"/>
+        <location filename="../app/report/ReportWriter.cpp" line="286"/>
         <source>%1 (the greedy baseline of the episode sees L = 6)</source>
         <translation>%1 (la referencia voraz del episodio ve L = 6)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="284"/>
+        <location filename="../app/report/ReportWriter.cpp" line="288"/>
         <source>Steps T</source>
         <translation>Pasos T</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="284"/>
+        <location filename="../app/report/ReportWriter.cpp" line="288"/>
         <source>%1 (%2 min each, shift %3–%4)</source>
         <translation>%1 (de %2 min cada uno, turno %3–%4)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="288"/>
-        <location filename="../app/report/ReportWriter.cpp" line="327"/>
-        <location filename="../app/report/ReportWriter.cpp" line="417"/>
+        <location filename="../app/report/ReportWriter.cpp" line="292"/>
+        <location filename="../app/report/ReportWriter.cpp" line="331"/>
+        <location filename="../app/report/ReportWriter.cpp" line="421"/>
         <source>Start</source>
         <translation>Inicio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="289"/>
+        <location filename="../app/report/ReportWriter.cpp" line="293"/>
         <source>ν (out of zone)</source>
         <translation>ν (fuera de la zona)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="290"/>
+        <location filename="../app/report/ReportWriter.cpp" line="294"/>
         <source>η (normaliser)</source>
         <translation>η (normalizador)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="291"/>
+        <location filename="../app/report/ReportWriter.cpp" line="295"/>
         <source>α (exploration)</source>
         <translation>α (exploración)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="298"/>
+        <location filename="../app/report/ReportWriter.cpp" line="302"/>
         <source>Working CRS</source>
         <translation>SRC de trabajo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="299"/>
+        <location filename="../app/report/ReportWriter.cpp" line="303"/>
         <source>Zone area</source>
         <translation>Área de la zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="299"/>
+        <location filename="../app/report/ReportWriter.cpp" line="303"/>
         <source>%1 km²</source>
         <translation>%1 km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="300"/>
+        <location filename="../app/report/ReportWriter.cpp" line="304"/>
         <source>Crime density</source>
         <translation>Densidad de delitos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="300"/>
+        <location filename="../app/report/ReportWriter.cpp" line="304"/>
         <source>%1 per km²</source>
         <translation>%1 por km²</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="301"/>
+        <location filename="../app/report/ReportWriter.cpp" line="305"/>
         <source>Nodes (M)</source>
         <translation>Nodos (M)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="302"/>
+        <location filename="../app/report/ReportWriter.cpp" line="306"/>
         <source>Zone nodes</source>
         <translation>Nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="303"/>
+        <location filename="../app/report/ReportWriter.cpp" line="307"/>
         <source>Auxiliary nodes</source>
         <translation>Nodos auxiliares</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="304"/>
+        <location filename="../app/report/ReportWriter.cpp" line="308"/>
         <source>Edges</source>
         <translation>Aristas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="305"/>
+        <location filename="../app/report/ReportWriter.cpp" line="309"/>
         <source>Box (rows × cols)</source>
         <translation>Caja (filas × columnas)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="305"/>
+        <location filename="../app/report/ReportWriter.cpp" line="309"/>
         <source>%1 × %2</source>
         <translation>%1 × %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="306"/>
+        <location filename="../app/report/ReportWriter.cpp" line="310"/>
         <source>Street features</source>
         <translation>Entidades de calles</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="307"/>
+        <location filename="../app/report/ReportWriter.cpp" line="311"/>
         <source>Crime points</source>
         <translation>Puntos de delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="308"/>
+        <location filename="../app/report/ReportWriter.cpp" line="312"/>
         <source>Crimes kept</source>
         <translation>Delitos conservados</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="309"/>
+        <location filename="../app/report/ReportWriter.cpp" line="313"/>
         <source>Crimes in zone nodes</source>
         <translation>Delitos en nodos de zona</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="310"/>
+        <location filename="../app/report/ReportWriter.cpp" line="314"/>
         <source>Dropped: too far</source>
         <translation>Descartados: demasiado lejos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="311"/>
+        <location filename="../app/report/ReportWriter.cpp" line="315"/>
         <source>Dropped: outside cells</source>
         <translation>Descartados: fuera de las celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="312"/>
+        <location filename="../app/report/ReportWriter.cpp" line="316"/>
         <source>Left out by the filter</source>
         <translation>Excluidos por el filtro</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="313"/>
+        <location filename="../app/report/ReportWriter.cpp" line="317"/>
         <source>Median snap distance</source>
         <translation>Mediana de la distancia de ajuste</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="314"/>
+        <location filename="../app/report/ReportWriter.cpp" line="318"/>
         <source>Maximum snap distance</source>
         <translation>Distancia de ajuste máxima</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="315"/>
+        <location filename="../app/report/ReportWriter.cpp" line="319"/>
         <source>Walkable cells (map)</source>
         <translation>Celdas transitables (mapa)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="325"/>
+        <location filename="../app/report/ReportWriter.cpp" line="329"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="326"/>
+        <location filename="../app/report/ReportWriter.cpp" line="330"/>
         <source>LoS</source>
         <translation>LdV</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="358"/>
+        <location filename="../app/report/ReportWriter.cpp" line="362"/>
         <source>Step</source>
         <translation>Paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="359"/>
+        <location filename="../app/report/ReportWriter.cpp" line="363"/>
         <source>Time</source>
         <translation>Hora</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="360"/>
+        <location filename="../app/report/ReportWriter.cpp" line="364"/>
         <source>Cell</source>
         <translation>Celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="361"/>
+        <location filename="../app/report/ReportWriter.cpp" line="365"/>
         <source>Row, col</source>
         <translation>Fila, col.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="363"/>
+        <location filename="../app/report/ReportWriter.cpp" line="367"/>
         <source>Street</source>
         <translation>Calle</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="372"/>
+        <location filename="../app/report/ReportWriter.cpp" line="376"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="372"/>
+        <location filename="../app/report/ReportWriter.cpp" line="376"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="379"/>
+        <location filename="../app/report/ReportWriter.cpp" line="383"/>
         <source>%1 policy, episode %2. %3 steps from %4 to %5, %6 distinct cells; start at cell %7.</source>
         <translation>Política %1, episodio %2. %3 pasos de %4 a %5, %6 celdas distintas; inicio en la celda %7.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="390"/>
+        <location filename="../app/report/ReportWriter.cpp" line="394"/>
         <source>Coverage index W_ψ: the share of the ψ % highest-σ zone cells visited during the shift; entropy: how unpredictable the routes are. Best value of each column in bold; the greedy baseline sits beside the learned policies. S: episodes evaluated.</source>
         <translation>Índice de cobertura W_ψ: la fracción del ψ % de celdas de la zona con mayor σ que se visitaron durante el turno; entropía: cuán impredecibles son las rutas. El mejor valor de cada columna, en negrita; la referencia voraz figura junto a las políticas aprendidas. S: episodios evaluados.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="398"/>
+        <location filename="../app/report/ReportWriter.cpp" line="402"/>
         <source>Planner</source>
         <translation>Planificador</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="399"/>
+        <location filename="../app/report/ReportWriter.cpp" line="403"/>
         <source>Upper bound</source>
         <translation>Cota superior</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="403"/>
+        <location filename="../app/report/ReportWriter.cpp" line="407"/>
         <source>%1 L=%2</source>
         <translation>%1 L=%2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="404"/>
+        <location filename="../app/report/ReportWriter.cpp" line="408"/>
         <source>%1: share of the bound</source>
         <translation>%1: fracción de la cota</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="409"/>
+        <location filename="../app/report/ReportWriter.cpp" line="413"/>
         <source>The upper bound is proven: no patrol routes of this length from the same starts can cover more of the highest-σ cells, so a share of 1.000 means a policy does as well as is possible.</source>
         <translation>La cota superior está demostrada: ninguna ruta de patrulla de esta longitud desde los mismos inicios puede cubrir más celdas de mayor σ, así que una fracción de 1.000 significa que una política lo hace tan bien como es posible.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="417"/>
+        <location filename="../app/report/ReportWriter.cpp" line="421"/>
         <source>Row</source>
         <translation>Fila</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="417"/>
+        <location filename="../app/report/ReportWriter.cpp" line="421"/>
         <source>Counting</source>
         <translation>Conteo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="434"/>
+        <location filename="../app/report/ReportWriter.cpp" line="438"/>
         <source>post-step</source>
         <translation>tras cada paso</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="434"/>
+        <location filename="../app/report/ReportWriter.cpp" line="438"/>
         <source>with starts</source>
         <translation>con los inicios</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="449"/>
+        <location filename="../app/report/ReportWriter.cpp" line="453"/>
         <source>Gap (1 − planner / bound)</source>
         <translation>Brecha (1 − planificador / cota)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="459"/>
-        <location filename="../app/report/ReportWriter.cpp" line="803"/>
+        <location filename="../app/report/ReportWriter.cpp" line="463"/>
+        <location filename="../app/report/ReportWriter.cpp" line="827"/>
         <source>How close to the best possible</source>
         <translation>Cuán cerca de lo mejor posible</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
+        <location filename="../app/report/ReportWriter.cpp" line="492"/>
+        <source>tile service</source>
+        <translation>servicio de teselas</translation>
+    </message>
+    <message>
+        <location filename="../app/report/ReportWriter.cpp" line="657"/>
         <source>Replay map: %1</source>
         <translation>Mapa de la reproducción: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="635"/>
-        <location filename="../app/report/ReportWriter.cpp" line="734"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1014"/>
+        <location filename="../app/report/ReportWriter.cpp" line="657"/>
+        <location filename="../app/report/ReportWriter.cpp" line="756"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1037"/>
         <source>Zone map: %1</source>
         <translation>Mapa de la zona: %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="685"/>
+        <location filename="../app/report/ReportWriter.cpp" line="707"/>
         <source>Coordinated patrol routes for one shift, made with PatrolStudio on %1. For the commander: the map, the coverage table and one route sheet per patrol; for the analyst: the data, the settings and the hashes to reproduce it.</source>
         <translation>Rutas de patrulla coordinadas para un turno, elaboradas con PatrolStudio el %1. Para el mando: el mapa, la tabla de cobertura y una hoja de ruta por patrulla; para el analista: los datos, la configuración y los hashes para reproducirlo.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="690"/>
-        <location filename="../app/report/ReportWriter.cpp" line="998"/>
+        <location filename="../app/report/ReportWriter.cpp" line="712"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1022"/>
         <source>Scenario</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="692"/>
-        <location filename="../app/report/ReportWriter.cpp" line="999"/>
+        <location filename="../app/report/ReportWriter.cpp" line="714"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1023"/>
         <source>Data sources</source>
         <translation>Fuentes de datos</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="694"/>
-        <location filename="../app/report/ReportWriter.cpp" line="716"/>
-        <location filename="../app/report/ReportWriter.cpp" line="722"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1112"/>
+        <location filename="../app/report/ReportWriter.cpp" line="492"/>
+        <location filename="../app/report/ReportWriter.cpp" line="738"/>
+        <location filename="../app/report/ReportWriter.cpp" line="744"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1135"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="694"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1002"/>
+        <location filename="../app/report/ReportWriter.cpp" line="493"/>
         <source> (layer %1)</source>
         <translation> (capa %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="697"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1005"/>
+        <location filename="../app/report/ReportWriter.cpp" line="719"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1028"/>
         <source>No copyright or licence file beside the data.</source>
         <translation>No hay ningún archivo de derechos de autor ni de licencia junto a los datos.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="700"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1010"/>
+        <location filename="../app/report/ReportWriter.cpp" line="722"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1033"/>
         <source>(from %1)</source>
         <translation>(de %1)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="704"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1105"/>
+        <location filename="../app/report/ReportWriter.cpp" line="726"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1128"/>
         <source>Reproducibility</source>
         <translation>Reproducibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="706"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
+        <location filename="../app/report/ReportWriter.cpp" line="728"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1131"/>
         <source>Product version</source>
         <translation>Versión del producto</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="706"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
+        <location filename="../app/report/ReportWriter.cpp" line="728"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1131"/>
         <source>PatrolStudio %1 (Qt %2)</source>
         <translation>PatrolStudio %1 (Qt %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="707"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1108"/>
+        <location filename="../app/report/ReportWriter.cpp" line="729"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1131"/>
         <source>Seed</source>
         <translation>Semilla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="708"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1109"/>
+        <location filename="../app/report/ReportWriter.cpp" line="730"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1132"/>
         <source>Config hash</source>
         <translation>Hash de la configuración</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="728"/>
+        <location filename="../app/report/ReportWriter.cpp" line="750"/>
         <source>The config hash is the sha256 of the canonical config (compact JSON, keys sorted) saved beside the HTML version as config.json; the data hashes are the sha256 of the input files and of the cell table cells.jsonl.</source>
         <translation>El hash de la configuración es el sha256 de la configuración canónica (JSON compacto, claves ordenadas) guardada junto a la versión HTML como config.json; los hashes de los datos son los sha256 de los archivos de entrada y de la tabla de celdas cells.jsonl.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="740"/>
+        <location filename="../app/report/ReportWriter.cpp" line="764"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets, crimes and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles, delitos y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="741"/>
+        <location filename="../app/report/ReportWriter.cpp" line="765"/>
         <source>σ heat map of the %1 m cells (viridis: dark low, yellow high), streets and the zone outline.</source>
         <translation>Mapa de calor de σ de las celdas de %1 m (viridis: oscuro bajo, amarillo alto), calles y el contorno de la zona.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="744"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1015"/>
+        <location filename="../app/report/ReportWriter.cpp" line="768"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1038"/>
         <source>Grid statistics</source>
         <translation>Estadísticas de la cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="760"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1018"/>
+        <location filename="../app/report/ReportWriter.cpp" line="784"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1041"/>
         <source>Training curves</source>
         <translation>Curvas de entrenamiento</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="803"/>
+        <location filename="../app/report/ReportWriter.cpp" line="827"/>
         <source>How close to the best possible (continued)</source>
         <translation>Cuán cerca de lo mejor posible (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="844"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1052"/>
+        <location filename="../app/report/ReportWriter.cpp" line="868"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1075"/>
         <source>Audit</source>
         <translation>Auditoría</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/report/ReportWriter.cpp" line="857"/>
+        <location filename="../app/report/ReportWriter.cpp" line="881"/>
         <source>The shares of the %n area(s) are in the HTML version of this report.</source>
         <translation>
             <numerusform>Las partes de %n área están en la versión HTML de este informe.</numerusform>
@@ -3155,292 +3158,292 @@ Recover them from the autosave of %2?</source>
         </translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="862"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1064"/>
+        <location filename="../app/report/ReportWriter.cpp" line="886"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1087"/>
         <source>Lorenz curves of patrol time</source>
         <translation>Curvas de Lorenz del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="866"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1067"/>
+        <location filename="../app/report/ReportWriter.cpp" line="890"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1090"/>
         <source>Feedback loop: drift of the crime map (dashed: with the correction)</source>
         <translation>Bucle de retroalimentación: deriva del mapa del delito (discontinua: con la corrección)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="872"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1070"/>
+        <location filename="../app/report/ReportWriter.cpp" line="896"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1093"/>
         <source>Trade-off: coverage against predictability</source>
         <translation>Compromiso: cobertura frente a previsibilidad</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="880"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1082"/>
+        <location filename="../app/report/ReportWriter.cpp" line="904"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1105"/>
         <source>Coverage W10 against positional predictability</source>
         <translation>Cobertura W10 frente a previsibilidad posicional</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="927"/>
-        <location filename="../app/report/ReportWriter.cpp" line="936"/>
+        <location filename="../app/report/ReportWriter.cpp" line="951"/>
+        <location filename="../app/report/ReportWriter.cpp" line="960"/>
         <source>%1 run %2</source>
         <translation>Entrenamiento %1, %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1210"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1233"/>
         <source>share of the cells, least patrolled first</source>
         <translation>parte de las celdas, las menos patrulladas primero</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1211"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1234"/>
         <source>share of patrol time</source>
         <translation>parte del tiempo de patrulla</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1214"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1237"/>
         <source>equal time on every cell</source>
         <translation>igual tiempo en cada celda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1216"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1239"/>
         <source>%1 (Gini %2)</source>
         <translation>%1 (Gini %2)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1231"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1254"/>
         <source>round</source>
         <translation>ronda</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1232"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1255"/>
         <source>drift from the true crime map</source>
         <translation>deriva respecto al mapa real del delito</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1245"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1268"/>
         <source>%1, corrected</source>
         <translation>%1, corregida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1256"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1279"/>
         <source>Positional predictability (1 = fully predictable)</source>
         <translation>Previsibilidad posicional (1 = del todo previsible)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1257"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1280"/>
         <source>Coverage W%1</source>
         <translation>Cobertura W%1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1284"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1307"/>
         <source>Randomised planner, target %1 %</source>
         <translation>Planificador aleatorizado, objetivo %1 %</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1285"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1308"/>
         <source>Randomised planner, targets %1–%2 %</source>
         <translation>Planificador aleatorizado, objetivos %1–%2 %</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="763"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1019"/>
+        <location filename="../app/report/ReportWriter.cpp" line="787"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1042"/>
         <source>Episode reward (mean, min–max band)</source>
         <translation>Recompensa del episodio (media, banda mín.–máx.)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="192"/>
+        <location filename="../app/report/ReportWriter.cpp" line="196"/>
         <source>Does the plan over-police a few streets, and can an observer predict it? One column per policy, over the zone&apos;s cells; docs/audit.md explains each number.</source>
         <translation>¿Sobrepatrulla el plan unas pocas calles, y puede un observador preverlo? Una columna por política, sobre las celdas de la zona; docs/audit.md explica cada cifra.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="200"/>
+        <location filename="../app/report/ReportWriter.cpp" line="204"/>
         <source>Metric</source>
         <translation>Medida</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="209"/>
+        <location filename="../app/report/ReportWriter.cpp" line="213"/>
         <source>Coverage W (model-spec §6.2, over each policy&apos;s recorded shifts) against the audit&apos;s positional predictability: the mean over patrols and steps of the largest chance of finding the patrol on one cell (1: every shift alike, as a fixed plan). The randomised planner draws each shift from a mix of near-optimal plans; a lower coverage target buys a less predictable mix. Target: the share of the best possible coverage.</source>
         <translation>Cobertura W (model-spec §6.2, sobre los turnos registrados de cada política) frente a la previsibilidad posicional de la auditoría: la media, sobre patrullas y pasos, de la mayor probabilidad de encontrar la patrulla en una celda (1: todos los turnos iguales, como un plan fijo). El planificador aleatorizado sortea cada turno de una mezcla de planes casi óptimos; un objetivo de cobertura menor compra una mezcla menos previsible. Objetivo: la fracción de la mejor cobertura posible.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <location filename="../app/report/ReportWriter.cpp" line="222"/>
         <source>Policy</source>
         <translation>Política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="218"/>
+        <location filename="../app/report/ReportWriter.cpp" line="222"/>
         <source>Target</source>
         <translation>Objetivo</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="221"/>
+        <location filename="../app/report/ReportWriter.cpp" line="225"/>
         <source>Positional predictability</source>
         <translation>Previsibilidad posicional</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="231"/>
+        <location filename="../app/report/ReportWriter.cpp" line="235"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="763"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1019"/>
+        <location filename="../app/report/ReportWriter.cpp" line="787"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1042"/>
         <source>Policy and value loss, entropy, KL</source>
         <translation>Pérdida de la política y del valor, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="764"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1020"/>
+        <location filename="../app/report/ReportWriter.cpp" line="788"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1043"/>
         <source>Coverage W of the periodic evaluations (greedy dashed)</source>
         <translation>Cobertura W de las evaluaciones periódicas (voraz con trazo discontinuo)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="778"/>
+        <location filename="../app/report/ReportWriter.cpp" line="802"/>
         <source>Coverage (continued)</source>
         <translation>Cobertura (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="778"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1026"/>
+        <location filename="../app/report/ReportWriter.cpp" line="802"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1049"/>
         <source>Coverage</source>
         <translation>Cobertura</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="819"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
+        <location filename="../app/report/ReportWriter.cpp" line="843"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1068"/>
         <source>Replay map: %1 policy, episode %2</source>
         <translation>Mapa de la reproducción: política %1, episodio %2</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="820"/>
+        <location filename="../app/report/ReportWriter.cpp" line="844"/>
         <source>The %1 patrols&apos; routes over the σ heat map, one colour each: a numbered dot at the start (%2), a ring on every cell visited, a square at the end (%3). Outlined: the highest-σ cells.</source>
         <translation>Las rutas de las %1 patrullas sobre el mapa de calor de σ, un color para cada una: un punto numerado al inicio (%2), un anillo en cada celda visitada, un cuadrado al final (%3). Resaltadas: las celdas de mayor σ.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="837"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1048"/>
+        <location filename="../app/report/ReportWriter.cpp" line="861"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1071"/>
         <source>Patrol %1: %2 cells</source>
         <translation>Patrulla %1: %2 celdas</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="896"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1090"/>
+        <location filename="../app/report/ReportWriter.cpp" line="920"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1113"/>
         <source>Route sheet: Patrol %1</source>
         <translation>Hoja de ruta: patrulla %1</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="896"/>
+        <location filename="../app/report/ReportWriter.cpp" line="920"/>
         <source>Route sheet: Patrol %1 (continued)</source>
         <translation>Hoja de ruta: patrulla %1 (continuación)</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="930"/>
+        <location filename="../app/report/ReportWriter.cpp" line="954"/>
         <source>%1 run %2, canceled: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, cancelado: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="931"/>
+        <location filename="../app/report/ReportWriter.cpp" line="955"/>
         <source>%1 run %2, partial (interrupted): %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, parcial (interrumpido): %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="932"/>
+        <location filename="../app/report/ReportWriter.cpp" line="956"/>
         <source>%1 run %2, failed: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, fallido: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="933"/>
+        <location filename="../app/report/ReportWriter.cpp" line="957"/>
         <source>%1 run %2, still training: %3 of its %4 environment steps</source>
         <translation>Entrenamiento %1, %2, aún entrenándose: %3 de sus %4 pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="964"/>
+        <location filename="../app/report/ReportWriter.cpp" line="988"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift; the greedy baseline %3 %.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno; la referencia voraz, el %3 %.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="966"/>
+        <location filename="../app/report/ReportWriter.cpp" line="990"/>
         <source>%1 covers %2 % of the top 3 % crime cells per shift.</source>
         <translation>%1 cubre el %2 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="968"/>
+        <location filename="../app/report/ReportWriter.cpp" line="992"/>
         <source>The greedy baseline covers %1 % of the top 3 % crime cells per shift.</source>
         <translation>La referencia voraz cubre el %1 % del 3 % de celdas con más delitos en cada turno.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="991"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1015"/>
         <source>Made with PatrolStudio %1 on %2.</source>
         <translation>Elaborado con PatrolStudio %1 el %2.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1014"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1037"/>
         <source>Zone map with the σ heat map</source>
         <translation>Mapa de la zona con el mapa de calor de σ</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1045"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1068"/>
         <source>The patrols&apos; routes over the heat map</source>
         <translation>Las rutas de las patrullas sobre el mapa de calor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1114"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1137"/>
         <source>The config hash is the sha256 of this canonical config (compact JSON, keys sorted), also saved as %1/config.json.</source>
         <translation>El hash de la configuración es el sha256 de esta configuración canónica (JSON compacto, claves ordenadas), guardada también como %1/config.json.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1167"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1174"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1184"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1190"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1197"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1207"/>
         <source>env steps</source>
         <translation>pasos de entorno</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1168"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1191"/>
         <source>episode reward</source>
         <translation>recompensa del episodio</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1170"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1193"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1175"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1198"/>
         <source>loss, entropy, KL</source>
         <translation>pérdida, entropía, KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1177"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1200"/>
         <source>policy loss</source>
         <translation>pérdida de la política</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1176"/>
-        <location filename="../app/report/ReportWriter.cpp" line="1178"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1199"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1201"/>
         <source>value loss</source>
         <translation>pérdida del valor</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1169"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1192"/>
         <source>min–max</source>
         <translation>mín.–máx.</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1179"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1202"/>
         <source>entropy</source>
         <translation>entropía</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1180"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1203"/>
         <source>KL</source>
         <translation>KL</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1185"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1208"/>
         <source>coverage W</source>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/report/ReportWriter.cpp" line="1192"/>
+        <location filename="../app/report/ReportWriter.cpp" line="1215"/>
         <source>%1 greedy</source>
         <translation>%1 voraz</translation>
     </message>
@@ -4648,77 +4651,77 @@ Su punto de control y sus métricas no se podrán recuperar.</translation>
         <translation>cobertura W</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="129"/>
+        <location filename="../app/studio/StudyDock.cpp" line="136"/>
         <source>Study canceled.</source>
         <translation>Estudio cancelado.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="242"/>
+        <location filename="../app/studio/StudyDock.cpp" line="249"/>
         <source>Randomised planner: %1</source>
         <translation>Planificador aleatorizado: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="352"/>
+        <location filename="../app/studio/StudyDock.cpp" line="359"/>
         <source>Trained runs (each at the N it was trained for): %1.</source>
         <translation>Entrenamientos (cada uno con el N para el que se entrenó): %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="356"/>
+        <location filename="../app/studio/StudyDock.cpp" line="363"/>
         <source>Left out: %1.</source>
         <translation>Excluidos: %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="108"/>
+        <location filename="../app/studio/StudyDock.cpp" line="115"/>
         <source>knee of %1</source>
         <translation>codo de %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="197"/>
+        <location filename="../app/studio/StudyDock.cpp" line="204"/>
         <source>%1: no checkpoint</source>
         <translation>%1: sin punto de control</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="199"/>
+        <location filename="../app/studio/StudyDock.cpp" line="206"/>
         <source>%1: trained on another grid</source>
         <translation>%1: entrenado en otra cuadrícula</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="295"/>
+        <location filename="../app/studio/StudyDock.cpp" line="302"/>
         <source>%1 (W3…W20)</source>
         <translation>%1 (W3…W20)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="327"/>
+        <location filename="../app/studio/StudyDock.cpp" line="334"/>
         <source>%1 at N = %2</source>
         <translation>%1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="329"/>
+        <location filename="../app/studio/StudyDock.cpp" line="336"/>
         <source>knee of %1 at N = %2</source>
         <translation>codo de %1 en N = %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="331"/>
+        <location filename="../app/studio/StudyDock.cpp" line="338"/>
         <source>%1: none (more patrols keep paying off)</source>
         <translation>%1: ninguno (más patrullas siguen compensando)</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="339"/>
+        <location filename="../app/studio/StudyDock.cpp" line="346"/>
         <source>%1: not in N = %2…%3</source>
         <translation>%1: fuera de N = %2…%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="344"/>
+        <location filename="../app/studio/StudyDock.cpp" line="351"/>
         <source>N = %1: W3 %2</source>
         <translation>N = %1: W3 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="344"/>
+        <location filename="../app/studio/StudyDock.cpp" line="351"/>
         <source>n/a</source>
         <translation>n/d</translation>
     </message>
     <message>
-        <location filename="../app/studio/StudyDock.cpp" line="350"/>
+        <location filename="../app/studio/StudyDock.cpp" line="357"/>
         <source>Knee (circled): %1.</source>
         <translation>Codo (en un círculo): %1.</translation>
     </message>

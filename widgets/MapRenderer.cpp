@@ -8,6 +8,8 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -877,6 +879,37 @@ MapRenderer::LegendLayout MapRenderer::legendLayout(const QFont &baseFont, QSize
 QRectF MapRenderer::legendBox(const QFont &font, QSizeF viewSize) const
 {
     return legendLayout(font, viewSize).box;
+}
+
+MapViewport MapRenderer::fittingBesideLegend(const QRectF &world, QSize size, const QFont &font, double minScale, double marginPx) const
+{
+    const MapViewport whole = MapViewport::fitting(world, size, marginPx);
+    const QRectF legend = legendBox(font, size);
+    if (legend.isEmpty())
+        return whole;
+    // The part of the view left of the legend or above it (a legend in a left or top corner
+    // leaves the part right of it or under it).
+    const bool left = m_legendCorner == Qt::TopLeftCorner || m_legendCorner == Qt::BottomLeftCorner;
+    const bool top = m_legendCorner == Qt::TopLeftCorner || m_legendCorner == Qt::TopRightCorner;
+    const int besideWidth = left ? size.width() - int(std::ceil(legend.right())) - 8 : int(legend.left()) - 8;
+    const int besideHeight = top ? size.height() - int(std::ceil(legend.bottom())) - 8 : int(legend.top()) - 8;
+    std::optional<MapViewport> best;
+    for (const QRect part : {QRect(left ? size.width() - besideWidth : 0, 0, besideWidth, size.height()),
+                             QRect(0, top ? size.height() - besideHeight : 0, size.width(), besideHeight)}) {
+        if (part.width() < 100 || part.height() < 100)
+            continue;
+        const MapViewport inPart = MapViewport::fitting(world, part.size(), marginPx);
+        if (inPart.metresPerPixel() * minScale > whole.metresPerPixel())
+            continue;
+        if (best && best->metresPerPixel() <= inPart.metresPerPixel())
+            continue;
+        // The same scale, with the data centred on that part of the view.
+        const double mpp = inPart.metresPerPixel();
+        const QPointF centre = QRectF(part).center();
+        const QPointF shift((size.width() / 2.0 - centre.x()) * mpp, (centre.y() - size.height() / 2.0) * mpp);
+        best = MapViewport(inPart.centre() + shift, mpp, size);
+    }
+    return best.value_or(whole);
 }
 
 void MapRenderer::drawLegend(QPainter &painter, const MapViewport &viewport) const

@@ -118,6 +118,10 @@ public:
     Qt::Corner legendCorner() const { return m_legendCorner; }
     // Where the legend is drawn on a view of `viewSize` whose painter has `font`; empty without one.
     QRectF legendBox(const QFont &font, QSizeF viewSize) const;
+    // The viewport of `size` that shows `world` whole: beside the legend or above it (whichever
+    // is larger) when the data still show at least `minScale` times as large there, so the
+    // legend covers none of them; otherwise MapViewport::fitting.
+    MapViewport fittingBesideLegend(const QRectF &world, QSize size, const QFont &font, double minScale, double marginPx = 20.0) const;
     static std::vector<double> legendTicks(double maxEst, bool logScale);
 
     // The audited policy drawn by the Dosage and Exposure layers (its per-node shares must be of

@@ -176,25 +176,9 @@ void MapView::zoomToWorldRect(const QRectF &world)
         return;
     }
     m_fitPending = false;
-    MapViewport fitted = MapViewport::fitting(world, size());
-    // The legend covers the bottom-right corner: beside it or above it, when the data still show
-    // at least 80 % as large there, so that it covers none of them.
-    const QRectF legend = m_renderer.legendBox(font(), size());
-    if (!legend.isEmpty()) {
-        const QSize left(int(legend.left()) - 8, size().height());
-        const QSize above(size().width(), int(legend.top()) - 8);
-        for (const QSize &part : {left, above}) {
-            if (part.width() < 100 || part.height() < 100)
-                continue;
-            const MapViewport inPart = MapViewport::fitting(world, part);
-            if (inPart.metresPerPixel() > fitted.metresPerPixel() / 0.8)
-                continue;
-            // The same scale, centred on that part of the view.
-            const QPointF shift((size().width() - part.width()) / 2.0 * inPart.metresPerPixel(), -(size().height() - part.height()) / 2.0 * inPart.metresPerPixel());
-            fitted = MapViewport(inPart.centre() + shift, inPart.metresPerPixel(), size());
-            break;
-        }
-    }
+    // The legend covers a corner: the data go beside it or above it when they still show at
+    // least 80 % as large there (a click folds the legend away otherwise).
+    const MapViewport fitted = m_renderer.fittingBesideLegend(world, size(), font(), 0.8);
     changeViewport(fitted);
 }
 

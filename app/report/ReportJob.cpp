@@ -64,6 +64,7 @@ ReportRequest ReportJob::projectRequest(const StudioProject &project, int zone)
         request.zone = project.zones[static_cast<size_t>(zone)].source;
     }
     request.streets = project.streets;
+    request.backgrounds = project.backgrounds;
     request.crimes = project.crimes;
     request.grid = project.scenario;
     request.filter = project.filter;

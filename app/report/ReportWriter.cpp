@@ -20,6 +20,7 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QSet>
+#include <QRegularExpression>
 #include <QSvgGenerator>
 #include <QSvgRenderer>
 
@@ -45,6 +46,9 @@ const double kFooterHeight = 22.0;
 const double kContentBottom = kPageHeight - kFooterHeight;
 constexpr double kRouteRowHeight = 16.0;
 constexpr double kTableRowHeight = 19.0;
+// On paper the legend cannot be folded away: a map's zone goes beside it or above it even at
+// 55 % of the scale that would fill the frame.
+constexpr double kPrintedLegendMinScale = 0.55;
 
 QFont font(double points, bool bold = false)
 {
@@ -481,6 +485,24 @@ void drawSvg(QPainter &painter, const QByteArray &svg, const QRectF &target)
         renderer.render(&painter, target);
 }
 
+// "streets: streets.shp (layer roads)"; a tile service has no file name, so it is named as one.
+QString sourceTitle(const ReportSource &s)
+{
+    const bool service = BackgroundSource{s.path}.isConnectionString();
+    return ReportWriter::tr("%1: %2").arg(s.role, service ? ReportWriter::tr("tile service") : QFileInfo(s.path).fileName())
+           + (s.layer.isEmpty() ? QString() : ReportWriter::tr(" (layer %1)").arg(s.layer));
+}
+
+// The file's path, or a service's URL (its GDAL WMS description's ServerUrl, else the connection).
+QString sourceWhere(const ReportSource &s)
+{
+    if (!BackgroundSource{s.path}.isConnectionString())
+        return QDir::toNativeSeparators(s.path);
+    static const QRegularExpression server(QStringLiteral("<ServerUrl>(.*?)</ServerUrl>"));
+    const QRegularExpressionMatch m = server.match(s.path);
+    return m.hasMatch() ? m.captured(1).replace(QLatin1String("&amp;"), QLatin1String("&")) : s.path;
+}
+
 QRectF mapWorld(const MapRenderer &renderer)
 {
     QRectF world = renderer.layerExtent(MapLayer::HeatMap);
@@ -540,7 +562,7 @@ void ReportWriter::paintZoneMap(QPainter &painter, const QRectF &target) const
     style.layer(MapLayer::HeatMap).visible = true;
     r.setStyle(style);
     const QSize size(static_cast<int>(target.width()), static_cast<int>(target.height()));
-    const MapViewport viewport = MapViewport::fitting(mapWorld(r), size, 12.0);
+    const MapViewport viewport = r.fittingBesideLegend(mapWorld(r), size, painter.font(), kPrintedLegendMinScale, 12.0);
     painter.save();
     painter.translate(target.topLeft());
     painter.setClipRect(QRectF(QPointF(0, 0), size));
@@ -554,7 +576,7 @@ void ReportWriter::paintReplayMap(QPainter &painter, const QRectF &target) const
 {
     const MapRenderer r = replayRenderer();
     const QSize size(static_cast<int>(target.width()), static_cast<int>(target.height()));
-    const MapViewport viewport = MapViewport::fitting(mapWorld(r), size, 12.0);
+    const MapViewport viewport = r.fittingBesideLegend(mapWorld(r), size, painter.font(), kPrintedLegendMinScale, 12.0);
     painter.save();
     painter.translate(target.topLeft());
     painter.setClipRect(QRectF(QPointF(0, 0), size));
@@ -691,8 +713,8 @@ void ReportWriter::writePdf(const QString &path) const
         cur.keyValues(scenarioRows(c), 170);
         cur.heading(tr("Data sources"), 13.0);
         for (const ReportSource &s : c.sources) {
-            cur.subheading(tr("%1: %2").arg(s.role, QFileInfo(s.path).fileName()) + (s.layer.isEmpty() ? QString() : tr(" (layer %1)").arg(s.layer)));
-            cur.paragraph(QDir::toNativeSeparators(s.path), 8.0, QColor(0x50, 0x5a, 0x66), 10);
+            cur.subheading(sourceTitle(s));
+            cur.paragraph(sourceWhere(s), 8.0, QColor(0x50, 0x5a, 0x66), 10);
             if (s.attribution.isEmpty())
                 cur.paragraph(tr("No copyright or licence file beside the data."), 8.5, Qt::black, 10);
             else
@@ -732,7 +754,9 @@ void ReportWriter::writePdf(const QString &path) const
 
         // Page 2: zone map and grid statistics.
         cur.heading(tr("Zone map: %1").arg(c.zoneName));
-        const QRectF mapRect(0, cur.y, kPageWidth, 600);
+        // As tall as the page allows beside the statistics (about 240 units under it): the legend
+        // takes a band of the frame, so the height is what the zone keeps.
+        const QRectF mapRect(0, cur.y, kPageWidth, std::min(690.0, kContentBottom - cur.y - 240.0));
         paintZoneMap(painter, mapRect);
         cur.y = mapRect.bottom() + 4;
         // The map is drawn in the studio's style, which may leave the crimes off over the grid.
@@ -999,8 +1023,7 @@ QString ReportWriter::html(const QString &folder) const
     h += QStringLiteral("<h2 id=\"sources\">%1</h2>\n").arg(esc(tr("Data sources")));
     for (const ReportSource &s : c.sources) {
         h += QStringLiteral("<h3>%1</h3>\n<p class=\"note\"><code>%2</code></p>\n")
-                 .arg(esc(tr("%1: %2").arg(s.role, QFileInfo(s.path).fileName()) + (s.layer.isEmpty() ? QString() : tr(" (layer %1)").arg(s.layer))),
-                      esc(QDir::toNativeSeparators(s.path)));
+                 .arg(esc(sourceTitle(s)), esc(sourceWhere(s)));
         if (s.attribution.isEmpty()) {
             h += QStringLiteral("<p>%1</p>\n").arg(esc(tr("No copyright or licence file beside the data.")));
         } else {

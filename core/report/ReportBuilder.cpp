@@ -263,6 +263,19 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     c.sources.push_back(source(QStringLiteral("crimes"), request.crimes.path, request.crimes.layer));
     if (!request.zone.path.isEmpty())
         c.sources.push_back(source(QStringLiteral("zone"), request.zone.path, request.zone.layer));
+    // Background layers are on the map, so they are sources too; a tile service is named by its
+    // connection, with no file to read an attribution from or to hash.
+    for (const BackgroundSource &b : request.backgrounds) {
+        if (b.isConnectionString()) {
+            ReportSource s;
+            s.role = QStringLiteral("background");
+            s.path = b.path;
+            s.layer = b.layer;
+            c.sources.push_back(s);
+        } else {
+            c.sources.push_back(source(QStringLiteral("background"), b.path, b.layer));
+        }
+    }
 
     // The episode: the one given, or the greedy baseline from the scenario's start.
     EvaluationResult evaluation;
@@ -340,6 +353,8 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     r.configSha256 = sha256Hex(r.configJson);
 
     for (const ReportSource &s : c.sources) {
+        if (s.role == QLatin1String("background") && BackgroundSource{s.path}.isConnectionString())
+            continue;
         for (const QString &file : dataSetFiles(s.path)) {
             checkCanceled(feedback);
             r.dataHashes.push_back({s.role, file, sha256OfFile(file, s.role)});

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "grid/BackgroundSource.h"
+
 #include "ReportContent.h"
 #include "grid/CrimeFilter.h"
 #include "grid/GridBuildResult.h"
@@ -24,6 +26,7 @@ struct ReportRequest
     StreetSource streets;
     CrimeSource crimes;
     ZoneSource zone;
+    std::vector<BackgroundSource> backgrounds; // listed with their attributions; files are hashed
     GridParameters grid;
     CrimeFilter filter;
     std::shared_ptr<const GridBuildResult> result; // required
