@@ -154,9 +154,10 @@ void TestStudioLanguage::datesAndNumbersFollowTheLanguage_data()
     QTest::addColumn<QString>("language");
     QTest::addColumn<QString>("thousands");
     QTest::addColumn<QString>("dateFormat");
-    // Expected values written out, not asked of QLocale: CLDR's short dates for en_US and es_ES.
-    QTest::newRow("Spanish") << QStringLiteral("es") << QStringLiteral("12.345") << QStringLiteral("d/M/yy");
-    QTest::newRow("English") << QStringLiteral("en") << QStringLiteral("12,345") << QStringLiteral("M/d/yy");
+    // Expected values written out, not asked of QLocale: CLDR's short dates for en_US and es_ES
+    // (d/M/yy, M/d/yy) with the year in four digits.
+    QTest::newRow("Spanish") << QStringLiteral("es") << QStringLiteral("12.345") << QStringLiteral("d/M/yyyy");
+    QTest::newRow("English") << QStringLiteral("en") << QStringLiteral("12,345") << QStringLiteral("M/d/yyyy");
 }
 
 void TestStudioLanguage::datesAndNumbersFollowTheLanguage()
@@ -177,7 +178,12 @@ void TestStudioLanguage::datesAndNumbersFollowTheLanguage()
     QVERIFY(shiftDate);
     QCOMPARE(shiftDate->displayFormat(), dateFormat);
     shiftDate->setDate(QDate(2026, 3, 9));
-    QCOMPARE(shiftDate->text(), language == QLatin1String("es") ? QStringLiteral("9/3/26") : QStringLiteral("3/9/26"));
+    QCOMPARE(shiftDate->text(), language == QLatin1String("es") ? QStringLiteral("9/3/2026") : QStringLiteral("3/9/2026"));
+    // The crime filter's dates are shown the same way (and still stored as ISO 8601).
+    const QList<QDateEdit *> edits = window.findChildren<QDateEdit *>();
+    QVERIFY(edits.size() >= 3);
+    for (QDateEdit *edit : edits)
+        QCOMPARE(edit->displayFormat(), dateFormat);
     QCoreApplication::removeTranslator(&translator);
     QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
 }

@@ -1,5 +1,7 @@
 #include "CrimeFilterPanel.h"
 
+#include "DateDisplay.h"
+
 #include <QCheckBox>
 #include <QDateEdit>
 #include <QGridLayout>
@@ -57,7 +59,7 @@ CrimeFilterPanel::CrimeFilterPanel(QWidget *parent)
     m_from = new QDateEdit(this);
     m_to = new QDateEdit(this);
     for (QDateEdit *edit : {m_from, m_to}) {
-        edit->setDisplayFormat(kIsoDate);
+        edit->setDisplayFormat(dateDisplayFormat());
         edit->setCalendarPopup(true);
         edit->setEnabled(false);
         edit->setDate(QDate::currentDate());

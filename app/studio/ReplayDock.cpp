@@ -1,5 +1,6 @@
 #include "ReplayDock.h"
 
+#include "DateDisplay.h"
 #include "FileDialogFolder.h"
 #include "PatrolPalette.h"
 
@@ -191,6 +192,7 @@ ReplayDock::ReplayDock(QWidget *parent)
     m_shiftDate = new QDateEdit(QDate::currentDate(), body);
     m_shiftDate->setObjectName(QStringLiteral("replayShiftDate"));
     m_shiftDate->setCalendarPopup(true);
+    m_shiftDate->setDisplayFormat(dateDisplayFormat());
     m_shiftDate->setToolTip(tr("Date of the shift, for the times in the exported routes (local time of this computer)"));
     m_shiftStart->setObjectName(QStringLiteral("replayShiftStart"));
     // The clock on a line of its own, the shift's start under it: side by side they were wider

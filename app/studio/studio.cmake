@@ -3,6 +3,7 @@ target_sources(patrol_app PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.cpp ${CMAKE_CURRENT_LIST_DIR}/AddZoneCommand.h
   ${CMAKE_CURRENT_LIST_DIR}/BackgroundLoader.cpp ${CMAKE_CURRENT_LIST_DIR}/BackgroundLoader.h
   ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/CsvImportDialog.h
+  ${CMAKE_CURRENT_LIST_DIR}/DateDisplay.cpp ${CMAKE_CURRENT_LIST_DIR}/DateDisplay.h
   ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.cpp ${CMAKE_CURRENT_LIST_DIR}/FileDialogFolder.h
   ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.cpp ${CMAKE_CURRENT_LIST_DIR}/OpenLayerDialog.h
   ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlannerControls.cpp ${CMAKE_CURRENT_LIST_DIR}/RandomisedPlannerControls.h
