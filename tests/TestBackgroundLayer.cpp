@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cpl_string.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
@@ -27,6 +28,8 @@ private Q_SLOTS:
     void rasterShrunkToMaxSide();
     void rasterReprojectedFromLonLat();
     void palettedRasterWithNoData();
+    void tiledRasters_data();
+    void tiledRasters();
     void vectorReprojected();
     void vectorOutsideTheAreaIsLeftOut();
     void sourceJsonRoundTrip();
@@ -257,6 +260,70 @@ void TestBackgroundLayer::palettedRasterWithNoData()
     QCOMPARE(layer.argb[0] >> 24, 0u);
     QCOMPARE(layer.argb[1], opaque(200, 30, 40));
     QCOMPARE(layer.argb[2], opaque(20, 40, 220));
+}
+
+void TestBackgroundLayer::tiledRasters_data()
+{
+    QTest::addColumn<QByteArray>("driver");
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("layer"); // the tile table to read; empty: the file's first raster
+    QTest::newRow("GeoPackage tiles") << QByteArray("GPKG") << "tiles.gpkg" << QString();
+    QTest::newRow("GeoPackage tiles, table named") << QByteArray("GPKG") << "named.gpkg" << "orthophoto";
+    QTest::newRow("MBTiles") << QByteArray("MBTiles") << "tiles.mbtiles" << QString();
+    // Two tile tables: the one named is read (a decoy table of another colour is written first).
+    QTest::newRow("GeoPackage, second of two tables") << QByteArray("GPKG") << "two.gpkg" << "second";
+}
+
+void TestBackgroundLayer::tiledRasters()
+{
+    // One colour over 2 km of web mercator around (lon 3°, lat 45°), written by GDAL's tile
+    // drivers (both store web-mercator tiles), read back into UTM 31 N.
+    QFETCH(QByteArray, driver);
+    QFETCH(QString, file);
+    QFETCH(QString, layer);
+    GDALDriver *mem = GetGDALDriverManager()->GetDriverByName("MEM");
+    GDALDatasetUniquePtr source(mem->Create("", 256, 256, 3, GDT_Byte, nullptr));
+    // lon 3° is x = 333 958.47 m in EPSG:3857; lat 45° is y = 5 621 521.49 m.
+    double geo[6] = {333958.47 - 1000, 2000.0 / 256, 0, 5621521.49 + 1000, 0, -2000.0 / 256};
+    source->SetGeoTransform(geo);
+    OGRSpatialReference mercator;
+    mercator.importFromEPSG(3857);
+    source->SetSpatialRef(&mercator);
+    const int colour[3] = {30, 120, 210};
+    for (int b = 0; b < 3; ++b) {
+        std::vector<GByte> band(256 * 256, GByte(colour[b]));
+        QCOMPARE(source->GetRasterBand(b + 1)->RasterIO(GF_Write, 0, 0, 256, 256, band.data(), 256, 256, GDT_Byte, 0, 0, nullptr), CE_None);
+    }
+    const QString path = m_dir.filePath(file);
+    CPLStringList options;
+    if (layer == QLatin1String("second")) {
+        GDALDatasetUniquePtr decoy(mem->Create("", 256, 256, 3, GDT_Byte, nullptr));
+        decoy->SetGeoTransform(geo);
+        decoy->SetSpatialRef(&mercator);
+        for (int b = 1; b <= 3; ++b) {
+            std::vector<GByte> band(256 * 256, GByte(250));
+            QCOMPARE(decoy->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 256, 256, band.data(), 256, 256, GDT_Byte, 0, 0, nullptr), CE_None);
+        }
+        CPLStringList first;
+        first.SetNameValue("RASTER_TABLE", "first");
+        GDALDatasetUniquePtr(GetGDALDriverManager()->GetDriverByName("GPKG")->CreateCopy(path.toUtf8().constData(), decoy.get(), FALSE, first.List(), nullptr, nullptr));
+        options.SetNameValue("APPEND_SUBDATASET", "YES");
+    }
+    if (!layer.isEmpty())
+        options.SetNameValue("RASTER_TABLE", layer.toUtf8().constData());
+    GDALDatasetUniquePtr written(GetGDALDriverManager()->GetDriverByName(driver.constData())->CreateCopy(path.toUtf8().constData(), source.get(), FALSE,
+                                                                                                         options.List(), nullptr, nullptr));
+    QVERIFY(written);
+    written.reset();
+    BackgroundSource s;
+    s.path = path;
+    s.layer = layer;
+    const BackgroundLayer read = BackgroundLayer::read(s, 32631, QRectF(QPointF(499000, 4982000), QPointF(501000, 4984000)));
+    QCOMPARE(read.kind, BackgroundLayer::Kind::Raster);
+    QVERIFY(read.width > 0 && read.height > 0);
+    QVERIFY(read.world.contains(QPointF(500000.0, 4982950.4)));
+    const quint32 centre = read.argb[size_t(read.height / 2) * read.width + size_t(read.width / 2)];
+    QVERIFY2(closeColour(centre, opaque(30, 120, 210)), qPrintable(QString::number(centre, 16)));
 }
 
 void TestBackgroundLayer::vectorReprojected()

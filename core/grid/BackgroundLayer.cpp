@@ -385,6 +385,9 @@ BackgroundLayer BackgroundLayer::read(const BackgroundSource &source, int epsg, 
         if (OGRLayer *layer = dataset->GetLayerByName(source.layer.toUtf8().constData()))
             return readVector(*dataset, *layer, source, epsg, area);
         const QString sub = subdatasetPath(*dataset, source.layer);
+        // A file with a single raster (a GeoPackage with one tile table) lists no subdatasets.
+        if (sub.isEmpty() && dataset->GetRasterCount() > 0 && !dataset->GetMetadata("SUBDATASETS"))
+            return readRaster(*dataset, source, epsg, area, maxSide);
         if (sub.isEmpty())
             throw PatrolError(QStringLiteral("%1: no layer \"%2\"; the layers are: %3")
                                   .arg(where(source), source.layer, gdal::layerNames(*dataset)));

@@ -39,7 +39,8 @@ struct BackgroundLayer
     static constexpr long long maxVertices = 2'000'000;
 
     // Reads `source` into EPSG `epsg`, keeping what falls inside `area` (working CRS; a null area
-    // keeps everything). Throws PatrolError "background layer <path>: ..." when the file is missing
+    // keeps everything). `source.layer` names a vector layer or a raster subdataset (a tile
+    // table); a file with a single raster reads that one. Throws PatrolError "background layer <path>: ..." when the file is missing
     // or unreadable, has no such layer, is not georeferenced, or holds too many vertices.
     static BackgroundLayer read(const BackgroundSource &source, int epsg, const QRectF &area, int maxSide = 2048);
 };
