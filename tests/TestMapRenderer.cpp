@@ -625,6 +625,22 @@ void TestMapRenderer::rasterBackgroundUnderTheHeatMap()
     renderer.setBackgrounds({background(halfAndHalfRaster(), 0.5)});
     const QColor half = renderFixture(renderer).pixelColor(30, 100);
     QVERIFY2(std::abs(half.red() - 248) <= 1 && std::abs(half.green() - 120) <= 1 && std::abs(half.blue() - 118) <= 1, qPrintable(half.name()));
+    // Zoomed in across the halves' border at x = 50 (0.1 m/px: x 40..60 on screen), only the
+    // visible part of the image is drawn, and still where it belongs. (One pixel per metre, so
+    // smoothing mixes the colours only right at the border.)
+    {
+        auto fine = std::make_shared<BackgroundLayer>(*halfAndHalfRaster());
+        fine->width = 100;
+        fine->argb.assign(100, 0xffff0000u);
+        std::fill(fine->argb.begin() + 50, fine->argb.end(), 0xff0000ffu);
+        renderer.setBackgrounds({background(fine, 1.0)});
+        QImage zoomed(QSize(200, 200), QImage::Format_ARGB32);
+        QPainter painter(&zoomed);
+        renderer.render(painter, MapViewport(QPointF(50, 500), 0.1, zoomed.size()));
+        painter.end();
+        QCOMPARE(zoomed.pixelColor(20, 100), QColor(255, 0, 0));
+        QCOMPARE(zoomed.pixelColor(180, 100), QColor(0, 0, 255));
+    }
     // The heat map covers it: node 2 (est 50, the maximum) is viridis(1) = (253, 231, 37).
     renderer.setStyle(layersOnly({MapLayer::HeatMap}));
     renderer.setBackgrounds({background(halfAndHalfRaster(), 1.0)});

@@ -553,10 +553,17 @@ void MapRenderer::drawBackgrounds(QPainter &painter, const MapViewport &viewport
         painter.setOpacity(b.source.opacity);
         const BackgroundLayer &layer = *b.layer;
         if (!m_backgroundImages[i].isNull()) {
-            if (!layer.world.intersects(visible))
+            // Only the visible part of the image: zoomed in on a street, the whole image would map to
+            // a screen rectangle millions of pixels wide.
+            const QRectF shown = layer.world.intersected(visible);
+            if (shown.isEmpty())
                 continue;
+            const QImage &image = m_backgroundImages[i];
+            const double sx = image.width() / layer.world.width(), sy = image.height() / layer.world.height();
+            // Image rows run from the north (world bottom()) down.
+            const QRectF source((shown.left() - layer.world.left()) * sx, (layer.world.bottom() - shown.bottom()) * sy, shown.width() * sx, shown.height() * sy);
             painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
-            painter.drawImage(viewport.worldToScreen(layer.world), m_backgroundImages[i]);
+            painter.drawImage(viewport.worldToScreen(shown), image, source);
             continue;
         }
         painter.setRenderHint(QPainter::Antialiasing, true);

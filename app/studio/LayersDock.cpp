@@ -283,6 +283,9 @@ void LayersDock::syncBackgroundControls()
 
 void LayersDock::editBackgrounds(std::vector<BackgroundSource> sources, int selected)
 {
+    // No edit (the same colour chosen again): the rows keep what was read.
+    if (sources == m_backgroundSources)
+        return;
     m_backgroundSources = sources;
     const int shownBefore = m_backgroundsShown;
     Q_EMIT backgroundsEdited(sources);
