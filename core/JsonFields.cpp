@@ -24,7 +24,7 @@ double JsonFields::number(const char *key, double fallback) const
 int JsonFields::integer(const char *key, int fallback) const
 {
     const double d = number(key, fallback);
-    if (d != std::floor(d) || std::abs(d) > 1e9)
+    if (!isWholeNumber(d, 1e9))
         throw PatrolError(QStringLiteral("%1: field \"%2\" must be an integer").arg(m_context, QLatin1String(key)));
     return static_cast<int>(d);
 }
@@ -32,7 +32,7 @@ int JsonFields::integer(const char *key, int fallback) const
 long long JsonFields::largeInteger(const char *key, long long fallback) const
 {
     const double d = number(key, static_cast<double>(fallback));
-    if (d != std::floor(d) || std::abs(d) > 9.0e15)
+    if (!isWholeNumber(d, 9.0e15))
         throw PatrolError(QStringLiteral("%1: field \"%2\" must be an integer").arg(m_context, QLatin1String(key)));
     return static_cast<long long>(d);
 }

@@ -4,6 +4,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <cmath>
 #include <vector>
 
 namespace patrol {
@@ -26,6 +27,13 @@ private:
     const QJsonObject &m_object;
     QString m_context;
 };
+
+// Whether a JSON number is whole and at most `maxMagnitude` in size, so that a cast to an integer
+// type is defined (1e9 for int, 9e15 for a long long a double still holds exactly).
+inline bool isWholeNumber(double d, double maxMagnitude)
+{
+    return d == std::floor(d) && std::abs(d) <= maxMagnitude;
+}
 
 QJsonArray toJsonArray(const std::vector<int> &values);
 QJsonArray toJsonArray(const std::vector<double> &values);

@@ -488,7 +488,7 @@ void drawSvg(QPainter &painter, const QByteArray &svg, const QRectF &target)
 // "streets: streets.shp (layer roads)"; a tile service has no file name, so it is named as one.
 QString sourceTitle(const ReportSource &s)
 {
-    const bool service = BackgroundSource{s.path}.isConnectionString();
+    const bool service = BackgroundSource::isConnectionString(s.path);
     return ReportWriter::tr("%1: %2").arg(s.role, service ? ReportWriter::tr("tile service") : QFileInfo(s.path).fileName())
            + (s.layer.isEmpty() ? QString() : ReportWriter::tr(" (layer %1)").arg(s.layer));
 }
@@ -496,7 +496,7 @@ QString sourceTitle(const ReportSource &s)
 // The file's path, or a service's URL (its GDAL WMS description's ServerUrl, else the connection).
 QString sourceWhere(const ReportSource &s)
 {
-    if (!BackgroundSource{s.path}.isConnectionString())
+    if (!BackgroundSource::isConnectionString(s.path))
         return QDir::toNativeSeparators(s.path);
     static const QRegularExpression server(QStringLiteral("<ServerUrl>(.*?)</ServerUrl>"));
     const QRegularExpressionMatch m = server.match(s.path);

@@ -1,5 +1,6 @@
 #include "StudioProject.h"
 
+#include "JsonFields.h"
 #include "PatrolError.h"
 #include "SafeWrite.h"
 #include "grid/RoadTypes.h"
@@ -53,7 +54,7 @@ public:
     int integer(const QJsonObject &o, const char *key, int fallback) const
     {
         const double d = number(o, key, fallback);
-        if (d != std::floor(d) || std::abs(d) > 1e9)
+        if (!isWholeNumber(d, 1e9))
             fail(key, QStringLiteral("a whole number"));
         return static_cast<int>(d);
     }

@@ -123,7 +123,7 @@ void BackgroundLoader::onFinished()
     for (Entry &e : m_watcher.future().result()) {
         std::erase_if(m_cache, [&](const Entry &c) { return c.path == e.path && c.layer == e.layer; });
         if (!e.error.isEmpty())
-            Q_EMIT loadFailed(e.error);
+            Q_EMIT loadFailed(e.path, e.error);
         m_cache.push_back(std::move(e));
     }
     update();

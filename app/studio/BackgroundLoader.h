@@ -42,8 +42,8 @@ public:
 
 Q_SIGNALS:
     void backgroundsChanged();
-    // A layer that could not be read, with the reason (once per read).
-    void loadFailed(const QString &message);
+    // A layer that could not be read (its source's path), with the reason (once per read).
+    void loadFailed(const QString &path, const QString &message);
 
 private:
     struct Entry

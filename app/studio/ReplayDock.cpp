@@ -372,6 +372,7 @@ void ReplayDock::setResult(std::shared_ptr<const GridBuildResult> result, std::s
     if (result != m_result) {
         pause();
         m_pendingSource.reset();
+        m_streetPath.reset();
         // A replay belongs to its grid.
         if (m_replay && m_view && m_view->tool() == m_tool)
             m_view->setTool(nullptr);
@@ -1039,11 +1040,9 @@ bool ReplayDock::exportRoutes(const QString &path)
     settings.cellSize = m_result->cellSize;
     settings.shiftStart = QDateTime(m_shiftDate->date(), shiftStart()); // local time, written with its UTC offset
     if (m_followStreets->isChecked()) {
-        // One per grid: its ways are found on first use and kept.
-        if (!m_streetPath || m_streetPathResult != m_result) {
+        // One per grid (setResult drops it): its ways are found on first use and kept.
+        if (!m_streetPath)
             m_streetPath = std::make_unique<StreetPath>(m_result->streets, m_result->cellSize);
-            m_streetPathResult = m_result;
-        }
         settings.streets = m_streetPath.get();
     }
     try {

@@ -216,8 +216,7 @@ private:
     QComboBox *m_sourceCombo = nullptr;
     QCheckBox *m_best = nullptr;
     QCheckBox *m_followStreets = nullptr;
-    std::unique_ptr<StreetPath> m_streetPath;
-    std::shared_ptr<const GridBuildResult> m_streetPathResult; // the grid m_streetPath was made for
+    std::unique_ptr<StreetPath> m_streetPath; // of m_result's streets, made on the first export along them
     QSpinBox *m_seed = nullptr;
     QSpinBox *m_episode = nullptr;
     QComboBox *m_start = nullptr;

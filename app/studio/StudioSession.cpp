@@ -77,9 +77,8 @@ StudioSession::StudioSession(GridBuildTask::Function builder, GridBuildTask::Fun
     m_cityTask = new StudioTask<SyntheticCityResult>(this);
     m_training = new RunController(this);
     m_backgrounds = new BackgroundLoader(this);
-    connect(m_backgrounds, &BackgroundLoader::loadFailed, this, [this](const QString &message) {
-        const bool added = std::any_of(m_addedBackgrounds.cbegin(), m_addedBackgrounds.cend(), [&](const QString &p) { return message.contains(p); });
-        if (added)
+    connect(m_backgrounds, &BackgroundLoader::loadFailed, this, [this](const QString &path, const QString &message) {
+        if (m_addedBackgrounds.contains(path))
             reportError(message);
         else
             Q_EMIT warningReported(message);

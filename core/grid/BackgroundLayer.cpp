@@ -13,6 +13,7 @@
 #include <ogr_geometry.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace patrol {
@@ -53,6 +54,45 @@ QString subdatasetPath(GDALDataset &dataset, const QString &name)
             return path;
     }
     return name.isEmpty() ? first : QString();
+}
+
+// The bounds, after `ct`, of points along the four edges of a quadrilateral (its corners in
+// order): an outline's bounds in another CRS, where its edges may curve. `complete` is false when
+// some points did not transform; the bounds are then those of the ones that did.
+struct TransformedBounds
+{
+    QRectF rect;
+    bool complete = true;
+};
+
+TransformedBounds transformedOutline(OGRCoordinateTransformation &ct, const std::array<QPointF, 4> &corners, int samples)
+{
+    std::vector<double> xs, ys;
+    for (int edge = 0; edge < 4; ++edge) {
+        const QPointF a = corners[size_t(edge)], b = corners[size_t(edge + 1) % 4];
+        for (int i = 0; i < samples; ++i) {
+            const QPointF p = a + (b - a) * (double(i) / samples);
+            xs.push_back(p.x());
+            ys.push_back(p.y());
+        }
+    }
+    std::vector<int> ok(xs.size());
+    ct.Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
+    TransformedBounds out;
+    double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
+    for (size_t i = 0; i < xs.size(); ++i) {
+        if (!ok[i] || !std::isfinite(xs[i]) || !std::isfinite(ys[i])) {
+            out.complete = false;
+            continue;
+        }
+        minX = std::min(minX, xs[i]);
+        maxX = std::max(maxX, xs[i]);
+        minY = std::min(minY, ys[i]);
+        maxY = std::max(maxY, ys[i]);
+    }
+    if (minX <= maxX)
+        out.rect = QRectF(QPointF(minX, minY), QPointF(maxX, maxY));
+    return out;
 }
 
 // 0..255 from a band value: bytes as they are, wider types stretched over [low, high].
@@ -104,31 +144,14 @@ BackgroundLayer readRaster(GDALDataset &source, const BackgroundSource &descript
     if (hasGeoTransform) {
         const gdal::SpatialReferencePtr from = gdal::traditionalOrderCopy(*source.GetSpatialRef());
         const auto forward = gdal::transformation(*from, *target, where(description));
-        const int samples = 32;
-        std::vector<double> xs, ys;
-        for (int i = 0; i <= samples; ++i) {
-            const double t = double(i) / samples;
-            const double col[4] = {t * source.GetRasterXSize(), t * source.GetRasterXSize(), 0.0, double(source.GetRasterXSize())};
-            const double row[4] = {0.0, double(source.GetRasterYSize()), t * source.GetRasterYSize(), t * source.GetRasterYSize()};
-            for (int k = 0; k < 4; ++k) {
-                xs.push_back(geoTransform[0] + col[k] * geoTransform[1] + row[k] * geoTransform[2]);
-                ys.push_back(geoTransform[3] + col[k] * geoTransform[4] + row[k] * geoTransform[5]);
-            }
-        }
-        std::vector<int> ok(xs.size());
-        forward->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
-        double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
-        bool all = true;
-        for (size_t i = 0; i < xs.size(); ++i) {
-            all = all && ok[i] && std::isfinite(xs[i]) && std::isfinite(ys[i]);
-            minX = std::min(minX, xs[i]);
-            maxX = std::max(maxX, xs[i]);
-            minY = std::min(minY, ys[i]);
-            maxY = std::max(maxY, ys[i]);
-        }
+        const auto pixel = [&](double col, double row) {
+            return QPointF(geoTransform[0] + col * geoTransform[1] + row * geoTransform[2], geoTransform[3] + col * geoTransform[4] + row * geoTransform[5]);
+        };
+        const double w = source.GetRasterXSize(), h = source.GetRasterYSize();
+        const TransformedBounds outline = transformedOutline(*forward, {pixel(0, 0), pixel(w, 0), pixel(w, h), pixel(0, h)}, 32);
         // A world-wide raster does not transform everywhere: GDAL's extent is kept then.
-        if (all)
-            footprint = QRectF(QPointF(minX, minY), QPointF(maxX, maxY));
+        if (outline.complete && !outline.rect.isNull())
+            footprint = outline.rect;
     }
     const QRectF covered = area.isNull() ? footprint : footprint.intersected(area);
     if (covered.isEmpty()) {
@@ -164,15 +187,16 @@ BackgroundLayer readRaster(GDALDataset &source, const BackgroundSource &descript
     const int bands = warped->GetRasterCount();
     const qsizetype count = qsizetype(layer.width) * layer.height;
     auto readBand = [&](int index) {
-        std::vector<double> values(static_cast<size_t>(count));
-        if (warped->GetRasterBand(index)->RasterIO(GF_Read, 0, 0, layer.width, layer.height, values.data(), layer.width, layer.height, GDT_Float64, 0, 0, nullptr) !=
+        // Float32 holds every 8- and 16-bit value exactly, at half the memory of doubles.
+        std::vector<float> values(static_cast<size_t>(count));
+        if (warped->GetRasterBand(index)->RasterIO(GF_Read, 0, 0, layer.width, layer.height, values.data(), layer.width, layer.height, GDT_Float32, 0, 0, nullptr) !=
             CE_None)
             throw PatrolError(QStringLiteral("%1: cannot read band %2 of the raster (GDAL: %3)").arg(where(description)).arg(index).arg(errors.firstFailure()));
         return values;
     };
-    const std::vector<double> alpha = readBand(bands);
+    const std::vector<float> alpha = readBand(bands);
     const int colourBands = bands - 1;
-    std::vector<std::vector<double>> colour;
+    std::vector<std::vector<float>> colour;
     if (colourBands >= 3) {
         int red = 1, green = 2, blue = 3;
         for (int b = 1; b <= colourBands; ++b) {
@@ -197,8 +221,8 @@ BackgroundLayer readRaster(GDALDataset &source, const BackgroundSource &descript
         for (const auto &band : colour)
             for (qsizetype i = 0; i < count; ++i)
                 if (alpha[size_t(i)] > 0) {
-                    low = std::min(low, band[size_t(i)]);
-                    high = std::max(high, band[size_t(i)]);
+                    low = std::min(low, double(band[size_t(i)]));
+                    high = std::max(high, double(band[size_t(i)]));
                 }
     }
     const GDALColorTable *palette = paletted ? warped->GetRasterBand(1)->GetColorTable() : nullptr;
@@ -307,27 +331,10 @@ BackgroundLayer readVector(GDALDataset &dataset, OGRLayer &ogrLayer, const Backg
     if (!area.isNull()) {
         // The area's outline, sampled along its edges, in the layer's CRS: its bounds are the filter.
         const auto backward = gdal::transformation(*to, *from, where(source));
-        std::vector<double> xs, ys;
-        const int samples = 16;
-        for (int i = 0; i <= samples; ++i) {
-            const double t = double(i) / samples;
-            const double x = area.left() + t * area.width();
-            const double y = area.top() + t * area.height();
-            xs.insert(xs.end(), {x, x, area.left(), area.right()});
-            ys.insert(ys.end(), {area.top(), area.bottom(), y, y});
-        }
-        std::vector<int> ok(xs.size());
-        backward->Transform(static_cast<int>(xs.size()), xs.data(), ys.data(), nullptr, ok.data());
-        double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
-        for (size_t i = 0; i < xs.size(); ++i)
-            if (ok[i] && std::isfinite(xs[i]) && std::isfinite(ys[i])) {
-                minX = std::min(minX, xs[i]);
-                maxX = std::max(maxX, xs[i]);
-                minY = std::min(minY, ys[i]);
-                maxY = std::max(maxY, ys[i]);
-            }
-        if (minX <= maxX)
-            ogrLayer.SetSpatialFilterRect(minX, minY, maxX, maxY);
+        const TransformedBounds filter =
+            transformedOutline(*backward, {area.topLeft(), area.topRight(), area.bottomRight(), area.bottomLeft()}, 16);
+        if (!filter.rect.isNull())
+            ogrLayer.SetSpatialFilterRect(filter.rect.left(), filter.rect.top(), filter.rect.right(), filter.rect.bottom());
     }
     BackgroundLayer layer;
     layer.kind = BackgroundLayer::Kind::Vector;

@@ -14,7 +14,7 @@ QString BackgroundSource::displayName() const
     return layer.isEmpty() ? base : QStringLiteral("%1 (%2)").arg(base, layer);
 }
 
-bool BackgroundSource::isConnectionString() const
+bool BackgroundSource::isConnectionString(const QString &path)
 {
     static const QRegularExpression driverPrefix(QStringLiteral("^[A-Za-z_]{2,}:"));
     return path.startsWith(QLatin1Char('<')) || path.contains(QLatin1String("://")) || driverPrefix.match(path).hasMatch();

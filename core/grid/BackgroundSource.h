@@ -20,7 +20,8 @@ struct BackgroundSource
     // The name the Layers dock shows: the file's base name, and the layer when one is named.
     QString displayName() const;
     // A path GDAL opens by itself, not a file (an XML description or a "DRIVER:" connection string).
-    bool isConnectionString() const;
+    bool isConnectionString() const { return isConnectionString(path); }
+    static bool isConnectionString(const QString &path);
 
     // A GDAL WMS description of an XYZ tile service ("https://tile.example.org/{z}/{x}/{y}.png",
     // web-mercator tiles of 256 px), which GDAL's WMS driver reads like a raster file; any other

@@ -2,6 +2,7 @@
 
 #include "RunFolder.h"
 
+#include "JsonFields.h"
 #include "PatrolError.h"
 
 #include <QDateTime>
@@ -34,7 +35,7 @@ double number(const QJsonObject &o, const char *key, const QString &path, int li
 long long wholeNumber(const QJsonObject &o, const char *key, const QString &path, int line, double maximum)
 {
     const double d = number(o, key, path, line);
-    if (d != std::floor(d) || d < 0 || d > maximum)
+    if (d < 0 || !isWholeNumber(d, maximum))
         throw PatrolError(QStringLiteral("%1 line %2: field \"%3\": expected a whole number from 0 to %4")
                               .arg(path)
                               .arg(line)

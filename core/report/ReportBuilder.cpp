@@ -353,7 +353,7 @@ ReportContent ReportBuilder::build(const ReportRequest &request, Feedback *feedb
     r.configSha256 = sha256Hex(r.configJson);
 
     for (const ReportSource &s : c.sources) {
-        if (s.role == QLatin1String("background") && BackgroundSource{s.path}.isConnectionString())
+        if (s.role == QLatin1String("background") && BackgroundSource::isConnectionString(s.path))
             continue;
         for (const QString &file : dataSetFiles(s.path)) {
             checkCanceled(feedback);
