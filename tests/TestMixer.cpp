@@ -4,6 +4,7 @@
 #include "learn/JointObservation.h"
 #include "learn/LearnConfig.h"
 #include "learn/PolicyModel.h"
+#include "learn/QMixHead.h"
 #include "learn/QMixer.h"
 
 #include <QTest>
@@ -68,6 +69,8 @@ private Q_SLOTS:
     void qmixIsMonotonicInEveryAgentValue();
     void qmixForwardByHand();
     void qmixMatchesAScalarLoopWithItsGradients();
+    void fusedHeadEqualsTheComposition_data();
+    void fusedHeadEqualsTheComposition();
     void blockwiseEqualsTheDirectForm_data();
     void blockwiseEqualsTheDirectForm();
     void vdnIsThePlainSum();
@@ -187,6 +190,65 @@ void TestMixer::qmixMatchesAScalarLoopWithItsGradients()
         }
     }
     QCOMPARE(checked, (n * e + e + e + e) * (n * d + 1) + e + 1); // four hypernetworks + v2
+}
+
+void TestMixer::fusedHeadEqualsTheComposition_data()
+{
+    QTest::addColumn<int>("rows");
+    QTest::addColumn<int>("agents");
+    QTest::addColumn<int>("embedding");
+    QTest::addColumn<bool>("doublePrecision");
+    QTest::newRow("small, double") << 7 << 3 << 4 << true;
+    QTest::newRow("small, float") << 7 << 3 << 4 << false;
+    QTest::newRow("one agent") << 5 << 1 << 6 << true;
+    QTest::newRow("paper widths, float") << 64 << 5 << 256 << false;
+}
+
+void TestMixer::fusedHeadEqualsTheComposition()
+{
+    // qmixHead against libtorch's composition of the same formula (|·|, ELU, ReLU, products),
+    // forward and every gradient, on random inputs with exact zeros where the derivatives have
+    // their corners: |x| at 0, ELU at 0 (pre-activation b1 + Σ v·|W1| = 0) and ReLU at 0.
+    QFETCH(int, rows);
+    QFETCH(int, agents);
+    QFETCH(int, embedding);
+    QFETCH(bool, doublePrecision);
+    const auto type = doublePrecision ? torch::kFloat64 : torch::kFloat32;
+    const int64_t b = rows, n = agents, e = embedding;
+    torch::manual_seed(17);
+    auto hyperData = torch::randn({b, e * (n + 3)}, type);
+    hyperData[0].narrow(0, 0, n * e).zero_();          // row 0: W1 = 0 ...
+    hyperData[0].narrow(0, n * e, e).zero_();          // ... and b1 = 0, so ELU sees exactly 0
+    hyperData[1].narrow(0, (n + 1) * e, 2 * e).zero_(); // row 1: Wf = 0 and V1 = 0
+    auto valuesData = torch::randn({b, n}, type) * 3;
+    auto v2wData = torch::randn({1, e}, type), v2bData = torch::randn({1}, type);
+    auto upstream = torch::randn({b}, type);
+
+    auto leaf = [](const torch::Tensor &x) { return x.clone().requires_grad_(true); };
+    auto h1 = leaf(hyperData), v1 = leaf(valuesData), w1 = leaf(v2wData), c1 = leaf(v2bData);
+    auto fused = patrol::qmixHead(h1, v1, w1, c1);
+    (fused * upstream).sum().backward();
+
+    auto h2 = leaf(hyperData), v2 = leaf(valuesData), w2 = leaf(v2wData), c2 = leaf(v2bData);
+    const auto parts = h2.split_with_sizes({n * e, e, e, e}, 1);
+    auto hid = torch::elu((v2.unsqueeze(2) * torch::abs(parts[0]).view({b, n, e})).sum(1) + parts[1]);
+    auto composed = (hid * torch::abs(parts[2])).sum(1) + torch::mm(torch::relu(parts[3]), w2.t()).squeeze(1) + c2;
+    (composed * upstream).sum().backward();
+
+    const double tolerance = doublePrecision ? 1e-12 : 1e-5;
+    auto close = [&](const torch::Tensor &x, const torch::Tensor &y) {
+        const double scale = std::max(1.0, y.abs().max().item<double>());
+        return (x - y).abs().max().item<double>() <= tolerance * scale;
+    };
+    QVERIFY(close(fused, composed));
+    QVERIFY(close(h1.grad(), h2.grad()));
+    QVERIFY(close(v1.grad(), v2.grad()));
+    QVERIFY(close(w1.grad(), w2.grad()));
+    QVERIFY(close(c1.grad(), c2.grad()));
+    // The corners: W1's gradient is 0 where W1 = 0, and ELU' = 1 at 0 reaches b1's gradient.
+    QCOMPARE(h1.grad()[0].narrow(0, 0, n * e).abs().max().item<double>(), 0.0);
+    const auto wf0 = hyperData[0].narrow(0, (n + 1) * e, e).abs();
+    QVERIFY(close(h1.grad()[0].narrow(0, n * e, e), upstream[0] * wf0));
 }
 
 void TestMixer::blockwiseEqualsTheDirectForm_data()

@@ -1,5 +1,7 @@
 #include "QMixer.h"
 
+#include "QMixHead.h"
+
 #include <torch/torch.h>
 
 #include <vector>
@@ -30,17 +32,7 @@ torch::Tensor QMixerImpl::stackedBias() const
 
 torch::Tensor QMixerImpl::mixHyper(const torch::Tensor &hyper, const torch::Tensor &values)
 {
-    const auto b = values.size(0);
-    const int64_t n = m_agents, e = m_embedding;
-    // One split, not four narrows: each narrow's backward writes a zero tensor of the whole
-    // [B, E·(N+3)] output. And an elementwise product summed over the N values, not a bmm of B
-    // [1, N]×[N, E] products, which libtorch runs as B separate calls.
-    const auto parts = hyper.split_with_sizes({n * e, e, e, e}, 1);
-    auto w1 = torch::abs(parts[0]).view({b, n, e});
-    auto hid = torch::elu((values.unsqueeze(2) * w1).sum(1) + parts[1]);
-    auto wf = torch::abs(parts[2]);
-    auto v = m_v2->forward(torch::relu(parts[3])).squeeze(1);
-    return (hid * wf).sum(1) + v;
+    return qmixHead(hyper, values, m_v2->weight, m_v2->bias);
 }
 
 torch::Tensor QMixerImpl::forward(const torch::Tensor &values, const torch::Tensor &state)

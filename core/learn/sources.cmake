@@ -12,6 +12,7 @@ add_library(patrol_learn_torch OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/NetworkInit.cpp ${CMAKE_CURRENT_LIST_DIR}/NetworkInit.h
   ${CMAKE_CURRENT_LIST_DIR}/PolicyModel.cpp ${CMAKE_CURRENT_LIST_DIR}/PolicyModel.h
   ${CMAKE_CURRENT_LIST_DIR}/QMixer.cpp ${CMAKE_CURRENT_LIST_DIR}/QMixer.h
+  ${CMAKE_CURRENT_LIST_DIR}/QMixHead.cpp ${CMAKE_CURRENT_LIST_DIR}/QMixHead.h
   ${CMAKE_CURRENT_LIST_DIR}/RolloutCollector.cpp ${CMAKE_CURRENT_LIST_DIR}/RolloutCollector.h
   ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.cpp ${CMAKE_CURRENT_LIST_DIR}/TrainedPolicy.h
   ${CMAKE_CURRENT_LIST_DIR}/Trainer.cpp ${CMAKE_CURRENT_LIST_DIR}/Trainer.h
