@@ -82,6 +82,8 @@ private Q_SLOTS:
     void prepareCentresTheClipAndMixesTheBaseline();
     void paperMinibatchesHoldWholeEpisodes();
     void wholeEpisodeBlocksMixLikeTheDirectForm();
+    void chunkedGradientsEqualTheWholeMinibatch_data();
+    void chunkedGradientsEqualTheWholeMinibatch();
 };
 
 void TestPpoUpdate::clippedSurrogateWithKl_data()
@@ -423,6 +425,90 @@ void TestPpoUpdate::wholeEpisodeBlocksMixLikeTheDirectForm()
     const double expected = sum / (10.0 * n * t);
     QVERIFY2(std::abs(stats.valueLoss - expected) < 1e-5 * std::max(1.0, expected),
              qPrintable(QStringLiteral("update %1, direct %2").arg(stats.valueLoss).arg(expected)));
+}
+
+void TestPpoUpdate::chunkedGradientsEqualTheWholeMinibatch_data()
+{
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<QString>("algorithm");
+    QTest::addColumn<int>("chunkSteps");
+    // One episode is N·T = 250 agent-steps; chunks smaller than that still hold a whole one.
+    QTest::newRow("paper VDPPO QMIX, 1 episode a chunk") << "paper" << "vdppo" << 250;
+    QTest::newRow("paper VDPPO QMIX, asked 100 (rounded up to 1 episode)") << "paper" << "vdppo" << 100;
+    QTest::newRow("paper VDPPO QMIX, 3 episodes (the last chunk shorter)") << "paper" << "vdppo" << 750;
+    QTest::newRow("lean VDPPO VDN, shuffled, 3 sequences") << "lean" << "vdppo" << 150;
+    QTest::newRow("paper IPPO, 2 sequences") << "paper" << "ippo" << 100;
+    QTest::newRow("paper MAPPO, sequences of 20 with padding, 3 a chunk") << "paper" << "mappo" << 60;
+}
+
+void TestPpoUpdate::chunkedGradientsEqualTheWholeMinibatch()
+{
+    // A minibatch's loss back-propagated in chunks, each mean weighted by its share of the valid
+    // steps, gives the gradients and terms of the whole minibatch at once (up to rounding).
+    QFETCH(QString, preset);
+    QFETCH(QString, algorithm);
+    QFETCH(int, chunkSteps);
+    const patrol::PatrolGraph graph(patrol::testing::hotspotGrid());
+    patrol::TrainerSettings settings;
+    settings.scenario.agents = 5;
+    settings.scenario.lineOfSight = 1;
+    settings.scenario.start = patrol::StartMode::Random;
+    settings.learn = preset == QLatin1String("paper") ? patrol::LearnConfig::paper() : patrol::LearnConfig::lean();
+    settings.learn.algorithm = algorithm == QLatin1String("ippo")    ? patrol::LearnAlgorithm::Ippo
+                               : algorithm == QLatin1String("mappo") ? patrol::LearnAlgorithm::Mappo
+                                                                      : patrol::LearnAlgorithm::Vdppo;
+    settings.learn.encoderLayers = {16, 16};
+    settings.learn.gruSize = preset == QLatin1String("paper") ? 16 : 0;
+    settings.learn.criticLayers = {16, 16};
+    settings.learn.mixerEmbedding = 16;
+    settings.learn.episodesPerIteration = 8;
+    settings.learn.minibatchSteps = 0; // one minibatch of everything
+    const int n = 5, d = graph.observationSize(settings.scenario);
+    torch::manual_seed(8);
+    const patrol::ModelShape shape{n, d, graph.nodeCount(), 120.0, 50};
+    patrol::PolicyModel model(settings.learn, shape);
+    torch::optim::Adam adam(model->parameters());
+    std::mt19937_64 rng(5);
+    patrol::PpoUpdate ppo(settings, shape, d, model, adam, rng);
+    patrol::RolloutCollector collector(graph, settings.scenario, 8, 31);
+    const auto b = ppo.prepare(collector.collect(model, 0, std::min(settings.learn.effectiveSequenceLength(), 50)));
+    const auto ids = torch::arange(b.sequences, torch::kInt64);
+    {
+        torch::NoGradGuard noGrad; // move the policy away from the rollout's, so that KL, ratio and clips count
+        for (auto &p : model->parameters())
+            p.add_(torch::randn_like(p) * 0.3);
+    }
+    if (algorithm == QLatin1String("mappo"))
+        QVERIFY(b.valid.sum().item<double>() < b.valid.numel()); // padding steps present
+
+    auto gradients = [&](int64_t chunk, patrol::MinibatchTerms &terms) {
+        adam.zero_grad();
+        terms = ppo.accumulateGradients(b, ids, 0.3, 0.01, 0.2, chunk);
+        std::vector<torch::Tensor> g;
+        for (const auto &p : model->parameters())
+            g.push_back(p.grad().defined() ? p.grad().clone() : torch::zeros_like(p));
+        return g;
+    };
+    patrol::MinibatchTerms whole, chunked;
+    const auto g0 = gradients(0, whole);
+    const auto g1 = gradients(chunkSteps, chunked);
+    QCOMPARE(g0.size(), g1.size());
+    int nonZero = 0;
+    for (size_t k = 0; k < g0.size(); ++k) {
+        const double scale = std::max(1e-3, g0[k].abs().max().item<double>());
+        const double diff = (g0[k] - g1[k]).abs().max().item<double>();
+        QVERIFY2(diff <= 1e-5 * scale, qPrintable(QStringLiteral("parameter %1: %2 against %3").arg(k).arg(diff).arg(scale)));
+        nonZero += g0[k].abs().max().item<double>() > 0;
+    }
+    QVERIFY(nonZero >= static_cast<int>(g0.size()) - 1); // every layer takes part (a bias may be 0)
+    auto same = [](double x, double y) { return std::abs(x - y) <= 1e-5 * std::max(1.0, std::abs(y)); };
+    QVERIFY(same(chunked.policy, whole.policy));
+    QVERIFY(same(chunked.value, whole.value));
+    QVERIFY(same(chunked.kl, whole.kl));
+    QVERIFY(same(chunked.entropy, whole.entropy));
+    QVERIFY(same(chunked.entropyTerm, whole.entropyTerm));
+    QVERIFY(same(chunked.clipFraction, whole.clipFraction));
+    QVERIFY(whole.value > 0 && whole.entropy > 0 && whole.kl > 0 && whole.clipFraction > 0);
 }
 
 QTEST_GUILESS_MAIN(TestPpoUpdate)

@@ -140,25 +140,135 @@ std::vector<at::Tensor> PpoUpdate::epochMinibatches(int64_t sequences)
     return blockIds;
 }
 
-UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIterations, double klCoeff, const Feedback *feedback)
+std::vector<at::Tensor> PpoUpdate::gradientChunks(const at::Tensor &ids, int l, int64_t chunkSteps) const
+{
+    const int c = (settings.scenario.steps + l - 1) / l;
+    const int64_t bs = ids.size(0);
+    // Whole episodes stay together (the mixer's blockwise form needs them); otherwise any sequences.
+    const int64_t unit = minibatchesHoldWholeEpisodes(settings.learn, shape.agents, settings.scenario.steps)
+                             ? static_cast<int64_t>(shape.agents) * c
+                             : 1;
+    const int64_t perChunk = chunkSteps > 0 ? std::max<int64_t>(1, chunkSteps / (l * unit)) * unit : bs;
+    std::vector<at::Tensor> chunks;
+    for (int64_t s0 = 0; s0 < bs; s0 += perChunk)
+        chunks.push_back(ids.slice(0, s0, std::min(bs, s0 + perChunk)));
+    return chunks;
+}
+
+MinibatchTerms PpoUpdate::accumulateGradients(const TrainingBatch &b, const at::Tensor &ids, double klCoeff,
+                                              double entropyCoeff, double firstStepEntropyCoeff, int64_t chunkSteps)
 {
     const auto &learn = settings.learn;
     const int n = shape.agents;
     const int d = observationSize;
     const int l = static_cast<int>(b.obs.size(1));
     const int c = (settings.scenario.steps + l - 1) / l;
-    const int64_t q = b.sequences;
     const auto relative = agentRelativeOrder(n);
     const auto relativeFlat = relative.view({-1});
-    // Contiguous blocks of whole episodes (the paper with N | episodes per block): the mixer's
-    // blockwise form applies; shuffled sequences or blocks that cut an episode take the direct one.
     const bool wholeEpisodes = minibatchesHoldWholeEpisodes(learn, n, settings.scenario.steps);
     const auto central = centralOrder(n);
     const float clip = static_cast<float>(learn.clip);
     const double vclip = learn.valueClip;
+    const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
+    // Each chunk's means are weighted by its share of the minibatch's valid steps, so the chunks'
+    // gradients and terms add up to the whole minibatch's (its losses are means over its steps).
+    const double count = b.valid.index_select(0, ids).sum().item<double>();
+    const auto chunks = gradientChunks(ids, l, chunkSteps);
+
+    // The critic side (critic and mixer parameters) and the actor side share no parameters, so
+    // their losses are back-propagated separately: on two threads with the actor-critic split, one
+    // after the other otherwise. The gradients are the same either way.
+    auto criticSide = [&]() -> double {
+        double total = 0;
+        for (const auto &part : chunks) {
+            const auto bs = part.size(0);
+            auto obs = b.obs.index_select(0, part);
+            auto valid = b.valid.index_select(0, part);
+            const double share = valid.sum().item<double>() / count;
+            const auto time = b.time.defined() ? b.time.index_select(0, part) : torch::Tensor();
+            torch::Tensor predicted;
+            if (learn.algorithm == LearnAlgorithm::Vdppo && wholeEpisodes) {
+                // The chunk is whole episodes in collection order (e, i, chunk): regroup it by env
+                // step and mix every agent at once. Agent i's values: its new v_i first, the others'
+                // old values in agent-relative order.
+                const int64_t eb = bs / (n * c);
+                auto byStep = [&](const torch::Tensor &x) { // [bs, l] → [eb·c·l, n]
+                    return x.view({eb, n, c, l}).permute({0, 2, 3, 1}).reshape({eb * c * l, n});
+                };
+                auto vNew = byStep(model->valueNormalised(obs, time));
+                auto old = byStep(b.individualOld.index_select(0, part)).index_select(1, relativeFlat).view({eb * c * l, n, n});
+                auto values = torch::cat({vNew.unsqueeze(-1), old.slice(2, 1, n)}, -1);
+                auto stepObs = obs.view({eb, n, c, l, d}).permute({0, 2, 3, 1, 4}).reshape({eb * c * l, n, d});
+                predicted = model->mixAllAgentsNormalised(values, stepObs).view({eb, c, l, n}).permute({0, 3, 1, 2}).reshape({bs, l});
+            } else if (learn.algorithm == LearnAlgorithm::Vdppo) {
+                auto vNew = model->valueNormalised(obs, time);
+                auto others = gatherJoint(b.individualOld.unsqueeze(-1), part, relative, n, c).view({bs, l, n});
+                auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);
+                auto state = model->hasQmix() ? gatherJoint(b.obs, part, relative, n, c).view({bs * l, n * d}) : torch::Tensor();
+                predicted = model->mixNormalised(values.view({bs * l, n}), state).view({bs, l});
+            } else if (learn.algorithm == LearnAlgorithm::Ippo) {
+                predicted = model->valueNormalised(obs, time);
+            } else {
+                auto state = gatherJoint(b.obs, part, central, n, c).view({bs, l, n * d});
+                predicted = model->valueNormalised(state, time);
+            }
+            auto valueLoss = clippedValueLoss(predicted, b.returns.index_select(0, part), b.clipCentre.index_select(0, part), vclip, valid);
+            (learn.valueLossCoeff * share * valueLoss).backward();
+            total += share * valueLoss.item<double>();
+        }
+        return total;
+    };
+
+    std::future<double> criticFuture;
+    if (splitActorCritic)
+        criticFuture = std::async(std::launch::async, [&] {
+            at::init_num_threads(); // this thread's intra-op count (OpenMP settings are per thread)
+            return criticSide();
+        });
+    MinibatchTerms terms;
+    if (!splitActorCritic)
+        terms.value = criticSide();
+
+    for (const auto &part : chunks) {
+        auto obs = b.obs.index_select(0, part);
+        auto valid = b.valid.index_select(0, part);
+        const double share = valid.sum().item<double>() / count;
+        auto masks = b.masks.index_select(0, part);
+        torch::Tensor h0;
+        if (b.hidden.defined())
+            h0 = b.hidden.index_select(0, part).unsqueeze(0);
+        auto out = model->actorNormalised(obs, h0);
+        const auto loss = policyLoss(maskLogits(out.logits, masks), b.actions.index_select(0, part), b.logpOld.index_select(0, part),
+                                     b.logitsOld.index_select(0, part), b.advantages.index_select(0, part), valid, learn.clip,
+                                     klCoeff, entropyCoeff);
+        torch::Tensor entropyTerm = entropyCoeff * loss.entropy;
+        torch::Tensor actorLoss = loss.loss;
+        if (firstStepEntropyCoeff >= 0) {
+            // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
+            auto first = (part.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
+            auto firstEntropy = (loss.entropyPerStep.select(1, 0) * first).sum() / valid.sum();
+            const auto extra = (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
+            entropyTerm = entropyTerm + extra;
+            actorLoss = actorLoss - extra;
+        }
+        (share * actorLoss).backward();
+        torch::NoGradGuard noGrad;
+        terms.policy += share * loss.surrogateLoss.item<double>();
+        terms.kl += share * loss.kl.item<double>();
+        terms.entropy += share * loss.entropy.item<double>();
+        terms.entropyTerm += share * entropyTerm.item<double>();
+        terms.clipFraction += (((loss.ratio - 1.0f).abs() > clip).to(torch::kFloat32) * valid).sum().item<double>() / count;
+    }
+    if (splitActorCritic)
+        terms.value = criticFuture.get();
+    return terms;
+}
+
+UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIterations, double klCoeff, const Feedback *feedback)
+{
+    const auto &learn = settings.learn;
     const double entropyCoeff = learn.entropyCoeffAt(iteration, totalIterations);
     const double firstStepEntropyCoeff = learn.firstStepEntropyCoeffAt(iteration, totalIterations);
-    const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
     const double klStop = learn.klEarlyStop > 0 ? learn.klEarlyStop * learn.klTarget : 0.0;
     const auto actorParameters = model->actorParameters();
     const auto criticParameters = model->criticSideParameters();
@@ -166,105 +276,25 @@ UpdateStats PpoUpdate::update(const TrainingBatch &b, int iteration, int totalIt
     UpdateStats stats;
     bool stopped = false;
     for (int epoch = 0; epoch < learn.epochs && !stopped; ++epoch) {
-        for (const auto &ids : epochMinibatches(q)) {
+        for (const auto &ids : epochMinibatches(b.sequences)) {
             if (canceled(feedback)) {
                 stats.canceled = true;
                 return stats;
             }
-            const auto bs = ids.size(0);
-            auto obs = b.obs.index_select(0, ids);
-            auto valid = b.valid.index_select(0, ids);
-            const auto count = valid.sum();
-            auto mean = [&](const torch::Tensor &x) { return (x * valid).sum() / count; };
-
-            // The critic side (critic and mixer parameters) and the actor side share no parameters,
-            // so their losses are back-propagated separately: on two threads with the actor-critic
-            // split, one after the other otherwise. The gradients are the same either way.
-            auto criticSide = [&]() -> torch::Tensor {
-                const auto time = b.time.defined() ? b.time.index_select(0, ids) : torch::Tensor();
-                torch::Tensor predicted;
-                if (learn.algorithm == LearnAlgorithm::Vdppo && wholeEpisodes) {
-                    // The block is whole episodes in collection order (e, i, chunk): regroup it by
-                    // env step and mix every agent at once. Agent i's values: its new v_i first,
-                    // the others' old values in agent-relative order.
-                    const int64_t eb = bs / (n * c);
-                    auto byStep = [&](const torch::Tensor &x) { // [bs, l] → [eb·c·l, n]
-                        return x.view({eb, n, c, l}).permute({0, 2, 3, 1}).reshape({eb * c * l, n});
-                    };
-                    auto vNew = byStep(model->valueNormalised(obs, time));
-                    auto old = byStep(b.individualOld.index_select(0, ids)).index_select(1, relativeFlat).view({eb * c * l, n, n});
-                    auto values = torch::cat({vNew.unsqueeze(-1), old.slice(2, 1, n)}, -1);
-                    auto stepObs = obs.view({eb, n, c, l, d}).permute({0, 2, 3, 1, 4}).reshape({eb * c * l, n, d});
-                    predicted = model->mixAllAgentsNormalised(values, stepObs).view({eb, c, l, n}).permute({0, 3, 1, 2}).reshape({bs, l});
-                } else if (learn.algorithm == LearnAlgorithm::Vdppo) {
-                    auto vNew = model->valueNormalised(obs, time);
-                    auto others = gatherJoint(b.individualOld.unsqueeze(-1), ids, relative, n, c).view({bs, l, n});
-                    auto values = torch::cat({vNew.unsqueeze(-1), others.slice(2, 1, n)}, -1);
-                    auto state = model->hasQmix() ? gatherJoint(b.obs, ids, relative, n, c).view({bs * l, n * d}) : torch::Tensor();
-                    predicted = model->mixNormalised(values.view({bs * l, n}), state).view({bs, l});
-                } else if (learn.algorithm == LearnAlgorithm::Ippo) {
-                    predicted = model->valueNormalised(obs, time);
-                } else {
-                    auto state = gatherJoint(b.obs, ids, central, n, c).view({bs, l, n * d});
-                    predicted = model->valueNormalised(state, time);
-                }
-                auto valueLoss = clippedValueLoss(predicted, b.returns.index_select(0, ids), b.clipCentre.index_select(0, ids), vclip, valid);
-                (learn.valueLossCoeff * valueLoss).backward();
-                return valueLoss.detach();
-            };
-
             optimizer->zero_grad();
-            std::future<torch::Tensor> criticFuture;
-            if (splitActorCritic)
-                criticFuture = std::async(std::launch::async, [&] {
-                    at::init_num_threads(); // this thread's intra-op count (OpenMP settings are per thread)
-                    return criticSide();
-                });
-            torch::Tensor valueLoss;
-            if (!splitActorCritic)
-                valueLoss = criticSide();
-
-            auto masks = b.masks.index_select(0, ids);
-            torch::Tensor h0;
-            if (b.hidden.defined())
-                h0 = b.hidden.index_select(0, ids).unsqueeze(0);
-            auto out = model->actorNormalised(obs, h0);
-            const auto terms = policyLoss(maskLogits(out.logits, masks), b.actions.index_select(0, ids), b.logpOld.index_select(0, ids),
-                                          b.logitsOld.index_select(0, ids), b.advantages.index_select(0, ids), valid, learn.clip,
-                                          klCoeff, entropyCoeff);
-            const auto &ratio = terms.ratio;
-            const auto &meanKl = terms.kl;
-            const auto &meanEntropy = terms.entropy;
-            torch::Tensor entropyTerm = entropyCoeff * meanEntropy;
-            torch::Tensor actorLoss = terms.loss;
-            if (firstStepEntropyCoeff >= 0) {
-                // Sequence q holds chunk q % c of its agent trajectory: chunk 0 starts at t = 0.
-                auto first = (ids.remainder(c) == 0).to(torch::kFloat32) * valid.select(1, 0);
-                auto firstEntropy = (terms.entropyPerStep.select(1, 0) * first).sum() / count;
-                const auto extra = (firstStepEntropyCoeff - entropyCoeff) * firstEntropy;
-                entropyTerm = entropyTerm + extra;
-                actorLoss = actorLoss - extra;
-            }
-            actorLoss.backward();
-            if (splitActorCritic)
-                valueLoss = criticFuture.get();
-
-            const double policyValue = terms.surrogateLoss.item<double>(), klValue = meanKl.item<double>(), value = valueLoss.item<double>();
-            const double total = policyValue + klCoeff * klValue + learn.valueLossCoeff * value - entropyTerm.item<double>();
+            const auto terms = accumulateGradients(b, ids, klCoeff, entropyCoeff, firstStepEntropyCoeff, kGradientChunkSteps);
+            const double total = terms.policy + klCoeff * terms.kl + learn.valueLossCoeff * terms.value - terms.entropyTerm;
             if (!std::isfinite(total)) {
                 stats.nonFinite = true; // no optimiser step with a non-finite loss
                 return stats;
             }
-            {
-                torch::NoGradGuard noGrad;
-                stats.policyLoss += policyValue;
-                stats.valueLoss += value;
-                stats.kl += klValue;
-                stats.entropy += meanEntropy.item<double>();
-                stats.clipFraction += mean(((ratio - 1.0f).abs() > clip).to(torch::kFloat32)).item<double>();
-                ++stats.minibatches;
-            }
-            if (klStop > 0 && klValue > klStop) {
+            stats.policyLoss += terms.policy;
+            stats.valueLoss += terms.value;
+            stats.kl += terms.kl;
+            stats.entropy += terms.entropy;
+            stats.clipFraction += terms.clipFraction;
+            ++stats.minibatches;
+            if (klStop > 0 && terms.kl > klStop) {
                 stopped = true; // the policy has moved far enough this iteration: no step, no more epochs
                 break;
             }

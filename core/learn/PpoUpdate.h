@@ -28,6 +28,13 @@ struct UpdateStats
     bool canceled = false;
 };
 
+// One minibatch's loss terms, each the mean over its valid steps (entropyTerm: the entropy bonus
+// with the first-step coefficient, as subtracted from the loss).
+struct MinibatchTerms
+{
+    double policy = 0, kl = 0, value = 0, entropy = 0, entropyTerm = 0, clipFraction = 0;
+};
+
 // The prepared training batch: sequences q = (e·N + i)·C + c of length L.
 struct TrainingBatch
 {
@@ -61,8 +68,19 @@ public:
     // shuffleSequences, a fresh permutation of all sequences cut into blocks); a remainder beyond
     // whole blocks is never trained on. Draws from the shuffle generator, as update does per epoch.
     std::vector<at::Tensor> epochMinibatches(int64_t sequences);
+    // Back-propagates one minibatch's loss (sequence ids) into the parameters' gradients, in chunks
+    // of at most chunkSteps agent-steps (whole episodes where the minibatches hold them; 0: one
+    // chunk). The sum is the whole minibatch's gradient up to rounding: the chunks keep the
+    // mixer's [rows, E·(N+3)] tensors in cache, where the paper's 25,000-row minibatches do not.
+    MinibatchTerms accumulateGradients(const TrainingBatch &b, const at::Tensor &ids, double klCoeff, double entropyCoeff,
+                                       double firstStepEntropyCoeff, int64_t chunkSteps);
+
+    // The chunk size of update(): the paper's minibatch of 100 episodes at 100 per iteration.
+    static constexpr int64_t kGradientChunkSteps = 5000;
 
 private:
+    std::vector<at::Tensor> gradientChunks(const at::Tensor &ids, int sequenceLength, int64_t chunkSteps) const;
+
     const TrainerSettings &settings;
     const ModelShape &shape;
     int observationSize;
