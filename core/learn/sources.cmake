@@ -26,6 +26,11 @@ target_include_directories(patrol_learn_torch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(patrol_learn_torch PRIVATE patrol_options Qt6::Core Eigen3::Eigen ${TORCH_LIBRARIES})
 target_precompile_headers(patrol_learn_torch PRIVATE <torch/torch.h>)
 patrol_ccache_pch(patrol_learn_torch)
+# The fused QMIX kernels branch on floats: without trapping maths GCC turns those branches into
+# vector selects (no code reads the floating-point exception flags). Compiled alone, as its options
+# differ from the precompiled header's.
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/QMixHead.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-trapping-math" PATROL_SKIP_UNITY ON SKIP_PRECOMPILE_HEADERS ON)
 # The units share most of their template instantiations: a few combined units compile them once.
 patrol_unity_build(patrol_learn_torch BATCH_SIZE 5)
 target_sources(patrol_core PRIVATE $<TARGET_OBJECTS:patrol_learn_torch>)
