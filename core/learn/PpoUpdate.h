@@ -75,8 +75,9 @@ public:
     MinibatchTerms accumulateGradients(const TrainingBatch &b, const at::Tensor &ids, double klCoeff, double entropyCoeff,
                                        double firstStepEntropyCoeff, int64_t chunkSteps);
 
-    // The chunk size of update(): the paper's minibatch of 100 episodes at 100 per iteration.
-    static constexpr int64_t kGradientChunkSteps = 5000;
+    // The chunk size of update(), measured on the paper preset (minibatches of 25,000 agent-steps):
+    // 246–261 env-steps/s with chunks of 12,500, 224–227 with 5,000, 175–194 unchunked.
+    static constexpr int64_t kGradientChunkSteps = 12500;
 
 private:
     std::vector<at::Tensor> gradientChunks(const at::Tensor &ids, int sequenceLength, int64_t chunkSteps) const;

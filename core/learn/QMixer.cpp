@@ -46,17 +46,20 @@ torch::Tensor QMixerImpl::forwardAllAgents(const torch::Tensor &values, const to
     const int64_t n = m_agents, d = observations.size(2);
     TORCH_CHECK(n * d == m_stateSize && observations.size(1) == n, "QMixer::forwardAllAgents: observations must be [B, N, D]");
     const auto weights = stackedWeightsTransposed(); // [N·D, F]
-    auto block = [&](int64_t slot, int64_t slots = 1) { return weights.narrow(0, slot * d, slots * d); };
+    // One split, not a narrow per use: each narrow's backward writes a zero tensor of the whole
+    // [N·D, F] weights, where the split's gathers its N block gradients once.
+    const auto blocks = weights.split(d, 0);
+    auto block = [&](int64_t slot) { return blocks[static_cast<size_t>(slot)]; };
     // Agent i's hypernetwork input is obs_i·W_0 + Σ_{k ≤ i} obs_{k−1}·W_k + Σ_{k > i} obs_k·W_k.
     // Written as R_i + obs_i·W_0 with R_0 = Σ_{k ≥ 1} obs_k·W_k (one product over N − 1 blocks)
     // and R_i = R_{i−1} + (obs_{i−1} − obs_i)·W_i, each agent's input costs one block product more
     // than the last, and is mixed as soon as it is made: no [B, N, F] tensor is ever stacked.
-    auto running = torch::addmm(stackedBias(), observations.narrow(1, 1, n - 1).reshape({b, (n - 1) * d}), block(1, n - 1));
+    auto running = torch::addmm(stackedBias(), observations.narrow(1, 1, n - 1).reshape({b, (n - 1) * d}), weights.narrow(0, d, (n - 1) * d));
     std::vector<torch::Tensor> totals;
     totals.reserve(static_cast<size_t>(n));
     for (int64_t i = 0; i < n; ++i) {
         if (i > 0)
-            running = torch::addmm(running, observations.select(1, i - 1) - observations.select(1, i), block(i));
+            running.addmm_(observations.select(1, i - 1) - observations.select(1, i), block(i)); // addmm does not keep its input
         totals.push_back(mixHyper(torch::addmm(running, observations.select(1, i), block(0)), values.select(1, i)));
     }
     return torch::stack(totals, 1);
