@@ -12,7 +12,7 @@ using torch::Tensor;
 using torch::autograd::AutogradContext;
 using torch::autograd::variable_list;
 
-// The kernels are plain loops that GCC vectorises; target_clones adds an AVX2/FMA build of each,
+// The kernels are plain loops that GCC vectorises; target_clones adds an AVX2 build of each,
 // picked at load time on the CPUs that have it (Debian's baseline is SSE2). Reductions keep eight
 // partial sums, so that they vectorise without reassociating a single sum.
 #define PATROL_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
