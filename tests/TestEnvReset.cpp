@@ -24,6 +24,8 @@ private Q_SLOTS:
     void initTestCase();
     void randomStartsAreUniform();
     void bestStartsFollowEst();
+    void exploringStartsReplaceBestStarts_data();
+    void exploringStartsReplaceBestStarts();
     void hybridStartsAreDistinctLowNodes();
     void givenStartsCountVisits();
     void reproduciblePerSeed();
@@ -106,6 +108,59 @@ void TestEnvReset::bestStartsFollowEst()
             QCOMPARE(env.positions()[e * 30 + i], zone[static_cast<size_t>(i)]);
     // Placement counts as a visit.
     QCOMPARE(env.visits(0)[zone[0]], 1);
+}
+
+void TestEnvReset::exploringStartsReplaceBestStarts_data()
+{
+    QTest::addColumn<double>("probability");
+    QTest::newRow("0: the best start, no draw") << 0.0;
+    QTest::newRow("0.3") << 0.3;
+    QTest::newRow("1: every agent drawn") << 1.0;
+}
+
+void TestEnvReset::exploringStartsReplaceBestStarts()
+{
+    // With the best start and exploring probability p, agent i draws u ~ U[0, 1) from its episode's
+    // generator (SplitMix64 of the base seed and the episode), and if u < p a zone node uniformly
+    // (then the next agent draws); otherwise it keeps the i-th best node. Replayed here draw by draw.
+    QFETCH(double, probability);
+    const PatrolGraph graph(m_mesa);
+    ScenarioConfig config;
+    config.agents = 5;
+    config.start = StartMode::Best;
+    const int episodes = 40;
+    BatchedPatrolEnv env(graph, config, episodes, 11);
+    env.setExploringStarts(probability);
+    env.reset(100, {});
+    const auto &zone = graph.zoneNodes();
+    const auto &best = graph.zoneNodesByEstDescending();
+    int moved = 0;
+    for (int e = 0; e < episodes; ++e) {
+        std::mt19937_64 rng(episodeSeed(11, static_cast<uint64_t>(100 + e)));
+        std::uniform_real_distribution<double> u(0, 1);
+        std::uniform_int_distribution<int> pick(0, static_cast<int>(zone.size()) - 1);
+        for (int i = 0; i < config.agents; ++i) {
+            int expected = best[static_cast<size_t>(i)];
+            if (probability > 0 && u(rng) < probability)
+                expected = zone[static_cast<size_t>(pick(rng))];
+            QCOMPARE(env.positions()[e * config.agents + i], expected);
+            moved += expected != best[static_cast<size_t>(i)];
+        }
+    }
+    if (probability == 0)
+        QCOMPARE(moved, 0);
+    else
+        QVERIFY(moved > 0);
+    if (probability == 1)
+        QVERIFY(moved > episodes * config.agents * 9 / 10); // 5 of the ~300 zone nodes are best starts
+    // The random start ignores the setting (it is already exploring).
+    ScenarioConfig random = config;
+    random.start = StartMode::Random;
+    BatchedPatrolEnv plain(graph, random, 4, 3), set(graph, random, 4, 3);
+    set.setExploringStarts(probability);
+    plain.reset(0, {});
+    set.reset(0, {});
+    QVERIFY(std::equal(plain.positions(), plain.positions() + 20, set.positions()));
 }
 
 void TestEnvReset::hybridStartsAreDistinctLowNodes()

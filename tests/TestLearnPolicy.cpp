@@ -38,6 +38,8 @@ private Q_SLOTS:
     void configJsonRoundTrip();
     void schedules_data();
     void schedules();
+    void exploringStartsSchedule_data();
+    void exploringStartsSchedule();
     void criticTimeInput();
     void configRejectsBadValues();
 };
@@ -235,6 +237,8 @@ void TestLearnPolicy::configJsonRoundTrip()
     c.entropyCoeffFinal = 0.002;
     c.firstStepEntropyCoeff = 0.2;
     c.firstStepEntropyCoeffFinal = 0.05;
+    c.exploringStarts = 0.25;
+    c.exploringStartsUntil = 0.6;
     c.gradClipNorm = 2.5;
     c.klEarlyStop = 1.5;
     QCOMPARE(patrol::LearnConfig::fromJson(c.toJson()), c);
@@ -291,6 +295,37 @@ void TestLearnPolicy::schedules()
     QVERIFY(std::abs(c.firstStepEntropyCoeffAt(iteration, iterations) - expected) < 1e-12);
     c.firstStepEntropyCoeff = -1.0; // off, whatever the final value
     QCOMPARE(c.firstStepEntropyCoeffAt(iteration, iterations), -1.0);
+}
+
+void TestLearnPolicy::exploringStartsSchedule_data()
+{
+    QTest::addColumn<double>("probability");
+    QTest::addColumn<double>("until");
+    QTest::addColumn<int>("iteration");
+    QTest::addColumn<double>("expected");
+    // p · max(0, 1 − iteration / (until · iterations)), 800 iterations: 0 from iteration 480 (60 %).
+    QTest::newRow("start") << 0.2 << 0.6 << 0 << 0.2;
+    QTest::newRow("half way to the end") << 0.2 << 0.6 << 240 << 0.1;
+    QTest::newRow("a quarter") << 0.2 << 0.6 << 120 << 0.15;
+    QTest::newRow("the end of the exploring part") << 0.2 << 0.6 << 480 << 0.0;
+    QTest::newRow("after it") << 0.2 << 0.6 << 700 << 0.0;
+    QTest::newRow("over the whole run") << 0.4 << 1.0 << 200 << 0.3;
+    QTest::newRow("off") << 0.0 << 0.6 << 0 << 0.0;
+}
+
+void TestLearnPolicy::exploringStartsSchedule()
+{
+    QFETCH(double, probability);
+    QFETCH(double, until);
+    QFETCH(int, iteration);
+    QFETCH(double, expected);
+    patrol::LearnConfig c;
+    c.exploringStarts = probability;
+    c.exploringStartsUntil = until;
+    QVERIFY(std::abs(c.exploringStartsAt(iteration, 800) - expected) < 1e-12);
+    // Off in both presets: the reference trains on the scenario's own start.
+    QCOMPARE(patrol::LearnConfig::paper().exploringStartsAt(0, 800), 0.0);
+    QCOMPARE(patrol::LearnConfig::lean().exploringStartsAt(0, 800), 0.0);
 }
 
 void TestLearnPolicy::criticTimeInput()
@@ -355,6 +390,10 @@ void TestLearnPolicy::configRejectsBadValues()
     expectError(QJsonObject{{QStringLiteral("algorithm"), QStringLiteral("dqn")}}, QStringLiteral("algorithm"));
     expectError(QJsonObject{{QStringLiteral("encoder_layers"), QJsonArray{64, -1}}}, QStringLiteral("encoder_layers"));
     expectError(QJsonObject{{QStringLiteral("value_clip_centre"), QStringLiteral("middle")}}, QStringLiteral("value_clip_centre"));
+    expectError(QJsonObject{{QStringLiteral("exploring_starts"), 1.5}}, QStringLiteral("key \"exploring_starts\": expected a probability from 0 to 1"));
+    expectError(QJsonObject{{QStringLiteral("exploring_starts"), -0.1}}, QStringLiteral("exploring_starts"));
+    expectError(QJsonObject{{QStringLiteral("exploring_starts_until"), 0}}, QStringLiteral("exploring_starts_until"));
+    expectError(QJsonObject{{QStringLiteral("exploring_starts_until"), 1.2}}, QStringLiteral("exploring_starts_until"));
     // Found by FuzzConfigJson: a budget beyond long long's range was converted before its check
     // (undefined behaviour); it is refused with the range, as 10¹⁵ + 1 is.
     expectError(QJsonObject{{QStringLiteral("total_env_steps"), 6.6666666666666666e26}}, QStringLiteral("total_env_steps"));

@@ -42,6 +42,7 @@ private Q_SLOTS:
     void actorCriticSplitSameMetrics();
     void schedulesInTheRecords();
     void firstStepEntropy();
+    void exploringStarts();
     void bestCheckpointHoldsTheBestEvaluation();
     void stabilisers_data();
     void stabilisers();
@@ -393,6 +394,36 @@ void TestTrainer::firstStepEntropy()
     QVERIFY(more != off);
 }
 
+
+void TestTrainer::exploringStarts()
+{
+    // exploring_starts moves training episodes' starts off the best start: the first iteration's
+    // rewards change (same network, other episodes), the same seed gives the same metrics, and
+    // config.json records the option. Once the schedule reaches 0 the rollouts are the best start's.
+    auto run = [&](const QString &name, double probability, double until) {
+        auto s = patrol::testing::tinySettings(m_cells, m_dir.filePath(name), 3);
+        s.scenario.start = patrol::StartMode::Best;
+        s.learn.exploringStarts = probability;
+        s.learn.exploringStartsUntil = until;
+        patrol::Trainer trainer(s);
+        trainer.run(nullptr);
+        return iterationRecords(m_dir.filePath(name + QStringLiteral("/metrics.jsonl")));
+    };
+    const auto off = run(QStringLiteral("explore-off"), 0.0, 1.0);
+    const auto on = run(QStringLiteral("explore-on"), 1.0, 1.0);
+    const auto again = run(QStringLiteral("explore-again"), 1.0, 1.0);
+    QCOMPARE(off.size(), size_t{3});
+    const auto reward = [](const QJsonObject &r) { return r.value(QStringLiteral("reward_mean")).toDouble(); };
+    QVERIFY(reward(on[0]) != reward(off[0]));
+    QCOMPARE(readAll(m_dir.filePath(QStringLiteral("explore-on/metrics.jsonl"))), readAll(m_dir.filePath(QStringLiteral("explore-again/metrics.jsonl"))));
+    const auto config = QJsonDocument::fromJson(readAll(m_dir.filePath(QStringLiteral("explore-on/config.json")))).object();
+    QCOMPARE(config.value(QStringLiteral("learn")).toObject().value(QStringLiteral("exploring_starts")).toDouble(), 1.0);
+    // until 1/3 of 3 iterations: p is 1 for iteration 0 and 0 from iteration 1, so iteration 1
+    // plays the best start: its rewards differ from the run that explores throughout.
+    const auto brief = run(QStringLiteral("explore-brief"), 1.0, 1.0 / 3.0);
+    QCOMPARE(reward(brief[0]), reward(on[0]));
+    QVERIFY(reward(brief[1]) != reward(on[1]));
+}
 
 void TestTrainer::bestCheckpointHoldsTheBestEvaluation()
 {

@@ -121,10 +121,16 @@ void BatchedPatrolEnv::placeAgents(int slot)
             pos[i] = zone[static_cast<size_t>(pick(rng))];
         break;
     }
-    case StartMode::Best:
-        for (int i = 0; i < m_agents; ++i)
+    case StartMode::Best: {
+        std::uniform_int_distribution<int> pick(0, static_cast<int>(zone.size()) - 1);
+        std::uniform_real_distribution<double> u(0, 1);
+        for (int i = 0; i < m_agents; ++i) {
             pos[i] = m_graph->zoneNodesByEstDescending()[static_cast<size_t>(i)];
+            if (m_exploringStarts > 0 && u(rng) < m_exploringStarts)
+                pos[i] = zone[static_cast<size_t>(pick(rng))];
+        }
         break;
+    }
     case StartMode::Hybrid: {
         const auto &asc = m_graph->zoneNodesByEstAscending();
         m_scratch.assign(asc.begin(), asc.begin() + std::min<size_t>(asc.size(), PatrolGraph::kBestStartCount));

@@ -52,6 +52,11 @@ class BatchedPatrolEnv
 {
 public:
     BatchedPatrolEnv(const PatrolGraph &graph, const ScenarioConfig &config, int episodes, uint64_t baseSeed = 1);
+    // Exploring starts, for training (LearnConfig::exploringStarts): with the best start, each agent
+    // of the episodes reset from now on starts with this probability on a zone node drawn from its
+    // episode's generator instead of its best-start node. 0 (the default) draws nothing, so the
+    // best start stays the reference's.
+    void setExploringStarts(double probability) { m_exploringStarts = probability; }
 
     const PatrolGraph &graph() const { return *m_graph; }
     const ScenarioConfig &config() const { return m_config; }
@@ -121,6 +126,7 @@ private:
     std::vector<std::mt19937_64> m_rngs;
     std::vector<double> m_individual, m_ratio, m_bonus, m_penalty, m_sum;
     std::vector<int> m_scratch;        // hybrid draw
+    double m_exploringStarts = 0;      // best start: probability of a random start per agent
 };
 
 } // namespace patrol

@@ -135,6 +135,14 @@ double LearnConfig::firstStepEntropyCoeffAt(int iteration, int iterations) const
     return firstStepEntropyCoeff < 0 ? -1.0 : linear(firstStepEntropyCoeff, firstStepEntropyCoeffFinal, iteration, iterations);
 }
 
+double LearnConfig::exploringStartsAt(int iteration, int iterations) const
+{
+    if (exploringStarts <= 0)
+        return 0.0;
+    const double end = exploringStartsUntil * std::max(iterations, 1);
+    return exploringStarts * std::max(0.0, 1.0 - iteration / end);
+}
+
 namespace {
 
 const char *const kContext = "learn config";
@@ -221,6 +229,8 @@ QJsonObject LearnConfig::toJson() const
     o[QStringLiteral("entropy_coeff_final")] = entropyCoeffFinal;
     o[QStringLiteral("first_step_entropy_coeff")] = firstStepEntropyCoeff;
     o[QStringLiteral("first_step_entropy_coeff_final")] = firstStepEntropyCoeffFinal;
+    o[QStringLiteral("exploring_starts")] = exploringStarts;
+    o[QStringLiteral("exploring_starts_until")] = exploringStartsUntil;
     o[QStringLiteral("adam_epsilon")] = adamEpsilon;
     o[QStringLiteral("grad_clip_norm")] = gradClipNorm;
     o[QStringLiteral("kl_early_stop")] = klEarlyStop;
@@ -278,6 +288,8 @@ LearnConfig LearnConfig::fromJson(const QJsonObject &o)
     readDouble(o, QStringLiteral("entropy_coeff_final"), c.entropyCoeffFinal);
     readDouble(o, QStringLiteral("first_step_entropy_coeff"), c.firstStepEntropyCoeff);
     readDouble(o, QStringLiteral("first_step_entropy_coeff_final"), c.firstStepEntropyCoeffFinal);
+    readDouble(o, QStringLiteral("exploring_starts"), c.exploringStarts);
+    readDouble(o, QStringLiteral("exploring_starts_until"), c.exploringStartsUntil);
     readDouble(o, QStringLiteral("adam_epsilon"), c.adamEpsilon);
     readDouble(o, QStringLiteral("grad_clip_norm"), c.gradClipNorm);
     readDouble(o, QStringLiteral("kl_early_stop"), c.klEarlyStop);
@@ -317,6 +329,10 @@ void LearnConfig::validate() const
         if (!std::isfinite(value))
             badKey(QLatin1String(key), QStringLiteral("a finite number") + got(value));
     }
+    if (!(exploringStarts >= 0 && exploringStarts <= 1))
+        badKey(QStringLiteral("exploring_starts"), QStringLiteral("a probability from 0 to 1") + got(exploringStarts));
+    if (!(exploringStartsUntil > 0 && exploringStartsUntil <= 1))
+        badKey(QStringLiteral("exploring_starts_until"), QStringLiteral("a fraction of the run, > 0 and at most 1") + got(exploringStartsUntil));
     if (totalEnvSteps < 1 || totalEnvSteps > kMaxEnvSteps)
         badKey(QStringLiteral("total_env_steps"), QStringLiteral("an integer from 1 to %1, got %2").arg(kMaxEnvSteps).arg(totalEnvSteps));
 }

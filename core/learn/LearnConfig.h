@@ -63,6 +63,14 @@ struct LearnConfig
     // scheduled one: more exploration of the first move only (a lean option, not in the reference).
     double firstStepEntropyCoeff = -1.0;
     double firstStepEntropyCoeffFinal = -1.0; // < 0: constant; else linear to it over the run
+    // > 0: exploring starts (a lean option, not in the reference). With the best start, each agent of
+    // a training episode starts with this probability on a zone node drawn from its episode's
+    // generator instead of its best-start node, so that patrols learn what distant hot cells are
+    // worth; training evaluations and `evaluate` keep the best start. The probability falls
+    // linearly to 0 at the fraction exploringStartsUntil of the run (in (0, 1]), so the end of the
+    // run trains on the best start alone.
+    double exploringStarts = 0.0;
+    double exploringStartsUntil = 1.0;
     double adamEpsilon = 1e-8;
     // Stabilisers the reference does not have (§7.6: no gradient clipping), off in `paper`:
     // > 0: clip the gradient norm of the actor and of the critic side (critic + mixer) separately
@@ -92,6 +100,8 @@ struct LearnConfig
     double entropyCoeffAt(int iteration, int iterations) const;
     // The first step's coefficient at an iteration; < 0: off (the scheduled one applies).
     double firstStepEntropyCoeffAt(int iteration, int iterations) const;
+    // The exploring-start probability of an iteration's rollout.
+    double exploringStartsAt(int iteration, int iterations) const;
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; wrong types or values throw PatrolError naming the key.

@@ -40,6 +40,8 @@ public:
     // Plays episodes firstEpisode .. firstEpisode+E−1. `sequenceLength` fixes where chunk hidden
     // states are recorded (t = 0, L, 2L, …).
     RolloutBatch collect(PolicyModel &model, int64_t firstEpisode, int sequenceLength, const Feedback *feedback = nullptr);
+    // The best start's exploring-start probability for the episodes collected from now on.
+    void setExploringStarts(double probability) { m_env.setExploringStarts(probability); }
 
 private:
     BatchedPatrolEnv m_env;

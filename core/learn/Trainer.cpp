@@ -483,6 +483,7 @@ TrainResult Trainer::run(Feedback *feedback)
         QElapsedTimer timer;
         timer.start();
         const int seqLen = std::min(learn.effectiveSequenceLength(), s.scenario.steps);
+        d->collector->setExploringStarts(learn.exploringStartsAt(d->iteration, d->totalIterations));
         RolloutBatch batch = d->collector->collect(d->model, static_cast<int64_t>(d->iteration) * learn.episodesPerIteration, seqLen, feedback);
         if (!batch.complete) {
             result.canceled = true;
