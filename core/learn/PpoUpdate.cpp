@@ -172,19 +172,31 @@ MinibatchTerms PpoUpdate::accumulateGradients(const TrainingBatch &b, const at::
     const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
     // Each chunk's means are weighted by its share of the minibatch's valid steps, so the chunks'
     // gradients and terms add up to the whole minibatch's (its losses are means over its steps).
-    const double count = b.valid.index_select(0, ids).sum().item<double>();
-    const auto chunks = gradientChunks(ids, l, chunkSteps);
+    struct Chunk
+    {
+        at::Tensor ids, obs, valid;
+        double share = 0;
+    };
+    std::vector<Chunk> chunks;
+    double count = 0;
+    for (const auto &part : gradientChunks(ids, l, chunkSteps)) { // both sides read the same inputs
+        Chunk chunk{part, b.obs.index_select(0, part), b.valid.index_select(0, part)};
+        chunk.share = chunk.valid.sum().item<double>();
+        count += chunk.share;
+        chunks.push_back(std::move(chunk));
+    }
+    for (auto &chunk : chunks)
+        chunk.share /= count;
 
     // The critic side (critic and mixer parameters) and the actor side share no parameters, so
     // their losses are back-propagated separately: on two threads with the actor-critic split, one
     // after the other otherwise. The gradients are the same either way.
     auto criticSide = [&]() -> double {
         double total = 0;
-        for (const auto &part : chunks) {
+        for (const auto &chunk : chunks) {
+            const auto &part = chunk.ids, &obs = chunk.obs, &valid = chunk.valid;
             const auto bs = part.size(0);
-            auto obs = b.obs.index_select(0, part);
-            auto valid = b.valid.index_select(0, part);
-            const double share = valid.sum().item<double>() / count;
+            const double share = chunk.share;
             const auto time = b.time.defined() ? b.time.index_select(0, part) : torch::Tensor();
             torch::Tensor predicted;
             if (learn.algorithm == LearnAlgorithm::Vdppo && wholeEpisodes) {
@@ -229,10 +241,9 @@ MinibatchTerms PpoUpdate::accumulateGradients(const TrainingBatch &b, const at::
     if (!splitActorCritic)
         terms.value = criticSide();
 
-    for (const auto &part : chunks) {
-        auto obs = b.obs.index_select(0, part);
-        auto valid = b.valid.index_select(0, part);
-        const double share = valid.sum().item<double>() / count;
+    for (const auto &chunk : chunks) {
+        const auto &part = chunk.ids, &obs = chunk.obs, &valid = chunk.valid;
+        const double share = chunk.share;
         auto masks = b.masks.index_select(0, part);
         torch::Tensor h0;
         if (b.hidden.defined())
