@@ -35,10 +35,12 @@ void TestGruSequence::equalsLibtorchsGru_data()
     QTest::addColumn<int>("input");
     QTest::addColumn<int>("hidden");
     QTest::addColumn<bool>("zeroStart");
-    QTest::newRow("one step") << 3 << 1 << 4 << 5 << false;
-    QTest::newRow("short sequences") << 4 << 6 << 7 << 8 << false;
-    QTest::newRow("zero start state") << 5 << 12 << 6 << 16 << true;
-    QTest::newRow("paper-like widths") << 6 << 50 << 32 << 64 << false;
+    QTest::addColumn<bool>("outputsInLoss");
+    QTest::newRow("one step") << 3 << 1 << 4 << 5 << false << true;
+    QTest::newRow("short sequences") << 4 << 6 << 7 << 8 << false << true;
+    QTest::newRow("zero start state") << 5 << 12 << 6 << 16 << true << true;
+    QTest::newRow("paper-like widths") << 6 << 50 << 32 << 64 << false << true;
+    QTest::newRow("only the last state in the loss") << 4 << 9 << 5 << 8 << false << false;
 }
 
 void TestGruSequence::equalsLibtorchsGru()
@@ -48,6 +50,7 @@ void TestGruSequence::equalsLibtorchsGru()
     QFETCH(int, input);
     QFETCH(int, hidden);
     QFETCH(bool, zeroStart);
+    QFETCH(bool, outputsInLoss);
     torch::manual_seed(7);
     torch::nn::GRU gru(torch::nn::GRUOptions(input, hidden).num_layers(1).batch_first(true));
     auto x = torch::randn({sequences, steps, input}).requires_grad_();
@@ -57,7 +60,8 @@ void TestGruSequence::equalsLibtorchsGru()
     auto outputWeights = torch::randn({sequences, steps, hidden});
     auto lastWeights = torch::randn({1, sequences, hidden});
     auto loss = [&](const torch::Tensor &outputs, const torch::Tensor &last) {
-        return (outputs * outputWeights).sum() + (last * lastWeights).sum();
+        const auto lastTerm = (last * lastWeights).sum();
+        return outputsInLoss ? (outputs * outputWeights).sum() + lastTerm : lastTerm;
     };
 
     auto [expectedOutputs, expectedLast] = gru->forward(x, h0);

@@ -323,9 +323,12 @@ void TestLearnPolicy::exploringStartsSchedule()
     c.exploringStarts = probability;
     c.exploringStartsUntil = until;
     QVERIFY(std::abs(c.exploringStartsAt(iteration, 800) - expected) < 1e-12);
-    // Off in both presets: the reference trains on the scenario's own start.
+    // Off in the paper preset (the reference trains on the scenario's own start); the lean preset
+    // starts at 0.2 and reaches 0 at iteration 480 of 800.
     QCOMPARE(patrol::LearnConfig::paper().exploringStartsAt(0, 800), 0.0);
-    QCOMPARE(patrol::LearnConfig::lean().exploringStartsAt(0, 800), 0.0);
+    QVERIFY(std::abs(patrol::LearnConfig::lean().exploringStartsAt(0, 800) - 0.2) < 1e-12);
+    QVERIFY(std::abs(patrol::LearnConfig::lean().exploringStartsAt(240, 800) - 0.1) < 1e-12);
+    QCOMPARE(patrol::LearnConfig::lean().exploringStartsAt(480, 800), 0.0);
 }
 
 void TestLearnPolicy::criticTimeInput()

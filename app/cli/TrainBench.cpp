@@ -77,15 +77,18 @@ int runTrainBench(const QStringList &arguments)
         const double rate = timedSeconds > 0 ? timedSteps / timedSeconds : 0.0;
         const UpdateCost cost = UpdateCost::count(settings.learn, settings.scenario.agents, trainer.observationSize(), settings.scenario.steps);
         // The ceiling measured now, on the same threads (the machine is shared: a rate alone says
-        // little without what the products themselves reach at the same moment).
-        const double ceiling = GemmBenchmark::ceilingGflops(GemmBenchmark::run(settings.intraOpThreads(), 25000, 3));
+        // little without what the products themselves reach at the same moment). The actor-critic
+        // split runs two sides at once, each on intraOpThreads(): its ceiling is twice one side's.
+        const int sides = settings.threadSplit == ThreadSplit::ActorCritic && settings.threads >= 2 ? 2 : 1;
+        const double ceiling = sides * GemmBenchmark::ceilingGflops(GemmBenchmark::run(settings.intraOpThreads(), 25000, 3));
         const double achieved = cost.flopsPerEnvStep() * rate / 1e9;
         out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents
             << " L=" << settings.scenario.lineOfSight << ", " << settings.learn.episodesPerIteration << " episodes/iteration, threads "
             << settings.threads << " (" << toString(settings.threadSplit) << ")" << ": " << QString::number(rate, 'f', 0) << " env-steps/s\n"
             << "  matrix products: " << QString::number(cost.flopsPerEnvStep() / 1e6, 'f', 1) << " MFLOP per env step (UpdateCost), "
             << QString::number(achieved, 'f', 1) << " GFLOP/s at this rate\n"
-            << "  bench gemm ceiling now: " << QString::number(ceiling, 'f', 1) << " GFLOP/s; the training reaches "
+            << "  bench gemm ceiling now: " << QString::number(ceiling, 'f', 1) << " GFLOP/s"
+            << (sides > 1 ? " (two sides at once, each at one side's ceiling)" : "") << "; the training reaches "
             << QString::number(100.0 * achieved / std::max(1e-9, ceiling), 'f', 1) << " % of it\n";
         if (!jsonPath.isEmpty()) {
             QJsonObject o;
@@ -104,6 +107,7 @@ int runTrainBench(const QStringList &arguments)
             o[QStringLiteral("cost")] = cost.toJson();
             o[QStringLiteral("gflop_per_s")] = achieved;
             o[QStringLiteral("gemm_ceiling_gflop_per_s")] = ceiling;
+            o[QStringLiteral("gemm_ceiling_sides")] = sides;
             o[QStringLiteral("fraction_of_gemm_ceiling")] = achieved / std::max(1e-9, ceiling);
             writeJsonFile(QStringLiteral("--json"), jsonPath, o);
         }

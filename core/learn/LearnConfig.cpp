@@ -75,6 +75,11 @@ LearnConfig LearnConfig::lean()
     c.firstStepEntropyCoeffFinal = 0.0;
     c.gradClipNorm = 0.5;         // without these two, runs that had reached W3 0.99 fell apart late
     c.klEarlyStop = 2.0;
+    // A fifth of the training patrols start on a random zone node, falling to none at 60 % of the
+    // run: runs from the best start alone often never find the hot node 16 moves from every start
+    // (docs/training.md, "Exploring starts").
+    c.exploringStarts = 0.2;
+    c.exploringStartsUntil = 0.6;
     c.totalEnvSteps = 8'000'000;  // 5.5–7 minutes on the 2 cores with --threads 2 (12 M did no better: docs/training.md)
     c.checkpointEvery = 50;
     return c;

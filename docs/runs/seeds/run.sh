@@ -3,8 +3,9 @@
 # sample (N = 5, L = 3), from the best start and from random starts (docs/training.md, "Every
 # seed"). Run from the repository root after a build:
 #   docs/runs/seeds/run.sh WORK_DIR [best|random ...]
-# ENV_STEPS sets the budget (default 8000000, the lean preset's); the files go to
-# docs/runs/seeds/<budget in M>m/INIT/ (8m/, and 12m/ for ENV_STEPS=12000000).
+# ENV_STEPS sets the budget (default 8000000, the lean preset's); SEEDS the seeds (default
+# "101 102 103 104 105"); the files go to docs/runs/seeds/LABEL/INIT/, LABEL by default the budget
+# in M ("8m", "12m" for ENV_STEPS=12000000).
 # Each training runs with --threads 1, two at a time: the same seed gives the same metrics file
 # with --threads 1 and --threads 2 (the actor-critic split changes the wall time only), so the
 # result is the README's 10-minute command's as long as that one finishes its budget inside
@@ -18,9 +19,9 @@ work="${1:?usage: run.sh WORK_DIR [best|random ...]}"
 shift
 inits=("$@")
 [ "${#inits[@]}" -gt 0 ] || inits=(best random)
-seeds=(101 102 103 104 105)
+read -r -a seeds <<< "${SEEDS:-101 102 103 104 105}"
 steps="${ENV_STEPS:-8000000}"
-label="$((steps / 1000000))m"
+label="${LABEL:-$((steps / 1000000))m}"
 export OPENBLAS_NUM_THREADS=1
 mkdir -p "$work"
 cells="$work/mesa-cells.jsonl"
@@ -35,14 +36,15 @@ train() { # init seed
   touch "$run/DONE"
 }
 
+# All the trainings first, two at a time (a pool over every init and seed), then the evaluations.
 for init in "${inits[@]}"; do
-  pids=()
   for seed in "${seeds[@]}"; do
+    while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n; done
     train "$init" "$seed" &
-    pids+=($!)
-    if [ "${#pids[@]}" -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
   done
-  for pid in "${pids[@]}"; do wait "$pid"; done
+done
+wait
+for init in "${inits[@]}"; do
   out="$here/$label/$init"
   mkdir -p "$out"
   # Fresh episodes: evaluate's own seed (1), not the training evaluations' (derived from the run's seed).

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The five-seed tables of docs/training.md ("Every seed"), from the JSON files next to this script.
 
-   summary.py BUDGET [INIT ...]    BUDGET: 8m (the default) or 12m (the folders here); INIT: best, random
+   summary.py LABEL [INIT ...]    LABEL: a folder here (8m, the default; 12m; explore-301); INIT: best, random
 """
 import json
 import statistics
@@ -12,8 +12,8 @@ here = Path(__file__).resolve().parent
 psis = ["3", "5", "10", "20"]
 
 
-def table(budget, init):
-    folder = here / budget / init
+def table(label, init):
+    folder = here / label / init
     if not (folder / "greedy.json").exists():
         return
     greedy = json.loads((folder / "greedy.json").read_text())["W"]
@@ -39,6 +39,6 @@ def table(budget, init):
           f"W3 ≥ 0.9 and beating the greedy on every ψ: {sum(1 for r in rows if r[2] and r[3])} of {len(rows)}\n")
 
 
-budget = sys.argv[1] if len(sys.argv) > 1 else "8m"
+label = sys.argv[1] if len(sys.argv) > 1 else "8m"
 for init in (sys.argv[2:] or ["best", "random"]):
-    table(budget, init)
+    table(label, init)
