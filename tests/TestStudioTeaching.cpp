@@ -201,14 +201,16 @@ void TestStudioTeaching::wholeLesson()
     QVERIFY(!lesson->runDir().isEmpty());
     QCOMPARE(trained.last().at(0).value<TrainResult>().envSteps, budget);
     {
-        // The lesson's run is the lean preset without the first-step exploration; the panel keeps
+        // The lesson's run is the lean preset without its long-run exploration; the panel keeps
         // the preset as it is for the next run.
         QFile config(lesson->runDir() + QStringLiteral("/config.json"));
         QVERIFY(config.open(QIODevice::ReadOnly));
         const QJsonObject learn = QJsonDocument::fromJson(config.readAll()).object().value(QStringLiteral("learn")).toObject();
         QCOMPARE(learn.value(QStringLiteral("preset")).toString(), QStringLiteral("lean"));
         QCOMPARE(learn.value(QStringLiteral("first_step_entropy_coeff")).toDouble(), -1.0);
+        QCOMPARE(learn.value(QStringLiteral("exploring_starts")).toDouble(), 0.0);
         QCOMPARE(window.trainingDock()->settings().learn.firstStepEntropyCoeff, LearnConfig::lean().firstStepEntropyCoeff);
+        QCOMPARE(window.trainingDock()->settings().learn.exploringStarts, LearnConfig::lean().exploringStarts);
     }
 
     // 6. The trained replay: the policy's episode as TrainedPolicy + EvaluationRunner give it.

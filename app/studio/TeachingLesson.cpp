@@ -293,10 +293,14 @@ bool TeachingLesson::startTraining()
     dock->startBox()->setCurrentIndex(dock->startBox()->findData(int(StartMode::Best)));
     dock->budgetBox()->setValue(static_cast<int>(std::max<long long>(1, m_trainingBudget / 1000)));
     dock->raise();
-    // The lean preset's first-step exploration pays off over millions of steps (docs/training.md);
-    // in a one-minute run it only makes every first move worse, so the lesson trains without it.
-    const auto withoutFirstStepExploration = [](LearnConfig &c) { c.firstStepEntropyCoeff = -1.0; };
-    return dock->startTrainingWith(withoutFirstStepExploration) || fail(tr("The training could not start"));
+    // The lean preset's first-step exploration and exploring starts pay off over millions of steps
+    // (docs/training.md); in a one-minute run they only make the best start's moves worse, so the
+    // lesson trains without them.
+    const auto withoutLongRunExploration = [](LearnConfig &c) {
+        c.firstStepEntropyCoeff = -1.0;
+        c.exploringStarts = 0.0;
+    };
+    return dock->startTrainingWith(withoutLongRunExploration) || fail(tr("The training could not start"));
 }
 
 bool TeachingLesson::showTrainedReplay()
