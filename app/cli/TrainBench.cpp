@@ -79,7 +79,7 @@ int runTrainBench(const QStringList &arguments)
         // The ceiling measured now, on the same threads (the machine is shared: a rate alone says
         // little without what the products themselves reach at the same moment). The actor-critic
         // split runs two sides at once, each on intraOpThreads(): its ceiling is twice one side's.
-        const int sides = settings.threadSplit == ThreadSplit::ActorCritic && settings.threads >= 2 ? 2 : 1;
+        const int sides = settings.splitsActorCritic() ? 2 : 1;
         const double ceiling = sides * GemmBenchmark::ceilingGflops(GemmBenchmark::run(settings.intraOpThreads(), 25000, 3));
         const double achieved = cost.flopsPerEnvStep() * rate / 1e9;
         out << "bench train: " << toString(settings.learn.algorithm) << " " << settings.learn.preset << ", N=" << settings.scenario.agents

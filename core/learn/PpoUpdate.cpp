@@ -169,7 +169,7 @@ MinibatchTerms PpoUpdate::accumulateGradients(const TrainingBatch &b, const at::
     const auto central = centralOrder(n);
     const float clip = static_cast<float>(learn.clip);
     const double vclip = learn.valueClip;
-    const bool splitActorCritic = settings.threads >= 2 && settings.threadSplit == ThreadSplit::ActorCritic;
+    const bool splitActorCritic = settings.splitsActorCritic();
     // Each chunk's means are weighted by its share of the minibatch's valid steps, so the chunks'
     // gradients and terms add up to the whole minibatch's (its losses are means over its steps).
     struct Chunk

@@ -42,6 +42,11 @@
 
 namespace patrol {
 
+bool TrainerSettings::splitsActorCritic() const
+{
+    return threads >= 2 && threadSplit == ThreadSplit::ActorCritic;
+}
+
 int TrainerSettings::intraOpThreads() const
 {
     return threadSplit == ThreadSplit::ActorCritic ? std::max(1, threads / 2) : std::max(1, threads);

@@ -45,7 +45,9 @@ struct TrainerSettings
     // How errors name the run folder: "--out" for patrol train, "run folder" in the studio.
     QString folderLabel = QStringLiteral("--out");
 
-    // libtorch intra-op threads for `threads` and `threadSplit`.
+    // Whether the update back-propagates the actor and critic sides on two threads at once.
+    bool splitsActorCritic() const;
+    // libtorch intra-op threads for `threads` and `threadSplit` (per side when split).
     int intraOpThreads() const;
 };
 
